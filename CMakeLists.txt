@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.18)
+project(rmdf VERSION 0.1.0 LANGUAGES CXX)
+
+option(RMDF_BUILD_TESTS "Build the test suite" ON)
+option(RMDF_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+find_package(Boost 1.71 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
+
+# ---- the library: numeric/ (construction over any scalar), exact/ (expressions, exact numbers)
+add_library(rmdf_core
+  exact/expr.cpp
+  exact/input.cpp)
+add_library(rmdf::core ALIAS rmdf_core)
+target_include_directories(rmdf_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/numeric
+  ${CMAKE_CURRENT_SOURCE_DIR}/exact)
+target_link_libraries(rmdf_core PUBLIC Boost::headers nlohmann_json::nlohmann_json ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_include_directories(rmdf_core PUBLIC ${MPFR_INCLUDE_DIR})
+target_compile_options(rmdf_core PUBLIC -Wall -Wextra)
+
+# ---- the command
+add_executable(rmdf cli/main.cpp)
+target_link_libraries(rmdf PRIVATE rmdf::core CLI11::CLI11)
+
+if(RMDF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(RMDF_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks disabled")
+  endif()
+endif()

@@ -1,0 +1,335 @@
+// The interpolation scheme of Farouki, Giannelli, Sestini (2011), sections 4-6,
+// in the standard frame (o_i, u_i, v_i) = (i, -j, -k), written once over a scalar T.
+//
+// Equation numbers are the paper's.  No trigonometric function is used: beta
+// comes from the closed form of MATH-NOTES (2), and every angle is carried as
+// its (cos, sin) pair.  Every branch goes through Context::sign().
+#pragma once
+
+#include "rmdf/bernstein.hpp"
+#include "rmdf/decisions.hpp"
+#include "rmdf/errors.hpp"
+
+namespace rmdf {
+
+/// The data of one segment after step 1 of the Algorithm: the initial frame is
+/// (i, -j, -k) and o_i = i.
+template <class T>
+struct Standard_data {
+    Vec3<T> o_f, u_f, v_f;  ///< final frame, orthonormal and right-handed, o_f != i
+    Vec3<T> t_i;            ///< initial direction, nonzero, not parallel to i (any length)
+    T d_i{1}, d_f{1};       ///< polar distances, > 0
+};
+
+/// One of the two values of beta = phi2 - phi0 (Appendix) and the test (35).
+template <class T>
+struct Beta_branch {
+    char label = 'A';
+    T cos_eta{1}, sin_eta{0};    ///< eta of (49): eta_A in [0, pi), eta_B = eta_A - pi
+    T cos_beta{1}, sin_beta{0};  ///< beta_A in [0, pi), beta_B in [-pi, 0), solving (51)
+    int root = 0;                ///< which root of MATH-NOTES (2): 0 for +D, 1 for -D
+    T residual_51{0};            ///< Im(z(beta) e^{-i eta}) of (51): zero for the true root
+    Vec3<T> w;                   ///< (22)
+    T w_dot_f{0};                ///< w . f_i: (35) holds iff it is > 0 (a positive multiple of (35))
+    bool admissible = false;
+};
+
+/// One interpolant: the quartic P curve (8)-(11), its RMDF (13)-(14) and rho (44).
+template <class T>
+struct Solution {
+    char label = 'A';
+    T cos_beta{1}, sin_beta{0};  ///< phi2 = beta (phi0 = 0)
+    Vec3<T> n1, w1, w2;          ///< (24), (26)
+    T lambda{1};                 ///< (33)
+    T lambda_quarter{1};         ///< lambda^(1/4)
+    T cos_phi1{1}, sin_phi1{0};  ///< (32)
+    T mu{0};                     ///< (34)
+    Quat<T> A[3];                ///< (18), (23)
+    Quat<T> W[3];                ///< (14) with W0 = 1
+    Vec3<T> P[5];                ///< control points (11) of r(t)
+    Rho<T> rho;                  ///< (44)-(47)
+};
+
+/// Everything the construction computes, including the inadmissible branch.
+template <class T>
+struct Construction {
+    // step 2: the decomposition (3) and (15)
+    T s_i{0}, c_i{1};
+    Vec3<T> f_i, g_i;
+    // (19), (38), (39)
+    bool of_is_minus_i = false;
+    Vec3<T> n2, j2, k2;
+    T delta{0}, delta2{0};
+    // (49) and MATH-NOTES (2)
+    T C{1}, S{0};
+    bool double_root = false;
+    T cos_2beta[2], sin_2beta[2];
+    Beta_branch<T> branch[2];  ///< A then B
+    int count = 0;             ///< number of admissible solutions
+    Solution<T> solution[2];   ///< the admissible ones, A before B
+    Decision_log log;
+};
+
+namespace detail {
+
+/// (cos y, sin y) of y = x/2 taken in [0, pi), from (cos x, sin x).
+/// The sign of sin x decides; the formula is chosen for stability only.
+template <class T>
+void half_angle_upper(Context<T>& ctx, Branch id, const T& cx, const T& sx, T& cy, T& sy) {
+    using Tr = Scalar_traits<T>;
+    const T two(2);
+    if (Tr::to_double(cx) >= 0) {  // choice of equivalent formula, not a branch of the math
+        cy = Tr::sqrt_nonneg((T(1) + cx) / two);
+        sy = Tr::abs(sx) / (two * cy);
+    } else {
+        sy = Tr::sqrt_nonneg((T(1) - cx) / two);
+        cy = Tr::abs(sx) / (two * sy);
+    }
+    if (ctx.sign(id, sx) < 0) cy = -cy;  // sin x = 0: y = 0 or pi/2, cos y >= 0
+}
+
+}  // namespace detail
+
+/// Steps 2-5 of the Algorithm in the standard frame.
+/// \pre d is valid (see Standard_data); \throws No_interpolant when o_f = i,
+///      Undecided when T cannot decide a sign and ctx has no forced decision.
+/// \param max_degree  the largest degree k of rho accepted (guards memory).
+template <class T>
+void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, int max_degree = 1000) {
+    using Tr = Scalar_traits<T>;
+    using V = Vec3<T>;
+    using Q = Quat<T>;
+    const T zero(0), one(1), two(2), four(4);
+    const V i = V::i();
+
+    Construction<T>& c = out;
+    // (3): t_i = c_i f_i + s_i o_i with o_i = i, c_i > 0.
+    {
+        const T tn = norm(d.t_i);
+        c.s_i = d.t_i.x / tn;
+        const V perp(zero, d.t_i.y / tn, d.t_i.z / tn);
+        c.c_i = norm(perp);
+        c.f_i = perp / c.c_i;
+        c.g_i = cross(i, c.f_i);  // (15)
+    }
+
+    // o_f = i is excluded by the paper (o_f != o_i).
+    const T ofx2 = d.o_f.y * d.o_f.y + d.o_f.z * d.o_f.z;
+    if (ctx.sign(Branch::of_is_plus_i, ofx2) == 0 && ctx.sign(Branch::of_dot_i, d.o_f.x) > 0)
+        throw No_interpolant("o_f = o_i: the paper requires o_f != o_i");
+
+    // (19): n2 = (o_f + i)/|o_f + i|, or j when o_f = -i.  The reflections (38)
+    // j2, k2 need no square root: n2 n2^T = m m^T / |m|^2 with m = o_f + i.
+    const V m = d.o_f + i;
+    const T m2 = norm2(m);
+    c.of_is_minus_i = ctx.sign(Branch::of_is_minus_i, m2) == 0;
+    if (c.of_is_minus_i) {
+        c.n2 = V::j();
+        c.j2 = V::j();
+        c.k2 = -V::k();
+        c.delta = zero;
+        c.delta2 = zero;
+    } else {
+        c.n2 = m / Tr::sqrt(m2);
+        c.j2 = (two * m.y / m2) * m - V::j();
+        c.k2 = (two * m.z / m2) * m - V::k();
+        c.delta2 = m.x * m.x / m2;  // (39): delta = n0 . n2 = n2 . i >= 0
+        c.delta = c.n2.x;
+    }
+    const V n2xi = cross(c.n2, i);
+
+    // (49): (sin 2eta, cos 2eta) = (-j2 . v_f, k2 . v_f).
+    c.C = dot(c.k2, d.v_f);
+    c.S = -dot(c.j2, d.v_f);
+    // eta_A in [0, pi): sin eta_A = |k2 - v_f|/2 >= 0, cos eta_A = sign(S) |k2 + v_f|/2,
+    // with cos eta_A >= 0 when S = 0 (eta_A = 0 or pi/2).  eta_B = eta_A - pi.
+    T cos_eta_A = norm(c.k2 + d.v_f) / two;
+    const T sin_eta_A = norm(c.k2 - d.v_f) / two;
+    if (ctx.sign(Branch::eta_S, c.S) < 0) cos_eta_A = -cos_eta_A;
+
+    // MATH-NOTES (2): (delta^2 - C) cos 2beta - S sin 2beta = delta^2 - 1, i.e.
+    // a cos x + b sin x = e with x = 2beta.  Its two roots are
+    //   cos x = (a e + s b D)/R^2, sin x = (b e - s a D)/R^2, s = +-1,
+    // with R^2 = a^2 + b^2 and D = sqrt(R^2 - e^2) = delta sqrt(2 (1 - C)) = delta |k2 - v_f|
+    // (C^2 + S^2 = 1 since v_f is a unit vector orthogonal to o_f = reflection of i in n2).
+    const T a = c.delta2 - c.C;
+    const T b = -c.S;
+    const T e = c.delta2 - one;
+    const T R2 = a * a + b * b;
+    const T D2 = c.delta2 * norm2(c.k2 - d.v_f);
+    c.double_root = ctx.sign(Branch::double_root, D2) == 0;
+    const T D = c.double_root ? zero : c.delta * norm(c.k2 - d.v_f);
+    const int nroots = c.double_root ? 1 : 2;
+    T cb[2], sb[2];  // beta candidates in [0, pi)
+    for (int r = 0; r < nroots; ++r) {
+        const T s = r == 0 ? one : -one;
+        c.cos_2beta[r] = (a * e + s * b * D) / R2;
+        c.sin_2beta[r] = (b * e - s * a * D) / R2;
+        detail::half_angle_upper(ctx, r == 0 ? Branch::half_angle_plus : Branch::half_angle_minus,
+                                 c.cos_2beta[r], c.sin_2beta[r], cb[r], sb[r]);
+    }
+    if (c.double_root) {
+        c.cos_2beta[1] = c.cos_2beta[0];
+        c.sin_2beta[1] = c.sin_2beta[0];
+    }
+
+    // For each eta, the root whose beta satisfies the unsquared (51):
+    // z(beta) = delta sqrt(1 - delta^2 sin^2 beta) + cos beta + i (1 - delta^2) sin beta
+    // must be a positive multiple of e^{i eta}; squaring added one spurious root.
+    // With z e^{-i eta} = G + i F, the true root has F = 0 and G = |z| > 0.  A
+    // root with G <= 0 is spurious; when both have G > 0 the true one has the
+    // smaller F^2 / |z|^2 (the spurious one has F != 0 unless D = 0).
+    for (int br = 0; br < 2; ++br) {
+        Beta_branch<T>& B = c.branch[br];
+        B.label = br == 0 ? 'A' : 'B';
+        B.cos_eta = br == 0 ? cos_eta_A : -cos_eta_A;
+        B.sin_eta = br == 0 ? sin_eta_A : -sin_eta_A;
+        T res[2], G[2], z2[2];
+        T cbb[2], sbb[2];
+        for (int r = 0; r < nroots; ++r) {
+            cbb[r] = br == 0 ? cb[r] : -cb[r];  // beta_B = beta_A - pi lies in [-pi, 0)
+            sbb[r] = br == 0 ? sb[r] : -sb[r];
+            const T sq = Tr::sqrt_nonneg(one - c.delta2 * sbb[r] * sbb[r]);
+            const T zr = c.delta * sq + cbb[r];
+            const T zi = (one - c.delta2) * sbb[r];
+            res[r] = zi * B.cos_eta - zr * B.sin_eta;
+            G[r] = zr * B.cos_eta + zi * B.sin_eta;
+            z2[r] = zr * zr + zi * zi;
+        }
+        int pick = 0;
+        if (nroots == 2) {
+            const bool g0 = ctx.sign(br == 0 ? Branch::root_A_G0 : Branch::root_B_G0, G[0]) > 0;
+            const bool g1 = ctx.sign(br == 0 ? Branch::root_A_G1 : Branch::root_B_G1, G[1]) > 0;
+            if (g0 != g1) {
+                pick = g1 ? 1 : 0;
+            } else {
+                // compare F0^2/|z0|^2 with F1^2/|z1|^2
+                const T diff = res[1] * res[1] * z2[0] - res[0] * res[0] * z2[1];
+                pick = ctx.sign(br == 0 ? Branch::root_A : Branch::root_B, diff) < 0 ? 1 : 0;
+            }
+        }
+        B.root = pick;
+        B.residual_51 = res[pick];
+        B.cos_beta = cbb[pick];
+        B.sin_beta = sbb[pick];
+        B.w = B.cos_beta * c.n2 + B.sin_beta * n2xi;  // (22)
+        B.w_dot_f = dot(B.w, c.f_i);
+        // (35) (and its footnote for o_f = -i): w . f_i > 0.
+        B.admissible = ctx.sign(br == 0 ? Branch::admissible_A : Branch::admissible_B, B.w_dot_f) > 0;
+    }
+
+    c.count = 0;
+    for (int br = 0; br < 2; ++br) {
+        const Beta_branch<T>& B = c.branch[br];
+        if (!B.admissible) continue;
+        Solution<T>& sol = c.solution[c.count++];
+        sol.label = B.label;
+        sol.cos_beta = B.cos_beta;
+        sol.sin_beta = B.sin_beta;
+        // (24), (26)
+        const T wn = norm(B.w);
+        const V m1 = B.w + wn * i;
+        sol.n1 = m1 / norm(m1);
+        const T sw = Tr::sqrt(wn);
+        sol.w1 = sw * sol.n1;
+        sol.w2 = sw * cross(sol.n1, i);
+        const T w1i = sol.w1.x;
+        const T w1g = dot(sol.w1, c.g_i);
+        const T w2g = dot(sol.w2, c.g_i);
+        // (33): lambda = X^2, so sqrt(lambda) = X and lambda^(1/4) = sqrt(X).
+        const T X = (w1g * w1g + w2g * w2g) / (w1i * w1i * w2g * w2g);
+        sol.lambda = X * X;
+        sol.lambda_quarter = Tr::sqrt(X);
+        // (32) with phi0 = 0 (upper signs)
+        sol.cos_phi1 = one / (sol.lambda_quarter * w1i);
+        sol.sin_phi1 = -w1g / (sol.lambda_quarter * w2g * w1i);
+        // (18), (23)
+        sol.A[0] = Q::pure(i);
+        sol.A[2] = X * (Q::pure(c.n2) * Q::complex(B.cos_beta, B.sin_beta));
+        sol.A[1] = sol.lambda_quarter * (Q::pure(sol.w1) * Q::complex(sol.cos_phi1, sol.sin_phi1));
+        // (34)
+        sol.mu = four * dot(cross(sol.w1, sol.w2), i) / (w1i * w2g);
+        // (11)
+        const Q* A = sol.A;
+        sol.P[0] = sandwich(A[0], i);
+        sol.P[1] = sandwich2(A[0], i, A[1]) / two;
+        sol.P[2] = (sandwich2(A[0], i, A[2]) + four * sandwich(A[1], i)) / T(6);
+        sol.P[3] = sandwich2(A[1], i, A[2]) / two;
+        sol.P[4] = sandwich(A[2], i);
+        // (14): W0 = 1, W1 = (A0* A1)_{1,i}/|A0|^2, W2 = (A0* A1)_{1,i} (A1* A2)_{1,i} / |(A0* A1)_{1,i}|^2
+        const Q a01 = part_1i(A[0].conj() * A[1]);
+        const Q a12 = part_1i(A[1].conj() * A[2]);
+        sol.W[0] = Q::complex(one, zero);
+        sol.W[1] = a01 / norm2(A[0]);
+        sol.W[2] = (a01 * a12) / norm2(a01);
+        // (45)-(47): the least k >= 2 with rho_1 = d_i (1 + mu s_i / (k c_i)) > 0,
+        // i.e. k c_i + mu s_i > 0.  Start from the double estimate of -mu s_i / c_i
+        // and settle k by decided signs.
+        const bool is_A = B.label == 'A';
+        const T q = -sol.mu * c.s_i / c.c_i;
+        const double qd = Tr::to_double(q);
+        if (!(qd < double(max_degree)))
+            throw No_interpolant("the degree k of rho needed for rho_1 > 0 (46) exceeds the limit " +
+                                 std::to_string(max_degree));
+        int k = qd > 2 ? static_cast<int>(qd) : 2;
+        auto positive_at = [&](int kk, Branch id) { return ctx.sign(id, T(kk) * c.c_i + sol.mu * c.s_i) > 0; };
+        // Raise k until rho_1 > 0, then lower it while k - 1 still works.
+        while (!positive_at(k, is_A ? Branch::rho_k_A : Branch::rho_k_B)) {
+            if (++k > max_degree)
+                throw No_interpolant("the degree k of rho needed for rho_1 > 0 (46) exceeds the limit " +
+                                     std::to_string(max_degree));
+        }
+        while (k > 2 && positive_at(k - 1, is_A ? Branch::rho_km1_A : Branch::rho_km1_B)) --k;
+        if (k > 2) {
+            // record the decisive signs: positive at k, not positive at k - 1
+            positive_at(k, is_A ? Branch::rho_k_A : Branch::rho_k_B);
+            positive_at(k - 1, is_A ? Branch::rho_km1_A : Branch::rho_km1_B);
+        } else {
+            positive_at(2, is_A ? Branch::rho_k_A : Branch::rho_k_B);
+        }
+        sol.rho.k = k;
+        sol.rho.rho0 = d.d_i;
+        sol.rho.rhof = d.d_f;
+        sol.rho.rho1 = d.d_i * (one + sol.mu * c.s_i / (T(k) * c.c_i));
+    }
+    c.log = ctx.log;
+}
+
+/// Position, frame and their derivatives at t, in the standard frame.
+template <class T>
+struct Frame_jet {
+    Vec3<T> position, velocity;  ///< rho(t) and rho'(t)
+    Vec3<T> o, u, v;             ///< (13)
+    Vec3<T> do_, du, dv;         ///< their derivatives
+    T r_norm{1};                 ///< |r(t)| = |A(t)|^2
+};
+
+/// Evaluates (13) with B = A W*, and rho(t) = rho(t) o(t).
+template <class T>
+Frame_jet<T> evaluate(const Solution<T>& s, const T& t) {
+    using V = Vec3<T>;
+    using Q = Quat<T>;
+    const Q A = bernstein2(s.A, t), dA = bernstein2_derivative(s.A, t);
+    const Q W = bernstein2(s.W, t), dW = bernstein2_derivative(s.W, t);
+    const Q B = A * W.conj();
+    const Q dB = dA * W.conj() + A * dW.conj();
+    const T N = norm2(B);
+    const T dN = T(2) * dot(B, dB);
+    auto frame = [&](const V& e, V& x, V& dx) {
+        const V X = sandwich(B, e);
+        const V dX = sandwich2(dB, e, B);
+        x = X / N;
+        dx = dX / N - X * (dN / (N * N));
+    };
+    Frame_jet<T> j;
+    frame(V::i(), j.o, j.do_);
+    frame(V::j(), j.u, j.du);
+    frame(V::k(), j.v, j.dv);
+    j.r_norm = norm2(A);
+    const T rho = s.rho.value(t), drho = s.rho.derivative(t);
+    j.position = rho * j.o;
+    j.velocity = drho * j.o + rho * j.do_;
+    return j;
+}
+
+}  // namespace rmdf

@@ -1,0 +1,32 @@
+// Errors a user can cause, each with the exit code the command line gives it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace rmdf {
+
+/// Documented exit codes of the `rmdf` command (README, "Exit codes").
+enum Exit_code : int {
+    exit_ok = 0,
+    exit_internal = 1,       // a bug: please report
+    exit_usage = 2,          // bad command line
+    exit_bad_input = 3,      // the input file or a value in it is invalid
+    exit_no_interpolant = 4, // valid data that admit no interpolant (the message says why)
+    exit_refuted = 5,        // certify: some claim was refuted
+    exit_undecided = 6,      // certify: no claim refuted, some undecided
+};
+
+/// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).
+struct Input_error : std::runtime_error {
+    Input_error(std::string field_, const std::string& msg)
+        : std::runtime_error(field_ + ": " + msg), field(std::move(field_)) {}
+    std::string field;
+};
+
+/// Valid data for which the scheme has no interpolant; `condition` names the failed one.
+struct No_interpolant : std::runtime_error {
+    explicit No_interpolant(const std::string& condition) : std::runtime_error("no interpolant: " + condition) {}
+};
+
+}  // namespace rmdf

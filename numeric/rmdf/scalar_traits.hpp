@@ -1,0 +1,69 @@
+// What a scalar type can do, stated once (cf. CGAL's Algebraic_structure_traits).
+//
+// The construction in construction.hpp is written over any T for which
+// Scalar_traits<T> is specialised.  It never tests is_floating_point and
+// contains no double literal or epsilon: every constant is built as T(n) / T(m)
+// and every branch goes through `sign()`, which is exact for double and MPFR
+// (a floating-point number has a definite sign), three-valued for enclosures,
+// and exact for exact number types.
+//
+// Members of a specialisation:
+//   is_exact            arithmetic is exact (no rounding)
+//   is_enclosure        a value is a set that contains the true value
+//   sign(x)             Uncertain_sign of x
+//   sqrt(x)             square root; \pre x >= 0
+//   sqrt_nonneg(x)      square root of a quantity that is >= 0 in exact
+//                       arithmetic but may have been rounded below 0
+//   abs(x), to_double(x) (nearest or midpoint; for output and for choosing
+//                       between equally valid formulas only), is_finite(x)
+//   pi(), atan2(y, x)   for printing angles only; never used by the construction
+//   name()              for messages
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include <boost/multiprecision/mpfr.hpp>
+
+#include "rmdf/uncertain.hpp"
+
+namespace rmdf {
+
+template <class T>
+struct Scalar_traits;  // specialised per scalar type
+
+template <>
+struct Scalar_traits<double> {
+    static constexpr bool is_exact = false;
+    static constexpr bool is_enclosure = false;
+    static Uncertain_sign sign(double x) { return (x > 0) - (x < 0); }
+    static double sqrt(double x) { return std::sqrt(x); }
+    static double sqrt_nonneg(double x) { return x > 0 ? std::sqrt(x) : 0.0; }
+    static double abs(double x) { return std::fabs(x); }
+    static double to_double(double x) { return x; }
+    static bool is_finite(double x) { return std::isfinite(x); }
+    static double pi() { return 3.14159265358979323846; }
+    static double atan2(double y, double x) { return std::atan2(y, x); }
+    static const char* name() { return "double"; }
+};
+
+/// MPFR with precision chosen at run time (Mpfr::default_precision()).  Expression
+/// templates are off so that generic code can mix T with Vec3<T> and Quat<T>.
+using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
+
+template <>
+struct Scalar_traits<Mpfr> {
+    static constexpr bool is_exact = false;
+    static constexpr bool is_enclosure = false;
+    static Uncertain_sign sign(const Mpfr& x) { return x.sign() > 0 ? 1 : (x.sign() < 0 ? -1 : 0); }
+    static Mpfr sqrt(const Mpfr& x) { return boost::multiprecision::sqrt(x); }
+    static Mpfr sqrt_nonneg(const Mpfr& x) { return x.sign() > 0 ? Mpfr(boost::multiprecision::sqrt(x)) : Mpfr(0); }
+    static Mpfr abs(const Mpfr& x) { return boost::multiprecision::abs(x); }
+    static double to_double(const Mpfr& x) { return x.convert_to<double>(); }
+    static bool is_finite(const Mpfr& x) { return boost::multiprecision::isfinite(x); }
+    static Mpfr pi() { return boost::math::constants::pi<Mpfr>(); }
+    static Mpfr atan2(const Mpfr& y, const Mpfr& x) { return boost::multiprecision::atan2(y, x); }
+    static const char* name() { return "mpfr"; }
+};
+
+}  // namespace rmdf

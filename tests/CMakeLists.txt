@@ -1,0 +1,5 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp)
+target_link_libraries(rmdf_tests PRIVATE rmdf::core Catch2::Catch2)
+catch_discover_tests(rmdf_tests)
