@@ -37,8 +37,12 @@ Run<T> run(const Segment<T>& seg, const Options& o) {
     r.p = prepare(seg, o.tolerance);
     Context<T> ctx;
     construct(r.p.data, ctx, r.c, o.max_degree);
-    if (r.c.count == 0)
+    if (r.c.count == 0) {
+        if (r.c.branch[0].degree_limited || r.c.branch[1].degree_limited)
+            throw No_interpolant("the degree k of rho needed for rho_1 > 0 in (46) exceeds --max-degree " +
+                                 std::to_string(o.max_degree));
         throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
+    }
     return r;
 }
 

@@ -23,7 +23,7 @@ struct Writer<double> {
 template <>
 struct Writer<Mpfr> {
     int digits = 50;
-    json operator()(const Mpfr& x) const { return x.str(digits, std::ios_base::scientific); }
+    json operator()(const Mpfr& x) const { return x.str(digits - 1, std::ios_base::scientific); }  // d.ddd: digits significant
 };
 
 template <class T, class W>

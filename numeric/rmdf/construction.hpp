@@ -32,6 +32,7 @@ struct Beta_branch {
     Vec3<T> w;                   ///< (22)
     T w_dot_f{0};                ///< w . f_i: (35) holds iff it is > 0 (a positive multiple of (35))
     bool admissible = false;
+    bool degree_limited = false; ///< admissible, but rho would need a degree k above the limit
 };
 
 /// One interpolant: the quartic P curve (8)-(11), its RMDF (13)-(14) and rho (44).
@@ -93,7 +94,8 @@ void half_angle_upper(Context<T>& ctx, Branch id, const T& cx, const T& sx, T& c
 /// Steps 2-5 of the Algorithm in the standard frame.
 /// \pre d is valid (see Standard_data); \throws No_interpolant when o_f = i,
 ///      Undecided when T cannot decide a sign and ctx has no forced decision.
-/// \param max_degree  the largest degree k of rho accepted (guards memory).
+/// \param max_degree  the largest degree k of rho accepted (guards memory); an
+///        admissible branch that needs more is dropped and marked degree_limited.
 template <class T>
 void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, int max_degree = 1000) {
     using Tr = Scalar_traits<T>;
@@ -220,9 +222,9 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
 
     c.count = 0;
     for (int br = 0; br < 2; ++br) {
-        const Beta_branch<T>& B = c.branch[br];
+        Beta_branch<T>& B = c.branch[br];
         if (!B.admissible) continue;
-        Solution<T>& sol = c.solution[c.count++];
+        Solution<T>& sol = c.solution[c.count];
         sol.label = B.label;
         sol.cos_beta = B.cos_beta;
         sol.sin_beta = B.sin_beta;
@@ -266,18 +268,22 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         // i.e. k c_i + mu s_i > 0.  Start from the double estimate of -mu s_i / c_i
         // and settle k by decided signs.
         const bool is_A = B.label == 'A';
+        // A branch whose k would exceed max_degree is dropped (degree_limited).
         const T q = -sol.mu * c.s_i / c.c_i;
         const double qd = Tr::to_double(q);
-        if (!(qd < double(max_degree)))
-            throw No_interpolant("the degree k of rho needed for rho_1 > 0 (46) exceeds the limit " +
-                                 std::to_string(max_degree));
+        if (!(qd < double(max_degree))) {
+            B.degree_limited = true;
+            continue;
+        }
         int k = qd > 2 ? static_cast<int>(qd) : 2;
         auto positive_at = [&](int kk, Branch id) { return ctx.sign(id, T(kk) * c.c_i + sol.mu * c.s_i) > 0; };
         // Raise k until rho_1 > 0, then lower it while k - 1 still works.
         while (!positive_at(k, is_A ? Branch::rho_k_A : Branch::rho_k_B)) {
-            if (++k > max_degree)
-                throw No_interpolant("the degree k of rho needed for rho_1 > 0 (46) exceeds the limit " +
-                                     std::to_string(max_degree));
+            if (++k > max_degree) break;
+        }
+        if (k > max_degree) {
+            B.degree_limited = true;
+            continue;
         }
         while (k > 2 && positive_at(k - 1, is_A ? Branch::rho_km1_A : Branch::rho_km1_B)) --k;
         if (k > 2) {
@@ -291,6 +297,7 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         sol.rho.rho0 = d.d_i;
         sol.rho.rhof = d.d_f;
         sol.rho.rho1 = d.d_i * (one + sol.mu * c.s_i / (T(k) * c.c_i));
+        ++c.count;
     }
     c.log = ctx.log;
 }

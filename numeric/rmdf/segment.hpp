@@ -3,11 +3,19 @@
 // frame (i, -j, -k)).
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include "rmdf/construction.hpp"
 
 namespace rmdf {
+
+/// A short decimal for messages.
+inline std::string short_decimal(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
+}
 
 /// The input of one segment (section 7): p = d o, the frames (o, u, v) with o = p/|p|,
 /// and the initial direction of motion t_i.
@@ -56,15 +64,15 @@ Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3
     e.v_dot_o = dot(v, f.o);
     e.handedness = dot(cross(u, v), f.o) - T(1);
     auto too_big = [&](const T& x) { return !(std::abs(Tr::to_double(x)) <= tolerance); };
-    auto tol = [&] { return " exceeds the tolerance " + std::to_string(tolerance) + " (option --tolerance)"; };
+    auto tol = [&] { return " exceeds the tolerance " + short_decimal(tolerance) + " (option --tolerance)"; };
     if (Tr::to_double(dot(cross(u, v), f.o)) < 0)
         throw Input_error(fu + ", " + fv, "the frame (p/|p|, u, v) is left-handed: u x v must equal o = p/|p|");
-    if (too_big(e.unit_u)) throw Input_error(fu, "not a unit vector: |u|^2 - 1 = " + std::to_string(Tr::to_double(e.unit_u)) + tol());
-    if (too_big(e.unit_v)) throw Input_error(fv, "not a unit vector: |v|^2 - 1 = " + std::to_string(Tr::to_double(e.unit_v)) + tol());
-    if (too_big(e.u_dot_o)) throw Input_error(fu, "not orthogonal to o = p/|p|: u . o = " + std::to_string(Tr::to_double(e.u_dot_o)) + tol());
-    if (too_big(e.v_dot_o)) throw Input_error(fv, "not orthogonal to o = p/|p|: v . o = " + std::to_string(Tr::to_double(e.v_dot_o)) + tol());
-    if (too_big(e.u_dot_v)) throw Input_error(fu + ", " + fv, "not orthogonal: u . v = " + std::to_string(Tr::to_double(e.u_dot_v)) + tol());
-    if (too_big(e.handedness)) throw Input_error(fu + ", " + fv, "(u x v) . o - 1 = " + std::to_string(Tr::to_double(e.handedness)) + tol());
+    if (too_big(e.unit_u)) throw Input_error(fu, "not a unit vector: |u|^2 - 1 = " + short_decimal(Tr::to_double(e.unit_u)) + tol());
+    if (too_big(e.unit_v)) throw Input_error(fv, "not a unit vector: |v|^2 - 1 = " + short_decimal(Tr::to_double(e.unit_v)) + tol());
+    if (too_big(e.u_dot_o)) throw Input_error(fu, "not orthogonal to o = p/|p|: u . o = " + short_decimal(Tr::to_double(e.u_dot_o)) + tol());
+    if (too_big(e.v_dot_o)) throw Input_error(fv, "not orthogonal to o = p/|p|: v . o = " + short_decimal(Tr::to_double(e.v_dot_o)) + tol());
+    if (too_big(e.u_dot_v)) throw Input_error(fu + ", " + fv, "not orthogonal: u . v = " + short_decimal(Tr::to_double(e.u_dot_v)) + tol());
+    if (too_big(e.handedness)) throw Input_error(fu + ", " + fv, "(u x v) . o - 1 = " + short_decimal(Tr::to_double(e.handedness)) + tol());
     const Vec3<T> up = u - e.u_dot_o * f.o;
     f.u = up / norm(up);
     f.v = cross(f.o, f.u);
@@ -96,8 +104,8 @@ Prepared<T> prepare(const Segment<T>& s, double tolerance) {
     const T tn = norm(s.t_i);
     const T ci = norm(cross(s.t_i, p.initial.o)) / tn;
     if (!(Tr::to_double(ci) >= tolerance))
-        throw Input_error("t_i", "parallel to o_i (c_i = " + std::to_string(Tr::to_double(ci)) +
-                                     " in (3) must be positive; at least the tolerance " + std::to_string(tolerance) + ")");
+        throw Input_error("t_i", "parallel to o_i (c_i = " + short_decimal(Tr::to_double(ci)) +
+                                     " in (3) must be positive; at least the tolerance " + short_decimal(tolerance) + ")");
     p.R = Mat3<T>::from_columns(p.initial.o, -p.initial.u, -p.initial.v);
     p.data.o_f = p.R.transpose_times(p.final_.o);
     p.data.u_f = p.R.transpose_times(p.final_.u);

@@ -1,0 +1,164 @@
+// The `rmdf` command: bad input, exit codes, and the JSON round trip.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "support.hpp"
+
+#include "../cli/output.hpp"
+
+using namespace rmdf;
+using namespace rmdf::test;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Result run(const std::string& args) {
+    static int counter = 0;
+    const std::string base = std::string(RMDF_TEST_TMP) + "/cli" + std::to_string(counter++);
+    const std::string cmd = std::string(RMDF_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+
+std::string write_input(const std::string& text) {
+    static int counter = 0;
+    const std::string path = std::string(RMDF_TEST_TMP) + "/in" + std::to_string(counter++) + ".json";
+    std::ofstream(path) << text;
+    return path;
+}
+
+const char* good =
+    R"J({"p_i": [3,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [0,2,0], "u_f": [0,0,-1], "v_f": [-1,0,0],
+        "t_i": ["-1/sqrt(14)", "-2/sqrt(14)", "3/sqrt(14)"]})J";
+
+/// `good` with one field replaced.
+std::string with(const std::string& field, const std::string& value) {
+    auto j = nlohmann::json::parse(good);
+    if (value.empty()) j.erase(field);
+    else j[field] = nlohmann::json::parse(value);
+    return j.dump();
+}
+
+struct Bad {
+    std::string name, input, field;
+    int code;
+};
+
+}  // namespace
+
+TEST_CASE("every bad input gets a one-line error naming the field and its exit code", "[cli]") {
+    const Bad table[] = {
+        {"malformed JSON", R"J({"p_i": [3,0,0)J", "json", exit_bad_input},
+        {"not an object", "[1,2,3]", "json", exit_bad_input},
+        {"NaN spelled as a string", with("p_i", R"J(["nan", 0, 0])J"), "p_i[0]", exit_bad_input},
+        {"zero vector p_i (distance 0)J", with("p_i", "[0,0,0]"), "p_i", exit_bad_input},
+        {"zero vector u_f", with("u_f", "[0,0,0]"), "u_f", exit_bad_input},
+        {"u_i not unit", with("u_i", "[0,-2,0]"), "u_i", exit_bad_input},
+        {"u_f not orthogonal to o_f", with("u_f", R"J([0, "0.1", -1])J"), "u_f", exit_bad_input},
+        {"left-handed final frame", with("v_f", "[1,0,0]"), "u_f, v_f", exit_bad_input},
+        {"o_f = o_i",
+         R"J({"p_i": [3,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [7,0,0], "u_f": [0,-1,0], "v_f": [0,0,-1], "t_i": [0,1,0]})J",
+         "p_f", exit_bad_input},
+        {"tangent parallel to o_i", with("t_i", "[-2,0,0]"), "t_i", exit_bad_input},
+        {"zero tangent", with("t_i", "[0,0,0]"), "t_i", exit_bad_input},
+        {"unparsable expression", with("t_i", R"J(["1/+", 0, 0])J"), "t_i[0]", exit_bad_input},
+        {"division by zero", with("t_i", R"J(["1/(2-2)", 0, 0])J"), "t_i[0]", exit_bad_input},
+        {"sqrt of a negative", with("t_i", R"J(["sqrt(-1)", 0, 0])J"), "t_i[0]", exit_bad_input},
+        {"huge exponent", with("p_i", R"J(["3e99999", 0, 0])J"), "p_i[0]", exit_bad_input},
+        {"out of double range", with("p_i", R"J(["3e999", 0, 0])J"), "p_i[0]", exit_bad_input},
+        {"missing field", with("v_f", ""), "v_f", exit_bad_input},
+        {"unknown field", with("w_f", "[1,2,3]"), "w_f", exit_bad_input},
+        {"vector of 2", with("t_i", "[1,2]"), "t_i", exit_bad_input},
+        {"boolean coordinate", with("t_i", "[true,0,0]"), "t_i[0]", exit_bad_input},
+        {"no interpolant (Proposition 4 with v_f = k2)J",
+         R"J({"p_i": [1,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [0,0,2], "u_f": [0,-1,0], "v_f": [1,0,0], "t_i": [0,1,0]})J",
+         "no interpolant", exit_no_interpolant},
+    };
+    for (const Bad& b : table) {
+        INFO(b.name);
+        const Result r = run("construct " + write_input(b.input));
+        CHECK(r.code == b.code);
+        CHECK(r.out.empty());  // nothing half-written
+        // one line, naming the field
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK(r.err.find(b.field) != std::string::npos);
+    }
+}
+
+TEST_CASE("usage errors exit with code 2", "[cli]") {
+    CHECK(run("").code == exit_usage);
+    CHECK(run("construct").code == exit_usage);
+    CHECK(run("frobnicate x").code == exit_usage);
+    CHECK(run("construct " + write_input(good) + " --arith quad").code == exit_usage);
+    CHECK(run("sample " + write_input(good) + " --n 0").code == exit_usage);
+    CHECK(run("construct /nonexistent/file.json").code == exit_bad_input);
+}
+
+TEST_CASE("construct prints doubles that read back exactly", "[cli]") {
+    const Result r = run("construct " + source_dir() + "/examples/example1.json");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const Built<double> b(evaluate_double(load_example(1)));
+    REQUIRE(j["solutions"].size() == 1);
+    const auto& s = j["solutions"][0];
+    const Solution<double>& ref = b.c.solution[0];
+    CHECK(s["branch"] == "B");
+    CHECK(s["mu"].get<double>() == ref.mu);
+    CHECK(s["lambda"].get<double>() == ref.lambda);
+    CHECK(s["k"] == ref.rho.k);
+    CHECK(s["rho"].size() == static_cast<std::size_t>(ref.rho.k + 1));
+    for (int n = 0; n < 3; ++n)
+        for (int c = 0; c < 4; ++c) {
+            CHECK(s["A"][n][c].get<double>() == ref.A[n][c]);
+            CHECK(s["W"][n][c].get<double>() == ref.W[n][c]);
+        }
+    for (int n = 0; n < 5; ++n)
+        for (int c = 0; c < 3; ++c) CHECK(s["control_points"][n][c].get<double>() == ref.P[n][c]);
+    CHECK(s["phi"][1].get<double>() == cli::angle(ref.cos_phi1, ref.sin_phi1));
+}
+
+TEST_CASE("construct --arith mpfr prints all requested digits", "[cli]") {
+    const Result r = run("construct " + source_dir() + "/examples/example1.json --arith mpfr --digits 55");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const std::string mu = j["solutions"][0]["mu"];
+    // d.ddd...e+01 with 55 significant digits
+    CHECK(mu.substr(0, 9) == "1.0301575");
+    CHECK(mu.find('e') == 56);
+}
+
+TEST_CASE("sample interpolates the end data in the user's frame", "[cli]") {
+    // Example 1 moved into a rotated user frame (a rotation by 90 degrees about (1,1,1)/sqrt3:
+    // x -> y -> z -> x), so the user frame is not the standard one.
+    const char* rotated =
+        R"J({"p_i": [0,3,0], "u_i": [0,0,-1], "v_i": [-1,0,0], "p_f": [0,0,2], "u_f": [-1,0,0], "v_f": [0,-1,0],
+            "t_i": ["3/sqrt(14)", "-1/sqrt(14)", "-2/sqrt(14)"]})J";
+    const Result r = run("sample " + write_input(rotated) + " --n 5");
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& smp = j["solutions"][0]["samples"];
+    REQUIRE(smp.size() == 5);
+    auto near = [](const nlohmann::json& v, double x, double y, double z) {
+        return std::abs(v[0].get<double>() - x) < 1e-12 && std::abs(v[1].get<double>() - y) < 1e-12 &&
+               std::abs(v[2].get<double>() - z) < 1e-12;
+    };
+    CHECK(near(smp[0]["position"], 0, 3, 0));
+    CHECK(near(smp[0]["u"], 0, 0, -1));
+    CHECK(near(smp[0]["v"], -1, 0, 0));
+    CHECK(near(smp[4]["position"], 0, 0, 2));
+    CHECK(near(smp[4]["o"], 0, 0, 1));
+    CHECK(near(smp[4]["u"], -1, 0, 0));
+    CHECK(near(smp[4]["v"], 0, -1, 0));
+    CHECK(smp[2]["t"].get<double>() == 0.5);
+}
