@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The main job on the bundled examples: installs and builds (scripts/setup.sh), then
+# constructs the paper's Examples 1-3 in double and MPFR and writes the results to out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+out=${1:-out}
+mkdir -p "$out"
+for n in 1 2 3; do
+  ex=examples/example$n.json
+  for arith in double mpfr; do
+    ./build/rmdf construct "$ex" --arith "$arith" > "$out/example$n.$arith.json.tmp"
+    mv "$out/example$n.$arith.json.tmp" "$out/example$n.$arith.json"
+  done
+  ./build/rmdf sample "$ex" --n 33 > "$out/example$n.samples.json.tmp"
+  mv "$out/example$n.samples.json.tmp" "$out/example$n.samples.json"
+  python3 - "$out/example$n.double.json" "$n" <<'PY' 2>/dev/null || echo "example $n: written to $out/"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for s in d["solutions"]:
+    print(f"example {sys.argv[2]}: branch {s['branch']}  phi = ({s['phi'][0]:.6f}, {s['phi'][1]:.6f}, {s['phi'][2]:.6f})"
+          f"  mu = {s['mu']:.6f}  k = {s['k']}")
+PY
+done
+echo "results in $out/"
