@@ -1,5 +1,6 @@
 // The `rmdf` command: bad input, exit codes, and the JSON round trip.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -25,7 +26,7 @@ std::string slurp(const std::string& path) {
 
 Result run(const std::string& args) {
     static int counter = 0;
-    const std::string base = std::string(RMDF_TEST_TMP) + "/cli" + std::to_string(counter++);
+    const std::string base = std::string(RMDF_TEST_TMP) + "/cli" + std::to_string(getpid()) + "_" + std::to_string(counter++);
     const std::string cmd = std::string(RMDF_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err";
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
@@ -33,7 +34,7 @@ Result run(const std::string& args) {
 
 std::string write_input(const std::string& text) {
     static int counter = 0;
-    const std::string path = std::string(RMDF_TEST_TMP) + "/in" + std::to_string(counter++) + ".json";
+    const std::string path = std::string(RMDF_TEST_TMP) + "/in" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".json";
     std::ofstream(path) << text;
     return path;
 }
@@ -62,7 +63,7 @@ TEST_CASE("every bad input gets a one-line error naming the field and its exit c
         {"malformed JSON", R"J({"p_i": [3,0,0)J", "json", exit_bad_input},
         {"not an object", "[1,2,3]", "json", exit_bad_input},
         {"NaN spelled as a string", with("p_i", R"J(["nan", 0, 0])J"), "p_i[0]", exit_bad_input},
-        {"zero vector p_i (distance 0)J", with("p_i", "[0,0,0]"), "p_i", exit_bad_input},
+        {"zero vector p_i (distance 0)", with("p_i", "[0,0,0]"), "p_i", exit_bad_input},
         {"zero vector u_f", with("u_f", "[0,0,0]"), "u_f", exit_bad_input},
         {"u_i not unit", with("u_i", "[0,-2,0]"), "u_i", exit_bad_input},
         {"u_f not orthogonal to o_f", with("u_f", R"J([0, "0.1", -1])J"), "u_f", exit_bad_input},
