@@ -21,6 +21,13 @@ struct Options {
     int samples = 11;
 };
 
+/// Messages stay on one line whatever the input held.
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 32) c = '?';
+    return s;
+}
+
 Segment_input load(const std::string& path) {
     return read_segment(parse_json_keeping_numbers(read_file_limited(path)));
 }
@@ -86,7 +93,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", e.what());
+        std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());
         return exit_usage;
     }
     sample = samp->parsed();
@@ -96,13 +103,13 @@ int main(int argc, char** argv) {
         std::fwrite(text.data(), 1, text.size(), stdout);
         return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
     } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", e.what());
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
         return exit_bad_input;
     } catch (const No_interpolant& e) {
-        std::fprintf(stderr, "rmdf: %s\n", e.what());
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
         return exit_no_interpolant;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", e.what());
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
         return exit_internal;
     }
 }

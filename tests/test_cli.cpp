@@ -80,6 +80,7 @@ TEST_CASE("every bad input gets a one-line error naming the field and its exit c
         {"out of double range", with("p_i", R"J(["3e999", 0, 0])J"), "p_i[0]", exit_bad_input},
         {"missing field", with("v_f", ""), "v_f", exit_bad_input},
         {"unknown field", with("w_f", "[1,2,3]"), "w_f", exit_bad_input},
+        {"unknown field with a newline in its name", R"J({"a\nb": 1})J", "unknown field", exit_bad_input},
         {"vector of 2", with("t_i", "[1,2]"), "t_i", exit_bad_input},
         {"boolean coordinate", with("t_i", "[true,0,0]"), "t_i[0]", exit_bad_input},
         {"no interpolant (Proposition 4 with v_f = k2)J",
