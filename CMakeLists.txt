@@ -18,22 +18,39 @@ find_package(CLI11 REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
+find_package(MPFI REQUIRED)   # cmake/FindMPFI.cmake: MPFI ships no CMake config
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_package(CGAL 5 REQUIRED COMPONENTS Core)
 
 # ---- the library: numeric/ (construction over any scalar), exact/ (expressions, exact numbers)
 add_library(rmdf_core
   exact/expr.cpp
-  exact/input.cpp)
+  exact/input.cpp
+  exact/exact_input.cpp
+  exact/polynomial.cpp
+  exact/rational_curve.cpp)
 add_library(rmdf::core ALIAS rmdf_core)
 target_include_directories(rmdf_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/numeric
   ${CMAKE_CURRENT_SOURCE_DIR}/exact)
-target_link_libraries(rmdf_core PUBLIC Boost::headers nlohmann_json::nlohmann_json ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(rmdf_core PUBLIC Boost::headers nlohmann_json::nlohmann_json MPFI::MPFI ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(rmdf_core PUBLIC ${MPFR_INCLUDE_DIR})
 target_compile_options(rmdf_core PUBLIC -Wall -Wextra)
 
+# ---- the exact stage over CORE::Expr: one translation unit (CORE is slow to compile)
+add_library(rmdf_exact_core exact/core_exact.cpp)
+target_link_libraries(rmdf_exact_core PUBLIC rmdf::core PRIVATE CGAL::CGAL CGAL::CGAL_Core)
+add_library(rmdf::exact_core ALIAS rmdf_exact_core)
+
+# ---- proofs/: the certifiers
+add_library(rmdf_proofs proofs/certify.cpp)
+target_include_directories(rmdf_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/proofs)
+target_link_libraries(rmdf_proofs PUBLIC rmdf::exact_core)
+add_library(rmdf::proofs ALIAS rmdf_proofs)
+
 # ---- the command
 add_executable(rmdf cli/main.cpp)
-target_link_libraries(rmdf PRIVATE rmdf::core CLI11::CLI11)
+target_link_libraries(rmdf PRIVATE rmdf::proofs CLI11::CLI11)
 
 if(RMDF_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "output.hpp"
+#include "rmdf/certify.hpp"
+#include "rmdf/core_exact.hpp"
 #include "rmdf/input.hpp"
 
 namespace {
@@ -19,6 +21,9 @@ struct Options {
     double tolerance = 1e-5;
     int max_degree = 1000;
     int samples = 11;
+    std::string output;
+    bool json_out = false;
+    double exact_seconds = 30;
 };
 
 /// Messages stay on one line whatever the input held.
@@ -61,12 +66,102 @@ json construct_or_sample(const Segment<T>& seg, const Options& o, bool sample, i
     return sample ? cli::sample_json(r.p, r.c, o.samples, w) : cli::construct_json(r.p, r.c, w);
 }
 
+/// --arith interval and exact: the certified construction (intervals, escalating to exact signs).
+json certified_output(const Segment_input& in, const Options& o, bool sample) {
+    // validate exactly as the double path does (same errors, same order)
+    prepare(evaluate_double(in), o.tolerance);
+    Certify_options co;
+    co.tolerance = o.tolerance;
+    co.max_degree = o.max_degree;
+    co.exact_seconds = o.exact_seconds;
+    const Exact_data ex = exact_data(in);
+    if (ex.o_f_equals_o_i) throw Input_error("p_f", "o_f equals o_i exactly (the scheme needs o_f != o_i)");
+    const Certified_construction cc = certified_construction(in, co, ex.known);
+    if (!cc.decided) throw std::runtime_error("the certified construction stayed undecided at " + cc.undecided_at);
+    if (cc.c.count == 0) throw No_interpolant("condition (35) fails for both beta_A and beta_B (certified)");
+    const Interval_precision prec(cc.digits10);
+    if (o.arith == "exact") {
+        const std::vector<Rational_curve> curves = emit_curves(cc);
+        return sample ? cli::exact_sample_json(curves, o.samples) : cli::exact_construct_json(curves);
+    }
+    cli::Writer<Interval> w;
+    json j = sample ? cli::sample_json(cc.p, cc.c, o.samples, w) : cli::construct_json(cc.p, cc.c, w);
+    j["stages"] = cc.stages;
+    return j;
+}
+
 json execute(const Options& o, bool sample) {
     const Segment_input in = load(o.file);
     if (o.arith == "double") return construct_or_sample(evaluate_double(in), o, sample, 17);
+    if (o.arith == "interval" || o.arith == "exact") return certified_output(in, o, sample);
     // MPFR: the working precision carries 10 guard digits beyond those printed.
     Mpfr::default_precision(static_cast<unsigned>(o.digits + 10));
     return construct_or_sample(evaluate_mpfr(in), o, sample, o.digits);
+}
+
+/// Writes text to path atomically (temporary file, then rename).
+bool write_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return false;
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fclose(f) == 0;
+    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+std::string table(const Certificate& c) {
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", "claim", "verdict", "method", "statement");
+    out += line;
+    for (const Claim& cl : c.claims) {
+        std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", cl.id.c_str(), to_string(cl.verdict), cl.method.c_str(),
+                      cl.statement.c_str());
+        out += line;
+    }
+    for (const Claim& cl : c.claims)
+        if (cl.id == "double-agreement" && !cl.evidence["disagreements"].empty())
+            out += "double run disagreed: " + cl.evidence["disagreements"].dump() + "\n";
+    out += std::string("overall: ") + to_string(c.overall()) + "\n";
+    return out;
+}
+
+int run_certify(const Options& o) {
+    try {
+        const Segment_input in = load(o.file);
+        Certify_options co;
+        co.tolerance = o.tolerance;
+        co.max_degree = o.max_degree;
+        co.exact_seconds = o.exact_seconds;
+        const Certificate c = certify(in, co);
+        json j = c.to_json();
+        j["input"] = o.file;
+        const std::string text = j.dump(2) + "\n";
+        if (!o.output.empty() && !write_atomically(o.output, text)) {
+            std::fprintf(stderr, "rmdf: bad input: %s: cannot write the certificate\n", one_line(o.output).c_str());
+            return exit_bad_input;
+        }
+        const std::string shown = o.json_out ? text : table(c);
+        std::fwrite(shown.data(), 1, shown.size(), stdout);
+        std::fflush(stdout);
+        switch (c.overall()) {
+            case Verdict::proved: return exit_ok;
+            case Verdict::refuted: return exit_refuted;
+            default: return exit_undecided;
+        }
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const No_interpolant& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
 }
 
 }  // namespace
@@ -78,7 +173,7 @@ int main(int argc, char** argv) {
     bool sample = false;
     auto common = [&](CLI::App* sc) {
         sc->add_option("FILE", o.file, "segment input (JSON)")->required();
-        sc->add_option("--arith", o.arith, "arithmetic: double or mpfr")->check(CLI::IsMember({"double", "mpfr"}));
+        sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
         sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000));
         sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
         sc->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
@@ -88,6 +183,14 @@ int main(int argc, char** argv) {
     CLI::App* samp = app.add_subcommand("sample", "print N samples of position and frame of each interpolant");
     common(samp);
     samp->add_option("--n", o.samples, "number of samples at t = j/(N-1)")->check(CLI::Range(1, 1000000));
+    CLI::App* cert = app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment");
+    cert->add_option("FILE", o.file, "segment input (JSON)")->required();
+    cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
+    cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
+    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
+    cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    for (CLI::App* sc : {construct, samp, cert})
+        sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -97,6 +200,7 @@ int main(int argc, char** argv) {
         return exit_usage;
     }
     sample = samp->parsed();
+    if (cert->parsed()) return run_certify(o);
     try {
         const json out = execute(o, sample);
         const std::string text = out.dump(2) + "\n";

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/interval.hpp"
+#include "rmdf/rational_curve.hpp"
 #include "rmdf/segment.hpp"
 
 namespace rmdf::cli {
@@ -24,6 +26,12 @@ template <>
 struct Writer<Mpfr> {
     int digits = 50;
     json operator()(const Mpfr& x) const { return x.str(digits - 1, std::ios_base::scientific); }  // d.ddd: digits significant
+};
+
+template <>
+struct Writer<Interval> {
+    int digits = 17;
+    json operator()(const Interval& x) const { return enclosure_text(x, digits); }
 };
 
 template <class T, class W>
@@ -111,6 +119,59 @@ json sample_json(const Prepared<T>& p, const Construction<T>& c, int n, const W&
         sols.push_back({{"branch", std::string(1, c.solution[s].label)}, {"samples", samples}});
     }
     return {{"arith", Scalar_traits<T>::name()}, {"solutions", sols}};
+}
+
+/// `construct --arith exact`: the emitted rational curves, every number a "p/q" string.
+inline json exact_construct_json(const std::vector<Rational_curve>& curves) {
+    auto q = [](const QR& x) { return json::array({to_string(x.w), to_string(x.x), to_string(x.y), to_string(x.z)}); };
+    auto v = [](const VR& x) { return json::array({to_string(x.x), to_string(x.y), to_string(x.z)}); };
+    json sols = json::array();
+    for (const Rational_curve& c : curves) {
+        json rho = json::array();
+        for (const Rational& r : c.rho) rho.push_back(to_string(r));
+        const VR i(1, 0, 0);
+        const VR P[5] = {sandwich(c.A[0], i), sandwich2(c.A[0], i, c.A[1]) / Rational(2),
+                         (sandwich2(c.A[0], i, c.A[2]) + Rational(4) * sandwich(c.A[1], i)) / Rational(6),
+                         sandwich2(c.A[1], i, c.A[2]) / Rational(2), sandwich(c.A[2], i)};
+        json cp = json::array();
+        for (const VR& p : P) cp.push_back(v(p));
+        json R = json::array();
+        const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
+        const VR col[3] = {rotate(c.q, e[0]), rotate(c.q, e[1]), rotate(c.q, e[2])};
+        for (int r = 0; r < 3; ++r) R.push_back(json::array({to_string(col[0][r]), to_string(col[1][r]), to_string(col[2][r])}));
+        const Rational_jet end = evaluate(c, Rational(1));
+        const double tx = end.velocity.x.get_d(), ty = end.velocity.y.get_d(), tz = end.velocity.z.get_d();
+        const double tn = std::sqrt(tx * tx + ty * ty + tz * tz);
+        sols.push_back({{"branch", std::string(1, c.label)},
+                        {"k", c.k()},
+                        {"rho", rho},
+                        {"A", {q(c.A[0]), q(c.A[1]), q(c.A[2])}},
+                        {"W", {q(c.W[0]), q(c.W[1]), q(c.W[2])}},
+                        {"control_points", cp},
+                        {"rotation_quaternion", q(c.q)},
+                        {"rotation", R},
+                        {"final_tangent", json::array({tx / tn, ty / tn, tz / tn})}});
+    }
+    return {{"arith", "exact"},
+            {"note", "the emitted rational curves: (12) and U'.V == 0 hold exactly; A, W, control points in the standard "
+                     "frame, rotation = R(q) x = q x q*/|q|^2 to the user's; final_tangent is the double nearest the exact direction"},
+            {"solutions", sols}};
+}
+
+/// `sample --arith exact`: exact values at rational t, printed as the nearest doubles.
+inline json exact_sample_json(const std::vector<Rational_curve>& curves, int n) {
+    auto v = [](const VR& x) { return json::array({x.x.get_d(), x.y.get_d(), x.z.get_d()}); };
+    json sols = json::array();
+    for (const Rational_curve& c : curves) {
+        json samples = json::array();
+        for (int j = 0; j < n; ++j) {
+            const Rational t = n == 1 ? Rational(0) : Rational(j, n - 1);
+            const Rational_jet f = evaluate(c, t);
+            samples.push_back({{"t", t.get_d()}, {"position", v(f.position)}, {"o", v(f.o)}, {"u", v(f.u)}, {"v", v(f.v)}});
+        }
+        sols.push_back({{"branch", std::string(1, c.label)}, {"samples", samples}});
+    }
+    return {{"arith", "exact"}, {"solutions", sols}};
 }
 
 }  // namespace rmdf::cli

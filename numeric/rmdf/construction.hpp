@@ -86,6 +86,14 @@ void half_angle_upper(Context<T>& ctx, Branch id, const T& cx, const T& sx, T& c
         sy = Tr::sqrt_nonneg((T(1) - cx) / two);
         cy = Tr::abs(sx) / (two * sy);
     }
+    // For an enclosure with cos x certainly < 0, y lies near pi/2 and cos y is small:
+    // the hull of both signs encloses it without deciding the sign of sin x.
+    if constexpr (Tr::is_enclosure) {
+        if (Tr::sign(cx).certainly_negative() && !Tr::sign(sx).is_certain()) {
+            cy = Tr::hull(-cy, cy);
+            return;
+        }
+    }
     if (ctx.sign(id, sx) < 0) cy = -cy;  // sin x = 0: y = 0 or pi/2, cos y >= 0
 }
 
@@ -93,7 +101,7 @@ void half_angle_upper(Context<T>& ctx, Branch id, const T& cx, const T& sx, T& c
 
 /// Steps 2-5 of the Algorithm in the standard frame.
 /// \pre d is valid (see Standard_data); \throws No_interpolant when o_f = i,
-///      Undecided when T cannot decide a sign and ctx has no forced decision.
+///      Undecided when T cannot decide a sign and ctx knows no decision for it.
 /// \param max_degree  the largest degree k of rho accepted (guards memory); an
 ///        admissible branch that needs more is dropped and marked degree_limited.
 template <class T>
@@ -147,7 +155,9 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
     // with cos eta_A >= 0 when S = 0 (eta_A = 0 or pi/2).  eta_B = eta_A - pi.
     T cos_eta_A = norm(c.k2 + d.v_f) / two;
     const T sin_eta_A = norm(c.k2 - d.v_f) / two;
-    if (ctx.sign(Branch::eta_S, c.S) < 0) cos_eta_A = -cos_eta_A;
+    const int sign_S = ctx.sign(Branch::eta_S, c.S);
+    if (sign_S < 0) cos_eta_A = -cos_eta_A;
+    if (sign_S == 0) c.S = zero;  // decided exactly zero: use the exact value from here on
 
     // MATH-NOTES (2): (delta^2 - C) cos 2beta - S sin 2beta = delta^2 - 1, i.e.
     // a cos x + b sin x = e with x = 2beta.  Its two roots are
@@ -155,7 +165,7 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
     // with R^2 = a^2 + b^2 and D = sqrt(R^2 - e^2) = delta sqrt(2 (1 - C)) = delta |k2 - v_f|
     // (C^2 + S^2 = 1 since v_f is a unit vector orthogonal to o_f = reflection of i in n2).
     const T a = c.delta2 - c.C;
-    const T b = -c.S;
+    const T b = sign_S == 0 ? zero : -c.S;
     const T e = c.delta2 - one;
     const T R2 = a * a + b * b;
     const T D2 = c.delta2 * norm2(c.k2 - d.v_f);
@@ -165,8 +175,8 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
     T cb[2], sb[2];  // beta candidates in [0, pi)
     for (int r = 0; r < nroots; ++r) {
         const T s = r == 0 ? one : -one;
-        c.cos_2beta[r] = (a * e + s * b * D) / R2;
-        c.sin_2beta[r] = (b * e - s * a * D) / R2;
+        c.cos_2beta[r] = c.double_root ? a * e / R2 : (a * e + s * b * D) / R2;
+        c.sin_2beta[r] = c.double_root ? b * e / R2 : (b * e - s * a * D) / R2;
         detail::half_angle_upper(ctx, r == 0 ? Branch::half_angle_plus : Branch::half_angle_minus,
                                  c.cos_2beta[r], c.sin_2beta[r], cb[r], sb[r]);
     }
@@ -199,7 +209,19 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
             z2[r] = zr * zr + zi * zi;
         }
         int pick = 0;
-        if (nroots == 2) {
+        bool picked = false;
+        if constexpr (Tr::is_enclosure) {
+            // The true root has F = 0 exactly: a root whose F is certainly nonzero is the
+            // spurious one.  (An exact T decides by G below: its F-test would be a deep zero test.)
+            if (nroots == 2) {
+                const bool f0 = !Tr::sign(res[0]).possibly_zero(), f1 = !Tr::sign(res[1]).possibly_zero();
+                if (f0 != f1) {
+                    pick = f0 ? 1 : 0;
+                    picked = true;
+                }
+            }
+        }
+        if (nroots == 2 && !picked) {
             const bool g0 = ctx.sign(br == 0 ? Branch::root_A_G0 : Branch::root_B_G0, G[0]) > 0;
             const bool g1 = ctx.sign(br == 0 ? Branch::root_A_G1 : Branch::root_B_G1, G[1]) > 0;
             if (g0 != g1) {
@@ -275,24 +297,34 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
             B.degree_limited = true;
             continue;
         }
-        int k = qd > 2 ? static_cast<int>(qd) : 2;
-        auto positive_at = [&](int kk, Branch id) { return ctx.sign(id, T(kk) * c.c_i + sol.mu * c.s_i) > 0; };
-        // Raise k until rho_1 > 0, then lower it while k - 1 still works.
-        while (!positive_at(k, is_A ? Branch::rho_k_A : Branch::rho_k_B)) {
-            if (++k > max_degree) break;
+        // The least k >= 2 with kc := k c_i + mu s_i > 0: start from the estimate, settle it
+        // by the signs T can decide (or the k an exact run chose), then decide the two
+        // signs that prove it minimal through ctx (each branch point met once).
+        const int bi = is_A ? 0 : 1;
+        auto kc = [&](int kk) { return T(kk) * c.c_i + sol.mu * c.s_i; };
+        int k = qd >= 2 ? static_cast<int>(qd) + 1 : 2;
+        if (ctx.known && ctx.known->get_k(bi) > 0) {
+            k = ctx.known->get_k(bi);
+        } else {
+            for (int iter = 0; iter < 64; ++iter) {
+                const Uncertain_sign sk = Tr::sign(kc(k));
+                if (sk.hi() <= 0) {
+                    ++k;
+                } else if (k > 2 && sk.certainly_positive() && Tr::sign(kc(k - 1)).certainly_positive()) {
+                    --k;
+                } else {
+                    break;
+                }
+            }
         }
         if (k > max_degree) {
             B.degree_limited = true;
             continue;
         }
-        while (k > 2 && positive_at(k - 1, is_A ? Branch::rho_km1_A : Branch::rho_km1_B)) --k;
-        if (k > 2) {
-            // record the decisive signs: positive at k, not positive at k - 1
-            positive_at(k, is_A ? Branch::rho_k_A : Branch::rho_k_B);
-            positive_at(k - 1, is_A ? Branch::rho_km1_A : Branch::rho_km1_B);
-        } else {
-            positive_at(2, is_A ? Branch::rho_k_A : Branch::rho_k_B);
-        }
+        if (ctx.sign(is_A ? Branch::rho_k_A : Branch::rho_k_B, kc(k)) <= 0 ||
+            (k > 2 && ctx.sign(is_A ? Branch::rho_km1_A : Branch::rho_km1_B, kc(k - 1)) > 0))
+            throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label);
+        ctx.log.set_k(bi, k);
         sol.rho.k = k;
         sol.rho.rho0 = d.d_i;
         sol.rho.rhof = d.d_f;

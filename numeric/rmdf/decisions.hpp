@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include "rmdf/scalar_traits.hpp"
 
@@ -53,33 +55,47 @@ public:
     void set(Branch b, int s) { sign_[static_cast<int>(b)] = s; }
     bool has(Branch b) const { return sign_[static_cast<int>(b)] != none; }
     int get(Branch b) const { return sign_[static_cast<int>(b)]; }
-    /// Whether the decision was taken from the forced log (not decided by the arithmetic).
-    void set_forced(Branch b) { forced_[static_cast<int>(b)] = true; }
-    bool forced(Branch b) const { return forced_[static_cast<int>(b)]; }
+    /// Whether the decision was taken from the known log (not decided by the arithmetic of T).
+    void set_from_known(Branch b) { from_known_[static_cast<int>(b)] = true; }
+    bool from_known(Branch b) const { return from_known_[static_cast<int>(b)]; }
+    /// The degree k of rho chosen for branch 0 (A) or 1 (B); 0 when none.
+    void set_k(int branch, int k) { k_[static_cast<std::size_t>(branch)] = k; }
+    int get_k(int branch) const { return k_[static_cast<std::size_t>(branch)]; }
 
 private:
     std::array<int, static_cast<int>(Branch::count)> sign_{};
-    std::array<bool, static_cast<int>(Branch::count)> forced_{};
+    std::array<bool, static_cast<int>(Branch::count)> from_known_{};
+    std::array<int, 2> k_{};
 };
 
-/// How a run decides signs.  `forced`, when set, supplies the decisions that
-/// the arithmetic of T cannot take (typically from an exact run on the same
-/// data); without it an undecided sign throws Undecided.
+/// How a run decides signs.  `known`, when set, holds decisions taken elsewhere
+/// on the same data (typically exactly, from shallow data-level predicates or an
+/// exact run).  An exact T takes them as they are (skipping a costly zero test);
+/// any other T computes its own sign, must agree with a known one when it is
+/// certain, and takes the known one when it is not.  Without a known decision an
+/// undecided sign throws Undecided.
 template <class T>
 struct Context {
-    const Decision_log* forced = nullptr;
+    const Decision_log* known = nullptr;
     Decision_log log;
 
     int sign(Branch b, const T& x) {
-        const Uncertain_sign s = Scalar_traits<T>::sign(x);
         int v;
-        if (s.is_certain()) {
-            v = s.value();
-        } else if (forced && forced->has(b) && s.lo() <= forced->get(b) && forced->get(b) <= s.hi()) {
-            v = forced->get(b);
-            log.set_forced(b);
+        if (Scalar_traits<T>::is_exact && known && known->has(b)) {
+            v = known->get(b);
+            log.set_from_known(b);
         } else {
-            throw Undecided(branch_name(b));
+            const Uncertain_sign s = Scalar_traits<T>::sign(x);
+            if (s.is_certain()) {
+                v = s.value();
+                if (Scalar_traits<T>::is_enclosure && known && known->has(b) && known->get(b) != v)
+                    throw std::logic_error(std::string("an enclosure contradicts the exact decision at ") + branch_name(b) + " (" + std::to_string(v) + " vs " + std::to_string(known->get(b)) + ")");
+            } else if (known && known->has(b) && s.lo() <= known->get(b) && known->get(b) <= s.hi()) {
+                v = known->get(b);
+                log.set_from_known(b);
+            } else {
+                throw Undecided(branch_name(b));
+            }
         }
         log.set(b, v);
         return v;

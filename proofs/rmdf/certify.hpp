@@ -1,0 +1,70 @@
+// Certification of one segment: every claim proved, refuted or undecided, with
+// the method that decided it and its evidence.
+//
+// Pipeline ("filter, then escalate"):
+//  1. the double run (what an ordinary implementation computes);
+//  2. the data-level predicates decided exactly (exact_data(): shallow forms);
+//  3. the construction over intervals (MPFI) at 64, 128, 256, 512, 1024 bits,
+//     each undecided branch point escalating to the next precision, then to the
+//     construction over CORE::Expr (signs only, in a child process with a time
+//     budget);
+//  4. the emitted rational curve of each certified interpolant (MATH-NOTES 4),
+//     checked exactly over Q;
+//  5. the claims.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/exact_input.hpp"
+#include "rmdf/rational_curve.hpp"
+
+namespace rmdf {
+
+enum class Verdict { proved, refuted, undecided };
+const char* to_string(Verdict v);
+
+struct Claim {
+    std::string id;         ///< "data", "lemma-1", "proposition-1", ...
+    std::string statement;  ///< what is claimed, in words
+    Verdict verdict = Verdict::undecided;
+    std::string method;     ///< "exact-rational", "exact-algebraic", "interval"
+    nlohmann::json evidence = nlohmann::json::object();
+};
+
+struct Certify_options {
+    double tolerance = 1e-5;     ///< frame checks, as for construct
+    int max_degree = 1000;
+    double exact_seconds = 30;   ///< time budget of the CORE stage
+    double interpolation_threshold = 1e-9;  ///< claimed bound of the emitted curve's end-data misses
+};
+
+struct Certificate {
+    std::vector<Claim> claims;
+    std::vector<Rational_curve> curves;  ///< the emitted exact curves, A before B
+    nlohmann::json stages;               ///< how the certified construction was decided
+    Verdict overall() const;
+    nlohmann::json to_json() const;
+};
+
+/// \throws Input_error for bad input (as construct does); never for undecided claims.
+Certificate certify(const Segment_input& in, const Certify_options& opt);
+
+/// The certified interval construction (steps 2-3), exposed for `construct --arith interval`.
+struct Certified_construction {
+    unsigned digits10 = 0;  ///< precision of the run that succeeded
+    Prepared<Interval> p;
+    Construction<Interval> c;
+    nlohmann::json stages;
+    bool decided = false;   ///< false: some branch point stayed undecided (see stages)
+    std::string undecided_at;
+};
+Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
+                                              const Decision_log& known);
+
+/// The emitted curves of a certified construction.
+std::vector<Rational_curve> emit_curves(const Certified_construction& cc);
+
+}  // namespace rmdf
