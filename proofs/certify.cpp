@@ -40,6 +40,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 /// Decimal text of an upper bound (rounded up) of a nonnegative rational.
 std::string upper_decimal(const Rational& q) {
+    if (q == 0) return "0";
     Mpfr x;
     mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDU);
     char buf[64];
@@ -48,6 +49,7 @@ std::string upper_decimal(const Rational& q) {
 }
 /// Upper end of an interval, rounded up, as text.
 std::string upper_decimal(const Interval& x) {
+    if (mpfr_zero_p(&x.backend().data()->right)) return "0";
     char buf[64];
     mpfr_snprintf(buf, sizeof buf, "%.6RUe", &x.backend().data()->right);
     return buf;
@@ -193,6 +195,40 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc) {
     return out;
 }
 
+Claim check_constraint12(const std::vector<Rational_curve>& curves) {
+    Claim c{"constraint-12", "the emitted curve satisfies (12) A1 i A1* = vect(A2 i A0*) exactly over Q", Verdict::proved,
+            "exact-rational", json::object()};
+    json ev = json::array();
+    for (const Rational_curve& rc : curves) {
+        const VR res = constraint12_residual(rc.A);
+        const bool zero = res.x == 0 && res.y == 0 && res.z == 0;
+        if (!zero) c.verdict = Verdict::refuted;
+        ev.push_back({{"branch", std::string(1, rc.label)}, {"emitted_residual_zero", zero},
+                      {"emitted_residual_max_abs", upper_decimal(max_abs(res))}});
+    }
+    c.evidence = {{"branches", ev}};
+    return c;
+}
+
+Claim check_rotation_minimizing(const std::vector<Rational_curve>& curves) {
+    Claim c{"omega-dot-o", "the RMDF (13) of the emitted curve is rotation-minimizing: U' . V == 0 in Q[t]", Verdict::proved,
+            "exact-rational", json::object()};
+    json ev = json::array();
+    for (const Rational_curve& rc : curves) {
+        const Poly P = rm_polynomial(rc.A, rc.W);
+        if (!P.is_zero()) c.verdict = Verdict::refuted;
+        json e = {{"branch", std::string(1, rc.label)}, {"polynomial_is_zero", P.is_zero()}, {"degree_checked", 7}};
+        if (!P.is_zero()) {
+            // a rigorous bound of sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 that the failure causes
+            const Rational b = bernstein_ratio_bound(P, B_norm2(rc.A, rc.W));
+            e["sup_abs_u_prime_dot_v_bound"] = b < 0 ? json("unbounded") : json(upper_decimal(Rational(2 * b)));
+        }
+        ev.push_back(e);
+    }
+    c.evidence = {{"branches", ev}, {"identity", "U' . V = 2 |B|^2 (B* B')_i (MATH-NOTES 6)"}};
+    return c;
+}
+
 Certificate certify(const Segment_input& in, const Certify_options& opt) {
     using TrI = Scalar_traits<Interval>;
     Certificate cert;
@@ -331,25 +367,20 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
         cert.claims.push_back(c);
     }
     if (cc.decided && cc.c.count > 0) {
-        Claim c12{"constraint-12", "the emitted curve satisfies (12) A1 i A1* = vect(A2 i A0*) exactly over Q", Verdict::proved,
-                  "exact-rational", json::object()};
-        Claim rm{"omega-dot-o", "the RMDF (13) of the emitted curve is rotation-minimizing: U' . V == 0 in Q[t]", Verdict::proved,
-                 "exact-rational", json::object()};
+        Claim c12 = check_constraint12(cert.curves);
+        Claim rm = check_rotation_minimizing(cert.curves);
         Claim rn{"r-nonvanishing", "|A(t)|^2 = |r(t)| > 0 on [0, 1] for the emitted curve (Proposition 2)", Verdict::proved,
                  "exact-rational", json::object()};
         Claim rp{"rho-positive", "rho(t) > 0 on [0, 1] for the emitted curve", Verdict::proved, "exact-rational", json::object()};
         Claim ip{"interpolation", "the emitted curve meets the end points, end frames and initial tangent to within " +
                                       short_decimal(opt.interpolation_threshold) + " (relative to the distances for points)",
                  Verdict::proved, "interval", json::object()};
-        json e12 = json::array(), erm = json::array(), ern = json::array(), erp = json::array(), eip = json::array();
+        json ern = json::array(), erp = json::array(), eip = json::array();
         for (std::size_t n = 0; n < cert.curves.size(); ++n) {
             const Rational_curve& rc = cert.curves[n];
             const Solution<Interval>& si = cc.c.solution[n];
             const std::string lab(1, rc.label);
-            // (12)
-            const VR res = constraint12_residual(rc.A);
-            const bool exact12 = res.x == 0 && res.y == 0 && res.z == 0;
-            if (!exact12) c12.verdict = Verdict::refuted;
+            // (12): the true interpolant (enclosed) and the double run
             const Vec3<Interval> res_true = sandwich(si.A[1], Vec3<Interval>::i()) -
                                             (si.A[2] * Quat<Interval>::pure(Vec3<Interval>::i()) * si.A[0].conj()).vect();
             json dres = nullptr;
@@ -361,13 +392,9 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                                    exact(cd.solution[m].A[j].z));
                     dres = upper_decimal(max_abs(constraint12_residual(Ad)));
                 }
-            e12.push_back({{"branch", lab},
-                           {"emitted_residual_zero", exact12},
-                           {"true_interpolant_residual_bound", upper_decimal(TrI::sqrt_nonneg(norm2(res_true)))},
-                           {"double_run_residual_max_abs", dres}});
-            // U' . V == 0  <=>  (B* B')_i == 0
-            const Poly P = rm_polynomial(rc.A, rc.W);
-            if (!P.is_zero()) rm.verdict = Verdict::refuted;
+            c12.evidence["branches"][n]["true_interpolant_residual_bound"] = upper_decimal(TrI::sqrt_nonneg(norm2(res_true)));
+            c12.evidence["branches"][n]["double_run_residual_max_abs"] = dres;
+            // sup |u' . v| of the double run's curve (its coefficients taken as exact rationals)
             json dbound = nullptr;
             for (int m = 0; m < cd.count; ++m)
                 if (cd.solution[m].label == rc.label) {
@@ -379,17 +406,15 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                     const Rational b = bernstein_ratio_bound(rm_polynomial(Ad, Wd), B_norm2(Ad, Wd));
                     dbound = b < 0 ? json("unbounded") : json(upper_decimal(Rational(2 * b)));
                 }
-            erm.push_back({{"branch", lab},
-                           {"polynomial_is_zero", P.is_zero()},
-                           {"degree_checked", 7},
-                           {"double_curve_sup_abs_u_prime_dot_v_bound", dbound}});
+            rm.evidence["branches"][n]["double_curve_sup_abs_u_prime_dot_v_bound"] = dbound;
             // |A|^2 > 0 and rho > 0
             const Positivity pa = positive_on_unit_interval(A_norm2(rc.A));
             if (!pa.positive) rn.verdict = Verdict::refuted;
             ern.push_back({{"branch", lab}, {"method", pa.method}, {"evidence", pa.evidence}});
             const Positivity pr = positive_on_unit_interval(rho_polynomial(rc.rho));
             if (!pr.positive) rp.verdict = Verdict::refuted;
-            erp.push_back({{"branch", lab}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", rc.k()}});
+            erp.push_back({{"branch", lab}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", rc.k()},
+                           {"k_is_least", si.k_minimal ? "proved" : "undecided (rho_1 at k - 1 may be exactly 0; k is safe)"}});
             // interpolation bounds against the exact data (enclosed)
             const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
             const Prepared<Interval>& p = cc.p;
@@ -415,8 +440,6 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             }
             eip.push_back({{"branch", lab}, {"upper_bounds", e}});
         }
-        c12.evidence = {{"branches", e12}};
-        rm.evidence = {{"branches", erm}, {"identity", "U' . V = 2 |B|^2 (B* B')_i (MATH-NOTES 6)"}};
         rn.evidence = {{"branches", ern}};
         rp.evidence = {{"branches", erp}};
         ip.evidence = {{"branches", eip}};
@@ -494,6 +517,9 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                     if (cd.solution[match].label != s.label)
                         diffs.push_back({{"label", "A/B"}, {"double", std::string(1, cd.solution[match].label)},
                                          {"certified", std::string(1, s.label)}});
+                    if (cd.solution[match].rho.k != s.rho.k)
+                        diffs.push_back({{"degree k of rho", std::string(1, s.label)}, {"double", cd.solution[match].rho.k},
+                                         {"certified", s.rho.k}, {"certified_k_is_least", s.k_minimal}});
                     if (cd.solution[match].rho.k != s.rho.k || !(best < 1e-6)) same = false;
                 } else {
                     same = false;

@@ -49,6 +49,7 @@ struct Solution {
     Quat<T> W[3];                ///< (14) with W0 = 1
     Vec3<T> P[5];                ///< control points (11) of r(t)
     Rho<T> rho;                  ///< (44)-(47)
+    bool k_minimal = true;       ///< k is proved least (false: an enclosure could not rule out k - 1)
 };
 
 /// Everything the construction computes, including the inadmissible branch.
@@ -303,27 +304,44 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         const int bi = is_A ? 0 : 1;
         auto kc = [&](int kk) { return T(kk) * c.c_i + sol.mu * c.s_i; };
         int k = qd >= 2 ? static_cast<int>(qd) + 1 : 2;
+        bool minimal_undecided = false;
         if (ctx.known && ctx.known->get_k(bi) > 0) {
             k = ctx.known->get_k(bi);
         } else {
             for (int iter = 0; iter < 64; ++iter) {
                 const Uncertain_sign sk = Tr::sign(kc(k));
-                if (sk.hi() <= 0) {
+                if (sk.hi() <= 0) {  // certainly rho_1 <= 0
                     ++k;
-                } else if (k > 2 && sk.certainly_positive() && Tr::sign(kc(k - 1)).certainly_positive()) {
-                    --k;
-                } else {
-                    break;
+                    continue;
                 }
+                if (!sk.is_certain()) {
+                    // An enclosure cannot tell whether rho_1 > 0 at this k: the next k is safe,
+                    // its minimality is left undecided (rho_1 may be exactly 0 here).
+                    ++k;
+                    minimal_undecided = true;
+                    continue;
+                }
+                if (k > 2) {
+                    const Uncertain_sign sm = Tr::sign(kc(k - 1));
+                    if (sm.certainly_positive() && !minimal_undecided) {
+                        --k;
+                        continue;
+                    }
+                    if (!sm.is_certain()) minimal_undecided = true;
+                }
+                break;
             }
         }
         if (k > max_degree) {
             B.degree_limited = true;
             continue;
         }
+        const bool km1_known = ctx.known && ctx.known->has(is_A ? Branch::rho_km1_A : Branch::rho_km1_B);
         if (ctx.sign(is_A ? Branch::rho_k_A : Branch::rho_k_B, kc(k)) <= 0 ||
-            (k > 2 && ctx.sign(is_A ? Branch::rho_km1_A : Branch::rho_km1_B, kc(k - 1)) > 0))
+            (k > 2 && (!minimal_undecided || km1_known) &&
+             ctx.sign(is_A ? Branch::rho_km1_A : Branch::rho_km1_B, kc(k - 1)) > 0))
             throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label);
+        sol.k_minimal = !minimal_undecided || km1_known;
         ctx.log.set_k(bi, k);
         sol.rho.k = k;
         sol.rho.rho0 = d.d_i;

@@ -70,9 +70,10 @@ private:
 
 /// How a run decides signs.  `known`, when set, holds decisions taken elsewhere
 /// on the same data (typically exactly, from shallow data-level predicates or an
-/// exact run).  An exact T takes them as they are (skipping a costly zero test);
-/// any other T computes its own sign, must agree with a known one when it is
-/// certain, and takes the known one when it is not.  Without a known decision an
+/// exact run).  An exact or floating-point T takes them as they are (skipping a
+/// costly zero test, or a sign that rounding made noise); an enclosure computes
+/// its own sign, must agree with a known one when it is certain, and takes the
+/// known one when it is not.  Without a known decision an
 /// undecided sign throws Undecided.
 template <class T>
 struct Context {
@@ -81,7 +82,7 @@ struct Context {
 
     int sign(Branch b, const T& x) {
         int v;
-        if (Scalar_traits<T>::is_exact && known && known->has(b)) {
+        if (!Scalar_traits<T>::is_enclosure && known && known->has(b)) {
             v = known->get(b);
             log.set_from_known(b);
         } else {

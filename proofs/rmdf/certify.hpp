@@ -64,6 +64,11 @@ struct Certified_construction {
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
                                               const Decision_log& known);
 
+/// Exact checks of curves (emitted, or handed in): (12) over Q, and U' . V == 0 in
+/// Q[t] through (B* B')_i (MATH-NOTES 6).  Evidence per branch.
+Claim check_constraint12(const std::vector<Rational_curve>& curves);
+Claim check_rotation_minimizing(const std::vector<Rational_curve>& curves);
+
 /// The emitted curves of a certified construction.
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc);
 
