@@ -1,3 +1,6 @@
 add_executable(rmdf_bench bench_construct.cpp)
 target_link_libraries(rmdf_bench PRIVATE rmdf::core benchmark::benchmark)
 target_compile_definitions(rmdf_bench PRIVATE RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(rmdf_bench_certify bench_certify.cpp)
+target_link_libraries(rmdf_bench_certify PRIVATE rmdf::proofs benchmark::benchmark)
+target_compile_definitions(rmdf_bench_certify PRIVATE RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -123,8 +123,12 @@ std::string table(const Certificate& c) {
         out += line;
     }
     for (const Claim& cl : c.claims)
-        if (cl.id == "double-agreement" && !cl.evidence["disagreements"].empty())
-            out += "double run disagreed: " + cl.evidence["disagreements"].dump() + "\n";
+        if (cl.id == "double-agreement")
+            for (const json& d : cl.evidence["disagreements"]) {
+                std::string what;
+                for (auto it = d.begin(); it != d.end(); ++it) what += (what.empty() ? "" : ", ") + it.key() + " " + it.value().dump();
+                out += "  double run disagreed: " + what + "\n";
+            }
     out += std::string("overall: ") + to_string(c.overall()) + "\n";
     return out;
 }

@@ -332,7 +332,10 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             c.method = data_method;
             c.evidence = {{"signs", signs}, {"applies", which == prop}, {"admissible_betas", admissible}};
             if (which != prop) {
-                c.statement = "Proposition " + std::to_string(prop) + " does not apply: its case is decided exactly against";
+                const char* why = prop == 1 ? (pc.of_dot_g == 0 ? "o_f . g_i = 0" : "o_f . f_i = 0")
+                                  : prop == 3 ? "o_f . g_i != 0"
+                                              : (pc.of_dot_f != 0 ? "o_f . f_i != 0" : "o_f . g_i = 0 (Proposition 3's case)");
+                c.statement = "Proposition " + std::to_string(prop) + " does not apply: " + why;
                 c.verdict = Verdict::proved;
             } else if (pc.hypotheses()) {
                 c.statement = "Proposition " + std::to_string(prop) +
@@ -343,7 +346,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                     c.evidence["reason"] = "admissibility undecided at " + cc.undecided_at;
                 } else {
                     c.verdict = admissible == 1 ? Verdict::proved : Verdict::refuted;
-                    c.method = "interval";  // the conclusion is decided on the certified construction
+                    c.evidence["conclusion_decided_by"] = "the certified construction (interval, escalating)";
                 }
             } else {
                 c.statement = "Proposition " + std::to_string(prop) +

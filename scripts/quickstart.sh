@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the bundled examples: installs and builds (scripts/setup.sh), then
-# constructs the paper's Examples 1-3 in double and MPFR and writes the results to out/.
+# certifies the paper's Examples 1-3 (out/exampleN.cert.json, the verdict table on the
+# terminal) and writes their constructions in double and MPFR and samples to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,6 +13,8 @@ for n in 1 2 3; do
     ./build/rmdf construct "$ex" --arith "$arith" > "$out/example$n.$arith.json.tmp"
     mv "$out/example$n.$arith.json.tmp" "$out/example$n.$arith.json"
   done
+  echo "== Example $n: rmdf certify $ex"
+  ./build/rmdf certify "$ex" -o "$out/example$n.cert.json"
   ./build/rmdf sample "$ex" --n 33 > "$out/example$n.samples.json.tmp"
   mv "$out/example$n.samples.json.tmp" "$out/example$n.samples.json"
   python3 - "$out/example$n.double.json" "$n" <<'PY' 2>/dev/null || echo "example $n: written to $out/"

@@ -164,3 +164,39 @@ TEST_CASE("sample interpolates the end data in the user's frame", "[cli]") {
     CHECK(near(smp[4]["v"], 0, -1, 0));
     CHECK(smp[2]["t"].get<double>() == 0.5);
 }
+
+TEST_CASE("certify: exit 0 when all is proved, 5 when a claim is refuted; -o writes the certificate", "[cli][certify]") {
+    const std::string cert = std::string(RMDF_TEST_TMP) + "/cert" + std::to_string(getpid()) + ".json";
+    const Result ok = run("certify " + source_dir() + "/examples/example1.json -o " + cert);
+    CHECK(ok.code == exit_ok);
+    CHECK(ok.out.find("overall: proved") != std::string::npos);
+    const auto j = nlohmann::json::parse(slurp(cert));
+    CHECK(j["verdict"] == "proved");
+    CHECK(j["claims"].size() == 11);
+    CHECK(j["curves"].size() == 1);
+    // rho_1 = 0 exactly at k = 12: the double run takes k = 12, the least valid k is 13
+    const Result bad = run("certify " + source_dir() + "/tests/data/rho1_zero_at_k.json --json");
+    CHECK(bad.code == exit_refuted);
+    const auto b = nlohmann::json::parse(bad.out);
+    CHECK(b["verdict"] == "refuted");
+    for (const auto& c : b["claims"])
+        if (c["id"] == "double-agreement") CHECK(c["verdict"] == "refuted");
+        else CHECK(c["verdict"] == "proved");
+    CHECK(run("certify " + write_input("{}")).code == exit_bad_input);
+}
+
+TEST_CASE("construct --arith interval and exact", "[cli][certify]") {
+    const Result iv = run("construct " + source_dir() + "/examples/example3.json --arith interval");
+    REQUIRE(iv.code == 0);
+    const auto j = nlohmann::json::parse(iv.out);
+    const std::string mu = j["solutions"][0]["mu"];
+    CHECK(mu.front() == '[');
+    const Result ex = run("construct " + source_dir() + "/examples/example3.json --arith exact");
+    REQUIRE(ex.code == 0);
+    const auto e = nlohmann::json::parse(ex.out);
+    CHECK(e["solutions"][0]["A"][0][1] == "1");  // A0 = i exactly
+    const Result sm = run("sample " + source_dir() + "/examples/example3.json --arith exact --n 3");
+    REQUIRE(sm.code == 0);
+    const auto s = nlohmann::json::parse(sm.out);
+    CHECK(std::abs(s["solutions"][0]["samples"][2]["position"][0].get<double>() - 2 * -0.963624) < 1e-5);
+}

@@ -1,0 +1,54 @@
+// Benchmarks of `rmdf certify`: one segment with all claims, and its stages.
+#include <benchmark/benchmark.h>
+
+#include "rmdf/certify.hpp"
+#include "rmdf/core_exact.hpp"
+
+using namespace rmdf;
+
+namespace {
+
+Segment_input example(int n) {
+    return read_segment(parse_json_keeping_numbers(
+        read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json")));
+}
+Segment_input data_file(const char* name) {
+    return read_segment(parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/tests/data/" + name)));
+}
+
+void BM_certify(benchmark::State& st) {
+    const Segment_input in = st.range(0) > 0 ? example(static_cast<int>(st.range(0))) : data_file("prop1_violated.json");
+    for (auto _ : st) {
+        const Certificate c = certify(in, Certify_options{});
+        benchmark::DoNotOptimize(c.claims.size());
+    }
+}
+
+void BM_exact_data(benchmark::State& st) {
+    const Segment_input in = example(static_cast<int>(st.range(0)));
+    for (auto _ : st) benchmark::DoNotOptimize(exact_data(in).signs.of_dot_f);
+}
+
+void BM_interval_construction(benchmark::State& st) {
+    const Segment_input in = example(static_cast<int>(st.range(0)));
+    const Exact_data ex = exact_data(in);
+    for (auto _ : st) benchmark::DoNotOptimize(certified_construction(in, Certify_options{}, ex.known).c.count);
+}
+
+void BM_exact_curve_checks(benchmark::State& st) {
+    const std::vector<Rational_curve> curves = certify(example(static_cast<int>(st.range(0))), Certify_options{}).curves;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(check_constraint12(curves).verdict);
+        benchmark::DoNotOptimize(check_rotation_minimizing(curves).verdict);
+        benchmark::DoNotOptimize(positive_on_unit_interval(A_norm2(curves[0].A)).positive);
+    }
+}
+
+}  // namespace
+
+// 1-3: the paper's examples; 0: rational data outside Proposition 1's hypotheses
+BENCHMARK(BM_certify)->Arg(1)->Arg(2)->Arg(3)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_exact_data)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_interval_construction)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_exact_curve_checks)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
