@@ -48,9 +48,17 @@ target_include_directories(rmdf_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/proofs
 target_link_libraries(rmdf_proofs PUBLIC rmdf::exact_core)
 add_library(rmdf::proofs ALIAS rmdf_proofs)
 
+# ---- reports/: the certificate file, its independent checker (core only), human reports
+add_library(rmdf_verify reports/verify.cpp)
+target_include_directories(rmdf_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reports)
+target_link_libraries(rmdf_verify PUBLIC rmdf::core)
+add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp)
+target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs)
+target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
+
 # ---- the command
 add_executable(rmdf cli/main.cpp)
-target_link_libraries(rmdf PRIVATE rmdf::proofs CLI11::CLI11)
+target_link_libraries(rmdf PRIVATE rmdf_reports CLI11::CLI11)
 
 if(RMDF_BUILD_TESTS)
   enable_testing()

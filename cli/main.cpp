@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "output.hpp"
+#include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
 #include "rmdf/core_exact.hpp"
 #include "rmdf/input.hpp"
@@ -21,7 +22,7 @@ struct Options {
     double tolerance = 1e-5;
     int max_degree = 1000;
     int samples = 11;
-    std::string output;
+    std::string output, html, md;
     bool json_out = false;
     double exact_seconds = 30;
 };
@@ -133,6 +134,21 @@ std::string table(const Certificate& c) {
     return out;
 }
 
+int run_verify(const Options& o) {
+    std::string text;
+    try {
+        text = read_file_limited(o.file, std::size_t(1) << 26);
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    }
+    const Verification v = verify_certificate(text);
+    for (const std::string& c : v.checked) std::printf("checked: %s\n", c.c_str());
+    for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
+    if (v.ok()) std::printf("certificate valid\n");
+    return v.ok() ? exit_ok : exit_rejected;
+}
+
 int run_certify(const Options& o) {
     try {
         const Segment_input in = load(o.file);
@@ -141,13 +157,15 @@ int run_certify(const Options& o) {
         co.max_degree = o.max_degree;
         co.exact_seconds = o.exact_seconds;
         const Certificate c = certify(in, co);
-        json j = c.to_json();
-        j["input"] = o.file;
+        const json j = certificate_v1(c, read_file_limited(o.file), in, co);
         const std::string text = j.dump(2) + "\n";
-        if (!o.output.empty() && !write_atomically(o.output, text)) {
-            std::fprintf(stderr, "rmdf: bad input: %s: cannot write the certificate\n", one_line(o.output).c_str());
-            return exit_bad_input;
-        }
+        const std::pair<const std::string*, std::string> outputs[] = {
+            {&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}};
+        for (const auto& out : outputs)
+            if (!out.first->empty() && !write_atomically(*out.first, out.second)) {
+                std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(*out.first).c_str());
+                return exit_bad_input;
+            }
         const std::string shown = o.json_out ? text : table(c);
         std::fwrite(shown.data(), 1, shown.size(), stdout);
         std::fflush(stdout);
@@ -191,6 +209,10 @@ int main(int argc, char** argv) {
     cert->add_option("FILE", o.file, "segment input (JSON)")->required();
     cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
     cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
+    cert->add_option("--html", o.html, "write a self-contained HTML report");
+    cert->add_option("--md", o.md, "write a Markdown report");
+    CLI::App* ver = app.add_subcommand("verify", "check a certificate independently (exit 0: valid, 7: rejected)");
+    ver->add_option("CERT", o.file, "certificate (JSON)")->required();
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
     cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
     for (CLI::App* sc : {construct, samp, cert})
@@ -205,6 +227,7 @@ int main(int argc, char** argv) {
     }
     sample = samp->parsed();
     if (cert->parsed()) return run_certify(o);
+    if (ver->parsed()) return run_verify(o);
     try {
         const json out = execute(o, sample);
         const std::string text = out.dump(2) + "\n";

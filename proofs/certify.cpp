@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -33,10 +32,6 @@ Verdict Certificate::overall() const {
 }
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Decimal text of an upper bound (rounded up) of a nonnegative rational.
 std::string upper_decimal(const Rational& q) {
@@ -137,7 +132,6 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
     const unsigned ladder[] = {20, 40, 80, 160, 320};  // decimal digits: about 64 ... 1064 bits
     for (unsigned digits : ladder) {
         const Interval_precision prec(digits);
-        const auto t0 = std::chrono::steady_clock::now();
         try {
             cc.p = prepare(interval_data(in), opt.tolerance);
             Context<Interval> ctx;
@@ -145,15 +139,14 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             construct(cc.p.data, ctx, cc.c, opt.max_degree);
             cc.digits10 = digits;
             cc.decided = true;
-            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "decided"}, {"seconds", seconds_since(t0)}});
+            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "decided"}});
             break;
         } catch (const Undecided& u) {
-            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "undecided"}, {"at", u.what_id}, {"seconds", seconds_since(t0)}});
+            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "undecided"}, {"at", u.what_id}});
             cc.undecided_at = u.what_id;
         }
     }
     if (!cc.decided) {
-        const auto t0 = std::chrono::steady_clock::now();
         Decision_log exact = known;
         std::string why;
         if (exact_stage(in, known, opt, exact, why)) {
@@ -165,12 +158,12 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
                 construct(cc.p.data, ctx, cc.c, opt.max_degree);
                 cc.digits10 = 40;
                 cc.decided = true;
-                attempts.push_back({{"stage", "exact"}, {"result", "decided"}, {"seconds", seconds_since(t0)}});
+                attempts.push_back({{"stage", "exact"}, {"result", "decided"}});
             } catch (const Undecided& u) {
                 attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"at", u.what_id}});
             }
         } else {
-            attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"why", why}, {"seconds", seconds_since(t0)}});
+            attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"why", why}});
             cc.undecided_at += " (" + why + ")";
         }
     }
@@ -235,17 +228,37 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     json stages = json::object();
 
     // ---- 1. the double run
-    const auto t_double = std::chrono::steady_clock::now();
     const Prepared<double> pd = prepare(evaluate_double(in), opt.tolerance);
     Context<double> ctx_d;
     Construction<double> cd;
     construct(pd.data, ctx_d, cd, opt.max_degree);
     const Data_predicates<double> dpd = data_predicates(pd.data, cd);
-    stages["double_seconds"] = seconds_since(t_double);
+    {
+        json sols = json::array();
+        for (int n = 0; n < cd.count; ++n) {
+            const Solution<double>& s = cd.solution[n];
+            json A = json::array(), W = json::array(), rho = json::array();
+            for (int j = 0; j < 3; ++j) {
+                A.push_back({s.A[j].w, s.A[j].x, s.A[j].y, s.A[j].z});
+                W.push_back({s.W[j].w, s.W[j].x, s.W[j].y, s.W[j].z});
+            }
+            for (int j = 0; j <= s.rho.k; ++j) rho.push_back(s.rho.coefficient(j));
+            sols.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", s.cos_beta}, {"sin_beta", s.sin_beta},
+                            {"lambda", s.lambda}, {"mu", s.mu}, {"k", s.rho.k}, {"rho", rho}, {"A", A}, {"W", W}});
+        }
+        json dec = json::object();
+        for (int b = 0; b < static_cast<int>(Branch::count); ++b)
+            if (ctx_d.log.has(static_cast<Branch>(b))) dec[branch_name(static_cast<Branch>(b))] = ctx_d.log.get(static_cast<Branch>(b));
+        cert.double_run = {{"count", cd.count},
+                           {"solutions", sols},
+                           {"decisions", dec},
+                           {"predicates", {{"o_f . f_i", dpd.of_dot_f}, {"o_f . g_i", dpd.of_dot_g}, {"j2 . v_f", dpd.j2_dot_vf},
+                                           {"k2 . v_f - cos 2eta^", dpd.k2vf_minus_cos}}}};
+    }
 
     // ---- 2. the data, exactly
     const Exact_data ex = exact_data(in);
-    stages["exact_data_seconds"] = ex.seconds;
+    stages["data_predicates"] = ex.method;
     const std::string data_method = ex.method;
 
     {
@@ -277,7 +290,23 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     const Certified_construction cc = certified_construction(in, opt, ex.known);
     stages["construction"] = cc.stages;
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
-    if (cc.decided) cert.curves = emit_curves(cc);
+    if (cc.decided) {
+        cert.curves = emit_curves(cc);
+        json enc = json::array();
+        for (int n = 0; n < cc.c.count; ++n) {
+            const Solution<Interval>& s = cc.c.solution[n];
+            json A = json::array(), W = json::array();
+            for (int j = 0; j < 3; ++j) {
+                A.push_back({enclosure_text(s.A[j].w), enclosure_text(s.A[j].x), enclosure_text(s.A[j].y), enclosure_text(s.A[j].z)});
+                W.push_back({enclosure_text(s.W[j].w), enclosure_text(s.W[j].x), enclosure_text(s.W[j].y), enclosure_text(s.W[j].z)});
+            }
+            enc.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", enclosure_text(s.cos_beta)},
+                           {"sin_beta", enclosure_text(s.sin_beta)}, {"cos_phi1", enclosure_text(s.cos_phi1)},
+                           {"sin_phi1", enclosure_text(s.sin_phi1)}, {"lambda", enclosure_text(s.lambda)},
+                           {"mu", enclosure_text(s.mu)}, {"k", s.rho.k}, {"rho1", enclosure_text(s.rho.rho1)}, {"A", A}, {"W", W}});
+        }
+        cert.enclosures = enc;
+    }
     const auto undecided_claim = [&](const std::string& id, const std::string& st) {
         Claim c;
         c.id = id;
@@ -555,10 +584,10 @@ json Certificate::to_json() const {
                             {"A", {q(rc.A[0]), q(rc.A[1]), q(rc.A[2])}},
                             {"W", {q(rc.W[0]), q(rc.W[1]), q(rc.W[2])}},
                             {"rho", rho},
-                            {"rotation_quaternion", q(rc.q)},
-                            {"frame", "standard: (o_i, u_i, v_i) = (i, -j, -k); user = R(q) x = q x q*/|q|^2"}});
+                            {"rotation_quaternion", q(rc.q)}});
     }
-    return {{"verdict", rmdf::to_string(overall())}, {"claims", claims_j}, {"curves", curves_j}, {"stages", stages}};
+    return {{"verdict", rmdf::to_string(overall())}, {"claims", claims_j},   {"curves", curves_j},
+            {"stages", stages},                      {"enclosures", enclosures}, {"double_run", double_run}};
 }
 
 }  // namespace rmdf

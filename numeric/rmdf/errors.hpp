@@ -15,6 +15,7 @@ enum Exit_code : int {
     exit_no_interpolant = 4, // valid data that admit no interpolant (the message says why)
     exit_refuted = 5,        // certify: some claim was refuted
     exit_undecided = 6,      // certify: no claim refuted, some undecided
+    exit_rejected = 7,       // verify: the certificate does not check
 };
 
 /// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).

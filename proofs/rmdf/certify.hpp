@@ -45,6 +45,8 @@ struct Certificate {
     std::vector<Claim> claims;
     std::vector<Rational_curve> curves;  ///< the emitted exact curves, A before B
     nlohmann::json stages;               ///< how the certified construction was decided
+    nlohmann::json enclosures;           ///< outward-rounded enclosures of the true interpolants
+    nlohmann::json double_run;           ///< what the double run computed
     Verdict overall() const;
     nlohmann::json to_json() const;
 };

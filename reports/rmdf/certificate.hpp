@@ -1,0 +1,48 @@
+// Certificate file, version 1 (documented in reports/CERTIFICATE.md and
+// reports/certificate-v1.schema.json), and its independent checker.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/expr.hpp"
+
+namespace rmdf {
+
+struct Certificate;
+struct Certify_options;
+struct Segment_input;
+
+/// Canonical exact text of an input expression: "p/q" when rational, else the
+/// fully parenthesised tree with every number as "p/q".
+std::string canonical(const Expr& e);
+
+/// The certificate, version 1.  `given_text` is the input file as read.  The same
+/// input gives the same bytes (no times, no paths, sorted keys).
+nlohmann::json certificate_v1(const Certificate& c, const std::string& given_text, const Segment_input& in,
+                              const Certify_options& opt);
+
+/// The SHA-256 digests of the sections that `verify` cannot recompute.
+nlohmann::json section_digests(const nlohmann::json& cert);
+
+struct Verification {
+    std::vector<std::string> failures;  ///< each names the field ("curves[0].W[1][2]: ...")
+    std::vector<std::string> checked;   ///< what was recomputed and agreed
+    bool ok() const { return failures.empty(); }
+};
+
+/// Checks a certificate with a small trusted base: the input reader, exact
+/// rational arithmetic and outward-rounded intervals.  It does not use the
+/// construction: it re-derives (12), U' . V == 0 (in its degree-15 form),
+/// positivity of |A|^2 and rho, W from A, the interpolation bounds, the input
+/// parse, the overall verdict and the digests.
+Verification verify_certificate(const std::string& text);
+
+/// A self-contained HTML report (inline SVG figures as in the paper's Figures 1-3).
+std::string html_report(const nlohmann::json& cert);
+/// The same as Markdown (the figures as inline SVG).
+std::string markdown_report(const nlohmann::json& cert);
+
+}  // namespace rmdf
