@@ -33,13 +33,15 @@ std::string canonical(const Expr& e) {
 }
 
 json section_digests(const json& cert) {
+    // Every section but the digests themselves; each claim on its own, so that an
+    // edit is reported with the claim it touched.
     json d = json::object();
-    for (const char* s : {"double_run", "enclosures", "stages", "options", "toolkit"})
-        d[s] = sha256_hex(cert.contains(s) ? cert[s].dump() : "null");
+    for (auto it = cert.begin(); it != cert.end(); ++it)
+        if (it.key() != "digests" && it.key() != "claims") d[it.key()] = sha256_hex(it.value().dump());
     if (cert.contains("claims") && cert["claims"].is_array())
         for (const json& c : cert["claims"])
             if (c.is_object() && c.contains("id") && c["id"].is_string())
-                d["claims/" + c["id"].get<std::string>() + "/evidence"] = sha256_hex(c.contains("evidence") ? c["evidence"].dump() : "null");
+                d["claims/" + c["id"].get<std::string>()] = sha256_hex(c.dump());
     return d;
 }
 

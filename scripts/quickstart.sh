@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job on the bundled examples: installs and builds (scripts/setup.sh), then
-# certifies the paper's Examples 1-3 (out/exampleN.cert.json, the verdict table on the
-# terminal) and writes their constructions in double and MPFR and samples to out/.
+# certifies the paper's Examples 1-3 (out/exampleN.cert.json and the reports
+# out/exampleN.report.{html,md}; the verdict table on the terminal), verifies each
+# certificate independently, and writes the constructions in double and MPFR and
+# samples to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -14,7 +16,9 @@ for n in 1 2 3; do
     mv "$out/example$n.$arith.json.tmp" "$out/example$n.$arith.json"
   done
   echo "== Example $n: rmdf certify $ex"
-  ./build/rmdf certify "$ex" -o "$out/example$n.cert.json"
+  ./build/rmdf certify "$ex" -o "$out/example$n.cert.json" --html "$out/example$n.report.html" --md "$out/example$n.report.md"
+  echo "== Example $n: rmdf verify $out/example$n.cert.json"
+  ./build/rmdf verify "$out/example$n.cert.json" | tail -n 1
   ./build/rmdf sample "$ex" --n 33 > "$out/example$n.samples.json.tmp"
   mv "$out/example$n.samples.json.tmp" "$out/example$n.samples.json"
   python3 - "$out/example$n.double.json" "$n" <<'PY' 2>/dev/null || echo "example $n: written to $out/"

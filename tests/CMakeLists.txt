@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp)
-target_link_libraries(rmdf_tests PRIVATE rmdf::proofs Catch2::Catch2)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp)
+target_link_libraries(rmdf_tests PRIVATE rmdf_reports Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
   RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -9,3 +9,5 @@ target_compile_definitions(rmdf_tests PRIVATE
   RMDF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(rmdf_tests rmdf)
 catch_discover_tests(rmdf_tests)
+add_test(NAME report_renders_in_headless_chromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)

@@ -24,7 +24,9 @@ std::string canonical(const Expr& e);
 nlohmann::json certificate_v1(const Certificate& c, const std::string& given_text, const Segment_input& in,
                               const Certify_options& opt);
 
-/// The SHA-256 digests of the sections that `verify` cannot recompute.
+/// SHA-256 digests of every section (and of each claim).  They make any edit
+/// visible; they prove nothing by themselves (anyone can recompute them), which
+/// is why verify also re-derives every mathematical claim it can.
 nlohmann::json section_digests(const nlohmann::json& cert);
 
 struct Verification {
