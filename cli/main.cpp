@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "motion.hpp"
 #include "output.hpp"
 #include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
@@ -25,6 +26,9 @@ struct Options {
     std::string output, html, md;
     bool json_out = false;
     double exact_seconds = 30;
+    double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
+    int helix_samples = 4;
+    std::string format = "gltf", by = "t";
 };
 
 /// Messages stay on one line whatever the input held.
@@ -134,6 +138,37 @@ std::string table(const Certificate& c) {
     return out;
 }
 
+int run_motion(const Options& o, CLI::App* spl, CLI::App* hel, CLI::App* study, CLI::App* exp) {
+    try {
+        const Helix h{o.helix_r, o.helix_k};
+        std::string text;
+        if (spl->parsed()) text = cli::spline_json(cli::load_spline(o.file, o.tolerance, o.max_degree)).dump(2) + "\n";
+        if (hel->parsed()) text = cli::helix_input(h, o.theta_max, o.helix_samples).dump(1) + "\n";
+        if (study->parsed()) text = cli::helix_study(h, o.theta_max, o.tolerance);
+        if (exp->parsed()) {
+            const auto sp = cli::load_spline(o.file, o.tolerance, o.max_degree);
+            const std::vector<Keyframe> keys = keyframes(sp, o.fps, o.duration, o.by == "arclength");
+            const std::string out = o.format == "gltf" ? to_gltf(keys) : to_csv(keys);
+            if (!write_atomically(o.output, out)) {
+                std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(o.output).c_str());
+                return exit_bad_input;
+            }
+            text = "wrote " + std::to_string(keys.size()) + " keys to " + o.output + "\n";
+        }
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const No_interpolant& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
+}
+
 int run_verify(const Options& o) {
     std::string text;
     try {
@@ -215,6 +250,24 @@ int main(int argc, char** argv) {
     ver->add_option("CERT", o.file, "certificate (JSON)")->required();
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
     cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
+    spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
+    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
+    CLI::App* hel = app.add_subcommand("helix", "write spline input sampled from the helix (R cos th, R sin th, K th) and its RMDF");
+    CLI::App* study = app.add_subcommand("helix-study", "convergence of the spline to the helix and its RMDF (Example 4)");
+    for (CLI::App* sc : {hel, study}) {
+        sc->add_option("--r", o.helix_r, "radius R")->check(CLI::Range(1e-6, 1e6));
+        sc->add_option("--k", o.helix_k, "pitch K")->check(CLI::Range(-1e6, 1e6));
+        sc->add_option("--theta-max", o.theta_max, "last angle")->check(CLI::Range(1e-6, 1e3));
+    }
+    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(CLI::Range(2, 100000));
+    CLI::App* exp = app.add_subcommand("export", "export the camera motion to glTF 2.0 or CSV");
+    exp->add_option("FILE", o.file, "spline or segment input (JSON)")->required();
+    exp->add_option("--format", o.format, "gltf or csv")->check(CLI::IsMember({"gltf", "csv"}));
+    exp->add_option("--fps", o.fps, "keys per second")->check(CLI::Range(0.01, 10000.0));
+    exp->add_option("--duration", o.duration, "seconds")->check(CLI::Range(0.001, 1e6));
+    exp->add_option("--by", o.by, "parameter that runs uniformly in time: t or arclength")->check(CLI::IsMember({"t", "arclength"}));
+    exp->add_option("-o,--output", o.output, "output file")->required();
     for (CLI::App* sc : {construct, samp, cert})
         sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     try {
@@ -228,6 +281,7 @@ int main(int argc, char** argv) {
     sample = samp->parsed();
     if (cert->parsed()) return run_certify(o);
     if (ver->parsed()) return run_verify(o);
+    if (spl->parsed() || hel->parsed() || study->parsed() || exp->parsed()) return run_motion(o, spl, hel, study, exp);
     try {
         const json out = execute(o, sample);
         const std::string text = out.dump(2) + "\n";

@@ -121,6 +121,39 @@ Segment_input read_segment(const json& j) {
     return s;
 }
 
+Spline_input read_spline(const json& j) {
+    Spline_input s;
+    if (j.is_object() && !j.contains("nodes")) {
+        const Segment_input seg = read_segment(j);
+        s.nodes.push_back({seg.p_i, seg.u_i, seg.v_i});
+        s.nodes.push_back({seg.p_f, seg.u_f, seg.v_f});
+        s.t_i = seg.t_i;
+        return s;
+    }
+    if (!j.is_object()) throw Input_error("json", "expected an object with fields nodes, t_i");
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (it.key() != "nodes" && it.key() != "t_i") throw Input_error(it.key(), "unknown field (expected nodes, t_i)");
+    if (!j.contains("t_i")) throw Input_error("t_i", "missing field");
+    const json& n = j["nodes"];
+    if (!n.is_array() || n.size() < 2) throw Input_error("nodes", "expected an array of at least 2 nodes");
+    if (n.size() > 100000) throw Input_error("nodes", "more than 100000 nodes");
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "]";
+        if (!n[k].is_object()) throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V}");
+        for (auto it = n[k].begin(); it != n[k].end(); ++it)
+            if (it.key() != "p" && it.key() != "u" && it.key() != "v") throw Input_error(f + "." + it.key(), "unknown field");
+        std::array<Expr3, 3> node;
+        const char* names[3] = {"p", "u", "v"};
+        for (int c = 0; c < 3; ++c) {
+            if (!n[k].contains(names[c])) throw Input_error(f + "." + names[c], "missing field");
+            node[static_cast<std::size_t>(c)] = read_vector(n[k][names[c]], f + "." + names[c]);
+        }
+        s.nodes.push_back(node);
+    }
+    s.t_i = read_vector(j["t_i"], "t_i");
+    return s;
+}
+
 namespace {
 
 Mpfr eval_mpfr(const Expr& e, const std::string& field) {
@@ -160,6 +193,28 @@ struct Precision_guard {
 
 Segment<Mpfr> evaluate_mpfr(const Segment_input& s) {
     return evaluate_with<Mpfr>(s, [](const Mpfr& x, const std::string&) { return x; });
+}
+
+Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name) {
+    const Precision_guard guard(80);
+    Vec3<double> out;
+    for (int c = 0; c < 3; ++c) {
+        const std::string f = name + "[" + std::to_string(c) + "]";
+        const double d = eval_mpfr(v[static_cast<std::size_t>(c)], f).convert_to<double>();
+        if (!std::isfinite(d)) throw Input_error(f, "value out of the range of double");
+        out[c] = d;
+    }
+    return out;
+}
+
+std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
+    std::vector<Node<double>> out;
+    for (std::size_t k = 0; k < s.nodes.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "]";
+        out.push_back({evaluate_vector_double(s.nodes[k][0], f + ".p"), evaluate_vector_double(s.nodes[k][1], f + ".u"),
+                       evaluate_vector_double(s.nodes[k][2], f + ".v")});
+    }
+    return out;
 }
 
 Segment<double> evaluate_double(const Segment_input& s) {

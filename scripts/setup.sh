@@ -17,5 +17,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
+# The Khronos glTF validator for the export tests (npm registry), into tools/gltf/.
+if [ ! -d tools/gltf/node_modules/gltf-validator ]; then
+  if ! command -v npm >/dev/null; then
+    SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq nodejs npm >/dev/null
+  fi
+  echo "setup: installing gltf-validator"
+  npm install --silent --no-audit --no-fund --prefix tools/gltf gltf-validator@2.0.0-dev.3.10 >/dev/null
+fi
+
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build build -j "$(nproc)"

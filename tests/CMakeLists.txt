@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf_reports Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
@@ -11,3 +11,5 @@ add_dependencies(rmdf_tests rmdf)
 catch_discover_tests(rmdf_tests)
 add_test(NAME report_renders_in_headless_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
+add_test(NAME gltf_export_validates
+  COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rmdf/expr.hpp"
-#include "rmdf/segment.hpp"
+#include "rmdf/spline.hpp"
 
 namespace rmdf {
 
@@ -37,6 +37,17 @@ Expr3 read_vector(const nlohmann::json& j, const std::string& name);
 
 /// \throws Input_error naming the field.
 Segment_input read_segment(const nlohmann::json& j);
+
+/// A spline: {"nodes": [{"p": V, "u": V, "v": V}, ...], "t_i": V}.  A segment file is
+/// also accepted (as the spline of its two nodes).
+struct Spline_input {
+    std::vector<std::array<Expr3, 3>> nodes;  ///< p, u, v of each node
+    Expr3 t_i;
+};
+/// \throws Input_error naming the field ("nodes[2].u[1]", ...).
+Spline_input read_spline(const nlohmann::json& j);
+std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s);
+Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name);
 
 /// Evaluates the expressions in MPFR at the current default precision.
 /// \throws Input_error for a negative radicand, a division by zero, or a non-finite value.

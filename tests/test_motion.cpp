@@ -1,0 +1,148 @@
+// G1 splines, the helix of Example 4 and its RMDF, export to glTF and CSV.
+#include <cstdlib>
+#include <fstream>
+
+#include "support.hpp"
+
+#include "../cli/motion.hpp"
+
+using namespace rmdf;
+using namespace rmdf::test;
+using json = nlohmann::json;
+
+namespace {
+
+std::vector<Spline_segment<double>> helix_spline(const Helix& h, double theta_max, int n) {
+    const Spline_input si = read_spline(parse_json_keeping_numbers(cli::helix_input(h, theta_max, n).dump()));
+    return construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
+}
+const double pi = 3.14159265358979323846;
+
+}  // namespace
+
+TEST_CASE("the helix RMDF by quadrature and by ODE integration agree to 1e-12", "[helix]") {
+    const Helix h{2, 1};
+    for (double th : {0.0, 0.3, 1.0, pi / 2, pi, 2 * pi}) {
+        Vec3<double> u1, v1, u2, v2, o, o1, o2;
+        helix_rmdf_quadrature(h, th, u1, v1);
+        helix_rmdf_ode(h, th, u2, v2);
+        h.polar(th, o, o1, o2);
+        INFO("theta = " << th);
+        CHECK(norm(u1 - u2) < 1e-12);
+        CHECK(norm(v1 - v2) < 1e-12);
+        CHECK(std::abs(dot(u1, o)) < 1e-14);
+        CHECK(std::abs(norm(u1) - 1) < 1e-14);
+    }
+    // and they are not trivially equal: a coarse ODE run is measurably off
+    Vec3<double> u1, v1, u2, v2;
+    helix_rmdf_quadrature(h, 2 * pi, u1, v1);
+    helix_rmdf_ode(h, 2 * pi, u2, v2, 4);
+    CHECK(norm(u1 - u2) > 1e-8);
+}
+
+TEST_CASE("Example 4: the three helix configurations give G1 motions", "[helix][spline]") {
+    const Helix h{2, 1};
+    for (double tm : {pi / 2, pi, 2 * pi}) {
+        INFO("theta_max = " << tm);
+        const auto sp = helix_spline(h, tm, 4);
+        REQUIRE(sp.size() == 3);
+        for (std::size_t j = 0; j + 1 < sp.size(); ++j) {
+            const Frame_jet<double> a = evaluate_spline(sp, static_cast<double>(j) + 1 - 1e-300),
+                                    b = evaluate_spline(sp, static_cast<double>(j + 1));
+            const Frame_jet<double> e = evaluate(sp[j].c.solution[sp[j].chosen], 1.0);
+            const Vec3<double> pe = sp[j].p.R * e.position, ve = sp[j].p.R * e.velocity;
+            CHECK(norm(pe - b.position) < 1e-12);                                         // G0
+            CHECK(norm(sp[j].p.R * e.u - b.u) < 1e-12);                                   // frames
+            CHECK(norm(Vec3<double>(ve / norm(ve)) - Vec3<double>(b.velocity / norm(b.velocity))) < 1e-12);  // G1
+            (void)a;
+        }
+        // the nodes are interpolated
+        Vec3<double> u, v;
+        helix_rmdf_quadrature(h, tm, u, v);
+        const Frame_jet<double> end = evaluate_spline(sp, 3.0);
+        CHECK(norm(end.position - h.r(tm)) < 1e-12);
+        CHECK(norm(end.u - u) < 1e-12);
+    }
+}
+
+TEST_CASE("the spline converges to the helix and its RMDF with order 3", "[helix][spline]") {
+    const Helix h{2, 1};
+    const cli::Deviation d16 = cli::spline_deviation(h, helix_spline(h, 2 * pi, 16), 2 * pi);
+    const cli::Deviation d32 = cli::spline_deviation(h, helix_spline(h, 2 * pi, 32), 2 * pi);
+    const double ratio = std::log((2 * pi / 15) / (2 * pi / 31));
+    CHECK(std::log(d16.position / d32.position) / ratio > 2.8);
+    CHECK(std::log(d16.frame / d32.frame) / ratio > 2.8);
+    CHECK(d32.position < 1e-4);
+}
+
+TEST_CASE("a spline whose middle segment admits no interpolant names the segment", "[spline]") {
+    const Spline_input si =
+        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json")));
+    try {
+        construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
+        FAIL("constructed");
+    } catch (const Spline_error& e) {
+        CHECK(e.segment == 1);
+        CHECK(std::string(e.what()).find("segment 1 (nodes 1 -> 2)") != std::string::npos);
+        CHECK(std::string(e.what()).find("(35)") != std::string::npos);
+    }
+    CHECK_THROWS_AS(read_spline(json::parse(R"J({"nodes": [{"p": [1,0,0], "u": [0,1,0]}], "t_i": [0,1,0]})J")), Input_error);
+}
+
+namespace {
+
+std::vector<float> floats(const std::string& bytes, std::size_t off, std::size_t n) {
+    std::vector<float> f(n);
+    std::memcpy(f.data(), bytes.data() + off, 4 * n);
+    return f;
+}
+std::string unbase64(const std::string& s) {
+    std::string out;
+    int val = 0, bits = -8;
+    for (char c : s) {
+        const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        const char* p = std::strchr(t, c);
+        if (!p || c == 0) break;
+        val = (val << 6) + static_cast<int>(p - t);
+        bits += 6;
+        if (bits >= 0) {
+            out += static_cast<char>((val >> bits) & 0xff);
+            bits -= 8;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the glTF export reads back to the curve's poses at the keyed times", "[export]") {
+    const Helix h{2, 1};
+    const auto sp = helix_spline(h, pi, 4);
+    for (bool arc : {false, true}) {
+        const std::vector<Keyframe> keys = keyframes(sp, 24, 2, arc);
+        REQUIRE(keys.size() == 49);
+        const json g = json::parse(to_gltf(keys));
+        const std::string uri = g["buffers"][0]["uri"];
+        const std::string bytes = unbase64(uri.substr(uri.find(',') + 1));
+        REQUIRE(bytes.size() == g["buffers"][0]["byteLength"].get<std::size_t>());
+        const std::size_t n = keys.size();
+        const auto t = floats(bytes, 0, n), p = floats(bytes, 4 * n, 3 * n), q = floats(bytes, 16 * n, 4 * n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const Frame_jet<double> f = evaluate_spline(sp, keys[k].s);
+            CHECK(std::abs(t[k] - keys[k].time) < 1e-6);
+            CHECK(norm(Vec3<double>(p[3 * k], p[3 * k + 1], p[3 * k + 2]) - f.position) < 1e-5);
+            // the camera's local axes X, Y, Z are u, v, o: rotate them back from the stored quaternion
+            const Quat<double> r(q[4 * k + 3], q[4 * k], q[4 * k + 1], q[4 * k + 2]);
+            CHECK(norm(sandwich(r, Vec3<double>::i()) - f.u) < 1e-5);
+            CHECK(norm(sandwich(r, Vec3<double>::j()) - f.v) < 1e-5);
+            CHECK(norm(sandwich(r, Vec3<double>::k()) - f.o) < 1e-5);  // looks along -o, at the origin
+        }
+        if (arc) {  // equal arc length between keys
+            const double d0 = norm(keys[1].position - keys[0].position), d1 = norm(keys[30].position - keys[29].position);
+            CHECK(std::abs(d0 - d1) < 1e-3 * d0);
+        }
+    }
+    const std::string csv = to_csv(keyframes(sp, 10, 1, false));
+    CHECK(csv.rfind("t,x,y,z,qw,qx,qy,qz\n", 0) == 0);
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 12);
+}
