@@ -177,15 +177,58 @@ int run_verify(const Options& o) {
         std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
         return exit_bad_input;
     }
-    const Verification v = verify_certificate(text);
+    Verification v;
+    json parsed;
+    try {
+        parsed = json::parse(text);
+    } catch (const std::exception&) {
+    }
+    if (parsed.is_object() && parsed.contains("format") && parsed["format"] == "rmdf-spline-certificate")
+        v = verify_spline_certificate(parsed);
+    else
+        v = verify_certificate(text);
     for (const std::string& c : v.checked) std::printf("checked: %s\n", c.c_str());
     for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
     if (v.ok()) std::printf("certificate valid\n");
     return v.ok() ? exit_ok : exit_rejected;
 }
 
+int run_certify_spline(const Options& o, const json& raw) {
+    Certify_options co;
+    co.tolerance = o.tolerance;
+    co.max_degree = o.max_degree;
+    co.exact_seconds = o.exact_seconds;
+    const json cert = certify_spline(read_spline(raw), co);
+    const std::string text = cert.dump(2) + "\n";
+    if (!o.output.empty() && !write_atomically(o.output, text)) {
+        std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(o.output).c_str());
+        return exit_bad_input;
+    }
+    std::string out;
+    char line[512];
+    for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
+        std::snprintf(line, sizeof line, "segment %-4zu %-10s", j, cert["segments"][j]["verdict"].get<std::string>().c_str());
+        out += line;
+        for (const json& c : cert["segments"][j]["claims"])
+            if (c["verdict"] != "proved") out += " " + c["id"].get<std::string>() + ":" + c["verdict"].get<std::string>();
+        out += "\n";
+    }
+    for (const json& j : cert["joints"]) {
+        std::snprintf(line, sizeof line, "%-12s %-10s %s\n", j["id"].get<std::string>().c_str(), j["verdict"].get<std::string>().c_str(),
+                      j["evidence"].dump().c_str());
+        out += line;
+    }
+    out += "overall: " + cert["verdict"].get<std::string>() + "\n";
+    const std::string shown = o.json_out ? text : out;
+    std::fwrite(shown.data(), 1, shown.size(), stdout);
+    std::fflush(stdout);
+    return cert["verdict"] == "proved" ? exit_ok : (cert["verdict"] == "refuted" ? exit_refuted : exit_undecided);
+}
+
 int run_certify(const Options& o) {
     try {
+        const json raw = parse_json_keeping_numbers(read_file_limited(o.file));
+        if (raw.is_object() && raw.contains("nodes")) return run_certify_spline(o, raw);
         const Segment_input in = load(o.file);
         Certify_options co;
         co.tolerance = o.tolerance;

@@ -188,6 +188,20 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc) {
     return out;
 }
 
+void pin_to_end_of(Rational_curve& c, const Rational_curve& prev) {
+    // the frame of prev at t = 1 is R(q B(1)) applied to (i, j, k); the frame of c at t = 0
+    // is R(q' B'(0)) = R(q' i): so q' = q B(1) i^-1 = -q B(1) i (any nonzero multiple will do)
+    const QR B1 = prev.A[2] * prev.W[2].conj();
+    QR q = -(prev.q * B1 * QR(0, 1, 0, 0));
+    // scale to a primitive integer quaternion (the same rotation, smaller numbers)
+    mpz_class l = 1, g = 0;
+    for (int k = 0; k < 4; ++k) l = lcm(l, mpz_class(q[k].get_den()));
+    for (int k = 0; k < 4; ++k) g = gcd(g, mpz_class(Rational(q[k] * l).get_num()));
+    for (int k = 0; k < 4; ++k) q[k] = q[k] * l / g;
+    c.q = q;
+    c.rho[0] = prev.rho.back();
+}
+
 Claim check_constraint12(const std::vector<Rational_curve>& curves) {
     Claim c{"constraint-12", "the emitted curve satisfies (12) A1 i A1* = vect(A2 i A0*) exactly over Q", Verdict::proved,
             "exact-rational", json::object()};
@@ -292,6 +306,8 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
     if (cc.decided) {
         cert.curves = emit_curves(cc);
+        if (opt.pin_start)
+            for (Rational_curve& rc : cert.curves) pin_to_end_of(rc, *opt.pin_start);
         json enc = json::array();
         for (int n = 0; n < cc.c.count; ++n) {
             const Solution<Interval>& s = cc.c.solution[n];
@@ -450,7 +466,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             // interpolation bounds against the exact data (enclosed)
             const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
             const Prepared<Interval>& p = cc.p;
-            const Interval dscale = p.initial.d > p.final_.d ? p.initial.d : p.final_.d;
+            const Interval dscale = TrI::to_double(p.initial.d) > TrI::to_double(p.final_.d) ? p.initial.d : p.final_.d;  // any positive scale
             const Vec3<Interval> pi = p.initial.d * p.initial.o, pf = p.final_.d * p.final_.o;
             const Vec3<Interval> ti = p.R * p.data.t_i;  // the user's t_i (exactly rotated back)
             const Vec3<Interval> tu = ti / norm(ti);

@@ -116,7 +116,7 @@ QR part(const QR& a) { return {a.w, a.x, 0, 0}; }
 
 /// The end data of a curve, re-derived: B = A W*, frame B e B*/|B|^2 rotated by R(q).
 struct Ends {
-    VR p0, p1, u0, v0, o1, u1, v1, t0;
+    VR p0, p1, o0, u0, v0, o1, u1, v1, t0, t1;
 };
 Ends ends(const QR (&A)[3], const QR (&W)[3], const std::vector<Rational>& rho, const QR& q) {
     const Rational q2 = norm2(q);
@@ -128,6 +128,7 @@ Ends ends(const QR (&A)[3], const QR (&W)[3], const std::vector<Rational>& rho, 
     const std::size_t K = rho.size() - 1;
     e.p0 = rho[0] * rot((A[0] * QR::pure(i) * A[0].conj()).vect() / norm2(A[0]));
     e.p1 = rho[K] * rot((A[2] * QR::pure(i) * A[2].conj()).vect() / norm2(A[2]));
+    e.o0 = frame(B0, i);
     e.u0 = frame(B0, j);
     e.v0 = frame(B0, k);
     e.o1 = frame(B1, i);
@@ -141,7 +142,30 @@ Ends ends(const QR (&A)[3], const QR (&W)[3], const std::vector<Rational>& rho, 
     const VR o = r / a2, dO = dr / a2 - r * Rational(da2 / (a2 * a2));
     const Rational drho = Rational(static_cast<long>(K)) * (rho[1] - rho[0]);
     e.t0 = rot(drho * o + rho[0] * dO);
+    // rho'(1) likewise, with A'(1) = 2 (A2 - A1)
+    const QR dA1 = Rational(2) * (A[2] - A[1]);
+    const VR r1 = (A[2] * QR::pure(i) * A[2].conj()).vect();
+    const VR dr1 = (dA1 * QR::pure(i) * A[2].conj() + A[2] * QR::pure(i) * dA1.conj()).vect();
+    const Rational b2 = norm2(A[2]), db2 = Rational(2) * dot(A[2], dA1);
+    const VR o1v = r1 / b2, dO1 = dr1 / b2 - r1 * Rational(db2 / (b2 * b2));
+    const Rational drho1 = Rational(static_cast<long>(K)) * (rho[K] - rho[K - 1]);
+    e.t1 = rot(drho1 * o1v + rho[K] * dO1);
     return e;
+}
+
+/// The ends of curve n of a certificate (json), or false.
+bool curve_ends(Checker& ck, const json& cj, const std::string& f, Ends& out) {
+    QR A[3], W[3];
+    for (int j = 0; j < 3; ++j) {
+        A[j] = ck.quat(ck.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
+        W[j] = ck.quat(ck.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
+    }
+    const QR q = ck.quat(ck.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
+    std::vector<Rational> rho;
+    for (std::size_t j = 0; j < ck.at(cj, "rho", f).size(); ++j) rho.push_back(ck.rational(cj["rho"][j], f + ".rho[" + std::to_string(j) + "]"));
+    if (rho.size() < 3 || norm2(q) == 0 || norm2(A[0]) == 0 || norm2(A[2]) == 0) return false;
+    out = ends(A, W, rho, q);
+    return true;
 }
 
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
@@ -333,6 +357,70 @@ Verification verify_certificate(const std::string& text) {
             if (claim["verdict"] == "proved" && !all_below) ck.fail("claims.interpolation.verdict", "proved, but a bound exceeds the threshold");
             else ck.ok("interpolation: every claimed bound holds against the exact data");
         }
+    } catch (const Failed&) {
+    } catch (const std::exception& e) {
+        ck.fail("certificate", std::string("malformed: ") + e.what());
+    }
+    return v;
+}
+
+Verification verify_spline_certificate(const json& cert) {
+    Verification v;
+    Checker ck(v);
+    try {
+        if (ck.at(cert, "format", "certificate") != "rmdf-spline-certificate") ck.fail("format", "not an rmdf spline certificate");
+        const json& segs = ck.at(cert, "segments", "certificate");
+        const json& chosen = ck.at(cert, "chosen", "certificate");
+        const json& joints = ck.at(cert, "joints", "certificate");
+        if (!segs.is_array() || !chosen.is_array() || chosen.size() != segs.size()) {
+            ck.fail("chosen", "one index per segment expected");
+            return v;
+        }
+        bool refuted = false, undecided = false;
+        Ends prev;
+        for (std::size_t j = 0; j < segs.size(); ++j) {
+            const std::string f = "segments[" + std::to_string(j) + "]";
+            const Verification sv = verify_certificate(segs[j].dump());
+            for (const std::string& x : sv.failures) v.failures.push_back(f + "." + x);
+            refuted = refuted || segs[j]["verdict"] == "refuted";
+            undecided = undecided || segs[j]["verdict"] == "undecided";
+            const json& curves = ck.at(segs[j], "curves", f);
+            const std::size_t c = chosen[j].get<std::size_t>();
+            if (c >= curves.size()) {
+                ck.fail("chosen[" + std::to_string(j) + "]", "no such curve");
+                return v;
+            }
+            Ends e;
+            if (!curve_ends(ck, curves[c], f + ".curves[" + std::to_string(c) + "]", e)) return v;
+            if (j > 0) {
+                // the joint: exact continuity of position and frame, and the initial tangent taken from the previous end
+                const std::string jf = "joints[" + std::to_string(j - 1) + "]";
+                const bool cont = prev.p1.x == e.p0.x && prev.p1.y == e.p0.y && prev.p1.z == e.p0.z && prev.u1.x == e.u0.x &&
+                                  prev.u1.y == e.u0.y && prev.u1.z == e.u0.z && prev.v1.x == e.v0.x && prev.v1.y == e.v0.y &&
+                                  prev.v1.z == e.v0.z && prev.o1.x == e.o0.x && prev.o1.y == e.o0.y && prev.o1.z == e.o0.z;
+                const json& jc = joints[j - 1];
+                if ((ck.at(jc, "verdict", jf) == "proved") != cont) ck.fail(jf + ".verdict", "position/frame continuity does not agree");
+                // t_i of this segment is the previous final tangent (a positive multiple)
+                const Segment_input si = read_segment(parse_json_keeping_numbers(ck.at(ck.at(segs[j], "input", f), "given_text", f).get<std::string>()));
+                VR t;
+                for (int k = 0; k < 3; ++k) t[k] = evaluate_rational(si.t_i[static_cast<std::size_t>(k)], f + ".t_i");
+                const VR cr = cross(t, prev.t1);
+                if (!(cr.x == 0 && cr.y == 0 && cr.z == 0 && dot(t, prev.t1) > 0))
+                    ck.fail(f + ".input.t_i", "is not the final tangent of the previous segment's curve");
+                // the tangent continuity bound
+                const Interval_precision prec(40);
+                const Vec3<Interval> a = enc(prev.t1), b = enc(e.t0);
+                const Interval miss = dist(a / norm(a), b / norm(b));
+                const Rational claimed = ck.decimal(ck.at(ck.at(jc, "evidence", jf), "tangent_gap_bound", jf + ".evidence"), jf + ".evidence.tangent_gap_bound");
+                if (claimed < to_rational(upper(miss))) ck.fail(jf + ".evidence.tangent_gap_bound", "does not hold");
+                refuted = refuted || jc["verdict"] == "refuted";
+                undecided = undecided || jc["verdict"] == "undecided";
+            }
+            prev = e;
+        }
+        const std::string overall = refuted ? "refuted" : (undecided ? "undecided" : "proved");
+        if (ck.at(cert, "verdict", "certificate") != overall) ck.fail("verdict", "does not follow from the segments and joints");
+        if (v.failures.empty()) v.checked.push_back("spline: every segment certificate and every joint re-derived");
     } catch (const Failed&) {
     } catch (const std::exception& e) {
         ck.fail("certificate", std::string("malformed: ") + e.what());

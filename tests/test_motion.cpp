@@ -146,3 +146,41 @@ TEST_CASE("the glTF export reads back to the curve's poses at the keyed times", 
     CHECK(csv.rfind("t,x,y,z,qw,qx,qy,qz\n", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 12);
 }
+
+#include "rmdf/certificate.hpp"
+#include "rmdf/certify.hpp"
+
+TEST_CASE("spline certificates: segments chained exactly, joints proved, and they verify", "[spline][certify]") {
+    for (const char* name : {"helix4_quarter", "helix4_half", "helix4_full"}) {
+        INFO(name);
+        const Spline_input si =
+            read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/" + name + ".json")));
+        const json cert = certify_spline(si, Certify_options{});
+        CHECK(cert["verdict"] == "proved");
+        REQUIRE(cert["segments"].size() == 3);
+        REQUIRE(cert["joints"].size() == 2);
+        for (const json& j : cert["joints"]) {
+            CHECK(j["verdict"] == "proved");
+            CHECK(j["evidence"]["position_and_frame_equal"] == true);
+        }
+        const Verification v = verify_spline_certificate(cert);
+        INFO((v.failures.empty() ? "" : v.failures[0]));
+        CHECK(v.ok());
+        // tampering: the next segment's initial tangent no longer the previous final one
+        json e = cert;
+        std::string given = e["segments"][1]["input"]["given_text"];
+        const std::size_t at = given.find("\"t_i\":[\"") + 8;
+        given.insert(at, "1+");
+        e["segments"][1]["input"]["given_text"] = given;
+        CHECK_FALSE(verify_spline_certificate(e).ok());
+        json e2 = cert;
+        e2["joints"][0]["evidence"]["tangent_gap_bound"] = "0";
+        CHECK_FALSE(verify_spline_certificate(e2).ok());
+    }
+    const Spline_input bad =
+        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json")));
+    const json cert = certify_spline(bad, Certify_options{});
+    CHECK(cert["verdict"] == "refuted");
+    CHECK(cert["segments"].size() == 2);
+    CHECK(cert["joints"].back()["id"] == "segment-1");
+}

@@ -39,6 +39,10 @@ struct Certify_options {
     int max_degree = 1000;
     double exact_seconds = 30;   ///< time budget of the CORE stage
     double interpolation_threshold = 1e-9;  ///< claimed bound of the emitted curve's end-data misses
+    /// When set (splines), every emitted curve starts exactly where this one ends:
+    /// its rotation quaternion becomes q B(1) (-i) and its rho_0 the other's rho_k, so that
+    /// position and frame are continuous in Q; the claims are made on the pinned curves.
+    const Rational_curve* pin_start = nullptr;
 };
 
 struct Certificate {
@@ -70,6 +74,9 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
 /// Q[t] through (B* B')_i (MATH-NOTES 6).  Evidence per branch.
 Claim check_constraint12(const std::vector<Rational_curve>& curves);
 Claim check_rotation_minimizing(const std::vector<Rational_curve>& curves);
+
+/// Pins c to start where prev ends (see Certify_options::pin_start).
+void pin_to_end_of(Rational_curve& c, const Rational_curve& prev);
 
 /// The emitted curves of a certified construction.
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc);

@@ -42,6 +42,18 @@ struct Verification {
 /// parse, the overall verdict and the digests.
 Verification verify_certificate(const std::string& text);
 
+/// A G1 spline: each segment certified (segment j + 1 starting with the exact final
+/// unit direction of segment j's emitted curve, as rationals, and pinned to its end),
+/// the interpolant of each segment chosen by the least great-circle deviation (double
+/// evaluation of the exact curves), and the joints: position and frame continuity
+/// exactly in Q, tangent continuity by a certified bound.
+struct Spline_input;
+/// The spline certificate: {"format": "rmdf-spline-certificate", "version": 1,
+/// "segments": [certificate v1 ...], "chosen": [...], "joints": [claims], "verdict"}.
+nlohmann::json certify_spline(const Spline_input& in, const Certify_options& opt);
+/// Checks each segment's certificate and re-derives the joints.
+Verification verify_spline_certificate(const nlohmann::json& cert);
+
 /// A self-contained HTML report (inline SVG figures as in the paper's Figures 1-3).
 std::string html_report(const nlohmann::json& cert);
 /// The same as Markdown (the figures as inline SVG).
