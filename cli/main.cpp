@@ -23,7 +23,7 @@ struct Options {
     double tolerance = 1e-5;
     int max_degree = 1000;
     int samples = 11;
-    std::string output, html, md;
+    std::string output, html, md, curve;
     bool json_out = false;
     double exact_seconds = 30;
     double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
@@ -169,6 +169,44 @@ int run_motion(const Options& o, CLI::App* spl, CLI::App* hel, CLI::App* study, 
     }
 }
 
+int run_audit(const Options& o) {
+    try {
+        Certify_options co;
+        co.tolerance = o.tolerance;
+        co.max_degree = o.max_degree;
+        co.exact_seconds = o.exact_seconds;
+        const json cert = audit_curve(read_file_limited(o.file), parse_json_keeping_numbers(read_file_limited(o.curve)), co);
+        const std::string text = cert.dump(2) + "\n";
+        const std::pair<const std::string*, std::string> outputs[] = {{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(cert)}};
+        for (const auto& out : outputs)
+            if (!out.first->empty() && !write_atomically(*out.first, out.second)) {
+                std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(*out.first).c_str());
+                return exit_bad_input;
+            }
+        std::string table;
+        char line[600];
+        for (const json& c : cert["claims"]) {
+            std::snprintf(line, sizeof line, "%-20s %-10s %-15s %s\n", c["id"].get<std::string>().c_str(), c["verdict"].get<std::string>().c_str(),
+                          c["method"].get<std::string>().c_str(), c["statement"].get<std::string>().c_str());
+            table += line;
+        }
+        table += "overall: " + cert["verdict"].get<std::string>() + "\n";
+        const std::string& shown = o.json_out ? text : table;
+        std::fwrite(shown.data(), 1, shown.size(), stdout);
+        std::fflush(stdout);
+        return cert["verdict"] == "proved" ? exit_ok : (cert["verdict"] == "refuted" ? exit_refuted : exit_undecided);
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const No_interpolant& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
+}
+
 int run_verify(const Options& o) {
     std::string text;
     try {
@@ -293,6 +331,12 @@ int main(int argc, char** argv) {
     ver->add_option("CERT", o.file, "certificate (JSON)")->required();
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
     cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    CLI::App* aud = app.add_subcommand("audit", "certified verdicts on a curve computed elsewhere");
+    aud->add_option("DATA", o.file, "segment input (JSON)")->required();
+    aud->add_option("CURVE", o.curve, "the curve: {\"A\", \"W\"?, \"rho\", \"frame\", \"rotation_quaternion\"}")->required();
+    aud->add_option("-o,--output", o.output, "write the certificate (JSON)");
+    aud->add_option("--html", o.html, "write an HTML report");
+    aud->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
@@ -324,6 +368,7 @@ int main(int argc, char** argv) {
     sample = samp->parsed();
     if (cert->parsed()) return run_certify(o);
     if (ver->parsed()) return run_verify(o);
+    if (aud->parsed()) return run_audit(o);
     if (spl->parsed() || hel->parsed() || study->parsed() || exp->parsed()) return run_motion(o, spl, hel, study, exp);
     try {
         const json out = execute(o, sample);

@@ -54,6 +54,14 @@ nlohmann::json certify_spline(const Spline_input& in, const Certify_options& opt
 /// Checks each segment's certificate and re-derives the joints.
 Verification verify_spline_certificate(const nlohmann::json& cert);
 
+/// `rmdf audit`: a curve computed elsewhere, given as {"A": [[w,x,y,z] x3], "W"?: [...],
+/// "rho": [...], "frame": "standard" (with "rotation_quaternion": [w,x,y,z], user = R(q))
+/// or "user"}, every number exact (a JSON number or a rational expression).  The claims
+/// (12), omega . o (with a rigorous bound of sup |omega . o|), |A|^2 > 0, rho > 0, the
+/// interpolation misses and the match with the certified interpolants, in a certificate
+/// of the same schema (verified by `rmdf verify`).  \throws Input_error naming the field.
+nlohmann::json audit_curve(const std::string& data_text, const nlohmann::json& curve, const Certify_options& opt);
+
 /// A self-contained HTML report (inline SVG figures as in the paper's Figures 1-3).
 std::string html_report(const nlohmann::json& cert);
 /// The same as Markdown (the figures as inline SVG).

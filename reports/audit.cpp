@@ -1,0 +1,172 @@
+// `rmdf audit`: certified verdicts on a curve computed elsewhere.
+#include <cmath>
+
+#include "rmdf/certificate.hpp"
+#include "rmdf/certify.hpp"
+#include "rmdf/exact_input.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+
+namespace {
+
+Rational exact_number(const json& j, const std::string& field) {
+    if (!j.is_string()) throw Input_error(field, "expected a number or an exact expression string");
+    const Expr e = Expr::parse(j.get<std::string>(), field);
+    if (!e.is_rational()) throw Input_error(field, "must be rational (no sqrt): the audit treats the numbers as exact");
+    return evaluate_rational(e, field);
+}
+
+QR quat(const json& j, const std::string& f) {
+    if (!j.is_array() || j.size() != 4) throw Input_error(f, "expected [w, x, y, z]");
+    return {exact_number(j[0], f + "[0]"), exact_number(j[1], f + "[1]"), exact_number(j[2], f + "[2]"), exact_number(j[3], f + "[3]")};
+}
+
+std::string upper_text(const Interval& x) {
+    if (mpfr_zero_p(&x.backend().data()->right)) return "0";
+    char b[64];
+    mpfr_snprintf(b, sizeof b, "%.6RUe", &x.backend().data()->right);
+    return b;
+}
+std::string upper_text(const Rational& q) {
+    if (q == 0) return "0";
+    Mpfr x;
+    mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDU);
+    char b[64];
+    mpfr_snprintf(b, sizeof b, "%.6RUe", x.backend().data());
+    return b;
+}
+
+}  // namespace
+
+json audit_curve(const std::string& data_text, const json& curve, const Certify_options& opt) {
+    const Segment_input in = read_segment(parse_json_keeping_numbers(data_text));
+    // ---- the given curve, as exact rationals
+    Rational_curve c;
+    c.label = 'X';
+    bool w_given = false;
+    if (!curve.is_object()) throw Input_error("curve", "expected an object with A, rho and frame");
+    if (curve.contains("control_points"))
+        throw Input_error("curve.control_points", "this version audits quaternion coefficients only: give \"A\" (and \"rho\")");
+    for (auto it = curve.begin(); it != curve.end(); ++it) {
+        static const char* known[] = {"A", "W", "rho", "rotation_quaternion", "frame"};
+        bool ok = false;
+        for (const char* k : known) ok = ok || it.key() == k;
+        if (!ok) throw Input_error("curve." + it.key(), "unknown field (expected A, W, rho, rotation_quaternion, frame)");
+    }
+    if (!curve.contains("A")) throw Input_error("curve.A", "missing field (the quaternion coefficients A0, A1, A2 of (9))");
+    for (int j = 0; j < 3; ++j) c.A[j] = quat(curve["A"].at(static_cast<std::size_t>(j)), "curve.A[" + std::to_string(j) + "]");
+    if (curve.contains("W")) {
+        w_given = true;
+        for (int j = 0; j < 3; ++j) c.W[j] = quat(curve["W"].at(static_cast<std::size_t>(j)), "curve.W[" + std::to_string(j) + "]");
+    } else {
+        if (norm2(c.A[0]) == 0) throw Input_error("curve.A[0]", "zero quaternion");
+        rmdf_W(c.A, c.W);
+    }
+    if (!curve.contains("rho") || !curve["rho"].is_array() || curve["rho"].size() < 2 || curve["rho"].size() > 100001)
+        throw Input_error("curve.rho", "expected the Bernstein coefficients of rho(t) (at least 2)");
+    for (std::size_t j = 0; j < curve["rho"].size(); ++j) c.rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
+    if (c.rho.size() == 2) c.rho.insert(c.rho.begin() + 1, (c.rho[0] + c.rho[1]) / 2);  // degree elevation: rho stays the same
+    const std::string frame = curve.contains("frame") ? curve["frame"].get<std::string>() : "standard";
+    if (frame == "user") c.q = QR(1, 0, 0, 0);
+    else if (frame == "standard") {
+        if (!curve.contains("rotation_quaternion"))
+            throw Input_error("curve.rotation_quaternion", "missing: a curve in the standard frame needs the rotation q to the user's (x -> q x q*/|q|^2)");
+        c.q = quat(curve["rotation_quaternion"], "curve.rotation_quaternion");
+        if (norm2(c.q) == 0) throw Input_error("curve.rotation_quaternion", "zero quaternion");
+    } else throw Input_error("curve.frame", "expected \"standard\" or \"user\"");
+    if (norm2(c.A[0]) == 0 || norm2(c.A[2]) == 0) throw Input_error("curve.A", "A0 and A2 must be nonzero");
+
+    // ---- the certified interpolants of the data, to compare with
+    const Certificate ref = certify(in, opt);
+    // ---- claims on the given curve, through the same exact checks as certify
+    Certificate cert;
+    cert.curves = {c};
+    Claim c12 = check_constraint12(cert.curves);
+    Claim rm = check_rotation_minimizing(cert.curves);
+    c12.statement = "the given curve satisfies (12) exactly over Q";
+    rm.statement = "the frame (13) of the given coefficients is rotation-minimizing: U' . V == 0 in Q[t]";
+    Claim rn{"r-nonvanishing", "|A(t)|^2 > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
+    const Positivity pa = positive_on_unit_interval(A_norm2(c.A));
+    rn.verdict = pa.positive ? Verdict::proved : Verdict::refuted;
+    rn.evidence = {{"branches", {{{"branch", "X"}, {"method", pa.method}, {"evidence", pa.evidence}}}}};
+    Claim rp{"rho-positive", "rho(t) > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
+    const Positivity pr = positive_on_unit_interval(rho_polynomial(c.rho));
+    rp.verdict = pr.positive ? Verdict::proved : Verdict::refuted;
+    rp.evidence = {{"branches", {{{"branch", "X"}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", c.k()}}}}};
+    // sup |omega . o| always reported, zero exactly when the identity holds
+    {
+        const Poly P = rm_polynomial(c.A, c.W);
+        const Rational b = P.is_zero() ? Rational(0) : bernstein_ratio_bound(P, B_norm2(c.A, c.W));
+        rm.evidence["branches"][0]["sup_abs_omega_dot_o_bound"] = b < 0 ? json("unbounded (|B|^2 has a nonpositive Bernstein coefficient)") : json(upper_text(Rational(2 * b)));
+        if (w_given) rm.evidence["W"] = "given with the curve";
+    }
+    // interpolation misses against the exact data
+    Claim ip{"interpolation", "the given curve meets the end points, end frames and initial tangent to within " + short_decimal(opt.interpolation_threshold),
+             Verdict::proved, "interval", json::object()};
+    json match = json::array();
+    {
+        const Interval_precision prec(40);
+        const Segment<Interval> s = evaluate_interval(in);
+        auto complete = [](const Vec3<Interval>& p, const Vec3<Interval>& u, Vec3<Interval>& o, Vec3<Interval>& uu, Vec3<Interval>& vv) {
+            o = p / norm(p);
+            const Vec3<Interval> up = u - dot(u, o) * o;
+            uu = up / norm(up);
+            vv = cross(o, uu);
+        };
+        Vec3<Interval> oi, ui, vi, of, uf, vf;
+        complete(s.p_i, s.u_i, oi, ui, vi);
+        complete(s.p_f, s.u_f, of, uf, vf);
+        using TrI = Scalar_traits<Interval>;
+        const Interval scale = TrI::to_double(norm(s.p_i)) > TrI::to_double(norm(s.p_f)) ? norm(s.p_i) : norm(s.p_f);
+        const Rational_jet j0 = evaluate(c, Rational(0)), j1 = evaluate(c, Rational(1));
+        auto enc = [](const VR& v) { return Vec3<Interval>(enclose(v.x), enclose(v.y), enclose(v.z)); };
+        auto dist = [](const Vec3<Interval>& a, const Vec3<Interval>& b) { return TrI::sqrt_nonneg(norm2(a - b)); };
+        const Vec3<Interval> t0 = enc(j0.velocity), tu = s.t_i / norm(s.t_i);
+        const Interval miss[8] = {dist(enc(j0.position), s.p_i) / scale, dist(enc(j1.position), s.p_f) / scale, dist(enc(j0.u), ui),
+                                  dist(enc(j0.v), vi), dist(enc(j1.o), of), dist(enc(j1.u), uf), dist(enc(j1.v), vf),
+                                  dist(t0 / norm(t0), tu)};
+        const char* names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
+        json e = json::object();
+        for (int k = 0; k < 8; ++k) {
+            e[names[k]] = upper_text(miss[k]);
+            if (lower(miss[k]).convert_to<double>() > opt.interpolation_threshold) ip.verdict = Verdict::refuted;
+            else if (!(upper(miss[k]).convert_to<double>() <= opt.interpolation_threshold) && ip.verdict == Verdict::proved)
+                ip.verdict = Verdict::undecided;
+        }
+        ip.evidence = {{"branches", {{{"branch", "X"}, {"upper_bounds", e}}}}};
+        // distance to each certified interpolant, at equal t (65 samples, exact evaluation)
+        for (const Rational_curve& r : ref.curves) {
+            Rational dp = 0, df = 0;
+            for (int j = 0; j <= 64; ++j) {
+                const Rational_jet a = evaluate(c, Rational(j, 64)), b = evaluate(r, Rational(j, 64));
+                auto mx = [](const VR& v) { return std::max({Rational(abs(v.x)), Rational(abs(v.y)), Rational(abs(v.z))}); };
+                dp = std::max(dp, mx(a.position - b.position));
+                df = std::max({df, mx(a.u - b.u), mx(a.v - b.v)});
+            }
+            const double rel = dp.get_d() / TrI::to_double(scale);
+            match.push_back({{"certified_branch", std::string(1, r.label)},
+                             {"max_position_difference", upper_text(dp)},
+                             {"max_frame_difference", upper_text(df)},
+                             {"matches", rel < 1e-6 && df.get_d() < 1e-6}});
+        }
+    }
+    Claim mt{"matches-interpolant", "the given curve is one of the certified interpolants of the data (to 1e-6 at 65 equal-t samples)",
+             Verdict::refuted, "exact-rational", {{"comparisons", match}, {"certified_verdict", to_string(ref.overall())}}};
+    for (const json& m : match)
+        if (m["matches"] == true) mt.verdict = Verdict::proved;
+    if (ref.curves.empty()) {
+        mt.verdict = Verdict::refuted;
+        mt.evidence["reason"] = "the data admit no certified interpolant";
+    }
+    cert.claims = {c12, rm, rn, rp, ip, mt};
+    json out = certificate_v1(cert, data_text, in, opt);
+    out["curves"][0]["W_given"] = w_given;
+    out["audited_curve"] = curve;
+    out.erase("digests");
+    out["digests"] = section_digests(out);
+    return out;
+}
+
+}  // namespace rmdf
