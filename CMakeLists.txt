@@ -52,7 +52,7 @@ add_library(rmdf::proofs ALIAS rmdf_proofs)
 add_library(rmdf_verify reports/verify.cpp)
 target_include_directories(rmdf_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reports)
 target_link_libraries(rmdf_verify PUBLIC rmdf::core)
-add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports/export.cpp reports/spline_certificate.cpp reports/audit.cpp)
+add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports/export.cpp reports/spline_certificate.cpp reports/audit.cpp reports/track.cpp)
 target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs)
 target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 

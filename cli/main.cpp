@@ -10,6 +10,7 @@
 #include "rmdf/certify.hpp"
 #include "rmdf/core_exact.hpp"
 #include "rmdf/input.hpp"
+#include "rmdf/track.hpp"
 
 namespace {
 
@@ -23,7 +24,8 @@ struct Options {
     double tolerance = 1e-5;
     int max_degree = 1000;
     int samples = 11;
-    std::string output, html, md, curve;
+    std::string output, html, md, curve, track_format;
+    double half_fov = 0.4;
     bool json_out = false;
     double exact_seconds = 30;
     double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
@@ -163,6 +165,30 @@ int run_motion(const Options& o, CLI::App* spl, CLI::App* hel, CLI::App* study, 
     } catch (const No_interpolant& e) {
         std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
         return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
+}
+
+int run_track(const Options& o) {
+    try {
+        std::string fmt = o.track_format;
+        if (fmt.empty()) {
+            const std::string& f = o.file;
+            fmt = f.size() >= 4 && f.substr(f.size() - 4) == ".csv" ? "csv" : (f.size() >= 5 && f.substr(f.size() - 5) == ".json" ? "json" : "gltf");
+        }
+        const Track_audit a = audit_track(read_track(read_file_limited(o.file, std::size_t(1) << 26), fmt), o.half_fov);
+        if (!o.html.empty() && !write_atomically(o.html, track_html(a))) {
+            std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(o.html).c_str());
+            return exit_bad_input;
+        }
+        const std::string text = o.json_out ? track_json(a).dump(2) + "\n" : track_table(a);
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
         return exit_internal;
@@ -337,6 +363,12 @@ int main(int argc, char** argv) {
     aud->add_option("-o,--output", o.output, "write the certificate (JSON)");
     aud->add_option("--html", o.html, "write an HTML report");
     aud->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
+    CLI::App* trk = app.add_subcommand("audit-track", "measure a camera track's roll beyond the rotation-minimizing minimum");
+    trk->add_option("TRACK", o.file, "the track (glTF camera animation, CSV or JSON samples)")->required();
+    trk->add_option("--format", o.track_format, "gltf, csv or json (default: from the file name)")->check(CLI::IsMember({"gltf", "csv", "json"}));
+    trk->add_option("--html", o.html, "write an HTML report with a plot");
+    trk->add_option("--half-fov", o.half_fov, "half field of view for the in-view check (radians)")->check(CLI::Range(0.0, 3.2));
+    trk->add_flag("--json", o.json_out, "print the result as JSON instead of the table");
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
@@ -369,6 +401,7 @@ int main(int argc, char** argv) {
     if (cert->parsed()) return run_certify(o);
     if (ver->parsed()) return run_verify(o);
     if (aud->parsed()) return run_audit(o);
+    if (trk->parsed()) return run_track(o);
     if (spl->parsed() || hel->parsed() || study->parsed() || exp->parsed()) return run_motion(o, spl, hel, study, exp);
     try {
         const json out = execute(o, sample);

@@ -81,3 +81,43 @@ TEST_CASE("audit input errors name the field", "[audit]") {
     }
     CHECK_THROWS_AS(audit_curve(example_text(1), json{{"control_points", json::array()}}, Certify_options{}), Input_error);
 }
+
+#include "rmdf/export.hpp"
+#include "rmdf/track.hpp"
+
+TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omega sin(elevation)", "[track]") {
+    // The polar curve o(t) is the parallel at latitude e, traversed at speed Omega cos e. A
+    // look-at frame with world up z keeps u along the parallel; the RMDF turns against it at
+    // the geodesic curvature (tan e) times the speed: Omega sin e.
+    const double rho = 5, e = 0.6, Omega = 0.7, T = 2 * 3.14159265358979323846 / Omega;
+    std::vector<Track_sample> s;
+    const int n = 4000;
+    for (int k = 0; k <= n; ++k) {
+        const double t = T * k / n;
+        const Vec3<double> p(rho * std::cos(e) * std::cos(Omega * t), rho * std::cos(e) * std::sin(Omega * t), rho * std::sin(e));
+        const Vec3<double> Z = p / norm(p);  // the camera looks along -Z = -o, at the origin
+        Vec3<double> Y = Vec3<double>::k() - Z.z * Z;
+        Y = Y / norm(Y);
+        const Vec3<double> X = cross(Y, Z);
+        s.push_back({t, p, camera_rotation(X, Y, Z)});
+    }
+    const Track_audit a = audit_track(s);
+    const double rate = a.excess_roll.back() / T;
+    CHECK(std::abs(std::abs(rate) - Omega * std::sin(e)) < 1e-3 * Omega * std::sin(e));
+    CHECK(std::abs(a.total_excess - 2 * 3.14159265358979323846 * std::sin(e)) < 1e-3);
+    CHECK(a.keeps_origin_in_view);
+    CHECK(a.max_off_axis < 1e-12);
+}
+
+TEST_CASE("audit-track: an exported rotation-minimizing motion shows only sampling error", "[track]") {
+    const Spline_input si =
+        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/helix4_full.json")));
+    const auto sp = construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
+    const Track_audit coarse = audit_track(read_track(to_gltf(keyframes(sp, 30, 4, false)), "gltf"));
+    const Track_audit fine = audit_track(read_track(to_csv(keyframes(sp, 120, 4, false)), "csv"));
+    CHECK(coarse.total_excess < 1e-3);
+    // the transport is second order: 4 times the samples, about 1/16 of the excess
+    CHECK(fine.total_excess < coarse.total_excess / 10);
+    CHECK(coarse.keeps_origin_in_view);
+    CHECK_THROWS_AS(read_track("t,x,y,z,qw,qx,qy,qz\n0,1,0,0,1,0,0,0\n", "csv"), Input_error);
+}

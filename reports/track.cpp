@@ -1,0 +1,230 @@
+#include "rmdf/track.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "rmdf/errors.hpp"
+#include "rmdf/input.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+using V = Vec3<double>;
+using Q = Quat<double>;
+
+namespace {
+
+double num(const json& j, const std::string& f) {
+    if (j.is_number()) return j.get<double>();
+    if (j.is_string()) {
+        try {
+            std::size_t n = 0;
+            const double d = std::stod(j.get<std::string>(), &n);
+            if (n == j.get<std::string>().size() && std::isfinite(d)) return d;
+        } catch (const std::exception&) {
+        }
+    }
+    throw Input_error(f, "expected a finite number");
+}
+
+std::string unbase64(const std::string& s) {
+    static const std::string t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    int val = 0, bits = -8;
+    for (char c : s) {
+        const std::size_t p = t.find(c);
+        if (p == std::string::npos) break;
+        val = ((val << 6) + static_cast<int>(p)) & 0xffffff;
+        bits += 6;
+        if (bits >= 0) {
+            out += static_cast<char>((val >> bits) & 0xff);
+            bits -= 8;
+        }
+    }
+    return out;
+}
+
+std::vector<float> accessor(const json& g, int index, int components) {
+    const json& a = g.at("accessors").at(static_cast<std::size_t>(index));
+    if (a.at("componentType") != 5126) throw Input_error("gltf.accessors[" + std::to_string(index) + "]", "only float accessors are read");
+    const json& bv = g.at("bufferViews").at(a.at("bufferView").get<std::size_t>());
+    const json& b = g.at("buffers").at(bv.at("buffer").get<std::size_t>());
+    const std::string uri = b.at("uri");
+    if (uri.rfind("data:", 0) != 0) throw Input_error("gltf.buffers", "only embedded (data URI) buffers are read");
+    const std::string bytes = unbase64(uri.substr(uri.find(',') + 1));
+    const std::size_t off = bv.value("byteOffset", 0) + a.value("byteOffset", 0), n = a.at("count").get<std::size_t>() * components;
+    if (off + 4 * n > bytes.size()) throw Input_error("gltf.accessors[" + std::to_string(index) + "]", "runs past its buffer");
+    std::vector<float> f(n);
+    std::memcpy(f.data(), bytes.data() + off, 4 * n);
+    return f;
+}
+
+/// Signed angle from a to b about the unit axis n (a, b orthogonal to n).
+double angle_about(const V& a, const V& b, const V& n) { return std::atan2(dot(cross(a, b), n), dot(a, b)); }
+
+}  // namespace
+
+std::vector<Track_sample> read_track(const std::string& text, const std::string& format) {
+    std::vector<Track_sample> s;
+    if (format == "csv") {
+        std::istringstream in(text);
+        std::string line;
+        int n = 0;
+        while (std::getline(in, line)) {
+            ++n;
+            if (line.empty() || (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-')) continue;
+            double v[8];
+            std::istringstream ls(line);
+            std::string cell;
+            int k = 0;
+            while (k < 8 && std::getline(ls, cell, ',')) v[k++] = num(json(cell), "line " + std::to_string(n));
+            if (k != 8) throw Input_error("line " + std::to_string(n), "expected t,x,y,z,qw,qx,qy,qz");
+            s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7])});
+        }
+    } else if (format == "json") {
+        const json j = parse_json_keeping_numbers(text);
+        if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "expected an array of samples");
+        for (std::size_t k = 0; k < j["samples"].size(); ++k) {
+            const json& x = j["samples"][k];
+            const std::string f = "samples[" + std::to_string(k) + "]";
+            const json& p = x.at("position");
+            const json& r = x.at("rotation");
+            s.push_back({num(x.at("t"), f + ".t"), V(num(p.at(0), f + ".position"), num(p.at(1), f + ".position"), num(p.at(2), f + ".position")),
+                         Q(num(r.at(0), f + ".rotation"), num(r.at(1), f + ".rotation"), num(r.at(2), f + ".rotation"), num(r.at(3), f + ".rotation"))});
+        }
+    } else {
+        json g;
+        try {
+            g = json::parse(text);
+        } catch (const std::exception&) {
+            throw Input_error("gltf", "not JSON (.glb is not read; use .gltf)");
+        }
+        try {
+            const json& an = g.at("animations").at(0);
+            int tin = -1, tout = -1, rout = -1;
+            for (const json& ch : an.at("channels")) {
+                const json& smp = an.at("samplers").at(ch.at("sampler").get<std::size_t>());
+                if (ch.at("target").at("path") == "translation") { tin = smp.at("input"); tout = smp.at("output"); }
+                if (ch.at("target").at("path") == "rotation") rout = smp.at("output");
+            }
+            if (tin < 0 || rout < 0) throw Input_error("gltf.animations[0]", "needs translation and rotation channels");
+            const auto t = accessor(g, tin, 1), p = accessor(g, tout, 3), r = accessor(g, rout, 4);
+            if (p.size() != 3 * t.size() || r.size() != 4 * t.size()) throw Input_error("gltf.animations[0]", "samplers of different lengths");
+            for (std::size_t k = 0; k < t.size(); ++k)
+                s.push_back({t[k], V(p[3 * k], p[3 * k + 1], p[3 * k + 2]), Q(r[4 * k + 3], r[4 * k], r[4 * k + 1], r[4 * k + 2])});
+        } catch (const nlohmann::json::exception& e) {
+            throw Input_error("gltf", std::string("not a camera animation: ") + e.what());
+        }
+    }
+    if (s.size() < 3) throw Input_error("track", "needs at least 3 samples");
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        if (!(norm(s[k].position) > 0)) throw Input_error("track sample " + std::to_string(k), "the camera is at the origin");
+        const double n = std::sqrt(norm2(s[k].rotation));
+        if (!(n > 0.5 && n < 2)) throw Input_error("track sample " + std::to_string(k), "rotation is not a unit quaternion");
+        s[k].rotation = s[k].rotation / n;
+        if (k > 0 && !(s[k].t > s[k - 1].t)) throw Input_error("track sample " + std::to_string(k), "times must increase");
+    }
+    return s;
+}
+
+Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov) {
+    Track_audit a;
+    a.half_fov = half_fov;
+    a.method = "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
+               "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
+    V o = s[0].position / norm(s[0].position);
+    // initial RM frame: the camera's own u, made orthogonal to o
+    V cu = sandwich(s[0].rotation, V::i());
+    V u = cu - dot(cu, o) * o;
+    u = u / norm(u);
+    double unwrap = 0, prev = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const V ok = s[k].position / norm(s[k].position);
+        if (k > 0) {
+            // minimal rotation taking o to ok, applied to u (Rodrigues)
+            const V axis = cross(o, ok);
+            const double sn = norm(axis), cs = dot(o, ok);
+            if (sn > 0) {
+                const V n = axis / sn;
+                u = cs * u + sn * cross(n, u) + (1 - cs) * dot(n, u) * n;
+            }
+            u = u - dot(u, ok) * ok;
+            u = u / norm(u);
+            o = ok;
+        }
+        const V cam_u = sandwich(s[k].rotation, V::i()), cam_z = sandwich(s[k].rotation, V::k());
+        // off-axis angle: the camera looks along -Z; the origin is along -o
+        a.off_axis.push_back(std::atan2(norm(cross(cam_z, o)), dot(cam_z, o)));  // accurate near 0, unlike acos
+        V pu = cam_u - dot(cam_u, o) * o;
+        const double roll = angle_about(u, pu / norm(pu), o);
+        if (k == 0) prev = roll;
+        double d = roll - prev;
+        while (d > 3.141592653589793) d -= 2 * 3.141592653589793;
+        while (d < -3.141592653589793) d += 2 * 3.141592653589793;
+        unwrap += d;
+        prev = roll;
+        a.t.push_back(s[k].t);
+        a.excess_roll.push_back(unwrap);
+        if (k > 0) a.total_variation += std::abs(d);
+    }
+    const std::size_t n = s.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? n - 1 : k + 1;
+        a.roll_rate.push_back((a.excess_roll[hi] - a.excess_roll[lo]) / (a.t[hi] - a.t[lo]));
+    }
+    a.total_excess = std::abs(a.excess_roll.back());
+    for (double x : a.off_axis) a.max_off_axis = std::max(a.max_off_axis, x);
+    a.keeps_origin_in_view = a.max_off_axis < half_fov;
+    return a;
+}
+
+json track_json(const Track_audit& a) {
+    return {{"method", a.method},
+            {"samples", a.t.size()},
+            {"total_excess_roll", a.total_excess},
+            {"total_variation_of_excess_roll", a.total_variation},
+            {"mean_excess_roll_rate", a.excess_roll.back() / (a.t.back() - a.t.front())},
+            {"max_off_axis_angle", a.max_off_axis},
+            {"half_field_of_view", a.half_fov},
+            {"keeps_origin_in_view", a.keeps_origin_in_view},
+            {"t", a.t},
+            {"excess_roll", a.excess_roll},
+            {"excess_roll_rate", a.roll_rate}};
+}
+
+std::string track_table(const Track_audit& a) {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%12s %16s %16s %14s\n", "t", "excess roll", "rate", "off-axis");
+    out += line;
+    const std::size_t step = std::max<std::size_t>(1, a.t.size() / 16);
+    for (std::size_t k = 0; k < a.t.size(); k += step) {
+        std::snprintf(line, sizeof line, "%12.6g %16.6e %16.6e %14.6e\n", a.t[k], a.excess_roll[k], a.roll_rate[k], a.off_axis[k]);
+        out += line;
+    }
+    std::snprintf(line, sizeof line,
+                  "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; origin %s (max off-axis %.4g rad, half fov %.4g)\n",
+                  a.total_excess, a.total_variation, a.excess_roll.back() / (a.t.back() - a.t.front()),
+                  a.keeps_origin_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
+    out += line;
+    return out + "method: " + a.method + "\n";
+}
+
+std::string track_html(const Track_audit& a) {
+    double lo = 0, hi = 0;
+    for (double x : a.excess_roll) { lo = std::min(lo, x); hi = std::max(hi, x); }
+    if (hi - lo < 1e-12) hi = lo + 1e-12;
+    const double t0 = a.t.front(), t1 = a.t.back();
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf audit-track</title></head><body style=\"font-family:sans-serif\">\n"
+      << "<h1>Excess roll of a camera track</h1>\n<pre>" << track_table(a) << "</pre>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"720\" height=\"320\" viewBox=\"0 0 720 320\"><rect width=\"720\" height=\"320\" fill=\"#fbfbfb\" stroke=\"#ccc\"/>"
+      << "<text x=\"10\" y=\"20\" font-size=\"13\">excess roll (rad) against time: " << lo << " .. " << hi << "</text><polyline fill=\"none\" stroke=\"#8e44ad\" stroke-width=\"2\" points=\"";
+    for (std::size_t k = 0; k < a.t.size(); ++k)
+        h << 40 + 660 * (a.t[k] - t0) / (t1 - t0) << "," << 300 - 260 * (a.excess_roll[k] - lo) / (hi - lo) << " ";
+    h << "\"/></svg>\n</body></html>\n";
+    return h.str();
+}
+
+}  // namespace rmdf
