@@ -3,6 +3,11 @@ project(rmdf VERSION 0.1.0 LANGUAGES CXX)
 
 option(RMDF_BUILD_TESTS "Build the test suite" ON)
 option(RMDF_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(RMDF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RMDF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

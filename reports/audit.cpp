@@ -38,7 +38,82 @@ std::string upper_text(const Rational& q) {
     return b;
 }
 
+/// The monic square root of a monic polynomial p of even degree, when p is a square in Q[t]
+/// (a monic real square root of a monic rational polynomial is rational).
+bool monic_sqrt(const Poly& p, Poly& m) {
+    const int d = p.degree();
+    if (d < 0 || d % 2) return false;
+    const int h = d / 2;
+    std::vector<Rational> c(static_cast<std::size_t>(h) + 1);
+    c[static_cast<std::size_t>(h)] = 1;
+    // match the coefficients of t^(d-1) .. t^h of m^2 to those of p
+    for (int k = h - 1; k >= 0; --k) {
+        Rational s = 0;
+        for (int i = k + 1; i <= h; ++i) {
+            const int j = h + k - i;  // c_i c_j contributes to t^(h + k)
+            if (j >= k + 1 && j <= h) s += c[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(j)];
+        }
+        c[static_cast<std::size_t>(k)] = (p.coefficient(h + k) - s) / 2;
+    }
+    m = Poly(c);
+    return (m * m - p).is_zero();
+}
+
 }  // namespace
+
+json audit_control_points(const std::string& data_text, const json& curve) {
+    read_segment(parse_json_keeping_numbers(data_text));  // the data must be valid
+    const json& cp = curve.at("control_points");
+    if (!cp.is_array() || cp.size() != 5) throw Input_error("curve.control_points", "expected 5 control points [x, y, z] of the quartic (10)");
+    Vec3<Poly> r;
+    const Poly t = Poly::t(), s = Poly(1) - t;
+    const int binom[5] = {1, 4, 6, 4, 1};
+    for (int k = 0; k < 5; ++k) {
+        const std::string f = "curve.control_points[" + std::to_string(k) + "]";
+        if (!cp[static_cast<std::size_t>(k)].is_array() || cp[static_cast<std::size_t>(k)].size() != 3) throw Input_error(f, "expected [x, y, z]");
+        Poly b = Poly(binom[k]);
+        for (int a = 0; a < 4 - k; ++a) b = b * s;
+        for (int a = 0; a < k; ++a) b = b * t;
+        for (int c = 0; c < 3; ++c) r[c] += b * Poly(exact_number(cp[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)], f + "[" + std::to_string(c) + "]"));
+    }
+    const Poly N = norm2(r);
+    Claim pq{"pythagorean", "the control points are those of a P quartic r = A i A* (|r(t)|^2 is the square of a polynomial)",
+             Verdict::refuted, "exact-rational", json::object()};
+    Poly m;
+    const Rational lead = N.coefficient(N.degree());
+    if (N.degree() >= 0 && lead > 0 && monic_sqrt(N / Poly(lead), m)) {
+        pq.verdict = Verdict::proved;
+        pq.evidence = {{"sigma", "|r(t)| = sqrt(" + to_string(lead) + ") m(t)"}, {"m_degree", m.degree()}};
+    } else {
+        pq.evidence = {{"reason", "|r(t)|^2 (degree " + std::to_string(N.degree()) + ") is not the square of a polynomial, so no quadratic A gives r = A i A*"}};
+    }
+    Claim rn{"r-nonvanishing", "|r(t)| > 0 on [0, 1]", Verdict::proved, "exact-rational", json::object()};
+    const Positivity pn = positive_on_unit_interval(N);
+    rn.verdict = pn.positive ? Verdict::proved : Verdict::refuted;
+    rn.evidence = {{"method", pn.method}, {"evidence", pn.evidence}};
+    std::vector<Claim> claims{pq, rn};
+    if (curve.contains("rho")) {
+        std::vector<Rational> rho;
+        for (std::size_t j = 0; j < curve["rho"].size(); ++j) rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
+        if (rho.size() < 2) throw Input_error("curve.rho", "at least 2 coefficients");
+        const Positivity pr = positive_on_unit_interval(rho_polynomial(rho));
+        claims.push_back({"rho-positive", "rho(t) > 0 on [0, 1]", pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
+                          {{"method", pr.method}, {"evidence", pr.evidence}}});
+    }
+    for (const char* id : {"constraint-12", "omega-dot-o", "interpolation"})
+        claims.push_back({id, "needs A", Verdict::undecided, "exact-rational",
+                          {{"reason", "recovering A from control points needs square roots (algebraic numbers); this version audits "
+                                      "such claims only from quaternion coefficients"}}});
+    bool refuted = false, undecided = false;
+    json cj = json::array();
+    for (const Claim& c : claims) {
+        refuted = refuted || c.verdict == Verdict::refuted;
+        undecided = undecided || c.verdict == Verdict::undecided;
+        cj.push_back({{"id", c.id}, {"statement", c.statement}, {"verdict", to_string(c.verdict)}, {"method", c.method}, {"evidence", c.evidence}});
+    }
+    return {{"format", "rmdf-audit-control-points"}, {"version", 1}, {"claims", cj},
+            {"verdict", refuted ? "refuted" : (undecided ? "undecided" : "proved")}, {"audited_curve", curve}};
+}
 
 json audit_curve(const std::string& data_text, const json& curve, const Certify_options& opt) {
     const Segment_input in = read_segment(parse_json_keeping_numbers(data_text));
@@ -47,8 +122,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     c.label = 'X';
     bool w_given = false;
     if (!curve.is_object()) throw Input_error("curve", "expected an object with A, rho and frame");
-    if (curve.contains("control_points"))
-        throw Input_error("curve.control_points", "this version audits quaternion coefficients only: give \"A\" (and \"rho\")");
+    if (curve.contains("control_points")) return audit_control_points(data_text, curve);
     for (auto it = curve.begin(); it != curve.end(); ++it) {
         static const char* known[] = {"A", "W", "rho", "rotation_quaternion", "frame"};
         bool ok = false;

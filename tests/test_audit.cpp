@@ -82,6 +82,27 @@ TEST_CASE("audit input errors name the field", "[audit]") {
     CHECK_THROWS_AS(audit_curve(example_text(1), json{{"control_points", json::array()}}, Certify_options{}), Input_error);
 }
 
+TEST_CASE("control points: those of a P quartic pass the exact test, others are refuted", "[audit]") {
+    // the control points (11) of Example 1's emitted curve, computed exactly from its A
+    const Certificate c = certify(load_example(1), Certify_options{});
+    const Rational_curve& rc = c.curves[0];
+    const VR i(1, 0, 0);
+    const VR P[5] = {sandwich(rc.A[0], i), sandwich2(rc.A[0], i, rc.A[1]) / Rational(2),
+                     (sandwich2(rc.A[0], i, rc.A[2]) + Rational(4) * sandwich(rc.A[1], i)) / Rational(6),
+                     sandwich2(rc.A[1], i, rc.A[2]) / Rational(2), sandwich(rc.A[2], i)};
+    json cp = json::array();
+    for (const VR& p : P) cp.push_back({to_string(p.x), to_string(p.y), to_string(p.z)});
+    json curve = {{"control_points", cp}, {"rho", {"3", "2", "2", "2"}}};
+    const json ok = audit_curve(example_text(1), curve, Certify_options{});
+    CHECK(ok["claims"][0]["id"] == "pythagorean");
+    CHECK(ok["claims"][0]["verdict"] == "proved");
+    CHECK(ok["verdict"] == "undecided");  // what needs A is left undecided, with the reason
+    curve["control_points"][2][1] = to_string(P[2].y + Rational(1, 1000));
+    const json bad = audit_curve(example_text(1), curve, Certify_options{});
+    CHECK(bad["claims"][0]["verdict"] == "refuted");
+    CHECK(bad["verdict"] == "refuted");
+}
+
 #include "rmdf/export.hpp"
 #include "rmdf/track.hpp"
 

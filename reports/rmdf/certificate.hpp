@@ -59,7 +59,10 @@ Verification verify_spline_certificate(const nlohmann::json& cert);
 /// or "user"}, every number exact (a JSON number or a rational expression).  The claims
 /// (12), omega . o (with a rigorous bound of sup |omega . o|), |A|^2 > 0, rho > 0, the
 /// interpolation misses and the match with the certified interpolants, in a certificate
-/// of the same schema (verified by `rmdf verify`).  \throws Input_error naming the field.
+/// of the same schema (verified by `rmdf verify`).  Or {"control_points": [5 x [x,y,z]],
+/// "rho"?: [...]}: then the P-quartic test (exact: is |r|^2 a square in Q[t]?), |r| > 0 and
+/// rho > 0 are decided and the claims that need A are undecided (format
+/// "rmdf-audit-control-points").  \throws Input_error naming the field.
 nlohmann::json audit_curve(const std::string& data_text, const nlohmann::json& curve, const Certify_options& opt);
 
 /// A self-contained HTML report (inline SVG figures as in the paper's Figures 1-3).

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The whole test suite in an AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMDF_SANITIZE=ON -DRMDF_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j "$(nproc)"
+# leak checking off: CORE::Expr keeps memory pools for the life of the process by design
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$(nproc)"
