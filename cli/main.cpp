@@ -106,6 +106,23 @@ json execute(const Options& o, bool sample) {
     return construct_or_sample(evaluate_mpfr(in), o, sample, o.digits);
 }
 
+/// Runs f, mapping the errors a user can cause to their documented exit codes.
+template <class F>
+int guarded(F&& f) {
+    try {
+        return f();
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const No_interpolant& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
+}
+
 /// Writes text to path atomically (temporary file, then rename).
 bool write_atomically(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp";
@@ -141,7 +158,7 @@ std::string table(const Certificate& c) {
 }
 
 int run_motion(const Options& o, CLI::App* spl, CLI::App* hel, CLI::App* study, CLI::App* exp) {
-    try {
+    return guarded([&]() -> int {
         const Helix h{o.helix_r, o.helix_k};
         std::string text;
         if (spl->parsed()) text = cli::spline_json(cli::load_spline(o.file, o.tolerance, o.max_degree)).dump(2) + "\n";
@@ -159,20 +176,11 @@ int run_motion(const Options& o, CLI::App* spl, CLI::App* hel, CLI::App* study, 
         }
         std::fwrite(text.data(), 1, text.size(), stdout);
         return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    } catch (const No_interpolant& e) {
-        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-        return exit_no_interpolant;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
-        return exit_internal;
-    }
+    });
 }
 
 int run_track(const Options& o) {
-    try {
+    return guarded([&]() -> int {
         std::string fmt = o.track_format;
         if (fmt.empty()) {
             const std::string& f = o.file;
@@ -186,17 +194,11 @@ int run_track(const Options& o) {
         const std::string text = o.json_out ? track_json(a).dump(2) + "\n" : track_table(a);
         std::fwrite(text.data(), 1, text.size(), stdout);
         return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
-        return exit_internal;
-    }
+    });
 }
 
 int run_audit(const Options& o) {
-    try {
+    return guarded([&]() -> int {
         Certify_options co;
         co.tolerance = o.tolerance;
         co.max_degree = o.max_degree;
@@ -221,16 +223,7 @@ int run_audit(const Options& o) {
         std::fwrite(shown.data(), 1, shown.size(), stdout);
         std::fflush(stdout);
         return cert["verdict"] == "proved" ? exit_ok : (cert["verdict"] == "refuted" ? exit_refuted : exit_undecided);
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    } catch (const No_interpolant& e) {
-        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-        return exit_no_interpolant;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
-        return exit_internal;
-    }
+    });
 }
 
 int run_verify(const Options& o) {
@@ -258,6 +251,10 @@ int run_verify(const Options& o) {
 }
 
 int run_certify_spline(const Options& o, const json& raw) {
+    if (!o.html.empty() || !o.md.empty()) {
+        std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
+        return exit_usage;
+    }
     Certify_options co;
     co.tolerance = o.tolerance;
     co.max_degree = o.max_degree;
@@ -290,7 +287,7 @@ int run_certify_spline(const Options& o, const json& raw) {
 }
 
 int run_certify(const Options& o) {
-    try {
+    return guarded([&]() -> int {
         const json raw = parse_json_keeping_numbers(read_file_limited(o.file));
         if (raw.is_object() && raw.contains("nodes")) return run_certify_spline(o, raw);
         const Segment_input in = load(o.file);
@@ -316,16 +313,7 @@ int run_certify(const Options& o) {
             case Verdict::refuted: return exit_refuted;
             default: return exit_undecided;
         }
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    } catch (const No_interpolant& e) {
-        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-        return exit_no_interpolant;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
-        return exit_internal;
-    }
+    });
 }
 
 }  // namespace
@@ -403,19 +391,10 @@ int main(int argc, char** argv) {
     if (aud->parsed()) return run_audit(o);
     if (trk->parsed()) return run_track(o);
     if (spl->parsed() || hel->parsed() || study->parsed() || exp->parsed()) return run_motion(o, spl, hel, study, exp);
-    try {
+    return guarded([&]() -> int {
         const json out = execute(o, sample);
         const std::string text = out.dump(2) + "\n";
         std::fwrite(text.data(), 1, text.size(), stdout);
         return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    } catch (const No_interpolant& e) {
-        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-        return exit_no_interpolant;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
-        return exit_internal;
-    }
+    });
 }

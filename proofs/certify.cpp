@@ -33,22 +33,6 @@ Verdict Certificate::overall() const {
 
 namespace {
 
-/// Decimal text of an upper bound (rounded up) of a nonnegative rational.
-std::string upper_decimal(const Rational& q) {
-    if (q == 0) return "0";
-    Mpfr x;
-    mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDU);
-    char buf[64];
-    mpfr_snprintf(buf, sizeof buf, "%.6RUe", x.backend().data());
-    return buf;
-}
-/// Upper end of an interval, rounded up, as text.
-std::string upper_decimal(const Interval& x) {
-    if (mpfr_zero_p(&x.backend().data()->right)) return "0";
-    char buf[64];
-    mpfr_snprintf(buf, sizeof buf, "%.6RUe", &x.backend().data()->right);
-    return buf;
-}
 Rational max_abs(const VR& v) {
     Rational m = abs(v.x);
     if (abs(v.y) > m) m = abs(v.y);

@@ -23,21 +23,6 @@ QR quat(const json& j, const std::string& f) {
     return {exact_number(j[0], f + "[0]"), exact_number(j[1], f + "[1]"), exact_number(j[2], f + "[2]"), exact_number(j[3], f + "[3]")};
 }
 
-std::string upper_text(const Interval& x) {
-    if (mpfr_zero_p(&x.backend().data()->right)) return "0";
-    char b[64];
-    mpfr_snprintf(b, sizeof b, "%.6RUe", &x.backend().data()->right);
-    return b;
-}
-std::string upper_text(const Rational& q) {
-    if (q == 0) return "0";
-    Mpfr x;
-    mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDU);
-    char b[64];
-    mpfr_snprintf(b, sizeof b, "%.6RUe", x.backend().data());
-    return b;
-}
-
 /// The monic square root of a monic polynomial p of even degree, when p is a square in Q[t]
 /// (a monic real square root of a monic rational polynomial is rational).
 bool monic_sqrt(const Poly& p, Poly& m) {
@@ -173,7 +158,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     {
         const Poly P = rm_polynomial(c.A, c.W);
         const Rational b = P.is_zero() ? Rational(0) : bernstein_ratio_bound(P, B_norm2(c.A, c.W));
-        rm.evidence["branches"][0]["sup_abs_omega_dot_o_bound"] = b < 0 ? json("unbounded (|B|^2 has a nonpositive Bernstein coefficient)") : json(upper_text(Rational(2 * b)));
+        rm.evidence["branches"][0]["sup_abs_omega_dot_o_bound"] = b < 0 ? json("unbounded (|B|^2 has a nonpositive Bernstein coefficient)") : json(upper_decimal(Rational(2 * b)));
         if (w_given) rm.evidence["W"] = "given with the curve";
     }
     // interpolation misses against the exact data
@@ -204,7 +189,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
         const char* names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
         json e = json::object();
         for (int k = 0; k < 8; ++k) {
-            e[names[k]] = upper_text(miss[k]);
+            e[names[k]] = upper_decimal(miss[k]);
             if (lower(miss[k]).convert_to<double>() > opt.interpolation_threshold) ip.verdict = Verdict::refuted;
             else if (!(upper(miss[k]).convert_to<double>() <= opt.interpolation_threshold) && ip.verdict == Verdict::proved)
                 ip.verdict = Verdict::undecided;
@@ -221,8 +206,8 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
             }
             const double rel = dp.get_d() / TrI::to_double(scale);
             match.push_back({{"certified_branch", std::string(1, r.label)},
-                             {"max_position_difference", upper_text(dp)},
-                             {"max_frame_difference", upper_text(df)},
+                             {"max_position_difference", upper_decimal(dp)},
+                             {"max_frame_difference", upper_decimal(df)},
                              {"matches", rel < 1e-6 && df.get_d() < 1e-6}});
         }
     }

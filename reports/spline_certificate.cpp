@@ -67,8 +67,7 @@ json certify_spline(const Spline_input& in, const Certify_options& opt0) {
             const Vec3<Interval> a(enclose(e.velocity.x), enclose(e.velocity.y), enclose(e.velocity.z));
             const Vec3<Interval> b(enclose(s.velocity.x), enclose(s.velocity.y), enclose(s.velocity.z));
             const Interval gap = Scalar_traits<Interval>::sqrt_nonneg(norm2(a / norm(a) - b / norm(b)));
-            char bound[64];
-            mpfr_snprintf(bound, sizeof bound, "%.6RUe", &gap.backend().data()->right);
+            const std::string bound = upper_decimal(gap);
             const double hi = upper(gap).convert_to<double>();
             const bool g1 = hi <= opt0.interpolation_threshold;
             joints.push_back({{"id", "joint-" + std::to_string(j)},

@@ -79,6 +79,23 @@ inline std::string enclosure_text(const Interval& x, int digits = 17) {
     return std::string("[") + lo + ", " + hi + "]";
 }
 
+/// Text of an upper bound: the upper end rounded up ("0" when it is exactly 0).
+inline std::string upper_decimal(const Interval& x) {
+    if (mpfr_zero_p(&x.backend().data()->right)) return "0";
+    char buf[64];
+    mpfr_snprintf(buf, sizeof buf, "%.6RUe", &x.backend().data()->right);
+    return buf;
+}
+/// Text of an upper bound of a rational, rounded up ("0" when it is 0).
+inline std::string upper_decimal(const Rational& q) {
+    if (q == 0) return "0";
+    Mpfr x;
+    mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDU);
+    char buf[64];
+    mpfr_snprintf(buf, sizeof buf, "%.6RUe", x.backend().data());
+    return buf;
+}
+
 /// Width of an interval as a double (rounded up).
 inline double width(const Interval& x) { return boost::multiprecision::width(x).convert_to<double>(); }
 inline bool contains(const Interval& x, const Mpfr& v) { return boost::multiprecision::in(v, x); }
