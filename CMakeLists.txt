@@ -61,9 +61,14 @@ add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports
 target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs)
 target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 
+# ---- fuzz/: the campaign near o_f = +-i (the libFuzzer targets: option RMDF_BUILD_FUZZERS)
+add_library(rmdf_fuzz fuzz/campaign.cpp)
+target_include_directories(rmdf_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs)
+
 # ---- the command
 add_executable(rmdf cli/main.cpp)
-target_link_libraries(rmdf PRIVATE rmdf_reports CLI11::CLI11)
+target_link_libraries(rmdf PRIVATE rmdf_reports rmdf_fuzz CLI11::CLI11)
 
 if(RMDF_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 // The `rmdf` command.  Exit codes: see rmdf/errors.hpp and the README.
 #include <cstdio>
+#include <unistd.h>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
 #include "rmdf/core_exact.hpp"
+#include "rmdf/campaign.hpp"
 #include "rmdf/input.hpp"
 #include "rmdf/track.hpp"
 
@@ -357,6 +359,20 @@ int main(int argc, char** argv) {
     trk->add_option("--html", o.html, "write an HTML report with a plot");
     trk->add_option("--half-fov", o.half_fov, "half field of view for the in-view check (radians)")->check(CLI::Range(0.0, 3.2));
     trk->add_flag("--json", o.json_out, "print the result as JSON instead of the table");
+    Campaign_options fz;
+    std::string shard;
+    CLI::App* fuz = app.add_subcommand("fuzz", "campaign of degenerate data near o_f = +-i: double against certified, one JSON line per case");
+    fuz->add_option("--near", fz.near, "+i, -i or both")->check(CLI::IsMember({"+i", "-i", "both"}));
+    fuz->add_option("--cases", fz.cases, "number of cases")->check(CLI::Range(1L, 100000000L));
+    fuz->add_option("--seed", fz.seed, "seed");
+    fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(CLI::Range(1, 256));
+    fuz->add_option("--shard", shard, "K/M: this run takes the cases with index % M == K");
+    fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
+    fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(CLI::Range(1e-300, 1.0));
+    fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(CLI::Range(1e-300, 1.5));
+    CLI::App* fzr = app.add_subcommand("fuzz-report", "summarise a fuzz campaign by decade of eps");
+    fzr->add_option("FILE", o.file, "JSONL from rmdf fuzz")->required();
+    fzr->add_option("--html", o.html, "write an HTML report with a plot of error against eps");
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
@@ -390,6 +406,38 @@ int main(int argc, char** argv) {
     if (ver->parsed()) return run_verify(o);
     if (aud->parsed()) return run_audit(o);
     if (trk->parsed()) return run_track(o);
+    if (fuz->parsed()) {
+        if (!shard.empty()) {
+            const auto slash = shard.find('/');
+            try {
+                fz.shard = std::stol(shard.substr(0, slash));
+                fz.shards = std::stol(shard.substr(slash + 1));
+            } catch (const std::exception&) {
+                fz.shards = 0;
+            }
+            if (slash == std::string::npos || fz.shards < 1 || fz.shard < 0 || fz.shard >= fz.shards) {
+                std::fprintf(stderr, "rmdf: usage error: --shard: expected K/M with 0 <= K < M\n");
+                return exit_usage;
+            }
+        }
+        if (!(fz.eps_min <= fz.eps_max)) {
+            std::fprintf(stderr, "rmdf: usage error: --eps-min must not exceed --eps-max\n");
+            return exit_usage;
+        }
+        fz.progress = isatty(2);
+        return guarded([&]() -> int {
+            run_campaign(fz);
+            return exit_ok;
+        });
+    }
+    if (fzr->parsed())
+        return guarded([&]() -> int {
+            std::string html;
+            const std::string t = campaign_report(read_file_limited(o.file, std::size_t(1) << 30), o.html.empty() ? nullptr : &html);
+            if (!o.html.empty() && !write_atomically(o.html, html)) throw Input_error(o.html, "cannot write this file");
+            std::fwrite(t.data(), 1, t.size(), stdout);
+            return exit_ok;
+        });
     if (spl->parsed() || hel->parsed() || study->parsed() || exp->parsed()) return run_motion(o, spl, hel, study, exp);
     return guarded([&]() -> int {
         const json out = execute(o, sample);

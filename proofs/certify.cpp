@@ -489,7 +489,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     {
         Claim c;
         c.id = "double-agreement";
-        c.statement = "the double run returns the certified interpolants (same number, same degrees k, same curves)";
+        c.statement = "the double run returns the certified interpolants (same number, same degrees k, coefficients within 1e-6 relative)";
         c.method = "interval";
         json diffs = json::array();
         // decisions of the construction
@@ -527,6 +527,10 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             for (int n = 0; n < cc.c.count; ++n) {
                 const Solution<Interval>& s = cc.c.solution[n];
                 // match the double solution by the curve (A coefficients), not by the label
+                // the error is relative to the largest coefficient (near o_f = i, lambda and A grow without bound)
+                double scale = 1;
+                for (int j = 0; j < 3; ++j)
+                    for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(TrI::to_double(s.A[j][k])));
                 int match = -1;
                 double best = 1e300;
                 for (int m = 0; m < cd.count; ++m) {
@@ -534,7 +538,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                     for (int j = 0; j < 3; ++j)
                         for (int k = 0; k < 4; ++k) {
                             const Interval d = enclose(exact(cd.solution[m].A[j][k])) - s.A[j][k];
-                            dist = std::max(dist, upper(TrI::abs(d)).convert_to<double>());
+                            dist = std::max(dist, upper(TrI::abs(d)).convert_to<double>() / scale);
                         }
                     if (dist < best) {
                         best = dist;
@@ -545,7 +549,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                 if (match >= 0) {
                     e["double_branch"] = std::string(1, cd.solution[match].label);
                     e["double_k"] = cd.solution[match].rho.k;
-                    e["max_coefficient_error_bound"] = best;
+                    e["max_coefficient_error_bound"] = best;  // relative to max(1, the largest |coefficient|)
                     if (cd.solution[match].label != s.label)
                         diffs.push_back({{"label", "A/B"}, {"double", std::string(1, cd.solution[match].label)},
                                          {"certified", std::string(1, s.label)}});

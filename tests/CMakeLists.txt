@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp)
-target_link_libraries(rmdf_tests PRIVATE rmdf_reports Catch2::Catch2)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp)
+target_link_libraries(rmdf_tests PRIVATE rmdf_reports rmdf_fuzz Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
   RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -103,7 +103,7 @@ std::string unbase64(const std::string& s) {
         const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         const char* p = std::strchr(t, c);
         if (!p || c == 0) break;
-        val = (val << 6) + static_cast<int>(p - t);
+        val = ((val << 6) + static_cast<int>(p - t)) & 0xffffff;  // keep 24 bits: no signed overflow
         bits += 6;
         if (bits >= 0) {
             out += static_cast<char>((val >> bits) & 0xff);

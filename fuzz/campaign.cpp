@@ -1,0 +1,314 @@
+#include "rmdf/campaign.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "rmdf/certify.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+
+namespace {
+
+volatile sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+std::uint64_t splitmix(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+json vec(const VR& v) { return json::array({to_string(v.x), to_string(v.y), to_string(v.z)}); }
+
+double as_double(const json& j) {
+    if (j.is_number()) return j.get<double>();
+    if (j.is_string()) {
+        try {
+            return std::stod(j.get<std::string>());
+        } catch (const std::exception&) {
+        }
+    }
+    return std::nan("");
+}
+
+}  // namespace
+
+json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near) {
+    std::mt19937_64 rng(splitmix(o.seed * 0x100000001B3ull + static_cast<std::uint64_t>(index)));
+    std::uniform_real_distribution<double> u01(0, 1);
+    std::uniform_int_distribution<int> small(-5, 5), pos(1, 6);
+    near = o.near == "both" ? (index % 2 ? "-i" : "+i") : o.near;
+    const double e = std::exp(std::log(o.eps_min) + u01(rng) * (std::log(o.eps_max) - std::log(o.eps_min)));
+    // o_f = ((1 - s^2), 2 s a, 2 s b) / (1 + s^2), (a, b) a rational point of the unit circle,
+    // s a double (an exact rational): the angle from +-i is exactly 2 atan(s).
+    const double sd = std::tan(e / 2);
+    eps = 2 * std::atan(sd);
+    const Rational s = exact(sd);
+    Rational w(small(rng), pos(rng));
+    w.canonicalize();
+    const Rational ca = (1 - w * w) / (1 + w * w), cb = 2 * w / (1 + w * w);
+    const Rational sx = near == "+i" ? 1 : -1;
+    const VR of(sx * (1 - s * s) / (1 + s * s), 2 * s * ca / (1 + s * s), 2 * s * cb / (1 + s * s));
+    // the rotation taking i to o_f, then a random roll about i: the final frame R(q)(i, j, k)
+    QR q(1 + of.x, 0, -of.z, of.y);
+    if (norm2(q) == 0) q = QR(0, 0, 1, 0);  // o_f = -i exactly: a half turn about j
+    int r1 = small(rng), r2 = small(rng);
+    if (r1 == 0 && r2 == 0) r1 = 1;
+    q = q * QR(r1, r2, 0, 0);
+    const VR uf = rotate(q, VR(0, 1, 0)), vf = rotate(q, VR(0, 0, 1));
+    VR t(small(rng), small(rng), small(rng));
+    if (t.y == 0 && t.z == 0) t.y = 1;
+    const Rational di(pos(rng), 2), df(pos(rng), 2);
+    QR Q(small(rng), small(rng), small(rng), small(rng));
+    if (norm2(Q) == 0) Q = QR(1, 0, 0, 0);
+    auto R = [&](const VR& x) { return rotate(Q, x); };
+    return {{"p_i", vec(di * R(VR(1, 0, 0)))}, {"u_i", vec(R(VR(0, -1, 0)))}, {"v_i", vec(R(VR(0, 0, -1)))},
+            {"p_f", vec(df * R(of))},          {"u_f", vec(R(uf))},           {"v_f", vec(R(vf))},
+            {"t_i", vec(R(t))}};
+}
+
+std::string campaign_case(const Campaign_options& o, long index) {
+    double eps = 0;
+    std::string near;
+    const json data = campaign_case_data(o, index, eps, near);
+    json line = {{"case", index}, {"seed", o.seed}, {"near", near}, {"eps", eps}};
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        const Segment_input in = read_segment(parse_json_keeping_numbers(data.dump()));
+        Certify_options opt;
+        opt.exact_seconds = 5;
+        const Certificate c = certify(in, opt);
+        const json cj = c.to_json();
+        json verdicts = json::object();
+        json certified = {{"count", c.curves.size()}, {"labels", json::array()}, {"k", json::array()}};
+        for (const Rational_curve& rc : c.curves) {
+            certified["labels"].push_back(std::string(1, rc.label));
+            certified["k"].push_back(rc.k());
+        }
+        json dbl = {{"count", cj["double_run"]["count"]}, {"labels", json::array()}, {"k", json::array()}};
+        for (const json& s : cj["double_run"]["solutions"]) {
+            dbl["labels"].push_back(s["branch"]);
+            dbl["k"].push_back(s["k"]);
+        }
+        json errors = json::object();
+        for (const json& cl : cj["claims"]) {
+            const std::string id = cl["id"];
+            verdicts[id] = cl["verdict"];
+            if (id.rfind("proposition-", 0) == 0 && cl["evidence"].value("applies", false)) certified["proposition"] = id;
+            if (id == "double-agreement") {
+                line["disagreements"] = cl["evidence"]["disagreements"];
+                double worst = 0;
+                for (const json& s : cl["evidence"]["solutions"])
+                    if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
+                errors["coefficients"] = worst;
+            }
+            if (id == "constraint-12" && !cl["evidence"]["branches"].empty())
+                errors["constraint_12_residual"] = as_double(cl["evidence"]["branches"][0]["double_run_residual_max_abs"]);
+            if (id == "omega-dot-o" && !cl["evidence"]["branches"].empty())
+                errors["sup_u_prime_dot_v"] = as_double(cl["evidence"]["branches"][0]["double_curve_sup_abs_u_prime_dot_v_bound"]);
+        }
+        // the double run's misses of the end data (against the data in MPFR at 40 digits)
+        {
+            const Prepared<double> pd = prepare(evaluate_double(in), opt.tolerance);
+            Context<double> ctx;
+            Construction<double> cd;
+            construct(pd.data, ctx, cd);
+            const unsigned saved = Mpfr::default_precision();
+            Mpfr::default_precision(40);
+            const Prepared<Mpfr> pm = prepare(evaluate_mpfr(in), opt.tolerance);
+            double point = 0, frame = 0;
+            for (int n = 0; n < cd.count; ++n) {
+                const Frame_jet<double> e = evaluate(cd.solution[n], 1.0);
+                const Vec3<double> p = pd.R * e.position, uu = pd.R * e.u, vv = pd.R * e.v;
+                auto gap = [](const Vec3<double>& a, const Vec3<Mpfr>& b) {
+                    return Scalar_traits<Mpfr>::to_double(norm(Vec3<Mpfr>(Mpfr(a.x) - b.x, Mpfr(a.y) - b.y, Mpfr(a.z) - b.z)));
+                };
+                point = std::max(point, gap(p, Vec3<Mpfr>(pm.final_.d * pm.final_.o)) / Scalar_traits<Mpfr>::to_double(pm.final_.d));
+                frame = std::max({frame, gap(uu, pm.final_.u), gap(vv, pm.final_.v)});
+            }
+            Mpfr::default_precision(saved);
+            errors["end_point"] = point;
+            errors["end_frame"] = frame;
+        }
+        line["certified"] = certified;
+        line["double"] = dbl;
+        line["double_errors"] = errors;
+        line["verdicts"] = verdicts;
+        line["verdict"] = cj["verdict"];
+        line["double_agrees"] = verdicts.value("double-agreement", "undecided") == "proved";
+    } catch (const std::exception& e) {
+        line["verdict"] = "error";
+        line["error"] = e.what();
+    }
+    line["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return line.dump();
+}
+
+long run_campaign(const Campaign_options& o) {
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    std::vector<long> mine;
+    for (long i = 0; i < o.cases; ++i)
+        if (i % o.shards == o.shard) mine.push_back(i);
+    std::ofstream file;
+    if (!o.out.empty()) file.open(o.out, std::ios::app);
+    std::ostream& out = o.out.empty() ? std::cout : file;
+    auto bar = [&](long done) {
+        if (!o.progress) return;
+        const int w = 40, f = mine.empty() ? w : static_cast<int>(w * done / static_cast<long>(mine.size()));
+        std::fprintf(stderr, "\r[%s%s] %ld/%zu", std::string(static_cast<std::size_t>(f), '#').c_str(),
+                     std::string(static_cast<std::size_t>(w - f), '.').c_str(), done, mine.size());
+        std::fflush(stderr);
+    };
+    long written = 0;
+    if (o.jobs <= 1) {
+        for (long i : mine) {
+            if (g_stop) break;
+            out << campaign_case(o, i) << "\n" << std::flush;
+            bar(++written);
+        }
+    } else {
+        // J worker processes, worker w taking every J-th case; each writes its own file, and
+        // the parent appends the lines in case order as soon as they are all there.
+        const std::string base = (o.out.empty() ? std::string("/tmp/rmdf-fuzz") : o.out) + ".part" + std::to_string(getpid());
+        std::vector<pid_t> pids;
+        for (int w = 0; w < o.jobs; ++w) {
+            const pid_t pid = fork();
+            if (pid == 0) {
+                std::ofstream part(base + std::to_string(w));
+                for (std::size_t k = static_cast<std::size_t>(w); k < mine.size(); k += static_cast<std::size_t>(o.jobs)) {
+                    if (g_stop) break;
+                    part << campaign_case(o, mine[k]) << "\n" << std::flush;
+                }
+                _exit(0);
+            }
+            pids.push_back(pid);
+        }
+        std::vector<std::ifstream> parts(static_cast<std::size_t>(o.jobs));
+        std::size_t next = 0;
+        auto drain = [&](bool final) {
+            // append every line whose turn has come
+            for (;;) {
+                if (next >= mine.size()) return;
+                std::ifstream& p = parts[next % static_cast<std::size_t>(o.jobs)];
+                if (!p.is_open()) p.open(base + std::to_string(next % static_cast<std::size_t>(o.jobs)));
+                const auto pos = p.tellg();
+                std::string l;
+                if (p.is_open() && std::getline(p, l) && !p.eof()) {
+                    out << l << "\n" << std::flush;
+                    ++next;
+                    bar(++written);
+                } else {
+                    p.clear();
+                    if (pos >= 0) p.seekg(pos);
+                    if (!final) return;
+                    return;
+                }
+            }
+        };
+        int alive = o.jobs;
+        while (alive > 0) {
+            int status;
+            const pid_t r = waitpid(-1, &status, WNOHANG);
+            if (r > 0) --alive;
+            else usleep(50000);
+            drain(false);
+        }
+        drain(true);
+        for (int w = 0; w < o.jobs; ++w) std::remove((base + std::to_string(w)).c_str());
+    }
+    if (o.progress) std::fprintf(stderr, "\n");
+    return written;
+}
+
+std::string campaign_report(const std::string& jsonl, std::string* html) {
+    struct Bucket {
+        long n = 0, wrong = 0, undecided = 0, label = 0;
+        std::vector<double> coef, point;
+        double seconds = 0;
+    };
+    std::map<std::pair<std::string, int>, Bucket> b;
+    std::vector<std::tuple<std::string, double, double>> points;
+    std::istringstream in(jsonl);
+    std::string l;
+    long lines = 0;
+    while (std::getline(in, l)) {
+        if (l.empty()) continue;
+        json j;
+        try {
+            j = json::parse(l);
+        } catch (const std::exception&) {
+            throw Input_error("line " + std::to_string(lines + 1), "not a JSON line of rmdf fuzz");
+        }
+        ++lines;
+        const double eps = j.value("eps", 0.0);
+        const int dec = static_cast<int>(std::floor(std::log10(eps)));
+        Bucket& k = b[{j.value("near", "?"), dec}];
+        ++k.n;
+        k.seconds += j.value("seconds", 0.0);
+        if (j.value("verdict", "") == "undecided" || j.value("verdict", "") == "error") ++k.undecided;
+        if (!j.value("double_agrees", true)) ++k.wrong;
+        bool lab = false;
+        if (j.contains("disagreements"))
+            for (const json& d : j["disagreements"]) lab = lab || d.contains("label");
+        if (lab) ++k.label;
+        if (j.contains("double_errors")) {
+            const double c = j["double_errors"].value("coefficients", 0.0), p = j["double_errors"].value("end_point", 0.0);
+            k.coef.push_back(c);
+            k.point.push_back(p);
+            points.emplace_back(j.value("near", "?"), eps, c);
+        }
+    }
+    auto med = [](std::vector<double> v) {
+        if (v.empty()) return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    auto mx = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+    std::string out;
+    char row[400];
+    std::snprintf(row, sizeof row, "%-4s %-8s %6s %9s %9s %9s %12s %12s %12s %10s\n", "pole", "decade", "cases", "wrong", "labels",
+                  "undecided", "coef med", "coef worst", "point worst", "ms/case");
+    out += row;
+    for (const auto& [key, k] : b) {
+        std::snprintf(row, sizeof row, "%-4s 1e%-6d %6ld %8.2f%% %8.2f%% %8.2f%% %12.3e %12.3e %12.3e %10.2f\n", key.first.c_str(), key.second,
+                      k.n, 100.0 * k.wrong / k.n, 100.0 * k.label / k.n, 100.0 * k.undecided / k.n, med(k.coef), mx(k.coef),
+                      mx(k.point), 1000 * k.seconds / k.n);
+        out += row;
+    }
+    out += "wrong: the double run's interpolants differ from the certified ones (number, k or coefficients beyond 1e-6);\n"
+           "labels: it labels an interpolant A/B differently; coef: its largest coefficient error (certified bound);\n"
+           "point: its relative miss of p_f.\n";
+    if (html) {
+        std::ostringstream h;
+        h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf fuzz report</title></head>"
+             "<body style=\"font-family:sans-serif\"><h1>Double arithmetic near o_f = +-i</h1><pre>"
+          << out << "</pre><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"720\" height=\"420\" viewBox=\"0 0 720 420\">"
+          << "<rect width=\"720\" height=\"420\" fill=\"#fbfbfb\" stroke=\"#ccc\"/><text x=\"10\" y=\"18\" font-size=\"13\">"
+             "log10 coefficient error of the double run (vertical, -18..0) against log10 eps (horizontal, -13..0); "
+             "blue +i, red -i</text>";
+        for (const auto& [pole, eps, err] : points) {
+            const double x = 40 + 660 * (std::log10(eps) + 13) / 13, y = 400 - 370 * (std::log10(std::max(err, 1e-18)) + 18) / 18;
+            h << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"2\" fill=\"" << (pole == "+i" ? "#2e86c1" : "#c0392b") << "\"/>";
+        }
+        h << "</svg></body></html>\n";
+        *html = h.str();
+    }
+    return out;
+}
+
+}  // namespace rmdf

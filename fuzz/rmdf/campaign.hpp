@@ -1,0 +1,38 @@
+// `rmdf fuzz`: a campaign of degenerate data near o_f = +-i, each case run through
+// the double pipeline and the certified one, one JSON line per case.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace rmdf {
+
+struct Campaign_options {
+    std::string near = "both";  ///< "+i", "-i" or "both" (alternating)
+    long cases = 100;
+    std::uint64_t seed = 1;
+    int jobs = 1;
+    long shard = 0, shards = 1;  ///< this run takes the cases with index % shards == shard
+    double eps_min = 1e-12, eps_max = 1e-1;
+    std::string out;             ///< JSONL file; empty: standard output
+    bool progress = false;       ///< a progress bar on standard error
+};
+
+/// The exact data of case `index`: o_f at angular distance about eps from +-i (in the
+/// standard frame), a random end frame, tangent and user frame, all rational.  The same
+/// (seed, index) gives the same case whatever the number of jobs or shards.
+nlohmann::json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near);
+
+/// One JSON line (without the trailing newline) for case `index`.
+std::string campaign_case(const Campaign_options& o, long index);
+
+/// Runs the campaign; lines are written in case order and flushed as they are done (an
+/// interrupt keeps every line already written).  Returns the number of lines written.
+long run_campaign(const Campaign_options& o);
+
+/// `rmdf fuzz-report`: by decade of eps and pole, the rates and errors; optional SVG in HTML.
+std::string campaign_report(const std::string& jsonl, std::string* html);
+
+}  // namespace rmdf
