@@ -104,6 +104,38 @@ Poly rho_polynomial(const std::vector<Rational>& b) {
     return r;
 }
 
+Positivity positive_bernstein(const std::vector<Rational>& b) {
+    if (std::all_of(b.begin(), b.end(), [](const Rational& x) { return x > 0; })) {
+        Positivity p;
+        p.positive = true;
+        p.method = "bernstein";
+        p.evidence = "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " +
+                     std::to_string(b.size() - 1) + ")";
+        return p;
+    }
+    return positive_on_unit_interval(rho_polynomial(b));
+}
+
+void rho_at(const std::vector<Rational>& b, const Rational& t, Rational& value, Rational& derivative) {
+    const std::size_t k = b.size() - 1;
+    if (t == 0) {
+        value = b[0];
+        derivative = Rational(static_cast<long>(k)) * (b[1] - b[0]);
+        return;
+    }
+    if (t == 1) {
+        value = b[k];
+        derivative = Rational(static_cast<long>(k)) * (b[k] - b[k - 1]);
+        return;
+    }
+    std::vector<Rational> w = b;
+    const Rational s = 1 - t;
+    for (std::size_t r = 1; r < k; ++r)  // stop one level early: the last two points give rho'
+        for (std::size_t j = 0; j + r <= k; ++j) w[j] = s * w[j] + t * w[j + 1];
+    value = s * w[0] + t * w[1];
+    derivative = Rational(static_cast<long>(k)) * (w[1] - w[0]);
+}
+
 Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
     auto at = [&](const QPoly& p) { return QR(p.w(t), p.x(t), p.y(t), p.z(t)); };
     const QPoly Ap = bernstein_quadratic(c.A), Wp = bernstein_quadratic(c.W);
@@ -119,8 +151,8 @@ Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
     const Rational a2 = norm2(A), da2 = Rational(2) * dot(A, dA);
     const VR rr = sandwich(A, i), dr = sandwich2(dA, i, A);
     const VR o_std = rr / a2, do_std = dr / a2 - rr * Rational(da2 / (a2 * a2));
-    const Poly rp = rho_polynomial(c.rho);
-    const Rational rho = rp(t), drho = rp.derivative()(t);
+    Rational rho, drho;
+    rho_at(c.rho, t, rho, drho);
     r.position = rotate(c.q, rho * o_std);
     r.velocity = rotate(c.q, drho * o_std + rho * do_std);
     return r;

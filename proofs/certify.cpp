@@ -443,7 +443,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             const Positivity pa = positive_on_unit_interval(A_norm2(rc.A));
             if (!pa.positive) rn.verdict = Verdict::refuted;
             ern.push_back({{"branch", lab}, {"method", pa.method}, {"evidence", pa.evidence}});
-            const Positivity pr = positive_on_unit_interval(rho_polynomial(rc.rho));
+            const Positivity pr = positive_bernstein(rc.rho);
             if (!pr.positive) rp.verdict = Verdict::refuted;
             erp.push_back({{"branch", lab}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", rc.k()},
                            {"k_is_least", si.k_minimal ? "proved" : "undecided (rho_1 at k - 1 may be exactly 0; k is safe)"}});

@@ -81,7 +81,7 @@ json audit_control_points(const std::string& data_text, const json& curve) {
         std::vector<Rational> rho;
         for (std::size_t j = 0; j < curve["rho"].size(); ++j) rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
         if (rho.size() < 2) throw Input_error("curve.rho", "at least 2 coefficients");
-        const Positivity pr = positive_on_unit_interval(rho_polynomial(rho));
+        const Positivity pr = positive_bernstein(rho);
         claims.push_back({"rho-positive", "rho(t) > 0 on [0, 1]", pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
                           {{"method", pr.method}, {"evidence", pr.evidence}}});
     }
@@ -151,7 +151,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     rn.verdict = pa.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"branches", {{{"branch", "X"}, {"method", pa.method}, {"evidence", pa.evidence}}}}};
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
-    const Positivity pr = positive_on_unit_interval(rho_polynomial(c.rho));
+    const Positivity pr = positive_bernstein(c.rho);
     rp.verdict = pr.positive ? Verdict::proved : Verdict::refuted;
     rp.evidence = {{"branches", {{{"branch", "X"}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", c.k()}}}}};
     // sup |omega . o| always reported, zero exactly when the identity holds

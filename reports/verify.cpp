@@ -287,8 +287,11 @@ Verification verify_certificate(const std::string& text) {
             const QPoly V = B * QPoly::pure(Vec3<Poly>(Poly(0), Poly(0), Poly(1))) * B.conj();
             allrm = allrm && dot(deriv(U).vect(), V.vect()).is_zero();
             allA = allA && positive_on_unit_interval(norm2(qpoly(A))).positive;
-            // rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j
-            {
+            // rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j > 0: at once when every rho_j > 0 (a nonnegative
+            // partition of unity), else in the monomial basis
+            bool all_pos = true;
+            for (const Rational& x : rho) all_pos = all_pos && x > 0;
+            if (!all_pos) {
                 const int k = static_cast<int>(rho.size()) - 1;
                 const Poly t = Poly::t(), s = Poly(1) - t;
                 Poly r;
@@ -300,8 +303,9 @@ Verification verify_certificate(const std::string& text) {
                     for (int a = 0; a < j; ++a) term = term * t;
                     r += term;
                 }
-                allrho = allrho && positive_on_unit_interval(r).positive;
+                all_pos = positive_on_unit_interval(r).positive;
             }
+            allrho = allrho && all_pos;
             end_data.push_back(ends(A, W, rho, q));
         }
         auto expect = [&](const std::string& id, bool holds, const std::string& what) {

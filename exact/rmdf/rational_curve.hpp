@@ -54,6 +54,12 @@ Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]);
 Poly B_norm2(const QR (&A)[3], const QR (&W)[3]);
 /// |A(t)|^2 = |r(t)| (Proposition 2).
 Poly A_norm2(const QR (&A)[3]);
+/// rho(t) > 0 on [0, 1] from its Bernstein coefficients: at once when they are all
+/// positive (the Bernstein basis is a nonnegative partition of unity), else exactly in
+/// the monomial basis (Sturm).
+Positivity positive_bernstein(const std::vector<Rational>& bernstein);
+/// rho and rho' at t by de Casteljau, O(k^2) (no change of basis).
+void rho_at(const std::vector<Rational>& bernstein, const Rational& t, Rational& value, Rational& derivative);
 /// rho(t) in the monomial basis.
 Poly rho_polynomial(const std::vector<Rational>& bernstein);
 
