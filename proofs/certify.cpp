@@ -107,6 +107,19 @@ bool exact_stage(const Segment_input& in, const Decision_log& known, const Certi
 
 Segment<Interval> interval_data(const Segment_input& in) { return evaluate_interval(in); }
 
+/// Every value of every solution is a finite enclosure (near o_f = i, low precision may overflow).
+bool finite(const Construction<Interval>& c) {
+    using Tr = Scalar_traits<Interval>;
+    for (int n = 0; n < c.count; ++n) {
+        const Solution<Interval>& s = c.solution[n];
+        bool ok = Tr::is_finite(s.lambda) && Tr::is_finite(s.mu) && Tr::is_finite(s.rho.rho1);
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 4; ++k) ok = ok && Tr::is_finite(s.A[j][k]) && Tr::is_finite(s.W[j][k]);
+        if (!ok) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
@@ -121,6 +134,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             Context<Interval> ctx;
             ctx.known = &known;
             construct(cc.p.data, ctx, cc.c, opt.max_degree);
+            if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
             cc.digits10 = digits;
             cc.decided = true;
             attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "decided"}});
@@ -140,6 +154,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
                 Context<Interval> ctx;
                 ctx.known = &exact;
                 construct(cc.p.data, ctx, cc.c, opt.max_degree);
+                if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
                 cc.digits10 = 40;
                 cc.decided = true;
                 attempts.push_back({{"stage", "exact"}, {"result", "decided"}});
@@ -393,9 +408,15 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
         Claim c;
         c.id = "interpolants";
         c.statement = "the data admit an interpolant";
-        c.verdict = Verdict::refuted;
         c.method = "interval";
-        c.evidence = {{"reason", "(35) fails for both beta_A and beta_B (decided)"}};
+        if (cc.c.branch[0].degree_limited || cc.c.branch[1].degree_limited) {
+            // an interpolant exists; only its rho needs a degree above the limit
+            c.verdict = Verdict::undecided;
+            c.evidence = {{"reason", "an admissible beta exists but rho needs a degree k above --max-degree " + std::to_string(opt.max_degree)}};
+        } else {
+            c.verdict = Verdict::refuted;
+            c.evidence = {{"reason", "(35) fails for both beta_A and beta_B (decided)"}};
+        }
         cert.claims.push_back(c);
     }
     if (cc.decided && cc.c.count > 0) {

@@ -131,7 +131,10 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
 
     // (19): n2 = (o_f + i)/|o_f + i|, or j when o_f = -i.  The reflections (38)
     // j2, k2 need no square root: n2 n2^T = m m^T / |m|^2 with m = o_f + i.
-    const V m = d.o_f + i;
+    // m = o_f + i.  Near o_f = -i, 1 + o_x cancels; with |o_f| = 1 it equals
+    // (o_y^2 + o_z^2) / (1 - o_x), which does not (a choice of formula, not a branch).
+    const T one_plus_ox = Tr::to_double(d.o_f.x) < 0 ? ofx2 / (one - d.o_f.x) : one + d.o_f.x;
+    const V m(one_plus_ox, d.o_f.y, d.o_f.z);
     const T m2 = norm2(m);
     c.of_is_minus_i = ctx.sign(Branch::of_is_minus_i, m2) == 0;
     if (c.of_is_minus_i) {
@@ -294,9 +297,15 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         // A branch whose k would exceed max_degree is dropped (degree_limited).
         const T q = -sol.mu * c.s_i / c.c_i;
         const double qd = Tr::to_double(q);
-        if (!(qd < double(max_degree))) {
-            B.degree_limited = true;
-            continue;
+        {
+            // k > q is needed: k <= max_degree is impossible when q >= max_degree (decided sign)
+            const Uncertain_sign over = Tr::sign(q - T(max_degree));
+            if (Tr::is_enclosure && (!over.is_certain() || !Tr::is_finite(q)))
+                throw Undecided(std::string("the degree k of rho (46) against the limit, branch ") + B.label);
+            if (over.lo() >= 0 || !Tr::is_finite(q)) {  // (a floating-point run that overflowed cannot give k)
+                B.degree_limited = true;
+                continue;
+            }
         }
         // The least k >= 2 with kc := k c_i + mu s_i > 0: start from the estimate, settle it
         // by the signs T can decide (or the k an exact run chose), then decide the two
