@@ -108,16 +108,19 @@ std::string campaign_case(const Campaign_options& o, long index) {
             verdicts[id] = cl["verdict"];
             if (id.rfind("proposition-", 0) == 0 && cl["evidence"].value("applies", false)) certified["proposition"] = id;
             if (id == "double-agreement") {
-                line["disagreements"] = cl["evidence"]["disagreements"];
+                line["disagreements"] = cl["evidence"].value("disagreements", json::array());
                 double worst = 0;
-                for (const json& s : cl["evidence"]["solutions"])
+                for (const json& s : cl["evidence"].value("solutions", json::array()))
                     if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
                 errors["coefficients"] = worst;
             }
-            if (id == "constraint-12" && !cl["evidence"]["branches"].empty())
-                errors["constraint_12_residual"] = as_double(cl["evidence"]["branches"][0]["double_run_residual_max_abs"]);
-            if (id == "omega-dot-o" && !cl["evidence"]["branches"].empty())
-                errors["sup_u_prime_dot_v"] = as_double(cl["evidence"]["branches"][0]["double_curve_sup_abs_u_prime_dot_v_bound"]);
+            // (an undecided claim has no branches in its evidence, only a reason)
+            const json& ev = cl["evidence"];
+            const bool branches = ev.is_object() && ev.contains("branches") && ev["branches"].is_array() && !ev["branches"].empty();
+            if (id == "constraint-12" && branches)
+                errors["constraint_12_residual"] = as_double(ev["branches"][0].value("double_run_residual_max_abs", json()));
+            if (id == "omega-dot-o" && branches)
+                errors["sup_u_prime_dot_v"] = as_double(ev["branches"][0].value("double_curve_sup_abs_u_prime_dot_v_bound", json()));
         }
         // the double run's misses of the end data (against the data in MPFR at 40 digits)
         {

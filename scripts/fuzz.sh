@@ -8,7 +8,7 @@ secs=${1:-30}
 command -v clang++ >/dev/null || { echo "clang++ is needed (Debian: clang, libclang-rt-14-dev)"; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMDF_BUILD_FUZZERS=ON \
   -DRMDF_BUILD_TESTS=OFF -DRMDF_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fuzz_input fuzz_certify
+cmake --build build-fuzz -j "$(nproc)" --target fuzz_input fuzz_certify >/dev/null
 for t in fuzz_input fuzz_certify; do
   work=$(mktemp -d)
   cp fuzz/corpus/input/* "$work/"
