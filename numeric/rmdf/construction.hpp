@@ -129,10 +129,10 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
     if (ctx.sign(Branch::of_is_plus_i, ofx2) == 0 && ctx.sign(Branch::of_dot_i, d.o_f.x) > 0)
         throw No_interpolant("o_f = o_i: the paper requires o_f != o_i");
 
-    // (19): n2 = (o_f + i)/|o_f + i|, or j when o_f = -i.  The reflections (38)
-    // j2, k2 need no square root: n2 n2^T = m m^T / |m|^2 with m = o_f + i.
-    // m = o_f + i.  Near o_f = -i, 1 + o_x cancels; with |o_f| = 1 it equals
-    // (o_y^2 + o_z^2) / (1 - o_x), which does not (a choice of formula, not a branch).
+    // (19): n2 = m/|m| with m = o_f + i, or j when o_f = -i.  The reflections (38)
+    // j2, k2 need no square root: n2 n2^T = m m^T / |m|^2.  Near o_f = -i, 1 + o_x
+    // cancels; with |o_f| = 1 it equals (o_y^2 + o_z^2) / (1 - o_x), which does not
+    // (a choice between equal formulas, not a branch; see README, "Fuzzing").
     const T one_plus_ox = Tr::to_double(d.o_f.x) < 0 ? ofx2 / (one - d.o_f.x) : one + d.o_f.x;
     const V m(one_plus_ox, d.o_f.y, d.o_f.z);
     const T m2 = norm2(m);
