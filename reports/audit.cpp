@@ -167,26 +167,12 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     json match = json::array();
     {
         const Interval_precision prec(40);
-        const Segment<Interval> s = evaluate_interval(in);
-        auto complete = [](const Vec3<Interval>& p, const Vec3<Interval>& u, Vec3<Interval>& o, Vec3<Interval>& uu, Vec3<Interval>& vv) {
-            o = p / norm(p);
-            const Vec3<Interval> up = u - dot(u, o) * o;
-            uu = up / norm(up);
-            vv = cross(o, uu);
-        };
-        Vec3<Interval> oi, ui, vi, of, uf, vf;
-        complete(s.p_i, s.u_i, oi, ui, vi);
-        complete(s.p_f, s.u_f, of, uf, vf);
         using TrI = Scalar_traits<Interval>;
-        const Interval scale = TrI::to_double(norm(s.p_i)) > TrI::to_double(norm(s.p_f)) ? norm(s.p_i) : norm(s.p_f);
         const Rational_jet j0 = evaluate(c, Rational(0)), j1 = evaluate(c, Rational(1));
-        auto enc = [](const VR& v) { return Vec3<Interval>(enclose(v.x), enclose(v.y), enclose(v.z)); };
-        auto dist = [](const Vec3<Interval>& a, const Vec3<Interval>& b) { return TrI::sqrt_nonneg(norm2(a - b)); };
-        const Vec3<Interval> t0 = enc(j0.velocity), tu = s.t_i / norm(s.t_i);
-        const Interval miss[8] = {dist(enc(j0.position), s.p_i) / scale, dist(enc(j1.position), s.p_f) / scale, dist(enc(j0.u), ui),
-                                  dist(enc(j0.v), vi), dist(enc(j1.o), of), dist(enc(j1.u), uf), dist(enc(j1.v), vf),
-                                  dist(t0 / norm(t0), tu)};
-        const char* names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
+        const std::array<Interval, 8> miss = end_data_misses(in, {j0.position, j1.position, j0.u, j0.v, j1.o, j1.u, j1.v, j0.velocity});
+        const Segment<Interval> s = evaluate_interval(in);
+        const Interval scale = TrI::to_double(norm(s.p_i)) > TrI::to_double(norm(s.p_f)) ? norm(s.p_i) : norm(s.p_f);
+        const char* const* names = end_data_names;
         json e = json::object();
         for (int k = 0; k < 8; ++k) {
             e[names[k]] = upper_decimal(miss[k]);

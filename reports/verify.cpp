@@ -173,6 +173,24 @@ Interval dist(const Vec3<Interval>& a, const Vec3<Interval>& b) { return Scalar_
 
 }  // namespace
 
+std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data& e) {
+    const Segment<Interval> s = evaluate_interval(in);
+    auto complete = [](const Vec3<Interval>& p, const Vec3<Interval>& u, Vec3<Interval>& o, Vec3<Interval>& uu, Vec3<Interval>& vv) {
+        o = p / norm(p);
+        const Vec3<Interval> up = u - dot(u, o) * o;
+        uu = up / norm(up);
+        vv = cross(o, uu);
+    };
+    Vec3<Interval> oi, ui, vi, of, uf, vf;
+    complete(s.p_i, s.u_i, oi, ui, vi);
+    complete(s.p_f, s.u_f, of, uf, vf);
+    const Interval di = norm(s.p_i), df = norm(s.p_f);
+    const Interval scale = Scalar_traits<Interval>::to_double(di) > Scalar_traits<Interval>::to_double(df) ? di : df;
+    const Vec3<Interval> tu = s.t_i / norm(s.t_i), t0 = enc(e.t0);
+    return {dist(enc(e.p0), s.p_i) / scale, dist(enc(e.p1), s.p_f) / scale, dist(enc(e.u0), ui), dist(enc(e.v0), vi),
+            dist(enc(e.o1), of),           dist(enc(e.u1), uf),           dist(enc(e.v1), vf), dist(t0 / norm(t0), tu)};
+}
+
 Verification verify_certificate(const std::string& text) {
     Verification v;
     Checker ck(v);
@@ -324,31 +342,14 @@ Verification verify_certificate(const std::string& text) {
         // ---- interpolation bounds against the exact data (intervals)
         if (!curves.empty() && by_id.count("interpolation")) {
             const Interval_precision prec(40);
-            const Segment<Interval> s = evaluate_interval(in);
-            auto complete = [](const Vec3<Interval>& p, const Vec3<Interval>& u, Vec3<Interval>& o, Vec3<Interval>& uu,
-                               Vec3<Interval>& vv) {
-                o = p / norm(p);
-                const Vec3<Interval> up = u - dot(u, o) * o;
-                uu = up / norm(up);
-                vv = cross(o, uu);
-            };
-            Vec3<Interval> oi, ui, vi, of, uf, vf;
-            complete(s.p_i, s.u_i, oi, ui, vi);
-            complete(s.p_f, s.u_f, of, uf, vf);
-            const Interval di = norm(s.p_i), df = norm(s.p_f);
-            const Interval scale = Scalar_traits<Interval>::to_double(di) > Scalar_traits<Interval>::to_double(df) ? di : df;
-            const Vec3<Interval> tu = s.t_i / norm(s.t_i);
             const json& claim = *by_id["interpolation"];
             const json& opts = ck.at(cert, "options", "certificate");
             const Rational threshold = ck.decimal(ck.at(opts, "interpolation_threshold", "options"), "options.interpolation_threshold");
             bool all_below = true;
             for (std::size_t n = 0; n < end_data.size(); ++n) {
                 const Ends& e = end_data[n];
-                const Vec3<Interval> t0 = enc(e.t0);
-                const Interval miss[8] = {dist(enc(e.p0), s.p_i) / scale, dist(enc(e.p1), s.p_f) / scale, dist(enc(e.u0), ui),
-                                          dist(enc(e.v0), vi),            dist(enc(e.o1), of),            dist(enc(e.u1), uf),
-                                          dist(enc(e.v1), vf),            dist(t0 / norm(t0), tu)};
-                const char* names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
+                const std::array<Interval, 8> miss = end_data_misses(in, {e.p0, e.p1, e.u0, e.v0, e.o1, e.u1, e.v1, e.t0});
+                const char* const* names = end_data_names;
                 const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
                 const json& ub = ck.at(ck.at(ck.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence")[n],
                                        "upper_bounds", "claims.interpolation.evidence.branches");

@@ -7,7 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+
 #include "rmdf/expr.hpp"
+#include "rmdf/interval.hpp"
+#include "rmdf/vec3.hpp"
 
 namespace rmdf {
 
@@ -28,6 +32,17 @@ nlohmann::json certificate_v1(const Certificate& c, const std::string& given_tex
 /// visible; they prove nothing by themselves (anyone can recompute them), which
 /// is why verify also re-derives every mathematical claim it can.
 nlohmann::json section_digests(const nlohmann::json& cert);
+
+/// The end data of a curve (user's coordinates, exact): rho(0), rho(1), u(0), v(0),
+/// o(1), u(1), v(1) and rho'(0).
+struct End_data {
+    Vec3<Rational> p0, p1, u0, v0, o1, u1, v1, t0;
+};
+/// Enclosures (at the current interval precision) of its misses of the exact data:
+/// position_0, position_1 (relative to max(d_i, d_f)), u_0, v_0, o_1, u_1, v_1 (against the
+/// completed frames), tangent_0 (unit tangent against t_i/|t_i|).
+std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data& e);
+inline const char* const end_data_names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
 
 struct Verification {
     std::vector<std::string> failures;  ///< each names the field ("curves[0].W[1][2]: ...")
