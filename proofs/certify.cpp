@@ -126,41 +126,34 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
                                               const Decision_log& known) {
     Certified_construction cc;
     json attempts = json::array();
-    const unsigned ladder[] = {20, 40, 80, 160, 320};  // decimal digits: about 64 ... 1064 bits
-    for (unsigned digits : ladder) {
+    // One interval run at `digits`, taking `decisions` where an enclosure cannot decide.
+    auto attempt = [&](unsigned digits, const Decision_log& decisions, json record) {
         const Interval_precision prec(digits);
         try {
             cc.p = prepare(interval_data(in), opt.tolerance);
             Context<Interval> ctx;
-            ctx.known = &known;
+            ctx.known = &decisions;
             construct(cc.p.data, ctx, cc.c, opt.max_degree);
             if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
             cc.digits10 = digits;
             cc.decided = true;
-            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "decided"}});
-            break;
+            record["result"] = "decided";
         } catch (const Undecided& u) {
-            attempts.push_back({{"stage", "interval"}, {"digits", digits}, {"result", "undecided"}, {"at", u.what_id}});
+            record["result"] = "undecided";
+            record["at"] = u.what_id;
             cc.undecided_at = u.what_id;
         }
-    }
+        attempts.push_back(record);
+        return cc.decided;
+    };
+    const unsigned ladder[] = {20, 40, 80, 160, 320};  // decimal digits: about 64 ... 1064 bits
+    for (unsigned digits : ladder)
+        if (attempt(digits, known, {{"stage", "interval"}, {"digits", digits}})) break;
     if (!cc.decided) {
         Decision_log exact = known;
         std::string why;
         if (exact_stage(in, known, opt, exact, why)) {
-            const Interval_precision prec(40);
-            try {
-                cc.p = prepare(interval_data(in), opt.tolerance);
-                Context<Interval> ctx;
-                ctx.known = &exact;
-                construct(cc.p.data, ctx, cc.c, opt.max_degree);
-                if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
-                cc.digits10 = 40;
-                cc.decided = true;
-                attempts.push_back({{"stage", "exact"}, {"result", "decided"}});
-            } catch (const Undecided& u) {
-                attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"at", u.what_id}});
-            }
+            attempt(40, exact, {{"stage", "exact"}});
         } else {
             attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"why", why}});
             cc.undecided_at += " (" + why + ")";
