@@ -38,7 +38,8 @@ add_library(rmdf_core
   exact/input.cpp
   exact/exact_input.cpp
   exact/polynomial.cpp
-  exact/rational_curve.cpp)
+  exact/rational_curve.cpp
+  exact/recover.cpp)
 add_library(rmdf::core ALIAS rmdf_core)
 target_include_directories(rmdf_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/numeric

@@ -1,9 +1,11 @@
 // `rmdf audit`: certified verdicts on a curve computed elsewhere.
+#include <algorithm>
 #include <cmath>
 
 #include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
 #include "rmdf/exact_input.hpp"
+#include "rmdf/recover.hpp"
 
 namespace rmdf {
 
@@ -23,81 +25,167 @@ QR quat(const json& j, const std::string& f) {
     return {exact_number(j[0], f + "[0]"), exact_number(j[1], f + "[1]"), exact_number(j[2], f + "[2]"), exact_number(j[3], f + "[3]")};
 }
 
-/// The monic square root of a monic polynomial p of even degree, when p is a square in Q[t]
-/// (a monic real square root of a monic rational polynomial is rational).
-bool monic_sqrt(const Poly& p, Poly& m) {
-    const int d = p.degree();
-    if (d < 0 || d % 2) return false;
-    const int h = d / 2;
-    std::vector<Rational> c(static_cast<std::size_t>(h) + 1);
-    c[static_cast<std::size_t>(h)] = 1;
-    // match the coefficients of t^(d-1) .. t^h of m^2 to those of p
-    for (int k = h - 1; k >= 0; --k) {
-        Rational s = 0;
-        for (int i = k + 1; i <= h; ++i) {
-            const int j = h + k - i;  // c_i c_j contributes to t^(h + k)
-            if (j >= k + 1 && j <= h) s += c[static_cast<std::size_t>(i)] * c[static_cast<std::size_t>(j)];
-        }
-        c[static_cast<std::size_t>(k)] = (p.coefficient(h + k) - s) / 2;
-    }
-    m = Poly(c);
-    return (m * m - p).is_zero();
+
+VR vector3(const json& j, const std::string& f) {
+    if (!j.is_array() || j.size() != 3) throw Input_error(f, "expected [x, y, z]");
+    return {exact_number(j[0], f + "[0]"), exact_number(j[1], f + "[1]"), exact_number(j[2], f + "[2]")};
 }
+
+/// A rational quaternion q with R(q) = M for an exact rotation matrix M (rows), by Shepperd's
+/// choice of the largest of 1 + tr M, and 1 + 2 M_jj - tr M (each row of the table is
+/// proportional to q, so q is rational).  A matrix that is orthogonal only to within
+/// `tolerance` is accepted; R(q) is then the rotation audited and its distance to M is recorded.
+QR rotation_from_matrix(const json& m, const std::string& f, double tolerance, json& evidence) {
+    if (!m.is_array() || m.size() != 3) throw Input_error(f, "expected 3 rows [[..], [..], [..]]");
+    Rational M[3][3];
+    for (int r = 0; r < 3; ++r) {
+        const VR row = vector3(m[static_cast<std::size_t>(r)], f + "[" + std::to_string(r) + "]");
+        M[r][0] = row.x, M[r][1] = row.y, M[r][2] = row.z;
+    }
+    Rational defect = 0;  // max |M M^T - I|
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            Rational d = M[a][0] * M[b][0] + M[a][1] * M[b][1] + M[a][2] * M[b][2] - (a == b ? 1 : 0);
+            defect = std::max(defect, Rational(abs(d)));
+        }
+    const Rational det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    if (!(defect.get_d() <= tolerance))
+        throw Input_error(f, "not a rotation: max |M M^T - I| = " + upper_decimal(defect) + " exceeds the tolerance " + short_decimal(tolerance) +
+                                 " (option --tolerance)");
+    if (det < 0) throw Input_error(f, "a reflection (det M < 0), not a rotation");
+    const Rational tr = M[0][0] + M[1][1] + M[2][2];
+    QR q;
+    if (tr >= M[0][0] && tr >= M[1][1] && tr >= M[2][2]) q = QR(1 + tr, M[2][1] - M[1][2], M[0][2] - M[2][0], M[1][0] - M[0][1]);
+    else if (M[0][0] >= M[1][1] && M[0][0] >= M[2][2]) q = QR(M[2][1] - M[1][2], 1 + M[0][0] - M[1][1] - M[2][2], M[0][1] + M[1][0], M[0][2] + M[2][0]);
+    else if (M[1][1] >= M[2][2]) q = QR(M[0][2] - M[2][0], M[0][1] + M[1][0], 1 + M[1][1] - M[0][0] - M[2][2], M[1][2] + M[2][1]);
+    else q = QR(M[1][0] - M[0][1], M[0][2] + M[2][0], M[1][2] + M[2][1], 1 + M[2][2] - M[0][0] - M[1][1]);
+    if (norm2(q) == 0) throw Input_error(f, "not a rotation");
+    Rational off = 0;  // max |R(q) - M|
+    const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
+    for (int col = 0; col < 3; ++col) {
+        const VR c = rotate(q, e[col]);
+        off = std::max({off, Rational(abs(c.x - M[0][col])), Rational(abs(c.y - M[1][col])), Rational(abs(c.z - M[2][col]))});
+    }
+    evidence = {{"rotation_quaternion", {to_string(q.w), to_string(q.x), to_string(q.y), to_string(q.z)}},
+                {"orthogonality_defect", upper_decimal(defect)},
+                {"max_abs_R_q_minus_M", upper_decimal(off)},
+                {"note", off == 0 ? "R(q) == M exactly" : "M is not exactly a rotation: the audit uses R(q), within the recorded distance of M"}};
+    return q;
+}
+
+std::vector<Rational> read_rho(const json& curve) {
+    if (!curve.contains("rho") || !curve["rho"].is_array() || curve["rho"].size() < 2 || curve["rho"].size() > 100001)
+        throw Input_error("curve.rho", "expected the Bernstein coefficients of rho(t) (at least 2)");
+    std::vector<Rational> rho;
+    for (std::size_t j = 0; j < curve["rho"].size(); ++j) rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
+    if (rho.size() == 2) rho.insert(rho.begin() + 1, (rho[0] + rho[1]) / 2);  // degree elevation: rho stays the same
+    return rho;
+}
+
+Rational to_rational(const Mpfr& x) {
+    mpq_class q;
+    mpfr_get_q(q.get_mpq_t(), x.backend().data());
+    return q;
+}
+
+/// A rational complex w (as the quaternion w + 0 j) that turns the frame (13) of A about o(0),
+/// through A -> A w, so that u(0) = u_i: B = A W* w and w j w* = w^2 j, so the frame turns by
+/// 2 arg w, and w = |z| + z with z = (u_i . u0) + (u_i . v0) i has arg w = arg z / 2.  Exact when
+/// u_i is rational and |z| is rational; otherwise |z| and u_i are rounded at 200 digits (the
+/// remaining miss at t = 0 is part of the certified interpolation bounds).
+QR alignment(const QR& A0, const Segment_input& in, bool& exact) {
+    const Rational n = norm2(A0);
+    if (n == 0) {
+        exact = false;
+        return QR(1, 0, 0, 0);
+    }
+    const VR u0 = sandwich(A0, VR(0, 1, 0)) / n, v0 = sandwich(A0, VR(0, 0, 1)) / n;
+    VR ui;
+    exact = in.u_i[0].is_rational() && in.u_i[1].is_rational() && in.u_i[2].is_rational();
+    const Interval_precision prec(200);
+    if (exact) ui = VR(evaluate_rational(in.u_i[0], "u_i[0]"), evaluate_rational(in.u_i[1], "u_i[1]"), evaluate_rational(in.u_i[2], "u_i[2]"));
+    else {
+        const Segment<Mpfr> s = evaluate_mpfr(in);
+        ui = VR(to_rational(s.u_i.x), to_rational(s.u_i.y), to_rational(s.u_i.z));
+    }
+    const Rational zr = dot(ui, u0), zi = dot(ui, v0), z2 = zr * zr + zi * zi;
+    if (z2 == 0) {
+        exact = false;
+        return QR(1, 0, 0, 0);
+    }
+    Rational mod;
+    if (!rational_sqrt(z2, mod)) {
+        exact = false;
+        mod = to_rational(sqrt(Mpfr(z2.get_str())));
+    }
+    QR w(mod + zr, zi, 0, 0);
+    if (norm2(w) == 0) w = QR(0, 1, 0, 0);  // z = -|z|: a half turn, w = i
+    return w;
+}
+
+json audit_rational_curve(const std::string& data_text, const Segment_input& in, const Rational_curve& c, bool w_given,
+                          const json& curve, const Certify_options& opt, std::vector<Claim> leading);
 
 }  // namespace
 
-json audit_control_points(const std::string& data_text, const json& curve) {
-    read_segment(parse_json_keeping_numbers(data_text));  // the data must be valid
+json audit_control_points(const std::string& data_text, const json& curve, const Certify_options& opt) {
+    const Segment_input in = read_segment(parse_json_keeping_numbers(data_text));  // the data must be valid
+    for (auto it = curve.begin(); it != curve.end(); ++it)
+        if (it.key() != "control_points" && it.key() != "rho")
+            throw Input_error("curve." + it.key(), "unknown field (a curve by control points has control_points and rho)");
     const json& cp = curve.at("control_points");
     if (!cp.is_array() || cp.size() != 5) throw Input_error("curve.control_points", "expected 5 control points [x, y, z] of the quartic (10)");
-    Vec3<Poly> r;
-    const Poly t = Poly::t(), s = Poly(1) - t;
-    const int binom[5] = {1, 4, 6, 4, 1};
-    for (int k = 0; k < 5; ++k) {
-        const std::string f = "curve.control_points[" + std::to_string(k) + "]";
-        if (!cp[static_cast<std::size_t>(k)].is_array() || cp[static_cast<std::size_t>(k)].size() != 3) throw Input_error(f, "expected [x, y, z]");
-        Poly b = Poly(binom[k]);
-        for (int a = 0; a < 4 - k; ++a) b = b * s;
-        for (int a = 0; a < k; ++a) b = b * t;
-        for (int c = 0; c < 3; ++c) r[c] += b * Poly(exact_number(cp[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)], f + "[" + std::to_string(c) + "]"));
-    }
-    const Poly N = norm2(r);
-    Claim pq{"pythagorean", "the control points are those of a P quartic r = A i A* (|r(t)|^2 is the square of a polynomial)",
-             Verdict::refuted, "exact-rational", json::object()};
-    Poly m;
-    const Rational lead = N.coefficient(N.degree());
-    if (N.degree() >= 0 && lead > 0 && monic_sqrt(N / Poly(lead), m)) {
+    VR P[5];
+    for (int k = 0; k < 5; ++k) P[k] = vector3(cp[static_cast<std::size_t>(k)], "curve.control_points[" + std::to_string(k) + "]");
+    const std::vector<Rational> rho = read_rho(curve);
+    const Vec3<Poly> r = quartic_from_control_points(P);
+    if (r.x.is_zero() && r.y.is_zero() && r.z.is_zero()) throw Input_error("curve.control_points", "all zero");
+    const Preimage pre = recover_preimage(r);
+    Claim pq{"pythagorean", "the control points are those of a P quartic r = A i A* (8), with A recovered exactly", Verdict::refuted,
+             "exact-rational", json::object()};
+    if (pre.status == Preimage::Status::found) {
+        Rational_curve c;
+        c.label = 'X';
+        c.q = QR(1, 0, 0, 0);  // the control points are in the user's coordinates
+        bool exact_alignment = false;
+        const QR w = alignment(pre.A[0], in, exact_alignment);
+        for (int k = 0; k < 3; ++k) c.A[k] = pre.A[k] * w;
+        rmdf_W(c.A, c.W);
+        c.rho = rho;
+        const Rational scale = pre.scale * norm2(w);
         pq.verdict = Verdict::proved;
-        pq.evidence = {{"sigma", "|r(t)| = sqrt(" + to_string(lead) + ") m(t)"}, {"m_degree", m.degree()}};
-    } else {
-        pq.evidence = {{"reason", "|r(t)|^2 (degree " + std::to_string(N.degree()) + ") is not the square of a polynomial, so no quadratic A gives r = A i A*"}};
+        json A = json::array();
+        for (const QR& a : c.A) A.push_back({to_string(a.w), to_string(a.x), to_string(a.y), to_string(a.z)});
+        pq.evidence = {{"sigma", "|r(t)| is the polynomial " + std::to_string(pre.sigma.degree()) + "-degree sigma(t) in Q[t]"},
+                       {"method", "A = a + b j with a = c gcd(a b, |a|^2) over Q(i) (reports/audit.cpp, exact/recover.cpp)"},
+                       {"A", A},
+                       {"check", "A i A* == " + to_string(scale) + " r(t) exactly in Q[t] (a positive constant factor leaves o, the frame (13) and rho o unchanged)"},
+                       {"frame_turn", exact_alignment ? "exact: A right-multiplied by a rational complex w so that u(0) = u_i"
+                                                      : "rounded: A right-multiplied by a rational complex w so that u(0) = u_i up to the bound in the interpolation claim"}};
+        return audit_rational_curve(data_text, in, c, false, curve, opt, {pq});
     }
+    if (pre.status == Preimage::Status::undecided) pq.verdict = Verdict::undecided;
+    pq.evidence = {{"reason", pre.reason}};
     Claim rn{"r-nonvanishing", "|r(t)| > 0 on [0, 1]", Verdict::proved, "exact-rational", json::object()};
-    const Positivity pn = positive_on_unit_interval(N);
+    const Positivity pn = positive_on_unit_interval(norm2(r));
     rn.verdict = pn.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"method", pn.method}, {"evidence", pn.evidence}};
-    std::vector<Claim> claims{pq, rn};
-    if (curve.contains("rho")) {
-        std::vector<Rational> rho;
-        for (std::size_t j = 0; j < curve["rho"].size(); ++j) rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
-        if (rho.size() < 2) throw Input_error("curve.rho", "at least 2 coefficients");
-        const Positivity pr = positive_bernstein(rho);
-        claims.push_back({"rho-positive", "rho(t) > 0 on [0, 1]", pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
-                          {{"method", pr.method}, {"evidence", pr.evidence}}});
-    }
+    const Positivity pr = positive_bernstein(rho);
+    Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
+             {{"method", pr.method}, {"evidence", pr.evidence}}};
+    const std::string why = pre.status == Preimage::Status::not_p_curve
+                                ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
+                                : "A was not recovered with rational coefficients: " + pre.reason;
+    Certificate cert;  // no curve: the claims that need A are undecided
+    cert.claims = {pq, rn, rp};
     for (const char* id : {"constraint-12", "omega-dot-o", "interpolation"})
-        claims.push_back({id, "needs A", Verdict::undecided, "exact-rational",
-                          {{"reason", "recovering A from control points needs square roots (algebraic numbers); this version audits "
-                                      "such claims only from quaternion coefficients"}}});
-    bool refuted = false, undecided = false;
-    json cj = json::array();
-    for (const Claim& c : claims) {
-        refuted = refuted || c.verdict == Verdict::refuted;
-        undecided = undecided || c.verdict == Verdict::undecided;
-        cj.push_back({{"id", c.id}, {"statement", c.statement}, {"verdict", to_string(c.verdict)}, {"method", c.method}, {"evidence", c.evidence}});
-    }
-    return {{"format", "rmdf-audit-control-points"}, {"version", 1}, {"claims", cj},
-            {"verdict", refuted ? "refuted" : (undecided ? "undecided" : "proved")}, {"audited_curve", curve}};
+        cert.claims.push_back({id, "needs A", Verdict::undecided, "exact-rational", {{"reason", why}}});
+    json out = certificate_v1(cert, data_text, in, opt);
+    out["audited_curve"] = curve;
+    out.erase("digests");
+    out["digests"] = section_digests(out);
+    return out;
 }
 
 json audit_curve(const std::string& data_text, const json& curve, const Certify_options& opt) {
@@ -106,13 +194,14 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     Rational_curve c;
     c.label = 'X';
     bool w_given = false;
+    json rotation_evidence;
     if (!curve.is_object()) throw Input_error("curve", "expected an object with A, rho and frame");
-    if (curve.contains("control_points")) return audit_control_points(data_text, curve);
+    if (curve.contains("control_points")) return audit_control_points(data_text, curve, opt);
     for (auto it = curve.begin(); it != curve.end(); ++it) {
-        static const char* known[] = {"A", "W", "rho", "rotation_quaternion", "frame"};
+        static const char* known[] = {"A", "W", "rho", "rotation_quaternion", "rotation_matrix", "frame"};
         bool ok = false;
         for (const char* k : known) ok = ok || it.key() == k;
-        if (!ok) throw Input_error("curve." + it.key(), "unknown field (expected A, W, rho, rotation_quaternion, frame)");
+        if (!ok) throw Input_error("curve." + it.key(), "unknown field (expected A, W, rho, rotation_quaternion or rotation_matrix, frame)");
     }
     if (!curve.contains("A")) throw Input_error("curve.A", "missing field (the quaternion coefficients A0, A1, A2 of (9))");
     for (int j = 0; j < 3; ++j) c.A[j] = quat(curve["A"].at(static_cast<std::size_t>(j)), "curve.A[" + std::to_string(j) + "]");
@@ -123,19 +212,36 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
         if (norm2(c.A[0]) == 0) throw Input_error("curve.A[0]", "zero quaternion");
         rmdf_W(c.A, c.W);
     }
-    if (!curve.contains("rho") || !curve["rho"].is_array() || curve["rho"].size() < 2 || curve["rho"].size() > 100001)
-        throw Input_error("curve.rho", "expected the Bernstein coefficients of rho(t) (at least 2)");
-    for (std::size_t j = 0; j < curve["rho"].size(); ++j) c.rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
-    if (c.rho.size() == 2) c.rho.insert(c.rho.begin() + 1, (c.rho[0] + c.rho[1]) / 2);  // degree elevation: rho stays the same
+    c.rho = read_rho(curve);
     const std::string frame = curve.contains("frame") ? curve["frame"].get<std::string>() : "standard";
     if (frame == "user") c.q = QR(1, 0, 0, 0);
     else if (frame == "standard") {
-        if (!curve.contains("rotation_quaternion"))
-            throw Input_error("curve.rotation_quaternion", "missing: a curve in the standard frame needs the rotation q to the user's (x -> q x q*/|q|^2)");
-        c.q = quat(curve["rotation_quaternion"], "curve.rotation_quaternion");
-        if (norm2(c.q) == 0) throw Input_error("curve.rotation_quaternion", "zero quaternion");
+        if (curve.contains("rotation_quaternion") && curve.contains("rotation_matrix"))
+            throw Input_error("curve.rotation_matrix", "give the rotation once: rotation_quaternion or rotation_matrix");
+        if (curve.contains("rotation_matrix")) c.q = rotation_from_matrix(curve["rotation_matrix"], "curve.rotation_matrix", opt.tolerance, rotation_evidence);
+        else if (!curve.contains("rotation_quaternion"))
+            throw Input_error("curve.rotation_quaternion",
+                              "missing: a curve in the standard frame needs the rotation to the user's (rotation_quaternion q, x -> q x q*/|q|^2, "
+                              "or rotation_matrix, rows)");
+        else {
+            c.q = quat(curve["rotation_quaternion"], "curve.rotation_quaternion");
+            if (norm2(c.q) == 0) throw Input_error("curve.rotation_quaternion", "zero quaternion");
+        }
     } else throw Input_error("curve.frame", "expected \"standard\" or \"user\"");
     if (norm2(c.A[0]) == 0 || norm2(c.A[2]) == 0) throw Input_error("curve.A", "A0 and A2 must be nonzero");
+    json out = audit_rational_curve(data_text, in, c, w_given, curve, opt, {});
+    if (!rotation_evidence.is_null()) {
+        out["rotation_from_matrix"] = rotation_evidence;
+        out.erase("digests");
+        out["digests"] = section_digests(out);
+    }
+    return out;
+}
+
+namespace {
+
+json audit_rational_curve(const std::string& data_text, const Segment_input& in, const Rational_curve& c, bool w_given,
+                          const json& curve, const Certify_options& opt, std::vector<Claim> leading) {
 
     // ---- the certified interpolants of the data, to compare with
     const Certificate ref = certify(in, opt);
@@ -205,7 +311,8 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
         mt.verdict = Verdict::refuted;
         mt.evidence["reason"] = "the data admit no certified interpolant";
     }
-    cert.claims = {c12, rm, rn, rp, ip, mt};
+    cert.claims = leading;
+    for (const Claim& k : {c12, rm, rn, rp, ip, mt}) cert.claims.push_back(k);
     json out = certificate_v1(cert, data_text, in, opt);
     out["curves"][0]["W_given"] = w_given;
     out["audited_curve"] = curve;
@@ -213,5 +320,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     out["digests"] = section_digests(out);
     return out;
 }
+
+}  // namespace
 
 }  // namespace rmdf

@@ -8,6 +8,7 @@
 #include "rmdf/certificate.hpp"
 #include "rmdf/exact_input.hpp"
 #include "rmdf/polynomial.hpp"
+#include "rmdf/recover.hpp"
 #include "sha256.hpp"
 
 namespace rmdf {
@@ -337,6 +338,79 @@ Verification verify_certificate(const std::string& text) {
             expect("omega-dot-o", allrm, "U'.V == 0 in Q[t]");
             expect("r-nonvanishing", allA, "|A(t)|^2 > 0 on [0, 1]");
             expect("rho-positive", allrho, "rho(t) > 0 on [0, 1]");
+        }
+
+        // ---- an audit: what the audited curve was given as, re-derived
+        if (cert.contains("audited_curve") && cert["audited_curve"].is_object()) {
+            const json& ac = cert["audited_curve"];
+            auto vec = [&](const json& j, const std::string& f) {
+                if (!j.is_array() || j.size() != 3) {
+                    ck.fail(f, "expected [x, y, z]");
+                    throw Failed{};
+                }
+                return VR(ck.decimal(j[0], f + "[0]"), ck.decimal(j[1], f + "[1]"), ck.decimal(j[2], f + "[2]"));
+            };
+            if (ac.contains("control_points")) {
+                // the recovery of A from the control points (10): a found A must reproduce them up to a positive factor,
+                // checked here from the certificate's curve by (11); no A exists iff |r|^2 is not a square in Q[t]
+                const json& cp = ac["control_points"];
+                if (!cp.is_array() || cp.size() != 5) {
+                    ck.fail("audited_curve.control_points", "expected 5 points");
+                    throw Failed{};
+                }
+                VR P[5];
+                for (int k = 0; k < 5; ++k) P[k] = vec(cp[static_cast<std::size_t>(k)], "audited_curve.control_points[" + std::to_string(k) + "]");
+                const Preimage pre = recover_preimage(quartic_from_control_points(P));
+                const std::string want = pre.status == Preimage::Status::found ? "proved"
+                                         : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
+                if (verdict_of("pythagorean") != want) ck.fail("claims.pythagorean.verdict", "is not " + want + " (re-derived from the control points)");
+                if (pre.status == Preimage::Status::found) {
+                    bool reproduces = curves.size() == 1;
+                    if (reproduces) {
+                        QR A[3];
+                        for (int j = 0; j < 3; ++j) A[j] = ck.quat(curves[0]["A"][j], "curves[0].A");
+                        const QR q = ck.quat(curves[0]["rotation_quaternion"], "curves[0].rotation_quaternion");
+                        VR Q[5];
+                        control_points_of(A, Q);
+                        Rational s = 0;  // Q = s P, s > 0
+                        for (int k = 0; k < 5; ++k) {
+                            Q[k] = rotate(q, Q[k]);
+                            for (int c = 0; c < 3 && s == 0; ++c)
+                                if (P[k][c] != 0) s = Q[k][c] / P[k][c];
+                        }
+                        reproduces = s > 0;
+                        for (int k = 0; k < 5 && reproduces; ++k)
+                            for (int c = 0; c < 3; ++c) reproduces = reproduces && Q[k][c] == s * P[k][c];
+                    }
+                    if (!reproduces) ck.fail("curves[0].A", "does not give the audited control points (11) up to a positive factor");
+                    else ck.ok("pythagorean: the curve's A gives the audited control points up to a positive factor");
+                } else if (!curves.empty()) ck.fail("curves", "a curve is listed, but the control points have no recovered A");
+                else ck.ok("pythagorean: " + want + ", re-derived from the control points");
+            }
+            if (ac.contains("rotation_matrix")) {
+                // the rotation audited is R(q) of the curve; its distance to the given matrix must be within the recorded bound
+                const json& m = ac["rotation_matrix"];
+                const json& rf = ck.at(cert, "rotation_from_matrix", "certificate");
+                if (!m.is_array() || m.size() != 3 || curves.size() != 1) {
+                    ck.fail("audited_curve.rotation_matrix", "expected 3 rows and one curve");
+                    throw Failed{};
+                }
+                const QR q = ck.quat(curves[0]["rotation_quaternion"], "curves[0].rotation_quaternion");
+                Rational off = 0;
+                const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
+                VR rows[3];
+                for (int r = 0; r < 3; ++r) rows[r] = vec(m[static_cast<std::size_t>(r)], "audited_curve.rotation_matrix[" + std::to_string(r) + "]");
+                for (int c = 0; c < 3; ++c) {
+                    const VR col = rotate(q, e[c]);
+                    for (int r = 0; r < 3; ++r) off = std::max(off, Rational(abs(col[r] - rows[r][c])));
+                }
+                const Rational claimed = ck.decimal(ck.at(rf, "max_abs_R_q_minus_M", "rotation_from_matrix"), "rotation_from_matrix.max_abs_R_q_minus_M");
+                const json& tj = ck.at(ck.at(cert, "options", "certificate"), "tolerance", "options");
+                const double tol = tj.is_number() ? tj.get<double>() : 0.0;
+                if (claimed < off) ck.fail("rotation_from_matrix.max_abs_R_q_minus_M", "below the distance of R(q) to the given matrix");
+                else if (!(off.get_d() <= tol)) ck.fail("curves[0].rotation_quaternion", "R(q) is farther from the given matrix than the tolerance");
+                else ck.ok("rotation: R(q) is within the recorded distance of the given matrix");
+            }
         }
 
         // ---- interpolation bounds against the exact data (intervals)

@@ -13,3 +13,5 @@ add_test(NAME report_renders_in_headless_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
 add_test(NAME gltf_export_validates
   COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")
+add_test(NAME certificates_validate_against_schema
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR})

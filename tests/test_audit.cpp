@@ -3,6 +3,10 @@
 
 #include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
+#include "rmdf/recover.hpp"
+
+#include <random>
+#include <sstream>
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -67,6 +71,61 @@ TEST_CASE("a curve that interpolates other data is caught with the size of the m
     CHECK(claim(cert, "constraint-12")["verdict"] == "proved");
 }
 
+TEST_CASE("the rotation may be given as a 3x3 matrix: exact, rounded, or refused", "[audit]") {
+    // Example 3 in the user frame R(1 + 2i + 3j + 4k) (as in test_certify.cpp), so that the emitted rotation is not 1
+    const Segment_input ex3 = load_example(3);
+    json data;
+    for (int n = 0; n < 7; ++n) {
+        VR v;
+        for (int k = 0; k < 3; ++k)
+            v[k] = n == 6 ? Rational(std::vector<int>{1, -2, -3}[static_cast<std::size_t>(k)])
+                          : evaluate_rational(ex3.field(n)[static_cast<std::size_t>(k)], "x");
+        const VR r = rotate(QR(1, 2, 3, 4), v);
+        data[Segment_input::field_names[n]] = {to_string(r.x), to_string(r.y), to_string(r.z)};
+    }
+    const std::string text = data.dump();
+    const Certificate c = certify(read_segment(parse_json_keeping_numbers(text)), Certify_options{});
+    REQUIRE(c.overall() == Verdict::proved);
+    const QR q = c.curves[0].q;
+    const VR col[3] = {rotate(q, VR(1, 0, 0)), rotate(q, VR(0, 1, 0)), rotate(q, VR(0, 0, 1))};
+    auto matrix = [&](auto entry) {
+        json m = json::array();
+        for (int r = 0; r < 3; ++r) m.push_back({entry(col[0][r]), entry(col[1][r]), entry(col[2][r])});
+        return m;
+    };
+    const json j = c.to_json()["curves"][0];
+    json curve = {{"A", j["A"]}, {"rho", j["rho"]}, {"frame", "standard"}};
+        curve["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x); });
+    const json exact = audit_curve(text, curve, Certify_options{});
+    CHECK(exact["verdict"] == "proved");
+    CHECK(exact["rotation_from_matrix"]["max_abs_R_q_minus_M"] == "0");
+    CHECK(verify_certificate(exact.dump()).ok());
+    // rounded to 12 decimals, as another program would print it: accepted, the distance to R(q) recorded
+    curve["rotation_matrix"] = matrix([](const Rational& x) {
+        std::ostringstream o;
+        o.precision(12);
+        o << std::fixed << x.get_d();
+        return o.str();
+    });
+    const json rounded = audit_curve(text, curve, Certify_options{});
+    CHECK(rounded["verdict"] == "proved");
+    const double off = std::stod(rounded["rotation_from_matrix"]["max_abs_R_q_minus_M"].get<std::string>());
+    CHECK(off > 0);
+    CHECK(off < 1e-11);
+    // a matrix scaled by 1.01 is not a rotation, and neither is a reflection
+    json scaled = curve;
+    scaled["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x * Rational(101, 100)); });
+    try {
+        audit_curve(text, scaled, Certify_options{});
+        FAIL("accepted");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "curve.rotation_matrix");
+    }
+    json reflected = curve;
+    reflected["rotation_matrix"] = matrix([](const Rational& x) { return to_string(-x); });
+    CHECK_THROWS_AS(audit_curve(text, reflected, Certify_options{}), Input_error);
+}
+
 TEST_CASE("audit input errors name the field", "[audit]") {
     json c = own_curve(1);
     c["A"][1][0] = "sqrt(2)";
@@ -82,25 +141,121 @@ TEST_CASE("audit input errors name the field", "[audit]") {
     CHECK_THROWS_AS(audit_curve(example_text(1), json{{"control_points", json::array()}}, Certify_options{}), Input_error);
 }
 
-TEST_CASE("control points: those of a P quartic pass the exact test, others are refuted", "[audit]") {
-    // the control points (11) of Example 1's emitted curve, computed exactly from its A
-    const Certificate c = certify(load_example(1), Certify_options{});
-    const Rational_curve& rc = c.curves[0];
-    const VR i(1, 0, 0);
-    const VR P[5] = {sandwich(rc.A[0], i), sandwich2(rc.A[0], i, rc.A[1]) / Rational(2),
-                     (sandwich2(rc.A[0], i, rc.A[2]) + Rational(4) * sandwich(rc.A[1], i)) / Rational(6),
-                     sandwich2(rc.A[1], i, rc.A[2]) / Rational(2), sandwich(rc.A[2], i)};
+bool is_zero(const VR& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+
+/// The control points (11) of an emitted curve, in the user's coordinates, computed exactly from its A.
+json control_points_json(const Rational_curve& rc) {
+    VR P[5];
+    control_points_of(rc.A, P);
     json cp = json::array();
-    for (const VR& p : P) cp.push_back({to_string(p.x), to_string(p.y), to_string(p.z)});
-    json curve = {{"control_points", cp}, {"rho", {"3", "2", "2", "2"}}};
-    const json ok = audit_curve(example_text(1), curve, Certify_options{});
-    CHECK(ok["claims"][0]["id"] == "pythagorean");
-    CHECK(ok["claims"][0]["verdict"] == "proved");
-    CHECK(ok["verdict"] == "undecided");  // what needs A is left undecided, with the reason
-    curve["control_points"][2][1] = to_string(P[2].y + Rational(1, 1000));
+    for (const VR& p0 : P) {
+        const VR p = rotate(rc.q, p0);
+        cp.push_back({to_string(p.x), to_string(p.y), to_string(p.z)});
+    }
+    return cp;
+}
+
+json rho_json(const Rational_curve& rc) {
+    json r = json::array();
+    for (const Rational& x : rc.rho) r.push_back(to_string(x));
+    return r;
+}
+
+TEST_CASE("control points: A is recovered exactly and every claim is decided", "[audit]") {
+    for (int n = 1; n <= 3; ++n) {
+        INFO("Example " << n);
+        const Certificate c = certify(load_example(n), Certify_options{});
+        const Rational_curve& rc = c.curves[0];
+        const json curve = {{"control_points", control_points_json(rc)}, {"rho", rho_json(rc)}};
+        const json cert = audit_curve(example_text(n), curve, Certify_options{});
+        for (const json& k : cert["claims"]) {
+            INFO(k["id"] << " " << k["evidence"].dump());
+            CHECK(k["verdict"] == "proved");
+        }
+        CHECK(cert["claims"][0]["id"] == "pythagorean");
+        CHECK(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["sup_abs_omega_dot_o_bound"] == "0");
+        // the recovered A reproduces the control points up to the positive scale it records: an independent exact check
+        QR A[3];
+        for (int j = 0; j < 3; ++j) {
+            const json& a = cert["curves"][0]["A"][j];
+            A[j] = QR(Rational(a[0].get<std::string>()), Rational(a[1].get<std::string>()), Rational(a[2].get<std::string>()),
+                      Rational(a[3].get<std::string>()));
+        }
+        VR back[5], given[5];
+        control_points_of(A, back);
+        for (int k = 0; k < 5; ++k) given[k] = rotate(rc.q, [&] { VR P[5]; control_points_of(rc.A, P); return P[k]; }());
+        const Rational s = back[0].x / given[0].x;  // p0 . i is nonzero for these data
+        CHECK(s > 0);
+        for (int k = 0; k < 5; ++k) CHECK(is_zero(back[k] - Rational(s) * given[k]));
+        const Verification v = verify_certificate(cert.dump());
+        INFO((v.failures.empty() ? "" : v.failures[0]));
+        CHECK(v.ok());
+    }
+}
+
+TEST_CASE("control points: the frame is turned so that u(0) = u_i exactly when u_i is rational", "[audit]") {
+    const Certificate c = certify(load_example(1), Certify_options{});
+    const json curve = {{"control_points", control_points_json(c.curves[0])}, {"rho", rho_json(c.curves[0])}};
+    const json cert = audit_curve(example_text(1), curve, Certify_options{});
+    CHECK(claim(cert, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["u_0"] == "0");
+    CHECK(claim(cert, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["v_0"] == "0");
+    CHECK(claim(cert, "pythagorean")["evidence"]["frame_turn"].get<std::string>().rfind("exact", 0) == 0);
+}
+
+TEST_CASE("control points: not a P quartic is refuted, an irrational preimage is undecided", "[audit]") {
+    const Certificate c = certify(load_example(1), Certify_options{});
+    json curve = {{"control_points", control_points_json(c.curves[0])}, {"rho", rho_json(c.curves[0])}};
+    curve["control_points"][2][1] = curve["control_points"][2][1].get<std::string>() + " + 1/1000";
     const json bad = audit_curve(example_text(1), curve, Certify_options{});
+    CHECK(bad["claims"][0]["id"] == "pythagorean");
     CHECK(bad["claims"][0]["verdict"] == "refuted");
     CHECK(bad["verdict"] == "refuted");
+    CHECK(bad["curves"].empty());
+    CHECK(verify_certificate(bad.dump()).ok());
+    // a forger who marks it proved and recomputes the digests is caught: verify re-derives the P-quartic test
+    json forged = bad;
+    forged["claims"][0]["verdict"] = "proved";
+    forged.erase("digests");
+    forged["digests"] = section_digests(forged);
+    const Verification fv = verify_certificate(forged.dump());
+    CHECK_FALSE(fv.ok());
+    bool named = false;
+    for (const std::string& f : fv.failures) named = named || f.rfind("claims.pythagorean", 0) == 0;
+    CHECK(named);
+    // a constant r = (1, 1, 0): a P curve with |r| = sqrt(2), whose preimages A are irrational
+    json flat = {{"control_points", json::array()}, {"rho", {"1", "1"}}};
+    for (int k = 0; k < 5; ++k) flat["control_points"].push_back({"1", "1", "0"});
+    const json und = audit_curve(example_text(1), flat, Certify_options{});
+    CHECK(und["claims"][0]["verdict"] == "undecided");
+    CHECK(und["claims"][0]["evidence"]["reason"].get<std::string>().find("sqrt(2)") != std::string::npos);
+}
+
+TEST_CASE("recover_preimage: random rational A are recovered up to a complex factor and a positive scale", "[audit]") {
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<int> d(-9, 9);
+    int found = 0;
+    for (int n = 0; n < 200; ++n) {
+        QR A[3];
+        for (QR& a : A) a = QR(Rational(d(rng), 3), Rational(d(rng), 2), Rational(d(rng)), Rational(d(rng), 5));
+        if (norm2(A[0]) == 0 || norm2(A[2]) == 0) continue;
+        VR P[5];
+        control_points_of(A, P);
+        const Vec3<Poly> r = quartic_from_control_points(P);
+        const Preimage pre = recover_preimage(r);
+        if (pre.status != Preimage::Status::found) {
+            INFO(pre.reason);
+            CHECK(pre.status == Preimage::Status::undecided);  // only the degenerate cases, never a false refutation
+            continue;
+        }
+        ++found;
+        VR Q[5];
+        control_points_of(pre.A, Q);
+        for (int k = 0; k < 5; ++k) CHECK(is_zero(Q[k] - pre.scale * P[k]));
+        // a preimage of the same r is A e^(i theta) times sqrt(scale) (or a genuinely different A in the degenerate
+        // cases, which must be reported undecided): then the residual of (12) scales by exactly `scale`
+        CHECK(is_zero(constraint12_residual(pre.A) - pre.scale * constraint12_residual(A)));
+    }
+    CHECK(found >= 190);
 }
 
 #include "rmdf/export.hpp"

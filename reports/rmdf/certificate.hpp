@@ -70,14 +70,16 @@ nlohmann::json certify_spline(const Spline_input& in, const Certify_options& opt
 Verification verify_spline_certificate(const nlohmann::json& cert);
 
 /// `rmdf audit`: a curve computed elsewhere, given as {"A": [[w,x,y,z] x3], "W"?: [...],
-/// "rho": [...], "frame": "standard" (with "rotation_quaternion": [w,x,y,z], user = R(q))
-/// or "user"}, every number exact (a JSON number or a rational expression).  The claims
-/// (12), omega . o (with a rigorous bound of sup |omega . o|), |A|^2 > 0, rho > 0, the
-/// interpolation misses and the match with the certified interpolants, in a certificate
-/// of the same schema (verified by `rmdf verify`).  Or {"control_points": [5 x [x,y,z]],
-/// "rho"?: [...]}: then the P-quartic test (exact: is |r|^2 a square in Q[t]?), |r| > 0 and
-/// rho > 0 are decided and the claims that need A are undecided (format
-/// "rmdf-audit-control-points").  \throws Input_error naming the field.
+/// "rho": [...], "frame": "standard" (with "rotation_quaternion": [w,x,y,z], user = R(q), or
+/// "rotation_matrix": rows, exactly or nearly orthogonal) or "user"}, every number exact (a
+/// JSON number or a rational expression).  The claims (12), omega . o (with a rigorous bound
+/// of sup |omega . o|), |A|^2 > 0, rho > 0, the interpolation misses and the match with the
+/// certified interpolants, in a certificate of the same schema (verified by `rmdf verify`).
+/// Or {"control_points": [5 x [x,y,z]], "rho": [...]}: A is recovered exactly over Q(i)
+/// (exact/recover.hpp) and turned so that u(0) = u_i, and then the same claims are made
+/// (claim "pythagorean" first); when no A exists (|r|^2 not a square in Q[t]) the claim is
+/// refuted, when A is not rational it is undecided, and the claims that need A are
+/// undecided.  \throws Input_error naming the field.
 nlohmann::json audit_curve(const std::string& data_text, const nlohmann::json& curve, const Certify_options& opt);
 
 /// A self-contained HTML report (inline SVG figures as in the paper's Figures 1-3).
