@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev)
+          nlohmann-json3-dev libcli11-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev
+          python3 python3-jsonschema)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
