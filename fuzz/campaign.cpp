@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "rmdf/certify.hpp"
+#include "rmdf/exact_input.hpp"
 
 namespace rmdf {
 
@@ -77,6 +78,51 @@ json campaign_case_data(const Campaign_options& o, long index, double& eps, std:
     return {{"p_i", vec(di * R(VR(1, 0, 0)))}, {"u_i", vec(R(VR(0, -1, 0)))}, {"v_i", vec(R(VR(0, 0, -1)))},
             {"p_f", vec(df * R(of))},          {"u_f", vec(R(uf))},           {"v_f", vec(R(vf))},
             {"t_i", vec(R(t))}};
+}
+
+json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance) {
+    // The exact data moved by one unit in the last place of their doubles (each coordinate, a random
+    // sign), as rounding the data to double does; the movement of the solution is then forced by the
+    // problem, whatever formulas compute it.  Both solutions in MPFR at 60 digits, matched by the curve.
+    const Interval_precision prec(60);
+    using Tr = Scalar_traits<Mpfr>;
+    const Segment<Mpfr> s0 = evaluate_mpfr(in);
+    Context<Mpfr> c0;
+    Construction<Mpfr> x0;
+    construct(prepare(s0, tolerance).data, c0, x0);
+    std::mt19937_64 rng(splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 0xC0FFEEull));
+    double forced = 0;
+    bool count_changes = false;
+    for (int trial = 0; trial < 2; ++trial) {
+        Segment<Mpfr> s1 = s0;
+        for (Vec3<Mpfr>* v : {&s1.p_i, &s1.u_i, &s1.v_i, &s1.p_f, &s1.u_f, &s1.v_f, &s1.t_i})
+            for (int k = 0; k < 3; ++k) {
+                const double d = std::abs(Tr::to_double((*v)[k]));
+                const double ulp = std::nextafter(d, HUGE_VAL) - d;
+                (*v)[k] += Mpfr((rng() & 1) ? ulp : -ulp);
+            }
+        Context<Mpfr> c1;
+        Construction<Mpfr> x1;
+        construct(prepare(s1, tolerance).data, c1, x1);
+        if (x1.count != x0.count) {
+            count_changes = true;
+            continue;
+        }
+        for (int n = 0; n < x0.count; ++n) {
+            double scale = 1, best = HUGE_VAL;
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(Tr::to_double(x0.solution[n].A[j][k])));
+            for (int m = 0; m < x1.count; ++m) {
+                double dist = 0;
+                for (int j = 0; j < 3; ++j)
+                    for (int k = 0; k < 4; ++k)
+                        dist = std::max(dist, std::abs(Tr::to_double(Mpfr(x0.solution[n].A[j][k] - x1.solution[m].A[j][k]))) / scale);
+                best = std::min(best, dist);
+            }
+            forced = std::max(forced, best);
+        }
+    }
+    return {{"forced_coefficients", forced}, {"count_changes", count_changes}, {"digits", 60}, {"perturbations", 2}};
 }
 
 std::string campaign_case(const Campaign_options& o, long index) {
@@ -144,6 +190,11 @@ std::string campaign_case(const Campaign_options& o, long index) {
             Mpfr::default_precision(saved);
             errors["end_point"] = point;
             errors["end_frame"] = frame;
+        }
+        try {
+            line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance);
+        } catch (const std::exception& e) {
+            line["conditioning"] = {{"error", e.what()}};
         }
         line["certified"] = certified;
         line["double"] = dbl;

@@ -25,6 +25,13 @@ struct Campaign_options {
 /// (seed, index) gives the same case whatever the number of jobs or shards.
 nlohmann::json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near);
 
+struct Segment_input;
+/// The conditioning of case `index`: the largest relative movement of the solution's
+/// coefficients (matched by the curve, relative to max(1, |coefficient|), as the double run's
+/// error) when every coordinate of the exact data moves by one ulp of its double, over two
+/// random sign patterns, in MPFR at 60 digits; and whether the number of interpolants changes.
+nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance);
+
 /// One JSON line (without the trailing newline) for case `index`.
 std::string campaign_case(const Campaign_options& o, long index);
 

@@ -62,6 +62,7 @@ struct Construction {
     bool of_is_minus_i = false;
     Vec3<T> n2, j2, k2;
     T delta{0}, delta2{0};
+    T one_minus_delta2{1};  ///< 1 - delta^2 = (o_y^2 + o_z^2) / |o_f + i|^2, without cancellation near o_f = i
     // (49) and MATH-NOTES (2)
     T C{1}, S{0};
     bool double_root = false;
@@ -143,12 +144,17 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         c.k2 = -V::k();
         c.delta = zero;
         c.delta2 = zero;
+        c.one_minus_delta2 = one;
     } else {
         c.n2 = m / Tr::sqrt(m2);
         c.j2 = (two * m.y / m2) * m - V::j();
         c.k2 = (two * m.z / m2) * m - V::k();
         c.delta2 = m.x * m.x / m2;  // (39): delta = n0 . n2 = n2 . i >= 0
         c.delta = c.n2.x;
+        // Near o_f = i, delta -> 1 and 1 - delta^2 computed as such cancels (relative error
+        // ~ u / eps^2 at angular distance eps); m2 - m.x^2 = o_y^2 + o_z^2 exactly, so this form
+        // does not (an equal formula, not a branch; see README, "Fuzzing", conditioning).
+        c.one_minus_delta2 = ofx2 / m2;
     }
     const V n2xi = cross(c.n2, i);
 
@@ -170,7 +176,7 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
     // (C^2 + S^2 = 1 since v_f is a unit vector orthogonal to o_f = reflection of i in n2).
     const T a = c.delta2 - c.C;
     const T b = sign_S == 0 ? zero : -c.S;
-    const T e = c.delta2 - one;
+    const T e = -c.one_minus_delta2;
     const T R2 = a * a + b * b;
     const T D2 = c.delta2 * norm2(c.k2 - d.v_f);
     c.double_root = ctx.sign(Branch::double_root, D2) == 0;
@@ -205,9 +211,10 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         for (int r = 0; r < nroots; ++r) {
             cbb[r] = br == 0 ? cb[r] : -cb[r];  // beta_B = beta_A - pi lies in [-pi, 0)
             sbb[r] = br == 0 ? sb[r] : -sb[r];
-            const T sq = Tr::sqrt_nonneg(one - c.delta2 * sbb[r] * sbb[r]);
+            // 1 - delta^2 sin^2 beta = cos^2 beta + (1 - delta^2) sin^2 beta (no cancellation as delta -> 1)
+            const T sq = Tr::sqrt_nonneg(cbb[r] * cbb[r] + c.one_minus_delta2 * sbb[r] * sbb[r]);
             const T zr = c.delta * sq + cbb[r];
-            const T zi = (one - c.delta2) * sbb[r];
+            const T zi = c.one_minus_delta2 * sbb[r];
             res[r] = zi * B.cos_eta - zr * B.sin_eta;
             G[r] = zr * B.cos_eta + zi * B.sin_eta;
             z2[r] = zr * zr + zi * zi;
@@ -256,7 +263,11 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         sol.sin_beta = B.sin_beta;
         // (24), (26)
         const T wn = norm(B.w);
-        const V m1 = B.w + wn * i;
+        // m1 = w + |w| i.  Near o_f = i, n2 -> i and w -> cos beta i, so when w . i < 0 its
+        // first coordinate |w| + w_x cancels; it equals (w_y^2 + w_z^2) / (|w| - w_x), which
+        // does not (an equal formula, as for 1 + o_x in (19)).
+        const T m1x = Tr::to_double(B.w.x) < 0 ? (B.w.y * B.w.y + B.w.z * B.w.z) / (wn - B.w.x) : B.w.x + wn;
+        const V m1(m1x, B.w.y, B.w.z);
         sol.n1 = m1 / norm(m1);
         const T sw = Tr::sqrt(wn);
         sol.w1 = sw * sol.n1;
