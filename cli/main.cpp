@@ -26,7 +26,7 @@ struct Options {
     double tolerance = 1e-5;
     int max_degree = 1000;
     int samples = 11;
-    std::string output, html, md, curve, track_format;
+    std::string output, html, md, curve, track_format, before;
     double half_fov = 0.4;
     bool json_out = false;
     double exact_seconds = 30;
@@ -373,6 +373,7 @@ int main(int argc, char** argv) {
     CLI::App* fzr = app.add_subcommand("fuzz-report", "summarise a fuzz campaign by decade of eps");
     fzr->add_option("FILE", o.file, "JSONL from rmdf fuzz")->required();
     fzr->add_option("--html", o.html, "write an HTML report with a plot of error against eps");
+    fzr->add_option("--before", o.before, "an earlier campaign's JSONL (same seed and cases): add a before/after table");
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
@@ -433,7 +434,9 @@ int main(int argc, char** argv) {
     if (fzr->parsed())
         return guarded([&]() -> int {
             std::string html;
-            const std::string t = campaign_report(read_file_limited(o.file, std::size_t(1) << 30), o.html.empty() ? nullptr : &html);
+            const std::string before = o.before.empty() ? std::string() : read_file_limited(o.before, std::size_t(1) << 30);
+            const std::string t = campaign_report(read_file_limited(o.file, std::size_t(1) << 30), o.html.empty() ? nullptr : &html,
+                                                  o.before.empty() ? nullptr : &before);
             if (!o.html.empty() && !write_atomically(o.html, html)) throw Input_error(o.html, "cannot write this file");
             std::fwrite(t.data(), 1, t.size(), stdout);
             return exit_ok;

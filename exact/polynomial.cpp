@@ -110,6 +110,9 @@ int sturm_roots_in_open_unit_interval(const Poly& p) {
         // normalise to a monic-like form to keep sizes down (positive factor keeps the signs)
         const Rational lead = abs(r.coefficient(r.degree()));
         seq.push_back(-(r / Poly(lead)));
+        if (seq.back().max_bits() > max_exact_bits)
+            throw Exact_limit("the Sturm sequence of a degree-" + std::to_string(p.degree()) + " polynomial exceeded " +
+                              std::to_string(max_exact_bits) + " bits per coefficient");
     }
     return sign_changes(seq, 0) - sign_changes(seq, 1);
 }
@@ -135,7 +138,14 @@ Positivity positive_on_unit_interval(const Poly& p) {
         r.evidence = p0 <= 0 ? "p(0) = " + to_string(p0) + " is not positive" : "p(1) = " + to_string(p1) + " is not positive";
         return r;
     }
-    const int n = sturm_roots_in_open_unit_interval(p);
+    int n = 0;
+    try {
+        n = sturm_roots_in_open_unit_interval(p);
+    } catch (const Exact_limit& e) {
+        r.decided = false;
+        r.evidence = std::string("undecided: p(0) > 0, p(1) > 0, some Bernstein coefficient is not positive, and ") + e.what();
+        return r;
+    }
     r.positive = n == 0;
     r.evidence = "p(0) > 0, p(1) > 0 and the Sturm sequence has " + std::to_string(n) + " distinct roots in (0, 1)";
     return r;

@@ -455,10 +455,12 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             rm.evidence["branches"][n]["double_curve_sup_abs_u_prime_dot_v_bound"] = dbound;
             // |A|^2 > 0 and rho > 0
             const Positivity pa = positive_on_unit_interval(A_norm2(rc.A));
-            if (!pa.positive) rn.verdict = Verdict::refuted;
+            if (!pa.decided && rn.verdict == Verdict::proved) rn.verdict = Verdict::undecided;
+            else if (pa.decided && !pa.positive) rn.verdict = Verdict::refuted;
             ern.push_back({{"branch", lab}, {"method", pa.method}, {"evidence", pa.evidence}});
             const Positivity pr = positive_bernstein(rc.rho);
-            if (!pr.positive) rp.verdict = Verdict::refuted;
+            if (!pr.decided && rp.verdict == Verdict::proved) rp.verdict = Verdict::undecided;
+            else if (pr.decided && !pr.positive) rp.verdict = Verdict::refuted;
             erp.push_back({{"branch", lab}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", rc.k()},
                            {"k_is_least", si.k_minimal ? "proved" : "undecided (rho_1 at k - 1 may be exactly 0; k is safe)"}});
             // interpolation bounds against the exact data (enclosed)

@@ -169,10 +169,10 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     pq.evidence = {{"reason", pre.reason}};
     Claim rn{"r-nonvanishing", "|r(t)| > 0 on [0, 1]", Verdict::proved, "exact-rational", json::object()};
     const Positivity pn = positive_on_unit_interval(norm2(r));
-    rn.verdict = pn.positive ? Verdict::proved : Verdict::refuted;
+    rn.verdict = !pn.decided ? Verdict::undecided : pn.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"method", pn.method}, {"evidence", pn.evidence}};
     const Positivity pr = positive_bernstein(rho);
-    Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
+    Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
              {{"method", pr.method}, {"evidence", pr.evidence}}};
     const std::string why = pre.status == Preimage::Status::not_p_curve
                                 ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
@@ -254,11 +254,11 @@ json audit_rational_curve(const std::string& data_text, const Segment_input& in,
     rm.statement = "the frame (13) of the given coefficients is rotation-minimizing: U' . V == 0 in Q[t]";
     Claim rn{"r-nonvanishing", "|A(t)|^2 > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
     const Positivity pa = positive_on_unit_interval(A_norm2(c.A));
-    rn.verdict = pa.positive ? Verdict::proved : Verdict::refuted;
+    rn.verdict = !pa.decided ? Verdict::undecided : pa.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"branches", {{{"branch", "X"}, {"method", pa.method}, {"evidence", pa.evidence}}}}};
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
     const Positivity pr = positive_bernstein(c.rho);
-    rp.verdict = pr.positive ? Verdict::proved : Verdict::refuted;
+    rp.verdict = !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted;
     rp.evidence = {{"branches", {{{"branch", "X"}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", c.k()}}}}};
     // sup |omega . o| always reported, zero exactly when the identity holds
     {

@@ -289,3 +289,23 @@ TEST_CASE("every enclosure contains the 100-digit MPFR value (random exact data)
     }
     CHECK(checked == cases);
 }
+
+TEST_CASE("exact positivity stops with 'undecided' when the Sturm sequence outgrows the bit limit", "[certify][limits]") {
+    // a degree-200 polynomial with 200-bit coefficients, positive at 0 and 1 but with negative
+    // Bernstein coefficients: its Sturm sequence over Q grows past max_exact_bits
+    std::mt19937_64 rng(11);
+    std::vector<Rational> c;
+    for (int j = 0; j <= 200; ++j) {
+        mpz_class x = 0;
+        for (int w = 0; w < 4; ++w) x = (x << 50) + mpz_class(static_cast<unsigned long>(rng() >> 14));
+        c.push_back(Rational((rng() & 1) ? x : mpz_class(-x)));
+    }
+    c[0] = abs(c[0]);
+    Poly p(c);
+    if (p(Rational(1)) <= 0) p = p + Poly(Rational(1) - p(Rational(1)) + abs(c[0]));
+    const Positivity r = positive_on_unit_interval(p);
+    INFO(r.method << ": " << r.evidence);
+    CHECK_FALSE(r.decided);
+    CHECK_FALSE(r.positive);
+    CHECK(r.evidence.find("bits") != std::string::npos);
+}

@@ -2,6 +2,7 @@
 // positivity on [0, 1] (Bernstein filter, then Sturm sequence).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,14 +58,25 @@ private:
 /// Outcome of a positivity test on [0, 1].
 struct Positivity {
     bool positive = false;
+    bool decided = true;   ///< false: the exact computation hit max_exact_bits (then positive is false)
     std::string method;    ///< "bernstein" (all Bernstein coefficients > 0) or "sturm"
     std::string evidence;  ///< a sentence: what was found
 };
 
-/// Decides exactly whether p(t) > 0 for every t in [0, 1].
+/// Bit size of a coefficient above which an exact computation on polynomials (the Sturm
+/// sequence) stops with Exact_limit: a memory and time guard against coefficient growth.
+constexpr std::size_t max_exact_bits = std::size_t(1) << 14;
+
+struct Exact_limit : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Decides exactly whether p(t) > 0 for every t in [0, 1]; undecided (decided = false) only
+/// when the Sturm sequence's coefficients exceed max_exact_bits.
 Positivity positive_on_unit_interval(const Poly& p);
 
 /// Number of distinct real roots of p in the open interval (0, 1) (Sturm's theorem); \pre p(0), p(1) != 0.
+/// \throws Exact_limit when a coefficient of the sequence exceeds max_exact_bits.
 int sturm_roots_in_open_unit_interval(const Poly& p);
 
 using QPoly = Quat<Poly>;

@@ -26,11 +26,14 @@ struct Campaign_options {
 nlohmann::json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near);
 
 struct Segment_input;
+template <class T> struct Construction;
 /// The conditioning of case `index`: the largest relative movement of the solution's
 /// coefficients (matched by the curve, relative to max(1, |coefficient|), as the double run's
 /// error) when every coordinate of the exact data moves by one ulp of its double, over two
-/// random sign patterns, in MPFR at 60 digits; and whether the number of interpolants changes.
-nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance);
+/// random sign patterns, in MPFR at 60 digits; whether the number of interpolants changes; and,
+/// given the double run `dbl`, its error against the same MPFR solution (same measure).
+nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
+                                     const Construction<double>* dbl = nullptr);
 
 /// One JSON line (without the trailing newline) for case `index`.
 std::string campaign_case(const Campaign_options& o, long index);
@@ -39,7 +42,9 @@ std::string campaign_case(const Campaign_options& o, long index);
 /// interrupt keeps every line already written).  Returns the number of lines written.
 long run_campaign(const Campaign_options& o);
 
-/// `rmdf fuzz-report`: by decade of eps and pole, the rates and errors; optional SVG in HTML.
-std::string campaign_report(const std::string& jsonl, std::string* html);
+/// `rmdf fuzz-report`: by decade of eps and pole, the rates and errors, the conditioning
+/// (forced error against the double run's), and with `before` (an earlier campaign's lines) a
+/// before/after table; optional SVG in HTML.  \throws Input_error for a line that is not one of rmdf fuzz.
+std::string campaign_report(const std::string& jsonl, std::string* html, const std::string* before = nullptr);
 
 }  // namespace rmdf
