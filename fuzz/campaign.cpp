@@ -94,13 +94,22 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
     std::mt19937_64 rng(splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 0xC0FFEEull));
     double forced = 0;
     bool count_changes = false;
-    for (int trial = 0; trial < 2; ++trial) {
+    // Two random sign patterns, each also with the signs of the final data (p_f, u_f, v_f) flipped: near
+    // o_f = +i the solution is sensitive to the direction of o_f relative to o_i, and a pattern that moves
+    // p_i and p_f alike (they are nearly parallel there) would hide that; one of each pair does not.
+    int sign[21] = {};
+    for (int trial = 0; trial < 4; ++trial) {
+        if (trial % 2 == 0)
+            for (int& x : sign) x = (rng() & 1) ? 1 : -1;
+        else
+            for (int f = 9; f < 18; ++f) sign[f] = -sign[f];
         Segment<Mpfr> s1 = s0;
+        int f = 0;
         for (Vec3<Mpfr>* v : {&s1.p_i, &s1.u_i, &s1.v_i, &s1.p_f, &s1.u_f, &s1.v_f, &s1.t_i})
-            for (int k = 0; k < 3; ++k) {
+            for (int k = 0; k < 3; ++k, ++f) {
                 const double d = std::abs(Tr::to_double((*v)[k]));
                 const double ulp = std::nextafter(d, HUGE_VAL) - d;
-                (*v)[k] += Mpfr((rng() & 1) ? ulp : -ulp);
+                (*v)[k] += Mpfr(sign[f] * ulp);
             }
         Context<Mpfr> c1;
         Construction<Mpfr> x1;
@@ -123,7 +132,7 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
             forced = std::max(forced, best);
         }
     }
-    json out = {{"forced_coefficients", forced}, {"count_changes", count_changes}, {"digits", 60}, {"perturbations", 2}};
+    json out = {{"forced_coefficients", forced}, {"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
     // the double run's own error against the same MPFR solution (the certified bound of double-agreement also holds the
     // width of the enclosure, which near -i is far wider than the double run's error)
     if (dbl && dbl->count > 0 && x0.count > 0) {

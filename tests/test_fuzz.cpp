@@ -102,3 +102,42 @@ TEST_CASE("campaign data: o_f is exactly at angle 2 atan(s) from the pole, the f
         CHECK(dot(s.u_f, s.p_f) == 0);
     }
 }
+
+TEST_CASE("near both poles the double run loses no more than one ulp of the data forces (the stable formulas)", "[fuzz]") {
+    // Before the stable forms of 1 - delta^2 and |w| + w_x (construction.hpp), the double run's error near +i
+    // at eps ~ 1e-7 was about 1e6 times the forced error (README, "Fuzzing"); the same check near -i guards
+    // the form of 1 + o_x.
+    for (const char* pole : {"+i", "-i"}) {
+        Campaign_options o;
+        o.near = pole;
+        o.seed = 5;
+        o.eps_min = 1e-8;
+        o.eps_max = 1e-5;
+        int measured = 0;
+        for (long i = 0; i < 24; ++i) {
+            double eps;
+            std::string near;
+            const json d = campaign_case_data(o, i, eps, near);
+            const Segment_input in = read_segment(parse_json_keeping_numbers(d.dump()));
+            Prepared<double> pd;
+            try {
+                pd = prepare(evaluate_double(in), 1e-5);
+            } catch (const Input_error&) {
+                continue;
+            }
+            Context<double> ctx;
+            Construction<double> cd;
+            try {
+                construct(pd.data, ctx, cd);
+            } catch (const No_interpolant&) {
+                continue;
+            }
+            const json c = campaign_conditioning(in, o, i, 1e-5, &cd);
+            if (c["count_changes"] == true || !c.contains("double_coefficients")) continue;
+            ++measured;
+            INFO(pole << " case " << i << " eps " << eps << ": " << c.dump());
+            CHECK(c["double_coefficients"].get<double>() <= 100 * std::max(c["forced_coefficients"].get<double>(), 1e-16));
+        }
+        CHECK(measured >= 8);
+    }
+}

@@ -29,8 +29,8 @@ struct Segment_input;
 template <class T> struct Construction;
 /// The conditioning of case `index`: the largest relative movement of the solution's
 /// coefficients (matched by the curve, relative to max(1, |coefficient|), as the double run's
-/// error) when every coordinate of the exact data moves by one ulp of its double, over two
-/// random sign patterns, in MPFR at 60 digits; whether the number of interpolants changes; and,
+/// error) when every coordinate of the exact data moves by one ulp of its double, over four
+/// sign patterns (two random ones, each also with the final data's signs flipped), in MPFR at 60 digits; whether the number of interpolants changes; and,
 /// given the double run `dbl`, its error against the same MPFR solution (same measure).
 nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
                                      const Construction<double>* dbl = nullptr);
