@@ -144,7 +144,8 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     const Preimage pre = recover_preimage(r);
     Claim pq{"pythagorean", "the control points are those of a P quartic r = A i A* (8), with A recovered exactly", Verdict::refuted,
              "exact-rational", json::object()};
-    if (pre.status == Preimage::Status::found) {
+    const bool degenerate = pre.status == Preimage::Status::found && (norm2(pre.A[0]) == 0 || norm2(pre.A[2]) == 0);
+    if (pre.status == Preimage::Status::found && !degenerate) {
         Rational_curve c;
         c.label = 'X';
         c.q = QR(1, 0, 0, 0);  // the control points are in the user's coordinates
@@ -167,6 +168,11 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     }
     if (pre.status == Preimage::Status::undecided) pq.verdict = Verdict::undecided;
     pq.evidence = {{"reason", pre.reason}};
+    if (degenerate) {
+        pq.verdict = Verdict::proved;
+        pq.evidence = {{"check", "A i A* == " + to_string(pre.scale) + " r(t) exactly in Q[t]"},
+                       {"reason", "but r(0) = 0 or r(1) = 0: the frame (13) is undefined there, so the claims that need it are undecided"}};
+    }
     Claim rn{"r-nonvanishing", "|r(t)| > 0 on [0, 1]", Verdict::proved, "exact-rational", json::object()};
     const Positivity pn = positive_on_unit_interval(norm2(r));
     rn.verdict = !pn.decided ? Verdict::undecided : pn.positive ? Verdict::proved : Verdict::refuted;
@@ -174,7 +180,8 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     const Positivity pr = positive_bernstein(rho);
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
              {{"method", pr.method}, {"evidence", pr.evidence}}};
-    const std::string why = pre.status == Preimage::Status::not_p_curve
+    const std::string why = degenerate ? "r(0) = 0 or r(1) = 0 (A0 or A2 is zero): the frame (13) is undefined at an end"
+                            : pre.status == Preimage::Status::not_p_curve
                                 ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
                                 : "A was not recovered with rational coefficients: " + pre.reason;
     Certificate cert;  // no curve: the claims that need A are undecided

@@ -230,6 +230,24 @@ TEST_CASE("control points: not a P quartic is refuted, an irrational preimage is
     CHECK(und["claims"][0]["evidence"]["reason"].get<std::string>().find("sqrt(2)") != std::string::npos);
 }
 
+TEST_CASE("control points with r(0) = 0: r vanishes, the preimage is not unique, nothing divides by zero", "[audit]") {
+    // A0 = 0 makes t a common real factor of a and b, so gcd(a b, |a|^2) has an extra root and the
+    // recovery reports the preimage undecided (r = t^2 r^ has the preimages t A^ for every A^ of r^)
+    const QR A[3] = {QR(0, 0, 0, 0), QR(1, 2, 0, 1), QR(0, 1, 1, 0)};
+    VR P[5];
+    control_points_of(A, P);
+    json cp = json::array();
+    for (const VR& p : P) cp.push_back({to_string(p.x), to_string(p.y), to_string(p.z)});
+    const json cert = audit_curve(example_text(1), json{{"control_points", cp}, {"rho", {"1", "2", "3"}}}, Certify_options{});
+    INFO(claim(cert, "pythagorean").dump());
+    CHECK(claim(cert, "pythagorean")["verdict"] == "undecided");
+    CHECK(claim(cert, "r-nonvanishing")["verdict"] == "refuted");
+    CHECK(cert["curves"].empty());
+    const Verification v = verify_certificate(cert.dump());
+    INFO((v.failures.empty() ? "" : v.failures[0]));
+    CHECK(v.ok());
+}
+
 TEST_CASE("recover_preimage: random rational A are recovered up to a complex factor and a positive scale", "[audit]") {
     std::mt19937_64 rng(7);
     std::uniform_int_distribution<int> d(-9, 9);

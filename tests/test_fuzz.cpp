@@ -82,6 +82,12 @@ TEST_CASE("the campaign is deterministic for a seed whatever the jobs, and shard
     CHECK(report.find("+i") != std::string::npos);
     CHECK(report.find("-i") != std::string::npos);
     CHECK(html.find("<svg") != std::string::npos);
+    CHECK(report.find("Conditioning") != std::string::npos);
+    const std::string lines_text = read_file_limited(o.out);
+    const std::string vs = campaign_report(lines_text, nullptr, &lines_text);
+    CHECK(vs.find("Before / after") != std::string::npos);
+    CHECK_THROWS_AS(campaign_report("{\"eps\": -1}\n", nullptr), Input_error);
+    CHECK_THROWS_AS(campaign_report("not json\n", nullptr), Input_error);
 }
 
 TEST_CASE("campaign data: o_f is exactly at angle 2 atan(s) from the pole, the frames exactly orthonormal", "[fuzz]") {
