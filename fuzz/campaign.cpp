@@ -364,7 +364,10 @@ Buckets read_buckets(const std::string& jsonl, std::vector<Point>* points) {
         ++k.n;
         k.seconds += j.value("seconds", 0.0);
         if (j.value("verdict", "") == "undecided" || j.value("verdict", "") == "error") ++k.undecided;
-        const bool wrong = !j.value("double_agrees", true);
+        // wrong: the certificate proves the double run's result different (an undecided agreement is not counted)
+        const bool wrong = j.contains("verdicts") && j["verdicts"].is_object() && j["verdicts"].contains("double-agreement")
+                               ? j["verdicts"]["double-agreement"] == "refuted"
+                               : !j.value("double_agrees", true);
         if (wrong) ++k.wrong;
         bool lab = false;
         if (j.contains("disagreements"))
@@ -423,7 +426,8 @@ std::string campaign_report(const std::string& jsonl, std::string* html, const s
                       worst(k.point), 1000 * k.seconds / k.n);
         out += row;
     }
-    out += "wrong: the double run's interpolants differ from the certified ones (number, k or coefficients beyond 1e-6);\n"
+    out += "wrong: the double run's interpolants are proved to differ from the certified ones (number, k, or coefficients\n"
+           "certainly beyond 1e-6);\n"
            "labels: it labels an interpolant A/B differently; coef: its largest coefficient error (certified bound, relative\n"
            "to max(1, |coefficient|)); point: its relative miss of p_f.\n\n";
     // the conditioning section: the error the problem forces against the error the formulas add

@@ -539,7 +539,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
             c.verdict = Verdict::undecided;
             c.evidence["reason"] = "the certified construction is undecided";
         } else {
-            bool same = cd.count == cc.c.count;
+            bool same = cd.count == cc.c.count, unsure = false;
             for (int n = 0; n < cc.c.count; ++n) {
                 const Solution<Interval>& s = cc.c.solution[n];
                 // match the double solution by the curve (A coefficients), not by the label
@@ -548,16 +548,18 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                 for (int j = 0; j < 3; ++j)
                     for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(TrI::to_double(s.A[j][k])));
                 int match = -1;
-                double best = 1e300;
+                double best = 1e300, best_lower = 0;  // upper and lower bounds of the matched distance
                 for (int m = 0; m < cd.count; ++m) {
-                    double dist = 0;
+                    double dist = 0, low = 0;
                     for (int j = 0; j < 3; ++j)
                         for (int k = 0; k < 4; ++k) {
-                            const Interval d = enclose(exact(cd.solution[m].A[j][k])) - s.A[j][k];
-                            dist = std::max(dist, upper(TrI::abs(d)).convert_to<double>() / scale);
+                            const Interval d = TrI::abs(enclose(exact(cd.solution[m].A[j][k])) - s.A[j][k]);
+                            dist = std::max(dist, upper(d).convert_to<double>() / scale);
+                            low = std::max(low, lower(d).convert_to<double>() / scale);
                         }
                     if (dist < best) {
                         best = dist;
+                        best_lower = low;
                         match = m;
                     }
                 }
@@ -572,13 +574,19 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                     if (cd.solution[match].rho.k != s.rho.k)
                         diffs.push_back({{"degree k of rho", std::string(1, s.label)}, {"double", cd.solution[match].rho.k},
                                          {"certified", s.rho.k}, {"certified_k_is_least", s.k_minimal}});
-                    if (cd.solution[match].rho.k != s.rho.k || !(best < 1e-6)) same = false;
+                    e["max_coefficient_error_lower_bound"] = best_lower;
+                    if (cd.solution[match].rho.k != s.rho.k || best_lower > 1e-6) same = false;
+                    else if (!(best < 1e-6)) unsure = true;
                 } else {
                     same = false;
                 }
                 sols.push_back(e);
             }
-            c.verdict = same ? Verdict::proved : Verdict::refuted;
+            // refuted only on a proved difference (count, k, or an error certainly above 1e-6); an
+            // enclosure too wide to tell leaves the claim undecided
+            c.verdict = !same ? Verdict::refuted : (unsure ? Verdict::undecided : Verdict::proved);
+            if (same && unsure)
+                c.evidence["reason"] = "an enclosure of the certified coefficients is too wide to decide whether the double run's are within 1e-6";
         }
         c.evidence["solutions"] = sols;
         c.evidence["double_count"] = cd.count;
