@@ -158,7 +158,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
         pq.verdict = Verdict::proved;
         json A = json::array();
         for (const QR& a : c.A) A.push_back({to_string(a.w), to_string(a.x), to_string(a.y), to_string(a.z)});
-        pq.evidence = {{"sigma", "|r(t)| is the polynomial " + std::to_string(pre.sigma.degree()) + "-degree sigma(t) in Q[t]"},
+        pq.evidence = {{"sigma", "|r(t)| = sigma(t), a polynomial of degree " + std::to_string(pre.sigma.degree()) + " in Q[t]"},
                        {"method", "A = a + b j with a = c gcd(a b, |a|^2) over Q(i) (reports/audit.cpp, exact/recover.cpp)"},
                        {"A", A},
                        {"check", "A i A* == " + to_string(scale) + " r(t) exactly in Q[t] (a positive constant factor leaves o, the frame (13) and rho o unchanged)"},
