@@ -443,8 +443,9 @@ std::string campaign_report(const std::string& jsonl, std::string* html, const s
     }
     out += "n changes: the number of interpolants changes under such a perturbation (a decision no arithmetic on rounded\n"
            "data can make right); forced: the solution's movement (same measure as coef); double: the double run's error\n"
-           "against the same MPFR solution (coef is a certified bound that also holds the enclosure's width); excess: double / forced\n"
-           "(about 1 to 10: the double path loses no more than the problem forces; much more: the formulas add error);\n"
+           "against the same MPFR solution (coef is a certified bound that also holds the enclosure's width);\n"
+           "excess: double / forced per case\n"
+           "(about 1: the double path loses no more than the problem forces; much more: the formulas add error);\n"
            "wrong, w.c.: double wrong where the problem is well conditioned (forced < 1e-8, no count change).\n";
     if (before) {
         const Buckets a = read_buckets(*before, nullptr);
