@@ -548,18 +548,19 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
                 for (int j = 0; j < 3; ++j)
                     for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(TrI::to_double(s.A[j][k])));
                 int match = -1;
-                double best = 1e300, best_lower = 0;  // upper and lower bounds of the matched distance
+                double best = 1e300, best_lower = 1e300;  // least upper bound (the match) and least lower bound over all
                 for (int m = 0; m < cd.count; ++m) {
                     double dist = 0, low = 0;
                     for (int j = 0; j < 3; ++j)
                         for (int k = 0; k < 4; ++k) {
                             const Interval d = TrI::abs(enclose(exact(cd.solution[m].A[j][k])) - s.A[j][k]);
                             dist = std::max(dist, upper(d).convert_to<double>() / scale);
-                            low = std::max(low, lower(d).convert_to<double>() / scale);
+                            // (rounded to double, then shrunk by a relative 1e-12: still a lower bound)
+                            low = std::max(low, lower(d).convert_to<double>() / scale * (1 - 1e-12));
                         }
+                    best_lower = std::min(best_lower, low);  // a difference is proved only if every double solution is far
                     if (dist < best) {
                         best = dist;
-                        best_lower = low;
                         match = m;
                     }
                 }
