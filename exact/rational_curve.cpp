@@ -12,34 +12,38 @@ Rational exact(double x) {
     return q;
 }
 
-QR rotation_quaternion(const double (&m)[3][3]) {
-    // Shepperd: pick the largest of 4w^2, 4x^2, 4y^2, 4z^2 for stability.
-    const double tr = m[0][0] + m[1][1] + m[2][2];
-    double w, x, y, z;
+namespace {
+
+/// Shepperd's method: the row of the table with the largest of 4w^2, 4x^2, 4y^2, 4z^2 (for
+/// stability); each row is proportional to q, so it is exact for an exact rotation matrix.
+template <class T>
+void shepperd(const T (&m)[3][3], T (&q)[4]) {
+    const T tr = m[0][0] + m[1][1] + m[2][2];
     if (tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2]) {
-        w = 1 + tr;
-        x = m[2][1] - m[1][2];
-        y = m[0][2] - m[2][0];
-        z = m[1][0] - m[0][1];
+        q[0] = 1 + tr, q[1] = m[2][1] - m[1][2], q[2] = m[0][2] - m[2][0], q[3] = m[1][0] - m[0][1];
     } else if (m[0][0] >= m[1][1] && m[0][0] >= m[2][2]) {
-        w = m[2][1] - m[1][2];
-        x = 1 + m[0][0] - m[1][1] - m[2][2];
-        y = m[0][1] + m[1][0];
-        z = m[0][2] + m[2][0];
+        q[0] = m[2][1] - m[1][2], q[1] = 1 + m[0][0] - m[1][1] - m[2][2], q[2] = m[0][1] + m[1][0], q[3] = m[0][2] + m[2][0];
     } else if (m[1][1] >= m[2][2]) {
-        w = m[0][2] - m[2][0];
-        x = m[0][1] + m[1][0];
-        y = 1 + m[1][1] - m[0][0] - m[2][2];
-        z = m[1][2] + m[2][1];
+        q[0] = m[0][2] - m[2][0], q[1] = m[0][1] + m[1][0], q[2] = 1 + m[1][1] - m[0][0] - m[2][2], q[3] = m[1][2] + m[2][1];
     } else {
-        w = m[1][0] - m[0][1];
-        x = m[0][2] + m[2][0];
-        y = m[1][2] + m[2][1];
-        z = 1 + m[2][2] - m[0][0] - m[1][1];
+        q[0] = m[1][0] - m[0][1], q[1] = m[0][2] + m[2][0], q[2] = m[1][2] + m[2][1], q[3] = 1 + m[2][2] - m[0][0] - m[1][1];
     }
+}
+
+}  // namespace
+
+QR rotation_quaternion(const double (&m)[3][3]) {
+    double q[4];
+    shepperd(m, q);
     // any positive multiple represents the same rotation; normalise for readability
-    const double n = std::sqrt(w * w + x * x + y * y + z * z);
-    return {exact(w / n), exact(x / n), exact(y / n), exact(z / n)};
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    return {exact(q[0] / n), exact(q[1] / n), exact(q[2] / n), exact(q[3] / n)};
+}
+
+QR rotation_quaternion(const Rational (&m)[3][3]) {
+    Rational q[4];
+    shepperd(m, q);
+    return {q[0], q[1], q[2], q[3]};
 }
 
 VR rotate(const QR& q, const VR& x) { return sandwich(q, x) / norm2(q); }

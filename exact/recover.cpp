@@ -211,6 +211,11 @@ Preimage recover_preimage(const Vec3<Poly>& r) {
         out.reason = "a b and |a|^2 share an extra factor: the candidate A does not reproduce r";
         return out;
     }
+    if (norm2(out.A[0]) == 0 || norm2(out.A[2]) == 0) {
+        // (not reached: A(0) = 0 makes t a common factor of a and b, so the gcd above has an extra root)
+        out.reason = "r(0) = 0 or r(1) = 0: the frame (13) is undefined at an end";
+        return out;
+    }
     out.status = Preimage::Status::found;
     return out;
 }

@@ -44,6 +44,29 @@ double as_double(const json& j) {
     return std::nan("");
 }
 
+/// How far the solutions of y are from those of x (the reference): for each solution of x the
+/// nearest of y, by the largest coefficient difference of A relative to max(1, |coefficient of x|),
+/// and the worst of these (the measure of double-agreement, without the enclosure).  \pre y.count > 0.
+template <class T>
+double coefficient_distance(const Construction<Mpfr>& x, const Construction<T>& y) {
+    using Tr = Scalar_traits<Mpfr>;
+    double worst = 0;
+    for (int n = 0; n < x.count; ++n) {
+        double scale = 1, best = HUGE_VAL;
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(Tr::to_double(x.solution[n].A[j][k])));
+        for (int m = 0; m < y.count; ++m) {
+            double dist = 0;
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 4; ++k)
+                    dist = std::max(dist, std::abs(Tr::to_double(Mpfr(x.solution[n].A[j][k] - Mpfr(y.solution[m].A[j][k])))) / scale);
+            best = std::min(best, dist);
+        }
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
 }  // namespace
 
 json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near) {
@@ -118,40 +141,12 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
             count_changes = true;
             continue;
         }
-        for (int n = 0; n < x0.count; ++n) {
-            double scale = 1, best = HUGE_VAL;
-            for (int j = 0; j < 3; ++j)
-                for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(Tr::to_double(x0.solution[n].A[j][k])));
-            for (int m = 0; m < x1.count; ++m) {
-                double dist = 0;
-                for (int j = 0; j < 3; ++j)
-                    for (int k = 0; k < 4; ++k)
-                        dist = std::max(dist, std::abs(Tr::to_double(Mpfr(x0.solution[n].A[j][k] - x1.solution[m].A[j][k]))) / scale);
-                best = std::min(best, dist);
-            }
-            forced = std::max(forced, best);
-        }
+        if (x0.count > 0) forced = std::max(forced, coefficient_distance(x0, x1));
     }
     json out = {{"forced_coefficients", forced}, {"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
     // the double run's own error against the same MPFR solution (the certified bound of double-agreement also holds the
     // width of the enclosure, which near -i is far wider than the double run's error)
-    if (dbl && dbl->count > 0 && x0.count > 0) {
-        double err = 0;
-        for (int n = 0; n < x0.count; ++n) {
-            double scale = 1, best = HUGE_VAL;
-            for (int j = 0; j < 3; ++j)
-                for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(Tr::to_double(x0.solution[n].A[j][k])));
-            for (int m = 0; m < dbl->count; ++m) {
-                double dist = 0;
-                for (int j = 0; j < 3; ++j)
-                    for (int k = 0; k < 4; ++k)
-                        dist = std::max(dist, std::abs(Tr::to_double(Mpfr(x0.solution[n].A[j][k] - Mpfr(dbl->solution[m].A[j][k])))) / scale);
-                best = std::min(best, dist);
-            }
-            err = std::max(err, best);
-        }
-        out["double_coefficients"] = err;
-    }
+    if (dbl && dbl->count > 0 && x0.count > 0) out["double_coefficients"] = coefficient_distance(x0, *dbl);
     return out;
 }
 
@@ -199,12 +194,13 @@ std::string campaign_case(const Campaign_options& o, long index) {
             if (id == "omega-dot-o" && branches)
                 errors["sup_u_prime_dot_v"] = as_double(ev["branches"][0].value("double_curve_sup_abs_u_prime_dot_v_bound", json()));
         }
-        // the double run's misses of the end data (against the data in MPFR at 40 digits)
+        // the double run (again, for its solutions themselves), and its misses of the end data
+        // (against the data in MPFR at 40 digits)
+        const Prepared<double> pd = prepare(evaluate_double(in), opt.tolerance);
+        Context<double> ctx;
+        Construction<double> cd;
+        construct(pd.data, ctx, cd);
         {
-            const Prepared<double> pd = prepare(evaluate_double(in), opt.tolerance);
-            Context<double> ctx;
-            Construction<double> cd;
-            construct(pd.data, ctx, cd);
             const unsigned saved = Mpfr::default_precision();
             Mpfr::default_precision(40);
             const Prepared<Mpfr> pm = prepare(evaluate_mpfr(in), opt.tolerance);
@@ -225,10 +221,6 @@ std::string campaign_case(const Campaign_options& o, long index) {
             }
         }
         try {
-            const Prepared<double> pd = prepare(evaluate_double(in), opt.tolerance);
-            Context<double> ctx;
-            Construction<double> cd;
-            construct(pd.data, ctx, cd);
             line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &cd);
         } catch (const std::exception& e) {
             line["conditioning"] = {{"error", e.what()}};

@@ -32,8 +32,7 @@ VR vector3(const json& j, const std::string& f) {
 }
 
 /// A rational quaternion q with R(q) = M for an exact rotation matrix M (rows), by Shepperd's
-/// choice of the largest of 1 + tr M, and 1 + 2 M_jj - tr M (each row of the table is
-/// proportional to q, so q is rational).  A matrix that is orthogonal only to within
+/// table (rotation_quaternion).  A matrix that is orthogonal only to within
 /// `tolerance` is accepted; R(q) is then the rotation audited and its distance to M is recorded.
 QR rotation_from_matrix(const json& m, const std::string& f, double tolerance, json& evidence) {
     if (!m.is_array() || m.size() != 3) throw Input_error(f, "expected 3 rows [[..], [..], [..]]");
@@ -54,12 +53,7 @@ QR rotation_from_matrix(const json& m, const std::string& f, double tolerance, j
         throw Input_error(f, "not a rotation: max |M M^T - I| = " + upper_decimal(defect) + " exceeds the tolerance " + short_decimal(tolerance) +
                                  " (option --tolerance)");
     if (det < 0) throw Input_error(f, "a reflection (det M < 0), not a rotation");
-    const Rational tr = M[0][0] + M[1][1] + M[2][2];
-    QR q;
-    if (tr >= M[0][0] && tr >= M[1][1] && tr >= M[2][2]) q = QR(1 + tr, M[2][1] - M[1][2], M[0][2] - M[2][0], M[1][0] - M[0][1]);
-    else if (M[0][0] >= M[1][1] && M[0][0] >= M[2][2]) q = QR(M[2][1] - M[1][2], 1 + M[0][0] - M[1][1] - M[2][2], M[0][1] + M[1][0], M[0][2] + M[2][0]);
-    else if (M[1][1] >= M[2][2]) q = QR(M[0][2] - M[2][0], M[0][1] + M[1][0], 1 + M[1][1] - M[0][0] - M[2][2], M[1][2] + M[2][1]);
-    else q = QR(M[1][0] - M[0][1], M[0][2] + M[2][0], M[1][2] + M[2][1], 1 + M[2][2] - M[0][0] - M[1][1]);
+    const QR q = rotation_quaternion(M);
     if (norm2(q) == 0) throw Input_error(f, "not a rotation");
     Rational off = 0;  // max |R(q) - M|
     const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
@@ -144,8 +138,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     const Preimage pre = recover_preimage(r);
     Claim pq{"pythagorean", "the control points are those of a P quartic r = A i A* (8), with A recovered exactly", Verdict::refuted,
              "exact-rational", json::object()};
-    const bool degenerate = pre.status == Preimage::Status::found && (norm2(pre.A[0]) == 0 || norm2(pre.A[2]) == 0);
-    if (pre.status == Preimage::Status::found && !degenerate) {
+    if (pre.status == Preimage::Status::found) {
         Rational_curve c;
         c.label = 'X';
         c.q = QR(1, 0, 0, 0);  // the control points are in the user's coordinates
@@ -168,11 +161,6 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     }
     if (pre.status == Preimage::Status::undecided) pq.verdict = Verdict::undecided;
     pq.evidence = {{"reason", pre.reason}};
-    if (degenerate) {
-        pq.verdict = Verdict::proved;
-        pq.evidence = {{"check", "A i A* == " + to_string(pre.scale) + " r(t) exactly in Q[t]"},
-                       {"reason", "but r(0) = 0 or r(1) = 0: the frame (13) is undefined there, so the claims that need it are undecided"}};
-    }
     Claim rn{"r-nonvanishing", "|r(t)| > 0 on [0, 1]", Verdict::proved, "exact-rational", json::object()};
     const Positivity pn = positive_on_unit_interval(norm2(r));
     rn.verdict = !pn.decided ? Verdict::undecided : pn.positive ? Verdict::proved : Verdict::refuted;
@@ -180,8 +168,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     const Positivity pr = positive_bernstein(rho);
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
              {{"method", pr.method}, {"evidence", pr.evidence}}};
-    const std::string why = degenerate ? "r(0) = 0 or r(1) = 0 (A0 or A2 is zero): the frame (13) is undefined at an end"
-                            : pre.status == Preimage::Status::not_p_curve
+    const std::string why = pre.status == Preimage::Status::not_p_curve
                                 ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
                                 : "A was not recovered with rational coefficients: " + pre.reason;
     Certificate cert;  // no curve: the claims that need A are undecided

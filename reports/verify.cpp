@@ -364,11 +364,7 @@ Verification verify_certificate(const std::string& text) {
                 const std::string want = pre.status == Preimage::Status::found ? "proved"
                                          : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
                 if (verdict_of("pythagorean") != want) ck.fail("claims.pythagorean.verdict", "is not " + want + " (re-derived from the control points)");
-                const bool ends_vanish = pre.status == Preimage::Status::found && (norm2(pre.A[0]) == 0 || norm2(pre.A[2]) == 0);
-                if (ends_vanish) {
-                    if (!curves.empty()) ck.fail("curves", "listed, but r(0) = 0 or r(1) = 0 leaves the frame undefined");
-                    else ck.ok("pythagorean: A exists, r vanishes at an end (no curve), re-derived");
-                } else if (pre.status == Preimage::Status::found) {
+                if (pre.status == Preimage::Status::found) {
                     bool reproduces = curves.size() == 1;
                     if (reproduces) {
                         QR A[3];

@@ -183,7 +183,8 @@ TEST_CASE("control points: A is recovered exactly and every claim is decided", "
         }
         VR back[5], given[5];
         control_points_of(A, back);
-        for (int k = 0; k < 5; ++k) given[k] = rotate(rc.q, [&] { VR P[5]; control_points_of(rc.A, P); return P[k]; }());
+        control_points_of(rc.A, given);
+        for (VR& p : given) p = rotate(rc.q, p);
         const Rational s = back[0].x / given[0].x;  // p0 . i is nonzero for these data
         CHECK(s > 0);
         for (int k = 0; k < 5; ++k) CHECK(is_zero(back[k] - Rational(s) * given[k]));

@@ -33,6 +33,9 @@ Rational exact(double x);
 /// A rational quaternion q with R(q) close to the rotation matrix M (rows), by
 /// Shepperd's method on doubles.
 QR rotation_quaternion(const double (&M)[3][3]);
+/// The same table on an exact matrix: R(q) = M exactly when M is a rotation (each row of the
+/// table is proportional to q); zero only when M is not.
+QR rotation_quaternion(const Rational (&M)[3][3]);
 /// R(q) x = q x q* / |q|^2.
 VR rotate(const QR& q, const VR& x);
 

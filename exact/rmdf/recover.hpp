@@ -38,7 +38,7 @@ void control_points_of(const QR (&A)[3], VR (&p)[5]);
 
 struct Preimage {
     enum class Status {
-        found,         ///< A holds a rational preimage: A i A* = scale * r
+        found,         ///< A holds a rational preimage: A i A* = scale * r, with A0, A2 nonzero
         not_p_curve,   ///< |r|^2 is not the square of a polynomial: no A exists (refutation)
         undecided      ///< an A may exist, but not with rational coefficients found here (reason)
     } status = Status::undecided;
