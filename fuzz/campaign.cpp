@@ -143,7 +143,8 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
         }
         if (x0.count > 0) forced = std::max(forced, coefficient_distance(x0, x1));
     }
-    json out = {{"forced_coefficients", forced}, {"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
+    json out = {{"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
+    if (x0.count > 0) out["forced_coefficients"] = forced;  // (no solution: nothing to move)
     // the double run's own error against the same MPFR solution (the certified bound of double-agreement also holds the
     // width of the enclosure, which near -i is far wider than the double run's error)
     if (dbl && dbl->count > 0 && x0.count > 0) out["double_coefficients"] = coefficient_distance(x0, *dbl);
