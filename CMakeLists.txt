@@ -54,7 +54,8 @@ target_link_libraries(rmdf_exact_core PUBLIC rmdf::core PRIVATE CGAL::CGAL CGAL:
 add_library(rmdf::exact_core ALIAS rmdf_exact_core)
 
 # ---- proofs/: the certifiers
-add_library(rmdf_proofs proofs/certify.cpp)
+file(GLOB RMDF_PROOFS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/*.cpp)
+add_library(rmdf_proofs ${RMDF_PROOFS_SOURCES})
 target_include_directories(rmdf_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/proofs)
 target_link_libraries(rmdf_proofs PUBLIC rmdf::exact_core)
 add_library(rmdf::proofs ALIAS rmdf_proofs)
@@ -68,12 +69,13 @@ target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs)
 target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 
 # ---- fuzz/: the campaign near o_f = +-i (the libFuzzer targets: option RMDF_BUILD_FUZZERS)
-add_library(rmdf_fuzz fuzz/campaign.cpp)
+add_library(rmdf_fuzz fuzz/cases.cpp fuzz/run.cpp fuzz/report.cpp)
 target_include_directories(rmdf_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs)
 
 # ---- the command
-add_executable(rmdf cli/main.cpp)
+add_executable(rmdf cli/main.cpp cli/common.cpp cli/construct.cpp cli/certify.cpp cli/verify.cpp cli/audit.cpp
+  cli/audit_track.cpp cli/spline.cpp cli/export.cpp cli/fuzz.cpp)
 target_link_libraries(rmdf PRIVATE rmdf_reports rmdf_fuzz CLI11::CLI11)
 
 if(RMDF_BUILD_FUZZERS)

@@ -1,7 +1,7 @@
 // Benchmarks of `rmdf certify`: one segment with all claims, and its stages.
 #include <benchmark/benchmark.h>
 
-#include "rmdf/certify.hpp"
+#include "rmdf/claims.hpp"
 #include "rmdf/core_exact.hpp"
 
 using namespace rmdf;
@@ -38,8 +38,8 @@ void BM_interval_construction(benchmark::State& st) {
 void BM_exact_curve_checks(benchmark::State& st) {
     const std::vector<Rational_curve> curves = certify(example(static_cast<int>(st.range(0))), Certify_options{}).curves;
     for (auto _ : st) {
-        benchmark::DoNotOptimize(check_constraint12(curves).verdict);
-        benchmark::DoNotOptimize(check_rotation_minimizing(curves).verdict);
+        benchmark::DoNotOptimize(prove_constraint_12(curves).verdict);
+        benchmark::DoNotOptimize(prove_omega_dot_o(curves).verdict);
         benchmark::DoNotOptimize(positive_on_unit_interval(A_norm2(curves[0].A)).positive);
     }
 }

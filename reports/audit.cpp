@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "rmdf/certificate.hpp"
-#include "rmdf/certify.hpp"
+#include "rmdf/claims.hpp"
 #include "rmdf/exact_input.hpp"
 #include "rmdf/recover.hpp"
 
@@ -242,8 +242,8 @@ json audit_rational_curve(const std::string& data_text, const Segment_input& in,
     // ---- claims on the given curve, through the same exact checks as certify
     Certificate cert;
     cert.curves = {c};
-    Claim c12 = check_constraint12(cert.curves);
-    Claim rm = check_rotation_minimizing(cert.curves);
+    Claim c12 = prove_constraint_12(cert.curves);
+    Claim rm = prove_omega_dot_o(cert.curves);
     c12.statement = "the given curve satisfies (12) exactly over Q";
     rm.statement = "the frame (13) of the given coefficients is rotation-minimizing: U' . V == 0 in Q[t]";
     Claim rn{"r-nonvanishing", "|A(t)|^2 > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};

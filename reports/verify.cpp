@@ -1,8 +1,11 @@
-// The independent checker of certificates.  Trusted base: the input reader
-// (exact/expr, exact/input, exact/exact_input), exact rationals and polynomials
-// over Q (exact/polynomial), MPFI intervals, SHA-256.  Nothing of numeric/
-// construction.hpp or proofs/ is used: W, (12), the RM identity, the end data
-// of the curve and the frame completion are re-derived here.
+// The independent checker of certificates: one check per claim (check_<claim id>, in the
+// order of proofs/pipeline.cpp), each re-deriving the claim from the recorded input and curves.
+//
+// Trusted base: this file; the input reader (exact/expr, exact/input, exact/exact_input);
+// exact rationals (GMP) and polynomials over Q with exact positivity (exact/polynomial);
+// the recovery of A from control points for audits (exact/recover); MPFI intervals; SHA-256
+// (reports/sha256.hpp).  Nothing of numeric/construction.hpp or proofs/ is used: W, (12), the
+// RM identity, the end data of the curve and the frame completion are re-derived here.
 #include <map>
 
 #include "rmdf/certificate.hpp"
@@ -192,255 +195,325 @@ std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data&
             dist(enc(e.o1), of),           dist(enc(e.u1), uf),           dist(enc(e.v1), vf), dist(t0 / norm(t0), tu)};
 }
 
-Verification verify_certificate(const std::string& text) {
-    Verification v;
-    Checker ck(v);
-    json cert;
-    try {
-        cert = json::parse(text);
-    } catch (const std::exception&) {
-        ck.fail("json", "not valid JSON");
-        return v;
+namespace {
+
+/// One curve of the certificate, read exactly, with what verify re-derives of it.
+struct Checked_curve {
+    QR A[3], W[3], q;
+    std::vector<Rational> rho;
+    bool w_given = false;
+    Ends ends;
+};
+
+/// The checks of one certificate, one per claim (check_<claim id>), in the order of the
+/// claims; each re-derives what the claim states from the recorded input and curves and
+/// compares it with the recorded verdict.
+class Certificate_checker {
+public:
+    Certificate_checker(Verification& v, const json& cert) : ck_(v), cert_(cert) {}
+
+    void run() {
+        if (ck_.at(cert_, "format", "certificate") != "rmdf-certificate") ck_.fail("format", "not an rmdf certificate");
+        if (ck_.at(cert_, "version", "certificate") != 1) ck_.fail("version", "unsupported version");
+        if (!check_input()) return;
+        check_digests();
+        check_verdicts();
+        read_curves();
+        if (!curves_.empty()) {
+            check_constraint_12();
+            check_omega_dot_o();
+            check_r_nonvanishing();
+            check_rho_positive();
+        }
+        if (cert_.contains("audited_curve") && cert_["audited_curve"].is_object()) {
+            const json& ac = cert_["audited_curve"];
+            if (ac.contains("control_points")) check_pythagorean(ac["control_points"]);
+            if (ac.contains("rotation_matrix")) check_rotation_from_matrix(ac["rotation_matrix"]);
+        }
+        if (!curves_.empty() && by_id_.count("interpolation")) check_interpolation();
     }
-    try {
-        if (ck.at(cert, "format", "certificate") != "rmdf-certificate") ck.fail("format", "not an rmdf certificate");
-        if (ck.at(cert, "version", "certificate") != 1) ck.fail("version", "unsupported version");
-        // ---- the input: re-read as given, compare the parsed exact values
-        const json& input = ck.at(cert, "input", "certificate");
-        const json& given = ck.at(input, "given_text", "input");
+
+private:
+    /// The input: re-read as given, the parsed exact values compared.
+    bool check_input() {
+        const json& input = ck_.at(cert_, "input", "certificate");
+        const json& given = ck_.at(input, "given_text", "input");
         if (!given.is_string()) {
-            ck.fail("input.given_text", "expected the input file's text");
-            return v;
+            ck_.fail("input.given_text", "expected the input file's text");
+            return false;
         }
-        Segment_input in;
         try {
-            in = read_segment(parse_json_keeping_numbers(given.get<std::string>()));
+            in_ = read_segment(parse_json_keeping_numbers(given.get<std::string>()));
         } catch (const Input_error& e) {
-            ck.fail("input.given_text", std::string("does not read as a segment: ") + e.what());
-            return v;
+            ck_.fail("input.given_text", std::string("does not read as a segment: ") + e.what());
+            return false;
         }
-        const json& parsed = ck.at(input, "parsed", "input");
+        const json& parsed = ck_.at(input, "parsed", "input");
         bool input_ok = true;
         for (int n = 0; n < 7; ++n)
             for (int c = 0; c < 3; ++c) {
                 const std::string f = std::string(Segment_input::field_names[n]);
                 const std::string fld = "input.parsed." + f + "[" + std::to_string(c) + "]";
-                const std::string want = canonical(in.field(n)[static_cast<std::size_t>(c)]);
+                const std::string want = canonical(in_.field(n)[static_cast<std::size_t>(c)]);
                 if (!parsed.contains(f) || !parsed[f].is_array() || parsed[f].size() != 3 || parsed[f][c] != want) {
-                    ck.fail(fld, "differs from the given input (" + want + ")");
+                    ck_.fail(fld, "differs from the given input (" + want + ")");
                     input_ok = false;
                 }
             }
-        if (input_ok) ck.ok("input parsed exactly as recorded");
+        if (input_ok) ck_.ok("input parsed exactly as recorded");
+        return true;
+    }
 
-        // ---- digests of the sections that cannot be recomputed here
-        const json& dig = ck.at(cert, "digests", "certificate");
-        const json want = section_digests(cert);
+    /// The digests of every section (they show accidental edits; they prove nothing).
+    void check_digests() {
+        const json& dig = ck_.at(cert_, "digests", "certificate");
+        const json want = section_digests(cert_);
         for (auto it = want.begin(); it != want.end(); ++it)
-            if (!dig.contains(it.key()) || dig[it.key()] != it.value()) ck.fail(it.key(), "was edited (its SHA-256 digest differs)");
+            if (!dig.contains(it.key()) || dig[it.key()] != it.value()) ck_.fail(it.key(), "was edited (its SHA-256 digest differs)");
         for (auto it = dig.begin(); it != dig.end(); ++it)
-            if (!want.contains(it.key())) ck.fail("digests." + it.key(), "names no section of the certificate");
+            if (!want.contains(it.key())) ck_.fail("digests." + it.key(), "names no section of the certificate");
+    }
 
-        // ---- claims and the overall verdict
-        const json& claims = ck.at(cert, "claims", "certificate");
-        std::map<std::string, const json*> by_id;
+    /// Every verdict is one of the three, and the overall verdict follows from them.
+    void check_verdicts() {
+        const json& claims = ck_.at(cert_, "claims", "certificate");
         bool refuted = false, undecided = false;
         for (std::size_t n = 0; n < claims.size(); ++n) {
             const json& c = claims[n];
             const std::string f = "claims[" + std::to_string(n) + "]";
-            const std::string id = ck.at(c, "id", f).get<std::string>();
-            const json& verdict = ck.at(c, "verdict", f);
-            if (verdict != "proved" && verdict != "refuted" && verdict != "undecided") ck.fail("claims." + id + ".verdict", "not a verdict");
+            const std::string id = ck_.at(c, "id", f).get<std::string>();
+            const json& verdict = ck_.at(c, "verdict", f);
+            if (verdict != "proved" && verdict != "refuted" && verdict != "undecided") ck_.fail("claims." + id + ".verdict", "not a verdict");
             refuted = refuted || verdict == "refuted";
             undecided = undecided || verdict == "undecided";
-            by_id[id] = &c;
+            by_id_[id] = &c;
         }
         const std::string overall = refuted ? "refuted" : (undecided ? "undecided" : "proved");
-        if (ck.at(cert, "verdict", "certificate") != overall)
-            ck.fail("verdict", "does not follow from the claims' verdicts (" + overall + ")");
-        auto verdict_of = [&](const std::string& id) -> std::string {
-            auto it = by_id.find(id);
-            return it == by_id.end() ? std::string() : (*it->second)["verdict"].get<std::string>();
-        };
+        if (ck_.at(cert_, "verdict", "certificate") != overall)
+            ck_.fail("verdict", "does not follow from the claims' verdicts (" + overall + ")");
+    }
 
-        // ---- the emitted curves, exactly
-        const json& curves = ck.at(cert, "curves", "certificate");
-        bool all12 = true, allrm = true, allA = true, allrho = true;
-        std::vector<Ends> end_data;
+    std::string verdict_of(const std::string& id) const {
+        auto it = by_id_.find(id);
+        return it == by_id_.end() ? std::string() : (*it->second)["verdict"].get<std::string>();
+    }
+
+    /// The recorded verdict of `id` is "proved" exactly when the re-derived property holds.
+    void expect(const std::string& id, bool holds, const std::string& what) {
+        const std::string vd = verdict_of(id);
+        if (vd.empty()) ck_.fail("claims." + id, "missing");
+        else if ((vd == "proved") != holds) ck_.fail("claims." + id + ".verdict", "is " + vd + " but " + what + (holds ? " holds" : " fails"));
+        else ck_.ok(id + ": " + what + (holds ? " holds" : " fails") + ", as claimed");
+    }
+
+    /// The curves, read exactly; W re-derived from A by the formulas after (14) unless given.
+    void read_curves() {
+        const json& curves = ck_.at(cert_, "curves", "certificate");
         for (std::size_t n = 0; n < curves.size(); ++n) {
             const std::string f = "curves[" + std::to_string(n) + "]";
             const json& cj = curves[n];
-            QR A[3], W[3];
+            Checked_curve c;
             for (int j = 0; j < 3; ++j) {
-                A[j] = ck.quat(ck.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
-                W[j] = ck.quat(ck.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
+                c.A[j] = ck_.quat(ck_.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
+                c.W[j] = ck_.quat(ck_.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
             }
-            const QR q = ck.quat(ck.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
-            if (norm2(q) == 0) ck.fail(f + ".rotation_quaternion", "zero quaternion");
-            std::vector<Rational> rho;
-            const json& rj = ck.at(cj, "rho", f);
+            c.q = ck_.quat(ck_.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
+            if (norm2(c.q) == 0) ck_.fail(f + ".rotation_quaternion", "zero quaternion");
+            const json& rj = ck_.at(cj, "rho", f);
             if (!rj.is_array() || rj.size() < 3 || rj.size() > 100001) {
-                ck.fail(f + ".rho", "expected k + 1 >= 3 coefficients");
+                ck_.fail(f + ".rho", "expected k + 1 >= 3 coefficients");
                 throw Failed{};
             }
-            for (std::size_t j = 0; j < rj.size(); ++j) rho.push_back(ck.rational(rj[j], f + ".rho[" + std::to_string(j) + "]"));
-            // W from A (formulas after (14)), W0 = 1
-            if (norm2(A[0]) == 0) {
-                ck.fail(f + ".A[0]", "zero");
+            for (std::size_t j = 0; j < rj.size(); ++j) c.rho.push_back(ck_.rational(rj[j], f + ".rho[" + std::to_string(j) + "]"));
+            if (norm2(c.A[0]) == 0) {
+                ck_.fail(f + ".A[0]", "zero");
                 throw Failed{};
             }
-            const QR a01 = part(A[0].conj() * A[1]), a12 = part(A[1].conj() * A[2]);
-            const QR Wr[3] = {QR(1, 0, 0, 0), a01 / norm2(A[0]), norm2(a01) == 0 ? QR() : (a01 * a12) / norm2(a01)};
-            // an audited curve may come with its own W ("W_given": true); then the RM identity below is checked with it
-            const bool w_given = cj.contains("W_given") && cj["W_given"] == true;
-            for (int j = 0; j < 3 && !w_given; ++j)
-                for (int c = 0; c < 4; ++c)
-                    if (W[j][c] != Wr[j][c]) ck.fail(f + ".W[" + std::to_string(j) + "][" + std::to_string(c) + "]", "is not the W of A (14)");
-            // (12): A1 i A1* = vect(A2 i A0*)
-            const VR i(1, 0, 0);
-            const VR res = (A[1] * QR::pure(i) * A[1].conj()).vect() - (A[2] * QR::pure(i) * A[0].conj()).vect();
-            all12 = all12 && res.x == 0 && res.y == 0 && res.z == 0;
-            // U' . V == 0 in Q[t], in its degree-15 form (the certifier uses (B* B')_i)
-            const QPoly B = qpoly(A) * qpoly(W).conj();
+            const QR a01 = part(c.A[0].conj() * c.A[1]), a12 = part(c.A[1].conj() * c.A[2]);
+            const QR Wr[3] = {QR(1, 0, 0, 0), a01 / norm2(c.A[0]), norm2(a01) == 0 ? QR() : (a01 * a12) / norm2(a01)};
+            // an audited curve may come with its own W ("W_given": true); then the RM identity is checked with it
+            c.w_given = cj.contains("W_given") && cj["W_given"] == true;
+            for (int j = 0; j < 3 && !c.w_given; ++j)
+                for (int k = 0; k < 4; ++k)
+                    if (c.W[j][k] != Wr[j][k]) ck_.fail(f + ".W[" + std::to_string(j) + "][" + std::to_string(k) + "]", "is not the W of A (14)");
+            c.ends = ends(c.A, c.W, c.rho, c.q);
+            curves_.push_back(std::move(c));
+        }
+    }
+
+    /// constraint-12: A1 i A1* = vect(A2 i A0*) exactly.
+    void check_constraint_12() {
+        bool all = true;
+        const VR i(1, 0, 0);
+        for (const Checked_curve& c : curves_) {
+            const VR res = (c.A[1] * QR::pure(i) * c.A[1].conj()).vect() - (c.A[2] * QR::pure(i) * c.A[0].conj()).vect();
+            all = all && res.x == 0 && res.y == 0 && res.z == 0;
+        }
+        expect("constraint-12", all, "(12) over Q");
+    }
+
+    /// omega-dot-o: U' . V == 0 in Q[t], in its degree-15 form (the certifier uses (B* B')_i).
+    void check_omega_dot_o() {
+        bool all = true;
+        for (const Checked_curve& c : curves_) {
+            const QPoly B = qpoly(c.A) * qpoly(c.W).conj();
             const QPoly U = B * QPoly::pure(Vec3<Poly>(Poly(0), Poly(1), Poly(0))) * B.conj();
             const QPoly V = B * QPoly::pure(Vec3<Poly>(Poly(0), Poly(0), Poly(1))) * B.conj();
-            allrm = allrm && dot(deriv(U).vect(), V.vect()).is_zero();
-            allA = allA && positive_on_unit_interval(norm2(qpoly(A))).positive;
-            // rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j > 0: at once when every rho_j > 0 (a nonnegative
-            // partition of unity), else in the monomial basis
+            all = all && dot(deriv(U).vect(), V.vect()).is_zero();
+        }
+        expect("omega-dot-o", all, "U'.V == 0 in Q[t]");
+    }
+
+    /// r-nonvanishing: |A(t)|^2 > 0 on [0, 1].
+    void check_r_nonvanishing() {
+        bool all = true;
+        for (const Checked_curve& c : curves_) all = all && positive_on_unit_interval(norm2(qpoly(c.A))).positive;
+        expect("r-nonvanishing", all, "|A(t)|^2 > 0 on [0, 1]");
+    }
+
+    /// rho-positive: rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j > 0 on [0, 1]: at once when every
+    /// rho_j > 0 (a nonnegative partition of unity), else in the monomial basis.
+    void check_rho_positive() {
+        bool all = true;
+        for (const Checked_curve& c : curves_) {
             bool all_pos = true;
-            for (const Rational& x : rho) all_pos = all_pos && x > 0;
+            for (const Rational& x : c.rho) all_pos = all_pos && x > 0;
             if (!all_pos) {
-                const int k = static_cast<int>(rho.size()) - 1;
+                const int k = static_cast<int>(c.rho.size()) - 1;
                 const Poly t = Poly::t(), s = Poly(1) - t;
                 Poly r;
                 mpz_class b = 1;
                 for (int j = 0; j <= k; ++j) {
                     if (j > 0) b = b * (k - j + 1) / j;
-                    Poly term = Poly(Rational(b) * rho[static_cast<std::size_t>(j)]);
+                    Poly term = Poly(Rational(b) * c.rho[static_cast<std::size_t>(j)]);
                     for (int a = 0; a < k - j; ++a) term = term * s;
                     for (int a = 0; a < j; ++a) term = term * t;
                     r += term;
                 }
                 all_pos = positive_on_unit_interval(r).positive;
             }
-            allrho = allrho && all_pos;
-            end_data.push_back(ends(A, W, rho, q));
+            all = all && all_pos;
         }
-        auto expect = [&](const std::string& id, bool holds, const std::string& what) {
-            const std::string vd = verdict_of(id);
-            if (vd.empty()) ck.fail("claims." + id, "missing");
-            else if ((vd == "proved") != holds) ck.fail("claims." + id + ".verdict", "is " + vd + " but " + what + (holds ? " holds" : " fails"));
-            else ck.ok(id + ": " + what + (holds ? " holds" : " fails") + ", as claimed");
-        };
-        if (!curves.empty()) {
-            expect("constraint-12", all12, "(12) over Q");
-            expect("omega-dot-o", allrm, "U'.V == 0 in Q[t]");
-            expect("r-nonvanishing", allA, "|A(t)|^2 > 0 on [0, 1]");
-            expect("rho-positive", allrho, "rho(t) > 0 on [0, 1]");
-        }
+        expect("rho-positive", all, "rho(t) > 0 on [0, 1]");
+    }
 
-        // ---- an audit: what the audited curve was given as, re-derived
-        if (cert.contains("audited_curve") && cert["audited_curve"].is_object()) {
-            const json& ac = cert["audited_curve"];
-            auto vec = [&](const json& j, const std::string& f) {
-                if (!j.is_array() || j.size() != 3) {
-                    ck.fail(f, "expected [x, y, z]");
-                    throw Failed{};
-                }
-                return VR(ck.decimal(j[0], f + "[0]"), ck.decimal(j[1], f + "[1]"), ck.decimal(j[2], f + "[2]"));
-            };
-            if (ac.contains("control_points")) {
-                // the recovery of A from the control points (10): a found A must reproduce them up to a positive factor,
-                // checked here from the certificate's curve by (11); no A exists iff |r|^2 is not a square in Q[t]
-                const json& cp = ac["control_points"];
-                if (!cp.is_array() || cp.size() != 5) {
-                    ck.fail("audited_curve.control_points", "expected 5 points");
-                    throw Failed{};
-                }
-                VR P[5];
-                for (int k = 0; k < 5; ++k) P[k] = vec(cp[static_cast<std::size_t>(k)], "audited_curve.control_points[" + std::to_string(k) + "]");
-                const Preimage pre = recover_preimage(quartic_from_control_points(P));
-                const std::string want = pre.status == Preimage::Status::found ? "proved"
-                                         : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
-                if (verdict_of("pythagorean") != want) ck.fail("claims.pythagorean.verdict", "is not " + want + " (re-derived from the control points)");
-                if (pre.status == Preimage::Status::found) {
-                    bool reproduces = curves.size() == 1;
-                    if (reproduces) {
-                        QR A[3];
-                        for (int j = 0; j < 3; ++j) A[j] = ck.quat(curves[0]["A"][j], "curves[0].A");
-                        const QR q = ck.quat(curves[0]["rotation_quaternion"], "curves[0].rotation_quaternion");
-                        VR Q[5];
-                        control_points_of(A, Q);
-                        Rational s = 0;  // Q = s P, s > 0
-                        for (int k = 0; k < 5; ++k) {
-                            Q[k] = rotate(q, Q[k]);
-                            for (int c = 0; c < 3 && s == 0; ++c)
-                                if (P[k][c] != 0) s = Q[k][c] / P[k][c];
-                        }
-                        reproduces = s > 0;
-                        for (int k = 0; k < 5 && reproduces; ++k)
-                            for (int c = 0; c < 3; ++c) reproduces = reproduces && Q[k][c] == s * P[k][c];
-                    }
-                    if (!reproduces) ck.fail("curves[0].A", "does not give the audited control points (11) up to a positive factor");
-                    else ck.ok("pythagorean: the curve's A gives the audited control points up to a positive factor");
-                } else if (!curves.empty()) ck.fail("curves", "a curve is listed, but the control points have no recovered A");
-                else ck.ok("pythagorean: " + want + ", re-derived from the control points");
-            }
-            if (ac.contains("rotation_matrix")) {
-                // the rotation audited is R(q) of the curve; its distance to the given matrix must be within the recorded bound
-                const json& m = ac["rotation_matrix"];
-                const json& rf = ck.at(cert, "rotation_from_matrix", "certificate");
-                if (!m.is_array() || m.size() != 3 || curves.size() != 1) {
-                    ck.fail("audited_curve.rotation_matrix", "expected 3 rows and one curve");
-                    throw Failed{};
-                }
-                const QR q = ck.quat(curves[0]["rotation_quaternion"], "curves[0].rotation_quaternion");
-                Rational off = 0;
-                const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
-                VR rows[3];
-                for (int r = 0; r < 3; ++r) rows[r] = vec(m[static_cast<std::size_t>(r)], "audited_curve.rotation_matrix[" + std::to_string(r) + "]");
-                for (int c = 0; c < 3; ++c) {
-                    const VR col = rotate(q, e[c]);
-                    for (int r = 0; r < 3; ++r) off = std::max(off, Rational(abs(col[r] - rows[r][c])));
-                }
-                const Rational claimed = ck.decimal(ck.at(rf, "max_abs_R_q_minus_M", "rotation_from_matrix"), "rotation_from_matrix.max_abs_R_q_minus_M");
-                const json& tj = ck.at(ck.at(cert, "options", "certificate"), "tolerance", "options");
-                const double tol = tj.is_number() ? tj.get<double>() : 0.0;
-                if (claimed < off) ck.fail("rotation_from_matrix.max_abs_R_q_minus_M", "below the distance of R(q) to the given matrix");
-                else if (!(off.get_d() <= tol)) ck.fail("curves[0].rotation_quaternion", "R(q) is farther from the given matrix than the tolerance");
-                else ck.ok("rotation: R(q) is within the recorded distance of the given matrix");
-            }
+    VR decimal_vector(const json& j, const std::string& f) {
+        if (!j.is_array() || j.size() != 3) {
+            ck_.fail(f, "expected [x, y, z]");
+            throw Failed{};
         }
+        return VR(ck_.decimal(j[0], f + "[0]"), ck_.decimal(j[1], f + "[1]"), ck_.decimal(j[2], f + "[2]"));
+    }
 
-        // ---- interpolation bounds against the exact data (intervals)
-        if (!curves.empty() && by_id.count("interpolation")) {
-            const Interval_precision prec(40);
-            const json& claim = *by_id["interpolation"];
-            const json& opts = ck.at(cert, "options", "certificate");
-            const Rational threshold = ck.decimal(ck.at(opts, "interpolation_threshold", "options"), "options.interpolation_threshold");
-            bool all_below = true;
-            for (std::size_t n = 0; n < end_data.size(); ++n) {
-                const Ends& e = end_data[n];
-                const std::array<Interval, 8> miss = end_data_misses(in, {e.p0, e.p1, e.u0, e.v0, e.o1, e.u1, e.v1, e.t0});
-                const char* const* names = end_data_names;
-                const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
-                const json& ub = ck.at(ck.at(ck.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence")[n],
-                                       "upper_bounds", "claims.interpolation.evidence.branches");
-                for (int k = 0; k < 8; ++k) {
-                    const Rational c = ck.decimal(ck.at(ub, names[k], f), f + "." + names[k]);
-                    const Rational hi = to_rational(upper(miss[k])), lo = to_rational(lower(miss[k]));
-                    if (c < lo) ck.fail(f + "." + names[k], "claims a bound below the miss (" + to_string(lo) + " <= miss)");
-                    else if (c < hi) ck.fail(f + "." + names[k], "cannot be confirmed: the miss may exceed the bound");
-                    all_below = all_below && c <= threshold;
-                }
-            }
-            if (claim["verdict"] == "proved" && !all_below) ck.fail("claims.interpolation.verdict", "proved, but a bound exceeds the threshold");
-            else ck.ok("interpolation: every claimed bound holds against the exact data");
+    /// pythagorean (audit by control points): a found A must reproduce the control points up to a
+    /// positive factor, checked from the certificate's curve by (11); no A exists iff |r|^2 is not
+    /// a square in Q[t].
+    void check_pythagorean(const json& cp) {
+        if (!cp.is_array() || cp.size() != 5) {
+            ck_.fail("audited_curve.control_points", "expected 5 points");
+            throw Failed{};
         }
+        VR P[5];
+        for (int k = 0; k < 5; ++k) P[k] = decimal_vector(cp[static_cast<std::size_t>(k)], "audited_curve.control_points[" + std::to_string(k) + "]");
+        const Preimage pre = recover_preimage(quartic_from_control_points(P));
+        const std::string want = pre.status == Preimage::Status::found ? "proved"
+                                 : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
+        if (verdict_of("pythagorean") != want) ck_.fail("claims.pythagorean.verdict", "is not " + want + " (re-derived from the control points)");
+        if (pre.status != Preimage::Status::found) {
+            if (!curves_.empty()) ck_.fail("curves", "a curve is listed, but the control points have no recovered A");
+            else ck_.ok("pythagorean: " + want + ", re-derived from the control points");
+            return;
+        }
+        bool reproduces = curves_.size() == 1;
+        if (reproduces) {
+            VR Q[5];
+            control_points_of(curves_[0].A, Q);
+            Rational s = 0;  // Q = s P, s > 0
+            for (int k = 0; k < 5; ++k) {
+                Q[k] = rotate(curves_[0].q, Q[k]);
+                for (int c = 0; c < 3 && s == 0; ++c)
+                    if (P[k][c] != 0) s = Q[k][c] / P[k][c];
+            }
+            reproduces = s > 0;
+            for (int k = 0; k < 5 && reproduces; ++k)
+                for (int c = 0; c < 3; ++c) reproduces = reproduces && Q[k][c] == s * P[k][c];
+        }
+        if (!reproduces) ck_.fail("curves[0].A", "does not give the audited control points (11) up to a positive factor");
+        else ck_.ok("pythagorean: the curve's A gives the audited control points up to a positive factor");
+    }
+
+    /// rotation_from_matrix (audit): R(q) of the curve is within the recorded distance of the given matrix.
+    void check_rotation_from_matrix(const json& m) {
+        const json& rf = ck_.at(cert_, "rotation_from_matrix", "certificate");
+        if (!m.is_array() || m.size() != 3 || curves_.size() != 1) {
+            ck_.fail("audited_curve.rotation_matrix", "expected 3 rows and one curve");
+            throw Failed{};
+        }
+        const QR& q = curves_[0].q;
+        Rational off = 0;
+        const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
+        VR rows[3];
+        for (int r = 0; r < 3; ++r) rows[r] = decimal_vector(m[static_cast<std::size_t>(r)], "audited_curve.rotation_matrix[" + std::to_string(r) + "]");
+        for (int c = 0; c < 3; ++c) {
+            const VR col = rotate(q, e[c]);
+            for (int r = 0; r < 3; ++r) off = std::max(off, Rational(abs(col[r] - rows[r][c])));
+        }
+        const Rational claimed = ck_.decimal(ck_.at(rf, "max_abs_R_q_minus_M", "rotation_from_matrix"), "rotation_from_matrix.max_abs_R_q_minus_M");
+        const json& tj = ck_.at(ck_.at(cert_, "options", "certificate"), "tolerance", "options");
+        const double tol = tj.is_number() ? tj.get<double>() : 0.0;
+        if (claimed < off) ck_.fail("rotation_from_matrix.max_abs_R_q_minus_M", "below the distance of R(q) to the given matrix");
+        else if (!(off.get_d() <= tol)) ck_.fail("curves[0].rotation_quaternion", "R(q) is farther from the given matrix than the tolerance");
+        else ck_.ok("rotation: R(q) is within the recorded distance of the given matrix");
+    }
+
+    /// interpolation: every recorded bound holds against the exact data (intervals).
+    void check_interpolation() {
+        const Interval_precision prec(40);
+        const json& claim = *by_id_["interpolation"];
+        const json& opts = ck_.at(cert_, "options", "certificate");
+        const Rational threshold = ck_.decimal(ck_.at(opts, "interpolation_threshold", "options"), "options.interpolation_threshold");
+        bool all_below = true;
+        for (std::size_t n = 0; n < curves_.size(); ++n) {
+            const Ends& e = curves_[n].ends;
+            const std::array<Interval, 8> miss = end_data_misses(in_, {e.p0, e.p1, e.u0, e.v0, e.o1, e.u1, e.v1, e.t0});
+            const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
+            const json& ub = ck_.at(ck_.at(ck_.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence")[n],
+                                    "upper_bounds", "claims.interpolation.evidence.branches");
+            for (int k = 0; k < 8; ++k) {
+                const Rational c = ck_.decimal(ck_.at(ub, end_data_names[k], f), f + "." + end_data_names[k]);
+                const Rational hi = to_rational(upper(miss[k])), lo = to_rational(lower(miss[k]));
+                if (c < lo) ck_.fail(f + "." + end_data_names[k], "claims a bound below the miss (" + to_string(lo) + " <= miss)");
+                else if (c < hi) ck_.fail(f + "." + end_data_names[k], "cannot be confirmed: the miss may exceed the bound");
+                all_below = all_below && c <= threshold;
+            }
+        }
+        if (claim["verdict"] == "proved" && !all_below) ck_.fail("claims.interpolation.verdict", "proved, but a bound exceeds the threshold");
+        else ck_.ok("interpolation: every claimed bound holds against the exact data");
+    }
+
+    Checker ck_;
+    const json& cert_;
+    Segment_input in_;
+    std::map<std::string, const json*> by_id_;
+    std::vector<Checked_curve> curves_;
+};
+
+}  // namespace
+
+Verification verify_certificate(const std::string& text) {
+    Verification v;
+    json cert;
+    try {
+        cert = json::parse(text);
+    } catch (const std::exception&) {
+        Checker(v).fail("json", "not valid JSON");
+        return v;
+    }
+    try {
+        Certificate_checker(v, cert).run();
     } catch (const Failed&) {
     } catch (const std::exception& e) {
-        ck.fail("certificate", std::string("malformed: ") + e.what());
+        Checker(v).fail("certificate", std::string("malformed: ") + e.what());
     }
     return v;
 }

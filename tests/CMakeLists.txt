@@ -15,3 +15,8 @@ add_test(NAME gltf_export_validates
   COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")
 add_test(NAME certificates_validate_against_schema
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR})
+# Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
+add_test(NAME no_function_over_150_lines
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
+          ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/exact ${PROJECT_SOURCE_DIR}/proofs
+          ${PROJECT_SOURCE_DIR}/reports ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz)

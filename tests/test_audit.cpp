@@ -19,7 +19,7 @@ std::string example_text(int n) { return read_file_limited(source_dir() + "/exam
 /// The emitted curve of an example, in the audit's input form.
 json own_curve(int n) {
     const Certificate c = certify(load_example(n), Certify_options{});
-    const json j = c.to_json()["curves"][0];
+    const json j = certificate_json(c)["curves"][0];
     return {{"A", j["A"]}, {"W", j["W"]}, {"rho", j["rho"]}, {"frame", "standard"}, {"rotation_quaternion", j["rotation_quaternion"]}};
 }
 
@@ -93,7 +93,7 @@ TEST_CASE("the rotation may be given as a 3x3 matrix: exact, rounded, or refused
         for (int r = 0; r < 3; ++r) m.push_back({entry(col[0][r]), entry(col[1][r]), entry(col[2][r])});
         return m;
     };
-    const json j = c.to_json()["curves"][0];
+    const json j = certificate_json(c)["curves"][0];
     json curve = {{"A", j["A"]}, {"rho", j["rho"]}, {"frame", "standard"}};
         curve["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x); });
     const json exact = audit_curve(text, curve, Certify_options{});

@@ -4,7 +4,7 @@
 
 #include "support.hpp"
 
-#include "rmdf/certify.hpp"
+#include "rmdf/claims.hpp"
 #include "rmdf/core_exact.hpp"
 
 using namespace rmdf;
@@ -132,11 +132,11 @@ TEST_CASE("data violating Proposition 1's hypotheses still get a certified inter
 TEST_CASE("a curve with A2 perturbed is refuted on (12) and on omega . o", "[certify]") {
     const Certificate c = certify(load_example(1), Certify_options{});
     std::vector<Rational_curve> curves = c.curves;
-    REQUIRE(check_constraint12(curves).verdict == Verdict::proved);
-    REQUIRE(check_rotation_minimizing(curves).verdict == Verdict::proved);
+    REQUIRE(prove_constraint_12(curves).verdict == Verdict::proved);
+    REQUIRE(prove_omega_dot_o(curves).verdict == Verdict::proved);
     curves[0].A[2].y += Rational(1, 1000000);
     rmdf_W(curves[0].A, curves[0].W);  // W recomputed from the perturbed A, as an implementation would
-    const Claim c12 = check_constraint12(curves), rm = check_rotation_minimizing(curves);
+    const Claim c12 = prove_constraint_12(curves), rm = prove_omega_dot_o(curves);
     CHECK(c12.verdict == Verdict::refuted);
     CHECK(rm.verdict == Verdict::refuted);
     // the bound on |u' . v| that the perturbation causes is positive and small

@@ -1,24 +1,28 @@
 // Certification of one segment: every claim proved, refuted or undecided, with
 // the method that decided it and its evidence.
 //
-// Pipeline ("filter, then escalate"):
+// Pipeline ("filter, then escalate"; proofs/pipeline.cpp):
 //  1. the double run (what an ordinary implementation computes);
 //  2. the data-level predicates decided exactly (exact_data(): shallow forms);
 //  3. the construction over intervals (MPFI) at 64, 128, 256, 512, 1024 bits,
 //     each undecided branch point escalating to the next precision, then to the
 //     construction over CORE::Expr (signs only, in a child process with a time
-//     budget);
+//     budget) (proofs/certified_construction.cpp);
 //  4. the emitted rational curve of each certified interpolant (MATH-NOTES 4),
-//     checked exactly over Q;
-//  5. the claims.
+//     checked exactly over Q (proofs/emit.cpp);
+//  5. the claims, one certifier per claim, each in the file named by its claim id
+//     (proofs/<id>.cpp, declared in rmdf/claims.hpp).
+// The certificate's serialization (JSON) lives in reports/.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "rmdf/exact_input.hpp"
+#include "rmdf/predicates.hpp"
 #include "rmdf/rational_curve.hpp"
 
 namespace rmdf {
@@ -45,40 +49,44 @@ struct Certify_options {
     const Rational_curve* pin_start = nullptr;
 };
 
-struct Certificate {
-    std::vector<Claim> claims;
-    std::vector<Rational_curve> curves;  ///< the emitted exact curves, A before B
-    nlohmann::json stages;               ///< how the certified construction was decided
-    nlohmann::json enclosures;           ///< outward-rounded enclosures of the true interpolants
-    nlohmann::json double_run;           ///< what the double run computed
-    Verdict overall() const;
-    nlohmann::json to_json() const;
+/// Step 1: what an ordinary implementation computes (the construction in double).
+struct Double_run {
+    Prepared<double> p;
+    Construction<double> c;
+    Data_predicates<double> predicates;
 };
+/// \throws Input_error for bad input (the same errors as `rmdf construct`).
+Double_run run_double(const Segment_input& in, const Certify_options& opt);
 
-/// \throws Input_error for bad input (as construct does); never for undecided claims.
-Certificate certify(const Segment_input& in, const Certify_options& opt);
-
-/// The certified interval construction (steps 2-3), exposed for `construct --arith interval`.
+/// Steps 2-3: the certified interval construction, exposed for `construct --arith interval`.
 struct Certified_construction {
     unsigned digits10 = 0;  ///< precision of the run that succeeded
     Prepared<Interval> p;
     Construction<Interval> c;
-    nlohmann::json stages;
+    nlohmann::json stages;  ///< every attempt: stage, digits, result, where it stayed undecided
     bool decided = false;   ///< false: some branch point stayed undecided (see stages)
     std::string undecided_at;
 };
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
                                               const Decision_log& known);
 
-/// Exact checks of curves (emitted, or handed in): (12) over Q, and U' . V == 0 in
-/// Q[t] through (B* B')_i (MATH-NOTES 6).  Evidence per branch.
-Claim check_constraint12(const std::vector<Rational_curve>& curves);
-Claim check_rotation_minimizing(const std::vector<Rational_curve>& curves);
+struct Certificate {
+    std::vector<Claim> claims;
+    std::vector<Rational_curve> curves;  ///< the emitted exact curves, A before B
+    nlohmann::json stages;               ///< how the data and the construction were decided
+    std::optional<Double_run> double_run;                ///< step 1 (absent in an audit)
+    std::optional<Certified_construction> construction;  ///< steps 2-3: the enclosures (absent in an audit)
+    Verdict overall() const;
+};
+
+/// \throws Input_error for bad input (as construct does); never for undecided claims.
+Certificate certify(const Segment_input& in, const Certify_options& opt);
+
+/// Step 4: the emitted curves of a certified construction (MATH-NOTES 4), pinned to the end
+/// of `pin_start` when it is set.
+std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Rational_curve* pin_start = nullptr);
 
 /// Pins c to start where prev ends (see Certify_options::pin_start).
 void pin_to_end_of(Rational_curve& c, const Rational_curve& prev);
-
-/// The emitted curves of a certified construction.
-std::vector<Rational_curve> emit_curves(const Certified_construction& cc);
 
 }  // namespace rmdf

@@ -18,10 +18,20 @@ namespace rmdf {
 struct Certificate;
 struct Certify_options;
 struct Segment_input;
+struct Double_run;
+struct Certified_construction;
+struct Rational_curve;
 
 /// Canonical exact text of an input expression: "p/q" when rational, else the
 /// fully parenthesised tree with every number as "p/q".
 std::string canonical(const Expr& e);
+
+/// The JSON of a certification: verdict, claims, curves, stages, enclosures, double_run.
+nlohmann::json certificate_json(const Certificate& c);
+/// Its sections: the double run's values, the enclosures of the true interpolants, one curve.
+nlohmann::json double_run_json(const Double_run& d);
+nlohmann::json enclosures_json(const Certified_construction& cc);
+nlohmann::json curve_json(const Rational_curve& c);
 
 /// The certificate, version 1.  `given_text` is the input file as read.  The same
 /// input gives the same bytes (no times, no paths, sorted keys).

@@ -1,0 +1,35 @@
+// `rmdf audit`: certified verdicts on a curve computed elsewhere.
+#include "common.hpp"
+#include "rmdf/certificate.hpp"
+
+namespace rmdf::cli {
+
+CLI::App* add_audit(CLI::App& app, Options& o) {
+    CLI::App* aud = app.add_subcommand("audit", "certified verdicts on a curve computed elsewhere");
+    aud->add_option("DATA", o.file, "segment input (JSON)")->required();
+    aud->add_option("CURVE", o.curve, "the curve: {\"A\", \"W\"?, \"rho\", \"frame\", \"rotation_quaternion\" or \"rotation_matrix\"} or {\"control_points\", \"rho\"}")->required();
+    aud->add_option("-o,--output", o.output, "write the certificate (JSON)");
+    aud->add_option("--html", o.html, "write an HTML report");
+    aud->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
+    return aud;
+}
+
+int run_audit(const Options& o) {
+    return guarded([&]() -> int {
+        const json cert = audit_curve(read_file_limited(o.file), parse_json_keeping_numbers(read_file_limited(o.curve)), certify_options(o));
+        const std::string text = cert.dump(2) + "\n";
+        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(cert)}})) return exit_bad_input;
+        std::string table;
+        char line[600];
+        for (const json& c : cert["claims"]) {
+            std::snprintf(line, sizeof line, "%-20s %-10s %-15s %s\n", c["id"].get<std::string>().c_str(), c["verdict"].get<std::string>().c_str(),
+                          c["method"].get<std::string>().c_str(), c["statement"].get<std::string>().c_str());
+            table += line;
+        }
+        table += "overall: " + cert["verdict"].get<std::string>() + "\n";
+        print(o.json_out ? text : table);
+        return cert["verdict"] == "proved" ? exit_ok : (cert["verdict"] == "refuted" ? exit_refuted : exit_undecided);
+    });
+}
+
+}  // namespace rmdf::cli

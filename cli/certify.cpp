@@ -1,0 +1,93 @@
+// `rmdf certify`: every claim on one segment (or on every segment and joint of a spline)
+// proved, refuted or undecided; the certificate, the reports and the table of verdicts.
+#include "common.hpp"
+#include "rmdf/certificate.hpp"
+
+namespace rmdf::cli {
+
+namespace {
+
+std::string table(const Certificate& c) {
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", "claim", "verdict", "method", "statement");
+    out += line;
+    for (const Claim& cl : c.claims) {
+        std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", cl.id.c_str(), to_string(cl.verdict), cl.method.c_str(),
+                      cl.statement.c_str());
+        out += line;
+    }
+    for (const Claim& cl : c.claims)
+        if (cl.id == "double-agreement")
+            for (const json& d : cl.evidence["disagreements"]) {
+                std::string what;
+                for (auto it = d.begin(); it != d.end(); ++it) what += (what.empty() ? "" : ", ") + it.key() + " " + it.value().dump();
+                out += "  double run disagreed: " + what + "\n";
+            }
+    out += std::string("overall: ") + to_string(c.overall()) + "\n";
+    return out;
+}
+
+int exit_for(const std::string& verdict) {
+    return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided);
+}
+
+int certify_spline_file(const Options& o, const json& raw) {
+    if (!o.html.empty() || !o.md.empty()) {
+        std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
+        return exit_usage;
+    }
+    const json cert = certify_spline(read_spline(raw), certify_options(o));
+    const std::string text = cert.dump(2) + "\n";
+    if (!write_outputs({{&o.output, text}})) return exit_bad_input;
+    std::string out;
+    char line[512];
+    for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
+        std::snprintf(line, sizeof line, "segment %-4zu %-10s", j, cert["segments"][j]["verdict"].get<std::string>().c_str());
+        out += line;
+        for (const json& c : cert["segments"][j]["claims"])
+            if (c["verdict"] != "proved") out += " " + c["id"].get<std::string>() + ":" + c["verdict"].get<std::string>();
+        out += "\n";
+    }
+    for (const json& j : cert["joints"]) {
+        std::snprintf(line, sizeof line, "%-12s %-10s %s\n", j["id"].get<std::string>().c_str(), j["verdict"].get<std::string>().c_str(),
+                      j["evidence"].dump().c_str());
+        out += line;
+    }
+    out += "overall: " + cert["verdict"].get<std::string>() + "\n";
+    print(o.json_out ? text : out);
+    return exit_for(cert["verdict"]);
+}
+
+}  // namespace
+
+CLI::App* add_certify(CLI::App& app, Options& o) {
+    CLI::App* cert = app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment");
+    cert->add_option("FILE", o.file, "segment input (JSON)")->required();
+    cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
+    cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
+    cert->add_option("--html", o.html, "write a self-contained HTML report");
+    cert->add_option("--md", o.md, "write a Markdown report");
+    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
+    cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
+    return cert;
+}
+
+int run_certify(const Options& o) {
+    return guarded([&]() -> int {
+        const json raw = parse_json_keeping_numbers(read_file_limited(o.file));
+        if (raw.is_object() && raw.contains("nodes")) return certify_spline_file(o, raw);
+        const Segment_input in = load(o.file);
+        const Certify_options co = certify_options(o);
+        const Certificate c = certify(in, co);
+        const json j = certificate_v1(c, read_file_limited(o.file), in, co);
+        const std::string text = j.dump(2) + "\n";
+        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}}))
+            return exit_bad_input;
+        print(o.json_out ? text : table(c));
+        return exit_for(to_string(c.overall()));
+    });
+}
+
+}  // namespace rmdf::cli

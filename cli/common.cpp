@@ -1,0 +1,62 @@
+#include "common.hpp"
+
+namespace rmdf::cli {
+
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 32) c = '?';
+    return s;
+}
+
+Segment_input load(const std::string& path) { return read_segment(parse_json_keeping_numbers(read_file_limited(path))); }
+
+Certify_options certify_options(const Options& o) {
+    Certify_options co;
+    co.tolerance = o.tolerance;
+    co.max_degree = o.max_degree;
+    co.exact_seconds = o.exact_seconds;
+    return co;
+}
+
+int guarded(const std::function<int()>& f) {
+    try {
+        return f();
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const No_interpolant& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_no_interpolant;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
+        return exit_internal;
+    }
+}
+
+bool write_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return false;
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fclose(f) == 0;
+    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs) {
+    for (const auto& out : outputs)
+        if (!out.first->empty() && !write_atomically(*out.first, out.second)) {
+            std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(*out.first).c_str());
+            return false;
+        }
+    return true;
+}
+
+int print(const std::string& text) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
+}
+
+}  // namespace rmdf::cli

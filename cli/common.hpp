@@ -1,0 +1,82 @@
+// What the commands of `rmdf` share: their options, the mapping of errors to the documented
+// exit codes (numeric/rmdf/errors.hpp, README "Exit codes"), and atomic output files.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "rmdf/campaign.hpp"
+#include "rmdf/certify.hpp"
+#include "rmdf/input.hpp"
+
+namespace rmdf::cli {
+
+using json = nlohmann::json;
+
+/// Every option of every command (each command reads the ones it declares).
+struct Options {
+    std::string file;
+    std::string arith = "double";
+    int digits = 50;
+    double tolerance = 1e-5;
+    int max_degree = 1000;
+    int samples = 11;
+    std::string output, html, md, curve, track_format, before;
+    double half_fov = 0.4;
+    bool json_out = false;
+    double exact_seconds = 30;
+    double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
+    int helix_samples = 4;
+    std::string format = "gltf", by = "t";
+    Campaign_options fuzz;
+    std::string shard;
+};
+
+/// Messages stay on one line whatever the input held.
+std::string one_line(std::string s);
+
+/// Reads a segment file.  \throws Input_error naming the field.
+Segment_input load(const std::string& path);
+
+/// The certification options of the command line.
+Certify_options certify_options(const Options& o);
+
+/// Runs f, mapping the errors a user can cause to their documented exit codes (one line on stderr).
+int guarded(const std::function<int()>& f);
+
+/// Writes text to path atomically (temporary file, then rename): nothing half-written.
+bool write_atomically(const std::string& path, const std::string& text);
+/// Writes each (path, text) whose path is not empty; on failure prints the error and returns false.
+bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs);
+/// Prints text on stdout; exit_ok, or exit_internal when stdout cannot be written.
+int print(const std::string& text);
+
+/// The commands, one file each (cli/<command>.cpp): `add_*` declares the subcommand and its
+/// options, `run_*` executes it once parsed.
+CLI::App* add_construct(CLI::App& app, Options& o, bool sample);
+int run_construct(const Options& o, bool sample);
+CLI::App* add_certify(CLI::App& app, Options& o);
+int run_certify(const Options& o);
+CLI::App* add_verify(CLI::App& app, Options& o);
+int run_verify(const Options& o);
+CLI::App* add_audit(CLI::App& app, Options& o);
+int run_audit(const Options& o);
+CLI::App* add_audit_track(CLI::App& app, Options& o);
+int run_audit_track(const Options& o);
+CLI::App* add_spline(CLI::App& app, Options& o);
+int run_spline(const Options& o);
+CLI::App* add_helix(CLI::App& app, Options& o);
+int run_helix(const Options& o);
+CLI::App* add_helix_study(CLI::App& app, Options& o);
+int run_helix_study(const Options& o);
+CLI::App* add_export(CLI::App& app, Options& o);
+int run_export(const Options& o);
+CLI::App* add_fuzz(CLI::App& app, Options& o);
+int run_fuzz(Options& o);
+CLI::App* add_fuzz_report(CLI::App& app, Options& o);
+int run_fuzz_report(const Options& o);
+
+}  // namespace rmdf::cli

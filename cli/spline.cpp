@@ -1,0 +1,47 @@
+// `rmdf spline`, `rmdf helix` and `rmdf helix-study`: G1 spline motions (Example 4).
+#include "common.hpp"
+#include "motion.hpp"
+
+namespace rmdf::cli {
+
+namespace {
+void helix_options(CLI::App* sc, Options& o) {
+    sc->add_option("--r", o.helix_r, "radius R")->check(CLI::Range(1e-6, 1e6));
+    sc->add_option("--k", o.helix_k, "pitch K")->check(CLI::Range(-1e6, 1e6));
+    sc->add_option("--theta-max", o.theta_max, "last angle")->check(CLI::Range(1e-6, 1e3));
+}
+}  // namespace
+
+CLI::App* add_spline(CLI::App& app, Options& o) {
+    CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
+    spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
+    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
+    return spl;
+}
+
+int run_spline(const Options& o) {
+    return guarded([&]() -> int { return print(spline_json(load_spline(o.file, o.tolerance, o.max_degree)).dump(2) + "\n"); });
+}
+
+CLI::App* add_helix(CLI::App& app, Options& o) {
+    CLI::App* hel = app.add_subcommand("helix", "write spline input sampled from the helix (R cos th, R sin th, K th) and its RMDF");
+    helix_options(hel, o);
+    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(CLI::Range(2, 100000));
+    return hel;
+}
+
+int run_helix(const Options& o) {
+    return guarded([&]() -> int { return print(helix_input(Helix{o.helix_r, o.helix_k}, o.theta_max, o.helix_samples).dump(1) + "\n"); });
+}
+
+CLI::App* add_helix_study(CLI::App& app, Options& o) {
+    CLI::App* study = app.add_subcommand("helix-study", "convergence of the spline to the helix and its RMDF (Example 4)");
+    helix_options(study, o);
+    return study;
+}
+
+int run_helix_study(const Options& o) {
+    return guarded([&]() -> int { return print(helix_study(Helix{o.helix_r, o.helix_k}, o.theta_max, o.tolerance)); });
+}
+
+}  // namespace rmdf::cli

@@ -1,0 +1,242 @@
+// `rmdf fuzz`: the cases of the campaign (exact rational data near o_f = +-i), their
+// conditioning, and one JSON line per case (the double run against the certified one).
+#include "rmdf/campaign.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "rmdf/certify.hpp"
+#include "rmdf/exact_input.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+json vec(const VR& v) { return json::array({to_string(v.x), to_string(v.y), to_string(v.z)}); }
+
+double as_double(const json& j) {
+    if (j.is_number()) return j.get<double>();
+    if (j.is_string()) {
+        try {
+            return std::stod(j.get<std::string>());
+        } catch (const std::exception&) {
+        }
+    }
+    return std::nan("");
+}
+
+/// How far the solutions of y are from those of x (the reference): for each solution of x the
+/// nearest of y, by the largest coefficient difference of A relative to max(1, |coefficient of x|),
+/// and the worst of these (the measure of double-agreement, without the enclosure).  \pre y.count > 0.
+template <class T>
+double coefficient_distance(const Construction<Mpfr>& x, const Construction<T>& y) {
+    using Tr = Scalar_traits<Mpfr>;
+    double worst = 0;
+    for (int n = 0; n < x.count; ++n) {
+        double scale = 1, best = HUGE_VAL;
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(Tr::to_double(x.solution[n].A[j][k])));
+        for (int m = 0; m < y.count; ++m) {
+            double dist = 0;
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 4; ++k)
+                    dist = std::max(dist, std::abs(Tr::to_double(Mpfr(x.solution[n].A[j][k] - Mpfr(y.solution[m].A[j][k])))) / scale);
+            best = std::min(best, dist);
+        }
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+}  // namespace
+
+json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near) {
+    std::mt19937_64 rng(splitmix(o.seed * 0x100000001B3ull + static_cast<std::uint64_t>(index)));
+    std::uniform_real_distribution<double> u01(0, 1);
+    std::uniform_int_distribution<int> small(-5, 5), pos(1, 6);
+    near = o.near == "both" ? (index % 2 ? "-i" : "+i") : o.near;
+    const double e = std::exp(std::log(o.eps_min) + u01(rng) * (std::log(o.eps_max) - std::log(o.eps_min)));
+    // o_f = ((1 - s^2), 2 s a, 2 s b) / (1 + s^2), (a, b) a rational point of the unit circle,
+    // s a double (an exact rational): the angle from +-i is exactly 2 atan(s).
+    const double sd = std::tan(e / 2);
+    eps = 2 * std::atan(sd);
+    const Rational s = exact(sd);
+    Rational w(small(rng), pos(rng));
+    w.canonicalize();
+    const Rational ca = (1 - w * w) / (1 + w * w), cb = 2 * w / (1 + w * w);
+    const Rational sx = near == "+i" ? 1 : -1;
+    const VR of(sx * (1 - s * s) / (1 + s * s), 2 * s * ca / (1 + s * s), 2 * s * cb / (1 + s * s));
+    // the rotation taking i to o_f, then a random roll about i: the final frame R(q)(i, j, k)
+    QR q(1 + of.x, 0, -of.z, of.y);
+    if (norm2(q) == 0) q = QR(0, 0, 1, 0);  // o_f = -i exactly: a half turn about j
+    int r1 = small(rng), r2 = small(rng);
+    if (r1 == 0 && r2 == 0) r1 = 1;
+    q = q * QR(r1, r2, 0, 0);
+    const VR uf = rotate(q, VR(0, 1, 0)), vf = rotate(q, VR(0, 0, 1));
+    VR t(small(rng), small(rng), small(rng));
+    if (t.y == 0 && t.z == 0) t.y = 1;
+    const Rational di(pos(rng), 2), df(pos(rng), 2);
+    QR Q(small(rng), small(rng), small(rng), small(rng));
+    if (norm2(Q) == 0) Q = QR(1, 0, 0, 0);
+    auto R = [&](const VR& x) { return rotate(Q, x); };
+    return {{"p_i", vec(di * R(VR(1, 0, 0)))}, {"u_i", vec(R(VR(0, -1, 0)))}, {"v_i", vec(R(VR(0, 0, -1)))},
+            {"p_f", vec(df * R(of))},          {"u_f", vec(R(uf))},           {"v_f", vec(R(vf))},
+            {"t_i", vec(R(t))}};
+}
+
+json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
+                           const Construction<double>* dbl) {
+    // The exact data moved by one unit in the last place of their doubles (each coordinate, a random
+    // sign), as rounding the data to double does; the movement of the solution is then forced by the
+    // problem, whatever formulas compute it.  Both solutions in MPFR at 60 digits, matched by the curve.
+    const Interval_precision prec(60);
+    using Tr = Scalar_traits<Mpfr>;
+    const Segment<Mpfr> s0 = evaluate_mpfr(in);
+    Context<Mpfr> c0;
+    Construction<Mpfr> x0;
+    construct(prepare(s0, tolerance).data, c0, x0);
+    std::mt19937_64 rng(splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 0xC0FFEEull));
+    double forced = 0;
+    bool count_changes = false;
+    // Two random sign patterns, each also with the signs of the final data (p_f, u_f, v_f) flipped: near
+    // o_f = +i the solution is sensitive to the direction of o_f relative to o_i, and a pattern that moves
+    // p_i and p_f alike (they are nearly parallel there) would hide that; one of each pair does not.
+    int sign[21] = {};
+    for (int trial = 0; trial < 4; ++trial) {
+        if (trial % 2 == 0)
+            for (int& x : sign) x = (rng() & 1) ? 1 : -1;
+        else
+            for (int f = 9; f < 18; ++f) sign[f] = -sign[f];
+        Segment<Mpfr> s1 = s0;
+        int f = 0;
+        for (Vec3<Mpfr>* v : {&s1.p_i, &s1.u_i, &s1.v_i, &s1.p_f, &s1.u_f, &s1.v_f, &s1.t_i})
+            for (int k = 0; k < 3; ++k, ++f) {
+                const double d = std::abs(Tr::to_double((*v)[k]));
+                const double ulp = std::nextafter(d, HUGE_VAL) - d;
+                (*v)[k] += Mpfr(sign[f] * ulp);
+            }
+        Context<Mpfr> c1;
+        Construction<Mpfr> x1;
+        construct(prepare(s1, tolerance).data, c1, x1);
+        if (x1.count != x0.count) {
+            count_changes = true;
+            continue;
+        }
+        if (x0.count > 0) forced = std::max(forced, coefficient_distance(x0, x1));
+    }
+    json out = {{"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
+    if (x0.count > 0) out["forced_coefficients"] = forced;  // (no solution: nothing to move)
+    // the double run's own error against the same MPFR solution (the certified bound of double-agreement also holds the
+    // width of the enclosure, which near -i is far wider than the double run's error)
+    if (dbl && dbl->count > 0 && x0.count > 0) out["double_coefficients"] = coefficient_distance(x0, *dbl);
+    return out;
+}
+
+namespace {
+
+/// What the certificate says of the case: the certified interpolants, the double run's, every
+/// verdict, the disagreements and the double run's certified error bounds.
+void certified_summary(const Certificate& c, json& line, json& errors) {
+    json verdicts = json::object();
+    json certified = {{"count", c.curves.size()}, {"labels", json::array()}, {"k", json::array()}};
+    for (const Rational_curve& rc : c.curves) {
+        certified["labels"].push_back(std::string(1, rc.label));
+        certified["k"].push_back(rc.k());
+    }
+    const Construction<double>& cd = c.double_run->c;
+    json dbl = {{"count", cd.count}, {"labels", json::array()}, {"k", json::array()}};
+    for (int n = 0; n < cd.count; ++n) {
+        dbl["labels"].push_back(std::string(1, cd.solution[n].label));
+        dbl["k"].push_back(cd.solution[n].rho.k);
+    }
+    for (const Claim& cl : c.claims) {
+        const std::string& id = cl.id;
+        const json& ev = cl.evidence;
+        verdicts[id] = to_string(cl.verdict);
+        if (id.rfind("proposition-", 0) == 0 && ev.value("applies", false)) certified["proposition"] = id;
+        if (id == "double-agreement") {
+            line["disagreements"] = ev.value("disagreements", json::array());
+            // only when a double solution was matched to a certified one (absent otherwise, not 0)
+            double worst = -1;
+            for (const json& s : ev.value("solutions", json::array()))
+                if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
+            if (worst >= 0) errors["coefficients"] = worst;
+        }
+        // (an undecided claim has no branches in its evidence, only a reason)
+        const bool branches = ev.is_object() && ev.contains("branches") && ev["branches"].is_array() && !ev["branches"].empty();
+        if (id == "constraint-12" && branches)
+            errors["constraint_12_residual"] = as_double(ev["branches"][0].value("double_run_residual_max_abs", json()));
+        if (id == "omega-dot-o" && branches)
+            errors["sup_u_prime_dot_v"] = as_double(ev["branches"][0].value("double_curve_sup_abs_u_prime_dot_v_bound", json()));
+    }
+    line["certified"] = certified;
+    line["double"] = dbl;
+    line["verdicts"] = verdicts;
+    line["verdict"] = to_string(c.overall());
+    line["double_agrees"] = verdicts.value("double-agreement", "undecided") == "proved";
+}
+
+/// The double run's misses of the end point and the end frame, against the data in MPFR at 40 digits.
+void end_data_errors(const Segment_input& in, const Double_run& d, double tolerance, json& errors) {
+    const Construction<double>& cd = d.c;
+    if (cd.count == 0) return;
+    const unsigned saved = Mpfr::default_precision();
+    Mpfr::default_precision(40);
+    const Prepared<Mpfr> pm = prepare(evaluate_mpfr(in), tolerance);
+    double point = 0, frame = 0;
+    for (int n = 0; n < cd.count; ++n) {
+        const Frame_jet<double> e = evaluate(cd.solution[n], 1.0);
+        const Vec3<double> p = d.p.R * e.position, uu = d.p.R * e.u, vv = d.p.R * e.v;
+        auto gap = [](const Vec3<double>& a, const Vec3<Mpfr>& b) {
+            return Scalar_traits<Mpfr>::to_double(norm(Vec3<Mpfr>(Mpfr(a.x) - b.x, Mpfr(a.y) - b.y, Mpfr(a.z) - b.z)));
+        };
+        point = std::max(point, gap(p, Vec3<Mpfr>(pm.final_.d * pm.final_.o)) / Scalar_traits<Mpfr>::to_double(pm.final_.d));
+        frame = std::max({frame, gap(uu, pm.final_.u), gap(vv, pm.final_.v)});
+    }
+    Mpfr::default_precision(saved);
+    errors["end_point"] = point;
+    errors["end_frame"] = frame;
+}
+
+}  // namespace
+
+std::string campaign_case(const Campaign_options& o, long index) {
+    double eps = 0;
+    std::string near;
+    const json data = campaign_case_data(o, index, eps, near);
+    json line = {{"case", index}, {"seed", o.seed}, {"near", near}, {"eps", eps}};
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        const Segment_input in = read_segment(parse_json_keeping_numbers(data.dump()));
+        Certify_options opt;
+        opt.exact_seconds = 5;
+        const Certificate c = certify(in, opt);
+        json errors = json::object();
+        certified_summary(c, line, errors);
+        end_data_errors(in, *c.double_run, opt.tolerance, errors);
+        try {
+            line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &c.double_run->c);
+        } catch (const std::exception& e) {
+            line["conditioning"] = {{"error", e.what()}};
+        }
+        line["double_errors"] = errors;
+    } catch (const std::exception& e) {
+        line["verdict"] = "error";
+        line["error"] = e.what();
+    }
+    line["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return line.dump();
+}
+
+}  // namespace rmdf
