@@ -39,7 +39,9 @@ add_library(rmdf_core
   exact/exact_input.cpp
   exact/polynomial.cpp
   exact/rational_curve.cpp
-  exact/recover.cpp)
+  exact/recover.cpp
+  exact/quadratic_tower.cpp
+  exact/child_process.cpp)
 add_library(rmdf::core ALIAS rmdf_core)
 target_include_directories(rmdf_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/numeric
@@ -49,7 +51,7 @@ target_include_directories(rmdf_core PUBLIC ${MPFR_INCLUDE_DIR})
 target_compile_options(rmdf_core PUBLIC -Wall -Wextra)
 
 # ---- the exact stage over CORE::Expr: one translation unit (CORE is slow to compile)
-add_library(rmdf_exact_core exact/core_exact.cpp)
+add_library(rmdf_exact_core exact/core_exact.cpp exact/exact_data.cpp)
 target_link_libraries(rmdf_exact_core PUBLIC rmdf::core PRIVATE CGAL::CGAL CGAL::CGAL_Core)
 add_library(rmdf::exact_core ALIAS rmdf_exact_core)
 
@@ -71,7 +73,7 @@ target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}
 # ---- fuzz/: the campaign near o_f = +-i (the libFuzzer targets: option RMDF_BUILD_FUZZERS)
 add_library(rmdf_fuzz fuzz/cases.cpp fuzz/run.cpp fuzz/report.cpp)
 target_include_directories(rmdf_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs)
+target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs rmdf_reports)
 
 # ---- the command
 add_executable(rmdf cli/main.cpp cli/common.cpp cli/construct.cpp cli/certify.cpp cli/verify.cpp cli/audit.cpp

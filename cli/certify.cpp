@@ -37,7 +37,7 @@ int certify_spline_file(const Options& o, const json& raw) {
         std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
         return exit_usage;
     }
-    const json cert = certify_spline(read_spline(raw), certify_options(o));
+    const json cert = certify_spline(read_spline(raw), certify_options(o, true));
     const std::string text = cert.dump(2) + "\n";
     if (!write_outputs({{&o.output, text}})) return exit_bad_input;
     std::string out;
@@ -69,7 +69,7 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_option("--html", o.html, "write a self-contained HTML report");
     cert->add_option("--md", o.md, "write a Markdown report");
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
-    cert->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    add_construction_options(cert, o, "paper for a segment, balanced for a spline");
     cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     return cert;
 }
@@ -81,7 +81,7 @@ int run_certify(const Options& o) {
         const Segment_input in = load(o.file);
         const Certify_options co = certify_options(o);
         const Certificate c = certify(in, co);
-        const json j = certificate_v1(c, read_file_limited(o.file), in, co);
+        const json j = certificate_file(c, read_file_limited(o.file), in, co);
         const std::string text = j.dump(2) + "\n";
         if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}}))
             return exit_bad_input;

@@ -10,12 +10,34 @@ std::string one_line(std::string s) {
 
 Segment_input load(const std::string& path) { return read_segment(parse_json_keeping_numbers(read_file_limited(path))); }
 
-Certify_options certify_options(const Options& o) {
+Parametrization parametrization(const Options& o, bool spline) {
+    if (o.parametrization.empty()) return spline ? Parametrization::balanced : Parametrization::paper;
+    return o.parametrization == "balanced" ? Parametrization::balanced : Parametrization::paper;
+}
+
+Construct_options construct_options(const Options& o, bool spline) {
+    Construct_options co;
+    co.parametrization = parametrization(o, spline);
+    co.max_degree = o.max_degree;
+    return co;
+}
+
+Certify_options certify_options(const Options& o, bool spline) {
     Certify_options co;
     co.tolerance = o.tolerance;
     co.max_degree = o.max_degree;
     co.exact_seconds = o.exact_seconds;
+    co.parametrization = parametrization(o, spline);
     return co;
+}
+
+void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization) {
+    sc->add_option("--parametrization", o.parametrization,
+                   std::string("paper (the paper's, as its table) or balanced (a Moebius reparametrization with equal end speeds); default ") +
+                       default_parametrization)
+        ->check(CLI::IsMember({"paper", "balanced"}));
+    sc->add_option("--max-degree", o.max_degree, "refuse an interpolant whose rho needs a degree k above K (default: no limit)")
+        ->check(CLI::Range(2L, 4000000000000000000L));
 }
 
 int guarded(const std::function<int()>& f) {

@@ -22,7 +22,8 @@ struct Options {
     std::string arith = "double";
     int digits = 50;
     double tolerance = 1e-5;
-    int max_degree = 1000;
+    long max_degree = 0;          ///< 0: no limit (--max-degree K refuses larger degrees of rho)
+    std::string parametrization;  ///< "paper" or "balanced"; empty: the command's default
     int samples = 11;
     std::string output, html, md, curve, track_format, before;
     double half_fov = 0.4;
@@ -33,6 +34,7 @@ struct Options {
     std::string format = "gltf", by = "t";
     Campaign_options fuzz;
     std::string shard;
+    long write_case = -1;
 };
 
 /// Messages stay on one line whatever the input held.
@@ -41,8 +43,14 @@ std::string one_line(std::string s);
 /// Reads a segment file.  \throws Input_error naming the field.
 Segment_input load(const std::string& path);
 
-/// The certification options of the command line.
-Certify_options certify_options(const Options& o);
+/// The parametrization asked for, or the command's default: paper for one segment (the paper's
+/// table), balanced for a spline (the camera that is flown).
+Parametrization parametrization(const Options& o, bool spline);
+/// The construction and certification options of the command line.
+Construct_options construct_options(const Options& o, bool spline);
+Certify_options certify_options(const Options& o, bool spline = false);
+/// Declares --parametrization and --max-degree on a command.
+void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization);
 
 /// Runs f, mapping the errors a user can cause to their documented exit codes (one line on stderr).
 int guarded(const std::function<int()>& f);

@@ -13,18 +13,34 @@ struct Run {
     Construction<T> c;
 };
 
+/// An admissible interpolant is never dropped silently: one refused by --max-degree is named on
+/// stderr (and in the output's "refused"); with none left the command fails with the reason.
+template <class T>
+void report_left_out(const Construction<T>& c, const Options& o) {
+    std::string refused;
+    for (const Beta_branch<T>& b : c.branch) {
+        if (b.refused) {
+            std::fprintf(stderr, "rmdf: warning: branch %c is admissible but its rho needs the degree k = %s, above --max-degree %ld: left out\n",
+                         b.label, b.refused_k.c_str(), o.max_degree);
+            refused += (refused.empty() ? "" : ", ") + std::string(1, b.label) + " (k = " + b.refused_k + ")";
+        }
+        if (b.overflow)
+            throw Input_error("p_f", std::string("the double run overflowed computing the degree k of rho for branch ") + b.label +
+                                         " (o_f too close to o_i for double arithmetic): use --arith mpfr or --arith interval");
+    }
+    if (c.count == 0 && !refused.empty())
+        throw No_interpolant("every admissible interpolant needs a degree k of rho above --max-degree " + std::to_string(o.max_degree) + ": " + refused);
+    if (c.count == 0)
+        throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
+}
+
 template <class T>
 Run<T> run(const Segment<T>& seg, const Options& o) {
     Run<T> r;
     r.p = prepare(seg, o.tolerance);
     Context<T> ctx;
-    construct(r.p.data, ctx, r.c, o.max_degree);
-    if (r.c.count == 0) {
-        if (r.c.branch[0].degree_limited || r.c.branch[1].degree_limited)
-            throw No_interpolant("the degree k of rho needed for rho_1 > 0 in (46) exceeds --max-degree " +
-                                 std::to_string(o.max_degree));
-        throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
-    }
+    construct(r.p.data, ctx, r.c, construct_options(o, false));
+    report_left_out(r.c, o);
     return r;
 }
 
@@ -41,14 +57,15 @@ json certified_output(const Segment_input& in, const Options& o, bool sample) {
     // validate exactly as the double path does (same errors, same order)
     prepare(evaluate_double(in), o.tolerance);
     const Certify_options co = certify_options(o);
-    const Exact_data ex = exact_data(in);
+    const Exact_data ex = exact_data(in, o.exact_seconds);
+    if (!ex.decided) throw std::runtime_error("the data-level predicates stayed undecided: " + ex.undecided_why);
     if (ex.o_f_equals_o_i) throw Input_error("p_f", "o_f equals o_i exactly (the scheme needs o_f != o_i)");
     const Certified_construction cc = certified_construction(in, co, ex.known);
     if (!cc.decided) throw std::runtime_error("the certified construction stayed undecided at " + cc.undecided_at);
-    if (cc.c.count == 0) throw No_interpolant("condition (35) fails for both beta_A and beta_B (certified)");
+    report_left_out(cc.c, o);
     const Interval_precision prec(cc.digits10);
     if (o.arith == "exact") {
-        const std::vector<Rational_curve> curves = emit_curves(cc);
+        const std::vector<Rational_curve> curves = emit_curves(cc, in, co);
         return sample ? exact_sample_json(curves, o.samples) : exact_construct_json(curves);
     }
     Writer<Interval> w;
@@ -75,7 +92,7 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
     sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
     sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000));
     sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
-    sc->add_option("--max-degree", o.max_degree, "largest degree k of rho accepted")->check(CLI::Range(2, 100000));
+    add_construction_options(sc, o, "paper");
     if (sample) sc->add_option("--n", o.samples, "number of samples at t = j/(N-1)")->check(CLI::Range(1, 1000000));
     sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     return sc;

@@ -12,12 +12,13 @@ CLI::App* add_export(CLI::App& app, Options& o) {
     exp->add_option("--duration", o.duration, "seconds")->check(CLI::Range(0.001, 1e6));
     exp->add_option("--by", o.by, "parameter that runs uniformly in time: t or arclength")->check(CLI::IsMember({"t", "arclength"}));
     exp->add_option("-o,--output", o.output, "output file")->required();
+    add_construction_options(exp, o, "balanced");
     return exp;
 }
 
 int run_export(const Options& o) {
     return guarded([&]() -> int {
-        const auto sp = load_spline(o.file, o.tolerance, o.max_degree);
+        const auto sp = load_spline(o.file, o.tolerance, construct_options(o, true));
         const std::vector<Keyframe> keys = keyframes(sp, o.fps, o.duration, o.by == "arclength");
         if (!write_outputs({{&o.output, o.format == "gltf" ? to_gltf(keys) : to_csv(keys)}})) return exit_bad_input;
         return print("wrote " + std::to_string(keys.size()) + " keys to " + o.output + "\n");

@@ -16,6 +16,10 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
     fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(CLI::Range(1e-300, 1.0));
     fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(CLI::Range(1e-300, 1.5));
+    fuz->add_option("--parametrization", o.parametrization, "paper (default) or balanced: of the certified and the double runs")
+        ->check(CLI::IsMember({"paper", "balanced"}));
+    fuz->add_option("--write-case", o.write_case, "write the input file (segment JSON) of case N of this seed to --out (or stdout) and stop")
+        ->check(CLI::Range(0L, 100000000L));
     return fuz;
 }
 
@@ -39,6 +43,16 @@ int run_fuzz(Options& o) {
         return exit_usage;
     }
     fz.progress = isatty(2);
+    fz.parametrization = parametrization(o, false);
+    if (o.write_case >= 0)
+        return guarded([&]() -> int {
+            double eps = 0;
+            std::string near;
+            const json data = campaign_case_data(fz, o.write_case, eps, near);
+            const std::string text = data.dump(1) + "\n";
+            if (fz.out.empty()) return print(text);
+            return write_outputs({{&fz.out, text}}) ? exit_ok : exit_bad_input;
+        });
     return guarded([&]() -> int {
         run_campaign(fz);
         return exit_ok;

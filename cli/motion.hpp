@@ -9,14 +9,15 @@
 #include "rmdf/export.hpp"
 #include "rmdf/helix.hpp"
 #include "rmdf/input.hpp"
+#include "rmdf/rational_curve.hpp"
 
 namespace rmdf::cli {
 
 using json = nlohmann::json;
 
-inline std::vector<Spline_segment<double>> load_spline(const std::string& path, double tolerance, int max_degree) {
+inline std::vector<Spline_segment<double>> load_spline(const std::string& path, double tolerance, const Construct_options& opt) {
     const Spline_input in = read_spline(parse_json_keeping_numbers(read_file_limited(path)));
-    return construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), tolerance, max_degree);
+    return construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), tolerance, opt);
 }
 
 inline json vec_json(const Vec3<double>& v) { return json::array({v.x, v.y, v.z}); }
@@ -34,7 +35,9 @@ inline json spline_json(const std::vector<Spline_segment<double>>& sp) {
                         {"chosen", std::string(1, s.label)},
                         {"why", g.c.count == 2 ? "least great-circle deviation max |o(t) . n| of the two" : "the only admissible interpolant"},
                         {"great_circle_deviation", dev},
-                        {"k", s.rho.k},
+                        {"k", integer_json(s.rho.k)},
+                        {"parametrization", to_string(s.parametrization)},
+                        {"a", s.a},
                         {"mu", s.mu},
                         {"t_i", vec_json(g.t_i)},
                         {"final_tangent", vec_json(g.t_f)}});

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/exact_input.hpp"
 #include "rmdf/interval.hpp"
 #include "rmdf/rational_curve.hpp"
 #include "rmdf/segment.hpp"
@@ -55,13 +56,27 @@ json frame_defect_json(const Frame_defect<T>& d, const W& w) {
             {"completion_u", w(d.completion_u)}, {"completion_v", w(d.completion_v)}};
 }
 
+/// The degree k of rho as JSON: a number below 2^53, else its decimal text.
+template <class T>
+json degree_json(const typename Scalar_traits<T>::Integer& k) {
+    return integer_json(mpz_class(Scalar_traits<T>::integer_text(k)));
+}
+
+/// The admissible branches left out because their rho needs a degree above --max-degree.
+template <class T>
+json refused_json(const Construction<T>& c) {
+    json r = json::array();
+    for (const Beta_branch<T>& b : c.branch)
+        if (b.refused) r.push_back({{"branch", std::string(1, b.label)}, {"k", integer_json(mpz_class(b.refused_k))}});
+    return r;
+}
+
 template <class T, class W>
 json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) {
     json sols = json::array();
     for (int n = 0; n < c.count; ++n) {
         const Solution<T>& s = c.solution[n];
-        json rho = json::array();
-        for (int j = 0; j <= s.rho.k; ++j) rho.push_back(w(s.rho.coefficient(j)));
+        const json rho = {{"k", degree_json<T>(s.rho.k)}, {"rho0", w(s.rho.rho0)}, {"rho1", w(s.rho.rho1)}, {"rhof", w(s.rho.rhof)}};
         const T beta = angle(s.cos_beta, s.sin_beta);
         json A = json::array(), Wq = json::array(), P = json::array();
         for (int j = 0; j < 3; ++j) A.push_back(quat(s.A[j], w));
@@ -76,7 +91,9 @@ json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) 
                         {"phi", json::array({w(T(0)), w(angle(s.cos_phi1, s.sin_phi1)), w(beta)})},
                         {"lambda", w(s.lambda)},
                         {"mu", w(s.mu)},
-                        {"k", s.rho.k},
+                        {"parametrization", to_string(s.parametrization)},
+                        {"a", w(s.a)},
+                        {"k", degree_json<T>(s.rho.k)},
                         {"rho", rho},
                         {"A", A},
                         {"W", Wq},
@@ -93,6 +110,7 @@ json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) 
                             {"admissible", b.admissible}});
     return {{"arith", Scalar_traits<T>::name()},
             {"solutions", sols},
+            {"refused", refused_json(c)},
             {"branches", branches},
             {"standard_frame",
              {{"o_f", vec(p.data.o_f, w)}, {"u_f", vec(p.data.u_f, w)}, {"v_f", vec(p.data.v_f, w)},
@@ -127,8 +145,9 @@ inline json exact_construct_json(const std::vector<Rational_curve>& curves) {
     auto v = [](const VR& x) { return json::array({to_string(x.x), to_string(x.y), to_string(x.z)}); };
     json sols = json::array();
     for (const Rational_curve& c : curves) {
-        json rho = json::array();
-        for (const Rational& r : c.rho) rho.push_back(to_string(r));
+        const json rho = c.rho.compact() ? json{{"k", c.rho.k.get_str()}, {"rho0", to_string(c.rho.rho0)}, {"rho1", to_string(c.rho.rho1)},
+                                                {"rhof", to_string(c.rho.rhof)}}
+                                         : json{{"bernstein", json::array()}};
         const VR i(1, 0, 0);
         const VR P[5] = {sandwich(c.A[0], i), sandwich2(c.A[0], i, c.A[1]) / Rational(2),
                          (sandwich2(c.A[0], i, c.A[2]) + Rational(4) * sandwich(c.A[1], i)) / Rational(6),
@@ -143,7 +162,9 @@ inline json exact_construct_json(const std::vector<Rational_curve>& curves) {
         const double tx = end.velocity.x.get_d(), ty = end.velocity.y.get_d(), tz = end.velocity.z.get_d();
         const double tn = std::sqrt(tx * tx + ty * ty + tz * tz);
         sols.push_back({{"branch", std::string(1, c.label)},
-                        {"k", c.k()},
+                        {"parametrization", to_string(c.parametrization)},
+                        {"a", to_string(c.a)},
+                        {"k", integer_json(c.k())},
                         {"rho", rho},
                         {"A", {q(c.A[0]), q(c.A[1]), q(c.A[2])}},
                         {"W", {q(c.W[0]), q(c.W[1]), q(c.W[2])}},
@@ -167,7 +188,15 @@ inline json exact_sample_json(const std::vector<Rational_curve>& curves, int n) 
         for (int j = 0; j < n; ++j) {
             const Rational t = n == 1 ? Rational(0) : Rational(j, n - 1);
             const Rational_jet f = evaluate(c, t);
-            samples.push_back({{"t", t.get_d()}, {"position", v(f.position)}, {"o", v(f.o)}, {"u", v(f.u)}, {"v", v(f.v)}});
+            json pos = v(f.position);
+            if (!f.has_position) {  // rho of a degree too high for its exact value: the nearest doubles of an enclosure
+                const Interval_precision prec(40);
+                Vec3<Interval> pe, ve;
+                enclose_position(c, t, pe, ve);
+                const auto mid = [](const Interval& x) { return Scalar_traits<Interval>::to_double(x); };
+                pos = json::array({mid(pe.x), mid(pe.y), mid(pe.z)});
+            }
+            samples.push_back({{"t", t.get_d()}, {"position", pos}, {"o", v(f.o)}, {"u", v(f.u)}, {"v", v(f.v)}});
         }
         sols.push_back({{"branch", std::string(1, c.label)}, {"samples", samples}});
     }

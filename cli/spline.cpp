@@ -16,11 +16,12 @@ CLI::App* add_spline(CLI::App& app, Options& o) {
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1.0));
+    add_construction_options(spl, o, "balanced");
     return spl;
 }
 
 int run_spline(const Options& o) {
-    return guarded([&]() -> int { return print(spline_json(load_spline(o.file, o.tolerance, o.max_degree)).dump(2) + "\n"); });
+    return guarded([&]() -> int { return print(spline_json(load_spline(o.file, o.tolerance, construct_options(o, true))).dump(2) + "\n"); });
 }
 
 CLI::App* add_helix(CLI::App& app, Options& o) {

@@ -3,9 +3,8 @@
 #include <functional>
 
 namespace rmdf {
-namespace {
 
-Rational leaf(const Expr_node& n) {
+Rational number_value(const Expr_node& n) {
     mpz_class m(n.digits);
     mpz_class p;
     mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(n.exp10 < 0 ? -n.exp10 : n.exp10));
@@ -13,6 +12,10 @@ Rational leaf(const Expr_node& n) {
     q.canonicalize();
     return q;
 }
+
+namespace {
+
+Rational leaf(const Expr_node& n) { return number_value(n); }
 
 std::size_t bits(const Rational& q) {
     return mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2);

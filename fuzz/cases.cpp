@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "rmdf/certificate.hpp"
 #include "rmdf/certify.hpp"
 #include "rmdf/exact_input.hpp"
 
@@ -95,20 +96,153 @@ json campaign_case_data(const Campaign_options& o, long index, double& eps, std:
             {"t_i", vec(R(t))}};
 }
 
+namespace {
+
+/// The parameters at which frames are compared: t = j/16 and, where the paper's parametrization
+/// near o_f = +i moves fastest, t = 2^-m and 1 - 2^-m for m = 6, 9, ..., 48.
+const std::vector<std::pair<long, int>>& frame_samples() {
+    static const std::vector<std::pair<long, int>> s = [] {
+        std::vector<std::pair<long, int>> v;  // t = n / 2^e
+        for (long j = 0; j <= 16; ++j) v.push_back({j, 4});
+        for (int m = 6; m <= 48; m += 3) {
+            v.push_back({1, m});
+            v.push_back({(1L << m) - 1, m});
+        }
+        return v;
+    }();
+    return s;
+}
+
+/// The frames (o, u, v) in the user's coordinates of every solution at the sample parameters.
+template <class T>
+std::vector<std::vector<Vec3<double>>> frames_of(const Construction<T>& c, const Mat3<T>& R) {
+    std::vector<std::vector<Vec3<double>>> out;
+    for (int n = 0; n < c.count; ++n) {
+        std::vector<Vec3<double>> f;
+        for (const auto& [num, e] : frame_samples()) {
+            Vec3<T> o, u, v;
+            frame_at(c.solution[n], T(num) / T(1L << e), o, u, v);
+            for (const Vec3<T>& x : {Vec3<T>(R * o), Vec3<T>(R * u), Vec3<T>(R * v)})
+                f.push_back({Scalar_traits<T>::to_double(x.x), Scalar_traits<T>::to_double(x.y), Scalar_traits<T>::to_double(x.z)});
+        }
+        out.push_back(f);
+    }
+    return out;
+}
+
+/// The same for the emitted exact curves, evaluated in MPFR at 60 digits (their coefficients
+/// and rotation converted once; the frame (13) of B = A W*, rotated by R(q)).
+std::vector<std::vector<Vec3<double>>> frames_of(const std::vector<Rational_curve>& curves) {
+    const Interval_precision prec(60);
+    auto mp = [](const Rational& q) {
+        Mpfr x;
+        mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDN);
+        return x;
+    };
+    std::vector<std::vector<Vec3<double>>> out;
+    for (const Rational_curve& c : curves) {
+        Solution<Mpfr> s;
+        for (int j = 0; j < 3; ++j) {
+            s.A[j] = Quat<Mpfr>(mp(c.A[j].w), mp(c.A[j].x), mp(c.A[j].y), mp(c.A[j].z));
+            s.W[j] = Quat<Mpfr>(mp(c.W[j].w), mp(c.W[j].x), mp(c.W[j].y), mp(c.W[j].z));
+        }
+        Mat3<Mpfr> R;
+        {
+            Vec3<Mpfr> col[3];
+            frame_of(Quat<Mpfr>(mp(c.q.w), mp(c.q.x), mp(c.q.y), mp(c.q.z)), col[0], col[1], col[2]);
+            R = Mat3<Mpfr>::from_columns(col[0], col[1], col[2]);
+        }
+        Construction<Mpfr> one;
+        one.count = 1;
+        one.solution[0] = s;
+        out.push_back(frames_of(one, R)[0]);
+    }
+    return out;
+}
+
+/// For each solution of x (the reference) the nearest of y by the largest distance of a frame
+/// vector at matched parameters, and the worst of these: how differently a camera flies.  \pre y nonempty.
+double frames_distance(const std::vector<std::vector<Vec3<double>>>& x, const std::vector<std::vector<Vec3<double>>>& y) {
+    double worst = 0;
+    for (const auto& fx : x) {
+        double best = HUGE_VAL;
+        for (const auto& fy : y) {
+            double d = 0;
+            for (std::size_t k = 0; k < fx.size(); ++k) d = std::max(d, norm(fx[k] - fy[k]));
+            best = std::min(best, d);
+        }
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+}  // namespace
+
 json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
-                           const Construction<double>* dbl) {
+                           const Double_run* dbl, const Decision_log* known) {
     // The exact data moved by one unit in the last place of their doubles (each coordinate, a random
-    // sign), as rounding the data to double does; the movement of the solution is then forced by the
-    // problem, whatever formulas compute it.  Both solutions in MPFR at 60 digits, matched by the curve.
+    // sign), and rounded to their doubles (what the double run is given); the movement of the solution
+    // is then forced by the problem, whatever formulas compute it.  Both solutions in MPFR at 60 digits, matched by the curve.
+    // The unmoved solution takes the exact data-level decisions (an exact zero is noise in MPFR); both
+    // take the same Moebius factor a = 2^e as the certified one (a choice, not a result).
     const Interval_precision prec(60);
     using Tr = Scalar_traits<Mpfr>;
+    Construct_options copt;
+    copt.parametrization = o.parametrization;
+    Decision_log exponents;
+    if (known)
+        for (int b = 0; b < 2; ++b) exponents.set_exponent(b, known->get_exponent(b));
     const Segment<Mpfr> s0 = evaluate_mpfr(in);
     Context<Mpfr> c0;
+    c0.known = known;
     Construction<Mpfr> x0;
-    construct(prepare(s0, tolerance).data, c0, x0);
+    const Prepared<Mpfr> p0 = prepare(s0, tolerance);
+    construct(p0.data, c0, x0, copt);
+    const auto f0 = frames_of(x0, p0.R);
     std::mt19937_64 rng(splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 0xC0FFEEull));
-    double forced = 0;
-    bool count_changes = false;
+    double forced = 0, forced_frames = 0;
+    bool count_changes = false, degree_changes = false;
+    // A perturbed solution against the unmoved one: the number of interpolants, their degrees k, and
+    // (when these agree) the movement of the coefficients and of the camera frames.
+    auto compare = [&](const Segment<Mpfr>& s1) {
+        Context<Mpfr> c1;
+        c1.known = &exponents;
+        Construction<Mpfr> x1;
+        const Prepared<Mpfr> p1 = prepare(s1, tolerance);
+        construct(p1.data, c1, x1, copt);
+        if (x1.count != x0.count) {
+            count_changes = true;
+            return;
+        }
+        if (x0.count == 0) return;
+        for (int n = 0; n < x0.count; ++n) {
+            bool same = false;
+            for (int m = 0; m < x1.count; ++m) same = same || x0.solution[n].rho.k == x1.solution[m].rho.k;
+            degree_changes = degree_changes || !same;
+        }
+        forced = std::max(forced, coefficient_distance(x0, x1));
+        forced_frames = std::max(forced_frames, frames_distance(f0, frames_of(x1, p1.R)));
+    };
+    // The data as the double run sees them: each coordinate rounded to the nearest double.
+    {
+        const Segment<double> sd = evaluate_double(in);
+        Segment<Mpfr> s1;
+        const Vec3<double>* from[] = {&sd.p_i, &sd.u_i, &sd.v_i, &sd.p_f, &sd.u_f, &sd.v_f, &sd.t_i};
+        Vec3<Mpfr>* to[] = {&s1.p_i, &s1.u_i, &s1.v_i, &s1.p_f, &s1.u_f, &s1.v_f, &s1.t_i};
+        for (int v = 0; v < 7; ++v)
+            for (int k = 0; k < 3; ++k) (*to[v])[k] = Mpfr((*from[v])[k]);
+        compare(s1);
+    }
+    // The final frame rolled about o_f by +-2^-53 rad (u_f, v_f move by one ulp of 1): at the double root
+    // of the squared (51) (v_f = k2) the number of interpolants can hinge on the sign of such a roll.
+    for (const int sg : {1, -1}) {
+        Segment<Mpfr> s1 = s0;
+        const Mpfr th = Mpfr(sg) * boost::multiprecision::ldexp(Mpfr(1), -53);
+        const Mpfr ct = boost::multiprecision::cos(th), st = boost::multiprecision::sin(th);
+        s1.u_f = ct * s0.u_f + st * s0.v_f;
+        s1.v_f = ct * s0.v_f - st * s0.u_f;
+        compare(s1);
+    }
     // Two random sign patterns, each also with the signs of the final data (p_f, u_f, v_f) flipped: near
     // o_f = +i the solution is sensitive to the direction of o_f relative to o_i, and a pattern that moves
     // p_i and p_f alike (they are nearly parallel there) would hide that; one of each pair does not.
@@ -126,20 +260,19 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
                 const double ulp = std::nextafter(d, HUGE_VAL) - d;
                 (*v)[k] += Mpfr(sign[f] * ulp);
             }
-        Context<Mpfr> c1;
-        Construction<Mpfr> x1;
-        construct(prepare(s1, tolerance).data, c1, x1);
-        if (x1.count != x0.count) {
-            count_changes = true;
-            continue;
-        }
-        if (x0.count > 0) forced = std::max(forced, coefficient_distance(x0, x1));
+        compare(s1);
     }
-    json out = {{"count_changes", count_changes}, {"digits", 60}, {"perturbations", 4}};
-    if (x0.count > 0) out["forced_coefficients"] = forced;  // (no solution: nothing to move)
+    json out = {{"count_changes", count_changes}, {"degree_changes", degree_changes}, {"digits", 60}, {"perturbations", 7}};
+    if (x0.count > 0) {  // (no solution: nothing to move)
+        out["forced_coefficients"] = forced;
+        out["forced_frames"] = forced_frames;
+    }
     // the double run's own error against the same MPFR solution (the certified bound of double-agreement also holds the
     // width of the enclosure, which near -i is far wider than the double run's error)
-    if (dbl && dbl->count > 0 && x0.count > 0) out["double_coefficients"] = coefficient_distance(x0, *dbl);
+    if (dbl && dbl->c.count > 0 && x0.count > 0) {
+        out["double_coefficients"] = coefficient_distance(x0, dbl->c);
+        out["double_frames"] = frames_distance(f0, frames_of(dbl->c, dbl->p.R));
+    }
     return out;
 }
 
@@ -152,13 +285,13 @@ void certified_summary(const Certificate& c, json& line, json& errors) {
     json certified = {{"count", c.curves.size()}, {"labels", json::array()}, {"k", json::array()}};
     for (const Rational_curve& rc : c.curves) {
         certified["labels"].push_back(std::string(1, rc.label));
-        certified["k"].push_back(rc.k());
+        certified["k"].push_back(integer_json(rc.k()));
     }
     const Construction<double>& cd = c.double_run->c;
     json dbl = {{"count", cd.count}, {"labels", json::array()}, {"k", json::array()}};
     for (int n = 0; n < cd.count; ++n) {
         dbl["labels"].push_back(std::string(1, cd.solution[n].label));
-        dbl["k"].push_back(cd.solution[n].rho.k);
+        dbl["k"].push_back(integer_json(cd.solution[n].rho.k));
     }
     for (const Claim& cl : c.claims) {
         const std::string& id = cl.id;
@@ -215,18 +348,33 @@ std::string campaign_case(const Campaign_options& o, long index) {
     double eps = 0;
     std::string near;
     const json data = campaign_case_data(o, index, eps, near);
-    json line = {{"case", index}, {"seed", o.seed}, {"near", near}, {"eps", eps}};
+    json line = {{"case", index}, {"seed", o.seed}, {"near", near}, {"eps", eps}, {"parametrization", to_string(o.parametrization)}};
     const auto t0 = std::chrono::steady_clock::now();
     try {
         const Segment_input in = read_segment(parse_json_keeping_numbers(data.dump()));
         Certify_options opt;
         opt.exact_seconds = 5;
+        opt.parametrization = o.parametrization;
         const Certificate c = certify(in, opt);
         json errors = json::object();
         certified_summary(c, line, errors);
+        {
+            // the certificate file, and whether the independent checker accepts it
+            const std::string text = certificate_file(c, data.dump(), in, opt).dump(2) + "\n";
+            const Verification v = verify_certificate(text);
+            line["certificate"] = {{"bytes", text.size()}, {"verified", v.ok()}};
+            if (!v.ok()) line["certificate"]["failure"] = v.failures.front();
+        }
         end_data_errors(in, *c.double_run, opt.tolerance, errors);
+        // how differently the double run's camera flies: frames at matched parameters against the emitted curves
+        if (!c.curves.empty() && c.double_run->c.count > 0)
+            errors["frames"] = frames_distance(frames_of(c.curves), frames_of(c.double_run->c, c.double_run->p.R));
         try {
-            line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &c.double_run->c);
+            // the exact data-level decisions, and the certified run's choice of a (when the data claim held)
+            Decision_log known = c.data_decisions;
+            if (c.construction)
+                for (int b = 0; b < 2; ++b) known.set_exponent(b, c.construction->c.log.get_exponent(b));
+            line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &*c.double_run, c.construction ? &known : nullptr);
         } catch (const std::exception& e) {
             line["conditioning"] = {{"error", e.what()}};
         }

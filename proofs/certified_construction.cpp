@@ -1,12 +1,8 @@
 // Step 3 of the pipeline: the construction over MPFI intervals at growing precision,
 // taking the exact data-level decisions where an enclosure cannot decide, then the
 // construction over CORE::Expr (signs only) in a child process with a time budget.
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "rmdf/certify.hpp"
+#include "rmdf/child_process.hpp"
 #include "rmdf/core_exact.hpp"
 
 namespace rmdf {
@@ -14,64 +10,6 @@ namespace rmdf {
 using json = nlohmann::json;
 
 namespace {
-
-/// Runs exact_construction_decisions in a child process with a time budget.
-/// Returns false (and a reason) when the budget ran out or the child failed.
-bool exact_stage(const Segment_input& in, const Decision_log& known, const Certify_options& opt, Decision_log& out,
-                 std::string& why) {
-    constexpr int n_signs = static_cast<int>(Branch::count) + 2;
-    int fd[2];
-    if (pipe(fd) != 0) {
-        why = "pipe() failed";
-        return false;
-    }
-    const pid_t pid = fork();
-    if (pid < 0) {
-        why = "fork() failed";
-        return false;
-    }
-    if (pid == 0) {
-        close(fd[0]);
-        int signs[n_signs];
-        try {
-            const Decision_log log = exact_construction_decisions(in, known, opt.tolerance, opt.max_degree);
-            for (int b = 0; b < static_cast<int>(Branch::count); ++b) signs[b] = log.get(static_cast<Branch>(b));
-            signs[static_cast<int>(Branch::count)] = log.get_k(0);
-            signs[static_cast<int>(Branch::count) + 1] = log.get_k(1);
-        } catch (...) {
-            _exit(3);
-        }
-        const ssize_t n = write(fd[1], signs, sizeof signs);
-        _exit(n == static_cast<ssize_t>(sizeof signs) ? 0 : 4);
-    }
-    close(fd[1]);
-    pollfd p{fd[0], POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(opt.exact_seconds * 1000));
-    int signs[n_signs];
-    bool ok = false;
-    if (ready > 0) {
-        std::size_t got = 0;
-        while (got < sizeof signs) {
-            const ssize_t n = read(fd[0], reinterpret_cast<char*>(signs) + got, sizeof signs - got);
-            if (n <= 0) break;
-            got += static_cast<std::size_t>(n);
-        }
-        ok = got == sizeof signs;
-        if (!ok) why = "the exact stage failed";
-    } else {
-        why = "the exact stage (CORE::Expr) exceeded its time budget of " + short_decimal(opt.exact_seconds) + " s";
-        kill(pid, SIGKILL);
-    }
-    close(fd[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!ok) return false;
-    for (int b = 0; b < static_cast<int>(Branch::count); ++b)
-        if (signs[b] != Decision_log::none) out.set(static_cast<Branch>(b), signs[b]);
-    out.set_k(0, signs[static_cast<int>(Branch::count)]);
-    out.set_k(1, signs[static_cast<int>(Branch::count) + 1]);
-    return true;
-}
 
 /// Every value of every solution is a finite enclosure (near o_f = i, low precision may overflow).
 bool finite(const Construction<Interval>& c) {
@@ -88,41 +26,115 @@ bool finite(const Construction<Interval>& c) {
 
 }  // namespace
 
+Construct_options construct_options(const Certify_options& opt) {
+    Construct_options co;
+    co.parametrization = opt.parametrization;
+    co.max_degree = opt.max_degree;
+    return co;
+}
+
+namespace {
+
+/// One interval run at `digits` (the current precision), deciding through ctx.  \throws Undecided.
+void interval_run(const Segment_input& in, const Certify_options& opt, unsigned digits, Context<Interval>& ctx, Certified_construction& cc) {
+    cc.p = prepare(evaluate_interval(in), opt.tolerance);
+    construct(cc.p.data, ctx, cc.c, construct_options(opt));
+    if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
+    cc.digits10 = digits;
+    cc.decided = true;
+}
+
+}  // namespace
+
+Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt,
+                                                 const Decision_log& decisions, unsigned digits) {
+    Certified_construction cc;
+    const Interval_precision prec(digits);
+    Context<Interval> ctx;
+    ctx.known = &decisions;
+    try {
+        interval_run(in, opt, digits, ctx, cc);
+    } catch (const Undecided& u) {
+        cc.decided = false;
+        cc.undecided_at = u.what_id;
+    }
+    return cc;
+}
+
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
                                               const Decision_log& known) {
     Certified_construction cc;
     json attempts = json::array();
+    // the exact data-level decisions, and the choices made so far (the Moebius exponents)
+    Decision_log carry = known;
     // One interval run at `digits`, taking `decisions` where an enclosure cannot decide.
     auto attempt = [&](unsigned digits, const Decision_log& decisions, json record) {
         const Interval_precision prec(digits);
+        Context<Interval> ctx;
+        ctx.known = &decisions;
         try {
-            cc.p = prepare(evaluate_interval(in), opt.tolerance);
-            Context<Interval> ctx;
-            ctx.known = &decisions;
-            construct(cc.p.data, ctx, cc.c, opt.max_degree);
-            if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
-            cc.digits10 = digits;
-            cc.decided = true;
+            interval_run(in, opt, digits, ctx, cc);
             record["result"] = "decided";
         } catch (const Undecided& u) {
             record["result"] = "undecided";
             record["at"] = u.what_id;
             cc.undecided_at = u.what_id;
         }
+        for (int b = 0; b < 2; ++b) {
+            if (ctx.log.get_exponent(b) != Decision_log::no_exponent) carry.set_exponent(b, ctx.log.get_exponent(b));
+            carry.set_degree_candidate(b, ctx.log.get_degree_candidate(b));
+        }
         attempts.push_back(record);
         return cc.decided;
     };
     const unsigned ladder[] = {20, 40, 80, 160, 320};  // decimal digits: about 64 ... 1064 bits
-    for (unsigned digits : ladder)
-        if (attempt(digits, known, {{"stage", "interval"}, {"digits", digits}})) break;
+    for (unsigned digits : ladder) {
+        if (attempt(digits, carry, {{"stage", "interval"}, {"digits", digits}})) break;
+        // q of (46) within 1e-40 of an integer: the exact decision below is cheaper than more digits
+        if (digits >= 40 && cc.undecided_at.rfind("the least degree k of rho", 0) == 0 &&
+            (!carry.get_degree_candidate(0).empty() || !carry.get_degree_candidate(1).empty()))
+            break;
+    }
+    if (!cc.decided && cc.undecided_at.rfind("the least degree k of rho", 0) == 0) {
+        // floor(q) of (46) straddles an integer n at every precision: decide the sign of n - q exactly from the
+        // closed form of numeric/rmdf/degree_bound.hpp (the tower of quadratic extensions, else CORE on that form)
+        bool settled = false;
+        json record = {{"stage", "exact-degree"}};
+        for (int b = 0; b < 2; ++b) {
+            const std::string& cand = carry.get_degree_candidate(b);
+            if (cand.empty() || !carry.get_k(b).empty()) continue;
+            int side = 0;
+            std::string why;
+            const mpz_class n(cand);
+            if (exact_degree_side(in, b, n, opt.exact_seconds, side, why)) {
+                carry.set_k(b, side > 0 ? n.get_str() : mpz_class(n + 1).get_str());
+                record[std::string("k_") + char('A' + b)] = carry.get_k(b);
+                settled = true;
+            } else {
+                record["why"] = why;
+            }
+        }
+        if (settled) attempt(40, carry, record);
+        else {
+            record["result"] = "undecided";
+            attempts.push_back(record);
+        }
+    }
     if (!cc.decided) {
-        Decision_log exact = known;
-        std::string why;
-        if (exact_stage(in, known, opt, exact, why)) {
-            attempt(40, exact, {{"stage", "exact"}});
+        // the construction over CORE::Expr, signs only, in a child process with a time budget
+        const Decision_log given = carry;
+        const Child_result r = run_in_child(opt.exact_seconds, [&] {
+            return exact_construction_decisions(in, given, opt.tolerance, construct_options(opt)).serialize();
+        });
+        json record = {{"stage", "exact"}, {"seconds", r.seconds}};
+        if (!r.diagnostics.empty()) record["core_diagnostics"] = r.diagnostics.substr(0, 2000);
+        if (r.ok) {
+            attempt(40, Decision_log::parse(r.output), record);
         } else {
-            attempts.push_back({{"stage", "exact"}, {"result", "undecided"}, {"why", why}});
-            cc.undecided_at += " (" + why + ")";
+            record["result"] = "undecided";
+            record["why"] = r.why;
+            attempts.push_back(record);
+            cc.undecided_at += " (" + r.why + ")";
         }
     }
     cc.stages = attempts;

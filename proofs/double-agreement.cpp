@@ -77,7 +77,7 @@ json match_solutions(const Certified_construction& cc, const Double_run& d, json
                 match = m;
             }
         }
-        json e = {{"certified_branch", std::string(1, s.label)}, {"certified_k", s.rho.k}};
+        json e = {{"certified_branch", std::string(1, s.label)}, {"certified_k", integer_json(s.rho.k)}};
         if (match < 0) {
             ag.same = false;
             sols.push_back(e);
@@ -85,15 +85,19 @@ json match_solutions(const Certified_construction& cc, const Double_run& d, json
         }
         const Solution<double>& ds = cd.solution[match];
         e["double_branch"] = std::string(1, ds.label);
-        e["double_k"] = ds.rho.k;
+        e["double_k"] = integer_json(ds.rho.k);
+        // (a double k beyond 2^53 is not an exact integer count: it differs unless equal as a value)
+        const bool same_k = mpz_class(ds.rho.k) == s.rho.k;
         e["max_coefficient_error_bound"] = best;  // relative to max(1, the largest |coefficient|)
         if (ds.label != s.label)
             diffs.push_back({{"label", "A/B"}, {"double", std::string(1, ds.label)}, {"certified", std::string(1, s.label)}});
-        if (ds.rho.k != s.rho.k)
-            diffs.push_back({{"degree k of rho", std::string(1, s.label)}, {"double", ds.rho.k}, {"certified", s.rho.k},
-                             {"certified_k_is_least", s.k_minimal}});
+        if (!same_k)
+            diffs.push_back({{"degree k of rho", std::string(1, s.label)}, {"double", integer_json(ds.rho.k)},
+                             {"certified", integer_json(s.rho.k)}, {"certified_k_is_least", s.k_minimal}});
+        if (ds.a_exponent != s.a_exponent)
+            diffs.push_back({{"parametrization a = 2^e", std::string(1, s.label)}, {"double", ds.a_exponent}, {"certified", s.a_exponent}});
         e["max_coefficient_error_lower_bound"] = best_lower;
-        if (ds.rho.k != s.rho.k || best_lower > 1e-6) ag.same = false;
+        if (!same_k || best_lower > 1e-6) ag.same = false;
         else if (!(best < 1e-6)) ag.unsure = true;
         sols.push_back(e);
     }
@@ -108,10 +112,14 @@ Claim prove_double_agreement(const Exact_data& ex, const Certified_construction&
     c.statement = "the double run returns the certified interpolants (same number, same degrees k, coefficients within 1e-6 relative)";
     c.method = "interval";
     json diffs = json::array();
-    if (cc.decided) decision_disagreements(cc, d, diffs);
-    predicate_disagreements(ex, d, diffs);
+    if (cc.decided && d.failure.empty()) decision_disagreements(cc, d, diffs);
+    if (d.failure.empty()) predicate_disagreements(ex, d, diffs);
     json sols = json::array();
-    if (!cc.decided) {
+    if (!d.failure.empty()) {
+        // valid data on which the double run fails: it returns no interpolant
+        c.verdict = cc.decided && cc.c.count == 0 ? Verdict::proved : (cc.decided ? Verdict::refuted : Verdict::undecided);
+        c.evidence["double_failure"] = d.failure;
+    } else if (!cc.decided) {
         c.verdict = Verdict::undecided;
         c.evidence["reason"] = "the certified construction is undecided";
     } else {
@@ -120,8 +128,11 @@ Claim prove_double_agreement(const Exact_data& ex, const Certified_construction&
         // refuted only on a proved difference (count, k, or an error certainly above 1e-6); an
         // enclosure too wide to tell leaves the claim undecided
         c.verdict = !ag.same ? Verdict::refuted : (ag.unsure ? Verdict::undecided : Verdict::proved);
-        if (ag.same && ag.unsure)
+        if (ag.same && ag.unsure) {
             c.evidence["reason"] = "an enclosure of the certified coefficients is too wide to decide whether the double run's are within 1e-6";
+            c.evidence["too_wide"] = true;
+        }
+        c.evidence["enclosure_digits"] = cc.digits10;
     }
     c.evidence["solutions"] = sols;
     c.evidence["double_count"] = d.c.count;

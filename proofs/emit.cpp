@@ -1,22 +1,155 @@
-// Step 4 of the pipeline: the emitted exact curve of each certified interpolant (MATH-NOTES 4).
-#include "rmdf/certify.hpp"
+// Step 4 of the pipeline: the emitted exact curve of each certified interpolant (MATH-NOTES 4),
+// rounded so that it interpolates.
+//
+// For a rounding of b bits:
+//  - the rotation q to the user's frame: rational, from the enclosure of R (Shepperd), or pinned
+//    to the end of the previous curve (splines);
+//  - A0 = i; A1 rounded, its i-component set to a exactly ((28): vect(A1) . i = 1 for the paper's
+//    parametrization, a for the balanced one) and its (j, k) part projected on the direction
+//    (0, t_y, t_z) of the initial tangent t in the curve's own standard frame (R(q)^-1 t_i), so
+//    that o'(0) = 4 (0, y, z) (43) is exactly parallel to f_i and (27)-(28) hold exactly;
+//    vect(A2) := A1 i A1* (12) with scal(A2) rounded; W by the formulas after (14), exactly
+//    (t itself is rounded to b bits, so that the numbers stay short);
+//  - rho (44)-(47): rho_0 = d_i, rho_f = d_f rounded (or rho_0 pinned), k the certified least
+//    degree, and rho_1 from (46) with the curve's own mu s_i / c_i = 4 lambda t_x (lambda the
+//    factor of the projection), so that rho'(0) = 4 rho_0 lambda t is exactly parallel to t_i.
+// The misses of the end data are then bounded (intervals); while one exceeds the threshold, or
+// rho_1 is not positive, the rounding is refined (b doubles) from a construction at higher
+// precision.  A curve that still misses is returned as it is (its interpolation claim says so).
+#include <cmath>
+
+#include "rmdf/claims.hpp"
 
 namespace rmdf {
 
-std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Rational_curve* pin_start) {
+namespace {
+
+/// x rounded to a rational of `bits` significant bits (the midpoint of the enclosure).
+Rational round_bits(const Interval& x, int bits) {
+    const Mpfr mid(boost::multiprecision::median(x));
+    mpfr_t m;
+    mpfr_init2(m, bits);
+    mpfr_set(m, mid.backend().data(), MPFR_RNDN);
+    Rational q;
+    mpfr_get_q(q.get_mpq_t(), m);
+    mpfr_clear(m);
+    return q;
+}
+
+/// The rotation to the user's frame from the enclosure of R (Shepperd's table).
+QR rotation_of(const Mat3<Interval>& R, int bits) {
     using Tr = Scalar_traits<Interval>;
-    double M[3][3];
+    if (bits <= 53) {
+        double M[3][3];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) M[r][c] = Tr::to_double(R.row[r][c]);
+        return rotation_quaternion(M);
+    }
+    Rational M[3][3];
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) M[r][c] = Tr::to_double(cc.p.R.row[r][c]);
-    const QR q = rotation_quaternion(M);
+        for (int c = 0; c < 3; ++c) M[r][c] = round_bits(R.row[r][c], bits);
+    return rotation_quaternion(M);
+}
+
+/// The initial tangent in the frame of q, rounded to `bits` (so that the emitted numbers stay
+/// short however long the input's are, e.g. a spline segment's exact initial direction).
+VR tangent_in_frame(const Prepared<Interval>& p, const QR& q, int bits) {
+    const QR qi = q.conj();
+    const Vec3<Interval> t = p.R * p.data.t_i;  // the user's t_i
+    const Rational q2 = norm2(qi);
+    // R(q)^-1 t, in intervals (q exact)
+    const QR e[3] = {QR(0, 1, 0, 0), QR(0, 0, 1, 0), QR(0, 0, 0, 1)};
+    Vec3<Interval> out;
+    for (int c = 0; c < 3; ++c) {
+        const VR col = (qi * e[c] * qi.conj()).vect() / q2;  // column c of R(q)^-1
+        out = out + Vec3<Interval>(enclose(col.x), enclose(col.y), enclose(col.z)) * t[c];
+    }
+    return VR(round_bits(out.x, bits), round_bits(out.y, bits), round_bits(out.z, bits));
+}
+
+/// The emitted curve of solution s at `bits`; false when the rounding leaves rho_1 <= 0 or
+/// o'(0) against t_i (the rounding is then too coarse).
+bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int bits,
+                 const Rational_curve* pin, Rational_curve& c) {
+    c = Rational_curve();
+    c.label = s.label;
+    c.parametrization = s.parametrization;
+    c.a = s.a_exponent >= 0 ? Rational(mpz_class(1) << s.a_exponent) : Rational(1, mpz_class(1) << -s.a_exponent);
+    if (pin) {
+        pin_to_end_of(c, *pin);
+    } else {
+        c.q = rotation_of(p.R, bits);
+        c.rho.rho0 = round_bits(p.data.d_i, bits);
+    }
+    const VR t = tangent_in_frame(p, c.q, bits);
+    c.A[0] = QR(0, 1, 0, 0);
+    QR A1(round_bits(s.A[1].w, bits), c.a, round_bits(s.A[1].y, bits), round_bits(s.A[1].z, bits));
+    const Rational t2 = t.y * t.y + t.z * t.z;
+    if (t2 == 0) return false;
+    const Rational lambda = (A1.y * t.y + A1.z * t.z) / t2;  // (0, y, z) projected on (0, t_y, t_z)
+    if (lambda <= 0) return false;
+    A1.y = lambda * t.y;
+    A1.z = lambda * t.z;
+    c.A[1] = A1;
+    // (12) with A0 = i: A1 i A1* = vect(A2 i A0*) = vect(A2)  (MATH-NOTES 1)
+    const VR v = sandwich(A1, VR(1, 0, 0));
+    c.A[2] = QR(round_bits(s.A[2].w, bits), v.x, v.y, v.z);
+    rmdf_W(c.A, c.W);
+    c.rho.k = s.rho.k;
+    c.rho.rhof = round_bits(p.data.d_f, bits);
+    // (46) with the curve's own o'(0) = 4 lambda (0, t_y, t_z): rho'(0) = 4 rho_0 lambda t
+    c.rho.rho1 = c.rho.rho0 * (1 + 4 * lambda * t.x / Rational(c.rho.k));
+    return c.rho.rho1 > 0;
+}
+
+/// How many correct bits the enclosures of what is rounded carry: -log2 of the largest width of
+/// A1, scal(A2), d_i, d_f and R relative to the size of the quantity (A1 and A2 by their norms).
+double enclosure_bits(const Solution<Interval>& s, const Prepared<Interval>& p) {
+    using Tr = Scalar_traits<Interval>;
+    double rel = 0;
+    auto widen = [&](const Interval& x, double scale) { rel = std::max(rel, width(x) / std::max(scale, 1e-300)); };
+    const double a1 = std::sqrt(Tr::to_double(norm2(s.A[1]))), a2 = std::sqrt(Tr::to_double(norm2(s.A[2])));
+    for (int k = 0; k < 4; ++k) widen(s.A[1][k], a1);
+    widen(s.A[2].w, a2);
+    widen(p.data.d_i, Tr::to_double(p.data.d_i));
+    widen(p.data.d_f, Tr::to_double(p.data.d_f));
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) widen(p.R.row[r][c], 1);
+    return rel > 0 ? -std::log2(rel) : 1e9;
+}
+
+}  // namespace
+
+std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
+                                        nlohmann::json* stages) {
     std::vector<Rational_curve> out;
     for (int n = 0; n < cc.c.count; ++n) {
-        const Solution<Interval>& s = cc.c.solution[n];
-        const double A1[4] = {Tr::to_double(s.A[1].w), Tr::to_double(s.A[1].x), Tr::to_double(s.A[1].y), Tr::to_double(s.A[1].z)};
-        std::vector<double> rho;
-        for (int j = 0; j <= s.rho.k; ++j) rho.push_back(Tr::to_double(s.rho.coefficient(j)));
-        out.push_back(make_rational_curve(s.label, A1, Tr::to_double(s.A[2].w), rho, q));
-        if (pin_start) pin_to_end_of(out.back(), *pin_start);
+        const Interval_precision prec0(cc.digits10);
+        Certified_construction finer;  // a construction at higher precision, when the rounding needs it
+        const Certified_construction* src = &cc;
+        Rational_curve c;
+        for (int bits = 53;; bits *= 2) {
+            // the enclosures must carry 8 bits beyond the rounding, so that the emitted curve is a faithful rounding
+            // of the true interpolant (near o_f = -i an enclosure loses many digits to the bisector n2)
+            unsigned digits = src->digits10;
+            while (enclosure_bits(src->c.solution[n], src->p) < bits + 8 && digits < 1280) {
+                digits = std::max(digits * 2, static_cast<unsigned>(bits / 3.3) + 6);
+                finer = certified_construction_at(in, opt, cc.c.log, digits);
+                if (!finer.decided || finer.c.count != cc.c.count) break;  // (cannot happen: every decision is known)
+                src = &finer;
+            }
+            const Interval_precision prec(src->digits10);
+            const bool ok = round_curve(src->c.solution[n], src->p, bits, opt.pin_start, c);
+            bool within = ok;
+            if (ok)
+                for (const Interval& m : interpolation_misses(c, src->p))
+                    within = within && upper(m).convert_to<double>() <= opt.interpolation_threshold;
+            if (stages && bits > 53)
+                stages->push_back({{"stage", "emission"}, {"branch", std::string(1, c.label)}, {"bits", bits}, {"digits", src->digits10},
+                                   {"result", within ? "interpolates" : "refined"}});
+            if (within || bits >= 4096) break;
+        }
+        out.push_back(c);
     }
     return out;
 }
@@ -32,7 +165,7 @@ void pin_to_end_of(Rational_curve& c, const Rational_curve& prev) {
     for (int k = 0; k < 4; ++k) g = gcd(g, mpz_class(Rational(q[k] * l).get_num()));
     for (int k = 0; k < 4; ++k) q[k] = q[k] * l / g;
     c.q = q;
-    c.rho[0] = prev.rho.back();
+    c.rho.rho0 = prev.rho.value1();
 }
 
 }  // namespace rmdf

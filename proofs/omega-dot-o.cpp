@@ -8,9 +8,9 @@ namespace rmdf {
 
 namespace {
 nlohmann::json sup_bound(const QR (&A)[3], const QR (&W)[3]) {
-    // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2
-    const Rational b = bernstein_ratio_bound(rm_polynomial(A, W), B_norm2(A, W));
-    return b < 0 ? nlohmann::json("unbounded") : nlohmann::json(upper_decimal(Rational(2 * b)));
+    // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2, refined by Bernstein subdivision to within 2x of a value attained
+    const Sup_bound b = sup_ratio(rm_polynomial(A, W), B_norm2(A, W));
+    return b.unbounded ? nlohmann::json("unbounded") : nlohmann::json(upper_decimal(Rational(2 * b.upper)));
 }
 }  // namespace
 

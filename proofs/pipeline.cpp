@@ -20,11 +20,27 @@ Verdict Certificate::overall() const {
     return undecided ? Verdict::undecided : Verdict::proved;
 }
 
+namespace {
+Frame_defect<double> to_double(const Frame_defect<Interval>& d) {
+    using Tr = Scalar_traits<Interval>;
+    Frame_defect<double> r;
+    r.unit_u = Tr::to_double(d.unit_u);
+    r.unit_v = Tr::to_double(d.unit_v);
+    r.u_dot_v = Tr::to_double(d.u_dot_v);
+    r.u_dot_o = Tr::to_double(d.u_dot_o);
+    r.v_dot_o = Tr::to_double(d.v_dot_o);
+    r.handedness = Tr::to_double(d.handedness);
+    r.completion_u = Tr::to_double(d.completion_u);
+    r.completion_v = Tr::to_double(d.completion_v);
+    return r;
+}
+}  // namespace
+
 Double_run run_double(const Segment_input& in, const Certify_options& opt) {
     Double_run d;
     d.p = prepare(evaluate_double(in), opt.tolerance);
     Context<double> ctx;
-    construct(d.p.data, ctx, d.c, opt.max_degree);
+    construct(d.p.data, ctx, d.c, construct_options(opt));
     d.predicates = data_predicates(d.p.data, d.c);
     return d;
 }
@@ -33,11 +49,32 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     Certificate cert;
     cert.stages = nlohmann::json::object();
     // 1. the double run, as an ordinary implementation would do it
-    const Double_run& dbl = cert.double_run.emplace(run_double(in, opt));
+    Double_run& dbl = cert.double_run.emplace();
+    std::string double_error;
+    try {
+        dbl = run_double(in, opt);
+    } catch (const Input_error& e) {
+        // bad input, unless the exact data are valid and only their doubles are not (checked below)
+        {
+            const Interval_precision prec(40);
+            const Prepared<Interval> pi = prepare(evaluate_interval(in), opt.tolerance);  // throws for bad input
+            dbl.p.initial.defect = to_double(pi.initial.defect);
+            dbl.p.final_.defect = to_double(pi.final_.defect);
+        }
+        double_error = e.what();
+    } catch (const No_interpolant& e) {
+        double_error = e.what();
+    }
 
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
-    const Exact_data ex = exact_data(in);
+    const Exact_data ex = exact_data(in, opt.exact_seconds);
+    if (!double_error.empty()) {
+        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0)) throw Input_error("p_f", double_error);
+        dbl.failure = double_error;
+    }
     cert.stages["data_predicates"] = ex.method;
+    cert.data_decisions = ex.known;
+    if (!ex.diagnostics.empty()) cert.stages["core_diagnostics"] = ex.diagnostics.substr(0, 2000);
     cert.claims.push_back(prove_data(ex, dbl));
     if (cert.claims.back().verdict != Verdict::proved) return cert;
 
@@ -47,8 +84,8 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     cert.stages["construction"] = cc.stages;
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
 
-    // 4. the emitted exact curve of each certified interpolant
-    if (cc.decided) cert.curves = emit_curves(cc, opt.pin_start);
+    // 4. the emitted exact curve of each certified interpolant, rounded so that it interpolates
+    if (cc.decided) cert.curves = emit_curves(cc, in, opt, &cert.stages["construction"]);
 
     // 5. the claims
     cert.claims.push_back(cc.decided ? prove_lemma_1(cc)
@@ -56,7 +93,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     cert.claims.push_back(prove_proposition_1(ex, cc));
     cert.claims.push_back(prove_proposition_3(ex, cc));
     cert.claims.push_back(prove_proposition_4(ex, cc));
-    if (cc.decided && cc.c.count == 0) cert.claims.push_back(prove_interpolants(cc, opt));
+    cert.claims.push_back(prove_interpolants(cc, cert.curves, opt));
     if (cc.decided && cc.c.count > 0) {
         const Curve_sources src{&cc, &dbl};
         cert.claims.push_back(prove_constraint_12(cert.curves, src));
@@ -68,7 +105,15 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})
             cert.claims.push_back(undecided_for_construction(id, "needs the certified construction", cc));
     }
-    cert.claims.push_back(prove_double_agreement(ex, cc, dbl));
+    // (an enclosure too wide to tell the double run's error from 1e-6 is narrowed: the same
+    // construction, every decision known, at more digits)
+    Claim agreement = prove_double_agreement(ex, cc, dbl);
+    for (unsigned digits = 2 * cc.digits10; cc.decided && agreement.evidence.contains("too_wide") && digits <= 320; digits *= 2) {
+        const Certified_construction finer = certified_construction_at(in, opt, cc.c.log, digits);
+        if (!finer.decided) break;
+        agreement = prove_double_agreement(ex, finer, dbl);
+    }
+    cert.claims.push_back(agreement);
     return cert;
 }
 

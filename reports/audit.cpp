@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rmdf/bernstein.hpp"
+
 #include "rmdf/certificate.hpp"
 #include "rmdf/claims.hpp"
 #include "rmdf/exact_input.hpp"
@@ -68,13 +70,33 @@ QR rotation_from_matrix(const json& m, const std::string& f, double tolerance, j
     return q;
 }
 
-std::vector<Rational> read_rho(const json& curve) {
-    if (!curve.contains("rho") || !curve["rho"].is_array() || curve["rho"].size() < 2 || curve["rho"].size() > 100001)
-        throw Input_error("curve.rho", "expected the Bernstein coefficients of rho(t) (at least 2)");
-    std::vector<Rational> rho;
-    for (std::size_t j = 0; j < curve["rho"].size(); ++j) rho.push_back(exact_number(curve["rho"][j], "curve.rho[" + std::to_string(j) + "]"));
-    if (rho.size() == 2) rho.insert(rho.begin() + 1, (rho[0] + rho[1]) / 2);  // degree elevation: rho stays the same
-    return rho;
+/// rho as the list of its Bernstein coefficients (44), or in the compact form of (45)-(47):
+/// {"k": K, "rho0": .., "rho1": .., "rhof": ..} (any K >= 2; K as a number or a decimal string).
+Exact_rho read_rho(const json& curve) {
+    Exact_rho r;
+    if (!curve.contains("rho")) throw Input_error("curve.rho", "missing: the Bernstein coefficients of rho(t), or {k, rho0, rho1, rhof}");
+    const json& j = curve["rho"];
+    if (j.is_object()) {
+        for (auto it = j.begin(); it != j.end(); ++it)
+            if (it.key() != "k" && it.key() != "rho0" && it.key() != "rho1" && it.key() != "rhof")
+                throw Input_error("curve.rho." + it.key(), "unknown field (expected k, rho0, rho1, rhof)");
+        for (const char* f : {"k", "rho0", "rho1", "rhof"})
+            if (!j.contains(f)) throw Input_error(std::string("curve.rho.") + f, "missing");
+        const std::string kt = j["k"].is_string() ? j["k"].get<std::string>() : "";
+        if (kt.empty() || kt.size() > 1000 || kt.find_first_not_of("0123456789") != std::string::npos || (kt.size() > 1 && kt[0] == '0'))
+            throw Input_error("curve.rho.k", "expected the degree k as a whole number (at most 1000 digits)");
+        r.k = mpz_class(kt);
+        if (r.k < 2) throw Input_error("curve.rho.k", "the degree k of rho must be at least 2");
+        r.rho0 = exact_number(j["rho0"], "curve.rho.rho0");
+        r.rho1 = exact_number(j["rho1"], "curve.rho.rho1");
+        r.rhof = exact_number(j["rhof"], "curve.rho.rhof");
+        return r;
+    }
+    if (!j.is_array() || j.size() < 2 || j.size() > 100001)
+        throw Input_error("curve.rho", "expected the Bernstein coefficients of rho(t) (2 to 100001), or {k, rho0, rho1, rhof}");
+    for (std::size_t n = 0; n < j.size(); ++n) r.general.push_back(exact_number(j[n], "curve.rho[" + std::to_string(n) + "]"));
+    if (r.general.size() == 2) r.general.insert(r.general.begin() + 1, (r.general[0] + r.general[1]) / 2);  // degree elevation: rho stays the same
+    return r;
 }
 
 Rational to_rational(const Mpfr& x) {
@@ -132,7 +154,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     if (!cp.is_array() || cp.size() != 5) throw Input_error("curve.control_points", "expected 5 control points [x, y, z] of the quartic (10)");
     VR P[5];
     for (int k = 0; k < 5; ++k) P[k] = vector3(cp[static_cast<std::size_t>(k)], "curve.control_points[" + std::to_string(k) + "]");
-    const std::vector<Rational> rho = read_rho(curve);
+    const Exact_rho rho = read_rho(curve);
     const Vec3<Poly> r = quartic_from_control_points(P);
     if (r.x.is_zero() && r.y.is_zero() && r.z.is_zero()) throw Input_error("curve.control_points", "all zero");
     const Preimage pre = recover_preimage(r);
@@ -141,6 +163,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     if (pre.status == Preimage::Status::found) {
         Rational_curve c;
         c.label = 'X';
+        c.given = true;
         c.q = QR(1, 0, 0, 0);  // the control points are in the user's coordinates
         bool exact_alignment = false;
         const QR w = alignment(pre.A[0], in, exact_alignment);
@@ -165,7 +188,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     const Positivity pn = positive_on_unit_interval(norm2(r));
     rn.verdict = !pn.decided ? Verdict::undecided : pn.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"method", pn.method}, {"evidence", pn.evidence}};
-    const Positivity pr = positive_bernstein(rho);
+    const Positivity pr = rho.positive();
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1]", !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted, "exact-rational",
              {{"method", pr.method}, {"evidence", pr.evidence}}};
     const std::string why = pre.status == Preimage::Status::not_p_curve
@@ -175,7 +198,7 @@ json audit_control_points(const std::string& data_text, const json& curve, const
     cert.claims = {pq, rn, rp};
     for (const char* id : {"constraint-12", "omega-dot-o", "interpolation"})
         cert.claims.push_back({id, "needs A", Verdict::undecided, "exact-rational", {{"reason", why}}});
-    json out = certificate_v1(cert, data_text, in, opt);
+    json out = certificate_file(cert, data_text, in, opt);
     out["audited_curve"] = curve;
     out.erase("digests");
     out["digests"] = section_digests(out);
@@ -187,6 +210,7 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
     // ---- the given curve, as exact rationals
     Rational_curve c;
     c.label = 'X';
+    c.given = true;
     bool w_given = false;
     json rotation_evidence;
     if (!curve.is_object()) throw Input_error("curve", "expected an object with A, rho and frame");
@@ -234,6 +258,59 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
 
 namespace {
 
+/// The speed |o'(0)| of a curve's polar indicatrix (13), in double: o = r/|r|, r = A i A*.
+double start_speed(const Rational_curve& c) {
+    const VR i(1, 0, 0);
+    const QR dA = Rational(2) * (c.A[1] - c.A[0]);
+    const VR r = sandwich(c.A[0], i), dr = sandwich2(dA, i, c.A[0]);
+    const Rational n = norm2(c.A[0]);
+    const VR o = r / n, perp = dr - o * dot(o, dr);
+    return std::sqrt(norm2(perp).get_d()) / n.get_d();
+}
+
+/// The given curve g against a certified interpolant r, up to the Moebius reparametrization
+/// s = a t / ((1 - t) + a t) that maps the one onto the other (MATH-NOTES 7; a = |o_g'(0)| / |o_r'(0)|,
+/// rounded to 24 bits): frames g(t) against r(s(t)), positions g(t) against rho~(t) o_r(s(t)) with rho~
+/// the rho of (45)-(47) for the reparametrized curve (mu~ = a mu, its least k).
+json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, double scale) {
+    const double a_est = start_speed(g) / start_speed(r);
+    Rational a = 1;
+    if (std::isfinite(a_est) && a_est > 0) {
+        mpfr_t m;
+        mpfr_init2(m, 24);
+        mpfr_set_d(m, a_est, MPFR_RNDN);
+        mpfr_get_q(a.get_mpq_t(), m);
+        mpfr_clear(m);
+    }
+    // rho of the reparametrized interpolant: (46) with X = mu s_i / c_i = k (rho_1 / rho_0 - 1), times a
+    Rho<double> rt;
+    const double X = r.rho.degree().get_d() * Rational(r.rho.coefficient(1) / r.rho.coefficient(0) - 1).get_d() * a.get_d();
+    rt.k = std::max(2.0, std::floor(-X) + 1);
+    rt.rho0 = r.rho.value0().get_d();
+    rt.rhof = r.rho.value1().get_d();
+    rt.rho1 = rt.rho0 * (1 + X / rt.k);
+    double dp = 0, df = 0;
+    const Interval_precision prec(30);
+    for (int j = 0; j <= 64; ++j) {
+        const Rational t(j, 64), s = a * t / ((1 - t) + a * t);
+        const Rational_jet x = evaluate(g, t), y = evaluate(r, s);
+        auto d = [](const VR& u, const VR& v) { return std::sqrt(norm2(VR(u - v)).get_d()); };
+        df = std::max({df, d(x.o, y.o), d(x.u, y.u), d(x.v, y.v)});
+        Vec3<Interval> pg, vg;
+        enclose_position(g, t, pg, vg);
+        const double rho = rt.value(t.get_d());
+        const Vec3<double> p(Scalar_traits<Interval>::to_double(pg.x), Scalar_traits<Interval>::to_double(pg.y), Scalar_traits<Interval>::to_double(pg.z));
+        dp = std::max(dp, norm(p - Vec3<double>(rho * y.o.x.get_d(), rho * y.o.y.get_d(), rho * y.o.z.get_d())));
+    }
+    const bool frames = df < 1e-6, path = dp / scale < 1e-6;
+    return {{"certified_branch", std::string(1, r.label)},
+            {"moebius_a", to_string(a)},
+            {"max_frame_difference", df},
+            {"max_position_difference", dp},
+            {"frames_match", frames},
+            {"matches", frames && path}};
+}
+
 json audit_rational_curve(const std::string& data_text, const Segment_input& in, const Rational_curve& c, bool w_given,
                           const json& curve, const Certify_options& opt, std::vector<Claim> leading) {
 
@@ -251,14 +328,22 @@ json audit_rational_curve(const std::string& data_text, const Segment_input& in,
     rn.verdict = !pa.decided ? Verdict::undecided : pa.positive ? Verdict::proved : Verdict::refuted;
     rn.evidence = {{"branches", {{{"branch", "X"}, {"method", pa.method}, {"evidence", pa.evidence}}}}};
     Claim rp{"rho-positive", "rho(t) > 0 on [0, 1] for the given curve", Verdict::proved, "exact-rational", json::object()};
-    const Positivity pr = positive_bernstein(c.rho);
+    const Positivity pr = c.rho.positive();
     rp.verdict = !pr.decided ? Verdict::undecided : pr.positive ? Verdict::proved : Verdict::refuted;
-    rp.evidence = {{"branches", {{{"branch", "X"}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", c.k()}}}}};
+    rp.evidence = {{"branches", {{{"branch", "X"}, {"method", pr.method}, {"evidence", pr.evidence}, {"k", integer_json(c.k())}}}}};
     // sup |omega . o| always reported, zero exactly when the identity holds
     {
+        // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2, refined by Bernstein subdivision to within 2x of a value attained
         const Poly P = rm_polynomial(c.A, c.W);
-        const Rational b = P.is_zero() ? Rational(0) : bernstein_ratio_bound(P, B_norm2(c.A, c.W));
-        rm.evidence["branches"][0]["sup_abs_omega_dot_o_bound"] = b < 0 ? json("unbounded (|B|^2 has a nonpositive Bernstein coefficient)") : json(upper_decimal(Rational(2 * b)));
+        const Sup_bound b = sup_ratio(P, B_norm2(c.A, c.W));
+        json& e = rm.evidence["branches"][0];
+        if (b.unbounded) {
+            e["sup_abs_omega_dot_o_bound"] = "unbounded: |B(t)|^2 is not proved positive on [0, 1] (the frame (13) is not defined everywhere)";
+        } else {
+            e["sup_abs_omega_dot_o_bound"] = upper_decimal(Rational(2 * b.upper));
+            e["sup_abs_omega_dot_o_attained"] = upper_decimal(Rational(2 * b.lower));
+            e["bernstein_pieces"] = b.pieces;
+        }
         if (w_given) rm.evidence["W"] = "given with the curve";
     }
     // interpolation misses against the exact data
@@ -281,23 +366,12 @@ json audit_rational_curve(const std::string& data_text, const Segment_input& in,
                 ip.verdict = Verdict::undecided;
         }
         ip.evidence = {{"branches", {{{"branch", "X"}, {"upper_bounds", e}}}}};
-        // distance to each certified interpolant, at equal t (65 samples, exact evaluation)
-        for (const Rational_curve& r : ref.curves) {
-            Rational dp = 0, df = 0;
-            for (int j = 0; j <= 64; ++j) {
-                const Rational_jet a = evaluate(c, Rational(j, 64)), b = evaluate(r, Rational(j, 64));
-                auto mx = [](const VR& v) { return std::max({Rational(abs(v.x)), Rational(abs(v.y)), Rational(abs(v.z))}); };
-                dp = std::max(dp, mx(a.position - b.position));
-                df = std::max({df, mx(a.u - b.u), mx(a.v - b.v)});
-            }
-            const double rel = dp.get_d() / TrI::to_double(scale);
-            match.push_back({{"certified_branch", std::string(1, r.label)},
-                             {"max_position_difference", upper_decimal(dp)},
-                             {"max_frame_difference", upper_decimal(df)},
-                             {"matches", rel < 1e-6 && df.get_d() < 1e-6}});
-        }
+        // distance to each certified interpolant, up to a Moebius reparametrization (65 samples)
+        for (const Rational_curve& r : ref.curves) match.push_back(compare_to_interpolant(c, r, TrI::to_double(scale)));
     }
-    Claim mt{"matches-interpolant", "the given curve is one of the certified interpolants of the data (to 1e-6 at 65 equal-t samples)",
+    Claim mt{"matches-interpolant",
+             "the given curve is one of the certified interpolants of the data, up to a Moebius reparametrization t -> a t / ((1 - t) + a t): "
+             "its frames match at 65 samples to 1e-6, and its path matches the interpolant's with the rho of (45)-(47) for that a",
              Verdict::refuted, "exact-rational", {{"comparisons", match}, {"certified_verdict", to_string(ref.overall())}}};
     for (const json& m : match)
         if (m["matches"] == true) mt.verdict = Verdict::proved;
@@ -307,7 +381,7 @@ json audit_rational_curve(const std::string& data_text, const Segment_input& in,
     }
     cert.claims = leading;
     for (const Claim& k : {c12, rm, rn, rp, ip, mt}) cert.claims.push_back(k);
-    json out = certificate_v1(cert, data_text, in, opt);
+    json out = certificate_file(cert, data_text, in, opt);
     out["curves"][0]["W_given"] = w_given;
     out["audited_curve"] = curve;
     out.erase("digests");

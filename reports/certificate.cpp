@@ -1,4 +1,4 @@
-// Serialization of a certification: the certificate's JSON (version 1).
+// Serialization of a certification: the certificate's JSON (version 2; reports/CERTIFICATE.md).
 #include "rmdf/certificate.hpp"
 
 #include "rmdf/certify.hpp"
@@ -16,19 +16,21 @@ json double_run_json(const Double_run& d) {
     json sols = json::array();
     for (int n = 0; n < cd.count; ++n) {
         const Solution<double>& s = cd.solution[n];
-        json A = json::array(), W = json::array(), rho = json::array();
+        json A = json::array(), W = json::array();
         for (int j = 0; j < 3; ++j) {
             A.push_back({s.A[j].w, s.A[j].x, s.A[j].y, s.A[j].z});
             W.push_back({s.W[j].w, s.W[j].x, s.W[j].y, s.W[j].z});
         }
-        for (int j = 0; j <= s.rho.k; ++j) rho.push_back(s.rho.coefficient(j));
+        const json rho = {{"k", integer_json(s.rho.k)}, {"rho0", s.rho.rho0}, {"rho1", s.rho.rho1}, {"rhof", s.rho.rhof}};
         sols.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", s.cos_beta}, {"sin_beta", s.sin_beta},
-                        {"lambda", s.lambda}, {"mu", s.mu}, {"k", s.rho.k}, {"rho", rho}, {"A", A}, {"W", W}});
+                        {"lambda", s.lambda}, {"mu", s.mu}, {"k", integer_json(s.rho.k)}, {"rho", rho}, {"A", A}, {"W", W},
+                        {"parametrization", to_string(s.parametrization)}, {"a_exponent", s.a_exponent}});
     }
     json dec = json::object();
     for (int b = 0; b < static_cast<int>(Branch::count); ++b)
         if (cd.log.has(static_cast<Branch>(b))) dec[branch_name(static_cast<Branch>(b))] = cd.log.get(static_cast<Branch>(b));
     const Data_predicates<double>& p = d.predicates;
+    if (!d.failure.empty()) return {{"count", 0}, {"solutions", json::array()}, {"decisions", json::object()}, {"predicates", json::object()}, {"failure", d.failure}};
     return {{"count", cd.count},
             {"solutions", sols},
             {"decisions", dec},
@@ -49,19 +51,28 @@ json enclosures_json(const Certified_construction& cc) {
         enc.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", enclosure_text(s.cos_beta)},
                        {"sin_beta", enclosure_text(s.sin_beta)}, {"cos_phi1", enclosure_text(s.cos_phi1)},
                        {"sin_phi1", enclosure_text(s.sin_phi1)}, {"lambda", enclosure_text(s.lambda)},
-                       {"mu", enclosure_text(s.mu)}, {"k", s.rho.k}, {"rho1", enclosure_text(s.rho.rho1)}, {"A", A}, {"W", W}});
+                       {"mu", enclosure_text(s.mu)}, {"k", integer_json(s.rho.k)}, {"rho1", enclosure_text(s.rho.rho1)},
+                       {"a_exponent", s.a_exponent}, {"A", A}, {"W", W}});
     }
     return enc;
 }
 
+json rho_json(const Exact_rho& r) {
+    if (!r.compact()) {
+        json b = json::array();
+        for (const Rational& x : r.general) b.push_back(to_string(x));
+        return {{"bernstein", b}};
+    }
+    return {{"k", r.k.get_str()}, {"rho0", to_string(r.rho0)}, {"rho1", to_string(r.rho1)}, {"rhof", to_string(r.rhof)}};
+}
+
 json curve_json(const Rational_curve& rc) {
     auto q = [](const QR& x) { return json::array({to_string(x.w), to_string(x.x), to_string(x.y), to_string(x.z)}); };
-    json rho = json::array();
-    for (const Rational& r : rc.rho) rho.push_back(to_string(r));
     return {{"branch", std::string(1, rc.label)},
             {"A", {q(rc.A[0]), q(rc.A[1]), q(rc.A[2])}},
             {"W", {q(rc.W[0]), q(rc.W[1]), q(rc.W[2])}},
-            {"rho", rho},
+            {"rho", rho_json(rc.rho)},
+            {"parametrization", rc.given ? json{{"name", "given"}} : json{{"name", to_string(rc.parametrization)}, {"a", to_string(rc.a)}}},
             {"rotation_quaternion", q(rc.q)}};
 }
 
@@ -80,7 +91,7 @@ json certificate_json(const Certificate& c) {
             {"double_run", c.double_run ? double_run_json(*c.double_run) : json()}};
 }
 
-json certificate_v1(const Certificate& c, const std::string& given_text, const Segment_input& in, const Certify_options& opt) {
+json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in, const Certify_options& opt) {
     json parsed = json::object();
     for (int n = 0; n < 7; ++n) {
         json v = json::array();
@@ -89,12 +100,13 @@ json certificate_v1(const Certificate& c, const std::string& given_text, const S
     }
     json cert = certificate_json(c);
     cert["format"] = "rmdf-certificate";
-    cert["version"] = 1;
+    cert["version"] = 2;
     cert["toolkit"] = {{"name", "rmdf"}, {"version", RMDF_VERSION}};
     cert["input"] = {{"given_text", given_text}, {"parsed", parsed}};
     char thr[32];
     std::snprintf(thr, sizeof thr, "%.17g", opt.interpolation_threshold);
-    cert["options"] = {{"tolerance", opt.tolerance}, {"max_degree", opt.max_degree}, {"interpolation_threshold", thr}};
+    cert["options"] = {{"tolerance", opt.tolerance}, {"max_degree", opt.max_degree}, {"interpolation_threshold", thr},
+                       {"parametrization", to_string(opt.parametrization)}};
     cert["digests"] = section_digests(cert);
     return cert;
 }

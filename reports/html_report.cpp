@@ -8,6 +8,7 @@
 #include "rmdf/certificate.hpp"
 #include <gmpxx.h>
 
+#include "rmdf/bernstein.hpp"
 #include "rmdf/quaternion.hpp"
 
 namespace rmdf {
@@ -28,7 +29,8 @@ double num(const json& s) {
 struct Curve {
     std::string label;
     Q A[3], W[3], q;
-    std::vector<double> rho;
+    std::vector<double> rho;  ///< the Bernstein coefficients (version 1, or a general rho)
+    Rho<double> compact;      ///< the compact form (version 2), used when rho is empty
 };
 
 Curve curve(const json& c) {
@@ -40,7 +42,17 @@ Curve curve(const json& c) {
     }
     r.q = Q(num(c["rotation_quaternion"][0]), num(c["rotation_quaternion"][1]), num(c["rotation_quaternion"][2]),
             num(c["rotation_quaternion"][3]));
-    for (const json& x : c["rho"]) r.rho.push_back(num(x));
+    const json& rj = c["rho"];
+    if (rj.is_array()) {
+        for (const json& x : rj) r.rho.push_back(num(x));
+    } else if (rj.contains("bernstein")) {
+        for (const json& x : rj["bernstein"]) r.rho.push_back(num(x));
+    } else {
+        r.compact.k = std::stod(rj["k"].get<std::string>());
+        r.compact.rho0 = num(rj["rho0"]);
+        r.compact.rho1 = num(rj["rho1"]);
+        r.compact.rhof = num(rj["rhof"]);
+    }
     return r;
 }
 
@@ -57,6 +69,10 @@ Pose pose(const Curve& c, double t) {
     p.o = rot(sandwich(B, V::i()) / n);
     p.u = rot(sandwich(B, V::j()) / n);
     p.v = rot(sandwich(B, V::k()) / n);
+    if (c.rho.empty()) {
+        p.p = c.compact.value(t) * p.o;  // (44)-(47) in closed form
+        return p;
+    }
     // rho(t) by de Casteljau
     std::vector<double> b = c.rho;
     for (std::size_t r = 1; r < b.size(); ++r)

@@ -38,7 +38,7 @@ json certify_spline(const Spline_input& in, const Certify_options& opt0) {
         Certify_options opt = opt0;
         opt.pin_start = have_prev ? &prev : nullptr;
         const Certificate c = certify(si, opt);
-        const json cj = certificate_v1(c, text, si, opt);
+        const json cj = certificate_file(c, text, si, opt);
         segments.push_back(cj);
         refuted = refuted || cj["verdict"] == "refuted";
         undecided = undecided || cj["verdict"] == "undecided";
@@ -79,9 +79,19 @@ json certify_spline(const Spline_input& in, const Certify_options& opt0) {
                               {"evidence", {{"position_and_frame_equal", cont}, {"tangent_gap_bound", bound}}}});
             refuted = refuted || !(cont && g1);
         }
-        // the next segment starts with this curve's exact final direction
+        // the next segment starts with this curve's final direction, rounded to 64 bits a component (the
+        // exact one has numbers that grow from segment to segment; the joint's tangent gap bounds the rounding)
         const Rational_jet end = evaluate(cur, Rational(1));
-        t_i = json::array({to_string(end.velocity.x), to_string(end.velocity.y), to_string(end.velocity.z)});
+        auto round64 = [](const Rational& x) {
+            mpfr_t m;
+            mpfr_init2(m, 64);
+            mpfr_set_q(m, x.get_mpq_t(), MPFR_RNDN);
+            Rational q;
+            mpfr_get_q(q.get_mpq_t(), m);
+            mpfr_clear(m);
+            return to_string(q);
+        };
+        t_i = json::array({round64(end.velocity.x), round64(end.velocity.y), round64(end.velocity.z)});
         prev = cur;
         have_prev = true;
     }

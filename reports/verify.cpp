@@ -118,20 +118,34 @@ QPoly qpoly(const QR (&A)[3]) { return bernstein_quadratic(A); }
 QPoly deriv(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
 QR part(const QR& a) { return {a.w, a.x, 0, 0}; }
 
+/// rho (44) as a certificate records it: version 1 and audited curves list its Bernstein
+/// coefficients; version 2 writes the compact form (45)-(47), {k, rho0, rho1, rhof}, whose
+/// coefficients rho_2 = ... = rho_k all equal rho_f, whatever k.
+struct Checked_rho {
+    mpz_class k;
+    std::vector<Rational> list;         ///< the Bernstein coefficients, when listed
+    Rational rho0, rho1, rhof;          ///< the compact form, when not
+    bool compact() const { return list.empty(); }
+    Rational first() const { return compact() ? rho0 : list.front(); }
+    Rational second() const { return compact() ? rho1 : list[1]; }
+    Rational last() const { return compact() ? rhof : list.back(); }
+    Rational second_to_last() const { return compact() ? (k == 2 ? rho1 : rhof) : list[list.size() - 2]; }
+};
+
 /// The end data of a curve, re-derived: B = A W*, frame B e B*/|B|^2 rotated by R(q).
 struct Ends {
     VR p0, p1, o0, u0, v0, o1, u1, v1, t0, t1;
 };
-Ends ends(const QR (&A)[3], const QR (&W)[3], const std::vector<Rational>& rho, const QR& q) {
+Ends ends(const QR (&A)[3], const QR (&W)[3], const Checked_rho& rho, const QR& q) {
     const Rational q2 = norm2(q);
     auto rot = [&](const VR& x) { return (q * QR::pure(x) * q.conj()).vect() / q2; };
     auto frame = [&](const QR& B, const VR& e) { return rot((B * QR::pure(e) * B.conj()).vect() / norm2(B)); };
     const VR i(1, 0, 0), j(0, 1, 0), k(0, 0, 1);
     const QR B0 = A[0] * W[0].conj(), B1 = A[2] * W[2].conj();
     Ends e;
-    const std::size_t K = rho.size() - 1;
-    e.p0 = rho[0] * rot((A[0] * QR::pure(i) * A[0].conj()).vect() / norm2(A[0]));
-    e.p1 = rho[K] * rot((A[2] * QR::pure(i) * A[2].conj()).vect() / norm2(A[2]));
+    const Rational K(rho.k);
+    e.p0 = rho.first() * rot((A[0] * QR::pure(i) * A[0].conj()).vect() / norm2(A[0]));
+    e.p1 = rho.last() * rot((A[2] * QR::pure(i) * A[2].conj()).vect() / norm2(A[2]));
     e.o0 = frame(B0, i);
     e.u0 = frame(B0, j);
     e.v0 = frame(B0, k);
@@ -144,17 +158,45 @@ Ends ends(const QR (&A)[3], const QR (&W)[3], const std::vector<Rational>& rho, 
     const VR dr = (dA * QR::pure(i) * A[0].conj() + A[0] * QR::pure(i) * dA.conj()).vect();
     const Rational a2 = norm2(A[0]), da2 = Rational(2) * dot(A[0], dA);
     const VR o = r / a2, dO = dr / a2 - r * Rational(da2 / (a2 * a2));
-    const Rational drho = Rational(static_cast<long>(K)) * (rho[1] - rho[0]);
-    e.t0 = rot(drho * o + rho[0] * dO);
+    const Rational drho = K * (rho.second() - rho.first());
+    e.t0 = rot(drho * o + rho.first() * dO);
     // rho'(1) likewise, with A'(1) = 2 (A2 - A1)
     const QR dA1 = Rational(2) * (A[2] - A[1]);
     const VR r1 = (A[2] * QR::pure(i) * A[2].conj()).vect();
     const VR dr1 = (dA1 * QR::pure(i) * A[2].conj() + A[2] * QR::pure(i) * dA1.conj()).vect();
     const Rational b2 = norm2(A[2]), db2 = Rational(2) * dot(A[2], dA1);
     const VR o1v = r1 / b2, dO1 = dr1 / b2 - r1 * Rational(db2 / (b2 * b2));
-    const Rational drho1 = Rational(static_cast<long>(K)) * (rho[K] - rho[K - 1]);
-    e.t1 = rot(drho1 * o1v + rho[K] * dO1);
+    const Rational drho1 = K * (rho.last() - rho.second_to_last());
+    e.t1 = rot(drho1 * o1v + rho.last() * dO1);
     return e;
+}
+
+/// rho of a curve: a list of Bernstein coefficients (version 1, audits: {"bernstein": [...]} in
+/// version 2) or the compact form {"k", "rho0", "rho1", "rhof"}.
+Checked_rho read_rho(Checker& ck, const json& rj, const std::string& f) {
+    Checked_rho r;
+    const json* list = rj.is_array() ? &rj : (rj.is_object() && rj.contains("bernstein") ? &rj["bernstein"] : nullptr);
+    if (list) {
+        if (!list->is_array() || list->size() < 3 || list->size() > 100001) {
+            ck.fail(f, "expected k + 1 >= 3 coefficients");
+            throw Failed{};
+        }
+        for (std::size_t j = 0; j < list->size(); ++j) r.list.push_back(ck.rational((*list)[j], f + "[" + std::to_string(j) + "]"));
+        r.k = static_cast<unsigned long>(r.list.size() - 1);
+        return r;
+    }
+    const json& kj = ck.at(rj, "k", f);
+    const std::string kt = kj.is_string() ? kj.get<std::string>() : "";
+    if (kt.empty() || kt.size() > 1000 || kt.find_first_not_of("0123456789") != std::string::npos || kt[0] == '0' ||
+        mpz_class(kt) < 2) {
+        ck.fail(f + ".k", "expected the degree k >= 2 as decimal text");
+        throw Failed{};
+    }
+    r.k = mpz_class(kt);
+    r.rho0 = ck.rational(ck.at(rj, "rho0", f), f + ".rho0");
+    r.rho1 = ck.rational(ck.at(rj, "rho1", f), f + ".rho1");
+    r.rhof = ck.rational(ck.at(rj, "rhof", f), f + ".rhof");
+    return r;
 }
 
 /// The ends of curve n of a certificate (json), or false.
@@ -165,9 +207,8 @@ bool curve_ends(Checker& ck, const json& cj, const std::string& f, Ends& out) {
         W[j] = ck.quat(ck.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
     }
     const QR q = ck.quat(ck.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
-    std::vector<Rational> rho;
-    for (std::size_t j = 0; j < ck.at(cj, "rho", f).size(); ++j) rho.push_back(ck.rational(cj["rho"][j], f + ".rho[" + std::to_string(j) + "]"));
-    if (rho.size() < 3 || norm2(q) == 0 || norm2(A[0]) == 0 || norm2(A[2]) == 0) return false;
+    const Checked_rho rho = read_rho(ck, ck.at(cj, "rho", f), f + ".rho");
+    if (norm2(q) == 0 || norm2(A[0]) == 0 || norm2(A[2]) == 0) return false;
     out = ends(A, W, rho, q);
     return true;
 }
@@ -200,7 +241,9 @@ namespace {
 /// One curve of the certificate, read exactly, with what verify re-derives of it.
 struct Checked_curve {
     QR A[3], W[3], q;
-    std::vector<Rational> rho;
+    Checked_rho rho;
+    std::string parametrization;  ///< "paper", "balanced", "given" (version 2), or "" (version 1)
+    Rational a = 1;
     bool w_given = false;
     Ends ends;
 };
@@ -214,12 +257,14 @@ public:
 
     void run() {
         if (ck_.at(cert_, "format", "certificate") != "rmdf-certificate") ck_.fail("format", "not an rmdf certificate");
-        if (ck_.at(cert_, "version", "certificate") != 1) ck_.fail("version", "unsupported version");
+        const json& version = ck_.at(cert_, "version", "certificate");
+        if (version != 1 && version != 2) ck_.fail("version", "unsupported version (this checker reads versions 1 and 2)");
         if (!check_input()) return;
         check_digests();
         check_verdicts();
         read_curves();
         if (!curves_.empty()) {
+            check_parametrization();
             check_constraint_12();
             check_omega_dot_o();
             check_r_nonvanishing();
@@ -319,12 +364,12 @@ private:
             }
             c.q = ck_.quat(ck_.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
             if (norm2(c.q) == 0) ck_.fail(f + ".rotation_quaternion", "zero quaternion");
-            const json& rj = ck_.at(cj, "rho", f);
-            if (!rj.is_array() || rj.size() < 3 || rj.size() > 100001) {
-                ck_.fail(f + ".rho", "expected k + 1 >= 3 coefficients");
-                throw Failed{};
+            c.rho = read_rho(ck_, ck_.at(cj, "rho", f), f + ".rho");
+            if (cj.contains("parametrization")) {
+                const json& pj = cj["parametrization"];
+                c.parametrization = ck_.at(pj, "name", f + ".parametrization").get<std::string>();
+                if (c.parametrization != "given") c.a = ck_.rational(ck_.at(pj, "a", f + ".parametrization"), f + ".parametrization.a");
             }
-            for (std::size_t j = 0; j < rj.size(); ++j) c.rho.push_back(ck_.rational(rj[j], f + ".rho[" + std::to_string(j) + "]"));
             if (norm2(c.A[0]) == 0) {
                 ck_.fail(f + ".A[0]", "zero");
                 throw Failed{};
@@ -339,6 +384,43 @@ private:
             c.ends = ends(c.A, c.W, c.rho, c.q);
             curves_.push_back(std::move(c));
         }
+    }
+
+    /// The parametrization each curve records: the paper's has A0 = i, W0 = 1 and vect(A1) . i = 1
+    /// (28); the balanced one (a Moebius reparametrization, MATH-NOTES 7) has vect(A1) . i = a and end
+    /// speeds |o'(0)|, |o'(1)| within a factor 2.1 of each other (exactly: their squares within 4.41).
+    void check_parametrization() {
+        for (std::size_t n = 0; n < curves_.size(); ++n) {
+            const Checked_curve& c = curves_[n];
+            const std::string f = "curves[" + std::to_string(n) + "].parametrization";
+            if (c.parametrization.empty() || c.parametrization == "given") continue;
+            if (c.parametrization != "paper" && c.parametrization != "balanced") {
+                ck_.fail(f + ".name", "expected paper, balanced or given");
+                continue;
+            }
+            const bool paper = c.parametrization == "paper";
+            if (!(c.A[0] == QR(0, 1, 0, 0)) || !(c.W[0] == QR(1, 0, 0, 0))) ck_.fail(f, "A0 = i and W0 = 1 are required");
+            else if (!(c.a > 0) || (paper && c.a != 1)) ck_.fail(f + ".a", paper ? "is not 1" : "is not positive");
+            else if (c.A[1].x != c.a) ck_.fail(f + ".a", "is not vect(A1) . i (28)");
+            else if (!paper) {
+                const Rational r = speed2(c.A, 1) / speed2(c.A, 0), lim(441, 100);
+                if (r * lim < 1 || r > lim) ck_.fail(f, "balanced, but the end speeds differ by more than a factor 2.1");
+                else ck_.ok("parametrization: balanced, a = " + to_string(c.a) + ", end speeds within a factor 2.1");
+            } else {
+                ck_.ok("parametrization: the paper's (vect(A1) . i = 1)");
+            }
+        }
+    }
+
+    /// |o'(t)|^2 at t = 0 or 1 for o = r / |r|, r = A i A*: |perp r'|^2 / |r|^2, exactly.
+    static Rational speed2(const QR (&A)[3], int end) {
+        const VR i(1, 0, 0);
+        const QR& E = end == 0 ? A[0] : A[2];
+        const QR dA = end == 0 ? QR(Rational(2) * (A[1] - A[0])) : QR(Rational(2) * (A[2] - A[1]));
+        const VR r = (E * QR::pure(i) * E.conj()).vect();
+        const VR dr = (dA * QR::pure(i) * E.conj() + E * QR::pure(i) * dA.conj()).vect();
+        const Rational r2 = norm2(r), rd = dot(r, dr);
+        return (norm2(dr) - rd * rd / r2) / r2;
     }
 
     /// constraint-12: A1 i A1* = vect(A2 i A0*) exactly.
@@ -372,20 +454,25 @@ private:
     }
 
     /// rho-positive: rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j > 0 on [0, 1]: at once when every
-    /// rho_j > 0 (a nonnegative partition of unity), else in the monomial basis.
+    /// rho_j > 0 (a nonnegative partition of unity; in the compact form rho_0, rho_1 and rho_f),
+    /// else in the monomial basis (a listed rho).
     void check_rho_positive() {
         bool all = true;
         for (const Checked_curve& c : curves_) {
+            if (c.rho.compact()) {
+                all = all && c.rho.rho0 > 0 && c.rho.rho1 > 0 && c.rho.rhof > 0;
+                continue;
+            }
             bool all_pos = true;
-            for (const Rational& x : c.rho) all_pos = all_pos && x > 0;
+            for (const Rational& x : c.rho.list) all_pos = all_pos && x > 0;
             if (!all_pos) {
-                const int k = static_cast<int>(c.rho.size()) - 1;
+                const int k = static_cast<int>(c.rho.list.size()) - 1;
                 const Poly t = Poly::t(), s = Poly(1) - t;
                 Poly r;
                 mpz_class b = 1;
                 for (int j = 0; j <= k; ++j) {
                     if (j > 0) b = b * (k - j + 1) / j;
-                    Poly term = Poly(Rational(b) * c.rho[static_cast<std::size_t>(j)]);
+                    Poly term = Poly(Rational(b) * c.rho.list[static_cast<std::size_t>(j)]);
                     for (int a = 0; a < k - j; ++a) term = term * s;
                     for (int a = 0; a < j; ++a) term = term * t;
                     r += term;
@@ -468,23 +555,36 @@ private:
 
     /// interpolation: every recorded bound holds against the exact data (intervals).
     void check_interpolation() {
-        const Interval_precision prec(40);
         const json& claim = *by_id_["interpolation"];
         const json& opts = ck_.at(cert_, "options", "certificate");
         const Rational threshold = ck_.decimal(ck_.at(opts, "interpolation_threshold", "options"), "options.interpolation_threshold");
         bool all_below = true;
         for (std::size_t n = 0; n < curves_.size(); ++n) {
             const Ends& e = curves_[n].ends;
-            const std::array<Interval, 8> miss = end_data_misses(in_, {e.p0, e.p1, e.u0, e.v0, e.o1, e.u1, e.v1, e.t0});
             const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
             const json& ub = ck_.at(ck_.at(ck_.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence")[n],
                                     "upper_bounds", "claims.interpolation.evidence.branches");
+            Rational bound[8];
             for (int k = 0; k < 8; ++k) {
-                const Rational c = ck_.decimal(ck_.at(ub, end_data_names[k], f), f + "." + end_data_names[k]);
-                const Rational hi = to_rational(upper(miss[k])), lo = to_rational(lower(miss[k]));
-                if (c < lo) ck_.fail(f + "." + end_data_names[k], "claims a bound below the miss (" + to_string(lo) + " <= miss)");
-                else if (c < hi) ck_.fail(f + "." + end_data_names[k], "cannot be confirmed: the miss may exceed the bound");
-                all_below = all_below && c <= threshold;
+                bound[k] = ck_.decimal(ck_.at(ub, end_data_names[k], f), f + "." + end_data_names[k]);
+                all_below = all_below && bound[k] <= threshold;
+            }
+            // the misses against the exact data, at more digits while a bound cannot be confirmed (data very close
+            // to o_f = o_i need them: their frames are completed from nearly parallel vectors)
+            for (unsigned digits = 40;; digits *= 2) {
+                const Interval_precision prec(digits);
+                const std::array<Interval, 8> miss = end_data_misses(in_, {e.p0, e.p1, e.u0, e.v0, e.o1, e.u1, e.v1, e.t0});
+                bool unconfirmed = false, last = digits >= 640;
+                for (int k = 0; k < 8; ++k) {
+                    const Rational hi = to_rational(upper(miss[k])), lo = to_rational(lower(miss[k]));
+                    if (bound[k] < lo) {
+                        ck_.fail(f + "." + end_data_names[k], "claims a bound below the miss (" + to_string(lo) + " <= miss)");
+                    } else if (bound[k] < hi) {
+                        unconfirmed = true;
+                        if (last) ck_.fail(f + "." + end_data_names[k], "cannot be confirmed: the miss may exceed the bound");
+                    }
+                }
+                if (!unconfirmed || last) break;
             }
         }
         if (claim["verdict"] == "proved" && !all_below) ck_.fail("claims.interpolation.verdict", "proved, but a bound exceeds the threshold");
@@ -554,13 +654,16 @@ Verification verify_spline_certificate(const json& cert) {
                                   prev.v1.z == e.v0.z && prev.o1.x == e.o0.x && prev.o1.y == e.o0.y && prev.o1.z == e.o0.z;
                 const json& jc = joints[j - 1];
                 if ((ck.at(jc, "verdict", jf) == "proved") != cont) ck.fail(jf + ".verdict", "position/frame continuity does not agree");
-                // t_i of this segment is the previous final tangent (a positive multiple)
+                // t_i of this segment is the previous final tangent (rounded to 64 bits a component)
                 const Segment_input si = read_segment(parse_json_keeping_numbers(ck.at(ck.at(segs[j], "input", f), "given_text", f).get<std::string>()));
                 VR t;
                 for (int k = 0; k < 3; ++k) t[k] = evaluate_rational(si.t_i[static_cast<std::size_t>(k)], f + ".t_i");
-                const VR cr = cross(t, prev.t1);
-                if (!(cr.x == 0 && cr.y == 0 && cr.z == 0 && dot(t, prev.t1) > 0))
-                    ck.fail(f + ".input.t_i", "is not the final tangent of the previous segment's curve");
+                {
+                    const Interval_precision prec(40);
+                    const Vec3<Interval> a = enc(prev.t1), b = enc(t);
+                    if (!(dot(t, prev.t1) > 0) || !(upper(dist(a / norm(a), b / norm(b))).convert_to<double>() <= 1e-15))
+                        ck.fail(f + ".input.t_i", "is not the final tangent of the previous segment's curve");
+                }
                 // the tangent continuity bound
                 const Interval_precision prec(40);
                 const Vec3<Interval> a = enc(prev.t1), b = enc(e.t0);

@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf_reports rmdf_fuzz Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
@@ -20,3 +20,11 @@ add_test(NAME no_function_over_150_lines
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
           ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/exact ${PROJECT_SOURCE_DIR}/proofs
           ${PROJECT_SOURCE_DIR}/reports ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz)
+# An independent reference (mpmath, root search on (51)) agrees on campaign cases near both poles (issue 11).
+if(EXISTS /usr/bin/python3)
+  set(RMDF_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python that has Debian's python3-mpmath")
+else()
+  set(RMDF_PYTHON python3 CACHE FILEPATH "the Python that has mpmath")
+endif()
+add_test(NAME independent_reference_agrees_near_the_poles
+  COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)

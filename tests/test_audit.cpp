@@ -155,11 +155,7 @@ json control_points_json(const Rational_curve& rc) {
     return cp;
 }
 
-json rho_json(const Rational_curve& rc) {
-    json r = json::array();
-    for (const Rational& x : rc.rho) r.push_back(to_string(x));
-    return r;
-}
+json rho_json(const Rational_curve& rc) { return rmdf::rho_json(rc.rho); }
 
 TEST_CASE("control points: A is recovered exactly and every claim is decided", "[audit]") {
     for (int n = 1; n <= 3; ++n) {

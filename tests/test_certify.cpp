@@ -61,10 +61,15 @@ TEST_CASE("Example 2: j2 . v_f = 0 is decided exactly and double's decisions are
     CHECK(ex.signs.vf_minus_k2 == 0);  // v_f = k2 exactly
     CHECK(ex.method == "exact-algebraic");
     CHECK(ex.known.get(Branch::eta_S) == 0);
-    CHECK(ex.known.get(Branch::double_root) == 0);
+    // v_f = k2: eta_A = 0, beta_A = 0, beta_B = -pi exactly, and (35) is +-(o_f . f_i): data-level signs
+    CHECK(ex.known.get(Branch::admissible_A) == ex.signs.of_dot_f);
+    CHECK(ex.known.get(Branch::admissible_B) == -ex.signs.of_dot_f);
     const Certificate c = certify(load_example(2), Certify_options{});
     const json& dis = claim(c, "double-agreement").evidence["disagreements"];
-    CHECK(lists(dis, "decision", branch_name(Branch::double_root)));
+    // with beta = arg(e^{i eta} - delta) (construction.hpp) the double run needs no root selection at this double
+    // root of the squared (51): it finds the one interpolant, A, as the certificate does
+    CHECK(dis.empty());
+    CHECK(claim(c, "double-agreement").verdict == Verdict::proved);
     CHECK(claim(c, "proposition-1").evidence["applies"] == true);
     // with eta_A = 0 exactly, the one interpolant is beta_A = 0
     CHECK(c.curves[0].label == 'A');
@@ -235,17 +240,23 @@ TEST_CASE("every enclosure contains the 100-digit MPFR value (random exact data)
         }
         const Exact_data ex = exact_data(in);
         if (ex.o_f_equals_o_i) continue;
-        const Certified_construction cc = certified_construction(in, Certify_options{}, ex.known);
-        INFO(j.dump() << " " << cc.stages.dump());
+        // both parametrizations, alternately
+        Certify_options opt;
+        opt.parametrization = trial % 2 ? Parametrization::balanced : Parametrization::paper;
+        const Certified_construction cc = certified_construction(in, opt, ex.known);
+        INFO(j.dump() << " " << cc.stages.dump() << " " << to_string(opt.parametrization));
         REQUIRE(cc.decided);
         // the reference: MPFR at 100 digits on the same data
         const unsigned saved = Mpfr::default_precision();
         Mpfr::default_precision(100);
         const Prepared<Mpfr> pm = prepare(evaluate_mpfr(in), 1e-5);
         Context<Mpfr> ctx;
-        ctx.known = &ex.known;  // the exact data-level decisions (an exact zero is noise in MPFR)
+        // the exact data-level decisions (an exact zero is noise in MPFR), and the same choice of a = 2^e
+        Decision_log known = ex.known;
+        for (int b = 0; b < 2; ++b) known.set_exponent(b, cc.c.log.get_exponent(b));
+        ctx.known = &known;
         Construction<Mpfr> cm;
-        construct(pm.data, ctx, cm);
+        construct(pm.data, ctx, cm, construct_options(opt));
         REQUIRE(cm.count == cc.c.count);
         auto in_ = [&](const Interval& x, const Mpfr& v) { return contains(x, v); };
         for (int n = 0; n < cm.count; ++n) {
@@ -272,10 +283,10 @@ TEST_CASE("every enclosure contains the 100-digit MPFR value (random exact data)
             CHECK(in_(si.sin_phi1, sm.sin_phi1));
             CHECK(in_(si.lambda, sm.lambda));
             CHECK(in_(si.mu, sm.mu));
-            if (si.k_minimal) {  // else rho_1 is exactly 0 at some k and MPFR's k is noise
-                CHECK(si.rho.k == sm.rho.k);
-                CHECK(in_(si.rho.rho1, sm.rho.rho1));
-            }
+            CHECK(si.k_minimal);
+            CHECK(si.rho.k == mpz_class(Scalar_traits<Mpfr>::integer_text(sm.rho.k)));
+            CHECK(in_(si.rho.rho1, sm.rho.rho1));
+            CHECK(si.a_exponent == sm.a_exponent);
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 4; ++b) {
                     CHECK(in_(si.A[a][b], sm.A[a][b]));

@@ -172,7 +172,7 @@ TEST_CASE("certify: exit 0 when all is proved, 5 when a claim is refuted; -o wri
     CHECK(ok.out.find("overall: proved") != std::string::npos);
     const auto j = nlohmann::json::parse(slurp(cert));
     CHECK(j["verdict"] == "proved");
-    CHECK(j["claims"].size() == 11);
+    CHECK(j["claims"].size() == 12);  // with interpolants (completeness, issue 11)
     CHECK(j["curves"].size() == 1);
     // rho_1 = 0 exactly at k = 12: the double run takes k = 12, the least valid k is 13
     const Result bad = run("certify " + source_dir() + "/tests/data/rho1_zero_at_k.json --json");
@@ -199,4 +199,46 @@ TEST_CASE("construct --arith interval and exact", "[cli][certify]") {
     REQUIRE(sm.code == 0);
     const auto s = nlohmann::json::parse(sm.out);
     CHECK(std::abs(s["solutions"][0]["samples"][2]["position"][0].get<double>() - 2 * -0.963624) < 1e-5);
+}
+
+TEST_CASE("the options parametrization and max-degree: balanced curves, refusals named, never a silent drop", "[cli][near-pole]") {
+    const std::string ex1 = source_dir() + "/examples/example1.json";  // k = 3 in the paper's parametrization
+    for (const char* cmd : {"construct", "sample", "certify"}) {
+        INFO(cmd);
+        CHECK(run(std::string(cmd) + " " + ex1 + " --parametrization balanced").code == exit_ok);
+        CHECK(run(std::string(cmd) + " " + ex1 + " --parametrization moebius").code == exit_usage);
+    }
+    const Result b = run("construct " + ex1 + " --parametrization balanced");
+    const auto jb = nlohmann::json::parse(b.out);
+    CHECK(jb["solutions"][0]["parametrization"] == "balanced");
+    CHECK(jb["solutions"][0]["a"].get<double>() == 0.25);  // a = 2^-2 balances Example 1's end speeds
+    CHECK(jb["solutions"][0]["rho"]["k"].is_number());
+    // the paper's k = 3 refused by --max-degree 2: the only interpolant, so exit 4 naming the refusal
+    const Result r = run("construct " + ex1 + " --max-degree 2");
+    CHECK(r.code == exit_no_interpolant);
+    CHECK(r.err.find("--max-degree 2") != std::string::npos);
+    CHECK(r.err.find("branch B") != std::string::npos);  // the warning names the branch left out
+    const Result c = run("certify " + ex1 + " --max-degree 2 --json");
+    CHECK(c.code == exit_undecided);
+    bool said = false;
+    const auto cj = nlohmann::json::parse(c.out);
+    for (const auto& cl : cj["claims"])
+        if (cl["id"] == "interpolants") said = cl["verdict"] == "undecided" && cl["evidence"]["refused"][0]["k"] == 3;
+    CHECK(said);
+    // spline and export fly the balanced parametrization by default
+    const std::string helix = source_dir() + "/examples/helix4_quarter.json";
+    const auto sp = nlohmann::json::parse(run("spline " + helix).out);
+    CHECK(sp["segments"][0]["parametrization"] == "balanced");
+    const auto pp = nlohmann::json::parse(run("spline " + helix + " --parametrization paper").out);
+    CHECK(pp["segments"][0]["parametrization"] == "paper");
+}
+
+TEST_CASE("fuzz --write-case writes the input of case N of seed S (the same data the campaign certifies)", "[cli][fuzz]") {
+    const Result w = run("fuzz --near +i --seed 5 --write-case 7");
+    REQUIRE(w.code == exit_ok);
+    const std::string path = write_input(w.out);
+    const Result c = run("certify " + path + " --json");
+    CHECK((c.code == exit_ok || c.code == exit_refuted));
+    const Result again = run("fuzz --near +i --seed 5 --write-case 7");
+    CHECK(again.out == w.out);
 }

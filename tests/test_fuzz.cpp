@@ -111,39 +111,41 @@ TEST_CASE("campaign data: o_f is exactly at angle 2 atan(s) from the pole, the f
 
 TEST_CASE("near both poles the double run loses no more than one ulp of the data forces (the stable formulas)", "[fuzz]") {
     // Before the stable forms of 1 - delta^2 and |w| + w_x (construction.hpp), the double run's error near +i
-    // at eps ~ 1e-7 was about 1e6 times the forced error (README, "Fuzzing"); the same check near -i guards
-    // the form of 1 + o_x.
-    for (const char* pole : {"+i", "-i"}) {
-        Campaign_options o;
-        o.near = pole;
-        o.seed = 5;
-        o.eps_min = 1e-8;
-        o.eps_max = 1e-5;
-        int measured = 0;
-        for (long i = 0; i < 24; ++i) {
-            double eps;
-            std::string near;
-            const json d = campaign_case_data(o, i, eps, near);
-            const Segment_input in = read_segment(parse_json_keeping_numbers(d.dump()));
-            Prepared<double> pd;
-            try {
-                pd = prepare(evaluate_double(in), 1e-5);
-            } catch (const Input_error&) {
-                continue;
+    // at eps ~ 1e-7 was about 1e6 times the forced error (README, "Fuzzing"), and before beta = arg(e^{i eta} -
+    // delta) it picked the wrong root of the squared (51) near its double root; the same check near -i guards
+    // the form of 1 + o_x.  Coefficients and camera frames, both parametrizations, eps down to 1e-12.
+    for (const Parametrization par : {Parametrization::paper, Parametrization::balanced})
+        for (const char* pole : {"+i", "-i"}) {
+            Campaign_options o;
+            o.near = pole;
+            o.seed = 5;
+            o.eps_min = 1e-12;
+            o.eps_max = 1e-5;
+            o.parametrization = par;
+            int measured = 0;
+            for (long i = 0; i < 24; ++i) {
+                double eps;
+                std::string near;
+                const json data = campaign_case_data(o, i, eps, near);
+                const Segment_input in = read_segment(parse_json_keeping_numbers(data.dump()));
+                Certify_options opt;
+                opt.parametrization = par;
+                Certificate cert;
+                try {
+                    cert = certify(in, opt);
+                } catch (const Input_error&) {  // e.g. a tangent parallel to o_i
+                    continue;
+                }
+                if (!cert.construction || !cert.construction->decided) continue;
+                Decision_log known = cert.data_decisions;
+                for (int b = 0; b < 2; ++b) known.set_exponent(b, cert.construction->c.log.get_exponent(b));
+                const json c = campaign_conditioning(in, o, i, 1e-5, &*cert.double_run, &known);
+                if (c["count_changes"] == true || !c.contains("double_coefficients")) continue;
+                ++measured;
+                INFO(to_string(par) << " " << pole << " case " << i << " eps " << eps << ": " << c.dump());
+                CHECK(c["double_coefficients"].get<double>() <= 100 * std::max(c["forced_coefficients"].get<double>(), 1e-16));
+                CHECK(c["double_frames"].get<double>() <= 100 * std::max(c["forced_frames"].get<double>(), 1e-16));
             }
-            Context<double> ctx;
-            Construction<double> cd;
-            try {
-                construct(pd.data, ctx, cd);
-            } catch (const No_interpolant&) {
-                continue;
-            }
-            const json c = campaign_conditioning(in, o, i, 1e-5, &cd);
-            if (c["count_changes"] == true || !c.contains("double_coefficients")) continue;
-            ++measured;
-            INFO(pole << " case " << i << " eps " << eps << ": " << c.dump());
-            CHECK(c["double_coefficients"].get<double>() <= 100 * std::max(c["forced_coefficients"].get<double>(), 1e-16));
+            CHECK(measured >= 8);
         }
-        CHECK(measured >= 8);
-    }
 }

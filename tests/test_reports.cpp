@@ -16,7 +16,7 @@ namespace {
 std::string certificate_text(const std::string& path) {
     const Segment_input in = read_segment(parse_json_keeping_numbers(read_file_limited(path)));
     const Certify_options opt;
-    return certificate_v1(certify(in, opt), read_file_limited(path), in, opt).dump(2) + "\n";
+    return certificate_file(certify(in, opt), read_file_limited(path), in, opt).dump(2) + "\n";
 }
 std::string example_path(int n) { return source_dir() + "/examples/example" + std::to_string(n) + ".json"; }
 

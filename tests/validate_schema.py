@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Every certificate rmdf writes (certify, audit by quaternions, by rotation matrix, by control
-points, a refuted audit) validates against reports/certificate-v1.schema.json."""
+points, a refuted audit) validates against reports/certificate-v2.schema.json."""
 import json
 import subprocess
 import sys
@@ -9,7 +9,7 @@ import tempfile
 import jsonschema
 
 rmdf, src = sys.argv[1], sys.argv[2]
-schema = json.load(open(f"{src}/reports/certificate-v1.schema.json"))
+schema = json.load(open(f"{src}/reports/certificate-v2.schema.json"))
 validator = jsonschema.Draft202012Validator(schema)
 jobs = [["certify", f"{src}/examples/example{n}.json"] for n in (1, 2, 3)]
 jobs += [["audit", f"{src}/examples/example1.json", f"{src}/examples/audit/example1_{kind}.json"]

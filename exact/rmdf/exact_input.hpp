@@ -9,6 +9,9 @@ namespace rmdf {
 /// Bit size above which an exact rational input is refused (memory guard).
 constexpr std::size_t max_rational_bits = 1u << 16;
 
+/// The exact value of a number node of an expression (digits * 10^exp10).
+Rational number_value(const Expr_node& n);
+
 /// The exact value of a sqrt-free expression.  \throws Input_error (division by
 /// zero, or a value larger than max_rational_bits).
 Rational evaluate_rational(const Expr& e, const std::string& field);

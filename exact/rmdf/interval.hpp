@@ -69,6 +69,37 @@ struct Scalar_traits<Interval> {
     static Interval atan2(const Interval& y, const Interval& x) { return boost::multiprecision::atan2(y, x); }
     static Interval hull(const Interval& a, const Interval& b) { return boost::multiprecision::hull(a, b); }
     static const char* name() { return "interval"; }
+
+    /// The degree k of rho is an exact integer: decided from the floors of both ends.
+    using Integer = mpz_class;
+    static void floor_bounds(const Interval& x, mpz_class& lo, mpz_class& hi) {
+        mpfr_get_z(lo.get_mpz_t(), &x.backend().data()->left, MPFR_RNDD);
+        mpfr_get_z(hi.get_mpz_t(), &x.backend().data()->right, MPFR_RNDD);
+    }
+    static mpz_class successor(const mpz_class& n) { return n + 1; }
+    static Interval from_integer(const mpz_class& n) {
+        Interval x;
+        mpfi_set_z(x.backend().data(), n.get_mpz_t());
+        return x;
+    }
+    static std::string integer_text(const mpz_class& n) { return n.get_str(); }
+    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s); }
+    /// width / |midpoint| (infinite when the interval holds 0 or is not finite)
+    static double relative_width(const Interval& x) {
+        const double m = std::fabs(to_double(x));
+        return m > 0 && is_finite(x) ? boost::multiprecision::width(x).convert_to<double>() / m : HUGE_VAL;
+    }
+    static double log2_estimate(const Interval& x) { return Scalar_traits<Mpfr>::log2_estimate(Mpfr(boost::multiprecision::median(x))); }
+    /// (1 - t)^n = exp(n log1p(-t)), outward rounded (MPFI); exactly 1 for n = 0.
+    static Interval power_one_minus(const Interval& t, const mpz_class& n) {
+        if (n == 0) return Interval(1);
+        Interval l, r;
+        mpfi_neg(l.backend().data(), t.backend().data());
+        mpfi_log1p(l.backend().data(), l.backend().data());
+        mpfi_mul(r.backend().data(), l.backend().data(), from_integer(n).backend().data());
+        mpfi_exp(r.backend().data(), r.backend().data());
+        return r;
+    }
 };
 
 /// "[lo, hi]" with the ends rounded outward to `digits` significant digits.

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/certify.hpp"
+
 namespace rmdf {
 
 struct Campaign_options {
@@ -18,6 +20,7 @@ struct Campaign_options {
     double eps_min = 1e-12, eps_max = 1e-1;
     std::string out;             ///< JSONL file; empty: standard output
     bool progress = false;       ///< a progress bar on standard error
+    Parametrization parametrization = Parametrization::paper;  ///< of the certified and the double runs
 };
 
 /// The exact data of case `index`: o_f at angular distance about eps from +-i (in the
@@ -25,15 +28,16 @@ struct Campaign_options {
 /// (seed, index) gives the same case whatever the number of jobs or shards.
 nlohmann::json campaign_case_data(const Campaign_options& o, long index, double& eps, std::string& near);
 
-struct Segment_input;
-template <class T> struct Construction;
 /// The conditioning of case `index`: the largest relative movement of the solution's
 /// coefficients (matched by the curve, relative to max(1, |coefficient|), as the double run's
-/// error) when every coordinate of the exact data moves by one ulp of its double, over four
-/// sign patterns (two random ones, each also with the final data's signs flipped), in MPFR at 60 digits; whether the number of interpolants changes; and,
-/// given the double run `dbl`, its error against the same MPFR solution (same measure).
+/// error) and of its camera frames (o, u, v at matched parameters) when every coordinate of the
+/// exact data moves by one ulp of its double (four sign patterns: two random ones, each also
+/// with the final data's signs flipped) and when the data are rounded to double (what the double
+/// run is given), in MPFR at 60 digits; whether the number of interpolants or a degree k changes; and, given the double run `dbl`, its error against the same MPFR
+/// solution (same measures).  `known`: the exact data-level decisions and the certified choice
+/// of the Moebius factor, taken by the unmoved solution.
 nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
-                                     const Construction<double>* dbl = nullptr);
+                                     const Double_run* dbl = nullptr, const Decision_log* known = nullptr);
 
 /// One JSON line (without the trailing newline) for case `index`.
 std::string campaign_case(const Campaign_options& o, long index);

@@ -18,39 +18,41 @@ Quat<T> bernstein2_derivative(const Quat<T> (&c)[3], const T& t) {
     return (T(2) * s) * (c[1] - c[0]) + (T(2) * t) * (c[2] - c[1]);
 }
 
-/// rho(t) of (44) with the default coefficients (45)-(47):
-/// rho_0 = d_i, rho_1 by (46), rho_2 = ... = rho_k = d_f.
-/// Stored without allocation; coefficient(j) rebuilds the full list.
+/// rho(t) of (44) with the default coefficients (45)-(47): rho_0 = d_i, rho_1 by (46),
+/// rho_2 = ... = rho_k = d_f.  Only three Bernstein coefficients are distinct, so rho is
+/// stored as (k, rho_0, rho_1, rho_f) whatever k (an Integer of T: exact where T is exact or
+/// an enclosure), and evaluated in closed form (MATH-NOTES 7):
+///   rho(t)  = rho_f + (rho_0 - rho_f)(1-t)^k + k (rho_1 - rho_f) t (1-t)^(k-1),
+///   rho'(t) = k [(rho_1 - rho_0)(1-t)^(k-1) + (k-1)(rho_f - rho_1) t (1-t)^(k-2)],
+/// in O(1) operations (one power).  rho > 0 on [0, 1] once rho_0, rho_1, rho_f > 0.
 template <class T>
 struct Rho {
-    int k = 2;
+    using Integer = typename Scalar_traits<T>::Integer;
+    Integer k{2};
     T rho0{0}, rho1{0}, rhof{0};
 
+    /// The Bernstein coefficient rho_j (j <= k).
     const T& coefficient(int j) const { return j == 0 ? rho0 : (j == 1 ? rho1 : rhof); }
 
-    /// de Casteljau evaluation of (44).  For the derivative we use
-    /// rho'(t) = k * sum_j (rho_{j+1} - rho_j) B^{k-1}_j(t).
-    T value(const T& t) const { return eval(t, false); }
-    T derivative(const T& t) const { return eval(t, true); }
+    T value(const T& t) const {
+        T p0, p1, p2;
+        powers(t, p0, p1, p2);
+        return rhof + (rho0 - rhof) * p0 + Scalar_traits<T>::from_integer(k) * (rho1 - rhof) * t * p1;
+    }
+    T derivative(const T& t) const {
+        T p0, p1, p2;
+        powers(t, p0, p1, p2);
+        const T K = Scalar_traits<T>::from_integer(k);
+        return K * ((rho1 - rho0) * p1 + (K - T(1)) * (rhof - rho1) * t * p2);
+    }
 
 private:
-    T eval(const T& t, bool deriv) const {
-        // Coefficients are rho0, rho1, rhof, ..., rhof (k+1 of them).  Their
-        // differences are rho1-rho0, rhof-rho1, 0, ..., 0.  Evaluate by the
-        // closed form of a Bernstein sum with only the first terms distinct:
-        //   sum_j c_j B^n_j = c_tail + sum_{j<m} (c_j - c_tail) B^n_j.
+    /// (1-t)^k, (1-t)^(k-1), (1-t)^(k-2).
+    void powers(const T& t, T& p0, T& p1, T& p2) const {
         const T s = T(1) - t;
-        const int n = deriv ? k - 1 : k;
-        const T c0 = deriv ? T(k) * (rho1 - rho0) : rho0;
-        const T c1 = deriv ? T(k) * (rhof - rho1) : rho1;
-        const T tail = deriv ? T(0) : rhof;
-        // B^n_0 = s^n, B^n_1 = n s^(n-1) t
-        T sp = T(1);
-        for (int j = 0; j < n - 1; ++j) sp = sp * s;  // s^(n-1)
-        const T b0 = sp * s;
-        const T b1 = T(n) * sp * t;
-        if (n == 0) return c0;
-        return tail + (c0 - tail) * b0 + (c1 - tail) * b1;
+        p2 = Scalar_traits<T>::power_one_minus(t, Integer(k - 2));
+        p1 = p2 * s;
+        p0 = p1 * s;
     }
 };
 

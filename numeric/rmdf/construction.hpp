@@ -2,13 +2,17 @@
 // in the standard frame (o_i, u_i, v_i) = (i, -j, -k), written once over a scalar T.
 //
 // Equation numbers are the paper's.  No trigonometric function is used: beta
-// comes from the closed form of MATH-NOTES (2), and every angle is carried as
+// comes from a closed form of (51) (select_beta()), and every angle is carried as
 // its (cos, sin) pair.  Every branch goes through Context::sign().
 #pragma once
 
 #include "rmdf/bernstein.hpp"
 #include "rmdf/decisions.hpp"
 #include "rmdf/errors.hpp"
+#include "rmdf/parametrization.hpp"
+
+#include <cmath>
+#include <string>
 
 namespace rmdf {
 
@@ -21,18 +25,25 @@ struct Standard_data {
     T d_i{1}, d_f{1};       ///< polar distances, > 0
 };
 
+struct Construct_options {
+    Parametrization parametrization = Parametrization::paper;
+    /// Refuse an interpolant whose rho needs a degree k above this (0: no limit).  A refused
+    /// branch is marked (Beta_branch::refused), never silently dropped.
+    long max_degree = 0;
+};
+
 /// One of the two values of beta = phi2 - phi0 (Appendix) and the test (35).
 template <class T>
 struct Beta_branch {
     char label = 'A';
     T cos_eta{1}, sin_eta{0};    ///< eta of (49): eta_A in [0, pi), eta_B = eta_A - pi
     T cos_beta{1}, sin_beta{0};  ///< beta_A in [0, pi), beta_B in [-pi, 0), solving (51)
-    int root = 0;                ///< which root of MATH-NOTES (2): 0 for +D, 1 for -D
-    T residual_51{0};            ///< Im(z(beta) e^{-i eta}) of (51): zero for the true root
     Vec3<T> w;                   ///< (22)
     T w_dot_f{0};                ///< w . f_i: (35) holds iff it is > 0 (a positive multiple of (35))
     bool admissible = false;
-    bool degree_limited = false; ///< admissible, but rho would need a degree k above the limit
+    bool refused = false;        ///< admissible, but its rho needs a degree above Construct_options::max_degree
+    std::string refused_k;       ///< that degree (decimal), when refused
+    bool overflow = false;       ///< admissible, but a floating-point run overflowed before giving k
 };
 
 /// One interpolant: the quartic P curve (8)-(11), its RMDF (13)-(14) and rho (44).
@@ -44,12 +55,15 @@ struct Solution {
     T lambda{1};                 ///< (33)
     T lambda_quarter{1};         ///< lambda^(1/4)
     T cos_phi1{1}, sin_phi1{0};  ///< (32)
-    T mu{0};                     ///< (34)
-    Quat<T> A[3];                ///< (18), (23)
-    Quat<T> W[3];                ///< (14) with W0 = 1
+    T mu{0};                     ///< o'(0) = mu f_i (43): (34), times a when balanced
+    Quat<T> A[3];                ///< (18), (23) (times a^j when balanced)
+    Quat<T> W[3];                ///< (14) with W0 = 1 (times a^j when balanced)
     Vec3<T> P[5];                ///< control points (11) of r(t)
     Rho<T> rho;                  ///< (44)-(47)
-    bool k_minimal = true;       ///< k is proved least (false: an enclosure could not rule out k - 1)
+    bool k_minimal = true;       ///< k is the least degree with rho_1 > 0 (decided)
+    Parametrization parametrization = Parametrization::paper;
+    int a_exponent = 0;          ///< the Moebius factor a = 2^a_exponent (0 for the paper's parametrization)
+    T a{1};
 };
 
 /// Everything the construction computes, including the inadmissible branch.
@@ -63,43 +77,14 @@ struct Construction {
     Vec3<T> n2, j2, k2;
     T delta{0}, delta2{0};
     T one_minus_delta2{1};  ///< 1 - delta^2 = (o_y^2 + o_z^2) / |o_f + i|^2, without cancellation near o_f = i
-    // (49) and MATH-NOTES (2)
+    // (49)
     T C{1}, S{0};
-    bool double_root = false;
-    T cos_2beta[2], sin_2beta[2];
     Beta_branch<T> branch[2];  ///< A then B
-    int count = 0;             ///< number of admissible solutions
+    int count = 0;             ///< number of solutions (admissible and not refused)
     Solution<T> solution[2];   ///< the admissible ones, A before B
     Decision_log log;
 };
 
-namespace detail {
-
-/// (cos y, sin y) of y = x/2 taken in [0, pi), from (cos x, sin x).
-/// The sign of sin x decides; the formula is chosen for stability only.
-template <class T>
-void half_angle_upper(Context<T>& ctx, Branch id, const T& cx, const T& sx, T& cy, T& sy) {
-    using Tr = Scalar_traits<T>;
-    const T two(2);
-    if (Tr::to_double(cx) >= 0) {  // choice of equivalent formula, not a branch of the math
-        cy = Tr::sqrt_nonneg((T(1) + cx) / two);
-        sy = Tr::abs(sx) / (two * cy);
-    } else {
-        sy = Tr::sqrt_nonneg((T(1) - cx) / two);
-        cy = Tr::abs(sx) / (two * sy);
-    }
-    // For an enclosure with cos x certainly < 0, y lies near pi/2 and cos y is small:
-    // the hull of both signs encloses it without deciding the sign of sin x.
-    if constexpr (Tr::is_enclosure) {
-        if (Tr::sign(cx).certainly_negative() && !Tr::sign(sx).is_certain()) {
-            cy = Tr::hull(-cy, cy);
-            return;
-        }
-    }
-    if (ctx.sign(id, sx) < 0) cy = -cy;  // sin x = 0: y = 0 or pi/2, cos y >= 0
-}
-
-}  // namespace detail
 
 // ---- The Algorithm's steps (sections 4-7), each a function named after what it computes.
 
@@ -166,107 +151,51 @@ void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Constr
 /// (cos, sin); eta_B = eta_A - pi.  Returns the decided sign of S = sin 2eta.
 template <class T>
 int end_frame_angle(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& c, T& cos_eta_A, T& sin_eta_A) {
+    using Tr = Scalar_traits<T>;
     const T two(2);
     c.C = dot(c.k2, d.v_f);
     c.S = -dot(c.j2, d.v_f);
     // eta_A in [0, pi): sin eta_A = |k2 - v_f|/2 >= 0, cos eta_A = sign(S) |k2 + v_f|/2,
     // with cos eta_A >= 0 when S = 0 (eta_A = 0 or pi/2).  eta_B = eta_A - pi.
+    // Where |cos eta| >= 1/2, sin eta = |S| / (2 |cos eta|) (sin 2eta = 2 sin eta cos eta) is the
+    // more accurate: |k2 - v_f| of two nearly equal unit vectors is all rounding when eta ~ 0,
+    // and near o_f = i with v_f ~ k2 beta hangs on it (an equal formula, not a branch).
     cos_eta_A = norm(c.k2 + d.v_f) / two;
-    sin_eta_A = norm(c.k2 - d.v_f) / two;
     const int sign_S = ctx.sign(Branch::eta_S, c.S);
-    if (sign_S < 0) cos_eta_A = -cos_eta_A;
     if (sign_S == 0) c.S = T(0);  // decided exactly zero: use the exact value from here on
+    sin_eta_A = Tr::to_double(cos_eta_A) >= 0.5 ? Tr::abs(c.S) / (two * cos_eta_A) : norm(c.k2 - d.v_f) / two;
+    if (sign_S < 0) cos_eta_A = -cos_eta_A;
     return sign_S;
 }
 
-/// The two roots of MATH-NOTES (2), the squared (51): (delta^2 - C) cos 2beta - S sin 2beta =
-/// delta^2 - 1, and their halves beta in [0, pi) as (cb, sb).  Returns the number of distinct
-/// roots (1 at the double root D = 0).
+/// Step 3.2 (Appendix): for eta_A (br = 0) or eta_B = eta_A - pi (br = 1), the beta that solves
+/// (51), then w of (22) and the test (35) (and its footnote for o_f = -i).
+///
+/// (51) has the closed form  beta = arg(e^{i eta} - delta)  (beyond the paper; checked here):
+/// with e^{i eta} = delta + r e^{i beta}, r = |e^{i eta} - delta| > 0 (delta < 1), |e^{i eta}| = 1
+/// gives r = Q - delta cos beta, Q = sqrt(1 - delta^2 sin^2 beta), and then
+///     z(beta) (Q - delta cos beta) = (1 - delta^2) e^{i eta}
+/// for the z(beta) = delta Q + cos beta + i (1 - delta^2) sin beta of (51), so arg z(beta) = eta;
+/// the solution is unique (Appendix).  beta_A lies in [0, pi] and beta_B in [-pi, 0] since
+/// sin beta has the sign of sin eta.  No root of the squared equation need be told from a
+/// spurious one, and near o_f = i (delta -> 1, eta -> 0, where the squared equation's two roots
+/// nearly coincide) cos eta - delta is formed without cancellation:
+///     cos eta - delta = (1 - delta^2) / (1 + delta) - sin^2 eta / (1 + cos eta)   (cos eta >= 0).
 template <class T>
-int beta_candidates(const Standard_data<T>& d, int sign_S, Context<T>& ctx, Construction<T>& c, T (&cb)[2], T (&sb)[2]) {
-    const T zero(0), one(1);
-    // a cos x + b sin x = e with x = 2beta.  Its two roots are
-    //   cos x = (a e + s b D)/R^2, sin x = (b e - s a D)/R^2, s = +-1,
-    // with R^2 = a^2 + b^2 and D = sqrt(R^2 - e^2) = delta sqrt(2 (1 - C)) = delta |k2 - v_f|
-    // (C^2 + S^2 = 1 since v_f is a unit vector orthogonal to o_f = reflection of i in n2).
-    const T a = c.delta2 - c.C;
-    const T b = sign_S == 0 ? zero : -c.S;
-    const T e = -c.one_minus_delta2;
-    const T R2 = a * a + b * b;
-    const T D2 = c.delta2 * norm2(c.k2 - d.v_f);
-    c.double_root = ctx.sign(Branch::double_root, D2) == 0;
-    const T D = c.double_root ? zero : c.delta * norm(c.k2 - d.v_f);
-    const int nroots = c.double_root ? 1 : 2;
-    for (int r = 0; r < nroots; ++r) {
-        const T s = r == 0 ? one : -one;
-        c.cos_2beta[r] = c.double_root ? a * e / R2 : (a * e + s * b * D) / R2;
-        c.sin_2beta[r] = c.double_root ? b * e / R2 : (b * e - s * a * D) / R2;
-        detail::half_angle_upper(ctx, r == 0 ? Branch::half_angle_plus : Branch::half_angle_minus, c.cos_2beta[r],
-                                 c.sin_2beta[r], cb[r], sb[r]);
-    }
-    if (c.double_root) {
-        c.cos_2beta[1] = c.cos_2beta[0];
-        c.sin_2beta[1] = c.sin_2beta[0];
-    }
-    return nroots;
-}
-
-/// Step 3.2 (Appendix): for eta_A (br = 0) or eta_B (br = 1), the candidate beta that solves
-/// the unsquared (51), then w of (22) and the test (35) (and its footnote for o_f = -i).
-template <class T>
-void select_beta(int br, int nroots, const T& cos_eta_A, const T& sin_eta_A, const T (&cb)[2], const T (&sb)[2],
-                 Context<T>& ctx, Construction<T>& c) {
+void select_beta(int br, const T& cos_eta_A, const T& sin_eta_A, Context<T>& ctx, Construction<T>& c) {
     using Tr = Scalar_traits<T>;
-    // z(beta) = delta sqrt(1 - delta^2 sin^2 beta) + cos beta + i (1 - delta^2) sin beta
-    // must be a positive multiple of e^{i eta}; squaring added one spurious root.
-    // With z e^{-i eta} = G + i F, the true root has F = 0 and G = |z| > 0.  A
-    // root with G <= 0 is spurious; when both have G > 0 the true one has the
-    // smaller F^2 / |z|^2 (the spurious one has F != 0 unless D = 0).
     Beta_branch<T>& B = c.branch[br];
     B.label = br == 0 ? 'A' : 'B';
     B.cos_eta = br == 0 ? cos_eta_A : -cos_eta_A;
     B.sin_eta = br == 0 ? sin_eta_A : -sin_eta_A;
-    T res[2], G[2], z2[2];
-    T cbb[2], sbb[2];
-    for (int r = 0; r < nroots; ++r) {
-        cbb[r] = br == 0 ? cb[r] : -cb[r];  // beta_B = beta_A - pi lies in [-pi, 0)
-        sbb[r] = br == 0 ? sb[r] : -sb[r];
-        // 1 - delta^2 sin^2 beta = cos^2 beta + (1 - delta^2) sin^2 beta (no cancellation as delta -> 1)
-        const T sq = Tr::sqrt_nonneg(cbb[r] * cbb[r] + c.one_minus_delta2 * sbb[r] * sbb[r]);
-        const T zr = c.delta * sq + cbb[r];
-        const T zi = c.one_minus_delta2 * sbb[r];
-        res[r] = zi * B.cos_eta - zr * B.sin_eta;
-        G[r] = zr * B.cos_eta + zi * B.sin_eta;
-        z2[r] = zr * zr + zi * zi;
-    }
-    int pick = 0;
-    bool picked = false;
-    if constexpr (Tr::is_enclosure) {
-        // The true root has F = 0 exactly: a root whose F is certainly nonzero is the
-        // spurious one.  (An exact T decides by G below: its F-test would be a deep zero test.)
-        if (nroots == 2) {
-            const bool f0 = !Tr::sign(res[0]).possibly_zero(), f1 = !Tr::sign(res[1]).possibly_zero();
-            if (f0 != f1) {
-                pick = f0 ? 1 : 0;
-                picked = true;
-            }
-        }
-    }
-    if (nroots == 2 && !picked) {
-        const bool g0 = ctx.sign(br == 0 ? Branch::root_A_G0 : Branch::root_B_G0, G[0]) > 0;
-        const bool g1 = ctx.sign(br == 0 ? Branch::root_A_G1 : Branch::root_B_G1, G[1]) > 0;
-        if (g0 != g1) {
-            pick = g1 ? 1 : 0;
-        } else {
-            // compare F0^2/|z0|^2 with F1^2/|z1|^2
-            const T diff = res[1] * res[1] * z2[0] - res[0] * res[0] * z2[1];
-            pick = ctx.sign(br == 0 ? Branch::root_A : Branch::root_B, diff) < 0 ? 1 : 0;
-        }
-    }
-    B.root = pick;
-    B.residual_51 = res[pick];
-    B.cos_beta = cbb[pick];
-    B.sin_beta = sbb[pick];
+    const T one(1);
+    // a choice between equal formulas (no branch of the mathematics): the first cancels near eta = 0
+    const T x = Tr::to_double(B.cos_eta) >= 0
+                    ? c.one_minus_delta2 / (one + c.delta) - B.sin_eta * B.sin_eta / (one + B.cos_eta)
+                    : B.cos_eta - c.delta;
+    const T r = Tr::sqrt(x * x + B.sin_eta * B.sin_eta);
+    B.cos_beta = x / r;
+    B.sin_beta = B.sin_eta / r;
     B.w = B.cos_beta * c.n2 + B.sin_beta * cross(c.n2, Vec3<T>::i());  // (22)
     B.w_dot_f = dot(B.w, c.f_i);
     // (35) (and its footnote for o_f = -i): w . f_i > 0.
@@ -340,105 +269,142 @@ void rmdf_coefficients(Solution<T>& sol) {
     sol.W[2] = (a01 * a12) / norm2(a01);
 }
 
-/// Step 5: rho (44) with (45)-(47), k >= 2 the least integer with rho_1 = d_i (1 + mu s_i /
-/// (k c_i)) > 0 (46), i.e. k c_i + mu s_i > 0.  Returns false (and marks the branch
-/// degree_limited) when k would exceed max_degree.
+/// Beyond the paper (MATH-NOTES 7): the Moebius reparametrization t -> a t / ((1 - t) + a t)
+/// multiplies the j-th Bernstein coefficient of A (9) and of W (14) by a^j.  The curve o(t), its
+/// RMDF (13) and the end frames are those of the paper's at s(t); (12) scales by a^2 on both
+/// sides; o'(0) is multiplied by a and o'(1) by 1/a.  With
+///     |o'(0)| = 4 |vect(A0* A1) x i| / |A0|^2,   |o'(1)| = 4 |vect(A2* A1) x i| / |A2|^2,
+/// a = 2^e with e = floor(log2(|o'(1)| / |o'(0)|) / 2 + 1/2 + 1/64) balances the end speeds to
+/// within a factor 2^(1 + 1/32) ~ 2.04; a power of two scales every coefficient exactly in any
+/// arithmetic.  (The thresholds sit 1/64 off the half-integers: data whose end speeds are in a
+/// ratio of exactly 4^j / 2, as symmetric configurations produce, are not on a threshold, where
+/// an estimate's rounding would decide.)  The choice of e is a choice between valid
+/// parametrizations, not a branch of the mathematics: it is made on an estimate and handed on
+/// through the decision log.
 template <class T>
-bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context<T>& ctx, int max_degree,
+void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
+    using Tr = Scalar_traits<T>;
+    int e = 0;
+    if (ctx.known && ctx.known->get_exponent(bi) != Decision_log::no_exponent) {
+        e = ctx.known->get_exponent(bi);
+    } else {
+        const Quat<T> q0 = sol.A[0].conj() * sol.A[1], q1 = sol.A[2].conj() * sol.A[1];
+        const T n0 = norm2(sol.A[0]), n1 = norm2(sol.A[2]);
+        // 16 |o'(t)|^2 at t = 0, 1 (the factor 16 cancels)
+        const T s0 = (q0.y * q0.y + q0.z * q0.z) / (n0 * n0), s1 = (q1.y * q1.y + q1.z * q1.z) / (n1 * n1);
+        // an enclosure makes the choice only when it is narrow (a wide one would choose at random)
+        if constexpr (Tr::is_enclosure)
+            if (!(Tr::relative_width(s0) < 1.0 / 16) || !(Tr::relative_width(s1) < 1.0 / 16))
+                throw Undecided(std::string("the Moebius factor a (the end speeds' enclosures are too wide), branch ") + char('A' + bi));
+        const double l = Tr::log2_estimate(s1) - Tr::log2_estimate(s0);  // log2 of the squared speed ratio
+        if (std::isfinite(l)) e = static_cast<int>(std::floor(l / 4 + 0.5 + 1.0 / 64));
+    }
+    ctx.log.set_exponent(bi, e);
+    T a(1);
+    for (int j = 0; j < (e < 0 ? -e : e); ++j) a = e > 0 ? a * T(2) : a / T(2);
+    const T a2 = a * a;
+    sol.parametrization = Parametrization::balanced;
+    sol.a_exponent = e;
+    sol.a = a;
+    sol.A[1] = a * sol.A[1];
+    sol.A[2] = a2 * sol.A[2];
+    sol.W[1] = a * sol.W[1];
+    sol.W[2] = a2 * sol.W[2];
+    sol.mu = a * sol.mu;
+    control_points(sol);
+}
+
+/// Step 5: rho (44) with (45)-(47).  By (46), rho_1 > 0 iff k c_i + mu s_i > 0 iff k > q with
+/// q = -mu s_i / c_i, so the least k >= 2 is k = max(2, floor(q) + 1) (MATH-NOTES 7), an integer
+/// of any size.  An enclosure takes floor(q) from the floors of its ends; when they differ by one,
+/// it decides the sign of n - q for the integer n between them (branch point "rho_1 > 0 at k"),
+/// and otherwise it is undecided (escalate).  An exact T takes floor(q) exactly.  Returns false,
+/// and marks the branch, when k exceeds opt.max_degree (refused) or a floating-point run
+/// overflowed (overflow).
+template <class T>
+bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context<T>& ctx, const Construct_options& opt,
                     Beta_branch<T>& B, Solution<T>& sol) {
     using Tr = Scalar_traits<T>;
-    const T one(1);
+    using Integer = typename Tr::Integer;
     const bool is_A = B.label == 'A';
-    // A branch whose k would exceed max_degree is dropped (degree_limited).
-    const T q = -sol.mu * c.s_i / c.c_i;
-    const double qd = Tr::to_double(q);
-    {
-        // k > q is needed: k <= max_degree is impossible when q >= max_degree (decided sign)
-        const Uncertain_sign over = Tr::sign(q - T(max_degree));
-        if (Tr::is_enclosure && (!over.is_certain() || !Tr::is_finite(q)))
-            throw Undecided(std::string("the degree k of rho (46) against the limit, branch ") + B.label);
-        if (over.lo() >= 0 || !Tr::is_finite(q)) {  // (a floating-point run that overflowed cannot give k)
-            B.degree_limited = true;
-            return false;
-        }
-    }
-    // The least k >= 2 with kc := k c_i + mu s_i > 0: start from the estimate, settle it
-    // by the signs T can decide (or the k an exact run chose), then decide the two
-    // signs that prove it minimal through ctx (each branch point met once).
     const int bi = is_A ? 0 : 1;
-    auto kc = [&](int kk) { return T(kk) * c.c_i + sol.mu * c.s_i; };
-    int k = qd >= 2 ? static_cast<int>(qd) + 1 : 2;
-    bool minimal_undecided = false;
-    if (ctx.known && ctx.known->get_k(bi) > 0) {
-        k = ctx.known->get_k(bi);
-    } else {
-        for (int iter = 0; iter < 64; ++iter) {
-            const Uncertain_sign sk = Tr::sign(kc(k));
-            if (sk.hi() <= 0) {  // certainly rho_1 <= 0
-                ++k;
-                continue;
-            }
-            if (!sk.is_certain()) {
-                // An enclosure cannot tell whether rho_1 > 0 at this k: the next k is safe,
-                // its minimality is left undecided (rho_1 may be exactly 0 here).
-                ++k;
-                minimal_undecided = true;
-                continue;
-            }
-            if (k > 2) {
-                const Uncertain_sign sm = Tr::sign(kc(k - 1));
-                if (sm.certainly_positive() && !minimal_undecided) {
-                    --k;
-                    continue;
-                }
-                if (!sm.is_certain()) minimal_undecided = true;
-            }
-            break;
-        }
-    }
-    if (k > max_degree) {
-        B.degree_limited = true;
+    const T q = -sol.mu * c.s_i / c.c_i;
+    if (!Tr::is_finite(q)) {
+        if (Tr::is_enclosure) throw Undecided(std::string("the degree bound of rho (46) is not finite, branch ") + B.label);
+        B.overflow = true;  // (a floating-point run that overflowed cannot give k)
         return false;
     }
-    const bool km1_known = ctx.known && ctx.known->has(is_A ? Branch::rho_km1_A : Branch::rho_km1_B);
-    if (ctx.sign(is_A ? Branch::rho_k_A : Branch::rho_k_B, kc(k)) <= 0 ||
-        (k > 2 && (!minimal_undecided || km1_known) &&
-         ctx.sign(is_A ? Branch::rho_km1_A : Branch::rho_km1_B, kc(k - 1)) > 0))
-        throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label);
-    sol.k_minimal = !minimal_undecided || km1_known;
-    ctx.log.set_k(bi, k);
+    Integer k;
+    if (ctx.known && !ctx.known->get_k(bi).empty()) {
+        k = Tr::integer_from_text(ctx.known->get_k(bi));  // decided by an exact run
+        if (Tr::sign(Tr::from_integer(k) - q).hi() <= 0)
+            throw std::logic_error("an enclosure contradicts the exact degree k of rho");
+    } else {
+        Integer lo, hi;
+        Tr::floor_bounds(q, lo, hi);
+        if (hi < 2) {
+            k = 2;  // q < 2
+        } else if (lo == hi) {
+            k = Tr::successor(lo);  // floor(q) >= 2
+        } else {
+            // the enclosure of q holds an integer: which side q lies on is for more bits, or an exact decision
+            if (hi - lo == 1) ctx.log.set_degree_candidate(bi, Tr::integer_text(hi));
+            throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label);
+        }
+    }
+    // k - q > 0 and, when k > 2, k - 1 - q <= 0 (the least such k): recorded where decided
+    auto record = [&](Branch b, const T& x) {
+        const Uncertain_sign sg = Tr::sign(x);
+        if (sg.is_certain()) {
+            ctx.log.set(b, sg.value());
+        } else if (ctx.known && ctx.known->has(b)) {
+            ctx.log.set(b, ctx.known->get(b));
+            ctx.log.set_from_known(b);
+        }
+    };
+    record(is_A ? Branch::rho_k_A : Branch::rho_k_B, Tr::from_integer(k) - q);
+    if (k > 2) record(is_A ? Branch::rho_km1_A : Branch::rho_km1_B, Tr::from_integer(Integer(k - 1)) - q);
+    sol.k_minimal = true;
+    if (opt.max_degree > 0 && k > Integer(opt.max_degree)) {
+        B.refused = true;
+        B.refused_k = Tr::integer_text(k);
+        return false;
+    }
+    if constexpr (Tr::is_exact || Tr::is_enclosure) ctx.log.set_k(bi, Tr::integer_text(k));
+    const T K = Tr::from_integer(k);
     sol.rho.k = k;
-    sol.rho.rho0 = d.d_i;  // (45)
-    sol.rho.rhof = d.d_f;  // (45), (47)
-    sol.rho.rho1 = d.d_i * (one + sol.mu * c.s_i / (T(k) * c.c_i));  // (46)
+    sol.rho.rho0 = d.d_i;                  // (45)
+    sol.rho.rhof = d.d_f;                  // (45), (47)
+    sol.rho.rho1 = d.d_i * (K - q) / K;    // (46): d_i (1 + mu s_i / (k c_i))
     return true;
 }
 
 /// Steps 2-5 of the Algorithm (section 7) in the standard frame: the paper's summary, step by step.
 /// \pre d is valid (see Standard_data); \throws No_interpolant when o_f = i,
 ///      Undecided when T cannot decide a sign and ctx knows no decision for it.
-/// \param max_degree  the largest degree k of rho accepted (guards memory); an
-///        admissible branch that needs more is dropped and marked degree_limited.
 template <class T>
-void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, int max_degree = 1000) {
+void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, const Construct_options& opt = {}) {
     Construction<T>& c = out;
     decompose_tangent(d.t_i, c);          // step 2: (3), (15)
     require_of_not_oi(d, ctx);            // o_f != o_i
     bisector_and_reflections(d, ctx, c);  // section 5, step 1: (19), (38), (39)
-    T cos_eta_A, sin_eta_A, cb[2], sb[2];
-    const int sign_S = end_frame_angle(d, ctx, c, cos_eta_A, sin_eta_A);  // (49)
-    const int nroots = beta_candidates(d, sign_S, ctx, c, cb, sb);         // MATH-NOTES (2)
-    for (int br = 0; br < 2; ++br)                                         // section 5, step 2: (51), (22), (35)
-        select_beta(br, nroots, cos_eta_A, sin_eta_A, cb, sb, ctx, c);
+    T cos_eta_A, sin_eta_A;
+    end_frame_angle(d, ctx, c, cos_eta_A, sin_eta_A);                   // (49)
+    for (int br = 0; br < 2; ++br) select_beta(br, cos_eta_A, sin_eta_A, ctx, c);  // section 5, step 2: (51), (22), (35)
     c.count = 0;
     for (int br = 0; br < 2; ++br) {  // section 5, step 3, for each admissible beta (c)
         Beta_branch<T>& B = c.branch[br];
+        B.refused = B.overflow = false;
         if (!B.admissible) continue;
         Solution<T>& sol = c.solution[c.count];
+        sol.parametrization = Parametrization::paper;
+        sol.a_exponent = 0;
+        sol.a = T(1);
         quartic_coefficients(B, c, sol);  // (a), (b), (d)-(g) and step 4: (24)-(34)
         control_points(sol);              // (h): (11)
         rmdf_coefficients(sol);           // (i): (13), (14)
-        if (polar_distance(d, c, ctx, max_degree, B, sol)) ++c.count;  // step 5: (44)-(47)
+        if (opt.parametrization == Parametrization::balanced) balance(br, ctx, sol);  // beyond the paper
+        if (polar_distance(d, c, ctx, opt, B, sol)) ++c.count;  // step 5: (44)-(47)
     }
     c.log = ctx.log;
 }
@@ -451,6 +417,24 @@ struct Frame_jet {
     Vec3<T> do_, du, dv;         ///< their derivatives
     T r_norm{1};                 ///< |r(t)| = |A(t)|^2
 };
+
+/// The frame (13) of a quaternion B: the columns of the rotation x -> B x B* / |B|^2.
+template <class T>
+void frame_of(const Quat<T>& B, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
+    const T w = B.w, x = B.x, y = B.y, z = B.z;
+    const T ww = w * w, xx = x * x, yy = y * y, zz = z * z;
+    const T inv = T(1) / (ww + xx + yy + zz), two = T(2);
+    const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+    o = Vec3<T>((ww + xx - yy - zz) * inv, two * (xy + wz) * inv, two * (xz - wy) * inv);
+    u = Vec3<T>(two * (xy - wz) * inv, (ww - xx + yy - zz) * inv, two * (yz + wx) * inv);
+    v = Vec3<T>(two * (xz + wy) * inv, two * (yz - wx) * inv, (ww - xx - yy + zz) * inv);
+}
+
+/// The frame (13) alone at t (no derivatives), in the standard frame.
+template <class T>
+void frame_at(const Solution<T>& s, const T& t, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
+    frame_of(Quat<T>(bernstein2(s.A, t) * bernstein2(s.W, t).conj()), o, u, v);
+}
 
 /// Evaluates (13) with B = A W*, and rho(t) = rho(t) o(t).
 template <class T>

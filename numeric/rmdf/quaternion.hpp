@@ -37,6 +37,8 @@ template <class T> Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) {
             a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+template <class T> bool operator==(const Quat<T>& a, const Quat<T>& b) { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
+
 template <class T> T norm2(const Quat<T>& a) { return a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z; }
 template <class T> T dot(const Quat<T>& a, const Quat<T>& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
 

@@ -18,10 +18,22 @@
 //                       between equally valid formulas only), is_finite(x)
 //   pi(), atan2(y, x)   for printing angles only; never used by the construction
 //   name()              for messages
+//   Integer             the type of the degree k of rho (46): an integer of any size where
+//                       T is exact or an enclosure (GMP), the floating type itself otherwise
+//   floor_bounds(x, lo, hi)  floors of the lower and upper ends of x (lo == hi for a point)
+//   successor(n)        the least Integer above n (a float beyond 2^p: the next float)
+//   from_integer(n), integer_text(n), integer_from_text(s)
+//   log2_estimate(x)    log2 |x| approximately, over the whole exponent range (a choice, not a branch)
+//   power_one_minus(t, n)  (1 - t)^n for t in [0, 1], accurate for tiny t and huge n
+//                       (exp(n log1p(-t))); used to evaluate rho (44), never by the construction
 #pragma once
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <string>
+
+#include <gmpxx.h>
 
 #include <boost/multiprecision/mpfr.hpp>
 
@@ -45,6 +57,22 @@ struct Scalar_traits<double> {
     static double pi() { return 3.14159265358979323846; }
     static double atan2(double y, double x) { return std::atan2(y, x); }
     static const char* name() { return "double"; }
+
+    using Integer = double;
+    static void floor_bounds(double x, double& lo, double& hi) { lo = hi = std::floor(x); }
+    static double successor(double n) { return n + 1 > n ? n + 1 : std::nextafter(n, HUGE_VAL); }
+    static double from_integer(double n) { return n; }
+    static std::string integer_text(double n) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf, "%.0f", n);
+        return buf;
+    }
+    static double integer_from_text(const std::string& s) { return std::stod(s); }
+    static double log2_estimate(double x) { return std::log2(std::fabs(x)); }
+    static double power_one_minus(double t, double n) {
+        if (n == 0) return 1;
+        return t < 0.25 ? std::exp(n * std::log1p(-t)) : std::pow(1 - t, n);
+    }
 };
 
 /// MPFR with precision chosen at run time (Mpfr::default_precision()).  Expression
@@ -64,6 +92,31 @@ struct Scalar_traits<Mpfr> {
     static Mpfr pi() { return boost::math::constants::pi<Mpfr>(); }
     static Mpfr atan2(const Mpfr& y, const Mpfr& x) { return boost::multiprecision::atan2(y, x); }
     static const char* name() { return "mpfr"; }
+
+    using Integer = Mpfr;
+    static void floor_bounds(const Mpfr& x, Mpfr& lo, Mpfr& hi) { lo = hi = Mpfr(boost::multiprecision::floor(x)); }
+    static Mpfr successor(const Mpfr& n) {
+        Mpfr m = n + 1;
+        if (m > n) return m;
+        mpfr_nextabove(m.backend().data());
+        return m;
+    }
+    static Mpfr from_integer(const Mpfr& n) { return n; }
+    static std::string integer_text(const Mpfr& n) {
+        mpz_class z;
+        mpfr_get_z(z.get_mpz_t(), n.backend().data(), MPFR_RNDN);
+        return z.get_str();
+    }
+    static Mpfr integer_from_text(const std::string& s) { return Mpfr(s); }
+    static double log2_estimate(const Mpfr& x) {
+        long e = 0;
+        const double m = mpfr_get_d_2exp(&e, x.backend().data(), MPFR_RNDN);
+        return std::log2(std::fabs(m)) + static_cast<double>(e);
+    }
+    static Mpfr power_one_minus(const Mpfr& t, const Mpfr& n) {
+        if (n == 0) return Mpfr(1);
+        return Mpfr(boost::multiprecision::exp(n * boost::multiprecision::log1p(-t)));
+    }
 };
 
 }  // namespace rmdf

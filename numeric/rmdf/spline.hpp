@@ -54,11 +54,19 @@ struct Spline_error : No_interpolant {
     int segment;
 };
 
+/// The construction options of a camera that is flown: the balanced parametrization
+/// (construction.hpp, balance()), whose end speeds agree, and no limit on the degree of rho.
+inline Construct_options flying_options() {
+    Construct_options o;
+    o.parametrization = Parametrization::balanced;
+    return o;
+}
+
 /// Constructs the G1 spline through the nodes; t_i is the first initial tangent.
 /// \throws Spline_error, Input_error (field "nodes[j].u" ...).
 template <class T>
 std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& nodes, const Vec3<T>& t_i, double tolerance,
-                                                int max_degree = 1000) {
+                                                const Construct_options& opt = flying_options()) {
     if (nodes.size() < 2) throw Input_error("nodes", "a spline needs at least 2 nodes");
     std::vector<Spline_segment<T>> out;
     Vec3<T> t = t_i;
@@ -76,11 +84,13 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
             throw Input_error(f, std::string(e.what()).substr(e.field.size() + 2));
         }
         Context<T> ctx;
-        construct(seg.p.data, ctx, seg.c, max_degree);
+        construct(seg.p.data, ctx, seg.c, opt);
         if (seg.c.count == 0)
-            throw Spline_error(static_cast<int>(j), seg.c.branch[0].degree_limited || seg.c.branch[1].degree_limited
-                                                        ? "the degree k of rho exceeds the limit"
-                                                        : "condition (35) fails for both beta_A and beta_B");
+            throw Spline_error(static_cast<int>(j), seg.c.branch[0].refused || seg.c.branch[1].refused
+                                                        ? "every admissible interpolant needs a degree k of rho above --max-degree"
+                                                        : seg.c.branch[0].overflow || seg.c.branch[1].overflow
+                                                              ? "the double run overflowed (o_f too close to o_i for double arithmetic)"
+                                                              : "condition (35) fails for both beta_A and beta_B");
         for (int n = 0; n < seg.c.count; ++n) seg.deviation[n] = great_circle_deviation(seg.c.solution[n], seg.p.data.o_f);
         seg.chosen = 0;
         if (seg.c.count == 2 && Scalar_traits<T>::to_double(seg.deviation[1]) < Scalar_traits<T>::to_double(seg.deviation[0]))

@@ -40,7 +40,8 @@ struct Claim {
 
 struct Certify_options {
     double tolerance = 1e-5;     ///< frame checks, as for construct
-    int max_degree = 1000;
+    Parametrization parametrization = Parametrization::paper;
+    long max_degree = 0;         ///< refuse (leave out, with the reason) an interpolant whose rho needs a larger k (0: none)
     double exact_seconds = 30;   ///< time budget of the CORE stage
     double interpolation_threshold = 1e-9;  ///< claimed bound of the emitted curve's end-data misses
     /// When set (splines), every emitted curve starts exactly where this one ends:
@@ -54,6 +55,9 @@ struct Double_run {
     Prepared<double> p;
     Construction<double> c;
     Data_predicates<double> predicates;
+    /// Empty, or why the double run failed on data that are valid exactly (e.g. o_f rounds to o_i
+    /// in double when the exact data are 1e-30 apart); c is then empty.
+    std::string failure;
 };
 /// \throws Input_error for bad input (the same errors as `rmdf construct`).
 Double_run run_double(const Segment_input& in, const Certify_options& opt);
@@ -69,6 +73,8 @@ struct Certified_construction {
 };
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
                                               const Decision_log& known);
+/// The construction options that certification uses.
+Construct_options construct_options(const Certify_options& opt);
 
 struct Certificate {
     std::vector<Claim> claims;
@@ -76,15 +82,23 @@ struct Certificate {
     nlohmann::json stages;               ///< how the data and the construction were decided
     std::optional<Double_run> double_run;                ///< step 1 (absent in an audit)
     std::optional<Certified_construction> construction;  ///< steps 2-3: the enclosures (absent in an audit)
+    Decision_log data_decisions;                          ///< step 2: the data-level decisions, exactly
     Verdict overall() const;
 };
 
 /// \throws Input_error for bad input (as construct does); never for undecided claims.
 Certificate certify(const Segment_input& in, const Certify_options& opt);
 
-/// Step 4: the emitted curves of a certified construction (MATH-NOTES 4), pinned to the end
-/// of `pin_start` when it is set.
-std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Rational_curve* pin_start = nullptr);
+/// The same at one precision, taking every decision from `decisions` (a complete log: no
+/// branch point is undecided then) -- a finer enclosure of a certified construction.
+Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt,
+                                                 const Decision_log& decisions, unsigned digits);
+
+/// Step 4: the emitted curves of a certified construction (MATH-NOTES 4; proofs/emit.cpp), pinned
+/// to the end of opt.pin_start when it is set, rounded finely enough that they interpolate the
+/// data to within opt.interpolation_threshold.  Each refinement is recorded in `stages`.
+std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
+                                        nlohmann::json* stages = nullptr);
 
 /// Pins c to start where prev ends (see Certify_options::pin_start).
 void pin_to_end_of(Rational_curve& c, const Rational_curve& prev);

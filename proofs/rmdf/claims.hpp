@@ -25,8 +25,8 @@ Claim prove_lemma_1(const Certified_construction& cc);
 Claim prove_proposition_1(const Exact_data& ex, const Certified_construction& cc);
 Claim prove_proposition_3(const Exact_data& ex, const Certified_construction& cc);
 Claim prove_proposition_4(const Exact_data& ex, const Certified_construction& cc);
-/// interpolants: whether the data admit an interpolant (made when no branch is emitted).
-Claim prove_interpolants(const Certified_construction& cc, const Certify_options& opt);
+/// interpolants: how many interpolants the data admit, and that every one is in the certificate.
+Claim prove_interpolants(const Certified_construction& cc, const std::vector<Rational_curve>& curves, const Certify_options& opt);
 /// constraint-12: (12) exactly over Q for each curve.
 Claim prove_constraint_12(const std::vector<Rational_curve>& curves, const Curve_sources& src = {});
 /// omega-dot-o: U' . V == 0 in Q[t] through (B* B')_i == 0 (MATH-NOTES 6).
@@ -35,6 +35,9 @@ Claim prove_omega_dot_o(const std::vector<Rational_curve>& curves, const Curve_s
 Claim prove_r_nonvanishing(const std::vector<Rational_curve>& curves);
 /// rho-positive: rho(t) > 0 on [0, 1], exactly; whether k is the least degree.
 Claim prove_rho_positive(const std::vector<Rational_curve>& curves, const Curve_sources& src = {});
+/// Enclosures of the misses of the end data by a curve: position_0, position_1 (relative to the
+/// larger distance), u_0, v_0, o_1, u_1, v_1, tangent_0 (unit vectors), against the enclosed data p.
+std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Prepared<Interval>& p);
 /// interpolation: certified upper bounds of the misses of the end data, against the threshold.
 Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Certified_construction& cc,
                           const Certify_options& opt);

@@ -32,10 +32,14 @@ nlohmann::json certificate_json(const Certificate& c);
 nlohmann::json double_run_json(const Double_run& d);
 nlohmann::json enclosures_json(const Certified_construction& cc);
 nlohmann::json curve_json(const Rational_curve& c);
+struct Exact_rho;
+/// rho as {"k", "rho0", "rho1", "rhof"} (the compact form), or {"bernstein": [...]}.
+nlohmann::json rho_json(const Exact_rho& r);
 
-/// The certificate, version 1.  `given_text` is the input file as read.  The same
-/// input gives the same bytes (no times, no paths, sorted keys).
-nlohmann::json certificate_v1(const Certificate& c, const std::string& given_text, const Segment_input& in,
+/// The certificate file, version 2 (version 1 stored rho as its list of Bernstein coefficients;
+/// verify reads both).  `given_text` is the input file as read.  The same input gives the same
+/// bytes (no times, no paths, sorted keys).
+nlohmann::json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in,
                               const Certify_options& opt);
 
 /// SHA-256 digests of every section (and of each claim).  They make any edit

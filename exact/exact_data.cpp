@@ -1,0 +1,89 @@
+// exact_data(): the data-level predicates, filter then escalate -- intervals, then the exact
+// tower of quadratic extensions, then (for towers too tall) CORE::Expr in a child process.
+#include <chrono>
+#include <sstream>
+
+#include "rmdf/child_process.hpp"
+#include "rmdf/degree_bound.hpp"
+#include "rmdf/quadratic_tower.hpp"
+#include "rmdf/shallow_signs.hpp"
+
+namespace rmdf {
+
+std::string Exact_data::serialize() const {
+    std::ostringstream o;
+    o << signs.of_dot_f << ' ' << signs.of_dot_g << ' ' << signs.j2_dot_vf << ' ' << signs.k2vf_minus_cos << ' '
+      << signs.vf_minus_k2 << ' ' << o_f_equals_o_i << ' ' << o_f_equals_minus_o_i << ' ' << c_i_sign << ' '
+      << rational_data << ' ' << method << ' ' << decided_by << ' ' << known.serialize();
+    return o.str();
+}
+
+Exact_data Exact_data::parse(const std::string& text) {
+    std::istringstream in(text);
+    Exact_data r;
+    in >> r.signs.of_dot_f >> r.signs.of_dot_g >> r.signs.j2_dot_vf >> r.signs.k2vf_minus_cos >> r.signs.vf_minus_k2 >>
+        r.o_f_equals_o_i >> r.o_f_equals_minus_o_i >> r.c_i_sign >> r.rational_data >> r.method >> r.decided_by;
+    if (!in) throw std::invalid_argument("exact data: malformed");
+    std::string rest;
+    std::getline(in, rest);
+    r.known = Decision_log::parse(rest);
+    return r;
+}
+
+bool exact_degree_side(const Segment_input& in, int br, const mpz_class& n, double exact_seconds, int& sign, std::string& why) {
+    try {
+        Tower tower;
+        const Tower::Scope scope(tower);
+        sign = (Tnum(Rational(n)) - degree_bound(evaluate_tower(in), br)).sign();
+        return true;
+    } catch (const Tower_limit&) {
+    }
+    const Child_result c = run_in_child(exact_seconds, [&] { return std::to_string(degree_side_over_core(in, br, n)); });
+    if (!c.ok) {
+        why = c.why;
+        return false;
+    }
+    sign = std::stoi(c.output);
+    return true;
+}
+
+Exact_data exact_data(const Segment_input& in, double exact_seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Exact_data r;
+    r.rational_data = is_rational(in);
+    bool done;
+    {
+        const Interval_precision prec(40);
+        done = detail::shallow_signs(evaluate_interval(in), r);
+    }
+    r.method = "interval";
+    r.decided_by = "interval";
+    if (!done) {
+        r = Exact_data();
+        r.rational_data = is_rational(in);
+        try {
+            Tower tower;
+            const Tower::Scope scope(tower);
+            detail::shallow_signs(evaluate_tower(in), r);  // exact: every sign is certain
+            r.method = "exact-algebraic";
+            r.decided_by = "quadratic-tower";
+        } catch (const Tower_limit&) {
+            const Child_result c = run_in_child(exact_seconds, [&] { return exact_data_over_core(in).serialize(); });
+            const bool rational = r.rational_data;
+            if (c.ok) {
+                r = Exact_data::parse(c.output);
+            } else {
+                r.decided = false;
+                r.undecided_why = c.why;
+                r.method = "exact-algebraic";
+                r.decided_by = "core";
+            }
+            r.rational_data = rational;
+            r.diagnostics = c.diagnostics;
+        }
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace rmdf
