@@ -6,6 +6,7 @@
 #include <random>
 
 #include "rmdf/input.hpp"
+#include "rmdf/segment.hpp"
 
 using namespace rmdf;
 

@@ -2,6 +2,7 @@
 // proved, refuted or undecided; the certificate, the reports and the table of verdicts.
 #include "common.hpp"
 #include "rmdf/certificate.hpp"
+#include "rmdf/signature.hpp"
 
 namespace rmdf::cli {
 
@@ -37,7 +38,8 @@ int certify_spline_file(const Options& o, const json& raw) {
         std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
         return exit_usage;
     }
-    const json cert = certify_spline(read_spline(raw), certify_options(o, true));
+    json cert = certify_spline(read_spline(raw), certify_options(o, true));
+    if (!o.sign.empty()) sign_certificate(cert, o.sign);
     const std::string text = cert.dump(2) + "\n";
     if (!write_outputs({{&o.output, text}})) return exit_bad_input;
     std::string out;
@@ -68,6 +70,7 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
     cert->add_option("--html", o.html, "write a self-contained HTML report");
     cert->add_option("--md", o.md, "write a Markdown report");
+    cert->add_option("--sign", o.sign, "sign the certificate (Ed25519) with the private key of this PEM file");
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
     add_construction_options(cert, o, "paper for a segment, balanced for a spline");
     cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
@@ -81,7 +84,8 @@ int run_certify(const Options& o) {
         const Segment_input in = load(o.file);
         const Certify_options co = certify_options(o);
         const Certificate c = certify(in, co);
-        const json j = certificate_file(c, read_file_limited(o.file), in, co);
+        json j = certificate_file(c, read_file_limited(o.file), in, co);
+        if (!o.sign.empty()) sign_certificate(j, o.sign);
         const std::string text = j.dump(2) + "\n";
         if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}}))
             return exit_bad_input;

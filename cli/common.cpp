@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include "rmdf/signature.hpp"
+
 namespace rmdf::cli {
 
 std::string one_line(std::string s) {
@@ -44,6 +46,9 @@ int guarded(const std::function<int()>& f) {
     try {
         return f();
     } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
+    } catch (const Signature_error& e) {
         std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
         return exit_bad_input;
     } catch (const No_interpolant& e) {

@@ -35,6 +35,7 @@ struct Options {
     Campaign_options fuzz;
     std::string shard;
     long write_case = -1;
+    std::string sign, trust;  ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
 };
 
 /// Messages stay on one line whatever the input held.

@@ -7,6 +7,7 @@ namespace rmdf::cli {
 CLI::App* add_verify(CLI::App& app, Options& o) {
     CLI::App* ver = app.add_subcommand("verify", "check a certificate independently (exit 0: valid, 7: rejected)");
     ver->add_option("CERT", o.file, "certificate (JSON)")->required();
+    ver->add_option("--trust", o.trust, "accept only a certificate signed (Ed25519) by the key of this PEM file");
     return ver;
 }
 
@@ -25,10 +26,13 @@ int run_verify(const Options& o) {
     } catch (const std::exception&) {
     }
     if (parsed.is_object() && parsed.contains("format") && parsed["format"] == "rmdf-spline-certificate")
-        v = verify_spline_certificate(parsed);
+        v = verify_spline_certificate(parsed, o.trust);
     else
-        v = verify_certificate(text);
+        v = o.trust.empty() ? verify_certificate(text) : verify_certificate(text, o.trust);
     for (const std::string& c : v.checked) std::printf("checked: %s\n", c.c_str());
+    for (const std::string& r : v.recorded) std::printf("recorded, not re-derived: %s\n", r.c_str());
+    if (!v.signer.empty() && o.trust.empty())
+        std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
     for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
     if (v.ok()) std::printf("certificate valid\n");
     return v.ok() ? exit_ok : exit_rejected;

@@ -144,6 +144,28 @@ double Tnum::to_double() const {
     return s;
 }
 
+namespace {
+/// The enclosure of coordinates c given enclosures of the generators they use.
+Interval enclose_with(const Coords& c, const std::vector<Interval>& gen) {
+    Interval s(0);
+    for (std::size_t j = 0; j < c.size(); ++j) {
+        if (c[j] == 0) continue;
+        Interval m = enclose(c[j]);
+        for (int b = 0; (std::size_t(1) << b) <= j; ++b)
+            if (j & (std::size_t(1) << b)) m = m * gen[static_cast<std::size_t>(b)];
+        s = s + m;
+    }
+    return s;
+}
+}  // namespace
+
+Interval Tnum::enclosure() const {
+    const Tower& tw = Tower::current();
+    std::vector<Interval> gen;  // r_j = sqrt(g_j), g_j in terms of r_0 .. r_(j-1)
+    for (int j = 0; j < level(); ++j) gen.push_back(Scalar_traits<Interval>::sqrt_nonneg(enclose_with(tw.radicand(j).c_, gen)));
+    return enclose_with(c_, gen);
+}
+
 Tnum Tnum::sqrt() const {
     Tower& tw = Tower::current();
     const int s = sign();

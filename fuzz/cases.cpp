@@ -215,10 +215,20 @@ json campaign_conditioning(const Segment_input& in, const Campaign_options& o, l
             return;
         }
         if (x0.count == 0) return;
+        // the degree k = max(2, floor(q) + 1) changes, or could: the bound q of (46) moves (matched by the
+        // nearest q) by as much as its distance to the nearest integer above 2
         for (int n = 0; n < x0.count; ++n) {
+            const Mpfr q0 = -x0.solution[n].mu * x0.s_i / x0.c_i;
+            Mpfr moved = -1;
             bool same = false;
-            for (int m = 0; m < x1.count; ++m) same = same || x0.solution[n].rho.k == x1.solution[m].rho.k;
-            degree_changes = degree_changes || !same;
+            for (int m = 0; m < x1.count; ++m) {
+                same = same || x0.solution[n].rho.k == x1.solution[m].rho.k;
+                const Mpfr d = boost::multiprecision::abs(Mpfr(-x1.solution[m].mu * x1.s_i / x1.c_i - q0));
+                if (moved < 0 || d < moved) moved = d;
+            }
+            const Mpfr margin = boost::multiprecision::abs(Mpfr(q0 - boost::multiprecision::round(q0)));
+            // (ten times the movement: a double computation adds a few ulps to the half ulp of its rounded data)
+            degree_changes = degree_changes || !same || (q0 > 1.5 && 10 * moved >= margin);
         }
         forced = std::max(forced, coefficient_distance(x0, x1));
         forced_frames = std::max(forced_frames, frames_distance(f0, frames_of(x1, p1.R)));

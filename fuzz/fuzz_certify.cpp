@@ -13,7 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const rmdf::Prepared<double> p = rmdf::prepare(rmdf::evaluate_double(s), 1e-5);
         rmdf::Context<double> ctx;
         rmdf::Construction<double> c;
-        rmdf::construct(p.data, ctx, c, 64);
+        rmdf::Construct_options copt;
+        copt.max_degree = 64;
+        rmdf::construct(p.data, ctx, c, copt);
         rmdf::Certify_options opt;
         opt.max_degree = 64;
         opt.exact_seconds = 1;

@@ -25,7 +25,11 @@ Claim prove_interpolants(const Certified_construction& cc, const std::vector<Rat
         decided_by[std::string("(35) for beta_") + B.label] = cc.c.log.from_known(br) ? "exact" : "interval";
         if (!B.admissible) continue;
         admissible.push_back(std::string(1, B.label));
-        if (B.refused) refused.push_back({{"branch", std::string(1, B.label)}, {"k", integer_json(mpz_class(B.refused_k))}});
+        if (B.refused) {
+            const int e = cc.c.log.get_exponent(b) == Decision_log::no_exponent ? 0 : cc.c.log.get_exponent(b);
+            const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(1, mpz_class(1) << -e);
+            refused.push_back({{"branch", std::string(1, B.label)}, {"k", integer_json(mpz_class(B.refused_k))}, {"a", to_string(a)}});
+        }
     }
     for (const Rational_curve& rc : curves) emitted.push_back(std::string(1, rc.label));
     const std::size_t n = admissible.size();

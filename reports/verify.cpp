@@ -1,222 +1,24 @@
 // The independent checker of certificates: one check per claim (check_<claim id>, in the
-// order of proofs/pipeline.cpp), each re-deriving the claim from the recorded input and curves.
+// order of proofs/pipeline.cpp), each re-deriving the claim from the recorded input and curves,
+// and naming what it takes as recorded, not re-derived.  Splines: reports/verify_spline.cpp.
 //
-// Trusted base: this file; the input reader (exact/expr, exact/input, exact/exact_input);
-// exact rationals (GMP) and polynomials over Q with exact positivity (exact/polynomial);
-// the recovery of A from control points for audits (exact/recover); MPFI intervals; SHA-256
-// (reports/sha256.hpp).  Nothing of numeric/construction.hpp or proofs/ is used: W, (12), the
-// RM identity, the end data of the curve and the frame completion are re-derived here.
-#include <map>
+// Trusted base (README, "Certificates and reports"; tests/trusted_base.sh lists it): this file,
+// reports/rederive.cpp (the data-level facts, from the paper's definitions), reports/signature.cpp
+// and reports/digests.cpp (OpenSSL's libcrypto: SHA-256, Ed25519), reports/verify_common.hpp; the
+// input reader (exact/expr, exact/input, exact/exact_input); exact rationals (GMP), polynomials
+// over Q with exact positivity (exact/polynomial), the tower of quadratic extensions
+// (exact/quadratic_tower), the recovery of A from control points for audits (exact/recover); MPFI
+// intervals.  Nothing of numeric/construction.hpp or proofs/ is included (a test checks it): W,
+// (12), the RM identity, the data predicates, the admissible betas, the least degree of rho, the
+// end data of the curve and the frame completion are re-derived here.
+#include "verify_common.hpp"
 
-#include "rmdf/certificate.hpp"
-#include "rmdf/exact_input.hpp"
-#include "rmdf/polynomial.hpp"
-#include "rmdf/recover.hpp"
-#include "sha256.hpp"
+#include "rmdf/rederive.hpp"
+#include "rmdf/signature.hpp"
 
 namespace rmdf {
 
-using json = nlohmann::json;
-
-std::string canonical(const Expr& e) {
-    if (e.is_rational()) return to_string(evaluate_rational(e, "x"));
-    const auto& nodes = e.nodes();
-    std::function<std::string(int)> rec = [&](int n) -> std::string {
-        const Expr_node& x = nodes[static_cast<std::size_t>(n)];
-        switch (x.kind) {
-            case Expr_node::number: return to_string(evaluate_rational(Expr::parse(x.digits + "e" + std::to_string(x.exp10), "x"), "x"));
-            case Expr_node::neg: return "(-" + rec(x.a) + ")";
-            case Expr_node::sqrt: return "sqrt(" + rec(x.a) + ")";
-            case Expr_node::add: return "(" + rec(x.a) + " + " + rec(x.b) + ")";
-            case Expr_node::sub: return "(" + rec(x.a) + " - " + rec(x.b) + ")";
-            case Expr_node::mul: return "(" + rec(x.a) + " * " + rec(x.b) + ")";
-            default: return "(" + rec(x.a) + " / " + rec(x.b) + ")";
-        }
-    };
-    return rec(e.root());
-}
-
-json section_digests(const json& cert) {
-    // Every section but the digests themselves; each claim on its own, so that an
-    // edit is reported with the claim it touched.
-    json d = json::object();
-    for (auto it = cert.begin(); it != cert.end(); ++it)
-        if (it.key() != "digests" && it.key() != "claims") d[it.key()] = sha256_hex(it.value().dump());
-    if (cert.contains("claims") && cert["claims"].is_array())
-        for (const json& c : cert["claims"])
-            if (c.is_object() && c.contains("id") && c["id"].is_string())
-                d["claims/" + c["id"].get<std::string>()] = sha256_hex(c.dump());
-    return d;
-}
-
-namespace {
-
-using QR = Quat<Rational>;
-using VR = Vec3<Rational>;
-
-struct Failed {};  // a structural failure already recorded
-
-class Checker {
-public:
-    explicit Checker(Verification& v) : v_(v) {}
-
-    void fail(const std::string& field, const std::string& what) { v_.failures.push_back(field + ": " + what); }
-    void ok(const std::string& what) { v_.checked.push_back(what); }
-
-    const json& at(const json& j, const std::string& key, const std::string& field) {
-        if (!j.is_object() || !j.contains(key)) {
-            fail(field + "." + key, "missing");
-            throw Failed{};
-        }
-        return j[key];
-    }
-    Rational rational(const json& j, const std::string& field) {
-        if (!j.is_string() || j.get<std::string>().size() > 100000) {
-            fail(field, "expected a rational \"p/q\" string");
-            throw Failed{};
-        }
-        Rational q;
-        if (q.set_str(j.get<std::string>(), 10) != 0 || q.get_den() == 0) {
-            fail(field, "not a rational: " + j.get<std::string>().substr(0, 40));
-            throw Failed{};
-        }
-        q.canonicalize();
-        if (to_string(q) != j.get<std::string>()) {
-            fail(field, "not in lowest terms");
-            throw Failed{};
-        }
-        return q;
-    }
-    QR quat(const json& j, const std::string& field) {
-        if (!j.is_array() || j.size() != 4) {
-            fail(field, "expected [w, x, y, z]");
-            throw Failed{};
-        }
-        return {rational(j[0], field + "[0]"), rational(j[1], field + "[1]"), rational(j[2], field + "[2]"), rational(j[3], field + "[3]")};
-    }
-    /// A decimal upper bound as printed by the certifier ("1.2e-17", "0").
-    Rational decimal(const json& j, const std::string& field) {
-        if (!j.is_string()) {
-            fail(field, "expected a decimal string");
-            throw Failed{};
-        }
-        try {
-            const Expr e = Expr::parse(j.get<std::string>(), field);
-            if (!e.is_rational()) throw Input_error(field, "not a decimal");
-            return evaluate_rational(e, field);
-        } catch (const Input_error&) {
-            fail(field, "not a decimal: " + j.get<std::string>().substr(0, 40));
-            throw Failed{};
-        }
-    }
-
-private:
-    Verification& v_;
-};
-
-QPoly qpoly(const QR (&A)[3]) { return bernstein_quadratic(A); }
-QPoly deriv(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
-QR part(const QR& a) { return {a.w, a.x, 0, 0}; }
-
-/// rho (44) as a certificate records it: version 1 and audited curves list its Bernstein
-/// coefficients; version 2 writes the compact form (45)-(47), {k, rho0, rho1, rhof}, whose
-/// coefficients rho_2 = ... = rho_k all equal rho_f, whatever k.
-struct Checked_rho {
-    mpz_class k;
-    std::vector<Rational> list;         ///< the Bernstein coefficients, when listed
-    Rational rho0, rho1, rhof;          ///< the compact form, when not
-    bool compact() const { return list.empty(); }
-    Rational first() const { return compact() ? rho0 : list.front(); }
-    Rational second() const { return compact() ? rho1 : list[1]; }
-    Rational last() const { return compact() ? rhof : list.back(); }
-    Rational second_to_last() const { return compact() ? (k == 2 ? rho1 : rhof) : list[list.size() - 2]; }
-};
-
-/// The end data of a curve, re-derived: B = A W*, frame B e B*/|B|^2 rotated by R(q).
-struct Ends {
-    VR p0, p1, o0, u0, v0, o1, u1, v1, t0, t1;
-};
-Ends ends(const QR (&A)[3], const QR (&W)[3], const Checked_rho& rho, const QR& q) {
-    const Rational q2 = norm2(q);
-    auto rot = [&](const VR& x) { return (q * QR::pure(x) * q.conj()).vect() / q2; };
-    auto frame = [&](const QR& B, const VR& e) { return rot((B * QR::pure(e) * B.conj()).vect() / norm2(B)); };
-    const VR i(1, 0, 0), j(0, 1, 0), k(0, 0, 1);
-    const QR B0 = A[0] * W[0].conj(), B1 = A[2] * W[2].conj();
-    Ends e;
-    const Rational K(rho.k);
-    e.p0 = rho.first() * rot((A[0] * QR::pure(i) * A[0].conj()).vect() / norm2(A[0]));
-    e.p1 = rho.last() * rot((A[2] * QR::pure(i) * A[2].conj()).vect() / norm2(A[2]));
-    e.o0 = frame(B0, i);
-    e.u0 = frame(B0, j);
-    e.v0 = frame(B0, k);
-    e.o1 = frame(B1, i);
-    e.u1 = frame(B1, j);
-    e.v1 = frame(B1, k);
-    // rho'(0) = rho'(0) o(0) + rho(0) o'(0); o = r / |A|^2, r = A i A*, A'(0) = 2 (A1 - A0)
-    const QR dA = Rational(2) * (A[1] - A[0]);
-    const VR r = (A[0] * QR::pure(i) * A[0].conj()).vect();
-    const VR dr = (dA * QR::pure(i) * A[0].conj() + A[0] * QR::pure(i) * dA.conj()).vect();
-    const Rational a2 = norm2(A[0]), da2 = Rational(2) * dot(A[0], dA);
-    const VR o = r / a2, dO = dr / a2 - r * Rational(da2 / (a2 * a2));
-    const Rational drho = K * (rho.second() - rho.first());
-    e.t0 = rot(drho * o + rho.first() * dO);
-    // rho'(1) likewise, with A'(1) = 2 (A2 - A1)
-    const QR dA1 = Rational(2) * (A[2] - A[1]);
-    const VR r1 = (A[2] * QR::pure(i) * A[2].conj()).vect();
-    const VR dr1 = (dA1 * QR::pure(i) * A[2].conj() + A[2] * QR::pure(i) * dA1.conj()).vect();
-    const Rational b2 = norm2(A[2]), db2 = Rational(2) * dot(A[2], dA1);
-    const VR o1v = r1 / b2, dO1 = dr1 / b2 - r1 * Rational(db2 / (b2 * b2));
-    const Rational drho1 = K * (rho.last() - rho.second_to_last());
-    e.t1 = rot(drho1 * o1v + rho.last() * dO1);
-    return e;
-}
-
-/// rho of a curve: a list of Bernstein coefficients (version 1, audits: {"bernstein": [...]} in
-/// version 2) or the compact form {"k", "rho0", "rho1", "rhof"}.
-Checked_rho read_rho(Checker& ck, const json& rj, const std::string& f) {
-    Checked_rho r;
-    const json* list = rj.is_array() ? &rj : (rj.is_object() && rj.contains("bernstein") ? &rj["bernstein"] : nullptr);
-    if (list) {
-        if (!list->is_array() || list->size() < 3 || list->size() > 100001) {
-            ck.fail(f, "expected k + 1 >= 3 coefficients");
-            throw Failed{};
-        }
-        for (std::size_t j = 0; j < list->size(); ++j) r.list.push_back(ck.rational((*list)[j], f + "[" + std::to_string(j) + "]"));
-        r.k = static_cast<unsigned long>(r.list.size() - 1);
-        return r;
-    }
-    const json& kj = ck.at(rj, "k", f);
-    const std::string kt = kj.is_string() ? kj.get<std::string>() : "";
-    if (kt.empty() || kt.size() > 1000 || kt.find_first_not_of("0123456789") != std::string::npos || kt[0] == '0' ||
-        mpz_class(kt) < 2) {
-        ck.fail(f + ".k", "expected the degree k >= 2 as decimal text");
-        throw Failed{};
-    }
-    r.k = mpz_class(kt);
-    r.rho0 = ck.rational(ck.at(rj, "rho0", f), f + ".rho0");
-    r.rho1 = ck.rational(ck.at(rj, "rho1", f), f + ".rho1");
-    r.rhof = ck.rational(ck.at(rj, "rhof", f), f + ".rhof");
-    return r;
-}
-
-/// The ends of curve n of a certificate (json), or false.
-bool curve_ends(Checker& ck, const json& cj, const std::string& f, Ends& out) {
-    QR A[3], W[3];
-    for (int j = 0; j < 3; ++j) {
-        A[j] = ck.quat(ck.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
-        W[j] = ck.quat(ck.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
-    }
-    const QR q = ck.quat(ck.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
-    const Checked_rho rho = read_rho(ck, ck.at(cj, "rho", f), f + ".rho");
-    if (norm2(q) == 0 || norm2(A[0]) == 0 || norm2(A[2]) == 0) return false;
-    out = ends(A, W, rho, q);
-    return true;
-}
-
-Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
-Interval dist(const Vec3<Interval>& a, const Vec3<Interval>& b) { return Scalar_traits<Interval>::sqrt_nonneg(norm2(a - b)); }
-
-}  // namespace
+using namespace verify_detail;
 
 std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data& e) {
     const Segment<Interval> s = evaluate_interval(in);
@@ -236,6 +38,7 @@ std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data&
             dist(enc(e.o1), of),           dist(enc(e.u1), uf),           dist(enc(e.v1), vf), dist(t0 / norm(t0), tu)};
 }
 
+
 namespace {
 
 /// One curve of the certificate, read exactly, with what verify re-derives of it.
@@ -253,7 +56,7 @@ struct Checked_curve {
 /// compares it with the recorded verdict.
 class Certificate_checker {
 public:
-    Certificate_checker(Verification& v, const json& cert) : ck_(v), cert_(cert) {}
+    Certificate_checker(Verification& v, const json& cert) : ck_(v), v_(v), cert_(cert) {}
 
     void run() {
         if (ck_.at(cert_, "format", "certificate") != "rmdf-certificate") ck_.fail("format", "not an rmdf certificate");
@@ -263,6 +66,24 @@ public:
         check_digests();
         check_verdicts();
         read_curves();
+        audit_ = cert_.contains("audited_curve") && cert_["audited_curve"].is_object();
+        if (!audit_) {
+            // the data-level facts, re-derived from the input (reports/rederive.cpp), claim by claim
+            Rational a[2] = {Rational(1), Rational(1)};  // each branch's Moebius factor, as its curve records it
+            for (std::size_t n = 0; n < curves_.size(); ++n)
+                a[cert_["curves"][n].value("branch", "") == "A" ? 0 : 1] = curves_[n].a;
+            if (by_id_.count("interpolants"))  // a refused branch records its a with its k
+                for (const json& r : (*by_id_["interpolants"])["evidence"].value("refused", json::array()))
+                    if (r.contains("a")) a[r.value("branch", "") == "A" ? 0 : 1] = ck_.rational(r["a"], "claims.interpolants.evidence.refused.a");
+            data_ = rederive(in_, a);
+            if (!data_.decided) v_.recorded.push_back("data, propositions, lemma-1, interpolants: not re-derived (" + data_.why + ")");
+            else {
+                check_data();
+                check_lemma_1();
+                for (int prop : {1, 3, 4}) check_proposition(prop);
+                check_interpolants();
+            }
+        }
         if (!curves_.empty()) {
             check_parametrization();
             check_constraint_12();
@@ -270,12 +91,18 @@ public:
             check_r_nonvanishing();
             check_rho_positive();
         }
-        if (cert_.contains("audited_curve") && cert_["audited_curve"].is_object()) {
+        if (audit_) {
             const json& ac = cert_["audited_curve"];
             if (ac.contains("control_points")) check_pythagorean(ac["control_points"]);
             if (ac.contains("rotation_matrix")) check_rotation_from_matrix(ac["rotation_matrix"]);
+            v_.recorded.push_back("matches-interpolant: the comparison with the certified interpolants (it needs the construction)");
         }
         if (!curves_.empty() && by_id_.count("interpolation")) check_interpolation();
+        if (!audit_) {
+            check_enclosures();
+            check_double_agreement();
+            v_.recorded.push_back("stages: how the certifier decided (not needed to check the claims)");
+        }
     }
 
 private:
@@ -343,12 +170,15 @@ private:
         return it == by_id_.end() ? std::string() : (*it->second)["verdict"].get<std::string>();
     }
 
-    /// The recorded verdict of `id` is "proved" exactly when the re-derived property holds.
-    void expect(const std::string& id, bool holds, const std::string& what) {
+    /// The recorded verdict of `id` against the re-derived one: "proved" when the property holds;
+    /// when it fails, "refuted" if the re-derivation decided it (`decided`), else anything but "proved".
+    void expect(const std::string& id, bool holds, const std::string& what, bool decided = true) {
         const std::string vd = verdict_of(id);
+        const std::string want = holds ? "proved" : (decided ? "refuted" : "undecided");
         if (vd.empty()) ck_.fail("claims." + id, "missing");
-        else if ((vd == "proved") != holds) ck_.fail("claims." + id + ".verdict", "is " + vd + " but " + what + (holds ? " holds" : " fails"));
-        else ck_.ok(id + ": " + what + (holds ? " holds" : " fails") + ", as claimed");
+        else if (holds ? vd != "proved" : (decided ? vd != "refuted" : vd == "proved"))
+            ck_.fail("claims." + id + ".verdict", "is " + vd + " but " + what + (holds ? " holds" : decided ? " fails" : " is not confirmed"));
+        else ck_.ok(id + ": " + what + (holds ? " holds" : decided ? " fails" : " is not confirmed") + ", as claimed");
     }
 
     /// The curves, read exactly; W re-derived from A by the formulas after (14) unless given.
@@ -384,6 +214,201 @@ private:
             c.ends = ends(c.A, c.W, c.rho, c.q);
             curves_.push_back(std::move(c));
         }
+    }
+
+    const json& claim_of(const std::string& id) {
+        auto it = by_id_.find(id);
+        if (it == by_id_.end()) {
+            ck_.fail("claims." + id, "missing");
+            throw Failed{};
+        }
+        return *it->second;
+    }
+
+    /// A recorded evidence value against the re-derived one.
+    void same(const json& recorded, const json& derived, const std::string& field) {
+        if (recorded != derived) ck_.fail(field, "is " + recorded.dump() + ", re-derived " + derived.dump());
+    }
+
+    /// data: o_f != o_i and c_i > 0 (re-derived exactly), and the evidence that says so.
+    void check_data() {
+        const json& c = claim_of("data");
+        const bool holds = !data_.o_f_equals_o_i && data_.c_i_sign > 0;
+        same(c["evidence"].value("o_f_equals_o_i", json()), data_.o_f_equals_o_i, "claims.data.evidence.o_f_equals_o_i");
+        same(c["evidence"].value("o_f_equals_minus_o_i", json()), data_.o_f_equals_minus_o_i, "claims.data.evidence.o_f_equals_minus_o_i");
+        same(c["evidence"].value("c_i_positive", json()), data_.c_i_sign > 0, "claims.data.evidence.c_i_positive");
+        expect("data", holds, "o_f != o_i and c_i > 0 (exactly)");
+    }
+
+    /// lemma-1: Lemma 1's five vectors certainly nonzero for each admissible beta.
+    void check_lemma_1() {
+        if (!by_id_.count("lemma-1") || claim_of("lemma-1")["verdict"] == "undecided") return;
+        bool all = true;
+        for (int b = 0; b < 2; ++b)
+            if (data_.admissible[b] > 0) all = all && data_.lemma_1[b];
+        expect("lemma-1", all, "w, w x i, w1, w2, g_i x (w1 x w2) nonzero for each admissible beta", false);
+    }
+
+    /// proposition-N: its case (o_f . f_i, o_f . g_i), its hypotheses and its conclusion (the number
+    /// of admissible beta), all re-derived; the recorded signs, statement and verdict must agree.
+    void check_proposition(int prop) {
+        const std::string id = "proposition-" + std::to_string(prop), f = "claims." + id;
+        const json& c = claim_of(id);
+        const json& ev = c["evidence"];
+        const bool applies = data_.proposition() == prop;
+        same(ev.value("applies", json()), applies, f + ".evidence.applies");
+        const json signs = {{"o_f . f_i", data_.of_dot_f}, {"o_f . g_i", data_.of_dot_g}, {"j2 . v_f", data_.j2_dot_vf},
+                            {"k2 . v_f - cos 2eta^", data_.k2vf_minus_cos}, {"v_f != k2", !data_.v_f_equals_k2}};
+        same(ev.value("signs", json()), signs, f + ".evidence.signs");
+        const std::string st = c["statement"].get<std::string>();
+        const int n = data_.admissible_count();
+        if (c["verdict"] != "undecided") same(ev.value("admissible_betas", json()), n, f + ".evidence.admissible_betas");
+        if (!applies) {
+            if (st.find("does not apply") == std::string::npos) ck_.fail(f + ".statement", "says it applies; re-derived: it does not");
+            expect(id, true, "Proposition " + std::to_string(prop) + " does not apply");
+            return;
+        }
+        const bool hyp = data_.hypotheses();
+        same(ev.value("hypotheses", json()), hyp, f + ".evidence.hypotheses");
+        if (st.find(hyp ? "its hypotheses hold" : "its hypotheses fail") == std::string::npos)
+            ck_.fail(f + ".statement", std::string("does not say that the hypotheses ") + (hyp ? "hold" : "fail") + " (re-derived)");
+        if (c["verdict"] == "undecided") return;
+        if (hyp) expect(id, n == 1, "its hypotheses hold and exactly one beta satisfies (35)");
+        else expect(id, true, "its hypotheses fail; " + std::to_string(n) + " beta satisfy (35)");
+    }
+
+    /// interpolants: the admissible branches (re-derived), and every one of them a curve of the
+    /// certificate unless refused by --max-degree with a degree (re-derived) above it.
+    void check_interpolants() {
+        std::vector<std::string> want;
+        for (int b = 0; b < 2; ++b)
+            if (data_.admissible[b] > 0) want.push_back(std::string(1, char('A' + b)));
+        std::vector<std::string> have;
+        for (const json& cj : cert_["curves"]) have.push_back(cj.value("branch", ""));
+        json refused = json::array();
+        if (by_id_.count("interpolants")) {
+            const json& c = claim_of("interpolants");
+            const json& ev = c["evidence"];
+            if (ev.contains("admissible")) same(ev["admissible"], json(want), "claims.interpolants.evidence.admissible");
+            if (ev.contains("refused")) refused = ev["refused"];
+            const long max_degree = cert_.value("options", json::object()).value("max_degree", 0L);
+            for (const json& r : refused) {
+                const int b = r.value("branch", "") == "A" ? 0 : 1;
+                const mpz_class k(r.contains("k") ? (r["k"].is_string() ? r["k"].get<std::string>() : std::to_string(r["k"].get<long long>())) : "0");
+                if (data_.admissible[b] <= 0 || k != data_.k[b] || !(max_degree > 0 && k > max_degree))
+                    ck_.fail("claims.interpolants.evidence.refused", "a refusal that the data and --max-degree do not imply");
+            }
+            if (want.empty()) expect("interpolants", false, "the data admit an interpolant ((35) for both beta)");
+            else if (!refused.empty()) {
+                if (c["verdict"] != "undecided") ck_.fail("claims.interpolants.verdict", "an admissible interpolant is refused: it must be undecided");
+                else ck_.ok("interpolants: undecided, an admissible interpolant refused by --max-degree (re-derived)");
+            } else {
+                expect("interpolants", have == want, "the certificate holds every admissible interpolant (" + std::to_string(want.size()) + ")");
+            }
+        }
+        // every admissible branch has its curve, whatever the claims say
+        if (claim_of("data")["verdict"] == "proved" && by_id_.count("constraint-12") && claim_of("constraint-12")["verdict"] != "undecided") {
+            std::vector<std::string> expected;
+            for (const std::string& b : want) {
+                bool refused_b = false;
+                for (const json& r : refused) refused_b = refused_b || r.value("branch", "") == b;
+                if (!refused_b) expected.push_back(b);
+            }
+            if (have != expected)
+                ck_.fail("curves", "holds branches " + json(have).dump() + " but the data admit " + json(expected).dump() + " (re-derived)");
+        }
+    }
+
+    /// The enclosures must hold the emitted curves (up to their rounding, 1e-12 relative) and their k;
+    /// beyond that they are recorded, not re-derived.
+    void check_enclosures() {
+        const json& enc = cert_.value("enclosures", json());
+        if (!enc.is_array()) return;
+        if (enc.size() != curves_.size()) {
+            ck_.fail("enclosures", "one per curve expected");
+            return;
+        }
+        const Interval_precision prec(40);
+        for (std::size_t n = 0; n < curves_.size(); ++n) {
+            const std::string f = "enclosures[" + std::to_string(n) + "]";
+            const json& e = enc[n];
+            const Checked_curve& c = curves_[n];
+            // k: the enclosure's, the curve's and the re-derived least degree
+            const json& kj = e.value("k", json());
+            const mpz_class k(kj.is_string() ? kj.get<std::string>() : (kj.is_number() ? std::to_string(kj.get<long long>()) : "0"));
+            if (k != c.rho.k) ck_.fail(f + ".k", "differs from the curve's degree");
+            const int b = cert_["curves"][n].value("branch", "") == "A" ? 0 : 1;
+            if (data_.decided && data_.admissible[b] > 0 && k != data_.k[b]) ck_.fail(f + ".k", "is not the least degree of (46): re-derived " + data_.k[b].get_str());
+            for (int j = 0; j < 3; ++j)
+                for (int q = 0; q < 4; ++q) {
+                    const Interval x = enclosure_of(e["A"][j][q], f + ".A");
+                    const Rational a = c.A[j][q];
+                    const double scale = std::max(1.0, std::sqrt(norm2(c.A[j]).get_d()));  // relative to |A_j|
+                    const double off = std::max(lower(x).convert_to<double>() - a.get_d(), a.get_d() - upper(x).convert_to<double>());
+                    if (off > 1e-12 * scale) ck_.fail(f + ".A[" + std::to_string(j) + "][" + std::to_string(q) + "]", "does not hold the emitted curve's coefficient");
+                }
+            // mu: the curve's own o'(0) speed, |o'(0)| = 4 |(A1_y, A1_z)| for A0 = i, within the enclosure (1e-12 relative)
+            const Interval mu = enclosure_of(e["mu"], f + ".mu");
+            const double own = 4 * std::sqrt(Rational(c.A[1].y * c.A[1].y + c.A[1].z * c.A[1].z).get_d());
+            const double off = std::max(lower(mu).convert_to<double>() - own, own - upper(mu).convert_to<double>());
+            if (off > 1e-12 * std::max(1.0, own)) ck_.fail(f + ".mu", "is not the emitted curve's mu");
+        }
+        ck_.ok("enclosures: they hold the emitted curves (1e-12 relative) and the least degrees");
+        v_.recorded.push_back("enclosures: beyond holding the emitted curves, the true interpolant's enclosures are recorded, not re-derived");
+    }
+
+    Interval enclosure_of(const json& j, const std::string& f) {
+        const std::string t = j.is_string() ? j.get<std::string>() : "";
+        const auto comma = t.find(',');
+        if (t.size() < 5 || t.front() != '[' || t.back() != ']' || comma == std::string::npos) {
+            ck_.fail(f, "expected an enclosure \"[lo, hi]\"");
+            throw Failed{};
+        }
+        Interval x;
+        Mpfr lo(t.substr(1, comma - 1)), hi(t.substr(comma + 1, t.size() - comma - 2));
+        mpfi_interv_fr(x.backend().data(), lo.backend().data(), hi.backend().data());
+        return x;
+    }
+
+    /// double-agreement: the double run's values are recorded (they cannot be re-derived without
+    /// running it); its verdict must follow from them: proved only when the recorded double
+    /// solutions match the emitted curves (count, k, coefficients within 1e-6 relative, up to the
+    /// emission's rounding), refuted only when they certainly do not.
+    void check_double_agreement() {
+        if (!by_id_.count("double-agreement")) return;
+        const json& c = claim_of("double-agreement");
+        const json& dr = cert_.value("double_run", json());
+        v_.recorded.push_back("double_run: the double run's values (they are what an ordinary implementation computed)");
+        if (!dr.is_object() || c["verdict"] == "undecided") return;
+        const json& sols = dr.value("solutions", json::array());
+        bool same_all = sols.size() == curves_.size(), differ = sols.size() != curves_.size();
+        for (std::size_t n = 0; n < curves_.size() && !differ; ++n) {
+            const Checked_curve& cv = curves_[n];
+            double best = 1e300;
+            bool k_match = false;
+            double scale = 1;
+            for (int j = 0; j < 3; ++j)
+                for (int q = 0; q < 4; ++q) scale = std::max(scale, std::abs(cv.A[j][q].get_d()));
+            for (const json& s : sols) {
+                double dist = 0;
+                for (int j = 0; j < 3; ++j)
+                    for (int q = 0; q < 4; ++q) dist = std::max(dist, std::abs(s["A"][j][q].get<double>() - cv.A[j][q].get_d()) / scale);
+                const json& kj = s.value("k", json());
+                const bool km = mpz_class(kj.is_string() ? kj.get<std::string>() : std::to_string(kj.get<long long>())) == cv.rho.k;
+                if (dist < best) {
+                    best = dist;
+                    k_match = km;
+                }
+            }
+            if (!(best < 1e-6 * 0.999) || !k_match) same_all = false;
+            if (best > 1e-6 * 1.001 || !k_match) differ = true;
+        }
+        // (the curves are the emitted rationals, not the enclosures the certifier compared with:
+        // within 0.1% of the 1e-6 threshold either verdict is consistent)
+        if (c["verdict"] == "proved" && differ) ck_.fail("claims.double-agreement.verdict", "proved, but the recorded double run does not match the curves");
+        else if (c["verdict"] == "refuted" && same_all && dr.value("failure", "").empty())
+            ck_.fail("claims.double-agreement.verdict", "refuted, but the recorded double run matches the curves");
+        else ck_.ok("double-agreement: " + c["verdict"].get<std::string>() + ", consistent with the recorded double run");
     }
 
     /// The parametrization each curve records: the paper's has A0 = i, W0 = 1 and vect(A1) . i = 1
@@ -449,15 +474,20 @@ private:
     /// r-nonvanishing: |A(t)|^2 > 0 on [0, 1].
     void check_r_nonvanishing() {
         bool all = true;
-        for (const Checked_curve& c : curves_) all = all && positive_on_unit_interval(norm2(qpoly(c.A))).positive;
-        expect("r-nonvanishing", all, "|A(t)|^2 > 0 on [0, 1]");
+        bool decided = true;
+        for (const Checked_curve& c : curves_) {
+            const Positivity p = positive_on_unit_interval(norm2(qpoly(c.A)));
+            all = all && p.positive;
+            decided = decided && p.decided;
+        }
+        expect("r-nonvanishing", all, "|A(t)|^2 > 0 on [0, 1]", decided);
     }
 
     /// rho-positive: rho(t) = sum rho_j C(k, j) (1-t)^(k-j) t^j > 0 on [0, 1]: at once when every
     /// rho_j > 0 (a nonnegative partition of unity; in the compact form rho_0, rho_1 and rho_f),
     /// else in the monomial basis (a listed rho).
     void check_rho_positive() {
-        bool all = true;
+        bool all = true, decided = true;
         for (const Checked_curve& c : curves_) {
             if (c.rho.compact()) {
                 all = all && c.rho.rho0 > 0 && c.rho.rho1 > 0 && c.rho.rhof > 0;
@@ -477,11 +507,20 @@ private:
                     for (int a = 0; a < j; ++a) term = term * t;
                     r += term;
                 }
-                all_pos = positive_on_unit_interval(r).positive;
+                const Positivity p = positive_on_unit_interval(r);
+                all_pos = p.positive;
+                decided = decided && p.decided;
             }
             all = all && all_pos;
         }
-        expect("rho-positive", all, "rho(t) > 0 on [0, 1]");
+        expect("rho-positive", all, "rho(t) > 0 on [0, 1]", decided);
+        // the least degree of (46), re-derived exactly (certify certificates)
+        if (!audit_ && data_.decided)
+            for (std::size_t n = 0; n < curves_.size(); ++n) {
+                const int b = cert_["curves"][n].value("branch", "") == "A" ? 0 : 1;
+                if (data_.admissible[b] > 0 && curves_[n].rho.k != data_.k[b])
+                    ck_.fail("curves[" + std::to_string(n) + "].rho.k", "is not the least degree k of (46): re-derived " + data_.k[b].get_str());
+            }
     }
 
     VR decimal_vector(const json& j, const std::string& f) {
@@ -558,7 +597,7 @@ private:
         const json& claim = *by_id_["interpolation"];
         const json& opts = ck_.at(cert_, "options", "certificate");
         const Rational threshold = ck_.decimal(ck_.at(opts, "interpolation_threshold", "options"), "options.interpolation_threshold");
-        bool all_below = true;
+        bool all_below = true, some_above = false;
         for (std::size_t n = 0; n < curves_.size(); ++n) {
             const Ends& e = curves_[n].ends;
             const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
@@ -577,6 +616,7 @@ private:
                 bool unconfirmed = false, last = digits >= 640;
                 for (int k = 0; k < 8; ++k) {
                     const Rational hi = to_rational(upper(miss[k])), lo = to_rational(lower(miss[k]));
+                    if (lo > threshold) some_above = true;
                     if (bound[k] < lo) {
                         ck_.fail(f + "." + end_data_names[k], "claims a bound below the miss (" + to_string(lo) + " <= miss)");
                     } else if (bound[k] < hi) {
@@ -587,18 +627,42 @@ private:
                 if (!unconfirmed || last) break;
             }
         }
-        if (claim["verdict"] == "proved" && !all_below) ck_.fail("claims.interpolation.verdict", "proved, but a bound exceeds the threshold");
-        else ck_.ok("interpolation: every claimed bound holds against the exact data");
+        const std::string want = all_below ? "proved" : (some_above ? "refuted" : "undecided");
+        if (claim["verdict"] != want)
+            ck_.fail("claims.interpolation.verdict", "is " + claim["verdict"].get<std::string>() + " but the bounds make it " + want);
+        else ck_.ok("interpolation: every claimed bound holds against the exact data, and the verdict follows from them");
     }
 
     Checker ck_;
+    Verification& v_;
     const json& cert_;
     Segment_input in_;
+    Rederived data_;
+    bool audit_ = false;
     std::map<std::string, const json*> by_id_;
     std::vector<Checked_curve> curves_;
 };
 
 }  // namespace
+
+Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem) {
+    Verification v = verify_certificate(text);
+    json cert;
+    try {
+        cert = json::parse(text);
+    } catch (const std::exception&) {
+        return v;
+    }
+    try {
+        const std::string trusted = public_key_hex(trusted_key_pem);
+        if (v.signer.empty()) v.failures.push_back("signature: " + std::string(cert.contains("signature") ? "not valid" : "missing: the certificate is not signed"));
+        else if (v.signer != trusted) v.failures.push_back("signature.public_key: signed by another key than " + trusted_key_pem);
+        else v.checked.push_back("signature: Ed25519, by the trusted key " + trusted.substr(0, 16) + "...");
+    } catch (const Signature_error& e) {
+        v.failures.push_back(std::string("--trust: ") + e.what());
+    }
+    return v;
+}
 
 Verification verify_certificate(const std::string& text) {
     Verification v;
@@ -609,6 +673,11 @@ Verification verify_certificate(const std::string& text) {
         Checker(v).fail("json", "not valid JSON");
         return v;
     }
+    if (cert.is_object() && cert.contains("signature")) {
+        std::string why;
+        if (signature_valid(cert, why)) v.signer = cert["signature"]["public_key"].get<std::string>();
+        else v.failures.push_back("signature: " + why);
+    }
     try {
         Certificate_checker(v, cert).run();
     } catch (const Failed&) {
@@ -618,71 +687,5 @@ Verification verify_certificate(const std::string& text) {
     return v;
 }
 
-Verification verify_spline_certificate(const json& cert) {
-    Verification v;
-    Checker ck(v);
-    try {
-        if (ck.at(cert, "format", "certificate") != "rmdf-spline-certificate") ck.fail("format", "not an rmdf spline certificate");
-        const json& segs = ck.at(cert, "segments", "certificate");
-        const json& chosen = ck.at(cert, "chosen", "certificate");
-        const json& joints = ck.at(cert, "joints", "certificate");
-        if (!segs.is_array() || !chosen.is_array() || chosen.size() != segs.size()) {
-            ck.fail("chosen", "one index per segment expected");
-            return v;
-        }
-        bool refuted = false, undecided = false;
-        Ends prev;
-        for (std::size_t j = 0; j < segs.size(); ++j) {
-            const std::string f = "segments[" + std::to_string(j) + "]";
-            const Verification sv = verify_certificate(segs[j].dump());
-            for (const std::string& x : sv.failures) v.failures.push_back(f + "." + x);
-            refuted = refuted || segs[j]["verdict"] == "refuted";
-            undecided = undecided || segs[j]["verdict"] == "undecided";
-            const json& curves = ck.at(segs[j], "curves", f);
-            const std::size_t c = chosen[j].get<std::size_t>();
-            if (c >= curves.size()) {
-                ck.fail("chosen[" + std::to_string(j) + "]", "no such curve");
-                return v;
-            }
-            Ends e;
-            if (!curve_ends(ck, curves[c], f + ".curves[" + std::to_string(c) + "]", e)) return v;
-            if (j > 0) {
-                // the joint: exact continuity of position and frame, and the initial tangent taken from the previous end
-                const std::string jf = "joints[" + std::to_string(j - 1) + "]";
-                const bool cont = prev.p1.x == e.p0.x && prev.p1.y == e.p0.y && prev.p1.z == e.p0.z && prev.u1.x == e.u0.x &&
-                                  prev.u1.y == e.u0.y && prev.u1.z == e.u0.z && prev.v1.x == e.v0.x && prev.v1.y == e.v0.y &&
-                                  prev.v1.z == e.v0.z && prev.o1.x == e.o0.x && prev.o1.y == e.o0.y && prev.o1.z == e.o0.z;
-                const json& jc = joints[j - 1];
-                if ((ck.at(jc, "verdict", jf) == "proved") != cont) ck.fail(jf + ".verdict", "position/frame continuity does not agree");
-                // t_i of this segment is the previous final tangent (rounded to 64 bits a component)
-                const Segment_input si = read_segment(parse_json_keeping_numbers(ck.at(ck.at(segs[j], "input", f), "given_text", f).get<std::string>()));
-                VR t;
-                for (int k = 0; k < 3; ++k) t[k] = evaluate_rational(si.t_i[static_cast<std::size_t>(k)], f + ".t_i");
-                {
-                    const Interval_precision prec(40);
-                    const Vec3<Interval> a = enc(prev.t1), b = enc(t);
-                    if (!(dot(t, prev.t1) > 0) || !(upper(dist(a / norm(a), b / norm(b))).convert_to<double>() <= 1e-15))
-                        ck.fail(f + ".input.t_i", "is not the final tangent of the previous segment's curve");
-                }
-                // the tangent continuity bound
-                const Interval_precision prec(40);
-                const Vec3<Interval> a = enc(prev.t1), b = enc(e.t0);
-                const Interval miss = dist(a / norm(a), b / norm(b));
-                const Rational claimed = ck.decimal(ck.at(ck.at(jc, "evidence", jf), "tangent_gap_bound", jf + ".evidence"), jf + ".evidence.tangent_gap_bound");
-                if (claimed < to_rational(upper(miss))) ck.fail(jf + ".evidence.tangent_gap_bound", "does not hold");
-                refuted = refuted || jc["verdict"] == "refuted";
-                undecided = undecided || jc["verdict"] == "undecided";
-            }
-            prev = e;
-        }
-        const std::string overall = refuted ? "refuted" : (undecided ? "undecided" : "proved");
-        if (ck.at(cert, "verdict", "certificate") != overall) ck.fail("verdict", "does not follow from the segments and joints");
-        if (v.failures.empty()) v.checked.push_back("spline: every segment certificate and every joint re-derived");
-    } catch (const Failed&) {
-    } catch (const std::exception& e) {
-        ck.fail("certificate", std::string("malformed: ") + e.what());
-    }
-    return v;
-}
 
 }  // namespace rmdf

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev
+          nlohmann-json3-dev libcli11-dev libssl-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev
           python3 python3-jsonschema python3-mpmath)
 missing=()
 for p in "${packages[@]}"; do

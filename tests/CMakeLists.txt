@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp)
+add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf_reports rmdf_fuzz Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
@@ -15,6 +15,12 @@ add_test(NAME gltf_export_validates
   COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")
 add_test(NAME certificates_validate_against_schema
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR})
+# The libFuzzer targets, replayed over their seed corpus (scripts/fuzz.sh runs them under libFuzzer).
+if(TARGET fuzz_input_replay)
+  file(GLOB RMDF_FUZZ_CORPUS ${PROJECT_SOURCE_DIR}/fuzz/corpus/input/*)
+  add_test(NAME fuzz_targets_replay_their_corpus
+    COMMAND bash -c "$<TARGET_FILE:fuzz_input_replay> $* && $<TARGET_FILE:fuzz_certify_replay> $*" replay ${RMDF_FUZZ_CORPUS})
+endif()
 # Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
 add_test(NAME no_function_over_150_lines
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
@@ -28,3 +34,5 @@ else()
 endif()
 add_test(NAME independent_reference_agrees_near_the_poles
   COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)
+# The checker includes nothing of the construction or the certifier (issue 15).
+add_test(NAME verify_includes_no_construction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trusted_base.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "rmdf/input.hpp"
+#include "rmdf/segment.hpp"
 
 namespace rmdf::test {
 

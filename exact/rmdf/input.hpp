@@ -12,7 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "rmdf/expr.hpp"
-#include "rmdf/spline.hpp"
+#include "rmdf/data.hpp"
+#include "rmdf/scalar_traits.hpp"
 
 namespace rmdf {
 

@@ -48,6 +48,9 @@ public:
     Tnum sqrt() const;
     /// An approximation (for choosing between equal formulas only).
     double to_double() const;
+    /// A rigorous enclosure at the current interval precision (each generator enclosed as the
+    /// square root of its radicand's enclosure).
+    Interval enclosure() const;
 
 private:
     friend class Tower;

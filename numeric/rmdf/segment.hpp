@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rmdf/construction.hpp"
+#include "rmdf/data.hpp"
 
 namespace rmdf {
 
@@ -16,13 +17,6 @@ inline std::string short_decimal(double x) {
     std::snprintf(buf, sizeof buf, "%.3g", x);
     return buf;
 }
-
-/// The input of one segment (section 7): p = d o, the frames (o, u, v) with o = p/|p|,
-/// and the initial direction of motion t_i.
-template <class T>
-struct Segment {
-    Vec3<T> p_i, u_i, v_i, p_f, u_f, v_f, t_i;
-};
 
 /// How far a given frame (p/|p|, u, v) is from orthonormal and right-handed, and
 /// how much its completion moved it.

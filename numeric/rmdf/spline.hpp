@@ -9,12 +9,6 @@
 
 namespace rmdf {
 
-/// One keyed camera pose: position p and image-plane axes u, v (o = p/|p|).
-template <class T>
-struct Node {
-    Vec3<T> p, u, v;
-};
-
 /// The shape measure that chooses between two admissible interpolants (the paper's
 /// suggestion, section 5): the largest distance of o(t) from the plane of the great
 /// circle through o_i and o_f, |o(t) . n| with n = o_i x o_f / |o_i x o_f|, over 64

@@ -60,7 +60,9 @@ inline const char* const end_data_names[8] = {"position_0", "position_1", "u_0",
 
 struct Verification {
     std::vector<std::string> failures;  ///< each names the field ("curves[0].W[1][2]: ...")
-    std::vector<std::string> checked;   ///< what was recomputed and agreed
+    std::vector<std::string> checked;   ///< what was re-derived and agreed
+    std::vector<std::string> recorded;  ///< what is recorded and not re-derived (checked for consistency at most)
+    std::string signer;                 ///< the hex public key of a valid signature, when signed
     bool ok() const { return failures.empty(); }
 };
 
@@ -70,6 +72,9 @@ struct Verification {
 /// positivity of |A|^2 and rho, W from A, the interpolation bounds, the input
 /// parse, the overall verdict and the digests.
 Verification verify_certificate(const std::string& text);
+/// The same, and the certificate must carry a valid Ed25519 signature by the key of the PEM file
+/// `trusted_key_pem` (a forged certificate can recompute the digests, not the signature).
+Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem);
 
 /// A G1 spline: each segment certified (segment j + 1 starting with the exact final
 /// unit direction of segment j's emitted curve, as rationals, and pinned to its end),
@@ -80,8 +85,9 @@ struct Spline_input;
 /// The spline certificate: {"format": "rmdf-spline-certificate", "version": 1,
 /// "segments": [certificate v1 ...], "chosen": [...], "joints": [claims], "verdict"}.
 nlohmann::json certify_spline(const Spline_input& in, const Certify_options& opt);
-/// Checks each segment's certificate and re-derives the joints.
-Verification verify_spline_certificate(const nlohmann::json& cert);
+/// Checks each segment's certificate and re-derives the joints; with `trusted_key_pem`, the spline
+/// certificate must be signed by that key.
+Verification verify_spline_certificate(const nlohmann::json& cert, const std::string& trusted_key_pem = "");
 
 /// `rmdf audit`: a curve computed elsewhere, given as {"A": [[w,x,y,z] x3], "W"?: [...],
 /// "rho": [...], "frame": "standard" (with "rotation_quaternion": [w,x,y,z], user = R(q), or
