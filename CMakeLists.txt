@@ -72,8 +72,9 @@ target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs)
 target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 
 # ---- fuzz/: the campaign near o_f = +-i (the libFuzzer targets: option RMDF_BUILD_FUZZERS)
-add_library(rmdf_fuzz fuzz/cases.cpp fuzz/run.cpp fuzz/report.cpp)
+add_library(rmdf_fuzz fuzz/cases.cpp fuzz/run.cpp fuzz/merge.cpp fuzz/report.cpp)
 target_include_directories(rmdf_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_compile_definitions(rmdf_fuzz PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs rmdf_reports)
 
 # ---- the command

@@ -34,6 +34,8 @@ struct Options {
     std::string format = "gltf", by = "t";
     Campaign_options fuzz;
     std::string shard;
+    std::vector<std::string> files;  ///< fuzz-report, fuzz-merge: the campaign's files (or glob patterns)
+    bool allow_missing = false;
     long write_case = -1;
     std::string sign, trust;  ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
 };
@@ -87,5 +89,7 @@ CLI::App* add_fuzz(CLI::App& app, Options& o);
 int run_fuzz(Options& o);
 CLI::App* add_fuzz_report(CLI::App& app, Options& o);
 int run_fuzz_report(const Options& o);
+CLI::App* add_fuzz_merge(CLI::App& app, Options& o);
+int run_fuzz_merge(const Options& o);
 
 }  // namespace rmdf::cli

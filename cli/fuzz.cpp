@@ -1,5 +1,11 @@
-// `rmdf fuzz` and `rmdf fuzz-report`: the campaign of degenerate data near o_f = +-i.
+// `rmdf fuzz`, `rmdf fuzz-report` and `rmdf fuzz-merge`: the campaign of degenerate data near
+// o_f = +-i, run in shards, interrupted and resumed, gathered and checked.
+#include <signal.h>
+#include <string.h>
 #include <unistd.h>
+
+#include <fstream>
+#include <iostream>
 
 #include "common.hpp"
 
@@ -18,6 +24,7 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(CLI::Range(1e-300, 1.5));
     fuz->add_option("--parametrization", o.parametrization, "paper (default) or balanced: of the certified and the double runs")
         ->check(CLI::IsMember({"paper", "balanced"}));
+    fuz->add_flag("--resume", fz.resume, "skip the cases --out already holds (a stopped or killed run continues where it was)");
     fuz->add_option("--write-case", o.write_case, "write the input file (segment JSON) of case N of this seed to --out (or stdout) and stop")
         ->check(CLI::Range(0L, 100000000L));
     return fuz;
@@ -53,28 +60,112 @@ int run_fuzz(Options& o) {
             if (fz.out.empty()) return print(text);
             return write_outputs({{&fz.out, text}}) ? exit_ok : exit_bad_input;
         });
+    if (fz.resume && fz.out.empty()) {
+        std::fprintf(stderr, "rmdf: usage error: --resume needs --out (the file to resume)\n");
+        return exit_usage;
+    }
     return guarded([&]() -> int {
-        run_campaign(fz);
+        const Campaign_run r = run_campaign(fz);
+        const std::string where = fz.out.empty() ? std::string("standard output") : fz.out;
+        if (r.recovered) std::fprintf(stderr, "rmdf: fuzz: %ld lines recovered from the worker files of an earlier run\n", r.recovered);
+        if (!r.failure.empty()) {
+            std::fprintf(stderr, "rmdf: fuzz: %s; %ld of the shard's cases are not in %s (run again with --resume)\n", r.failure.c_str(),
+                         r.remaining, where.c_str());
+            return exit_internal;
+        }
+        if (r.signal) {
+            std::fprintf(stderr, "rmdf: fuzz: interrupted by %s: %ld cases written to %s, %ld not run (run again with --resume)\n",
+                         r.signal == SIGINT ? "SIGINT" : r.signal == SIGTERM ? "SIGTERM" : strsignal(r.signal), r.already + r.written,
+                         where.c_str(), r.remaining);
+            return exit_interrupted;
+        }
         return exit_ok;
     });
 }
 
+namespace {
+
+/// Prints the campaign's summary on stderr when it is not complete; the exit code it deserves.
+int judge(const Campaign_set& set, bool allow_missing, const char* command) {
+    if (set.conflict_count) {
+        std::fprintf(stderr, "rmdf: %s: %s: %s\n", command, set.files.size() == 1 ? set.files[0].c_str() : "the files",
+                     (std::to_string(set.conflict_count) + " conflicting lines (another campaign, or a case with two results): " +
+                      set.conflicts.front()).c_str());
+        return exit_incomplete;
+    }
+    if (set.identity.is_null()) std::fprintf(stderr, "rmdf: %s: the lines record no campaign (an older rmdf): completeness is not checked\n", command);
+    else if (!set.missing.empty()) {
+        std::fprintf(stderr, "rmdf: %s: incomplete campaign: %ld of %ld cases missing%s\n", command, set.missing_count(), set.expected(),
+                     allow_missing ? " (--allow-missing)" : "");
+        if (!allow_missing) return exit_incomplete;
+    }
+    if (set.repeated) std::fprintf(stderr, "rmdf: %s: %ld repeated lines with identical results dropped\n", command, set.repeated);
+    return exit_ok;
+}
+
+}  // namespace
+
 CLI::App* add_fuzz_report(CLI::App& app, Options& o) {
-    CLI::App* fzr = app.add_subcommand("fuzz-report", "summarise a fuzz campaign by decade of eps");
-    fzr->add_option("FILE", o.file, "JSONL from rmdf fuzz")->required();
+    CLI::App* fzr = app.add_subcommand("fuzz-report", "summarise a fuzz campaign (one or many files: shards, resumed runs) by decade of eps");
+    fzr->add_option("FILES", o.files, "JSONL files of rmdf fuzz, or glob patterns ('shards/*.jsonl')")->required();
     fzr->add_option("--html", o.html, "write an HTML report with a plot of error against eps");
-    fzr->add_option("--before", o.before, "an earlier campaign's JSONL (same seed and cases): add a before/after table");
+    fzr->add_option("--before", o.before, "an earlier campaign's JSONL (a file or a glob; same seed and cases): add a before/after table");
+    fzr->add_flag("--allow-missing", o.allow_missing, "exit 0 for a campaign with cases missing (the report says which)");
     return fzr;
 }
 
 int run_fuzz_report(const Options& o) {
     return guarded([&]() -> int {
         std::string html;
-        const std::string before = o.before.empty() ? std::string() : read_file_limited(o.before, std::size_t(1) << 30);
-        const std::string t = campaign_report(read_file_limited(o.file, std::size_t(1) << 30), o.html.empty() ? nullptr : &html,
-                                              o.before.empty() ? nullptr : &before);
+        const std::vector<std::string> before{o.before};
+        Campaign_set set;
+        const std::string t = campaign_report(o.files, o.html.empty() ? nullptr : &html, o.before.empty() ? nullptr : &before, &set);
+        if (set.conflict_count) return judge(set, o.allow_missing, "fuzz-report");
         if (!o.html.empty() && !write_atomically(o.html, html)) throw Input_error(o.html, "cannot write this file");
-        std::fwrite(t.data(), 1, t.size(), stdout);
+        if (print(t) != exit_ok) return exit_internal;
+        return judge(set, o.allow_missing, "fuzz-report");
+    });
+}
+
+CLI::App* add_fuzz_merge(CLI::App& app, Options& o) {
+    CLI::App* m = app.add_subcommand("fuzz-merge", "merge the shards of one campaign into one file in case order, checking that every case is there once");
+    m->add_option("FILES", o.files, "JSONL files of rmdf fuzz, or glob patterns ('shards/*.jsonl')")->required();
+    m->add_option("-o,--output", o.output, "the merged JSONL (written atomically); default standard output");
+    m->add_flag("--allow-missing", o.allow_missing, "write the merge although cases are missing");
+    return m;
+}
+
+int run_fuzz_merge(const Options& o) {
+    return guarded([&]() -> int {
+        const Campaign_set set = gather_campaign(o.files);
+        std::fprintf(stderr, "%s", set.summary().c_str());
+        const int verdict = judge(set, o.allow_missing, "fuzz-merge");
+        if (verdict != exit_ok) return verdict;
+        if (o.output.empty()) {
+            write_merged(set, std::cout);
+            std::cout.flush();
+            return std::cout ? exit_ok : exit_internal;
+        }
+        // streamed to a temporary file next to the output, renamed when complete: nothing half-written
+        const std::string tmp = o.output + ".tmp-" + std::to_string(getpid());
+        {
+            std::ofstream f(tmp, std::ios::binary);
+            try {
+                if (f) write_merged(set, f);
+            } catch (...) {
+                std::remove(tmp.c_str());
+                throw;
+            }
+            f.flush();
+            if (!f) {
+                std::remove(tmp.c_str());
+                throw Input_error(o.output, "cannot write this file");
+            }
+        }
+        if (std::rename(tmp.c_str(), o.output.c_str()) != 0) {
+            std::remove(tmp.c_str());
+            throw Input_error(o.output, "cannot write this file");
+        }
         return exit_ok;
     });
 }

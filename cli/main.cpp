@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     CLI::App* track = add_audit_track(app, o);
     CLI::App* fuzz = add_fuzz(app, o);
     CLI::App* fuzz_report = add_fuzz_report(app, o);
+    CLI::App* fuzz_merge = add_fuzz_merge(app, o);
     CLI::App* spline = add_spline(app, o);
     CLI::App* helix = add_helix(app, o);
     CLI::App* study = add_helix_study(app, o);
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (track->parsed()) return run_audit_track(o);
     if (fuzz->parsed()) return run_fuzz(o);
     if (fuzz_report->parsed()) return run_fuzz_report(o);
+    if (fuzz_merge->parsed()) return run_fuzz_merge(o);
     if (spline->parsed()) return run_spline(o);
     if (helix->parsed()) return run_helix(o);
     if (study->parsed()) return run_helix_study(o);

@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,6 +51,7 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
         return r;
     }
     std::fflush(nullptr);
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) {
         r.why = "fork() failed";
@@ -59,6 +61,12 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
         return r;
     }
     if (pid == 0) {
+        // a stop signal is for the parent, which waits for this (time-limited) child or kills
+        // it; and the child dies with its parent rather than run on alone
+        signal(SIGINT, SIG_IGN);
+        signal(SIGTERM, SIG_IGN);
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(6);
         close(fd[0]);
         std::string out;
         int code = 0;

@@ -354,11 +354,24 @@ void end_data_errors(const Segment_input& in, const Double_run& d, double tolera
 
 }  // namespace
 
+json campaign_identity(const Campaign_options& o) {
+    return {{"seed", o.seed},       {"cases", o.cases},
+            {"near", o.near},       {"eps_min", o.eps_min},
+            {"eps_max", o.eps_max}, {"parametrization", to_string(o.parametrization)},
+            {"rmdf", RMDF_VERSION}};
+}
+
 std::string campaign_case(const Campaign_options& o, long index) {
     double eps = 0;
     std::string near;
     const json data = campaign_case_data(o, index, eps, near);
-    json line = {{"case", index}, {"seed", o.seed}, {"near", near}, {"eps", eps}, {"parametrization", to_string(o.parametrization)}};
+    json line = {{"case", index},
+                 {"seed", o.seed},
+                 {"near", near},
+                 {"eps", eps},
+                 {"parametrization", to_string(o.parametrization)},
+                 {"campaign", campaign_identity(o)},
+                 {"shard", {o.shard, o.shards}}};
     const auto t0 = std::chrono::steady_clock::now();
     try {
         const Segment_input in = read_segment(parse_json_keeping_numbers(data.dump()));

@@ -36,9 +36,9 @@ double number(const json& j) {
 
 double member(const json& j, const char* key) { return j.is_object() && j.contains(key) ? number(j[key]) : -1; }
 
-Case read_case(const json& j, long line) {
+Case read_case(const json& j, const std::string& where) {
     if (!j.is_object() || !j.contains("eps") || !j["eps"].is_number() || !(j["eps"].get<double>() > 0))
-        throw Input_error("line " + std::to_string(line) + ".eps", "missing or not a positive number");
+        throw Input_error(where + ".eps", "missing or not a positive number");
     Case c;
     c.eps = j["eps"].get<double>();
     c.pole = j.value("near", "?");
@@ -73,22 +73,10 @@ Case read_case(const json& j, long line) {
     return c;
 }
 
-std::vector<Case> read_cases(const std::string& jsonl) {
+/// The cases of a campaign gathered from its files (one per case; `set` says what was found).
+std::vector<Case> read_cases(const std::vector<std::string>& files, Campaign_set& set) {
     std::vector<Case> out;
-    std::istringstream in(jsonl);
-    std::string l;
-    long lines = 0;
-    while (std::getline(in, l)) {
-        ++lines;
-        if (l.empty()) continue;
-        json j;
-        try {
-            j = json::parse(l);
-        } catch (const std::exception&) {
-            throw Input_error("line " + std::to_string(lines), "not a JSON line of rmdf fuzz");
-        }
-        out.push_back(read_case(j, lines));
-    }
+    set = gather_campaign(files, [&](const json& j, const std::string& where) { out.push_back(read_case(j, where)); });
     return out;
 }
 
@@ -271,15 +259,19 @@ std::string plot_html(const std::vector<Case>& cases, const std::string& tables)
 
 }  // namespace
 
-std::string campaign_report(const std::string& jsonl, std::string* html, const std::string* before) {
-    const std::vector<Case> cases = read_cases(jsonl);
+std::string campaign_report(const std::vector<std::string>& files, std::string* html, const std::vector<std::string>* before,
+                            Campaign_set* gathered) {
+    Campaign_set set;
+    const std::vector<Case> cases = read_cases(files, set);
     const std::map<Key, Group> groups = group(cases);
-    std::string out = results_table(groups) + conditioning_table(groups);
+    std::string out = set.summary() + "\n" + results_table(groups) + conditioning_table(groups);
     if (before) {
-        const std::vector<Case> earlier = read_cases(*before);
+        Campaign_set earlier_set;
+        const std::vector<Case> earlier = read_cases(*before, earlier_set);
         out += before_after_table(groups, group(earlier));
     }
     if (html) *html = plot_html(cases, out);
+    if (gathered) *gathered = std::move(set);
     return out;
 }
 

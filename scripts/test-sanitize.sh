@@ -4,6 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMDF_SANITIZE=ON -DRMDF_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)"
+# (the cluster tests, label "cluster", check orchestration: they run in the ordinary build only)
 # leak checking off: CORE::Expr keeps memory pools for the life of the process by design
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$(nproc)"
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -LE cluster -j "$(nproc)"

@@ -36,3 +36,13 @@ add_test(NAME independent_reference_agrees_near_the_poles
   COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)
 # The checker includes nothing of the construction or the certifier (issue 15).
 add_test(NAME verify_includes_no_construction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trusted_base.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+# Campaigns on clusters (issue 17): signals and resume, a private Slurm job array, GNU parallel.
+add_test(NAME fuzz_stops_on_signals_and_resumes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/fuzz_signals.sh $<TARGET_FILE:rmdf> ${CMAKE_CURRENT_BINARY_DIR}/cluster-signals)
+add_test(NAME fuzz_campaign_as_a_slurm_job_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-slurm)
+add_test(NAME fuzz_campaign_with_gnu_parallel
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/parallel_hosts.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-parallel)
+set_tests_properties(fuzz_stops_on_signals_and_resumes fuzz_campaign_as_a_slurm_job_array fuzz_campaign_with_gnu_parallel
+  PROPERTIES LABELS cluster TIMEOUT 900)
+set_tests_properties(fuzz_campaign_as_a_slurm_job_array PROPERTIES SKIP_RETURN_CODE 77)

@@ -16,6 +16,8 @@ enum Exit_code : int {
     exit_refuted = 5,        // certify: some claim was refuted
     exit_undecided = 6,      // certify: no claim refuted, some undecided
     exit_rejected = 7,       // verify: the certificate does not check
+    exit_interrupted = 8,    // fuzz: stopped by SIGINT/SIGTERM (every complete line kept; --resume continues)
+    exit_incomplete = 9,     // fuzz-merge, fuzz-report: cases missing, or lines of another campaign
 };
 
 /// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).
