@@ -16,7 +16,7 @@ CLI::App* add_audit(CLI::App& app, Options& o) {
 
 int run_audit(const Options& o) {
     return guarded([&]() -> int {
-        const json cert = audit_curve(read_file_limited(o.file), parse_json_keeping_numbers(read_file_limited(o.curve)), certify_options(o));
+        const json cert = api::audit(read_file_limited(o.file), read_file_limited(o.curve), api_options(o));
         const std::string text = cert.dump(2) + "\n";
         if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(cert)}})) return exit_bad_input;
         std::string table;

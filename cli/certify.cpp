@@ -2,7 +2,6 @@
 // proved, refuted or undecided; the certificate, the reports and the table of verdicts.
 #include "common.hpp"
 #include "rmdf/certificate.hpp"
-#include "rmdf/signature.hpp"
 
 namespace rmdf::cli {
 
@@ -33,15 +32,14 @@ int exit_for(const std::string& verdict) {
     return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided);
 }
 
-int certify_spline_file(const Options& o, const json& raw) {
+int certify_spline_file(const Options& o, const std::string& text) {
     if (!o.html.empty() || !o.md.empty()) {
         std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
         return exit_usage;
     }
-    json cert = certify_spline(read_spline(raw), certify_options(o, true));
-    if (!o.sign.empty()) sign_certificate(cert, o.sign);
-    const std::string text = cert.dump(2) + "\n";
-    if (!write_outputs({{&o.output, text}})) return exit_bad_input;
+    const json cert = api::certify(text, api_options(o), o.sign).certificate;
+    const std::string out_text = cert.dump(2) + "\n";
+    if (!write_outputs({{&o.output, out_text}})) return exit_bad_input;
     std::string out;
     char line[512];
     for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
@@ -57,7 +55,7 @@ int certify_spline_file(const Options& o, const json& raw) {
         out += line;
     }
     out += "overall: " + cert["verdict"].get<std::string>() + "\n";
-    print(o.json_out ? text : out);
+    print(o.json_out ? out_text : out);
     return exit_for(cert["verdict"]);
 }
 
@@ -79,13 +77,12 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
 
 int run_certify(const Options& o) {
     return guarded([&]() -> int {
-        const json raw = parse_json_keeping_numbers(read_file_limited(o.file));
-        if (raw.is_object() && raw.contains("nodes")) return certify_spline_file(o, raw);
-        const Segment_input in = load(o.file);
-        const Certify_options co = certify_options(o);
-        const Certificate c = certify(in, co);
-        json j = certificate_file(c, read_file_limited(o.file), in, co);
-        if (!o.sign.empty()) sign_certificate(j, o.sign);
+        const std::string input = read_file_limited(o.file);
+        const json raw = parse_json_keeping_numbers(input);
+        if (raw.is_object() && raw.contains("nodes")) return certify_spline_file(o, input);
+        const api::Certified r = api::certify(input, api_options(o), o.sign);
+        const Certificate& c = *r.segment;
+        const json& j = r.certificate;
         const std::string text = j.dump(2) + "\n";
         if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}}))
             return exit_bad_input;

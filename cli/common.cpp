@@ -10,28 +10,21 @@ std::string one_line(std::string s) {
     return s;
 }
 
-Segment_input load(const std::string& path) { return read_segment(parse_json_keeping_numbers(read_file_limited(path))); }
 
-Parametrization parametrization(const Options& o, bool spline) {
-    if (o.parametrization.empty()) return spline ? Parametrization::balanced : Parametrization::paper;
-    return o.parametrization == "balanced" ? Parametrization::balanced : Parametrization::paper;
+api::Options api_options(const Options& o) {
+    api::Options a;
+    a.arith = o.arith;
+    a.digits = o.digits;
+    a.tolerance = o.tolerance;
+    a.max_degree = o.max_degree;
+    a.parametrization = o.parametrization;
+    a.samples = o.samples;
+    a.exact_seconds = o.exact_seconds;
+    return a;
 }
 
-Construct_options construct_options(const Options& o, bool spline) {
-    Construct_options co;
-    co.parametrization = parametrization(o, spline);
-    co.max_degree = o.max_degree;
-    return co;
-}
-
-Certify_options certify_options(const Options& o, bool spline) {
-    Certify_options co;
-    co.tolerance = o.tolerance;
-    co.max_degree = o.max_degree;
-    co.exact_seconds = o.exact_seconds;
-    co.parametrization = parametrization(o, spline);
-    return co;
-}
+Construct_options construct_options(const Options& o, bool spline) { return api::construct_options(api_options(o), spline); }
+Certify_options certify_options(const Options& o, bool spline) { return api::certify_options(api_options(o), spline); }
 
 void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization) {
     sc->add_option("--parametrization", o.parametrization,

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "rmdf/api.hpp"
 #include "rmdf/campaign.hpp"
 #include "rmdf/certify.hpp"
 #include "rmdf/input.hpp"
@@ -37,18 +38,16 @@ struct Options {
     std::vector<std::string> files;  ///< fuzz-report, fuzz-merge: the campaign's files (or glob patterns)
     bool allow_missing = false;
     long write_case = -1;
+    std::string camera;      ///< audit-track --camera NAME
     std::string sign, trust;  ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
 };
 
 /// Messages stay on one line whatever the input held.
 std::string one_line(std::string s);
 
-/// Reads a segment file.  \throws Input_error naming the field.
-Segment_input load(const std::string& path);
 
-/// The parametrization asked for, or the command's default: paper for one segment (the paper's
-/// table), balanced for a spline (the camera that is flown).
-Parametrization parametrization(const Options& o, bool spline);
+/// The library's options (api/rmdf/api.hpp) of the command line.
+api::Options api_options(const Options& o);
 /// The construction and certification options of the command line.
 Construct_options construct_options(const Options& o, bool spline);
 Certify_options certify_options(const Options& o, bool spline = false);

@@ -50,7 +50,7 @@ int run_fuzz(Options& o) {
         return exit_usage;
     }
     fz.progress = isatty(2);
-    fz.parametrization = parametrization(o, false);
+    fz.parametrization = api::parametrization(api_options(o), false);
     if (o.write_case >= 0)
         return guarded([&]() -> int {
             double eps = 0;

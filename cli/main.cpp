@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
     using namespace rmdf::cli;
     CLI::App app{"rmdf: rational rotation-minimizing directed frames for camera motion (Farouki, Giannelli, Sestini 2011)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "rmdf " + api::version());
     Options o;
     CLI::App* construct = add_construct(app, o, false);
     CLI::App* sample = add_construct(app, o, true);
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());

@@ -1,6 +1,6 @@
 // `rmdf spline`, `rmdf helix` and `rmdf helix-study`: G1 spline motions (Example 4).
 #include "common.hpp"
-#include "motion.hpp"
+#include "rmdf/motion.hpp"
 
 namespace rmdf::cli {
 
@@ -21,7 +21,7 @@ CLI::App* add_spline(CLI::App& app, Options& o) {
 }
 
 int run_spline(const Options& o) {
-    return guarded([&]() -> int { return print(spline_json(load_spline(o.file, o.tolerance, construct_options(o, true))).dump(2) + "\n"); });
+    return guarded([&]() -> int { return print(api::spline_json(read_file_limited(o.file), api_options(o)).dump(2) + "\n"); });
 }
 
 CLI::App* add_helix(CLI::App& app, Options& o) {
@@ -32,7 +32,7 @@ CLI::App* add_helix(CLI::App& app, Options& o) {
 }
 
 int run_helix(const Options& o) {
-    return guarded([&]() -> int { return print(helix_input(Helix{o.helix_r, o.helix_k}, o.theta_max, o.helix_samples).dump(1) + "\n"); });
+    return guarded([&]() -> int { return print(api::helix_input(Helix{o.helix_r, o.helix_k}, o.theta_max, o.helix_samples).dump(1) + "\n"); });
 }
 
 CLI::App* add_helix_study(CLI::App& app, Options& o) {
@@ -42,7 +42,7 @@ CLI::App* add_helix_study(CLI::App& app, Options& o) {
 }
 
 int run_helix_study(const Options& o) {
-    return guarded([&]() -> int { return print(helix_study(Helix{o.helix_r, o.helix_k}, o.theta_max, o.tolerance)); });
+    return guarded([&]() -> int { return print(api::helix_study(Helix{o.helix_r, o.helix_k}, o.theta_max, o.tolerance)); });
 }
 
 }  // namespace rmdf::cli

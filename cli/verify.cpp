@@ -20,15 +20,12 @@ int run_verify(const Options& o) {
         return exit_bad_input;
     }
     Verification v;
-    json parsed;
     try {
-        parsed = json::parse(text);
-    } catch (const std::exception&) {
+        v = api::verify(text, o.trust);
+    } catch (const Input_error& e) {  // an unreadable --trust key
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return exit_bad_input;
     }
-    if (parsed.is_object() && parsed.contains("format") && parsed["format"] == "rmdf-spline-certificate")
-        v = verify_spline_certificate(parsed, o.trust);
-    else
-        v = o.trust.empty() ? verify_certificate(text) : verify_certificate(text, o.trust);
     for (const std::string& c : v.checked) std::printf("checked: %s\n", c.c_str());
     for (const std::string& r : v.recorded) std::printf("recorded, not re-derived: %s\n", r.c_str());
     if (!v.signer.empty() && o.trust.empty())

@@ -1,5 +1,7 @@
 #include "rmdf/input.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -70,9 +72,48 @@ private:
     std::string key_;
 };
 
+/// nlohmann's parser refuses a number literal beyond double range (1e400) before the SAX
+/// handler sees its text.  Such literals (outside strings) are quoted, which the DOM above
+/// makes no different from the number itself: every number is kept as its text.
+std::string quote_huge_numbers(const std::string& text) {
+    std::string out;
+    bool changed = false, in_string = false;
+    std::size_t copied = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+            continue;
+        }
+        if (c != '-' && !(c >= '0' && c <= '9')) continue;
+        std::size_t j = i + (c == '-' ? 1 : 0);
+        while (j < text.size() && ((text[j] >= '0' && text[j] <= '9') || text[j] == '.' || text[j] == 'e' || text[j] == 'E' ||
+                                   ((text[j] == '+' || text[j] == '-') && (text[j - 1] == 'e' || text[j - 1] == 'E'))))
+            ++j;
+        const std::string lit = text.substr(i, j - i);
+        const bool exponent = lit.find_first_of("eE") != std::string::npos;
+        if ((exponent || lit.size() > 300) && std::isinf(std::strtod(lit.c_str(), nullptr))) {
+            out.append(text, copied, i - copied);
+            out += '"' + lit + '"';
+            copied = j;
+            changed = true;
+        }
+        i = j - 1;
+    }
+    if (!changed) return text;
+    out.append(text, copied, std::string::npos);
+    return out;
+}
+
 }  // namespace
 
-json parse_json_keeping_numbers(const std::string& text) {
+json parse_json_keeping_numbers(const std::string& raw) {
+    const std::string text = quote_huge_numbers(raw);
     Literal_dom dom;
     const bool ok = json::sax_parse(text, &dom);
     if (!ok) throw Input_error("json", dom.error.empty() ? "malformed JSON" : dom.error);
@@ -201,7 +242,7 @@ Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name) {
     for (int c = 0; c < 3; ++c) {
         const std::string f = name + "[" + std::to_string(c) + "]";
         const double d = eval_mpfr(v[static_cast<std::size_t>(c)], f).convert_to<double>();
-        if (!std::isfinite(d)) throw Input_error(f, "value out of the range of double");
+        if (!std::isfinite(d)) throw Double_range_error(f);
         out[c] = d;
     }
     return out;
@@ -221,7 +262,7 @@ Segment<double> evaluate_double(const Segment_input& s) {
     const Precision_guard guard(80);  // about 266 bits
     return evaluate_with<double>(s, [](const Mpfr& x, const std::string& f) {
         const double d = x.convert_to<double>();
-        if (!std::isfinite(d)) throw Input_error(f, "value out of the range of double");
+        if (!std::isfinite(d)) throw Double_range_error(f);
         return d;
     });
 }

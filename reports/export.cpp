@@ -2,13 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-
-#include <nlohmann/json.hpp>
 
 namespace rmdf {
-
-using json = nlohmann::json;
 
 Quat<double> camera_rotation(const Vec3<double>& u, const Vec3<double>& v, const Vec3<double>& o) {
     // m = [u v o] (columns); Shepperd's method
@@ -72,98 +67,6 @@ std::vector<Keyframe> keyframes(const std::vector<Spline_segment<double>>& sp, d
         keys.push_back(key);
     }
     return keys;
-}
-
-namespace {
-
-std::string base64(const std::string& in) {
-    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < in.size(); i += 3) {
-        const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
-                           static_cast<unsigned char>(in[i + 2]);
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += t[(v >> 6) & 63];
-        out += t[v & 63];
-    }
-    if (i + 1 == in.size()) {
-        const unsigned v = static_cast<unsigned char>(in[i]) << 16;
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += "==";
-    } else if (i + 2 == in.size()) {
-        const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += t[(v >> 6) & 63];
-        out += '=';
-    }
-    return out;
-}
-
-void put(std::string& buf, float x) {
-    char b[4];
-    std::memcpy(b, &x, 4);  // glTF buffers are little-endian, as is this machine
-    buf.append(b, 4);
-}
-
-}  // namespace
-
-std::string to_gltf(const std::vector<Keyframe>& keys) {
-    const std::size_t n = keys.size();
-    std::string buf;
-    std::vector<float> tmin(1, 1e30f), tmax(1, -1e30f), pmin(3, 1e30f), pmax(3, -1e30f), qmin(4, 1e30f), qmax(4, -1e30f);
-    auto mm = [](std::vector<float>& lo, std::vector<float>& hi, int c, float x) {
-        lo[static_cast<std::size_t>(c)] = std::min(lo[static_cast<std::size_t>(c)], x);
-        hi[static_cast<std::size_t>(c)] = std::max(hi[static_cast<std::size_t>(c)], x);
-    };
-    for (const Keyframe& k : keys) {
-        put(buf, static_cast<float>(k.time));
-        mm(tmin, tmax, 0, static_cast<float>(k.time));
-    }
-    for (const Keyframe& k : keys)
-        for (int c = 0; c < 3; ++c) {
-            put(buf, static_cast<float>(k.position[c]));
-            mm(pmin, pmax, c, static_cast<float>(k.position[c]));
-        }
-    for (const Keyframe& k : keys) {
-        // glTF order (x, y, z, w), renormalised in float
-        float q[4] = {static_cast<float>(k.rotation.x), static_cast<float>(k.rotation.y), static_cast<float>(k.rotation.z),
-                      static_cast<float>(k.rotation.w)};
-        const float l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        for (int c = 0; c < 4; ++c) {
-            q[c] /= l;
-            put(buf, q[c]);
-            mm(qmin, qmax, c, q[c]);
-        }
-    }
-    const std::size_t bt = 4 * n, bp = 12 * n, bq = 16 * n;
-    json g = {
-        {"asset", {{"version", "2.0"}, {"generator", "rmdf export"}}},
-        {"scene", 0},
-        {"scenes", {{{"nodes", {0}}}}},
-        {"nodes", {{{"name", "rmdf camera"}, {"camera", 0}}}},
-        {"cameras", {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.01}}}}}},
-        {"buffers", {{{"byteLength", buf.size()}, {"uri", "data:application/octet-stream;base64," + base64(buf)}}}},
-        {"bufferViews",
-         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", bt}},
-          {{"buffer", 0}, {"byteOffset", bt}, {"byteLength", bp}},
-          {{"buffer", 0}, {"byteOffset", bt + bp}, {"byteLength", bq}}}},
-        {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}, {"min", tmin}, {"max", tmax}},
-          {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", pmin}, {"max", pmax}},
-          {{"bufferView", 2}, {"componentType", 5126}, {"count", n}, {"type", "VEC4"}, {"min", qmin}, {"max", qmax}}}},
-        {"animations",
-         {{{"name", "rmdf motion"},
-           {"channels",
-            {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
-             {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}},
-           {"samplers",
-            {{{"input", 0}, {"output", 1}, {"interpolation", "LINEAR"}},
-             {{"input", 0}, {"output", 2}, {"interpolation", "LINEAR"}}}}}}}};
-    return g.dump(1) + "\n";
 }
 
 std::string to_csv(const std::vector<Keyframe>& keys) {

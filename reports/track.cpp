@@ -1,7 +1,6 @@
 #include "rmdf/track.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <sstream>
 
 #include "rmdf/errors.hpp"
@@ -28,44 +27,12 @@ double num(const json& j, const std::string& f) {
     throw Input_error(f, "expected a finite number");
 }
 
-std::string unbase64(const std::string& s) {
-    static const std::string t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    int val = 0, bits = -8;
-    for (char c : s) {
-        const std::size_t p = t.find(c);
-        if (p == std::string::npos) break;
-        val = ((val << 6) + static_cast<int>(p)) & 0xffffff;
-        bits += 6;
-        if (bits >= 0) {
-            out += static_cast<char>((val >> bits) & 0xff);
-            bits -= 8;
-        }
-    }
-    return out;
-}
-
-std::vector<float> accessor(const json& g, int index, int components) {
-    const json& a = g.at("accessors").at(static_cast<std::size_t>(index));
-    if (a.at("componentType") != 5126) throw Input_error("gltf.accessors[" + std::to_string(index) + "]", "only float accessors are read");
-    const json& bv = g.at("bufferViews").at(a.at("bufferView").get<std::size_t>());
-    const json& b = g.at("buffers").at(bv.at("buffer").get<std::size_t>());
-    const std::string uri = b.at("uri");
-    if (uri.rfind("data:", 0) != 0) throw Input_error("gltf.buffers", "only embedded (data URI) buffers are read");
-    const std::string bytes = unbase64(uri.substr(uri.find(',') + 1));
-    const std::size_t off = bv.value("byteOffset", 0) + a.value("byteOffset", 0), n = a.at("count").get<std::size_t>() * components;
-    if (off + 4 * n > bytes.size()) throw Input_error("gltf.accessors[" + std::to_string(index) + "]", "runs past its buffer");
-    std::vector<float> f(n);
-    std::memcpy(f.data(), bytes.data() + off, 4 * n);
-    return f;
-}
-
 /// Signed angle from a to b about the unit axis n (a, b orthogonal to n).
 double angle_about(const V& a, const V& b, const V& n) { return std::atan2(dot(cross(a, b), n), dot(a, b)); }
 
 }  // namespace
 
-std::vector<Track_sample> read_track(const std::string& text, const std::string& format) {
+std::vector<Track_sample> read_track(const std::string& text, const std::string& format, const std::string& camera, const std::string& base_dir) {
     std::vector<Track_sample> s;
     if (format == "csv") {
         std::istringstream in(text);
@@ -94,28 +61,7 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
                          Q(num(r.at(0), f + ".rotation"), num(r.at(1), f + ".rotation"), num(r.at(2), f + ".rotation"), num(r.at(3), f + ".rotation"))});
         }
     } else {
-        json g;
-        try {
-            g = json::parse(text);
-        } catch (const std::exception&) {
-            throw Input_error("gltf", "not JSON (.glb is not read; use .gltf)");
-        }
-        try {
-            const json& an = g.at("animations").at(0);
-            int tin = -1, tout = -1, rout = -1;
-            for (const json& ch : an.at("channels")) {
-                const json& smp = an.at("samplers").at(ch.at("sampler").get<std::size_t>());
-                if (ch.at("target").at("path") == "translation") { tin = smp.at("input"); tout = smp.at("output"); }
-                if (ch.at("target").at("path") == "rotation") rout = smp.at("output");
-            }
-            if (tin < 0 || rout < 0) throw Input_error("gltf.animations[0]", "needs translation and rotation channels");
-            const auto t = accessor(g, tin, 1), p = accessor(g, tout, 3), r = accessor(g, rout, 4);
-            if (p.size() != 3 * t.size() || r.size() != 4 * t.size()) throw Input_error("gltf.animations[0]", "samplers of different lengths");
-            for (std::size_t k = 0; k < t.size(); ++k)
-                s.push_back({t[k], V(p[3 * k], p[3 * k + 1], p[3 * k + 2]), Q(r[4 * k + 3], r[4 * k], r[4 * k + 1], r[4 * k + 2])});
-        } catch (const nlohmann::json::exception& e) {
-            throw Input_error("gltf", std::string("not a camera animation: ") + e.what());
-        }
+        s = read_gltf_track(text, base_dir, camera);
     }
     if (s.size() < 3) throw Input_error("track", "needs at least 3 samples");
     for (std::size_t k = 0; k < s.size(); ++k) {

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev catch2
           nlohmann-json3-dev libcli11-dev libssl-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev
           python3 python3-jsonschema python3-mpmath
-          munge slurmctld slurmd slurm-client parallel)
+          munge slurmctld slurmd slurm-client parallel
+          libtinygltf-dev pybind11-dev python3-dev python3-numpy python3-pytest pkg-config blender)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

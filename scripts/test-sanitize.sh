@@ -2,7 +2,8 @@
 # The whole test suite in an AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMDF_SANITIZE=ON -DRMDF_BUILD_BENCHMARKS=OFF >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMDF_SANITIZE=ON -DRMDF_BUILD_BENCHMARKS=OFF -DRMDF_BUILD_PYTHON=OFF >/dev/null
+# (no Python module: an ASan-instrumented extension cannot load into an uninstrumented python3)
 cmake --build build-asan -j "$(nproc)"
 # (the cluster tests, label "cluster", check orchestration: they run in the ordinary build only)
 # leak checking off: CORE::Expr keeps memory pools for the life of the process by design

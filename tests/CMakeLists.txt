@@ -16,16 +16,35 @@ add_test(NAME gltf_export_validates
 add_test(NAME certificates_validate_against_schema
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR})
 # The libFuzzer targets, replayed over their seed corpus (scripts/fuzz.sh runs them under libFuzzer).
-if(TARGET fuzz_input_replay)
-  file(GLOB RMDF_FUZZ_CORPUS ${PROJECT_SOURCE_DIR}/fuzz/corpus/input/*)
-  add_test(NAME fuzz_targets_replay_their_corpus
-    COMMAND bash -c "$<TARGET_FILE:fuzz_input_replay> $* && $<TARGET_FILE:fuzz_certify_replay> $*" replay ${RMDF_FUZZ_CORPUS})
+if(NOT RMDF_BUILD_FUZZERS)
+  foreach(t input certify verify audit track)
+    set(corpus ${t})
+    if(t STREQUAL "certify")
+      set(corpus input)
+    endif()
+    file(GLOB RMDF_FUZZ_CORPUS ${PROJECT_SOURCE_DIR}/fuzz/corpus/${corpus}/*)
+    add_test(NAME fuzz_${t}_replays_its_corpus COMMAND fuzz_${t} ${RMDF_FUZZ_CORPUS})
+  endforeach()
 endif()
+# The library as others use it (issue 12): the Python module, the installed package, Blender's files.
+if(TARGET _rmdf)
+  add_test(NAME python_module_pytest
+    COMMAND ${RMDF_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module_pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${RMDF_PYTHON_BUILD_DIR};RMDF_BINARY=$<TARGET_FILE:rmdf>;RMDF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME installed_package_serves_cmake_pkgconfig_and_python
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/install ${RMDF_PYTHON_EXECUTABLE})
+  set_tests_properties(installed_package_serves_cmake_pkgconfig_and_python PROPERTIES TIMEOUT 900)
+endif()
+add_test(NAME blender_written_tracks_are_measured_right
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_tracks.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender)
 # Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
 add_test(NAME no_function_over_150_lines
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
           ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/exact ${PROJECT_SOURCE_DIR}/proofs
-          ${PROJECT_SOURCE_DIR}/reports ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz)
+          ${PROJECT_SOURCE_DIR}/reports ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz
+          ${PROJECT_SOURCE_DIR}/api ${PROJECT_SOURCE_DIR}/python)
 # An independent reference (mpmath, root search on (51)) agrees on campaign cases near both poles (issue 11).
 if(EXISTS /usr/bin/python3)
   set(RMDF_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python that has Debian's python3-mpmath")

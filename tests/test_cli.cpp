@@ -7,7 +7,7 @@
 
 #include "support.hpp"
 
-#include "../cli/output.hpp"
+#include "rmdf/output.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -127,7 +127,7 @@ TEST_CASE("construct prints doubles that read back exactly", "[cli]") {
         }
     for (int n = 0; n < 5; ++n)
         for (int c = 0; c < 3; ++c) CHECK(s["control_points"][n][c].get<double>() == ref.P[n][c]);
-    CHECK(s["phi"][1].get<double>() == cli::angle(ref.cos_phi1, ref.sin_phi1));
+    CHECK(s["phi"][1].get<double>() == api::angle(ref.cos_phi1, ref.sin_phi1));
 }
 
 TEST_CASE("construct --arith mpfr prints all requested digits", "[cli]") {

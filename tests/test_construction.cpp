@@ -2,7 +2,7 @@
 // interpolant must satisfy, run for every scalar.
 #include "support.hpp"
 
-#include "../cli/output.hpp"
+#include "rmdf/output.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -38,8 +38,8 @@ TEMPLATE_TEST_CASE("Examples 1-3 reproduce the paper's table", "[paper]", double
         // Each example has exactly one interpolant (Propositions 1 and 3).
         REQUIRE(b.c.count == 1);
         const Solution<TestType>& s = b.c.solution[0];
-        const double phi1 = dbl(cli::angle(s.cos_phi1, s.sin_phi1));
-        const double phi2 = dbl(cli::angle(s.cos_beta, s.sin_beta));
+        const double phi1 = dbl(api::angle(s.cos_phi1, s.sin_phi1));
+        const double phi2 = dbl(api::angle(s.cos_beta, s.sin_beta));
         CHECK(angle_gap(phi1, row.phi1) <= row.tol);
         CHECK(angle_gap(phi2, row.phi2) <= row.tol);
         CHECK(std::abs(dbl(s.mu) - row.mu) <= row.tol * std::max(1.0, row.mu));

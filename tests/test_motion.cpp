@@ -4,7 +4,8 @@
 
 #include "support.hpp"
 
-#include "../cli/motion.hpp"
+#include "rmdf/motion.hpp"
+#include "rmdf/track.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -13,7 +14,7 @@ using json = nlohmann::json;
 namespace {
 
 std::vector<Spline_segment<double>> helix_spline(const Helix& h, double theta_max, int n) {
-    const Spline_input si = read_spline(parse_json_keeping_numbers(cli::helix_input(h, theta_max, n).dump()));
+    const Spline_input si = read_spline(parse_json_keeping_numbers(api::helix_input(h, theta_max, n).dump()));
     return construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
 }
 const double pi = 3.14159265358979323846;
@@ -67,8 +68,8 @@ TEST_CASE("Example 4: the three helix configurations give G1 motions", "[helix][
 
 TEST_CASE("the spline converges to the helix and its RMDF with order 3", "[helix][spline]") {
     const Helix h{2, 1};
-    const cli::Deviation d16 = cli::spline_deviation(h, helix_spline(h, 2 * pi, 16), 2 * pi);
-    const cli::Deviation d32 = cli::spline_deviation(h, helix_spline(h, 2 * pi, 32), 2 * pi);
+    const api::Deviation d16 = api::spline_deviation(h, helix_spline(h, 2 * pi, 16), 2 * pi);
+    const api::Deviation d32 = api::spline_deviation(h, helix_spline(h, 2 * pi, 32), 2 * pi);
     const double ratio = std::log((2 * pi / 15) / (2 * pi / 31));
     CHECK(std::log(d16.position / d32.position) / ratio > 2.8);
     CHECK(std::log(d16.frame / d32.frame) / ratio > 2.8);
@@ -145,6 +146,25 @@ TEST_CASE("the glTF export reads back to the curve's poses at the keyed times", 
     const std::string csv = to_csv(keyframes(sp, 10, 1, false));
     CHECK(csv.rfind("t,x,y,z,qw,qx,qy,qz\n", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 12);
+}
+
+TEST_CASE("a .glb export reads back through the glTF reader to the same keys, and bad files are refused", "[export]") {
+    const Helix h{2, 1};
+    const std::vector<Keyframe> keys = keyframes(helix_spline(h, pi, 4), 24, 2, false);
+    const std::string glb = to_glb(keys);
+    REQUIRE(glb.compare(0, 4, "glTF") == 0);
+    for (const std::string& file : {glb, to_gltf(keys)}) {
+        const std::vector<Track_sample> s = read_track(file, "gltf");
+        REQUIRE(s.size() == keys.size());
+        for (std::size_t k = 0; k < s.size(); ++k) {
+            CHECK(std::abs(s[k].t - keys[k].time) < 1e-6);
+            CHECK(norm(s[k].position - keys[k].position) < 1e-5);
+            CHECK(std::abs(std::abs(dot(s[k].rotation, keys[k].rotation)) - 1) < 1e-6);
+        }
+    }
+    std::string cut = glb.substr(0, glb.size() / 2);
+    CHECK_THROWS_AS(read_track(cut, "gltf"), Input_error);
+    CHECK_THROWS_AS(read_track("{\"asset\": {\"version\": \"2.0\"}}", "gltf"), Input_error);  // no camera
 }
 
 #include "rmdf/certificate.hpp"

@@ -30,8 +30,10 @@ Quat<double> camera_rotation(const Vec3<double>& u, const Vec3<double>& v, const
 std::vector<Keyframe> keyframes(const std::vector<Spline_segment<double>>& sp, double fps, double duration, bool by_arclength);
 
 /// A .gltf file (JSON, buffer embedded as a base64 data URI) with one perspective
-/// camera node animated by LINEAR translation and rotation samplers.
+/// camera node animated by LINEAR translation and rotation samplers (written by tinygltf).
 std::string to_gltf(const std::vector<Keyframe>& keys);
+/// The same as a binary glTF (.glb).
+std::string to_glb(const std::vector<Keyframe>& keys);
 /// CSV: t,x,y,z,qw,qx,qy,qz with a header line.
 std::string to_csv(const std::vector<Keyframe>& keys);
 

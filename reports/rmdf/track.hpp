@@ -20,10 +20,16 @@ struct Track_sample {
 };
 
 /// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
-/// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (the
-/// first animation with translation and rotation channels on one node; buffers as data
-/// URIs).  \throws Input_error naming the field or line.
-std::vector<Track_sample> read_track(const std::string& text, const std::string& format);
+/// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
+/// .gltf or .glb).  \throws Input_error naming the field or line.
+std::vector<Track_sample> read_track(const std::string& bytes, const std::string& format, const std::string& camera = "",
+                                     const std::string& base_dir = "");
+/// The camera track of a glTF 2.0 file (.gltf with embedded or separate buffers, or .glb): the
+/// world transform of the camera node (`camera`: its name or its camera's; empty: the only
+/// one) composed through its parents, sampled at every key time of every channel that moves
+/// the node or a parent (LINEAR, STEP; CUBICSPLINE keys subdivided 16 times).  Separate buffers
+/// are read from `base_dir` (relative URIs only).  \throws Input_error naming the field.
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera);
 
 struct Track_audit {
     std::vector<double> t, excess_roll, roll_rate, off_axis;  ///< per sample (rate: central differences)

@@ -11,14 +11,9 @@
 #include "rmdf/input.hpp"
 #include "rmdf/rational_curve.hpp"
 
-namespace rmdf::cli {
+namespace rmdf::api {
 
 using json = nlohmann::json;
-
-inline std::vector<Spline_segment<double>> load_spline(const std::string& path, double tolerance, const Construct_options& opt) {
-    const Spline_input in = read_spline(parse_json_keeping_numbers(read_file_limited(path)));
-    return construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), tolerance, opt);
-}
 
 inline json vec_json(const Vec3<double>& v) { return json::array({v.x, v.y, v.z}); }
 
@@ -119,4 +114,4 @@ inline std::string helix_study(const Helix& h, double theta_max, double toleranc
     return out;
 }
 
-}  // namespace rmdf::cli
+}  // namespace rmdf::api

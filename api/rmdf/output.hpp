@@ -8,7 +8,7 @@
 #include "rmdf/rational_curve.hpp"
 #include "rmdf/segment.hpp"
 
-namespace rmdf::cli {
+namespace rmdf::api {
 
 using json = nlohmann::json;
 
@@ -203,4 +203,4 @@ inline json exact_sample_json(const std::vector<Rational_curve>& curves, int n) 
     return {{"arith", "exact"}, {"solutions", sols}};
 }
 
-}  // namespace rmdf::cli
+}  // namespace rmdf::api

@@ -1,0 +1,250 @@
+// The commands' work, from input text to JSON (api/rmdf/api.hpp).
+#include "rmdf/api.hpp"
+
+#include <cmath>
+
+#include "rmdf/core_exact.hpp"
+#include "rmdf/motion.hpp"
+#include "rmdf/output.hpp"
+#include "rmdf/signature.hpp"
+
+namespace rmdf::api {
+
+namespace {
+
+Segment_input read_segment_text(const std::string& text) { return read_segment(parse_json_keeping_numbers(text)); }
+
+/// An admissible interpolant is never dropped silently: one refused by max_degree is warned
+/// about (and listed in the output's "refused"); with none left the command fails with the reason.
+template <class T>
+void report_left_out(const Construction<T>& c, const Options& o, const Warn& warn) {
+    std::string refused;
+    for (const Beta_branch<T>& b : c.branch) {
+        if (b.refused) {
+            if (warn)
+                warn(std::string("branch ") + b.label + " is admissible but its rho needs the degree k = " + b.refused_k + ", above --max-degree " +
+                     std::to_string(o.max_degree) + ": left out");
+            refused += (refused.empty() ? "" : ", ") + std::string(1, b.label) + " (k = " + b.refused_k + ")";
+        }
+        if (b.overflow)
+            throw Input_error("p_f", std::string("the double run overflowed computing the degree k of rho for branch ") + b.label +
+                                         " (o_f too close to o_i for double arithmetic): use --arith mpfr or --arith interval");
+    }
+    if (c.count == 0 && !refused.empty())
+        throw No_interpolant("every admissible interpolant needs a degree k of rho above --max-degree " + std::to_string(o.max_degree) + ": " + refused);
+    if (c.count == 0)
+        throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
+}
+
+template <class T>
+json construct_or_sample(const Segment<T>& seg, const Options& o, bool sample, int digits, const Warn& warn) {
+    const Prepared<T> p = prepare(seg, o.tolerance);
+    Context<T> ctx;
+    Construction<T> c;
+    construct(p.data, ctx, c, construct_options(o, false));
+    report_left_out(c, o, warn);
+    Writer<T> w;
+    w.digits = digits;
+    return sample ? sample_json(p, c, o.samples, w) : construct_json(p, c, w);
+}
+
+/// arith interval and exact: the certified construction (intervals, escalating to exact signs).
+json certified_output(const Segment_input& in, const Options& o, bool sample, const Warn& warn) {
+    // validate exactly as the double path does (same errors, same order); data beyond double
+    // range are validated in MPFR instead
+    try {
+        prepare(evaluate_double(in), o.tolerance);
+    } catch (const Double_range_error&) {
+        const unsigned saved = Mpfr::default_precision();
+        Mpfr::default_precision(60);
+        try {
+            prepare(evaluate_mpfr(in), o.tolerance);
+        } catch (...) {
+            Mpfr::default_precision(saved);
+            throw;
+        }
+        Mpfr::default_precision(saved);
+    }
+    const Certify_options co = certify_options(o);
+    const Exact_data ex = exact_data(in, o.exact_seconds);
+    if (!ex.decided) throw std::runtime_error("the data-level predicates stayed undecided: " + ex.undecided_why);
+    if (ex.o_f_equals_o_i) throw Input_error("p_f", "o_f equals o_i exactly (the scheme needs o_f != o_i)");
+    const Certified_construction cc = certified_construction(in, co, ex.known);
+    if (!cc.decided) throw std::runtime_error("the certified construction stayed undecided at " + cc.undecided_at);
+    report_left_out(cc.c, o, warn);
+    const Interval_precision prec(cc.digits10);
+    if (o.arith == "exact") {
+        const std::vector<Rational_curve> curves = emit_curves(cc, in, co);
+        return sample ? exact_sample_json(curves, o.samples) : exact_construct_json(curves);
+    }
+    Writer<Interval> w;
+    json j = sample ? sample_json(cc.p, cc.c, o.samples, w) : construct_json(cc.p, cc.c, w);
+    j["stages"] = cc.stages;
+    return j;
+}
+
+json construct_or_sample_text(const std::string& text, const Options& o, bool sample, const Warn& warn) {
+    check(o);
+    const Segment_input in = read_segment_text(text);
+    if (o.arith == "double") return construct_or_sample(evaluate_double(in), o, sample, 17, warn);
+    if (o.arith == "interval" || o.arith == "exact") return certified_output(in, o, sample, warn);
+    // MPFR: the working precision carries 10 guard digits beyond those printed.
+    Mpfr::default_precision(static_cast<unsigned>(o.digits + 10));
+    return construct_or_sample(evaluate_mpfr(in), o, sample, o.digits, warn);
+}
+
+}  // namespace
+
+void check(const Options& o) {
+    if (o.arith != "double" && o.arith != "mpfr" && o.arith != "interval" && o.arith != "exact")
+        throw Input_error("arith", "must be double, mpfr, interval or exact (got '" + o.arith + "')");
+    if (o.digits < 10 || o.digits > 10000) throw Input_error("digits", "must lie in [10, 10000]");
+    if (!(o.tolerance >= 0 && o.tolerance <= 1)) throw Input_error("tolerance", "must lie in [0, 1]");
+    if (o.max_degree != 0 && o.max_degree < 2) throw Input_error("max_degree", "must be 0 (no limit) or at least 2");
+    if (!o.parametrization.empty() && o.parametrization != "paper" && o.parametrization != "balanced")
+        throw Input_error("parametrization", "must be paper or balanced (got '" + o.parametrization + "')");
+    if (o.samples < 1 || o.samples > 1000000) throw Input_error("n", "the number of samples must lie in [1, 1000000]");
+    if (!(o.exact_seconds >= 0.1 && o.exact_seconds <= 86400)) throw Input_error("exact_seconds", "must lie in [0.1, 86400]");
+}
+
+Parametrization parametrization(const Options& o, bool spline) {
+    if (o.parametrization.empty()) return spline ? Parametrization::balanced : Parametrization::paper;
+    return o.parametrization == "balanced" ? Parametrization::balanced : Parametrization::paper;
+}
+
+Construct_options construct_options(const Options& o, bool spline) {
+    Construct_options co;
+    co.parametrization = parametrization(o, spline);
+    co.max_degree = o.max_degree;
+    return co;
+}
+
+Certify_options certify_options(const Options& o, bool spline) {
+    Certify_options co;
+    co.tolerance = o.tolerance;
+    co.max_degree = o.max_degree;
+    co.exact_seconds = o.exact_seconds;
+    co.parametrization = parametrization(o, spline);
+    return co;
+}
+
+json construct(const std::string& text, const Options& o, const Warn& warn) { return construct_or_sample_text(text, o, false, warn); }
+json sample(const std::string& text, const Options& o, const Warn& warn) { return construct_or_sample_text(text, o, true, warn); }
+
+std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, const Warn& warn) {
+    check(o);
+    if (o.arith == "interval") throw Input_error("arith", "interval samples are enclosures, not numbers: use double, mpfr or exact for arrays");
+    std::vector<Sampled> out;
+    const auto n = static_cast<std::size_t>(o.samples);
+    if (o.arith == "double") {
+        const Prepared<double> p = prepare(evaluate_double(read_segment_text(text)), o.tolerance);
+        Context<double> ctx;
+        Construction<double> c;
+        construct(p.data, ctx, c, construct_options(o, false));
+        report_left_out(c, o, warn);
+        for (int s = 0; s < c.count; ++s) {
+            Sampled a;
+            a.branch = c.solution[s].label;
+            a.t.resize(n);
+            for (auto* v : {&a.position, &a.o, &a.u, &a.v}) v->resize(3 * n);
+            for (std::size_t j = 0; j < n; ++j) {
+                const double t = n == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n - 1);
+                const Frame_jet<double> f = evaluate(c.solution[s], t);
+                a.t[j] = t;
+                const Vec3<double> x[4] = {p.R * f.position, p.R * f.o, p.R * f.u, p.R * f.v};
+                std::vector<double>* dst[4] = {&a.position, &a.o, &a.u, &a.v};
+                for (int q = 0; q < 4; ++q)
+                    for (int c3 = 0; c3 < 3; ++c3) (*dst[q])[3 * j + static_cast<std::size_t>(c3)] = x[q][c3];
+            }
+            out.push_back(std::move(a));
+        }
+        return out;
+    }
+    const json j = sample(text, o, warn);  // mpfr (decimal strings) or exact (nearest doubles)
+    auto num = [](const json& x) { return x.is_number() ? x.get<double>() : std::stod(x.get<std::string>()); };
+    for (const json& sol : j["solutions"]) {
+        Sampled a;
+        a.branch = sol["branch"].get<std::string>()[0];
+        for (const json& smp : sol["samples"]) {
+            a.t.push_back(num(smp["t"]));
+            for (const auto& [key, dst] : {std::pair<const char*, std::vector<double>*>{"position", &a.position}, {"o", &a.o}, {"u", &a.u}, {"v", &a.v}})
+                for (const json& x : smp[key]) dst->push_back(num(x));
+        }
+        out.push_back(std::move(a));
+    }
+    return out;
+}
+
+Certified certify(const std::string& text, const Options& o, const std::string& sign_key) {
+    check(o);
+    const json raw = parse_json_keeping_numbers(text);
+    Certified out;
+    if (raw.is_object() && raw.contains("nodes")) {
+        out.certificate = certify_spline(read_spline(raw), certify_options(o, true));
+        out.verdict = out.certificate["verdict"].get<std::string>();
+    } else {
+        const Segment_input in = read_segment(raw);
+        const Certify_options co = certify_options(o);
+        out.segment = rmdf::certify(in, co);
+        out.certificate = certificate_file(*out.segment, text, in, co);
+        out.verdict = to_string(out.segment->overall());
+    }
+    if (!sign_key.empty()) sign_certificate(out.certificate, sign_key);
+    return out;
+}
+
+Verification verify(const std::string& text, const std::string& trust) {
+    json parsed;
+    try {
+        parsed = json::parse(text);
+    } catch (const std::exception&) {
+    }
+    if (parsed.is_object() && parsed.contains("format") && parsed["format"] == "rmdf-spline-certificate")
+        return verify_spline_certificate(parsed, trust);
+    return trust.empty() ? verify_certificate(text) : verify_certificate(text, trust);
+}
+
+json audit(const std::string& data_text, const std::string& curve_text, const Options& o) {
+    check(o);
+    return audit_curve(data_text, parse_json_keeping_numbers(curve_text), certify_options(o));
+}
+
+std::string track_format(const std::string& f) {
+    auto ends = [&](const char* e) {
+        const std::string s(e);
+        return f.size() >= s.size() && f.compare(f.size() - s.size(), s.size(), s) == 0;
+    };
+    return ends(".csv") ? "csv" : (ends(".json") ? "json" : "gltf");
+}
+
+Track_audit audit_track(const std::string& bytes, const std::string& format, double half_fov, const std::string& camera, const std::string& base_dir) {
+    if (format != "gltf" && format != "glb" && format != "csv" && format != "json") throw Input_error("format", "must be gltf, glb, csv or json");
+    if (!(half_fov >= 0 && half_fov <= 3.2)) throw Input_error("half_fov", "must lie in [0, 3.2] radians");
+    if (!camera.empty() && (format == "csv" || format == "json")) throw Input_error("camera", "names a camera of a glTF file; a " + format + " track holds one");
+    return rmdf::audit_track(read_track(bytes, format == "glb" ? "gltf" : format, camera, base_dir), half_fov);
+}
+
+Track_audit audit_track_file(const std::string& path, const std::string& format, double half_fov, const std::string& camera) {
+    const std::size_t slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+    return audit_track(read_file_limited(path, std::size_t(1) << 28), format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir);
+}
+
+std::vector<Spline_segment<double>> spline(const std::string& text, const Options& o) {
+    check(o);
+    const Spline_input in = read_spline(parse_json_keeping_numbers(text));
+    return construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), o.tolerance, construct_options(o, true));
+}
+
+json spline_json(const std::string& text, const Options& o) { return api::spline_json(spline(text, o)); }
+
+std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps, double duration, bool by_arclength) {
+    if (!(fps >= 0.01 && fps <= 10000)) throw Input_error("fps", "must lie in [0.01, 10000]");
+    if (!(duration >= 0.001 && duration <= 1e6)) throw Input_error("duration", "must lie in [0.001, 1e6] seconds");
+    if (fps * duration > 1e7) throw Input_error("fps", "fps * duration above 1e7 keys");
+    return keyframes(spline(text, o), fps, duration, by_arclength);
+}
+
+std::string version() { return RMDF_VERSION; }
+
+}  // namespace rmdf::api

@@ -1,0 +1,162 @@
+// rmdf._rmdf: the library's entry points (api/rmdf/api.hpp) for Python.  Text in, text out
+// (JSON); rmdf/__init__.py turns dicts into text and back, and sample arrays into numpy arrays.
+// The library's exceptions become rmdf.InputError (field, exit code 3), rmdf.NoInterpolant
+// (exit code 4) and rmdf.Error (exit code 1: a bug), classes of rmdf/__init__.py.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "rmdf/api.hpp"
+#include "rmdf/export.hpp"
+#include "rmdf/signature.hpp"
+
+namespace py = pybind11;
+using namespace rmdf;
+
+namespace {
+
+api::Options options(const py::dict& d) {
+    api::Options o;
+    for (const auto& [k, v] : d) {
+        const std::string key = py::str(k);
+        if (v.is_none()) continue;
+        if (key == "arith") o.arith = py::str(v);
+        else if (key == "digits") o.digits = v.cast<int>();
+        else if (key == "tolerance") o.tolerance = v.cast<double>();
+        else if (key == "max_degree") o.max_degree = v.cast<long>();
+        else if (key == "parametrization") o.parametrization = py::str(v);
+        else if (key == "n") o.samples = v.cast<int>();
+        else if (key == "exact_seconds") o.exact_seconds = v.cast<double>();
+        else throw Input_error(key, "not an option (arith, digits, tolerance, max_degree, parametrization, n, exact_seconds)");
+    }
+    return o;
+}
+
+api::Warn warner(const py::object& f) {
+    if (f.is_none()) return {};
+    return [f](const std::string& w) {
+        py::gil_scoped_acquire g;
+        f(w);
+    };
+}
+
+py::array_t<double> rows(const std::vector<double>& x) {
+    py::array_t<double> a({static_cast<py::ssize_t>(x.size() / 3), static_cast<py::ssize_t>(3)});
+    std::copy(x.begin(), x.end(), a.mutable_data());
+    return a;
+}
+
+py::dict track_dict(const Track_audit& a) { return py::module_::import("json").attr("loads")(track_json(a).dump()); }
+
+}  // namespace
+
+PYBIND11_MODULE(_rmdf, m) {
+    m.doc() = "rmdf: rational rotation-minimizing directed frames (the C++ library; use the package rmdf)";
+    // the exception classes live in rmdf/__init__.py (Error, InputError, NoInterpolant)
+    py::register_exception_translator([](std::exception_ptr p) {
+        auto raise = [](const char* cls, const std::string& msg, const char* field) {
+            const py::object c = py::module_::import("rmdf").attr(cls);
+            const py::object x = field ? c(msg, py::str(field)) : c(msg);
+            PyErr_SetObject(c.ptr(), x.ptr());
+        };
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const Input_error& e) {
+            raise("InputError", e.what(), e.field.c_str());
+        } catch (const Signature_error& e) {
+            raise("InputError", e.what(), "key");
+        } catch (const No_interpolant& e) {
+            raise("NoInterpolant", e.what(), nullptr);
+        } catch (const py::error_already_set&) {
+            throw;
+        } catch (const std::exception& e) {
+            raise("Error", std::string("internal error: ") + e.what(), nullptr);
+        }
+    });
+    m.def("version", &api::version);
+    m.def("construct", [](const std::string& text, const py::dict& o, const py::object& warn) {
+        const api::Options opt = options(o);
+        py::gil_scoped_release r;
+        return api::construct(text, opt, warner(warn)).dump();
+    });
+    m.def("sample", [](const std::string& text, const py::dict& o, const py::object& warn) {
+        const api::Options opt = options(o);
+        std::vector<api::Sampled> s;
+        {
+            py::gil_scoped_release r;
+            s = api::sample_arrays(text, opt, warner(warn));
+        }
+        py::list out;
+        for (const api::Sampled& a : s) {
+            py::dict d;
+            d["branch"] = std::string(1, a.branch);
+            py::array_t<double> t(static_cast<py::ssize_t>(a.t.size()));
+            std::copy(a.t.begin(), a.t.end(), t.mutable_data());
+            d["t"] = t;
+            d["position"] = rows(a.position);
+            d["o"] = rows(a.o);
+            d["u"] = rows(a.u);
+            d["v"] = rows(a.v);
+            out.append(d);
+        }
+        return out;
+    });
+    m.def("certify", [](const std::string& text, const py::dict& o, const std::string& sign) {
+        const api::Options opt = options(o);
+        py::gil_scoped_release r;
+        return api::certify(text, opt, sign).certificate.dump(2) + "\n";
+    });
+    m.def("verify", [](const std::string& text, const std::string& trust) {
+        Verification v;
+        {
+            py::gil_scoped_release r;
+            v = api::verify(text, trust);
+        }
+        py::dict d;
+        d["valid"] = v.ok();
+        d["failures"] = v.failures;
+        d["checked"] = v.checked;
+        d["recorded"] = v.recorded;
+        d["signer"] = v.signer.empty() ? py::object(py::none()) : py::object(py::str(v.signer));
+        return d;
+    });
+    m.def("audit", [](const std::string& data, const std::string& curve, const py::dict& o) {
+        const api::Options opt = options(o);
+        py::gil_scoped_release r;
+        return api::audit(data, curve, opt).dump();
+    });
+    m.def("audit_track_file", [](const std::string& path, const std::string& format, double half_fov, const std::string& camera) {
+        Track_audit a;
+        {
+            py::gil_scoped_release r;
+            a = api::audit_track_file(path, format, half_fov, camera);
+        }
+        return track_dict(a);
+    });
+    m.def("audit_track_bytes", [](const py::bytes& b, const std::string& format, double half_fov, const std::string& camera) {
+        const std::string bytes = b;
+        Track_audit a;
+        {
+            py::gil_scoped_release r;
+            a = api::audit_track(bytes, format, half_fov, camera);
+        }
+        return track_dict(a);
+    });
+    m.def("export", [](const std::string& text, const py::dict& o, const std::string& format, double fps, double duration, bool by_arclength) {
+        const api::Options opt = options(o);
+        std::string out;
+        {
+            py::gil_scoped_release r;
+            if (format != "gltf" && format != "glb" && format != "csv") throw Input_error("format", "must be gltf, glb or csv");
+            const std::vector<Keyframe> k = api::keys(text, opt, fps, duration, by_arclength);
+            out = format == "gltf" ? to_gltf(k) : (format == "glb" ? to_glb(k) : to_csv(k));
+        }
+        return py::bytes(out);
+    });
+    m.def("spline", [](const std::string& text, const py::dict& o) {
+        const api::Options opt = options(o);
+        py::gil_scoped_release r;
+        return api::spline_json(text, opt).dump();
+    });
+}

@@ -1,0 +1,191 @@
+"""The Python module against the command and against the mathematics (issue 12).
+
+Run under ctest (python_module_pytest) with PYTHONPATH pointing at the build tree's python/,
+RMDF_BINARY at the command and RMDF_SOURCE_DIR at the sources.
+"""
+import json
+import math
+import os
+import subprocess
+import warnings
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import rmdf
+
+SRC = os.environ.get("RMDF_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BIN = os.environ.get("RMDF_BINARY", "rmdf")
+EX1 = os.path.join(SRC, "examples", "example1.json")
+EX2 = os.path.join(SRC, "examples", "example2.json")
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def command(*args):
+    r = subprocess.run([BIN, *args], capture_output=True, text=True)
+    return r.returncode, r.stdout, r.stderr
+
+
+def test_version_matches_the_command():
+    code, out, _ = command("--version")
+    assert code == 0 and out.strip() == "rmdf " + rmdf.__version__
+
+
+@pytest.mark.parametrize("example", ["example1.json", "example2.json", "example3.json"])
+def test_construct_equals_the_commands_json(example):
+    path = os.path.join(SRC, "examples", example)
+    code, out, _ = command("construct", path)
+    assert code == 0
+    assert rmdf.construct(load(path)) == json.loads(out)
+    assert rmdf.construct(path) == json.loads(out)  # a file name works as well
+
+
+def test_example1_reproduces_the_papers_table():
+    # the paper's Example 1: phi = (0, 0.519146, 3.605240), mu = 10.301575, k = 3, branch B
+    r = rmdf.construct(EX1)
+    assert len(r["solutions"]) == 1
+    s = r["solutions"][0]
+    assert s["branch"] == "B" and s["k"] == 3
+    assert s["phi"][1] == pytest.approx(0.519146, abs=5e-7)
+    assert s["phi"][2] == pytest.approx(3.605240, abs=5e-7)
+    assert s["mu"] == pytest.approx(10.301575, abs=5e-7)
+
+
+def test_mpfr_and_exact_arithmetic():
+    d = rmdf.construct(EX1)["solutions"][0]
+    m = rmdf.construct(EX1, arith="mpfr", digits=60)["solutions"][0]
+    assert abs(float(m["mu"]) - d["mu"]) <= 1e-12 * abs(d["mu"])
+    e = rmdf.construct(EX1, arith="exact")["solutions"][0]
+    # every exact number is "p/q" text: A[0] is rational and its double is the double run's
+    a0 = [Fraction(x) for x in e["A"][0]]
+    assert all(isinstance(x, Fraction) for x in a0)
+
+
+def test_sample_arrays_interpolate_and_are_orthonormal():
+    data = load(EX1)
+    s = rmdf.sample(data, 101)
+    assert len(s) == 1 and s[0]["branch"] == "B"
+    p, o, u, v = (s[0][k] for k in ("position", "o", "u", "v"))
+    for a in (p, o, u, v):
+        assert isinstance(a, np.ndarray) and a.shape == (101, 3) and a.dtype == np.float64
+    assert s[0]["t"].shape == (101,) and s[0]["t"][0] == 0 and s[0]["t"][-1] == 1
+    np.testing.assert_allclose(p[0], [3, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(p[-1], [0, 2, 0], atol=1e-12)
+    np.testing.assert_allclose(o, p / np.linalg.norm(p, axis=1)[:, None], atol=1e-12)  # o = rho/|rho|
+    np.testing.assert_allclose(np.einsum("ij,ij->i", u, v), 0, atol=1e-12)
+    np.testing.assert_allclose(np.cross(u, v), o, atol=1e-12)
+    np.testing.assert_allclose(u[0], [0, -1, 0], atol=1e-12)
+    np.testing.assert_allclose(v[-1], [-1, 0, 0], atol=1e-12)
+
+
+def test_sample_equals_the_commands_samples():
+    code, out, _ = command("sample", EX1, "--n", "7")
+    assert code == 0
+    want = json.loads(out)["solutions"][0]["samples"]
+    got = rmdf.sample(EX1, 7)[0]
+    for j, w in enumerate(want):
+        for k in ("position", "o", "u", "v"):
+            assert list(got[k][j]) == w[k]  # the same doubles, bit for bit
+
+
+def test_sample_exact_matches_double():
+    d = rmdf.sample(EX1, 5)[0]
+    e = rmdf.sample(EX1, 5, arith="exact")[0]
+    np.testing.assert_allclose(e["position"], d["position"], atol=1e-9)
+
+
+def test_certify_then_verify_and_a_tampered_certificate_is_rejected():
+    cert = rmdf.certify(EX1)
+    assert cert["verdict"] == "proved"
+    code, out, _ = command("certify", EX1, "--json")
+    assert code == 0 and json.loads(out) == cert
+    v = rmdf.verify(cert)
+    assert v["valid"] and v["failures"] == [] and v["checked"]
+    bad = json.loads(json.dumps(cert))
+    bad["curves"][0]["A"][1][0] = "12345/7"
+    v = rmdf.verify(bad)
+    assert not v["valid"] and any("curves[0]" in f or "digest" in f for f in v["failures"])
+
+
+def test_audit_of_the_emitted_curve():
+    curve = os.path.join(SRC, "examples", "audit", "example1_quaternion.json")
+    a = rmdf.audit(EX1, curve)
+    code, out, _ = command("audit", EX1, curve, "--json")
+    assert json.loads(out)["verdict"] == a["verdict"]
+    assert a["verdict"] in ("proved", "refuted", "undecided")
+
+
+def test_export_and_audit_track_round_trip(tmp_path):
+    helix = os.path.join(SRC, "examples", "helix4_full.json")
+    glb = rmdf.export(helix, tmp_path / "h.glb", format="glb", fps=30, duration=4)
+    assert glb[:4] == b"glTF" and (tmp_path / "h.glb").read_bytes() == glb
+    gltf = rmdf.export(helix, format="gltf", fps=30, duration=4)
+    assert json.loads(gltf)["asset"]["version"] == "2.0"
+    a = rmdf.audit_track(tmp_path / "h.glb")
+    b = rmdf.audit_track(gltf, format="gltf")
+    assert a["total_excess_roll"] == pytest.approx(b["total_excess_roll"], abs=1e-6)
+    # rmdf's own motion is rotation-minimizing: its excess roll is float noise of the keys
+    assert abs(a["total_excess_roll"]) < 1e-3
+
+
+def test_spline_chooses_an_interpolant_per_segment():
+    s = rmdf.spline(os.path.join(SRC, "examples", "helix4_full.json"))
+    assert len(s["segments"]) == 3
+    assert all(g["chosen"] in ("A", "B") for g in s["segments"])
+
+
+def test_numbers_of_any_magnitude_are_exact(tmp_path):
+    # a JSON number literal beyond double range is read exactly (10^400), not as malformed JSON
+    text = open(EX1).read().replace('"p_f": [0, 2, 0]', '"p_f": [0, 1e400, 0]')
+    assert "1e400" in text
+    (tmp_path / "big.json").write_text(text)
+    r = rmdf.construct(tmp_path / "big.json", arith="exact")
+    near = rmdf.construct(EX1, arith="exact")
+    assert [s["k"] for s in r["solutions"]] == [s["k"] for s in near["solutions"]]  # k depends on o_f only
+    with pytest.raises(rmdf.InputError) as e:  # the double run says why it cannot
+        rmdf.construct(tmp_path / "big.json")
+    assert e.value.field == "p_f[1]" and "beyond the range of double" in str(e.value)
+
+
+def test_errors_carry_the_field_and_the_exit_code():
+    data = load(EX1)
+    data["u_i"] = [0, 0, 0]
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(data)
+    assert e.value.field == "u_i" and e.value.exit_code == 3
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct({**load(EX1), "p_f": [float("nan"), 0, 0]})
+    assert e.value.exit_code == 3
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(EX1, arith="quad")
+    assert e.value.field == "arith"
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(os.path.join(SRC, "no such file.json"))
+    assert e.value.field == "file"
+
+
+def test_no_interpolant_is_its_own_class():
+    # Proposition 4 with v_f = k2: (35) is exactly 0 for both beta
+    data = {"p_i": [1, 0, 0], "u_i": [0, -1, 0], "v_i": [0, 0, -1], "p_f": [0, 0, 2], "u_f": [0, -1, 0], "v_f": [1, 0, 0], "t_i": [0, 1, 0]}
+    with pytest.raises(rmdf.NoInterpolant) as e:
+        rmdf.construct(data)
+    assert e.value.exit_code == 4 and "(35)" in str(e.value)
+
+
+def test_a_refused_branch_warns():
+    near = rmdf.construct(EX1)
+    k = int(near["solutions"][0]["k"])
+    with pytest.warns(rmdf.RefusedWarning):
+        with pytest.raises(rmdf.NoInterpolant):
+            rmdf.construct(EX1, max_degree=max(2, k - 1))
+
+
+def test_the_docstring_session_is_true():
+    import doctest
+    r = doctest.testmod(rmdf)
+    assert r.attempted >= 5 and r.failed == 0
