@@ -36,6 +36,9 @@ if(TARGET _rmdf)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/install ${RMDF_PYTHON_EXECUTABLE})
   set_tests_properties(installed_package_serves_cmake_pkgconfig_and_python PROPERTIES TIMEOUT 900)
+  add_test(NAME blender_addon_flies_the_camera_through_its_keyed_poses
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR}
+            ${RMDF_PYTHON_BUILD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
 endif()
 add_test(NAME blender_written_tracks_are_measured_right
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_tracks.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender)

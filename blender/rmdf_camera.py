@@ -1,0 +1,270 @@
+"""rmdf camera: replace a camera's keyed animation by a G1 rational rotation-minimizing motion.
+
+A Blender add-on (Blender 3.4, Debian's; it uses the Python module of rmdf, see the README,
+"Blender add-on").  In the 3D View's sidebar, tab "rmdf": choose the target (the object imaged)
+and press "Build RMDF motion" with the camera selected.  The camera's keyed poses (every frame
+that has a location or rotation key) become the nodes of a G1 spline of rational RMDF segments
+(Farouki, Giannelli, Sestini 2011) in the balanced parametrization; the camera's location and
+rotation animation is replaced by keys at every frame of the scene's frame rate, hitting each
+keyed pose exactly at its frame.  Positions are taken relative to the target (its location at
+each keyed frame): the camera looks at the target all the way.  The panel shows, per segment,
+the interpolant chosen, the degree k of rho and whether its certificate (`rmdf certify`) is
+proved.
+"""
+
+bl_info = {
+    "name": "rmdf camera",
+    "author": "rmdf",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "View3D > Sidebar > rmdf",
+    "description": "Rotation-minimizing camera motion through keyed poses (rational RMDF splines, certified)",
+    "category": "Animation",
+}
+
+import json
+import math
+import os
+import sys
+
+import bpy
+from mathutils import Matrix, Quaternion, Vector
+
+
+def _import_rmdf():
+    """The rmdf module: on sys.path, or in the directory of the add-on's preference."""
+    try:
+        import rmdf
+        return rmdf
+    except ImportError:
+        pass
+    prefs = bpy.context.preferences.addons.get(__name__)
+    path = prefs.preferences.module_path if prefs else ""
+    for p in filter(None, [path, os.environ.get("RMDF_PYTHONPATH", "")]):
+        if p not in sys.path:
+            sys.path.append(p)
+    import rmdf  # raises ImportError with Python's message
+    return rmdf
+
+
+class RmdfError(Exception):
+    """A reason the motion cannot be built, shown to the user in one line."""
+
+
+# ---- the poses and the spline input ---------------------------------------------------------
+
+def keyed_frames(cam):
+    """The frames at which the camera has a location or rotation key, ascending."""
+    ad = cam.animation_data
+    if ad is None or ad.action is None:
+        raise RmdfError(f"camera '{cam.name}' has no animation: key two or more poses")
+    frames = set()
+    for fc in ad.action.fcurves:
+        if fc.data_path in ("location", "rotation_euler", "rotation_quaternion", "rotation_axis_angle"):
+            frames.update(round(k.co.x) for k in fc.keyframe_points)
+    frames = sorted(frames)
+    if len(frames) < 2:
+        raise RmdfError(f"camera '{cam.name}' has {len(frames)} keyed pose(s): key two or more")
+    return frames
+
+
+def pose(scene, cam, target, frame):
+    """(p, u, v) of the camera at a frame: p relative to the target; o = p/|p| (the camera looks
+    along its local -Z, at the target), u its image x axis made orthogonal to o, v = o x u.
+    Returns also the angle by which the keyed camera missed the target."""
+    scene.frame_set(frame)
+    m = cam.matrix_world
+    p = m.translation - target.matrix_world.translation
+    if p.length <= 1e-9:
+        raise RmdfError(f"frame {frame}: the camera is at the target")
+    o = p.normalized()
+    z = Vector(m.col[2][:3]).normalized()
+    miss = z.angle(o, 0.0)
+    x = Vector(m.col[0][:3])
+    u = x - x.dot(o) * o
+    if u.length <= 1e-9:
+        raise RmdfError(f"frame {frame}: the camera's image x axis points at the target")
+    u.normalize()
+    v = o.cross(u)
+    return p, u, v, miss
+
+
+def tangent(scene, cam, target, frame, next_frame):
+    """The initial direction of motion: the derivative of the keyed animation at the first key
+    (relative to the target), or the chord to the next key where the keys stand still."""
+    scene.frame_set(frame)
+    a = cam.matrix_world.translation - target.matrix_world.translation
+    scene.frame_set(frame, subframe=0.01)
+    b = cam.matrix_world.translation - target.matrix_world.translation
+    t = b - a
+    if t.length < 1e-9 * max(1.0, a.length):
+        scene.frame_set(next_frame)
+        t = cam.matrix_world.translation - target.matrix_world.translation - a
+    return t.normalized()
+
+
+def spline_input(scene, cam, target):
+    frames = keyed_frames(cam)
+    nodes, miss = [], 0.0
+    for f in frames:
+        p, u, v, m = pose(scene, cam, target, f)
+        miss = max(miss, m)
+        nodes.append({"p": list(p), "u": list(u), "v": list(v)})
+    t_i = tangent(scene, cam, target, frames[0], frames[1])
+    o_i = Vector(nodes[0]["p"]).normalized()
+    if abs(t_i.dot(o_i)) > 1 - 1e-9:
+        raise RmdfError("the initial direction of motion points along the line of sight (t_i parallel to o_i)")
+    return frames, {"nodes": nodes, "t_i": list(t_i)}, miss
+
+
+# ---- the motion ---------------------------------------------------------------------------------
+
+def segment(data, j, t_i):
+    n0, n1 = data["nodes"][j], data["nodes"][j + 1]
+    return {"p_i": n0["p"], "u_i": n0["u"], "v_i": n0["v"], "p_f": n1["p"], "u_f": n1["u"], "v_f": n1["v"], "t_i": t_i}
+
+
+def build(scene, cam, target, certify=True):
+    """Builds the motion and replaces the camera's animation.  Returns the per-segment report."""
+    rmdf = _import_rmdf()
+    if cam.parent is not None:
+        raise RmdfError(f"camera '{cam.name}' has a parent: clear it (Alt+P, keep transform) first")
+    frames, data, miss = spline_input(scene, cam, target)
+    try:
+        spl = rmdf.spline(data, parametrization="balanced")
+    except rmdf.Error as e:
+        raise RmdfError(str(e)) from None
+    targets = []
+    for f in frames:
+        scene.frame_set(f)
+        targets.append(target.matrix_world.translation.copy())
+    keys, report = [], []
+    for j, g in enumerate(spl["segments"]):
+        seg = segment(data, j, g["t_i"])
+        f0, f1 = frames[j], frames[j + 1]
+        n = f1 - f0 + 1
+        s = next(x for x in rmdf.sample(seg, n, parametrization="balanced") if x["branch"] == g["chosen"])
+        verdict = "not certified"
+        if certify:
+            verdict = rmdf.certify(seg, parametrization="balanced")["verdict"]
+        report.append({"segment": j, "frames": [f0, f1], "chosen": g["chosen"], "admissible": g["admissible"],
+                       "k": g["k"], "verdict": verdict})
+        for i in range(n if j == len(spl["segments"]) - 1 else n - 1):
+            f = f0 + i
+            w = i / (n - 1)
+            tgt = targets[j].lerp(targets[j + 1], w)  # the target's path between its keyed positions
+            pos = Vector(s["position"][i]) + tgt
+            rot = Matrix((s["u"][i], s["v"][i], s["o"][i])).transposed().to_quaternion()  # columns u, v, o
+            keys.append((f, pos, rot))
+    # replace the location and rotation animation
+    action = cam.animation_data.action
+    for fc in [fc for fc in action.fcurves if fc.data_path in ("location", "rotation_euler", "rotation_quaternion", "rotation_axis_angle")]:
+        action.fcurves.remove(fc)
+    cam.rotation_mode = "QUATERNION"
+    prev = None
+    for f, pos, rot in keys:
+        if prev is not None and rot.dot(prev) < 0:
+            rot.negate()  # one sign along the motion: quaternion keys are interpolated componentwise
+        prev = rot
+        cam.location = pos
+        cam.rotation_quaternion = rot
+        cam.keyframe_insert("location", frame=f)
+        cam.keyframe_insert("rotation_quaternion", frame=f)
+    for fc in action.fcurves:
+        if fc.data_path in ("location", "rotation_quaternion"):
+            for k in fc.keyframe_points:
+                k.interpolation = "LINEAR"
+    scene.frame_set(frames[0])
+    return {"segments": report, "keys": len(keys), "aim_correction": miss}
+
+
+# ---- the user interface -------------------------------------------------------------------------
+
+class RMDF_OT_build_motion(bpy.types.Operator):
+    """Replace the active camera's keyed animation by a G1 rotation-minimizing motion through its keyed poses"""
+    bl_idname = "rmdf.build_motion"
+    bl_label = "Build RMDF motion"
+    bl_options = {"REGISTER", "UNDO"}
+
+    certify: bpy.props.BoolProperty(name="Certify segments", default=True,
+                                    description="run rmdf certify on every segment (proved / refuted / undecided)")
+
+    @classmethod
+    def poll(cls, context):
+        ob = context.active_object
+        return ob is not None and ob.type == "CAMERA"
+
+    def execute(self, context):
+        scene, cam = context.scene, context.active_object
+        target = scene.rmdf_target
+        if target is None:
+            self.report({"ERROR"}, "rmdf: choose the target (the object imaged) in the rmdf panel")
+            return {"CANCELLED"}
+        try:
+            r = build(scene, cam, target, self.certify)
+        except (RmdfError, ImportError) as e:
+            self.report({"ERROR"}, f"rmdf: {e}")
+            return {"CANCELLED"}
+        scene.rmdf_report = json.dumps(r)
+        bad = [s for s in r["segments"] if s["verdict"] not in ("proved", "not certified")]
+        self.report({"WARNING"} if bad else {"INFO"},
+                    f"rmdf: {len(r['segments'])} segments, {r['keys']} keys" + (f"; {len(bad)} not proved" if bad else ""))
+        return {"FINISHED"}
+
+
+class RMDF_PT_panel(bpy.types.Panel):
+    bl_label = "rmdf camera motion"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "rmdf"
+
+    def draw(self, context):
+        layout, scene = self.layout, context.scene
+        layout.prop(scene, "rmdf_target", text="Target")
+        layout.operator(RMDF_OT_build_motion.bl_idname)
+        if not scene.rmdf_report:
+            return
+        r = json.loads(scene.rmdf_report)
+        col = layout.column(align=True)
+        row = col.row()
+        for h in ("segment", "frames", "chosen", "k", "certificate"):
+            row.label(text=h)
+        for s in r["segments"]:
+            row = col.row()
+            row.label(text=str(s["segment"]))
+            row.label(text=f"{s['frames'][0]}-{s['frames'][1]}")
+            row.label(text=f"{s['chosen']} of {s['admissible']}")
+            row.label(text=str(s["k"]))
+            row.label(text=s["verdict"], icon="CHECKMARK" if s["verdict"] == "proved" else "ERROR")
+        layout.label(text=f"{r['keys']} keys; aim corrected by up to {math.degrees(r['aim_correction']):.3g} deg")
+
+
+class RMDF_preferences(bpy.types.AddonPreferences):
+    bl_idname = __name__
+    module_path: bpy.props.StringProperty(name="rmdf Python module directory", subtype="DIR_PATH",
+                                          description="the directory holding the package rmdf (e.g. build/python), if not on sys.path")
+
+    def draw(self, context):
+        self.layout.prop(self, "module_path")
+
+
+classes = (RMDF_OT_build_motion, RMDF_PT_panel, RMDF_preferences)
+
+
+def register():
+    for c in classes:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.rmdf_target = bpy.props.PointerProperty(name="rmdf target", type=bpy.types.Object,
+                                                            description="the object the camera images")
+    bpy.types.Scene.rmdf_report = bpy.props.StringProperty(name="rmdf report", default="")
+
+
+def unregister():
+    del bpy.types.Scene.rmdf_report
+    del bpy.types.Scene.rmdf_target
+    for c in reversed(classes):
+        bpy.utils.unregister_class(c)
+
+
+if __name__ == "__main__":
+    register()

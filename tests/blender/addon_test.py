@@ -1,0 +1,125 @@
+# The Blender add-on (blender/rmdf_camera.py) in Blender itself, headless:
+#   blender -b --factory-startup --python tests/blender/addon_test.py -- SOURCE_DIR OUTDIR
+# Builds a scene with a target sphere and a camera keyed at four poses that look at it (with
+# rolls), exports the keyed animation (before.glb), runs the add-on's operator, and checks:
+# every segment certified "proved"; the camera passes through each keyed pose at its frame
+# (position and image axes); it looks at the target at every frame; exports the new motion with
+# Blender's glTF exporter (after.glb, measured by `rmdf audit-track` in blender_addon.sh); the
+# same with the target away from the origin (poses relative to it); and renders frame 50 with
+# Cycles on the CPU (render.png), requiring the target in the middle of the image.
+# Prints "rmdf-addon: ok" at the end; any failure raises.
+import json
+import math
+import os
+import sys
+
+import bpy
+from mathutils import Quaternion, Vector
+
+src, out = sys.argv[sys.argv.index("--") + 1:][:2]
+os.makedirs(out, exist_ok=True)
+sys.path.insert(0, os.path.join(src, "blender"))
+import rmdf_camera  # noqa: E402
+
+rmdf_camera.register()
+POSES = [(1, (6, 0, 2), 0.0), (30, (2, 5, 3), 0.3), (70, (-4, 3, 1), -0.2), (100, (-3, -4, 4), 0.1)]
+
+
+def look_at(p, roll):
+    return Vector(p).normalized().to_track_quat("Z", "Y") @ Quaternion((0, 0, 1), roll)
+
+
+def scene(target_at):
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    sc = bpy.context.scene
+    sc.render.fps = 24
+    sc.frame_start, sc.frame_end = 1, 100
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.5, location=target_at)
+    target = bpy.context.active_object
+    target.name = "Target"
+    mat = bpy.data.materials.new("glow")
+    mat.use_nodes = True
+    nodes = mat.node_tree.nodes
+    nodes.clear()
+    em = nodes.new("ShaderNodeEmission")
+    em.inputs["Strength"].default_value = 5.0
+    nodes.new("ShaderNodeOutputMaterial")
+    mat.node_tree.links.new(em.outputs[0], nodes["Material Output"].inputs[0])
+    target.data.materials.append(mat)
+    cam = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    sc.collection.objects.link(cam)
+    sc.camera = cam
+    cam.rotation_mode = "QUATERNION"
+    for f, p, roll in POSES:
+        cam.location = Vector(p) + Vector(target_at)
+        cam.rotation_quaternion = look_at(p, roll)
+        cam.keyframe_insert("location", frame=f)
+        cam.keyframe_insert("rotation_quaternion", frame=f)
+    bpy.context.view_layer.objects.active = cam
+    sc.rmdf_target = target
+    return sc, cam, target
+
+
+def export(path):
+    bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", export_cameras=True, export_animations=True,
+                              export_force_sampling=True, export_yup=True, use_selection=False)
+
+
+def check_motion(sc, cam, target, target_at):
+    r = json.loads(sc.rmdf_report)
+    assert len(r["segments"]) == 3, r
+    for s in r["segments"]:
+        assert s["verdict"] == "proved", s
+    for f, p, roll in POSES:
+        sc.frame_set(f)
+        m = cam.matrix_world
+        want = Vector(p) + Vector(target_at)
+        assert (m.translation - want).length < 1e-4, (f, m.translation, want)
+        q = look_at(p, roll).to_matrix()
+        for c in range(3):  # image axes x, y and the view axis
+            assert (Vector(m.col[c][:3]) - q.col[c]).length < 1e-4, (f, c, m, q)
+    for f in range(1, 101):
+        sc.frame_set(f)
+        m = cam.matrix_world
+        to_target = (target.matrix_world.translation - m.translation).normalized()
+        view = -Vector(m.col[2][:3]).normalized()
+        assert view.angle(to_target, 0.0) < 1e-4, (f, view.angle(to_target, 0.0))
+    return r
+
+
+# 1. the target at the origin: before/after exports for audit-track
+sc, cam, target = scene((0, 0, 0))
+export(os.path.join(out, "before.glb"))
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+r = check_motion(sc, cam, target, (0, 0, 0))
+export(os.path.join(out, "after.glb"))
+with open(os.path.join(out, "report.json"), "w") as f:
+    json.dump(r, f, indent=1)
+
+# 2. the target elsewhere: the poses are taken relative to it
+at = (3.0, -1.0, 2.0)
+sc, cam, target = scene(at)
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+check_motion(sc, cam, target, at)
+
+# 3. a render of a frame between keys: the target in the middle of the image
+sc.render.engine = "CYCLES"
+sc.cycles.device = "CPU"
+sc.cycles.samples = 4
+sc.cycles.use_denoising = False  # Debian's Blender is built without OpenImageDenoise
+sc.render.resolution_x, sc.render.resolution_y, sc.render.resolution_percentage = 160, 120, 100
+sc.render.image_settings.file_format = "PNG"
+sc.frame_set(50)
+sc.render.filepath = os.path.join(out, "render.png")
+bpy.ops.render.render(write_still=True)
+img = bpy.data.images.load(sc.render.filepath)
+w, h = img.size
+px = img.pixels[:]
+bright = [(i % w, i // w) for i in range(w * h) if px[4 * i] > 0.5]
+assert len(bright) > 20, f"the target is not in the image ({len(bright)} bright pixels)"
+cx = sum(x for x, _ in bright) / len(bright) / w
+cy = sum(y for _, y in bright) / len(bright) / h
+assert abs(cx - 0.5) < 0.1 and abs(cy - 0.5) < 0.1, (cx, cy)
+print(f"rmdf-addon: render: target at ({cx:.3f}, {cy:.3f}) of the image, {len(bright)} bright pixels")
+print("rmdf-addon: segments", [(s["chosen"], s["k"], s["verdict"]) for s in r["segments"]])
+print("rmdf-addon: ok")
