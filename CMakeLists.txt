@@ -44,7 +44,8 @@ add_library(rmdf_core
   exact/rational_curve.cpp
   exact/recover.cpp
   exact/quadratic_tower.cpp
-  exact/child_process.cpp)
+  exact/child_process.cpp
+  numeric/frames.cpp)
 add_library(rmdf::core ALIAS rmdf_core)
 target_include_directories(rmdf_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/numeric>

@@ -1,9 +1,12 @@
 // The commands' work, from input text to JSON (api/rmdf/api.hpp).
 #include "rmdf/api.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "rmdf/core_exact.hpp"
+#include "rmdf/frames.hpp"
 #include "rmdf/motion.hpp"
 #include "rmdf/output.hpp"
 #include "rmdf/signature.hpp"
@@ -103,7 +106,8 @@ void check(const Options& o) {
     if (o.max_degree != 0 && o.max_degree < 2) throw Input_error("max_degree", "must be 0 (no limit) or at least 2");
     if (!o.parametrization.empty() && o.parametrization != "paper" && o.parametrization != "balanced")
         throw Input_error("parametrization", "must be paper or balanced (got '" + o.parametrization + "')");
-    if (o.samples < 1 || o.samples > 1000000) throw Input_error("n", "the number of samples must lie in [1, 1000000]");
+    if (o.samples < 1 || o.samples > 100000000) throw Input_error("n", "the number of samples must lie in [1, 1e8]");
+    if (o.samples > 1000000 && o.arith != "double") throw Input_error("n", "more than 1e6 samples are streamed in double only (--arith double)");
     if (!(o.exact_seconds >= 0.1 && o.exact_seconds <= 86400)) throw Input_error("exact_seconds", "must lie in [0.1, 86400]");
 }
 
@@ -147,15 +151,8 @@ std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, co
             a.branch = c.solution[s].label;
             a.t.resize(n);
             for (auto* v : {&a.position, &a.o, &a.u, &a.v}) v->resize(3 * n);
-            for (std::size_t j = 0; j < n; ++j) {
-                const double t = n == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n - 1);
-                const Frame_jet<double> f = evaluate(c.solution[s], t);
-                a.t[j] = t;
-                const Vec3<double> x[4] = {p.R * f.position, p.R * f.o, p.R * f.u, p.R * f.v};
-                std::vector<double>* dst[4] = {&a.position, &a.o, &a.u, &a.v};
-                for (int q = 0; q < 4; ++q)
-                    for (int c3 = 0; c3 < 3; ++c3) (*dst[q])[3 * j + static_cast<std::size_t>(c3)] = x[q][c3];
-            }
+            for (std::size_t j = 0; j < n; ++j) a.t[j] = n == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n - 1);
+            evaluate_frames(frame_kernel(c.solution[s], p.R), a.t.data(), n, a.position.data(), a.o.data(), a.u.data(), a.v.data());
             out.push_back(std::move(a));
         }
         return out;
@@ -173,6 +170,90 @@ std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, co
         out.push_back(std::move(a));
     }
     return out;
+}
+
+namespace {
+
+/// One sample as nlohmann's dump(2) writes it inside "samples" (keys sorted; 8 spaces deep).
+void json_sample(std::ostream& out, double t, const double* p, const double* o, const double* u, const double* v) {
+    auto num = [](double x) { return json(x).dump(); };
+    auto vec = [&](const char* key, const double* a, bool last) {
+        out << "          \"" << key << "\": [\n            " << num(a[0]) << ",\n            " << num(a[1]) << ",\n            " << num(a[2])
+            << "\n          ]" << (last ? "\n" : ",\n");
+    };
+    out << "        {\n";
+    vec("o", o, false);
+    vec("position", p, false);
+    out << "          \"t\": " << num(t) << ",\n";
+    vec("u", u, false);
+    vec("v", v, true);
+    out << "        }";
+}
+
+void npy_header(std::ostream& out, int solutions, long n) {
+    std::string h = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(solutions) + ", " + std::to_string(n) + ", 13), }";
+    while ((10 + h.size() + 1) % 64 != 0) h += ' ';
+    h += '\n';
+    const unsigned short len = static_cast<unsigned short>(h.size());
+    out.write("\x93NUMPY\x01\x00", 8);
+    out.put(static_cast<char>(len & 0xff));
+    out.put(static_cast<char>(len >> 8));
+    out << h;
+}
+
+}  // namespace
+
+void sample_stream(const std::string& text, const Options& o, const std::string& format, std::ostream& out, const Warn& warn) {
+    check(o);
+    if (format != "json" && format != "csv" && format != "npy") throw Input_error("format", "must be json, csv or npy");
+    if (o.arith != "double") {
+        if (format != "json") throw Input_error("format", "csv and npy samples are written in double: use --arith double");
+        out << sample(text, o, warn).dump(2) << "\n";
+        return;
+    }
+    const Prepared<double> p = prepare(evaluate_double(read_segment_text(text)), o.tolerance);
+    Context<double> ctx;
+    Construction<double> c;
+    construct(p.data, ctx, c, construct_options(o, false));
+    report_left_out(c, o, warn);
+    const auto n = static_cast<std::size_t>(o.samples);
+    constexpr std::size_t chunk = 4096;
+    std::vector<double> t(chunk), pos(3 * chunk), fo(3 * chunk), fu(3 * chunk), fv(3 * chunk), row(13 * chunk);
+    if (format == "json") out << "{\n  \"arith\": \"double\",\n  \"solutions\": [";
+    if (format == "csv") out << "branch,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
+    if (format == "npy") npy_header(out, c.count, static_cast<long>(n));
+    char line[512];
+    for (int s = 0; s < c.count; ++s) {
+        const Frame_kernel K = frame_kernel(c.solution[s], p.R);
+        if (format == "json") out << (s ? "," : "") << "\n    {\n      \"branch\": \"" << c.solution[s].label << "\",\n      \"samples\": [\n";
+        for (std::size_t base = 0; base < n; base += chunk) {
+            const std::size_t m = std::min(chunk, n - base);
+            for (std::size_t j = 0; j < m; ++j) t[j] = n == 1 ? 0.0 : static_cast<double>(base + j) / static_cast<double>(n - 1);
+            evaluate_frames(K, t.data(), m, pos.data(), fo.data(), fu.data(), fv.data());
+            for (std::size_t j = 0; j < m; ++j) {
+                const double* P = &pos[3 * j];
+                const double* O = &fo[3 * j];
+                const double* U = &fu[3 * j];
+                const double* V = &fv[3 * j];
+                if (format == "json") {
+                    if (base + j) out << ",\n";
+                    json_sample(out, t[j], P, O, U, V);
+                } else if (format == "csv") {
+                    std::snprintf(line, sizeof line, "%c,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", c.solution[s].label, t[j],
+                                  P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
+                    out << line;
+                } else {
+                    double* r = &row[13 * j];
+                    r[0] = t[j];
+                    for (int q = 0; q < 3; ++q) r[1 + q] = P[q], r[4 + q] = O[q], r[7 + q] = U[q], r[10 + q] = V[q];
+                }
+            }
+            if (format == "npy") out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(13 * m * sizeof(double)));  // little-endian, as this machine
+            if (!out) throw std::runtime_error("cannot write the samples (disk full?)");
+        }
+        if (format == "json") out << "\n      ]\n    }";
+    }
+    if (format == "json") out << "\n  ]\n}\n";
 }
 
 Certified certify(const std::string& text, const Options& o, const std::string& sign_key) {
@@ -206,7 +287,12 @@ Verification verify(const std::string& text, const std::string& trust) {
 
 json audit(const std::string& data_text, const std::string& curve_text, const Options& o) {
     check(o);
-    return audit_curve(data_text, parse_json_keeping_numbers(curve_text), certify_options(o));
+    const json curve = parse_json_keeping_numbers(curve_text);
+    try {
+        return audit_curve(data_text, curve, certify_options(o));
+    } catch (const json::exception& e) {  // a field of the wrong JSON type that no check named
+        throw Input_error("curve", std::string("malformed curve: ") + e.what());
+    }
 }
 
 std::string track_format(const std::string& f) {

@@ -4,3 +4,7 @@ target_compile_definitions(rmdf_bench PRIVATE RMDF_SOURCE_DIR="${PROJECT_SOURCE_
 add_executable(rmdf_bench_certify bench_certify.cpp)
 target_link_libraries(rmdf_bench_certify PRIVATE rmdf::proofs benchmark::benchmark)
 target_compile_definitions(rmdf_bench_certify PRIVATE RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(rmdf_bench_frames bench_frames.cpp)
+target_link_libraries(rmdf_bench_frames PRIVATE rmdf::core benchmark::benchmark)
+target_compile_definitions(rmdf_bench_frames PRIVATE RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(rmdf_bench_frames PRIVATE -O3)

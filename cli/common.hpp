@@ -39,6 +39,7 @@ struct Options {
     bool allow_missing = false;
     long write_case = -1;
     std::string camera;      ///< audit-track --camera NAME
+    std::string sample_format = "json";  ///< sample --format json|csv|npy
     std::string sign, trust;  ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
 };
 

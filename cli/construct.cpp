@@ -2,6 +2,13 @@
 #include "common.hpp"
 #include "rmdf/api.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
 namespace rmdf::cli {
 
 
@@ -13,16 +20,57 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
     sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000));
     sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
     add_construction_options(sc, o, "paper");
-    if (sample) sc->add_option("--n", o.samples, "number of samples at t = j/(N-1)")->check(CLI::Range(1, 1000000));
+    if (sample) {
+        sc->add_option("--n", o.samples, "number of samples at t = j/(N-1) (up to 1e8 in double, streamed; 1e6 otherwise)")->check(CLI::Range(1, 100000000));
+        sc->add_option("--format", o.sample_format, "json (default), csv or npy (float64, shape (interpolants, N, 13)); csv and npy in double")
+            ->check(CLI::IsMember({"json", "csv", "npy"}));
+        sc->add_option("-o,--output", o.output, "write the samples to this file (streamed, then renamed into place) instead of stdout");
+    }
     sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     return sc;
 }
+
+namespace {
+
+/// `rmdf sample`: streamed (memory independent of --n) to stdout or, through a temporary
+/// file renamed into place, to -o FILE: nothing half-written.
+int run_sample(const Options& o, const std::string& text, const api::Warn& warn) {
+    if (o.output.empty()) {
+        if (o.sample_format == "npy" && isatty(fileno(stdout))) {
+            std::fprintf(stderr, "rmdf: usage error: --format npy is binary: give -o FILE or redirect stdout\n");
+            return exit_usage;
+        }
+        std::ostringstream probe;  // errors (bad input, no interpolant) before anything is written
+        api::Options small = api_options(o);
+        small.samples = 1;
+        api::sample_stream(text, small, o.sample_format, probe, {});
+        std::fflush(stdout);
+        api::sample_stream(text, api_options(o), o.sample_format, std::cout, warn);
+        std::cout.flush();
+        return std::cout ? exit_ok : exit_internal;
+    }
+    const std::string tmp = o.output + ".tmp";
+    try {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out) throw Input_error("output", "cannot write \"" + o.output + "\"");
+        api::sample_stream(text, api_options(o), o.sample_format, out, warn);
+        out.close();
+        if (!out || std::rename(tmp.c_str(), o.output.c_str()) != 0) throw Input_error("output", "cannot write \"" + o.output + "\"");
+    } catch (...) {
+        std::remove(tmp.c_str());
+        throw;
+    }
+    return exit_ok;
+}
+
+}  // namespace
 
 int run_construct(const Options& o, bool sample) {
     return guarded([&]() -> int {
         const api::Warn warn = [](const std::string& w) { std::fprintf(stderr, "rmdf: warning: %s\n", one_line(w).c_str()); };
         const std::string text = read_file_limited(o.file);
-        return print((sample ? api::sample(text, api_options(o), warn) : api::construct(text, api_options(o), warn)).dump(2) + "\n");
+        if (sample) return run_sample(o, text, warn);
+        return print(api::construct(text, api_options(o), warn).dump(2) + "\n");
     });
 }
 

@@ -222,15 +222,18 @@ json audit_curve(const std::string& data_text, const json& curve, const Certify_
         if (!ok) throw Input_error("curve." + it.key(), "unknown field (expected A, W, rho, rotation_quaternion or rotation_matrix, frame)");
     }
     if (!curve.contains("A")) throw Input_error("curve.A", "missing field (the quaternion coefficients A0, A1, A2 of (9))");
+    if (!curve["A"].is_array() || curve["A"].size() != 3) throw Input_error("curve.A", "expected the three quaternions [A0, A1, A2] of (9)");
     for (int j = 0; j < 3; ++j) c.A[j] = quat(curve["A"].at(static_cast<std::size_t>(j)), "curve.A[" + std::to_string(j) + "]");
     if (curve.contains("W")) {
         w_given = true;
+        if (!curve["W"].is_array() || curve["W"].size() != 3) throw Input_error("curve.W", "expected the three quaternions [W0, W1, W2] of (14)");
         for (int j = 0; j < 3; ++j) c.W[j] = quat(curve["W"].at(static_cast<std::size_t>(j)), "curve.W[" + std::to_string(j) + "]");
     } else {
         if (norm2(c.A[0]) == 0) throw Input_error("curve.A[0]", "zero quaternion");
         rmdf_W(c.A, c.W);
     }
     c.rho = read_rho(curve);
+    if (curve.contains("frame") && !curve["frame"].is_string()) throw Input_error("curve.frame", "expected \"standard\" or \"user\"");
     const std::string frame = curve.contains("frame") ? curve["frame"].get<std::string>() : "standard";
     if (frame == "user") c.q = QR(1, 0, 0, 0);
     else if (frame == "standard") {

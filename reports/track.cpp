@@ -55,10 +55,14 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
         for (std::size_t k = 0; k < j["samples"].size(); ++k) {
             const json& x = j["samples"][k];
             const std::string f = "samples[" + std::to_string(k) + "]";
-            const json& p = x.at("position");
-            const json& r = x.at("rotation");
-            s.push_back({num(x.at("t"), f + ".t"), V(num(p.at(0), f + ".position"), num(p.at(1), f + ".position"), num(p.at(2), f + ".position")),
-                         Q(num(r.at(0), f + ".rotation"), num(r.at(1), f + ".rotation"), num(r.at(2), f + ".rotation"), num(r.at(3), f + ".rotation"))});
+            if (!x.is_object() || !x.contains("t") || !x.contains("position") || !x.contains("rotation"))
+                throw Input_error(f, "expected {\"t\", \"position\": [x, y, z], \"rotation\": [w, x, y, z]}");
+            const json& p = x["position"];
+            const json& r = x["rotation"];
+            if (!p.is_array() || p.size() != 3) throw Input_error(f + ".position", "expected [x, y, z]");
+            if (!r.is_array() || r.size() != 4) throw Input_error(f + ".rotation", "expected [w, x, y, z]");
+            s.push_back({num(x["t"], f + ".t"), V(num(p[0], f + ".position"), num(p[1], f + ".position"), num(p[2], f + ".position")),
+                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation"))});
         }
     } else {
         s = read_gltf_track(text, base_dir, camera);

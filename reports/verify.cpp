@@ -155,6 +155,11 @@ private:
             const std::string f = "claims[" + std::to_string(n) + "]";
             const std::string id = ck_.at(c, "id", f).get<std::string>();
             const json& verdict = ck_.at(c, "verdict", f);
+            // the shape every check relies on (nlohmann's const operator[] does not check keys)
+            if (!ck_.at(c, "statement", f).is_string() || !ck_.at(c, "method", f).is_string() || !ck_.at(c, "evidence", f).is_object()) {
+                ck_.fail(f, "a claim has a string statement and method and an object evidence");
+                throw Failed{};
+            }
             if (verdict != "proved" && verdict != "refuted" && verdict != "undecided") ck_.fail("claims." + id + ".verdict", "not a verdict");
             refuted = refuted || verdict == "refuted";
             undecided = undecided || verdict == "undecided";
@@ -189,8 +194,8 @@ private:
             const json& cj = curves[n];
             Checked_curve c;
             for (int j = 0; j < 3; ++j) {
-                c.A[j] = ck_.quat(ck_.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
-                c.W[j] = ck_.quat(ck_.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
+                c.A[j] = ck_.quat(ck_.idx(ck_.at(cj, "A", f), static_cast<std::size_t>(j), f + ".A"), f + ".A[" + std::to_string(j) + "]");
+                c.W[j] = ck_.quat(ck_.idx(ck_.at(cj, "W", f), static_cast<std::size_t>(j), f + ".W"), f + ".W[" + std::to_string(j) + "]");
             }
             c.q = ck_.quat(ck_.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
             if (norm2(c.q) == 0) ck_.fail(f + ".rotation_quaternion", "zero quaternion");
@@ -341,14 +346,15 @@ private:
             if (data_.decided && data_.admissible[b] > 0 && k != data_.k[b]) ck_.fail(f + ".k", "is not the least degree of (46): re-derived " + data_.k[b].get_str());
             for (int j = 0; j < 3; ++j)
                 for (int q = 0; q < 4; ++q) {
-                    const Interval x = enclosure_of(e["A"][j][q], f + ".A");
+                    const json& ea = ck_.idx(ck_.at(e, "A", f), static_cast<std::size_t>(j), f + ".A");
+                    const Interval x = enclosure_of(ck_.idx(ea, static_cast<std::size_t>(q), f + ".A[" + std::to_string(j) + "]"), f + ".A");
                     const Rational a = c.A[j][q];
                     const double scale = std::max(1.0, std::sqrt(norm2(c.A[j]).get_d()));  // relative to |A_j|
                     const double off = std::max(lower(x).convert_to<double>() - a.get_d(), a.get_d() - upper(x).convert_to<double>());
                     if (off > 1e-12 * scale) ck_.fail(f + ".A[" + std::to_string(j) + "][" + std::to_string(q) + "]", "does not hold the emitted curve's coefficient");
                 }
             // mu: the curve's own o'(0) speed, |o'(0)| = 4 |(A1_y, A1_z)| for A0 = i, within the enclosure (1e-12 relative)
-            const Interval mu = enclosure_of(e["mu"], f + ".mu");
+            const Interval mu = enclosure_of(ck_.at(e, "mu", f), f + ".mu");
             const double own = 4 * std::sqrt(Rational(c.A[1].y * c.A[1].y + c.A[1].z * c.A[1].z).get_d());
             const double off = std::max(lower(mu).convert_to<double>() - own, own - upper(mu).convert_to<double>());
             if (off > 1e-12 * std::max(1.0, own)) ck_.fail(f + ".mu", "is not the emitted curve's mu");
@@ -392,7 +398,10 @@ private:
             for (const json& s : sols) {
                 double dist = 0;
                 for (int j = 0; j < 3; ++j)
-                    for (int q = 0; q < 4; ++q) dist = std::max(dist, std::abs(s["A"][j][q].get<double>() - cv.A[j][q].get_d()) / scale);
+                    for (int q = 0; q < 4; ++q) {
+                        const json& sa = ck_.idx(ck_.at(s, "A", "double_run.solutions"), static_cast<std::size_t>(j), "double_run.solutions.A");
+                        dist = std::max(dist, std::abs(ck_.idx(sa, static_cast<std::size_t>(q), "double_run.solutions.A").get<double>() - cv.A[j][q].get_d()) / scale);
+                    }
                 const json& kj = s.value("k", json());
                 const bool km = mpz_class(kj.is_string() ? kj.get<std::string>() : std::to_string(kj.get<long long>())) == cv.rho.k;
                 if (dist < best) {
@@ -601,8 +610,8 @@ private:
         for (std::size_t n = 0; n < curves_.size(); ++n) {
             const Ends& e = curves_[n].ends;
             const std::string f = "claims.interpolation.evidence.branches[" + std::to_string(n) + "].upper_bounds";
-            const json& ub = ck_.at(ck_.at(ck_.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence")[n],
-                                    "upper_bounds", "claims.interpolation.evidence.branches");
+            const json& branches = ck_.at(ck_.at(claim, "evidence", "claims.interpolation"), "branches", "claims.interpolation.evidence");
+            const json& ub = ck_.at(ck_.idx(branches, n, "claims.interpolation.evidence.branches"), "upper_bounds", "claims.interpolation.evidence.branches");
             Rational bound[8];
             for (int k = 0; k < 8; ++k) {
                 bound[k] = ck_.decimal(ck_.at(ub, end_data_names[k], f), f + "." + end_data_names[k]);

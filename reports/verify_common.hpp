@@ -34,6 +34,14 @@ public:
         }
         return j[key];
     }
+    /// Element i of an array (nlohmann's operator[] does not check bounds).
+    const json& idx(const json& j, std::size_t i, const std::string& field) {
+        if (!j.is_array() || i >= j.size()) {
+            fail(field, "expected an array of at least " + std::to_string(i + 1) + " elements");
+            throw Failed{};
+        }
+        return j[i];
+    }
     Rational rational(const json& j, const std::string& field) {
         if (!j.is_string() || j.get<std::string>().size() > 100000) {
             fail(field, "expected a rational \"p/q\" string");
@@ -167,8 +175,8 @@ inline Checked_rho read_rho(Checker& ck, const json& rj, const std::string& f) {
 inline bool curve_ends(Checker& ck, const json& cj, const std::string& f, Ends& out) {
     QR A[3], W[3];
     for (int j = 0; j < 3; ++j) {
-        A[j] = ck.quat(ck.at(cj, "A", f)[j], f + ".A[" + std::to_string(j) + "]");
-        W[j] = ck.quat(ck.at(cj, "W", f)[j], f + ".W[" + std::to_string(j) + "]");
+        A[j] = ck.quat(ck.idx(ck.at(cj, "A", f), static_cast<std::size_t>(j), f + ".A"), f + ".A[" + std::to_string(j) + "]");
+        W[j] = ck.quat(ck.idx(ck.at(cj, "W", f), static_cast<std::size_t>(j), f + ".W"), f + ".W[" + std::to_string(j) + "]");
     }
     const QR q = ck.quat(ck.at(cj, "rotation_quaternion", f), f + ".rotation_quaternion");
     const Checked_rho rho = read_rho(ck, ck.at(cj, "rho", f), f + ".rho");

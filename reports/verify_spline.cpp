@@ -39,8 +39,8 @@ Verification verify_spline_certificate(const json& cert, const std::string& trus
             const std::string f = "segments[" + std::to_string(j) + "]";
             const Verification sv = verify_certificate(segs[j].dump());
             for (const std::string& x : sv.failures) v.failures.push_back(f + "." + x);
-            refuted = refuted || segs[j]["verdict"] == "refuted";
-            undecided = undecided || segs[j]["verdict"] == "undecided";
+            refuted = refuted || ck.at(segs[j], "verdict", f) == "refuted";
+            undecided = undecided || ck.at(segs[j], "verdict", f) == "undecided";
             const json& curves = ck.at(segs[j], "curves", f);
             const std::size_t c = chosen[j].get<std::size_t>();
             if (c >= curves.size()) {
@@ -55,7 +55,7 @@ Verification verify_spline_certificate(const json& cert, const std::string& trus
                 const bool cont = prev.p1.x == e.p0.x && prev.p1.y == e.p0.y && prev.p1.z == e.p0.z && prev.u1.x == e.u0.x &&
                                   prev.u1.y == e.u0.y && prev.u1.z == e.u0.z && prev.v1.x == e.v0.x && prev.v1.y == e.v0.y &&
                                   prev.v1.z == e.v0.z && prev.o1.x == e.o0.x && prev.o1.y == e.o0.y && prev.o1.z == e.o0.z;
-                const json& jc = joints[j - 1];
+                const json& jc = ck.idx(joints, j - 1, "joints");
                 if ((ck.at(jc, "verdict", jf) == "proved") != cont) ck.fail(jf + ".verdict", "position/frame continuity does not agree");
                 // t_i of this segment is the previous final tangent (rounded to 64 bits a component)
                 const Segment_input si = read_segment(parse_json_keeping_numbers(ck.at(ck.at(segs[j], "input", f), "given_text", f).get<std::string>()));
@@ -73,8 +73,8 @@ Verification verify_spline_certificate(const json& cert, const std::string& trus
                 const Interval miss = dist(a / norm(a), b / norm(b));
                 const Rational claimed = ck.decimal(ck.at(ck.at(jc, "evidence", jf), "tangent_gap_bound", jf + ".evidence"), jf + ".evidence.tangent_gap_bound");
                 if (claimed < to_rational(upper(miss))) ck.fail(jf + ".evidence.tangent_gap_bound", "does not hold");
-                refuted = refuted || jc["verdict"] == "refuted";
-                undecided = undecided || jc["verdict"] == "undecided";
+                refuted = refuted || ck.at(jc, "verdict", jf) == "refuted";
+                undecided = undecided || ck.at(jc, "verdict", jf) == "undecided";
             }
             prev = e;
         }

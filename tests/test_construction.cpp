@@ -196,3 +196,35 @@ TEST_CASE("o_f = -i uses n2 = j (19) and still interpolates", "[degenerate]") {
     }
     CHECK(found >= 4);
 }
+
+#include "rmdf/frames.hpp"
+
+TEST_CASE("the batched frames equal evaluate in the user's frame, for any degree k", "[frames]") {
+    std::mt19937_64 rng(1307);
+    int checked = 0;
+    for (int m = 0; m < 60; ++m) {
+        const Segment<double> seg = random_segment<double>(rng);
+        const Built<double> b(seg);
+        for (int s = 0; s < 2 * b.c.count; ++s) {
+            Solution<double> sol = b.c.solution[s / 2];
+            if (s % 2) sol.rho.k += 40;  // a degree of rho beyond the unrolled powers (rho_1 stays what it is: only the formula is compared)
+            const std::size_t n = 37;  // not a multiple of the block of 16
+            std::vector<double> t(n), pos(3 * n), o(3 * n), u(3 * n), v(3 * n);
+            for (std::size_t j = 0; j < n; ++j) t[j] = static_cast<double>(j) / (n - 1);
+            evaluate_frames(frame_kernel(sol, b.p.R), t.data(), n, pos.data(), o.data(), u.data(), v.data());
+            for (std::size_t j = 0; j < n; ++j) {
+                const Frame_jet<double> f = evaluate(sol, t[j]);
+                const Vec3<double> want[4] = {b.p.R * f.position, b.p.R * f.o, b.p.R * f.u, b.p.R * f.v};
+                const double* got[4] = {pos.data(), o.data(), u.data(), v.data()};
+                for (int a = 0; a < 4; ++a) {
+                    const Vec3<double> g(got[a][3 * j], got[a][3 * j + 1], got[a][3 * j + 2]);
+                    const double scale = a == 0 ? std::max(1.0, norm(want[0])) : 1.0;
+                    INFO("segment " << m << " branch " << sol.label << " k " << sol.rho.k << " t " << t[j] << " output " << a);
+                    CHECK(norm(g - want[a]) <= 1e-12 * scale);
+                }
+            }
+            ++checked;
+        }
+    }
+    CHECK(checked >= 80);
+}

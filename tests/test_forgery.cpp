@@ -177,3 +177,21 @@ TEST_CASE("signatures: only the right key is trusted, and an edit after signing 
     CHECK_FALSE(verify_certificate(forged, p1).ok());
     CHECK_THROWS_AS(sign_certificate(c, p1), Signature_error);  // a public key cannot sign
 }
+
+TEST_CASE("malformed certificates are rejected with the field named, never read out of bounds", "[forgery]") {
+    // found by fuzz/fuzz_verify.cpp: a claim without evidence (nlohmann's const operator[] on a
+    // missing key is undefined behaviour), a curve with two A's, too few interpolation branches
+    const json good = certificate_of(example_text(1));
+    json c = good;
+    claim(c, "proposition-1").erase("evidence");
+    rejected(redigest(c), "claims[");
+    c = good;
+    c["curves"][0]["A"].erase(2);
+    rejected(redigest(c), "curves[0].A");
+    c = good;
+    claim(c, "interpolation")["evidence"]["branches"] = json::array();
+    rejected(redigest(c), "claims.interpolation.evidence.branches");
+    c = good;
+    c["enclosures"][0]["A"] = json::array({json::array()});
+    rejected(redigest(c), "enclosures[0].A");
+}

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <ostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ struct Options {
     double tolerance = 1e-5;       ///< of the frame checks
     long max_degree = 0;           ///< 0: no limit; else refuse an interpolant whose rho needs a larger k
     std::string parametrization;   ///< "paper" or "balanced"; empty: paper for a segment, balanced for a spline
-    int samples = 11;              ///< sample: t = j/(N-1)
+    int samples = 11;              ///< sample: t = j/(N-1); at most 1e8 in double (streamed), 1e6 otherwise
     double exact_seconds = 30;     ///< time budget of the exact (CORE) stage
 };
 
@@ -56,6 +57,13 @@ struct Sampled {
 /// evaluates (13) directly; mpfr and exact give the nearest doubles of their values; interval
 /// is refused (an enclosure is not one number).
 std::vector<Sampled> sample_arrays(const std::string& segment_text, const Options& o, const Warn& warn = {});
+
+/// `rmdf sample` streamed to `out` in memory that does not grow with o.samples: format "json"
+/// (the same text as sample(...).dump(2)), "csv" (a header, then one row per sample: branch, t,
+/// x, y, z, ox, oy, oz, ux, uy, uz, vx, vy, vz) or "npy" (NumPy's format 1.0: float64 of shape
+/// (interpolants, n, 13), columns as the CSV's without the branch, interpolants A before B).
+/// csv and npy are written in double (arith double only).
+void sample_stream(const std::string& segment_text, const Options& o, const std::string& format, std::ostream& out, const Warn& warn = {});
 
 /// The result of `rmdf certify`: the certificate file and the verdict.
 struct Certified {

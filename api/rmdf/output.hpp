@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rmdf/exact_input.hpp"
+#include "rmdf/frames.hpp"
 #include "rmdf/interval.hpp"
 #include "rmdf/rational_curve.hpp"
 #include "rmdf/segment.hpp"
@@ -137,6 +138,24 @@ json sample_json(const Prepared<T>& p, const Construction<T>& c, int n, const W&
         sols.push_back({{"branch", std::string(1, c.solution[s].label)}, {"samples", samples}});
     }
     return {{"arith", Scalar_traits<T>::name()}, {"solutions", sols}};
+}
+
+/// The same in double, through the batched frames (frames.hpp) that sample_arrays and the
+/// Python module use, so that all of them print the same doubles.
+inline json sample_json(const Prepared<double>& p, const Construction<double>& c, int n, const Writer<double>& w) {
+    const auto m = static_cast<std::size_t>(n);
+    std::vector<double> t(m), pos(3 * m), o(3 * m), u(3 * m), v(3 * m);
+    for (std::size_t j = 0; j < m; ++j) t[j] = m == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(m - 1);
+    json sols = json::array();
+    for (int s = 0; s < c.count; ++s) {
+        evaluate_frames(frame_kernel(c.solution[s], p.R), t.data(), m, pos.data(), o.data(), u.data(), v.data());
+        json samples = json::array();
+        auto row = [&](const std::vector<double>& a, std::size_t j) { return json::array({w(a[3 * j]), w(a[3 * j + 1]), w(a[3 * j + 2])}); };
+        for (std::size_t j = 0; j < m; ++j)
+            samples.push_back({{"t", w(t[j])}, {"position", row(pos, j)}, {"o", row(o, j)}, {"u", row(u, j)}, {"v", row(v, j)}});
+        sols.push_back({{"branch", std::string(1, c.solution[s].label)}, {"samples", samples}});
+    }
+    return {{"arith", Scalar_traits<double>::name()}, {"solutions", sols}};
 }
 
 /// `construct --arith exact`: the emitted rational curves, every number a "p/q" string.
