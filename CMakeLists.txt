@@ -78,7 +78,7 @@ target_include_directories(rmdf_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(rmdf_verify PUBLIC rmdf::core PRIVATE OpenSSL::Crypto)
 add_library(rmdf::verify ALIAS rmdf_verify)
 set_target_properties(rmdf_verify PROPERTIES EXPORT_NAME verify)
-add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports/export.cpp reports/gltf.cpp reports/spline_certificate.cpp reports/audit.cpp reports/track.cpp)
+add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports/svg_plot.cpp reports/export.cpp reports/gltf.cpp reports/spline_certificate.cpp reports/audit.cpp reports/track.cpp)
 target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs PRIVATE TinyGLTF::TinyGLTF)
 target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 add_library(rmdf::reports ALIAS rmdf_reports)

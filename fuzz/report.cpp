@@ -1,5 +1,6 @@
 // `rmdf fuzz-report`: a campaign summarised by parametrization, pole and decade of eps.
 #include "rmdf/campaign.hpp"
+#include "rmdf/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -235,25 +236,34 @@ std::string before_after_table(const std::map<Key, Group>& after, const std::map
 }
 
 std::string plot_html(const std::vector<Case>& cases, const std::string& tables) {
-    std::ostringstream h;
-    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf fuzz report</title></head>"
-         "<body style=\"font-family:sans-serif\"><h1>Double arithmetic near o_f = +-i</h1><pre>"
-      << tables << "</pre><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"720\" height=\"440\" viewBox=\"0 0 720 440\">"
-      << "<rect width=\"720\" height=\"440\" fill=\"#fbfbfb\" stroke=\"#ccc\"/><text x=\"10\" y=\"18\" font-size=\"13\">"
-         "log10 coefficient error (vertical, -18..0) against log10 eps (horizontal, -17..0)</text>"
-         "<text x=\"10\" y=\"36\" font-size=\"12\">filled: the double run (blue +i, red -i); hollow grey: "
-         "the error one ulp of the data forces</text>";
-    auto X = [](double eps) { return 40 + 660 * (std::log10(eps) + 17) / 17; };
-    auto Y = [](double err) { return 420 - 370 * (std::min(0.0, std::log10(std::max(err, 1e-18))) + 18) / 18; };
-    for (const Case& c : cases)
-        if (c.conditioned && c.forced >= 0)
-            h << "<circle cx=\"" << X(c.eps) << "\" cy=\"" << Y(c.count_changes ? 1.0 : c.forced) << "\" r=\"2.5\" fill=\"none\" stroke=\"#999\"/>";
+    Plot_axis x{"angular distance eps of o_f from the pole (rad)"}, y{"largest coefficient error (relative)"};
+    x.log = y.log = true;
+    Plot_series forced{"the error one ulp of the data forces (a count change drawn at 1)", "#888"}, plus{"double run, near +i", "#2e86c1"},
+        minus{"double run, near -i", "#c0392b"};
+    forced.line = plus.line = minus.line = false;
+    forced.hollow = true;
+    forced.radius = 3.5;
+    plus.radius = minus.radius = 2.5;
     for (const Case& c : cases) {
+        if (c.conditioned && c.forced >= 0) {
+            forced.x.push_back(c.eps);
+            forced.y.push_back(c.count_changes ? 1.0 : std::max(c.forced, 1e-18));
+        }
         const double e = c.measured >= 0 ? c.measured : c.coef;
-        if (e >= 0)
-            h << "<circle cx=\"" << X(c.eps) << "\" cy=\"" << Y(e) << "\" r=\"1.6\" fill=\"" << (c.pole == "+i" ? "#2e86c1" : "#c0392b") << "\"/>";
+        if (e >= 0) {
+            Plot_series& p = c.pole == "+i" ? plus : minus;
+            p.x.push_back(c.eps);
+            p.y.push_back(std::max(e, 1e-18));  // an error below 1e-18 (exact agreement) is drawn at 1e-18
+        }
     }
-    h << "</svg></body></html>\n";
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf fuzz report</title>"
+         "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}pre{background:#f4f4f4;padding:8px;overflow-x:auto}"
+         "figcaption{max-width:900px;font-size:13px}</style></head><body><h1>Double arithmetic near o_f = +-i</h1><pre>"
+      << tables << "</pre><figure>" << svg_plot("Coefficient error of the double run against eps", x, y, {forced, plus, minus}, 960, 520)
+      << "<figcaption>Each dot is one case: the double run's largest coefficient error relative to the certified solution (against the "
+         "MPFR solution of the same rounded data where the conditioning was measured), and, as rings, the error that moving every "
+         "coordinate of the data by one ulp forces on the exact solution. Errors below 1e-18 are drawn at 1e-18.</figcaption></figure></body></html>\n";
     return h.str();
 }
 

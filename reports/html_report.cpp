@@ -83,13 +83,14 @@ Pose pose(const Curve& c, double t) {
 
 /// A fixed oblique view: screen axes e1, e2 orthogonal to the view direction.
 struct View {
-    V e1, e2;
+    V d, e1, e2;  ///< d towards the viewer
     double s = 1, cx = 0, cy = 0;
     View() {
-        const V d = V(1.0, 0.8, 0.6) / norm(V(1.0, 0.8, 0.6));
+        d = V(1.0, 0.8, 0.6) / norm(V(1.0, 0.8, 0.6));
         e1 = cross(V::k(), d) / norm(cross(V::k(), d));
         e2 = cross(d, e1);
     }
+    bool front(const V& p) const { return dot(p, d) >= 0; }
     double x(const V& p) const { return 200 + s * (dot(p, e1) - cx); }
     double y(const V& p) const { return 200 - s * (dot(p, e2) - cy); }
     void fit(const std::vector<V>& pts) {
@@ -100,7 +101,7 @@ struct View {
         }
         cx = (x0 + x1) / 2;
         cy = (y0 + y1) / 2;
-        s = 330 / std::max({x1 - x0, y1 - y0, 1e-9});
+        s = 300 / std::max({x1 - x0, y1 - y0, 1e-9});  // 50 px of margin each side for labels and the legend
     }
 };
 
@@ -119,9 +120,59 @@ std::string line(const View& w, const V& a, const V& b, const std::string& color
     return "<line x1=\"" + f2(w.x(a)) + "\" y1=\"" + f2(w.y(a)) + "\" x2=\"" + f2(w.x(b)) + "\" y2=\"" + f2(w.y(b)) +
            "\" stroke=\"" + color + "\" stroke-width=\"" + f2(width) + "\"/>\n";
 }
-std::string dot_at(const View& w, const V& p, const std::string& color, const std::string& label) {
-    return "<circle cx=\"" + f2(w.x(p)) + "\" cy=\"" + f2(w.y(p)) + "\" r=\"4\" fill=\"" + color + "\"/>\n<text x=\"" +
-           f2(w.x(p) + 6) + "\" y=\"" + f2(w.y(p) - 6) + "\" font-size=\"13\">" + label + "</text>\n";
+/// A labelled point; the label has a white halo (drawn last, it stays readable over any line).
+std::string dot_at(const View& w, const V& p, const std::string& color, const std::string& label, std::string& labels) {
+    labels += "<text x=\"" + f2(w.x(p) + 6) + "\" y=\"" + f2(w.y(p) - 6) + "\" font-size=\"13\" stroke=\"#fff\" stroke-width=\"3\" "
+              "paint-order=\"stroke\">" + label + "</text>\n";
+    return "<circle cx=\"" + f2(w.x(p)) + "\" cy=\"" + f2(w.y(p)) + "\" r=\"4\" fill=\"" + color + "\"/>\n";
+}
+/// A polyline on the unit sphere, its hidden half (facing away from the viewer) fainter and dashed.
+std::string sphere_polyline(const View& w, const std::vector<V>& pts, const std::string& color, double width) {
+    std::string out;
+    std::vector<V> run;
+    bool front = !pts.empty() && w.front(pts[0]);
+    auto flush = [&]() {
+        if (run.size() >= 2)
+            out += polyline(w, run, "stroke=\"" + color + "\" stroke-width=\"" + f2(front ? width : 0.6 * width) + "\"" +
+                                        (front ? std::string() : " stroke-opacity=\"0.35\" stroke-dasharray=\"4 3\""));
+        run.clear();
+    };
+    for (const V& p : pts) {
+        if (w.front(p) != front) {
+            run.push_back(p);
+            flush();
+            front = !front;
+        }
+        run.push_back(p);
+    }
+    flush();
+    return out;
+}
+/// The x, y, z axes of the view, small, in the lower left corner.
+std::string axis_triad(const View& w) {
+    std::string out;
+    const char* names[3] = {"x", "y", "z"};
+    const V e[3] = {V::i(), V::j(), V::k()};
+    for (int a = 0; a < 3; ++a) {
+        const double dx = 22 * dot(e[a], w.e1), dy = -22 * dot(e[a], w.e2);
+        out += "<line x1=\"40\" y1=\"360\" x2=\"" + f2(40 + dx) + "\" y2=\"" + f2(360 + dy) + "\" stroke=\"#555\" stroke-width=\"1.5\"/>"
+               "<text x=\"" + f2(40 + 1.45 * dx - 4) + "\" y=\"" + f2(360 + 1.45 * dy + 4) + "\" font-size=\"11\" fill=\"#555\">" + names[a] + "</text>\n";
+    }
+    return out;
+}
+/// A legend box inside the figure, top right: (colour, text) rows.
+std::string legend(const std::vector<std::pair<std::string, std::string>>& rows) {
+    std::size_t wide = 0;
+    for (const auto& r : rows) wide = std::max(wide, r.second.size());
+    const double width = 30 + 6.2 * static_cast<double>(wide), x = 394 - width;
+    std::string out = "<rect x=\"" + f2(x) + "\" y=\"6\" width=\"" + f2(width) + "\" height=\"" + f2(8 + 15.0 * static_cast<double>(rows.size())) +
+                      "\" fill=\"#fff\" fill-opacity=\"0.9\" stroke=\"#bbb\"/>\n";
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const double y = 19 + 15.0 * static_cast<double>(k);
+        out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" + rows[k].first +
+               "\" stroke-width=\"2.5\"/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second + "</text>\n";
+    }
+    return out;
 }
 /// A camera frame: the optical axis -o (towards the origin) red, u green, v blue.
 std::string triad(const View& w, const Pose& p, double len) {
@@ -144,11 +195,11 @@ std::string figures(const json& cert) {
         std::vector<Pose> ps;
         for (int j = 0; j <= N; ++j) ps.push_back(pose(c, double(j) / N));
         const std::string id = std::to_string(n++);
-        // Figure 1: the polar indicatrix on the unit sphere
+        // Figure 1: the polar indicatrix on the unit sphere (the hidden half fainter)
         View w;
-        w.fit({V(1.1, 0, 0), V(-1.1, 0, 0), V(0, 1.1, 0), V(0, -1.1, 0), V(0, 0, 1.1), V(0, 0, -1.1)});
         w.s = 150;
         w.cx = w.cy = 0;
+        std::string labels;
         out += svg_open("indicatrix-" + id, "polar indicatrix o(t), branch " + c.label);
         out += "<circle cx=\"200\" cy=\"200\" r=\"150\" fill=\"#eef3f8\" stroke=\"#888\"/>\n";
         for (int k = -2; k <= 2; ++k) {  // parallels and meridians
@@ -159,38 +210,56 @@ std::string figures(const json& cert) {
                 const double m = 3.141592653589793 * (k + 2) / 5;
                 mer.push_back(V(std::cos(a) * std::cos(m), std::cos(a) * std::sin(m), std::sin(a)));
             }
-            out += polyline(w, par, "stroke=\"#c8d3df\" stroke-width=\"1\"");
-            out += polyline(w, mer, "stroke=\"#c8d3df\" stroke-width=\"1\"");
+            out += sphere_polyline(w, par, "#b8c6d6", 1) + sphere_polyline(w, mer, "#b8c6d6", 1);
         }
         std::vector<V> o;
         for (const Pose& p : ps) o.push_back(p.o);
-        out += polyline(w, o, "stroke=\"#8e44ad\" stroke-width=\"3\"");
-        out += dot_at(w, ps.front().o, "#000", "o_i") + dot_at(w, ps.back().o, "#000", "o_f");
+        out += sphere_polyline(w, o, "#8e44ad", 3);
+        out += dot_at(w, ps.front().o, "#000", "o_i", labels) + dot_at(w, ps.back().o, "#000", "o_f", labels);
+        out += axis_triad(w) + legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + labels;
         out += "</svg><figcaption>Figure 1" + std::string(1, char('a' + n - 1)) + ": the polar indicatrix o(t) = r(t)/|r(t)| on the unit sphere (branch " +
-               c.label + ").</figcaption></figure>\n";
-        // Figure 2: the curve with the initial and final camera frames
-        std::vector<V> path{V(0, 0, 0)};
-        for (const Pose& p : ps) path.push_back(p.p);
-        View w2;
-        w2.fit(path);
+               c.label + "); the half of the sphere facing away is drawn dashed and faint.</figcaption></figure>\n";
+        // Figure 2: the curve with the initial and final camera frames; the fit holds the frames' axes too
         double size = 0;
         for (const Pose& p : ps) size = std::max(size, norm(p.p));
-        path.erase(path.begin());
+        std::vector<V> path, fit{V(0, 0, 0)};
+        for (const Pose& p : ps) path.push_back(p.p), fit.push_back(p.p);
+        for (const Pose* p : {&ps.front(), &ps.back()})
+            for (const V& e : {V(-p->o), p->u, p->v}) fit.push_back(p->p + 0.25 * size * e);
+        // Figure 3's frames at equal arc length along the path (not equal t: the samples bunch up)
+        std::vector<double> arc{0};
+        for (std::size_t j = 1; j < ps.size(); ++j) arc.push_back(arc.back() + norm(ps[j].p - ps[j - 1].p));
+        std::vector<Pose> even;
+        for (int k = 0; k <= 12; ++k) {
+            const double target = arc.back() * k / 12;
+            std::size_t j = 1;
+            while (j + 1 < arc.size() && arc[j] < target) ++j;
+            const double f = arc[j] > arc[j - 1] ? (target - arc[j - 1]) / (arc[j] - arc[j - 1]) : 0;
+            even.push_back(pose(c, (static_cast<double>(j - 1) + f) / N));
+            for (const V& e : {V(-even.back().o), even.back().u, even.back().v}) fit.push_back(even.back().p + 0.15 * size * e);
+        }
+        View w2;
+        w2.fit(fit);
+        const std::vector<std::pair<std::string, std::string>> frame_legend = {
+            {"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}};
+        labels.clear();
         out += svg_open("path-" + id, "camera path rho(t) with end frames, branch " + c.label);
         out += polyline(w2, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
-        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object");
+        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
         out += triad(w2, ps.front(), 0.25 * size) + triad(w2, ps.back(), 0.25 * size);
-        out += dot_at(w2, ps.front().p, "#34495e", "p_i") + dot_at(w2, ps.back().p, "#34495e", "p_f");
+        out += dot_at(w2, ps.front().p, "#34495e", "p_i", labels) + dot_at(w2, ps.back().p, "#34495e", "p_f", labels);
+        out += axis_triad(w2) + legend(frame_legend) + labels;
         out += "</svg><figcaption>Figure 2" + std::string(1, char('a' + n - 1)) +
-               ": the camera path rho(t) = rho(t) o(t) with the initial and final camera frames (red: optical axis -o, "
-               "green: u, blue: v).</figcaption></figure>\n";
+               ": the camera path rho(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
         // Figure 3: the camera motion sampled along the path
+        labels.clear();
         out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
         out += polyline(w2, path, "stroke=\"#95a5a6\" stroke-width=\"1.5\"");
-        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object");
-        for (int j = 0; j <= N; j += N / 12) out += triad(w2, ps[static_cast<std::size_t>(j)], 0.15 * size);
+        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
+        for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
+        out += axis_triad(w2) + legend(frame_legend) + labels;
         out += "</svg><figcaption>Figure 3" + std::string(1, char('a' + n - 1)) +
-               ": the camera motion sampled at 13 parameter values, oriented by the rational RMDF.</figcaption></figure>\n";
+               ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
     }
     return out;
 }
@@ -227,7 +296,16 @@ std::string html_report(const json& cert) {
     for (const json& c : cert["claims"])
         if (c["id"].get<std::string>().rfind("proposition-", 0) == 0) {
             h << "<li>" << esc(c["statement"]) << " (" << esc(c["method"]) << ")";
-            if (c["evidence"]["applies"] == true) h << ": signs " << esc(c["evidence"]["signs"].dump());
+            if (c["evidence"]["applies"] == true && c["evidence"]["signs"].is_object()) {
+                h << ", decided from the exact signs ";
+                bool first = true;
+                for (auto it = c["evidence"]["signs"].begin(); it != c["evidence"]["signs"].end(); ++it, first = false) {
+                    const json& v = it.value();
+                    const std::string shown = v.is_boolean() ? (v.get<bool>() ? "true" : "false")
+                                              : v.is_number() ? (v.get<double>() > 0 ? "&gt; 0" : v.get<double>() < 0 ? "&lt; 0" : "= 0") : esc(v.dump());
+                    h << (first ? "" : ", ") << esc(it.key()) << (v.is_boolean() ? ": " : " ") << shown;
+                }
+            }
             h << "</li>\n";
         }
     h << "</ul>\n<h2>Where the double run disagreed</h2>\n";

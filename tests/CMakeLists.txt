@@ -11,6 +11,8 @@ add_dependencies(rmdf_tests rmdf)
 catch_discover_tests(rmdf_tests)
 add_test(NAME report_renders_in_headless_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
+add_test(NAME report_figures_pass_the_layout_harness
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_reports.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/layout)
 add_test(NAME gltf_export_validates
   COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")
 add_test(NAME certificates_validate_against_schema
