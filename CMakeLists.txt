@@ -17,9 +17,14 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# The libraries are linked into the Python module too.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(GNUInstallDirs)
+# The libraries are linked into the Python module too, which needs position-independent code;
+# it makes thread-local accesses (Boost.Multiprecision's precision) dearer, so a build for long
+# campaigns may turn the module off (-DRMDF_BUILD_PYTHON=OFF).
+option(RMDF_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
+if(RMDF_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
@@ -123,7 +128,6 @@ foreach(t ${RMDF_FUZZ_TARGETS})
 endforeach()
 
 # ---- python/: the module rmdf (pybind11)
-option(RMDF_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 if(RMDF_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

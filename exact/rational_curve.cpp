@@ -315,11 +315,100 @@ Piece make_piece(std::vector<Rational> p, std::vector<Rational> n, int depth) {
     return pc;
 }
 
+/// The filter of sup_ratio: the same subdivision over double intervals, each operation rounded
+/// to nearest and then widened by one ulp each side (an enclosure: the error of one operation is
+/// at most half an ulp).  Returns false when it cannot bound the ratio (N's enclosure reaches 0,
+/// an overflow), and the exact subdivision decides.
+struct Dbl {
+    double lo, hi;
+};
+Dbl widen(double lo, double hi) { return {std::nextafter(lo, -HUGE_VAL), std::nextafter(hi, HUGE_VAL)}; }
+Dbl enclose_rational(const Rational& q) {
+    const double d = q.get_d();  // truncated toward zero: within one ulp
+    return widen(d, d);
+}
+Dbl half_sum(const Dbl& a, const Dbl& b) { return widen((a.lo + b.lo) / 2, (a.hi + b.hi) / 2); }
+
+bool sup_ratio_intervals(const std::vector<Rational>& P, const std::vector<Rational>& N, double ratio, int max_pieces, Sup_bound& out) {
+    struct Box {
+        std::vector<Dbl> p, n;
+        double upper = -1;  // -1: N's enclosure reaches 0
+        int depth = 0;
+    };
+    auto make = [](std::vector<Dbl> p, std::vector<Dbl> n, int depth) {
+        Box b{std::move(p), std::move(n), -1, depth};
+        double nmin = HUGE_VAL, pmax = 0;
+        for (const Dbl& x : b.n) nmin = std::min(nmin, x.lo);
+        for (const Dbl& x : b.p) pmax = std::max({pmax, std::abs(x.lo), std::abs(x.hi)});
+        if (nmin > 0 && std::isfinite(pmax)) b.upper = std::nextafter(pmax / nmin, HUGE_VAL);
+        return b;
+    };
+    auto split = [](const std::vector<Dbl>& b, std::vector<Dbl>& left, std::vector<Dbl>& right) {
+        const std::size_t n = b.size() - 1;
+        std::vector<Dbl> w = b;
+        left.assign(n + 1, Dbl{0, 0});
+        right.assign(n + 1, Dbl{0, 0});
+        left[0] = w[0];
+        right[n] = w[n];
+        for (std::size_t r = 1; r <= n; ++r) {
+            for (std::size_t j = 0; j + r <= n; ++j) w[j] = half_sum(w[j], w[j + 1]);
+            left[r] = w[0];
+            right[n - r] = w[n - r];
+        }
+    };
+    std::vector<Dbl> p0, n0;
+    for (const Rational& x : P) p0.push_back(enclose_rational(x));
+    for (const Rational& x : N) n0.push_back(enclose_rational(x));
+    std::vector<Box> boxes{make(p0, n0, 0)};
+    double lower = 0;
+    auto sample = [&](const Box& b) {  // the ratio at the piece's ends is attained (lower end of its enclosure)
+        for (std::size_t e : {std::size_t(0), b.p.size() - 1}) {
+            if (!(b.n[e].lo > 0)) return false;
+            const double a = std::min(std::abs(b.p[e].lo), std::abs(b.p[e].hi));
+            const double v = b.p[e].lo <= 0 && b.p[e].hi >= 0 ? 0 : std::nextafter(a / b.n[e].hi, 0.0);
+            lower = std::max(lower, v);
+        }
+        return true;
+    };
+    if (!sample(boxes[0])) return false;
+    for (;;) {
+        std::size_t worst = 0;
+        for (std::size_t j = 1; j < boxes.size(); ++j)
+            if (boxes[j].upper < 0 || (boxes[worst].upper >= 0 && boxes[j].upper > boxes[worst].upper)) worst = j;
+        const Box& w = boxes[worst];
+        if (w.upper >= 0 && w.upper <= ratio * lower) break;
+        if (static_cast<int>(boxes.size()) >= max_pieces || w.depth >= 60) break;
+        std::vector<Dbl> pl, pr, nl, nr;
+        split(w.p, pl, pr);
+        split(w.n, nl, nr);
+        const int depth = w.depth + 1;
+        boxes[worst] = make(std::move(pl), std::move(nl), depth);
+        boxes.push_back(make(std::move(pr), std::move(nr), depth));
+        if (!sample(boxes[worst]) || !sample(boxes.back())) return false;
+    }
+    double upper = 0;
+    for (const Box& b : boxes) {
+        if (b.upper < 0) return false;
+        upper = std::max(upper, b.upper);
+    }
+    out.pieces = static_cast<int>(boxes.size());
+    out.upper = Rational(upper);  // a double is an exact rational
+    out.lower = Rational(lower);
+    out.unbounded = false;
+    return true;
+}
+
 }  // namespace
 
 Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio, int max_pieces) {
     Sup_bound r;
     if (P.is_zero()) return r;  // 0 <= sup <= 0
+    {
+        // filter: double intervals; escalate to exact rationals only where they cannot bound the ratio
+        const int deg = std::max({P.degree(), N.degree(), 0});
+        Sup_bound f;
+        if (sup_ratio_intervals(bernstein_of(P, deg), bernstein_of(N, deg), ratio.get_d(), max_pieces, f)) return f;
+    }
     const int deg = std::max({P.degree(), N.degree(), 0});
     std::vector<Piece> pieces{make_piece(bernstein_of(P, deg), bernstein_of(N, deg), 0)};
     r.lower = 0;
