@@ -88,6 +88,8 @@ json certified_output(const Segment_input& in, const Options& o, bool sample, co
 
 json construct_or_sample_text(const std::string& text, const Options& o, bool sample, const Warn& warn) {
     check(o);
+    if (sample && o.samples > 1000000)
+        throw Input_error("n", "more than 1e6 samples do not fit a JSON document in memory: stream them (rmdf sample -o FILE, --format csv|npy)");
     const Segment_input in = read_segment_text(text);
     if (o.arith == "double") return construct_or_sample(evaluate_double(in), o, sample, 17, warn);
     if (o.arith == "interval" || o.arith == "exact") return certified_output(in, o, sample, warn);
@@ -138,6 +140,7 @@ json sample(const std::string& text, const Options& o, const Warn& warn) { retur
 std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, const Warn& warn) {
     check(o);
     if (o.arith == "interval") throw Input_error("arith", "interval samples are enclosures, not numbers: use double, mpfr or exact for arrays");
+    if (o.samples > 10000000) throw Input_error("n", "more than 1e7 samples as arrays (1 GB each): stream them with rmdf sample --format npy");
     std::vector<Sampled> out;
     const auto n = static_cast<std::size_t>(o.samples);
     if (o.arith == "double") {
