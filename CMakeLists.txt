@@ -18,9 +18,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 include(GNUInstallDirs)
-# The libraries are linked into the Python module too, which needs position-independent code;
-# it makes thread-local accesses (Boost.Multiprecision's precision) dearer, so a build for long
-# campaigns may turn the module off (-DRMDF_BUILD_PYTHON=OFF).
+# The libraries are linked into the Python module too, which needs position-independent code
+# (only then: -DRMDF_BUILD_PYTHON=OFF builds them without it).
 option(RMDF_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 if(RMDF_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -39,13 +39,28 @@ void report_left_out(const Construction<T>& c, const Options& o, const Warn& war
         throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
 }
 
+/// Steps 1-7 on one segment: the data validated and in the standard frame, and every admissible
+/// interpolant (none dropped silently).
+template <class T>
+struct Run {
+    Prepared<T> p;
+    Construction<T> c;
+};
+template <class T>
+Run<T> run(const Segment<T>& seg, const Options& o, const Warn& warn) {
+    Run<T> r;
+    r.p = prepare(seg, o.tolerance);
+    Context<T> ctx;
+    construct(r.p.data, ctx, r.c, construct_options(o, false));
+    report_left_out(r.c, o, warn);
+    return r;
+}
+
 template <class T>
 json construct_or_sample(const Segment<T>& seg, const Options& o, bool sample, int digits, const Warn& warn) {
-    const Prepared<T> p = prepare(seg, o.tolerance);
-    Context<T> ctx;
-    Construction<T> c;
-    construct(p.data, ctx, c, construct_options(o, false));
-    report_left_out(c, o, warn);
+    const Run<T> r = run(seg, o, warn);
+    const Prepared<T>& p = r.p;
+    const Construction<T>& c = r.c;
     Writer<T> w;
     w.digits = digits;
     return sample ? sample_json(p, c, o.samples, w) : construct_json(p, c, w);
@@ -144,11 +159,9 @@ std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, co
     std::vector<Sampled> out;
     const auto n = static_cast<std::size_t>(o.samples);
     if (o.arith == "double") {
-        const Prepared<double> p = prepare(evaluate_double(read_segment_text(text)), o.tolerance);
-        Context<double> ctx;
-        Construction<double> c;
-        construct(p.data, ctx, c, construct_options(o, false));
-        report_left_out(c, o, warn);
+        const Run<double> r = run(evaluate_double(read_segment_text(text)), o, warn);
+        const Prepared<double>& p = r.p;
+        const Construction<double>& c = r.c;
         for (int s = 0; s < c.count; ++s) {
             Sampled a;
             a.branch = c.solution[s].label;
@@ -214,11 +227,9 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
         out << sample(text, o, warn).dump(2) << "\n";
         return;
     }
-    const Prepared<double> p = prepare(evaluate_double(read_segment_text(text)), o.tolerance);
-    Context<double> ctx;
-    Construction<double> c;
-    construct(p.data, ctx, c, construct_options(o, false));
-    report_left_out(c, o, warn);
+    const Run<double> r = run(evaluate_double(read_segment_text(text)), o, warn);
+    const Prepared<double>& p = r.p;
+    const Construction<double>& c = r.c;
     const auto n = static_cast<std::size_t>(o.samples);
     constexpr std::size_t chunk = 4096;
     std::vector<double> t(chunk), pos(3 * chunk), fo(3 * chunk), fu(3 * chunk), fv(3 * chunk), row(13 * chunk);

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace rmdf::cli {
 
@@ -40,10 +39,7 @@ int run_sample(const Options& o, const std::string& text, const api::Warn& warn)
             std::fprintf(stderr, "rmdf: usage error: --format npy is binary: give -o FILE or redirect stdout\n");
             return exit_usage;
         }
-        std::ostringstream probe;  // errors (bad input, no interpolant) before anything is written
-        api::Options small = api_options(o);
-        small.samples = 1;
-        api::sample_stream(text, small, o.sample_format, probe, {});
+        // sample_stream raises bad input and "no interpolant" before it writes a byte
         std::fflush(stdout);
         api::sample_stream(text, api_options(o), o.sample_format, std::cout, warn);
         std::cout.flush();

@@ -283,115 +283,122 @@ std::vector<Rational> bernstein_of(const Poly& p, int n) {
     return p.bernstein(n);
 }
 
-/// Splits Bernstein coefficients on a piece into those of its two halves (de Casteljau at 1/2).
-void split_half(const std::vector<Rational>& b, std::vector<Rational>& left, std::vector<Rational>& right) {
-    const std::size_t n = b.size() - 1;
-    std::vector<Rational> w = b;
-    left.assign(n + 1, Rational(0));
-    right.assign(n + 1, Rational(0));
-    left[0] = w[0];
-    right[n] = w[n];
-    for (std::size_t r = 1; r <= n; ++r) {
-        for (std::size_t j = 0; j + r <= n; ++j) w[j] = (w[j] + w[j + 1]) / 2;
-        left[r] = w[0];
-        right[n - r] = w[n - r];
-    }
-}
-
-struct Piece {
-    std::vector<Rational> p, n;
-    Rational upper;  ///< max |b(P)| / min b(N), or -1 when min b(N) <= 0
-    int depth = 0;
-};
-
-Piece make_piece(std::vector<Rational> p, std::vector<Rational> n, int depth) {
-    Piece pc{std::move(p), std::move(n), Rational(-1), depth};
-    const Rational nmin = *std::min_element(pc.n.begin(), pc.n.end());
-    if (nmin > 0) {
+/// The arithmetics of sup_ratio's subdivision.  Each gives the coefficients' type, the half sum
+/// of de Casteljau at 1/2, an upper bound max |b(P)| / min b(N) of a piece (false when none
+/// follows: min b(N) <= 0), and a lower bound of a value the ratio attains at a piece's end.
+struct Exact_arith {
+    using Coef = Rational;
+    using Bound = Rational;
+    static Coef from(const Rational& q) { return q; }
+    static Coef half_sum(const Coef& a, const Coef& b) { return (a + b) / 2; }
+    static bool upper(const std::vector<Coef>& p, const std::vector<Coef>& n, Bound& u) {
+        const Rational nmin = *std::min_element(n.begin(), n.end());
+        if (nmin <= 0) return false;
         Rational pmax = 0;
-        for (const Rational& x : pc.p) pmax = std::max(pmax, Rational(abs(x)));
-        pc.upper = pmax / nmin;
+        for (const Rational& x : p) pmax = std::max(pmax, Rational(abs(x)));
+        u = pmax / nmin;
+        return true;
     }
-    return pc;
-}
-
-/// The filter of sup_ratio: the same subdivision over double intervals, each operation rounded
-/// to nearest and then widened by one ulp each side (an enclosure: the error of one operation is
-/// at most half an ulp).  Returns false when it cannot bound the ratio (N's enclosure reaches 0,
-/// an overflow), and the exact subdivision decides.
-struct Dbl {
-    double lo, hi;
+    static bool attained(const Coef& p, const Coef& n, Bound& v) {
+        if (n <= 0) return false;
+        v = abs(p) / n;
+        return true;
+    }
 };
-Dbl widen(double lo, double hi) { return {std::nextafter(lo, -HUGE_VAL), std::nextafter(hi, HUGE_VAL)}; }
-Dbl enclose_rational(const Rational& q) {
-    const double d = q.get_d();  // truncated toward zero: within one ulp
-    return widen(d, d);
-}
-Dbl half_sum(const Dbl& a, const Dbl& b) { return widen((a.lo + b.lo) / 2, (a.hi + b.hi) / 2); }
 
-bool sup_ratio_intervals(const std::vector<Rational>& P, const std::vector<Rational>& N, double ratio, int max_pieces, Sup_bound& out) {
-    struct Box {
-        std::vector<Dbl> p, n;
-        double upper = -1;  // -1: N's enclosure reaches 0
+/// Double enclosures [lo, hi]: each operation rounded to nearest, then widened by one ulp each
+/// side (the error of one operation is at most half an ulp), so the bounds stay rigorous.
+struct Double_arith {
+    struct Coef {
+        double lo, hi;
+    };
+    using Bound = double;
+    static Coef widen(double lo, double hi) { return {std::nextafter(lo, -HUGE_VAL), std::nextafter(hi, HUGE_VAL)}; }
+    static Coef from(const Rational& q) {
+        const double d = q.get_d();  // truncated toward zero: within one ulp
+        return widen(d, d);
+    }
+    static Coef half_sum(const Coef& a, const Coef& b) { return widen((a.lo + b.lo) / 2, (a.hi + b.hi) / 2); }
+    static bool upper(const std::vector<Coef>& p, const std::vector<Coef>& n, Bound& u) {
+        double nmin = HUGE_VAL, pmax = 0;
+        for (const Coef& x : n) nmin = std::min(nmin, x.lo);
+        for (const Coef& x : p) pmax = std::max({pmax, std::abs(x.lo), std::abs(x.hi)});
+        u = std::nextafter(pmax / nmin, HUGE_VAL);
+        return nmin > 0 && std::isfinite(u);
+    }
+    static bool attained(const Coef& p, const Coef& n, Bound& v) {
+        if (!(n.lo > 0) || !std::isfinite(n.hi)) return false;
+        v = p.lo <= 0 && p.hi >= 0 ? 0.0 : std::nextafter(std::min(std::abs(p.lo), std::abs(p.hi)) / n.hi, 0.0);
+        return true;
+    }
+};
+
+/// sup |P| / N on [0, 1] by Bernstein subdivision in the arithmetic Ar: the piece with the
+/// largest (or no) upper bound is halved until that bound is within `ratio` of a value attained.
+/// False when N is not proved positive on some piece (no finite bound follows).
+template <class Ar>
+bool subdivide(const Poly& P, const Poly& N, typename Ar::Bound ratio, int max_pieces, Sup_bound& out) {
+    using C = typename Ar::Coef;
+    using B = typename Ar::Bound;
+    struct Piece {
+        std::vector<C> p, n;
+        B upper{};
+        bool bounded = false;
         int depth = 0;
     };
-    auto make = [](std::vector<Dbl> p, std::vector<Dbl> n, int depth) {
-        Box b{std::move(p), std::move(n), -1, depth};
-        double nmin = HUGE_VAL, pmax = 0;
-        for (const Dbl& x : b.n) nmin = std::min(nmin, x.lo);
-        for (const Dbl& x : b.p) pmax = std::max({pmax, std::abs(x.lo), std::abs(x.hi)});
-        if (nmin > 0 && std::isfinite(pmax)) b.upper = std::nextafter(pmax / nmin, HUGE_VAL);
-        return b;
+    auto make = [](std::vector<C> p, std::vector<C> n, int depth) {
+        Piece pc{std::move(p), std::move(n), B{}, false, depth};
+        pc.bounded = Ar::upper(pc.p, pc.n, pc.upper);
+        return pc;
     };
-    auto split = [](const std::vector<Dbl>& b, std::vector<Dbl>& left, std::vector<Dbl>& right) {
+    auto split = [](const std::vector<C>& b, std::vector<C>& left, std::vector<C>& right) {  // de Casteljau at 1/2
         const std::size_t n = b.size() - 1;
-        std::vector<Dbl> w = b;
-        left.assign(n + 1, Dbl{0, 0});
-        right.assign(n + 1, Dbl{0, 0});
-        left[0] = w[0];
-        right[n] = w[n];
+        std::vector<C> w = b;
+        left = right = b;
         for (std::size_t r = 1; r <= n; ++r) {
-            for (std::size_t j = 0; j + r <= n; ++j) w[j] = half_sum(w[j], w[j + 1]);
+            for (std::size_t j = 0; j + r <= n; ++j) w[j] = Ar::half_sum(w[j], w[j + 1]);
             left[r] = w[0];
             right[n - r] = w[n - r];
         }
+        left[0] = b[0];
+        right[n] = b[n];
     };
-    std::vector<Dbl> p0, n0;
-    for (const Rational& x : P) p0.push_back(enclose_rational(x));
-    for (const Rational& x : N) n0.push_back(enclose_rational(x));
-    std::vector<Box> boxes{make(p0, n0, 0)};
-    double lower = 0;
-    auto sample = [&](const Box& b) {  // the ratio at the piece's ends is attained (lower end of its enclosure)
-        for (std::size_t e : {std::size_t(0), b.p.size() - 1}) {
-            if (!(b.n[e].lo > 0)) return false;
-            const double a = std::min(std::abs(b.p[e].lo), std::abs(b.p[e].hi));
-            const double v = b.p[e].lo <= 0 && b.p[e].hi >= 0 ? 0 : std::nextafter(a / b.n[e].hi, 0.0);
+    const int deg = std::max({P.degree(), N.degree(), 0});
+    std::vector<C> p0, n0;
+    for (const Rational& x : bernstein_of(P, deg)) p0.push_back(Ar::from(x));
+    for (const Rational& x : bernstein_of(N, deg)) n0.push_back(Ar::from(x));
+    std::vector<Piece> pieces{make(std::move(p0), std::move(n0), 0)};
+    B lower{};
+    auto sample = [&](const Piece& pc) {  // the ratio at the piece's ends is attained: a lower bound of the sup
+        for (std::size_t e : {std::size_t(0), pc.p.size() - 1}) {
+            B v{};
+            if (!Ar::attained(pc.p[e], pc.n[e], v)) return false;
             lower = std::max(lower, v);
         }
         return true;
     };
-    if (!sample(boxes[0])) return false;
+    if (!sample(pieces[0])) return false;
     for (;;) {
         std::size_t worst = 0;
-        for (std::size_t j = 1; j < boxes.size(); ++j)
-            if (boxes[j].upper < 0 || (boxes[worst].upper >= 0 && boxes[j].upper > boxes[worst].upper)) worst = j;
-        const Box& w = boxes[worst];
-        if (w.upper >= 0 && w.upper <= ratio * lower) break;
-        if (static_cast<int>(boxes.size()) >= max_pieces || w.depth >= 60) break;
-        std::vector<Dbl> pl, pr, nl, nr;
+        for (std::size_t j = 1; j < pieces.size(); ++j)
+            if (!pieces[j].bounded || (pieces[worst].bounded && pieces[j].upper > pieces[worst].upper)) worst = j;
+        const Piece& w = pieces[worst];
+        if (w.bounded && w.upper <= ratio * lower) break;
+        if (static_cast<int>(pieces.size()) >= max_pieces || w.depth >= 60) break;
+        std::vector<C> pl, pr, nl, nr;
         split(w.p, pl, pr);
         split(w.n, nl, nr);
         const int depth = w.depth + 1;
-        boxes[worst] = make(std::move(pl), std::move(nl), depth);
-        boxes.push_back(make(std::move(pr), std::move(nr), depth));
-        if (!sample(boxes[worst]) || !sample(boxes.back())) return false;
+        pieces[worst] = make(std::move(pl), std::move(nl), depth);
+        pieces.push_back(make(std::move(pr), std::move(nr), depth));
+        if (!sample(pieces[worst]) || !sample(pieces.back())) return false;
     }
-    double upper = 0;
-    for (const Box& b : boxes) {
-        if (b.upper < 0) return false;
-        upper = std::max(upper, b.upper);
+    B upper{};
+    for (const Piece& pc : pieces) {
+        if (!pc.bounded) return false;
+        upper = std::max(upper, pc.upper);
     }
-    out.pieces = static_cast<int>(boxes.size());
+    out.pieces = static_cast<int>(pieces.size());
     out.upper = Rational(upper);  // a double is an exact rational
     out.lower = Rational(lower);
     out.unbounded = false;
@@ -403,49 +410,9 @@ bool sup_ratio_intervals(const std::vector<Rational>& P, const std::vector<Ratio
 Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio, int max_pieces) {
     Sup_bound r;
     if (P.is_zero()) return r;  // 0 <= sup <= 0
-    {
-        // filter: double intervals; escalate to exact rationals only where they cannot bound the ratio
-        const int deg = std::max({P.degree(), N.degree(), 0});
-        Sup_bound f;
-        if (sup_ratio_intervals(bernstein_of(P, deg), bernstein_of(N, deg), ratio.get_d(), max_pieces, f)) return f;
-    }
-    const int deg = std::max({P.degree(), N.degree(), 0});
-    std::vector<Piece> pieces{make_piece(bernstein_of(P, deg), bernstein_of(N, deg), 0)};
-    r.lower = 0;
-    auto sample = [&](const Piece& pc) {
-        // the ratio at the piece's ends is attained: a lower bound of the sup (when N > 0 there)
-        for (std::size_t e : {std::size_t(0), pc.p.size() - 1}) {
-            if (pc.n[e] <= 0) {
-                r.unbounded = true;
-                continue;
-            }
-            r.lower = std::max(r.lower, Rational(abs(pc.p[e]) / pc.n[e]));
-        }
-    };
-    sample(pieces[0]);
-    while (!r.unbounded) {
-        // the piece with the largest (or no) upper bound
-        std::size_t worst = 0;
-        for (std::size_t j = 1; j < pieces.size(); ++j)
-            if (pieces[j].upper < 0 || (pieces[worst].upper >= 0 && pieces[j].upper > pieces[worst].upper)) worst = j;
-        const Piece& w = pieces[worst];
-        if (w.upper >= 0 && w.upper <= ratio * r.lower) break;
-        if (static_cast<int>(pieces.size()) >= max_pieces || w.depth >= 60) break;
-        std::vector<Rational> pl, pr, nl, nr;
-        split_half(w.p, pl, pr);
-        split_half(w.n, nl, nr);
-        const int depth = w.depth + 1;
-        pieces[worst] = make_piece(std::move(pl), std::move(nl), depth);
-        pieces.push_back(make_piece(std::move(pr), std::move(nr), depth));
-        sample(pieces[worst]);
-        sample(pieces.back());
-    }
-    r.pieces = static_cast<int>(pieces.size());
-    r.upper = 0;
-    for (const Piece& pc : pieces) {
-        if (pc.upper < 0) r.unbounded = true;
-        else r.upper = std::max(r.upper, pc.upper);
-    }
+    // filter: double enclosures; escalate to exact rationals only where they cannot bound the ratio
+    if (subdivide<Double_arith>(P, N, ratio.get_d(), max_pieces, r)) return r;
+    if (!subdivide<Exact_arith>(P, N, ratio, max_pieces, r)) r.unbounded = true;
     return r;
 }
 

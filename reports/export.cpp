@@ -1,30 +1,13 @@
 #include "rmdf/export.hpp"
 
+#include "rmdf/frames.hpp"
+
 #include <cmath>
 #include <cstdio>
 
 namespace rmdf {
 
-Quat<double> camera_rotation(const Vec3<double>& u, const Vec3<double>& v, const Vec3<double>& o) {
-    // m = [u v o] (columns); Shepperd's method
-    const double m[3][3] = {{u.x, v.x, o.x}, {u.y, v.y, o.y}, {u.z, v.z, o.z}};
-    const double tr = m[0][0] + m[1][1] + m[2][2];
-    Quat<double> q;
-    if (tr > 0) {
-        const double s = std::sqrt(tr + 1) * 2;
-        q = {s / 4, (m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s};
-    } else if (m[0][0] > m[1][1] && m[0][0] > m[2][2]) {
-        const double s = std::sqrt(1 + m[0][0] - m[1][1] - m[2][2]) * 2;
-        q = {(m[2][1] - m[1][2]) / s, s / 4, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s};
-    } else if (m[1][1] > m[2][2]) {
-        const double s = std::sqrt(1 + m[1][1] - m[0][0] - m[2][2]) * 2;
-        q = {(m[0][2] - m[2][0]) / s, (m[0][1] + m[1][0]) / s, s / 4, (m[1][2] + m[2][1]) / s};
-    } else {
-        const double s = std::sqrt(1 + m[2][2] - m[0][0] - m[1][1]) * 2;
-        q = {(m[1][0] - m[0][1]) / s, (m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, s / 4};
-    }
-    return q / std::sqrt(norm2(q));
-}
+Quat<double> camera_rotation(const Vec3<double>& u, const Vec3<double>& v, const Vec3<double>& o) { return rotation_of_columns(u, v, o); }
 
 std::vector<Keyframe> keyframes(const std::vector<Spline_segment<double>>& sp, double fps, double duration, bool by_arclength) {
     const int n = std::max(1, static_cast<int>(std::lround(fps * duration)));

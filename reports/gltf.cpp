@@ -227,7 +227,6 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     // the channels that move a node of the chain, from every animation
     std::map<std::pair<int, std::string>, Channel> channels;
     std::map<std::pair<int, std::string>, std::string> owner;
-    bool cubic = false;
     for (std::size_t a = 0; a < m.animations.size(); ++a) {
         const tinygltf::Animation& an = m.animations[a];
         for (std::size_t c = 0; c < an.channels.size(); ++c) {
@@ -256,7 +255,6 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                                                    std::to_string(k.t.size()) + " input times");
             for (std::size_t j = 1; j < k.t.size(); ++j)
                 if (!(k.t[j] > k.t[j - 1])) throw Input_error(where + ".input", "times must increase");
-            cubic = cubic || k.interpolation == "CUBICSPLINE";
             owner[key] = "gltf.animations[" + std::to_string(a) + "] ('" + an.name + "')";
             channels[key] = std::move(k);
         }
@@ -311,7 +309,6 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
             throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
         s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2])});
     }
-    (void)cubic;
     return s;
 }
 

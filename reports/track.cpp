@@ -135,7 +135,7 @@ json track_json(const Track_audit& a) {
             {"samples", a.t.size()},
             {"total_excess_roll", a.total_excess},
             {"total_variation_of_excess_roll", a.total_variation},
-            {"mean_excess_roll_rate", a.excess_roll.back() / (a.t.back() - a.t.front())},
+            {"mean_excess_roll_rate", a.mean_rate()},
             {"max_off_axis_angle", a.max_off_axis},
             {"half_field_of_view", a.half_fov},
             {"keeps_origin_in_view", a.keeps_origin_in_view},
@@ -156,7 +156,7 @@ std::string track_table(const Track_audit& a) {
     }
     std::snprintf(line, sizeof line,
                   "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; origin %s (max off-axis %.4g rad, half fov %.4g)\n",
-                  a.total_excess, a.total_variation, a.excess_roll.back() / (a.t.back() - a.t.front()),
+                  a.total_excess, a.total_variation, a.mean_rate(),
                   a.keeps_origin_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
     out += line;
     return out + "method: " + a.method + "\n";
@@ -179,7 +179,7 @@ std::string track_html(const Track_audit& a) {
       << "<tr><th>samples</th><td>" << a.t.size() << " from t = " << sci_text(t0) << " s to " << sci_text(t1) << " s</td></tr>"
       << "<tr><th>total excess roll</th><td>" << sci_text(a.total_excess) << " rad</td></tr>"
       << "<tr><th>total variation of the excess roll</th><td>" << sci_text(a.total_variation) << " rad</td></tr>"
-      << "<tr><th>mean excess roll rate</th><td>" << sci_text(a.total_excess / std::max(1e-300, t1 - t0)) << " rad/s</td></tr>"
+      << "<tr><th>mean excess roll rate</th><td>" << sci_text(a.mean_rate()) << " rad/s</td></tr>"
       << "<tr><th>largest angle between the optical axis and the origin</th><td>" << sci_text(a.max_off_axis) << " rad</td></tr>"
       << "<tr><th>origin in view (half field of view " << sci_text(a.half_fov) << " rad)</th><td class=\"" << (a.keeps_origin_in_view ? "ok\">yes" : "bad\">no")
       << "</td></tr></table>\n<h2>Excess roll against time</h2>\n<figure>"

@@ -124,22 +124,17 @@ inline Ends ends(const QR (&A)[3], const QR (&W)[3], const Checked_rho& rho, con
     e.o1 = frame(B1, i);
     e.u1 = frame(B1, j);
     e.v1 = frame(B1, k);
-    // rho'(0) = rho'(0) o(0) + rho(0) o'(0); o = r / |A|^2, r = A i A*, A'(0) = 2 (A1 - A0)
-    const QR dA = Rational(2) * (A[1] - A[0]);
-    const VR r = (A[0] * QR::pure(i) * A[0].conj()).vect();
-    const VR dr = (dA * QR::pure(i) * A[0].conj() + A[0] * QR::pure(i) * dA.conj()).vect();
-    const Rational a2 = norm2(A[0]), da2 = Rational(2) * dot(A[0], dA);
-    const VR o = r / a2, dO = dr / a2 - r * Rational(da2 / (a2 * a2));
-    const Rational drho = K * (rho.second() - rho.first());
-    e.t0 = rot(drho * o + rho.first() * dO);
-    // rho'(1) likewise, with A'(1) = 2 (A2 - A1)
-    const QR dA1 = Rational(2) * (A[2] - A[1]);
-    const VR r1 = (A[2] * QR::pure(i) * A[2].conj()).vect();
-    const VR dr1 = (dA1 * QR::pure(i) * A[2].conj() + A[2] * QR::pure(i) * dA1.conj()).vect();
-    const Rational b2 = norm2(A[2]), db2 = Rational(2) * dot(A[2], dA1);
-    const VR o1v = r1 / b2, dO1 = dr1 / b2 - r1 * Rational(db2 / (b2 * b2));
-    const Rational drho1 = K * (rho.last() - rho.second_to_last());
-    e.t1 = rot(drho1 * o1v + rho.last() * dO1);
+    // the tangent rho'(t) = rho'(t) o(t) + rho(t) o'(t) at an end E = A(t) with E' = A'(t):
+    // o = r / |E|^2, r = E i E*; A'(0) = 2 (A1 - A0), A'(1) = 2 (A2 - A1)
+    auto end_tangent = [&](const QR& E, const QR& dE, const Rational& rho_end, const Rational& drho_end) {
+        const VR r = (E * QR::pure(i) * E.conj()).vect();
+        const VR dr = (dE * QR::pure(i) * E.conj() + E * QR::pure(i) * dE.conj()).vect();
+        const Rational n2 = norm2(E), dn2 = Rational(2) * dot(E, dE);
+        const VR o = r / n2, dO = dr / n2 - r * Rational(dn2 / (n2 * n2));
+        return rot(drho_end * o + rho_end * dO);
+    };
+    e.t0 = end_tangent(A[0], QR(Rational(2) * (A[1] - A[0])), rho.first(), K * (rho.second() - rho.first()));
+    e.t1 = end_tangent(A[2], QR(Rational(2) * (A[2] - A[1])), rho.last(), K * (rho.last() - rho.second_to_last()));
     return e;
 }
 

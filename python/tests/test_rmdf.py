@@ -61,9 +61,11 @@ def test_mpfr_and_exact_arithmetic():
     m = rmdf.construct(EX1, arith="mpfr", digits=60)["solutions"][0]
     assert abs(float(m["mu"]) - d["mu"]) <= 1e-12 * abs(d["mu"])
     e = rmdf.construct(EX1, arith="exact")["solutions"][0]
-    # every exact number is "p/q" text: A[0] is rational and its double is the double run's
-    a0 = [Fraction(x) for x in e["A"][0]]
-    assert all(isinstance(x, Fraction) for x in a0)
+    # the emitted curve is rational, every number "p/q" text: A0 = i in the standard frame (MATH-NOTES 4),
+    # and its A1 is the double run's to the rounding of the emission
+    assert [Fraction(x) for x in e["A"][0]] == [0, 1, 0, 0]
+    for x, y in zip(e["A"][1], d["A"][1]):
+        assert abs(float(Fraction(x)) - y) <= 1e-12 * max(1.0, abs(y))
 
 
 def test_sample_arrays_interpolate_and_are_orthonormal():
@@ -116,8 +118,7 @@ def test_audit_of_the_emitted_curve():
     curve = os.path.join(SRC, "examples", "audit", "example1_quaternion.json")
     a = rmdf.audit(EX1, curve)
     code, out, _ = command("audit", EX1, curve, "--json")
-    assert json.loads(out)["verdict"] == a["verdict"]
-    assert a["verdict"] in ("proved", "refuted", "undecided")
+    assert code == 0 and json.loads(out)["verdict"] == a["verdict"] == "proved"  # the toolkit's own curve
 
 
 def test_export_and_audit_track_round_trip(tmp_path):

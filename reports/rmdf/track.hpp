@@ -39,6 +39,8 @@ struct Track_audit {
     bool keeps_origin_in_view = false;  ///< max_off_axis below the half field of view
     double half_fov = 0;
     std::string method;
+    /// The signed excess roll at the end over the duration (times increase: the reader checks).
+    double mean_rate() const { return excess_roll.back() / (t.back() - t.front()); }
 };
 
 /// The rotation-minimizing directed frame is propagated along the sampled polar
