@@ -39,79 +39,86 @@ find_package(MPFI REQUIRED)   # cmake/FindMPFI.cmake: MPFI ships no CMake config
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_package(CGAL 5 REQUIRED COMPONENTS Core)
 
-# ---- the library: numeric/ (construction over any scalar), exact/ (expressions, exact numbers)
-add_library(rmdf_core
-  exact/expr.cpp
-  exact/input.cpp
-  exact/exact_input.cpp
-  exact/polynomial.cpp
-  exact/rational_curve.cpp
-  exact/recover.cpp
-  exact/quadratic_tower.cpp
-  exact/child_process.cpp
-  numeric/frames.cpp)
-add_library(rmdf::core ALIAS rmdf_core)
-target_include_directories(rmdf_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/numeric>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/exact>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rmdf_core PUBLIC Boost::headers nlohmann_json::nlohmann_json MPFI::MPFI ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
-target_include_directories(rmdf_core PUBLIC $<BUILD_INTERFACE:${MPFR_INCLUDE_DIR}>)
-target_compile_options(rmdf_core PUBLIC $<BUILD_INTERFACE:-Wall> $<BUILD_INTERFACE:-Wextra>)
-set_target_properties(rmdf_core PROPERTIES EXPORT_NAME core)
+# ---- the layers, each a library in its own folder, with its headers in <layer>/include/rmdf/<layer>/
+# and included as "rmdf/<layer>/x.hpp".  A layer uses only the layers below it, in this order
+# (tests/layers.py checks every include against it; README, "How it is built"):
+#   platform  numeric  input  exact  verify  proofs  io  reports  campaign  api  cli
+# A library sees the include directories of the layers it links, and no others.
+function(rmdf_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(L_SOURCES)
+    add_library(rmdf_${name} ${L_SOURCES})
+    target_include_directories(rmdf_${name} PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(rmdf_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+    target_compile_options(rmdf_${name} PRIVATE -Wall -Wextra)
+  else()
+    add_library(rmdf_${name} INTERFACE)
+    target_include_directories(rmdf_${name} INTERFACE
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(rmdf_${name} INTERFACE ${L_PUBLIC})
+  endif()
+  add_library(rmdf::${name} ALIAS rmdf_${name})
+  set_target_properties(rmdf_${name} PROPERTIES EXPORT_NAME ${name})
+endfunction()
 
-# ---- the exact stage over CORE::Expr: one translation unit (CORE is slow to compile)
+# platform/: child processes with a time budget (fork, poll), the campaign's worker pool
+rmdf_layer(platform SOURCES platform/child_process.cpp)
+# numeric/: the scheme over any scalar T (construction, segment, frames) and what it is written on
+rmdf_layer(numeric SOURCES numeric/frames.cpp
+  PUBLIC Boost::headers MPFI::MPFI ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_include_directories(rmdf_numeric PUBLIC $<BUILD_INTERFACE:${MPFR_INCLUDE_DIR}>)
+# input/: the expressions, the JSON reader, the evaluation of a segment's leaves
+rmdf_layer(input SOURCES input/expr.cpp input/input.cpp input/exact_input.cpp
+  PUBLIC rmdf::numeric nlohmann_json::nlohmann_json)
+# exact/: exact arithmetic: polynomials over Q and Sturm, the tower of quadratic extensions,
+# quaternion polynomials, the recovery of A from control points
+rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/recover.cpp exact/quaternion_poly.cpp
+  PUBLIC rmdf::input)
+# the CORE bridge: one library, two translation units (CORE is slow to compile)
 add_library(rmdf_exact_core exact/core_exact.cpp exact/exact_data.cpp)
-target_link_libraries(rmdf_exact_core PUBLIC rmdf::core PRIVATE CGAL::CGAL CGAL::CGAL_Core)
+target_link_libraries(rmdf_exact_core PUBLIC rmdf::exact rmdf::platform PRIVATE CGAL::CGAL CGAL::CGAL_Core)
 add_library(rmdf::exact_core ALIAS rmdf_exact_core)
 set_target_properties(rmdf_exact_core PROPERTIES EXPORT_NAME exact_core)
 
-# ---- proofs/: the certifiers
-file(GLOB RMDF_PROOFS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/*.cpp)
-add_library(rmdf_proofs ${RMDF_PROOFS_SOURCES})
-target_include_directories(rmdf_proofs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/proofs>)
-target_link_libraries(rmdf_proofs PUBLIC rmdf::exact_core)
-add_library(rmdf::proofs ALIAS rmdf_proofs)
-set_target_properties(rmdf_proofs PROPERTIES EXPORT_NAME proofs)
-
-# ---- reports/: the certificate file, its independent checker (core only), human reports
+# verify/: the certificate checker (its trusted base: README, "Certificates and reports")
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+file(GLOB RMDF_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
+rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto)
+
+# proofs/: the certifiers, one per claim, the certified construction, the emitted curves and
+# the certificate writer (segments, splines, audits)
+file(GLOB RMDF_PROOFS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proofs/*.cpp)
+rmdf_layer(proofs SOURCES ${RMDF_PROOFS_SOURCES} PUBLIC rmdf::verify rmdf::exact_core)
+target_compile_definitions(rmdf_proofs PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
+
+# io/: glTF (tinygltf), camera tracks, export
 find_package(TinyGLTF REQUIRED)   # Debian libtinygltf-dev
-add_library(rmdf_verify reports/verify.cpp reports/verify_spline.cpp reports/digests.cpp reports/rederive.cpp reports/signature.cpp)
-target_include_directories(rmdf_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/reports>)
-target_link_libraries(rmdf_verify PUBLIC rmdf::core PRIVATE OpenSSL::Crypto)
-add_library(rmdf::verify ALIAS rmdf_verify)
-set_target_properties(rmdf_verify PROPERTIES EXPORT_NAME verify)
-add_library(rmdf_reports reports/certificate.cpp reports/html_report.cpp reports/svg_plot.cpp reports/export.cpp reports/gltf.cpp reports/spline_certificate.cpp reports/audit.cpp reports/track.cpp)
-target_link_libraries(rmdf_reports PUBLIC rmdf_verify rmdf::proofs PRIVATE TinyGLTF::TinyGLTF)
-target_compile_definitions(rmdf_reports PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
-add_library(rmdf::reports ALIAS rmdf_reports)
-set_target_properties(rmdf_reports PROPERTIES EXPORT_NAME reports)
+rmdf_layer(io SOURCES io/export.cpp io/gltf.cpp io/track.cpp PUBLIC rmdf::proofs PRIVATE TinyGLTF::TinyGLTF)
 
-# ---- api/: one entry point per command, from input text to JSON (the command and Python call it)
-add_library(rmdf_api api/api.cpp)
-target_include_directories(rmdf_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/api>)
-target_link_libraries(rmdf_api PUBLIC rmdf::reports PRIVATE OpenSSL::Crypto)
+# reports/: HTML, SVG and Markdown
+rmdf_layer(reports SOURCES reports/html_report.cpp reports/svg_plot.cpp reports/track_report.cpp PUBLIC rmdf::io)
+
+# campaign/: the campaign near o_f = +-i: cases, run, merge, report
+rmdf_layer(campaign SOURCES campaign/cases.cpp campaign/run.cpp campaign/merge.cpp campaign/report.cpp
+  PUBLIC rmdf::reports)
+target_compile_definitions(rmdf_campaign PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
+
+# api/: one entry point per command, from input text to JSON (the command and Python call it)
+rmdf_layer(api SOURCES api/api.cpp PUBLIC rmdf::reports PRIVATE OpenSSL::Crypto)
 target_compile_definitions(rmdf_api PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
-add_library(rmdf::api ALIAS rmdf_api)
-set_target_properties(rmdf_api PROPERTIES EXPORT_NAME api)
-
-# ---- fuzz/: the campaign near o_f = +-i (the libFuzzer targets: option RMDF_BUILD_FUZZERS)
-add_library(rmdf_fuzz fuzz/cases.cpp fuzz/run.cpp fuzz/merge.cpp fuzz/report.cpp)
-target_include_directories(rmdf_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-target_compile_definitions(rmdf_fuzz PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rmdf_fuzz PUBLIC rmdf::proofs rmdf_reports rmdf::api)
 
 # ---- the command
+rmdf_layer(cli PUBLIC rmdf::api)
 add_executable(rmdf cli/main.cpp cli/common.cpp cli/construct.cpp cli/certify.cpp cli/verify.cpp cli/audit.cpp
   cli/audit_track.cpp cli/spline.cpp cli/export.cpp cli/fuzz.cpp)
-target_link_libraries(rmdf PRIVATE rmdf::api rmdf_fuzz CLI11::CLI11)
+target_link_libraries(rmdf PRIVATE rmdf::cli rmdf::campaign CLI11::CLI11)
 
 # The libFuzzer targets fuzz/fuzz_<name>.cpp, each with its corpus fuzz/corpus/<corpus>
 # (scripts/fuzz.sh runs them); in other builds the same code with a replay driver, run over its
 # corpus by ctest, so that the targets compile and run in every build.
 set(RMDF_FUZZ_TARGETS input certify verify audit track)
-set(RMDF_FUZZ_LIB_input rmdf::core)
+set(RMDF_FUZZ_LIB_input rmdf::input)
 set(RMDF_FUZZ_LIB_certify rmdf::proofs)
 foreach(t verify audit track)
   set(RMDF_FUZZ_LIB_${t} rmdf::api)

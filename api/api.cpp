@@ -1,15 +1,15 @@
-// The commands' work, from input text to JSON (api/rmdf/api.hpp).
-#include "rmdf/api.hpp"
+// The commands' work, from input text to JSON (api/include/rmdf/api/api.hpp).
+#include "rmdf/api/api.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "rmdf/core_exact.hpp"
-#include "rmdf/frames.hpp"
-#include "rmdf/motion.hpp"
-#include "rmdf/output.hpp"
-#include "rmdf/signature.hpp"
+#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/numeric/frames.hpp"
+#include "rmdf/api/motion.hpp"
+#include "rmdf/api/output.hpp"
+#include "rmdf/verify/signature.hpp"
 
 namespace rmdf::api {
 

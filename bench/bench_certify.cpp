@@ -1,8 +1,8 @@
 // Benchmarks of `rmdf certify`: one segment with all claims, and its stages.
 #include <benchmark/benchmark.h>
 
-#include "rmdf/claims.hpp"
-#include "rmdf/core_exact.hpp"
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/exact/core_exact.hpp"
 
 using namespace rmdf;
 

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "rmdf/input.hpp"
-#include "rmdf/segment.hpp"
+#include "rmdf/input/input.hpp"
+#include "rmdf/numeric/segment.hpp"
 
 using namespace rmdf;
 

@@ -12,9 +12,9 @@
 
 #include <vector>
 
-#include "rmdf/frames.hpp"
-#include "rmdf/input.hpp"
-#include "rmdf/segment.hpp"
+#include "rmdf/numeric/frames.hpp"
+#include "rmdf/input/input.hpp"
+#include "rmdf/numeric/segment.hpp"
 
 using namespace rmdf;
 using V = Vec3<double>;

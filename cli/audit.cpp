@@ -1,6 +1,7 @@
 // `rmdf audit`: certified verdicts on a curve computed elsewhere.
 #include "common.hpp"
-#include "rmdf/certificate.hpp"
+#include "rmdf/reports/html_report.hpp"
+#include "rmdf/proofs/certificate.hpp"
 
 namespace rmdf::cli {
 

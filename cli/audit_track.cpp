@@ -1,6 +1,6 @@
 // `rmdf audit-track`: the roll of a camera track beyond the rotation-minimizing minimum.
 #include "common.hpp"
-#include "rmdf/track.hpp"
+#include "rmdf/reports/track_report.hpp"
 
 namespace rmdf::cli {
 

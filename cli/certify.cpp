@@ -1,7 +1,8 @@
 // `rmdf certify`: every claim on one segment (or on every segment and joint of a spline)
 // proved, refuted or undecided; the certificate, the reports and the table of verdicts.
 #include "common.hpp"
-#include "rmdf/certificate.hpp"
+#include "rmdf/reports/html_report.hpp"
+#include "rmdf/proofs/certificate.hpp"
 
 namespace rmdf::cli {
 

@@ -1,6 +1,6 @@
 #include "common.hpp"
 
-#include "rmdf/signature.hpp"
+#include "rmdf/verify/signature.hpp"
 
 namespace rmdf::cli {
 

@@ -1,5 +1,5 @@
 // What the commands of `rmdf` share: their options, the mapping of errors to the documented
-// exit codes (numeric/rmdf/errors.hpp, README "Exit codes"), and atomic output files.
+// exit codes (cli/include/rmdf/cli/exit_codes.hpp, README "Exit codes"), and atomic output files.
 #pragma once
 
 #include <cstdio>
@@ -8,10 +8,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "rmdf/api.hpp"
-#include "rmdf/campaign.hpp"
-#include "rmdf/certify.hpp"
-#include "rmdf/input.hpp"
+#include "rmdf/api/api.hpp"
+#include "rmdf/cli/exit_codes.hpp"
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/proofs/certify.hpp"
+#include "rmdf/input/input.hpp"
 
 namespace rmdf::cli {
 
@@ -47,7 +48,7 @@ struct Options {
 std::string one_line(std::string s);
 
 
-/// The library's options (api/rmdf/api.hpp) of the command line.
+/// The library's options (api/include/rmdf/api/api.hpp) of the command line.
 api::Options api_options(const Options& o);
 /// The construction and certification options of the command line.
 Construct_options construct_options(const Options& o, bool spline);

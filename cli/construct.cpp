@@ -1,6 +1,6 @@
 // `rmdf construct` and `rmdf sample`: the interpolants of one segment, and samples of them.
 #include "common.hpp"
-#include "rmdf/api.hpp"
+#include "rmdf/api/api.hpp"
 
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 // The `rmdf` command: wiring only.  Each command lives in cli/<command>.cpp; exit codes are
-// those of numeric/rmdf/errors.hpp (README, "Exit codes").
+// those of cli/include/rmdf/cli/exit_codes.hpp (README, "Exit codes").
 #include "common.hpp"
 
 int main(int argc, char** argv) {

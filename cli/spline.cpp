@@ -1,6 +1,6 @@
 // `rmdf spline`, `rmdf helix` and `rmdf helix-study`: G1 spline motions (Example 4).
 #include "common.hpp"
-#include "rmdf/motion.hpp"
+#include "rmdf/api/motion.hpp"
 
 namespace rmdf::cli {
 

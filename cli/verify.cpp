@@ -1,6 +1,6 @@
 // `rmdf verify`: the independent check of a certificate (exit 0: valid, 7: rejected).
 #include "common.hpp"
-#include "rmdf/certificate.hpp"
+#include "rmdf/proofs/certificate.hpp"
 
 namespace rmdf::cli {
 

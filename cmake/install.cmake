@@ -1,17 +1,19 @@
 # The installed package (issue 12): `cmake --install build --prefix P` puts
-#   P/include/rmdf/*.hpp                    the headers of numeric/, exact/, proofs/, reports/, api/
+#   P/include/rmdf/<layer>/*.hpp            the headers of every library layer
 #   P/lib/librmdf_*.a                       the libraries
-#   P/lib/cmake/rmdf/rmdfConfig.cmake       find_package(rmdf CONFIG): rmdf::core, rmdf::exact_core,
-#                                           rmdf::proofs, rmdf::verify, rmdf::reports, rmdf::api
+#   P/lib/cmake/rmdf/rmdfConfig.cmake       find_package(rmdf CONFIG): rmdf::numeric, rmdf::input,
+#                                           rmdf::exact, rmdf::verify, rmdf::proofs, ..., rmdf::api
 #   P/lib/pkgconfig/rmdf.pc                 pkg-config --cflags --libs rmdf
 #   P/bin/rmdf                              the command
 include(CMakePackageConfigHelpers)
 set(RMDF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rmdf)
 
-foreach(dir numeric exact proofs reports api)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/rmdf/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rmdf FILES_MATCHING PATTERN "*.hpp")
+set(RMDF_LAYERS platform numeric input exact verify proofs io reports campaign api cli)
+foreach(dir ${RMDF_LAYERS})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
-install(TARGETS rmdf_core rmdf_exact_core rmdf_proofs rmdf_verify rmdf_reports rmdf_api EXPORT rmdfTargets
+list(TRANSFORM RMDF_LAYERS PREPEND rmdf_ OUTPUT_VARIABLE RMDF_LAYER_TARGETS)
+install(TARGETS ${RMDF_LAYER_TARGETS} rmdf_exact_core EXPORT rmdfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

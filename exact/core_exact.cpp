@@ -1,5 +1,5 @@
 // The only translation unit that includes CORE.
-#include "rmdf/core_exact.hpp"
+#include "rmdf/exact/core_exact.hpp"
 
 #include <cmath>
 
@@ -7,10 +7,10 @@
 
 #include <CGAL/CORE/Expr.h>
 
-#include "rmdf/exact_input.hpp"
-#include "rmdf/segment.hpp"
-#include "rmdf/degree_bound.hpp"
-#include "rmdf/shallow_signs.hpp"
+#include "rmdf/input/exact_input.hpp"
+#include "rmdf/numeric/segment.hpp"
+#include "rmdf/numeric/degree_bound.hpp"
+#include "rmdf/exact/shallow_signs.hpp"
 
 namespace rmdf {
 

@@ -3,10 +3,10 @@
 #include <chrono>
 #include <sstream>
 
-#include "rmdf/child_process.hpp"
-#include "rmdf/degree_bound.hpp"
-#include "rmdf/quadratic_tower.hpp"
-#include "rmdf/shallow_signs.hpp"
+#include "rmdf/platform/child_process.hpp"
+#include "rmdf/numeric/degree_bound.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
+#include "rmdf/exact/shallow_signs.hpp"
 
 namespace rmdf {
 

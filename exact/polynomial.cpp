@@ -1,4 +1,4 @@
-#include "rmdf/polynomial.hpp"
+#include "rmdf/exact/polynomial.hpp"
 
 #include <algorithm>
 #include <stdexcept>

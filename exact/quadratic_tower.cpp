@@ -1,6 +1,6 @@
-#include "rmdf/quadratic_tower.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 
-#include "rmdf/recover.hpp"
+#include "rmdf/exact/recover.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "rmdf/recover.hpp"
+#include "rmdf/exact/recover.hpp"
 
 #include <utility>
 #include <vector>

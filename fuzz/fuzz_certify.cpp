@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rmdf/certify.hpp"
+#include "rmdf/proofs/certify.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size > 4096) return 0;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rmdf/api.hpp"
+#include "rmdf/api/api.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size > (1u << 16)) return 0;

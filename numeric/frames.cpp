@@ -1,6 +1,6 @@
 // evaluate_frames (rmdf/frames.hpp): blocks of parameters as structure-of-arrays, so that
 // every loop below is a straight line over a block the compiler vectorizes.
-#include "rmdf/frames.hpp"
+#include "rmdf/numeric/frames.hpp"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
 // Step 3 of the pipeline: the construction over MPFI intervals at growing precision,
 // taking the exact data-level decisions where an enclosure cannot decide, then the
 // construction over CORE::Expr (signs only) in a child process with a time budget.
-#include "rmdf/certify.hpp"
-#include "rmdf/child_process.hpp"
-#include "rmdf/core_exact.hpp"
+#include "rmdf/proofs/certify.hpp"
+#include "rmdf/platform/child_process.hpp"
+#include "rmdf/exact/core_exact.hpp"
 
 namespace rmdf {
 
@@ -97,7 +97,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
     }
     if (!cc.decided && cc.undecided_at.rfind("the least degree k of rho", 0) == 0) {
         // floor(q) of (46) straddles an integer n at every precision: decide the sign of n - q exactly from the
-        // closed form of numeric/rmdf/degree_bound.hpp (the tower of quadratic extensions, else CORE on that form)
+        // closed form of numeric/include/rmdf/numeric/degree_bound.hpp (the tower of quadratic extensions, else CORE on that form)
         bool settled = false;
         json record = {{"stage", "exact-degree"}};
         for (int b = 0; b < 2; ++b) {

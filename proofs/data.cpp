@@ -1,6 +1,6 @@
 // Claim `data`: the scheme's hypotheses on the data, o_f != o_i (section 1) and c_i > 0 in
 // (3), decided exactly from the shallow predicates; the frames' defect as evidence.
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

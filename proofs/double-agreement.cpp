@@ -4,7 +4,7 @@
 // decision, data predicate, proposition, label or k where the double run differed.
 #include <cmath>
 
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -2,7 +2,7 @@
 // (shared by the curve claims that report on the double run).
 #pragma once
 
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf::detail {
 

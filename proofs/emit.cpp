@@ -18,7 +18,7 @@
 // precision.  A curve that still misses is returned as it is (its interpolation claim says so).
 #include <cmath>
 
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -3,7 +3,7 @@
 // holds every one of them.  An admissible branch that is not emitted (refused because its rho
 // needs a degree above --max-degree) leaves the claim undecided, with the reason; none is ever
 // silently absent.  With no admissible beta the claim "the data admit an interpolant" is refuted.
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -2,7 +2,7 @@
 // frames and the initial direction of motion -- to within the threshold: certified upper
 // bounds of each miss, from exact values of the curve at t = 0, 1 against enclosures of the
 // exact data.
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -1,7 +1,7 @@
 // Claim `lemma-1`: for each admissible beta, the vectors of Lemma 1 -- w (22), w x i, w1,
 // w2 (26) and g_i x (w1 x w2) -- are nonzero, so that n1 (24) and A1 (23) are defined and
 // the system (30) has a solution.  Decided on the certified enclosures.
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

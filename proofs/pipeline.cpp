@@ -1,5 +1,5 @@
 // The certification of one segment, as the README's five steps: filter, then escalate.
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -3,7 +3,7 @@
 // construction (exactly one of beta_A, beta_B satisfies (35)).
 #pragma once
 
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf::detail {
 

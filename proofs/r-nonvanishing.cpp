@@ -1,7 +1,7 @@
 // Claim `r-nonvanishing` (Proposition 2): |r(t)| = |A(t)|^2 > 0 on [0, 1] for the emitted
 // curve, so that the polar indicatrix o = r/|r| is defined; decided exactly (Bernstein
 // coefficients, else a Sturm sequence).
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

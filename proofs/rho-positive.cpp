@@ -2,7 +2,7 @@
 // interpolant rho(t) o(t) (4) has the RMDF of o(t); decided exactly.  With (47) rho has three
 // distinct Bernstein coefficients rho_0, rho_1, rho_f, so positivity follows from theirs for any
 // degree k (MATH-NOTES 7).  Evidence: k, and that it is the least k >= 2 with rho_1 > 0 in (46).
-#include "rmdf/claims.hpp"
+#include "rmdf/proofs/claims.hpp"
 
 namespace rmdf {
 

@@ -1,4 +1,4 @@
-// rmdf._rmdf: the library's entry points (api/rmdf/api.hpp) for Python.  Text in, text out
+// rmdf._rmdf: the library's entry points (api/include/rmdf/api/api.hpp) for Python.  Text in, text out
 // (JSON); rmdf/__init__.py turns dicts into text and back, and sample arrays into numpy arrays.
 // The library's exceptions become rmdf.InputError (field, exit code 3), rmdf.NoInterpolant
 // (exit code 4) and rmdf.Error (exit code 1: a bug), classes of rmdf/__init__.py.
@@ -7,9 +7,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "rmdf/api.hpp"
-#include "rmdf/export.hpp"
-#include "rmdf/signature.hpp"
+#include "rmdf/api/api.hpp"
+#include "rmdf/io/export.hpp"
+#include "rmdf/verify/signature.hpp"
 
 namespace py = pybind11;
 using namespace rmdf;

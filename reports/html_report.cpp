@@ -5,11 +5,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "rmdf/certificate.hpp"
+#include "rmdf/reports/html_report.hpp"
+#include "rmdf/proofs/certificate.hpp"
 #include <gmpxx.h>
 
-#include "rmdf/bernstein.hpp"
-#include "rmdf/quaternion.hpp"
+#include "rmdf/numeric/bernstein.hpp"
+#include "rmdf/numeric/quaternion.hpp"
 
 namespace rmdf {
 

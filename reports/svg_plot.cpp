@@ -1,4 +1,4 @@
-#include "rmdf/svg_plot.hpp"
+#include "rmdf/reports/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>

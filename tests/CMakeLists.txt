@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp)
-target_link_libraries(rmdf_tests PRIVATE rmdf_reports rmdf_fuzz Catch2::Catch2)
+target_link_libraries(rmdf_tests PRIVATE rmdf::cli rmdf::campaign Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
   RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -47,9 +47,12 @@ add_test(NAME blender_written_tracks_are_measured_right
 # Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
 add_test(NAME no_function_over_150_lines
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
-          ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/exact ${PROJECT_SOURCE_DIR}/proofs
-          ${PROJECT_SOURCE_DIR}/reports ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz
-          ${PROJECT_SOURCE_DIR}/api ${PROJECT_SOURCE_DIR}/python)
+          ${PROJECT_SOURCE_DIR}/platform ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/input ${PROJECT_SOURCE_DIR}/exact
+          ${PROJECT_SOURCE_DIR}/verify ${PROJECT_SOURCE_DIR}/proofs ${PROJECT_SOURCE_DIR}/io ${PROJECT_SOURCE_DIR}/reports
+          ${PROJECT_SOURCE_DIR}/campaign ${PROJECT_SOURCE_DIR}/api ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz
+          ${PROJECT_SOURCE_DIR}/python)
+# The folders are the layers: every include goes downward (platform < numeric < ... < cli).
+add_test(NAME includes_go_down_the_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
 # An independent reference (mpmath, root search on (51)) agrees on campaign cases near both poles (issue 11).
 if(EXISTS /usr/bin/python3)
   set(RMDF_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python that has Debian's python3-mpmath")

@@ -6,8 +6,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "rmdf/input.hpp"
-#include "rmdf/segment.hpp"
+#include "rmdf/input/input.hpp"
+#include "rmdf/numeric/segment.hpp"
 
 namespace rmdf::test {
 

@@ -1,9 +1,9 @@
 // `rmdf audit`: curves made elsewhere get certified verdicts.
 #include "support.hpp"
 
-#include "rmdf/certificate.hpp"
-#include "rmdf/certify.hpp"
-#include "rmdf/recover.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
+#include "rmdf/exact/recover.hpp"
 
 #include <random>
 #include <sstream>
@@ -273,8 +273,8 @@ TEST_CASE("recover_preimage: random rational A are recovered up to a complex fac
     CHECK(found >= 190);
 }
 
-#include "rmdf/export.hpp"
-#include "rmdf/track.hpp"
+#include "rmdf/io/export.hpp"
+#include "rmdf/io/track.hpp"
 
 TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omega sin(elevation)", "[track]") {
     // The polar curve o(t) is the parallel at latitude e, traversed at speed Omega cos e. A

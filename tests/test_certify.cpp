@@ -4,8 +4,8 @@
 
 #include "support.hpp"
 
-#include "rmdf/claims.hpp"
-#include "rmdf/core_exact.hpp"
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/exact/core_exact.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

@@ -7,7 +7,8 @@
 
 #include "support.hpp"
 
-#include "rmdf/output.hpp"
+#include "rmdf/api/output.hpp"
+#include "rmdf/cli/exit_codes.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

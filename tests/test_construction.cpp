@@ -2,7 +2,7 @@
 // interpolant must satisfy, run for every scalar.
 #include "support.hpp"
 
-#include "rmdf/output.hpp"
+#include "rmdf/api/output.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -197,7 +197,7 @@ TEST_CASE("o_f = -i uses n2 = j (19) and still interpolates", "[degenerate]") {
     CHECK(found >= 4);
 }
 
-#include "rmdf/frames.hpp"
+#include "rmdf/numeric/frames.hpp"
 
 TEST_CASE("the batched frames equal evaluate in the user's frame, for any degree k", "[frames]") {
     std::mt19937_64 rng(1307);

@@ -2,10 +2,10 @@
 // `verify` must still reject it, naming the field -- the checker re-derives every claim.
 #include "support.hpp"
 
-#include "rmdf/campaign.hpp"
-#include "rmdf/certificate.hpp"
-#include "rmdf/certify.hpp"
-#include "rmdf/signature.hpp"
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
+#include "rmdf/verify/signature.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

@@ -7,8 +7,8 @@
 
 #include "support.hpp"
 
-#include "rmdf/campaign.hpp"
-#include "rmdf/exact_input.hpp"
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/input/exact_input.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

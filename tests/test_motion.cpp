@@ -4,8 +4,8 @@
 
 #include "support.hpp"
 
-#include "rmdf/motion.hpp"
-#include "rmdf/track.hpp"
+#include "rmdf/api/motion.hpp"
+#include "rmdf/io/track.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -167,8 +167,8 @@ TEST_CASE("a .glb export reads back through the glTF reader to the same keys, an
     CHECK_THROWS_AS(read_track("{\"asset\": {\"version\": \"2.0\"}}", "gltf"), Input_error);  // no camera
 }
 
-#include "rmdf/certificate.hpp"
-#include "rmdf/certify.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
 
 TEST_CASE("spline certificates: segments chained exactly, joints proved, and they verify", "[spline][certify]") {
     for (const char* name : {"helix4_quarter", "helix4_half", "helix4_full"}) {

@@ -9,12 +9,12 @@
 
 #include "support.hpp"
 
-#include "rmdf/campaign.hpp"
-#include "rmdf/certificate.hpp"
-#include "rmdf/claims.hpp"
-#include "rmdf/core_exact.hpp"
-#include "rmdf/degree_bound.hpp"
-#include "rmdf/quadratic_tower.hpp"
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/numeric/degree_bound.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

@@ -4,8 +4,9 @@
 
 #include "support.hpp"
 
-#include "rmdf/certificate.hpp"
-#include "rmdf/certify.hpp"
+#include "rmdf/reports/html_report.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

@@ -2,7 +2,7 @@
 // certificate with the installed checker.  Prints "k = 3 proved valid" when all is well.
 #include <cstdio>
 
-#include "rmdf/api.hpp"
+#include "rmdf/api/api.hpp"
 
 int main(int argc, char** argv) {
     if (argc != 2) return 2;

@@ -1,0 +1,117 @@
+// `rmdf spline`, `rmdf helix`, `rmdf helix-study`, `rmdf export`.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/io/export.hpp"
+#include "rmdf/numeric/helix.hpp"
+#include "rmdf/input/input.hpp"
+#include "rmdf/proofs/rational_curve.hpp"
+
+namespace rmdf::api {
+
+using json = nlohmann::json;
+
+inline json vec_json(const Vec3<double>& v) { return json::array({v.x, v.y, v.z}); }
+
+/// `rmdf spline FILE`: every segment, the interpolant chosen and why.
+inline json spline_json(const std::vector<Spline_segment<double>>& sp) {
+    json segs = json::array();
+    for (std::size_t j = 0; j < sp.size(); ++j) {
+        const Spline_segment<double>& g = sp[j];
+        const Solution<double>& s = g.c.solution[g.chosen];
+        json dev = json::array();
+        for (int n = 0; n < g.c.count; ++n) dev.push_back({{"branch", std::string(1, g.c.solution[n].label)}, {"deviation", g.deviation[n]}});
+        segs.push_back({{"segment", j},
+                        {"admissible", g.c.count},
+                        {"chosen", std::string(1, s.label)},
+                        {"why", g.c.count == 2 ? "least great-circle deviation max |o(t) . n| of the two" : "the only admissible interpolant"},
+                        {"great_circle_deviation", dev},
+                        {"k", integer_json(s.rho.k)},
+                        {"parametrization", to_string(s.parametrization)},
+                        {"a", s.a},
+                        {"mu", s.mu},
+                        {"t_i", vec_json(g.t_i)},
+                        {"final_tangent", vec_json(g.t_f)}});
+    }
+    return {{"segments", segs}, {"shape_measure", "max over 65 samples of |o(t) . n|, n the unit normal of the great circle through o_i and o_f"}};
+}
+
+/// `rmdf helix`: spline input sampled from the helix, frames from its RMDF (quadrature).
+inline json helix_input(const Helix& h, double theta_max, int samples) {
+    json nodes = json::array();
+    for (int j = 0; j < samples; ++j) {
+        const double th = theta_max * j / (samples - 1);
+        Vec3<double> u, v;
+        helix_rmdf_quadrature(h, th, u, v);
+        nodes.push_back({{"p", vec_json(h.r(th))}, {"u", vec_json(u)}, {"v", vec_json(v)}});
+    }
+    const Vec3<double> t = h.dr(0);
+    return {{"nodes", nodes}, {"t_i", vec_json(t / norm(t))}};
+}
+
+struct Deviation {
+    double position = 0, frame = 0;
+};
+
+/// Largest distance of the spline's points from the helix and of its frames from the
+/// helix's RMDF at the nearest helix point, over 32 samples per segment.
+inline Deviation spline_deviation(const Helix& h, const std::vector<Spline_segment<double>>& sp, double theta_max) {
+    Deviation d;
+    const double dth = theta_max / static_cast<double>(sp.size());
+    for (std::size_t j = 0; j < sp.size(); ++j)
+        for (int m = 0; m <= 32; ++m) {
+            const Frame_jet<double> f = evaluate_spline(sp, static_cast<double>(j) + m / 32.0);
+            // nearest helix point: golden-section search on |r(th) - P|^2 around the segment
+            double a = (static_cast<double>(j) - 0.5) * dth, b = (static_cast<double>(j) + 1.5) * dth;
+            const double g = (std::sqrt(5.0) - 1) / 2;
+            auto dist2 = [&](double th) { return norm2(h.r(th) - f.position); };
+            double c = b - g * (b - a), e = a + g * (b - a);
+            for (int it = 0; it < 200; ++it) {
+                if (dist2(c) < dist2(e)) b = e;
+                else a = c;
+                c = b - g * (b - a);
+                e = a + g * (b - a);
+            }
+            const double th = (a + b) / 2;
+            Vec3<double> u, v;
+            helix_rmdf_quadrature(h, th, u, v);
+            d.position = std::max(d.position, std::sqrt(dist2(th)));
+            d.frame = std::max({d.frame, norm(f.u - u), norm(f.v - v)});
+        }
+    return d;
+}
+
+/// `rmdf helix-study`: the convergence table on [0, theta_max].
+inline std::string helix_study(const Helix& h, double theta_max, double tolerance) {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "helix R = %g, K = %g on [0, %.6g]: deviation of the G1 rational RMDF spline\n", h.R, h.K, theta_max);
+    out += line;
+    std::snprintf(line, sizeof line, "%6s %14s %8s %14s %8s\n", "N", "position", "order", "frame", "order");
+    out += line;
+    double prev_p = 0, prev_f = 0, prev_h = 0;
+    for (int n : {4, 8, 16, 32, 64}) {
+        const json in = helix_input(h, theta_max, n);
+        const Spline_input si = read_spline(parse_json_keeping_numbers(in.dump()));
+        const auto sp = construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), tolerance);
+        const Deviation d = spline_deviation(h, sp, theta_max);
+        const double step = theta_max / (n - 1);
+        char op[16] = "", of[16] = "";
+        if (prev_h > 0) {
+            std::snprintf(op, sizeof op, "%.2f", std::log(prev_p / d.position) / std::log(prev_h / step));
+            std::snprintf(of, sizeof of, "%.2f", std::log(prev_f / d.frame) / std::log(prev_h / step));
+        }
+        std::snprintf(line, sizeof line, "%6d %14.6e %8s %14.6e %8s\n", n, d.position, op, d.frame, of);
+        out += line;
+        prev_p = d.position;
+        prev_f = d.frame;
+        prev_h = step;
+    }
+    return out;
+}
+
+}  // namespace rmdf::api

@@ -1,0 +1,257 @@
+// `rmdf fuzz`: running the campaign (worker processes, case order, progress, interrupts, resume).
+#include <glob.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <vector>
+
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/numeric/errors.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+
+namespace {
+
+volatile sig_atomic_t g_stop = 0;  // the signal that asked the run to stop
+void on_signal(int s) { g_stop = s; }
+
+/// SIGINT and SIGTERM set g_stop for the lifetime of the object (the previous handlers come back).
+struct Stop_on_signals {
+    struct sigaction old_int {}, old_term {};
+    Stop_on_signals() {
+        g_stop = 0;
+        struct sigaction sa {};
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int);
+        sigaction(SIGTERM, &sa, &old_term);
+    }
+    ~Stop_on_signals() {
+        sigaction(SIGINT, &old_int, nullptr);
+        sigaction(SIGTERM, &old_term, nullptr);
+    }
+};
+
+long case_of(const std::string& line) {
+    try {
+        const json j = json::parse(line);
+        return j.at("case").get<long>();
+    } catch (const std::exception&) {
+        return -1;
+    }
+}
+
+/// The complete lines of `path` from `in`'s position on (a last line without newline is left).
+std::vector<std::pair<long, std::string>> complete_lines(std::istream& in) {
+    std::vector<std::pair<long, std::string>> out;
+    std::string l;
+    while (std::getline(in, l) && !in.eof())
+        if (!l.empty()) out.emplace_back(case_of(l), l);
+    return out;
+}
+
+/// Cuts off an unfinished last line (a run killed while writing it); the file must end in '\n'.
+void cut_unfinished(const std::string& path) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) return;
+    const std::streamoff size = in.tellg();
+    std::streamoff keep = size;
+    for (std::streamoff p = size - 1; p >= 0; --p) {
+        in.seekg(p);
+        if (in.get() == '\n') break;
+        keep = p;
+    }
+    in.close();
+    if (keep < size && truncate(path.c_str(), keep) != 0) throw Input_error(path, "cannot cut off its unfinished last line");
+}
+
+/// --resume: the cases `o.out` already holds as lines of this campaign, after appending the
+/// complete lines of the worker files a killed run left (OUT.part-PID-W).
+std::set<long> resume(const Campaign_options& o, Campaign_run& run) {
+    std::set<long> held;
+    const json id = campaign_identity(o);
+    if (access(o.out.c_str(), F_OK) == 0) {
+        cut_unfinished(o.out);
+        const Campaign_set set = gather_campaign({o.out});
+        if (set.lines > 0 && set.identity != id)
+            throw Input_error(o.out, "holds lines of another campaign (seed, cases, near, eps range, parametrization or rmdf version "
+                                     "differ): resume with its options, or write to another --out");
+        if (set.conflict_count) throw Input_error(o.out, set.conflicts.front());
+        for (const auto& r : set.cases) held.insert(r.index);
+    }
+    glob_t g{};
+    const std::string pattern = o.out + ".part-*";
+    if (glob(pattern.c_str(), 0, nullptr, &g) == 0) {
+        std::ofstream out(o.out, std::ios::app);
+        for (std::size_t i = 0; i < g.gl_pathc; ++i) {
+            const std::string part = g.gl_pathv[i];
+            const long pid = std::atol(part.c_str() + o.out.size() + 6);
+            if (pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) == 0) {
+                globfree(&g);
+                throw Input_error(o.out, "another rmdf fuzz (pid " + std::to_string(pid) + ") is writing to this file");
+            }
+            std::ifstream in(part);
+            auto lines = complete_lines(in);
+            std::sort(lines.begin(), lines.end());
+            for (const auto& [index, l] : lines) {
+                if (index < 0 || held.count(index)) continue;
+                if (json::parse(l).value("campaign", json()) != id) continue;
+                out << l << "\n";
+                held.insert(index);
+                ++run.recovered;
+            }
+            out.flush();
+            if (!out) throw Input_error(o.out, "cannot be written");
+            std::remove(part.c_str());
+        }
+    }
+    globfree(&g);
+    return held;
+}
+
+/// J worker processes, worker w taking every J-th case; each writes its own file, and the
+/// parent appends the lines in case order as soon as they are all there.  On a stop signal the
+/// parent passes SIGTERM to the workers, which stop after their case in progress; the lines
+/// past the first gap are then appended out of order.
+void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::ostream& out, Campaign_run& run,
+                 const std::function<void()>& progress) {
+    const std::string base = (o.out.empty() ? std::string("/tmp/rmdf-fuzz") : o.out) + ".part-" + std::to_string(getpid()) + "-";
+    const std::size_t jobs = static_cast<std::size_t>(o.jobs);
+    std::vector<pid_t> pids;
+    const pid_t parent = getpid();
+    for (std::size_t w = 0; w < jobs; ++w) {
+        const pid_t pid = fork();
+        if (pid < 0) {
+            run.failure = "fork() failed";
+            break;
+        }
+        if (pid == 0) {
+            // a worker whose parent is killed (SIGKILL) stops after its case; --resume gathers its file
+            prctl(PR_SET_PDEATHSIG, SIGTERM);
+            if (getppid() != parent) _exit(4);
+            std::ofstream part(base + std::to_string(w));
+            for (std::size_t k = w; k < mine.size(); k += jobs) {
+                if (g_stop) break;
+                part << campaign_case(o, mine[k]) << "\n" << std::flush;
+            }
+            _exit(part ? 0 : 3);
+        }
+        pids.push_back(pid);
+    }
+    std::vector<std::ifstream> parts(jobs);
+    std::size_t next = 0;
+    auto drain = [&]() {
+        // append every line whose turn has come
+        while (next < mine.size() && pids.size() == jobs) {
+            std::ifstream& p = parts[next % jobs];
+            if (!p.is_open()) p.open(base + std::to_string(next % jobs));
+            const auto pos = p.tellg();
+            std::string l;
+            if (!(p.is_open() && std::getline(p, l) && !p.eof())) {
+                p.clear();
+                if (pos >= 0) p.seekg(pos);
+                return;
+            }
+            out << l << "\n" << std::flush;
+            ++next;
+            ++run.written;
+            progress();
+        }
+    };
+    std::size_t alive = pids.size();
+    bool passed_on = false;
+    while (alive > 0) {
+        if (g_stop && !passed_on) {
+            for (pid_t p : pids) kill(p, SIGTERM);
+            passed_on = true;
+        }
+        int status = 0;
+        const pid_t r = waitpid(-1, &status, WNOHANG);
+        if (r > 0) {
+            --alive;
+            const bool stopped = passed_on && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+            if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && !stopped && run.failure.empty())
+                run.failure = "a worker process " + (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                                         : "exited with status " + std::to_string(WEXITSTATUS(status)));
+        } else {
+            usleep(20000);
+        }
+        drain();
+    }
+    drain();
+    if (next < mine.size()) {
+        // interrupted: every complete line the workers wrote past the first gap, in case order
+        std::vector<std::pair<long, std::string>> rest;
+        for (std::size_t w = 0; w < parts.size(); ++w) {
+            if (!parts[w].is_open()) parts[w].open(base + std::to_string(w));
+            for (auto& x : complete_lines(parts[w])) rest.push_back(std::move(x));
+        }
+        std::sort(rest.begin(), rest.end());
+        for (const auto& x : rest) {
+            out << x.second << "\n";
+            ++run.written;
+        }
+        out.flush();
+    }
+    for (std::size_t w = 0; w < jobs; ++w) std::remove((base + std::to_string(w)).c_str());
+}
+
+}  // namespace
+
+Campaign_run run_campaign(const Campaign_options& o) {
+    Stop_on_signals stop;
+    Campaign_run run;
+    std::set<long> held;
+    if (o.resume) {
+        if (o.out.empty()) throw Input_error("--resume", "needs --out (the file to resume)");
+        held = resume(o, run);
+    }
+    std::vector<long> mine;
+    long shard_cases = 0;
+    for (long i = o.shard; i < o.cases; i += o.shards) {
+        ++shard_cases;
+        if (held.count(i)) ++run.already;
+        else mine.push_back(i);
+    }
+    std::ofstream file;
+    if (!o.out.empty()) {
+        file.open(o.out, std::ios::app);
+        if (!file) throw Input_error(o.out, "cannot open this file for appending");
+    }
+    std::ostream& out = o.out.empty() ? std::cout : file;
+    auto progress = [&]() {
+        if (!o.progress) return;
+        const long done = run.already + run.written;
+        const int w = 40, f = shard_cases ? static_cast<int>(w * done / shard_cases) : w;
+        std::fprintf(stderr, "\r[%s%s] %ld/%ld", std::string(static_cast<std::size_t>(f), '#').c_str(),
+                     std::string(static_cast<std::size_t>(w - f), '.').c_str(), done, shard_cases);
+        std::fflush(stderr);
+    };
+    progress();
+    if (o.jobs <= 1) {
+        for (long i : mine) {
+            if (g_stop) break;
+            out << campaign_case(o, i) << "\n" << std::flush;
+            ++run.written;
+            progress();
+        }
+    } else if (!mine.empty()) {
+        run_workers(o, mine, out, run, progress);
+    }
+    if (o.progress) std::fprintf(stderr, "\n");
+    if (!out) throw Input_error(o.out.empty() ? "stdout" : o.out, "cannot be written");
+    run.remaining = static_cast<long>(mine.size()) - run.written;
+    run.signal = run.remaining > 0 ? static_cast<int>(g_stop) : 0;
+    return run;
+}
+
+}  // namespace rmdf

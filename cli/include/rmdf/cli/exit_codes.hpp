@@ -1,0 +1,20 @@
+// The documented exit codes of the `rmdf` command (README, "Exit codes").
+#pragma once
+
+namespace rmdf {
+
+/// Documented exit codes of the `rmdf` command (README, "Exit codes").
+enum Exit_code : int {
+    exit_ok = 0,
+    exit_internal = 1,       // a bug: please report
+    exit_usage = 2,          // bad command line
+    exit_bad_input = 3,      // the input file or a value in it is invalid
+    exit_no_interpolant = 4, // valid data that admit no interpolant (the message says why)
+    exit_refuted = 5,        // certify: some claim was refuted
+    exit_undecided = 6,      // certify: no claim refuted, some undecided
+    exit_rejected = 7,       // verify: the certificate does not check
+    exit_interrupted = 8,    // fuzz: stopped by SIGINT/SIGTERM (every complete line kept; --resume continues)
+    exit_incomplete = 9,     // fuzz-merge, fuzz-report: cases missing, or lines of another campaign
+};
+
+}  // namespace rmdf

@@ -1,0 +1,63 @@
+// Exact algebra of quaternion polynomials of the scheme over Q: the rotation R(q) of a rational
+// quaternion, Shepperd's table, W from A (14), the residual of (12), the RM identity (B* B')_i
+// (MATH-NOTES 6), |A|^2 and |B|^2, rho in Bernstein form, and sup |P| / N by Bernstein subdivision.
+#pragma once
+
+#include <vector>
+
+#include "rmdf/exact/polynomial.hpp"
+
+namespace rmdf {
+
+using QR = Quat<Rational>;
+using VR = Vec3<Rational>;
+
+/// The exact rational value of a double.
+Rational exact(double x);
+
+/// A rational quaternion q with R(q) close to the rotation matrix M (rows), by
+/// Shepperd's method on doubles.
+QR rotation_quaternion(const double (&M)[3][3]);
+/// The same table on an exact matrix: R(q) = M exactly when M is a rotation (each row of the
+/// table is proportional to q); zero only when M is not.
+QR rotation_quaternion(const Rational (&M)[3][3]);
+/// R(q) x = q x q* / |q|^2.
+VR rotate(const QR& q, const VR& x);
+
+/// W from A by the formulas after (14), W0 = 1.
+void rmdf_W(const QR (&A)[3], QR (&W)[3]);
+
+/// A1 i A1* - vect(A2 i A0*): the residual of (12) (zero vector iff (12) holds).
+VR constraint12_residual(const QR (&A)[3]);
+
+/// (B* B')_i with B = A W*: U' . V = 2 |B|^2 (B* B')_i (MATH-NOTES 6), so the
+/// frame (13) is rotation-minimizing iff this polynomial is zero.
+Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]);
+/// |B(t)|^2 = |A(t)|^2 |W(t)|^2.
+Poly B_norm2(const QR (&A)[3], const QR (&W)[3]);
+/// |A(t)|^2 = |r(t)| (Proposition 2).
+Poly A_norm2(const QR (&A)[3]);
+/// rho(t) > 0 on [0, 1] from its Bernstein coefficients: at once when they are all
+/// positive (the Bernstein basis is a nonnegative partition of unity), else exactly in
+/// the monomial basis (Sturm).
+Positivity positive_bernstein(const std::vector<Rational>& bernstein);
+/// rho and rho' at t by de Casteljau, O(k^2) (no change of basis).
+void rho_at(const std::vector<Rational>& bernstein, const Rational& t, Rational& value, Rational& derivative);
+/// rho(t) in the monomial basis.
+Poly rho_polynomial(const std::vector<Rational>& bernstein);
+
+/// Upper bound of sup_{[0,1]} |P| / min_{[0,1]} N from Bernstein coefficients
+/// (rigorous: |P| <= max |b(P)|, N >= min b(N)); negative when min b(N) <= 0.
+Rational bernstein_ratio_bound(const Poly& P, const Poly& N);
+
+/// sup_{[0,1]} |P| / N refined by Bernstein subdivision (de Casteljau on the coefficients, exactly)
+/// until the certified upper bound is within `ratio` (2) of a lower bound attained at a sample
+/// point, or `max_pieces` pieces are used.  \pre N > 0 on [0, 1] (else `unbounded` is set).
+struct Sup_bound {
+    Rational upper, lower;  ///< upper >= sup |P|/N >= lower
+    bool unbounded = false; ///< N has a nonpositive value on [0, 1] (no finite bound exists, or N was not proved positive)
+    int pieces = 0;
+};
+Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio = 2, int max_pieces = 4096);
+
+}  // namespace rmdf

@@ -1,0 +1,278 @@
+#include "rmdf/exact/quaternion_poly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace rmdf {
+Rational exact(double x) {
+    if (!std::isfinite(x)) throw std::domain_error("exact() of a non-finite double");
+    Rational q(x);  // mpq_set_d is exact
+    return q;
+}
+
+namespace {
+
+/// Shepperd's method: the row of the table with the largest of 4w^2, 4x^2, 4y^2, 4z^2 (for
+/// stability); each row is proportional to q, so it is exact for an exact rotation matrix.
+template <class T>
+void shepperd(const T (&m)[3][3], T (&q)[4]) {
+    const T tr = m[0][0] + m[1][1] + m[2][2];
+    if (tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2]) {
+        q[0] = 1 + tr, q[1] = m[2][1] - m[1][2], q[2] = m[0][2] - m[2][0], q[3] = m[1][0] - m[0][1];
+    } else if (m[0][0] >= m[1][1] && m[0][0] >= m[2][2]) {
+        q[0] = m[2][1] - m[1][2], q[1] = 1 + m[0][0] - m[1][1] - m[2][2], q[2] = m[0][1] + m[1][0], q[3] = m[0][2] + m[2][0];
+    } else if (m[1][1] >= m[2][2]) {
+        q[0] = m[0][2] - m[2][0], q[1] = m[0][1] + m[1][0], q[2] = 1 + m[1][1] - m[0][0] - m[2][2], q[3] = m[1][2] + m[2][1];
+    } else {
+        q[0] = m[1][0] - m[0][1], q[1] = m[0][2] + m[2][0], q[2] = m[1][2] + m[2][1], q[3] = 1 + m[2][2] - m[0][0] - m[1][1];
+    }
+}
+
+}  // namespace
+
+QR rotation_quaternion(const double (&m)[3][3]) {
+    double q[4];
+    shepperd(m, q);
+    // any positive multiple represents the same rotation; normalise for readability
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    return {exact(q[0] / n), exact(q[1] / n), exact(q[2] / n), exact(q[3] / n)};
+}
+
+QR rotation_quaternion(const Rational (&m)[3][3]) {
+    Rational q[4];
+    shepperd(m, q);
+    return {q[0], q[1], q[2], q[3]};
+}
+
+VR rotate(const QR& q, const VR& x) { return sandwich(q, x) / norm2(q); }
+
+void rmdf_W(const QR (&A)[3], QR (&W)[3]) {
+    const QR a01 = part_1i(A[0].conj() * A[1]);
+    const QR a12 = part_1i(A[1].conj() * A[2]);
+    W[0] = QR(1, 0, 0, 0);
+    W[1] = a01 / norm2(A[0]);
+    W[2] = (a01 * a12) / norm2(a01);
+}
+
+VR constraint12_residual(const QR (&A)[3]) {
+    const VR i(1, 0, 0);
+    return sandwich(A[1], i) - (A[2] * QR::pure(i) * A[0].conj()).vect();
+}
+
+namespace {
+QPoly poly_of(const QR (&A)[3]) { return bernstein_quadratic(A); }
+QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
+}  // namespace
+
+Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]) {
+    const QPoly B = poly_of(A) * poly_of(W).conj();
+    return (B.conj() * derivative(B)).x;
+}
+
+Poly B_norm2(const QR (&A)[3], const QR (&W)[3]) {
+    const QPoly B = poly_of(A) * poly_of(W).conj();
+    return norm2(B);
+}
+
+Poly A_norm2(const QR (&A)[3]) { return norm2(poly_of(A)); }
+
+Poly rho_polynomial(const std::vector<Rational>& b) {
+    const int k = static_cast<int>(b.size()) - 1;
+    const Poly t = Poly::t(), s = Poly(1) - t;
+    Poly r;
+    mpz_class binom = 1;
+    for (int j = 0; j <= k; ++j) {
+        if (j > 0) binom = binom * (k - j + 1) / j;
+        Poly term = Poly(Rational(binom) * b[static_cast<std::size_t>(j)]);
+        for (int a = 0; a < k - j; ++a) term = term * s;
+        for (int a = 0; a < j; ++a) term = term * t;
+        r += term;
+    }
+    return r;
+}
+
+Positivity positive_bernstein(const std::vector<Rational>& b) {
+    if (std::all_of(b.begin(), b.end(), [](const Rational& x) { return x > 0; })) {
+        Positivity p;
+        p.positive = true;
+        p.method = "bernstein";
+        p.evidence = "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " +
+                     std::to_string(b.size() - 1) + ")";
+        return p;
+    }
+    return positive_on_unit_interval(rho_polynomial(b));
+}
+
+void rho_at(const std::vector<Rational>& b, const Rational& t, Rational& value, Rational& derivative) {
+    const std::size_t k = b.size() - 1;
+    if (t == 0) {
+        value = b[0];
+        derivative = Rational(static_cast<long>(k)) * (b[1] - b[0]);
+        return;
+    }
+    if (t == 1) {
+        value = b[k];
+        derivative = Rational(static_cast<long>(k)) * (b[k] - b[k - 1]);
+        return;
+    }
+    std::vector<Rational> w = b;
+    const Rational s = 1 - t;
+    for (std::size_t r = 1; r < k; ++r)  // stop one level early: the last two points give rho'
+        for (std::size_t j = 0; j + r <= k; ++j) w[j] = s * w[j] + t * w[j + 1];
+    value = s * w[0] + t * w[1];
+    derivative = Rational(static_cast<long>(k)) * (w[1] - w[0]);
+}
+
+namespace {
+
+/// Bernstein coefficients of p on [0, 1] at degree n.
+std::vector<Rational> bernstein_of(const Poly& p, int n) {
+    if (p.is_zero()) return std::vector<Rational>(static_cast<std::size_t>(n) + 1, Rational(0));
+    return p.bernstein(n);
+}
+
+/// The arithmetics of sup_ratio's subdivision.  Each gives the coefficients' type, the half sum
+/// of de Casteljau at 1/2, an upper bound max |b(P)| / min b(N) of a piece (false when none
+/// follows: min b(N) <= 0), and a lower bound of a value the ratio attains at a piece's end.
+struct Exact_arith {
+    using Coef = Rational;
+    using Bound = Rational;
+    static Coef from(const Rational& q) { return q; }
+    static Coef half_sum(const Coef& a, const Coef& b) { return (a + b) / 2; }
+    static bool upper(const std::vector<Coef>& p, const std::vector<Coef>& n, Bound& u) {
+        const Rational nmin = *std::min_element(n.begin(), n.end());
+        if (nmin <= 0) return false;
+        Rational pmax = 0;
+        for (const Rational& x : p) pmax = std::max(pmax, Rational(abs(x)));
+        u = pmax / nmin;
+        return true;
+    }
+    static bool attained(const Coef& p, const Coef& n, Bound& v) {
+        if (n <= 0) return false;
+        v = abs(p) / n;
+        return true;
+    }
+};
+
+/// Double enclosures [lo, hi]: each operation rounded to nearest, then widened by one ulp each
+/// side (the error of one operation is at most half an ulp), so the bounds stay rigorous.
+struct Double_arith {
+    struct Coef {
+        double lo, hi;
+    };
+    using Bound = double;
+    static Coef widen(double lo, double hi) { return {std::nextafter(lo, -HUGE_VAL), std::nextafter(hi, HUGE_VAL)}; }
+    static Coef from(const Rational& q) {
+        const double d = q.get_d();  // truncated toward zero: within one ulp
+        return widen(d, d);
+    }
+    static Coef half_sum(const Coef& a, const Coef& b) { return widen((a.lo + b.lo) / 2, (a.hi + b.hi) / 2); }
+    static bool upper(const std::vector<Coef>& p, const std::vector<Coef>& n, Bound& u) {
+        double nmin = HUGE_VAL, pmax = 0;
+        for (const Coef& x : n) nmin = std::min(nmin, x.lo);
+        for (const Coef& x : p) pmax = std::max({pmax, std::abs(x.lo), std::abs(x.hi)});
+        u = std::nextafter(pmax / nmin, HUGE_VAL);
+        return nmin > 0 && std::isfinite(u);
+    }
+    static bool attained(const Coef& p, const Coef& n, Bound& v) {
+        if (!(n.lo > 0) || !std::isfinite(n.hi)) return false;
+        v = p.lo <= 0 && p.hi >= 0 ? 0.0 : std::nextafter(std::min(std::abs(p.lo), std::abs(p.hi)) / n.hi, 0.0);
+        return true;
+    }
+};
+
+/// sup |P| / N on [0, 1] by Bernstein subdivision in the arithmetic Ar: the piece with the
+/// largest (or no) upper bound is halved until that bound is within `ratio` of a value attained.
+/// False when N is not proved positive on some piece (no finite bound follows).
+template <class Ar>
+bool subdivide(const Poly& P, const Poly& N, typename Ar::Bound ratio, int max_pieces, Sup_bound& out) {
+    using C = typename Ar::Coef;
+    using B = typename Ar::Bound;
+    struct Piece {
+        std::vector<C> p, n;
+        B upper{};
+        bool bounded = false;
+        int depth = 0;
+    };
+    auto make = [](std::vector<C> p, std::vector<C> n, int depth) {
+        Piece pc{std::move(p), std::move(n), B{}, false, depth};
+        pc.bounded = Ar::upper(pc.p, pc.n, pc.upper);
+        return pc;
+    };
+    auto split = [](const std::vector<C>& b, std::vector<C>& left, std::vector<C>& right) {  // de Casteljau at 1/2
+        const std::size_t n = b.size() - 1;
+        std::vector<C> w = b;
+        left = right = b;
+        for (std::size_t r = 1; r <= n; ++r) {
+            for (std::size_t j = 0; j + r <= n; ++j) w[j] = Ar::half_sum(w[j], w[j + 1]);
+            left[r] = w[0];
+            right[n - r] = w[n - r];
+        }
+        left[0] = b[0];
+        right[n] = b[n];
+    };
+    const int deg = std::max({P.degree(), N.degree(), 0});
+    std::vector<C> p0, n0;
+    for (const Rational& x : bernstein_of(P, deg)) p0.push_back(Ar::from(x));
+    for (const Rational& x : bernstein_of(N, deg)) n0.push_back(Ar::from(x));
+    std::vector<Piece> pieces{make(std::move(p0), std::move(n0), 0)};
+    B lower{};
+    auto sample = [&](const Piece& pc) {  // the ratio at the piece's ends is attained: a lower bound of the sup
+        for (std::size_t e : {std::size_t(0), pc.p.size() - 1}) {
+            B v{};
+            if (!Ar::attained(pc.p[e], pc.n[e], v)) return false;
+            lower = std::max(lower, v);
+        }
+        return true;
+    };
+    if (!sample(pieces[0])) return false;
+    for (;;) {
+        std::size_t worst = 0;
+        for (std::size_t j = 1; j < pieces.size(); ++j)
+            if (!pieces[j].bounded || (pieces[worst].bounded && pieces[j].upper > pieces[worst].upper)) worst = j;
+        const Piece& w = pieces[worst];
+        if (w.bounded && w.upper <= ratio * lower) break;
+        if (static_cast<int>(pieces.size()) >= max_pieces || w.depth >= 60) break;
+        std::vector<C> pl, pr, nl, nr;
+        split(w.p, pl, pr);
+        split(w.n, nl, nr);
+        const int depth = w.depth + 1;
+        pieces[worst] = make(std::move(pl), std::move(nl), depth);
+        pieces.push_back(make(std::move(pr), std::move(nr), depth));
+        if (!sample(pieces[worst]) || !sample(pieces.back())) return false;
+    }
+    B upper{};
+    for (const Piece& pc : pieces) {
+        if (!pc.bounded) return false;
+        upper = std::max(upper, pc.upper);
+    }
+    out.pieces = static_cast<int>(pieces.size());
+    out.upper = Rational(upper);  // a double is an exact rational
+    out.lower = Rational(lower);
+    out.unbounded = false;
+    return true;
+}
+
+}  // namespace
+
+Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio, int max_pieces) {
+    Sup_bound r;
+    if (P.is_zero()) return r;  // 0 <= sup <= 0
+    // filter: double enclosures; escalate to exact rationals only where they cannot bound the ratio
+    if (subdivide<Double_arith>(P, N, ratio.get_d(), max_pieces, r)) return r;
+    if (!subdivide<Exact_arith>(P, N, ratio, max_pieces, r)) r.unbounded = true;
+    return r;
+}
+
+Rational bernstein_ratio_bound(const Poly& P, const Poly& N) {
+    const std::vector<Rational> bn = N.bernstein();
+    const Rational nmin = *std::min_element(bn.begin(), bn.end());
+    if (nmin <= 0) return -1;
+    Rational pmax = 0;
+    for (const Rational& x : P.bernstein()) pmax = std::max(pmax, Rational(abs(x)));
+    return pmax / nmin;
+}
+
+}  // namespace rmdf

@@ -1,0 +1,59 @@
+// Reading a segment from JSON.
+//
+// {"p_i": V, "u_i": V, "v_i": V, "p_f": V, "u_f": V, "v_f": V, "t_i": V}, V = [x, y, z],
+// each coordinate a JSON number or a string holding an expression (expr.hpp).
+// A JSON number is taken as the decimal it spells ("0.1" is 1/10, not the
+// double nearest to it), so that exact evaluation sees the data as written.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/input/expr.hpp"
+#include "rmdf/numeric/data.hpp"
+#include "rmdf/numeric/scalar_traits.hpp"
+
+namespace rmdf {
+
+/// Parses JSON text keeping every number as its literal text (a JSON string).
+/// \throws Input_error (field "json") on malformed JSON, duplicate keys or nesting deeper than 64.
+nlohmann::json parse_json_keeping_numbers(const std::string& text);
+
+/// Reads a whole file; \throws Input_error ("file") if it cannot be read or exceeds `max_bytes`.
+std::string read_file_limited(const std::string& path, std::size_t max_bytes = std::size_t(1) << 22);
+
+using Expr3 = std::array<Expr, 3>;
+
+struct Segment_input {
+    Expr3 p_i, u_i, v_i, p_f, u_f, v_f, t_i;
+    static constexpr const char* field_names[7] = {"p_i", "u_i", "v_i", "p_f", "u_f", "v_f", "t_i"};
+    Expr3& field(int n) { Expr3* f[] = {&p_i, &u_i, &v_i, &p_f, &u_f, &v_f, &t_i}; return *f[n]; }
+    const Expr3& field(int n) const { return const_cast<Segment_input*>(this)->field(n); }
+};
+
+/// Reads a vector [x, y, z] of expressions; `name` is used in messages.
+Expr3 read_vector(const nlohmann::json& j, const std::string& name);
+
+/// \throws Input_error naming the field.
+Segment_input read_segment(const nlohmann::json& j);
+
+/// A spline: {"nodes": [{"p": V, "u": V, "v": V}, ...], "t_i": V}.  A segment file is
+/// also accepted (as the spline of its two nodes).
+struct Spline_input {
+    std::vector<std::array<Expr3, 3>> nodes;  ///< p, u, v of each node
+    Expr3 t_i;
+};
+/// \throws Input_error naming the field ("nodes[2].u[1]", ...).
+Spline_input read_spline(const nlohmann::json& j);
+std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s);
+Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name);
+
+/// Evaluates the expressions in MPFR at the current default precision.
+/// \throws Input_error for a negative radicand, a division by zero, or a non-finite value.
+Segment<Mpfr> evaluate_mpfr(const Segment_input& s);
+/// Evaluates in MPFR at 256 bits, then rounds to double (nearly correctly rounded data).
+Segment<double> evaluate_double(const Segment_input& s);
+
+}  // namespace rmdf

@@ -1,0 +1,270 @@
+#include "rmdf/input/input.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace rmdf {
+namespace {
+
+using json = nlohmann::json;
+
+/// A SAX handler that builds a DOM in which numbers keep their literal text.
+class Literal_dom : public nlohmann::json_sax<json> {
+public:
+    static constexpr std::size_t max_depth = 64;
+    json root;
+    std::string error;
+
+    bool null() override { return value(json(nullptr)); }
+    bool boolean(bool b) override { return value(json(b)); }
+    bool number_integer(number_integer_t v) override { return value(json(std::to_string(v))); }
+    bool number_unsigned(number_unsigned_t v) override { return value(json(std::to_string(v))); }
+    bool number_float(number_float_t, const string_t& s) override { return value(json(s)); }
+    bool string(string_t& s) override { return value(json(s)); }
+    bool binary(binary_t&) override { error = "binary values are not JSON"; return false; }
+    bool start_object(std::size_t) override { return open(json::object()); }
+    bool key(string_t& k) override {
+        if (stack_.back()->contains(k)) {
+            error = "duplicate key \"" + k + "\"";
+            return false;
+        }
+        key_ = k;
+        return true;
+    }
+    bool end_object() override { stack_.pop_back(); return true; }
+    bool start_array(std::size_t) override { return open(json::array()); }
+    bool end_array() override { stack_.pop_back(); return true; }
+    bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+        error = "malformed JSON near byte " + std::to_string(pos) + " (" + ex.what() + ")";
+        return false;
+    }
+
+private:
+    bool value(json v) {
+        insert(std::move(v));
+        return true;
+    }
+    json* insert(json v) {
+        if (stack_.empty()) {
+            root = std::move(v);
+            return &root;
+        }
+        json* top = stack_.back();
+        if (top->is_array()) {
+            top->push_back(std::move(v));
+            return &top->back();
+        }
+        (*top)[key_] = std::move(v);
+        return &(*top)[key_];
+    }
+    bool open(json v) {
+        if (stack_.size() >= max_depth) {
+            error = "JSON nested deeper than " + std::to_string(max_depth);
+            return false;
+        }
+        stack_.push_back(insert(std::move(v)));
+        return true;
+    }
+    std::vector<json*> stack_;
+    std::string key_;
+};
+
+/// nlohmann's parser refuses a number literal beyond double range (1e400) before the SAX
+/// handler sees its text.  Such literals (outside strings) are quoted, which the DOM above
+/// makes no different from the number itself: every number is kept as its text.
+std::string quote_huge_numbers(const std::string& text) {
+    std::string out;
+    bool changed = false, in_string = false;
+    std::size_t copied = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+            continue;
+        }
+        if (c != '-' && !(c >= '0' && c <= '9')) continue;
+        std::size_t j = i + (c == '-' ? 1 : 0);
+        while (j < text.size() && ((text[j] >= '0' && text[j] <= '9') || text[j] == '.' || text[j] == 'e' || text[j] == 'E' ||
+                                   ((text[j] == '+' || text[j] == '-') && (text[j - 1] == 'e' || text[j - 1] == 'E'))))
+            ++j;
+        const std::string lit = text.substr(i, j - i);
+        const bool exponent = lit.find_first_of("eE") != std::string::npos;
+        if ((exponent || lit.size() > 300) && std::isinf(std::strtod(lit.c_str(), nullptr))) {
+            out.append(text, copied, i - copied);
+            out += '"' + lit + '"';
+            copied = j;
+            changed = true;
+        }
+        i = j - 1;
+    }
+    if (!changed) return text;
+    out.append(text, copied, std::string::npos);
+    return out;
+}
+
+}  // namespace
+
+json parse_json_keeping_numbers(const std::string& raw) {
+    const std::string text = quote_huge_numbers(raw);
+    Literal_dom dom;
+    const bool ok = json::sax_parse(text, &dom);
+    if (!ok) throw Input_error("json", dom.error.empty() ? "malformed JSON" : dom.error);
+    return std::move(dom.root);
+}
+
+std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Input_error("file", "cannot open \"" + path + "\"");
+    std::string s;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        s.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (s.size() > max_bytes)
+            throw Input_error("file", "\"" + path + "\" is larger than " + std::to_string(max_bytes) + " bytes");
+    }
+    if (in.bad()) throw Input_error("file", "cannot read \"" + path + "\"");
+    return s;
+}
+
+Expr3 read_vector(const json& j, const std::string& name) {
+    if (!j.is_array() || j.size() != 3) throw Input_error(name, "expected an array of 3 numbers or expression strings");
+    Expr3 v;
+    for (int c = 0; c < 3; ++c) {
+        const std::string f = name + "[" + std::to_string(c) + "]";
+        const json& x = j[static_cast<std::size_t>(c)];
+        if (!x.is_string()) throw Input_error(f, "expected a number or an expression string");
+        v[static_cast<std::size_t>(c)] = Expr::parse(x.get<std::string>(), f);
+    }
+    return v;
+}
+
+Segment_input read_segment(const json& j) {
+    if (!j.is_object()) throw Input_error("json", "expected an object with fields p_i, u_i, v_i, p_f, u_f, v_f, t_i");
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        bool known = false;
+        for (const char* n : Segment_input::field_names) known = known || it.key() == n;
+        if (!known) throw Input_error(it.key(), "unknown field (expected p_i, u_i, v_i, p_f, u_f, v_f, t_i)");
+    }
+    Segment_input s;
+    for (int n = 0; n < 7; ++n) {
+        const char* name = Segment_input::field_names[n];
+        if (!j.contains(name)) throw Input_error(name, "missing field");
+        s.field(n) = read_vector(j.at(name), name);
+    }
+    return s;
+}
+
+Spline_input read_spline(const json& j) {
+    Spline_input s;
+    if (j.is_object() && !j.contains("nodes")) {
+        const Segment_input seg = read_segment(j);
+        s.nodes.push_back({seg.p_i, seg.u_i, seg.v_i});
+        s.nodes.push_back({seg.p_f, seg.u_f, seg.v_f});
+        s.t_i = seg.t_i;
+        return s;
+    }
+    if (!j.is_object()) throw Input_error("json", "expected an object with fields nodes, t_i");
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (it.key() != "nodes" && it.key() != "t_i") throw Input_error(it.key(), "unknown field (expected nodes, t_i)");
+    if (!j.contains("t_i")) throw Input_error("t_i", "missing field");
+    const json& n = j["nodes"];
+    if (!n.is_array() || n.size() < 2) throw Input_error("nodes", "expected an array of at least 2 nodes");
+    if (n.size() > 100000) throw Input_error("nodes", "more than 100000 nodes");
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "]";
+        if (!n[k].is_object()) throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V}");
+        for (auto it = n[k].begin(); it != n[k].end(); ++it)
+            if (it.key() != "p" && it.key() != "u" && it.key() != "v") throw Input_error(f + "." + it.key(), "unknown field");
+        std::array<Expr3, 3> node;
+        const char* names[3] = {"p", "u", "v"};
+        for (int c = 0; c < 3; ++c) {
+            if (!n[k].contains(names[c])) throw Input_error(f + "." + names[c], "missing field");
+            node[static_cast<std::size_t>(c)] = read_vector(n[k][names[c]], f + "." + names[c]);
+        }
+        s.nodes.push_back(node);
+    }
+    s.t_i = read_vector(j["t_i"], "t_i");
+    return s;
+}
+
+namespace {
+
+Mpfr eval_mpfr(const Expr& e, const std::string& field) {
+    auto make = [](const Expr_node& n) {
+        return Mpfr(n.digits + "e" + std::to_string(n.exp10));
+    };
+    auto root = [&](const Mpfr& x) {
+        if (x.sign() < 0) throw Input_error(field, "square root of a negative number in \"" + e.text() + "\"");
+        return Mpfr(boost::multiprecision::sqrt(x));
+    };
+    auto is_zero = [](const Mpfr& x) { return x.sign() == 0; };
+    Mpfr v = e.evaluate<Mpfr>(make, root, is_zero, field);
+    if (!boost::multiprecision::isfinite(v)) throw Input_error(field, "value is not finite");
+    return v;
+}
+
+template <class T, class F>
+Segment<T> evaluate_with(const Segment_input& s, F&& conv) {
+    Segment<T> out;
+    Vec3<T>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
+    for (int n = 0; n < 7; ++n)
+        for (int c = 0; c < 3; ++c) {
+            const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
+            (*dst[n])[c] = conv(eval_mpfr(s.field(n)[static_cast<std::size_t>(c)], f), f);
+        }
+    return out;
+}
+
+/// Restores the MPFR default precision on scope exit.
+struct Precision_guard {
+    unsigned saved = Mpfr::default_precision();
+    explicit Precision_guard(unsigned digits10) { Mpfr::default_precision(digits10); }
+    ~Precision_guard() { Mpfr::default_precision(saved); }
+};
+
+}  // namespace
+
+Segment<Mpfr> evaluate_mpfr(const Segment_input& s) {
+    return evaluate_with<Mpfr>(s, [](const Mpfr& x, const std::string&) { return x; });
+}
+
+Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name) {
+    const Precision_guard guard(80);
+    Vec3<double> out;
+    for (int c = 0; c < 3; ++c) {
+        const std::string f = name + "[" + std::to_string(c) + "]";
+        const double d = eval_mpfr(v[static_cast<std::size_t>(c)], f).convert_to<double>();
+        if (!std::isfinite(d)) throw Double_range_error(f);
+        out[c] = d;
+    }
+    return out;
+}
+
+std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
+    std::vector<Node<double>> out;
+    for (std::size_t k = 0; k < s.nodes.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "]";
+        out.push_back({evaluate_vector_double(s.nodes[k][0], f + ".p"), evaluate_vector_double(s.nodes[k][1], f + ".u"),
+                       evaluate_vector_double(s.nodes[k][2], f + ".v")});
+    }
+    return out;
+}
+
+Segment<double> evaluate_double(const Segment_input& s) {
+    const Precision_guard guard(80);  // about 266 bits
+    return evaluate_with<double>(s, [](const Mpfr& x, const std::string& f) {
+        const double d = x.convert_to<double>();
+        if (!std::isfinite(d)) throw Double_range_error(f);
+        return d;
+    });
+}
+
+}  // namespace rmdf

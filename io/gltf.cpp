@@ -1,0 +1,413 @@
+// glTF 2.0 through tinygltf (Debian libtinygltf-dev): the camera track of a .gltf (embedded or
+// separate buffers) or .glb file, composed through the camera's animated parents, and the
+// export of a motion as .gltf or .glb.
+//
+// File access is ours, not tinygltf's default: its default ExpandFilePath runs wordexp() on
+// URIs from the file (shell expansion), so a buffer URI is only ever a relative path inside
+// the file's directory, read with a size limit.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "rmdf/numeric/errors.hpp"
+#include "rmdf/io/export.hpp"
+#include "rmdf/io/track.hpp"
+
+namespace rmdf {
+
+namespace {
+
+using V = Vec3<double>;
+using Q = Quat<double>;
+
+constexpr std::size_t max_buffer_bytes = std::size_t(1) << 28;
+
+bool file_exists(const std::string& path, void*) { return static_cast<bool>(std::ifstream(path)); }
+std::string expand_path(const std::string& path, void*) { return path; }  // no shell expansion
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* base) {
+    const std::string& dir = *static_cast<const std::string*>(base);
+    const bool inside = !dir.empty() && path.compare(0, dir.size(), dir) == 0;
+    const std::string rel = inside ? path.substr(dir.size()) : path;
+    if (rel.empty() || rel[0] == '/' || rel.find("..") != std::string::npos) {
+        *err = "buffer URI '" + rel + "' is not a relative path inside the file's directory";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!inside || !in) {
+        const std::size_t slash = rel.find_last_of('/');
+        *err = "the buffer file '" + (slash == std::string::npos ? rel : rel.substr(slash + 1)) + "' is missing (it must lie beside the .gltf file)";
+        return false;
+    }
+    in.seekg(0, std::ios::end);
+    const std::streamoff n = in.tellg();
+    if (n < 0 || static_cast<std::size_t>(n) > max_buffer_bytes) {
+        *err = "buffer file '" + rel + "' is larger than 256 MiB";
+        return false;
+    }
+    in.seekg(0);
+    out->resize(static_cast<std::size_t>(n));
+    in.read(reinterpret_cast<char*>(out->data()), n);
+    return static_cast<bool>(in);
+}
+bool write_nothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    *err = "rmdf writes no files through tinygltf";
+    return false;
+}
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
+
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
+    tinygltf::TinyGLTF loader;
+    std::string dir = base_dir;
+    if (!dir.empty() && dir.back() != '/') dir += '/';
+    loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_nothing, &dir});
+    loader.SetImageLoader(&skip_image, nullptr);
+    tinygltf::Model m;
+    std::string err, warn;
+    if (bytes.size() > 0xffffffffu) throw Input_error("gltf", "file larger than 4 GiB");
+    const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                      static_cast<unsigned>(bytes.size()), dir)
+                        : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), dir);
+    if (!ok) throw Input_error(glb ? "glb" : "gltf", one_line(err.empty() ? "not a glTF 2.0 file" : err));
+    return m;
+}
+
+/// The floats of an accessor (componentType FLOAT; glTF animation data), `components` per element.
+std::vector<double> floats(const tinygltf::Model& m, int index, int components, const std::string& where) {
+    if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) throw Input_error(where, "accessor index out of range");
+    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+    const std::string f = "gltf.accessors[" + std::to_string(index) + "]";
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) throw Input_error(f, "animation data must be float (componentType 5126)");
+    if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
+        throw Input_error(f, "expected " + std::to_string(components) + " components per element");
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) throw Input_error(f, "has no buffer view");
+    const tinygltf::BufferView& bv = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size()) throw Input_error(f, "buffer index out of range");
+    const std::vector<unsigned char>& b = m.buffers[static_cast<std::size_t>(bv.buffer)].data;
+    const std::size_t stride = bv.byteStride ? bv.byteStride : 4u * static_cast<std::size_t>(components);
+    const std::size_t off = bv.byteOffset + a.byteOffset;
+    if (a.count == 0) throw Input_error(f, "is empty");
+    const std::size_t last = off + stride * (a.count - 1) + 4u * static_cast<std::size_t>(components);
+    if (last > b.size() || last > bv.byteOffset + bv.byteLength) throw Input_error(f, "runs past its buffer view");
+    std::vector<double> out;
+    out.reserve(a.count * static_cast<std::size_t>(components));
+    for (std::size_t k = 0; k < a.count; ++k)
+        for (int c = 0; c < components; ++c) {
+            float x;
+            std::memcpy(&x, b.data() + off + stride * k + 4u * static_cast<std::size_t>(c), 4);
+            if (!std::isfinite(x)) throw Input_error(f, "holds a value that is not finite");
+            out.push_back(x);
+        }
+    return out;
+}
+
+/// One animated property (translation, rotation or scale) of one node.
+struct Channel {
+    std::string interpolation;  ///< LINEAR, STEP or CUBICSPLINE
+    std::vector<double> t, y;   ///< times; values (CUBICSPLINE: in-tangent, value, out-tangent per key)
+    int n = 3;                  ///< components
+    std::string where;
+
+    std::vector<double> at(double x) const {
+        const std::size_t K = t.size();
+        const int stride = interpolation == "CUBICSPLINE" ? 3 : 1;
+        auto value = [&](std::size_t k, int part) {  // part: 0 in-tangent, 1 value, 2 out-tangent
+            std::vector<double> v(static_cast<std::size_t>(n));
+            const std::size_t base = (k * static_cast<std::size_t>(stride) + static_cast<std::size_t>(stride == 3 ? part : 0)) * static_cast<std::size_t>(n);
+            for (int c = 0; c < n; ++c) v[static_cast<std::size_t>(c)] = y[base + static_cast<std::size_t>(c)];
+            return v;
+        };
+        if (x <= t.front()) return value(0, 1);
+        if (x >= t.back()) return value(K - 1, 1);
+        const std::size_t k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+        const double h = t[k + 1] - t[k], s = (x - t[k]) / h;
+        std::vector<double> out(static_cast<std::size_t>(n));
+        if (interpolation == "STEP") return value(k, 1);
+        const std::vector<double> a = value(k, 1), b = value(k + 1, 1);
+        if (interpolation == "CUBICSPLINE") {  // glTF 2.0, Appendix C: Hermite with tangents scaled by the key interval
+            const std::vector<double> ma = value(k, 2), mb = value(k + 1, 0);
+            const double s2 = s * s, s3 = s2 * s;
+            for (std::size_t c = 0; c < out.size(); ++c)
+                out[c] = (2 * s3 - 3 * s2 + 1) * a[c] + (s3 - 2 * s2 + s) * h * ma[c] + (-2 * s3 + 3 * s2) * b[c] + (s3 - s2) * h * mb[c];
+        } else if (n == 4) {  // LINEAR rotation: slerp
+            double d = 0;
+            for (int c = 0; c < 4; ++c) d += a[static_cast<std::size_t>(c)] * b[static_cast<std::size_t>(c)];
+            std::vector<double> bb = b;
+            if (d < 0) {
+                d = -d;
+                for (double& v : bb) v = -v;
+            }
+            double wa = 1 - s, wb = s;
+            if (d < 0.9999995) {
+                const double th = std::acos(std::min(1.0, d));
+                wa = std::sin((1 - s) * th) / std::sin(th);
+                wb = std::sin(s * th) / std::sin(th);
+            }
+            for (std::size_t c = 0; c < 4; ++c) out[c] = wa * a[c] + wb * bb[c];
+        } else {
+            for (std::size_t c = 0; c < out.size(); ++c) out[c] = (1 - s) * a[c] + s * b[c];
+        }
+        return out;
+    }
+};
+
+/// The camera node: named `camera` (the node's or its camera's name), or the only one.
+int camera_node(const tinygltf::Model& m, const std::string& camera) {
+    std::vector<int> found;
+    std::string names;
+    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        const tinygltf::Node& n = m.nodes[k];
+        if (n.camera < 0) continue;
+        const std::string cam = static_cast<std::size_t>(n.camera) < m.cameras.size() ? m.cameras[static_cast<std::size_t>(n.camera)].name : "";
+        names += (names.empty() ? "" : ", ") + (n.name.empty() ? "node " + std::to_string(k) : "'" + n.name + "'");
+        if (camera.empty() || n.name == camera || cam == camera) found.push_back(static_cast<int>(k));
+    }
+    if (names.empty()) throw Input_error("gltf.nodes", "no node carries a camera");
+    if (found.empty()) throw Input_error("camera", "no camera named '" + camera + "' (cameras: " + names + ")");
+    if (found.size() > 1)
+        throw Input_error("camera", camera.empty() ? "the file holds several cameras (" + names + "): choose one with --camera NAME"
+                                                   : "several cameras are named '" + camera + "'");
+    return found[0];
+}
+
+/// Column-major 4x4 matrices, as glTF.
+using M4 = std::array<double, 16>;
+M4 mul(const M4& a, const M4& b) {
+    M4 c{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int k = 0; k < 4; ++k) s += a[static_cast<std::size_t>(k * 4 + i)] * b[static_cast<std::size_t>(j * 4 + k)];
+            c[static_cast<std::size_t>(j * 4 + i)] = s;
+        }
+    return c;
+}
+M4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::vector<double>& s) {
+    const double x = r[0], y = r[1], z = r[2], w = r[3];
+    const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),   // column 0
+                         2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),   // column 1
+                         2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)};  // column 2
+    M4 m{};
+    for (int c = 0; c < 3; ++c)
+        for (int rr = 0; rr < 3; ++rr) m[static_cast<std::size_t>(c * 4 + rr)] = R[c * 3 + rr] * s[static_cast<std::size_t>(c)];
+    m[12] = t[0];
+    m[13] = t[1];
+    m[14] = t[2];
+    m[15] = 1;
+    return m;
+}
+
+}  // namespace
+
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera) {
+    const tinygltf::Model m = load(bytes, base_dir);
+    const int cam = camera_node(m, camera);
+    // the chain root .. camera node
+    std::vector<int> parent(m.nodes.size(), -1);
+    for (std::size_t k = 0; k < m.nodes.size(); ++k)
+        for (int c : m.nodes[k].children)
+            if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) parent[static_cast<std::size_t>(c)] = static_cast<int>(k);
+    std::vector<int> chain;
+    for (int n = cam; n >= 0; n = parent[static_cast<std::size_t>(n)]) {
+        if (chain.size() > m.nodes.size()) throw Input_error("gltf.nodes", "the node hierarchy has a cycle");
+        chain.insert(chain.begin(), n);
+    }
+    // the channels that move a node of the chain, from every animation
+    std::map<std::pair<int, std::string>, Channel> channels;
+    std::map<std::pair<int, std::string>, std::string> owner;
+    for (std::size_t a = 0; a < m.animations.size(); ++a) {
+        const tinygltf::Animation& an = m.animations[a];
+        for (std::size_t c = 0; c < an.channels.size(); ++c) {
+            const tinygltf::AnimationChannel& ch = an.channels[c];
+            if (std::find(chain.begin(), chain.end(), ch.target_node) == chain.end() || ch.target_path == "weights") continue;
+            const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
+            const std::pair<int, std::string> key{ch.target_node, ch.target_path};
+            if (owner.count(key))
+                throw Input_error(where, "animates the " + ch.target_path + " of node " + std::to_string(ch.target_node) + " already animated by " + owner[key] +
+                                             " (one animation per node and property is read)");
+            if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= an.samplers.size()) throw Input_error(where, "sampler index out of range");
+            const tinygltf::AnimationSampler& smp = an.samplers[static_cast<std::size_t>(ch.sampler)];
+            Channel k;
+            k.where = where;
+            k.interpolation = smp.interpolation;
+            k.n = ch.target_path == "rotation" ? 4 : 3;
+            if (k.interpolation != "LINEAR" && k.interpolation != "STEP" && k.interpolation != "CUBICSPLINE")
+                throw Input_error(where, "interpolation '" + k.interpolation + "' (LINEAR, STEP and CUBICSPLINE are read)");
+            k.t = floats(m, smp.input, 1, where + ".input");
+            k.y = floats(m, smp.output, k.n, where + ".output");
+            const std::size_t per = k.interpolation == "CUBICSPLINE" ? 3 : 1;
+            if (k.y.size() != per * static_cast<std::size_t>(k.n) * k.t.size())
+                throw Input_error(where, k.interpolation == "CUBICSPLINE"
+                                             ? "a CUBICSPLINE sampler needs three outputs (in-tangent, value, out-tangent) per input time"
+                                             : "its sampler has " + std::to_string(k.y.size() / static_cast<std::size_t>(k.n)) + " outputs for " +
+                                                   std::to_string(k.t.size()) + " input times");
+            for (std::size_t j = 1; j < k.t.size(); ++j)
+                if (!(k.t[j] > k.t[j - 1])) throw Input_error(where + ".input", "times must increase");
+            owner[key] = "gltf.animations[" + std::to_string(a) + "] ('" + an.name + "')";
+            channels[key] = std::move(k);
+        }
+    }
+    if (channels.empty()) throw Input_error("gltf.animations", "no animation moves the camera node or its parents");
+    // sample times: every key time; CUBICSPLINE keys are subdivided (the motion between them is curved)
+    std::vector<double> times;
+    for (const auto& [key, ch] : channels)
+        for (std::size_t j = 0; j < ch.t.size(); ++j) {
+            times.push_back(ch.t[j]);
+            if (ch.interpolation == "CUBICSPLINE" && j + 1 < ch.t.size())
+                for (int q = 1; q < 16; ++q) times.push_back(ch.t[j] + (ch.t[j + 1] - ch.t[j]) * q / 16.0);
+        }
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }), times.end());
+    if (times.size() > 10000000) throw Input_error("gltf.animations", "more than 1e7 samples");
+    std::vector<Track_sample> s;
+    s.reserve(times.size());
+    for (double t : times) {
+        M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+        for (int n : chain) {
+            const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
+            M4 local;
+            if (node.matrix.size() == 16) {
+                if (channels.count({n, "translation"}) || channels.count({n, "rotation"}) || channels.count({n, "scale"}))
+                    throw Input_error("gltf.nodes[" + std::to_string(n) + "]", "an animated node must not have a matrix (glTF 2.0, 5.25)");
+                std::copy(node.matrix.begin(), node.matrix.end(), local.begin());
+            } else {
+                auto get = [&](const char* path, const std::vector<double>& still, std::vector<double> dflt) {
+                    const auto it = channels.find({n, path});
+                    if (it != channels.end()) return it->second.at(t);
+                    return still.empty() ? dflt : still;
+                };
+                std::vector<double> r = get("rotation", node.rotation, {0, 0, 0, 1});
+                const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+                if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(n) + "].rotation", "is not a rotation (zero quaternion)");
+                for (double& x : r) x /= rn;
+                local = trs(get("translation", node.translation, {0, 0, 0}), r, get("scale", node.scale, {1, 1, 1}));
+            }
+            world = mul(world, local);
+        }
+        // the camera's world orientation: the columns of the upper 3x3, scale removed
+        V col[3];
+        for (int c = 0; c < 3; ++c) {
+            col[c] = V(world[static_cast<std::size_t>(c * 4)], world[static_cast<std::size_t>(c * 4 + 1)], world[static_cast<std::size_t>(c * 4 + 2)]);
+            const double l = norm(col[c]);
+            if (!(l > 1e-12)) throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is singular (a zero scale)");
+            col[c] = col[c] / l;
+        }
+        if (std::abs(dot(col[0], col[1])) > 1e-4 || std::abs(dot(col[0], col[2])) > 1e-4 || std::abs(dot(col[1], col[2])) > 1e-4 ||
+            dot(cross(col[0], col[1]), col[2]) < 0)
+            throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
+        s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2])});
+    }
+    return s;
+}
+
+namespace {
+
+tinygltf::Model motion_model(const std::vector<Keyframe>& keys) {
+    const std::size_t n = keys.size();
+    std::vector<float> data;
+    data.reserve(8 * n);
+    std::vector<double> tmin{1e300}, tmax{-1e300}, pmin(3, 1e300), pmax(3, -1e300), qmin(4, 1e300), qmax(4, -1e300);
+    auto put = [&](std::vector<double>& lo, std::vector<double>& hi, std::size_t c, double x) {
+        const float f = static_cast<float>(x);
+        data.push_back(f);
+        lo[c] = std::min(lo[c], static_cast<double>(f));
+        hi[c] = std::max(hi[c], static_cast<double>(f));
+    };
+    for (const Keyframe& k : keys) put(tmin, tmax, 0, k.time);
+    for (const Keyframe& k : keys)
+        for (std::size_t c = 0; c < 3; ++c) put(pmin, pmax, c, k.position[static_cast<int>(c)]);
+    for (const Keyframe& k : keys) {  // glTF order (x, y, z, w), renormalised in float
+        float q[4] = {static_cast<float>(k.rotation.x), static_cast<float>(k.rotation.y), static_cast<float>(k.rotation.z), static_cast<float>(k.rotation.w)};
+        const float l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        for (std::size_t c = 0; c < 4; ++c) put(qmin, qmax, c, q[c] / l);
+    }
+    tinygltf::Model m;
+    m.asset.version = "2.0";
+    m.asset.generator = "rmdf export";
+    tinygltf::Buffer b;
+    b.data.resize(4 * data.size());
+    std::memcpy(b.data.data(), data.data(), b.data.size());  // glTF buffers are little-endian, as is this machine
+    m.buffers.push_back(b);
+    const std::size_t sizes[3] = {4 * n, 12 * n, 16 * n};
+    const int types[3] = {TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4};
+    const std::vector<double>* lo[3] = {&tmin, &pmin, &qmin};
+    const std::vector<double>* hi[3] = {&tmax, &pmax, &qmax};
+    std::size_t off = 0;
+    for (int k = 0; k < 3; ++k) {
+        tinygltf::BufferView v;
+        v.buffer = 0;
+        v.byteOffset = off;
+        v.byteLength = sizes[k];
+        off += sizes[k];
+        m.bufferViews.push_back(v);
+        tinygltf::Accessor a;
+        a.bufferView = k;
+        a.byteOffset = 0;
+        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        a.count = n;
+        a.type = types[k];
+        a.minValues = *lo[k];
+        a.maxValues = *hi[k];
+        m.accessors.push_back(a);
+    }
+    tinygltf::Camera c;
+    c.type = "perspective";
+    c.perspective.yfov = 0.8;
+    c.perspective.znear = 0.01;
+    // tinygltf writes zfar whatever its value (0 is invalid): far beyond the motion
+    double reach = 1;
+    for (const Keyframe& k : keys) reach = std::max(reach, norm(k.position));
+    c.perspective.zfar = 100 * reach;
+    m.cameras.push_back(c);
+    tinygltf::Node node;
+    node.name = "rmdf camera";
+    node.camera = 0;
+    m.nodes.push_back(node);
+    tinygltf::Scene sc;
+    sc.nodes = {0};
+    m.scenes.push_back(sc);
+    m.defaultScene = 0;
+    tinygltf::Animation an;
+    an.name = "rmdf motion";
+    for (int k = 0; k < 2; ++k) {
+        tinygltf::AnimationSampler smp;
+        smp.input = 0;
+        smp.output = k + 1;
+        smp.interpolation = "LINEAR";
+        an.samplers.push_back(smp);
+        tinygltf::AnimationChannel ch;
+        ch.sampler = k;
+        ch.target_node = 0;
+        ch.target_path = k == 0 ? "translation" : "rotation";
+        an.channels.push_back(ch);
+    }
+    m.animations.push_back(an);
+    return m;
+}
+
+std::string write(const std::vector<Keyframe>& keys, bool binary) {
+    const tinygltf::Model m = motion_model(keys);
+    tinygltf::TinyGLTF w;
+    std::ostringstream out;
+    if (!w.WriteGltfSceneToStream(&m, out, !binary, binary)) throw std::runtime_error("tinygltf could not write the motion");
+    return out.str();
+}
+
+}  // namespace
+
+std::string to_gltf(const std::vector<Keyframe>& keys) { return write(keys, false); }
+std::string to_glb(const std::vector<Keyframe>& keys) { return write(keys, true); }
+
+}  // namespace rmdf

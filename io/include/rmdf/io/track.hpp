@@ -1,0 +1,56 @@
+// `rmdf audit-track`: the roll of a camera track beyond the rotation-minimizing minimum.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/numeric/quaternion.hpp"
+
+namespace rmdf {
+
+/// One sample of a camera track: time, position, and the camera's orientation as the
+/// unit quaternion of its node in the glTF convention (the camera looks along its local
+/// -Z, image axes local +X right, +Y up).
+struct Track_sample {
+    double t = 0;
+    Vec3<double> position;
+    Quat<double> rotation;
+};
+
+/// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
+/// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
+/// .gltf or .glb).  \throws Input_error naming the field or line.
+std::vector<Track_sample> read_track(const std::string& bytes, const std::string& format, const std::string& camera = "",
+                                     const std::string& base_dir = "");
+/// The camera track of a glTF 2.0 file (.gltf with embedded or separate buffers, or .glb): the
+/// world transform of the camera node (`camera`: its name or its camera's; empty: the only
+/// one) composed through its parents, sampled at every key time of every channel that moves
+/// the node or a parent (LINEAR, STEP; CUBICSPLINE keys subdivided 16 times).  Separate buffers
+/// are read from `base_dir` (relative URIs only).  \throws Input_error naming the field.
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera);
+
+struct Track_audit {
+    std::vector<double> t, excess_roll, roll_rate, off_axis;  ///< per sample (rate: central differences)
+    double total_excess = 0;      ///< |excess roll at the end|
+    double total_variation = 0;   ///< sum of |changes| of the excess roll
+    double max_off_axis = 0;      ///< largest angle between the optical axis and the direction to the origin
+    bool keeps_origin_in_view = false;  ///< max_off_axis below the half field of view
+    double half_fov = 0;
+    std::string method;
+    /// The signed excess roll at the end over the duration (times increase: the reader checks).
+    double mean_rate() const { return excess_roll.back() / (t.back() - t.front()); }
+};
+
+/// The rotation-minimizing directed frame is propagated along the sampled polar
+/// directions o_k = p_k/|p_k| by the minimal rotation taking o_k to o_{k+1} (parallel
+/// transport along the great-circle arc; the RMDF of the piecewise-geodesic polar
+/// curve, O(h^2) from the RMDF of the smooth one).  The excess roll is the angle, about
+/// o, from that frame's u to the camera's image axis, relative to its initial value.
+Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov = 0.4);
+
+nlohmann::json track_json(const Track_audit& a);
+std::string track_table(const Track_audit& a);
+
+}  // namespace rmdf

@@ -1,0 +1,164 @@
+#include "rmdf/io/track.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "rmdf/numeric/errors.hpp"
+#include "rmdf/input/input.hpp"
+
+namespace rmdf {
+
+using json = nlohmann::json;
+using V = Vec3<double>;
+using Q = Quat<double>;
+
+namespace {
+
+double num(const json& j, const std::string& f) {
+    if (j.is_number()) return j.get<double>();
+    if (j.is_string()) {
+        try {
+            std::size_t n = 0;
+            const double d = std::stod(j.get<std::string>(), &n);
+            if (n == j.get<std::string>().size() && std::isfinite(d)) return d;
+        } catch (const std::exception&) {
+        }
+    }
+    throw Input_error(f, "expected a finite number");
+}
+
+/// Signed angle from a to b about the unit axis n (a, b orthogonal to n).
+double angle_about(const V& a, const V& b, const V& n) { return std::atan2(dot(cross(a, b), n), dot(a, b)); }
+
+}  // namespace
+
+std::vector<Track_sample> read_track(const std::string& text, const std::string& format, const std::string& camera, const std::string& base_dir) {
+    std::vector<Track_sample> s;
+    if (format == "csv") {
+        std::istringstream in(text);
+        std::string line;
+        int n = 0;
+        while (std::getline(in, line)) {
+            ++n;
+            if (line.empty() || (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-')) continue;
+            double v[8];
+            std::istringstream ls(line);
+            std::string cell;
+            int k = 0;
+            while (k < 8 && std::getline(ls, cell, ',')) v[k++] = num(json(cell), "line " + std::to_string(n));
+            if (k != 8) throw Input_error("line " + std::to_string(n), "expected t,x,y,z,qw,qx,qy,qz");
+            s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7])});
+        }
+    } else if (format == "json") {
+        const json j = parse_json_keeping_numbers(text);
+        if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "expected an array of samples");
+        for (std::size_t k = 0; k < j["samples"].size(); ++k) {
+            const json& x = j["samples"][k];
+            const std::string f = "samples[" + std::to_string(k) + "]";
+            if (!x.is_object() || !x.contains("t") || !x.contains("position") || !x.contains("rotation"))
+                throw Input_error(f, "expected {\"t\", \"position\": [x, y, z], \"rotation\": [w, x, y, z]}");
+            const json& p = x["position"];
+            const json& r = x["rotation"];
+            if (!p.is_array() || p.size() != 3) throw Input_error(f + ".position", "expected [x, y, z]");
+            if (!r.is_array() || r.size() != 4) throw Input_error(f + ".rotation", "expected [w, x, y, z]");
+            s.push_back({num(x["t"], f + ".t"), V(num(p[0], f + ".position"), num(p[1], f + ".position"), num(p[2], f + ".position")),
+                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation"))});
+        }
+    } else {
+        s = read_gltf_track(text, base_dir, camera);
+    }
+    if (s.size() < 3) throw Input_error("track", "needs at least 3 samples");
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        if (!(norm(s[k].position) > 0)) throw Input_error("track sample " + std::to_string(k), "the camera is at the origin");
+        const double n = std::sqrt(norm2(s[k].rotation));
+        if (!(n > 0.5 && n < 2)) throw Input_error("track sample " + std::to_string(k), "rotation is not a unit quaternion");
+        s[k].rotation = s[k].rotation / n;
+        if (k > 0 && !(s[k].t > s[k - 1].t)) throw Input_error("track sample " + std::to_string(k), "times must increase");
+    }
+    return s;
+}
+
+Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov) {
+    Track_audit a;
+    a.half_fov = half_fov;
+    a.method = "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
+               "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
+    V o = s[0].position / norm(s[0].position);
+    // initial RM frame: the camera's own u, made orthogonal to o
+    V cu = sandwich(s[0].rotation, V::i());
+    V u = cu - dot(cu, o) * o;
+    u = u / norm(u);
+    double unwrap = 0, prev = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const V ok = s[k].position / norm(s[k].position);
+        if (k > 0) {
+            // minimal rotation taking o to ok, applied to u (Rodrigues)
+            const V axis = cross(o, ok);
+            const double sn = norm(axis), cs = dot(o, ok);
+            if (sn > 0) {
+                const V n = axis / sn;
+                u = cs * u + sn * cross(n, u) + (1 - cs) * dot(n, u) * n;
+            }
+            u = u - dot(u, ok) * ok;
+            u = u / norm(u);
+            o = ok;
+        }
+        const V cam_u = sandwich(s[k].rotation, V::i()), cam_z = sandwich(s[k].rotation, V::k());
+        // off-axis angle: the camera looks along -Z; the origin is along -o
+        a.off_axis.push_back(std::atan2(norm(cross(cam_z, o)), dot(cam_z, o)));  // accurate near 0, unlike acos
+        V pu = cam_u - dot(cam_u, o) * o;
+        const double roll = angle_about(u, pu / norm(pu), o);
+        if (k == 0) prev = roll;
+        double d = roll - prev;
+        while (d > 3.141592653589793) d -= 2 * 3.141592653589793;
+        while (d < -3.141592653589793) d += 2 * 3.141592653589793;
+        unwrap += d;
+        prev = roll;
+        a.t.push_back(s[k].t);
+        a.excess_roll.push_back(unwrap);
+        if (k > 0) a.total_variation += std::abs(d);
+    }
+    const std::size_t n = s.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? n - 1 : k + 1;
+        a.roll_rate.push_back((a.excess_roll[hi] - a.excess_roll[lo]) / (a.t[hi] - a.t[lo]));
+    }
+    a.total_excess = std::abs(a.excess_roll.back());
+    for (double x : a.off_axis) a.max_off_axis = std::max(a.max_off_axis, x);
+    a.keeps_origin_in_view = a.max_off_axis < half_fov;
+    return a;
+}
+
+json track_json(const Track_audit& a) {
+    return {{"method", a.method},
+            {"samples", a.t.size()},
+            {"total_excess_roll", a.total_excess},
+            {"total_variation_of_excess_roll", a.total_variation},
+            {"mean_excess_roll_rate", a.mean_rate()},
+            {"max_off_axis_angle", a.max_off_axis},
+            {"half_field_of_view", a.half_fov},
+            {"keeps_origin_in_view", a.keeps_origin_in_view},
+            {"t", a.t},
+            {"excess_roll", a.excess_roll},
+            {"excess_roll_rate", a.roll_rate}};
+}
+
+std::string track_table(const Track_audit& a) {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%12s %16s %16s %14s\n", "t", "excess roll", "rate", "off-axis");
+    out += line;
+    const std::size_t step = std::max<std::size_t>(1, a.t.size() / 16);
+    for (std::size_t k = 0; k < a.t.size(); k += step) {
+        std::snprintf(line, sizeof line, "%12.6g %16.6e %16.6e %14.6e\n", a.t[k], a.excess_roll[k], a.roll_rate[k], a.off_axis[k]);
+        out += line;
+    }
+    std::snprintf(line, sizeof line,
+                  "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; origin %s (max off-axis %.4g rad, half fov %.4g)\n",
+                  a.total_excess, a.total_variation, a.mean_rate(),
+                  a.keeps_origin_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
+    out += line;
+    return out + "method: " + a.method + "\n";
+}
+
+}  // namespace rmdf

@@ -1,0 +1,138 @@
+// The branch points of the construction and the record of how each was decided.
+//
+// Every sign the construction branches on goes through Context::sign(), which
+// names the branch point.  The record lets a certifier compare the decisions of
+// a double run with the certified ones, and lets an enclosure run that cannot
+// decide a sign take the decision from an exact run ("filter, then escalate").
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "rmdf/numeric/scalar_traits.hpp"
+
+namespace rmdf {
+
+enum class Branch : int {
+    of_is_plus_i,       // |o_f x i|^2 = 0 with o_f . i > 0: o_f = o_i, no construction
+    of_is_minus_i,      // |o_f + i|^2 = 0: n2 = j by (19)
+    of_dot_i,           // sign of o_f . i, with of_is_plus_i
+    eta_S,              // sign of S = sin 2 eta = -j2 . v_f: the labels of eta_A (49)
+    admissible_A,       // sign of w . f_i for beta_A: condition (35)
+    admissible_B,       // sign of w . f_i for beta_B: condition (35)
+    rho_k_A,            // sign of k c_i + mu s_i for the chosen k, branch A (46)
+    rho_km1_A,          // same for k - 1 (only when k > 2), branch A
+    rho_k_B,
+    rho_km1_B,
+    count
+};
+
+inline const char* branch_name(Branch b) {
+    static const char* const names[] = {
+        "o_f = i", "o_f = -i", "o_f . i", "sign of -j2 . v_f (eta_A)", "(35) for beta_A", "(35) for beta_B", "rho_1 > 0 at k (A)",
+        "rho_1 > 0 at k-1 (A)", "rho_1 > 0 at k (B)", "rho_1 > 0 at k-1 (B)"};
+    return names[static_cast<int>(b)];
+}
+
+/// One decided sign per branch point (a branch point is met at most once per run), and the
+/// two choices a run makes that are not signs: the degree k of rho (an integer of any size,
+/// as decimal text) and the exponent e of the Moebius factor a = 2^e (balanced parametrization).
+class Decision_log {
+public:
+    static constexpr int none = 2;
+    static constexpr int no_exponent = -(1 << 30);
+    Decision_log() {
+        sign_.fill(none);
+        e_.fill(no_exponent);
+    }
+    void set(Branch b, int s) { sign_[static_cast<int>(b)] = s; }
+    bool has(Branch b) const { return sign_[static_cast<int>(b)] != none; }
+    int get(Branch b) const { return sign_[static_cast<int>(b)]; }
+    /// Whether the decision was taken from the known log (not decided by the arithmetic of T).
+    void set_from_known(Branch b) { from_known_[static_cast<int>(b)] = true; }
+    bool from_known(Branch b) const { return from_known_[static_cast<int>(b)]; }
+    /// The degree k of rho chosen for branch 0 (A) or 1 (B), as decimal text; empty when none.
+    /// (Recorded by exact and enclosure runs, which hand it to one another.)
+    void set_k(int branch, std::string k) { k_[static_cast<std::size_t>(branch)] = std::move(k); }
+    const std::string& get_k(int branch) const { return k_[static_cast<std::size_t>(branch)]; }
+    /// An enclosure that could not place floor(q) of (46) records the integer n it straddles, so that
+    /// an exact decision of the sign of n - q can settle k (decimal text; empty when none).
+    void set_degree_candidate(int branch, std::string n) { candidate_[static_cast<std::size_t>(branch)] = std::move(n); }
+    const std::string& get_degree_candidate(int branch) const { return candidate_[static_cast<std::size_t>(branch)]; }
+    /// The exponent e of a = 2^e chosen for branch 0 or 1 (no_exponent when none).
+    void set_exponent(int branch, int e) { e_[static_cast<std::size_t>(branch)] = e; }
+    int get_exponent(int branch) const { return e_[static_cast<std::size_t>(branch)]; }
+
+    /// One line of text (signs, k, e), and back: how a child process hands its decisions over.
+    std::string serialize() const {
+        std::string out;
+        for (int x : sign_) out += std::to_string(x) + " ";
+        for (int b = 0; b < 2; ++b) out += (k_[b].empty() ? "-" : k_[b]) + " " + std::to_string(e_[b]) + " ";
+        return out;
+    }
+    /// 	hrows std::invalid_argument on malformed text.
+    static Decision_log parse(const std::string& text) {
+        Decision_log d;
+        std::size_t pos = 0;
+        auto next = [&]() {
+            while (pos < text.size() && text[pos] == ' ') ++pos;
+            const std::size_t end = text.find(' ', pos);
+            if (pos >= text.size() || end == std::string::npos) throw std::invalid_argument("decision log: truncated");
+            std::string w = text.substr(pos, end - pos);
+            pos = end;
+            return w;
+        };
+        for (int& x : d.sign_) x = std::stoi(next());
+        for (int b = 0; b < 2; ++b) {
+            const std::string k = next();
+            d.k_[static_cast<std::size_t>(b)] = k == "-" ? std::string() : k;
+            d.e_[static_cast<std::size_t>(b)] = std::stoi(next());
+        }
+        return d;
+    }
+
+private:
+    std::array<int, static_cast<int>(Branch::count)> sign_{};
+    std::array<bool, static_cast<int>(Branch::count)> from_known_{};
+    std::array<std::string, 2> k_{};
+    std::array<std::string, 2> candidate_{};
+    std::array<int, 2> e_{};
+};
+
+/// How a run decides signs.  `known`, when set, holds decisions taken elsewhere
+/// on the same data (typically exactly, from shallow data-level predicates or an
+/// exact run).  An exact or floating-point T takes them as they are (skipping a
+/// costly zero test, or a sign that rounding made noise); an enclosure computes
+/// its own sign, must agree with a known one when it is certain, and takes the
+/// known one when it is not.  Without a known decision an
+/// undecided sign throws Undecided.
+template <class T>
+struct Context {
+    const Decision_log* known = nullptr;
+    Decision_log log;
+
+    int sign(Branch b, const T& x) {
+        int v;
+        if (!Scalar_traits<T>::is_enclosure && known && known->has(b)) {
+            v = known->get(b);
+            log.set_from_known(b);
+        } else {
+            const Uncertain_sign s = Scalar_traits<T>::sign(x);
+            if (s.is_certain()) {
+                v = s.value();
+                if (Scalar_traits<T>::is_enclosure && known && known->has(b) && known->get(b) != v)
+                    throw std::logic_error(std::string("an enclosure contradicts the exact decision at ") + branch_name(b) + " (" + std::to_string(v) + " vs " + std::to_string(known->get(b)) + ")");
+            } else if (known && known->has(b) && s.lo() <= known->get(b) && known->get(b) <= s.hi()) {
+                v = known->get(b);
+                log.set_from_known(b);
+            } else {
+                throw Undecided(branch_name(b));
+            }
+        }
+        log.set(b, v);
+        return v;
+    }
+};
+
+}  // namespace rmdf

@@ -1,0 +1,165 @@
+#include "rmdf/proofs/rational_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace rmdf {
+
+namespace {
+QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
+}  // namespace
+
+nlohmann::json integer_json(const mpz_class& k) {
+    if (abs(k) < (mpz_class(1) << 53)) return k.get_si();
+    return k.get_str();
+}
+
+nlohmann::json integer_json(double k) {
+    if (std::fabs(k) < 9007199254740992.0) return static_cast<long long>(k);
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "%.0f", k);
+    return std::string(buf);
+}
+
+
+// ---- Exact_rho
+
+Rational Exact_rho::coefficient(const mpz_class& j) const {
+    if (!compact()) return general[j.get_ui()];
+    return j == 0 ? rho0 : (j == 1 ? rho1 : rhof);
+}
+
+Rational Exact_rho::derivative0() const {
+    return Rational(degree()) * (coefficient(1) - coefficient(0));
+}
+
+Rational Exact_rho::derivative1() const {
+    const mpz_class K = degree();
+    return Rational(K) * (coefficient(K) - coefficient(K - 1));
+}
+
+bool Exact_rho::exact_at(const Rational& t, Rational& value, Rational& derivative) const {
+    if (t == 0 || t == 1) {
+        value = t == 0 ? value0() : value1();
+        derivative = t == 0 ? derivative0() : derivative1();
+        return true;
+    }
+    if (!compact()) {
+        rho_at(general, t, value, derivative);
+        return true;
+    }
+    const Rational s = 1 - t;
+    const std::size_t bits = mpz_sizeinbase(s.get_num_mpz_t(), 2) + mpz_sizeinbase(s.get_den_mpz_t(), 2);
+    if (!k.fits_ulong_p() || static_cast<double>(bits) * k.get_d() > 65536.0) return false;
+    // (1 - t)^(k-2) exactly, then the closed form (bernstein.hpp)
+    const unsigned long e = k.get_ui() - 2;
+    mpz_class n, d;
+    mpz_pow_ui(n.get_mpz_t(), s.get_num_mpz_t(), e);
+    mpz_pow_ui(d.get_mpz_t(), s.get_den_mpz_t(), e);
+    const Rational p2(n, d), p1 = p2 * s, p0 = p1 * s, K(k);
+    value = rhof + (rho0 - rhof) * p0 + K * (rho1 - rhof) * t * p1;
+    derivative = K * ((rho1 - rho0) * p1 + (K - 1) * (rhof - rho1) * t * p2);
+    return true;
+}
+
+void Exact_rho::enclose_at(const Interval& t, Interval& value, Interval& derivative) const {
+    if (compact()) {
+        Rho<Interval> r;
+        r.k = k;
+        r.rho0 = enclose(rho0);
+        r.rho1 = enclose(rho1);
+        r.rhof = enclose(rhof);
+        value = r.value(t);
+        derivative = r.derivative(t);
+        return;
+    }
+    // de Casteljau in intervals
+    const std::size_t n = general.size() - 1;
+    std::vector<Interval> w;
+    for (const Rational& x : general) w.push_back(enclose(x));
+    const Interval s = Interval(1) - t;
+    for (std::size_t r = 1; r < n; ++r)
+        for (std::size_t j = 0; j + r <= n; ++j) w[j] = s * w[j] + t * w[j + 1];
+    value = s * w[0] + t * w[1];
+    derivative = Interval(static_cast<long>(n)) * (w[1] - w[0]);
+}
+
+Positivity Exact_rho::positive() const {
+    if (!compact()) return positive_bernstein(general);
+    if (rho0 > 0 && rho1 > 0 && rhof > 0) {
+        Positivity p;
+        p.positive = true;
+        p.method = "bernstein";
+        p.evidence = "the three distinct Bernstein coefficients rho_0, rho_1, rho_f = rho_2 = ... = rho_k of (44)-(47) are positive (degree " +
+                     k.get_str() + ")";
+        return p;
+    }
+    if (k <= 2000) return positive_bernstein(bernstein());
+    Positivity p;
+    p.decided = false;
+    p.method = "bernstein";
+    p.evidence = "undecided: a Bernstein coefficient is not positive and the degree " + k.get_str() + " is too large for the exact (Sturm) test";
+    return p;
+}
+
+std::vector<Rational> Exact_rho::bernstein() const {
+    if (!compact()) return general;
+    if (!k.fits_ulong_p() || k.get_ui() > max_listed_degree) throw std::length_error("rho has too high a degree to list its coefficients");
+    std::vector<Rational> b(k.get_ui() + 1, rhof);
+    b[0] = rho0;
+    b[1] = rho1;
+    return b;
+}
+
+
+namespace {
+/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*.
+void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B) {
+    auto at = [&](const QPoly& p) { return QR(p.w(t), p.x(t), p.y(t), p.z(t)); };
+    const QPoly Ap = bernstein_quadratic(c.A), Wp = bernstein_quadratic(c.W);
+    const QR A = at(Ap), dA = at(derivative(Ap));
+    B = at(Ap * Wp.conj());
+    const VR i(1, 0, 0);
+    // o' = r'/|A|^2 - r (|A|^2)'/|A|^4
+    const Rational a2 = norm2(A), da2 = Rational(2) * dot(A, dA);
+    const VR rr = sandwich(A, i), dr = sandwich2(dA, i, A);
+    o = rr / a2;
+    d_o = dr / a2 - rr * Rational(da2 / (a2 * a2));
+}
+Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
+}  // namespace
+
+Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
+    VR o_std, do_std;
+    QR B;
+    polar_std(c, t, o_std, do_std, B);
+    const VR i(1, 0, 0), j(0, 1, 0), k(0, 0, 1);
+    const Rational N = norm2(B);
+    Rational_jet r;
+    r.o = rotate(c.q, sandwich(B, i) / N);
+    r.u = rotate(c.q, sandwich(B, j) / N);
+    r.v = rotate(c.q, sandwich(B, k) / N);
+    Rational rho, drho;
+    r.has_position = c.rho.exact_at(t, rho, drho);
+    if (r.has_position) {
+        r.position = rotate(c.q, rho * o_std);
+        r.velocity = rotate(c.q, drho * o_std + rho * do_std);
+    }
+    return r;
+}
+
+void enclose_position(const Rational_curve& c, const Rational& t, Vec3<Interval>& position, Vec3<Interval>& velocity) {
+    VR o_std, do_std;
+    QR B;
+    polar_std(c, t, o_std, do_std, B);
+    Interval rho, drho;
+    c.rho.enclose_at(enclose(t), rho, drho);
+    // rotate the standard-frame vectors exactly, then scale by the enclosures of rho, rho'
+    const VR o = rotate(c.q, o_std), d_o = rotate(c.q, do_std);
+    position = rho * enc(o);
+    velocity = drho * enc(o) + rho * enc(d_o);
+}
+
+}  // namespace rmdf

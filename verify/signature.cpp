@@ -1,0 +1,117 @@
+#include "rmdf/verify/signature.hpp"
+
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+namespace rmdf {
+
+namespace {
+
+std::string hex(const unsigned char* p, std::size_t n) {
+    static const char* d = "0123456789abcdef";
+    std::string s;
+    for (std::size_t k = 0; k < n; ++k) {
+        s += d[p[k] >> 4];
+        s += d[p[k] & 15];
+    }
+    return s;
+}
+
+bool unhex(const std::string& s, std::vector<unsigned char>& out) {
+    if (s.size() % 2) return false;
+    out.clear();
+    for (std::size_t k = 0; k < s.size(); k += 2) {
+        auto v = [](char c) { return c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1); };
+        const int a = v(s[k]), b = v(s[k + 1]);
+        if (a < 0 || b < 0) return false;
+        out.push_back(static_cast<unsigned char>(a * 16 + b));
+    }
+    return true;
+}
+
+using Key = std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)>;
+
+/// A key from a PEM file: private when `want_private`, else public (from a private or public file).
+Key read_key(const std::string& path, bool want_private) {
+    FILE* f = std::fopen(path.c_str(), "r");
+    if (!f) throw Signature_error(path + ": cannot read this key file");
+    EVP_PKEY* k = PEM_read_PrivateKey(f, nullptr, nullptr, nullptr);
+    if (!k && !want_private) {
+        std::rewind(f);
+        k = PEM_read_PUBKEY(f, nullptr, nullptr, nullptr);
+    }
+    std::fclose(f);
+    if (!k) throw Signature_error(path + (want_private ? ": not a PEM private key" : ": not a PEM key"));
+    Key key(k, EVP_PKEY_free);
+    if (EVP_PKEY_id(k) != EVP_PKEY_ED25519) throw Signature_error(path + ": not an Ed25519 key (make one with openssl genpkey -algorithm ed25519)");
+    return key;
+}
+
+std::string raw_public(EVP_PKEY* k) {
+    unsigned char buf[64];
+    std::size_t n = sizeof buf;
+    if (EVP_PKEY_get_raw_public_key(k, buf, &n) != 1) throw Signature_error("cannot read the public key");
+    return hex(buf, n);
+}
+
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+    unsigned char md[EVP_MAX_MD_SIZE];
+    unsigned int n = 0;
+    if (EVP_Digest(bytes.data(), bytes.size(), md, &n, EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256 failed");
+    return hex(md, n);
+}
+
+std::string signed_bytes(const nlohmann::json& cert) {
+    nlohmann::json c = cert;
+    if (c.is_object()) c.erase("signature");
+    return c.dump();
+}
+
+std::string public_key_hex(const std::string& pem_path) { return raw_public(read_key(pem_path, false).get()); }
+
+void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_path) {
+    const Key key = read_key(private_key_pem_path, true);
+    const std::string msg = signed_bytes(cert);
+    std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+    unsigned char sig[64];
+    std::size_t n = sizeof sig;
+    if (!ctx || EVP_DigestSignInit(ctx.get(), nullptr, nullptr, nullptr, key.get()) != 1 ||
+        EVP_DigestSign(ctx.get(), sig, &n, reinterpret_cast<const unsigned char*>(msg.data()), msg.size()) != 1)
+        throw Signature_error(private_key_pem_path + ": signing failed");
+    cert["signature"] = {{"algorithm", "Ed25519"}, {"public_key", raw_public(key.get())}, {"value", hex(sig, n)}};
+}
+
+bool signature_valid(const nlohmann::json& cert, std::string& why) {
+    if (!cert.is_object() || !cert.contains("signature") || !cert["signature"].is_object()) {
+        why = "the certificate is not signed";
+        return false;
+    }
+    const nlohmann::json& s = cert["signature"];
+    std::vector<unsigned char> pub, sig;
+    if (s.value("algorithm", "") != "Ed25519" || !s.contains("public_key") || !s["public_key"].is_string() || !s.contains("value") ||
+        !s["value"].is_string() || !unhex(s["public_key"].get<std::string>(), pub) || !unhex(s["value"].get<std::string>(), sig) ||
+        pub.size() != 32) {
+        why = "malformed (expected algorithm Ed25519, public_key and value in hex)";
+        return false;
+    }
+    EVP_PKEY* k = EVP_PKEY_new_raw_public_key(EVP_PKEY_ED25519, nullptr, pub.data(), pub.size());
+    if (!k) {
+        why = "not an Ed25519 public key";
+        return false;
+    }
+    Key key(k, EVP_PKEY_free);
+    const std::string msg = signed_bytes(cert);
+    std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+    const bool ok = ctx && EVP_DigestVerifyInit(ctx.get(), nullptr, nullptr, nullptr, key.get()) == 1 &&
+                    EVP_DigestVerify(ctx.get(), sig.data(), sig.size(), reinterpret_cast<const unsigned char*>(msg.data()), msg.size()) == 1;
+    if (!ok) why = "the signature does not match the certificate (it was edited after signing, or signed by another key)";
+    return ok;
+}
+
+}  // namespace rmdf
