@@ -74,9 +74,11 @@ rmdf_layer(input SOURCES input/expr.cpp input/input.cpp input/exact_input.cpp
 # exact/: exact arithmetic: polynomials over Q and Sturm, the tower of quadratic extensions,
 # quaternion polynomials, the recovery of A from control points
 rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/recover.cpp exact/quaternion_poly.cpp
+  exact/lazy.cpp exact/decimal.cpp
   PUBLIC rmdf::input)
-# the CORE bridge: one library, two translation units (CORE is slow to compile)
-add_library(rmdf_exact_core exact/core_exact.cpp exact/exact_data.cpp)
+# the exact stages of the certifier: the Lazy construction, and the CORE bridge (CORE is slow to
+# compile: it is in core_exact.cpp alone)
+add_library(rmdf_exact_core exact/core_exact.cpp exact/exact_data.cpp exact/lazy_construction.cpp)
 target_link_libraries(rmdf_exact_core PUBLIC rmdf::exact rmdf::platform PRIVATE CGAL::CGAL CGAL::CGAL_Core)
 add_library(rmdf::exact_core ALIAS rmdf_exact_core)
 set_target_properties(rmdf_exact_core PROPERTIES EXPORT_NAME exact_core)
@@ -85,6 +87,13 @@ set_target_properties(rmdf_exact_core PROPERTIES EXPORT_NAME exact_core)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 file(GLOB RMDF_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
 rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto)
+# rmdf-verify: the checker as a program of its own, linked with its trusted base alone (no
+# construction, no certifier, no CGAL, tinygltf or CLI11: tests/verify_links.sh checks it)
+add_executable(rmdf-verify verify/tool/rmdf-verify.cpp)
+target_link_libraries(rmdf-verify PRIVATE rmdf::verify)
+# the link map names every object the program holds: the trusted base, as the build made it
+# (scripts/trusted_base.py reads it; tests/verify_links.sh checks it)
+target_link_options(rmdf-verify PRIVATE "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}/rmdf-verify.map")
 
 # proofs/: the certifiers, one per claim, the certified construction, the emitted curves and
 # the certificate writer (segments, splines, audits)
@@ -120,7 +129,8 @@ target_link_libraries(rmdf PRIVATE rmdf::cli rmdf::campaign CLI11::CLI11)
 set(RMDF_FUZZ_TARGETS input certify verify audit track)
 set(RMDF_FUZZ_LIB_input rmdf::input)
 set(RMDF_FUZZ_LIB_certify rmdf::proofs)
-foreach(t verify audit track)
+set(RMDF_FUZZ_LIB_verify rmdf::verify)
+foreach(t audit track)
   set(RMDF_FUZZ_LIB_${t} rmdf::api)
 endforeach()
 foreach(t ${RMDF_FUZZ_TARGETS})

@@ -270,12 +270,29 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
     if (format == "json") out << "\n  ]\n}\n";
 }
 
+namespace {
+/// Every certificate the library writes is first checked by the checker: one it rejects is a bug
+/// (of the certifier or of the checker), reported as such and never written.
+void self_check(const json& cert) {
+    const Verification v = verify_certificate(cert.dump(2) + "\n");
+    if (v.ok()) return;
+    if (v.status == Verification::Status::cannot_verify) {
+        // data beyond the checker's exact stage: the certificate is written, and says which claims it leaves undecided
+        std::fprintf(stderr, "rmdf: warning: the checker cannot verify this certificate: %s\n", v.undecidable.c_str());
+        return;
+    }
+    std::string why;
+    for (std::size_t k = 0; k < v.failures.size() && k < 5; ++k) why += (why.empty() ? "" : "; ") + v.failures[k];
+    throw std::logic_error("the checker does not accept the certificate written for these data (please report): " + why);
+}
+}  // namespace
+
 Certified certify(const std::string& text, const Options& o, const std::string& sign_key) {
     check(o);
     const json raw = parse_json_keeping_numbers(text);
     Certified out;
     if (raw.is_object() && raw.contains("nodes")) {
-        out.certificate = certify_spline(read_spline(raw), certify_options(o, true));
+        out.certificate = certify_spline(text, read_spline(raw), certify_options(o, true));
         out.verdict = out.certificate["verdict"].get<std::string>();
     } else {
         const Segment_input in = read_segment(raw);
@@ -284,26 +301,19 @@ Certified certify(const std::string& text, const Options& o, const std::string& 
         out.certificate = certificate_file(*out.segment, text, in, co);
         out.verdict = to_string(out.segment->overall());
     }
+    self_check(out.certificate);
     if (!sign_key.empty()) sign_certificate(out.certificate, sign_key);
     return out;
 }
 
-Verification verify(const std::string& text, const std::string& trust) {
-    json parsed;
-    try {
-        parsed = json::parse(text);
-    } catch (const std::exception&) {
-    }
-    if (parsed.is_object() && parsed.contains("format") && parsed["format"] == "rmdf-spline-certificate")
-        return verify_spline_certificate(parsed, trust);
-    return trust.empty() ? verify_certificate(text) : verify_certificate(text, trust);
-}
+Verification verify(const std::string& text, const std::string& trust) { return verify_certificate(text, trust); }
 
 json audit(const std::string& data_text, const std::string& curve_text, const Options& o) {
     check(o);
-    const json curve = parse_json_keeping_numbers(curve_text);
     try {
-        return audit_curve(data_text, curve, certify_options(o));
+        json cert = audit_curve(data_text, curve_text, certify_options(o));
+        self_check(cert);
+        return cert;
     } catch (const json::exception& e) {  // a field of the wrong JSON type that no check named
         throw Input_error("curve", std::string("malformed curve: ") + e.what());
     }

@@ -3,6 +3,8 @@
 
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/exact/core_exact.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/verify/verify.hpp"
 
 using namespace rmdf;
 
@@ -44,6 +46,20 @@ void BM_exact_curve_checks(benchmark::State& st) {
     }
 }
 
+/// The checker on a segment certificate (rmdf-verify's work, in process): written once, checked
+/// in the loop.
+void BM_verify(benchmark::State& st) {
+    const std::string path = std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(st.range(0)) + ".json";
+    const std::string text = read_file_limited(path);
+    const Segment_input in = read_segment(parse_json_keeping_numbers(text));
+    const std::string cert = certificate_file(certify(in, Certify_options{}), text, in, Certify_options{}).dump(2) + "\n";
+    for (auto _ : st) {
+        const Verification v = verify_certificate(cert);
+        if (!v.ok()) st.SkipWithError("the certificate does not verify");
+        benchmark::DoNotOptimize(v.checked.size());
+    }
+}
+
 }  // namespace
 
 // 1-3: the paper's examples; 0: rational data outside Proposition 1's hypotheses
@@ -51,4 +67,5 @@ BENCHMARK(BM_certify)->Arg(1)->Arg(2)->Arg(3)->Arg(0)->Unit(benchmark::kMillisec
 BENCHMARK(BM_exact_data)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_interval_construction)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_exact_curve_checks)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_verify)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -330,13 +330,22 @@ void certified_summary(const Certificate& c, json& line, json& errors) {
     line["double_agrees"] = verdicts.value("double-agreement", "undecided") == "proved";
 }
 
-/// The double run's misses of the end point and the end frame, against the data in MPFR at 40 digits.
-void end_data_errors(const Segment_input& in, const Double_run& d, double tolerance, json& errors) {
+/// The double run's misses of the end point and the end frame, against the data in MPFR at
+/// `digits` (40; more when the data are too near o_f = o_i for 40 digits to tell them apart).
+void end_data_errors(const Segment_input& in, const Double_run& d, double tolerance, json& errors, unsigned digits = 40) {
     const Construction<double>& cd = d.c;
     if (cd.count == 0) return;
     const unsigned saved = Mpfr::default_precision();
-    Mpfr::default_precision(40);
-    const Prepared<Mpfr> pm = prepare(evaluate_mpfr(in), tolerance);
+    Mpfr::default_precision(digits);
+    Prepared<Mpfr> pm;
+    try {
+        pm = prepare(evaluate_mpfr(in), tolerance);
+    } catch (const Input_error&) {
+        Mpfr::default_precision(saved);
+        if (digits >= 1280) throw;
+        end_data_errors(in, d, tolerance, errors, digits * 4);
+        return;
+    }
     double point = 0, frame = 0;
     for (int n = 0; n < cd.count; ++n) {
         const Frame_jet<double> e = evaluate(cd.solution[n], 1.0);
@@ -385,10 +394,15 @@ std::string campaign_case(const Campaign_options& o, long index) {
             // the certificate file, and whether the independent checker accepts it
             const std::string text = certificate_file(c, data.dump(), in, opt).dump(2) + "\n";
             const Verification v = verify_certificate(text);
-            line["certificate"] = {{"bytes", text.size()}, {"verified", v.ok()}};
-            if (!v.ok()) line["certificate"]["failure"] = v.failures.front();
+            line["certificate"] = {{"bytes", text.size()}, {"verified", v.ok()}, {"status", to_string(v.status)}};
+            if (!v.failures.empty()) line["certificate"]["failure"] = v.failures.front();
+            if (v.status == Verification::Status::cannot_verify) line["certificate"]["undecidable"] = v.undecidable;
         }
-        end_data_errors(in, *c.double_run, opt.tolerance, errors);
+        try {
+            end_data_errors(in, *c.double_run, opt.tolerance, errors);
+        } catch (const std::exception& e) {  // (a measurement of the double run; the certificate stands)
+            errors["end_data"] = e.what();
+        }
         // how differently the double run's camera flies: frames at matched parameters against the emitted curves
         if (!c.curves.empty() && c.double_run->c.count > 0)
             errors["frames"] = frames_distance(frames_of(c.curves), frames_of(c.double_run->c, c.double_run->p.R));

@@ -19,12 +19,12 @@ int run_audit(const Options& o) {
     return guarded([&]() -> int {
         const json cert = api::audit(read_file_limited(o.file), read_file_limited(o.curve), api_options(o));
         const std::string text = cert.dump(2) + "\n";
-        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(cert)}})) return exit_bad_input;
+        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}})) return exit_bad_input;
         std::string table;
         char line[600];
         for (const json& c : cert["claims"]) {
             std::snprintf(line, sizeof line, "%-20s %-10s %-15s %s\n", c["id"].get<std::string>().c_str(), c["verdict"].get<std::string>().c_str(),
-                          c["method"].get<std::string>().c_str(), c["statement"].get<std::string>().c_str());
+                          c.value("method", "").c_str(), c["statement"].get<std::string>().c_str());
             table += line;
         }
         table += "overall: " + cert["verdict"].get<std::string>() + "\n";

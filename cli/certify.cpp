@@ -34,13 +34,10 @@ int exit_for(const std::string& verdict) {
 }
 
 int certify_spline_file(const Options& o, const std::string& text) {
-    if (!o.html.empty() || !o.md.empty()) {
-        std::fprintf(stderr, "rmdf: usage error: --html and --md report on one segment; certify the segments' files for reports\n");
-        return exit_usage;
-    }
     const json cert = api::certify(text, api_options(o), o.sign).certificate;
     const std::string out_text = cert.dump(2) + "\n";
-    if (!write_outputs({{&o.output, out_text}})) return exit_bad_input;
+    if (!write_outputs({{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}}))
+        return exit_bad_input;
     std::string out;
     char line[512];
     for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
@@ -63,8 +60,8 @@ int certify_spline_file(const Options& o, const std::string& text) {
 }  // namespace
 
 CLI::App* add_certify(CLI::App& app, Options& o) {
-    CLI::App* cert = app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment");
-    cert->add_option("FILE", o.file, "segment input (JSON)")->required();
+    CLI::App* cert = app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment, or on every segment and joint of a spline");
+    cert->add_option("FILE", o.file, "segment or spline input (JSON)")->required();
     cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
     cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
     cert->add_option("--html", o.html, "write a self-contained HTML report");
@@ -85,7 +82,7 @@ int run_certify(const Options& o) {
         const Certificate& c = *r.segment;
         const json& j = r.certificate;
         const std::string text = j.dump(2) + "\n";
-        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(j)}, {&o.md, o.md.empty() ? "" : markdown_report(j)}}))
+        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, o.md.empty() ? "" : markdown_report(text)}}))
             return exit_bad_input;
         print(o.json_out ? text : table(c));
         return exit_for(to_string(c.overall()));

@@ -1,38 +1,22 @@
-// `rmdf verify`: the independent check of a certificate (exit 0: valid, 7: rejected).
+// `rmdf verify`: the checker (the same library and output as the program rmdf-verify).
 #include "common.hpp"
-#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/verify/verify.hpp"
 
 namespace rmdf::cli {
 
 CLI::App* add_verify(CLI::App& app, Options& o) {
-    CLI::App* ver = app.add_subcommand("verify", "check a certificate independently (exit 0: valid, 7: rejected)");
-    ver->add_option("CERT", o.file, "certificate (JSON)")->required();
+    CLI::App* ver = app.add_subcommand("verify", "check a certificate (exit 0: valid, 7: invalid, 10: cannot verify); also the program rmdf-verify");
+    ver->add_option("CERT", o.file, "certificate (JSON; - for standard input)")->required();
     ver->add_option("--trust", o.trust, "accept only a certificate signed (Ed25519) by the key of this PEM file");
+    ver->add_flag("--json", o.json_out, "print the verification as one JSON object");
     return ver;
 }
 
 int run_verify(const Options& o) {
-    std::string text;
-    try {
-        text = read_file_limited(o.file, std::size_t(1) << 26);
-    } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    }
-    Verification v;
-    try {
-        v = api::verify(text, o.trust);
-    } catch (const Input_error& e) {  // an unreadable --trust key
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
-        return exit_bad_input;
-    }
-    for (const std::string& c : v.checked) std::printf("checked: %s\n", c.c_str());
-    for (const std::string& r : v.recorded) std::printf("recorded, not re-derived: %s\n", r.c_str());
-    if (!v.signer.empty() && o.trust.empty())
-        std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
-    for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
-    if (v.ok()) std::printf("certificate valid\n");
-    return v.ok() ? exit_ok : exit_rejected;
+    std::vector<const char*> argv = {"rmdf-verify", o.file.c_str()};
+    if (!o.trust.empty()) argv.insert(argv.end(), {"--trust", o.trust.c_str()});
+    if (o.json_out) argv.push_back("--json");
+    return verify_main(static_cast<int>(argv.size()), argv.data());
 }
 
 }  // namespace rmdf::cli

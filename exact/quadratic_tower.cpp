@@ -10,88 +10,121 @@ namespace {
 
 thread_local Tower* g_current = nullptr;
 
-using Coords = std::vector<Rational>;
+using Mask = Tnum::Mask;
+using Terms = std::vector<std::pair<Mask, Rational>>;  // sorted by mask, no zero coefficient
 
-Coords lift(const Coords& a, std::size_t n) {
-    Coords r = a;
-    r.resize(n);
+Mask bit(int j) { return Mask(1) << j; }
+
+/// The highest generator a number uses (-1: rational).
+int top_of(const Terms& x) {
+    Mask m = 0;
+    for (const auto& t : x) m |= t.first;
+    int j = -1;
+    while (m) {
+        m >>= 1;
+        ++j;
+    }
+    return j;
+}
+
+void check_size(const Terms& x) {
+    if (x.size() > Tower::max_terms)
+        throw Tower_limit("a number of more than " + std::to_string(Tower::max_terms) + " terms in the tower");
+}
+
+Terms add(const Terms& a, const Terms& b, bool subtract) {
+    Terms r;
+    r.reserve(a.size() + b.size());
+    std::size_t i = 0, j = 0;
+    while (i < a.size() || j < b.size()) {
+        if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+            r.push_back(a[i++]);
+        } else if (i == a.size() || b[j].first < a[i].first) {
+            r.emplace_back(b[j].first, subtract ? Rational(-b[j].second) : b[j].second);
+            ++j;
+        } else {
+            Rational c = subtract ? Rational(a[i].second - b[j].second) : Rational(a[i].second + b[j].second);
+            if (c != 0) r.emplace_back(a[i].first, std::move(c));
+            ++i;
+            ++j;
+        }
+    }
+    check_size(r);
     return r;
 }
 
-Coords add(const Coords& a, const Coords& b, bool subtract) {
-    Coords r = lift(a, std::max(a.size(), b.size()));
-    for (std::size_t j = 0; j < b.size(); ++j) r[j] = subtract ? Rational(r[j] - b[j]) : Rational(r[j] + b[j]);
+/// x = a + b r_L with a, b free of r_L.
+void split(const Terms& x, int L, Terms& a, Terms& b) {
+    for (const auto& t : x) {
+        if (t.first & bit(L)) b.emplace_back(t.first & ~bit(L), t.second);
+        else a.push_back(t);
+    }
+}
+
+/// b r_L (b uses only generators below L): every mask gains bit L, above all of its bits, so the
+/// order is kept.
+Terms times_generator(Terms b, int L) {
+    for (auto& t : b) t.first |= bit(L);
+    return b;
+}
+
+Terms scaled(const Terms& x, const Rational& c, const Tower& tw) {
+    if (c == 0) return {};
+    tw.spend(x.size());
+    Terms r = x;
+    for (auto& t : r) t.second *= c;
     return r;
 }
 
-int level_of(std::size_t n) {
-    int l = 0;
-    while ((std::size_t(1) << l) < n) ++l;
-    return l;
+Terms mul(const Terms& x, const Terms& y, const Tower& tw);
+
+/// (a + b r)(c + d r) = (ac + bd g) + (ad + bc) r for the highest generator r = sqrt(g) either
+/// uses; levels neither uses are skipped (the tower is sparse).
+Terms mul(const Terms& x, const Terms& y, const Tower& tw) {
+    if (x.empty() || y.empty()) return {};
+    if (x.size() == 1 && x[0].first == 0) return scaled(y, x[0].second, tw);
+    if (y.size() == 1 && y[0].first == 0) return scaled(x, y[0].second, tw);
+    const int L = std::max(top_of(x), top_of(y));
+    Terms a, b, c, d;
+    split(x, L, a, b);
+    split(y, L, c, d);
+    Terms lo = mul(a, c, tw);
+    if (!b.empty() && !d.empty()) lo = add(lo, mul(mul(b, d, tw), tw.radicand(L).term_list(), tw), false);
+    Terms hi;
+    if (!d.empty()) hi = mul(a, d, tw);
+    if (!b.empty()) hi = add(hi, mul(b, c, tw), false);
+    return add(lo, times_generator(std::move(hi), L), false);
 }
 
-Coords mul(const Coords& a, const Coords& b, const Tower& tw);
-
-/// (a + b r)(c + d r) = (ac + bd g) + (ad + bc) r at level L (sizes 2^L).
-Coords mul_level(const Coords& x, const Coords& y, int L, const Tower& tw) {
-    if (L == 0) return Coords{x[0] * y[0]};
-    const std::size_t h = std::size_t(1) << (L - 1);
-    const Coords a(x.begin(), x.begin() + static_cast<long>(h)), b(x.begin() + static_cast<long>(h), x.end());
-    const Coords c(y.begin(), y.begin() + static_cast<long>(h)), d(y.begin() + static_cast<long>(h), y.end());
-    const Coords g = lift(tw.radicand(L - 1).coordinates(), h);
-    const Coords ac = mul_level(a, c, L - 1, tw), bd = mul_level(b, d, L - 1, tw);
-    const Coords ad = mul_level(a, d, L - 1, tw), bc = mul_level(b, c, L - 1, tw);
-    const Coords lo = add(ac, mul_level(bd, g, L - 1, tw), false), hi = add(ad, bc, false);
-    Coords r = lo;
-    r.insert(r.end(), hi.begin(), hi.end());
-    return r;
-}
-
-Coords mul(const Coords& a, const Coords& b, const Tower& tw) {
-    const int L = level_of(std::max(a.size(), b.size()));
-    const std::size_t n = std::size_t(1) << L;
-    return mul_level(lift(a, n), lift(b, n), L, tw);
-}
-
-bool all_zero(const Coords& a) {
-    for (const Rational& x : a)
-        if (x != 0) return false;
-    return true;
-}
-
-int sign_level(const Coords& x, int L, const Tower& tw) {
-    if (L == 0) return sgn(x[0]);
-    const std::size_t h = std::size_t(1) << (L - 1);
-    const Coords a(x.begin(), x.begin() + static_cast<long>(h)), b(x.begin() + static_cast<long>(h), x.end());
-    const int sa = sign_level(a, L - 1, tw), sb = sign_level(b, L - 1, tw);
+int sign_of(const Terms& x, const Tower& tw) {
+    if (x.empty()) return 0;
+    const int L = top_of(x);
+    if (L < 0) return sgn(x[0].second);
+    Terms a, b;
+    split(x, L, a, b);
+    const int sa = sign_of(a, tw), sb = sign_of(b, tw);
     if (sb == 0) return sa;
     if (sa == 0) return sb;
     if (sa == sb) return sa;
     // sign(a + b r) = sign(a) sign(a^2 - b^2 g) when a and b differ in sign
-    const Coords g = lift(tw.radicand(L - 1).coordinates(), h);
-    const Coords n = add(mul_level(a, a, L - 1, tw), mul_level(mul_level(b, b, L - 1, tw), g, L - 1, tw), true);
-    return sa * sign_level(n, L - 1, tw);
+    const Terms n = add(mul(a, a, tw), mul(mul(b, b, tw), tw.radicand(L).term_list(), tw), true);
+    return sa * sign_of(n, tw);
 }
 
-/// 1 / x at level L.  \pre x != 0.
-Coords inverse_level(const Coords& x, int L, const Tower& tw) {
-    if (L == 0) return Coords{1 / x[0]};
-    const std::size_t h = std::size_t(1) << (L - 1);
-    const Coords a(x.begin(), x.begin() + static_cast<long>(h)), b(x.begin() + static_cast<long>(h), x.end());
-    if (all_zero(b)) return lift(inverse_level(a, L - 1, tw), 2 * h);
-    const Coords g = lift(tw.radicand(L - 1).coordinates(), h);
-    const Coords n = add(mul_level(a, a, L - 1, tw), mul_level(mul_level(b, b, L - 1, tw), g, L - 1, tw), true);
-    if (sign_level(n, L - 1, tw) == 0) {
+/// 1 / x.  \pre x != 0.
+Terms inverse(const Terms& x, const Tower& tw) {
+    const int L = top_of(x);
+    if (L < 0) return {{0, Rational(1 / x[0].second)}};
+    Terms a, b;
+    split(x, L, a, b);
+    const Terms n = add(mul(a, a, tw), mul(mul(b, b, tw), tw.radicand(L).term_list(), tw), true);
+    if (sign_of(n, tw) == 0) {
         // a - b r = 0 (r lies in the field below): x = a + b r = 2a
-        return lift(inverse_level(add(a, a, false), L - 1, tw), 2 * h);
+        return inverse(add(a, a, false), tw);
     }
     // 1 / (a + b r) = (a - b r) / (a^2 - b^2 g)
-    const Coords ni = inverse_level(n, L - 1, tw);
-    Coords r = mul_level(a, ni, L - 1, tw);
-    Coords nb = mul_level(b, ni, L - 1, tw);
-    for (Rational& q : nb) q = -q;
-    r.insert(r.end(), nb.begin(), nb.end());
-    return r;
+    const Terms ni = inverse(n, tw);
+    return add(mul(a, ni, tw), times_generator(mul(b, ni, tw), L), true);
 }
 
 }  // namespace
@@ -99,60 +132,68 @@ Coords inverse_level(const Coords& x, int L, const Tower& tw) {
 Tower::Scope::Scope(Tower& t) : saved(g_current) { g_current = &t; }
 Tower::Scope::~Scope() { g_current = saved; }
 
+void Tower::spend(std::size_t n) const {
+    work_ += n;
+    if (work_ > max_work) throw Tower_limit("more than " + std::to_string(max_work) + " rational products in the tower");
+}
+
 Tower& Tower::current() {
     if (!g_current) throw std::logic_error("Tnum arithmetic outside a Tower::Scope");
     return *g_current;
 }
 
-int Tnum::level() const { return level_of(c_.size()); }
-
-bool Tnum::is_rational() const {
-    for (std::size_t j = 1; j < c_.size(); ++j)
-        if (c_[j] != 0) return false;
-    return true;
+Tnum::Tnum(int v) {
+    if (v != 0) terms_.emplace_back(0, Rational(v));
+}
+Tnum::Tnum(const Rational& q) {
+    if (q != 0) terms_.emplace_back(0, q);
 }
 
-Tnum operator+(const Tnum& a, const Tnum& b) { return Tnum(add(a.c_, b.c_, false)); }
-Tnum operator-(const Tnum& a, const Tnum& b) { return Tnum(add(a.c_, b.c_, true)); }
-Tnum operator*(const Tnum& a, const Tnum& b) { return Tnum(mul(a.c_, b.c_, Tower::current())); }
+int Tnum::level() const { return top_of(terms_) + 1; }
+
+bool Tnum::is_rational() const { return terms_.empty() || (terms_.size() == 1 && terms_[0].first == 0); }
+
+Rational Tnum::rational_value() const {
+    if (!is_rational()) throw std::logic_error("Tnum::rational_value of an irrational number");
+    return terms_.empty() ? Rational(0) : terms_[0].second;
+}
+
+Tnum operator+(const Tnum& a, const Tnum& b) { return Tnum(add(a.terms_, b.terms_, false), 0); }
+Tnum operator-(const Tnum& a, const Tnum& b) { return Tnum(add(a.terms_, b.terms_, true), 0); }
+Tnum operator*(const Tnum& a, const Tnum& b) { return Tnum(mul(a.terms_, b.terms_, Tower::current()), 0); }
 Tnum Tnum::operator-() const {
-    Coords r = c_;
-    for (Rational& q : r) q = -q;
-    return Tnum(std::move(r));
+    Terms r = terms_;
+    for (auto& t : r) t.second = -t.second;
+    return Tnum(std::move(r), 0);
 }
 Tnum operator/(const Tnum& a, const Tnum& b) {
     if (b.sign() == 0) throw std::domain_error("Tnum division by zero");
     const Tower& tw = Tower::current();
-    const int L = b.level();
-    return a * Tnum(inverse_level(lift(b.c_, std::size_t(1) << L), L, tw));
+    return Tnum(mul(a.terms_, inverse(b.terms_, tw), tw), 0);
 }
 
-int Tnum::sign() const {
-    const int L = level();
-    return sign_level(lift(c_, std::size_t(1) << L), L, Tower::current());
-}
+int Tnum::sign() const { return sign_of(terms_, Tower::current()); }
 
 double Tnum::to_double() const {
     const Tower& tw = Tower::current();
     double s = 0;
-    for (std::size_t j = 0; j < c_.size(); ++j) {
-        double m = c_[j].get_d();
-        for (int b = 0; (std::size_t(1) << b) <= j; ++b)
-            if (j & (std::size_t(1) << b)) m *= tw.approx_[static_cast<std::size_t>(b)];
+    for (const auto& t : terms_) {
+        double m = t.second.get_d();
+        for (int j = 0; j < tw.size(); ++j)
+            if (t.first & bit(j)) m *= tw.approx_[static_cast<std::size_t>(j)];
         s += m;
     }
     return s;
 }
 
 namespace {
-/// The enclosure of coordinates c given enclosures of the generators they use.
-Interval enclose_with(const Coords& c, const std::vector<Interval>& gen) {
+/// The enclosure of terms given enclosures of the generators (gen[j] set where used).
+Interval enclose_with(const Terms& c, const std::vector<Interval>& gen) {
     Interval s(0);
-    for (std::size_t j = 0; j < c.size(); ++j) {
-        if (c[j] == 0) continue;
-        Interval m = enclose(c[j]);
-        for (int b = 0; (std::size_t(1) << b) <= j; ++b)
-            if (j & (std::size_t(1) << b)) m = m * gen[static_cast<std::size_t>(b)];
+    for (const auto& t : c) {
+        Interval m = enclose(t.second);
+        for (std::size_t j = 0; j < gen.size(); ++j)
+            if (t.first & bit(static_cast<int>(j))) m = m * gen[j];
         s = s + m;
     }
     return s;
@@ -162,8 +203,8 @@ Interval enclose_with(const Coords& c, const std::vector<Interval>& gen) {
 Interval Tnum::enclosure() const {
     const Tower& tw = Tower::current();
     std::vector<Interval> gen;  // r_j = sqrt(g_j), g_j in terms of r_0 .. r_(j-1)
-    for (int j = 0; j < level(); ++j) gen.push_back(Scalar_traits<Interval>::sqrt_nonneg(enclose_with(tw.radicand(j).c_, gen)));
-    return enclose_with(c_, gen);
+    for (int j = 0; j < level(); ++j) gen.push_back(Scalar_traits<Interval>::sqrt_nonneg(enclose_with(tw.radicand(j).term_list(), gen)));
+    return enclose_with(terms_, gen);
 }
 
 Tnum Tnum::sqrt() const {
@@ -173,29 +214,21 @@ Tnum Tnum::sqrt() const {
     if (s == 0) return Tnum(0);
     Rational r;
     if (is_rational()) {
-        if (rational_sqrt(c_[0], r)) return Tnum(r);
+        const Rational q = rational_value();
+        if (rational_sqrt(q, r)) return Tnum(r);
         // a rational square times an existing rational radicand: sqrt(q) = sqrt(q / g) r_j
         for (int j = 0; j < tw.size(); ++j)
-            if (tw.radicand(j).is_rational() && rational_sqrt(Rational(c_[0] / tw.radicand(j).c_[0]), r)) {
-                Coords e(std::size_t(1) << (j + 1));
-                e[std::size_t(1) << j] = r;
-                return Tnum(std::move(e));
-            }
+            if (tw.radicand(j).is_rational() && rational_sqrt(Rational(q / tw.radicand(j).rational_value()), r))
+                return Tnum(Terms{{bit(j), r}}, 0);
     }
     for (int j = 0; j < tw.size(); ++j)
-        if ((*this - tw.radicand(j)).sign() == 0) {
-            Coords e(std::size_t(1) << (j + 1));
-            e[std::size_t(1) << j] = 1;
-            return Tnum(std::move(e));
-        }
+        if ((*this - tw.radicand(j)).sign() == 0) return Tnum(Terms{{bit(j), Rational(1)}}, 0);
     if (tw.size() >= Tower::max_generators)
         throw Tower_limit("more than " + std::to_string(Tower::max_generators) + " distinct square roots");
     const double a = to_double();
     tw.radicands_.push_back(*this);
     tw.approx_.push_back(std::sqrt(a > 0 ? a : 0.0));
-    Coords e(std::size_t(1) << tw.size());
-    e[std::size_t(1) << (tw.size() - 1)] = 1;
-    return Tnum(std::move(e));
+    return Tnum(Terms{{bit(tw.size() - 1), Rational(1)}}, 0);
 }
 
 Segment<Tnum> evaluate_tower(const Segment_input& s) {

@@ -105,6 +105,53 @@ Positivity positive_bernstein(const std::vector<Rational>& b) {
     return positive_on_unit_interval(rho_polynomial(b));
 }
 
+Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const Rational& rho1, const Rational& rhof) {
+    Positivity p;
+    p.method = "bernstein";
+    if (rho0 > 0 && rho1 > 0 && rhof > 0) {
+        p.positive = true;
+        p.evidence = "the three distinct Bernstein coefficients rho_0, rho_1, rho_f = rho_2 = ... = rho_k of (44)-(47) are positive (degree " +
+                     k.get_str() + ")";
+        return p;
+    }
+    if (rho0 <= 0 || rhof <= 0) {
+        p.evidence = rho0 <= 0 ? "rho(0) = rho_0 = " + to_string(rho0) + " is not positive" : "rho(1) = rho_f = " + to_string(rhof) + " is not positive";
+        return p;
+    }
+    p.method = "convex-minimum";
+    // rho_1 <= 0 < rho_0, rho_f: g'(u*) = 0 at (1 + u*)^(k-1) = c, c = 1 - rho_1 / rho_f >= 1
+    const Rational c = 1 - rho1 / rhof;
+    for (unsigned digits = 40; digits <= 1280; digits *= 2) {
+        const unsigned saved_i = Interval::default_precision(), saved_f = Mpfr::default_precision();
+        Interval::default_precision(digits);
+        Mpfr::default_precision(digits);
+        Interval K, K1, lc;
+        mpfi_set_z(K.backend().data(), k.get_mpz_t());
+        K1 = K - Interval(1);
+        mpfi_set_q(lc.backend().data(), c.get_mpq_t());
+        mpfi_log(lc.backend().data(), lc.backend().data());
+        const Interval e1 = lc / K1;                          // log(1 + u*)
+        Interval one_u, one_u_k;
+        mpfi_exp(one_u.backend().data(), e1.backend().data());  // 1 + u*
+        const Interval ek = e1 * K;
+        mpfi_exp(one_u_k.backend().data(), ek.backend().data());  // (1 + u*)^k
+        const Interval u = one_u - Interval(1);
+        const Interval g = enclose(rho0) + K * enclose(rho1) * u + enclose(rhof) * (one_u_k - Interval(1) - K * u);
+        Interval::default_precision(saved_i);
+        Mpfr::default_precision(saved_f);
+        const Uncertain_sign s = Scalar_traits<Interval>::sign(g);
+        if (s.certainly_positive() || s.certainly_negative()) {
+            p.positive = s.certainly_positive();
+            p.evidence = std::string("rho_1 <= 0: the minimum of rho on [0, 1] is ") + (p.positive ? "positive" : "negative") +
+                         " (rho / (1 - t)^k is convex in u = t / (1 - t), least where (1 + u)^(k-1) = 1 - rho_1 / rho_f; enclosed)";
+            return p;
+        }
+    }
+    p.decided = false;
+    p.evidence = "undecided: rho_1 <= 0, and the minimum of rho on [0, 1] is not separated from 0 at 1280 digits";
+    return p;
+}
+
 void rho_at(const std::vector<Rational>& b, const Rational& t, Rational& value, Rational& derivative) {
     const std::size_t k = b.size() - 1;
     if (t == 0) {

@@ -1,7 +1,12 @@
-// Serialization of a certification: the certificate's JSON (version 2; reports/CERTIFICATE.md).
+// The certificate writer (format version 3, reports/CERTIFICATE.md): the statement, the parsed
+// input, the witness, the claims, the annotations, the digests.
 #include "rmdf/proofs/certificate.hpp"
 
-#include "rmdf/proofs/certify.hpp"
+#include <cmath>
+
+#include "rmdf/exact/decimal.hpp"
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 #ifndef RMDF_VERSION
 #define RMDF_VERSION "unknown"
@@ -11,31 +16,76 @@ namespace rmdf {
 
 using json = nlohmann::json;
 
+namespace {
+
+json quat_json(const QR& x) { return json::array({to_string(x.w), to_string(x.x), to_string(x.y), to_string(x.z)}); }
+
+/// The double run's solution as the annotation records it, with what its values imply exactly
+/// (the residual of (12), the bound of sup |u' . v|); false when a value is not finite.
+bool solution_json(const Solution<double>& s, json& out) {
+    json A = json::array(), W = json::array();
+    QR Ae[3], We[3];
+    for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < 4; ++k)
+            if (!std::isfinite(s.A[j][k]) || !std::isfinite(s.W[j][k])) return false;
+        A.push_back({s.A[j].w, s.A[j].x, s.A[j].y, s.A[j].z});
+        W.push_back({s.W[j].w, s.W[j].x, s.W[j].y, s.W[j].z});
+        Ae[j] = QR(exact(s.A[j].w), exact(s.A[j].x), exact(s.A[j].y), exact(s.A[j].z));
+        We[j] = QR(exact(s.W[j].w), exact(s.W[j].x), exact(s.W[j].y), exact(s.W[j].z));
+    }
+    for (double x : {s.rho.rho0, s.rho.rho1, s.rho.rhof, s.cos_beta, s.sin_beta, s.lambda, s.mu, s.rho.k})
+        if (!std::isfinite(x)) return false;
+    const Sup_bound b = sup_ratio(rm_polynomial(Ae, We), B_norm2(Ae, We));
+    out = {{"branch", std::string(1, s.label)},
+           {"k", mpz_class(s.rho.k).get_str()},
+           {"a_exponent", s.a_exponent},
+           {"A", A},
+           {"W", W},
+           {"rho", {{"rho0", s.rho.rho0}, {"rho1", s.rho.rho1}, {"rhof", s.rho.rhof}}},
+           {"cos_beta", s.cos_beta},
+           {"sin_beta", s.sin_beta},
+           {"lambda", s.lambda},
+           {"mu", s.mu},
+           {"residual_12_max_abs", decimal_text(max_abs(constraint12_residual(Ae)), format::digits, Rounding::up)},
+           {"sup_abs_u_prime_dot_v_bound", b.unbounded ? std::string("unbounded") : decimal_text(Rational(2 * b.upper), format::digits, Rounding::up)}};
+    return true;
+}
+
+}  // namespace
+
+std::string double_run_overflow(const Double_run& d) {
+    for (int n = 0; n < d.c.count; ++n) {
+        json s;
+        if (!solution_json(d.c.solution[n], s)) return "the double run's values are not finite (overflow)";
+    }
+    const Data_predicates<double>& p = d.predicates;
+    for (double x : {p.of_dot_f, p.of_dot_g, p.j2_dot_vf, p.k2vf_minus_cos})
+        if (!std::isfinite(x)) return "the double run's data predicates are not finite";
+    return "";
+}
+
 json double_run_json(const Double_run& d) {
     const Construction<double>& cd = d.c;
+    auto failed = [](const std::string& why) {
+        return json{{"failure", why}, {"solutions", json::array()}, {"decisions", json::object()}, {"predicates", json::object()}};
+    };
+    if (!d.failure.empty()) return failed(d.failure);
+    const std::string overflow = double_run_overflow(d);
+    if (!overflow.empty()) return failed(overflow);
     json sols = json::array();
     for (int n = 0; n < cd.count; ++n) {
-        const Solution<double>& s = cd.solution[n];
-        json A = json::array(), W = json::array();
-        for (int j = 0; j < 3; ++j) {
-            A.push_back({s.A[j].w, s.A[j].x, s.A[j].y, s.A[j].z});
-            W.push_back({s.W[j].w, s.W[j].x, s.W[j].y, s.W[j].z});
-        }
-        const json rho = {{"k", integer_json(s.rho.k)}, {"rho0", s.rho.rho0}, {"rho1", s.rho.rho1}, {"rhof", s.rho.rhof}};
-        sols.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", s.cos_beta}, {"sin_beta", s.sin_beta},
-                        {"lambda", s.lambda}, {"mu", s.mu}, {"k", integer_json(s.rho.k)}, {"rho", rho}, {"A", A}, {"W", W},
-                        {"parametrization", to_string(s.parametrization)}, {"a_exponent", s.a_exponent}});
+        json s;
+        solution_json(cd.solution[n], s);
+        sols.push_back(s);
     }
     json dec = json::object();
     for (int b = 0; b < static_cast<int>(Branch::count); ++b)
         if (cd.log.has(static_cast<Branch>(b))) dec[branch_name(static_cast<Branch>(b))] = cd.log.get(static_cast<Branch>(b));
     const Data_predicates<double>& p = d.predicates;
-    if (!d.failure.empty()) return {{"count", 0}, {"solutions", json::array()}, {"decisions", json::object()}, {"predicates", json::object()}, {"failure", d.failure}};
-    return {{"count", cd.count},
+    return {{"failure", nullptr},
             {"solutions", sols},
             {"decisions", dec},
-            {"predicates", {{"o_f . f_i", p.of_dot_f}, {"o_f . g_i", p.of_dot_g}, {"j2 . v_f", p.j2_dot_vf},
-                            {"k2 . v_f - cos 2eta^", p.k2vf_minus_cos}}}};
+            {"predicates", {{"o_f . f_i", p.of_dot_f}, {"o_f . g_i", p.of_dot_g}, {"j2 . v_f", p.j2_dot_vf}, {"k2 . v_f - cos 2eta^", p.k2vf_minus_cos}}}};
 }
 
 json enclosures_json(const Certified_construction& cc) {
@@ -51,8 +101,7 @@ json enclosures_json(const Certified_construction& cc) {
         enc.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", enclosure_text(s.cos_beta)},
                        {"sin_beta", enclosure_text(s.sin_beta)}, {"cos_phi1", enclosure_text(s.cos_phi1)},
                        {"sin_phi1", enclosure_text(s.sin_phi1)}, {"lambda", enclosure_text(s.lambda)},
-                       {"mu", enclosure_text(s.mu)}, {"k", integer_json(s.rho.k)}, {"rho1", enclosure_text(s.rho.rho1)},
-                       {"a_exponent", s.a_exponent}, {"A", A}, {"W", W}});
+                       {"mu", enclosure_text(s.mu)}, {"rho1", enclosure_text(s.rho.rho1)}, {"A", A}, {"W", W}});
     }
     return enc;
 }
@@ -67,47 +116,69 @@ json rho_json(const Exact_rho& r) {
 }
 
 json curve_json(const Rational_curve& rc) {
-    auto q = [](const QR& x) { return json::array({to_string(x.w), to_string(x.x), to_string(x.y), to_string(x.z)}); };
     return {{"branch", std::string(1, rc.label)},
-            {"A", {q(rc.A[0]), q(rc.A[1]), q(rc.A[2])}},
-            {"W", {q(rc.W[0]), q(rc.W[1]), q(rc.W[2])}},
+            {"A", {quat_json(rc.A[0]), quat_json(rc.A[1]), quat_json(rc.A[2])}},
+            {"W", {quat_json(rc.W[0]), quat_json(rc.W[1]), quat_json(rc.W[2])}},
             {"rho", rho_json(rc.rho)},
-            {"parametrization", rc.given ? json{{"name", "given"}} : json{{"name", to_string(rc.parametrization)}, {"a", to_string(rc.a)}}},
-            {"rotation_quaternion", q(rc.q)}};
+            {"parametrization", {{"name", to_string(rc.parametrization)}, {"a", to_string(rc.a)}}},
+            {"rotation_quaternion", quat_json(rc.q)}};
 }
 
-json certificate_json(const Certificate& c) {
-    json claims = json::array();
-    for (const Claim& cl : c.claims)
-        claims.push_back({{"id", cl.id}, {"statement", cl.statement}, {"verdict", to_string(cl.verdict)}, {"method", cl.method},
-                          {"evidence", cl.evidence}});
-    json curves = json::array();
+json claims_json(const std::vector<Claim>& claims) {
+    json out = json::array();
+    for (const Claim& cl : claims) {
+        json c = {{"id", cl.id}, {"statement", cl.statement}, {"verdict", to_string(cl.verdict)}, {"evidence", cl.evidence}};
+        if (cl.verdict != Verdict::undecided) c["method"] = cl.method;
+        out.push_back(c);
+    }
+    return out;
+}
+
+json witness_json(const Certificate& c) {
+    json curves = json::array(), refused = json::array();
     for (const Rational_curve& rc : c.curves) curves.push_back(curve_json(rc));
-    return {{"verdict", to_string(c.overall())},
-            {"claims", claims},
-            {"curves", curves},
-            {"stages", c.stages},
-            {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
-            {"double_run", c.double_run ? double_run_json(*c.double_run) : json()}};
+    if (c.construction && c.construction->decided)
+        for (int b = 0; b < 2; ++b)
+            if (c.construction->c.branch[b].admissible && c.construction->c.branch[b].refused)
+                refused.push_back({{"branch", std::string(1, char('A' + b))}, {"a", to_string(refused_factor(*c.construction, b))}});
+    return {{"curves", curves}, {"refused", refused}};
 }
 
-json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in, const Certify_options& opt) {
+json options_json(const Certify_options& opt) {
+    return {{"tolerance", json(opt.tolerance).dump()}, {"max_degree", opt.max_degree}, {"parametrization", to_string(opt.parametrization)}};
+}
+
+json parsed_json(const Segment_input& in) {
     json parsed = json::object();
     for (int n = 0; n < 7; ++n) {
         json v = json::array();
         for (const Expr& e : in.field(n)) v.push_back(canonical(e));
         parsed[Segment_input::field_names[n]] = v;
     }
-    json cert = certificate_json(c);
-    cert["format"] = "rmdf-certificate";
-    cert["version"] = 2;
-    cert["toolkit"] = {{"name", "rmdf"}, {"version", RMDF_VERSION}};
-    cert["input"] = {{"given_text", given_text}, {"parsed", parsed}};
-    char thr[32];
-    std::snprintf(thr, sizeof thr, "%.17g", opt.interpolation_threshold);
-    cert["options"] = {{"tolerance", opt.tolerance}, {"max_degree", opt.max_degree}, {"interpolation_threshold", thr},
-                       {"parametrization", to_string(opt.parametrization)}};
-    cert["digests"] = section_digests(cert);
+    return parsed;
+}
+
+json toolkit_json() { return {{"name", "rmdf"}, {"version", RMDF_VERSION}}; }
+
+void seal(json& cert) {
+    cert.erase("digests");
+    cert["digests"] = json::parse(canonical(section_digests(to_jv(cert))));
+}
+
+json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in, const Certify_options& opt) {
+    json cert = {{"format", format::name},
+                 {"version", format::version},
+                 {"kind", "segment"},
+                 {"statement", {{"input", given_text}, {"options", options_json(opt)}}},
+                 {"parsed", parsed_json(in)},
+                 {"witness", witness_json(c)},
+                 {"claims", claims_json(c.claims)},
+                 {"verdict", to_string(c.overall())},
+                 {"annotations", {{"toolkit", toolkit_json()},
+                                  {"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                                  {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
+                                  {"stages", c.stages}}}};
+    seal(cert);
     return cert;
 }
 

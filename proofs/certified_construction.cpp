@@ -4,6 +4,7 @@
 #include "rmdf/proofs/certify.hpp"
 #include "rmdf/platform/child_process.hpp"
 #include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact/lazy.hpp"
 
 namespace rmdf {
 
@@ -121,15 +122,37 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
         }
     }
     if (!cc.decided) {
+        // the construction over Lazy numbers, in process: enclosures to 320 digits, then the
+        // tower of quadratic extensions of the data (what the checker can decide, this decides)
+        json record = {{"stage", "lazy"}};
+        try {
+            const Decision_log decided = lazy_construction_decisions(in, carry, opt.tolerance, construct_options(opt));
+            for (unsigned digits : {40u, 160u, 320u, 640u, 1280u}) {
+                record["digits"] = digits;
+                if (attempt(digits, decided, record)) break;
+            }
+        } catch (const std::exception& e) {  // Lazy_undecidable: a taller tower (CORE below may decide)
+            record["result"] = "undecided";
+            record["why"] = e.what();
+            attempts.push_back(record);
+        }
+    }
+    if (!cc.decided) {
         // the construction over CORE::Expr, signs only, in a child process with a time budget
         const Decision_log given = carry;
         const Child_result r = run_in_child(opt.exact_seconds, [&] {
             return exact_construction_decisions(in, given, opt.tolerance, construct_options(opt)).serialize();
         });
-        json record = {{"stage", "exact"}, {"seconds", r.seconds}};
+        json record = {{"stage", "exact"}};  // (no time: the same input gives the same certificate)
         if (!r.diagnostics.empty()) record["core_diagnostics"] = r.diagnostics.substr(0, 2000);
         if (r.ok) {
-            attempt(40, Decision_log::parse(r.output), record);
+            // the interval run taking CORE's decisions; data near a pole need more digits for
+            // finite enclosures of the solution (q of (46) divides by a nearly vanishing c_i)
+            const Decision_log decided = Decision_log::parse(r.output);
+            for (unsigned digits : {40u, 160u, 320u, 640u, 1280u}) {
+                record["digits"] = digits;
+                if (attempt(digits, decided, record)) break;
+            }
         } else {
             record["result"] = "undecided";
             record["why"] = r.why;

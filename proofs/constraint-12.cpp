@@ -1,34 +1,21 @@
 // Claim `constraint-12`: the emitted curve satisfies the rational-RMDF condition (12)
 // A1 i A1* = vect(A2 i A0*) exactly over Q (it was enforced by construction, MATH-NOTES 4,
-// and is checked here).  Evidence: an enclosure of the residual of the true interpolant and
-// the residual of the double run's coefficients.
-#include "double_solution.hpp"
+// and is checked here); evidence: the largest component of the residual, exactly.
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
-Claim prove_constraint_12(const std::vector<Rational_curve>& curves, const Curve_sources& src) {
-    Claim c{"constraint-12", "the emitted curve satisfies (12) A1 i A1* = vect(A2 i A0*) exactly over Q", Verdict::proved,
-            "exact-rational", nlohmann::json::object()};
+Rational max_abs(const VR& v) { return std::max({Rational(abs(v.x)), Rational(abs(v.y)), Rational(abs(v.z))}); }
+
+Claim prove_constraint_12(const std::vector<Rational_curve>& curves, const std::string& statement) {
+    Claim c{"constraint-12", statement.empty() ? format::constraint_12_statement() : statement, Verdict::proved, format::exact_rational,
+            nlohmann::json::object()};
     nlohmann::json ev = nlohmann::json::array();
-    for (std::size_t n = 0; n < curves.size(); ++n) {
-        const Rational_curve& rc = curves[n];
-        const VR res = constraint12_residual(rc.A);
-        const bool zero = res.x == 0 && res.y == 0 && res.z == 0;
-        if (!zero) c.verdict = Verdict::refuted;
-        nlohmann::json e = {{"branch", std::string(1, rc.label)}, {"emitted_residual_zero", zero},
-                            {"emitted_residual_max_abs", upper_decimal(detail::max_abs(res))}};
-        if (src.certified) {
-            const Solution<Interval>& si = src.certified->c.solution[n];
-            const Vec3<Interval> res_true = sandwich(si.A[1], Vec3<Interval>::i()) -
-                                            (si.A[2] * Quat<Interval>::pure(Vec3<Interval>::i()) * si.A[0].conj()).vect();
-            e["true_interpolant_residual_bound"] = upper_decimal(Scalar_traits<Interval>::sqrt_nonneg(norm2(res_true)));
-        }
-        if (src.double_run) {
-            QR Ad[3], Wd[3];
-            e["double_run_residual_max_abs"] =
-                detail::double_solution(src, rc.label, Ad, Wd) ? nlohmann::json(upper_decimal(detail::max_abs(constraint12_residual(Ad)))) : nlohmann::json();
-        }
-        ev.push_back(e);
+    for (const Rational_curve& rc : curves) {
+        const Rational m = max_abs(constraint12_residual(rc.A));
+        if (m != 0) c.verdict = Verdict::refuted;
+        ev.push_back({{"branch", std::string(1, rc.label)}, {"residual_zero", m == 0}, {"residual_max_abs", to_string(m)}});
     }
     c.evidence = {{"branches", ev}};
     return c;

@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
@@ -143,7 +144,7 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
             bool within = ok;
             if (ok)
                 for (const Interval& m : interpolation_misses(c, src->p))
-                    within = within && upper(m).convert_to<double>() <= opt.interpolation_threshold;
+                    within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
             if (stages && bits > 53)
                 stages->push_back({{"stage", "emission"}, {"branch", std::string(1, c.label)}, {"bits", bits}, {"digits", src->digits10},
                                    {"result", within ? "interpolates" : "refined"}});

@@ -4,13 +4,14 @@
 // needs a degree above --max-degree) leaves the claim undecided, with the reason; none is ever
 // silently absent.  With no admissible beta the claim "the data admit an interpolant" is refuted.
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
 Claim prove_interpolants(const Certified_construction& cc, const std::vector<Rational_curve>& curves, const Certify_options& opt) {
     Claim c;
     c.id = "interpolants";
-    c.method = "interval";
+    c.method = format::exact_algebraic;
     if (!cc.decided) {
         c.statement = "the number of interpolants the data admit";
         c.verdict = Verdict::undecided;
@@ -18,38 +19,31 @@ Claim prove_interpolants(const Certified_construction& cc, const std::vector<Rat
         return c;
     }
     nlohmann::json admissible = nlohmann::json::array(), emitted = nlohmann::json::array(), refused = nlohmann::json::array();
-    nlohmann::json decided_by = nlohmann::json::object();
     for (int b = 0; b < 2; ++b) {
         const Beta_branch<Interval>& B = cc.c.branch[b];
-        const Branch br = b == 0 ? Branch::admissible_A : Branch::admissible_B;
-        decided_by[std::string("(35) for beta_") + B.label] = cc.c.log.from_known(br) ? "exact" : "interval";
         if (!B.admissible) continue;
         admissible.push_back(std::string(1, B.label));
-        if (B.refused) {
-            const int e = cc.c.log.get_exponent(b) == Decision_log::no_exponent ? 0 : cc.c.log.get_exponent(b);
-            const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(1, mpz_class(1) << -e);
-            refused.push_back({{"branch", std::string(1, B.label)}, {"k", integer_json(mpz_class(B.refused_k))}, {"a", to_string(a)}});
-        }
+        if (B.refused) refused.push_back({{"branch", std::string(1, B.label)}, {"k", B.refused_k}, {"a", to_string(refused_factor(cc, b))}});
     }
     for (const Rational_curve& rc : curves) emitted.push_back(std::string(1, rc.label));
-    const std::size_t n = admissible.size();
-    c.evidence = {{"admissible", admissible}, {"emitted", emitted}, {"refused", refused}, {"decided_by", decided_by}};
+    const int n = static_cast<int>(admissible.size());
+    c.statement = format::interpolants_statement(n);
+    c.evidence = {{"admissible", admissible}, {"emitted", emitted}, {"refused", refused}};
     if (n == 0) {
-        c.statement = "the data admit an interpolant";
         c.verdict = Verdict::refuted;
-        c.evidence["reason"] = "(35) fails for both beta_A and beta_B (decided)";
-        return c;
-    }
-    c.statement = "the data admit exactly " + std::to_string(n) + (n == 1 ? " interpolant" : " interpolants") +
-                  " ((35) holds for exactly that many of beta_A, beta_B), and the certificate holds every one";
-    if (!refused.empty()) {
+        c.evidence["reason"] = "(35) fails for both beta_A and beta_B";
+    } else if (!refused.empty()) {
         c.verdict = Verdict::undecided;
-        c.evidence["reason"] = "an admissible interpolant is left out: its rho needs a degree k above --max-degree " +
-                               std::to_string(opt.max_degree) + " (refused as asked; without --max-degree it is certified)";
+        c.evidence["reason"] = "an admissible interpolant is left out: its rho needs a degree k above max_degree " + std::to_string(opt.max_degree);
     } else {
-        c.verdict = emitted.size() == n ? Verdict::proved : Verdict::refuted;
+        c.verdict = emitted.size() == admissible.size() ? Verdict::proved : Verdict::refuted;
     }
     return c;
+}
+
+Rational refused_factor(const Certified_construction& cc, int b) {
+    const int e = cc.c.log.get_exponent(b) == Decision_log::no_exponent ? 0 : cc.c.log.get_exponent(b);
+    return e >= 0 ? Rational(mpz_class(1) << e) : Rational(1, mpz_class(1) << -e);
 }
 
 }  // namespace rmdf

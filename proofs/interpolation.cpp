@@ -1,51 +1,63 @@
 // Claim `interpolation`: the emitted curve meets the data (1)-(2) -- the end points, the end
-// frames and the initial direction of motion -- to within the threshold: certified upper
-// bounds of each miss, from exact values of the curve at t = 0, 1 against enclosures of the
-// exact data.
+// frames and the initial direction of motion -- to within the format's threshold: each miss, from
+// exact values of the curve at t = 0, 1 against the exact data (Lazy numbers), rounded up.
+#include "rmdf/exact/decimal.hpp"
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
 namespace {
-/// An upper bound of |a - b| for a rational vector a and an enclosed b.
-Interval distance(const VR& a, const Vec3<Interval>& b) {
-    const Vec3<Interval> d(enclose(a.x) - b.x, enclose(a.y) - b.y, enclose(a.z) - b.z);
-    return Scalar_traits<Interval>::sqrt_nonneg(norm2(d));
-}
+Vec3<Lazy> lazy(const VR& v) { return {Lazy(v.x), Lazy(v.y), Lazy(v.z)}; }
+Vec3<Interval> enclosed(const VR& a) { return {enclose(a.x), enclose(a.y), enclose(a.z)}; }
+Interval distance(const VR& a, const Vec3<Interval>& b) { return Scalar_traits<Interval>::sqrt_nonneg(norm2(enclosed(a) - b)); }
 }  // namespace
+
+Lazy_data lazy_data(const Segment_input& in, double tolerance) {
+    const Segment<Lazy> s = evaluate_lazy(in);
+    Lazy_data d;
+    d.initial = complete_frame(s.p_i, s.u_i, s.v_i, "i", tolerance);
+    d.final_ = complete_frame(s.p_f, s.u_f, s.v_f, "f", tolerance);
+    d.p_i = s.p_i;
+    d.p_f = s.p_f;
+    d.t_unit = s.t_i / norm(s.t_i);
+    return d;
+}
+
+std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_data& d) {
+    const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
+    const Lazy scale = (d.initial.d - d.final_.d).sign() >= 0 ? d.initial.d : d.final_.d;
+    const Vec3<Lazy> v = lazy(j0.velocity);
+    return {norm(lazy(j0.position) - d.p_i) / scale, norm(lazy(j1.position) - d.p_f) / scale,
+            norm(lazy(j0.u) - d.initial.u),          norm(lazy(j0.v) - d.initial.v),
+            norm(lazy(j1.o) - d.final_.o),           norm(lazy(j1.u) - d.final_.u),
+            norm(lazy(j1.v) - d.final_.v),           norm(v / norm(v) - d.t_unit)};
+}
 
 std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Prepared<Interval>& p) {
     using TrI = Scalar_traits<Interval>;
-    const Interval dscale = TrI::to_double(p.initial.d) > TrI::to_double(p.final_.d) ? p.initial.d : p.final_.d;  // any positive scale
+    const Interval dscale = TrI::to_double(p.initial.d) > TrI::to_double(p.final_.d) ? p.initial.d : p.final_.d;
     const Vec3<Interval> pi = p.initial.d * p.initial.o, pf = p.final_.d * p.final_.o;
     const Vec3<Interval> ti = p.R * p.data.t_i;  // the user's t_i (exactly rotated back)
-    const Vec3<Interval> tu = ti / norm(ti);
     const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
-    // the tangent direction: enclose the rational velocity, normalise in intervals
-    const VR vel = j0.velocity;
-    const Vec3<Interval> ve(enclose(vel.x), enclose(vel.y), enclose(vel.z));
-    const Vec3<Interval> vn = ve / norm(ve);
+    const Vec3<Interval> ve = enclosed(j0.velocity);
     return {distance(j0.position, pi) / dscale, distance(j1.position, pf) / dscale,
             distance(j0.u, p.initial.u),        distance(j0.v, p.initial.v),
             distance(j1.o, p.final_.o),         distance(j1.u, p.final_.u),
-            distance(j1.v, p.final_.v),         TrI::sqrt_nonneg(norm2(vn - tu))};
+            distance(j1.v, p.final_.v),         TrI::sqrt_nonneg(norm2(ve / norm(ve) - ti / norm(ti)))};
 }
 
-Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Certified_construction& cc,
-                          const Certify_options& opt) {
-    Claim ip{"interpolation", "the emitted curve meets the end points, end frames and initial tangent to within " +
-                                  short_decimal(opt.interpolation_threshold) + " (relative to the distances for points)",
-             Verdict::proved, "interval", nlohmann::json::object()};
+Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement) {
+    Claim ip{"interpolation", statement.empty() ? format::interpolation_statement() : statement, Verdict::proved, format::interval,
+             nlohmann::json::object()};
     nlohmann::json eip = nlohmann::json::array();
+    const Lazy threshold(format::interpolation_threshold());
     for (const Rational_curve& rc : curves) {
-        const std::array<Interval, 8> miss = interpolation_misses(rc, cc.p);
-        const char* names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
+        const std::array<Lazy, 8> miss = interpolation_misses(rc, data);
         nlohmann::json e = nlohmann::json::object();
         for (int k = 0; k < 8; ++k) {
-            e[names[k]] = upper_decimal(miss[k]);
-            const double hi = upper(miss[k]).convert_to<double>(), lo = lower(miss[k]).convert_to<double>();
-            if (lo > opt.interpolation_threshold) ip.verdict = Verdict::refuted;
-            else if (!(hi <= opt.interpolation_threshold) && ip.verdict == Verdict::proved) ip.verdict = Verdict::undecided;
+            e[format::miss_names[k]] = decimal_text(miss[static_cast<std::size_t>(k)], format::digits, Rounding::up);
+            if ((miss[static_cast<std::size_t>(k)] - threshold).sign() > 0) ip.verdict = Verdict::refuted;
         }
         eip.push_back({{"branch", std::string(1, rc.label)}, {"upper_bounds", e}});
     }

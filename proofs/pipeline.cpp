@@ -1,5 +1,7 @@
 // The certification of one segment, as the README's five steps: filter, then escalate.
+#include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
@@ -21,6 +23,17 @@ Verdict Certificate::overall() const {
 }
 
 namespace {
+
+/// A claim whose exact numbers go beyond the exact stage (Lazy_undecidable) is undecided, with why.
+template <class F>
+Claim beyond_exact(const std::string& id, const std::string& statement, F&& prove) {
+    try {
+        return prove();
+    } catch (const Lazy_undecidable& e) {
+        return {id, statement, Verdict::undecided, "", {{"reason", e.what()}}};
+    }
+}
+
 Frame_defect<double> to_double(const Frame_defect<Interval>& d) {
     using Tr = Scalar_traits<Interval>;
     Frame_defect<double> r;
@@ -46,6 +59,8 @@ Double_run run_double(const Segment_input& in, const Certify_options& opt) {
 }
 
 Certificate certify(const Segment_input& in, const Certify_options& opt) {
+    Lazy_arena arena;  // the exact numbers of this certification (the data compared with the curves)
+    const Lazy_arena::Scope scope(arena);
     Certificate cert;
     cert.stages = nlohmann::json::object();
     // 1. the double run, as an ordinary implementation would do it
@@ -53,6 +68,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     std::string double_error;
     try {
         dbl = run_double(in, opt);
+        double_error = double_run_overflow(dbl);
     } catch (const Input_error& e) {
         // bad input, unless the exact data are valid and only their doubles are not (checked below)
         {
@@ -69,13 +85,15 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
     const Exact_data ex = exact_data(in, opt.exact_seconds);
     if (!double_error.empty()) {
-        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0)) throw Input_error("p_f", double_error);
+        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && double_error.rfind("the double run's", 0) != 0)
+            throw Input_error("p_f", double_error);
         dbl.failure = double_error;
     }
     cert.stages["data_predicates"] = ex.method;
     cert.data_decisions = ex.known;
     if (!ex.diagnostics.empty()) cert.stages["core_diagnostics"] = ex.diagnostics.substr(0, 2000);
-    cert.claims.push_back(prove_data(ex, dbl));
+    const Lazy_data data = lazy_data(in, opt.tolerance);
+    cert.claims.push_back(beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }));
     if (cert.claims.back().verdict != Verdict::proved) return cert;
 
     // 3. the construction over intervals at 64 ... 1064 bits taking the exact data-level
@@ -94,26 +112,17 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     cert.claims.push_back(prove_proposition_3(ex, cc));
     cert.claims.push_back(prove_proposition_4(ex, cc));
     cert.claims.push_back(prove_interpolants(cc, cert.curves, opt));
-    if (cc.decided && cc.c.count > 0) {
-        const Curve_sources src{&cc, &dbl};
-        cert.claims.push_back(prove_constraint_12(cert.curves, src));
-        cert.claims.push_back(prove_omega_dot_o(cert.curves, src));
+    if (cc.decided && !cert.curves.empty()) {
+        cert.claims.push_back(prove_constraint_12(cert.curves));
+        cert.claims.push_back(prove_omega_dot_o(cert.curves));
         cert.claims.push_back(prove_r_nonvanishing(cert.curves));
-        cert.claims.push_back(prove_rho_positive(cert.curves, src));
-        cert.claims.push_back(prove_interpolation(cert.curves, cc, opt));
+        cert.claims.push_back(prove_rho_positive(cert.curves));
+        cert.claims.push_back(beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data); }));
     } else if (!cc.decided) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})
             cert.claims.push_back(undecided_for_construction(id, "needs the certified construction", cc));
     }
-    // (an enclosure too wide to tell the double run's error from 1e-6 is narrowed: the same
-    // construction, every decision known, at more digits)
-    Claim agreement = prove_double_agreement(ex, cc, dbl);
-    for (unsigned digits = 2 * cc.digits10; cc.decided && agreement.evidence.contains("too_wide") && digits <= 320; digits *= 2) {
-        const Certified_construction finer = certified_construction_at(in, opt, cc.c.log, digits);
-        if (!finer.decided) break;
-        agreement = prove_double_agreement(ex, finer, dbl);
-    }
-    cert.claims.push_back(agreement);
+    cert.claims.push_back(prove_double_agreement(ex, cc.decided ? cc.c.log : ex.known, cert.curves, dbl));
     return cert;
 }
 
@@ -122,7 +131,7 @@ Claim undecided_for_construction(const std::string& id, const std::string& state
     c.id = id;
     c.statement = statement;
     c.verdict = Verdict::undecided;
-    c.method = "interval";
+    c.method = "";
     c.evidence = {{"reason", "the construction stayed undecided at " + cc.undecided_at}};
     return c;
 }

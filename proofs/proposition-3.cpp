@@ -1,11 +1,10 @@
-// Claim `proposition-3` (Appendix): when o_f . g_i = 0, k2 . v_f > cos 2eta^ (52) implies that
-// exactly one of beta_A, beta_B satisfies (35).  Hypotheses exactly, conclusion certified.
+// Claim `proposition-3` (section 4 and the Appendix): which case the data are in, whether
+// the proposition's hypotheses hold (decided exactly: Proposition_case, rmdf/numeric/predicates.hpp),
+// and its conclusion -- exactly one of beta_A, beta_B satisfies (35) -- on the certified construction.
 #include "propositions.hpp"
 
 namespace rmdf {
 
-Claim prove_proposition_3(const Exact_data& ex, const Certified_construction& cc) {
-    return detail::prove_proposition(3, "o_f . g_i != 0", ex, cc);
-}
+Claim prove_proposition_3(const Exact_data& ex, const Certified_construction& cc) { return detail::prove_proposition(3, ex, cc); }
 
 }  // namespace rmdf

@@ -1,11 +1,10 @@
-// Claim `proposition-4` (Appendix): when o_f . f_i = 0 and v_f != k2, exactly one of beta_A,
-// beta_B satisfies (35).  Hypotheses exactly, conclusion certified.
+// Claim `proposition-4` (section 4 and the Appendix): which case the data are in, whether
+// the proposition's hypotheses hold (decided exactly: Proposition_case, rmdf/numeric/predicates.hpp),
+// and its conclusion -- exactly one of beta_A, beta_B satisfies (35) -- on the certified construction.
 #include "propositions.hpp"
 
 namespace rmdf {
 
-Claim prove_proposition_4(const Exact_data& ex, const Certified_construction& cc) {
-    return detail::prove_proposition(4, ex.signs.of_dot_f != 0 ? "o_f . f_i != 0" : "o_f . g_i = 0 (Proposition 3's case)", ex, cc);
-}
+Claim prove_proposition_4(const Exact_data& ex, const Certified_construction& cc) { return detail::prove_proposition(4, ex, cc); }
 
 }  // namespace rmdf

@@ -7,7 +7,7 @@
 
 namespace rmdf::detail {
 
-/// The claim proposition-`prop`.  `not_applying` says why the proposition's case is not the data's.
-Claim prove_proposition(int prop, const char* not_applying, const Exact_data& ex, const Certified_construction& cc);
+/// The claim proposition-`prop` (its statement: rmdf/verify/format.hpp).
+Claim prove_proposition(int prop, const Exact_data& ex, const Certified_construction& cc);
 
 }  // namespace rmdf::detail

@@ -2,12 +2,13 @@
 // curve, so that the polar indicatrix o = r/|r| is defined; decided exactly (Bernstein
 // coefficients, else a Sturm sequence).
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
-Claim prove_r_nonvanishing(const std::vector<Rational_curve>& curves) {
-    Claim c{"r-nonvanishing", "|A(t)|^2 = |r(t)| > 0 on [0, 1] for the emitted curve (Proposition 2)", Verdict::proved,
-            "exact-rational", nlohmann::json::object()};
+Claim prove_r_nonvanishing(const std::vector<Rational_curve>& curves, const std::string& statement) {
+    Claim c{"r-nonvanishing", statement.empty() ? format::r_nonvanishing_statement() : statement, Verdict::proved, format::exact_rational,
+            nlohmann::json::object()};
     nlohmann::json ev = nlohmann::json::array();
     for (const Rational_curve& rc : curves) {
         const Positivity pa = positive_on_unit_interval(A_norm2(rc.A));

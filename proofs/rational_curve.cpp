@@ -88,20 +88,7 @@ void Exact_rho::enclose_at(const Interval& t, Interval& value, Interval& derivat
 
 Positivity Exact_rho::positive() const {
     if (!compact()) return positive_bernstein(general);
-    if (rho0 > 0 && rho1 > 0 && rhof > 0) {
-        Positivity p;
-        p.positive = true;
-        p.method = "bernstein";
-        p.evidence = "the three distinct Bernstein coefficients rho_0, rho_1, rho_f = rho_2 = ... = rho_k of (44)-(47) are positive (degree " +
-                     k.get_str() + ")";
-        return p;
-    }
-    if (k <= 2000) return positive_bernstein(bernstein());
-    Positivity p;
-    p.decided = false;
-    p.method = "bernstein";
-    p.evidence = "undecided: a Bernstein coefficient is not positive and the degree " + k.get_str() + " is too large for the exact (Sturm) test";
-    return p;
+    return compact_rho_positive(k, rho0, rho1, rhof);
 }
 
 std::vector<Rational> Exact_rho::bernstein() const {

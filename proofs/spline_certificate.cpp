@@ -1,8 +1,14 @@
-// Certification of G1 splines: segments chained exactly, joints certified.
+// Certification of G1 splines (kind "spline", reports/CERTIFICATE.md): segments chained exactly,
+// joints certified.  Segment j's data are nodes j and j + 1 and, for j > 0, the initial tangent
+// is the chosen curve of segment j - 1's final velocity, each component rounded to 64 bits (the
+// exact one has numbers that grow from segment to segment; the joint's tangent gap bounds the
+// rounding); its curves start exactly where that curve ends (Certify_options::pin_start).
 #include <cmath>
 
+#include "rmdf/exact/decimal.hpp"
 #include "rmdf/proofs/certificate.hpp"
-#include "rmdf/proofs/certify.hpp"
+#include "rmdf/proofs/claims.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
@@ -20,87 +26,94 @@ double deviation(const Rational_curve& c, const Vec3<double>& n) {
     return worst;
 }
 
-json texts(const Expr3& v) { return json::array({v[0].text(), v[1].text(), v[2].text()}); }
+Expr3 rational_vector(const VR& v) {
+    Expr3 e;
+    for (int k = 0; k < 3; ++k) e[static_cast<std::size_t>(k)] = Expr::parse(to_string(v[k]), "t_i");
+    return e;
+}
+
+/// Joint j (segments j - 1 and j): position and frame equal exactly, unit tangents within the threshold.
+json joint_claim(std::size_t j, const Rational_curve& prev, const Rational_curve& cur) {
+    const Rational_jet e = evaluate(prev, Rational(1)), s = evaluate(cur, Rational(0));
+    auto eq = [](const VR& a, const VR& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    const bool cont = eq(e.position, s.position) && eq(e.o, s.o) && eq(e.u, s.u) && eq(e.v, s.v);
+    Lazy_arena arena;
+    const Lazy_arena::Scope scope(arena);
+    auto unit = [](const VR& v) {
+        const Vec3<Lazy> x(Lazy(v.x), Lazy(v.y), Lazy(v.z));
+        return x / norm(x);
+    };
+    const Lazy gap = norm(unit(e.velocity) - unit(s.velocity));
+    const bool g1 = (gap - Lazy(format::tangent_gap_threshold())).sign() <= 0;
+    Claim c{"joint", format::joint_statement(j - 1), cont && g1 ? Verdict::proved : Verdict::refuted, format::exact_rational,
+            {{"position_and_frame_equal", cont}, {"tangent_gap_bound", decimal_text(gap, format::digits, Rounding::up)}}};
+    return claims_json({c})[0];
+}
 
 }  // namespace
 
-json certify_spline(const Spline_input& in, const Certify_options& opt0) {
-    json segments = json::array(), chosen = json::array(), joints = json::array();
+json certify_spline(const std::string& given_text, const Spline_input& in, const Certify_options& opt0) {
+    json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
     Rational_curve prev;
     bool have_prev = false, refuted = false, undecided = false;
-    json t_i = texts(in.t_i);
+    Expr3 t_i = in.t_i;
     for (std::size_t j = 0; j + 1 < in.nodes.size(); ++j) {
-        const json seg = {{"p_i", texts(in.nodes[j][0])},     {"u_i", texts(in.nodes[j][1])},     {"v_i", texts(in.nodes[j][2])},
-                          {"p_f", texts(in.nodes[j + 1][0])}, {"u_f", texts(in.nodes[j + 1][1])}, {"v_f", texts(in.nodes[j + 1][2])},
-                          {"t_i", t_i}};
-        const std::string text = seg.dump() + "\n";
-        const Segment_input si = read_segment(parse_json_keeping_numbers(text));
+        Segment_input si;
+        si.p_i = in.nodes[j][0], si.u_i = in.nodes[j][1], si.v_i = in.nodes[j][2];
+        si.p_f = in.nodes[j + 1][0], si.u_f = in.nodes[j + 1][1], si.v_f = in.nodes[j + 1][2];
+        si.t_i = t_i;
         Certify_options opt = opt0;
         opt.pin_start = have_prev ? &prev : nullptr;
-        const Certificate c = certify(si, opt);
-        const json cj = certificate_file(c, text, si, opt);
-        segments.push_back(cj);
-        refuted = refuted || cj["verdict"] == "refuted";
-        undecided = undecided || cj["verdict"] == "undecided";
-        if (c.curves.empty()) {
-            joints.push_back({{"id", "segment-" + std::to_string(j)}, {"statement", "segment " + std::to_string(j) + " has an interpolant"},
-                              {"verdict", "refuted"}, {"method", "interval"}, {"evidence", {{"reason", "no admissible interpolant"}}}});
-            refuted = true;
-            break;
+        Certificate c;
+        try {
+            c = certify(si, opt);
+        } catch (const Input_error& e) {
+            throw Input_error("segment " + std::to_string(j) + " (nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")", e.what());
         }
+        const Verdict v = c.overall();
+        refuted = refuted || v == Verdict::refuted;
+        undecided = undecided || v == Verdict::undecided;
         // choose by the least great-circle deviation (section 5)
+        int pick = 0;
+        json deviations = json::array();
         const Vec3<double> pi = evaluate_vector_double(in.nodes[j][0], "p"), pf = evaluate_vector_double(in.nodes[j + 1][0], "p");
         Vec3<double> n = cross(pi, pf);
         const double nn = norm(n);
-        int pick = 0;
-        if (c.curves.size() == 2 && nn > 0) {
+        if (nn > 0) {
             n = n / nn;
-            pick = deviation(c.curves[1], n) < deviation(c.curves[0], n) ? 1 : 0;
+            for (const Rational_curve& rc : c.curves) deviations.push_back(deviation(rc, n));
+            if (c.curves.size() == 2 && deviations[1].get<double>() < deviations[0].get<double>()) pick = 1;
         }
-        chosen.push_back(pick);
+        json w = witness_json(c);
+        w["chosen"] = pick;
+        wsegs.push_back(w);
+        segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
+        asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                         {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
+                         {"stages", c.stages},
+                         {"deviations", deviations}});
+        if (c.curves.empty()) break;  // no interpolant: the motion stops here
         const Rational_curve& cur = c.curves[static_cast<std::size_t>(pick)];
         if (have_prev) {
-            const Rational_jet e = evaluate(prev, Rational(1)), s = evaluate(cur, Rational(0));
-            auto eq = [](const VR& a, const VR& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
-            const bool cont = eq(e.position, s.position) && eq(e.o, s.o) && eq(e.u, s.u) && eq(e.v, s.v);
-            const Interval_precision prec(40);
-            const Vec3<Interval> a(enclose(e.velocity.x), enclose(e.velocity.y), enclose(e.velocity.z));
-            const Vec3<Interval> b(enclose(s.velocity.x), enclose(s.velocity.y), enclose(s.velocity.z));
-            const Interval gap = Scalar_traits<Interval>::sqrt_nonneg(norm2(a / norm(a) - b / norm(b)));
-            const std::string bound = upper_decimal(gap);
-            const double hi = upper(gap).convert_to<double>();
-            const bool g1 = hi <= opt0.interpolation_threshold;
-            joints.push_back({{"id", "joint-" + std::to_string(j)},
-                              {"statement", "segments " + std::to_string(j - 1) + " and " + std::to_string(j) +
-                                                " meet with equal position and frame (exactly, in Q) and unit tangents within " +
-                                                short_decimal(opt0.interpolation_threshold)},
-                              {"verdict", cont && g1 ? "proved" : "refuted"},
-                              {"method", "exact-rational"},
-                              {"evidence", {{"position_and_frame_equal", cont}, {"tangent_gap_bound", bound}}}});
-            refuted = refuted || !(cont && g1);
+            joints.push_back(joint_claim(j, prev, cur));
+            refuted = refuted || joints.back()["verdict"] == "refuted";
         }
-        // the next segment starts with this curve's final direction, rounded to 64 bits a component (the
-        // exact one has numbers that grow from segment to segment; the joint's tangent gap bounds the rounding)
         const Rational_jet end = evaluate(cur, Rational(1));
-        auto round64 = [](const Rational& x) {
-            mpfr_t m;
-            mpfr_init2(m, 64);
-            mpfr_set_q(m, x.get_mpq_t(), MPFR_RNDN);
-            Rational q;
-            mpfr_get_q(q.get_mpq_t(), m);
-            mpfr_clear(m);
-            return to_string(q);
-        };
-        t_i = json::array({round64(end.velocity.x), round64(end.velocity.y), round64(end.velocity.z)});
+        t_i = rational_vector(VR(round_to_bits(end.velocity.x, 64), round_to_bits(end.velocity.y, 64), round_to_bits(end.velocity.z, 64)));
         prev = cur;
         have_prev = true;
     }
-    return {{"format", "rmdf-spline-certificate"},
-            {"version", 1},
-            {"segments", segments},
-            {"chosen", chosen},
-            {"joints", joints},
-            {"verdict", refuted ? "refuted" : (undecided ? "undecided" : "proved")}};
+    json cert = {{"format", format::name},
+                 {"version", format::version},
+                 {"kind", "spline"},
+                 {"statement", {{"input", given_text}, {"options", options_json(opt0)}}},
+                 {"witness", {{"segments", wsegs}}},
+                 {"segments", segs},
+                 {"joints", joints},
+                 {"verdict", refuted ? "refuted" : (undecided ? "undecided" : "proved")},
+                 {"annotations", {{"toolkit", toolkit_json()}, {"segments", asegs}}}};
+    seal(cert);
+    return cert;
 }
 
 }  // namespace rmdf

@@ -113,13 +113,7 @@ PYBIND11_MODULE(_rmdf, m) {
             py::gil_scoped_release r;
             v = api::verify(text, trust);
         }
-        py::dict d;
-        d["valid"] = v.ok();
-        d["failures"] = v.failures;
-        d["checked"] = v.checked;
-        d["recorded"] = v.recorded;
-        d["signer"] = v.signer.empty() ? py::object(py::none()) : py::object(py::str(v.signer));
-        return d;
+        return verification_json(v).dump();
     });
     m.def("audit", [](const std::string& data, const std::string& curve, const py::dict& o) {
         const api::Options opt = options(o);

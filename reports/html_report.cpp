@@ -1,59 +1,95 @@
-// Human reports of a certificate: one self-contained HTML file (inline SVG, no
-// external assets) or Markdown, with the figures of the paper's Figures 1-3: the
-// polar indicatrix o(t) on the unit sphere, the curve rho(t) with the initial and
-// final camera frames, and the camera motion sampled along the path.
+// Human reports of a certificate: one self-contained HTML file (inline SVG, no external assets)
+// or Markdown.  The certificate is read through the checker (verify/: its strict reader, and its
+// verdict is the report's first line); checked claims and annotations are shown apart.  Figures
+// in the manner of the paper's Figures 1-3: the polar indicatrix o(t) on the unit sphere, the
+// curve rho(t) with the initial and final camera frames, the camera motion sampled along the
+// path; for a spline, the whole motion in one figure.
 #include <cmath>
 #include <sstream>
 
-#include "rmdf/reports/html_report.hpp"
-#include "rmdf/proofs/certificate.hpp"
 #include <gmpxx.h>
 
 #include "rmdf/numeric/bernstein.hpp"
 #include "rmdf/numeric/quaternion.hpp"
+#include "rmdf/reports/html_report.hpp"
+#include "rmdf/verify/json.hpp"
+#include "rmdf/verify/verify.hpp"
 
 namespace rmdf {
-
-using json = nlohmann::json;
 
 namespace {
 
 using Q = Quat<double>;
 using V = Vec3<double>;
 
-double num(const json& s) {
-    mpq_class q(s.get<std::string>(), 10);
+// ---- reading the certificate (it may be invalid: every access is safe, a missing part shows as empty)
+
+const Jv& at(const Jv& j, const char* key) {
+    static const Jv none;
+    const Jv* m = j.find(key);
+    return m ? *m : none;
+}
+const Jv& at(const Jv& j, std::size_t k) {
+    static const Jv none;
+    return j.is(Jv::Kind::array) && k < j.items.size() ? j.items[k] : none;
+}
+std::string str(const Jv& j) { return j.is(Jv::Kind::string) ? j.text : (j.is(Jv::Kind::null) ? std::string() : canonical(j)); }
+double num(const Jv& s) {
+    if (!s.is(Jv::Kind::string) || s.text.empty() || s.text.size() > 20000) return 0;
+    mpq_class q;
+    if (q.set_str(s.text, 10) != 0 || q.get_den() == 0) return 0;
     q.canonicalize();
     return q.get_d();
 }
 
 struct Curve {
     std::string label;
-    Q A[3], W[3], q;
-    std::vector<double> rho;  ///< the Bernstein coefficients (version 1, or a general rho)
-    Rho<double> compact;      ///< the compact form (version 2), used when rho is empty
+    Q A[3], W[3], q{1, 0, 0, 0};
+    std::vector<double> rho;  ///< the Bernstein coefficients of a listed rho
+    Rho<double> compact;      ///< the compact form, used when rho is empty
 };
 
-Curve curve(const json& c) {
+mpq_class exact_num(const Jv& s) {
+    mpq_class q;
+    if (!s.is(Jv::Kind::string) || s.text.empty() || s.text.size() > 20000 || q.set_str(s.text, 10) != 0 || q.get_den() == 0) return 0;
+    q.canonicalize();
+    return q;
+}
+/// A quaternion scaled by its largest component first (exactly), so that a rotation quaternion of
+/// huge components (a spline's pinned curves) gives finite doubles; A and W are read unscaled.
+Q quat(const Jv& j, bool scaled = false) {
+    mpq_class c[4], m = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        c[k] = exact_num(at(j, k));
+        m = std::max(m, mpq_class(abs(c[k])));
+    }
+    if (scaled && m != 0)
+        for (mpq_class& x : c) x /= m;
+    return Q(c[0].get_d(), c[1].get_d(), c[2].get_d(), c[3].get_d());
+}
+
+void read_rho(const Jv& rj, Curve& r) {
+    if (rj.is(Jv::Kind::array)) {
+        for (const Jv& x : rj.items) r.rho.push_back(num(x));
+        return;
+    }
+    r.compact.k = std::max(2.0, std::strtod(str(at(rj, "k")).c_str(), nullptr));
+    r.compact.rho0 = num(at(rj, "rho0"));
+    r.compact.rho1 = num(at(rj, "rho1"));
+    r.compact.rhof = num(at(rj, "rhof"));
+}
+
+/// A witness curve ({"branch", "A", "W", "rho", "rotation_quaternion", ...}) or an audited one.
+Curve curve(const Jv& c, const std::string& label) {
     Curve r;
-    r.label = c["branch"];
-    for (int j = 0; j < 3; ++j) {
-        r.A[j] = Q(num(c["A"][j][0]), num(c["A"][j][1]), num(c["A"][j][2]), num(c["A"][j][3]));
-        r.W[j] = Q(num(c["W"][j][0]), num(c["W"][j][1]), num(c["W"][j][2]), num(c["W"][j][3]));
+    r.label = label;
+    for (std::size_t j = 0; j < 3; ++j) {
+        r.A[j] = quat(at(at(c, "A"), j));
+        r.W[j] = quat(at(at(c, "W"), j));
     }
-    r.q = Q(num(c["rotation_quaternion"][0]), num(c["rotation_quaternion"][1]), num(c["rotation_quaternion"][2]),
-            num(c["rotation_quaternion"][3]));
-    const json& rj = c["rho"];
-    if (rj.is_array()) {
-        for (const json& x : rj) r.rho.push_back(num(x));
-    } else if (rj.contains("bernstein")) {
-        for (const json& x : rj["bernstein"]) r.rho.push_back(num(x));
-    } else {
-        r.compact.k = std::stod(rj["k"].get<std::string>());
-        r.compact.rho0 = num(rj["rho0"]);
-        r.compact.rho1 = num(rj["rho1"]);
-        r.compact.rhof = num(rj["rhof"]);
-    }
+    r.q = quat(at(c, "rotation_quaternion"), true);
+    if (norm2(r.q) == 0) r.q = Q(1, 0, 0, 0);
+    read_rho(at(c, "rho"), r);
     return r;
 }
 
@@ -187,84 +223,6 @@ std::string svg_open(const std::string& id, const std::string& title) {
            "<title>" + title + "</title>\n";
 }
 
-std::string figures(const json& cert) {
-    std::string out;
-    int n = 0;
-    for (const json& cj : cert["curves"]) {
-        const Curve c = curve(cj);
-        const int N = 96;
-        std::vector<Pose> ps;
-        for (int j = 0; j <= N; ++j) ps.push_back(pose(c, double(j) / N));
-        const std::string id = std::to_string(n++);
-        // Figure 1: the polar indicatrix on the unit sphere (the hidden half fainter)
-        View w;
-        w.s = 150;
-        w.cx = w.cy = 0;
-        std::string labels;
-        out += svg_open("indicatrix-" + id, "polar indicatrix o(t), branch " + c.label);
-        out += "<circle cx=\"200\" cy=\"200\" r=\"150\" fill=\"#eef3f8\" stroke=\"#888\"/>\n";
-        for (int k = -2; k <= 2; ++k) {  // parallels and meridians
-            std::vector<V> par, mer;
-            for (int j = 0; j <= 72; ++j) {
-                const double a = 2 * 3.141592653589793 * j / 72, z = 0.33 * k, r = std::sqrt(1 - z * z);
-                par.push_back(V(r * std::cos(a), r * std::sin(a), z));
-                const double m = 3.141592653589793 * (k + 2) / 5;
-                mer.push_back(V(std::cos(a) * std::cos(m), std::cos(a) * std::sin(m), std::sin(a)));
-            }
-            out += sphere_polyline(w, par, "#b8c6d6", 1) + sphere_polyline(w, mer, "#b8c6d6", 1);
-        }
-        std::vector<V> o;
-        for (const Pose& p : ps) o.push_back(p.o);
-        out += sphere_polyline(w, o, "#8e44ad", 3);
-        out += dot_at(w, ps.front().o, "#000", "o_i", labels) + dot_at(w, ps.back().o, "#000", "o_f", labels);
-        out += axis_triad(w) + legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + labels;
-        out += "</svg><figcaption>Figure 1" + std::string(1, char('a' + n - 1)) + ": the polar indicatrix o(t) = r(t)/|r(t)| on the unit sphere (branch " +
-               c.label + "); the half of the sphere facing away is drawn dashed and faint.</figcaption></figure>\n";
-        // Figure 2: the curve with the initial and final camera frames; the fit holds the frames' axes too
-        double size = 0;
-        for (const Pose& p : ps) size = std::max(size, norm(p.p));
-        std::vector<V> path, fit{V(0, 0, 0)};
-        for (const Pose& p : ps) path.push_back(p.p), fit.push_back(p.p);
-        for (const Pose* p : {&ps.front(), &ps.back()})
-            for (const V& e : {V(-p->o), p->u, p->v}) fit.push_back(p->p + 0.25 * size * e);
-        // Figure 3's frames at equal arc length along the path (not equal t: the samples bunch up)
-        std::vector<double> arc{0};
-        for (std::size_t j = 1; j < ps.size(); ++j) arc.push_back(arc.back() + norm(ps[j].p - ps[j - 1].p));
-        std::vector<Pose> even;
-        for (int k = 0; k <= 12; ++k) {
-            const double target = arc.back() * k / 12;
-            std::size_t j = 1;
-            while (j + 1 < arc.size() && arc[j] < target) ++j;
-            const double f = arc[j] > arc[j - 1] ? (target - arc[j - 1]) / (arc[j] - arc[j - 1]) : 0;
-            even.push_back(pose(c, (static_cast<double>(j - 1) + f) / N));
-            for (const V& e : {V(-even.back().o), even.back().u, even.back().v}) fit.push_back(even.back().p + 0.15 * size * e);
-        }
-        View w2;
-        w2.fit(fit);
-        const std::vector<std::pair<std::string, std::string>> frame_legend = {
-            {"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}};
-        labels.clear();
-        out += svg_open("path-" + id, "camera path rho(t) with end frames, branch " + c.label);
-        out += polyline(w2, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
-        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
-        out += triad(w2, ps.front(), 0.25 * size) + triad(w2, ps.back(), 0.25 * size);
-        out += dot_at(w2, ps.front().p, "#34495e", "p_i", labels) + dot_at(w2, ps.back().p, "#34495e", "p_f", labels);
-        out += axis_triad(w2) + legend(frame_legend) + labels;
-        out += "</svg><figcaption>Figure 2" + std::string(1, char('a' + n - 1)) +
-               ": the camera path rho(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
-        // Figure 3: the camera motion sampled along the path
-        labels.clear();
-        out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
-        out += polyline(w2, path, "stroke=\"#95a5a6\" stroke-width=\"1.5\"");
-        out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
-        for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
-        out += axis_triad(w2) + legend(frame_legend) + labels;
-        out += "</svg><figcaption>Figure 3" + std::string(1, char('a' + n - 1)) +
-               ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
-    }
-    return out;
-}
-
 std::string esc(const std::string& s) {
     std::string o;
     for (char c : s) {
@@ -277,75 +235,335 @@ std::string esc(const std::string& s) {
     return o;
 }
 
+
+std::string verdict_span(const std::string& v) { return "<span class=\"" + esc(v) + "\">" + esc(v) + "</span>"; }
+
 }  // namespace
 
-std::string html_report(const json& cert) {
-    std::ostringstream h;
-    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf certificate report</title>\n"
-         "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}table{border-collapse:collapse}"
-         "td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}.proved{color:#1e8449;font-weight:bold}"
-         ".refuted{color:#c0392b;font-weight:bold}.undecided{color:#b9770e;font-weight:bold}figure{display:inline-block;margin:8px}"
-         "figcaption{max-width:400px;font-size:13px}pre{background:#f4f4f4;padding:8px;white-space:pre-wrap}</style></head><body>\n";
-    h << "<h1>rmdf certificate: <span class=\"" << cert["verdict"].get<std::string>() << "\">" << cert["verdict"].get<std::string>()
-      << "</span></h1>\n<p>Toolkit " << esc(cert["toolkit"]["name"]) << " " << esc(cert["toolkit"]["version"])
-      << ", certificate format version " << cert["version"] << ". Scheme: Farouki, Giannelli, Sestini (2011).</p>\n";
-    h << "<h2>Claims</h2>\n<table><tr><th>claim</th><th>verdict</th><th>method</th><th>statement</th></tr>\n";
-    for (const json& c : cert["claims"])
-        h << "<tr><td>" << esc(c["id"]) << "</td><td class=\"" << c["verdict"].get<std::string>() << "\">" << esc(c["verdict"])
-          << "</td><td>" << esc(c["method"]) << "</td><td>" << esc(c["statement"]) << "</td></tr>\n";
-    h << "</table>\n<h2>The case decided, and why</h2>\n<ul>\n";
-    for (const json& c : cert["claims"])
-        if (c["id"].get<std::string>().rfind("proposition-", 0) == 0) {
-            h << "<li>" << esc(c["statement"]) << " (" << esc(c["method"]) << ")";
-            if (c["evidence"]["applies"] == true && c["evidence"]["signs"].is_object()) {
-                h << ", decided from the exact signs ";
-                bool first = true;
-                for (auto it = c["evidence"]["signs"].begin(); it != c["evidence"]["signs"].end(); ++it, first = false) {
-                    const json& v = it.value();
-                    const std::string shown = v.is_boolean() ? (v.get<bool>() ? "true" : "false")
-                                              : v.is_number() ? (v.get<double>() > 0 ? "&gt; 0" : v.get<double>() < 0 ? "&lt; 0" : "= 0") : esc(v.dump());
-                    h << (first ? "" : ", ") << esc(it.key()) << (v.is_boolean() ? ": " : " ") << shown;
-                }
-            }
-            h << "</li>\n";
+namespace {
+
+/// The three figures of one curve (the paper's Figures 1-3), numbered by `n` (a, b, ...).
+std::string curve_figures(const Curve& c, int n) {
+    std::string out;
+    const int N = 96;
+    std::vector<Pose> ps;
+    for (int j = 0; j <= N; ++j) ps.push_back(pose(c, double(j) / N));
+    const std::string id = std::to_string(n), letter(1, char('a' + n));
+    // Figure 1: the polar indicatrix on the unit sphere (the hidden half fainter)
+    View w;
+    w.s = 150;
+    w.cx = w.cy = 0;
+    std::string labels;
+    out += svg_open("indicatrix-" + id, "polar indicatrix o(t), branch " + c.label);
+    out += "<circle cx=\"200\" cy=\"200\" r=\"150\" fill=\"#eef3f8\" stroke=\"#888\"/>\n";
+    for (int k = -2; k <= 2; ++k) {  // parallels and meridians
+        std::vector<V> par, mer;
+        for (int j = 0; j <= 72; ++j) {
+            const double a = 2 * 3.141592653589793 * j / 72, z = 0.33 * k, r = std::sqrt(1 - z * z);
+            par.push_back(V(r * std::cos(a), r * std::sin(a), z));
+            const double m = 3.141592653589793 * (k + 2) / 5;
+            mer.push_back(V(std::cos(a) * std::cos(m), std::cos(a) * std::sin(m), std::sin(a)));
         }
-    h << "</ul>\n<h2>Where the double run disagreed</h2>\n";
-    bool any = false;
-    for (const json& c : cert["claims"])
-        if (c["id"] == "double-agreement" && c["evidence"].contains("disagreements"))
-            for (const json& d : c["evidence"]["disagreements"]) {
-                if (!any) h << "<ul>\n";
-                any = true;
-                h << "<li>" << esc(d.dump()) << "</li>\n";
+        out += sphere_polyline(w, par, "#b8c6d6", 1) + sphere_polyline(w, mer, "#b8c6d6", 1);
+    }
+    std::vector<V> o;
+    for (const Pose& p : ps) o.push_back(p.o);
+    out += sphere_polyline(w, o, "#8e44ad", 3);
+    out += dot_at(w, ps.front().o, "#000", "o_i", labels) + dot_at(w, ps.back().o, "#000", "o_f", labels);
+    out += axis_triad(w) + legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + labels;
+    out += "</svg><figcaption>Figure 1" + letter + ": the polar indicatrix o(t) = r(t)/|r(t)| on the unit sphere (branch " + c.label +
+           "); the half of the sphere facing away is drawn dashed and faint.</figcaption></figure>\n";
+    // Figure 2: the curve with the initial and final camera frames; the fit holds the frames' axes too
+    double size = 0;
+    for (const Pose& p : ps) size = std::max(size, norm(p.p));
+    std::vector<V> path, fit{V(0, 0, 0)};
+    for (const Pose& p : ps) path.push_back(p.p), fit.push_back(p.p);
+    for (const Pose* p : {&ps.front(), &ps.back()})
+        for (const V& e : {V(-p->o), p->u, p->v}) fit.push_back(p->p + 0.25 * size * e);
+    // Figure 3's frames at equal arc length along the path (not equal t: the samples bunch up)
+    std::vector<double> arc{0};
+    for (std::size_t j = 1; j < ps.size(); ++j) arc.push_back(arc.back() + norm(ps[j].p - ps[j - 1].p));
+    std::vector<Pose> even;
+    for (int k = 0; k <= 12; ++k) {
+        const double target = arc.back() * k / 12;
+        std::size_t j = 1;
+        while (j + 1 < arc.size() && arc[j] < target) ++j;
+        const double f = arc[j] > arc[j - 1] ? (target - arc[j - 1]) / (arc[j] - arc[j - 1]) : 0;
+        even.push_back(pose(c, (static_cast<double>(j - 1) + f) / N));
+        for (const V& e : {V(-even.back().o), even.back().u, even.back().v}) fit.push_back(even.back().p + 0.15 * size * e);
+    }
+    View w2;
+    w2.fit(fit);
+    const std::vector<std::pair<std::string, std::string>> frame_legend = {
+        {"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}};
+    labels.clear();
+    out += svg_open("path-" + id, "camera path rho(t) with end frames, branch " + c.label);
+    out += polyline(w2, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
+    out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
+    out += triad(w2, ps.front(), 0.25 * size) + triad(w2, ps.back(), 0.25 * size);
+    out += dot_at(w2, ps.front().p, "#34495e", "p_i", labels) + dot_at(w2, ps.back().p, "#34495e", "p_f", labels);
+    out += axis_triad(w2) + legend(frame_legend) + labels;
+    out += "</svg><figcaption>Figure 2" + letter + ": the camera path rho(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
+    // Figure 3: the camera motion sampled along the path
+    labels.clear();
+    out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
+    out += polyline(w2, path, "stroke=\"#95a5a6\" stroke-width=\"1.5\"");
+    out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
+    for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
+    out += axis_triad(w2) + legend(frame_legend) + labels;
+    out += "</svg><figcaption>Figure 3" + letter + ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
+    return out;
+}
+
+/// A spline's whole motion in one figure: every chosen curve, its nodes and frames along it.
+std::string spline_figure(const std::vector<Curve>& cs) {
+    std::vector<Pose> all;
+    std::vector<V> path, fit{V(0, 0, 0)}, nodes;
+    double size = 0;
+    for (const Curve& c : cs)
+        for (int j = 0; j <= 48; ++j) {
+            all.push_back(pose(c, j / 48.0));
+            size = std::max(size, norm(all.back().p));
+        }
+    for (const Pose& p : all) path.push_back(p.p), fit.push_back(p.p);
+    std::vector<Pose> frames;
+    for (std::size_t k = 0; k < all.size(); k += 12) {
+        frames.push_back(all[k]);
+        for (const V& e : {V(-all[k].o), all[k].u, all[k].v}) fit.push_back(all[k].p + 0.12 * size * e);
+    }
+    View w;
+    w.fit(fit);
+    std::string labels, out = svg_open("spline", "the spline motion");
+    out += polyline(w, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
+    out += dot_at(w, V(0, 0, 0), "#e67e22", "object", labels);
+    for (const Pose& p : frames) out += triad(w, p, 0.12 * size);
+    for (std::size_t k = 0; k < cs.size(); ++k) out += dot_at(w, pose(cs[k], 0).p, "#34495e", "node " + std::to_string(k), labels);
+    if (!cs.empty()) out += dot_at(w, pose(cs.back(), 1).p, "#34495e", "node " + std::to_string(cs.size()), labels);
+    out += axis_triad(w) + legend({{"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}}) + labels;
+    return out + "</svg><figcaption>The whole motion: every segment's chosen curve, with the camera frames every quarter segment.</figcaption></figure>\n";
+}
+
+struct Report {
+    Jv cert;
+    Verification check;
+    std::string kind;
+};
+
+Report read(const std::string& text) {
+    Report r;
+    std::string error;
+    if (!parse_json_strict(text, r.cert, error)) r.cert = Jv::object();
+    r.check = verify_certificate(text);
+    r.kind = str(at(r.cert, "kind"));
+    return r;
+}
+
+std::string claims_table(const Jv& claims) {
+    std::string h = "<table><tr><th>claim</th><th>verdict</th><th>method</th><th>statement</th></tr>\n";
+    for (const Jv& c : claims.items)
+        h += "<tr><td>" + esc(str(at(c, "id"))) + "</td><td>" + verdict_span(str(at(c, "verdict"))) + "</td><td>" + esc(str(at(c, "method"))) +
+             "</td><td>" + esc(str(at(c, "statement"))) + "</td></tr>\n";
+    return h + "</table>\n";
+}
+
+std::string case_section(const Jv& claims) {
+    std::string h = "<ul>\n";
+    for (const Jv& c : claims.items) {
+        if (str(at(c, "id")).rfind("proposition-", 0) != 0) continue;
+        h += "<li>" + esc(str(at(c, "statement")));
+        const Jv& signs = at(at(c, "evidence"), "signs");
+        if (at(at(c, "evidence"), "applies").boolean && signs.is(Jv::Kind::object)) {
+            h += ", decided from the exact signs ";
+            bool first = true;
+            for (const auto& m : signs.members) {
+                const std::string shown = m.second.is(Jv::Kind::boolean) ? (m.second.boolean ? ": true" : ": false")
+                                          : m.second.text == "1" ? " &gt; 0" : m.second.text == "-1" ? " &lt; 0" : " = 0";
+                h += (first ? "" : ", ") + esc(m.first) + shown;
+                first = false;
             }
-    h << (any ? "</ul>\n" : "<p>Nowhere: every decision of the double run matched the certified one.</p>\n");
-    h << "<h2>Figures</h2>\n" << figures(cert);
-    h << "<h2>Data</h2>\n<p>As given:</p><pre>" << esc(cert["input"]["given_text"]) << "</pre>\n<p>As parsed (exact):</p><table>";
-    for (auto it = cert["input"]["parsed"].begin(); it != cert["input"]["parsed"].end(); ++it)
-        h << "<tr><td>" << esc(it.key()) << "</td><td>" << esc(it.value().dump()) << "</td></tr>";
-    h << "</table>\n<h2>The emitted exact curves</h2>\n";
-    for (const json& c : cert["curves"]) h << "<p>Branch " << esc(c["branch"]) << ":</p><pre>" << esc(c.dump(1)) << "</pre>\n";
+        }
+        h += "</li>\n";
+    }
+    return h + "</ul>\n";
+}
+
+std::string disagreements(const Jv& claims) {
+    std::string h;
+    for (const Jv& c : claims.items)
+        if (str(at(c, "id")) == "double-agreement")
+            for (const Jv& d : at(at(c, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
+    return h.empty() ? "<p>Nowhere: every decision of the double run matched the certified one.</p>\n" : "<ul>\n" + h + "</ul>\n";
+}
+
+std::string checker_section(const Verification& v) {
+    if (v.ok()) {
+        std::string h = "<p class=\"proved\">Checked: the checker (rmdf-verify) derives every claim below from the statement and the witness, field for field.</p>\n<ul>";
+        for (const std::string& c : v.checked) h += "<li>" + esc(c) + "</li>";
+        return h + "</ul>\n";
+    }
+    if (v.status == Verification::Status::cannot_verify)
+        return "<p class=\"undecided\">The checker cannot verify this certificate: " + esc(v.undecidable) + "</p>\n";
+    std::string h = "<p class=\"refuted\">The checker rejects this certificate: nothing below is established.</p>\n<ul>";
+    for (std::size_t k = 0; k < v.failures.size() && k < 40; ++k) h += "<li>" + esc(v.failures[k]) + "</li>";
+    return h + "</ul>\n";
+}
+
+std::string annotations_section(const Jv& ann) {
+    std::string h = "<p>Recorded by the certifier and checked only for consistency (not claims): ";
+    h += "toolkit " + esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
+    const Jv& dr = at(ann, "double_run");
+    if (dr.is(Jv::Kind::object)) {
+        h += "<p>The double run: " + (at(dr, "failure").is(Jv::Kind::null) ? std::to_string(at(dr, "solutions").items.size()) + " solution(s)"
+                                                                          : "failed: " + esc(str(at(dr, "failure")))) + ".</p>\n<ul>";
+        for (const Jv& s : at(dr, "solutions").items)
+            h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) + ", mu = " + esc(str(at(s, "mu"))) +
+                 ", residual of (12) " + esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' . v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
+        h += "</ul>\n";
+    }
+    const Jv& st = at(ann, "stages");
+    if (!st.is(Jv::Kind::null)) h += "<p>Stages:</p><pre>" + esc(canonical(st)) + "</pre>\n";
+    return h;
+}
+
+const char* style =
+    "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}table{border-collapse:collapse}"
+    "td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}.proved{color:#1e8449;font-weight:bold}"
+    ".refuted{color:#c0392b;font-weight:bold}.undecided{color:#b9770e;font-weight:bold}figure{display:inline-block;margin:8px}"
+    "figcaption{max-width:400px;font-size:13px}pre{background:#f4f4f4;padding:8px;white-space:pre-wrap}</style>";
+
+std::string segment_body(const Jv& cert) {
+    std::string h = "<h2>Claims</h2>\n" + claims_table(at(cert, "claims"));
+    h += "<h2>The case decided, and why</h2>\n" + case_section(at(cert, "claims"));
+    h += "<h2>Where the double run disagreed</h2>\n" + disagreements(at(cert, "claims"));
+    h += "<h2>Figures</h2>\n";
+    int n = 0;
+    for (const Jv& c : at(at(cert, "witness"), "curves").items) h += curve_figures(curve(c, str(at(c, "branch"))), n++);
+    return h;
+}
+
+std::string spline_body(const Jv& cert) {
+    std::string h = "<h2>Segments and joints</h2>\n<table><tr><th>segment</th><th>verdict</th><th>claims not proved</th></tr>\n";
+    std::vector<Curve> chosen;
+    const Jv& ws = at(at(cert, "witness"), "segments");
+    for (std::size_t j = 0; j < at(cert, "segments").items.size(); ++j) {
+        const Jv& s = at(at(cert, "segments"), j);
+        std::string weak;
+        for (const Jv& c : at(s, "claims").items)
+            if (str(at(c, "verdict")) != "proved") weak += esc(str(at(c, "id"))) + ": " + verdict_span(str(at(c, "verdict"))) + " ";
+        h += "<tr><td>" + std::to_string(j) + " (nodes " + std::to_string(j) + " -&gt; " + std::to_string(j + 1) + ")</td><td>" +
+             verdict_span(str(at(s, "verdict"))) + "</td><td>" + (weak.empty() ? "none" : weak) + "</td></tr>\n";
+        const Jv& w = at(ws, j);
+        const long pick = std::strtol(str(at(w, "chosen")).c_str(), nullptr, 10);
+        const Jv& c = at(at(w, "curves"), static_cast<std::size_t>(std::max(0L, pick)));
+        if (c.is(Jv::Kind::object)) chosen.push_back(curve(c, str(at(c, "branch"))));
+    }
+    h += "</table>\n<p>Joints:</p>" + claims_table(at(cert, "joints"));
+    h += "<h2>Figure</h2>\n" + spline_figure(chosen);
+    for (std::size_t j = 0; j < at(cert, "segments").items.size(); ++j)
+        h += "<h2>Segment " + std::to_string(j) + "</h2>\n" + claims_table(at(at(at(cert, "segments"), j), "claims"));
+    return h;
+}
+
+std::string audit_body(const Jv& cert) {
+    std::string h = "<h2>Claims on the audited curve</h2>\n" + claims_table(at(cert, "claims"));
+    h += "<h2>The certified interpolants of the data (the reference)</h2>\n" + claims_table(at(at(cert, "reference"), "claims"));
+    h += "<h2>Figures</h2>\n";
+    const Jv& pc = at(at(cert, "parsed"), "curve");
+    const Jv& rec = at(at(cert, "witness"), "recovered");
+    Jv g = pc;
+    if (rec.is(Jv::Kind::object)) {
+        g.set("A", at(rec, "A"));
+        g.set("W", Jv::array());  // recomputed below from A
+    }
+    if (at(g, "A").is(Jv::Kind::array)) {
+        Curve c = curve(g, "audited");
+        if (rec.is(Jv::Kind::object)) {  // W of (14) from the recovered A
+            const Q a01(c.A[0].conj() * c.A[1]), a12(c.A[1].conj() * c.A[2]);
+            const Q p01(a01.w, a01.x, 0, 0), p12(a12.w, a12.x, 0, 0);
+            c.W[0] = Q(1, 0, 0, 0);
+            c.W[1] = p01 / norm2(c.A[0]);
+            c.W[2] = (p01 * p12) / norm2(p01);
+        }
+        h += curve_figures(c, 0);
+    }
+    return h;
+}
+
+std::string data_section(const Jv& cert) {
+    std::string h = "<h2>Statement</h2>\n<p>The input as given:</p><pre>" + esc(str(at(at(cert, "statement"), "input"))) + "</pre>\n";
+    if (at(at(cert, "statement"), "curve").is(Jv::Kind::string)) h += "<p>The audited curve as given:</p><pre>" + esc(str(at(at(cert, "statement"), "curve"))) + "</pre>\n";
+    h += "<p>Options: " + esc(canonical(at(at(cert, "statement"), "options"))) + "</p>\n";
+    if (!at(cert, "parsed").is(Jv::Kind::null)) h += "<p>As parsed (exact):</p><pre>" + esc(canonical(at(cert, "parsed"))) + "</pre>\n";
+    return h;
+}
+
+}  // namespace
+
+std::string html_report(const std::string& text) {
+    const Report r = read(text);
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf certificate report</title>\n" << style << "</head><body>\n";
+    h << "<h1>rmdf certificate (" << esc(r.kind) << "): " << verdict_span(str(at(r.cert, "verdict"))) << "</h1>\n";
+    h << "<p>Certificate format version " << esc(str(at(r.cert, "version"))) << ". Scheme: Farouki, Giannelli, Sestini (2011).</p>\n";
+    h << checker_section(r.check);
+    if (r.kind == "spline") h << spline_body(r.cert);
+    else if (r.kind == "audit") h << audit_body(r.cert);
+    else h << segment_body(r.cert);
+    h << data_section(r.cert);
+    h << "<h2>Annotations</h2>\n";
+    if (r.kind == "spline") {
+        for (std::size_t j = 0; j < at(at(r.cert, "annotations"), "segments").items.size(); ++j)
+            h << "<h3>Segment " << j << "</h3>\n" << annotations_section(at(at(at(r.cert, "annotations"), "segments"), j));
+    } else if (r.kind == "audit") {
+        h << annotations_section(at(at(r.cert, "annotations"), "reference"));
+    } else {
+        h << annotations_section(at(r.cert, "annotations"));
+    }
     h << "</body></html>\n";
     return h.str();
 }
 
-std::string markdown_report(const json& cert) {
+std::string markdown_report(const std::string& text) {
+    const Report r = read(text);
     std::ostringstream m;
-    m << "# rmdf certificate: " << cert["verdict"].get<std::string>() << "\n\n| claim | verdict | method | statement |\n| --- | --- | --- | --- |\n";
-    for (const json& c : cert["claims"])
-        m << "| " << c["id"].get<std::string>() << " | " << c["verdict"].get<std::string>() << " | " << c["method"].get<std::string>()
-          << " | " << c["statement"].get<std::string>() << " |\n";
-    m << "\n## Where the double run disagreed\n\n";
-    bool any = false;
-    for (const json& c : cert["claims"])
-        if (c["id"] == "double-agreement")
-            for (const json& d : c["evidence"]["disagreements"]) {
-                m << "- `" << d.dump() << "`\n";
-                any = true;
-            }
-    if (!any) m << "Nowhere.\n";
-    m << "\n## Data\n\n```json\n" << cert["input"]["given_text"].get<std::string>() << "```\n\n## Figures\n\n" << figures(cert) << "\n";
+    m << "# rmdf certificate (" << r.kind << "): " << str(at(r.cert, "verdict")) << "\n\n";
+    m << (r.check.ok() ? "Checked: the checker derives every claim below, field for field.\n"
+                       : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + r.check.undecidable + "\n"
+                                                                               : "The checker rejects this certificate: nothing below is established.\n");
+    auto table = [&](const Jv& claims) {
+        m << "\n| claim | verdict | method | statement |\n| --- | --- | --- | --- |\n";
+        for (const Jv& c : claims.items)
+            m << "| " << str(at(c, "id")) << " | " << str(at(c, "verdict")) << " | " << str(at(c, "method")) << " | " << str(at(c, "statement")) << " |\n";
+    };
+    if (r.kind == "spline") {
+        for (std::size_t j = 0; j < at(r.cert, "segments").items.size(); ++j) {
+            m << "\n## Segment " << j << "\n";
+            table(at(at(at(r.cert, "segments"), j), "claims"));
+        }
+        m << "\n## Joints\n";
+        table(at(r.cert, "joints"));
+    } else {
+        table(at(r.cert, "claims"));
+        m << "\n## Where the double run disagreed\n\n";
+        bool any = false;
+        for (const Jv& c : at(r.cert, "claims").items)
+            if (str(at(c, "id")) == "double-agreement")
+                for (const Jv& d : at(at(c, "evidence"), "disagreements").items) {
+                    m << "- `" << canonical(d) << "`\n";
+                    any = true;
+                }
+        if (!any) m << "Nowhere.\n";
+    }
+    m << "\n## Data\n\n```json\n" << str(at(at(r.cert, "statement"), "input")) << "```\n";
+    if (r.kind == "segment") {
+        m << "\n## Figures\n\n";
+        int n = 0;
+        for (const Jv& c : at(at(r.cert, "witness"), "curves").items) m << curve_figures(curve(c, str(at(c, "branch"))), n++);
+    }
     return m.str();
 }
+
+std::string html_report(const nlohmann::json& cert) { return html_report(cert.dump(2) + "\n"); }
+std::string markdown_report(const nlohmann::json& cert) { return markdown_report(cert.dump(2) + "\n"); }
 
 }  // namespace rmdf

@@ -1,14 +1,17 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp)
+add_executable(rmdf_tests tests_main.cpp test_exact.cpp test_redteam.cpp redteam.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf::cli rmdf::campaign Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE
   RMDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RMDF_BINARY="$<TARGET_FILE:rmdf>"
+  RMDF_VERIFY_BINARY="$<TARGET_FILE:rmdf-verify>"
   RMDF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(rmdf_tests rmdf)
-catch_discover_tests(rmdf_tests)
+add_dependencies(rmdf_tests rmdf rmdf-verify)
+# A ctest entry whose name matches no test case would pass silently (a ";" in a name splits it in
+# two such entries): a run that matched nothing fails.
+catch_discover_tests(rmdf_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
 add_test(NAME report_renders_in_headless_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
 add_test(NAME report_figures_pass_the_layout_harness
@@ -17,15 +20,16 @@ add_test(NAME gltf_export_validates
   COMMAND bash -c "$<TARGET_FILE:rmdf> export ${PROJECT_SOURCE_DIR}/examples/helix4_full.json --format gltf --fps 30 --duration 4 -o ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf && node ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${PROJECT_SOURCE_DIR}/tools/gltf ${CMAKE_CURRENT_BINARY_DIR}/helix.gltf")
 add_test(NAME certificates_validate_against_schema
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR})
-# The libFuzzer targets, replayed over their seed corpus (scripts/fuzz.sh runs them under libFuzzer).
+# The libFuzzer targets, replayed over their seed corpus (scripts/fuzz.sh runs them under libFuzzer);
+# the corpus is made fresh from the examples, the test data and their certificates (fuzz/seed_corpus.sh).
 if(NOT RMDF_BUILD_FUZZERS)
   foreach(t input certify verify audit track)
     set(corpus ${t})
     if(t STREQUAL "certify")
       set(corpus input)
     endif()
-    file(GLOB RMDF_FUZZ_CORPUS ${PROJECT_SOURCE_DIR}/fuzz/corpus/${corpus}/*)
-    add_test(NAME fuzz_${t}_replays_its_corpus COMMAND fuzz_${t} ${RMDF_FUZZ_CORPUS})
+    add_test(NAME fuzz_${t}_replays_its_corpus
+      COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/fuzz/seed_corpus.sh ${corpus} $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/corpus-${t} && $<TARGET_FILE:fuzz_${t}> ${CMAKE_CURRENT_BINARY_DIR}/corpus-${t}/*")
   endforeach()
 endif()
 # The library as others use it (issue 12): the Python module, the installed package, Blender's files.
@@ -61,8 +65,8 @@ else()
 endif()
 add_test(NAME independent_reference_agrees_near_the_poles
   COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)
-# The checker includes nothing of the construction or the certifier (issue 15).
-add_test(NAME verify_includes_no_construction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trusted_base.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+# rmdf-verify links its trusted base alone, and the README states that base as the build made it.
+add_test(NAME rmdf_verify_links_only_its_trusted_base COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_links.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # Campaigns on clusters (issue 17): signals and resume, a private Slurm job array, GNU parallel.
 add_test(NAME fuzz_stops_on_signals_and_resumes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/fuzz_signals.sh $<TARGET_FILE:rmdf> ${CMAKE_CURRENT_BINARY_DIR}/cluster-signals)

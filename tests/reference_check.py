@@ -42,12 +42,12 @@ def main():
                     continue
                 checked += 1
                 where = f"{pole} case {case}"
-                got = {c["branch"]: c for c in cert["curves"]}
+                got = {c["branch"]: c for c in cert["witness"]["curves"]}
                 want = {s["branch"]: s for s in ref["solutions"]}
                 if sorted(got) != sorted(want):
                     failures.append(f"{where}: certified branches {sorted(got)}, reference {sorted(want)}")
                     continue
-                enc = {e["branch"]: e for e in cert["enclosures"]}
+                enc = {e["branch"]: e for e in cert["annotations"]["enclosures"]}
                 for b, s in want.items():
                     if got[b]["rho"]["k"] != s["k"]:
                         failures.append(f"{where} branch {b}: k {got[b]['rho']['k']} against the reference's {s['k']}")

@@ -16,10 +16,13 @@ namespace {
 
 std::string example_text(int n) { return read_file_limited(source_dir() + "/examples/example" + std::to_string(n) + ".json"); }
 
+/// `rmdf audit` on data and a curve given as JSON.
+json audit_curve(const std::string& data, const json& curve, const Certify_options& opt) { return rmdf::audit_curve(data, curve.dump(), opt); }
+
 /// The emitted curve of an example, in the audit's input form.
 json own_curve(int n) {
     const Certificate c = certify(load_example(n), Certify_options{});
-    const json j = certificate_json(c)["curves"][0];
+    const json j = curve_json(c.curves[0]);
     return {{"A", j["A"]}, {"W", j["W"]}, {"rho", j["rho"]}, {"frame", "standard"}, {"rotation_quaternion", j["rotation_quaternion"]}};
 }
 
@@ -40,7 +43,7 @@ TEST_CASE("auditing rmdf's own emitted curves proves everything, and the certifi
             INFO(c["id"]);
             CHECK(c["verdict"] == "proved");
         }
-        CHECK(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["sup_abs_omega_dot_o_bound"] == "0");
+        CHECK(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["identity_holds"] == true);
         const Verification v = verify_certificate(cert.dump());
         INFO((v.failures.empty() ? "" : v.failures[0]));
         CHECK(v.ok());
@@ -54,9 +57,12 @@ TEST_CASE("a curve with one coefficient perturbed is refuted on (12) with a boun
     const json cert = audit_curve(example_text(3), curve, Certify_options{});
     CHECK(claim(cert, "constraint-12")["verdict"] == "refuted");
     CHECK(claim(cert, "omega-dot-o")["verdict"] == "refuted");
-    const double b = std::stod(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["sup_abs_omega_dot_o_bound"].get<std::string>());
+    const json& sup = claim(cert, "omega-dot-o")["evidence"]["branches"][0]["sup_abs_u_prime_dot_v"];
+    const double b = std::stod(sup["upper_bound"].get<std::string>()), lo = std::stod(sup["attained_lower_bound"].get<std::string>());
     CHECK(b > 0);
     CHECK(b < 1e-2);
+    CHECK(lo <= b);
+    CHECK(2 * lo >= b * 0.999);  // within 2x of a value attained
     CHECK(cert["verdict"] == "refuted");
     CHECK(verify_certificate(cert.dump()).ok());  // the refutation itself verifies
 }
@@ -93,12 +99,12 @@ TEST_CASE("the rotation may be given as a 3x3 matrix: exact, rounded, or refused
         for (int r = 0; r < 3; ++r) m.push_back({entry(col[0][r]), entry(col[1][r]), entry(col[2][r])});
         return m;
     };
-    const json j = certificate_json(c)["curves"][0];
+    const json j = curve_json(c.curves[0]);
     json curve = {{"A", j["A"]}, {"rho", j["rho"]}, {"frame", "standard"}};
         curve["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x); });
     const json exact = audit_curve(text, curve, Certify_options{});
     CHECK(exact["verdict"] == "proved");
-    CHECK(exact["rotation_from_matrix"]["max_abs_R_q_minus_M"] == "0");
+    CHECK(exact["parsed"]["curve"]["rotation_from_matrix"]["max_abs_R_q_minus_M"] == "0");
     CHECK(verify_certificate(exact.dump()).ok());
     // rounded to 12 decimals, as another program would print it: accepted, the distance to R(q) recorded
     curve["rotation_matrix"] = matrix([](const Rational& x) {
@@ -109,7 +115,7 @@ TEST_CASE("the rotation may be given as a 3x3 matrix: exact, rounded, or refused
     });
     const json rounded = audit_curve(text, curve, Certify_options{});
     CHECK(rounded["verdict"] == "proved");
-    const double off = std::stod(rounded["rotation_from_matrix"]["max_abs_R_q_minus_M"].get<std::string>());
+    const double off = Rational(rounded["parsed"]["curve"]["rotation_from_matrix"]["max_abs_R_q_minus_M"].get<std::string>()).get_d();
     CHECK(off > 0);
     CHECK(off < 1e-11);
     // a matrix scaled by 1.01 is not a rotation, and neither is a reflection
@@ -169,11 +175,11 @@ TEST_CASE("control points: A is recovered exactly and every claim is decided", "
             CHECK(k["verdict"] == "proved");
         }
         CHECK(cert["claims"][0]["id"] == "pythagorean");
-        CHECK(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["sup_abs_omega_dot_o_bound"] == "0");
+        CHECK(claim(cert, "omega-dot-o")["evidence"]["branches"][0]["identity_holds"] == true);
         // the recovered A reproduces the control points up to the positive scale it records: an independent exact check
         QR A[3];
         for (int j = 0; j < 3; ++j) {
-            const json& a = cert["curves"][0]["A"][j];
+            const json& a = cert["witness"]["recovered"]["A"][j];
             A[j] = QR(Rational(a[0].get<std::string>()), Rational(a[1].get<std::string>()), Rational(a[2].get<std::string>()),
                       Rational(a[3].get<std::string>()));
         }
@@ -196,7 +202,6 @@ TEST_CASE("control points: the frame is turned so that u(0) = u_i exactly when u
     const json cert = audit_curve(example_text(1), curve, Certify_options{});
     CHECK(claim(cert, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["u_0"] == "0");
     CHECK(claim(cert, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["v_0"] == "0");
-    CHECK(claim(cert, "pythagorean")["evidence"]["frame_turn"].get<std::string>().rfind("exact", 0) == 0);
 }
 
 TEST_CASE("control points: not a P quartic is refuted, an irrational preimage is undecided", "[audit]") {
@@ -207,13 +212,12 @@ TEST_CASE("control points: not a P quartic is refuted, an irrational preimage is
     CHECK(bad["claims"][0]["id"] == "pythagorean");
     CHECK(bad["claims"][0]["verdict"] == "refuted");
     CHECK(bad["verdict"] == "refuted");
-    CHECK(bad["curves"].empty());
+    CHECK(bad["witness"]["recovered"].is_null());
     CHECK(verify_certificate(bad.dump()).ok());
     // a forger who marks it proved and recomputes the digests is caught: verify re-derives the P-quartic test
     json forged = bad;
     forged["claims"][0]["verdict"] = "proved";
-    forged.erase("digests");
-    forged["digests"] = section_digests(forged);
+    seal(forged);
     const Verification fv = verify_certificate(forged.dump());
     CHECK_FALSE(fv.ok());
     bool named = false;
@@ -239,7 +243,7 @@ TEST_CASE("control points with r(0) = 0: r vanishes, the preimage is not unique,
     INFO(claim(cert, "pythagorean").dump());
     CHECK(claim(cert, "pythagorean")["verdict"] == "undecided");
     CHECK(claim(cert, "r-nonvanishing")["verdict"] == "refuted");
-    CHECK(cert["curves"].empty());
+    CHECK(cert["witness"]["recovered"].is_null());
     const Verification v = verify_certificate(cert.dump());
     INFO((v.failures.empty() ? "" : v.failures[0]));
     CHECK(v.ok());

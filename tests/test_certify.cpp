@@ -103,7 +103,7 @@ TEST_CASE("Example 3 in a rotated user frame: double sees o_f . g_i != 0, the ce
     const Certificate c = certify(read_segment(parse_json_keeping_numbers(j.dump())), Certify_options{});
     CHECK(c.overall() == Verdict::proved);
     CHECK(claim(c, "proposition-3").evidence["applies"] == true);
-    CHECK(claim(c, "data").method == "exact-algebraic");  // intervals cannot see the zero
+    CHECK(claim(c, "proposition-3").method == "exact-algebraic");  // decided exactly (intervals cannot see the zero)
     const json& dis = claim(c, "double-agreement").evidence["disagreements"];
     CHECK(lists(dis, "predicate", "o_f . g_i"));
     CHECK(lists(dis, "proposition", "which applies"));
@@ -145,7 +145,7 @@ TEST_CASE("a curve with A2 perturbed is refuted on (12) and on omega . o", "[cer
     CHECK(c12.verdict == Verdict::refuted);
     CHECK(rm.verdict == Verdict::refuted);
     // the bound on |u' . v| that the perturbation causes is positive and small
-    const std::string b = rm.evidence["branches"][0]["sup_abs_u_prime_dot_v_bound"];
+    const std::string b = rm.evidence["branches"][0]["sup_abs_u_prime_dot_v"]["upper_bound"];
     CHECK(std::stod(b) > 0);
     CHECK(std::stod(b) < 1e-3);
 }

@@ -166,7 +166,7 @@ TEST_CASE("sample interpolates the end data in the user's frame", "[cli]") {
     CHECK(smp[2]["t"].get<double>() == 0.5);
 }
 
-TEST_CASE("certify: exit 0 when all is proved, 5 when a claim is refuted; -o writes the certificate", "[cli][certify]") {
+TEST_CASE("certify: exit 0 when all is proved, 5 when a claim is refuted, and -o writes the certificate", "[cli][certify]") {
     const std::string cert = std::string(RMDF_TEST_TMP) + "/cert" + std::to_string(getpid()) + ".json";
     const Result ok = run("certify " + source_dir() + "/examples/example1.json -o " + cert);
     CHECK(ok.code == exit_ok);
@@ -224,7 +224,7 @@ TEST_CASE("the options parametrization and max-degree: balanced curves, refusals
     bool said = false;
     const auto cj = nlohmann::json::parse(c.out);
     for (const auto& cl : cj["claims"])
-        if (cl["id"] == "interpolants") said = cl["verdict"] == "undecided" && cl["evidence"]["refused"][0]["k"] == 3;
+        if (cl["id"] == "interpolants") said = cl["verdict"] == "undecided" && cl["evidence"]["refused"][0]["k"] == "3";
     CHECK(said);
     // spline and export fly the balanced parametrization by default
     const std::string helix = source_dir() + "/examples/helix4_quarter.json";
@@ -242,4 +242,65 @@ TEST_CASE("fuzz --write-case writes the input of case N of seed S (the same data
     CHECK((c.code == exit_ok || c.code == exit_refuted));
     const Result again = run("fuzz --near +i --seed 5 --write-case 7");
     CHECK(again.out == w.out);
+}
+
+namespace {
+Result run_verify(const std::string& args) {
+    static int counter = 0;
+    const std::string base = std::string(RMDF_TEST_TMP) + "/verify" + std::to_string(getpid()) + "_" + std::to_string(counter++);
+    const int status = std::system((std::string(RMDF_VERIFY_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err").c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+}  // namespace
+
+TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each its exit code, errors on stderr alone", "[cli][verify]") {
+    const std::string cert = std::string(RMDF_TEST_TMP) + "/rv-ex1.json";
+    REQUIRE(run("certify " + source_dir() + "/examples/example1.json -o " + cert).code == exit_ok);
+    const Result ok = run_verify(cert);
+    CHECK(ok.code == 0);
+    CHECK(ok.out.find("certificate valid (segment; its verdict: proved)") != std::string::npos);
+    CHECK(ok.err.empty());
+    CHECK(run("verify " + cert).code == 0);  // `rmdf verify` is the same checker
+    const Result js = run_verify(cert + " --json");
+    CHECK(nlohmann::json::parse(js.out)["status"] == "valid");
+    // invalid: one verdict flipped (the digests recomputed by hand would not help: see the red team)
+    auto j = nlohmann::json::parse(slurp(cert));
+    j["claims"][1]["verdict"] = "refuted";
+    const std::string bad = write_input(j.dump());
+    const Result no = run_verify(bad);
+    CHECK(no.code == 7);
+    CHECK(no.out.empty());
+    CHECK(no.err.find("rmdf: certificate rejected: ") == 0);
+    CHECK(run("verify " + bad).code == 7);
+    CHECK(run_verify(write_input("{]")).code == 7);
+    // cannot verify: data whose exact zero needs more square roots than the checker's tower holds
+    // (two spellings of the same sum of 70 square roots cancel in p_i[0]; the tower holds 64)
+    std::string s1, s2;
+    {
+        std::vector<int> primes;
+        for (int p = 2; primes.size() < 70; ++p) {
+            bool prime = true;
+            for (int d = 2; d * d <= p; ++d) prime = prime && p % d != 0;
+            if (prime) primes.push_back(p);
+        }
+        for (std::size_t k = 0; k < primes.size(); ++k) {
+            s1 += (k ? "+sqrt(" : "sqrt(") + std::to_string(primes[k]) + ")";
+            s2 += (k ? "+sqrt(" : "sqrt(") + std::to_string(primes[primes.size() - 1 - k]) + ")";
+        }
+    }
+    const std::string deep = write_input(with("p_i", "[\"3 + (" + s1 + ") - (" + s2 + ")\", 0, 0]"));
+    const std::string dc = std::string(RMDF_TEST_TMP) + "/rv-deep.json";
+    const Result c = run("certify " + deep + " -o " + dc + " --exact-seconds 5");
+    INFO(c.err);
+    CHECK((c.code == exit_ok || c.code == exit_undecided));
+    const Result cv = run_verify(dc);
+    INFO(cv.err);
+    CHECK(cv.code == 10);
+    CHECK(cv.out.empty());
+    CHECK(cv.err.find("rmdf: cannot verify: ") == 0);
+    // bad input and usage
+    CHECK(run_verify("/nonexistent/cert.json").code == 3);
+    CHECK(run_verify("").code == 2);
+    CHECK(run_verify(cert + " --frobnicate").code == 2);
+    CHECK(run_verify(cert + " --trust /nonexistent/key.pem").code == 3);
 }

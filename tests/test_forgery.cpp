@@ -1,11 +1,16 @@
-// Forged certificates (issue 15): each forgery recomputes the digests, as anyone can, and
-// `verify` must still reject it, naming the field -- the checker re-derives every claim.
+// Forged certificates, one named test per family a third party tried (issue 20): each forgery
+// recomputes the digests, as anyone can, and the checker must still reject it, naming the field;
+// hostile certificates are refused quickly.  The mutation red team (test_redteam.cpp) attacks
+// every field; these are the forgeries a person would write.
+#include <chrono>
+
 #include "support.hpp"
 
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"
 #include "rmdf/verify/signature.hpp"
+#include "rmdf/verify/verify.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -21,9 +26,8 @@ json certificate_of(const std::string& text, const Certify_options& opt = {}) {
 std::string example_text(int n) { return read_file_limited(source_dir() + "/examples/example" + std::to_string(n) + ".json"); }
 
 /// The forged certificate with its digests recomputed, as a forger would.
-std::string redigest(json c) {
-    c.erase("digests");
-    c["digests"] = section_digests(c);
+std::string resealed(json c) {
+    seal(c);
     return c.dump(2);
 }
 
@@ -34,164 +38,278 @@ json& claim(json& cert, const std::string& id) {
     throw 0;
 }
 
-/// verify rejects `forged`, and some failure names `field`.
+/// The checker rejects `forged`, and some failure names `field`.
 void rejected(const std::string& forged, const std::string& field) {
     const Verification v = verify_certificate(forged);
     std::string all;
     for (const std::string& f : v.failures) all += f + "\n";
-    INFO("failures:\n" << all);
-    CHECK_FALSE(v.ok());
+    INFO("failures:\n" << all << v.undecidable);
+    CHECK(v.status == Verification::Status::invalid);
     CHECK(all.find(field) != std::string::npos);
 }
 
-/// A near-+i campaign case with two interpolants (its text).
-std::string two_interpolants() {
-    Campaign_options o;
-    o.near = "+i";
-    o.seed = 5;
-    o.eps_min = 1e-6;
-    o.eps_max = 1e-3;
-    for (long i = 0; i < 100; ++i) {
-        double eps;
-        std::string near;
-        const std::string t = campaign_case_data(o, i, eps, near).dump();
-        if (certificate_of(t)["curves"].size() == 2) return t;
-    }
-    FAIL("no case with two interpolants");
-    return "";
+void remove_claim(json& cert, const std::string& id) {
+    json kept = json::array();
+    for (const json& c : cert["claims"])
+        if (c["id"] != id) kept.push_back(c);
+    cert["claims"] = kept;
 }
 
 }  // namespace
 
 TEST_CASE("the untouched certificates verify, and their digests alone are no protection", "[forgery]") {
     for (int n = 1; n <= 3; ++n) CHECK(verify_certificate(certificate_of(example_text(n)).dump(2)).ok());
-    CHECK(verify_certificate(certificate_of(two_interpolants()).dump(2)).ok());
-}
-
-TEST_CASE("forgery: the curves removed, every curve claim still proved", "[forgery]") {
     json c = certificate_of(example_text(1));
-    c["curves"] = json::array();
-    c["enclosures"] = json::array();
-    rejected(redigest(c), "curves");
+    claim(c, "data")["verdict"] = "refuted";  // without recomputing the digests: the digest names the section
+    rejected(c.dump(), "digests.claims");
 }
 
-TEST_CASE("forgery: one of two interpolants removed", "[forgery]") {
-    json c = certificate_of(two_interpolants());
-    REQUIRE(c["curves"].size() == 2);
-    c["curves"].erase(1);
-    c["enclosures"].erase(1);
-    rejected(redigest(c), "curves");
+TEST_CASE("forgery, deleting: a claim that would fail removed, or a refuted claim removed and the verdict set to proved", "[forgery]") {
+    // Example 2 with rho_0 and rho_f changed (the curve misses p_i, p_f) and the claim interpolation removed
+    json c = certificate_of(example_text(2));
+    c["witness"]["curves"][0]["rho"]["rho0"] = "2";
+    c["witness"]["curves"][0]["rho"]["rhof"] = "3";
+    remove_claim(c, "interpolation");
+    rejected(resealed(c), "claims");
+    // every claim the checker derives must be there: lemma-1, interpolants, double-agreement, data, proposition-1
+    for (const char* id : {"lemma-1", "interpolants", "double-agreement", "data", "proposition-1"}) {
+        json d = certificate_of(example_text(1));
+        remove_claim(d, id);
+        rejected(resealed(d), "claims");
+    }
+    // a refuted claim deleted, the overall verdict set to proved
+    json r = certificate_of(read_file_limited(source_dir() + "/tests/data/rho1_zero_at_k.json"));
+    REQUIRE(r["verdict"] == "refuted");
+    remove_claim(r, "double-agreement");
+    r["verdict"] = "proved";
+    rejected(resealed(r), "claims");
+    // all curves and curve claims dropped
+    json e = certificate_of(example_text(1));
+    e["witness"]["curves"] = json::array();
+    for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"}) remove_claim(e, id);
+    rejected(resealed(e), "witness.curves");
 }
 
-TEST_CASE("forgery: Proposition 3's case claimed where Proposition 1's holds", "[forgery]") {
+TEST_CASE("forgery, adding or repeating: an unknown claim, a repeated id, a look-alike id, an unknown section, duplicate keys", "[forgery]") {
     json c = certificate_of(example_text(1));
-    json& p3 = claim(c, "proposition-3");
-    p3["evidence"]["signs"]["o_f . g_i"] = 0;
-    p3["evidence"]["applies"] = true;
-    p3["evidence"]["hypotheses"] = true;
-    p3["statement"] = "Proposition 3 applies and its hypotheses hold: exactly one of beta_A, beta_B satisfies (35)";
-    json& p1 = claim(c, "proposition-1");
-    p1["evidence"]["applies"] = false;
-    p1["statement"] = "Proposition 1 does not apply: o_f . g_i = 0";
-    rejected(redigest(c), "proposition-3");
+    c["claims"].push_back({{"id", "global-optimality"}, {"statement", "the motion is globally optimal"}, {"verdict", "proved"},
+                           {"method", "exact-rational"}, {"evidence", json::object()}});
+    rejected(resealed(c), "claims");
+    json r = certificate_of(example_text(1));
+    json first = claim(r, "interpolation");
+    first["verdict"] = "refuted";
+    r["claims"].insert(r["claims"].begin(), first);  // the same id twice, the first copy false
+    rejected(resealed(r), "claims");
+    json h = certificate_of(example_text(1));
+    claim(h, "interpolation")["id"] = "\xd1\x96nterpolation";  // a Cyrillic i
+    rejected(resealed(h), "claims");
+    json u = certificate_of(example_text(1));
+    u["audited_curve"] = json::object();  // a section that once selected a weaker check
+    rejected(resealed(u), "certificate.audited_curve");
+    // duplicate JSON keys: a reader sees the first, a parser may keep the last
+    std::string text = certificate_of(example_text(1)).dump(2);
+    const std::size_t at = text.find("\"verdict\": \"proved\"");
+    text.insert(at, "\"verdict\": \"refuted\",\n    ");
+    rejected(text, "duplicate key");
 }
 
-TEST_CASE("forgery: the data claim's c_i_positive set to false, still proved", "[forgery]") {
+TEST_CASE("forgery, switching the kind: a segment read as a spline or an audit, spline joints and segments edited", "[forgery]") {
     json c = certificate_of(example_text(1));
-    claim(c, "data")["evidence"]["c_i_positive"] = false;
-    rejected(redigest(c), "claims.data.evidence.c_i_positive");
+    c["kind"] = "audit";
+    rejected(resealed(c), "certificate");
+    const std::string text = read_file_limited(source_dir() + "/examples/helix4_quarter.json");
+    const json s = certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
+    json extra = s;  // an extra refuted joint
+    json j = extra["joints"][0];
+    j["verdict"] = "refuted";
+    extra["joints"].push_back(j);
+    rejected(resealed(extra), "joints");
+    json fewer = s;  // a joint removed
+    fewer["joints"].erase(0);
+    rejected(resealed(fewer), "joints");
+    json last = s;  // the last segment dropped
+    last["segments"].erase(2);
+    last["witness"]["segments"].erase(2);
+    last["annotations"]["segments"].erase(2);
+    last["joints"].erase(1);
+    rejected(resealed(last), "witness.segments");
+    // a G1 spline whose joint is broken by 0.5, its tangent-gap bound raised to match
+    json broken = s;
+    json& t = broken["witness"]["segments"][1]["curves"][0]["A"][1][2];
+    t = to_string(Rational(t.get<std::string>()) + Rational(1, 2));
+    broken["joints"][0]["evidence"]["tangent_gap_bound"] = "5.000000e-01";
+    rejected(resealed(broken), "witness.segments[1]");
 }
 
-TEST_CASE("forgery: the enclosure of mu moved to [1000, 1001]", "[forgery]") {
-    json c = certificate_of(example_text(1));
-    c["enclosures"][0]["mu"] = "[1.0000000000000000e+03, 1.0010000000000000e+03]";
-    rejected(redigest(c), "enclosures[0].mu");
+TEST_CASE("forgery, making the checker give up: an input number through nested square roots is decided, never accepted unchecked", "[forgery]") {
+    // p_i[0] = 3 + (S - S'), S and S' nested square roots spelled differently (1 + 1 for 2, ...):
+    // the same value, which the checker must decide exactly (7 roots, then 12)
+    const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+    for (int depth : {7, 12}) {
+        std::string S = std::to_string(primes[depth - 1]), S2 = "(" + std::to_string(primes[depth - 1] - 1) + " + 1)";
+        for (int k = depth - 2; k >= 0; --k) {
+            S = std::to_string(primes[k]) + " + sqrt(" + S + ")";
+            S2 = "(" + std::to_string(primes[k] - 1) + " + 1) + sqrt(" + S2 + ")";
+        }
+        S = "sqrt(" + S + ")";
+        S2 = "sqrt(" + S2 + ")";
+        std::string text = example_text(1);
+        const std::size_t at = text.find("[3, 0, 0]");
+        REQUIRE(at != std::string::npos);
+        text.replace(at, 9, "[\"3 + (" + S + " - " + S2 + ")\", 0, 0]");
+        const json c = certificate_of(text);
+        const Verification v = verify_certificate(c.dump());
+        INFO(depth << " roots: " << (v.failures.empty() ? v.undecidable : v.failures.front()));
+        CHECK(v.ok());
+        if (depth == 12) continue;
+        json forged = c;
+        claim(forged, "data")["evidence"]["c_i_positive"] = false;
+        claim(forged, "data")["verdict"] = "refuted";
+        const Verification f = verify_certificate(resealed(forged));
+        CHECK_FALSE(f.ok());
+    }
 }
 
-TEST_CASE("forgery: a verdict flipped, and the overall verdict with it", "[forgery]") {
-    json c = certificate_of(example_text(2));  // all proved
-    claim(c, "interpolation")["verdict"] = "refuted";
-    c["verdict"] = "refuted";
-    rejected(redigest(c), "claims.interpolation.verdict");
-    json d = certificate_of(example_text(1));  // double-agreement: refuted -> proved
-    const std::string was = claim(d, "double-agreement")["verdict"];
-    claim(d, "double-agreement")["verdict"] = was == "proved" ? "refuted" : "proved";
-    bool other_refuted = false;
-    for (const json& x : d["claims"]) other_refuted = other_refuted || x["verdict"] == "refuted";
-    d["verdict"] = other_refuted ? "refuted" : "proved";
-    rejected(redigest(d), "claims.double-agreement.verdict");
+TEST_CASE("forgery, making the checker give up: the tower's limits give 'cannot verify', never 'valid'", "[forgery]") {
+    // p_i[0] = 3 + (T - T'), T a sum of 70 square roots of primes and T' the same sum reversed:
+    // beyond the tower's 64 generators
+    std::vector<int> primes;
+    for (int p = 2; primes.size() < 70; ++p) {
+        bool prime = true;
+        for (int d = 2; d * d <= p; ++d) prime = prime && p % d != 0;
+        if (prime) primes.push_back(p);
+    }
+    std::string T, T2;
+    for (std::size_t k = 0; k < primes.size(); ++k) {
+        T += (k ? " + sqrt(" : "sqrt(") + std::to_string(primes[k]) + ")";
+        T2 += (k ? " + sqrt(" : "sqrt(") + std::to_string(primes[primes.size() - 1 - k]) + ")";
+    }
+    std::string text = example_text(1);
+    const std::size_t at = text.find("[3, 0, 0]");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, 9, "[\"3 + (" + T + " - (" + T2 + "))\", 0, 0]");
+    json c;
+    try {
+        c = certificate_of(text);
+    } catch (const std::exception& e) {
+        SUCCEED(std::string("the certifier refuses the input: ") + e.what());
+        return;
+    }
+    const Verification v = verify_certificate(c.dump());
+    INFO((v.failures.empty() ? v.undecidable : v.failures.front()));
+    CHECK(v.status == Verification::Status::cannot_verify);
 }
 
-TEST_CASE("forgery: a degree k that is not the least", "[forgery]") {
-    json c = certificate_of(example_text(1));  // k = 3
-    json& rho = c["curves"][0]["rho"];
-    rho["k"] = "4";  // rho_1 > 0 still, and positivity still holds: only the least degree is false
-    c["enclosures"][0]["k"] = 4;
-    rejected(redigest(c), "rho.k");
+TEST_CASE("forgery, rewriting what a reader sees: statements, methods, evidence, options, enclosures, the double run", "[forgery]") {
+    const json base = certificate_of(example_text(3));
+    {
+        json c = base;
+        claim(c, "proposition-3")["statement"] = "Proposition 3 applies but its hypotheses fail: exactly one of beta_A, beta_B satisfies (35)";
+        rejected(resealed(c), "claims.proposition-3.statement");
+    }
+    {
+        json c = base;
+        for (json& cl : c["claims"])
+            if (cl.contains("method")) cl["method"] = "exact-rational";
+        rejected(resealed(c), "method");
+    }
+    for (const auto& edit : std::vector<std::pair<std::string, std::function<void(json&)>>>{
+             {"claims.proposition-1.evidence.signs", [](json& c) { claim(c, "proposition-1")["evidence"]["signs"]["o_f . f_i"] = -1; }},
+             {"claims.data.evidence.c_i_positive", [](json& c) { claim(c, "data")["evidence"]["c_i_positive"] = false; }},
+             {"claims.data.evidence.frame_defect", [](json& c) { claim(c, "data")["evidence"]["frame_defect"]["final"]["unit_u"] = "1.000000e-03"; }},
+             {"claims.constraint-12.evidence", [](json& c) { claim(c, "constraint-12")["evidence"]["branches"][0]["residual_max_abs"] = "1/1000"; }},
+             {"claims.rho-positive.evidence", [](json& c) { claim(c, "rho-positive")["evidence"]["branches"][0]["k"] = "7"; }},
+             {"claims.lemma-1.evidence", [](json& c) { claim(c, "lemma-1")["evidence"]["branches"][0]["|w|^2 > 0"] = false; }},
+             {"claims.interpolation.evidence", [](json& c) { claim(c, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["position_1"] = "1.000000e-30"; }},
+             {"statement.options.interpolation_threshold", [](json& c) { c["statement"]["options"]["interpolation_threshold"] = "1"; }},
+             {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[nan, nan]"; }},
+             {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[-inf, inf]"; }},
+             {"annotations.enclosures[0].lambda", [](json& c) { c["annotations"]["enclosures"][0]["lambda"] = nullptr; }},
+             {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[1.0e+03, 1.001e+03]"; }},
+             {"annotations.double_run", [](json& c) { c["annotations"].erase("double_run"); }},
+             {"claims.double-agreement.evidence", [](json& c) { c["annotations"]["double_run"]["solutions"][0]["A"][1][2] = 7.0; }},
+         }) {
+        json c = base;
+        edit.second(c);
+        rejected(resealed(c), edit.first);
+    }
 }
 
-TEST_CASE("forgery: a spline joint moved", "[forgery]") {
-    const Spline_input in = read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/helix4_quarter.json")));
-    json c = certify_spline(in, Certify_options{});
-    REQUIRE(verify_spline_certificate(c).ok());
-    json& seg = c["segments"][1];
-    json& q = seg["curves"][static_cast<std::size_t>(c["chosen"][1].get<int>())]["rotation_quaternion"];
-    q[1] = to_string(Rational(q[1].get<std::string>()) + Rational(1, 1000000));  // the second segment starts elsewhere
-    seg.erase("digests");
-    seg["digests"] = section_digests(seg);
-    const Verification v = verify_spline_certificate(c);
-    std::string all;
-    for (const std::string& f : v.failures) all += f + "\n";
-    INFO(all);
-    CHECK_FALSE(v.ok());
-    CHECK(all.find("joints[0]") != std::string::npos);
+TEST_CASE("hostile certificates are refused within a second: zero quaternions, zero speeds, wrong types, deep nesting, long rho", "[forgery]") {
+    auto quick = [](const std::string& text, const std::string& field) {
+        const auto t0 = std::chrono::steady_clock::now();
+        rejected(text, field);
+        CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+    };
+    const json base = certificate_of(example_text(1));
+    json z = base;
+    z["witness"]["curves"][0]["rotation_quaternion"] = {"0", "0", "0", "0"};
+    quick(resealed(z), "witness.curves[0]");
+    json w = base;
+    w["witness"]["curves"][0]["W"][2] = {"0", "0", "0", "0"};
+    quick(resealed(w), "witness.curves[0].W");
+    json a2 = base;
+    a2["witness"]["curves"][0]["A"][2] = {"0", "0", "0", "0"};
+    quick(resealed(a2), "witness.curves[0]");
+    // the balanced parametrization with a zero end speed (A1 without j, k parts)
+    Certify_options bal;
+    bal.parametrization = Parametrization::balanced;
+    json b = certificate_of(example_text(1), bal);
+    b["witness"]["curves"][0]["A"][1][2] = "0";
+    b["witness"]["curves"][0]["A"][1][3] = "0";
+    quick(resealed(b), "witness.curves[0]");
+    json k = base;
+    k["witness"]["curves"][0]["rho"]["k"] = 2.9;
+    quick(resealed(k), "witness.curves[0].rho.k");
+    json s = base;
+    s["signature"] = {{"algorithm", 7}, {"public_key", nullptr}, {"value", "00"}};
+    quick(resealed(s), "signature");
+    json s2 = base;
+    s2["signature"] = nullptr;
+    quick(resealed(s2), "signature");
+    json big = base;
+    big["witness"]["curves"][0]["A"][1][0] = std::string(60000, '7');
+    quick(resealed(big), "witness.curves[0].A[1][0]");
+    quick(std::string(10 << 20, '['), "json");
+    quick("{\"format\": \"rmdf-certificate\", \"version\": 3, \"kind\": \"segment\"" + std::string(5000, ' ') + "}", "certificate");
+    quick("\xff\xfe not text", "json");
+    quick("{]", "json");
+    quick("{}", "format");
+    // an audited curve with a listed rho of 500 coefficients, one of them not positive
+    json c = json::parse(read_file_limited(source_dir() + "/examples/audit/example1_quaternion.json"));
+    json rho = json::array();
+    for (int j = 0; j < 500; ++j) rho.push_back(j == 250 ? "-1" : "2");
+    c["rho"] = rho;
+    const json good = audit_curve(example_text(1), read_file_limited(source_dir() + "/examples/audit/example1_quaternion.json"), Certify_options{});
+    json hostile = good;
+    hostile["statement"]["curve"] = c.dump();
+    quick(resealed(hostile), "statement.curve");
+    CHECK_THROWS_AS(audit_curve(example_text(1), c.dump(), Certify_options{}), Input_error);  // the audit refuses it too
 }
 
-TEST_CASE("forgery: an audit certificate's W edited", "[forgery]") {
-    const Certificate own = certify(load_example(1), Certify_options{});
-    const json cj = certificate_json(own)["curves"][0];
-    const json curve = {{"A", cj["A"]}, {"W", cj["W"]}, {"rho", cj["rho"]}, {"frame", "standard"}, {"rotation_quaternion", cj["rotation_quaternion"]}};
-    json a = audit_curve(example_text(1), curve, Certify_options{});
-    REQUIRE(verify_certificate(a.dump()).ok());
-    a["curves"][0]["W"][2][1] = to_string(Rational(a["curves"][0]["W"][2][1].get<std::string>()) + Rational(1, 1000));
-    rejected(redigest(a), "omega-dot-o");
-}
-
-TEST_CASE("signatures: only the right key is trusted, and an edit after signing is caught", "[forgery][signature]") {
-    const std::string dir = std::string(RMDF_TEST_TMP);
-    const std::string k1 = dir + "/key1.pem", p1 = dir + "/pub1.pem", k2 = dir + "/key2.pem", p2 = dir + "/pub2.pem";
-    REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 +
-                         " && openssl genpkey -algorithm ed25519 -out " + k2 + " 2>/dev/null && openssl pkey -in " + k2 + " -pubout -out " + p2)
-                            .c_str()) == 0);
+TEST_CASE("signatures: only the trusted key is accepted, an edit after signing is caught", "[forgery]") {
+    const std::string dir = RMDF_TEST_TMP;
+    const std::string k1 = dir + "/key1.pem", k2 = dir + "/key2.pem", p1 = dir + "/pub1.pem", p2 = dir + "/pub2.pem";
+    REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl genpkey -algorithm ed25519 -out " + k2 +
+                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null && openssl pkey -in " + k2 +
+                         " -pubout -out " + p2 + " 2>/dev/null").c_str()) == 0);
     json c = certificate_of(example_text(1));
     const std::string unsigned_text = c.dump(2);
     sign_certificate(c, k1);
+    CHECK(verify_certificate(c.dump(2)).ok());
     CHECK(verify_certificate(c.dump(2), p1).ok());
     CHECK_FALSE(verify_certificate(c.dump(2), p2).ok());
     CHECK_FALSE(verify_certificate(unsigned_text, p1).ok());
-    // a forgery re-digested after signing: the digests match, the signature does not
-    json f = c;
-    claim(f, "data")["statement"] = "anything";
-    const std::string forged = redigest(f);
-    CHECK_FALSE(verify_certificate(forged).ok());
-    CHECK_FALSE(verify_certificate(forged, p1).ok());
+    json forged = c;
+    claim(forged, "data")["statement"] = "edited";
+    seal(forged);
+    CHECK_FALSE(verify_certificate(forged.dump()).ok());
+    CHECK_FALSE(verify_certificate(forged.dump(), p1).ok());
     CHECK_THROWS_AS(sign_certificate(c, p1), Signature_error);  // a public key cannot sign
 }
 
-TEST_CASE("malformed certificates are rejected with the field named, never read out of bounds", "[forgery]") {
-    // found by fuzz/fuzz_verify.cpp: a claim without evidence (nlohmann's const operator[] on a
-    // missing key is undefined behaviour), a curve with two A's, too few interpolation branches
-    const json good = certificate_of(example_text(1));
-    json c = good;
-    claim(c, "proposition-1").erase("evidence");
-    rejected(redigest(c), "claims[");
-    c = good;
-    c["curves"][0]["A"].erase(2);
-    rejected(redigest(c), "curves[0].A");
-    c = good;
-    claim(c, "interpolation")["evidence"]["branches"] = json::array();
-    rejected(redigest(c), "claims.interpolation.evidence.branches");
-    c = good;
-    c["enclosures"][0]["A"] = json::array({json::array()});
-    rejected(redigest(c), "enclosures[0].A");
+TEST_CASE("older certificates are refused with the version named", "[forgery]") {
+    json c = certificate_of(example_text(1));
+    c["version"] = 2;
+    rejected(resealed(c), "version");
 }

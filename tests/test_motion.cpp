@@ -173,34 +173,35 @@ TEST_CASE("a .glb export reads back through the glTF reader to the same keys, an
 TEST_CASE("spline certificates: segments chained exactly, joints proved, and they verify", "[spline][certify]") {
     for (const char* name : {"helix4_quarter", "helix4_half", "helix4_full"}) {
         INFO(name);
-        const Spline_input si =
-            read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/" + name + ".json")));
-        const json cert = certify_spline(si, Certify_options{});
+        const std::string text = read_file_limited(source_dir() + "/examples/" + name + ".json");
+        const json cert = certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
         CHECK(cert["verdict"] == "proved");
+        CHECK(cert["kind"] == "spline");
         REQUIRE(cert["segments"].size() == 3);
         REQUIRE(cert["joints"].size() == 2);
         for (const json& j : cert["joints"]) {
             CHECK(j["verdict"] == "proved");
             CHECK(j["evidence"]["position_and_frame_equal"] == true);
         }
-        const Verification v = verify_spline_certificate(cert);
+        const Verification v = verify_certificate(cert.dump());
         INFO((v.failures.empty() ? "" : v.failures[0]));
         CHECK(v.ok());
-        // tampering: the next segment's initial tangent no longer the previous final one
+        // tampering: the second segment's curve moved (its start no longer the first one's end), the gap bound lowered
         json e = cert;
-        std::string given = e["segments"][1]["input"]["given_text"];
-        const std::size_t at = given.find("\"t_i\":[\"") + 8;
-        given.insert(at, "1+");
-        e["segments"][1]["input"]["given_text"] = given;
-        CHECK_FALSE(verify_spline_certificate(e).ok());
+        json& q = e["witness"]["segments"][1]["curves"][0]["rotation_quaternion"][0];
+        q = to_string(Rational(q.get<std::string>()) + Rational(1, 1000));
+        seal(e);
+        CHECK_FALSE(verify_certificate(e.dump()).ok());
         json e2 = cert;
         e2["joints"][0]["evidence"]["tangent_gap_bound"] = "0";
-        CHECK_FALSE(verify_spline_certificate(e2).ok());
+        seal(e2);
+        CHECK_FALSE(verify_certificate(e2.dump()).ok());
     }
-    const Spline_input bad =
-        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json")));
-    const json cert = certify_spline(bad, Certify_options{});
+    const std::string text = read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json");
+    const json cert = certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
     CHECK(cert["verdict"] == "refuted");
-    CHECK(cert["segments"].size() == 2);
-    CHECK(cert["joints"].back()["id"] == "segment-1");
+    REQUIRE(cert["segments"].size() == 2);  // the motion stops at the segment without an interpolant
+    CHECK(cert["segments"][1]["verdict"] == "refuted");
+    CHECK(cert["joints"].size() == 0);
+    CHECK(verify_certificate(cert.dump()).ok());
 }

@@ -189,7 +189,7 @@ TEST_CASE("completeness: every admissible interpolant is in the certificate, or 
         const Claim& c = claim(some, "interpolants");
         CHECK(c.verdict == Verdict::undecided);
         CHECK(c.evidence["refused"].size() == 1);
-        CHECK(c.evidence["reason"].get<std::string>().find("--max-degree") != std::string::npos);
+        CHECK(c.evidence["reason"].get<std::string>().find("max_degree") != std::string::npos);
         CHECK(some.overall() == Verdict::undecided);
         CHECK(verify_certificate(certificate_file(some, given, in, opt).dump()).ok());
         return;

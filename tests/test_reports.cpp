@@ -40,7 +40,9 @@ TEST_CASE("every example's certificate verifies", "[reports]") {
         const Verification v = verify_certificate(certificate_text(example_path(n)));
         INFO("Example " << n << ": " << (v.failures.empty() ? "" : v.failures[0]));
         CHECK(v.ok());
-        CHECK(v.checked.size() >= 6);
+        CHECK(v.checked.size() >= 3);
+        CHECK(v.kind == "segment");
+        CHECK(v.verdict == "proved");
     }
     // also data outside Proposition 1 and data whose double run is refuted
     CHECK(verify_certificate(certificate_text(source_dir() + "/tests/data/prop1_violated.json")).ok());
@@ -49,7 +51,9 @@ TEST_CASE("every example's certificate verifies", "[reports]") {
 
 TEST_CASE("any edit of a certificate is rejected, naming the field", "[reports][tamper]") {
     const json cert = json::parse(certificate_text(example_path(3)));
-    auto check = [&](const json& edited, const std::string& field) {
+    // each edit with the digests recomputed, as anyone can: the checker's derivation must catch it
+    auto check = [&](json edited, const std::string& field) {
+        seal(edited);
         const Verification v = verify_certificate(edited.dump(2));
         INFO("expected a failure naming " << field);
         for (const std::string& f : v.failures) INFO(f);
@@ -58,17 +62,17 @@ TEST_CASE("any edit of a certificate is rejected, naming the field", "[reports][
     };
     SECTION("one coefficient of A") {
         json e = cert;
-        std::string a = e["curves"][0]["A"][1][2];
+        std::string a = e["witness"]["curves"][0]["A"][1][2];
         a[1] = a[1] == '1' ? '2' : '1';  // change one digit of the numerator
-        e["curves"][0]["A"][1][2] = a;
-        check(e, "curves[0]");
+        e["witness"]["curves"][0]["A"][1][2] = a;
+        check(e, "witness.curves[0]");
     }
     SECTION("one verdict, with the overall verdict changed to match") {
         json e = cert;
         for (json& c : e["claims"])
             if (c["id"] == "lemma-1") c["verdict"] = "refuted";
         e["verdict"] = "refuted";
-        check(e, "claims/lemma-1");
+        check(e, "claims.lemma-1.verdict");
     }
     SECTION("a verdict that the checker recomputes") {
         json e = cert;
@@ -80,27 +84,27 @@ TEST_CASE("any edit of a certificate is rejected, naming the field", "[reports][
     SECTION("one bound made smaller than the true miss") {
         json e = cert;
         for (json& c : e["claims"])
-            if (c["id"] == "interpolation") c["evidence"]["branches"][0]["upper_bounds"]["o_1"] = "1e-40";
+            if (c["id"] == "interpolation") c["evidence"]["branches"][0]["upper_bounds"]["o_1"] = "1.000000e-40";
         check(e, "upper_bounds.o_1");
     }
     SECTION("one input number") {
         json e = cert;
-        std::string t = e["input"]["given_text"];
+        std::string t = e["statement"]["input"];
         t.replace(t.find("1.5"), 3, "1.6");
-        e["input"]["given_text"] = t;
-        check(e, "input.parsed.p_i[0]");
+        e["statement"]["input"] = t;
+        check(e, "parsed.p_i[0]");
     }
     SECTION("one input number, with the parsed value changed to match") {
         json e = cert;
-        std::string t = e["input"]["given_text"];
+        std::string t = e["statement"]["input"];
         t.replace(t.find("1.5"), 3, "1.6");
-        e["input"]["given_text"] = t;
-        e["input"]["parsed"]["p_i"][0] = "8/5";
+        e["statement"]["input"] = t;
+        e["parsed"]["p_i"][0] = "8/5";
         check(e, "position_0");
     }
-    SECTION("a double-run value") {
+    SECTION("a double-run coefficient") {
         json e = cert;
-        e["double_run"]["solutions"][0]["mu"] = 8.0;
+        e["annotations"]["double_run"]["solutions"][0]["A"][1][1] = 8.0;
         check(e, "double_run");
     }
     SECTION("not a certificate") {

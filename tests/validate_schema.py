@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Every certificate rmdf writes (certify, audit by quaternions, by rotation matrix, by control
-points, a refuted audit) validates against reports/certificate-v2.schema.json."""
+"""Every kind of certificate rmdf writes (segments, a spline, a refuted segment, audits by
+quaternions, by rotation matrix, by control points, a refuted audit, one without A) validates
+against reports/certificate-v3.schema.json (its shape; the checker, rmdf-verify, derives the rest)."""
 import json
 import subprocess
 import sys
@@ -9,9 +10,11 @@ import tempfile
 import jsonschema
 
 rmdf, src = sys.argv[1], sys.argv[2]
-schema = json.load(open(f"{src}/reports/certificate-v2.schema.json"))
+schema = json.load(open(f"{src}/reports/certificate-v3.schema.json"))
 validator = jsonschema.Draft202012Validator(schema)
 jobs = [["certify", f"{src}/examples/example{n}.json"] for n in (1, 2, 3)]
+jobs += [["certify", f"{src}/examples/helix4_quarter.json"], ["certify", f"{src}/tests/data/rho1_zero_at_k.json"],
+         ["certify", f"{src}/tests/data/spline_middle_fails.json"]]
 jobs += [["audit", f"{src}/examples/example1.json", f"{src}/examples/audit/example1_{kind}.json"]
          for kind in ("quaternion", "matrix", "control_points")]
 jobs += [["audit", f"{src}/examples/example2.json", f"{src}/examples/audit/example1_quaternion.json"]]  # refuted

@@ -1,5 +1,5 @@
-// The certificate's canonical input text and the SHA-256 digests of its sections (written by the
-// certifier, re-computed by the checker).
+// The canonical text of an input expression and the SHA-256 digests of a certificate's sections
+// (written by the certifier, derived by the checker).
 #include <functional>
 
 #include "rmdf/verify/verify.hpp"
@@ -29,17 +29,18 @@ std::string canonical(const Expr& e) {
     return rec(e.root());
 }
 
-json section_digests(const json& cert) {
-    // Every section but the digests themselves; each claim on its own, so that an
-    // edit is reported with the claim it touched.
-    json d = json::object();
-    for (auto it = cert.begin(); it != cert.end(); ++it)
-        if (it.key() != "digests" && it.key() != "claims" && it.key() != "signature") d[it.key()] = sha256_hex(it.value().dump());
-    if (cert.contains("claims") && cert["claims"].is_array())
-        for (const json& c : cert["claims"])
-            if (c.is_object() && c.contains("id") && c["id"].is_string())
-                d["claims/" + c["id"].get<std::string>()] = sha256_hex(c.dump());
+Jv section_digests(const Jv& cert) {
+    Jv d = Jv::object();
+    for (const auto& m : cert.members)
+        if (m.first != "digests" && m.first != "signature") d.set(m.first, Jv::string_value(sha256_hex(canonical(m.second))));
     return d;
+}
+
+Jv to_jv(const json& j) {
+    Jv v;
+    std::string error;
+    if (!parse_json_strict(j.dump(), v, error)) throw std::logic_error("a certificate being written does not read back: " + error);
+    return v;
 }
 
 }  // namespace rmdf

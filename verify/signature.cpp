@@ -67,17 +67,23 @@ std::string sha256_hex(const std::string& bytes) {
     return hex(md, n);
 }
 
-std::string signed_bytes(const nlohmann::json& cert) {
-    nlohmann::json c = cert;
-    if (c.is_object()) c.erase("signature");
-    return c.dump();
+std::string signed_bytes(const Jv& cert) {
+    Jv c = cert;
+    std::vector<std::pair<std::string, Jv>> kept;
+    for (auto& m : c.members)
+        if (m.first != "signature") kept.push_back(std::move(m));
+    c.members = std::move(kept);
+    return canonical(c);
 }
 
 std::string public_key_hex(const std::string& pem_path) { return raw_public(read_key(pem_path, false).get()); }
 
 void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_path) {
     const Key key = read_key(private_key_pem_path, true);
-    const std::string msg = signed_bytes(cert);
+    Jv as_read;
+    std::string error;
+    if (!parse_json_strict(cert.dump(), as_read, error)) throw Signature_error("the certificate does not read back: " + error);
+    const std::string msg = signed_bytes(as_read);
     std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
     unsigned char sig[64];
     std::size_t n = sizeof sig;
@@ -87,17 +93,20 @@ void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_p
     cert["signature"] = {{"algorithm", "Ed25519"}, {"public_key", raw_public(key.get())}, {"value", hex(sig, n)}};
 }
 
-bool signature_valid(const nlohmann::json& cert, std::string& why) {
-    if (!cert.is_object() || !cert.contains("signature") || !cert["signature"].is_object()) {
+bool signature_valid(const Jv& cert, std::string& why, std::string& signer) {
+    const Jv* s = cert.find("signature");
+    if (!s) {
         why = "the certificate is not signed";
         return false;
     }
-    const nlohmann::json& s = cert["signature"];
+    const Jv* alg = s->find("algorithm");
+    const Jv* pk = s->find("public_key");
+    const Jv* val = s->find("value");
     std::vector<unsigned char> pub, sig;
-    if (s.value("algorithm", "") != "Ed25519" || !s.contains("public_key") || !s["public_key"].is_string() || !s.contains("value") ||
-        !s["value"].is_string() || !unhex(s["public_key"].get<std::string>(), pub) || !unhex(s["value"].get<std::string>(), sig) ||
-        pub.size() != 32) {
-        why = "malformed (expected algorithm Ed25519, public_key and value in hex)";
+    if (!s->is(Jv::Kind::object) || s->members.size() != 3 || !alg || !pk || !val || !alg->is(Jv::Kind::string) || alg->text != "Ed25519" ||
+        !pk->is(Jv::Kind::string) || !val->is(Jv::Kind::string) || !unhex(pk->text, pub) || !unhex(val->text, sig) || pub.size() != 32 ||
+        sig.size() != 64) {
+        why = "malformed (expected exactly {\"algorithm\": \"Ed25519\", \"public_key\": 64 hex digits, \"value\": 128 hex digits})";
         return false;
     }
     EVP_PKEY* k = EVP_PKEY_new_raw_public_key(EVP_PKEY_ED25519, nullptr, pub.data(), pub.size());
@@ -111,6 +120,7 @@ bool signature_valid(const nlohmann::json& cert, std::string& why) {
     const bool ok = ctx && EVP_DigestVerifyInit(ctx.get(), nullptr, nullptr, nullptr, key.get()) == 1 &&
                     EVP_DigestVerify(ctx.get(), sig.data(), sig.size(), reinterpret_cast<const unsigned char*>(msg.data()), msg.size()) == 1;
     if (!ok) why = "the signature does not match the certificate (it was edited after signing, or signed by another key)";
+    else signer = pk->text;
     return ok;
 }
 

@@ -117,14 +117,16 @@ def certify(data, tolerance=None, max_degree=None, parametrization=None, exact_s
 
 
 def verify(certificate, trust=None):
-    """The independent check of a certificate (dict, or its file): a dict with "valid",
-    "failures" (each naming the field), "checked", "recorded" (not re-derived) and "signer".
+    """The checker (the program rmdf-verify) on a certificate (dict, or its file): a dict with
+    "status" ("valid", "invalid" or "cannot-verify"), "valid", "kind", "verdict", "failures"
+    (each naming its field), "checked", "annotations" (recorded, checked for consistency),
+    "undecidable" (why it cannot verify) and "signer".
     trust: accept only a certificate signed by the Ed25519 public key of this PEM file."""
     if isinstance(certificate, dict):
         text = _json.dumps(certificate, indent=2) + "\n"
     else:
         text = _text(certificate, "certificate")
-    return _rmdf.verify(text, _os.fspath(trust) if trust else "")
+    return _json.loads(_rmdf.verify(text, _os.fspath(trust) if trust else ""))
 
 
 def audit(data, curve, tolerance=None, exact_seconds=None):

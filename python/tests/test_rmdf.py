@@ -109,9 +109,9 @@ def test_certify_then_verify_and_a_tampered_certificate_is_rejected():
     v = rmdf.verify(cert)
     assert v["valid"] and v["failures"] == [] and v["checked"]
     bad = json.loads(json.dumps(cert))
-    bad["curves"][0]["A"][1][0] = "12345/7"
+    bad["witness"]["curves"][0]["A"][1][0] = "12345/7"
     v = rmdf.verify(bad)
-    assert not v["valid"] and any("curves[0]" in f or "digest" in f for f in v["failures"])
+    assert not v["valid"] and v["status"] == "invalid" and any("curves[0]" in f or "digest" in f for f in v["failures"])
 
 
 def test_audit_of_the_emitted_curve():

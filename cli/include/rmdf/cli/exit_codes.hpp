@@ -15,6 +15,7 @@ enum Exit_code : int {
     exit_rejected = 7,       // verify: the certificate does not check
     exit_interrupted = 8,    // fuzz: stopped by SIGINT/SIGTERM (every complete line kept; --resume continues)
     exit_incomplete = 9,     // fuzz-merge, fuzz-report: cases missing, or lines of another campaign
+    exit_cannot_verify = 10, // verify: a fact is beyond the checker's exact stage (never "valid")
 };
 
 }  // namespace rmdf

@@ -55,6 +55,12 @@ int degree_side_over_core(const Segment_input& in, int br, const mpz_class& n);
 /// The shallow signs over CORE::Expr (the fallback of exact_data; call it in a child process).
 Exact_data exact_data_over_core(const Segment_input& in);
 
+/// Every branch point of construct() over Lazy exact numbers (enclosures, then the tower of
+/// quadratic extensions), taking `known` as given: in process, before CORE.
+/// \throws Lazy_undecidable when a sign needs a taller tower.
+Decision_log lazy_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
+                                         const Construct_options& opt);
+
 /// Every branch point of construct() over CORE::Expr, taking `known` as given (call it in a
 /// child process: see run_in_child).
 Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,

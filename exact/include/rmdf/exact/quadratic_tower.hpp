@@ -1,16 +1,20 @@
 // Exact real algebraic numbers of a tower of quadratic extensions
 //     K_0 = Q,  K_j = K_{j-1}(r_j),  r_j = sqrt(g_j) > 0,  g_j > 0 in K_{j-1},
 // enough for the data-level predicates of Propositions 1, 3, 4: the input expressions
-// (rationals, + - * / and sqrt) and the shallow predicates of rmdf/numeric/predicates.hpp
-// (at most two more square roots).  A number of K_L is a + b r_L with a, b in K_{L-1},
-// stored as its 2^L rational coordinates on the basis prod r_j^(e_j), e_j in {0, 1}.
+// (rationals, + - * / and sqrt) and the shallow predicates of rmdf/numeric/predicates.hpp.
+// A number is a sparse sum of rational multiples of the basis elements prod r_j^(e_j),
+// e_j in {0, 1}, one term per mask e with a nonzero coefficient: generators a number does not
+// use cost it nothing, so unrelated square roots (the data's norms, the checker's misses) live
+// in one tower side by side.
 //
-// Signs are exact: sign(a + b r) is sign(a) when a and b agree in sign (or b = 0), and
-// otherwise sign(a) sign(a^2 - b^2 g) -- two comparisons one level down.  No root is
-// approximated, so a zero is decided as such (MATH-NOTES 3: Example 2's j2 . v_f = 0,
-// Example 3's o_f . g_i = 0).  The representation need not be unique (a radicand may be a
-// square in the field below); every operation is correct anyway.  The tower is bounded
-// (max_generators): beyond it, Tower_limit is thrown and the caller escalates (CORE).
+// Signs are exact: with r = r_L the highest generator a number uses, it is a + b r with a, b
+// free of r, and sign(a + b r) is sign(a) when a and b agree in sign (or b = 0), and otherwise
+// sign(a) sign(a^2 - b^2 g_L) -- comparisons in the fields below.  No root is approximated, so a
+// zero is decided as such (MATH-NOTES 3: Example 2's j2 . v_f = 0, Example 3's o_f . g_i = 0).
+// The representation need not be unique (a radicand may be a square in the field below); every
+// operation is correct anyway.  The tower is bounded (max_generators square roots, max_terms
+// terms per number): beyond it, Tower_limit is thrown and the caller escalates or says
+// "cannot decide".
 #pragma once
 
 #include <stdexcept>
@@ -23,15 +27,22 @@ namespace rmdf {
 
 class Tower;
 
-/// An element of the current tower (Tower::Scope): 2^level rational coordinates.
+/// An element of the current tower (Tower::Scope).
 class Tnum {
 public:
-    Tnum() : c_(1) {}
-    Tnum(int v) : c_(1, Rational(v)) {}            // NOLINT: integer constants convert (T(2) in generic code)
-    Tnum(const Rational& q) : c_(1, q) {}          // NOLINT
+    using Mask = unsigned long long;  ///< bit j: the basis element has the factor r_j
+    Tnum() = default;
+    Tnum(int v);                      // NOLINT: integer constants convert (T(2) in generic code)
+    Tnum(const Rational& q);          // NOLINT
+    /// 1 + the highest generator used (0: rational).
     int level() const;
-    const std::vector<Rational>& coordinates() const { return c_; }
     bool is_rational() const;
+    /// \pre is_rational().
+    Rational rational_value() const;
+    /// The number of terms (basis elements with a nonzero coefficient).
+    std::size_t terms() const { return terms_.size(); }
+    /// The terms (mask, coefficient), sorted by mask.
+    const std::vector<std::pair<Mask, Rational>>& term_list() const { return terms_; }
 
     friend Tnum operator+(const Tnum& a, const Tnum& b);
     friend Tnum operator-(const Tnum& a, const Tnum& b);
@@ -43,8 +54,8 @@ public:
     /// -1, 0, +1, exactly.
     int sign() const;
     /// The square root (a new generator of the current tower, unless the radicand is a
-    /// rational square or a rational square times a generator's rational radicand).
-    /// \pre *this >= 0.  \throws Tower_limit when the tower is full.
+    /// rational square, a rational square times a generator's rational radicand, or a
+    /// generator's radicand).  \pre *this >= 0.  \throws Tower_limit when the tower is full.
     Tnum sqrt() const;
     /// An approximation (for choosing between equal formulas only).
     double to_double() const;
@@ -54,8 +65,8 @@ public:
 
 private:
     friend class Tower;
-    explicit Tnum(std::vector<Rational> c) : c_(std::move(c)) {}
-    std::vector<Rational> c_;
+    Tnum(std::vector<std::pair<Mask, Rational>> t, int) : terms_(std::move(t)) {}
+    std::vector<std::pair<Mask, Rational>> terms_;  ///< sorted by mask, no zero coefficient
 };
 
 struct Tower_limit : std::runtime_error {
@@ -65,7 +76,10 @@ struct Tower_limit : std::runtime_error {
 /// The generators r_j = sqrt(g_j).  Arithmetic on Tnum uses the tower of the innermost Scope.
 class Tower {
 public:
-    static constexpr int max_generators = 6;
+    static constexpr int max_generators = 64;        ///< (the bits of Tnum::Mask)
+    static constexpr std::size_t max_terms = 1 << 14;  ///< per number
+    /// rational products per tower (under a second): a hostile input meets this limit, not a hang
+    static constexpr unsigned long long max_work = 1ull << 21;
     /// Makes `tower` the current one for the lifetime of the scope.
     struct Scope {
         explicit Scope(Tower& t);
@@ -75,11 +89,16 @@ public:
     int size() const { return static_cast<int>(radicands_.size()); }
     const Tnum& radicand(int j) const { return radicands_[static_cast<std::size_t>(j)]; }
     static Tower& current();
+    /// The rational products spent so far.
+    unsigned long long work() const { return work_; }
+    /// Counts n rational products.  \throws Tower_limit beyond max_work.
+    void spend(std::size_t n) const;
 
 private:
     friend class Tnum;
     std::vector<Tnum> radicands_;
     std::vector<double> approx_;  ///< r_j as a double
+    mutable unsigned long long work_ = 0;
 };
 
 /// The data of a segment in the tower of its square roots.  \throws Input_error as the other

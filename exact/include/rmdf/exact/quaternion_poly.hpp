@@ -41,6 +41,12 @@ Poly A_norm2(const QR (&A)[3]);
 /// positive (the Bernstein basis is a nonnegative partition of unity), else exactly in
 /// the monomial basis (Sturm).
 Positivity positive_bernstein(const std::vector<Rational>& bernstein);
+/// rho(t) > 0 on [0, 1] for rho in the compact form of (45)-(47) -- degree k >= 2, Bernstein
+/// coefficients rho_0, rho_1, then rho_f -- for any k: at once when the three are positive;
+/// refuted when rho_0 or rho_f is not; else (rho_1 <= 0) by the minimum of the convex
+/// g(u) = rho(t) / (1 - t)^k = rho_0 + k rho_1 u + rho_f ((1 + u)^k - 1 - k u), u = t / (1 - t),
+/// at (1 + u)^(k-1) = 1 - rho_1 / rho_f, enclosed at rising precision (undecided when it stays 0).
+Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const Rational& rho1, const Rational& rhof);
 /// rho and rho' at t by de Casteljau, O(k^2) (no change of basis).
 void rho_at(const std::vector<Rational>& bernstein, const Rational& t, Rational& value, Rational& derivative);
 /// rho(t) in the monomial basis.

@@ -16,27 +16,40 @@
 namespace rmdf {
 
 struct Certificate;
+struct Claim;
 struct Certify_options;
 struct Segment_input;
 struct Double_run;
 struct Certified_construction;
 struct Rational_curve;
 
-/// The JSON of a certification: verdict, claims, curves, stages, enclosures, double_run.
-nlohmann::json certificate_json(const Certificate& c);
-/// Its sections: the double run's values, the enclosures of the true interpolants, one curve.
+/// The sections of a certificate (reports/CERTIFICATE.md): the claims, the double run's values and
+/// the enclosures of the true interpolants (annotations), one emitted curve, a segment's witness
+/// (its curves, and the branches refused by max_degree with their Moebius factor), the options
+/// and the parsed input (the statement).
+nlohmann::json claims_json(const std::vector<Claim>& claims);
 nlohmann::json double_run_json(const Double_run& d);
+/// Empty, or why the double run's values cannot be recorded (a value that overflowed): the
+/// certifier then treats the run as failed, as the annotation records it.
+std::string double_run_overflow(const Double_run& d);
 nlohmann::json enclosures_json(const Certified_construction& cc);
 nlohmann::json curve_json(const Rational_curve& c);
+nlohmann::json witness_json(const Certificate& c);
+nlohmann::json options_json(const Certify_options& opt);
+nlohmann::json parsed_json(const Segment_input& in);
 struct Exact_rho;
 /// rho as {"k", "rho0", "rho1", "rhof"} (the compact form), or {"bernstein": [...]}.
 nlohmann::json rho_json(const Exact_rho& r);
+/// What wrote the certificate.
+nlohmann::json toolkit_json();
 
-/// The certificate file, version 2 (version 1 stored rho as its list of Bernstein coefficients;
-/// verify reads both).  `given_text` is the input file as read.  The same input gives the same
-/// bytes (no times, no paths, sorted keys).
+/// Completes a certificate: its digests, as the checker derives them.
+void seal(nlohmann::json& cert);
+
+/// The certificate file of a segment (format version 3).  `given_text` is the input file as read.
+/// The same input gives the same bytes (no times, no paths, sorted keys).
 nlohmann::json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in,
-                              const Certify_options& opt);
+                                const Certify_options& opt);
 
 /// A G1 spline: each segment certified (segment j + 1 starting with the exact final
 /// unit direction of segment j's emitted curve, as rationals, and pinned to its end),
@@ -44,20 +57,16 @@ nlohmann::json certificate_file(const Certificate& c, const std::string& given_t
 /// evaluation of the exact curves), and the joints: position and frame continuity
 /// exactly in Q, tangent continuity by a certified bound.
 struct Spline_input;
-/// The spline certificate: {"format": "rmdf-spline-certificate", "version": 1,
-/// "segments": [certificate v1 ...], "chosen": [...], "joints": [claims], "verdict"}.
-nlohmann::json certify_spline(const Spline_input& in, const Certify_options& opt);
-/// `rmdf audit`: a curve computed elsewhere, given as {"A": [[w,x,y,z] x3], "W"?: [...],
-/// "rho": [...], "frame": "standard" (with "rotation_quaternion": [w,x,y,z], user = R(q), or
-/// "rotation_matrix": rows, exactly or nearly orthogonal) or "user"}, every number exact (a
-/// JSON number or a rational expression).  The claims (12), omega . o (with a rigorous bound
-/// of sup |omega . o|), |A|^2 > 0, rho > 0, the interpolation misses and the match with the
-/// certified interpolants, in a certificate of the same schema (verified by `rmdf verify`).
-/// Or {"control_points": [5 x [x,y,z]], "rho": [...]}: A is recovered exactly over Q(i)
-/// (exact/recover.hpp) and turned so that u(0) = u_i, and then the same claims are made
-/// (claim "pythagorean" first); when no A exists (|r|^2 not a square in Q[t]) the claim is
-/// refuted, when A is not rational it is undecided, and the claims that need A are
+/// The spline certificate (kind "spline"): the spline's statement, each segment's witness (its
+/// curves and the one chosen), the segments' claims, the joints, and the annotations.
+nlohmann::json certify_spline(const std::string& given_text, const Spline_input& in, const Certify_options& opt);
+/// `rmdf audit`: a curve computed elsewhere (its text: rmdf/verify/audit_curve.hpp), certified as
+/// a certificate of kind "audit": (12), omega . o, |A|^2 > 0, rho > 0, the interpolation misses,
+/// and whether it is one of the certified interpolants of the data (the reference, certified here
+/// and recorded in the certificate).  By control points, A is recovered exactly over Q(i)
+/// (exact/recover.hpp) and turned so that u(0) = u_i (claim "pythagorean" first); when no A exists
+/// the claim is refuted, when A is not rational it is undecided, and the claims that need A are
 /// undecided.  \throws Input_error naming the field.
-nlohmann::json audit_curve(const std::string& data_text, const nlohmann::json& curve, const Certify_options& opt);
+nlohmann::json audit_curve(const std::string& data_text, const std::string& curve_text, const Certify_options& opt);
 
 }  // namespace rmdf

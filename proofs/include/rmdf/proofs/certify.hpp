@@ -43,7 +43,6 @@ struct Certify_options {
     Parametrization parametrization = Parametrization::paper;
     long max_degree = 0;         ///< refuse (leave out, with the reason) an interpolant whose rho needs a larger k (0: none)
     double exact_seconds = 30;   ///< time budget of the CORE stage
-    double interpolation_threshold = 1e-9;  ///< claimed bound of the emitted curve's end-data misses
     /// When set (splines), every emitted curve starts exactly where this one ends:
     /// its rotation quaternion becomes q B(1) (-i) and its rho_0 the other's rho_k, so that
     /// position and frame are continuous in Q; the claims are made on the pinned curves.
@@ -96,7 +95,7 @@ Certified_construction certified_construction_at(const Segment_input& in, const 
 
 /// Step 4: the emitted curves of a certified construction (MATH-NOTES 4; proofs/emit.cpp), pinned
 /// to the end of opt.pin_start when it is set, rounded finely enough that they interpolate the
-/// data to within opt.interpolation_threshold.  Each refinement is recorded in `stages`.
+/// data to within the format's threshold (rmdf/verify/format.hpp).  Each refinement is recorded in `stages`.
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
                                         nlohmann::json* stages = nullptr);
 

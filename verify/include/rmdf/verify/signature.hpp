@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/verify/json.hpp"
+
 namespace rmdf {
 
 /// SHA-256 of a byte string, in lowercase hexadecimal.
@@ -24,7 +26,7 @@ struct Signature_error : std::runtime_error {
 
 /// The bytes a signature covers: the certificate without its "signature" member, as compact JSON
 /// (keys sorted: the same bytes for the same certificate).
-std::string signed_bytes(const nlohmann::json& cert);
+std::string signed_bytes(const Jv& cert);
 
 /// Adds {"signature": {"algorithm": "Ed25519", "public_key": hex, "value": hex}} to cert.
 /// \throws Signature_error when the PEM file is not an Ed25519 private key (naming the file).
@@ -34,8 +36,9 @@ void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_p
 /// \throws Signature_error.
 std::string public_key_hex(const std::string& pem_path);
 
-/// Whether cert's signature is a valid Ed25519 signature of signed_bytes(cert) by its
-/// embedded public key; `why` says what failed.
-bool signature_valid(const nlohmann::json& cert, std::string& why);
+/// Whether cert's signature -- exactly {"algorithm": "Ed25519", "public_key": 64 hex digits,
+/// "value": 128 hex digits} -- is a valid Ed25519 signature of signed_bytes(cert) by its embedded
+/// public key (then `signer` is that key); `why` says what failed.
+bool signature_valid(const Jv& cert, std::string& why, std::string& signer);
 
 }  // namespace rmdf

@@ -1,59 +1,78 @@
-// The independent checker of certificates (verify/): what it re-derives and how it reports.
+// The checker of certificates (verify/, the program rmdf-verify): it reads a certificate's
+// statement (the input and the options that define the problem) and its witness (the emitted
+// exact curves), derives the complete list of claims such a certificate must carry -- id,
+// verdict, statement, method, every exact piece of evidence -- and requires the certificate to
+// say exactly that, field for field; annotations (the double run, the enclosures, the stages,
+// the toolkit) are checked for consistency and reported as such.  Nothing in a certificate
+// selects a weaker check: the kind is declared once and must agree with the content, and the
+// thresholds are constants of the format (rmdf/verify/format.hpp).  reports/CERTIFICATE.md
+// documents the format and what is derived.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "rmdf/input/expr.hpp"
-#include "rmdf/input/input.hpp"
-#include "rmdf/numeric/interval.hpp"
-#include "rmdf/numeric/vec3.hpp"
+#include "rmdf/verify/json.hpp"
 
 namespace rmdf {
 
-/// Canonical exact text of an input expression: "p/q" when rational, else the
-/// fully parenthesised tree with every number as "p/q".
+struct Verification {
+    enum class Status {
+        valid,          ///< every field is what the checker derives
+        invalid,        ///< some field is not (failures name each)
+        cannot_verify,  ///< a fact is beyond the checker's exact stage (undecidable says which); never "valid"
+    };
+    Status status = Status::invalid;
+    std::vector<std::string> failures;     ///< "claims.interpolation.verdict: is proved, the checker derives refuted", ...
+    std::string undecidable;               ///< cannot_verify: why
+    std::vector<std::string> checked;      ///< what was derived and found as recorded
+    std::vector<std::string> annotations;  ///< what is recorded, not derived, and how it was checked for consistency
+    std::string kind;                      ///< segment, spline or audit
+    std::string verdict;                   ///< the certificate's overall verdict (when valid)
+    std::string signer;                    ///< the hex Ed25519 public key of a valid signature, when signed
+    bool ok() const { return status == Status::valid; }
+};
+
+/// "valid", "invalid" or "cannot-verify".
+const char* to_string(Verification::Status s);
+
+/// Checks a certificate (the text of its file).  With `trusted_key_pem`, it must also carry a
+/// valid Ed25519 signature by the key of that PEM file.  Never throws for a bad certificate.
+/// \throws Signature_error when the trusted key file cannot be read.
+Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem = "");
+
+/// The canonical exact text of an input expression, as the section "parsed" holds it: "p/q" when
+/// rational, else the fully parenthesised tree with every number as "p/q".
 std::string canonical(const Expr& e);
 
-/// SHA-256 digests of every section (and of each claim).  They make any edit
-/// visible; they prove nothing by themselves (anyone can recompute them), which
-/// is why verify also re-derives every mathematical claim it can.
-nlohmann::json section_digests(const nlohmann::json& cert);
+/// {"<member>": SHA-256 of its canonical text} for every top-level member of a certificate but
+/// digests and signature.  (They show an accidental edit; anyone can recompute them.)
+Jv section_digests(const Jv& cert);
 
-/// The end data of a curve (user's coordinates, exact): rho(0), rho(1), u(0), v(0),
-/// o(1), u(1), v(1) and rho'(0).
-struct End_data {
-    Vec3<Rational> p0, p1, u0, v0, o1, u1, v1, t0;
-};
-/// Enclosures (at the current interval precision) of its misses of the exact data:
-/// position_0, position_1 (relative to max(d_i, d_f)), u_0, v_0, o_1, u_1, v_1 (against the
-/// completed frames), tangent_0 (unit tangent against t_i/|t_i|).
-std::array<Interval, 8> end_data_misses(const Segment_input& in, const End_data& e);
-inline const char* const end_data_names[8] = {"position_0", "position_1", "u_0", "v_0", "o_1", "u_1", "v_1", "tangent_0"};
+/// A certificate being written (nlohmann) as the checker reads it.
+Jv to_jv(const nlohmann::json& j);
 
-struct Verification {
-    std::vector<std::string> failures;  ///< each names the field ("curves[0].W[1][2]: ...")
-    std::vector<std::string> checked;   ///< what was re-derived and agreed
-    std::vector<std::string> recorded;  ///< what is recorded and not re-derived (checked for consistency at most)
-    std::string signer;                 ///< the hex public key of a valid signature, when signed
-    bool ok() const { return failures.empty(); }
-};
+}  // namespace rmdf
 
-/// Checks a certificate with a small trusted base: the input reader, exact
-/// rational arithmetic and outward-rounded intervals.  It does not use the
-/// construction: it re-derives (12), U' . V == 0 (in its degree-15 form),
-/// positivity of |A|^2 and rho, W from A, the interpolation bounds, the input
-/// parse, the overall verdict and the digests.
-Verification verify_certificate(const std::string& text);
-/// The same, and the certificate must carry a valid Ed25519 signature by the key of the PEM file
-/// `trusted_key_pem` (a forged certificate can recompute the digests, not the signature).
-Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem);
+namespace rmdf {
 
-/// A spline certificate: checks each segment's certificate and re-derives the joints; with `trusted_key_pem`, the spline
-/// certificate must be signed by that key.
-Verification verify_spline_certificate(const nlohmann::json& cert, const std::string& trusted_key_pem = "");
+/// The exit codes of rmdf-verify and `rmdf verify` (README, "Exit codes").
+enum Verify_exit : int { verify_valid = 0, verify_usage = 2, verify_bad_input = 3, verify_invalid = 7, verify_cannot_verify = 10 };
+
+/// Prints a verification as both commands do -- valid: what was checked and what is recorded
+/// (stdout), then "certificate valid"; invalid: each failure on its own line (stderr, nothing on
+/// stdout); cannot verify: why (stderr) -- and returns the exit code.  `json`: one JSON object on
+/// stdout instead (the same exit codes).
+int print_verification(const Verification& v, bool json);
+
+/// The verification as JSON: {"status", "valid", "kind", "verdict", "failures", "checked",
+/// "annotations", "undecidable", "signer"}.
+nlohmann::json verification_json(const Verification& v);
+
+/// rmdf-verify CERT.json [--trust PUBLIC.pem] [--json] (CERT "-": standard input).
+int verify_main(int argc, const char* const* argv);
 
 }  // namespace rmdf

@@ -1,0 +1,328 @@
+#include "rmdf/exact/lazy.hpp"
+
+#include "rmdf/input/exact_input.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace rmdf {
+
+namespace {
+
+enum class Op : unsigned char { leaf, add, sub, mul, div, neg, sqrt };
+
+struct Lazy_node {
+    Op op = Op::leaf;
+    int a = -1, b = -1;
+    Rational q;                                       ///< the value of a leaf
+    std::vector<std::pair<unsigned, Interval>> enc;   ///< enclosures by decimal digits
+    std::unique_ptr<Tnum> exact;                      ///< the exact value, once formed
+    signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
+};
+
+thread_local Lazy_arena* g_arena = nullptr;
+
+}  // namespace
+
+struct Lazy_arena::Impl {
+    std::vector<Lazy_node> nodes;
+    Tower tower;
+    long exact_signs = 0;
+    // hash-consing: one node per leaf value and per (operation, operands), so that a subexpression
+    // written twice is one node and x - x is 0 without any arithmetic
+    std::unordered_map<std::string, int> leaves;
+    std::unordered_map<unsigned long long, int> ops;
+
+    int add(Op op, int a, int b) {
+        const unsigned long long key = (static_cast<unsigned long long>(op) << 56) ^ (static_cast<unsigned long long>(static_cast<unsigned>(a)) << 28) ^
+                                       static_cast<unsigned long long>(static_cast<unsigned>(b + 1));
+        const auto found = ops.find(key);
+        if (found != ops.end() && nodes[static_cast<std::size_t>(found->second)].op == op && nodes[static_cast<std::size_t>(found->second)].a == a &&
+            nodes[static_cast<std::size_t>(found->second)].b == b)
+            return found->second;
+        Lazy_node n;
+        n.op = op;
+        n.a = a;
+        n.b = b;
+        nodes.push_back(std::move(n));
+        ops[key] = static_cast<int>(nodes.size()) - 1;
+        return static_cast<int>(nodes.size()) - 1;
+    }
+    int leaf(const Rational& q) {
+        std::string key = q.get_str();
+        const auto found = leaves.find(key);
+        if (found != leaves.end()) return found->second;
+        Lazy_node n;
+        n.q = q;
+        nodes.push_back(std::move(n));
+        leaves.emplace(std::move(key), static_cast<int>(nodes.size()) - 1);
+        return static_cast<int>(nodes.size()) - 1;
+    }
+
+    /// The enclosure of node id at `digits` (the caller holds an Interval_precision of `digits`).
+    const Interval& enclose_at(int id, unsigned digits) {
+        {
+            Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+            for (const auto& e : n.enc)
+                if (e.first == digits) return e.second;
+        }
+        const Op op = nodes[static_cast<std::size_t>(id)].op;
+        Interval v;
+        if (op == Op::leaf) {
+            v = enclose(nodes[static_cast<std::size_t>(id)].q);
+        } else {
+            const int a = nodes[static_cast<std::size_t>(id)].a, b = nodes[static_cast<std::size_t>(id)].b;
+            const Interval x = enclose_at(a, digits);
+            switch (op) {
+                case Op::neg: v = -x; break;
+                case Op::sqrt:
+                    if (Scalar_traits<Interval>::sign(x).certainly_negative()) throw std::domain_error("Lazy: sqrt of a negative number");
+                    v = Scalar_traits<Interval>::sqrt_nonneg(x);
+                    break;
+                default: {
+                    const Interval y = enclose_at(b, digits);
+                    v = op == Op::add ? x + y : op == Op::sub ? x - y : op == Op::mul ? x * y : x / y;
+                }
+            }
+        }
+        Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+        n.enc.emplace_back(digits, v);
+        return n.enc.back().second;
+    }
+
+    /// Whether node id is >= 0 by its structure: a rational >= 0, a square x * x, a square root,
+    /// or a sum, product or quotient of such (memoized).
+    bool nonnegative(int id) {
+        Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+        if (n.nonneg != 0) return n.nonneg > 0;
+        bool r = false;
+        switch (n.op) {
+            case Op::leaf: r = n.q >= 0; break;
+            case Op::sqrt: r = true; break;
+            case Op::mul: r = n.a == n.b || (nonnegative(n.a) && nonnegative(n.b)); break;
+            case Op::add:
+            case Op::div: r = nonnegative(n.a) && nonnegative(n.b); break;
+            default: break;
+        }
+        nodes[static_cast<std::size_t>(id)].nonneg = r ? 1 : -1;
+        return r;
+    }
+
+    const Tnum& exact_of(int id) {
+        if (nodes[static_cast<std::size_t>(id)].exact) return *nodes[static_cast<std::size_t>(id)].exact;
+        const Op op = nodes[static_cast<std::size_t>(id)].op;
+        Tnum v;
+        {
+            const Tower::Scope scope(tower);
+            try {
+                if (op == Op::leaf) {
+                    v = Tnum(nodes[static_cast<std::size_t>(id)].q);
+                } else {
+                    const int a = nodes[static_cast<std::size_t>(id)].a, b = nodes[static_cast<std::size_t>(id)].b;
+                    const Tnum x = exact_of(a);
+                    switch (op) {
+                        case Op::neg: v = -x; break;
+                        case Op::sqrt: v = x.sqrt(); break;
+                        default: {
+                            const Tnum y = exact_of(b);
+                            v = op == Op::add ? x + y : op == Op::sub ? x - y : op == Op::mul ? x * y : x / y;
+                        }
+                    }
+                }
+            } catch (const Tower_limit& e) {
+                throw Lazy_undecidable(std::string("an exact sign needs ") + e.what() + " (the limit of the tower of quadratic extensions)");
+            }
+        }
+        nodes[static_cast<std::size_t>(id)].exact = std::make_unique<Tnum>(std::move(v));
+        return *nodes[static_cast<std::size_t>(id)].exact;
+    }
+};
+
+Lazy_arena::Lazy_arena() : impl_(std::make_unique<Impl>()) {
+    impl_->leaf(Rational(0));  // id 0: the Lazy() of every arena
+}
+Lazy_arena::~Lazy_arena() = default;
+Lazy_arena::Scope::Scope(Lazy_arena& a) : saved(g_arena) { g_arena = &a; }
+Lazy_arena::Scope::~Scope() { g_arena = saved; }
+Lazy_arena& Lazy_arena::current() {
+    if (!g_arena) throw std::logic_error("Lazy arithmetic outside a Lazy_arena::Scope");
+    return *g_arena;
+}
+std::size_t Lazy_arena::size() const { return impl_->nodes.size(); }
+long Lazy_arena::exact_signs() const { return impl_->exact_signs; }
+
+namespace {
+Lazy_arena::Impl& arena() { return *Lazy_arena::current().impl_; }
+}  // namespace
+
+Lazy::Lazy() : id_(0) {}
+Lazy::Lazy(int v) : id_(v == 0 ? 0 : arena().leaf(Rational(v))) {}
+Lazy::Lazy(const Rational& q) : id_(q == 0 ? 0 : arena().leaf(q)) {}
+
+Lazy operator+(const Lazy& a, const Lazy& b) {
+    if (a.id_ == 0) return b;
+    if (b.id_ == 0) return a;
+    return Lazy(arena().add(Op::add, a.id_, b.id_), true);
+}
+Lazy operator-(const Lazy& a, const Lazy& b) {
+    if (b.id_ == 0) return a;
+    if (a.id_ == b.id_) return Lazy();
+    return Lazy(arena().add(Op::sub, a.id_, b.id_), true);
+}
+Lazy operator*(const Lazy& a, const Lazy& b) {
+    if (a.id_ == 0 || b.id_ == 0) return Lazy();
+    return Lazy(arena().add(Op::mul, a.id_, b.id_), true);
+}
+Lazy operator/(const Lazy& a, const Lazy& b) {
+    if (a.id_ == 0) return Lazy();
+    return Lazy(arena().add(Op::div, a.id_, b.id_), true);
+}
+Lazy Lazy::operator-() const { return id_ == 0 ? *this : Lazy(arena().add(Op::neg, id_, -1), true); }
+Lazy Lazy::sqrt() const { return id_ == 0 ? *this : Lazy(arena().add(Op::sqrt, id_, -1), true); }
+
+Interval Lazy::enclosure(unsigned digits10) const {
+    const Interval_precision prec(digits10);
+    return arena().enclose_at(id_, digits10);
+}
+
+const Tnum& Lazy::exact() const { return arena().exact_of(id_); }
+
+bool Lazy::is_leaf(Rational& q) const {
+    const Lazy_node& n = arena().nodes[static_cast<std::size_t>(id_)];
+    if (n.op != Op::leaf) return false;
+    q = n.q;
+    return true;
+}
+
+int Lazy::sign() const {
+    if (id_ == 0) return 0;
+    Lazy_arena::Impl& a = arena();
+    if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
+        for (unsigned d : ladder_digits) {
+            const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
+            if (s.is_certain()) return s.value();
+        }
+        // every enclosure holds 0: a product, a quotient, a negation or a square root is 0 exactly
+        // when an operand is, and a sum of terms >= 0 (squares, roots) when each is -- decided
+        // structurally, without the tower of the whole expression
+        const Lazy_node& n = a.nodes[static_cast<std::size_t>(id_)];
+        const Lazy x(n.a, true), y(n.b, true);
+        switch (n.op) {
+            case Op::neg: return -x.sign();
+            case Op::sqrt: {
+                const int s = x.sign();
+                if (s < 0) throw std::domain_error("Lazy: sqrt of a negative number");
+                return s;
+            }
+            case Op::mul: return x.sign() * y.sign();
+            case Op::div: {
+                const int sy = y.sign();
+                if (sy == 0) throw std::domain_error("Lazy: division by zero");
+                return x.sign() * sy;
+            }
+            case Op::add:
+                if (a.nonnegative(n.a) && a.nonnegative(n.b)) return std::max(x.sign(), y.sign());
+                break;
+            default: break;
+        }
+        ++a.exact_signs;
+    }
+    const Tnum& x = exact();
+    const Tower::Scope scope(a.tower);
+    try {
+        return x.sign();
+    } catch (const Tower_limit& e) {
+        throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
+    }
+}
+
+double Scalar_traits<Lazy>::to_double(const Lazy& x) {
+    // the midpoint of the first enclosure of the ladder that is finite and narrow: relative width
+    // 1e-9, or an enclosure of 0 narrower than 1e-100 (the generic code compares approximations
+    // only to choose between equal formulas, and one that divides by a value near 0 must not win)
+    using Ti = Scalar_traits<Interval>;
+    double last = std::nan("");
+    for (unsigned d : Lazy::ladder_digits) {
+        const Interval e = x.enclosure(d);
+        if (!Ti::is_finite(e)) continue;
+        last = Ti::to_double(e);
+        if (Ti::sign(e).is_certain() ? Ti::relative_width(e) <= 1e-9 : boost::multiprecision::width(e).convert_to<double>() <= 1e-100) return last;
+    }
+    return last;
+}
+
+double Scalar_traits<Lazy>::log2_estimate(const Lazy& x) {
+    // from the first enclosure that excludes 0 (the balanced parametrization's speed ratio)
+    for (unsigned d : Lazy::ladder_digits) {
+        const Interval e = x.enclosure(d);
+        if (Scalar_traits<Interval>::sign(e).is_certain() && Scalar_traits<Interval>::is_finite(e)) {
+            long ex = 0;
+            const double m = mpfr_get_d_2exp(&ex, &e.backend().data()->left, MPFR_RNDN);
+            return std::log2(std::fabs(m)) + static_cast<double>(ex);
+        }
+    }
+    throw Lazy_undecidable("no enclosure of a speed excludes 0");
+}
+
+Vec3<Lazy> evaluate_lazy(const Expr3& v, const std::string& name) {
+    Vec3<Lazy> out;
+    for (int c = 0; c < 3; ++c) {
+        const std::string f = name + "[" + std::to_string(c) + "]";
+        const Expr& e = v[static_cast<std::size_t>(c)];
+        out[c] = e.evaluate<Lazy>([](const Expr_node& node) { return Lazy(number_value(node)); },
+                                  [&](const Lazy& x) {
+                                      if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
+                                      return x.sqrt();
+                                  },
+                                  [](const Lazy& x) { return x.sign() == 0; }, f);
+    }
+    return out;
+}
+
+Segment<Lazy> evaluate_lazy(const Segment_input& s) {
+    Segment<Lazy> out;
+    Vec3<Lazy>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
+    for (int n = 0; n < 7; ++n) *dst[n] = evaluate_lazy(s.field(n), Segment_input::field_names[n]);
+    return out;
+}
+
+mpz_class lazy_floor(const Lazy& x) {
+    auto above = [&](const mpz_class& n) { return (Lazy(Rational(n)) - x).sign() > 0; };  // n > x
+    // a bracket lo <= x < hi from the first finite enclosure of the ladder (a value near a pole
+    // of its expression has none at low precision), else by doubling with exact signs; then
+    // bisection by exact signs
+    mpz_class lo, hi;
+    bool bracketed = false;
+    for (unsigned d : Lazy::ladder_digits) {
+        const Interval e = x.enclosure(d);
+        if (!Scalar_traits<Interval>::is_finite(e)) continue;
+        mpfr_get_z(lo.get_mpz_t(), &e.backend().data()->left, MPFR_RNDD);
+        mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDU);
+        hi += 1;
+        if (above(lo) || !above(hi)) throw std::logic_error("lazy_floor: an enclosure that does not hold its value");
+        bracketed = true;
+        break;
+    }
+    if (!bracketed) {
+        const bool negative = x.sign() < 0;
+        mpz_class m = 1;  // |x| < m by doubling
+        for (;; m *= 2) {
+            if (mpz_sizeinbase(m.get_mpz_t(), 2) > 65536) throw Lazy_undecidable("a number beyond 2^65536 has no floor here");
+            if (negative ? !above(-m) : above(m)) break;
+        }
+        lo = negative ? mpz_class(-m) : mpz_class(m / 2);
+        hi = negative ? mpz_class(-m / 2 + 1) : m;
+    }
+    while (hi - lo > 1) {
+        const mpz_class mid = (lo + hi) / 2;
+        (above(mid) ? hi : lo) = mid;
+    }
+    return lo;
+}
+
+mpz_class least_degree_above(const Lazy& q) {
+    if ((Lazy(2) - q).sign() > 0) return 2;  // 2 > q
+    return lazy_floor(q) + 1;
+}
+
+}  // namespace rmdf

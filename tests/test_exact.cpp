@@ -1,0 +1,249 @@
+// The exact layer alone: Lazy numbers, decimal rounding, the tower of quadratic extensions, the
+// least degree -- randomized against MPFR at high precision (containment of every enclosure, every
+// sign, every rounding) and on constructed exact zeros.  RMDF_EXACT_CASES scales the random cases
+// (default 200); a failure prints the case.
+#include <cstdlib>
+#include <random>
+
+#include "support.hpp"
+
+#include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/lazy.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
+
+using namespace rmdf;
+
+namespace {
+
+int cases() {
+    const char* v = std::getenv("RMDF_EXACT_CASES");
+    return v && *v ? std::atoi(v) : 200;
+}
+
+Rational random_rational(std::mt19937_64& rng, int bits = 40) {
+    std::uniform_int_distribution<long long> d(-(1LL << bits), 1LL << bits), p(1, 1LL << bits);
+    Rational q(mpz_class(std::to_string(d(rng))), mpz_class(std::to_string(p(rng))));
+    q.canonicalize();
+    return q;
+}
+
+Mpfr mp(const Rational& q) { return Mpfr(q.get_num().get_str()) / Mpfr(q.get_den().get_str()); }
+
+/// A random expression over a few radicals, built as Lazy and as MPFR at `digits`.
+struct Pair {
+    Lazy lazy;
+    Mpfr mpfr;
+};
+
+Pair random_expression(std::mt19937_64& rng, int depth) {
+    std::uniform_int_distribution<int> op(0, depth > 0 ? 5 : 0);
+    switch (op(rng)) {
+        case 0: {
+            const Rational q = random_rational(rng, 20);
+            return {Lazy(q), mp(q)};
+        }
+        case 1: {  // sqrt of a positive radicand
+            Rational q = abs(random_rational(rng, 12)) + 1;
+            const Pair r{Lazy(q), mp(q)};
+            return {r.lazy.sqrt(), sqrt(r.mpfr)};
+        }
+        default: {
+            const Pair a = random_expression(rng, depth - 1), b = random_expression(rng, depth - 1);
+            std::uniform_int_distribution<int> which(0, 2);
+            switch (which(rng)) {
+                case 0: return {a.lazy + b.lazy, a.mpfr + b.mpfr};
+                case 1: return {a.lazy - b.lazy, a.mpfr - b.mpfr};
+                default: return {a.lazy * b.lazy, a.mpfr * b.mpfr};
+            }
+        }
+    }
+}
+
+Rational to_q(const Mpfr& x) {
+    mpq_class q;
+    mpfr_get_q(q.get_mpq_t(), x.backend().data());
+    return q;
+}
+
+}  // namespace
+
+TEST_CASE("decimal_text: the 7-digit decimal next to a rational in the stated direction, and back", "[exact]") {
+    std::mt19937_64 rng(1);
+    for (int n = 0; n < 20 * cases(); ++n) {
+        const Rational q = random_rational(rng) * Rational(mpz_class(1), mpz_class(1) << (n % 90));
+        for (Rounding r : {Rounding::up, Rounding::down, Rounding::away}) {
+            const std::string s = decimal_text(q, 7, r);
+            Rational d;
+            INFO(q.get_str() << " -> " << s);
+            REQUIRE(decimal_value(s, d));
+            if (q == 0) {
+                CHECK(s == "0");
+                continue;
+            }
+            // one unit of the 7th digit, exactly
+            const long e = std::strtol(s.substr(s.find('e') + 1).c_str(), nullptr, 10) - 6;
+            const mpz_class ten_e(std::string("1") + std::string(static_cast<std::size_t>(e >= 0 ? e : -e), '0'));
+            const Rational ulp = e >= 0 ? Rational(ten_e) : Rational(mpz_class(1), ten_e);
+            const bool up = r == Rounding::up || (r == Rounding::away && q > 0);
+            if (up) {
+                CHECK(d >= q);
+                CHECK(d - ulp < q);
+            } else {
+                CHECK(d <= q);
+                CHECK(d + ulp > q);
+            }
+        }
+    }
+    CHECK(decimal_text(Rational(1, 1000000), 7, Rounding::up) == "1.000000e-06");  // a decimal is its own rounding
+    CHECK(decimal_text(Rational(-2, 3), 7, Rounding::up) == "-6.666666e-01");
+    CHECK(decimal_text(Rational(999999999), 7, Rounding::up) == "1.000000e+09");
+}
+
+TEST_CASE("Lazy: enclosures hold the value and signs are MPFR's, for random expressions over radicals", "[exact]") {
+    std::mt19937_64 rng(2);
+    const unsigned saved = Mpfr::default_precision();
+    Mpfr::default_precision(300);
+    int decided = 0;
+    for (int n = 0; n < cases(); ++n) {
+        Lazy_arena arena;
+        const Lazy_arena::Scope scope(arena);
+        const Pair p = random_expression(rng, 4);
+        for (unsigned d : {20u, 40u, 80u}) {
+            const Interval e = p.lazy.enclosure(d);
+            INFO("case " << n << " at " << d << " digits: " << enclosure_text(e) << " against " << p.mpfr.str(30));
+            CHECK(to_q(lower(e)) <= to_q(p.mpfr) + Rational(1, mpz_class(1) << 900));
+            CHECK(to_q(upper(e)) >= to_q(p.mpfr) - Rational(1, mpz_class(1) << 900));
+        }
+        if (abs(p.mpfr) > Mpfr("1e-200")) {
+            INFO("case " << n);
+            CHECK(p.lazy.sign() == p.mpfr.sign());
+            ++decided;
+        }
+    }
+    Mpfr::default_precision(saved);
+    CHECK(decided > cases() / 2);
+}
+
+TEST_CASE("Lazy: exact zeros are decided as zeros, in the tower", "[exact]") {
+    std::mt19937_64 rng(3);
+    for (int n = 0; n < cases(); ++n) {
+        Lazy_arena arena;
+        const Lazy_arena::Scope scope(arena);
+        const Rational a = abs(random_rational(rng, 10)) + 1, b = abs(random_rational(rng, 10)) + 2;
+        const Lazy ra = Lazy(a).sqrt(), rb = Lazy(b).sqrt(), rab = Lazy(Rational(a * b)).sqrt();
+        INFO("a = " << a.get_str() << ", b = " << b.get_str());
+        CHECK((ra * rb - rab).sign() == 0);                                 // sqrt(a) sqrt(b) = sqrt(ab)
+        CHECK(((ra + rb) * (ra + rb) - Lazy(a) - Lazy(b) - Lazy(2) * rab).sign() == 0);
+        CHECK(((ra + rb) * (ra - rb) - Lazy(a) + Lazy(b)).sign() == 0);
+        const Lazy nested = (Lazy(a) + rb).sqrt();                           // sqrt(a + sqrt(b))^2 = a + sqrt(b)
+        CHECK((nested * nested - Lazy(a) - rb).sign() == 0);
+        CHECK((ra * rb - rab + Lazy(Rational(1, 1000000))).sign() > 0);      // and a tiny nonzero one is not
+        CHECK(decimal_text(ra * ra, 7, Rounding::up) == decimal_text(a, 7, Rounding::up));  // a tie settled exactly
+    }
+}
+
+TEST_CASE("Lazy: a subexpression written twice is one node, so x - x is 0 without arithmetic", "[exact]") {
+    Lazy_arena arena;
+    const Lazy_arena::Scope scope(arena);
+    Lazy s = Lazy(17).sqrt();
+    Lazy t = Lazy(17).sqrt();
+    for (int k : {13, 11, 7, 5, 3, 2, 19, 23, 29}) {  // nine nested radicals: beyond the tower
+        s = (Lazy(k) + s).sqrt();
+        t = (Lazy(k) + t).sqrt();
+    }
+    CHECK((s - t).sign() == 0);
+    CHECK(arena.exact_signs() == 0);
+    // two spellings of one sum of 9 and of 40 independent square roots: the sparse tower holds each
+    // root as one term, and decides the difference is 0 exactly
+    std::vector<int> primes;
+    for (int p = 2; primes.size() < 70; ++p) {
+        bool prime = true;
+        for (int d = 2; d * d <= p; ++d) prime = prime && p % d != 0;
+        if (prime) primes.push_back(p);
+    }
+    for (std::size_t n : {std::size_t(9), std::size_t(40)}) {
+        Lazy u(0), v(0);
+        for (std::size_t k = 0; k < n; ++k) u = u + Lazy(primes[k]).sqrt();
+        for (std::size_t k = n; k-- > 0;) v = v + Lazy(primes[k]).sqrt();
+        CHECK((u - v).sign() == 0);
+        CHECK((u - v + Lazy(Rational(1, 1000000000))).sign() > 0);
+    }
+    // 70 of them: beyond the tower's 64 generators -- undecidable, said so, never guessed
+    Lazy u(0), v(0);
+    for (std::size_t k = 0; k < 70; ++k) u = u + Lazy(primes[k]).sqrt();
+    for (std::size_t k = 70; k-- > 0;) v = v + Lazy(primes[k]).sqrt();
+    CHECK_THROWS_AS((u - v).sign(), Lazy_undecidable);
+}
+
+TEST_CASE("the tower: a product of many sums of roots meets its limits within a second, not a hang", "[exact]") {
+    // (1 + sqrt 2)(1 + sqrt 3)...: 2^n terms; then products of such numbers -- the term and work
+    // limits stop it (a hostile input's square roots), with Tower_limit
+    for (int n : {13, 16}) {  // 2^13 terms squared: the work limit; 2^16 terms: the term limit
+        Tower tower;
+        const Tower::Scope scope(tower);
+        std::string what;
+        try {
+            Tnum x(1);
+            const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
+            for (int k = 0; k < n; ++k) x = x * (Tnum(1) + Tnum(primes[k]).sqrt());
+            const Tnum y = x * x;
+            (void)y.sign();
+        } catch (const Tower_limit& e) {
+            what = e.what();
+        }
+        INFO(n << ": " << what);
+        CHECK(what.find(n == 13 ? "rational products" : "terms") != std::string::npos);
+        CHECK(tower.work() <= Tower::max_work + Tower::max_terms);
+    }
+}
+
+TEST_CASE("the tower: products, inverses and signs agree with MPFR, and a cancelled generator is trimmed", "[exact]") {
+    std::mt19937_64 rng(4);
+    const unsigned saved = Mpfr::default_precision();
+    Mpfr::default_precision(200);
+    for (int n = 0; n < cases(); ++n) {
+        Tower tower;
+        const Tower::Scope scope(tower);
+        Tnum x(random_rational(rng, 8)), y(random_rational(rng, 8));
+        Mpfr mx = mp(x.rational_value()), my = mp(y.rational_value());
+        for (int g = 0; g < 3; ++g) {
+            const Rational r = abs(random_rational(rng, 6)) + 1;
+            const Tnum s = Tnum(r).sqrt();
+            const Rational c = random_rational(rng, 6);
+            x = x + Tnum(c) * s;
+            y = y - s * s * Tnum(c) + s;
+            mx = mx + mp(c) * sqrt(mp(r));
+            my = my - mp(c) * mp(r) + sqrt(mp(r));
+        }
+        INFO("case " << n);
+        if (abs(mx) > Mpfr("1e-150")) CHECK(x.sign() == mx.sign());
+        const Tnum p = x * y;
+        const Mpfr mp = mx * my;
+        if (abs(mp) > Mpfr("1e-150")) CHECK(p.sign() == mp.sign());
+        if (x.sign() != 0) CHECK((x * (Tnum(1) / x) - Tnum(1)).sign() == 0);
+        const Tnum z = x - x;
+        CHECK(z.sign() == 0);
+        CHECK(z.level() == 0);  // trimmed: no generator left
+    }
+    Mpfr::default_precision(saved);
+}
+
+TEST_CASE("least_degree_above: max(2, floor(q) + 1), exactly, also for an integer q and a huge one", "[exact]") {
+    std::mt19937_64 rng(5);
+    for (int n = 0; n < cases(); ++n) {
+        Lazy_arena arena;
+        const Lazy_arena::Scope scope(arena);
+        const Rational q = random_rational(rng, 30) * 100;
+        mpz_class f;
+        mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+        const mpz_class want = f + 1 < 2 ? mpz_class(2) : mpz_class(f + 1);
+        INFO(q.get_str());
+        CHECK(least_degree_above(Lazy(q)) == want);
+    }
+    Lazy_arena arena;
+    const Lazy_arena::Scope scope(arena);
+    CHECK(least_degree_above(Lazy(12)) == 13);  // q an integer: k is one more
+    CHECK(least_degree_above(Lazy(Rational(3, 2))) == 2);
+    const mpz_class big = mpz_class(10) * mpz_class("1000000000000000000000000000000000000000000000000");
+    CHECK(least_degree_above(Lazy(Rational(big)) + Lazy(2).sqrt() / Lazy(1000)) == big + 1);
+}

@@ -1,0 +1,211 @@
+// Audit certificates: the audited curve read from the statement (rmdf/verify/audit_curve.hpp) or,
+// by control points, its A from the witness, checked to give them; the reference (the certified
+// interpolants of the data) checked as a segment certificate is; the claims on the curve derived
+// as a segment's curve claims are, and whether it matches a reference interpolant up to a
+// Moebius reparametrization.  Part of the checker's trusted base.
+#include "check.hpp"
+
+#include "rmdf/exact/recover.hpp"
+#include "rmdf/verify/audit_curve.hpp"
+#include "rmdf/verify/format.hpp"
+
+namespace rmdf::verify_detail {
+
+using namespace format;
+
+namespace {
+
+Jv js(std::string s) { return Jv::string_value(std::move(s)); }
+Jv jb(bool b) { return Jv::of(b); }
+
+Curve curve_of(const Audited_curve& a) {
+    Curve c;
+    c.branch = 'X';
+    for (int j = 0; j < 3; ++j) c.A[j] = a.A[j], c.W[j] = a.W[j];
+    c.q = a.q;
+    c.k = a.k;
+    c.rho0 = a.rho0, c.rho1 = a.rho1, c.rhof = a.rhof;
+    c.list = a.rho_list;
+    c.a = c.A[1].x;
+    return c;
+}
+
+/// The frame (13) at t of a curve, in the user's coordinates, over T (Rational, or Lazy for an
+/// irrational parameter).
+template <class T>
+void frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
+    const T u = T(1) - t;
+    auto at = [&](const QR (&C)[3]) {
+        Quat<T> x;
+        for (int k = 0; k < 4; ++k) x[k] = u * u * T(C[0][k]) + T(2) * u * t * T(C[1][k]) + t * t * T(C[2][k]);
+        return x;
+    };
+    const Quat<T> B = at(c.A) * at(c.W).conj(), q(T(c.q.w), T(c.q.x), T(c.q.y), T(c.q.z));
+    const T n = norm2(B) * norm2(q);
+    const Vec3<T> e[3] = {Vec3<T>::i(), Vec3<T>::j(), Vec3<T>::k()};
+    for (int k = 0; k < 3; ++k) f[k] = sandwich(q * B, e[k]) / n;
+}
+
+/// g against a reference interpolant r under s = a t / ((1 - t) + a t), a^2 = |o_g'(0)|^2 /
+/// |o_r'(0)|^2: frames at t = j/64 within the threshold; g's rho the rho of (45)-(47) for mu a
+/// (k~ = max(2, floor(a q) + 1) with q = k_r (1 - rho_1 / rho_0) of r's rho (46)), coefficient by
+/// coefficient within the threshold relative to max(d_i, d_f).
+Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
+    const Rational a2 = speed2(g, 0) / speed2(r, 0);
+    Jv e = Jv::object({{"certified_branch", js(std::string(1, r.branch))}, {"moebius_a_squared", js(text(a2))}});
+    bool frames = a2 > 0, rho = a2 > 0 && r.rho0 != 0;
+    const Lazy a = Lazy(a2).sqrt(), thr2(match_threshold() * match_threshold());
+    for (int j = 0; j <= 64 && frames; ++j) {
+        const Rational t(j, 64);
+        VR fg[3];
+        frame_at(g, t, fg);
+        LV fr[3];
+        frame_at(r, a * Lazy(t) / (Lazy(Rational(1 - t)) + a * Lazy(t)), fr);
+        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z)) - fr[k]) - thr2).sign() <= 0;
+    }
+    if (rho) {
+        const Rational q = Rational(r.k) * (1 - r.rho1 / r.rho0);
+        const mpz_class k = least_degree_above(a * Lazy(q));
+        const Lazy K{Rational(k)}, rho1 = Lazy(r.rho0) * (Lazy(1) - a * Lazy(q) / K);
+        const mpz_class kg = g.compact() ? g.k : mpz_class(static_cast<unsigned long>(g.list.size() - 1));
+        rho = kg == k;
+        const std::size_t n = g.compact() ? 3 : g.list.size();
+        for (std::size_t j = 0; j < n && rho; ++j) {
+            const Rational mine = g.compact() ? (j == 0 ? g.rho0 : j == 1 ? g.rho1 : g.rhof) : g.list[j];
+            const Lazy d = Lazy(mine) - (j == 0 ? Lazy(r.rho0) : j == 1 ? rho1 : Lazy(r.rhof));
+            rho = (d * d - thr2 * scale * scale).sign() <= 0;
+        }
+    }
+    matches = frames && rho;
+    e.set("frames_match", jb(frames));
+    e.set("rho_matches", jb(rho));
+    e.set("matches", jb(matches));
+    return e;
+}
+
+/// The A a certificate recovered from control points: A i A* = s r(t) with s > 0, exactly.
+bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, Curve& g, Rational& s) {
+    rd.object(w, "witness.recovered", {"A"});
+    const Jv& A = rd.array_of(rd.member(w, "witness.recovered", "A"), "witness.recovered.A", 3);
+    for (int j = 0; j < 3; ++j) g.A[j] = rd.quat(A.items[static_cast<std::size_t>(j)], "witness.recovered.A[" + std::to_string(j) + "]");
+    VR P[5];
+    control_points_of(g.A, P);
+    s = 0;
+    for (int k = 0; k < 5; ++k)
+        for (int c = 0; c < 3 && s == 0; ++c)
+            if (given.control_points[k][c] != 0) s = P[k][c] / given.control_points[k][c];
+    bool same = s > 0;
+    for (int k = 0; k < 5 && same; ++k)
+        for (int c = 0; c < 3; ++c) same = same && P[k][c] == s * given.control_points[k][c];
+    if (!same) rd.reject("witness.recovered.A", "does not give the audited control points (11) up to a positive factor");
+    if (norm2(g.A[0]) == 0 || norm2(g.A[2]) == 0 || !W_of_A(g.A, g.W)) rd.reject("witness.recovered.A", "A0 or A2 is zero, or W of (14) is undefined");
+    return true;
+}
+
+}  // namespace
+
+void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
+    rd.object(root, "certificate", {"format", "version", "kind", "statement", "parsed", "witness", "claims", "reference", "verdict", "annotations", "digests"},
+              {"signature"});
+    const Jv& stj = rd.object(rd.member(root, "certificate", "statement"), "statement", {"input", "curve", "options"});
+    Segment_statement st = read_options(rd, stj, "statement");
+    Audited_curve given;
+    try {
+        st.in = read_segment(parse_json_keeping_numbers(read_input_text(rd, stj, "statement", "input")));
+    } catch (const Input_error& e) {
+        rd.reject("statement.input", std::string("does not read as a segment: ") + e.what());
+    }
+    try {
+        given = read_audited_curve(read_input_text(rd, stj, "statement", "curve"), st.tolerance.get_d());
+    } catch (const Input_error& e) {
+        rd.reject("statement.curve", std::string("does not read as a curve: ") + e.what());
+    }
+    compare(rd, rd.member(root, "certificate", "parsed"), to_jv(nlohmann::json{{"data", nlohmann::json::parse(canonical(parsed_of(st.in)))}, {"curve", parsed_json(given)}}),
+            "parsed");
+    const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"recovered", "reference"});
+    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "reference", "comparisons"});
+    check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
+    const Jv& aref = rd.object(rd.member(ann, "annotations", "reference"), "annotations.reference", {"double_run", "enclosures", "stages"});
+    check_stages(rd, rd.member(aref, "annotations.reference", "stages"), "annotations.reference.stages");
+    Lazy_arena arena;
+    const Lazy_arena::Scope scope(arena);
+    // the reference: the certified interpolants of the data, checked as a segment certificate
+    const Segment_result ref = check_segment(rd, st, Pin{}, rd.member(wit, "witness", "reference"), rd.member(aref, "annotations.reference", "double_run"),
+                                             rd.member(aref, "annotations.reference", "enclosures"), "witness.reference", "annotations.reference", v.checked);
+    compare(rd, rd.member(root, "certificate", "reference"), Jv::object({{"claims", ref.claims}, {"verdict", js(ref.verdict)}}), "reference");
+    const Data_facts facts = derive_data_facts(st.in, st.tolerance);
+    // the audited curve
+    Jv claims = Jv::array();
+    Curve g = curve_of(given);
+    bool have_A = !given.by_control_points;
+    const Jv& rec = rd.member(wit, "witness", "recovered");
+    if (given.by_control_points) {
+        const Preimage pre = recover_preimage(quartic_from_control_points(given.control_points));
+        const std::string verdict = pre.status == Preimage::Status::found ? "proved" : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
+        Jv ev = Jv::object({{"reason", js(pre.reason)}});
+        if (pre.status == Preimage::Status::found) {
+            Rational s;
+            recovered_A(rd, rec, given, g, s);
+            g.q = QR(1, 0, 0, 0);
+            g.a = g.A[1].x;
+            ev = Jv::object({{"scale", js(text(s))}});
+            have_A = true;
+        } else if (!rec.is(Jv::Kind::null)) {
+            rd.reject("witness.recovered", "the control points have no recovered A: expected null");
+        }
+        claims.push(make_claim("pythagorean", audit_statement("pythagorean"), verdict, exact_rational, ev));
+        if (!have_A) {
+            const Positivity pn = positive_on_unit_interval(norm2(quartic_from_control_points(given.control_points)));
+            claims.push(make_claim("r-nonvanishing", "|r(t)| > 0 on [0, 1]", !pn.decided ? "undecided" : pn.positive ? "proved" : "refuted", exact_rational,
+                                   Jv::object({{"method", js(pn.method)}, {"evidence", js(pn.evidence)}})));
+        }
+    } else if (!rec.is(Jv::Kind::null)) {
+        rd.reject("witness.recovered", "a curve given by A has no recovered A: expected null");
+    }
+    Ends g_ends;
+    if (have_A) {
+        const std::string why = curve_defined(g, g_ends);
+        if (!why.empty()) rd.reject("statement.curve", why);
+    }
+    if (!have_A) {
+        curve_claims({g}, {}, facts, true, claims, true);
+        const std::string why = given.by_control_points && claims.items[0].find("verdict")->text == "refuted"
+                                    ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
+                                    : "A was not recovered with rational coefficients: " + claims.items[0].find("evidence")->find("reason")->text;
+        for (const char* id : {"constraint-12", "omega-dot-o", "interpolation", "matches-interpolant"})
+            claims.push(make_claim(id, audit_statement(id), "undecided", "", Jv::object({{"reason", js(why)}})));
+    } else {
+        curve_claims({g}, {g_ends}, facts, true, claims);
+        const Lazy scale = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f;
+        Jv comparisons = Jv::array();
+        bool any = false, refused = false;
+        for (int b = 0; b < 2; ++b) refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
+        for (const Curve& r : ref.curves) {
+            bool m = false;
+            comparisons.push(compare(g, r, scale, m));
+            any = any || m;
+        }
+        Jv ev = Jv::object({{"comparisons", comparisons}, {"certified_verdict", js(ref.verdict)}});
+        if (!any && refused) ev.set("reason", js("an interpolant of the data is refused by max_degree: the curve may be that one"));
+        else if (ref.curves.empty()) ev.set("reason", js("the data admit no certified interpolant"));
+        claims.push(make_claim("matches-interpolant", audit_statement("matches-interpolant"), any ? "proved" : (refused ? "undecided" : "refuted"),
+                               exact_algebraic, ev));
+    }
+    compare(rd, rd.member(root, "certificate", "claims"), claims, "claims");
+    v.verdict = overall(claims);
+    compare(rd, rd.member(root, "certificate", "verdict"), js(v.verdict), "verdict");
+    const Jv& cmp = rd.array(rd.member(ann, "annotations", "comparisons"), "annotations.comparisons", 0, 2);
+    for (std::size_t n = 0; n < cmp.items.size(); ++n) {
+        const std::string p = "annotations.comparisons[" + std::to_string(n) + "]";
+        rd.object(cmp.items[n], p, {"certified_branch", "max_frame_difference"});
+        rd.word(rd.member(cmp.items[n], p, "certified_branch"), p + ".certified_branch", {"A", "B"});
+        rd.double_number(rd.member(cmp.items[n], p, "max_frame_difference"), p + ".max_frame_difference");
+    }
+    v.checked.push_back("statement: the data read as a segment, the curve as an audited curve" + std::string(given.by_control_points ? " by control points" : ""));
+    v.checked.push_back("reference: the certified interpolants of the data, checked as a segment certificate (" + std::to_string(ref.curves.size()) + " curve(s))");
+    v.checked.push_back("claims: " + std::to_string(claims.items.size()) + " on the audited curve, each derived, field for field (" +
+                        std::to_string(arena.exact_signs()) + " signs decided in the exact tower)");
+    v.annotations.push_back("reference's double_run, enclosures, stages; comparisons (the certifier's measured frame distances): recorded");
+}
+
+}  // namespace rmdf::verify_detail

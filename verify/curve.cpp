@@ -1,0 +1,89 @@
+// The checker's exact evaluation of a certificate's curves (curve.hpp).  Part of the trusted base.
+#include "curve.hpp"
+
+#include "rmdf/exact/quaternion_poly.hpp"
+
+namespace rmdf::verify_detail {
+
+namespace {
+const VR e_i(1, 0, 0), e_j(0, 1, 0), e_k(0, 0, 1);
+QR part(const QR& a) { return {a.w, a.x, 0, 0}; }
+QPoly quadratic(const QR (&A)[3]) { return bernstein_quadratic(A); }
+QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
+}  // namespace
+
+bool W_of_A(const QR (&A)[3], QR (&W)[3]) {
+    const QR a01 = part(A[0].conj() * A[1]), a12 = part(A[1].conj() * A[2]);
+    const Rational n0 = norm2(A[0]), n01 = norm2(a01);
+    if (n0 == 0 || n01 == 0) return false;
+    W[0] = QR(1, 0, 0, 0);
+    W[1] = a01 / n0;
+    W[2] = (a01 * a12) / n01;
+    return true;
+}
+
+VR residual_12(const QR (&A)[3]) { return sandwich(A[1], e_i) - (A[2] * QR::pure(e_i) * A[0].conj()).vect(); }
+
+std::string curve_defined(const Curve& c, Ends& e) {
+    if (norm2(c.q) == 0) return "the rotation quaternion is zero";
+    if (norm2(c.A[0]) == 0) return "A0 is zero";
+    if (norm2(c.A[2]) == 0) return "A2 is zero";
+    if (norm2(c.W[0]) == 0) return "W0 is zero (the frame (13) is undefined at t = 0)";
+    if (norm2(c.W[2]) == 0) return "W2 is zero (the frame (13) is undefined at t = 1)";
+    if (c.compact() ? c.k < 2 : c.list.size() < 2) return "rho has degree below 1";
+    e = curve_ends(c);
+    if (norm2(e.t0) == 0) return "rho'(0) = 0: the curve has no direction at t = 0";
+    if (norm2(e.t1) == 0) return "rho'(1) = 0: the curve has no direction at t = 1";
+    return "";
+}
+
+Rational speed2(const Curve& c, int end) {
+    const QR q = end == 0 ? c.A[0].conj() * c.A[1] : c.A[2].conj() * c.A[1];
+    const Rational n = norm2(end == 0 ? c.A[0] : c.A[2]);
+    return (q.y * q.y + q.z * q.z) / (n * n);
+}
+
+Ends curve_ends(const Curve& c) {
+    // R(q) x = q x q* / |q|^2 as a matrix, formed once (a spline's pinned curves carry large q)
+    const Rational q2 = norm2(c.q);
+    const VR col[3] = {sandwich(c.q, e_i) / q2, sandwich(c.q, e_j) / q2, sandwich(c.q, e_k) / q2};
+    auto rot = [&](const VR& x) { return VR(col[0].x * x.x + col[1].x * x.y + col[2].x * x.z, col[0].y * x.x + col[1].y * x.y + col[2].y * x.z,
+                                            col[0].z * x.x + col[1].z * x.y + col[2].z * x.z); };
+    auto frame = [&](const QR& B, const VR& e) { return rot((B * QR::pure(e) * B.conj()).vect() / norm2(B)); };
+    const QR B0 = c.A[0] * c.W[0].conj(), B1 = c.A[2] * c.W[2].conj();
+    Ends e;
+    const Rational K(c.compact() ? c.k : mpz_class(static_cast<unsigned long>(c.list.size() - 1)));
+    e.p0 = c.first() * rot(sandwich(c.A[0], e_i) / norm2(c.A[0]));
+    e.p1 = c.last() * rot(sandwich(c.A[2], e_i) / norm2(c.A[2]));
+    e.o0 = frame(B0, e_i);
+    e.u0 = frame(B0, e_j);
+    e.v0 = frame(B0, e_k);
+    e.o1 = frame(B1, e_i);
+    e.u1 = frame(B1, e_j);
+    e.v1 = frame(B1, e_k);
+    // rho'(t) = rho'(t) o(t) + rho(t) o'(t) at an end E = A(t), E' = A'(t): o = r / |E|^2, r = E i E*;
+    // A'(0) = 2 (A1 - A0), A'(1) = 2 (A2 - A1); rho'(0) = k (rho_1 - rho_0), rho'(1) = k (rho_k - rho_(k-1))
+    auto tangent = [&](const QR& E, const QR& dE, const Rational& rho, const Rational& drho) {
+        const VR r = sandwich(E, e_i), dr = sandwich2(dE, e_i, E);
+        const Rational n2 = norm2(E), dn2 = Rational(2) * dot(E, dE);
+        const VR o = r / n2, d_o = dr / n2 - r * Rational(dn2 / (n2 * n2));
+        return rot(drho * o + rho * d_o);
+    };
+    e.t0 = tangent(c.A[0], Rational(2) * (c.A[1] - c.A[0]), c.first(), K * (c.second() - c.first()));
+    e.t1 = tangent(c.A[2], Rational(2) * (c.A[2] - c.A[1]), c.last(), K * (c.last() - c.second_to_last()));
+    return e;
+}
+
+Poly rm_identity(const Curve& c) {
+    const QPoly B = quadratic(c.A) * quadratic(c.W).conj();
+    return (B.conj() * derivative(B)).x;
+}
+
+Poly A_norm2(const Curve& c) { return norm2(quadratic(c.A)); }
+Poly B_norm2(const Curve& c) { return norm2(quadratic(c.A) * quadratic(c.W).conj()); }
+
+Positivity rho_positive(const Curve& c) {
+    return c.compact() ? compact_rho_positive(c.k, c.rho0, c.rho1, c.rhof) : positive_bernstein(c.list);
+}
+
+}  // namespace rmdf::verify_detail

@@ -1,0 +1,155 @@
+// The data-level facts of a segment, derived from the paper's definitions (data_facts.hpp).
+// Part of the checker's trusted base.
+#include "rmdf/verify/data_facts.hpp"
+
+#include "rmdf/exact/decimal.hpp"
+#include "rmdf/input/exact_input.hpp"
+
+namespace rmdf {
+
+bool Data_facts::hypotheses() const {
+    switch (proposition()) {
+        case 1: return of_dot_f * of_dot_g * j2_dot_vf <= 0 && k2vf_minus_cos >= 0;  // (41)
+        case 3: return k2vf_minus_cos > 0;                                         // (52)
+        default: return !v_f_equals_k2;                                            // Proposition 4
+    }
+}
+
+LV Data_facts::to_standard(const LV& x) const { return LV(dot(x, o_i), -dot(x, u_i), -dot(x, v_i)); }
+LV Data_facts::to_user(const LV& x) const { return x.x * o_i - x.y * u_i - x.z * v_i; }
+
+namespace {
+
+LV unit(const LV& a) { return a / norm(a); }
+
+/// The tool's own checks of one frame (p, u, v) against the tolerance (README, "Input"); "" when
+/// it passes.  The defects are recorded either way.
+std::string check_frame(const LV& p, const LV& u, const LV& v, const std::string& end, const Rational& tol,
+                        std::array<Lazy, 8>& d, LV& o, LV& uc, LV& vc) {
+    const std::string fp = "p_" + end, fu = "u_" + end, fv = "v_" + end;
+    if (norm2(p).sign() == 0) return fp + ": zero vector (the distance |p| must be positive)";
+    if (norm2(u).sign() == 0) return fu + ": zero vector";
+    if (norm2(v).sign() == 0) return fv + ": zero vector";
+    o = unit(p);
+    const Lazy h = dot(cross(u, v), o);
+    d = {norm2(u) - Lazy(1), norm2(v) - Lazy(1), dot(u, v), dot(u, o), dot(v, o), h - Lazy(1), Lazy(), Lazy()};
+    const LV up = u - dot(u, o) * o;
+    if (norm2(up).sign() == 0) return fu + ": parallel to o = p/|p|";
+    uc = unit(up);
+    vc = cross(o, uc);
+    d[6] = norm(uc - u);
+    d[7] = norm(vc - v);
+    if (h.sign() < 0) return fu + ", " + fv + ": the frame (p/|p|, u, v) is left-handed: u x v must equal o = p/|p|";
+    const Lazy t(tol);
+    const char* what[6] = {"not a unit vector: |u|^2 - 1", "not a unit vector: |v|^2 - 1", "not orthogonal: u . v",
+                           "not orthogonal to o = p/|p|: u . o", "not orthogonal to o = p/|p|: v . o", "(u x v) . o - 1"};
+    const std::string field[6] = {fu, fv, fu + ", " + fv, fu, fv, fu + ", " + fv};
+    for (int k = 0; k < 6; ++k)
+        if ((Scalar_traits<Lazy>::abs(d[static_cast<std::size_t>(k)]) - t).sign() > 0)
+            return field[k] + ": " + what[k] + " = " + decimal_text(d[static_cast<std::size_t>(k)], 3, Rounding::away) +
+                   " exceeds the tolerance " + decimal_text(tol, 3, Rounding::up);
+    return "";
+}
+
+/// The true interpolant of an admissible branch (section 4): n1, w1, w2 (24), (26), lambda (33),
+/// phi1 (32), A (18), (23) and mu (34), in the paper's parametrization.
+void true_interpolant(const Data_facts& s, const LV& w, Branch_facts& b) {
+    const LV i = LV::i();
+    const Lazy wn = norm(w);
+    const LV n1 = unit(w + wn * i);  // (24)
+    const Lazy sw = wn.sqrt();
+    const LV w1 = sw * n1, w2 = sw * cross(n1, i);  // (26)
+    const Lazy w1i = w1.x, w1g = dot(w1, s.g), w2g = dot(w2, s.g);
+    const Lazy X = (w1g * w1g + w2g * w2g) / (w1i * w1i * w2g * w2g);  // sqrt(lambda), (33)
+    b.lambda = X * X;
+    const Lazy lq = X.sqrt();  // lambda^(1/4)
+    b.cos_phi1 = Lazy(1) / (lq * w1i);           // (32), phi0 = 0
+    b.sin_phi1 = -w1g / (lq * w2g * w1i);
+    b.A[0] = LQ::pure(i);                        // (18)
+    b.A[2] = X * (LQ::pure(s.n2) * LQ::complex(b.cos_beta, b.sin_beta));
+    b.A[1] = lq * (LQ::pure(w1) * LQ::complex(b.cos_phi1, b.sin_phi1));  // (23)
+    b.mu = Lazy(4) * dot(cross(w1, w2), i) / (w1i * w2g);                // (34)
+    const LV gw = cross(s.g, cross(w1, w2));
+    b.lemma_1 = {norm2(w).sign(), norm2(cross(w, i)).sign(), norm2(w1).sign(), norm2(w2).sign(), norm2(gw).sign()};
+}
+
+/// eta (49), beta (51) in closed form, w (22), (35), and for an admissible beta the rest.
+void branches(Data_facts& s, const LV& v_f_std) {
+    const LV i = LV::i(), j = LV::j(), k = LV::k();
+    const LV j2 = Lazy(2) * dot(j, s.n2) * s.n2 - j, k2 = Lazy(2) * dot(k, s.n2) * s.n2 - k;  // (38)
+    const Lazy delta = s.n2.x;  // (39): n0 = i
+    const Lazy cos_2eta_hat = Lazy(2) * delta * delta - Lazy(1);  // (40)
+    const Lazy S = -dot(j2, v_f_std), C = dot(k2, v_f_std);        // (49): (sin 2eta, cos 2eta)
+    s.j2_dot_vf = (-S).sign();
+    s.S_sign = S.sign();
+    s.k2vf_minus_cos = (C - cos_2eta_hat).sign();
+    s.v_f_equals_k2 = norm2(v_f_std - k2).sign() == 0;
+    // eta_A in [0, pi): cos eta_A = sign(S) sqrt((1 + C)/2) (>= 0 when S = 0), sin eta_A = sqrt((1 - C)/2)
+    Lazy ce = ((Lazy(1) + C) / Lazy(2)).sqrt();
+    const Lazy se = ((Lazy(1) - C) / Lazy(2)).sqrt();
+    if (s.S_sign < 0) ce = -ce;
+    for (int b = 0; b < 2; ++b) {
+        Branch_facts& B = s.branch[b];
+        const Lazy c_eta = b == 0 ? ce : -ce, s_eta = b == 0 ? se : -se;  // eta_B = eta_A - pi
+        // beta = arg(e^{i eta} - delta) (the closed form of (51)): (cos, sin) proportional to (x, s_eta)
+        const Lazy x = c_eta - delta, r = (x * x + s_eta * s_eta).sqrt();
+        B.cos_beta = x / r;
+        B.sin_beta = s_eta / r;
+        B.w = B.cos_beta * s.n2 + B.sin_beta * cross(s.n2, i);  // (22)
+        const LV& w = B.w;
+        B.admissible = dot(w, s.f).sign();                              // (35) (and its footnote at o_f = -i)
+        if (B.admissible <= 0) continue;
+        true_interpolant(s, w, B);
+        // (46): rho_1 > 0 iff k > q with q = -mu s_i / c_i, mu = 4 (|w| - w . i) / (w . f_i) (docs/derivations.md)
+        B.q = -Lazy(4) * (norm(w) - w.x) / dot(w, s.f) * s.s_over_c;
+    }
+}
+
+}  // namespace
+
+Data_facts derive_data_facts(const Segment_input& in, const Rational& tolerance) {
+    Data_facts s;
+    for (int n = 0; n < 7; ++n)
+        for (const Expr& e : in.field(n)) s.rational_input = s.rational_input && e.is_rational();
+    const Segment<Lazy> x = evaluate_lazy(in);
+    s.p_i = x.p_i;
+    s.p_f = x.p_f;
+    // the tool's checks of the input (README, "Input"): the frames, then t_i
+    s.invalid = check_frame(x.p_i, x.u_i, x.v_i, "i", tolerance, s.defect[0], s.o_i, s.u_i, s.v_i);
+    if (s.invalid.empty()) s.invalid = check_frame(x.p_f, x.u_f, x.v_f, "f", tolerance, s.defect[1], s.o_f, s.u_f, s.v_f);
+    if (!s.invalid.empty()) return s;
+    if (norm2(x.t_i).sign() == 0) {
+        s.invalid = "t_i: zero vector";
+        return s;
+    }
+    // the data claim: o_f = +-o_i iff p_i x p_f = 0; c_i > 0 iff t_i x p_i != 0
+    const LV pq = cross(x.p_i, x.p_f);
+    const bool parallel = norm2(pq).sign() == 0;
+    const int side = dot(x.p_i, x.p_f).sign();
+    s.o_f_equals_o_i = parallel && side > 0;
+    s.o_f_equals_minus_o_i = parallel && side < 0;
+    s.c_i_sign = norm2(cross(x.t_i, x.p_i)).sign();
+    // c_i = |t x o_i| / |t| must be at least the tolerance (the reader's check "parallel to o_i")
+    if ((norm(cross(x.t_i, s.o_i)) / norm(x.t_i) - Lazy(tolerance)).sign() < 0) {
+        s.invalid = "t_i: parallel to o_i (c_i in (3) must be at least the tolerance " + decimal_text(tolerance, 3, Rounding::up) + ")";
+        return s;
+    }
+    s.d_i = norm(x.p_i);
+    s.d_f = norm(x.p_f);
+    s.t_unit = unit(x.t_i);
+    if (s.o_f_equals_o_i || s.c_i_sign <= 0) return s;
+    // step 1: the standard frame; (3), (15)
+    const LV of = s.to_standard(s.o_f), vf = s.to_standard(s.v_f), ts = s.to_standard(x.t_i);
+    const LV tp(Lazy(), ts.y, ts.z);
+    s.f = unit(tp);
+    s.g = cross(LV::i(), s.f);
+    s.s_over_c = ts.x / norm(tp);
+    s.of_dot_f = dot(of, s.f).sign();
+    s.of_dot_g = dot(of, s.g).sign();
+    // (19): n2 = (o_f + i)/|o_f + i|, or j at o_f = -i
+    s.n2 = s.o_f_equals_minus_o_i ? LV::j() : unit(of + LV::i());
+    branches(s, vf);
+    return s;
+}
+
+}  // namespace rmdf

@@ -1,0 +1,48 @@
+// The audited curve of `rmdf audit`: how the statement's curve text reads (the same for the
+// certifier, proofs/audit.cpp, and the checker, verify/audit.cpp).
+//
+// {"A": [[w,x,y,z] x3], "W"?: [...], "rho": R, "frame": "standard" (with "rotation_quaternion":
+// [w,x,y,z], user = R(q) x = q x q*/|q|^2 of the standard coordinates, or "rotation_matrix": rows)
+// or "user"}, every number exact (a JSON number, read as the decimal it spells, or a rational
+// expression); or {"control_points": [5 x [x,y,z]], "rho": R} in the user's coordinates (A is then
+// recovered by the certifier, exact/recover.hpp, and checked).  R is the list of rho's Bernstein
+// coefficients (2 to max_listed + 1; two are elevated to degree 2) or the compact form of
+// (45)-(47), {"k", "rho0", "rho1", "rhof"}.  A rotation matrix orthogonal only to within the
+// tolerance is accepted: the curve audited is then that of R(q), q from Shepperd's table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rmdf/exact/quaternion_poly.hpp"
+
+namespace rmdf {
+
+struct Audited_curve {
+    bool by_control_points = false;
+    QR A[3], W[3];          ///< (9), (14) in the standard frame (by_control_points: none)
+    bool W_given = false;
+    QR q{1, 0, 0, 0};       ///< the rotation to the user's coordinates
+    bool from_matrix = false;
+    Rational matrix_defect, matrix_distance;  ///< max |M M^T - I| and max |R(q) - M|, exactly
+    VR control_points[5];   ///< by_control_points
+    // rho: the compact form (list empty) or the listed Bernstein coefficients
+    mpz_class k = 2;
+    Rational rho0, rho1, rhof;
+    std::vector<Rational> rho_list;
+    static constexpr std::size_t max_listed = 64;
+};
+
+/// \throws Input_error naming the field ("curve.A[1][2]", "curve.rotation_matrix", ...).
+Audited_curve read_audited_curve(const nlohmann::json& curve, double tolerance);
+/// The same from the curve file's text (parsed keeping every number's text).
+Audited_curve read_audited_curve(const std::string& curve_text, double tolerance);
+
+/// The audited curve as the section "parsed" of an audit certificate holds it, every number exact
+/// ("p/q"): A, W (derived from A by (14) when not given), the rotation (and, from a matrix, its
+/// orthogonality defect and the distance max |R(q) - M|), rho; or the control points and rho.
+nlohmann::json parsed_json(const Audited_curve& c);
+
+}  // namespace rmdf

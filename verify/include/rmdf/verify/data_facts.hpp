@@ -1,0 +1,84 @@
+// What the checker derives from a segment's statement alone, with its own code and nothing of
+// the construction (numeric/construction.hpp) or the certifier (proofs/): every data-level fact
+// of the scheme, exactly.
+//
+// The data are read as Lazy numbers (rmdf/exact/lazy.hpp: enclosures at rising precision, the
+// tower of quadratic extensions only for a sign they cannot decide), validated as the tool
+// validates its input, completed to orthonormal frames (o = p/|p|, u' the unit part of u
+// orthogonal to o, v' = o x u') and rotated to the standard frame x -> (x . o_i, -x . u_i,
+// -x . v_i); then, as the paper defines them: f_i, g_i (3), (15), n2 (19) (j at o_f = -i), j2,
+// k2 (38), delta (39), cos 2eta^ (40), eta (49), and for each branch beta = arg(e^{i eta} -
+// delta) (the closed form of (51), docs/derivations.md), w (22), the sign of (35), Lemma 1's
+// five vectors, the true interpolant (24)-(34), and the least degree k of rho (46) from
+// mu = 4 (|w| - w . i)/(w . f_i).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "rmdf/exact/lazy.hpp"
+#include "rmdf/numeric/quaternion.hpp"
+
+namespace rmdf {
+
+using LV = Vec3<Lazy>;
+using LQ = Quat<Lazy>;
+
+/// One value of beta (0: beta_A, 1: beta_B).
+struct Branch_facts {
+    int admissible = 0;            ///< the sign of w . f_i: (35) holds iff > 0
+    Lazy cos_beta, sin_beta;       ///< the solution of (51)
+    LV w;                          ///< (22)
+    std::array<int, 5> lemma_1{};  ///< signs of |w|^2, |w x i|^2, |w1|^2, |w2|^2, |g_i x (w1 x w2)|^2
+    // the true interpolant in the paper's parametrization (admissible branches)
+    Lazy lambda, cos_phi1, sin_phi1, mu;  ///< (33), (32), (34)
+    LQ A[3];                               ///< (18), (23)
+    Lazy q;                                ///< -mu s_i / c_i of (46): rho_1 > 0 iff k > q a (a: the Moebius factor)
+};
+
+struct Data_facts {
+    std::string invalid;  ///< non-empty: the statement is not valid input ("u_i: not a unit vector ..."), as the tool refuses it
+    bool rational_input = true;
+    bool o_f_equals_o_i = false, o_f_equals_minus_o_i = false;
+    int c_i_sign = 0;
+    /// The given frames' defects (initial, final): |u|^2 - 1, |v|^2 - 1, u . v, u . o, v . o,
+    /// (u x v) . o - 1, |u' - u|, |v' - v|.
+    std::array<std::array<Lazy, 8>, 2> defect;
+    static constexpr const char* defect_names[8] = {"unit_u", "unit_v", "u_dot_v", "u_dot_o", "v_dot_o", "handedness", "completion_u", "completion_v"};
+
+    // the user's data, completed (valid only when the data claim holds)
+    LV p_i, p_f, o_i, u_i, v_i, o_f, u_f, v_f, t_unit;
+    Lazy d_i, d_f;
+    // in the standard frame
+    LV f, g, n2;
+    Lazy s_over_c;  ///< s_i / c_i of (3)
+    int of_dot_f = 0, of_dot_g = 0, j2_dot_vf = 0, k2vf_minus_cos = 0;
+    bool v_f_equals_k2 = false;
+    int S_sign = 0;  ///< sign of S = sin 2eta = -j2 . v_f (49): the label of eta_A
+    Branch_facts branch[2];
+
+    /// 1, 3 or 4: the proposition whose case the data are in.
+    int proposition() const { return of_dot_g == 0 ? 3 : (of_dot_f == 0 ? 4 : 1); }
+    /// Its hypotheses: (41), (52), or v_f != k2.
+    bool hypotheses() const;
+    int admissible_count() const { return (branch[0].admissible > 0) + (branch[1].admissible > 0); }
+    /// The standard frame's coordinates of a user vector.
+    LV to_standard(const LV& x) const;
+    /// A standard-frame vector in the user's coordinates.
+    LV to_user(const LV& x) const;
+};
+
+/// \pre an Lazy_arena is current (the facts live in it).  \param tolerance the frame checks'.
+/// \throws Input_error for an expression that cannot be evaluated (as the reader does),
+///         Lazy_undecidable when a sign is beyond the exact stage.
+Data_facts derive_data_facts(const Segment_input& in, const Rational& tolerance);
+
+/// 16 |o'(t)|^2 at t = 0 (end 0) or 1 (end 1) of o = A i A* / |A|^2 for a quadratic A (9).
+template <class T>
+T end_speed2(const Quat<T> (&A)[3], int end) {
+    const Quat<T> q = end == 0 ? A[0].conj() * A[1] : A[2].conj() * A[1];
+    const T n = norm2(end == 0 ? A[0] : A[2]);
+    return (q.y * q.y + q.z * q.z) / (n * n);
+}
+
+}  // namespace rmdf

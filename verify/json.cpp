@@ -1,0 +1,254 @@
+#include "rmdf/verify/json.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace rmdf {
+
+Jv Jv::of(bool b) {
+    Jv v;
+    v.kind = Kind::boolean;
+    v.boolean = b;
+    return v;
+}
+Jv Jv::string_value(std::string s) {
+    Jv v;
+    v.kind = Kind::string;
+    v.text = std::move(s);
+    return v;
+}
+Jv Jv::number(std::string literal) {
+    Jv v;
+    v.kind = Kind::number;
+    v.text = std::move(literal);
+    return v;
+}
+Jv Jv::integer(long long x) { return number(std::to_string(x)); }
+Jv Jv::array(std::vector<Jv> items) {
+    Jv v;
+    v.kind = Kind::array;
+    v.items = std::move(items);
+    return v;
+}
+Jv Jv::object(std::vector<std::pair<std::string, Jv>> m) {
+    Jv v;
+    v.kind = Kind::object;
+    v.members = std::move(m);
+    return v;
+}
+
+const Jv* Jv::find(const std::string& key) const {
+    if (kind != Kind::object) return nullptr;
+    for (const auto& m : members)
+        if (m.first == key) return &m.second;
+    return nullptr;
+}
+
+Jv& Jv::set(const std::string& key, Jv v) {
+    kind = Kind::object;
+    for (auto& m : members)
+        if (m.first == key) return m.second = std::move(v);
+    members.emplace_back(key, std::move(v));
+    return members.back().second;
+}
+
+Jv& Jv::push(Jv v) {
+    kind = Kind::array;
+    items.push_back(std::move(v));
+    return items.back();
+}
+
+const char* Jv::kind_name(Kind k) {
+    switch (k) {
+        case Kind::null: return "null";
+        case Kind::boolean: return "a boolean";
+        case Kind::number: return "a number";
+        case Kind::string: return "a string";
+        case Kind::array: return "an array";
+        default: return "an object";
+    }
+}
+
+bool operator==(const Jv& a, const Jv& b) {
+    if (a.kind != b.kind) return false;
+    switch (a.kind) {
+        case Jv::Kind::null: return true;
+        case Jv::Kind::boolean: return a.boolean == b.boolean;
+        case Jv::Kind::number:
+        case Jv::Kind::string: return a.text == b.text;
+        case Jv::Kind::array: return a.items == b.items;
+        default: {
+            if (a.members.size() != b.members.size()) return false;
+            for (const auto& m : a.members) {
+                const Jv* o = b.find(m.first);
+                if (!o || !(*o == m.second)) return false;
+            }
+            return true;
+        }
+    }
+}
+
+namespace {
+
+/// Builds Jv values from nlohmann's SAX events, refusing what a certificate may not hold.
+class Strict_dom : public nlohmann::json_sax<nlohmann::json> {
+public:
+    Jv root;
+    std::string error;
+
+    bool null() override { return value(Jv()); }
+    bool boolean(bool b) override { return value(Jv::of(b)); }
+    bool number_integer(number_integer_t v) override { return value(Jv::number(std::to_string(v))); }
+    bool number_unsigned(number_unsigned_t v) override { return value(Jv::number(std::to_string(v))); }
+    bool number_float(number_float_t, const string_t& s) override { return value(Jv::number(s)); }
+    bool string(string_t& s) override {
+        if (s.size() > Jv::max_string) return fail("a string longer than " + std::to_string(Jv::max_string) + " bytes");
+        return value(Jv::string_value(std::move(s)));
+    }
+    bool binary(binary_t&) override { return fail("binary values are not JSON"); }
+    bool start_object(std::size_t) override { return open(Jv::object()); }
+    bool key(string_t& k) override {
+        Jv* top = stack_.back();
+        if (top->find(k)) return fail("duplicate key \"" + k.substr(0, 40) + "\" (a reader would see only one of them)");
+        key_ = k;
+        return true;
+    }
+    bool end_object() override {
+        stack_.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override { return open(Jv::array()); }
+    bool end_array() override {
+        stack_.pop_back();
+        return true;
+    }
+    bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
+        if (error.empty()) error = "malformed JSON near byte " + std::to_string(pos) + " (" + std::string(ex.what()).substr(0, 120) + ")";
+        return false;
+    }
+
+private:
+    bool fail(const std::string& why) {
+        if (error.empty()) error = why;
+        return false;
+    }
+    Jv* insert(Jv v) {
+        if (stack_.empty()) {
+            root = std::move(v);
+            return &root;
+        }
+        Jv* top = stack_.back();
+        if (top->kind == Jv::Kind::array) {
+            top->items.push_back(std::move(v));
+            return &top->items.back();
+        }
+        top->members.emplace_back(key_, std::move(v));
+        return &top->members.back().second;
+    }
+    bool value(Jv v) {
+        insert(std::move(v));
+        return true;
+    }
+    bool open(Jv v) {
+        if (stack_.size() >= Jv::max_depth) return fail("JSON nested deeper than " + std::to_string(Jv::max_depth));
+        stack_.push_back(insert(std::move(v)));
+        return true;
+    }
+    std::vector<Jv*> stack_;  // (pointers stay valid: a container's elements are only appended while it is open and last)
+    std::string key_;
+};
+
+void escape(const std::string& s, std::string& out) {
+    out += '"';
+    for (const char ch : s) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        switch (c) {
+            case '\b': out += "\\b"; break;
+            case '\t': out += "\\t"; break;
+            case '\n': out += "\\n"; break;
+            case '\f': out += "\\f"; break;
+            case '\r': out += "\\r"; break;
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            default:
+                if (c < 0x20) {
+                    char buf[8];
+                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
+                    out += buf;
+                } else {
+                    out += ch;
+                }
+        }
+    }
+    out += '"';
+}
+
+void dump(const Jv& v, std::string& out) {
+    switch (v.kind) {
+        case Jv::Kind::null: out += "null"; return;
+        case Jv::Kind::boolean: out += v.boolean ? "true" : "false"; return;
+        case Jv::Kind::number: out += v.text; return;
+        case Jv::Kind::string: escape(v.text, out); return;
+        case Jv::Kind::array: {
+            out += '[';
+            for (std::size_t k = 0; k < v.items.size(); ++k) {
+                if (k) out += ',';
+                dump(v.items[k], out);
+            }
+            out += ']';
+            return;
+        }
+        default: {
+            std::vector<const std::pair<std::string, Jv>*> m;
+            for (const auto& x : v.members) m.push_back(&x);
+            std::sort(m.begin(), m.end(), [](const auto* a, const auto* b) { return a->first < b->first; });
+            out += '{';
+            for (std::size_t k = 0; k < m.size(); ++k) {
+                if (k) out += ',';
+                escape(m[k]->first, out);
+                out += ':';
+                dump(m[k]->second, out);
+            }
+            out += '}';
+        }
+    }
+}
+
+}  // namespace
+
+bool parse_json_strict(const std::string& text, Jv& out, std::string& error) {
+    if (text.size() > Jv::max_bytes) {
+        error = "larger than " + std::to_string(Jv::max_bytes) + " bytes";
+        return false;
+    }
+    Strict_dom dom;
+    bool ok = false;
+    try {
+        ok = nlohmann::json::sax_parse(text, &dom);
+    } catch (const std::exception& e) {
+        error = std::string("malformed JSON (") + std::string(e.what()).substr(0, 120) + ")";
+        return false;
+    }
+    if (!ok) {
+        error = dom.error.empty() ? "malformed JSON" : dom.error;
+        return false;
+    }
+    out = std::move(dom.root);
+    return true;
+}
+
+std::string canonical(const Jv& v) {
+    std::string out;
+    dump(v, out);
+    return out;
+}
+
+std::string brief(const Jv& v, std::size_t max) {
+    std::string s = canonical(v);
+    if (s.size() > max) s = s.substr(0, max - 3) + "...";
+    return s;
+}
+
+}  // namespace rmdf

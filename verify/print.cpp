@@ -1,0 +1,88 @@
+// How the checker's verdict is shown (rmdf-verify and `rmdf verify` alike).
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+
+#include "rmdf/input/input.hpp"
+#include "rmdf/verify/signature.hpp"
+#include "rmdf/verify/verify.hpp"
+
+namespace rmdf {
+
+namespace {
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
+}
+}  // namespace
+
+const char* to_string(Verification::Status s) {
+    return s == Verification::Status::valid ? "valid" : s == Verification::Status::invalid ? "invalid" : "cannot-verify";
+}
+
+nlohmann::json verification_json(const Verification& v) {
+    return {{"status", to_string(v.status)}, {"valid", v.ok()},          {"kind", v.kind},
+            {"verdict", v.verdict},            {"failures", v.failures},   {"checked", v.checked},
+            {"annotations", v.annotations},    {"undecidable", v.undecidable}, {"signer", v.signer}};
+}
+
+int print_verification(const Verification& v, bool json) {
+    const int code = v.ok() ? verify_valid : v.status == Verification::Status::cannot_verify ? verify_cannot_verify : verify_invalid;
+    if (json) {
+        std::printf("%s\n", verification_json(v).dump(2).c_str());
+        return code;
+    }
+    if (v.ok()) {
+        for (const std::string& c : v.checked) std::printf("checked: %s\n", one_line(c).c_str());
+        for (const std::string& a : v.annotations) std::printf("annotation (recorded, checked for consistency): %s\n", one_line(a).c_str());
+        if (!v.signer.empty()) std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
+        std::printf("certificate valid (%s; its verdict: %s)\n", v.kind.c_str(), v.verdict.c_str());
+    } else if (v.status == Verification::Status::cannot_verify) {
+        std::fprintf(stderr, "rmdf: cannot verify: %s\n", one_line(v.undecidable).c_str());
+    } else {
+        for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
+    }
+    return code;
+}
+
+int verify_main(int argc, const char* const* argv) {
+    std::string file, trust;
+    bool json = false;
+    for (int a = 1; a < argc; ++a) {
+        const std::string s = argv[a];
+        if (s == "--trust" && a + 1 < argc) trust = argv[++a];
+        else if (s == "--json") json = true;
+        else if (s == "-h" || s == "--help") {
+            std::printf("usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
+                        "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
+                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify.\n");
+            return verify_valid;
+        } else if (file.empty() && (s == "-" || s.empty() || s[0] != '-')) file = s;
+        else {
+            std::fprintf(stderr, "rmdf-verify: usage error: unexpected argument \"%s\" (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])\n", s.c_str());
+            return verify_usage;
+        }
+    }
+    if (file.empty()) {
+        std::fprintf(stderr, "rmdf-verify: usage error: no certificate given (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])\n");
+        return verify_usage;
+    }
+    std::string text;
+    try {
+        if (file == "-") {
+            text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+            if (text.size() > Jv::max_bytes) throw Input_error("file", "standard input is larger than " + std::to_string(Jv::max_bytes) + " bytes");
+        } else {
+            text = read_file_limited(file, Jv::max_bytes);
+        }
+        return print_verification(verify_certificate(text, trust), json);
+    } catch (const Input_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+    } catch (const Signature_error& e) {
+        std::fprintf(stderr, "rmdf: bad input: --trust: %s\n", one_line(e.what()).c_str());
+    }
+    return verify_bad_input;
+}
+
+}  // namespace rmdf

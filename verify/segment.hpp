@@ -1,0 +1,71 @@
+// One segment of a certificate, checked (private to verify/): its statement's facts derived
+// (data_facts.hpp), its witness curves read and held to what the statement implies, and the
+// complete list of claims a certificate must carry for it derived, field for field.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "curve.hpp"
+#include "rmdf/input/input.hpp"
+#include "rmdf/verify/data_facts.hpp"
+
+namespace rmdf::verify_detail {
+
+struct Segment_statement {
+    Segment_input in;
+    Rational tolerance;
+    long long max_degree = 0;  ///< 0: no limit
+    bool balanced = false;     ///< the parametrization: balanced (else the paper's)
+    std::string field = "statement.input";  ///< where a fault of the statement is reported
+    bool spline = false;       ///< a spline's segment: its witness also names the chosen curve
+};
+
+/// A spline's segment j > 0 starts where the previous chosen curve ends.
+struct Pin {
+    bool on = false;
+    Ends prev;
+};
+
+struct Segment_result {
+    std::vector<Curve> curves;  ///< the witness curves, A before B
+    std::vector<Ends> ends;     ///< their end data
+    Jv claims;                  ///< what the certificate must say: the derived claims
+    std::string verdict;        ///< refuted if a claim is, else undecided if one is, else proved
+    bool has_interpolant = false;
+};
+
+/// \param witness      the segment's witness: {"curves": [...], "refused": [...]}
+/// \param double_run   its annotation (read for double-agreement)
+/// \param enclosures   its annotation (checked for consistency), may be null
+/// Failures go to the reader, each naming its field under `wpath` (witness) or `apath` (annotations).
+/// \throws Rejected (a failure that ends the check), Lazy_undecidable.
+Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& double_run,
+                             const Jv& enclosures, const std::string& wpath, const std::string& apath,
+                             std::vector<std::string>& checked);
+
+/// A claim as the format writes it: id, statement, verdict, method (for a decided verdict only),
+/// evidence.
+Jv make_claim(const std::string& id, const std::string& statement, const std::string& verdict, const char* method, Jv evidence);
+/// The overall verdict of a list of claims.
+std::string overall(const Jv& claims);
+
+/// The five claims on curves -- constraint-12, omega-dot-o, r-nonvanishing, rho-positive,
+/// interpolation (against the data) -- with the segment's statements, or the audit's; `only_rho`:
+/// rho-positive alone (an audited curve without A).
+void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims,
+                  bool only_rho = false);
+
+/// Compares what a certificate says with what the checker derives: every key, every value;
+/// each difference is a failure naming its path.
+void compare(Reader& rd, const Jv& recorded, const Jv& derived, const std::string& path);
+
+/// Reads one witness curve of a segment (A, W, rho, parametrization, rotation) exactly.
+Curve read_curve(Reader& rd, const Jv& v, const std::string& path);
+
+/// The exact text of a decided decimal (rmdf/exact/decimal.hpp) at the format's digits, up.
+std::string up(const Lazy& x);
+std::string up(const Rational& x);
+
+}  // namespace rmdf::verify_detail

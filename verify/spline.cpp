@@ -1,0 +1,103 @@
+// Spline certificates: the segments derived from the spline's statement (its nodes and t_i): the
+// data of segment j are nodes j and j + 1, its t_i (j > 0) the final velocity of segment j - 1's
+// chosen curve with each component rounded to 64 bits; the segments end with the first that has
+// no interpolant; the joints (count = segments - 1) are derived from the two curves they join.
+// Part of the checker's trusted base.
+#include "check.hpp"
+
+#include "rmdf/exact/decimal.hpp"
+#include "rmdf/verify/format.hpp"
+
+namespace rmdf::verify_detail {
+
+namespace {
+
+Expr3 rational_vector(const VR& v) {
+    Expr3 e;
+    for (int k = 0; k < 3; ++k) e[static_cast<std::size_t>(k)] = Expr::parse(text(v[k]), "t_i");
+    return e;
+}
+
+bool equal(const VR& a, const VR& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+Jv joint(std::size_t j, const Ends& prev, const Ends& cur) {
+    const bool cont = equal(prev.p1, cur.p0) && equal(prev.o1, cur.o0) && equal(prev.u1, cur.u0) && equal(prev.v1, cur.v0);
+    auto unit = [](const VR& v) {
+        const LV x(Lazy(v.x), Lazy(v.y), Lazy(v.z));
+        return x / norm(x);
+    };
+    const Lazy gap = norm(unit(prev.t1) - unit(cur.t0));
+    const bool g1 = (gap - Lazy(format::tangent_gap_threshold())).sign() <= 0;
+    return make_claim("joint", format::joint_statement(j - 1), cont && g1 ? "proved" : "refuted", format::exact_rational,
+                      Jv::object({{"position_and_frame_equal", Jv::of(cont)}, {"tangent_gap_bound", Jv::string_value(up(gap))}}));
+}
+
+}  // namespace
+
+void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
+    rd.object(root, "certificate", {"format", "version", "kind", "statement", "witness", "segments", "joints", "verdict", "annotations", "digests"},
+              {"signature"});
+    const Jv& stj = rd.object(rd.member(root, "certificate", "statement"), "statement", {"input", "options"});
+    const Segment_statement options = read_options(rd, stj, "statement");
+    Spline_input spline;
+    try {
+        spline = read_spline(parse_json_keeping_numbers(read_input_text(rd, stj, "statement", "input")));
+    } catch (const Input_error& e) {
+        rd.reject("statement.input", std::string("does not read as a spline: ") + e.what());
+    }
+    const std::size_t n_max = spline.nodes.size() - 1;
+    const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"segments"});
+    const Jv& wsegs = rd.array(rd.member(wit, "witness", "segments"), "witness.segments", 1, n_max);
+    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments"});
+    check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
+    const Jv& asegs = rd.array_of(rd.member(ann, "annotations", "segments"), "annotations.segments", wsegs.items.size());
+    Jv segments = Jv::array(), joints = Jv::array();
+    Expr3 t_i = spline.t_i;
+    Pin pin;
+    long exact_signs = 0;
+    std::size_t j = 0;
+    for (; j < n_max; ++j) {
+        const std::string w = "witness.segments[" + std::to_string(j) + "]", a = "annotations.segments[" + std::to_string(j) + "]";
+        if (j >= wsegs.items.size()) rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments; the spline has an interpolant on segment " + std::to_string(j - 1) + ", so segment " + std::to_string(j) + " must follow");
+        Segment_statement st = options;
+        st.in.p_i = spline.nodes[j][0], st.in.u_i = spline.nodes[j][1], st.in.v_i = spline.nodes[j][2];
+        st.in.p_f = spline.nodes[j + 1][0], st.in.u_f = spline.nodes[j + 1][1], st.in.v_f = spline.nodes[j + 1][2];
+        st.in.t_i = t_i;
+        st.field = "statement.input (segment " + std::to_string(j) + ", nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")";
+        st.spline = true;
+        const Jv& as = rd.object(asegs.items[j], a, {"double_run", "enclosures", "stages", "deviations"});
+        check_stages(rd, rd.member(as, a, "stages"), a + ".stages");
+        const Jv& dev = rd.array(rd.member(as, a, "deviations"), a + ".deviations", 0, 2);
+        for (std::size_t k = 0; k < dev.items.size(); ++k) rd.double_number(dev.items[k], a + ".deviations[" + std::to_string(k) + "]");
+        Lazy_arena arena;
+        const Lazy_arena::Scope scope(arena);
+        const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], rd.member(as, a, "double_run"), rd.member(as, a, "enclosures"), w, a, v.checked);
+        exact_signs += arena.exact_signs();
+        segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
+        if (!r.has_interpolant) {
+            rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, 0);
+            ++j;
+            break;
+        }
+        const std::size_t chosen = static_cast<std::size_t>(rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
+        const Ends& e = r.ends[chosen];
+        if (pin.on) joints.push(joint(j, pin.prev, e));
+        pin.on = true;
+        pin.prev = e;
+        t_i = rational_vector(VR(round_to_bits(e.t1.x, 64), round_to_bits(e.t1.y, 64), round_to_bits(e.t1.z, 64)));
+    }
+    if (wsegs.items.size() != j) rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments, the checker derives " + std::to_string(j));
+    compare(rd, rd.member(root, "certificate", "segments"), segments, "segments");
+    compare(rd, rd.member(root, "certificate", "joints"), joints, "joints");
+    Jv all = Jv::array();
+    for (const Jv& s : segments.items) all.push(Jv::object({{"verdict", *s.find("verdict")}}));
+    for (const Jv& c : joints.items) all.push(Jv::object({{"verdict", *c.find("verdict")}}));
+    v.verdict = overall(all);
+    compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(v.verdict), "verdict");
+    v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) + " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
+    v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" + std::to_string(exact_signs) + " signs decided in the exact tower)");
+    v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
+    v.annotations.push_back("segments' double_run, enclosures, stages, deviations: recorded; checked as for a segment");
+}
+
+}  // namespace rmdf::verify_detail
