@@ -9,6 +9,7 @@
 #include "rmdf/numeric/frames.hpp"
 #include "rmdf/api/motion.hpp"
 #include "rmdf/api/output.hpp"
+#include "rmdf/verify/format.hpp"
 #include "rmdf/verify/signature.hpp"
 
 namespace rmdf::api {
@@ -119,7 +120,7 @@ void check(const Options& o) {
     if (o.arith != "double" && o.arith != "mpfr" && o.arith != "interval" && o.arith != "exact")
         throw Input_error("arith", "must be double, mpfr, interval or exact (got '" + o.arith + "')");
     if (o.digits < 10 || o.digits > 10000) throw Input_error("digits", "must lie in [10, 10000]");
-    if (!(o.tolerance >= 0 && o.tolerance <= 1)) throw Input_error("tolerance", "must lie in [0, 1]");
+    if (!(o.tolerance >= 0 && o.tolerance <= format::max_tolerance_double)) throw Input_error("tolerance", "must lie in [0, 1e-3]");
     if (o.max_degree != 0 && o.max_degree < 2) throw Input_error("max_degree", "must be 0 (no limit) or at least 2");
     if (!o.parametrization.empty() && o.parametrization != "paper" && o.parametrization != "balanced")
         throw Input_error("parametrization", "must be paper or balanced (got '" + o.parametrization + "')");

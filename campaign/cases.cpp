@@ -308,14 +308,6 @@ void certified_summary(const Certificate& c, json& line, json& errors) {
         const json& ev = cl.evidence;
         verdicts[id] = to_string(cl.verdict);
         if (id.rfind("proposition-", 0) == 0 && ev.value("applies", false)) certified["proposition"] = id;
-        if (id == "double-agreement") {
-            line["disagreements"] = ev.value("disagreements", json::array());
-            // only when a double solution was matched to a certified one (absent otherwise, not 0)
-            double worst = -1;
-            for (const json& s : ev.value("solutions", json::array()))
-                if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
-            if (worst >= 0) errors["coefficients"] = worst;
-        }
         // (an undecided claim has no branches in its evidence, only a reason)
         const bool branches = ev.is_object() && ev.contains("branches") && ev["branches"].is_array() && !ev["branches"].empty();
         if (id == "constraint-12" && branches)
@@ -327,7 +319,21 @@ void certified_summary(const Certificate& c, json& line, json& errors) {
     line["double"] = dbl;
     line["verdicts"] = verdicts;
     line["verdict"] = to_string(c.overall());
-    line["double_agrees"] = verdicts.value("double-agreement", "undecided") == "proved";
+    // the double run's agreement is an annotation of the certificate, no part of its verdicts
+    bool agrees = false;
+    if (c.double_agreement) {
+        const json& ev = c.double_agreement->evidence;
+        agrees = c.double_agreement->verdict == Verdict::proved;
+        line["disagreements"] = ev.value("disagreements", json::array());
+        // only when a double solution was matched to a certified one (absent otherwise, not 0)
+        double worst = -1;
+        for (const json& s : ev.value("solutions", json::array()))
+            if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
+        if (worst >= 0) errors["coefficients"] = worst;
+    }
+    line["double_agrees"] = agrees;
+    // refuted: a proved difference between the double run and the certified interpolants
+    line["double_disagrees"] = c.double_agreement && c.double_agreement->verdict == Verdict::refuted;
 }
 
 /// The double run's misses of the end point and the end frame, against the data in MPFR at

@@ -47,8 +47,7 @@ Case read_case(const json& j, const std::string& where) {
     c.seconds = j.value("seconds", 0.0);
     c.undecided = j.value("verdict", "") == "undecided" || j.value("verdict", "") == "error";
     // wrong: the certificate proves the double run's result different (an undecided agreement is not counted)
-    const bool has_verdicts = j.contains("verdicts") && j["verdicts"].is_object() && j["verdicts"].contains("double-agreement");
-    c.wrong = has_verdicts ? j["verdicts"]["double-agreement"] == "refuted" : !j.value("double_agrees", true);
+    c.wrong = j.contains("double_disagrees") ? j.value("double_disagrees", false) : !j.value("double_agrees", true);
     if (j.contains("disagreements") && j["disagreements"].is_array())
         for (const json& d : j["disagreements"]) c.label = c.label || (d.is_object() && d.contains("label"));
     const json& de = j.contains("double_errors") ? j["double_errors"] : json();

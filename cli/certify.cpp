@@ -18,13 +18,17 @@ std::string table(const Certificate& c) {
                       cl.statement.c_str());
         out += line;
     }
-    for (const Claim& cl : c.claims)
-        if (cl.id == "double-agreement")
-            for (const json& d : cl.evidence["disagreements"]) {
-                std::string what;
-                for (auto it = d.begin(); it != d.end(); ++it) what += (what.empty() ? "" : ", ") + it.key() + " " + it.value().dump();
-                out += "  double run disagreed: " + what + "\n";
-            }
+    if (c.double_agreement) {  // an annotation: it does not enter the overall verdict nor the exit code
+        const Verdict v = c.double_agreement->verdict;
+        out += std::string("annotation: the double run ") +
+               (v == Verdict::proved ? "agrees with" : v == Verdict::refuted ? "is proved to differ from" : "was not decided against") +
+               " the certified interpolants (no part of the verdict)\n";
+        for (const json& d : c.double_agreement->evidence.value("disagreements", json::array())) {
+            std::string what;
+            for (auto it = d.begin(); it != d.end(); ++it) what += (what.empty() ? "" : ", ") + it.key() + " " + it.value().dump();
+            out += "  double run disagreed: " + what + "\n";
+        }
+    }
     out += std::string("overall: ") + to_string(c.overall()) + "\n";
     return out;
 }
@@ -67,7 +71,7 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_option("--html", o.html, "write a self-contained HTML report");
     cert->add_option("--md", o.md, "write a Markdown report");
     cert->add_option("--sign", o.sign, "sign the certificate (Ed25519) with the private key of this PEM file");
-    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
+    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(CLI::Range(0.0, 1e-3));
     add_construction_options(cert, o, "paper for a segment, balanced for a spline");
     cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
     return cert;

@@ -17,7 +17,7 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
     sc->add_option("FILE", o.file, "segment input (JSON)")->required();
     sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
     sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000));
-    sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5)")->check(CLI::Range(0.0, 1.0));
+    sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(CLI::Range(0.0, 1e-3));
     add_construction_options(sc, o, "paper");
     if (sample) {
         sc->add_option("--n", o.samples, "number of samples at t = j/(N-1) (up to 1e8 in double, streamed; 1e6 otherwise)")->check(CLI::Range(1, 100000000));

@@ -36,7 +36,7 @@ struct Scalar_traits<Core> {
     static mpz_class successor(const mpz_class& n) { return n + 1; }
     static Core from_integer(const mpz_class& n) { return Core(CORE::BigInt(n.get_mpz_t())); }
     static std::string integer_text(const mpz_class& n) { return n.get_str(); }
-    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s); }
+    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s, 10); }
     static double log2_estimate(const Core& x) { return std::log2(std::fabs(x.doubleValue())); }
 };
 

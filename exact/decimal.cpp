@@ -114,7 +114,7 @@ bool decimal_value(const std::string& text, Rational& q) {
         if (*end != '\0') return false;
     }
     const long p = e - frac;
-    const mpz_class m(digits);
+    const mpz_class m(digits, 10);  // (base 10: GMP's default base 0 reads a leading 0 as octal)
     q = p >= 0 ? Rational(m * pow10(p)) : Rational(m, pow10(-p));
     q.canonicalize();
     if (negative) q = -q;

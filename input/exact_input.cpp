@@ -5,7 +5,7 @@
 namespace rmdf {
 
 Rational number_value(const Expr_node& n) {
-    mpz_class m(n.digits);
+    mpz_class m(n.digits, 10);
     mpz_class p;
     mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(n.exp10 < 0 ? -n.exp10 : n.exp10));
     Rational q = n.exp10 < 0 ? Rational(m, p) : Rational(m * p);

@@ -203,6 +203,7 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
                  {"verdict", to_string(out.overall())},
                  {"annotations", {{"toolkit", toolkit_json()},
                                   {"reference", {{"double_run", ref.double_run ? double_run_json(*ref.double_run) : json()},
+                                                 {"double_agreement", double_agreement_json(ref.double_agreement)},
                                                  {"enclosures", ref.construction ? enclosures_json(*ref.construction) : json()},
                                                  {"stages", ref.stages}}},
                                   {"comparisons", measures}}}};

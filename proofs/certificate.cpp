@@ -134,6 +134,11 @@ json claims_json(const std::vector<Claim>& claims) {
     return out;
 }
 
+json double_agreement_json(const std::optional<Claim>& d) {
+    if (!d) return nullptr;
+    return {{"statement", d->statement}, {"agrees", d->verdict == Verdict::proved}, {"evidence", d->evidence}};
+}
+
 json witness_json(const Certificate& c) {
     json curves = json::array(), refused = json::array();
     for (const Rational_curve& rc : c.curves) curves.push_back(curve_json(rc));
@@ -176,6 +181,7 @@ json certificate_file(const Certificate& c, const std::string& given_text, const
                  {"verdict", to_string(c.overall())},
                  {"annotations", {{"toolkit", toolkit_json()},
                                   {"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                                  {"double_agreement", double_agreement_json(c.double_agreement)},
                                   {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
                                   {"stages", c.stages}}}};
     seal(cert);

@@ -106,7 +106,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             if (cand.empty() || !carry.get_k(b).empty()) continue;
             int side = 0;
             std::string why;
-            const mpz_class n(cand);
+            const mpz_class n(cand, 10);
             if (exact_degree_side(in, b, n, opt.exact_seconds, side, why)) {
                 carry.set_k(b, side > 0 ? n.get_str() : mpz_class(n + 1).get_str());
                 record[std::string("k_") + char('A' + b)] = carry.get_k(b);

@@ -122,7 +122,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})
             cert.claims.push_back(undecided_for_construction(id, "needs the certified construction", cc));
     }
-    cert.claims.push_back(prove_double_agreement(ex, cc.decided ? cc.c.log : ex.known, cert.curves, dbl));
+    cert.double_agreement = prove_double_agreement(ex, cc.decided ? cc.c.log : ex.known, cert.curves, dbl);
     return cert;
 }
 

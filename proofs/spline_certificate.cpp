@@ -89,6 +89,7 @@ json certify_spline(const std::string& given_text, const Spline_input& in, const
         wsegs.push_back(w);
         segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
         asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                         {"double_agreement", double_agreement_json(c.double_agreement)},
                          {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
                          {"stages", c.stages},
                          {"deviations", deviations}});

@@ -387,12 +387,15 @@ std::string case_section(const Jv& claims) {
     return h + "</ul>\n";
 }
 
-std::string disagreements(const Jv& claims) {
+/// annotations.double_agreement (an annotation: where the plain double run disagreed with the
+/// certified interpolants; no part of any verdict)
+std::string disagreements(const Jv& agreement) {
+    if (!agreement.is(Jv::Kind::object)) return "<p>Not compared: the certificate records no double run to compare.</p>\n";
     std::string h;
-    for (const Jv& c : claims.items)
-        if (str(at(c, "id")) == "double-agreement")
-            for (const Jv& d : at(at(c, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
-    return h.empty() ? "<p>Nowhere: every decision of the double run matched the certified one.</p>\n" : "<ul>\n" + h + "</ul>\n";
+    for (const Jv& d : at(at(agreement, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
+    const std::string head = "<p>An annotation, no part of the verdict: " + esc(str(at(agreement, "statement"))) + " &mdash; " +
+                             (at(agreement, "agrees").boolean ? "it does" : "it does not") + ".</p>\n";
+    return head + (h.empty() ? "<p>Nowhere: every decision of the double run matched the certified one.</p>\n" : "<ul>\n" + h + "</ul>\n");
 }
 
 std::string checker_section(const Verification& v) {
@@ -434,7 +437,7 @@ const char* style =
 std::string segment_body(const Jv& cert) {
     std::string h = "<h2>Claims</h2>\n" + claims_table(at(cert, "claims"));
     h += "<h2>The case decided, and why</h2>\n" + case_section(at(cert, "claims"));
-    h += "<h2>Where the double run disagreed</h2>\n" + disagreements(at(cert, "claims"));
+    h += "<h2>Where the double run disagreed</h2>\n" + disagreements(at(at(cert, "annotations"), "double_agreement"));
     h += "<h2>Figures</h2>\n";
     int n = 0;
     for (const Jv& c : at(at(cert, "witness"), "curves").items) h += curve_figures(curve(c, str(at(c, "branch"))), n++);
@@ -544,14 +547,12 @@ std::string markdown_report(const std::string& text) {
         table(at(r.cert, "joints"));
     } else {
         table(at(r.cert, "claims"));
-        m << "\n## Where the double run disagreed\n\n";
+        m << "\n## Where the double run disagreed (an annotation, no part of the verdict)\n\n";
         bool any = false;
-        for (const Jv& c : at(r.cert, "claims").items)
-            if (str(at(c, "id")) == "double-agreement")
-                for (const Jv& d : at(at(c, "evidence"), "disagreements").items) {
-                    m << "- `" << canonical(d) << "`\n";
-                    any = true;
-                }
+        for (const Jv& d : at(at(at(at(r.cert, "annotations"), "double_agreement"), "evidence"), "disagreements").items) {
+            m << "- `" << canonical(d) << "`\n";
+            any = true;
+        }
         if (!any) m << "Nowhere.\n";
     }
     m << "\n## Data\n\n```json\n" << str(at(at(r.cert, "statement"), "input")) << "```\n";

@@ -42,7 +42,7 @@ def med(v):
 def summary(cases):
     n = len(cases)
     und = sum(1 for x in cases if x.get("verdict") in ("undecided", "error"))
-    wrong = sum(1 for x in cases if x.get("verdicts", {}).get("double-agreement") == "refuted")
+    wrong = sum(1 for x in cases if x.get("double_disagrees", x.get("verdicts", {}).get("double-agreement") == "refuted"))
     refuted_curve = sum(1 for x in cases if x.get("verdicts", {}).get("interpolation") == "refuted")
     cam = well = cam_well = 0
     coef, frames, ks = [], [], []
@@ -60,7 +60,7 @@ def summary(cases):
         if cond.get("double_frames") is not None and not cond.get("count_changes"):
             frames.append(cond["double_frames"])
         if c.get("count", 0) > 0 and "forced_coefficients" in cond and not cond.get("count_changes"):
-            w = x.get("verdicts", {}).get("double-agreement") == "refuted"
+            w = x.get("double_disagrees", x.get("verdicts", {}).get("double-agreement") == "refuted")
             if w and cond["forced_coefficients"] < 1e-8 and not cond.get("degree_changes"):
                 well += 1
             if camera and cond.get("forced_frames") is not None and cond["forced_frames"] < 1e-8:

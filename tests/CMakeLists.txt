@@ -66,7 +66,10 @@ endif()
 add_test(NAME independent_reference_agrees_near_the_poles
   COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)
 # rmdf-verify links its trusted base alone, and the README states that base as the build made it.
-add_test(NAME rmdf_verify_links_only_its_trusted_base COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_links.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# (the trusted base is that of the ordinary build: a sanitized rmdf-verify also loads libasan and libubsan)
+if(NOT RMDF_SANITIZE)
+  add_test(NAME rmdf_verify_links_only_its_trusted_base COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_links.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 # Campaigns on clusters (issue 17): signals and resume, a private Slurm job array, GNU parallel.
 add_test(NAME fuzz_stops_on_signals_and_resumes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/fuzz_signals.sh $<TARGET_FILE:rmdf> ${CMAKE_CURRENT_BINARY_DIR}/cluster-signals)

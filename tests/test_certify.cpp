@@ -65,11 +65,11 @@ TEST_CASE("Example 2: j2 . v_f = 0 is decided exactly and double's decisions are
     CHECK(ex.known.get(Branch::admissible_A) == ex.signs.of_dot_f);
     CHECK(ex.known.get(Branch::admissible_B) == -ex.signs.of_dot_f);
     const Certificate c = certify(load_example(2), Certify_options{});
-    const json& dis = claim(c, "double-agreement").evidence["disagreements"];
+    const json& dis = c.double_agreement->evidence["disagreements"];
     // with beta = arg(e^{i eta} - delta) (construction.hpp) the double run needs no root selection at this double
     // root of the squared (51): it finds the one interpolant, A, as the certificate does
     CHECK(dis.empty());
-    CHECK(claim(c, "double-agreement").verdict == Verdict::proved);
+    REQUIRE(c.double_agreement); CHECK(c.double_agreement->verdict == Verdict::proved);
     CHECK(claim(c, "proposition-1").evidence["applies"] == true);
     // with eta_A = 0 exactly, the one interpolant is beta_A = 0
     CHECK(c.curves[0].label == 'A');
@@ -104,7 +104,7 @@ TEST_CASE("Example 3 in a rotated user frame: double sees o_f . g_i != 0, the ce
     CHECK(c.overall() == Verdict::proved);
     CHECK(claim(c, "proposition-3").evidence["applies"] == true);
     CHECK(claim(c, "proposition-3").method == "exact-algebraic");  // decided exactly (intervals cannot see the zero)
-    const json& dis = claim(c, "double-agreement").evidence["disagreements"];
+    const json& dis = c.double_agreement->evidence["disagreements"];
     CHECK(lists(dis, "predicate", "o_f . g_i"));
     CHECK(lists(dis, "proposition", "which applies"));
 }

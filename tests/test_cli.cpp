@@ -173,15 +173,23 @@ TEST_CASE("certify: exit 0 when all is proved, 5 when a claim is refuted, and -o
     CHECK(ok.out.find("overall: proved") != std::string::npos);
     const auto j = nlohmann::json::parse(slurp(cert));
     CHECK(j["verdict"] == "proved");
-    CHECK(j["claims"].size() == 12);  // with interpolants (completeness, issue 11)
-    CHECK(j["curves"].size() == 1);
-    // rho_1 = 0 exactly at k = 12: the double run takes k = 12, the least valid k is 13
-    const Result bad = run("certify " + source_dir() + "/tests/data/rho1_zero_at_k.json --json");
+    CHECK(j["claims"].size() == 11);  // data, lemma-1, three propositions, interpolants and five curve claims
+    CHECK(j["witness"]["curves"].size() == 1);
+    // rho_1 = 0 exactly at k = 12: the double run takes k = 12, the least valid k is 13; the double run's
+    // disagreement is an annotation, so every claim is proved and the exit is 0
+    const Result dis = run("certify " + source_dir() + "/tests/data/rho1_zero_at_k.json --json");
+    CHECK(dis.code == exit_ok);
+    const auto d = nlohmann::json::parse(dis.out);
+    CHECK(d["verdict"] == "proved");
+    CHECK(d["annotations"]["double_agreement"]["agrees"] == false);
+    // (35) fails for both betas: no interpolant, so `interpolants` ("the data admit an interpolant") is refuted
+    const Result bad = run("certify " + source_dir() + "/tests/data/no_interpolant.json --json");
     CHECK(bad.code == exit_refuted);
     const auto b = nlohmann::json::parse(bad.out);
     CHECK(b["verdict"] == "refuted");
+    CHECK(b["witness"]["curves"].empty());
     for (const auto& c : b["claims"])
-        if (c["id"] == "double-agreement") CHECK(c["verdict"] == "refuted");
+        if (c["id"] == "interpolants") CHECK(c["verdict"] == "refuted");
         else CHECK(c["verdict"] == "proved");
     CHECK(run("certify " + write_input("{}")).code == exit_bad_input);
 }

@@ -71,16 +71,16 @@ TEST_CASE("forgery, deleting: a claim that would fail removed, or a refuted clai
     c["witness"]["curves"][0]["rho"]["rhof"] = "3";
     remove_claim(c, "interpolation");
     rejected(resealed(c), "claims");
-    // every claim the checker derives must be there: lemma-1, interpolants, double-agreement, data, proposition-1
-    for (const char* id : {"lemma-1", "interpolants", "double-agreement", "data", "proposition-1"}) {
+    // every claim the checker derives must be there: lemma-1, interpolants, data, proposition-1, proposition-3
+    for (const char* id : {"lemma-1", "interpolants", "data", "proposition-1", "proposition-3"}) {
         json d = certificate_of(example_text(1));
         remove_claim(d, id);
         rejected(resealed(d), "claims");
     }
     // a refuted claim deleted, the overall verdict set to proved
-    json r = certificate_of(read_file_limited(source_dir() + "/tests/data/rho1_zero_at_k.json"));
+    json r = certificate_of(read_file_limited(source_dir() + "/tests/data/no_interpolant.json"));
     REQUIRE(r["verdict"] == "refuted");
-    remove_claim(r, "double-agreement");
+    remove_claim(r, "interpolants");
     r["verdict"] = "proved";
     rejected(resealed(r), "claims");
     // all curves and curve claims dropped
@@ -227,7 +227,9 @@ TEST_CASE("forgery, rewriting what a reader sees: statements, methods, evidence,
              {"annotations.enclosures[0].lambda", [](json& c) { c["annotations"]["enclosures"][0]["lambda"] = nullptr; }},
              {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[1.0e+03, 1.001e+03]"; }},
              {"annotations.double_run", [](json& c) { c["annotations"].erase("double_run"); }},
-             {"claims.double-agreement.evidence", [](json& c) { c["annotations"]["double_run"]["solutions"][0]["A"][1][2] = 7.0; }},
+             {"annotations.double_agreement", [](json& c) { c["annotations"]["double_run"]["solutions"][0]["A"][1][2] = 7.0; }},
+             {"annotations.double_agreement", [](json& c) { c["annotations"]["double_agreement"]["agrees"] = false; }},
+             {"annotations.double_agreement", [](json& c) { c["annotations"]["double_agreement"] = nullptr; }},
          }) {
         json c = base;
         edit.second(c);
@@ -312,4 +314,52 @@ TEST_CASE("older certificates are refused with the version named", "[forgery]") 
     json c = certificate_of(example_text(1));
     c["version"] = 2;
     rejected(resealed(c), "version");
+}
+
+TEST_CASE("forgery, found by a second red team: tolerances, octal-looking decimals, enclosures, names, wide objects", "[forgery]") {
+    const json base = certificate_of(example_text(1));
+    // the tolerance defines the frame checks: at most 1e-3, one text per value (a tolerance of 0.7 let
+    // a u_i 0.61 off pass; "0.9" and "0.12" were read by GMP as octal and aborted the checker)
+    for (const char* t : {"0.7", "0.9", "0.12", "0.0012", "0.00001", "1e-5", "-0", "0.001000", "nan"}) {
+        json c = base;
+        c["statement"]["options"]["tolerance"] = t;
+        INFO(t);
+        rejected(resealed(c), "statement.options.tolerance");
+    }
+    Certify_options widest;
+    widest.tolerance = 1e-3;
+    CHECK(verify_certificate(certificate_of(example_text(1), widest).dump(2)).ok());
+    // an enclosure whose decimals begin with 0 ("[0.9, 1.5]" aborted the checker): read as decimals, and
+    // one that misses the checker's own enclosure of cos beta (-0.894...) is rejected
+    json e = base;
+    e["annotations"]["enclosures"][0]["cos_beta"] = "[0.9, 1.5]";
+    rejected(resealed(e), "annotations.enclosures[0].cos_beta");
+    json e2 = base;
+    e2["annotations"]["enclosures"][0]["cos_beta"] = "[-0.9, -0.89]";  // wider, and it holds the value
+    CHECK(verify_certificate(resealed(e2)).ok());
+    // enclosures null while the witness has curves
+    json n = base;
+    n["annotations"]["enclosures"] = nullptr;
+    rejected(resealed(n), "annotations.enclosures");
+    // the witness's parametrization must be the statement's
+    json p = base;
+    p["witness"]["curves"][0]["parametrization"]["name"] = "balanced";
+    rejected(resealed(p), "witness.curves[0].parametrization.name");
+    // a double run that disagrees, its annotation rewritten to agree: rejected; the verdict never rested on it
+    json d = certificate_of(read_file_limited(source_dir() + "/tests/data/rho1_zero_at_k.json"));
+    REQUIRE(d["annotations"]["double_agreement"]["agrees"] == false);
+    CHECK(d["verdict"] == "proved");
+    d["annotations"]["double_agreement"]["agrees"] = true;
+    d["annotations"]["double_agreement"]["evidence"]["disagreements"] = json::array();
+    rejected(resealed(d), "annotations.double_agreement");
+    // an object of 150,000 members (the duplicate-key check was quadratic: > 20 s): refused at once
+    std::string wide = "{";
+    for (int k = 0; k < 150000; ++k) wide += (k ? ",\"k" : "\"k") + std::to_string(k) + "\":0";
+    wide += "}";
+    json s = base;
+    const std::string text = resealed(s);
+    const std::string forged = text.substr(0, text.rfind('}')) + ", \"x\": " + wide + "}";
+    const auto t0 = std::chrono::steady_clock::now();
+    rejected(forged, "json");
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
 }

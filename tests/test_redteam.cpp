@@ -98,10 +98,13 @@ TEST_CASE("red team: segments decided exactly (Example 2 with j2 . v_f = 0 and v
     attack("Example 3", segment_certificate(text_of("examples/example3.json")));
 }
 
-TEST_CASE("red team: a certificate with a refuted claim (the double run's k at rho_1 = 0)", "[redteam]") {
-    const json c = segment_certificate(text_of("tests/data/rho1_zero_at_k.json"));
+TEST_CASE("red team: a certificate with a refuted claim (no interpolant), and one whose double run disagrees (k at rho_1 = 0)", "[redteam]") {
+    const json c = segment_certificate(text_of("tests/data/no_interpolant.json"));
     REQUIRE(c["verdict"] == "refuted");
-    attack("rho_1 = 0 at k", c);
+    attack("no interpolant", c);
+    const json d = segment_certificate(text_of("tests/data/rho1_zero_at_k.json"));
+    REQUIRE(d["annotations"]["double_agreement"]["agrees"] == false);
+    attack("rho_1 = 0 at k", d);
 }
 
 TEST_CASE("red team: two interpolants in the balanced parametrization, and a branch refused by max_degree", "[redteam]") {

@@ -44,8 +44,9 @@ TEST_CASE("every example's certificate verifies", "[reports]") {
         CHECK(v.kind == "segment");
         CHECK(v.verdict == "proved");
     }
-    // also data outside Proposition 1 and data whose double run is refuted
+    // also data outside Proposition 1, data whose double run disagrees, and data with no interpolant
     CHECK(verify_certificate(certificate_text(source_dir() + "/tests/data/prop1_violated.json")).ok());
+    CHECK(verify_certificate(certificate_text(source_dir() + "/tests/data/no_interpolant.json")).ok());
     CHECK(verify_certificate(certificate_text(source_dir() + "/tests/data/rho1_zero_at_k.json")).ok());
 }
 

@@ -125,13 +125,12 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
     const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"recovered", "reference"});
     const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "reference", "comparisons"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
-    const Jv& aref = rd.object(rd.member(ann, "annotations", "reference"), "annotations.reference", {"double_run", "enclosures", "stages"});
+    const Jv& aref = rd.object(rd.member(ann, "annotations", "reference"), "annotations.reference", {"double_run", "double_agreement", "enclosures", "stages"});
     check_stages(rd, rd.member(aref, "annotations.reference", "stages"), "annotations.reference.stages");
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
     // the reference: the certified interpolants of the data, checked as a segment certificate
-    const Segment_result ref = check_segment(rd, st, Pin{}, rd.member(wit, "witness", "reference"), rd.member(aref, "annotations.reference", "double_run"),
-                                             rd.member(aref, "annotations.reference", "enclosures"), "witness.reference", "annotations.reference", v.checked);
+    const Segment_result ref = check_segment(rd, st, Pin{}, rd.member(wit, "witness", "reference"), aref, "witness.reference", "annotations.reference", v.checked);
     compare(rd, rd.member(root, "certificate", "reference"), Jv::object({{"claims", ref.claims}, {"verdict", js(ref.verdict)}}), "reference");
     const Data_facts facts = derive_data_facts(st.in, st.tolerance);
     // the audited curve

@@ -75,7 +75,7 @@ void read_rho(const json& curve, Audited_curve& c) {
         const std::string kt = j["k"].is_string() ? j["k"].get<std::string>() : "";
         if (kt.empty() || kt.size() > 1000 || kt.find_first_not_of("0123456789") != std::string::npos || (kt.size() > 1 && kt[0] == '0'))
             throw Input_error("curve.rho.k", "expected the degree k as a whole number (at most 1000 digits)");
-        c.k = mpz_class(kt);
+        c.k = mpz_class(kt, 10);
         if (c.k < 2) throw Input_error("curve.rho.k", "the degree k of rho must be at least 2");
         c.rho0 = exact_number(j["rho0"], "curve.rho.rho0");
         c.rho1 = exact_number(j["rho1"], "curve.rho.rho1");

@@ -18,6 +18,7 @@ struct Curve {
     Rational rho0, rho1, rhof;    ///< the compact form (list empty)
     std::vector<Rational> list;   ///< or the Bernstein coefficients (audited curves)
     Rational a = 1;               ///< vect(A1) . i: the Moebius factor (1 for the paper's parametrization)
+    bool named_balanced = false;  ///< the witness's parametrization.name (must be the statement's)
 
     bool compact() const { return list.empty(); }
     Rational first() const { return compact() ? rho0 : list.front(); }

@@ -111,6 +111,8 @@ public:
     bool start_object(std::size_t) override { return open(Jv::object()); }
     bool key(string_t& k) override {
         Jv* top = stack_.back();
+        // (a certificate's objects are small: the bound keeps the duplicate test linear overall)
+        if (top->members.size() >= Jv::max_members) return fail("an object with more than " + std::to_string(Jv::max_members) + " members");
         if (top->find(k)) return fail("duplicate key \"" + k.substr(0, 40) + "\" (a reader would see only one of them)");
         key_ = k;
         return true;
@@ -135,6 +137,10 @@ private:
         return false;
     }
     Jv* insert(Jv v) {
+        if (++values_ > Jv::max_values) {
+            fail("more than " + std::to_string(Jv::max_values) + " JSON values");
+            return nullptr;
+        }
         if (stack_.empty()) {
             root = std::move(v);
             return &root;
@@ -147,17 +153,17 @@ private:
         top->members.emplace_back(key_, std::move(v));
         return &top->members.back().second;
     }
-    bool value(Jv v) {
-        insert(std::move(v));
-        return true;
-    }
+    bool value(Jv v) { return insert(std::move(v)) != nullptr; }
     bool open(Jv v) {
         if (stack_.size() >= Jv::max_depth) return fail("JSON nested deeper than " + std::to_string(Jv::max_depth));
-        stack_.push_back(insert(std::move(v)));
+        Jv* p = insert(std::move(v));
+        if (!p) return false;
+        stack_.push_back(p);
         return true;
     }
     std::vector<Jv*> stack_;  // (pointers stay valid: a container's elements are only appended while it is open and last)
     std::string key_;
+    std::size_t values_ = 0;
 };
 
 void escape(const std::string& s, std::string& out) {

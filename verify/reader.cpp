@@ -91,7 +91,7 @@ mpz_class Reader::big_integer(const Jv& v, const std::string& field, long min) {
     const std::string t = string(v, field, 1000);
     if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || (t.size() > 1 && t[0] == '0'))
         reject(field, "expected a whole number as decimal text, found \"" + t.substr(0, 40) + "\"");
-    mpz_class n(t);
+    mpz_class n(t, 10);
     if (n < min) reject(field, t + " is below " + std::to_string(min));
     return n;
 }

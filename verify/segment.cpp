@@ -90,7 +90,7 @@ Curve read_curve(Reader& rd, const Jv& v, const std::string& p) {
     c.rho1 = rd.rational(rd.member(rho, p + ".rho", "rho1"), p + ".rho.rho1");
     c.rhof = rd.rational(rd.member(rho, p + ".rho", "rhof"), p + ".rho.rhof");
     const Jv& par = rd.object(rd.member(v, p, "parametrization"), p + ".parametrization", {"name", "a"});
-    rd.word(rd.member(par, p + ".parametrization", "name"), p + ".parametrization.name", {"paper", "balanced"});
+    c.named_balanced = rd.word(rd.member(par, p + ".parametrization", "name"), p + ".parametrization.name", {"paper", "balanced"}) == "balanced";
     c.a = rd.rational(rd.member(par, p + ".parametrization", "a"), p + ".parametrization.a");
     return c;
 }
@@ -192,6 +192,7 @@ void check_curve(Seg& s, std::size_t n) {
     Ends ends;
     const std::string why = curve_defined(c, ends);
     if (!why.empty()) rd.reject(p, why);
+    if (c.named_balanced != s.st.balanced) rd.reject(p + ".parametrization.name", "is not the statement's (statement.options.parametrization)");
     if (c.A[1].x != c.a) rd.reject(p + ".parametrization.a", "is not vect(A1) . i (28)");
     if (!s.st.balanced && c.a != 1) rd.reject(p + ".parametrization.a", "the paper's parametrization has a = 1");
     if (s.st.balanced) {
@@ -452,14 +453,16 @@ bool certified_decision(const Seg& s, const std::string& name, int& sign) {
     return true;
 }
 
-Jv double_agreement_claim(const Seg& s, const Double_record& d) {
+/// annotations.double_agreement: {"statement", "agrees", "evidence"}, derived from the recorded
+/// double run and the witness.
+Jv double_agreement(const Seg& s, const Double_record& d) {
     Jv diffs = Jv::array(), sols = Jv::array();
     Jv ev = jo({{"certified_count", ji(static_cast<long long>(s.curves.size()))}, {"double_count", ji(static_cast<long long>(d.solutions.size()))}});
     if (d.failed) {
         ev.set("double_failure", js(d.failure));
         ev.set("solutions", sols);
         ev.set("disagreements", diffs);
-        return make_claim("double-agreement", double_agreement_statement(), s.curves.empty() ? "proved" : "refuted", exact_rational, ev);
+        return jo({{"statement", js(double_agreement_statement())}, {"agrees", jb(s.curves.empty())}, {"evidence", ev}});
     }
     for (const auto& dec : d.decisions) {
         int c = 0;
@@ -513,7 +516,7 @@ Jv double_agreement_claim(const Seg& s, const Double_record& d) {
     }
     ev.set("solutions", sols);
     ev.set("disagreements", diffs);
-    return make_claim("double-agreement", double_agreement_statement(), same ? "proved" : "refuted", exact_rational, ev);
+    return jo({{"statement", js(double_agreement_statement())}, {"agrees", jb(same)}, {"evidence", ev}});
 }
 
 /// The enclosures of the true interpolants (an annotation): each must meet the checker's own
@@ -563,18 +566,24 @@ void check_enclosures(Seg& s, const Jv& v) {
 
 }  // namespace
 
-Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& double_run,
-                             const Jv& enclosures, const std::string& wpath, const std::string& apath, std::vector<std::string>& checked) {
+Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann,
+                             const std::string& wpath, const std::string& apath, std::vector<std::string>& checked) {
     Seg s{rd, st, pin, wpath, apath, checked, derive_data_facts(st.in, st.tolerance)};
     if (!s.facts.invalid.empty()) rd.reject(st.field, s.facts.invalid);
     Segment_result r;
     r.claims = Jv::array();
     r.claims.push(data_claim(s));
+    const Jv& double_run = rd.member(ann, apath, "double_run");
+    const Jv& agreement = rd.member(ann, apath, "double_agreement");
+    const Jv& enclosures = rd.member(ann, apath, "enclosures");
     if (r.claims.items.back().find("verdict")->text != "proved") {
         if (st.spline) rd.object(witness, wpath, {"chosen", "curves", "refused"});
         else rd.object(witness, wpath, {"curves", "refused"});
         rd.array_of(rd.member(witness, wpath, "curves"), wpath + ".curves", 0);
         rd.array_of(rd.member(witness, wpath, "refused"), wpath + ".refused", 0);
+        read_double_run(s, double_run);
+        compare(rd, agreement, Jv(), apath + ".double_agreement");
+        if (!enclosures.is(Jv::Kind::null)) rd.array_of(enclosures, apath + ".enclosures", 0);
         r.verdict = overall(r.claims);
         return r;
     }
@@ -586,8 +595,12 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
     r.claims.push(interpolants_claim(s));
     if (!s.curves.empty()) curve_claims(s.curves, s.ends, s.facts, false, r.claims);
     const Double_record d = read_double_run(s, double_run);
-    r.claims.push(double_agreement_claim(s, d));
-    if (!enclosures.is(Jv::Kind::null)) check_enclosures(s, enclosures);
+    const Jv da = double_agreement(s, d);
+    compare(rd, agreement, da, apath + ".double_agreement");
+    r.double_agrees = da.find("agrees")->boolean;
+    // the enclosures of the true interpolants: there are some when there are curves (the
+    // construction was decided); none, or an empty list, otherwise
+    if (!s.curves.empty() || !enclosures.is(Jv::Kind::null)) check_enclosures(s, enclosures);
     r.curves = s.curves;
     r.ends = s.ends;
     r.has_interpolant = !s.curves.empty();

@@ -34,16 +34,18 @@ struct Segment_result {
     Jv claims;                  ///< what the certificate must say: the derived claims
     std::string verdict;        ///< refuted if a claim is, else undecided if one is, else proved
     bool has_interpolant = false;
+    bool double_agrees = false;  ///< annotations.double_agreement.agrees (false when there is none)
 };
 
 /// \param witness      the segment's witness: {"curves": [...], "refused": [...]}
-/// \param double_run   its annotation (read for double-agreement)
-/// \param enclosures   its annotation (checked for consistency), may be null
+/// \param ann          its annotations object, holding "double_run" (read strictly),
+///                     "double_agreement" (derived from the double run and the witness: an
+///                     annotation, no part of the verdict) and "enclosures" (checked for
+///                     consistency; an array when there are curves)
 /// Failures go to the reader, each naming its field under `wpath` (witness) or `apath` (annotations).
 /// \throws Rejected (a failure that ends the check), Lazy_undecidable.
-Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& double_run,
-                             const Jv& enclosures, const std::string& wpath, const std::string& apath,
-                             std::vector<std::string>& checked);
+Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann,
+                             const std::string& wpath, const std::string& apath, std::vector<std::string>& checked);
 
 /// A claim as the format writes it: id, statement, verdict, method (for a decided verdict only),
 /// evidence.

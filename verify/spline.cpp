@@ -65,13 +65,13 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         st.in.t_i = t_i;
         st.field = "statement.input (segment " + std::to_string(j) + ", nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")";
         st.spline = true;
-        const Jv& as = rd.object(asegs.items[j], a, {"double_run", "enclosures", "stages", "deviations"});
+        const Jv& as = rd.object(asegs.items[j], a, {"double_run", "double_agreement", "enclosures", "stages", "deviations"});
         check_stages(rd, rd.member(as, a, "stages"), a + ".stages");
         const Jv& dev = rd.array(rd.member(as, a, "deviations"), a + ".deviations", 0, 2);
         for (std::size_t k = 0; k < dev.items.size(); ++k) rd.double_number(dev.items[k], a + ".deviations[" + std::to_string(k) + "]");
         Lazy_arena arena;
         const Lazy_arena::Scope scope(arena);
-        const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], rd.member(as, a, "double_run"), rd.member(as, a, "enclosures"), w, a, v.checked);
+        const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], as, w, a, v.checked);
         exact_signs += arena.exact_signs();
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
         if (!r.has_interpolant) {

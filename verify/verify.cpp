@@ -9,6 +9,10 @@
 // nlohmann-json and OpenSSL's libcrypto.  Nothing of the construction or of the certifier.
 #include "rmdf/verify/verify.hpp"
 
+#include <cstdlib>
+
+#include <nlohmann/json.hpp>
+
 #include "check.hpp"
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/verify/format.hpp"
@@ -24,8 +28,10 @@ Segment_statement read_options(Reader& rd, const Jv& statement, const std::strin
     const Jv& o = rd.object(rd.member(statement, p, "options"), p + ".options", {"tolerance", "max_degree", "parametrization"});
     Segment_statement st;
     const std::string tol = rd.string(rd.member(o, p + ".options", "tolerance"), p + ".options.tolerance", 64);
-    if (!decimal_value(tol, st.tolerance) || st.tolerance < 0 || st.tolerance >= 1)
-        rd.reject(p + ".options.tolerance", "expected a decimal in [0, 1), found \"" + tol + "\"");
+    // one text per value: the shortest decimal that reads back as its double (as the writer prints it)
+    if (!decimal_value(tol, st.tolerance) || st.tolerance < 0 || st.tolerance > format::max_tolerance() ||
+        nlohmann::json(std::strtod(tol.c_str(), nullptr)).dump() != tol)
+        rd.reject(p + ".options.tolerance", "expected the shortest decimal of a double in [0, 1e-3], found \"" + tol + "\"");
     st.max_degree = rd.integer(rd.member(o, p + ".options", "max_degree"), p + ".options.max_degree", 0, 1000000000000000LL);
     st.balanced = rd.word(rd.member(o, p + ".options", "parametrization"), p + ".options.parametrization", {"paper", "balanced"}) == "balanced";
     return st;
@@ -84,13 +90,12 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
         rd.reject("statement.input", std::string("does not read as a segment: ") + e.what());
     }
     compare(rd, rd.member(root, "certificate", "parsed"), parsed_of(st.in), "parsed");
-    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "double_run", "enclosures", "stages"});
+    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "double_run", "double_agreement", "enclosures", "stages"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
     check_stages(rd, rd.member(ann, "annotations", "stages"), "annotations.stages");
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
-    const Segment_result r = check_segment(rd, st, Pin{}, rd.member(root, "certificate", "witness"), rd.member(ann, "annotations", "double_run"),
-                                           rd.member(ann, "annotations", "enclosures"), "witness", "annotations", v.checked);
+    const Segment_result r = check_segment(rd, st, Pin{}, rd.member(root, "certificate", "witness"), ann, "witness", "annotations", v.checked);
     compare(rd, rd.member(root, "certificate", "claims"), r.claims, "claims");
     compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(r.verdict), "verdict");
     v.verdict = r.verdict;
@@ -99,7 +104,9 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
                         " curve(s), each the interpolant of its branch (A0 = i, W of A, the parametrization, the least degree k)");
     v.checked.push_back("claims: " + std::to_string(r.claims.items.size()) + ", each derived from the statement and the witness, field for field (" +
                         std::to_string(arena.exact_signs()) + " signs decided in the exact tower)");
-    v.annotations.push_back("double_run: what a double run computed; its derived quantities checked, and double-agreement derived from it");
+    v.annotations.push_back("double_run: what a double run computed (a record, not proved); its derived quantities checked");
+    v.annotations.push_back("double_agreement: derived from the recorded double run and the witness -- " +
+                            std::string(r.double_agrees ? "the double run agrees" : "the double run disagrees") + " (no part of the verdict)");
     v.annotations.push_back("enclosures: each meets the checker's own enclosure of the true value");
     v.annotations.push_back("stages, toolkit: how the certifier decided, and what wrote it (read, not used)");
 }
@@ -144,6 +151,10 @@ Verification verify_certificate(const std::string& text, const std::string& trus
         }
     } catch (const std::domain_error& e) {
         rd.fail("witness", std::string("a value the checker divides by or takes the root of is degenerate (") + e.what() + ")");
+    } catch (const Input_error& e) {
+        // an input the statement holds that reads but cannot be evaluated exactly (a division by
+        // zero, a number beyond the limits): the certificate states a problem that has none
+        rd.fail("statement.input", std::string("cannot be evaluated: ") + e.what());
     }
     v.status = v.failures.empty() ? Verification::Status::valid : Verification::Status::invalid;
     if (!v.ok()) v.checked.clear();

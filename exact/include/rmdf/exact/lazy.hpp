@@ -116,7 +116,7 @@ struct Scalar_traits<Lazy> {
     static mpz_class successor(const mpz_class& n) { return n + 1; }
     static Lazy from_integer(const mpz_class& n) { return Lazy(Rational(n)); }
     static std::string integer_text(const mpz_class& n) { return n.get_str(); }
-    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s); }
+    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s, 10); }
     static double log2_estimate(const Lazy& x);
 };
 

@@ -83,7 +83,7 @@ struct Scalar_traits<Interval> {
         return x;
     }
     static std::string integer_text(const mpz_class& n) { return n.get_str(); }
-    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s); }
+    static mpz_class integer_from_text(const std::string& s) { return mpz_class(s, 10); }
     /// width / |midpoint| (infinite when the interval holds 0 or is not finite)
     static double relative_width(const Interval& x) {
         const double m = std::fabs(to_double(x));

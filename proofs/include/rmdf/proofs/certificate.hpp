@@ -2,6 +2,7 @@
 // (documented in reports/CERTIFICATE.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ nlohmann::json double_run_json(const Double_run& d);
 /// certifier then treats the run as failed, as the annotation records it.
 std::string double_run_overflow(const Double_run& d);
 nlohmann::json enclosures_json(const Certified_construction& cc);
+/// {"statement", "agrees", "evidence"}, or null (an annotation: see Certificate::double_agreement).
+nlohmann::json double_agreement_json(const std::optional<Claim>& d);
 nlohmann::json curve_json(const Rational_curve& c);
 nlohmann::json witness_json(const Certificate& c);
 nlohmann::json options_json(const Certify_options& opt);

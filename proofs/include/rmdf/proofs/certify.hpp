@@ -82,6 +82,10 @@ struct Certificate {
     std::optional<Double_run> double_run;                ///< step 1 (absent in an audit)
     std::optional<Certified_construction> construction;  ///< steps 2-3: the enclosures (absent in an audit)
     Decision_log data_decisions;                          ///< step 2: the data-level decisions, exactly
+    /// Whether the double run found the certified interpolants: an annotation, not a claim (the
+    /// double run is recorded, not proved), so it has no part in overall(); absent when the data
+    /// claim does not hold.  (Its verdict reads proved: agrees, refuted: disagrees.)
+    std::optional<Claim> double_agreement;
     Verdict overall() const;
 };
 

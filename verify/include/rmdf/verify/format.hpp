@@ -13,6 +13,12 @@ namespace rmdf::format {
 inline constexpr const char* name = "rmdf-certificate";
 inline constexpr int version = 3;
 
+/// The frame checks' tolerance (statement.options.tolerance) is at most this: a frame defect
+/// larger than 1e-3 is no camera frame, and a statement may not define it away.  The option is
+/// written as the shortest decimal that reads back as its double (one text per value).
+inline mpq_class max_tolerance() { return mpq_class(1, 1000); }
+inline constexpr double max_tolerance_double = 1e-3;
+
 /// Significant digits of every decimal a claim's evidence holds (rmdf/exact/decimal.hpp).
 inline constexpr int digits = 7;
 
@@ -59,7 +65,8 @@ inline std::string r_nonvanishing_statement() { return "|A(t)|^2 = |r(t)| > 0 on
 inline std::string rho_positive_statement() { return "rho(t) > 0 on [0, 1] for the emitted curve"; }
 inline std::string interpolation_statement() {
     return std::string("the emitted curve meets the end points, end frames and initial tangent to within ") + interpolation_threshold_text +
-           " (relative to the distances for points)";
+           " (relative to the distances for points; the end frames as completed from the data: o = p/|p|, u projected, v = o x u, "
+           "see data.evidence.frame_defect)";
 }
 inline std::string double_agreement_statement() {
     return "the double run returns the certified interpolants (same number, same degrees k, coefficients within 1e-06 of the emitted "

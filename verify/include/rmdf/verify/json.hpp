@@ -3,8 +3,8 @@
 // A certificate is read once into Jv values: every number keeps its literal text (so "2" and "2.0"
 // and "2" as a string are three different things), object members keep their order, and a
 // duplicate key, a nesting deeper than max_depth, a text larger than max_bytes, a string longer
-// than max_string or invalid UTF-8 is refused while reading (memory stays bounded whatever the
-// input).  canonical() is the compact text with keys sorted, as nlohmann::json::dump() writes it:
+// than max_string, an object of more than max_members members, more than max_values values or
+// invalid UTF-8 is refused while reading (time and memory stay bounded whatever the input).  canonical() is the compact text with keys sorted, as nlohmann::json::dump() writes it:
 // the bytes that digests and signatures cover.
 #pragma once
 
@@ -20,6 +20,8 @@ public:
     static constexpr std::size_t max_bytes = std::size_t(32) << 20;
     static constexpr std::size_t max_depth = 64;
     static constexpr std::size_t max_string = std::size_t(4) << 20;
+    static constexpr std::size_t max_members = 256;              ///< per object
+    static constexpr std::size_t max_values = std::size_t(1) << 20;  ///< per text (about 100 MB read)
 
     Kind kind = Kind::null;
     bool boolean = false;
