@@ -2,6 +2,8 @@
 #include "rmdf/api/api.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -293,7 +295,8 @@ Certified certify(const std::string& text, const Options& o, const std::string& 
     const json raw = parse_json_keeping_numbers(text);
     Certified out;
     if (raw.is_object() && raw.contains("nodes")) {
-        out.certificate = certify_spline(text, read_spline(raw), certify_options(o, true));
+        const Resolved_spline r = resolve_spline(text, o);
+        out.certificate = certify_spline(text, r.in, r.resolved, r.choice, r.labels, certify_options(o, true));
         out.verdict = out.certificate["verdict"].get<std::string>();
     } else {
         const Segment_input in = read_segment(raw);
@@ -328,26 +331,85 @@ std::string track_format(const std::string& f) {
     return ends(".csv") ? "csv" : (ends(".json") ? "json" : "gltf");
 }
 
-Track_audit audit_track(const std::string& bytes, const std::string& format, double half_fov, const std::string& camera, const std::string& base_dir) {
+Track_audit audit_track(const std::string& bytes, const std::string& format, double half_fov, const std::string& camera, const std::string& base_dir,
+                        const Vec3<double>& target, const std::string& target_node) {
     if (format != "gltf" && format != "glb" && format != "csv" && format != "json") throw Input_error("format", "must be gltf, glb, csv or json");
     if (!(half_fov >= 0 && half_fov <= 3.2)) throw Input_error("half_fov", "must lie in [0, 3.2] radians");
     if (!camera.empty() && (format == "csv" || format == "json")) throw Input_error("camera", "names a camera of a glTF file; a " + format + " track holds one");
-    return rmdf::audit_track(read_track(bytes, format == "glb" ? "gltf" : format, camera, base_dir), half_fov);
+    std::vector<std::string> warnings;
+    Track_audit a = rmdf::audit_track(read_track(bytes, format == "glb" ? "gltf" : format, camera, base_dir, target_node, &warnings), half_fov, target);
+    a.target_node = target_node;
+    a.warnings = warnings;
+    return a;
 }
 
-Track_audit audit_track_file(const std::string& path, const std::string& format, double half_fov, const std::string& camera) {
+Track_audit audit_track_file(const std::string& path, const std::string& format, double half_fov, const std::string& camera, const Vec3<double>& target,
+                             const std::string& target_node) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
-    return audit_track(read_file_limited(path, std::size_t(1) << 28), format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir);
+    return audit_track(read_file_limited(path, std::size_t(1) << 28), format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir,
+                       target, target_node);
 }
 
-std::vector<Spline_segment<double>> spline(const std::string& text, const Options& o) {
+namespace {
+/// The shortest decimal (no exponent) that reads back as x: the chosen parameters as exact text.
+std::string decimal_of(double x) {
+    char b[400];
+    const auto r = std::to_chars(b, b + sizeof b, x, std::chars_format::fixed);
+    return std::string(b, r.ptr);
+}
+std::array<std::string, 3> decimals(const Vec3<double>& v) { return {decimal_of(v.x), decimal_of(v.y), decimal_of(v.z)}; }
+}  // namespace
+
+Resolved_spline resolve_spline(const std::string& text, const Options& o) {
     check(o);
-    const Spline_input in = read_spline(parse_json_keeping_numbers(text));
-    return construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), o.tolerance, construct_options(o, true));
+    Resolved_spline r;
+    r.in = read_spline(parse_json_keeping_numbers(text));
+    r.resolved = r.in;
+    if (!r.in.has_free()) return r;
+    Motion_freedom m;
+    for (std::size_t k = 0; k < r.in.nodes.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "]";
+        m.p.push_back(evaluate_vector_double(r.in.nodes[k][0], f + ".p"));
+        if (r.in.free_roll[k]) m.frame.emplace_back();
+        else m.frame.push_back(std::array<Vec3<double>, 2>{evaluate_vector_double(r.in.nodes[k][1], f + ".u"), evaluate_vector_double(r.in.nodes[k][2], f + ".v")});
+    }
+    if (!r.in.free_tangent) m.t_i = evaluate_vector_double(r.in.t_i, "t_i");
+    Choice_options co;
+    co.construct = construct_options(o, true);
+    const Motion_choice mc = choose_motion(m, o.tolerance, co);
+    Spline_choice c;
+    if (r.in.free_tangent) c.t_i = decimals(mc.t_i);
+    for (std::size_t k = 0; k < r.in.nodes.size(); ++k)
+        if (r.in.free_roll[k]) c.frames.push_back({k, {decimals(mc.u[k]), decimals(mc.v[k])}});
+    r.resolved = resolved(r.in, c);
+    r.choice = c;
+    r.labels = mc.labels;
+    r.constructions = mc.constructions;
+    return r;
 }
 
-json spline_json(const std::string& text, const Options& o) { return api::spline_json(spline(text, o)); }
+std::vector<Spline_segment<double>> spline(const Resolved_spline& r, const Options& o) {
+    return construct_spline(evaluate_nodes_double(r.resolved), evaluate_vector_double(r.resolved.t_i, "t_i"), o.tolerance, construct_options(o, true),
+                            r.labels);
+}
+
+std::vector<Spline_segment<double>> spline(const std::string& text, const Options& o) { return spline(resolve_spline(text, o), o); }
+
+json spline_json(const std::string& text, const Options& o) {
+    const Resolved_spline r = resolve_spline(text, o);
+    const std::vector<Spline_segment<double>> sp = spline(r, o);
+    json j = api::spline_json(sp);
+    if (!r.labels.empty())
+        for (json& s : j["segments"])
+            if (s["admissible"] == 2) s["why"] = "the motion's choice: the least length over the chord polyline (rmdf/numeric/motion_choice.hpp)";
+    std::vector<Vec3<double>> keys;
+    for (const auto& n : r.resolved.nodes) keys.push_back(evaluate_vector_double(n[0], "p"));
+    j["choice"] = choice_json(r.choice);
+    if (r.choice) j["choice"]["measure"] = "path length over the chord polyline through the keys, minimized over the free rolls, t_i and branches";
+    j["shape"] = shape_json(measure_shape(sp, keys));
+    return j;
+}
 
 std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps, double duration, bool by_arclength) {
     if (!(fps >= 0.01 && fps <= 10000)) throw Input_error("fps", "must lie in [0.01, 10000]");

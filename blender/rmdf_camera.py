@@ -9,7 +9,13 @@ rotation animation is replaced by keys at every frame of the scene's frame rate,
 keyed pose exactly at its frame.  Positions are taken relative to the target (its location at
 each keyed frame): the camera looks at the target all the way.  The panel shows, per segment,
 the interpolant chosen, the degree k of rho and whether its certificate (`rmdf certify`) is
-proved.
+proved, and the motion's shape: its length over the polyline through the keys, the view's sweep,
+the largest horizon tilt and whether it dips below the lowest key.
+
+Rolls: "free" (recommended) keeps the first key's pose and only the positions of the later keys:
+rmdf chooses their rolls and the initial direction for the shortest motion (a rotation-minimizing
+camera cannot keep a level horizon on an orbit without looping: keyed level rolls give paths of
+about 5x the polyline).  "keyed" passes through every keyed pose, image axes included.
 """
 
 bl_info = {
@@ -103,13 +109,17 @@ def tangent(scene, cam, target, frame, next_frame):
     return t.normalized()
 
 
-def spline_input(scene, cam, target):
+def spline_input(scene, cam, target, rolls="FREE"):
+    """The spline input of the keyed poses: with rolls "FREE", nodes after the first by position
+    only and no t_i (rmdf chooses them); with "KEYED", every pose and the animation's direction."""
     frames = keyed_frames(cam)
     nodes, miss = [], 0.0
-    for f in frames:
+    for k, f in enumerate(frames):
         p, u, v, m = pose(scene, cam, target, f)
         miss = max(miss, m)
-        nodes.append({"p": list(p), "u": list(u), "v": list(v)})
+        nodes.append({"p": list(p), "u": list(u), "v": list(v)} if rolls == "KEYED" or k == 0 else {"p": list(p)})
+    if rolls != "KEYED":
+        return frames, {"nodes": nodes}, miss
     t_i = tangent(scene, cam, target, frames[0], frames[1])
     o_i = Vector(nodes[0]["p"]).normalized()
     if abs(t_i.dot(o_i)) > 1 - 1e-9:
@@ -124,16 +134,18 @@ def segment(data, j, t_i):
     return {"p_i": n0["p"], "u_i": n0["u"], "v_i": n0["v"], "p_f": n1["p"], "u_f": n1["u"], "v_f": n1["v"], "t_i": t_i}
 
 
-def build(scene, cam, target, certify=True):
+def build(scene, cam, target, certify=True, rolls="FREE"):
     """Builds the motion and replaces the camera's animation.  Returns the per-segment report."""
     rmdf = _import_rmdf()
     if cam.parent is not None:
         raise RmdfError(f"camera '{cam.name}' has a parent: clear it (Alt+P, keep transform) first")
-    frames, data, miss = spline_input(scene, cam, target)
+    frames, data, miss = spline_input(scene, cam, target, rolls)
     try:
         spl = rmdf.spline(data, parametrization="balanced")
     except rmdf.Error as e:
         raise RmdfError(str(e)) from None
+    for c in spl["choice"]["frames"]:  # the rolls rmdf chose
+        data["nodes"][c["node"]].update(u=[float(x) for x in c["u"]], v=[float(x) for x in c["v"]])
     targets = []
     for f in frames:
         scene.frame_set(f)
@@ -175,7 +187,15 @@ def build(scene, cam, target, certify=True):
             for k in fc.keyframe_points:
                 k.interpolation = "LINEAR"
     scene.frame_set(frames[0])
-    return {"segments": report, "keys": len(keys), "aim_correction": miss}
+    shape = spl["shape"]
+    warnings = []
+    if shape["length_over_chord"] > 1.5:
+        warnings.append(f"long motion: {shape['length_over_chord']:.2f}x the polyline through the keys" +
+                        (" (try Rolls: free)" if rolls == "KEYED" else ""))
+    if shape["below_lowest_key"] > 0:
+        warnings.append(f"dips {shape['below_lowest_key']:.3g} below the lowest key")
+    return {"segments": report, "keys": len(keys), "aim_correction": miss, "rolls": rolls, "shape": shape, "warnings": warnings,
+            "chosen_rolls": len(spl["choice"]["frames"])}
 
 
 # ---- the user interface -------------------------------------------------------------------------
@@ -201,14 +221,15 @@ class RMDF_OT_build_motion(bpy.types.Operator):
             self.report({"ERROR"}, "rmdf: choose the target (the object imaged) in the rmdf panel")
             return {"CANCELLED"}
         try:
-            r = build(scene, cam, target, self.certify)
+            r = build(scene, cam, target, self.certify, scene.rmdf_rolls)
         except (RmdfError, ImportError) as e:
             self.report({"ERROR"}, f"rmdf: {e}")
             return {"CANCELLED"}
         scene.rmdf_report = json.dumps(r)
         bad = [s for s in r["segments"] if s["verdict"] not in ("proved", "not certified")]
-        self.report({"WARNING"} if bad else {"INFO"},
-                    f"rmdf: {len(r['segments'])} segments, {r['keys']} keys" + (f"; {len(bad)} not proved" if bad else ""))
+        self.report({"WARNING"} if bad or r["warnings"] else {"INFO"},
+                    f"rmdf: {len(r['segments'])} segments, {r['keys']} keys" + (f"; {len(bad)} not proved" if bad else "") +
+                    "".join("; " + w for w in r["warnings"]))
         return {"FINISHED"}
 
 
@@ -221,6 +242,7 @@ class RMDF_PT_panel(bpy.types.Panel):
     def draw(self, context):
         layout, scene = self.layout, context.scene
         layout.prop(scene, "rmdf_target", text="Target")
+        layout.prop(scene, "rmdf_rolls", text="Rolls")
         layout.operator(RMDF_OT_build_motion.bl_idname)
         if not scene.rmdf_report:
             return
@@ -237,6 +259,14 @@ class RMDF_PT_panel(bpy.types.Panel):
             row.label(text=str(s["k"]))
             row.label(text=s["verdict"], icon="CHECKMARK" if s["verdict"] == "proved" else "ERROR")
         layout.label(text=f"{r['keys']} keys; aim corrected by up to {math.degrees(r['aim_correction']):.3g} deg")
+        sh = r.get("shape")
+        if sh:
+            box = layout.box()
+            box.label(text=f"length {sh['length_over_chord']:.2f}x the keys' polyline, view sweep {sh['sweep_over_great_circle']:.2f}x")
+            box.label(text=f"horizon tilt up to {math.degrees(sh['horizon_tilt']):.1f} deg; "
+                           f"{'dips ' + format(sh['below_lowest_key'], '.3g') + ' below the lowest key' if sh['below_lowest_key'] > 0 else 'never below the lowest key'}")
+            for w in r.get("warnings", []):
+                box.label(text=w, icon="ERROR")
 
 
 class RMDF_preferences(bpy.types.AddonPreferences):
@@ -257,9 +287,16 @@ def register():
     bpy.types.Scene.rmdf_target = bpy.props.PointerProperty(name="rmdf target", type=bpy.types.Object,
                                                             description="the object the camera images")
     bpy.types.Scene.rmdf_report = bpy.props.StringProperty(name="rmdf report", default="")
+    bpy.types.Scene.rmdf_rolls = bpy.props.EnumProperty(
+        name="rmdf rolls",
+        items=[("FREE", "free (recommended)", "keep the first pose and the later positions; rmdf chooses the rolls and the initial direction "
+                "for the shortest motion"),
+               ("KEYED", "keyed", "pass through every keyed pose, image axes included (an orbit with level horizons loops)")],
+        default="FREE")
 
 
 def unregister():
+    del bpy.types.Scene.rmdf_rolls
     del bpy.types.Scene.rmdf_report
     del bpy.types.Scene.rmdf_target
     for c in reversed(classes):

@@ -53,7 +53,16 @@ int guarded(const std::function<int()>& f) {
     }
 }
 
+namespace {
+bool stdout_taken = false;  // an output written to "-": the command's summary then goes to standard error
+}  // namespace
+
 bool write_atomically(const std::string& path, const std::string& text) {
+    if (path == "-") {  // standard output
+        if (stdout_taken) return false;
+        stdout_taken = true;
+        return std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0;
+    }
     const std::string tmp = path + ".tmp";
     FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) return false;
@@ -66,6 +75,12 @@ bool write_atomically(const std::string& path, const std::string& text) {
 }
 
 bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs) {
+    int dashes = 0;
+    for (const auto& out : outputs) dashes += *out.first == "-";
+    if (dashes > 1) {
+        std::fprintf(stderr, "rmdf: bad input: -: only one output can be standard output\n");
+        return false;
+    }
     for (const auto& out : outputs)
         if (!out.first->empty() && !write_atomically(*out.first, out.second)) {
             std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(*out.first).c_str());
@@ -75,8 +90,25 @@ bool write_outputs(std::initializer_list<std::pair<const std::string*, std::stri
 }
 
 int print(const std::string& text) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return std::fflush(stdout) == 0 ? exit_ok : exit_internal;
+    FILE* f = stdout_taken ? stderr : stdout;
+    std::fwrite(text.data(), 1, text.size(), f);
+    return std::fflush(f) == 0 ? exit_ok : exit_internal;
+}
+
+std::string shape_summary(const nlohmann::json& shape) {
+    if (!shape.is_object()) return "shape: not measured (no double motion through every node)\n";
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "shape: length %.4g = %.3f x the chord polyline, view sweep %.3f x the great-circle angles, horizon tilt up to %.1f deg, "
+                  "%.3g below the lowest key\n",
+                  shape["length"].get<double>(), shape["length_over_chord"].get<double>(), shape["sweep_over_great_circle"].get<double>(),
+                  shape["horizon_tilt"].get<double>() * 57.29577951308232, shape["below_lowest_key"].get<double>());
+    if (shape["length_over_chord"].get<double>() > 1.5)
+        std::fprintf(stderr, "rmdf: warning: the motion is long: %.2f x the chord polyline through the keys (free the rolls: give later nodes p only)\n",
+                     shape["length_over_chord"].get<double>());
+    if (shape["below_lowest_key"].get<double>() > 0)
+        std::fprintf(stderr, "rmdf: warning: the motion dips %.3g below the lowest key\n", shape["below_lowest_key"].get<double>());
+    return line;
 }
 
 }  // namespace rmdf::cli

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,8 @@ struct Options {
     std::string arith = "double";
     int digits = 50;
     double tolerance = 1e-5;
+    std::vector<double> target;  ///< audit-track --target X,Y,Z
+    std::string target_node;     ///< audit-track --target-node NAME
     long max_degree = 0;          ///< 0: no limit (--max-degree K refuses larger degrees of rho)
     std::string parametrization;  ///< "paper" or "balanced"; empty: the command's default
     int samples = 11;
@@ -60,11 +63,15 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
 int guarded(const std::function<int()>& f);
 
 /// Writes text to path atomically (temporary file, then rename): nothing half-written.
+/// "-" is standard output (once per command; print() then writes to standard error).
 bool write_atomically(const std::string& path, const std::string& text);
 /// Writes each (path, text) whose path is not empty; on failure prints the error and returns false.
 bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs);
 /// Prints text on stdout; exit_ok, or exit_internal when stdout cannot be written.
 int print(const std::string& text);
+/// The motion's shape (annotations.shape, api::spline_json's "shape") in a line, and a warning on
+/// standard error when it is long (length over chord above 1.5) or dips below the lowest key.
+std::string shape_summary(const nlohmann::json& shape);
 
 /// The commands, one file each (cli/<command>.cpp): `add_*` declares the subcommand and its
 /// options, `run_*` executes it once parsed.

@@ -34,7 +34,7 @@ namespace {
 /// `rmdf sample`: streamed (memory independent of --n) to stdout or, through a temporary
 /// file renamed into place, to -o FILE: nothing half-written.
 int run_sample(const Options& o, const std::string& text, const api::Warn& warn) {
-    if (o.output.empty()) {
+    if (o.output.empty() || o.output == "-") {  // "-": standard output
         if (o.sample_format == "npy" && isatty(fileno(stdout))) {
             std::fprintf(stderr, "rmdf: usage error: --format npy is binary: give -o FILE or redirect stdout\n");
             return exit_usage;

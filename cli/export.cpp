@@ -20,7 +20,7 @@ int run_export(const Options& o) {
         const std::vector<Keyframe> keys = api::keys(read_file_limited(o.file), api_options(o), o.fps, o.duration, o.by == "arclength");
         const std::string bytes = o.format == "gltf" ? to_gltf(keys) : (o.format == "glb" ? to_glb(keys) : to_csv(keys));
         if (!write_outputs({{&o.output, bytes}})) return exit_bad_input;
-        return print("wrote " + std::to_string(keys.size()) + " keys to " + o.output + "\n");
+        return print("wrote " + std::to_string(keys.size()) + " keys to " + (o.output == "-" ? std::string("standard output") : o.output) + "\n");
     });
 }
 

@@ -57,7 +57,7 @@ int run_fuzz(Options& o) {
             std::string near;
             const json data = campaign_case_data(fz, o.write_case, eps, near);
             const std::string text = data.dump(1) + "\n";
-            if (fz.out.empty()) return print(text);
+            if (fz.out.empty() || fz.out == "-") return print(text);
             return write_outputs({{&fz.out, text}}) ? exit_ok : exit_bad_input;
         });
     if (fz.resume && fz.out.empty()) {
@@ -141,7 +141,7 @@ int run_fuzz_merge(const Options& o) {
         std::fprintf(stderr, "%s", set.summary().c_str());
         const int verdict = judge(set, o.allow_missing, "fuzz-merge");
         if (verdict != exit_ok) return verdict;
-        if (o.output.empty()) {
+        if (o.output.empty() || o.output == "-") {
             write_merged(set, std::cout);
             std::cout.flush();
             return std::cout ? exit_ok : exit_internal;

@@ -22,6 +22,18 @@ int main(int argc, char** argv) {
     CLI::App* helix = add_helix(app, o);
     CLI::App* study = add_helix_study(app, o);
     CLI::App* exp = add_export(app, o);
+    if (argc > 1 && argv[1][0] != '-') {  // a command rmdf does not have: named, with the ones it has
+        std::string names;
+        bool known = false;
+        for (const CLI::App* sc : app.get_subcommands([](const CLI::App*) { return true; })) {
+            names += (names.empty() ? "" : ", ") + sc->get_name();
+            known = known || sc->get_name() == argv[1];
+        }
+        if (!known) {
+            std::fprintf(stderr, "rmdf: usage error: unknown command '%s' (commands: %s; try rmdf --help)\n", one_line(argv[1]).c_str(), names.c_str());
+            return exit_usage;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

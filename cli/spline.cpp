@@ -14,14 +14,18 @@ void helix_options(CLI::App* sc, Options& o) {
 
 CLI::App* add_spline(CLI::App& app, Options& o) {
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
-    spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}")->required();
+    spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}; a later node with p only, or no t_i: rmdf chooses")->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1e-3));
     add_construction_options(spl, o, "balanced");
     return spl;
 }
 
 int run_spline(const Options& o) {
-    return guarded([&]() -> int { return print(api::spline_json(read_file_limited(o.file), api_options(o)).dump(2) + "\n"); });
+    return guarded([&]() -> int {
+        const json j = api::spline_json(read_file_limited(o.file), api_options(o));
+        std::fputs(shape_summary(j["shape"]).c_str(), stderr);  // (stdout holds the JSON)
+        return print(j.dump(2) + "\n");
+    });
 }
 
 CLI::App* add_helix(CLI::App& app, Options& o) {

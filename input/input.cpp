@@ -1,5 +1,6 @@
 #include "rmdf/input/input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -162,37 +163,73 @@ Segment_input read_segment(const json& j) {
     return s;
 }
 
+bool Spline_input::has_free() const {
+    return free_tangent || std::find(free_roll.begin(), free_roll.end(), 1) != free_roll.end();
+}
+
 Spline_input read_spline(const json& j) {
     Spline_input s;
     if (j.is_object() && !j.contains("nodes")) {
         const Segment_input seg = read_segment(j);
         s.nodes.push_back({seg.p_i, seg.u_i, seg.v_i});
         s.nodes.push_back({seg.p_f, seg.u_f, seg.v_f});
+        s.free_roll.assign(2, 0);
         s.t_i = seg.t_i;
         return s;
     }
     if (!j.is_object()) throw Input_error("json", "expected an object with fields nodes, t_i");
     for (auto it = j.begin(); it != j.end(); ++it)
         if (it.key() != "nodes" && it.key() != "t_i") throw Input_error(it.key(), "unknown field (expected nodes, t_i)");
-    if (!j.contains("t_i")) throw Input_error("t_i", "missing field");
     const json& n = j["nodes"];
     if (!n.is_array() || n.size() < 2) throw Input_error("nodes", "expected an array of at least 2 nodes");
     if (n.size() > 100000) throw Input_error("nodes", "more than 100000 nodes");
     for (std::size_t k = 0; k < n.size(); ++k) {
         const std::string f = "nodes[" + std::to_string(k) + "]";
-        if (!n[k].is_object()) throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V}");
+        if (!n[k].is_object()) throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V} (after the first node, {\"p\": V} alone leaves the roll to rmdf)");
         for (auto it = n[k].begin(); it != n[k].end(); ++it)
             if (it.key() != "p" && it.key() != "u" && it.key() != "v") throw Input_error(f + "." + it.key(), "unknown field");
+        if (!n[k].contains("p")) throw Input_error(f + ".p", "missing field");
+        const bool has_u = n[k].contains("u"), has_v = n[k].contains("v");
+        if (!has_u && !has_v && k == 0) throw Input_error(f + ".u", "missing field: the first node's frame (u, v) must be given, the motion starts there");
+        if (has_u != has_v) throw Input_error(f + (has_u ? ".v" : ".u"), "missing field (give both u and v, or neither to leave the roll to rmdf)");
         std::array<Expr3, 3> node;
-        const char* names[3] = {"p", "u", "v"};
-        for (int c = 0; c < 3; ++c) {
-            if (!n[k].contains(names[c])) throw Input_error(f + "." + names[c], "missing field");
-            node[static_cast<std::size_t>(c)] = read_vector(n[k][names[c]], f + "." + names[c]);
+        node[0] = read_vector(n[k]["p"], f + ".p");
+        if (has_u) {
+            node[1] = read_vector(n[k]["u"], f + ".u");
+            node[2] = read_vector(n[k]["v"], f + ".v");
         }
         s.nodes.push_back(node);
+        s.free_roll.push_back(has_u ? 0 : 1);
     }
-    s.t_i = read_vector(j["t_i"], "t_i");
+    s.free_tangent = !j.contains("t_i");
+    if (!s.free_tangent) s.t_i = read_vector(j["t_i"], "t_i");
     return s;
+}
+
+Spline_input resolved(const Spline_input& in, const Spline_choice& c, const std::string& where) {
+    Spline_input out = in;
+    auto vec = [](const std::array<std::string, 3>& t, const std::string& name) {
+        json a = json::array();
+        for (const std::string& x : t) a.push_back(x);
+        return read_vector(a, name);
+    };
+    if (in.free_tangent != c.t_i.has_value())
+        throw Input_error(where + ".t_i", in.free_tangent ? "missing: the input leaves t_i to rmdf" : "must be null: the input gives t_i");
+    if (c.t_i) out.t_i = vec(*c.t_i, where + ".t_i");
+    out.free_tangent = false;
+    std::size_t f = 0;
+    for (std::size_t k = 0; k < in.nodes.size(); ++k) {
+        if (!in.free_roll[k]) continue;
+        const std::string w = where + ".frames[" + std::to_string(f) + "]";
+        if (f >= c.frames.size()) throw Input_error(where + ".frames", "misses node " + std::to_string(k) + ", whose roll the input leaves to rmdf");
+        if (c.frames[f].first != k) throw Input_error(w + ".node", "is " + std::to_string(c.frames[f].first) + ", the next free node is " + std::to_string(k));
+        out.nodes[k][1] = vec(c.frames[f].second[0], w + ".u");
+        out.nodes[k][2] = vec(c.frames[f].second[1], w + ".v");
+        out.free_roll[k] = 0;
+        ++f;
+    }
+    if (f != c.frames.size()) throw Input_error(where + ".frames", "holds " + std::to_string(c.frames.size()) + " frames, the input has " + std::to_string(f) + " free nodes");
+    return out;
 }
 
 namespace {
@@ -252,8 +289,9 @@ std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
     std::vector<Node<double>> out;
     for (std::size_t k = 0; k < s.nodes.size(); ++k) {
         const std::string f = "nodes[" + std::to_string(k) + "]";
-        out.push_back({evaluate_vector_double(s.nodes[k][0], f + ".p"), evaluate_vector_double(s.nodes[k][1], f + ".u"),
-                       evaluate_vector_double(s.nodes[k][2], f + ".v")});
+        const bool keyed = k >= s.free_roll.size() || !s.free_roll[k];  // a free node's u, v stay zero
+        out.push_back({evaluate_vector_double(s.nodes[k][0], f + ".p"), keyed ? evaluate_vector_double(s.nodes[k][1], f + ".u") : Vec3<double>(),
+                       keyed ? evaluate_vector_double(s.nodes[k][2], f + ".v") : Vec3<double>()});
     }
     return out;
 }

@@ -209,21 +209,42 @@ M4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::ve
     return m;
 }
 
+/// The node named `name` (the target of --target-node).
+int named_node(const tinygltf::Model& m, const std::string& name) {
+    std::string names;
+    int found = -1;
+    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        if (m.nodes[k].name == name) {
+            if (found >= 0) throw Input_error("target_node", "several nodes are named '" + name + "'");
+            found = static_cast<int>(k);
+        }
+        if (k < 20) names += (names.empty() ? "" : ", ") + ("'" + m.nodes[k].name + "'");
+    }
+    if (found < 0) throw Input_error("target_node", "no node named '" + name + "' (nodes: " + names + (m.nodes.size() > 20 ? ", ..." : "") + ")");
+    return found;
+}
+
 }  // namespace
 
-std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera) {
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera, const std::string& target_node,
+                                          std::vector<std::string>* warnings) {
     const tinygltf::Model m = load(bytes, base_dir);
     const int cam = camera_node(m, camera);
-    // the chain root .. camera node
     std::vector<int> parent(m.nodes.size(), -1);
     for (std::size_t k = 0; k < m.nodes.size(); ++k)
         for (int c : m.nodes[k].children)
             if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) parent[static_cast<std::size_t>(c)] = static_cast<int>(k);
-    std::vector<int> chain;
-    for (int n = cam; n >= 0; n = parent[static_cast<std::size_t>(n)]) {
-        if (chain.size() > m.nodes.size()) throw Input_error("gltf.nodes", "the node hierarchy has a cycle");
-        chain.insert(chain.begin(), n);
-    }
+    // the chains root .. camera node and root .. target node
+    auto chain_of = [&](int node) {
+        std::vector<int> ch;
+        for (int n = node; n >= 0; n = parent[static_cast<std::size_t>(n)]) {
+            if (ch.size() > m.nodes.size()) throw Input_error("gltf.nodes", "the node hierarchy has a cycle");
+            ch.insert(ch.begin(), n);
+        }
+        return ch;
+    };
+    const std::vector<int> chain = chain_of(cam);
+    const std::vector<int> tchain = target_node.empty() ? std::vector<int>() : chain_of(named_node(m, target_node));
     // the channels that move a node of the chain, from every animation
     std::map<std::pair<int, std::string>, Channel> channels;
     std::map<std::pair<int, std::string>, std::string> owner;
@@ -231,7 +252,10 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         const tinygltf::Animation& an = m.animations[a];
         for (std::size_t c = 0; c < an.channels.size(); ++c) {
             const tinygltf::AnimationChannel& ch = an.channels[c];
-            if (std::find(chain.begin(), chain.end(), ch.target_node) == chain.end() || ch.target_path == "weights") continue;
+            if ((std::find(chain.begin(), chain.end(), ch.target_node) == chain.end() &&
+                 std::find(tchain.begin(), tchain.end(), ch.target_node) == tchain.end()) ||
+                ch.target_path == "weights")
+                continue;
             const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
             const std::pair<int, std::string> key{ch.target_node, ch.target_path};
             if (owner.count(key))
@@ -255,6 +279,20 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                                                    std::to_string(k.t.size()) + " input times");
             for (std::size_t j = 1; j < k.t.size(); ++j)
                 if (!(k.t[j] > k.t[j - 1])) throw Input_error(where + ".input", "times must increase");
+            // CUBICSPLINE quaternions are interpolated componentwise (glTF 2.0, Appendix C): neighbouring keys of
+            // opposite signs swing the long way round between them, as the file is played
+            if (warnings && k.interpolation == "CUBICSPLINE" && k.n == 4) {
+                std::size_t flips = 0, first = 0;
+                for (std::size_t j = 1; j < k.t.size(); ++j) {
+                    double d = 0;
+                    for (std::size_t c = 0; c < 4; ++c) d += k.y[(3 * (j - 1) + 1) * 4 + c] * k.y[(3 * j + 1) * 4 + c];
+                    if (d < 0 && flips++ == 0) first = j;
+                }
+                if (flips > 0)
+                    warnings->push_back(where + ": " + std::to_string(flips) + " pair(s) of neighbouring CUBICSPLINE rotation keys have opposite signs "
+                                        "(first: keys " + std::to_string(first - 1) + " and " + std::to_string(first) +
+                                        "): the rotation swings the long way round there as the file is played, and is measured so");
+            }
             owner[key] = "gltf.animations[" + std::to_string(a) + "] ('" + an.name + "')";
             channels[key] = std::move(k);
         }
@@ -273,9 +311,9 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     if (times.size() > 10000000) throw Input_error("gltf.animations", "more than 1e7 samples");
     std::vector<Track_sample> s;
     s.reserve(times.size());
-    for (double t : times) {
+    auto world_of = [&](const std::vector<int>& nodes, double t) {
         M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-        for (int n : chain) {
+        for (int n : nodes) {
             const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
             M4 local;
             if (node.matrix.size() == 16) {
@@ -296,6 +334,10 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
             }
             world = mul(world, local);
         }
+        return world;
+    };
+    for (double t : times) {
+        const M4 world = world_of(chain, t);
         // the camera's world orientation: the columns of the upper 3x3, scale removed
         V col[3];
         for (int c = 0; c < 3; ++c) {
@@ -307,7 +349,11 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         if (std::abs(dot(col[0], col[1])) > 1e-4 || std::abs(dot(col[0], col[2])) > 1e-4 || std::abs(dot(col[1], col[2])) > 1e-4 ||
             dot(cross(col[0], col[1]), col[2]) < 0)
             throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
-        s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2])});
+        s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2]), std::nullopt});
+        if (!tchain.empty()) {
+            const M4 tw = world_of(tchain, t);
+            s.back().target = V(tw[12], tw[13], tw[14]);
+        }
     }
     return s;
 }

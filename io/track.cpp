@@ -32,7 +32,9 @@ double angle_about(const V& a, const V& b, const V& n) { return std::atan2(dot(c
 
 }  // namespace
 
-std::vector<Track_sample> read_track(const std::string& text, const std::string& format, const std::string& camera, const std::string& base_dir) {
+std::vector<Track_sample> read_track(const std::string& text, const std::string& format, const std::string& camera, const std::string& base_dir,
+                                     const std::string& target_node, std::vector<std::string>* warnings) {
+    if (!target_node.empty() && format != "gltf") throw Input_error("target_node", "names a node of a glTF file; a " + format + " track has none");
     std::vector<Track_sample> s;
     if (format == "csv") {
         std::istringstream in(text);
@@ -54,7 +56,7 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
         if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "expected an array of samples");
         for (std::size_t k = 0; k < j["samples"].size(); ++k) {
             const json& x = j["samples"][k];
-            const std::string f = "samples[" + std::to_string(k) + "]";
+            const std::string f = "track sample " + std::to_string(k);
             if (!x.is_object() || !x.contains("t") || !x.contains("position") || !x.contains("rotation"))
                 throw Input_error(f, "expected {\"t\", \"position\": [x, y, z], \"rotation\": [w, x, y, z]}");
             const json& p = x["position"];
@@ -65,7 +67,7 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
                          Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation"))});
         }
     } else {
-        s = read_gltf_track(text, base_dir, camera);
+        s = read_gltf_track(text, base_dir, camera, target_node, warnings);
     }
     if (s.size() < 3) throw Input_error("track", "needs at least 3 samples");
     for (std::size_t k = 0; k < s.size(); ++k) {
@@ -78,9 +80,42 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
     return s;
 }
 
-Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov) {
+namespace {
+/// The samples about the target, each checked: finite, a unit rotation (normalized), not at the
+/// target, the line of sight not along the image x-axis.
+std::vector<Track_sample> about_target(const std::vector<Track_sample>& in, const V& target) {
+    if (!std::isfinite(target.x) || !std::isfinite(target.y) || !std::isfinite(target.z)) throw Input_error("target", "not a finite point");
+    std::vector<Track_sample> s = in;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const std::string f = "track sample " + std::to_string(k);
+        Track_sample& x = s[k];
+        const Quat<double>& q = x.rotation;
+        if (!std::isfinite(x.t)) throw Input_error(f + ".t", "not a finite number");
+        if (!std::isfinite(x.position.x) || !std::isfinite(x.position.y) || !std::isfinite(x.position.z))
+            throw Input_error(f + ".position", "not finite");
+        if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw Input_error(f + ".rotation", "not finite");
+        const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+        if (!(std::abs(qn - 1) <= 1e-4)) throw Input_error(f + ".rotation", "not a unit quaternion (|q| = " + std::to_string(qn) + "): not an orthonormal frame");
+        x.rotation = Quat<double>(q.w / qn, q.x / qn, q.y / qn, q.z / qn);
+        const V at = x.target ? *x.target : target;
+        if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) throw Input_error(f + ".target", "not finite");
+        x.position = x.position - at;
+        const double d = norm(x.position);
+        if (!(d > 0)) throw Input_error(f + ".position", "the camera is at the target: no line of sight");
+        const V o = x.position / d, cam_u = sandwich(x.rotation, V::i());
+        if (!(norm(cam_u - dot(cam_u, o) * o) > 1e-9))
+            throw Input_error(f + ".rotation", "the line of sight lies along the image x-axis: the roll about it is undefined");
+    }
+    return s;
+}
+}  // namespace
+
+Track_audit audit_track(const std::vector<Track_sample>& samples, double half_fov, const Vec3<double>& target) {
+    if (samples.size() < 2) throw Input_error("samples", "a track needs at least 2 samples");
+    const std::vector<Track_sample> s = about_target(samples, target);
     Track_audit a;
     a.half_fov = half_fov;
+    a.target = target;
     a.method = "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
                "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
     V o = s[0].position / norm(s[0].position);
@@ -104,7 +139,7 @@ Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov) {
             o = ok;
         }
         const V cam_u = sandwich(s[k].rotation, V::i()), cam_z = sandwich(s[k].rotation, V::k());
-        // off-axis angle: the camera looks along -Z; the origin is along -o
+        // off-axis angle: the camera looks along -Z; the target is along -o
         a.off_axis.push_back(std::atan2(norm(cross(cam_z, o)), dot(cam_z, o)));  // accurate near 0, unlike acos
         V pu = cam_u - dot(cam_u, o) * o;
         const double roll = angle_about(u, pu / norm(pu), o);
@@ -138,10 +173,21 @@ json track_json(const Track_audit& a) {
             {"max_off_axis_angle", a.max_off_axis},
             {"half_field_of_view", a.half_fov},
             {"keeps_origin_in_view", a.keeps_origin_in_view},
+            {"warnings", a.warnings},
+            {"target", a.target_node.empty() ? json::array({a.target.x, a.target.y, a.target.z}) : json(a.target_node)},
             {"t", a.t},
             {"excess_roll", a.excess_roll},
             {"excess_roll_rate", a.roll_rate}};
 }
+
+namespace {
+std::string target_text(const Track_audit& a) {
+    if (!a.target_node.empty()) return "node '" + a.target_node + "'";
+    char b[200];
+    std::snprintf(b, sizeof b, "(%.6g, %.6g, %.6g)", a.target.x, a.target.y, a.target.z);
+    return b;
+}
+}  // namespace
 
 std::string track_table(const Track_audit& a) {
     std::string out;
@@ -154,8 +200,8 @@ std::string track_table(const Track_audit& a) {
         out += line;
     }
     std::snprintf(line, sizeof line,
-                  "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; origin %s (max off-axis %.4g rad, half fov %.4g)\n",
-                  a.total_excess, a.total_variation, a.mean_rate(),
+                  "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; target %s %s (max off-axis %.4g rad, half fov %.4g)\n",
+                  a.total_excess, a.total_variation, a.mean_rate(), target_text(a).c_str(),
                   a.keeps_origin_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
     out += line;
     return out + "method: " + a.method + "\n";

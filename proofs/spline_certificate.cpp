@@ -4,6 +4,7 @@
 // exact one has numbers that grow from segment to segment; the joint's tangent gap bounds the
 // rounding); its curves start exactly where that curve ends (Certify_options::pin_start).
 #include <cmath>
+#include <stdexcept>
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/proofs/certificate.hpp"
@@ -52,7 +53,34 @@ json joint_claim(std::size_t j, const Rational_curve& prev, const Rational_curve
 
 }  // namespace
 
-json certify_spline(const std::string& given_text, const Spline_input& in, const Certify_options& opt0) {
+json choice_json(const std::optional<Spline_choice>& c) {
+    json frames = json::array();
+    if (!c) return {{"t_i", nullptr}, {"frames", frames}};
+    for (const auto& f : c->frames) frames.push_back({{"node", f.first}, {"u", f.second[0]}, {"v", f.second[1]}});
+    return {{"t_i", c->t_i ? json(*c->t_i) : json()}, {"frames", frames}};
+}
+
+json shape_json(const Motion_shape& s) {
+    return {{"length", s.length},
+            {"chord", s.chord},
+            {"length_over_chord", s.length_over_chord},
+            {"sweep", s.sweep},
+            {"great_circle", s.great_circle},
+            {"sweep_over_great_circle", s.sweep_over_great_circle},
+            {"horizon_tilt", s.horizon_tilt},
+            {"lowest_key_z", s.lowest_key_z},
+            {"lowest_z", s.lowest_z},
+            {"below_lowest_key", s.below_lowest_key},
+            {"below_relative", s.below_relative}};
+}
+
+json certify_spline(const std::string& given_text, const Spline_input& in, const Certify_options& opt) {
+    if (in.has_free()) throw Input_error(in.free_tangent ? "t_i" : "nodes", "left to rmdf: choose the free parameters first (api::resolve_spline)");
+    return certify_spline(given_text, in, in, std::nullopt, {}, opt);
+}
+
+json certify_spline(const std::string& given_text, const Spline_input& given, const Spline_input& in, const std::optional<Spline_choice>& choice,
+                    const std::vector<char>& labels, const Certify_options& opt0) {
     json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
     Rational_curve prev;
     bool have_prev = false, refuted = false, undecided = false;
@@ -84,6 +112,7 @@ json certify_spline(const std::string& given_text, const Spline_input& in, const
             for (const Rational_curve& rc : c.curves) deviations.push_back(deviation(rc, n));
             if (c.curves.size() == 2 && deviations[1].get<double>() < deviations[0].get<double>()) pick = 1;
         }
+        if (j < labels.size() && c.curves.size() == 2) pick = c.curves[1].label == labels[j] ? 1 : 0;  // the motion's choice
         json w = witness_json(c);
         w["chosen"] = pick;
         wsegs.push_back(w);
@@ -104,15 +133,28 @@ json certify_spline(const std::string& given_text, const Spline_input& in, const
         prev = cur;
         have_prev = true;
     }
+    // the motion's shape, measured on the double construction of the same data and choice
+    json shape;
+    try {
+        std::vector<Vec3<double>> keys;
+        for (const auto& n : in.nodes) keys.push_back(evaluate_vector_double(n[0], "p"));
+        Construct_options co;
+        co.parametrization = opt0.parametrization;
+        co.max_degree = opt0.max_degree;
+        shape = shape_json(measure_shape(construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), opt0.tolerance, co, labels), keys));
+    } catch (const std::exception&) {
+        shape = nullptr;  // no double motion through every node (the certificate says where the exact one stops)
+    }
+    if (given.nodes.size() != in.nodes.size()) throw std::logic_error("certify_spline: the resolved spline has other nodes than the given one");
     json cert = {{"format", format::name},
                  {"version", format::version},
                  {"kind", "spline"},
                  {"statement", {{"input", given_text}, {"options", options_json(opt0)}}},
-                 {"witness", {{"segments", wsegs}}},
+                 {"witness", {{"choice", choice_json(choice)}, {"segments", wsegs}}},
                  {"segments", segs},
                  {"joints", joints},
                  {"verdict", refuted ? "refuted" : (undecided ? "undecided" : "proved")},
-                 {"annotations", {{"toolkit", toolkit_json()}, {"segments", asegs}}}};
+                 {"annotations", {{"toolkit", toolkit_json()}, {"segments", asegs}, {"shape", shape}}}};
     seal(cert);
     return cert;
 }

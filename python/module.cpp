@@ -9,6 +9,7 @@
 
 #include "rmdf/api/api.hpp"
 #include "rmdf/io/export.hpp"
+#include "rmdf/reports/html_report.hpp"
 #include "rmdf/verify/signature.hpp"
 
 namespace py = pybind11;
@@ -120,20 +121,22 @@ PYBIND11_MODULE(_rmdf, m) {
         py::gil_scoped_release r;
         return api::audit(data, curve, opt).dump();
     });
-    m.def("audit_track_file", [](const std::string& path, const std::string& format, double half_fov, const std::string& camera) {
+    m.def("audit_track_file", [](const std::string& path, const std::string& format, double half_fov, const std::string& camera, const std::array<double, 3>& t,
+                                 const std::string& node) {
         Track_audit a;
         {
             py::gil_scoped_release r;
-            a = api::audit_track_file(path, format, half_fov, camera);
+            a = api::audit_track_file(path, format, half_fov, camera, Vec3<double>(t[0], t[1], t[2]), node);
         }
         return track_dict(a);
     });
-    m.def("audit_track_bytes", [](const py::bytes& b, const std::string& format, double half_fov, const std::string& camera) {
+    m.def("audit_track_bytes", [](const py::bytes& b, const std::string& format, double half_fov, const std::string& camera, const std::array<double, 3>& t,
+                                  const std::string& node) {
         const std::string bytes = b;
         Track_audit a;
         {
             py::gil_scoped_release r;
-            a = api::audit_track(bytes, format, half_fov, camera);
+            a = api::audit_track(bytes, format, half_fov, camera, "", Vec3<double>(t[0], t[1], t[2]), node);
         }
         return track_dict(a);
     });
@@ -152,5 +155,9 @@ PYBIND11_MODULE(_rmdf, m) {
         const api::Options opt = options(o);
         py::gil_scoped_release r;
         return api::spline_json(text, opt).dump();
+    });
+    m.def("report", [](const std::string& certificate_text, bool markdown) {
+        py::gil_scoped_release r;
+        return markdown ? markdown_report(certificate_text) : html_report(certificate_text);
     });
 }

@@ -444,6 +444,25 @@ std::string segment_body(const Jv& cert) {
     return h;
 }
 
+/// witness.choice (what rmdf chose for the free parameters) and annotations.shape (recorded).
+std::string motion_section(const Jv& choice, const Jv& shape) {
+    const std::size_t rolls = at(choice, "frames").items.size();
+    const bool t = at(choice, "t_i").is(Jv::Kind::array);
+    std::string h = rolls == 0 && !t ? "<p>Every roll and the initial tangent as given.</p>\n"
+                                     : "<p>Chosen by rmdf (the witness; the least path length over the chord polyline through the keys): " +
+                                           std::to_string(rolls) + " free roll(s)" + (t ? " and the initial tangent" : "") + ".</p>\n";
+    if (!shape.is(Jv::Kind::object)) return h + "<p>Shape: not measured.</p>\n";
+    auto num = [&](const char* k) { return std::strtod(str(at(shape, k)).c_str(), nullptr); };
+    char line[600];
+    std::snprintf(line, sizeof line,
+                  "<p>Shape (an annotation, measured in double): length %.4g, %.3f&times; the chord polyline through the keys; the view sweeps "
+                  "%.3f&times; the great-circle angles between the keys; horizon tilt up to %.1f&deg;; %s.</p>\n",
+                  num("length"), num("length_over_chord"), num("sweep_over_great_circle"), num("horizon_tilt") * 57.29577951308232,
+                  num("below_lowest_key") > 0 ? ("dips " + std::to_string(num("below_lowest_key")).substr(0, 6) + " below the lowest key").c_str()
+                                              : "never below the lowest key");
+    return h + line;
+}
+
 std::string spline_body(const Jv& cert) {
     std::string h = "<h2>Segments and joints</h2>\n<table><tr><th>segment</th><th>verdict</th><th>claims not proved</th></tr>\n";
     std::vector<Curve> chosen;
@@ -461,6 +480,7 @@ std::string spline_body(const Jv& cert) {
         if (c.is(Jv::Kind::object)) chosen.push_back(curve(c, str(at(c, "branch"))));
     }
     h += "</table>\n<p>Joints:</p>" + claims_table(at(cert, "joints"));
+    h += "<h2>The motion</h2>\n" + motion_section(at(at(cert, "witness"), "choice"), at(at(cert, "annotations"), "shape"));
     h += "<h2>Figure</h2>\n" + spline_figure(chosen);
     for (std::size_t j = 0; j < at(cert, "segments").items.size(); ++j)
         h += "<h2>Segment " + std::to_string(j) + "</h2>\n" + claims_table(at(at(at(cert, "segments"), j), "claims"));

@@ -1,6 +1,7 @@
 # The README's figure of the Blender add-on: the scene of tests/blender/addon_test.py after
-# "Build RMDF motion" (the camera's path as a tube, its view axis every 5 frames as a thin
-# cone pointing at the target, the keyed poses as larger cones), rendered with Cycles (CPU):
+# "Build RMDF motion" with Rolls: free (the camera's path as a blue tube, its view axis every 5
+# frames as a thin cone pointing at the target, the keyed poses as larger cones) beside the same
+# keys with Rolls: keyed (the path as a red tube), rendered with Cycles (CPU):
 #   blender -b --factory-startup --python scripts/blender_figure.py -- SOURCE_DIR OUT.png
 import math
 import os
@@ -14,7 +15,13 @@ sys.path.insert(0, os.path.join(src, "tests", "blender"))
 sys.argv = [sys.argv[0], "--", src, os.path.join(os.path.dirname(os.path.abspath(png)), "figure-work")]
 import addon_test  # noqa: E402  (builds the scenes and checks them; leaves scene 2 loaded)
 
-sc, cam, target = addon_test.scene((0, 0, 0))
+sc, cam, target = addon_test.scene((0, 0, 0), "KEYED")
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+keyed_pts = []
+for f in range(1, 101):
+    sc.frame_set(f)
+    keyed_pts.append(cam.matrix_world.translation.copy())
+sc, cam, target = addon_test.scene((0, 0, 0), "FREE")
 assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
 
 
@@ -33,16 +40,21 @@ pts = []
 for f in range(1, 101):
     sc.frame_set(f)
     pts.append(cam.matrix_world.copy())
-curve = bpy.data.curves.new("path", "CURVE")
-curve.dimensions = "3D"
-curve.bevel_depth = 0.04
-spl = curve.splines.new("POLY")
-spl.points.add(len(pts) - 1)
-for p, m in zip(spl.points, pts):
-    p.co = (*m.translation, 1)
-ob = bpy.data.objects.new("path", curve)
-ob.data.materials.append(path_mat)
-sc.collection.objects.link(ob)
+def tube(name, points, mat, depth):
+    curve = bpy.data.curves.new(name, "CURVE")
+    curve.dimensions = "3D"
+    curve.bevel_depth = depth
+    spl = curve.splines.new("POLY")
+    spl.points.add(len(points) - 1)
+    for p, x in zip(spl.points, points):
+        p.co = (*x, 1)
+    ob = bpy.data.objects.new(name, curve)
+    ob.data.materials.append(mat)
+    sc.collection.objects.link(ob)
+
+
+tube("path", [m.translation for m in pts], path_mat, 0.04)
+tube("keyed path", keyed_pts, material("keyed", (0.9, 0.15, 0.1), 0.5), 0.025)
 keyed = {f for f, _, _ in addon_test.POSES}
 flip = Quaternion((1, 0, 0), math.pi)  # a cone's tip is its +Z: turn it to the camera's -Z, the view axis
 for f in sorted(set(range(1, 101, 5)) | keyed):
@@ -59,8 +71,9 @@ world.color = (0.02, 0.02, 0.025)
 sc.world = world
 view = bpy.data.objects.new("view", bpy.data.cameras.new("view"))
 sc.collection.objects.link(view)
-lo = Vector([min(m.translation[i] for m in pts) for i in range(3)])
-hi = Vector([max(m.translation[i] for m in pts) for i in range(3)])
+allp = [m.translation for m in pts] + keyed_pts
+lo = Vector([min(p[i] for p in allp) for i in range(3)])
+hi = Vector([max(p[i] for p in allp) for i in range(3)])
 centre, extent = (lo + hi) / 2, (hi - lo).length
 view.location = centre + Vector((0.55, -0.75, 0.75)).normalized() * 1.45 * extent
 view.rotation_euler = (centre - view.location).to_track_quat("-Z", "Y").to_euler()

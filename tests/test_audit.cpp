@@ -279,6 +279,7 @@ TEST_CASE("recover_preimage: random rational A are recovered up to a complex fac
 
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
+#include "rmdf/api/api.hpp"
 
 TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omega sin(elevation)", "[track]") {
     // The polar curve o(t) is the parallel at latitude e, traversed at speed Omega cos e. A
@@ -315,4 +316,45 @@ TEST_CASE("audit-track: an exported rotation-minimizing motion shows only sampli
     CHECK(fine.total_excess < coarse.total_excess / 10);
     CHECK(coarse.keeps_origin_in_view);
     CHECK_THROWS_AS(read_track("t,x,y,z,qw,qx,qy,qz\n0,1,0,0,1,0,0,0\n", "csv"), Input_error);
+}
+
+TEST_CASE("audit-track about a target away from the origin: on axis, and pi of excess roll over a turn at 30 degrees", "[track]") {
+    const double pi = 3.14159265358979323846, rho = 6, e = pi / 6;
+    const Vec3<double> c(1, 0.5, 0.5);
+    const int n = 3000;
+    std::string csv = "t,x,y,z,qw,qx,qy,qz\n";
+    char line[400];
+    for (int k = 0; k <= n; ++k) {
+        const double t = 10.0 * k / n, az = 2 * pi * k / n;
+        const Vec3<double> d(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
+        const Vec3<double> p = c + rho * d;
+        Vec3<double> Y = Vec3<double>::k() - d.z * d;  // a level horizon, looking at c
+        Y = Y / norm(Y);
+        const Quat<double> q = camera_rotation(cross(Y, d), Y, d);
+        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
+        csv += line;
+    }
+    const Track_audit a = api::audit_track(csv, "csv", 0.4, "", "", c);
+    CHECK(a.max_off_axis < 1e-6);
+    CHECK(std::abs(a.total_excess - pi) < 1e-4);  // 2 pi sin(30 deg)
+    CHECK(a.keeps_origin_in_view);
+    // about the origin the same track reads off axis (the add-on's target at (1, 0.5, 0.5): 0.2 rad and more)
+    const Track_audit o = api::audit_track(csv, "csv", 0.4, "", "");
+    CHECK(o.max_off_axis > 0.1);
+    // degenerate samples are errors naming the sample, never NaN
+    auto field_of = [&](const std::string& bad_line) {
+        try {
+            api::audit_track("t,x,y,z,qw,qx,qy,qz\n0,5,0,0,0.5,0.5,0.5,0.5\n0.5,4,3,0,0.5,0.5,0.5,0.5\n" + bad_line, "csv", 0.4, "", "");
+        } catch (const Input_error& x) {
+            return x.field;
+        }
+        return std::string("accepted");
+    };
+    // q = (1 + i + j + k)/2 turns x to y, y to z, z to x: the camera's X is (0, 1, 0), its Z (1, 0, 0)
+    CHECK(field_of("1,5,0,1,0.5,0.5,0.5,0.5\n") == "accepted");
+    CHECK(field_of("1,5,0,1,0.25,0.25,0.25,0.25\n").find("track sample 2") == 0);  // |q| = 1/2: no orthonormal frame
+    CHECK(field_of("1,0,0,0,0.5,0.5,0.5,0.5\n").find("track sample 2") == 0);      // at the target
+    CHECK(field_of("1,nan,0,1,0.5,0.5,0.5,0.5\n") == "line 4");  // the reader names the line
+    // the line of sight along the image x-axis: the camera at (0, 5, 0) with X = (0, 1, 0)
+    CHECK(field_of("1,0,5,0,0.5,0.5,0.5,0.5\n") == "track sample 2.rotation");
 }

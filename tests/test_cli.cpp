@@ -312,3 +312,25 @@ TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each 
     CHECK(run_verify(cert + " --frobnicate").code == 2);
     CHECK(run_verify(cert + " --trust /nonexistent/key.pem").code == 3);
 }
+
+TEST_CASE("an unknown command is named, and -o - is standard output with the summary on standard error", "[cli]") {
+    const Result bad = run("frobnicate x");
+    CHECK(bad.code == exit_usage);
+    CHECK(bad.out.empty());
+    CHECK(bad.err.find("unknown command 'frobnicate'") != std::string::npos);
+    CHECK(bad.err.find("certify") != std::string::npos);  // the commands it has
+    const std::string ex1 = source_dir() + "/examples/example1.json";
+    const Result c = run("certify " + ex1 + " -o -");
+    CHECK(c.code == exit_ok);
+    CHECK(nlohmann::json::parse(c.out)["verdict"] == "proved");  // stdout is the certificate alone
+    CHECK(c.err.find("overall: proved") != std::string::npos);
+    CHECK(run("certify " + ex1 + " -o - --html -").code == exit_bad_input);  // one standard output
+    const Result e = run("export " + ex1 + " --format csv -o -");
+    CHECK(e.code == exit_ok);
+    CHECK(e.out.rfind("t,x,y,z,qw,qx,qy,qz", 0) == 0);
+    CHECK(e.err.find("keys to standard output") != std::string::npos);
+    const Result s = run("sample " + ex1 + " --n 3 -o -");
+    CHECK(s.code == exit_ok);
+    CHECK(nlohmann::json::parse(s.out).is_array() == nlohmann::json::parse(run("sample " + ex1 + " --n 3").out).is_array());
+    CHECK(access("-", F_OK) != 0);  // no file named "-"
+}

@@ -4,6 +4,7 @@
 
 #include "support.hpp"
 
+#include "rmdf/api/api.hpp"
 #include "rmdf/api/motion.hpp"
 #include "rmdf/io/track.hpp"
 
@@ -204,4 +205,131 @@ TEST_CASE("spline certificates: segments chained exactly, joints proved, and the
     CHECK(cert["segments"][1]["verdict"] == "refuted");
     CHECK(cert["joints"].size() == 0);
     CHECK(verify_certificate(cert.dump()).ok());
+}
+
+// ---- free rolls and a chosen initial tangent (issue 21)
+
+namespace {
+std::string example(const std::string& name) { return read_file_limited(source_dir() + "/examples/" + name + ".json"); }
+std::string failures_of(const Verification& v) {
+    std::string all;
+    for (const std::string& f : v.failures) all += f + "\n";
+    return all;
+}
+}  // namespace
+
+TEST_CASE("free rolls and a free t_i: a four-key orbit flown short, certified and verified", "[spline][motion]") {
+    api::Options o;
+    // the same positions keyed level with the chord tangent: a loop of 4.6 x the polyline
+    const json keyed = api::spline_json(example("orbit_keyed"), o);
+    CHECK(keyed["shape"]["length_over_chord"].get<double>() > 3);
+    CHECK(keyed["choice"]["frames"].empty());
+    const json free = api::spline_json(example("orbit_free"), o);
+    const json& shape = free["shape"];
+    CHECK(shape["length_over_chord"].get<double>() < 1.2);
+    CHECK(shape["sweep_over_great_circle"].get<double>() < 1.2);
+    CHECK(shape["length_over_chord"].get<double>() >= 1.0);  // no path is shorter than the polyline through its keys
+    REQUIRE(free["choice"]["frames"].size() == 3);
+    CHECK_FALSE(free["choice"]["t_i"].is_null());
+    // the chosen frames are camera frames at their nodes: unit, orthogonal, u x v = p/|p|
+    const Spline_input in = read_spline(parse_json_keeping_numbers(example("orbit_free")));
+    for (const json& f : free["choice"]["frames"]) {
+        const std::size_t k = f["node"].get<std::size_t>();
+        const Vec3<double> p = evaluate_vector_double(in.nodes[k][0], "p");
+        const Vec3<double> u(std::stod(f["u"][0].get<std::string>()), std::stod(f["u"][1].get<std::string>()), std::stod(f["u"][2].get<std::string>()));
+        const Vec3<double> v(std::stod(f["v"][0].get<std::string>()), std::stod(f["v"][1].get<std::string>()), std::stod(f["v"][2].get<std::string>()));
+        CHECK(std::abs(norm(u) - 1) < 1e-14);
+        CHECK(std::abs(dot(u, v)) < 1e-14);
+        CHECK(norm(cross(u, v) - p / norm(p)) < 1e-14);
+    }
+    // certified and verified: the certificate's statement is the input as given, the choice its witness
+    const api::Certified c = api::certify(example("orbit_free"), o);
+    CHECK(c.verdict == "proved");
+    CHECK(c.certificate["statement"]["input"] == example("orbit_free"));
+    CHECK(c.certificate["witness"]["choice"]["frames"] == free["choice"]["frames"]);
+    CHECK(c.certificate["annotations"]["shape"]["length_over_chord"] == shape["length_over_chord"]);
+    const Verification v = verify_certificate(c.certificate.dump());
+    INFO(failures_of(v));
+    CHECK(v.ok());
+}
+
+TEST_CASE("a spline certificate's choice must fill exactly what the statement leaves free", "[spline][motion][forgery]") {
+    const json cert = api::certify(example("orbit_free"), api::Options{}).certificate;
+    auto rejected = [](json c, const std::string& field) {
+        seal(c);
+        const Verification v = verify_certificate(c.dump());
+        INFO(failures_of(v));
+        CHECK(v.status == Verification::Status::invalid);
+        CHECK(failures_of(v).find(field) != std::string::npos);
+    };
+    json a = cert;
+    a["witness"]["choice"]["frames"].erase(1);
+    rejected(a, "witness.choice.frames");
+    json b = cert;
+    b["witness"]["choice"]["t_i"] = nullptr;
+    rejected(b, "witness.choice.t_i");
+    json c = cert;
+    c["witness"]["choice"]["frames"][0]["node"] = 0;  // the first node is keyed
+    rejected(c, "witness.choice.frames[0].node");
+    json d = cert;
+    d["witness"]["choice"]["frames"][1]["u"][0] = "0x1p-3";  // not decimal text
+    rejected(d, "witness.choice.frames[1].u[0]");
+    json d2 = cert;
+    d2["witness"]["choice"]["frames"][1]["u"][0] = "0.001";  // no camera frame: the segments' data checks refuse it
+    rejected(d2, "u_f: not a unit vector");
+    // another roll at node 2 (still a camera frame) without the segments re-derived
+    json e = cert;
+    auto& f = e["witness"]["choice"]["frames"][1];
+    std::swap(f["u"], f["v"]);
+    for (auto& x : f["v"]) x = x.get<std::string>()[0] == '-' ? x.get<std::string>().substr(1) : "-" + x.get<std::string>();
+    rejected(e, "segments");
+    // a keyed spline's choice is empty
+    json g = api::certify(example("orbit_keyed"), api::Options{}).certificate;
+    CHECK(g["witness"]["choice"]["frames"].empty());
+    CHECK(g["witness"]["choice"]["t_i"].is_null());
+    g["witness"]["choice"]["t_i"] = {"1", "0", "0"};
+    rejected(g, "witness.choice.t_i");
+}
+
+TEST_CASE("spline input: which nodes may leave their roll to rmdf", "[spline][motion][input]") {
+    auto field_of = [](const std::string& text) {
+        try {
+            read_spline(parse_json_keeping_numbers(text));
+        } catch (const Input_error& e) {
+            return e.field;
+        }
+        return std::string("accepted");
+    };
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0]}, {"p": [0, 1, 0]}]})") == "nodes[0].u");
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0], "u": [1, 0, 0]}]})") == "nodes[1].v");
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})") == "accepted");
+    const Spline_input s = read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})"));
+    CHECK(s.free_tangent);
+    CHECK(s.free_roll == std::vector<char>{0, 1});
+    CHECK_THROWS_AS(certify_spline("", s, Certify_options{}), Input_error);  // a free parameter must be chosen first
+}
+
+TEST_CASE("keyed rolls, t_i left to rmdf: the chosen tangent gives a motion where the typed one has none", "[spline][motion]") {
+    // tests/data/spline_middle_fails.json: with its t_i, segment 1 admits no interpolant
+    json j = json::parse(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json"));
+    CHECK_THROWS_AS(api::spline_json(j.dump(), api::Options{}), Spline_error);
+    j.erase("t_i");
+    const json m = api::spline_json(j.dump(), api::Options{});
+    CHECK(m["segments"].size() == 2);
+    CHECK(m["choice"]["frames"].empty());
+    CHECK_FALSE(m["choice"]["t_i"].is_null());
+    // natural keys (scene 142 of scripts/natural_keys.py --seed 7) where no tangent works: the error names
+    // the segment and the keyed node whose roll to free; freed, the motion exists
+    const std::string blocked = read_file_limited(source_dir() + "/tests/data/keyed_blocked.json");
+    try {
+        api::spline_json(blocked, api::Options{});
+        FAIL("a motion was found");
+    } catch (const Spline_error& e) {
+        CHECK(e.segment == 2);
+        CHECK(std::string(e.what()).find("node 3's roll is keyed: freeing it") != std::string::npos);
+    }
+    json freed = json::parse(blocked);
+    freed["nodes"][3].erase("u");
+    freed["nodes"][3].erase("v");
+    CHECK(api::spline_json(freed.dump(), api::Options{})["segments"].size() == 3);
 }

@@ -10,6 +10,8 @@
 #include "redteam.hpp"
 #include "support.hpp"
 
+#include "rmdf/api/api.hpp"
+
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/signature.hpp"
@@ -134,6 +136,10 @@ TEST_CASE("red team: two interpolants in the balanced parametrization, and a bra
 TEST_CASE("red team: a spline (Example 4, a quarter turn of the helix)", "[redteam]") {
     const std::string text = text_of("examples/helix4_quarter.json");
     attack("spline", certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{}));
+}
+
+TEST_CASE("red team: a spline with free rolls and t_i chosen by rmdf (its choice a witness)", "[redteam]") {
+    attack("free rolls", api::certify(text_of("examples/orbit_free.json"), api::Options{}).certificate);
 }
 
 TEST_CASE("red team: audits by quaternions, by matrix, by control points", "[redteam]") {

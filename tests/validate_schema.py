@@ -13,7 +13,7 @@ rmdf, src = sys.argv[1], sys.argv[2]
 schema = json.load(open(f"{src}/reports/certificate-v3.schema.json"))
 validator = jsonschema.Draft202012Validator(schema)
 jobs = [["certify", f"{src}/examples/example{n}.json"] for n in (1, 2, 3)]
-jobs += [["certify", f"{src}/examples/helix4_quarter.json"], ["certify", f"{src}/tests/data/rho1_zero_at_k.json"], ["certify", f"{src}/tests/data/no_interpolant.json"],
+jobs += [["certify", f"{src}/examples/orbit_free.json"], ["certify", f"{src}/examples/helix4_quarter.json"], ["certify", f"{src}/tests/data/rho1_zero_at_k.json"], ["certify", f"{src}/tests/data/no_interpolant.json"],
          ["certify", f"{src}/tests/data/spline_middle_fails.json"]]
 jobs += [["audit", f"{src}/examples/example1.json", f"{src}/examples/audit/example1_{kind}.json"]
          for kind in ("quaternion", "matrix", "control_points")]

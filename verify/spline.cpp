@@ -32,6 +32,48 @@ Jv joint(std::size_t j, const Ends& prev, const Ends& cur) {
                       Jv::object({{"position_and_frame_equal", Jv::of(cont)}, {"tangent_gap_bound", Jv::string_value(up(gap))}}));
 }
 
+/// witness.choice: {"t_i": null or [x, y, z], "frames": [{"node": k, "u": V, "v": V}]}, each
+/// number decimal text; it must fill exactly the parameters the statement leaves free.
+Spline_input resolved_by_choice(Reader& rd, const Spline_input& in, const Jv& choice) {
+    const std::string p = "witness.choice";
+    rd.object(choice, p, {"t_i", "frames"});
+    auto vec = [&](const Jv& v, const std::string& f) {
+        const Jv& a = rd.array_of(v, f, 3);
+        std::array<std::string, 3> out;
+        for (std::size_t c = 0; c < 3; ++c) {
+            out[c] = rd.string(a.items[c], f + "[" + std::to_string(c) + "]", 400);
+            Rational q;
+            if (!decimal_value(out[c], q)) rd.reject(f + "[" + std::to_string(c) + "]", "expected a decimal, found \"" + out[c].substr(0, 40) + "\"");
+        }
+        return out;
+    };
+    Spline_choice c;
+    const Jv& t = rd.member(choice, p, "t_i");
+    if (!t.is(Jv::Kind::null)) c.t_i = vec(t, p + ".t_i");
+    const Jv& frames = rd.array(rd.member(choice, p, "frames"), p + ".frames", 0, in.nodes.size());
+    for (std::size_t k = 0; k < frames.items.size(); ++k) {
+        const std::string f = p + ".frames[" + std::to_string(k) + "]";
+        const Jv& fr = rd.object(frames.items[k], f, {"node", "u", "v"});
+        const long long node = rd.integer(rd.member(fr, f, "node"), f + ".node", 1, static_cast<long long>(in.nodes.size()) - 1);
+        c.frames.push_back({static_cast<std::size_t>(node), {vec(rd.member(fr, f, "u"), f + ".u"), vec(rd.member(fr, f, "v"), f + ".v")}});
+    }
+    try {
+        return resolved(in, c, p);
+    } catch (const Input_error& e) {
+        rd.reject(e.field, std::string(e.what()).substr(e.field.size() + 2));
+    }
+    return in;
+}
+
+/// annotations.shape: null (no double motion) or the shape measures, finite numbers (recorded, not derived).
+void check_shape(Reader& rd, const Jv& shape, const std::string& p) {
+    if (shape.is(Jv::Kind::null)) return;
+    const std::initializer_list<const char*> keys = {"length", "chord", "length_over_chord", "sweep", "great_circle", "sweep_over_great_circle",
+                                                      "horizon_tilt", "lowest_key_z", "lowest_z", "below_lowest_key", "below_relative"};
+    rd.object(shape, p, keys);
+    for (const char* k : keys) rd.double_number(rd.member(shape, p, k), p + "." + k);
+}
+
 }  // namespace
 
 void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
@@ -46,10 +88,14 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         rd.reject("statement.input", std::string("does not read as a spline: ") + e.what());
     }
     const std::size_t n_max = spline.nodes.size() - 1;
-    const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"segments"});
+    const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"choice", "segments"});
+    // the free parameters (rolls of nodes given by p only, an absent t_i): the certifier's choice is a
+    // witness; the segments are derived from the statement with it filled in (no search here)
+    spline = resolved_by_choice(rd, spline, rd.member(wit, "witness", "choice"));
     const Jv& wsegs = rd.array(rd.member(wit, "witness", "segments"), "witness.segments", 1, n_max);
-    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments"});
+    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments", "shape"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
+    check_shape(rd, rd.member(ann, "annotations", "shape"), "annotations.shape");
     const Jv& asegs = rd.array_of(rd.member(ann, "annotations", "segments"), "annotations.segments", wsegs.items.size());
     Jv segments = Jv::array(), joints = Jv::array();
     Expr3 t_i = spline.t_i;
@@ -95,6 +141,12 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(v.verdict), "verdict");
     v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) + " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
+    const Jv& choice = rd.member(wit, "witness", "choice");
+    const std::size_t free_rolls = rd.member(choice, "witness.choice", "frames").items.size();
+    const bool chosen_t = !rd.member(choice, "witness.choice", "t_i").is(Jv::Kind::null);
+    if (free_rolls > 0 || chosen_t)
+        v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" + (chosen_t ? " and the initial tangent" : "") +
+                            " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
     v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" + std::to_string(exact_signs) + " signs decided in the exact tower)");
     v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
     v.annotations.push_back("segments' double_run, enclosures, stages, deviations: recorded; checked as for a segment");

@@ -20,10 +20,11 @@ rmdf.NoInterpolant (4) or rmdf.Error (1: a bug), the exit codes of the command.
 """
 
 import json as _json
+import operator as _operator
 import os as _os
 import warnings as _warnings
 
-__all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline",
+__all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline", "report",
            "version", "__version__", "Error", "InputError", "NoInterpolant", "RefusedWarning"]
 
 
@@ -63,29 +64,67 @@ def version():
     return _rmdf.version()
 
 
+def _plain(x):
+    """numpy arrays and scalars (and anything with tolist / item) as JSON values."""
+    if hasattr(x, "tolist"):
+        return x.tolist()
+    if hasattr(x, "item"):
+        return x.item()
+    raise TypeError(f"Object of type {type(x).__name__} is not a number, a list or a dict")
+
+
+def _decode(b, what):
+    try:
+        return b.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"{what}: not UTF-8 text (byte {e.start}: {e.reason})", what) from None
+
+
 def _text(x, what):
-    """JSON text of a dict, or the text of the file a str / PathLike names, or bytes as text."""
+    """JSON text of a dict (numbers may be numpy arrays and scalars), or the text of the file a str /
+    PathLike names, or bytes as text."""
     if isinstance(x, dict):
         try:
-            return _json.dumps(x, allow_nan=False)
+            return _json.dumps(x, allow_nan=False, default=_plain)
         except ValueError as e:  # NaN or infinity
             raise InputError(f"{what}: {e} (numbers must be finite)", what) from None
         except TypeError as e:
             raise InputError(f"{what}: {e}", what) from None
     if isinstance(x, (bytes, bytearray)):
-        return bytes(x).decode("utf-8")
+        return _decode(bytes(x), what)
     if isinstance(x, (str, _os.PathLike)):
         try:
             with open(x, "rb") as f:
-                return f.read(1 << 26).decode("utf-8")
+                return _decode(f.read(1 << 26), what)
         except OSError as e:
             raise InputError(f"file: cannot read {x!r}: {e.strerror}", "file") from None
     raise InputError(f"{what}: expected a dict or a file name, got {type(x).__name__}", what)
 
 
+def _integer(x, what):
+    """An integer (also numpy's), else an InputError naming the argument."""
+    if isinstance(x, bool):
+        raise InputError(f"{what}: expected an integer, got bool", what)
+    try:
+        return _operator.index(x)
+    except TypeError:
+        raise InputError(f"{what}: expected an integer, got {type(x).__name__} {x!r}", what) from None
+
+
 def _options(arith=None, digits=None, tolerance=None, max_degree=None, parametrization=None, n=None, exact_seconds=None):
-    return {k: v for k, v in dict(arith=arith, digits=digits, tolerance=tolerance, max_degree=max_degree,
-                                   parametrization=parametrization, n=n, exact_seconds=exact_seconds).items() if v is not None}
+    o = {}
+    for k, v in dict(arith=arith, parametrization=parametrization).items():
+        if v is not None:
+            if not isinstance(v, str):
+                raise InputError(f"{k}: expected a string, got {type(v).__name__}", k)
+            o[k] = v
+    for k, v in dict(digits=digits, max_degree=max_degree, n=n).items():
+        if v is not None:
+            o[k] = _integer(v, k)
+    for k, v in dict(tolerance=tolerance, exact_seconds=exact_seconds).items():
+        if v is not None:
+            o[k] = _number(v, k)
+    return o
 
 
 def _warn(message):
@@ -135,15 +174,20 @@ def audit(data, curve, tolerance=None, exact_seconds=None):
     return _json.loads(_rmdf.audit(_text(data, "data"), _text(curve, "curve"), o))
 
 
-def audit_track(track, format=None, half_fov=0.4, camera=None):
+def audit_track(track, format=None, half_fov=0.4, camera=None, target=(0.0, 0.0, 0.0), target_node=None):
     """The roll of a camera track beyond the rotation-minimizing minimum (``rmdf audit-track``).
     track: a file name (.gltf with embedded or separate buffers, .glb, .csv, .json) or bytes
-    (then give format).  camera: the camera's name in a glTF file with several."""
+    (then give format).  camera: the camera's name in a glTF file with several.  target: the
+    point the camera images (x, y, z), the origin unless given; target_node: in a glTF file, the
+    node whose position at each sample is the target instead."""
+    target = tuple(float(c) for c in target)
+    if len(target) != 3:
+        raise InputError("target: expected (x, y, z)", "target")
     if isinstance(track, (bytes, bytearray)):
         if not format:
             format = "gltf"
-        return _rmdf.audit_track_bytes(bytes(track), format, half_fov, camera or "")
-    return _rmdf.audit_track_file(_os.fspath(track), format or "", half_fov, camera or "")
+        return _rmdf.audit_track_bytes(bytes(track), format, half_fov, camera or "", target, target_node or "")
+    return _rmdf.audit_track_file(_os.fspath(track), format or "", half_fov, camera or "", target, target_node or "")
 
 
 def export(data, path=None, format="gltf", fps=30, duration=5, by="t", tolerance=None, max_degree=None, parametrization=None):
@@ -152,12 +196,45 @@ def export(data, path=None, format="gltf", fps=30, duration=5, by="t", tolerance
     if by not in ("t", "arclength"):
         raise InputError("by: must be t or arclength", "by")
     o = _options(None, None, tolerance, max_degree, parametrization)
-    out = _rmdf.export(_text(data, "data"), o, format, float(fps), float(duration), by == "arclength")
+    out = _rmdf.export(_text(data, "data"), o, format, _number(fps, "fps"), _number(duration, "duration"), by == "arclength")
     if path is not None:
-        tmp = _os.fspath(path) + ".tmp"
+        _write(path, out)
+    return out
+
+
+def _number(x, what):
+    """A real number (also numpy's), else an InputError naming the argument."""
+    if isinstance(x, bool) or not hasattr(x, "__float__") or isinstance(x, (str, bytes)):
+        raise InputError(f"{what}: expected a number, got {type(x).__name__}", what)
+    return float(x)
+
+
+def _write(path, data):
+    """Writes bytes or text to path atomically (a temporary beside it, renamed); an InputError
+    naming the path when that fails."""
+    p = _os.fspath(path)
+    tmp = p + ".tmp"
+    try:
         with open(tmp, "wb") as f:
-            f.write(out)
-        _os.replace(tmp, path)
+            f.write(data if isinstance(data, (bytes, bytearray)) else data.encode("utf-8"))
+        _os.replace(tmp, p)
+    except OSError as e:
+        try:
+            _os.remove(tmp)
+        except OSError:
+            pass
+        raise InputError(f"path: cannot write {p!r}: {e.strerror}", "path") from None
+
+
+def report(certificate, path):
+    """Writes the report of a certificate (a dict, or its file) to path: HTML, or Markdown when
+    path ends in .md (``rmdf certify --html / --md``).  Returns the report's text."""
+    if isinstance(certificate, dict):
+        text = _json.dumps(certificate, indent=2) + "\n"
+    else:
+        text = _text(certificate, "certificate")
+    out = _rmdf.report(text, _os.fspath(path).endswith(".md"))
+    _write(path, out)
     return out
 
 

@@ -140,6 +140,84 @@ def test_spline_chooses_an_interpolant_per_segment():
     assert all(g["chosen"] in ("A", "B") for g in s["segments"])
 
 
+def test_free_rolls_give_a_short_motion_and_the_certificate_records_the_choice():
+    free = os.path.join(SRC, "examples", "orbit_free.json")
+    s = rmdf.spline(free)
+    assert len(s["choice"]["frames"]) == 3 and s["choice"]["t_i"] is not None
+    assert 1.0 <= s["shape"]["length_over_chord"] < 1.2
+    keyed = rmdf.spline(os.path.join(SRC, "examples", "orbit_keyed.json"))
+    assert keyed["shape"]["length_over_chord"] > 3 and keyed["choice"]["frames"] == []
+    c = rmdf.certify(free)
+    assert c["verdict"] == "proved" and c["witness"]["choice"]["frames"] == s["choice"]["frames"]
+    assert rmdf.verify(c)["status"] == "valid"
+
+
+def quaternion_of(m):
+    """The unit quaternion (w, x, y, z) of a rotation matrix (Shepperd: the largest pivot)."""
+    t = [m[0, 0] + m[1, 1] + m[2, 2], m[0, 0], m[1, 1], m[2, 2]]
+    k = int(np.argmax(t))
+    if k == 0:
+        w = math.sqrt(1 + t[0]) / 2
+        return [w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)]
+    i, j, l = [(0, 1, 2), (1, 2, 0), (2, 0, 1)][k - 1]
+    r = math.sqrt(1 + m[i, i] - m[j, j] - m[l, l]) / 2
+    q = [0.0] * 4
+    q[0] = (m[l, j] - m[j, l]) / (4 * r)
+    q[1 + i], q[1 + j], q[1 + l] = r, (m[j, i] + m[i, j]) / (4 * r), (m[l, i] + m[i, l]) / (4 * r)
+    return q
+
+
+def test_numpy_arrays_and_scalars_are_numbers_and_bad_text_is_an_input_error():
+    d = json.load(open(EX1))
+    d["p_i"] = np.array([3.0, 0.0, 0.0])
+    d["p_f"] = [np.int64(0), np.float32(2), 0]
+    assert rmdf.construct(d)["solutions"][0]["k"] == rmdf.construct(EX1)["solutions"][0]["k"]
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(b"\xff\xfe not text")
+    assert e.value.field == "data"
+
+
+def test_wrong_arguments_are_input_errors_naming_them(tmp_path):
+    for call, field in [(lambda: rmdf.sample(EX1, "5"), "n"), (lambda: rmdf.sample(EX1, 2.5), "n"),
+                        (lambda: rmdf.construct(EX1, tolerance="x"), "tolerance"), (lambda: rmdf.export(EX1, fps="30"), "fps"),
+                        (lambda: rmdf.export(EX1, tmp_path / "no" / "such" / "dir.glb"), "path")]:
+        with pytest.raises(rmdf.InputError) as e:
+            call()
+        assert e.value.field == field
+    assert len(rmdf.sample(EX1, np.int64(3))[0]["t"]) == 3
+
+
+def test_report_writes_html_and_markdown(tmp_path):
+    c = rmdf.certify(EX1)
+    html = rmdf.report(c, tmp_path / "r.html")
+    assert html.startswith("<!DOCTYPE html>") or "<html" in html[:200]
+    assert (tmp_path / "r.html").read_text() == html
+    md = rmdf.report(c, tmp_path / "r.md")
+    assert md.startswith("#") and "proved" in md
+
+
+def test_audit_track_about_a_target(tmp_path):
+    # a level orbit at 30 degrees around (1, 0.5, 0.5): on axis about it, pi of excess roll over the turn
+    c, e, rows = np.array([1.0, 0.5, 0.5]), math.pi / 6, ["t,x,y,z,qw,qx,qy,qz"]
+    for k in range(2001):
+        az = 2 * math.pi * k / 2000
+        d = np.array([math.cos(e) * math.cos(az), math.cos(e) * math.sin(az), math.sin(e)])
+        y = np.array([0, 0, 1.0]) - d[2] * d
+        y /= np.linalg.norm(y)
+        x = np.cross(y, d)
+        m = np.column_stack([x, y, d])
+        q = quaternion_of(m)
+        p = c + 6 * d
+        rows.append(",".join(repr(float(v)) for v in [k / 200, *p, *q]))
+    (tmp_path / "orbit.csv").write_text("\n".join(rows) + "\n")
+    a = rmdf.audit_track(tmp_path / "orbit.csv", target=c)
+    assert a["max_off_axis_angle"] < 1e-6
+    assert a["total_excess_roll"] == pytest.approx(math.pi, abs=1e-3)
+    assert rmdf.audit_track(tmp_path / "orbit.csv")["max_off_axis_angle"] > 0.1  # about the origin
+    with pytest.raises(rmdf.InputError):
+        rmdf.audit_track(tmp_path / "orbit.csv", target=(1, 2))
+
+
 def test_numbers_of_any_magnitude_are_exact(tmp_path):
     # a JSON number literal beyond double range is read exactly (10^400), not as malformed JSON
     text = open(EX1).read().replace('"p_f": [0, 2, 0]', '"p_f": [0, 1e400, 0]')

@@ -29,7 +29,7 @@ def look_at(p, roll):
     return Vector(p).normalized().to_track_quat("Z", "Y") @ Quaternion((0, 0, 1), roll)
 
 
-def scene(target_at):
+def scene(target_at, rolls="KEYED"):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     sc = bpy.context.scene
     sc.render.fps = 24
@@ -57,6 +57,7 @@ def scene(target_at):
         cam.keyframe_insert("rotation_quaternion", frame=f)
     bpy.context.view_layer.objects.active = cam
     sc.rmdf_target = target
+    sc.rmdf_rolls = rolls
     return sc, cam, target
 
 
@@ -65,18 +66,20 @@ def export(path):
                               export_force_sampling=True, export_yup=True, use_selection=False)
 
 
-def check_motion(sc, cam, target, target_at):
+def check_motion(sc, cam, target, target_at, keyed=True):
     r = json.loads(sc.rmdf_report)
     assert len(r["segments"]) == 3, r
     for s in r["segments"]:
         assert s["verdict"] == "proved", s
-    for f, p, roll in POSES:
+    assert r["rolls"] == ("KEYED" if keyed else "FREE"), r
+    assert r["chosen_rolls"] == (0 if keyed else 3), r
+    for n, (f, p, roll) in enumerate(POSES):
         sc.frame_set(f)
         m = cam.matrix_world
         want = Vector(p) + Vector(target_at)
         assert (m.translation - want).length < 1e-4, (f, m.translation, want)
         q = look_at(p, roll).to_matrix()
-        for c in range(3):  # image axes x, y and the view axis
+        for c in range(3 if keyed or n == 0 else 0):  # image axes x, y and the view axis (free rolls: the first pose only)
             assert (Vector(m.col[c][:3]) - q.col[c]).length < 1e-4, (f, c, m, q)
     for f in range(1, 101):
         sc.frame_set(f)
@@ -121,5 +124,17 @@ cx = sum(x for x, _ in bright) / len(bright) / w
 cy = sum(y for _, y in bright) / len(bright) / h
 assert abs(cx - 0.5) < 0.1 and abs(cy - 0.5) < 0.1, (cx, cy)
 print(f"rmdf-addon: render: target at ({cx:.3f}, {cy:.3f}) of the image, {len(bright)} bright pixels")
+export(os.path.join(out, "after_target.glb"))  # measured about the target by audit-track --target in blender_addon.sh
+
+# 4. free rolls (the default): the same keys flown without the loop that keyed level rolls force
+sc, cam, target = scene((0, 0, 0), "FREE")
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+free = check_motion(sc, cam, target, (0, 0, 0), keyed=False)
+export(os.path.join(out, "after_free.glb"))
+kl, fl = r["shape"]["length_over_chord"], free["shape"]["length_over_chord"]
+print(f"rmdf-addon: length over the keys' polyline: keyed rolls {kl:.3f}, free rolls {fl:.3f}; warnings keyed {r['warnings']}, free {free['warnings']}")
+assert fl < 1.3 and fl < kl, (fl, kl)
+with open(os.path.join(out, "report_free.json"), "w") as f:
+    json.dump(free, f, indent=1)
 print("rmdf-addon: segments", [(s["chosen"], s["k"], s["verdict"]) for s in r["segments"]])
 print("rmdf-addon: ok")

@@ -45,6 +45,12 @@ ok = kinds == {"CUBICSPLINE"} and len(moved) == 2
 print(("ok  " if ok else "FAIL") + f" bezier-30.glb holds {sorted(kinds)} samplers on {len(moved)} animated nodes (want CUBICSPLINE on 2)")
 sys.exit(0 if ok else 1)
 PY
+# CUBICSPLINE quaternion keys of opposite signs: a warning naming the channel; none for the split rig
+"$rmdf" audit-track "$work/flip-30.glb" >/dev/null 2>"$work/warn.txt" || true
+if grep -q "warning: gltf.animations\[0\].channels\[[0-9]*\]: 1 pair(s) of neighbouring CUBICSPLINE rotation keys have opposite signs" "$work/warn.txt"; then
+  echo "ok   flip-30.glb: $(head -c 160 "$work/warn.txt")"; else echo "FAIL: no sign warning on flip-30.glb: $(cat "$work/warn.txt")"; fail=1; fi
+"$rmdf" audit-track "$work/bezier-30.glb" >/dev/null 2>"$work/warn.txt"
+if [ -s "$work/warn.txt" ]; then echo "FAIL: warnings on bezier-30.glb: $(cat "$work/warn.txt")"; fail=1; else echo "ok   bezier-30.glb: no warning"; fi
 # a file with two cameras needs --camera; a .gltf without its .bin names the buffer
 if "$rmdf" audit-track "$work/keys-30.glb" >/dev/null 2>"$work/err.txt"; then echo "FAIL: two cameras accepted without --camera"; fail=1; fi
 grep -q "camera: the file holds several cameras ('Orbit', 'Still')" "$work/err.txt" && echo "ok   two cameras: $(cat "$work/err.txt")" || { cat "$work/err.txt"; fail=1; }

@@ -10,6 +10,8 @@
 #                         whose rotations are keyed at every frame (an animated hierarchy)
 #   bezier-E.glb          the same empties keyed every 10 degrees of the turn with Bezier
 #                         keys, exported without sampling (CUBICSPLINE samplers)
+#   flip-30.glb           one empty turning the whole revolution, Bezier keys: quaternion keys of
+#                         opposite signs at the half turn (audit-track warns)
 # The excess roll of a look-at camera (up +Z) once round a circle of latitude e is the
 # holonomy 2 pi sin(e): pi at 30 degrees, 0 at 0.
 import math
@@ -94,6 +96,27 @@ def rig(elev, keys, step, bezier):
                 kp.interpolation = "BEZIER" if bezier else "LINEAR"
 
 
+def flip_rig(elev, keys, step):
+    """One empty turning a whole revolution with Bezier keys: Blender 3.4 writes its quaternion keys
+    with w >= 0, so the neighbouring keys at the half turn have opposite signs (audit-track warns)."""
+    scene = clear()
+    scene.frame_start, scene.frame_end = 1, keys * step + 1
+    rig_ = bpy.data.objects.new("Rig", None)
+    scene.collection.objects.link(rig_)
+    rig_.rotation_mode = "QUATERNION"
+    cam = camera("Orbit", "OrbitCam")
+    cam.parent = rig_
+    p = (R * math.cos(elev), 0.0, R * math.sin(elev))
+    cam.location = p
+    cam.rotation_quaternion = look_at(p)
+    for k in range(keys + 1):
+        rig_.rotation_quaternion = Quaternion((0, 0, 1), 2 * math.pi * k / keys)
+        rig_.keyframe_insert("rotation_quaternion", frame=k * step + 1)
+    for fc in rig_.animation_data.action.fcurves:
+        for kp in fc.keyframe_points:
+            kp.interpolation = "BEZIER"
+
+
 for deg in (30, 0):
     e = math.radians(deg)
     keyed_circle(e, still=True)
@@ -105,4 +128,6 @@ for deg in (30, 0):
     export(os.path.join(out, f"parented-{deg}.glb"), "GLB")
     rig(e, 36, 5, bezier=True)
     export(os.path.join(out, f"bezier-{deg}.glb"), "GLB", sampling=False)
+flip_rig(math.radians(30), 36, 5)
+export(os.path.join(out, "flip-30.glb"), "GLB", sampling=False)
 print("rmdf: tracks written to", out)

@@ -15,6 +15,8 @@
 
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"
+#include "rmdf/numeric/motion_choice.hpp"
+#include "rmdf/input/input.hpp"
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
 
@@ -82,16 +84,34 @@ json audit(const std::string& data_text, const std::string& curve_text, const Op
 /// `rmdf audit-track` on a track's bytes: format gltf (also .glb), csv or json; camera: a
 /// camera's (or its node's) name in a glTF file with several, empty for the only one;
 /// base_dir: where a .gltf file's separate buffers are.
+/// target: the point the camera images (default the origin); target_node: in a glTF file, the node
+/// whose world position at each sample is the target instead.
 Track_audit audit_track(const std::string& bytes, const std::string& format, double half_fov = 0.4, const std::string& camera = "",
-                        const std::string& base_dir = "");
+                        const std::string& base_dir = "", const Vec3<double>& target = Vec3<double>(), const std::string& target_node = "");
 /// The same on a file: its format from its name unless given, its buffers beside it.
-Track_audit audit_track_file(const std::string& path, const std::string& format = "", double half_fov = 0.4, const std::string& camera = "");
+Track_audit audit_track_file(const std::string& path, const std::string& format = "", double half_fov = 0.4, const std::string& camera = "",
+                             const Vec3<double>& target = Vec3<double>(), const std::string& target_node = "");
 /// The format of a track file from its name (.csv, .json, else glTF).
 std::string track_format(const std::string& path);
 
+/// A spline file's input with its free parameters (rolls of nodes given by p only, an absent
+/// t_i) chosen by rmdf (rmdf/numeric/motion_choice.hpp): `in` as given, `resolved` with the
+/// choice filled in as exact decimals, the branch label of each segment (empty: nothing free, the
+/// least great-circle deviation decides).
+struct Resolved_spline {
+    Spline_input in, resolved;
+    std::optional<Spline_choice> choice;
+    std::vector<char> labels;
+    int constructions = 0;  ///< the search's segment constructions (0: nothing free)
+};
+/// \throws Input_error, Spline_error (no motion: names the segment and what to free).
+Resolved_spline resolve_spline(const std::string& spline_text, const Options& o);
+
 /// The G1 spline (or one segment) of a spline file's text, each segment's interpolant chosen.
 std::vector<Spline_segment<double>> spline(const std::string& spline_text, const Options& o);
-/// `rmdf spline`: every segment, the interpolant chosen and why.
+std::vector<Spline_segment<double>> spline(const Resolved_spline& r, const Options& o);
+/// `rmdf spline`: every segment, the interpolant chosen and why, rmdf's choice of the free
+/// parameters, and the shape measures.
 json spline_json(const std::string& spline_text, const Options& o);
 /// `rmdf export`: the keys of the motion at fps for duration seconds, uniform in t or arc length.
 std::vector<Keyframe> keys(const std::string& spline_text, const Options& o, double fps, double duration, bool by_arclength);

@@ -7,7 +7,10 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,13 +43,30 @@ Expr3 read_vector(const nlohmann::json& j, const std::string& name);
 Segment_input read_segment(const nlohmann::json& j);
 
 /// A spline: {"nodes": [{"p": V, "u": V, "v": V}, ...], "t_i": V}.  A segment file is
-/// also accepted (as the spline of its two nodes).
+/// also accepted (as the spline of its two nodes).  A node after the first may give p only (its
+/// roll is free: rmdf chooses it), and t_i may be left out (rmdf chooses it): see
+/// rmdf/numeric/motion_choice.hpp and resolved().
 struct Spline_input {
-    std::vector<std::array<Expr3, 3>> nodes;  ///< p, u, v of each node
-    Expr3 t_i;
+    std::vector<std::array<Expr3, 3>> nodes;  ///< p, u, v of each node (u, v empty where the roll is free)
+    std::vector<char> free_roll;              ///< per node: 1 when u, v were not given
+    Expr3 t_i;                                ///< empty when free_tangent
+    bool free_tangent = false;
+
+    bool has_free() const;
 };
 /// \throws Input_error naming the field ("nodes[2].u[1]", ...).
 Spline_input read_spline(const nlohmann::json& j);
+
+/// What rmdf chose for a spline's free parameters, as exact text (decimals): the initial tangent
+/// when it was free, the frame of every free node.
+struct Spline_choice {
+    std::optional<std::array<std::string, 3>> t_i;
+    std::vector<std::pair<std::size_t, std::array<std::array<std::string, 3>, 2>>> frames;  ///< node, (u, v)
+};
+/// The spline with its free parameters filled in from `c`.
+/// \throws Input_error when `c` does not fill exactly the free parameters (field `where`).
+Spline_input resolved(const Spline_input& in, const Spline_choice& c, const std::string& where = "choice");
+/// Every node in double (a free node's u and v are zero vectors: resolve it first).
 std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s);
 Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name);
 

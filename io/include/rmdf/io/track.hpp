@@ -1,6 +1,7 @@
 // `rmdf audit-track`: the roll of a camera track beyond the rotation-minimizing minimum.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,25 +18,32 @@ struct Track_sample {
     double t = 0;
     Vec3<double> position;
     Quat<double> rotation;
+    std::optional<Vec3<double>> target;  ///< the point imaged at this sample (glTF --target-node), if the track says
 };
 
 /// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
 /// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
 /// .gltf or .glb).  \throws Input_error naming the field or line.
 std::vector<Track_sample> read_track(const std::string& bytes, const std::string& format, const std::string& camera = "",
-                                     const std::string& base_dir = "");
+                                     const std::string& base_dir = "", const std::string& target_node = "", std::vector<std::string>* warnings = nullptr);
 /// The camera track of a glTF 2.0 file (.gltf with embedded or separate buffers, or .glb): the
 /// world transform of the camera node (`camera`: its name or its camera's; empty: the only
 /// one) composed through its parents, sampled at every key time of every channel that moves
 /// the node or a parent (LINEAR, STEP; CUBICSPLINE keys subdivided 16 times).  Separate buffers
-/// are read from `base_dir` (relative URIs only).  \throws Input_error naming the field.
-std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera);
+/// are read from `base_dir` (relative URIs only).  With `target_node` (a node's name), each sample
+/// holds that node's world position at its time (its channels' key times are sampled too).
+/// \throws Input_error naming the field.
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera,
+                                          const std::string& target_node = "", std::vector<std::string>* warnings = nullptr);
 
 struct Track_audit {
     std::vector<double> t, excess_roll, roll_rate, off_axis;  ///< per sample (rate: central differences)
     double total_excess = 0;      ///< |excess roll at the end|
     double total_variation = 0;   ///< sum of |changes| of the excess roll
-    double max_off_axis = 0;      ///< largest angle between the optical axis and the direction to the origin
+    double max_off_axis = 0;      ///< largest angle between the optical axis and the direction to the target
+    Vec3<double> target;          ///< the point imaged (the origin unless given)
+    std::string target_node;      ///< or the glTF node whose position each sample holds (--target-node)
+    std::vector<std::string> warnings;  ///< what the reader found suspicious (CUBICSPLINE quaternion keys of opposite signs)
     bool keeps_origin_in_view = false;  ///< max_off_axis below the half field of view
     double half_fov = 0;
     std::string method;
@@ -48,7 +56,11 @@ struct Track_audit {
 /// transport along the great-circle arc; the RMDF of the piecewise-geodesic polar
 /// curve, O(h^2) from the RMDF of the smooth one).  The excess roll is the angle, about
 /// o, from that frame's u to the camera's image axis, relative to its initial value.
-Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov = 0.4);
+/// The camera images `target` (default the origin; a sample's own target, from --target-node, first): directions and the off-axis angle are taken
+/// from it.  \throws Input_error naming the sample ("samples[k]...") for a non-finite value, a
+/// rotation that is not a unit quaternion (to 1e-4), a camera at the target, or a line of sight
+/// along the image x-axis (the roll is undefined there).
+Track_audit audit_track(const std::vector<Track_sample>& s, double half_fov = 0.4, const Vec3<double>& target = Vec3<double>());
 
 nlohmann::json track_json(const Track_audit& a);
 std::string track_table(const Track_audit& a);

@@ -56,11 +56,13 @@ inline Construct_options flying_options() {
     return o;
 }
 
-/// Constructs the G1 spline through the nodes; t_i is the first initial tangent.
+/// Constructs the G1 spline through the nodes; t_i is the first initial tangent.  Where two
+/// interpolants are admissible, segment j takes the one labelled labels[j] when given (the
+/// motion's choice, motion_choice.hpp), else the one of least great-circle deviation.
 /// \throws Spline_error, Input_error (field "nodes[j].u" ...).
 template <class T>
 std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& nodes, const Vec3<T>& t_i, double tolerance,
-                                                const Construct_options& opt = flying_options()) {
+                                                const Construct_options& opt = flying_options(), const std::vector<char>& labels = {}) {
     if (nodes.size() < 2) throw Input_error("nodes", "a spline needs at least 2 nodes");
     std::vector<Spline_segment<T>> out;
     Vec3<T> t = t_i;
@@ -87,8 +89,11 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
                                                               : "condition (35) fails for both beta_A and beta_B");
         for (int n = 0; n < seg.c.count; ++n) seg.deviation[n] = great_circle_deviation(seg.c.solution[n], seg.p.data.o_f);
         seg.chosen = 0;
-        if (seg.c.count == 2 && Scalar_traits<T>::to_double(seg.deviation[1]) < Scalar_traits<T>::to_double(seg.deviation[0]))
+        if (j < labels.size()) {
+            if (seg.c.count == 2 && seg.c.solution[1].label == labels[j]) seg.chosen = 1;
+        } else if (seg.c.count == 2 && Scalar_traits<T>::to_double(seg.deviation[1]) < Scalar_traits<T>::to_double(seg.deviation[0])) {
             seg.chosen = 1;
+        }
         seg.t_i = t;
         const Frame_jet<T> end = evaluate(seg.c.solution[seg.chosen], T(1));
         const Vec3<T> tf = seg.p.R * end.velocity;

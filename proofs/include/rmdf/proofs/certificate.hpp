@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/input/input.hpp"
+#include "rmdf/numeric/motion_choice.hpp"
+
 #include <array>
 
 #include "rmdf/verify/verify.hpp"
@@ -59,10 +62,20 @@ nlohmann::json certificate_file(const Certificate& c, const std::string& given_t
 /// the interpolant of each segment chosen by the least great-circle deviation (double
 /// evaluation of the exact curves), and the joints: position and frame continuity
 /// exactly in Q, tangent continuity by a certified bound.
-struct Spline_input;
-/// The spline certificate (kind "spline"): the spline's statement, each segment's witness (its
-/// curves and the one chosen), the segments' claims, the joints, and the annotations.
+/// The spline certificate (kind "spline"): the spline's statement (the input as given), the
+/// witness (rmdf's choice of the free parameters, each segment's curves and the one chosen), the
+/// segments' claims, the joints, and the annotations (each segment's double run, the motion's shape).
+/// `resolved` is `in` with the free parameters filled from `choice` (rmdf/input/input.hpp); where
+/// two interpolants are admissible segment j takes the one labelled labels[j] when given, else the
+/// one of least great-circle deviation.
+nlohmann::json certify_spline(const std::string& given_text, const Spline_input& in, const Spline_input& resolved,
+                              const std::optional<Spline_choice>& choice, const std::vector<char>& labels, const Certify_options& opt);
+/// A spline with nothing free.  \throws Input_error when `in` leaves a roll or t_i to rmdf.
 nlohmann::json certify_spline(const std::string& given_text, const Spline_input& in, const Certify_options& opt);
+/// witness.choice: {"t_i": null or [x, y, z], "frames": [{"node", "u", "v"}]} (decimal text).
+nlohmann::json choice_json(const std::optional<Spline_choice>& c);
+/// annotations.shape: the measures of Motion_shape (rmdf/numeric/motion_choice.hpp).
+nlohmann::json shape_json(const Motion_shape& s);
 /// `rmdf audit`: a curve computed elsewhere (its text: rmdf/verify/audit_curve.hpp), certified as
 /// a certificate of kind "audit": (12), omega . o, |A|^2 > 0, rho > 0, the interpolation misses,
 /// and whether it is one of the certified interpolants of the data (the reference, certified here

@@ -1,0 +1,76 @@
+// Camera motions a person would fly: the free parameters of a G1 RMDF spline chosen by rmdf, and
+// the measures of a motion's shape a camera operator judges it by.
+//
+// A rotation-minimizing camera picks up roll equal to the solid angle its view direction encloses,
+// so keyed level horizons demand roll the scheme can only produce through the path's shape (long
+// detours).  Left free, the roll at a node, the initial tangent t_i and the branch of each segment
+// (beta_A or beta_B, where both satisfy (35)) decide the shape.  The measure minimized is the
+// path length over the chord polyline through the keys: it is what an operator sees first (a path
+// twice the polyline loops), it is cheap and smooth in the free parameters, and on natural scenes
+// the view sweep over the great-circle angles follows it (README, "Choosing the data": the table
+// of scripts/natural_keys.py).  Everything here is double: the choice is then written as exact
+// decimals and certified as any keyed spline.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "rmdf/numeric/spline.hpp"
+
+namespace rmdf {
+
+/// What a spline's input fixes: every position; the frame (u, v) of node 0 and of every keyed
+/// node (std::nullopt: its roll is free); the initial tangent (std::nullopt: free).
+struct Motion_freedom {
+    std::vector<Vec3<double>> p;
+    std::vector<std::optional<std::array<Vec3<double>, 2>>> frame;
+    std::optional<Vec3<double>> t_i;
+};
+
+/// rmdf's choice: the initial tangent, every node's frame (keyed ones as given), the branch
+/// label of each segment, and the measure reached.
+struct Motion_choice {
+    Vec3<double> t_i;
+    std::vector<Vec3<double>> u, v;
+    std::vector<char> labels;
+    double length_over_chord = 0;
+    int constructions = 0;  ///< how many segment constructions the search ran
+};
+
+/// The search's effort: R rolls per free node on a grid (beam of B partial motions kept by
+/// length), tangents on a (2T + 1)^2 grid of angles around the first chord (keyed rolls: a wider
+/// grid), then coordinate descent on every continuous parameter (steps 0.05 rad halved to 1e-5).
+struct Choice_options {
+    int rolls = 96;
+    int beam = 8;
+    int tangent_grid = 1;
+    int keyed_tangent_grid = 4;
+    Construct_options construct = flying_options();
+};
+
+/// Chooses the free parameters of the least length over the chord polyline among the motions
+/// whose every segment admits an interpolant.  Deterministic.
+/// \throws Spline_error naming the first segment that blocks every motion tried, and saying which
+///         node's roll to free; Input_error for bad data (a node's frame, a tangent along o_0).
+Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt = {});
+
+/// The level frame at position p (z up): u = (z x o)/|z x o| (the image x-axis horizontal), v =
+/// o x u (image up has a positive z component); at o = +-z, u = (x x o)/|x x o|.
+std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p);
+
+/// The shape of a motion as a camera operator judges it.
+struct Motion_shape {
+    double length = 0, chord = 0, length_over_chord = 0;       ///< path length, polyline through the keys
+    double sweep = 0, great_circle = 0, sweep_over_great_circle = 0;  ///< integral of |o'|, sum of angles(o_k, o_k+1)
+    double horizon_tilt = 0;      ///< max over the motion of the angle between u (image x) and the plane z = 0, rad
+    double lowest_key_z = 0, lowest_z = 0;
+    double below_lowest_key = 0;  ///< max(0, lowest key's z - the motion's lowest z)
+    double below_relative = 0;    ///< that over the keys' mean distance from the target
+};
+
+/// Measured on the spline's chosen curves: lengths by 16-point Gauss-Legendre per segment,
+/// tilt and height at 65 samples per segment.
+Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const std::vector<Vec3<double>>& keys);
+
+}  // namespace rmdf

@@ -1,0 +1,268 @@
+// The choice of a motion's free parameters (rmdf/numeric/motion_choice.hpp): a beam search over
+// the rolls of the free nodes, a grid of initial tangents, then coordinate descent on all of them.
+#include "rmdf/numeric/motion_choice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rmdf {
+
+namespace {
+
+using V = Vec3<double>;
+constexpr double pi = 3.14159265358979323846;
+constexpr double infeasible = std::numeric_limits<double>::infinity();
+
+// 8-point Gauss-Legendre on [-1, 1], applied on [0, 1/2] and [1/2, 1]
+constexpr double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                          0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+constexpr double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                          0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+
+/// integral over [0, 1] of f(t), 16 points
+template <class F>
+double integrate(F f) {
+    double s = 0;
+    for (int h = 0; h < 2; ++h)
+        for (int q = 0; q < 8; ++q) s += 0.25 * gw[q] * f(0.5 * h + 0.25 * (gx[q] + 1));
+    return s;
+}
+
+/// One segment's best interpolant: the least length; `ok` false when none is admissible.
+struct Piece {
+    bool ok = false;
+    double length = 0;
+    char label = 'A';
+    V t_f;  ///< final unit tangent (user's coordinates)
+};
+
+Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, const V& vf, const V& t, double tol, const Construct_options& opt,
+            int& count) {
+    Piece best;
+    Prepared<double> p;
+    try {
+        p = prepare(Segment<double>{pi_, ui, vi, pf, uf, vf, t}, tol);
+    } catch (const Input_error&) {
+        return best;  // e.g. a tangent along o_i: not a motion
+    }
+    Context<double> ctx;
+    Construction<double> c;
+    construct(p.data, ctx, c, opt);
+    ++count;
+    for (int n = 0; n < c.count; ++n) {
+        const Solution<double>& s = c.solution[n];
+        const double len = integrate([&](double x) { return norm(evaluate(s, x).velocity); });
+        if (!(len < infeasible) || (best.ok && len >= best.length)) continue;
+        const V tf = p.R * evaluate(s, 1.0).velocity;
+        const double l = norm(tf);
+        if (!(l > 0)) continue;
+        best = {true, len, s.label, tf / l};
+    }
+    return best;
+}
+
+V rolled(const std::array<V, 2>& level, double th) { return std::cos(th) * level[0] + std::sin(th) * level[1]; }
+
+/// The initial tangent at angles (a, b) from the first chord's direction (its component off o_0).
+V tangent_at(const V& chord, const V& o0, double a, double b) {
+    V e1 = chord - dot(chord, o0) * o0;
+    if (!(norm(e1) > 1e-12 * norm(chord))) e1 = level_frame(o0)[0];
+    e1 = e1 / norm(e1);
+    const V e2 = cross(o0, e1), e3 = o0;
+    return std::cos(b) * (std::cos(a) * e1 + std::sin(a) * e2) + std::sin(b) * e3;
+}
+
+struct Problem {
+    const Motion_freedom& m;
+    double tol;
+    const Choice_options& opt;
+    std::vector<std::array<V, 2>> level;  // the level frame of each node
+    double chord = 0;
+    int count = 0;
+    int reached = 0;  // the most segments any motion tried got through
+
+    /// The frame of node k at roll th (keyed nodes: as given).
+    std::array<V, 2> frame(std::size_t k, double th) const {
+        if (m.frame[k]) return *m.frame[k];
+        const V o = m.p[k] / norm(m.p[k]);
+        const V u = rolled(level[k], th);
+        return {u, cross(o, u)};
+    }
+
+    /// The motion's length over the chord with tangent t and rolls th (one per node); labels out.
+    double evaluate(const V& t0, const std::vector<double>& th, std::vector<char>* labels = nullptr) {
+        V t = t0;
+        std::array<V, 2> a = frame(0, 0);
+        double len = 0;
+        for (std::size_t k = 0; k + 1 < m.p.size(); ++k) {
+            const std::array<V, 2> b = frame(k + 1, th[k + 1]);
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count);
+            if (!s.ok) return infeasible;
+            reached = std::max(reached, static_cast<int>(k) + 1);
+            if (labels) labels->push_back(s.label);
+            len += s.length;
+            t = s.t_f;
+            a = b;
+        }
+        return len / chord;
+    }
+
+    struct Partial {
+        double length = 0;
+        V t;
+        std::array<V, 2> frame;
+        std::vector<double> th;
+    };
+
+    /// Beam search over the free nodes' rolls for one initial tangent; th out.
+    double beam(const V& t0, std::vector<double>& th_out) {
+        const std::size_t n = m.p.size();
+        std::vector<Partial> cur{Partial{0, t0, frame(0, 0), std::vector<double>(n, 0.0)}};
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const bool free = !m.frame[k + 1];
+            const int R = free ? opt.rolls : 1;
+            std::vector<Partial> next;
+            for (const Partial& P : cur)
+                for (int r = 0; r < R; ++r) {
+                    const double th = free ? -pi + 2 * pi * r / R : 0.0;
+                    const std::array<V, 2> b = frame(k + 1, th);
+                    const Piece s = piece(m.p[k], P.frame[0], P.frame[1], m.p[k + 1], b[0], b[1], P.t, tol, opt.construct, count);
+                    if (!s.ok) continue;
+                    Partial Q = P;
+                    Q.length += s.length;
+                    Q.t = s.t_f;
+                    Q.frame = b;
+                    Q.th[k + 1] = th;
+                    next.push_back(std::move(Q));
+                }
+            if (next.empty()) return infeasible;
+            reached = std::max(reached, static_cast<int>(k) + 1);
+            std::stable_sort(next.begin(), next.end(), [](const Partial& x, const Partial& y) { return x.length < y.length; });
+            // keep the B shortest whose rolls at this node are at least 2.5 grid steps apart
+            cur.clear();
+            for (Partial& Q : next) {
+                bool near = false;
+                for (const Partial& P : cur) near = near || (free && std::abs(P.th[k + 1] - Q.th[k + 1]) < 2.5 * 2 * pi / R);
+                if (!near) cur.push_back(std::move(Q));
+                if (static_cast<int>(cur.size()) >= (free ? opt.beam : 1)) break;
+            }
+        }
+        th_out = cur.front().th;
+        return cur.front().length / chord;
+    }
+};
+
+}  // namespace
+
+std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p) {
+    const V o = p / norm(p);
+    V u = cross(V(0, 0, 1), o);
+    if (!(norm(u) > 1e-9)) u = cross(V(1, 0, 0), o);
+    u = u / norm(u);
+    return {u, cross(o, u)};
+}
+
+Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
+    const std::size_t n = m.p.size();
+    if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
+    if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
+    Problem pb{m, tolerance, opt, {}, 0, 0, 0};
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!(norm(m.p[k]) > 0)) throw Input_error("nodes[" + std::to_string(k) + "].p", "zero vector (the distance |p| must be positive)");
+        pb.level.push_back(level_frame(m.p[k]));
+        if (k + 1 < n) pb.chord += norm(m.p[k + 1] - m.p[k]);
+    }
+    if (!(pb.chord > 0)) throw Input_error("nodes", "every node is at the same position");
+    const V o0 = m.p[0] / norm(m.p[0]), chord0 = m.p[1] - m.p[0];
+    bool any_free = false;
+    for (std::size_t k = 1; k < n; ++k) any_free = any_free || !m.frame[k];
+
+    // the parameters: tangent angles (a, b) when t_i is free, one roll per free node
+    std::vector<double> th(n, 0.0);
+    double a = 0, b = 0, best = infeasible;
+    const int T = m.t_i ? 0 : (any_free ? opt.tangent_grid : opt.keyed_tangent_grid);
+    const double step = T > 0 ? 0.6 / T : 0;
+    for (int ia = -T; ia <= T; ++ia)
+        for (int ib = -T; ib <= T; ++ib) {
+            const V t = m.t_i ? *m.t_i : tangent_at(chord0, o0, ia * step, ib * step);
+            std::vector<double> x;
+            const double j = pb.beam(t, x);
+            if (j < best) best = j, a = ia * step, b = ib * step, th = x;
+        }
+    if (!(best < infeasible)) {
+        const int s = pb.reached;  // the first segment no motion got through
+        std::string why = "no interpolant for any ";
+        why += m.t_i ? "roll tried" : (any_free ? "initial tangent and roll tried" : "initial tangent tried");
+        if (m.frame[static_cast<std::size_t>(s) + 1] && s + 1 < static_cast<int>(n))
+            why += "; node " + std::to_string(s + 1) + "'s roll is keyed: freeing it (give its p only) lets rmdf choose it";
+        if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
+        throw Spline_error(s, why);
+    }
+    // coordinate descent on (a, b) and the free rolls
+    auto J = [&](double a_, double b_, const std::vector<double>& th_) {
+        return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_);
+    };
+    best = J(a, b, th);
+    for (double h = 0.05; h > 1e-5;) {
+        bool improved = false;
+        for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
+            if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
+            for (double sg : {1.0, -1.0}) {
+                double a2 = a, b2 = b;
+                std::vector<double> th2 = th;
+                (d == 0 ? a2 : d == 1 ? b2 : th2[d - 1]) += sg * h;
+                const double j = J(a2, b2, th2);
+                if (j < best) {
+                    best = j, a = a2, b = b2, th = th2;
+                    improved = true;
+                    break;
+                }
+            }
+        }
+        if (!improved) h /= 2;
+    }
+    Motion_choice c;
+    c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::array<V, 2> f = pb.frame(k, th[k]);
+        c.u.push_back(f[0]);
+        c.v.push_back(f[1]);
+    }
+    c.length_over_chord = pb.evaluate(c.t_i, th, &c.labels);
+    c.constructions = pb.count;
+    return c;
+}
+
+Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const std::vector<Vec3<double>>& keys) {
+    Motion_shape s;
+    double mean = 0;
+    s.lowest_key_z = keys.empty() ? 0 : keys[0].z;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        mean += norm(keys[k]) / static_cast<double>(keys.size());
+        s.lowest_key_z = std::min(s.lowest_key_z, keys[k].z);
+        if (k + 1 < keys.size()) {
+            s.chord += norm(keys[k + 1] - keys[k]);
+            const double c = dot(keys[k], keys[k + 1]) / (norm(keys[k]) * norm(keys[k + 1]));
+            s.great_circle += std::acos(std::clamp(c, -1.0, 1.0));
+        }
+    }
+    s.lowest_z = s.lowest_key_z;
+    for (std::size_t j = 0; j < sp.size(); ++j) {
+        const Solution<double>& sol = sp[j].c.solution[sp[j].chosen];
+        s.length += integrate([&](double t) { return norm(evaluate(sol, t).velocity); });
+        s.sweep += integrate([&](double t) { return norm(evaluate(sol, t).do_); });
+        for (int q = 0; q <= 64; ++q) {
+            const Frame_jet<double> f = evaluate_spline(sp, static_cast<double>(j) + q / 64.0);
+            s.lowest_z = std::min(s.lowest_z, f.position.z);
+            s.horizon_tilt = std::max(s.horizon_tilt, std::asin(std::min(1.0, std::abs(f.u.z) / norm(f.u))));
+        }
+    }
+    s.length_over_chord = s.chord > 0 ? s.length / s.chord : 0;
+    s.sweep_over_great_circle = s.great_circle > 0 ? s.sweep / s.great_circle : 0;
+    s.below_lowest_key = std::max(0.0, s.lowest_key_z - s.lowest_z);
+    s.below_relative = mean > 0 ? s.below_lowest_key / mean : 0;
+    return s;
+}
+
+}  // namespace rmdf

@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""Natural camera keys (issue 21): seeded scenes of 3-5 poses on a rough orbit around a target at the
+origin (azimuth steps 30-90 deg, elevation 10-50 deg, distance 5-10), each looking at the target with a
+level horizon (Blender: image x = camera X horizontal).  For each scene, three ways to fly it with rmdf:
+
+  keyed+chord  every roll keyed, t_i the chord to the second key (what a user would type)
+  keyed+free-t every roll keyed, t_i left to rmdf
+  free         the first key as given, later keys by position only, t_i left to rmdf
+
+and measures what a camera operator judges: whether a motion exists, path length over the chord
+polyline, view sweep over the great-circle angles, the largest horizon tilt, whether the path dips below
+the lowest key.  --certify also certifies and verifies every free motion.  --blender adds the peer:
+Blender's own interpolation of the same keys (scripts/natural_keys_blender.py), its roll and aim
+measured by `rmdf audit-track`.  Prints a Markdown table and writes the raw measures as JSON (--json).
+  python3 scripts/natural_keys.py --rmdf build/rmdf --scenes 200 --seed 7 [--certify] [--blender] [--json OUT]
+"""
+import argparse
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import tempfile
+
+
+def level_pose(az, el, d):
+    o = (math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el))
+    p = tuple(d * c for c in o)
+    u = (-o[1], o[0], 0.0)  # z x o, horizontal
+    n = math.hypot(u[0], u[1])
+    u = (u[0] / n, u[1] / n, 0.0)
+    v = (o[1] * u[2] - o[2] * u[1], o[2] * u[0] - o[0] * u[2], o[0] * u[1] - o[1] * u[0])
+    return p, u, v
+
+
+def scene(rng, n):
+    az = 2 * math.pi * rng.random()
+    keys = []
+    for k in range(n):
+        if k:
+            az += math.radians(30 + 60 * rng.random())
+        el = math.radians(10 + 40 * rng.random())
+        keys.append(level_pose(az, el, 5 + 5 * rng.random()))
+    return keys
+
+
+def num(x):
+    return repr(float(x))  # exact decimal text of the double
+
+
+def spline_input(keys, mode):
+    nodes = []
+    for k, (p, u, v) in enumerate(keys):
+        node = {"p": [num(c) for c in p]}
+        if mode != "free" or k == 0:
+            node["u"] = [num(c) for c in u]
+            node["v"] = [num(c) for c in v]
+        nodes.append(node)
+    j = {"nodes": nodes}
+    if mode == "keyed+chord":
+        j["t_i"] = [num(keys[1][0][c] - keys[0][0][c]) for c in range(3)]
+    return j
+
+
+def run(rmdf, args, tmp):
+    r = subprocess.run([rmdf] + args, capture_output=True, text=True, cwd=tmp)
+    return r.returncode, r.stdout, r.stderr
+
+
+def quantile(v, q):
+    v = sorted(v)
+    return v[min(len(v) - 1, int(q * len(v)))] if v else float("nan")
+
+
+def blender_peer(rmdf, scenes):
+    """Blender's own interpolation of the keys, measured: a row of the table, and its excess roll and
+    aim by audit-track (the rmdf motions are rotation-minimizing and on axis by construction)."""
+    src = os.path.dirname(os.path.abspath(__file__))
+    with tempfile.TemporaryDirectory() as tmp:
+        kf = os.path.join(tmp, "keys.json")
+        json.dump({"keys": scenes}, open(kf, "w"))
+        r = subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+                            os.path.join(src, "natural_keys_blender.py"), "--", kf, tmp], capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit("natural_keys: Blender failed: " + r.stdout[-2000:] + r.stderr[-2000:])
+        m = json.load(open(os.path.join(tmp, "measures.json")))
+        roll, off = [], []
+        for s in range(len(scenes)):
+            rc, so, se = run(rmdf, ["audit-track", os.path.join(tmp, f"scene{s}.csv"), "--json"], tmp)
+            if rc == 0:
+                t = json.loads(so)
+                roll.append(t["total_variation_of_excess_roll"])
+                off.append(t["max_off_axis_angle"])
+    lc = [x["length_over_chord"] for x in m]
+    tilt = [math.degrees(x["horizon_tilt"]) for x in m]
+    below = sum(1 for x in m if x["below_lowest_key"] > 0)
+    print(f"| Blender's interpolation (peer) | {len(m)}/{len(scenes)} | {quantile(lc, .5):.3f} | {quantile(lc, .9):.3f} | {max(lc):.3f} | - | - | "
+          f"{100 * below / len(m):.0f}% | {quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
+    print(f"\nBlender's interpolation, by rmdf audit-track ({len(roll)} tracks): roll beyond the rotation-minimizing one (total variation) "
+          f"median {quantile(roll, .5):.3f} rad, p90 {quantile(roll, .9):.3f}; aim off the target median {quantile(off, .5):.3f} rad, p90 {quantile(off, .9):.3f} "
+          f"(the rmdf motions: rotation-minimizing and on the target by construction)")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rmdf", default="build/rmdf")
+    ap.add_argument("--scenes", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--certify", action="store_true")
+    ap.add_argument("--json")
+    ap.add_argument("--blender", action="store_true")
+    a = ap.parse_args()
+    rmdf = os.path.abspath(a.rmdf)
+    rng = random.Random(a.seed)
+    modes = ["keyed+chord", "keyed+free-t", "free"]
+    out = {m: [] for m in modes}
+    failures = {m: [] for m in modes}
+    certified = verified = 0
+    scenes = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for s in range(a.scenes):
+            keys = scene(rng, 3 + s % 3)
+            scenes.append(keys)
+            for m in modes:
+                path = os.path.join(tmp, "in.json")
+                json.dump(spline_input(keys, m), open(path, "w"))
+                rc, so, se = run(rmdf, ["spline", path], tmp)
+                if rc != 0:
+                    failures[m].append({"scene": s, "keys": len(keys), "exit": rc, "error": se.strip().splitlines()[-1] if se.strip() else ""})
+                    out[m].append(None)
+                    continue
+                sh = json.loads(so)["shape"]
+                sh["keys"] = len(keys)
+                out[m].append(sh)
+                if m == "free" and a.certify:
+                    crc, _, _ = run(rmdf, ["certify", path, "-o", "c.json"], tmp)
+                    certified += crc == 0
+                    vrc, _, _ = run(rmdf, ["verify", "c.json"], tmp)
+                    verified += vrc == 0
+            if (s + 1) % 20 == 0:
+                print(f"{s + 1}/{a.scenes} scenes", file=sys.stderr)
+    print(f"{a.scenes} scenes (seed {a.seed}; 3, 4 and 5 keys in turn)\n")
+    print("| rolls, t_i | motion exists | length/chord median | p90 | max | sweep/great-circle median | p90 | below lowest key | horizon tilt median (deg) | p90 |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for m in modes:
+        ok = [x for x in out[m] if x]
+        lc = [x["length_over_chord"] for x in ok]
+        sw = [x["sweep_over_great_circle"] for x in ok]
+        tilt = [math.degrees(x["horizon_tilt"]) for x in ok]
+        below = sum(1 for x in ok if x["below_lowest_key"] > 0)
+        four = [x for x, k in zip(out[m], scenes) if len(k) == 4]
+        print(f"| {m} | {len(ok)}/{a.scenes} ({sum(1 for x in four if x)}/{len(four)} of 4 keys) | {quantile(lc, .5):.3f} | {quantile(lc, .9):.3f} | "
+              f"{max(lc) if lc else float('nan'):.3f} | {quantile(sw, .5):.3f} | {quantile(sw, .9):.3f} | {100 * below / max(1, len(ok)):.0f}% | "
+              f"{quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
+    if a.blender:
+        blender_peer(rmdf, scenes)
+    if a.certify:
+        print(f"\nfree rolls: {certified}/{a.scenes} certified (every claim proved), {verified}/{a.scenes} verified by rmdf verify")
+    for m in modes:
+        if failures[m]:
+            print(f"\n{m}: {len(failures[m])} without a motion, e.g. scene {failures[m][0]['scene']}: {failures[m][0]['error']}")
+    if a.json:
+        json.dump({"scenes": a.scenes, "seed": a.seed, "shapes": out, "failures": failures, "certified": certified, "verified": verified,
+                   "keys": scenes}, open(a.json, "w"))
+
+
+if __name__ == "__main__":
+    main()

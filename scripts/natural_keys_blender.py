@@ -1,0 +1,54 @@
+# The peer of scripts/natural_keys.py: Blender's own interpolation of the same keys (location
+# Bezier with Blender's default auto-clamped handles, rotation quaternions), sampled at 40 points
+# per key interval; writes per scene a track CSV (t,x,y,z,qw,qx,qy,qz: for `rmdf audit-track`) and
+# the path's measures.  Run by natural_keys.py --blender:
+#   blender -b --factory-startup --python scripts/natural_keys_blender.py -- KEYS.json OUTDIR
+import json
+import math
+import os
+import sys
+
+import bpy
+from mathutils import Matrix, Vector
+
+keys_file, out = sys.argv[sys.argv.index("--") + 1:][:2]
+scenes = json.load(open(keys_file))["keys"]
+os.makedirs(out, exist_ok=True)
+measures = []
+for s, keys in enumerate(scenes):
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    sc = bpy.context.scene
+    cam = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    sc.collection.objects.link(cam)
+    cam.rotation_mode = "QUATERNION"
+    prev = None
+    for k, (p, u, v) in enumerate(keys):
+        o = Vector(p).normalized()
+        q = Matrix((u, v, list(o))).transposed().to_quaternion()  # columns u, v, o: camera X, Y, Z
+        if prev is not None and q.dot(prev) < 0:
+            q.negate()
+        prev = q
+        cam.location = p
+        cam.rotation_quaternion = q
+        cam.keyframe_insert("location", frame=1 + 30 * k)
+        cam.keyframe_insert("rotation_quaternion", frame=1 + 30 * k)
+    rows, pts, tilt = [], [], 0.0
+    n = 40 * (len(keys) - 1)
+    for j in range(n + 1):
+        f = 1 + 30 * (len(keys) - 1) * j / n
+        sc.frame_set(int(f), subframe=f - int(f))
+        m = cam.matrix_world
+        q = m.to_quaternion()
+        t = m.translation
+        pts.append(t.copy())
+        x = Vector(m.col[0][:3]).normalized()
+        tilt = max(tilt, math.asin(min(1.0, abs(x.z))))
+        rows.append(f"{j / n:.17g},{t.x:.17g},{t.y:.17g},{t.z:.17g},{q.w:.17g},{q.x:.17g},{q.y:.17g},{q.z:.17g}")
+    with open(os.path.join(out, f"scene{s}.csv"), "w") as fh:
+        fh.write("t,x,y,z,qw,qx,qy,qz\n" + "\n".join(rows) + "\n")
+    length = sum((pts[j + 1] - pts[j]).length for j in range(n))
+    chord = sum((Vector(keys[k + 1][0]) - Vector(keys[k][0])).length for k in range(len(keys) - 1))
+    lowest_key = min(p[2] for p, _, _ in keys)
+    measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": max(0.0, lowest_key - min(p.z for p in pts))})
+json.dump(measures, open(os.path.join(out, "measures.json"), "w"))
+print("natural-keys-blender: ok", len(measures))
