@@ -3,7 +3,7 @@
 // Liu, ACM TOG 2008) and the rotation method as peers on the same curve and the same N.
 //
 // The peers propagate u along the anti-hodograph X(t) = integral of r(t) dt (a quintic whose
-// unit tangent is o(t); MATH-NOTES 6: chords of X keep double reflection at 4th order for a
+// unit tangent is o(t); docs/derivations.md, 6: chords of X keep double reflection at 4th order for a
 // directed frame), given X(t_i) and o(t_i) precomputed (their cost is not timed: the peers
 // are favoured).  Counters: ns per frame; max_dev, the largest |u - u_RM| over the samples
 // against rmdf's frame, which is exactly rotation-minimizing (certified: omega-dot-o); end_miss,

@@ -181,15 +181,25 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     // the parameters: tangent angles (a, b) when t_i is free, one roll per free node
     std::vector<double> th(n, 0.0);
     double a = 0, b = 0, best = infeasible;
+    // the initial directions tried, as angles (a, b) about the first chord (tangent_at): a grid around
+    // it; with every roll keyed (each try is one chain of constructions) also directions spread over the
+    // whole sphere, for the rolls then leave few directions a motion
+    std::vector<std::array<double, 2>> tries;
     const int T = m.t_i ? 0 : (any_free ? opt.tangent_grid : opt.keyed_tangent_grid);
     const double step = T > 0 ? 0.6 / T : 0;
     for (int ia = -T; ia <= T; ++ia)
-        for (int ib = -T; ib <= T; ++ib) {
-            const V t = m.t_i ? *m.t_i : tangent_at(chord0, o0, ia * step, ib * step);
-            std::vector<double> x;
-            const double j = pb.beam(t, x);
-            if (j < best) best = j, a = ia * step, b = ib * step, th = x;
+        for (int ib = -T; ib <= T; ++ib) tries.push_back({ia * step, ib * step});
+    if (!m.t_i && !any_free)
+        for (int k = 0; k < opt.keyed_sphere; ++k) {  // a Fibonacci lattice on the sphere, poles (along o_0) left out
+            const double z = 1 - 2 * (k + 0.5) / opt.keyed_sphere;
+            if (std::abs(z) < 0.999) tries.push_back({std::fmod(2.399963229728653 * k, 2 * pi) - pi, std::asin(z)});
         }
+    for (const auto& ab : tries) {
+        const V t = m.t_i ? *m.t_i : tangent_at(chord0, o0, ab[0], ab[1]);
+        std::vector<double> x;
+        const double j = pb.beam(t, x);
+        if (j < best) best = j, a = ab[0], b = ab[1], th = x;
+    }
     if (!(best < infeasible)) {
         const int s = pb.reached;  // the first segment no motion got through
         std::string why = "no interpolant for any ";

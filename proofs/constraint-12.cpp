@@ -1,5 +1,5 @@
 // Claim `constraint-12`: the emitted curve satisfies the rational-RMDF condition (12)
-// A1 i A1* = vect(A2 i A0*) exactly over Q (it was enforced by construction, MATH-NOTES 4,
+// A1 i A1* = vect(A2 i A0*) exactly over Q (it was enforced by construction, docs/derivations.md, 7,
 // and is checked here); evidence: the largest component of the residual, exactly.
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/format.hpp"

@@ -1,4 +1,4 @@
-// Step 4 of the pipeline: the emitted exact curve of each certified interpolant (MATH-NOTES 4),
+// Step 4 of the pipeline: the emitted exact curve of each certified interpolant (docs/derivations.md, 7),
 // rounded so that it interpolates.
 //
 // For a rounding of b bits:
@@ -92,7 +92,7 @@ bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int b
     A1.y = lambda * t.y;
     A1.z = lambda * t.z;
     c.A[1] = A1;
-    // (12) with A0 = i: A1 i A1* = vect(A2 i A0*) = vect(A2)  (MATH-NOTES 1)
+    // (12) with A0 = i: A1 i A1* = vect(A2 i A0*) = vect(A2)  (docs/derivations.md, 1)
     const VR v = sandwich(A1, VR(1, 0, 0));
     c.A[2] = QR(round_bits(s.A[2].w, bits), v.x, v.y, v.z);
     rmdf_W(c.A, c.W);

@@ -1,5 +1,5 @@
 // Claim `omega-dot-o`: the frame (13) of the emitted curve is rotation-minimizing, o . omega = 0,
-// i.e. U' . V == 0 in Q[t] (MATH-NOTES 1), decided through the equivalent identity
+// i.e. U' . V == 0 in Q[t] (docs/derivations.md, 1), decided through the equivalent identity
 // (B* B')_i == 0 of degree 7 (docs/derivations.md).  When it fails: a rigorous bound of
 // sup |u' . v| on [0, 1] and a value attained (Bernstein subdivision, within a factor 2).
 #include "rmdf/exact/decimal.hpp"

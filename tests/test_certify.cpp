@@ -151,7 +151,7 @@ TEST_CASE("a curve with A2 perturbed is refuted on (12) and on omega . o", "[cer
 }
 
 TEST_CASE("emitted curves satisfy the RM identity in both of its forms", "[certify]") {
-    // U' . V (degree 15) and 2 |B|^2 (B* B')_i agree on a non-RM curve (MATH-NOTES 6)
+    // U' . V (degree 15) and 2 |B|^2 (B* B')_i agree on a non-RM curve (docs/derivations.md, 6)
     Rational_curve rc = certify(load_example(3), Certify_options{}).curves[0];
     rc.A[1].z += Rational(1, 1000);
     rmdf_W(rc.A, rc.W);

@@ -1,4 +1,4 @@
-// The construction against the paper's table (MATH-NOTES 5), and the laws every
+// The construction against the paper's table (the paper's printed values), and the laws every
 // interpolant must satisfy, run for every scalar.
 #include "support.hpp"
 
@@ -20,7 +20,7 @@ struct Paper_row {
     int example;
     double phi1, phi2, mu;
     int k;
-    double tol;  // the printed digits; Example 3's decimal data: MATH-NOTES (5)
+    double tol;  // the printed digits; Example 3's decimal data: the paper's printed values
 };
 const Paper_row paper_table[] = {
     {1, 0.519146, 3.605240, 10.301575, 3, 5e-7},
@@ -52,7 +52,7 @@ TEST_CASE("Example 1 takes branch B, Example 3 branch A", "[paper]") {
     CHECK(Built<double>(evaluate_double(load_example(3))).c.solution[0].label == 'A');
 }
 
-TEST_CASE("Example 3 with o_f = p_f/|p_f| exactly gives mu = 8.1936602 (MATH-NOTES 5)", "[paper]") {
+TEST_CASE("Example 3 with o_f = p_f/|p_f| exactly gives mu = 8.1936602 (the paper's printed values)", "[paper]") {
     Mpfr_precision prec;
     const Built<Mpfr> b(evaluate_mpfr(load_example(3)));
     REQUIRE(b.c.count == 1);

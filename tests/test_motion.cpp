@@ -318,11 +318,21 @@ TEST_CASE("keyed rolls, t_i left to rmdf: the chosen tangent gives a motion wher
     CHECK(m["segments"].size() == 2);
     CHECK(m["choice"]["frames"].empty());
     CHECK_FALSE(m["choice"]["t_i"].is_null());
-    // natural keys (scene 142 of scripts/natural_keys.py --seed 7) where no tangent works: the error names
-    // the segment and the keyed node whose roll to free; freed, the motion exists
+    // natural keys (scene 142 of scripts/natural_keys.py --seed 7): no direction of the grid around the chord
+    // works; the search over the whole sphere finds one.  With the sphere left out the error names the
+    // segment and the keyed node whose roll to free; freed, the motion exists
     const std::string blocked = read_file_limited(source_dir() + "/tests/data/keyed_blocked.json");
+    CHECK(api::spline_json(blocked, api::Options{})["segments"].size() == 3);
+    const Spline_input in = read_spline(parse_json_keeping_numbers(blocked));
+    Motion_freedom mf;
+    for (const auto& nd : in.nodes) {
+        mf.p.push_back(evaluate_vector_double(nd[0], "p"));
+        mf.frame.push_back(std::array<Vec3<double>, 2>{evaluate_vector_double(nd[1], "u"), evaluate_vector_double(nd[2], "v")});
+    }
+    Choice_options grid_only;
+    grid_only.keyed_sphere = 0;
     try {
-        api::spline_json(blocked, api::Options{});
+        choose_motion(mf, 1e-5, grid_only);
         FAIL("a motion was found");
     } catch (const Spline_error& e) {
         CHECK(e.segment == 2);

@@ -327,7 +327,7 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         rm_ok = rm_ok && rm_zero;
         Jv e = jo({{"branch", br}, {"identity_holds", jb(rm_zero)}});
         if (!rm_zero) {
-            // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 (MATH-NOTES 6), by the Bernstein subdivision of exact/
+            // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 (docs/derivations.md, 6), by the Bernstein subdivision of exact/
             const Sup_bound b = sup_ratio(rm_polynomial(c.A, c.W), rmdf::B_norm2(c.A, c.W));
             if (b.unbounded) e.set("sup_abs_u_prime_dot_v", js("unbounded: |B(t)|^2 is not positive on [0, 1]"));
             else e.set("sup_abs_u_prime_dot_v", jo({{"upper_bound", js(up(Rational(2 * b.upper)))},
@@ -548,7 +548,7 @@ void check_enclosures(Seg& s, const Jv& v) {
         meets(rd.member(e, q, "lambda"), f.lambda, q + ".lambda");
         meets(rd.member(e, q, "mu"), f.mu * a, q + ".mu");
         meets(rd.member(e, q, "rho1"), s.facts.d_i * (K - f.q * a) / K, q + ".rho1");
-        // A_j and W_j of the true interpolant times a^j (the balanced parametrization, MATH-NOTES 7)
+        // A_j and W_j of the true interpolant times a^j (the balanced parametrization, docs/derivations.md, 5)
         const LQ a01(f.A[0].conj() * f.A[1]), a12(f.A[1].conj() * f.A[2]);
         const LQ p01 = LQ::complex(a01.w, a01.x), p12 = LQ::complex(a12.w, a12.x);
         const LQ W[3] = {LQ::complex(Lazy(1), Lazy()), p01 / norm2(f.A[0]), (p01 * p12) / norm2(p01)};

@@ -61,7 +61,7 @@ def test_mpfr_and_exact_arithmetic():
     m = rmdf.construct(EX1, arith="mpfr", digits=60)["solutions"][0]
     assert abs(float(m["mu"]) - d["mu"]) <= 1e-12 * abs(d["mu"])
     e = rmdf.construct(EX1, arith="exact")["solutions"][0]
-    # the emitted curve is rational, every number "p/q" text: A0 = i in the standard frame (MATH-NOTES 4),
+    # the emitted curve is rational, every number "p/q" text: A0 = i in the standard frame (docs/derivations.md, 7),
     # and its A1 is the double run's to the rounding of the emission
     assert [Fraction(x) for x in e["A"][0]] == [0, 1, 0, 0]
     for x, y in zip(e["A"][1], d["A"][1]):

@@ -10,7 +10,7 @@
 //    (more than Tower::max_generators distinct square roots), in a child process;
 //  - exact_construction_decisions(): every branch point of the construction run over
 //    CORE::Expr, for the rare data where intervals stay undecided.  Deep radicals make its
-//    zero tests very slow (MATH-NOTES 4), so it runs in a child process with a time budget
+//    zero tests very slow (docs/derivations.md, 7), so it runs in a child process with a time budget
 //    (rmdf/platform/child_process.hpp) and no value of the construction is taken from it.
 #pragma once
 

@@ -10,7 +10,7 @@
 // Signs are exact: with r = r_L the highest generator a number uses, it is a + b r with a, b
 // free of r, and sign(a + b r) is sign(a) when a and b agree in sign (or b = 0), and otherwise
 // sign(a) sign(a^2 - b^2 g_L) -- comparisons in the fields below.  No root is approximated, so a
-// zero is decided as such (MATH-NOTES 3: Example 2's j2 . v_f = 0, Example 3's o_f . g_i = 0).
+// zero is decided as such (docs/derivations.md, 8: Example 2's j2 . v_f = 0, Example 3's o_f . g_i = 0).
 // The representation need not be unique (a radicand may be a square in the field below); every
 // operation is correct anyway.  The tower is bounded (max_generators square roots, max_terms
 // terms per number): beyond it, Tower_limit is thrown and the caller escalates or says

@@ -1,6 +1,6 @@
 // Exact algebra of quaternion polynomials of the scheme over Q: the rotation R(q) of a rational
 // quaternion, Shepperd's table, W from A (14), the residual of (12), the RM identity (B* B')_i
-// (MATH-NOTES 6), |A|^2 and |B|^2, rho in Bernstein form, and sup |P| / N by Bernstein subdivision.
+// (docs/derivations.md, 6), |A|^2 and |B|^2, rho in Bernstein form, and sup |P| / N by Bernstein subdivision.
 #pragma once
 
 #include <vector>
@@ -30,7 +30,7 @@ void rmdf_W(const QR (&A)[3], QR (&W)[3]);
 /// A1 i A1* - vect(A2 i A0*): the residual of (12) (zero vector iff (12) holds).
 VR constraint12_residual(const QR (&A)[3]);
 
-/// (B* B')_i with B = A W*: U' . V = 2 |B|^2 (B* B')_i (MATH-NOTES 6), so the
+/// (B* B')_i with B = A W*: U' . V = 2 |B|^2 (B* B')_i (docs/derivations.md, 6), so the
 /// frame (13) is rotation-minimizing iff this polynomial is zero.
 Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]);
 /// |B(t)|^2 = |A(t)|^2 |W(t)|^2.

@@ -21,7 +21,7 @@ Quat<T> bernstein2_derivative(const Quat<T> (&c)[3], const T& t) {
 /// rho(t) of (44) with the default coefficients (45)-(47): rho_0 = d_i, rho_1 by (46),
 /// rho_2 = ... = rho_k = d_f.  Only three Bernstein coefficients are distinct, so rho is
 /// stored as (k, rho_0, rho_1, rho_f) whatever k (an Integer of T: exact where T is exact or
-/// an enclosure), and evaluated in closed form (MATH-NOTES 7):
+/// an enclosure), and evaluated in closed form (docs/derivations.md, 4):
 ///   rho(t)  = rho_f + (rho_0 - rho_f)(1-t)^k + k (rho_1 - rho_f) t (1-t)^(k-1),
 ///   rho'(t) = k [(rho_1 - rho_0)(1-t)^(k-1) + (k-1)(rho_f - rho_1) t (1-t)^(k-2)],
 /// in O(1) operations (one power).  rho > 0 on [0, 1] once rho_0, rho_1, rho_f > 0.

@@ -269,7 +269,7 @@ void rmdf_coefficients(Solution<T>& sol) {
     sol.W[2] = (a01 * a12) / norm2(a01);
 }
 
-/// Beyond the paper (MATH-NOTES 7): the Moebius reparametrization t -> a t / ((1 - t) + a t)
+/// Beyond the paper (docs/derivations.md, 5): the Moebius reparametrization t -> a t / ((1 - t) + a t)
 /// multiplies the j-th Bernstein coefficient of A (9) and of W (14) by a^j.  The curve o(t), its
 /// RMDF (13) and the end frames are those of the paper's at s(t); (12) scales by a^2 on both
 /// sides; o'(0) is multiplied by a and o'(1) by 1/a.  With
@@ -315,7 +315,7 @@ void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
 }
 
 /// Step 5: rho (44) with (45)-(47).  By (46), rho_1 > 0 iff k c_i + mu s_i > 0 iff k > q with
-/// q = -mu s_i / c_i, so the least k >= 2 is k = max(2, floor(q) + 1) (MATH-NOTES 7), an integer
+/// q = -mu s_i / c_i, so the least k >= 2 is k = max(2, floor(q) + 1) (docs/derivations.md, 3), an integer
 /// of any size.  An enclosure takes floor(q) from the floors of its ends; when they differ by one,
 /// it decides the sign of n - q for the integer n between them (branch point "rho_1 > 0 at k"),
 /// and otherwise it is undecided (escalate).  An exact T takes floor(q) exactly.  Returns false,

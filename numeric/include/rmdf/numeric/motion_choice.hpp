@@ -39,13 +39,15 @@ struct Motion_choice {
 };
 
 /// The search's effort: R rolls per free node on a grid (beam of B partial motions kept by
-/// length), tangents on a (2T + 1)^2 grid of angles around the first chord (keyed rolls: a wider
-/// grid), then coordinate descent on every continuous parameter (steps 0.05 rad halved to 1e-5).
+/// length), tangents on a (2T + 1)^2 grid of angles around the first chord (keyed rolls: a finer
+/// grid and `keyed_sphere` directions spread over the sphere), then coordinate descent on every
+/// continuous parameter (steps 0.05 rad halved to 1e-5).
 struct Choice_options {
     int rolls = 96;
     int beam = 8;
     int tangent_grid = 1;
     int keyed_tangent_grid = 4;
+    int keyed_sphere = 400;
     Construct_options construct = flying_options();
 };
 

@@ -6,7 +6,7 @@ namespace rmdf {
 enum class Parametrization {
     paper,     ///< the paper's: A0 = i and vect(A1) . i = 1 (28)
     balanced,  ///< beyond the paper: the Moebius reparametrization that balances the end speeds
-               ///< (construction.hpp, balance(); MATH-NOTES 7)
+               ///< (construction.hpp, balance(); docs/derivations.md, 5)
 };
 inline const char* to_string(Parametrization p) { return p == Parametrization::paper ? "paper" : "balanced"; }
 

@@ -8,7 +8,7 @@
 //     each undecided branch point escalating to the next precision, then to the
 //     construction over CORE::Expr (signs only, in a child process with a time
 //     budget) (proofs/certified_construction.cpp);
-//  4. the emitted rational curve of each certified interpolant (MATH-NOTES 4),
+//  4. the emitted rational curve of each certified interpolant (docs/derivations.md, 7),
 //     checked exactly over Q (proofs/emit.cpp);
 //  5. the claims, one certifier per claim, each in the file named by its claim id
 //     (proofs/<id>.cpp, declared in rmdf/claims.hpp).
@@ -97,7 +97,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt);
 Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt,
                                                  const Decision_log& decisions, unsigned digits);
 
-/// Step 4: the emitted curves of a certified construction (MATH-NOTES 4; proofs/emit.cpp), pinned
+/// Step 4: the emitted curves of a certified construction (docs/derivations.md, 7; proofs/emit.cpp), pinned
 /// to the end of opt.pin_start when it is set, rounded finely enough that they interpolate the
 /// data to within the format's threshold (rmdf/verify/format.hpp).  Each refinement is recorded in `stages`.
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,

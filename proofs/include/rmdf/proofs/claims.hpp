@@ -34,7 +34,7 @@ Claim prove_interpolants(const Certified_construction& cc, const std::vector<Rat
 Rational refused_factor(const Certified_construction& cc, int b);
 /// constraint-12: (12) exactly over Q for each curve.
 Claim prove_constraint_12(const std::vector<Rational_curve>& curves, const std::string& statement = "");
-/// omega-dot-o: U' . V == 0 in Q[t] through (B* B')_i == 0 (MATH-NOTES 6).
+/// omega-dot-o: U' . V == 0 in Q[t] through (B* B')_i == 0 (docs/derivations.md, 6).
 Claim prove_omega_dot_o(const std::vector<Rational_curve>& curves, const std::string& statement = "");
 /// A rigorous bound of sup |u' . v| on [0, 1] and a value attained (within 2x), for a curve given by A, W.
 nlohmann::json sup_abs_u_prime_dot_v(const QR (&A)[3], const QR (&W)[3]);

@@ -1,4 +1,4 @@
-// The emitted exact curve (MATH-NOTES 4): a rational curve whose rational RMDF is
+// The emitted exact curve (docs/derivations.md, 7): a rational curve whose rational RMDF is
 // exactly rotation-minimizing.
 //
 // A0 = i, A1 rational, vect(A2) := A1 i A1* and scal(A2) rational, so that (12) holds
