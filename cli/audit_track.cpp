@@ -20,7 +20,8 @@ CLI::App* add_audit_track(CLI::App& app, Options& o) {
 int run_audit_track(const Options& o) {
     return guarded([&]() -> int {
         const Vec3<double> target = o.target.size() == 3 ? Vec3<double>(o.target[0], o.target[1], o.target[2]) : Vec3<double>();
-        const Track_audit a = api::audit_track_file(o.file, o.track_format, o.half_fov, o.camera, target, o.target_node);
+        Track_audit a = api::audit_track_file(o.file, o.track_format, o.half_fov, o.camera, target, o.target_node);
+        a.source = o.file + (o.camera.empty() ? "" : " (camera '" + o.camera + "')");
         for (const std::string& w : a.warnings) std::fprintf(stderr, "rmdf: warning: %s\n", w.c_str());
         if (!write_outputs({{&o.html, o.html.empty() ? "" : track_html(a)}})) return exit_bad_input;
         return print(o.json_out ? track_json(a).dump(2) + "\n" : track_table(a));

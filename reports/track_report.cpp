@@ -1,5 +1,6 @@
 // The audit-track report: a self-contained HTML page with the excess roll plotted against time.
 #include <cctype>
+#include <cstdio>
 #include <sstream>
 
 #include "rmdf/io/track.hpp"
@@ -8,6 +9,14 @@
 
 namespace rmdf {
 
+namespace {
+std::string esc(const std::string& s) {  // (HTML text: a file name may hold < > &)
+    std::string o;
+    for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return o;
+}
+}  // namespace
+
 std::string track_html(const Track_audit& a) {
     double lo = 0, hi = 0;
     for (double x : a.excess_roll) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -15,6 +24,9 @@ std::string track_html(const Track_audit& a) {
     Plot_axis tx{"time (s)"}, ry{"excess roll (rad)"};
     ry.min_range = 0.01;  // about half a degree: float noise of a rotation-minimizing track stays flat
     Plot_series roll{"excess roll about the optical axis", "#8e44ad", a.t, a.excess_roll};
+    char tb[160];
+    std::snprintf(tb, sizeof tb, "(%.6g, %.6g, %.6g)", a.target.x, a.target.y, a.target.z);
+    const std::string target = a.target_node.empty() ? std::string(tb) : "the node '" + a.target_node + "' of the file, at each sample";
     std::ostringstream h;
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf audit-track</title>"
          "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}table{border-collapse:collapse}"
@@ -22,12 +34,14 @@ std::string track_html(const Track_audit& a) {
          "figure{margin:12px 0}figcaption{max-width:760px;font-size:13px}p{max-width:1000px}"
          ".ok{color:#1e8449;font-weight:bold}.bad{color:#c0392b;font-weight:bold}</style></head><body>\n"
       << "<h1>Excess roll of a camera track</h1>\n<h2>Summary</h2>\n<table>"
+      << (a.source.empty() ? std::string() : "<tr><th>track</th><td>" + esc(a.source) + "</td></tr>")
+      << "<tr><th>target (the point imaged)</th><td>" << esc(target) << "</td></tr>"
       << "<tr><th>samples</th><td>" << a.t.size() << " from t = " << sci_text(t0) << " s to " << sci_text(t1) << " s</td></tr>"
-      << "<tr><th>total excess roll</th><td>" << sci_text(a.total_excess) << " rad</td></tr>"
+      << "<tr><th>excess roll at the end (signed; its absolute value is the total excess roll)</th><td>" << sci_text(a.excess_roll.back()) << " rad</td></tr>"
       << "<tr><th>total variation of the excess roll</th><td>" << sci_text(a.total_variation) << " rad</td></tr>"
       << "<tr><th>mean excess roll rate</th><td>" << sci_text(a.mean_rate()) << " rad/s</td></tr>"
-      << "<tr><th>largest angle between the optical axis and the origin</th><td>" << sci_text(a.max_off_axis) << " rad</td></tr>"
-      << "<tr><th>origin in view (half field of view " << sci_text(a.half_fov) << " rad)</th><td class=\"" << (a.keeps_origin_in_view ? "ok\">yes" : "bad\">no")
+      << "<tr><th>largest angle between the optical axis and the target</th><td>" << sci_text(a.max_off_axis) << " rad</td></tr>"
+      << "<tr><th>target in view (half field of view " << sci_text(a.half_fov) << " rad)</th><td class=\"" << (a.keeps_origin_in_view ? "ok\">yes" : "bad\">no")
       << "</td></tr></table>\n<h2>Excess roll against time</h2>\n<figure>"
       << svg_plot("Excess roll against time", tx, ry, {roll})
       << "<figcaption>The camera's roll about its optical axis beyond the rotation-minimizing directed frame, from t = " << sci_text(t0)

@@ -280,6 +280,7 @@ TEST_CASE("recover_preimage: random rational A are recovered up to a complex fac
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
 #include "rmdf/api/api.hpp"
+#include "rmdf/reports/track_report.hpp"
 
 TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omega sin(elevation)", "[track]") {
     // The polar curve o(t) is the parallel at latitude e, traversed at speed Omega cos e. A
@@ -334,8 +335,14 @@ TEST_CASE("audit-track about a target away from the origin: on axis, and pi of e
         std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
         csv += line;
     }
-    const Track_audit a = api::audit_track(csv, "csv", 0.4, "", "", c);
+    Track_audit a = api::audit_track(csv, "csv", 0.4, "", "", c);
     CHECK(a.max_off_axis < 1e-6);
+    // the page names what was read and what it measured against, and the signed end value
+    a.source = "orbit <1>.csv";
+    const std::string page = track_html(a);
+    CHECK(page.find("orbit &lt;1&gt;.csv") != std::string::npos);
+    CHECK(page.find("(1, 0.5, 0.5)") != std::string::npos);
+    CHECK(page.find("excess roll at the end (signed") != std::string::npos);
     CHECK(std::abs(a.total_excess - pi) < 1e-4);  // 2 pi sin(30 deg)
     CHECK(a.keeps_origin_in_view);
     // about the origin the same track reads off axis (the add-on's target at (1, 0.5, 0.5): 0.2 rad and more)

@@ -43,6 +43,7 @@ struct Track_audit {
     double max_off_axis = 0;      ///< largest angle between the optical axis and the direction to the target
     Vec3<double> target;          ///< the point imaged (the origin unless given)
     std::string target_node;      ///< or the glTF node whose position each sample holds (--target-node)
+    std::string source;           ///< what was read (the file and camera), for reports
     std::vector<std::string> warnings;  ///< what the reader found suspicious (CUBICSPLINE quaternion keys of opposite signs)
     bool keeps_origin_in_view = false;  ///< max_off_axis below the half field of view
     double half_fov = 0;
