@@ -328,7 +328,7 @@ void certified_summary(const Certificate& c, json& line, json& errors) {
         // only when a double solution was matched to a certified one (absent otherwise, not 0)
         double worst = -1;
         for (const json& s : ev.value("solutions", json::array()))
-            if (s.contains("max_coefficient_error_bound")) worst = std::max(worst, as_double(s["max_coefficient_error_bound"]));
+            if (s.contains("max_coefficient_error")) worst = std::max(worst, as_double(s["max_coefficient_error"]));
         if (worst >= 0) errors["coefficients"] = worst;
     }
     line["double_agrees"] = agrees;

@@ -8,6 +8,7 @@
 #include <CGAL/CORE/Expr.h>
 
 #include "rmdf/input/exact_input.hpp"
+#include "rmdf/numeric/construction_decisions.hpp"
 #include "rmdf/numeric/segment.hpp"
 #include "rmdf/numeric/degree_bound.hpp"
 #include "rmdf/exact/shallow_signs.hpp"
@@ -82,13 +83,7 @@ int degree_side_over_core(const Segment_input& in, int br, const mpz_class& n) {
 
 Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
                                           const Construct_options& opt) {
-    const Segment<Core> seg = evaluate_core(in);
-    const Prepared<Core> p = prepare(seg, tolerance);
-    Context<Core> ctx;
-    ctx.known = &known;
-    Construction<Core> c;
-    construct(p.data, ctx, c, opt);
-    return c.log;
+    return construction_decisions(evaluate_core(in), known, tolerance, opt);
 }
 
 }  // namespace rmdf

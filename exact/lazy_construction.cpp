@@ -3,8 +3,7 @@
 // extensions of the data -- the stage between the interval ladder and CORE::Expr.
 #include "rmdf/exact/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
-#include "rmdf/numeric/construction.hpp"
-#include "rmdf/numeric/segment.hpp"
+#include "rmdf/numeric/construction_decisions.hpp"
 
 namespace rmdf {
 
@@ -12,13 +11,7 @@ Decision_log lazy_construction_decisions(const Segment_input& in, const Decision
                                          const Construct_options& opt) {
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
-    const Segment<Lazy> seg = evaluate_lazy(in);
-    const Prepared<Lazy> p = prepare(seg, tolerance);
-    Context<Lazy> ctx;
-    ctx.known = &known;
-    Construction<Lazy> c;
-    construct(p.data, ctx, c, opt);
-    return c.log;
+    return construction_decisions(evaluate_lazy(in), known, tolerance, opt);
 }
 
 }  // namespace rmdf

@@ -204,7 +204,7 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
         const int s = pb.reached;  // the first segment no motion got through
         std::string why = "no interpolant for any ";
         why += m.t_i ? "roll tried" : (any_free ? "initial tangent and roll tried" : "initial tangent tried");
-        if (m.frame[static_cast<std::size_t>(s) + 1] && s + 1 < static_cast<int>(n))
+        if (s + 1 < static_cast<int>(n) && m.frame[static_cast<std::size_t>(s) + 1])
             why += "; node " + std::to_string(s + 1) + "'s roll is keyed: freeing it (give its p only) lets rmdf choose it";
         if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
         throw Spline_error(s, why);

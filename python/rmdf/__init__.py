@@ -23,6 +23,12 @@ import json as _json
 import operator as _operator
 import os as _os
 import warnings as _warnings
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+# the types of the annotations (editors complete the API from them)
+PathLike = Union[str, _os.PathLike]
+Json = Dict[str, Any]
+Data = Union[Json, PathLike, bytes, bytearray]
 
 __all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline", "report",
            "version", "__version__", "Error", "InputError", "NoInterpolant", "RefusedWarning"]
@@ -59,7 +65,7 @@ from . import _rmdf  # noqa: E402  (the classes above must exist before the exte
 __version__ = _rmdf.version()
 
 
-def version():
+def version() -> str:
     """The library's version."""
     return _rmdf.version()
 
@@ -131,7 +137,8 @@ def _warn(message):
     _warnings.warn(message, RefusedWarning, stacklevel=3)
 
 
-def construct(data, arith="double", digits=None, tolerance=None, max_degree=None, parametrization=None, exact_seconds=None):
+def construct(data: Data, arith: str = "double", digits: Optional[int] = None, tolerance: Optional[float] = None,
+              max_degree: Optional[int] = None, parametrization: Optional[str] = None, exact_seconds: Optional[float] = None) -> Json:
     """Every admissible interpolant of a segment (``rmdf construct``): a dict with "solutions"
     (branch, beta, phi, lambda, mu, k, rho, A, W, control_points, rotation, final_tangent),
     "branches", "refused", "standard_frame" and "frame_defect".  arith: "double", "mpfr"
@@ -140,7 +147,9 @@ def construct(data, arith="double", digits=None, tolerance=None, max_degree=None
     return _json.loads(_rmdf.construct(_text(data, "data"), o, _warn))
 
 
-def sample(data, n, arith="double", digits=None, tolerance=None, max_degree=None, parametrization=None, exact_seconds=None):
+def sample(data: Data, n: int, arith: str = "double", digits: Optional[int] = None, tolerance: Optional[float] = None,
+           max_degree: Optional[int] = None, parametrization: Optional[str] = None,
+           exact_seconds: Optional[float] = None) -> List[Dict[str, Any]]:
     """n samples at t = j/(n-1) of each interpolant: a list (branch A before B) of dicts with
     "branch", "t" (shape (n,)) and numpy arrays "position", "o", "u", "v" of shape (n, 3) in the
     user's coordinates.  arith "mpfr" and "exact" give the nearest doubles of their values."""
@@ -148,14 +157,15 @@ def sample(data, n, arith="double", digits=None, tolerance=None, max_degree=None
     return _rmdf.sample(_text(data, "data"), o, _warn)
 
 
-def certify(data, tolerance=None, max_degree=None, parametrization=None, exact_seconds=None, sign=None):
+def certify(data: Data, tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None,
+            exact_seconds: Optional[float] = None, sign: Optional[PathLike] = None) -> Json:
     """The certificate of a segment or spline (``rmdf certify``): every claim proved, refuted or
     undecided; its "verdict" is the overall one.  sign: an Ed25519 private key PEM file."""
     o = _options(None, None, tolerance, max_degree, parametrization, None, exact_seconds)
     return _json.loads(_rmdf.certify(_text(data, "data"), o, _os.fspath(sign) if sign else ""))
 
 
-def verify(certificate, trust=None):
+def verify(certificate: Union[Json, PathLike, bytes], trust: Optional[PathLike] = None) -> Json:
     """The checker (the program rmdf-verify) on a certificate (dict, or its file): a dict with
     "status" ("valid", "invalid" or "cannot-verify"), "valid", "kind", "verdict", "failures"
     (each naming its field), "checked", "annotations" (recorded, checked for consistency),
@@ -168,13 +178,14 @@ def verify(certificate, trust=None):
     return _json.loads(_rmdf.verify(text, _os.fspath(trust) if trust else ""))
 
 
-def audit(data, curve, tolerance=None, exact_seconds=None):
+def audit(data: Data, curve: Data, tolerance: Optional[float] = None, exact_seconds: Optional[float] = None) -> Json:
     """Certified verdicts on a curve computed elsewhere (``rmdf audit``)."""
     o = _options(None, None, tolerance, None, None, None, exact_seconds)
     return _json.loads(_rmdf.audit(_text(data, "data"), _text(curve, "curve"), o))
 
 
-def audit_track(track, format=None, half_fov=0.4, camera=None, target=(0.0, 0.0, 0.0), target_node=None):
+def audit_track(track: Union[PathLike, bytes, bytearray], format: Optional[str] = None, half_fov: float = 0.4, camera: Optional[str] = None,
+                target: Sequence[float] = (0.0, 0.0, 0.0), target_node: Optional[str] = None) -> Json:
     """The roll of a camera track beyond the rotation-minimizing minimum (``rmdf audit-track``).
     track: a file name (.gltf with embedded or separate buffers, .glb, .csv, .json) or bytes
     (then give format).  camera: the camera's name in a glTF file with several.  target: the
@@ -190,7 +201,8 @@ def audit_track(track, format=None, half_fov=0.4, camera=None, target=(0.0, 0.0,
     return _rmdf.audit_track_file(_os.fspath(track), format or "", half_fov, camera or "", target, target_node or "")
 
 
-def export(data, path=None, format="gltf", fps=30, duration=5, by="t", tolerance=None, max_degree=None, parametrization=None):
+def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fps: float = 30, duration: float = 5, by: str = "t",
+           tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None) -> bytes:
     """The camera motion of a spline or segment as glTF 2.0 (.gltf, buffer embedded), .glb or CSV
     keys (``rmdf export``).  Returns the bytes; with path, also writes them there."""
     if by not in ("t", "arclength"):
@@ -226,7 +238,7 @@ def _write(path, data):
         raise InputError(f"path: cannot write {p!r}: {e.strerror}", "path") from None
 
 
-def report(certificate, path):
+def report(certificate: Union[Json, PathLike], path: PathLike) -> str:
     """Writes the report of a certificate (a dict, or its file) to path: HTML, or Markdown when
     path ends in .md (``rmdf certify --html / --md``).  Returns the report's text."""
     if isinstance(certificate, dict):
@@ -238,7 +250,7 @@ def report(certificate, path):
     return out
 
 
-def spline(data, tolerance=None, max_degree=None, parametrization=None):
+def spline(data: Data, tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None) -> Json:
     """Every segment of a G1 spline, the interpolant chosen and why (``rmdf spline``)."""
     o = _options(None, None, tolerance, max_degree, parametrization)
     return _json.loads(_rmdf.spline(_text(data, "data"), o))

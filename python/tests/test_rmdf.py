@@ -187,16 +187,15 @@ def test_wrong_arguments_are_input_errors_naming_them(tmp_path):
     assert len(rmdf.sample(EX1, np.int64(3))[0]["t"]) == 3
 
 
-def test_the_type_stubs_cover_the_api_with_its_parameters():
-    import ast
+def test_every_public_function_is_annotated():
     import inspect
-    stub = ast.parse(open(os.path.join(os.path.dirname(rmdf.__file__), "__init__.pyi")).read())
-    defs = {n.name: n for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
-    names = set(defs) | {t.id for n in stub.body if isinstance(n, ast.AnnAssign) for t in [n.target]}
-    assert set(rmdf.__all__) <= names, set(rmdf.__all__) - names
-    for name, d in defs.items():
-        if isinstance(d, ast.FunctionDef):  # the same parameters, in the same order, as the module's function
-            assert [a.arg for a in d.args.args] == list(inspect.signature(getattr(rmdf, name)).parameters), name
+    for name in rmdf.__all__:
+        f = getattr(rmdf, name)
+        if not inspect.isfunction(f):
+            continue
+        sig = inspect.signature(f)
+        missing = [p for p, v in sig.parameters.items() if v.annotation is inspect.Parameter.empty]
+        assert not missing and sig.return_annotation is not inspect.Signature.empty, (name, missing)
 
 
 def test_report_writes_html_and_markdown(tmp_path):

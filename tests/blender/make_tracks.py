@@ -67,54 +67,34 @@ def keyed_circle(elev, frames=240, still=False):
         s.rotation_quaternion = look_at((0, 0, 10))
 
 
-def rig(elev, keys, step, bezier):
-    """The camera still in the frame of two nested empties at the origin, each keyed to turn
-    half a revolution about Z (together a full one): every key's quaternion has w >= cos(45
-    degrees), so no exporter flips its sign (Blender 3.4 writes the keys of a single node that
-    turns past 180 degrees with w >= 0, and its CUBICSPLINE tangent at the flip is garbage)."""
+def rig(elev, keys, step, bezier, empties=2):
+    """The camera still in the frame of nested empties at the origin that together turn a full
+    revolution about Z.  Two (the default), each keyed to turn half of it: every key's quaternion
+    has w >= cos(45 degrees), so no exporter flips its sign.  One: Blender 3.4 writes the keys of a
+    node that turns past 180 degrees with w >= 0, so the neighbouring keys at the half turn have
+    opposite signs (its CUBICSPLINE tangent there is garbage; audit-track warns)."""
     scene = clear()
     scene.frame_start, scene.frame_end = 1, keys * step + 1
-    outer = bpy.data.objects.new("Rig", None)
-    inner = bpy.data.objects.new("Rig.inner", None)
-    for e in (outer, inner):
+    chain = [bpy.data.objects.new("Rig" + ".inner" * j, None) for j in range(empties)]
+    for j, e in enumerate(chain):
         scene.collection.objects.link(e)
         e.rotation_mode = "QUATERNION"
-    inner.parent = outer
+        if j:
+            e.parent = chain[j - 1]
     cam = camera("Orbit", "OrbitCam")
-    cam.parent = inner
+    cam.parent = chain[-1]
     p = (R * math.cos(elev), 0.0, R * math.sin(elev))
     cam.location = p
     cam.rotation_quaternion = look_at(p)
     for k in range(keys + 1):
-        q = Quaternion((0, 0, 1), math.pi * k / keys)
-        for e in (outer, inner):
+        q = Quaternion((0, 0, 1), 2 * math.pi * k / (keys * empties))
+        for e in chain:
             e.rotation_quaternion = q
             e.keyframe_insert("rotation_quaternion", frame=k * step + 1)
-    for e in (outer, inner):
+    for e in chain:
         for fc in e.animation_data.action.fcurves:
             for kp in fc.keyframe_points:
                 kp.interpolation = "BEZIER" if bezier else "LINEAR"
-
-
-def flip_rig(elev, keys, step):
-    """One empty turning a whole revolution with Bezier keys: Blender 3.4 writes its quaternion keys
-    with w >= 0, so the neighbouring keys at the half turn have opposite signs (audit-track warns)."""
-    scene = clear()
-    scene.frame_start, scene.frame_end = 1, keys * step + 1
-    rig_ = bpy.data.objects.new("Rig", None)
-    scene.collection.objects.link(rig_)
-    rig_.rotation_mode = "QUATERNION"
-    cam = camera("Orbit", "OrbitCam")
-    cam.parent = rig_
-    p = (R * math.cos(elev), 0.0, R * math.sin(elev))
-    cam.location = p
-    cam.rotation_quaternion = look_at(p)
-    for k in range(keys + 1):
-        rig_.rotation_quaternion = Quaternion((0, 0, 1), 2 * math.pi * k / keys)
-        rig_.keyframe_insert("rotation_quaternion", frame=k * step + 1)
-    for fc in rig_.animation_data.action.fcurves:
-        for kp in fc.keyframe_points:
-            kp.interpolation = "BEZIER"
 
 
 for deg in (30, 0):
@@ -128,6 +108,6 @@ for deg in (30, 0):
     export(os.path.join(out, f"parented-{deg}.glb"), "GLB")
     rig(e, 36, 5, bezier=True)
     export(os.path.join(out, f"bezier-{deg}.glb"), "GLB", sampling=False)
-flip_rig(math.radians(30), 36, 5)
+rig(math.radians(30), 36, 5, bezier=True, empties=1)
 export(os.path.join(out, "flip-30.glb"), "GLB", sampling=False)
 print("rmdf: tracks written to", out)
