@@ -65,7 +65,7 @@ endfunction()
 # platform/: child processes with a time budget (fork, poll), the campaign's worker pool
 rmdf_layer(platform SOURCES platform/child_process.cpp)
 # numeric/: the scheme over any scalar T (construction, segment, frames) and what it is written on
-rmdf_layer(numeric SOURCES numeric/frames.cpp numeric/motion_choice.cpp
+rmdf_layer(numeric SOURCES numeric/frames.cpp numeric/motion_choice.cpp numeric/utf8.cpp
   PUBLIC Boost::headers MPFI::MPFI ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(rmdf_numeric PUBLIC $<BUILD_INTERFACE:${MPFR_INCLUDE_DIR}>)
 # input/: the expressions, the JSON reader, the evaluation of a segment's leaves

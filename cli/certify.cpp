@@ -78,7 +78,7 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_option("--sign", o.sign, "sign the certificate (Ed25519) with the private key of this PEM file");
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(CLI::Range(0.0, 1e-3));
     add_construction_options(cert, o, "paper for a segment, balanced for a spline");
-    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
+    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(CLI::Range(0.1, 86400.0));
     return cert;
 }
 

@@ -33,7 +33,7 @@ struct Options {
     std::string output, html, md, curve, track_format, before;
     double half_fov = 0.4;
     bool json_out = false;
-    double exact_seconds = 30;
+    double exact_seconds = 3;
     double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
     int helix_samples = 4;
     std::string format = "gltf", by = "t";

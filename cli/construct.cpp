@@ -25,7 +25,7 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
             ->check(CLI::IsMember({"json", "csv", "npy"}));
         sc->add_option("-o,--output", o.output, "write the samples to this file (streamed, then renamed into place) instead of stdout");
     }
-    sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage")->check(CLI::Range(0.1, 86400.0));
+    sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(CLI::Range(0.1, 86400.0));
     return sc;
 }
 

@@ -28,6 +28,7 @@ struct Scalar_traits<Core> {
     static double to_double(const Core& x) { return x.doubleValue(); }
     static bool is_finite(const Core&) { return true; }
     static const char* name() { return "exact"; }
+    static Core from_rational(const mpq_class& q) { return Core(CORE::BigRat(q.get_mpq_t())); }
 
     using Integer = mpz_class;
     static void floor_bounds(const Core& x, mpz_class& lo, mpz_class& hi) {

@@ -1,4 +1,5 @@
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/precision.hpp"
 
 #include <cstdlib>
 
@@ -54,7 +55,7 @@ std::string decimal_text(const Lazy& x, int digits, Rounding r) {
     Rational leaf;
     if (x.is_leaf(leaf)) return decimal_text(leaf, digits, r);
     bool tried_exact = false;
-    for (unsigned d = Lazy::ladder_digits[0]; d <= 20480; d *= 2) {
+    for (unsigned d = precision::filter[0]; d <= 20480; d *= 2) {
         const Interval e = x.enclosure(d);
         if (Scalar_traits<Interval>::is_finite(e) && Scalar_traits<Interval>::sign(e).is_certain()) {
             const std::string lo = decimal_text(to_rational(lower(e)), digits, r), hi = decimal_text(to_rational(upper(e)), digits, r);

@@ -1,4 +1,5 @@
 #include "rmdf/exact/lazy.hpp"
+#include "rmdf/exact/precision.hpp"
 
 #include "rmdf/input/exact_input.hpp"
 
@@ -198,9 +199,30 @@ int Lazy::sign() const {
     if (id_ == 0) return 0;
     Lazy_arena::Impl& a = arena();
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
-        for (unsigned d : ladder_digits) {
+        for (unsigned d : precision::filter) {
             const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
             if (s.is_certain()) return s.value();
+        }
+        // an enclosure wide in absolute terms comes of large operands that cancel: the digits their
+        // magnitude needs (about 10^-320 of it is the width at the filter's last precision) settle a
+        // nonzero difference of ordinary size without the tower (a least degree k of 20,000 digits)
+        {
+            const Interval e = enclosure(precision::filter_last);
+            if (Scalar_traits<Interval>::is_finite(e)) {
+                long ex = 0;
+                const Mpfr w(boost::multiprecision::width(e));
+                if (w > 0) {
+                    mpfr_get_d_2exp(&ex, w.backend().data(), MPFR_RNDN);
+                    const double log10_operands = static_cast<double>(ex) * 0.30103 + precision::filter_last;
+                    if (log10_operands > 30) {
+                        const unsigned d = precision::for_magnitude(log10_operands, 40);
+                        if (d == 0) throw Lazy_undecidable("a sign of a difference of numbers beyond 10^" + std::to_string(precision::max_digits) +
+                                                           " (the exact stage's limit, docs/trusted-base.md)");
+                        const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
+                        if (s.is_certain()) return s.value();
+                    }
+                }
+            }
         }
         // every enclosure holds 0: a product, a quotient, a negation or a square root is 0 exactly
         // when an operand is, and a sum of terms >= 0 (squares, roots) when each is -- decided
@@ -242,7 +264,7 @@ double Scalar_traits<Lazy>::to_double(const Lazy& x) {
     // only to choose between equal formulas, and one that divides by a value near 0 must not win)
     using Ti = Scalar_traits<Interval>;
     double last = std::nan("");
-    for (unsigned d : Lazy::ladder_digits) {
+    for (unsigned d : precision::filter) {
         const Interval e = x.enclosure(d);
         if (!Ti::is_finite(e)) continue;
         last = Ti::to_double(e);
@@ -253,7 +275,7 @@ double Scalar_traits<Lazy>::to_double(const Lazy& x) {
 
 double Scalar_traits<Lazy>::log2_estimate(const Lazy& x) {
     // from the first enclosure that excludes 0 (the balanced parametrization's speed ratio)
-    for (unsigned d : Lazy::ladder_digits) {
+    for (unsigned d : precision::filter) {
         const Interval e = x.enclosure(d);
         if (Scalar_traits<Interval>::sign(e).is_certain() && Scalar_traits<Interval>::is_finite(e)) {
             long ex = 0;
@@ -288,31 +310,42 @@ Segment<Lazy> evaluate_lazy(const Segment_input& s) {
 
 mpz_class lazy_floor(const Lazy& x) {
     auto above = [&](const mpz_class& n) { return (Lazy(Rational(n)) - x).sign() > 0; };  // n > x
-    // a bracket lo <= x < hi from the first finite enclosure of the ladder (a value near a pole
-    // of its expression has none at low precision), else by doubling with exact signs; then
-    // bisection by exact signs
-    mpz_class lo, hi;
-    bool bracketed = false;
-    for (unsigned d : Lazy::ladder_digits) {
-        const Interval e = x.enclosure(d);
+    // The floor from one enclosure at the digits the magnitude of x needs (from the first finite
+    // enclosure of the filter; a value near a pole of its expression has none at low precision):
+    // floor(lo) = floor(hi) decides it, and otherwise the integer n = floor(hi) between them is one
+    // exact sign away.  Only a value whose enclosures stay wider than 1 falls back to bisection.
+    for (unsigned d0 : precision::filter) {
+        Interval e = x.enclosure(d0);
         if (!Scalar_traits<Interval>::is_finite(e)) continue;
+        long ex = 0;
+        const Mpfr m = std::max(Mpfr(abs(Mpfr(lower(e)))), Mpfr(abs(Mpfr(upper(e)))));
+        if (m > 0) mpfr_get_d_2exp(&ex, m.backend().data(), MPFR_RNDN);
+        const unsigned d = precision::for_magnitude(static_cast<double>(ex) * 0.30103, 20);
+        if (d == 0) throw Lazy_undecidable("the floor of a number beyond 10^" + std::to_string(precision::max_digits) +
+                                           " (the exact stage's limit, docs/trusted-base.md)");
+        if (d > d0) e = x.enclosure(d);
+        mpz_class lo, hi;
         mpfr_get_z(lo.get_mpz_t(), &e.backend().data()->left, MPFR_RNDD);
-        mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDU);
+        mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDD);
+        if (lo == hi) return lo;
+        if (hi == lo + 1) return above(hi) ? lo : hi;
+        // (an enclosure still wider than 1: bisect its bracket lo <= x < hi + 1 by exact signs)
         hi += 1;
-        if (above(lo) || !above(hi)) throw std::logic_error("lazy_floor: an enclosure that does not hold its value");
-        bracketed = true;
-        break;
-    }
-    if (!bracketed) {
-        const bool negative = x.sign() < 0;
-        mpz_class m = 1;  // |x| < m by doubling
-        for (;; m *= 2) {
-            if (mpz_sizeinbase(m.get_mpz_t(), 2) > 65536) throw Lazy_undecidable("a number beyond 2^65536 has no floor here");
-            if (negative ? !above(-m) : above(m)) break;
+        if (mpz_sizeinbase(mpz_class(hi - lo).get_mpz_t(), 2) > 64) throw Lazy_undecidable("a floor whose enclosure stays wider than 2^64");
+        while (hi - lo > 1) {
+            const mpz_class mid = (lo + hi) / 2;
+            (above(mid) ? hi : lo) = mid;
         }
-        lo = negative ? mpz_class(-m) : mpz_class(m / 2);
-        hi = negative ? mpz_class(-m / 2 + 1) : m;
+        return lo;
     }
+    // no finite enclosure: a bracket by doubling, with exact signs (bounded)
+    const bool negative = x.sign() < 0;
+    mpz_class m = 1;  // |x| < m
+    for (;; m *= 2) {
+        if (mpz_sizeinbase(m.get_mpz_t(), 2) > 4096) throw Lazy_undecidable("a number beyond 2^4096 without a finite enclosure has no floor here");
+        if (negative ? !above(-m) : above(m)) break;
+    }
+    mpz_class lo = negative ? mpz_class(-m) : mpz_class(m / 2), hi = negative ? mpz_class(-m / 2 + 1) : m;
     while (hi - lo > 1) {
         const mpz_class mid = (lo + hi) / 2;
         (above(mid) ? hi : lo) = mid;

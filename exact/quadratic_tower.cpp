@@ -27,9 +27,15 @@ int top_of(const Terms& x) {
     return j;
 }
 
+std::size_t limbs(const Rational& q);
+
 void check_size(const Terms& x) {
     if (x.size() > Tower::max_terms)
         throw Tower_limit("a number of more than " + std::to_string(Tower::max_terms) + " terms in the tower");
+    std::size_t total = 0;
+    for (const auto& t : x) total += limbs(t.second);
+    if (total > Tower::max_number_limbs)
+        throw Tower_limit("a number of more than " + std::to_string(Tower::max_number_limbs * 8 / 1048576) + " MiB in the tower");
 }
 
 Terms add(const Terms& a, const Terms& b, bool subtract) {
@@ -68,9 +74,31 @@ Terms times_generator(Terms b, int L) {
     return b;
 }
 
+/// The size of a rational in limbs (numerator and denominator).
+std::size_t limbs(const Rational& q) { return mpz_size(q.get_num_mpz_t()) + mpz_size(q.get_den_mpz_t()); }
+
 Terms scaled(const Terms& x, const Rational& c, const Tower& tw) {
     if (c == 0) return {};
-    tw.spend(x.size());
+    // the work of each rational product grows with its operands' sizes: la lb limb products while one
+    // is small (schoolbook), about (la + lb) log^2 (la + lb) beyond (GMP's subquadratic products and
+    // the gcds of the normalisation): a few terms of huge coefficients cost what many small ones do
+    const std::size_t lc = limbs(c) + 1;
+    std::size_t work = 0, largest = 0;
+    for (const auto& t : x) {
+        const std::size_t l = limbs(t.second) + 1;
+        if (std::min(l, lc) <= 64) {
+            work += l * lc + 16;  // (and the product's own overhead: allocation, normalisation)
+        } else {
+            const std::size_t n = l + lc;
+            std::size_t lg = 1;
+            while ((std::size_t(1) << lg) < n) ++lg;
+            work += n * lg * lg;
+        }
+        largest = std::max(largest, l + lc);
+    }
+    tw.spend(work);
+    if (largest > Tower::max_coefficient_limbs)
+        throw Tower_limit("a coefficient of more than " + std::to_string(Tower::max_coefficient_limbs * 64) + " bits in the tower");
     Terms r = x;
     for (auto& t : r) t.second *= c;
     return r;
@@ -134,7 +162,7 @@ Tower::Scope::~Scope() { g_current = saved; }
 
 void Tower::spend(std::size_t n) const {
     work_ += n;
-    if (work_ > max_work) throw Tower_limit("more than " + std::to_string(max_work) + " rational products in the tower");
+    if (work_ > max_work) throw Tower_limit("more than " + std::to_string(max_work) + " limb products of exact arithmetic in the tower");
 }
 
 Tower& Tower::current() {

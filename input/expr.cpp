@@ -31,7 +31,7 @@ private:
     }
     std::string printable() const {
         std::string out;
-        for (char c : s_.substr(0, 80)) out += (static_cast<unsigned char>(c) < 32 || c == '"') ? '?' : c;
+        for (char c : utf8_prefix(s_, 80)) out += (static_cast<unsigned char>(c) < 32 || c == '"') ? '?' : c;
         if (s_.size() > 80) out += "...";
         return out;
     }

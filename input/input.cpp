@@ -1,4 +1,6 @@
 #include "rmdf/input/input.hpp"
+#include "rmdf/input/exact_input.hpp"
+#include "rmdf/numeric/utf8.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,12 +26,18 @@ public:
     bool number_integer(number_integer_t v) override { return value(json(std::to_string(v))); }
     bool number_unsigned(number_unsigned_t v) override { return value(json(std::to_string(v))); }
     bool number_float(number_float_t, const string_t& s) override { return value(json(s)); }
-    bool string(string_t& s) override { return value(json(s)); }
+    bool string(string_t& s) override {
+        if (s.find('\0') != std::string::npos) {
+            error = "a string holds the character U+0000";
+            return false;
+        }
+        return value(json(s));
+    }
     bool binary(binary_t&) override { error = "binary values are not JSON"; return false; }
     bool start_object(std::size_t) override { return open(json::object()); }
     bool key(string_t& k) override {
         if (stack_.back()->contains(k)) {
-            error = "duplicate key \"" + k + "\"";
+            error = "duplicate key \"" + utf8_prefix(k, 60) + "\"";
             return false;
         }
         key_ = k;
@@ -114,6 +122,11 @@ std::string quote_huge_numbers(const std::string& text) {
 }  // namespace
 
 json parse_json_keeping_numbers(const std::string& raw) {
+    // one reading of the bytes (as the checker's reader, rmdf/verify/json.hpp): nlohmann's lexer ends
+    // the text at a NUL, so what follows one would be silently dropped
+    if (const std::size_t nul = raw.find('\0'); nul != std::string::npos)
+        throw Input_error("json", "byte " + std::to_string(nul) + " is NUL: JSON text holds no NUL byte");
+    if (raw.compare(0, 3, "\xEF\xBB\xBF") == 0) throw Input_error("json", "the text starts with a byte-order mark (save it as UTF-8 without BOM)");
     const std::string text = quote_huge_numbers(raw);
     Literal_dom dom;
     const bool ok = json::sax_parse(text, &dom);
@@ -143,6 +156,9 @@ Expr3 read_vector(const json& j, const std::string& name) {
         const json& x = j[static_cast<std::size_t>(c)];
         if (!x.is_string()) throw Input_error(f, "expected a number or an expression string");
         v[static_cast<std::size_t>(c)] = Expr::parse(x.get<std::string>(), f);
+        // a rational value is formed exactly (the certificate's parsed section, the exact stages): its
+        // size limit is checked here, naming the field, before any work is done on it
+        if (v[static_cast<std::size_t>(c)].is_rational()) evaluate_rational(v[static_cast<std::size_t>(c)], f);
     }
     return v;
 }

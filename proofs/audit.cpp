@@ -71,6 +71,18 @@ void frame_at(const Rational_curve& r, const Lazy& s, Vec3<Lazy> (&f)[3]) {
     for (int k = 0; k < 3; ++k) f[k] = sandwich(q * B, e[k]) / n;
 }
 
+/// Whether the frame (13) of c is defined at t: |B(t)|^2 = |A(t)|^2 |W(t)|^2 != 0 (an audited curve
+/// may pass through A = 0, where (13) divides by zero).
+bool frame_defined(const Rational_curve& c, const Rational& t) {
+    const Rational u = 1 - t;
+    auto at = [&](const QR (&C)[3]) {
+        QR x;
+        for (int k = 0; k < 4; ++k) x[k] = u * u * C[0][k] + 2 * u * t * C[1][k] + t * t * C[2][k];
+        return x;
+    };
+    return norm2(at(c.A)) != 0 && norm2(at(c.W)) != 0;
+}
+
 /// The given curve g against a reference interpolant r under the Moebius reparametrization
 /// s = a t / ((1 - t) + a t) that maps r onto g, a^2 = |o_g'(0)|^2 / |o_r'(0)|^2 (o'(0) scales by
 /// a): the frames at 65 samples within the format's threshold, and g's rho that of (45)-(47) for
@@ -81,11 +93,15 @@ json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, co
         const Rational n = norm2(c.A[0]);
         return (q.y * q.y + q.z * q.z) / (n * n);
     };
-    const Rational a2 = speed2(g) / speed2(r);
+    const Rational sr = speed2(r), a2 = sr == 0 ? Rational(0) : speed2(g) / sr;
     const Lazy a = Lazy(a2).sqrt(), thr2(format::match_threshold() * format::match_threshold());
     bool frames = a2 > 0;
     for (int j = 0; j <= 64 && frames; ++j) {
         const Rational t(j, 64);
+        if (!frame_defined(g, t)) {
+            frames = false;
+            break;
+        }
         const Rational_jet x = evaluate(g, t);
         const Lazy s = a * Lazy(t) / (Lazy(1 - t) + a * Lazy(t));
         Vec3<Lazy> f[3];
@@ -115,6 +131,7 @@ json measured(const Rational_curve& g, const Rational_curve& r, double a) {
     for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
         const double s = a * t.get_d() / ((1 - t.get_d()) + a * t.get_d());
+        if (!frame_defined(g, t) || !frame_defined(r, Rational(s))) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
         const Rational_jet x = evaluate(g, t), y = evaluate(r, Rational(s));
         auto d = [](const VR& u, const VR& v) { return std::sqrt(norm2(VR(u - v)).get_d()); };
         df = std::max({df, d(x.o, y.o), d(x.u, y.u), d(x.v, y.v)});
@@ -192,6 +209,8 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
     }
     Certificate out;
     out.claims = claims;
+    // the audit's verdict includes its reference's (the checker derives it so: verify/audit.cpp)
+    out.claims.push_back({"reference", "", ref.overall(), "", json::object()});
     json cert = {{"format", format::name},
                  {"version", format::version},
                  {"kind", "audit"},

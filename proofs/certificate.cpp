@@ -1,4 +1,4 @@
-// The certificate writer (format version 3, reports/CERTIFICATE.md): the statement, the parsed
+// The certificate writer (format version 4, reports/CERTIFICATE.md): the statement, the parsed
 // input, the witness, the claims, the annotations, the digests.
 #include "rmdf/proofs/certificate.hpp"
 
@@ -20,8 +20,10 @@ namespace {
 
 json quat_json(const QR& x) { return json::array({to_string(x.w), to_string(x.x), to_string(x.y), to_string(x.z)}); }
 
-/// The double run's solution as the annotation records it, with what its values imply exactly
-/// (the residual of (12), the bound of sup |u' . v|); false when a value is not finite.
+/// The double run's solution as the annotation records it -- its curve (branch, k, the Moebius
+/// exponent, A, W), what a checker can compare with the certified one -- with what those values imply
+/// exactly (the residual of (12), the bound of sup |u' . v|); false when a value is not finite.  (Its
+/// intermediate values, mu, lambda, beta, rho, are not recorded: nothing could check them.)
 bool solution_json(const Solution<double>& s, json& out) {
     json A = json::array(), W = json::array();
     QR Ae[3], We[3];
@@ -41,11 +43,6 @@ bool solution_json(const Solution<double>& s, json& out) {
            {"a_exponent", s.a_exponent},
            {"A", A},
            {"W", W},
-           {"rho", {{"rho0", s.rho.rho0}, {"rho1", s.rho.rho1}, {"rhof", s.rho.rhof}}},
-           {"cos_beta", s.cos_beta},
-           {"sin_beta", s.sin_beta},
-           {"lambda", s.lambda},
-           {"mu", s.mu},
            {"residual_12_max_abs", decimal_text(max_abs(constraint12_residual(Ae)), format::digits, Rounding::up)},
            {"sup_abs_u_prime_dot_v_bound", b.unbounded ? std::string("unbounded") : decimal_text(Rational(2 * b.upper), format::digits, Rounding::up)}};
     return true;

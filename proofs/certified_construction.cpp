@@ -107,7 +107,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             int side = 0;
             std::string why;
             const mpz_class n(cand, 10);
-            if (exact_degree_side(in, b, n, opt.exact_seconds, side, why)) {
+            if (exact_degree_side(in, b, n, core_budget(opt), side, why)) {
                 carry.set_k(b, side > 0 ? n.get_str() : mpz_class(n + 1).get_str());
                 record[std::string("k_") + char('A' + b)] = carry.get_k(b);
                 settled = true;
@@ -140,7 +140,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
     if (!cc.decided) {
         // the construction over CORE::Expr, signs only, in a child process with a time budget
         const Decision_log given = carry;
-        const Child_result r = run_in_child(opt.exact_seconds, [&] {
+        const Child_result r = run_in_child(core_budget(opt), [&] {
             return exact_construction_decisions(in, given, opt.tolerance, construct_options(opt)).serialize();
         });
         json record = {{"stage", "exact"}};  // (no time: the same input gives the same certificate)

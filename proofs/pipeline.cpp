@@ -1,4 +1,7 @@
 // The certification of one segment, as the README's five steps: filter, then escalate.
+#include <chrono>
+#include <optional>
+
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/format.hpp"
@@ -58,7 +61,18 @@ Double_run run_double(const Segment_input& in, const Certify_options& opt) {
     return d;
 }
 
-Certificate certify(const Segment_input& in, const Certify_options& opt) {
+namespace {
+double now_seconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+double core_budget(const Certify_options& opt) {
+    if (opt.core_deadline <= 0) return opt.exact_seconds;
+    return std::max(0.1, opt.core_deadline - now_seconds());
+}
+
+Certificate certify(const Segment_input& in, const Certify_options& opt0) {
+    Certify_options opt = opt0;
+    if (opt.core_deadline <= 0) opt.core_deadline = now_seconds() + opt.exact_seconds;
     Lazy_arena arena;  // the exact numbers of this certification (the data compared with the curves)
     const Lazy_arena::Scope scope(arena);
     Certificate cert;
@@ -83,7 +97,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     }
 
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
-    const Exact_data ex = exact_data(in, opt.exact_seconds);
+    const Exact_data ex = exact_data(in, core_budget(opt));
     if (!double_error.empty()) {
         if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && double_error.rfind("the double run's", 0) != 0)
             throw Input_error("p_f", double_error);
@@ -92,7 +106,17 @@ Certificate certify(const Segment_input& in, const Certify_options& opt) {
     cert.stages["data_predicates"] = ex.method;
     cert.data_decisions = ex.known;
     if (!ex.diagnostics.empty()) cert.stages["core_diagnostics"] = ex.diagnostics.substr(0, 2000);
-    const Lazy_data data = lazy_data(in, opt.tolerance);
+    // the data as the checker reads them: exactly, the frame checks against the tolerance too (with
+    // tolerance 0 an irrational frame's defect is an exact zero, or a tiny nonzero, for the tower)
+    std::optional<Lazy_data> lazy;
+    try {
+        lazy = lazy_data(in, opt.tolerance);
+    } catch (const Lazy_undecidable& e) {
+        cert.claims.push_back({"data", format::data_statement(), Verdict::undecided, "",
+                               {{"reason", std::string("whether the frames meet the tolerance is beyond the exact stage: ") + e.what()}}});
+        return cert;
+    }
+    const Lazy_data& data = *lazy;
     cert.claims.push_back(beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }));
     if (cert.claims.back().verdict != Verdict::proved) return cert;
 

@@ -10,22 +10,14 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/format.hpp"
+#include "rmdf/verify/shape.hpp"
+#include "rmdf/verify/verify.hpp"
 
 namespace rmdf {
 
 using json = nlohmann::json;
 
 namespace {
-
-/// The shape measure on an exact curve, evaluated in double: max |o(t) . n| over 65 samples.
-double deviation(const Rational_curve& c, const Vec3<double>& n) {
-    double worst = 0;
-    for (int j = 0; j <= 64; ++j) {
-        const Rational_jet f = evaluate(c, Rational(j, 64));
-        worst = std::max(worst, std::abs(f.o.x.get_d() * n.x + f.o.y.get_d() * n.y + f.o.z.get_d() * n.z));
-    }
-    return worst;
-}
 
 Expr3 rational_vector(const VR& v) {
     Expr3 e;
@@ -104,16 +96,14 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
         // choose by the least great-circle deviation (section 5)
         int pick = 0;
         json deviations = json::array();
-        const Vec3<double> pi = evaluate_vector_double(in.nodes[j][0], "p"), pf = evaluate_vector_double(in.nodes[j + 1][0], "p");
-        Vec3<double> n = cross(pi, pf);
-        const double nn = norm(n);
-        if (nn > 0) {
-            n = n / nn;
-            for (const Rational_curve& rc : c.curves) deviations.push_back(deviation(rc, n));
-            if (c.curves.size() == 2 && deviations[1].get<double>() < deviations[0].get<double>()) pick = 1;
+        json w = witness_json(c);
+        {
+            // measured on the witness as the checker measures it (rmdf/verify/shape.hpp)
+            const Vec3<double> pi = evaluate_vector_double(in.nodes[j][0], "p"), pf = evaluate_vector_double(in.nodes[j + 1][0], "p");
+            deviations = json::parse(canonical(rmdf::deviations(to_jv(w), {pi.x, pi.y, pi.z}, {pf.x, pf.y, pf.z})));
+            if (c.curves.size() == 2 && deviations.size() == 2 && deviations[1].get<double>() < deviations[0].get<double>()) pick = 1;
         }
         if (j < labels.size() && c.curves.size() == 2) pick = c.curves[1].label == labels[j] ? 1 : 0;  // the motion's choice
-        json w = witness_json(c);
         w["chosen"] = pick;
         wsegs.push_back(w);
         segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
@@ -133,17 +123,15 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
         prev = cur;
         have_prev = true;
     }
-    // the motion's shape, measured on the double construction of the same data and choice
+    // the motion's shape, measured on the witness curves as the checker measures it again
     json shape;
-    try {
-        std::vector<Vec3<double>> keys;
-        for (const auto& n : in.nodes) keys.push_back(evaluate_vector_double(n[0], "p"));
-        Construct_options co;
-        co.parametrization = opt0.parametrization;
-        co.max_degree = opt0.max_degree;
-        shape = shape_json(measure_shape(construct_spline(evaluate_nodes_double(in), evaluate_vector_double(in.t_i, "t_i"), opt0.tolerance, co, labels), keys));
-    } catch (const std::exception&) {
-        shape = nullptr;  // no double motion through every node (the certificate says where the exact one stops)
+    {
+        std::vector<std::array<double, 3>> keys;
+        for (const auto& n : in.nodes) {
+            const Vec3<double> p = evaluate_vector_double(n[0], "p");
+            keys.push_back({p.x, p.y, p.z});
+        }
+        shape = json::parse(canonical(shape_measures(to_jv(wsegs), keys)));
     }
     if (given.nodes.size() != in.nodes.size()) throw std::logic_error("certify_spline: the resolved spline has other nodes than the given one");
     json cert = {{"format", format::name},

@@ -56,9 +56,10 @@ PYBIND11_MODULE(_rmdf, m) {
     m.doc() = "rmdf: rational rotation-minimizing directed frames (the C++ library; use the package rmdf)";
     // the exception classes live in rmdf/__init__.py (Error, InputError, NoInterpolant)
     py::register_exception_translator([](std::exception_ptr p) {
-        auto raise = [](const char* cls, const std::string& msg, const char* field) {
+        auto raise = [](const char* cls, const std::string& msg0, const char* field) {
+            const std::string msg = utf8_clean(msg0);  // (a str: a message quoting input cut inside a character would not decode)
             const py::object c = py::module_::import("rmdf").attr(cls);
-            const py::object x = field ? c(msg, py::str(field)) : c(msg);
+            const py::object x = field ? c(msg, py::str(utf8_clean(field))) : c(msg);
             PyErr_SetObject(c.ptr(), x.ptr());
         };
         try {
@@ -114,7 +115,7 @@ PYBIND11_MODULE(_rmdf, m) {
             py::gil_scoped_release r;
             v = api::verify(text, trust);
         }
-        return verification_json(v).dump();
+        return verification_json(v).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     });
     m.def("audit", [](const std::string& data, const std::string& curve, const py::dict& o) {
         const api::Options opt = options(o);

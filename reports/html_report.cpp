@@ -393,7 +393,9 @@ std::string disagreements(const Jv& agreement) {
     if (!agreement.is(Jv::Kind::object)) return "<p>Not compared: the certificate records no double run to compare.</p>\n";
     std::string h;
     for (const Jv& d : at(at(agreement, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
-    const std::string head = "<p>An annotation, no part of the verdict: " + esc(str(at(agreement, "statement"))) + " &mdash; " +
+    const std::string head = "<p>An annotation, no part of the verdict, derived by the checker from the double run the certificate records (a record of "
+                             "what a plain double implementation computed: the checker does not run it again): " +
+                             esc(str(at(agreement, "statement"))) + " &mdash; " +
                              (at(agreement, "agrees").boolean ? "it does" : "it does not") + ".</p>\n";
     return head + (h.empty() ? "<p>Nowhere: every decision of the double run matched the certified one.</p>\n" : "<ul>\n" + h + "</ul>\n");
 }
@@ -412,14 +414,16 @@ std::string checker_section(const Verification& v) {
 }
 
 std::string annotations_section(const Jv& ann) {
-    std::string h = "<p>Recorded by the certifier and checked only for consistency (not claims): ";
+    std::string h = "<p><b>Records, not checked</b>: what the certifier wrote beside the claims; nothing above rests on them. The double run's "
+                    "k, A and W are what it computed (the residual of (12) and the bound of sup |u' &middot; v| are derived from that A by the "
+                    "checker); every enclosure of the true values is checked to contain them; the stages and the toolkit are read, not used. ";
     h += "toolkit " + esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
     const Jv& dr = at(ann, "double_run");
     if (dr.is(Jv::Kind::object)) {
         h += "<p>The double run: " + (at(dr, "failure").is(Jv::Kind::null) ? std::to_string(at(dr, "solutions").items.size()) + " solution(s)"
                                                                           : "failed: " + esc(str(at(dr, "failure")))) + ".</p>\n<ul>";
         for (const Jv& s : at(dr, "solutions").items)
-            h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) + ", mu = " + esc(str(at(s, "mu"))) +
+            h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) +
                  ", residual of (12) " + esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' . v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
         h += "</ul>\n";
     }
@@ -444,7 +448,8 @@ std::string segment_body(const Jv& cert) {
     return h;
 }
 
-/// witness.choice (what rmdf chose for the free parameters) and annotations.shape (recorded).
+/// witness.choice (what rmdf chose for the free parameters) and annotations.shape (measured on the
+/// witness; the checker measures it again, rmdf/verify/shape.hpp).
 std::string motion_section(const Jv& choice, const Jv& shape) {
     const std::size_t rolls = at(choice, "frames").items.size();
     const bool t = at(choice, "t_i").is(Jv::Kind::array);
@@ -455,7 +460,8 @@ std::string motion_section(const Jv& choice, const Jv& shape) {
     auto num = [&](const char* k) { return std::strtod(str(at(shape, k)).c_str(), nullptr); };
     char line[600];
     std::snprintf(line, sizeof line,
-                  "<p>Shape (an annotation, measured in double): length %.4g, %.3f&times; the chord polyline through the keys; the view sweeps "
+                  "<p>Shape (measured in double on the certified curves; the checker measures it again and finds the same to 1e-9): length %.4g, "
+                  "%.3f&times; the chord polyline through the keys; the view sweeps "
                   "%.3f&times; the great-circle angles between the keys; horizon tilt up to %.1f&deg;; %s.</p>\n",
                   num("length"), num("length_over_chord"), num("sweep_over_great_circle"), num("horizon_tilt") * 57.29577951308232,
                   num("below_lowest_key") > 0 ? ("dips " + std::to_string(num("below_lowest_key")).substr(0, 6) + " below the lowest key").c_str()
@@ -553,10 +559,17 @@ std::string markdown_report(const std::string& text) {
     m << (r.check.ok() ? "Checked: the checker derives every claim below, field for field.\n"
                        : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + r.check.undecidable + "\n"
                                                                                : "The checker rejects this certificate: nothing below is established.\n");
+    // a table cell holds no bare "|" (|A(t)|^2 in a statement would split the row)
+    auto cell = [](const std::string& x) {
+        std::string out;
+        for (const char ch : x) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        return out;
+    };
     auto table = [&](const Jv& claims) {
         m << "\n| claim | verdict | method | statement |\n| --- | --- | --- | --- |\n";
         for (const Jv& c : claims.items)
-            m << "| " << str(at(c, "id")) << " | " << str(at(c, "verdict")) << " | " << str(at(c, "method")) << " | " << str(at(c, "statement")) << " |\n";
+            m << "| " << cell(str(at(c, "id"))) << " | " << cell(str(at(c, "verdict"))) << " | " << cell(str(at(c, "method"))) << " | "
+              << cell(str(at(c, "statement"))) << " |\n";
     };
     if (r.kind == "spline") {
         for (std::size_t j = 0; j < at(r.cert, "segments").items.size(); ++j) {
@@ -567,7 +580,7 @@ std::string markdown_report(const std::string& text) {
         table(at(r.cert, "joints"));
     } else {
         table(at(r.cert, "claims"));
-        m << "\n## Where the double run disagreed (an annotation, no part of the verdict)\n\n";
+        m << "\n## Where the double run disagreed (an annotation derived from the recorded double run; no part of the verdict)\n\n";
         bool any = false;
         for (const Jv& d : at(at(at(at(r.cert, "annotations"), "double_agreement"), "evidence"), "disagreements").items) {
             m << "- `" << canonical(d) << "`\n";

@@ -43,6 +43,45 @@ def sources(build, src, objs):
     return sorted(files)
 
 
+# The budgets of the checker (and of the certifier's exact stage), read from the headers that define
+# them: (file, constant, what it bounds).  Past any of them the answer is "cannot verify" (exit 10) or a
+# rejection naming the field, within seconds and far below 1 GB (tests/test_resources.cpp measures it).
+BUDGETS = [
+    ("verify/include/rmdf/verify/json.hpp", "max_bytes", "bytes of a certificate"),
+    ("verify/include/rmdf/verify/json.hpp", "max_depth", "nesting of JSON values"),
+    ("verify/include/rmdf/verify/json.hpp", "max_string", "bytes of one string"),
+    ("verify/include/rmdf/verify/json.hpp", "max_members", "members of one object"),
+    ("verify/include/rmdf/verify/json.hpp", "max_values", "JSON values in a certificate"),
+    ("verify/reader.hpp", "max_witness_bits", "bits of one rational of a witness"),
+    ("verify/include/rmdf/verify/format.hpp", "max_degree_digits", "digits of a degree k of rho"),
+    ("input/include/rmdf/input/expr.hpp", "max_length", "characters of one input expression"),
+    ("input/include/rmdf/input/expr.hpp", "max_depth", "nesting of an input expression"),
+    ("input/include/rmdf/input/expr.hpp", "max_digits", "digits of one input number"),
+    ("input/include/rmdf/input/expr.hpp", "max_exponent", "decimal exponent of one input number, in absolute value"),
+    ("input/include/rmdf/input/exact_input.hpp", "max_rational_bits", "bits of an input value formed exactly (a rational expression)"),
+    ("exact/include/rmdf/exact/precision.hpp", "filter", "decimal digits of the enclosures tried before exact arithmetic"),
+    ("exact/include/rmdf/exact/precision.hpp", "max_digits", "decimal digits of any enclosure (a floor or a sign among large operands)"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_generators", "distinct square roots in the exact tower"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_terms", "terms of one number of the tower"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_work", "work of the tower, in limb products (about a second)"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_coefficient_limbs", "64-bit limbs of one coefficient of the tower"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_number_limbs", "64-bit limbs of one number of the tower"),
+]
+
+
+def budget_value(src, path, name):
+    text = open(os.path.join(src, path), encoding="utf-8").read()
+    m = re.search(r"\b" + re.escape(name) + r"(?:\[\])?\s*=\s*([^;]+);", text)
+    if not m:
+        raise SystemExit(f"{path}: no constant {name}")
+    v = " ".join(m.group(1).split())
+    shift = re.fullmatch(r"(?:std::size_t\((\d+)\)|(\d+)(?:ull|u)?) << (\d+)", v)
+    if shift:
+        base = int(shift.group(1) or shift.group(2))
+        return f"{base << int(shift.group(3)):,}"
+    return v.replace("std::size_t(", "(")
+
+
 def main():
     build, src = sys.argv[1], sys.argv[2]
     md = "--markdown" in sys.argv
@@ -65,6 +104,13 @@ def main():
             print(f"| {n} | `{f}` |")
         print(f"| **{total}** | {len(rows)} files |")
         print("\nSystem libraries: " + ", ".join(f"`{l}`" for l in libs) + ".")
+        print("\n## Budgets\n\nWhat bounds the checker's time and memory whatever the certificate (and the certifier's exact stage "
+              "whatever the input), read from the headers that define it. Past one of them the answer is a rejection naming the "
+              "field, or *cannot verify* (exit 10), within seconds and below 1 GB (`tests/test_resources.cpp` runs hostile inputs "
+              "under 5 s and 1 GB). The certifier's CORE stage has a time budget of its own, `--exact-seconds` (3 s in all).\n")
+        print("| bound | value | where |\n| --- | ---: | --- |")
+        for path, name, what in BUDGETS:
+            print(f"| {what} | {budget_value(src, path, name)} | `{os.path.basename(path)}`: `{name}` |")
     else:
         for n, f in rows:
             print(f"{n:7d} {f}")

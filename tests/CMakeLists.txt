@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_exact.cpp test_redteam.cpp redteam.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp)
+add_executable(rmdf_tests tests_main.cpp test_exact.cpp test_redteam.cpp redteam.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp test_semantics.cpp test_resources.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf::cli rmdf::campaign Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE

@@ -7,6 +7,7 @@
 #include <gmpxx.h>
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/verify/verify.hpp"
 
 namespace rmdf::test {
 
@@ -196,7 +197,12 @@ bool allowed(const Mutation& m) {
     // a rotation quaternion q scaled by a nonzero factor: the same rotation R(q) x = q x q* / |q|^2
     // (a change of the only nonzero component does that)
     if (m.path.find("rotation_quaternion[") != std::string::npos && m.same_rotation) return true;
-    // an annotation: a record of the certifier's, shown apart from the claims and checked only for consistency
+    // an annotation the checker derives (the double run's agreement, the shape of a motion, a segment's
+    // great-circle deviations, the residual and sup bound of the recorded double run) must be what it derives
+    for (const char* derived : {"double_agreement", "annotations.shape", ".deviations", "residual_12_max_abs", "sup_abs_u_prime_dot_v_bound"})
+        if (m.path.find(derived) != std::string::npos) return false;
+    // another annotation: a record of the certifier's (the double run's values, the stages, the toolkit, an
+    // enclosure that still holds the true value), shown apart from the claims as not checked
     if (m.path.rfind("annotations", 0) == 0) return true;
     // the signature re-made by the forger: the checker names the signer, and --trust refuses it (tested apart)
     if (m.path.rfind("signature", 0) == 0) return true;
@@ -205,6 +211,57 @@ bool allowed(const Mutation& m) {
     for (const char* p : {"statement.options.tolerance", "statement.options.max_degree", "statement.options.parametrization"})
         if (m.path == p && m.what.rfind("retyped", 0) != 0 && m.what != "deleted") return true;
     return false;
+}
+
+bool set_at(Jv& root, const std::string& path, const Jv& value) {
+    Jv* n = &root;
+    std::size_t i = 0;
+    while (i < path.size()) {
+        if (path[i] == '.') ++i;
+        if (path[i] == '[') {
+            const std::size_t close = path.find(']', i);
+            if (close == std::string::npos) return false;
+            const std::size_t k = std::strtoul(path.substr(i + 1, close - i - 1).c_str(), nullptr, 10);
+            if (!n->is(Jv::Kind::array) || k >= n->items.size()) return false;
+            n = &n->items[k];
+            i = close + 1;
+            continue;
+        }
+        const std::size_t end = path.find_first_of(".[", i);
+        const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+        if (!n->is(Jv::Kind::object)) return false;
+        Jv* m = nullptr;
+        for (auto& x : n->members)
+            if (x.first == key) m = &x.second;
+        if (!m) return false;
+        n = m;
+        i = end == std::string::npos ? path.size() : end;
+    }
+    *n = value;
+    return true;
+}
+
+std::string completed(Jv cert, const std::function<std::string(Jv)>& reseal) {
+    std::string text = reseal(cert);
+    for (int round = 0; round < 8; ++round) {
+        const Verification v = verify_certificate(text);
+        if (v.ok()) break;
+        Jv next;
+        std::string error;
+        if (!parse_json_strict(text, next, error)) break;
+        bool changed = false;
+        for (const auto& d : v.derived) {
+            if (d.first == "digests") continue;  // (reseal recomputes them)
+            Jv probe = next;
+            if (set_at(probe, d.first, d.second) && canonical(probe) != canonical(next)) {
+                next = std::move(probe);
+                changed = true;
+            }
+        }
+        if (!changed) break;
+        text = reseal(std::move(next));
+    }
+    return text;
 }
 
 bool names_a_field(const std::string& f) {

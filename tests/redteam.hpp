@@ -34,4 +34,14 @@ bool allowed(const Mutation& m);
 /// A failure names a field: "field: what", the field without spaces before the colon.
 bool names_a_field(const std::string& failure);
 
+/// Sets the value at a field path as the checker names fields ("witness.curves[0].W", "claims",
+/// "annotations.segments[1].double_agreement"); false when the path is not in `root`.
+bool set_at(Jv& root, const std::string& path, const Jv& value);
+
+/// A forgery completed as a forger would complete it: every field the checker says it derives
+/// (Verification::derived) written back with the derived value and the digests recomputed, until
+/// the checker has nothing more to change (at most 8 rounds).  What is left can only be rejected
+/// by the semantics: the checker's own view of the statement.
+std::string completed(Jv cert, const std::function<std::string(Jv)>& reseal);
+
 }  // namespace rmdf::test

@@ -1,3 +1,4 @@
+#include <chrono>
 // The exact layer alone: Lazy numbers, decimal rounding, the tower of quadratic extensions, the
 // least degree -- randomized against MPFR at high precision (containment of every enclosure, every
 // sign, every rounding) and on constructed exact zeros.  RMDF_EXACT_CASES scales the random cases
@@ -179,6 +180,7 @@ TEST_CASE("the tower: a product of many sums of roots meets its limits within a 
     // (1 + sqrt 2)(1 + sqrt 3)...: 2^n terms; then products of such numbers -- the term and work
     // limits stop it (a hostile input's square roots), with Tower_limit
     for (int n : {13, 16}) {  // 2^13 terms squared: the work limit; 2^16 terms: the term limit
+        const auto t0 = std::chrono::steady_clock::now();
         Tower tower;
         const Tower::Scope scope(tower);
         std::string what;
@@ -191,9 +193,12 @@ TEST_CASE("the tower: a product of many sums of roots meets its limits within a 
         } catch (const Tower_limit& e) {
             what = e.what();
         }
-        INFO(n << ": " << what);
-        CHECK(what.find(n == 13 ? "rational products" : "terms") != std::string::npos);
-        CHECK(tower.work() <= Tower::max_work + Tower::max_terms);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        INFO(n << ": " << what << " after " << seconds << " s");
+        CHECK(seconds < 2.5);
+        CHECK(what.find(n == 13 ? "limb products" : "terms") != std::string::npos);
+        // (the work is counted before each product: the last one counted is the one refused)
+        CHECK(tower.work() <= 2 * Tower::max_work);
     }
 }
 

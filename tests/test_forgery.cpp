@@ -70,7 +70,8 @@ TEST_CASE("forgery, deleting: a claim that would fail removed, or a refuted clai
     c["witness"]["curves"][0]["rho"]["rho0"] = "2";
     c["witness"]["curves"][0]["rho"]["rhof"] = "3";
     remove_claim(c, "interpolation");
-    rejected(resealed(c), "claims");
+    // (the curve is no interpolant of the data: a fault of the witness, whatever the claims say)
+    rejected(resealed(c), "witness.curves[0]");
     // every claim the checker derives must be there: lemma-1, interpolants, data, proposition-1, proposition-3
     for (const char* id : {"lemma-1", "interpolants", "data", "proposition-1", "proposition-3"}) {
         json d = certificate_of(example_text(1));
@@ -270,7 +271,7 @@ TEST_CASE("hostile certificates are refused within a second: zero quaternions, z
     s2["signature"] = nullptr;
     quick(resealed(s2), "signature");
     json big = base;
-    big["witness"]["curves"][0]["A"][1][0] = std::string(60000, '7');
+    big["witness"]["curves"][0]["A"][1][0] = std::string(200000, '7');  // (beyond max_witness_bits)
     quick(resealed(big), "witness.curves[0].A[1][0]");
     quick(std::string(10 << 20, '['), "json");
     quick("{\"format\": \"rmdf-certificate\", \"version\": 3, \"kind\": \"segment\"" + std::string(5000, ' ') + "}", "certificate");
@@ -312,7 +313,7 @@ TEST_CASE("signatures: only the trusted key is accepted, an edit after signing i
 
 TEST_CASE("older certificates are refused with the version named", "[forgery]") {
     json c = certificate_of(example_text(1));
-    c["version"] = 2;
+    c["version"] = 3;  // (format 4 records the double run without its intermediate values and checks the shape)
     rejected(resealed(c), "version");
 }
 

@@ -247,7 +247,9 @@ TEST_CASE("free rolls and a free t_i: a four-key orbit flown short, certified an
     CHECK(c.verdict == "proved");
     CHECK(c.certificate["statement"]["input"] == example("orbit_free"));
     CHECK(c.certificate["witness"]["choice"]["frames"] == free["choice"]["frames"]);
-    CHECK(c.certificate["annotations"]["shape"]["length_over_chord"] == shape["length_over_chord"]);
+    // (the certificate's shape is measured on its exact curves, the spline's on the double construction:
+    // the same motion, to rounding)
+    CHECK(c.certificate["annotations"]["shape"]["length_over_chord"].get<double>() == Approx(shape["length_over_chord"].get<double>()).epsilon(1e-9));
     const Verification v = verify_certificate(c.certificate.dump());
     INFO(failures_of(v));
     CHECK(v.ok());

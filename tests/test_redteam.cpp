@@ -41,12 +41,114 @@ std::string reseal_plain(Jv c) {
 }
 
 struct Tally {
-    std::size_t total = 0, rejected = 0, allowed = 0, cannot = 0;
+    std::size_t total = 0, rejected = 0, allowed = 0, cannot = 0, completed = 0, completed_accepted = 0, bytes = 0;
     std::map<std::string, std::size_t> allowed_kinds;
 };
 
+/// The verdicts a certificate states: overall, and of every claim, segment, joint and reference claim.
+std::vector<std::string> verdicts(const json& c) {
+    std::vector<std::string> out{c.value("verdict", "")};
+    auto claims = [&](const json& list, const std::string& where) {
+        for (const json& x : list) out.push_back(where + x.value("id", "") + " " + x.value("verdict", ""));
+    };
+    if (c.contains("claims")) claims(c["claims"], "");
+    if (c.contains("reference")) claims(c["reference"]["claims"], "reference.");
+    if (c.contains("segments"))
+        for (std::size_t j = 0; j < c["segments"].size(); ++j) claims(c["segments"][j]["claims"], "segments[" + std::to_string(j) + "].");
+    if (c.contains("joints")) claims(c["joints"], "joints.");
+    return out;
+}
+
+/// What the certifier itself says of the certificate's statement (its verdicts), for a statement the
+/// red team changed: an independent derivation of what an accepted certificate must say.
+std::vector<std::string> certified_verdicts(const json& c) {
+    const json& st = c["statement"];
+    const std::string input = st["input"].get<std::string>();
+    Certify_options o;
+    o.tolerance = std::strtod(st["options"]["tolerance"].get<std::string>().c_str(), nullptr);
+    o.max_degree = st["options"]["max_degree"].get<long>();
+    o.parametrization = st["options"]["parametrization"] == "balanced" ? Parametrization::balanced : Parametrization::paper;
+    const std::string kind = c["kind"];
+    if (kind == "audit") return verdicts(audit_curve(input, st["curve"].get<std::string>(), o));
+    if (kind == "spline") {
+        api::Options a;
+        a.tolerance = o.tolerance;
+        a.max_degree = o.max_degree;
+        a.parametrization = st["options"]["parametrization"];
+        return verdicts(api::certify(input, a).certificate);
+    }
+    return verdicts(segment_certificate(input, o));
+}
+
+/// An accepted certificate says nothing false: its verdicts are the honest certificate's when the
+/// statement is the same, and the certifier's own for a statement that was changed.
+void truthful(const std::string& text, const json& honest, const std::string& what) {
+    INFO("accepted: " << what);
+    const json c = json::parse(text);
+    if (c["statement"].dump() == honest["statement"].dump()) {
+        CHECK(verdicts(c) == verdicts(honest));
+        return;
+    }
+    std::vector<std::string> theirs;
+    try {
+        theirs = certified_verdicts(c);
+    } catch (const std::exception& e) {
+        FAIL_CHECK("a changed statement the certifier refuses was accepted: " << e.what());
+        return;
+    }
+    CHECK(verdicts(c) == theirs);
+}
+
+/// --json: whatever the checker found, its report is one JSON object.
+void json_report_parses(const Verification& v) {
+    std::string out;
+    try {
+        out = verification_json(v).dump();
+    } catch (const std::exception& e) {
+        FAIL_CHECK("--json cannot print this verification: " << e.what());
+        return;
+    }
+    CHECK(json::parse(out)["status"] == to_string(v.status));
+}
+
+/// Raw bytes changed (a NUL, a byte-order mark, ill-formed UTF-8, a cut, text appended, the file
+/// twice, CR LF): accepted only when the text reads as the same certificate.
+void attack_bytes(const std::string& text, Tally& t) {
+    Jv original;
+    std::string error;
+    REQUIRE(parse_json_strict(text, original, error));
+    const std::string same = canonical(original);
+    std::vector<std::pair<std::string, std::string>> forged;
+    forged.emplace_back("a byte-order mark", "\xEF\xBB\xBF" + text);
+    forged.emplace_back("the file twice", text + text);
+    forged.emplace_back("the file, a NUL, the file", text + std::string(1, '\0') + text);
+    std::string crlf;
+    for (const char ch : text) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    forged.emplace_back("CR LF line ends", crlf);
+    for (std::size_t k = 1; k <= 24; ++k) {
+        const std::size_t p = text.size() * k / 25;
+        forged.emplace_back("NUL at byte " + std::to_string(p), text.substr(0, p) + std::string(1, '\0') + text.substr(p));
+        forged.emplace_back("0xff at byte " + std::to_string(p), text.substr(0, p) + "\xff" + text.substr(p + 1));
+        forged.emplace_back("a cut UTF-8 character at byte " + std::to_string(p), text.substr(0, p) + "\xe2\x88" + text.substr(p));
+        forged.emplace_back("cut at byte " + std::to_string(p), text.substr(0, p));
+        forged.emplace_back("text appended after byte " + std::to_string(p), text.substr(0, p) + "\"forged\": true}" + text.substr(p));
+    }
+    for (const auto& f : forged) {
+        ++t.bytes;
+        const Verification v = verify_certificate(f.second);
+        json_report_parses(v);
+        if (!v.ok()) continue;
+        INFO("accepted raw bytes: " << f.first);
+        Jv read;
+        REQUIRE(parse_json_strict(f.second, read, error));
+        CHECK(canonical(read) == same);
+    }
+}
+
 /// Runs the red team on one certificate: the untouched one must verify; each mutation must be
-/// rejected naming a field, unless allowed().
+/// rejected naming a field, unless allowed() -- and then every verdict stays true; every n-th
+/// mutation outside the annotations is also completed as a forger would (tests/redteam.hpp:
+/// completed()), so that only the semantics can reject it; --json always prints JSON; raw bytes too.
 Tally attack(const std::string& name, const json& cert, const std::function<std::string(Jv)>& reseal = reseal_plain) {
     INFO(name);
     const std::string text = cert.dump(2) + "\n";
@@ -58,12 +160,29 @@ Tally attack(const std::string& name, const json& cert, const std::function<std:
     REQUIRE(parse_json_strict(text, root, error));
     Tally t;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t complete_every = env("RMDF_REDTEAM_COMPLETE", 10);
+    std::size_t n = 0;
     for (const Mutation& m : mutations(root, reseal, env("RMDF_REDTEAM_STRIDE", 1))) {
         ++t.total;
         const Verification v = verify_certificate(m.text);
+        json_report_parses(v);
+        if (complete_every > 0 && m.path.rfind("annotations", 0) != 0 && m.path.rfind("digests", 0) != 0 && n++ % complete_every == 0) {
+            ++t.completed;
+            Jv forged;
+            if (parse_json_strict(m.text, forged, error)) {
+                const std::string c = completed(forged, reseal);
+                const Verification vc = verify_certificate(c);
+                json_report_parses(vc);
+                if (vc.ok()) {
+                    ++t.completed_accepted;
+                    truthful(c, cert, m.path + ": " + m.what + ", completed");
+                }
+            }
+        }
         if (v.ok()) {
             INFO("accepted: " << m.path << ": " << m.what);
             CHECK(allowed(m));
+            truthful(m.text, cert, m.path + ": " + m.what);
             ++t.allowed;
             ++t.allowed_kinds[m.path.substr(0, m.path.find_first_of(".["))];
             continue;
@@ -80,11 +199,12 @@ Tally attack(const std::string& name, const json& cert, const std::function<std:
             CHECK(names_a_field(f));
         }
     }
+    attack_bytes(text, t);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("red team, %s: %zu mutations in %.1f s: %zu rejected, %zu cannot verify, %zu accepted (allowed:", name.c_str(), t.total, s, t.rejected,
                 t.cannot, t.allowed);
     for (const auto& k : t.allowed_kinds) std::printf(" %s %zu", k.first.c_str(), k.second);
-    std::printf(")\n");
+    std::printf("); %zu completed forgeries (%zu accepted, each truthful); %zu raw-byte forgeries\n", t.completed, t.completed_accepted, t.bytes);
     CHECK(t.rejected > 0);
     return t;
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Every kind of certificate rmdf writes (segments, a spline, a refuted segment, audits by
 quaternions, by rotation matrix, by control points, a refuted audit, one without A) validates
-against reports/certificate-v3.schema.json (its shape; the checker, rmdf-verify, derives the rest)."""
+against reports/certificate-v4.schema.json (its shape; the checker, rmdf-verify, derives the rest)."""
 import json
 import subprocess
 import sys
@@ -10,7 +10,7 @@ import tempfile
 import jsonschema
 
 rmdf, src = sys.argv[1], sys.argv[2]
-schema = json.load(open(f"{src}/reports/certificate-v3.schema.json"))
+schema = json.load(open(f"{src}/reports/certificate-v4.schema.json"))
 validator = jsonschema.Draft202012Validator(schema)
 jobs = [["certify", f"{src}/examples/example{n}.json"] for n in (1, 2, 3)]
 jobs += [["certify", f"{src}/examples/orbit_free.json"], ["certify", f"{src}/examples/helix4_quarter.json"], ["certify", f"{src}/tests/data/rho1_zero_at_k.json"], ["certify", f"{src}/tests/data/no_interpolant.json"],

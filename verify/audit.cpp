@@ -32,8 +32,12 @@ Curve curve_of(const Audited_curve& a) {
 
 /// The frame (13) at t of a curve, in the user's coordinates, over T (Rational, or Lazy for an
 /// irrational parameter).
+bool is_zero(const Rational& x) { return x == 0; }
+bool is_zero(const Lazy& x) { return x.sign() == 0; }
+
+/// false (f untouched) where |B(t)| = 0: the frame is undefined there.
 template <class T>
-void frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
+bool frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
     const T u = T(1) - t;
     auto at = [&](const QR (&C)[3]) {
         Quat<T> x;
@@ -42,8 +46,10 @@ void frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
     };
     const Quat<T> B = at(c.A) * at(c.W).conj(), q(T(c.q.w), T(c.q.x), T(c.q.y), T(c.q.z));
     const T n = norm2(B) * norm2(q);
+    if (is_zero(n)) return false;
     const Vec3<T> e[3] = {Vec3<T>::i(), Vec3<T>::j(), Vec3<T>::k()};
     for (int k = 0; k < 3; ++k) f[k] = sandwich(q * B, e[k]) / n;
+    return true;
 }
 
 /// g against a reference interpolant r under s = a t / ((1 - t) + a t), a^2 = |o_g'(0)|^2 /
@@ -51,16 +57,20 @@ void frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
 /// (k~ = max(2, floor(a q) + 1) with q = k_r (1 - rho_1 / rho_0) of r's rho (46)), coefficient by
 /// coefficient within the threshold relative to max(d_i, d_f).
 Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
-    const Rational a2 = speed2(g, 0) / speed2(r, 0);
+    // (a reference's speed at 0 is not zero: check_segment refuses such a witness; the audited curve's may be)
+    const Rational r0 = speed2(r, 0), a2 = r0 == 0 ? Rational(0) : speed2(g, 0) / r0;
     Jv e = Jv::object({{"certified_branch", js(std::string(1, r.branch))}, {"moebius_a_squared", js(text(a2))}});
     bool frames = a2 > 0, rho = a2 > 0 && r.rho0 != 0;
     const Lazy a = Lazy(a2).sqrt(), thr2(match_threshold() * match_threshold());
     for (int j = 0; j <= 64 && frames; ++j) {
         const Rational t(j, 64);
         VR fg[3];
-        frame_at(g, t, fg);
         LV fr[3];
-        frame_at(r, a * Lazy(t) / (Lazy(Rational(1 - t)) + a * Lazy(t)), fr);
+        // a curve whose A (or B) vanishes at a sample has no frame there: it matches nothing
+        if (!frame_at(g, t, fg) || !frame_at(r, a * Lazy(t) / (Lazy(Rational(1 - t)) + a * Lazy(t)), fr)) {
+            frames = false;
+            break;
+        }
         for (int k = 0; k < 3 && frames; ++k) frames = (norm2(LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z)) - fr[k]) - thr2).sign() <= 0;
     }
     if (rho) {
@@ -83,8 +93,14 @@ Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
     return e;
 }
 
-/// The A a certificate recovered from control points: A i A* = s r(t) with s > 0, exactly.
-bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, Curve& g, Rational& s) {
+/// The A a certificate recovered from control points: A i A* = s r(t) with s > 0, exactly.  A is
+/// determined by the control points up to a real factor (which changes no claim: every one is
+/// homogeneous in A) and a unit complex factor A -> A e^(i theta), which keeps r and turns the frame
+/// (13) about o by 2 theta.  That turn is pinned: the frame at t = 0 is the one whose u(0) points
+/// along the data's u_i as seen in the image plane (u_i . v(0) = 0 to 1e-9 of |u_i's projection|,
+/// u_i . u(0) > 0), as `rmdf audit` recovers it; so the claims on the frame are facts about the
+/// control points and the data, not about the witness's choice.
+bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, const Data_facts& facts, Curve& g, Rational& s) {
     rd.object(w, "witness.recovered", {"A"});
     const Jv& A = rd.array_of(rd.member(w, "witness.recovered", "A"), "witness.recovered.A", 3);
     for (int j = 0; j < 3; ++j) g.A[j] = rd.quat(A.items[static_cast<std::size_t>(j)], "witness.recovered.A[" + std::to_string(j) + "]");
@@ -99,6 +115,14 @@ bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, Curve& g, 
         for (int c = 0; c < 3; ++c) same = same && P[k][c] == s * given.control_points[k][c];
     if (!same) rd.reject("witness.recovered.A", "does not give the audited control points (11) up to a positive factor");
     if (norm2(g.A[0]) == 0 || norm2(g.A[2]) == 0 || !W_of_A(g.A, g.W)) rd.reject("witness.recovered.A", "A0 or A2 is zero, or W of (14) is undefined");
+    // the turn (B(0) = A0 W0* = A0 with W0 = 1; the control points are in the user's coordinates)
+    const Rational n0 = norm2(g.A[0]);
+    const VR u0 = sandwich(g.A[0], VR(0, 1, 0)) / n0, v0 = sandwich(g.A[0], VR(0, 0, 1)) / n0;
+    const Lazy zr = dot(facts.u_i, LV(Lazy(u0.x), Lazy(u0.y), Lazy(u0.z))), zi = dot(facts.u_i, LV(Lazy(v0.x), Lazy(v0.y), Lazy(v0.z)));
+    const Lazy z2 = zr * zr + zi * zi;
+    if (z2.sign() > 0 && (zr.sign() <= 0 || (zi * zi - Lazy(Rational(1, 1000000000) * Rational(1, 1000000000)) * z2).sign() > 0))
+        rd.reject("witness.recovered.A", "its frame at t = 0 is turned about o(0) away from the data's u_i (A e^(i theta) gives the same control "
+                                         "points: the turn is pinned so that u_i . v(0) = 0 and u_i . u(0) > 0)");
     return true;
 }
 
@@ -144,7 +168,7 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         Jv ev = Jv::object({{"reason", js(pre.reason)}});
         if (pre.status == Preimage::Status::found) {
             Rational s;
-            recovered_A(rd, rec, given, g, s);
+            recovered_A(rd, rec, given, facts, g, s);
             g.q = QR(1, 0, 0, 0);
             g.a = g.A[1].x;
             ev = Jv::object({{"scale", js(text(s))}});
@@ -191,7 +215,11 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
                                exact_algebraic, ev));
     }
     compare(rd, rd.member(root, "certificate", "claims"), claims, "claims");
-    v.verdict = overall(claims);
+    // the audit's verdict includes its reference's: a claim about "the certified interpolants" is only
+    // as good as their certificate
+    Jv all = claims;
+    all.push(Jv::object({{"verdict", js(ref.verdict)}}));
+    v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), js(v.verdict), "verdict");
     const Jv& cmp = rd.array(rd.member(ann, "annotations", "comparisons"), "annotations.comparisons", 0, 2);
     for (std::size_t n = 0; n < cmp.items.size(); ++n) {

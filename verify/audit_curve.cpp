@@ -1,5 +1,6 @@
 // Reading the audited curve (rmdf/verify/audit_curve.hpp).  Part of the checker's trusted base.
 #include "rmdf/verify/audit_curve.hpp"
+#include "rmdf/verify/format.hpp"
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/input/exact_input.hpp"
@@ -31,7 +32,7 @@ void only(const json& j, const std::string& f, std::initializer_list<const char*
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool ok = false;
         for (const char* k : keys) ok = ok || it.key() == k;
-        if (!ok) throw Input_error(f + "." + it.key().substr(0, 60), "unknown field");
+        if (!ok) throw Input_error(f + "." + utf8_prefix(it.key(), 60), "unknown field");
     }
 }
 
@@ -73,8 +74,8 @@ void read_rho(const json& curve, Audited_curve& c) {
         for (const char* f : {"k", "rho0", "rho1", "rhof"})
             if (!j.contains(f)) throw Input_error(std::string("curve.rho.") + f, "missing");
         const std::string kt = j["k"].is_string() ? j["k"].get<std::string>() : "";
-        if (kt.empty() || kt.size() > 1000 || kt.find_first_not_of("0123456789") != std::string::npos || (kt.size() > 1 && kt[0] == '0'))
-            throw Input_error("curve.rho.k", "expected the degree k as a whole number (at most 1000 digits)");
+        if (kt.empty() || kt.size() > format::max_degree_digits || kt.find_first_not_of("0123456789") != std::string::npos || (kt.size() > 1 && kt[0] == '0'))
+            throw Input_error("curve.rho.k", "expected the degree k as a whole number (at most " + std::to_string(format::max_degree_digits) + " digits)");
         c.k = mpz_class(kt, 10);
         if (c.k < 2) throw Input_error("curve.rho.k", "the degree k of rho must be at least 2");
         c.rho0 = exact_number(j["rho0"], "curve.rho.rho0");

@@ -105,6 +105,7 @@ public:
     bool number_float(number_float_t, const string_t& s) override { return value(Jv::number(s)); }
     bool string(string_t& s) override {
         if (s.size() > Jv::max_string) return fail("a string longer than " + std::to_string(Jv::max_string) + " bytes");
+        if (s.find('\0') != std::string::npos) return fail("a string holding the character U+0000 (other readers end the text there)");
         return value(Jv::string_value(std::move(s)));
     }
     bool binary(binary_t&) override { return fail("binary values are not JSON"); }
@@ -113,7 +114,8 @@ public:
         Jv* top = stack_.back();
         // (a certificate's objects are small: the bound keeps the duplicate test linear overall)
         if (top->members.size() >= Jv::max_members) return fail("an object with more than " + std::to_string(Jv::max_members) + " members");
-        if (top->find(k)) return fail("duplicate key \"" + k.substr(0, 40) + "\" (a reader would see only one of them)");
+        if (k.find('\0') != std::string::npos) return fail("a key holding the character U+0000 (other readers end the text there)");
+        if (top->find(k)) return fail("duplicate key \"" + utf8_prefix(k, 40) + "\" (a reader would see only one of them)");
         key_ = k;
         return true;
     }
@@ -127,7 +129,7 @@ public:
         return true;
     }
     bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
-        if (error.empty()) error = "malformed JSON near byte " + std::to_string(pos) + " (" + std::string(ex.what()).substr(0, 120) + ")";
+        if (error.empty()) error = "malformed JSON near byte " + std::to_string(pos) + " (" + utf8_prefix(ex.what(), 120) + ")";
         return false;
     }
 
@@ -229,12 +231,22 @@ bool parse_json_strict(const std::string& text, Jv& out, std::string& error) {
         error = "larger than " + std::to_string(Jv::max_bytes) + " bytes";
         return false;
     }
+    // one reading of the bytes: a NUL ends the text for nlohmann's lexer (and for C strings), and a
+    // byte-order mark is skipped by some readers and refused by others
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+        error = "byte " + std::to_string(nul) + " is NUL: JSON text holds no NUL byte (what follows it would go unread)";
+        return false;
+    }
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+        error = "the text starts with a byte-order mark: JSON text exchanged between tools has none (RFC 8259, 8.1)";
+        return false;
+    }
     Strict_dom dom;
     bool ok = false;
     try {
         ok = nlohmann::json::sax_parse(text, &dom);
     } catch (const std::exception& e) {
-        error = std::string("malformed JSON (") + std::string(e.what()).substr(0, 120) + ")";
+        error = std::string("malformed JSON (") + utf8_prefix(e.what(), 120) + ")";
         return false;
     }
     if (!ok) {
@@ -253,8 +265,10 @@ std::string canonical(const Jv& v) {
 
 std::string brief(const Jv& v, std::size_t max) {
     std::string s = canonical(v);
-    if (s.size() > max) s = s.substr(0, max - 3) + "...";
+    if (s.size() > max) s = utf8_prefix(s, max - 3) + "...";
     return s;
 }
+
+
 
 }  // namespace rmdf

@@ -30,7 +30,8 @@ nlohmann::json verification_json(const Verification& v) {
 int print_verification(const Verification& v, bool json) {
     const int code = v.ok() ? verify_valid : v.status == Verification::Status::cannot_verify ? verify_cannot_verify : verify_invalid;
     if (json) {
-        std::printf("%s\n", verification_json(v).dump(2).c_str());
+        // (every message is valid UTF-8 already; replacing is the guard that --json stays JSON)
+        std::printf("%s\n", verification_json(v).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
         return code;
     }
     if (v.ok()) {

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf::verify_detail {
 
@@ -31,7 +32,7 @@ const Jv& Reader::object(const Jv& v, const std::string& field, std::initializer
         for (const char* k : keys) known = known || m.first == k;
         for (const char* k : optional) known = known || m.first == k;
         if (!known) {
-            fail(field + "." + m.first.substr(0, 60), "unknown key (expected " + list(keys) + ")");
+            fail(field + "." + utf8_prefix(m.first, 60), "unknown key (expected " + list(keys) + ")");
             ok = false;
         }
     }
@@ -81,35 +82,35 @@ long long Reader::integer(const Jv& v, const std::string& field, long long lo, l
     const std::string& t = v.text;
     const std::size_t start = !t.empty() && t[0] == '-' ? 1 : 0;
     if (t.size() == start || t.size() > 19 || t.find_first_not_of("0123456789", start) != std::string::npos)
-        reject(field, "expected an integer, found " + t.substr(0, 40));
+        reject(field, "expected an integer, found " + utf8_prefix(t, 40));
     const long long x = std::strtoll(t.c_str(), nullptr, 10);
     if (x < lo || x > hi) reject(field, t + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return x;
 }
 
 mpz_class Reader::big_integer(const Jv& v, const std::string& field, long min) {
-    const std::string t = string(v, field, 1000);
+    const std::string t = string(v, field, format::max_degree_digits);
     if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || (t.size() > 1 && t[0] == '0'))
-        reject(field, "expected a whole number as decimal text, found \"" + t.substr(0, 40) + "\"");
+        reject(field, "expected a whole number as decimal text, found \"" + utf8_prefix(t, 40) + "\"");
     mpz_class n(t, 10);
-    if (n < min) reject(field, t + " is below " + std::to_string(min));
+    if (n < min) reject(field, utf8_prefix(t, 40) + " is below " + std::to_string(min));
     return n;
 }
 
 Rational Reader::rational(const Jv& v, const std::string& field) {
-    const std::string t = string(v, field, 40000);
+    const std::string t = string(v, field, 160000);  // (max_witness_bits in decimal digits, and more)
     const std::size_t slash = t.find('/');
     auto digits = [](const std::string& s, bool sign) {
         const std::size_t b = sign && !s.empty() && s[0] == '-' ? 1 : 0;
         return s.size() > b && s.find_first_not_of("0123456789", b) == std::string::npos && !(s.size() > b + 1 && s[b] == '0');
     };
     const bool shape = slash == std::string::npos ? digits(t, true) : digits(t.substr(0, slash), true) && digits(t.substr(slash + 1), false);
-    if (!shape) reject(field, "expected a rational \"p/q\" in lowest terms, found \"" + t.substr(0, 40) + "\"");
+    if (!shape) reject(field, "expected a rational \"p/q\" in lowest terms, found \"" + utf8_prefix(t, 40) + "\"");
     Rational q;
     q.set_str(t, 10);
     if (q.get_den() == 0) reject(field, "a zero denominator");
     q.canonicalize();
-    if (q.get_str() != t) reject(field, "\"" + t.substr(0, 40) + "\" is not in lowest terms (" + q.get_str().substr(0, 40) + ")");
+    if (q.get_str() != t) reject(field, "\"" + utf8_prefix(t, 40) + "\" is not in lowest terms (" + utf8_prefix(q.get_str(), 40) + ")");
     if (mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2) > max_witness_bits)
         reject(field, "a rational of more than " + std::to_string(max_witness_bits) + " bits");
     return q;
@@ -135,7 +136,7 @@ void Reader::enclosure(const Jv& v, const std::string& field, Rational& lo, Rati
     const std::size_t comma = t.find(", ");
     if (t.size() < 6 || t.front() != '[' || t.back() != ']' || comma == std::string::npos ||
         !decimal_value(t.substr(1, comma - 1), lo) || !decimal_value(t.substr(comma + 2, t.size() - comma - 3), hi))
-        reject(field, "expected an enclosure \"[lo, hi]\" with finite decimal ends, found \"" + t.substr(0, 60) + "\"");
+        reject(field, "expected an enclosure \"[lo, hi]\" with finite decimal ends, found \"" + utf8_prefix(t, 60) + "\"");
     if (lo > hi) reject(field, "lo > hi");
 }
 

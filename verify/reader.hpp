@@ -24,14 +24,22 @@ using VR = Vec3<Rational>;
 struct Rejected {};
 
 /// The largest rational a witness may hold (bits of numerator plus denominator): beyond it the
-/// certificate is refused before any arithmetic (a memory guard; emitted curves stay far below).
-inline constexpr std::size_t max_witness_bits = std::size_t(1) << 16;
+/// certificate is refused before any arithmetic (a memory guard; emitted curves stay below it:
+/// rho_1 of (46) carries the digits of k, and k < 10^100000, format::max_degree_digits).
+inline constexpr std::size_t max_witness_bits = std::size_t(1) << 19;
 
 class Reader {
 public:
-    explicit Reader(std::vector<std::string>& failures) : failures_(failures) {}
+    explicit Reader(std::vector<std::string>& failures, std::vector<std::pair<std::string, Jv>>* derived = nullptr)
+        : failures_(failures), derived_(derived) {}
 
-    void fail(const std::string& field, const std::string& what) { failures_.push_back(field + ": " + what); }
+    /// Records what the checker derives for the field at `path` (Verification::derived).
+    void derived(const std::string& path, const Jv& value) {
+        if (derived_) derived_->emplace_back(path, value);
+    }
+
+    /// (a failure may quote the certificate: it is kept valid UTF-8, so that --json prints valid JSON)
+    void fail(const std::string& field, const std::string& what) { failures_.push_back(utf8_clean(field + ": " + what)); }
     [[noreturn]] void reject(const std::string& field, const std::string& what) {
         fail(field, what);
         throw Rejected{};
@@ -52,7 +60,8 @@ public:
     bool boolean(const Jv& v, const std::string& field);
     /// A JSON integer (no fraction, no exponent) in [lo, hi].
     long long integer(const Jv& v, const std::string& field, long long lo, long long hi);
-    /// A whole number >= `min` as decimal text ("3", "90071992547409930"), at most 1000 digits.
+    /// A whole number >= `min` as decimal text ("3", "90071992547409930"), at most
+    /// format::max_degree_digits digits.
     mpz_class big_integer(const Jv& v, const std::string& field, long min);
     /// A rational "p/q" or "p" in lowest terms (as GMP writes it), at most max_witness_bits.
     Rational rational(const Jv& v, const std::string& field);
@@ -64,6 +73,7 @@ public:
 
 private:
     std::vector<std::string>& failures_;
+    std::vector<std::pair<std::string, Jv>>* derived_;
 };
 
 /// The text of a rational as the certificate writes it ("p/q", or "p" when q = 1).

@@ -5,6 +5,7 @@
 #include "segment.hpp"
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/precision.hpp"
 #include "rmdf/exact/quaternion_poly.hpp"
 #include "rmdf/verify/format.hpp"
 
@@ -42,7 +43,18 @@ std::string overall(const Jv& claims) {
     return undecided ? "undecided" : "proved";
 }
 
+namespace {
+void compare_values(Reader& rd, const Jv& rec, const Jv& der, const std::string& path);
+}  // namespace
+
 void compare(Reader& rd, const Jv& rec, const Jv& der, const std::string& path) {
+    rd.derived(path, der);
+    compare_values(rd, rec, der, path);
+}
+
+namespace {
+
+void compare_values(Reader& rd, const Jv& rec, const Jv& der, const std::string& path) {
     if (rec.kind != der.kind) {
         rd.fail(path, "is " + std::string(Jv::kind_name(rec.kind)) + " " + brief(rec) + ", the checker derives " + brief(der));
         return;
@@ -51,10 +63,10 @@ void compare(Reader& rd, const Jv& rec, const Jv& der, const std::string& path) 
         for (const auto& m : der.members) {
             const Jv* r = rec.find(m.first);
             if (!r) rd.fail(path + "." + m.first, "missing (the checker derives " + brief(m.second) + ")");
-            else compare(rd, *r, m.second, path + "." + m.first);
+            else compare_values(rd, *r, m.second, path + "." + m.first);
         }
         for (const auto& m : rec.members)
-            if (!der.find(m.first)) rd.fail(path + "." + m.first.substr(0, 60), "unknown key: the checker derives no such field");
+            if (!der.find(m.first)) rd.fail(path + "." + utf8_prefix(m.first, 60), "unknown key: the checker derives no such field");
         return;
     }
     if (der.is(Jv::Kind::array)) {
@@ -66,12 +78,14 @@ void compare(Reader& rd, const Jv& rec, const Jv& der, const std::string& path) 
             // a claim is named by its id, not its position
             const Jv* id = der.items[k].find("id");
             const std::string p = id && id->is(Jv::Kind::string) ? path + "." + id->text : path + "[" + std::to_string(k) + "]";
-            compare(rd, rec.items[k], der.items[k], p);
+            compare_values(rd, rec.items[k], der.items[k], p);
         }
         return;
     }
     if (!(rec == der)) rd.fail(path, "is " + brief(rec) + ", the checker derives " + brief(der));
 }
+
+}  // namespace
 
 Curve read_curve(Reader& rd, const Jv& v, const std::string& p) {
     rd.object(v, p, {"branch", "A", "W", "rho", "parametrization", "rotation_quaternion"});
@@ -186,6 +200,13 @@ void check_curve(Seg& s, std::size_t n) {
     if (!(c.A[0] == QR(0, 1, 0, 0))) rd.reject(p + ".A[0]", "is not i (the standard frame's A0 with phi0 = 0, (18))");
     QR W[3];
     if (norm2(c.A[2]) == 0 || !W_of_A(c.A, W)) rd.reject(p + ".A", "A2 = 0 or (A0* A1)_{1,i} = 0: W of (14) is undefined");
+    {
+        Jv wj = Jv::array();
+        for (const QR& x : W) wj.push(Jv::array({js(text(x.w)), js(text(x.x)), js(text(x.y)), js(text(x.z))}));
+        rd.derived(p + ".W", wj);
+        rd.derived(p + ".parametrization.a", js(text(c.A[1].x)));
+        rd.derived(p + ".rho.k", js(s.k[b].get_str()));
+    }
     for (int j = 0; j < 3; ++j)
         for (int q = 0; q < 4; ++q)
             if (c.W[j][q] != W[j][q]) rd.reject(p + ".W[" + std::to_string(j) + "][" + std::to_string(q) + "]", "is not the W of A (14): " + text(W[j][q]).substr(0, 40));
@@ -195,6 +216,10 @@ void check_curve(Seg& s, std::size_t n) {
     if (c.named_balanced != s.st.balanced) rd.reject(p + ".parametrization.name", "is not the statement's (statement.options.parametrization)");
     if (c.A[1].x != c.a) rd.reject(p + ".parametrization.a", "is not vect(A1) . i (28)");
     if (!s.st.balanced && c.a != 1) rd.reject(p + ".parametrization.a", "the paper's parametrization has a = 1");
+    // (43): o'(0) = mu f_i with mu > 0; o'(1) = 0 would need A1 = A2 z with z complex, and then (12)
+    // puts w (22) along o_f, which is not in the span of n2 and n2 x i when o_f != i
+    if (speed2(c, 0) == 0) rd.reject(p + ".A[1]", "o'(0) = 0: the polar indicatrix stands still at t = 0 (an interpolant has o'(0) = mu f_i, mu > 0, (43))");
+    if (speed2(c, 1) == 0) rd.reject(p + ".A[1]", "o'(1) = 0: the polar indicatrix stands still at t = 1 (an interpolant's does not when o_f != i)");
     if (s.st.balanced) {
         const Rational r = speed2(c, 1) / speed2(c, 0);
         if (!power_of_two(c.a) || r > balance_limit2() || r * balance_limit2() < 1)
@@ -301,13 +326,19 @@ std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e) {
 
 }  // namespace
 
-void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims, bool only_rho) {
+void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims, bool only_rho,
+                  std::vector<std::string>* faults) {
     Jv c12 = Jv::array(), rm = Jv::array(), rn = Jv::array(), rp = Jv::array(), ip = Jv::array();
     bool c12_ok = true, rm_ok = true, ip_ok = true;
     std::string rn_v = "proved", rp_v = "proved";
     auto positivity = [](const Positivity& p, std::string& v) {
         if (!p.decided && v == "proved") v = "undecided";
         else if (p.decided && !p.positive) v = "refuted";
+    };
+    if (faults) faults->assign(curves.size(), "");
+    // the first claim curve n refutes, with what the checker found
+    auto fault = [&](std::size_t n, const std::string& why) {
+        if (faults && (*faults)[n].empty()) (*faults)[n] = why;
     };
     for (std::size_t n = 0; n < curves.size(); ++n) {
         const Curve& c = curves[n];
@@ -322,9 +353,11 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         Rational m = 0;
         for (int k = 0; k < 3; ++k) m = std::max(m, Rational(abs(res[k])));
         c12_ok = c12_ok && m == 0;
+        if (m != 0) fault(n, "constraint-12 fails: the residual of (12) is " + up(m) + " in absolute value, not 0");
         c12.push(jo({{"branch", br}, {"residual_zero", jb(m == 0)}, {"residual_max_abs", js(text(m))}}));
         const bool rm_zero = rm_identity(c).is_zero();
         rm_ok = rm_ok && rm_zero;
+        if (!rm_zero) fault(n, "omega-dot-o fails: (B* B')_i is not the zero polynomial, the frame (13) turns about o");
         Jv e = jo({{"branch", br}, {"identity_holds", jb(rm_zero)}});
         if (!rm_zero) {
             // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 (docs/derivations.md, 6), by the Bernstein subdivision of exact/
@@ -336,15 +369,21 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         rm.push(e);
         const Positivity pa = positive_on_unit_interval(A_norm2(c));
         positivity(pa, rn_v);
+        if (pa.decided && !pa.positive) fault(n, "r-nonvanishing fails: |A(t)|^2 has a zero on [0, 1] (" + pa.evidence + ")");
         rn.push(jo({{"branch", br}, {"method", js(pa.method)}, {"evidence", js(pa.evidence)}}));
         const Positivity pr = rho_positive(c);
         positivity(pr, rp_v);
+        if (pr.decided && !pr.positive) fault(n, "rho-positive fails: rho(t) has a zero on [0, 1] (" + pr.evidence + ")");
         rp.push(jo({{"branch", br}, {"method", js(pr.method)}, {"evidence", js(pr.evidence)}, {"k", js(c.k.get_str())}}));
         const std::array<Lazy, 8> miss = misses(facts, ends[n]);
         Jv ub = Jv::object();
         for (int k = 0; k < 8; ++k) {
             ub.set(miss_names[k], js(up(miss[static_cast<std::size_t>(k)])));
-            ip_ok = ip_ok && (miss[static_cast<std::size_t>(k)] - Lazy(interpolation_threshold())).sign() <= 0;
+            const bool within = (miss[static_cast<std::size_t>(k)] - Lazy(interpolation_threshold())).sign() <= 0;
+            ip_ok = ip_ok && within;
+            if (!within)
+                fault(n, std::string("interpolation fails: it misses ") + miss_names[k] + " by " + up(miss[static_cast<std::size_t>(k)]) + " (the threshold is " +
+                             interpolation_threshold_text + ")");
         }
         ip.push(jo({{"branch", br}, {"upper_bounds", ub}}));
     }
@@ -408,8 +447,7 @@ Double_record read_double_run(Seg& s, const Jv& v) {
         d.predicates[static_cast<std::size_t>(k)] = {predicate_names[k], rd.double_number(rd.member(pr, p + ".predicates", predicate_names[k]), p + ".predicates." + predicate_names[k])};
     for (std::size_t n = 0; n < sols.items.size(); ++n) {
         const std::string q = p + ".solutions[" + std::to_string(n) + "]";
-        const Jv& x = rd.object(sols.items[n], q, {"branch", "k", "a_exponent", "A", "W", "rho", "cos_beta", "sin_beta", "lambda", "mu",
-                                                   "residual_12_max_abs", "sup_abs_u_prime_dot_v_bound"});
+        const Jv& x = rd.object(sols.items[n], q, {"branch", "k", "a_exponent", "A", "W", "residual_12_max_abs", "sup_abs_u_prime_dot_v_bound"});
         Double_solution ds;
         ds.branch = rd.word(rd.member(x, q, "branch"), q + ".branch", {"A", "B"})[0];
         ds.k = rd.big_integer(rd.member(x, q, "k"), q + ".k", 2);
@@ -422,9 +460,6 @@ Double_record read_double_run(Seg& s, const Jv& v) {
                 ds.A[j][c] = rd.double_number(rd.array_of(A.items[static_cast<std::size_t>(j)], q + ".A[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], q + ".A" + jc);
                 ds.W[j][c] = rd.double_number(rd.array_of(W.items[static_cast<std::size_t>(j)], q + ".W[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], q + ".W" + jc);
             }
-        const Jv& rho = rd.object(rd.member(x, q, "rho"), q + ".rho", {"rho0", "rho1", "rhof"});
-        for (const char* r : {"rho0", "rho1", "rhof"}) rd.double_number(rd.member(rho, q + ".rho", r), q + ".rho." + r);
-        for (const char* r : {"cos_beta", "sin_beta", "lambda", "mu"}) rd.double_number(rd.member(x, q, r), q + "." + r);
         // derived from the recorded values: they must be what they are
         const VR res = residual_12(ds.A);
         Rational m = 0;
@@ -536,7 +571,7 @@ void check_enclosures(Seg& s, const Jv& v) {
         auto meets = [&](const Jv& x, const Lazy& value, const std::string& field) {
             Rational lo, hi;
             rd.enclosure(x, field, lo, hi);
-            const Interval c = value.enclosure(Lazy::ladder_digits[1]);
+            const Interval c = value.enclosure(precision::filter[1]);
             if (!Scalar_traits<Interval>::is_finite(c)) return;
             if (hi < to_rational(lower(c)) || lo > to_rational(upper(c)))
                 rd.fail(field, "excludes the true value (the checker encloses it in " + enclosure_text(c, 10) + ")");
@@ -593,7 +628,18 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
     r.claims.push(lemma_1_claim(s));
     for (int prop : {1, 3, 4}) r.claims.push(proposition_claim(s, prop));
     r.claims.push(interpolants_claim(s));
-    if (!s.curves.empty()) curve_claims(s.curves, s.ends, s.facts, false, r.claims);
+    if (!s.curves.empty()) {
+        // A verdict is a fact about the statement: the scheme's interpolants satisfy every curve claim
+        // (Proposition 2, (12), the RMDF (13), (45)-(47), (1)-(2)), so a witness curve that refutes one is
+        // not the interpolant of its branch -- a fault of the witness, never a "refuted" of the data.
+        std::vector<std::string> faults;
+        curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults);
+        for (std::size_t n = 0; n < faults.size(); ++n)
+            if (!faults[n].empty())
+                rd.fail(wpath + ".curves[" + std::to_string(n) + "]", "is not the interpolant of branch " + std::string(1, s.curves[n].branch) +
+                                                                       " that the data admit: " + faults[n]);
+        if (rd.failed()) throw Rejected{};
+    }
     const Double_record d = read_double_run(s, double_run);
     const Jv da = double_agreement(s, d);
     compare(rd, agreement, da, apath + ".double_agreement");

@@ -56,8 +56,9 @@ std::string overall(const Jv& claims);
 /// The five claims on curves -- constraint-12, omega-dot-o, r-nonvanishing, rho-positive,
 /// interpolation (against the data) -- with the segment's statements, or the audit's; `only_rho`:
 /// rho-positive alone (an audited curve without A).
+/// `faults` (when given): for each curve, the first of these claims it refutes and why, or "".
 void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims,
-                  bool only_rho = false);
+                  bool only_rho = false, std::vector<std::string>* faults = nullptr);
 
 /// Compares what a certificate says with what the checker derives: every key, every value;
 /// each difference is a failure naming its path.

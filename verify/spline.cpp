@@ -7,6 +7,7 @@
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/verify/format.hpp"
+#include "rmdf/verify/shape.hpp"
 
 namespace rmdf::verify_detail {
 
@@ -43,7 +44,7 @@ Spline_input resolved_by_choice(Reader& rd, const Spline_input& in, const Jv& ch
         for (std::size_t c = 0; c < 3; ++c) {
             out[c] = rd.string(a.items[c], f + "[" + std::to_string(c) + "]", 400);
             Rational q;
-            if (!decimal_value(out[c], q)) rd.reject(f + "[" + std::to_string(c) + "]", "expected a decimal, found \"" + out[c].substr(0, 40) + "\"");
+            if (!decimal_value(out[c], q)) rd.reject(f + "[" + std::to_string(c) + "]", "expected a decimal, found \"" + utf8_prefix(out[c], 40) + "\"");
         }
         return out;
     };
@@ -65,13 +66,17 @@ Spline_input resolved_by_choice(Reader& rd, const Spline_input& in, const Jv& ch
     return in;
 }
 
-/// annotations.shape: null (no double motion) or the shape measures, finite numbers (recorded, not derived).
-void check_shape(Reader& rd, const Jv& shape, const std::string& p) {
-    if (shape.is(Jv::Kind::null)) return;
-    const std::initializer_list<const char*> keys = {"length", "chord", "length_over_chord", "sweep", "great_circle", "sweep_over_great_circle",
-                                                      "horizon_tilt", "lowest_key_z", "lowest_z", "below_lowest_key", "below_relative"};
-    rd.object(shape, p, keys);
-    for (const char* k : keys) rd.double_number(rd.member(shape, p, k), p + "." + k);
+/// A measure the certificate records (annotations.shape, a segment's deviations) against the one
+/// measured here on the verified witness (rmdf/verify/shape.hpp).
+void check_measures(Reader& rd, const Jv& recorded, const Jv& derived, const std::string& p) {
+    rd.derived(p, derived);
+    std::string why;
+    if (!same_measures(recorded, derived, why)) rd.fail(p, why);
+}
+
+std::array<double, 3> key_of(const Expr3& p) {
+    const Vec3<double> v = evaluate_vector_double(p, "p");
+    return {v.x, v.y, v.z};
 }
 
 }  // namespace
@@ -95,7 +100,6 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     const Jv& wsegs = rd.array(rd.member(wit, "witness", "segments"), "witness.segments", 1, n_max);
     const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments", "shape"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
-    check_shape(rd, rd.member(ann, "annotations", "shape"), "annotations.shape");
     const Jv& asegs = rd.array_of(rd.member(ann, "annotations", "segments"), "annotations.segments", wsegs.items.size());
     Jv segments = Jv::array(), joints = Jv::array();
     Expr3 t_i = spline.t_i;
@@ -113,11 +117,12 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         st.spline = true;
         const Jv& as = rd.object(asegs.items[j], a, {"double_run", "double_agreement", "enclosures", "stages", "deviations"});
         check_stages(rd, rd.member(as, a, "stages"), a + ".stages");
-        const Jv& dev = rd.array(rd.member(as, a, "deviations"), a + ".deviations", 0, 2);
-        for (std::size_t k = 0; k < dev.items.size(); ++k) rd.double_number(dev.items[k], a + ".deviations[" + std::to_string(k) + "]");
         Lazy_arena arena;
         const Lazy_arena::Scope scope(arena);
         const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], as, w, a, v.checked);
+        // the great-circle deviation of each verified curve, measured again
+        check_measures(rd, rd.member(as, a, "deviations"), deviations(wsegs.items[j], key_of(spline.nodes[j][0]), key_of(spline.nodes[j + 1][0])),
+                       a + ".deviations");
         exact_signs += arena.exact_signs();
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
         if (!r.has_interpolant) {
@@ -127,12 +132,26 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         }
         const std::size_t chosen = static_cast<std::size_t>(rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
         const Ends& e = r.ends[chosen];
-        if (pin.on) joints.push(joint(j, pin.prev, e));
+        if (pin.on) {
+            // the scheme's spline starts segment j where segment j - 1's chosen curve ends (its frame and
+            // point, exactly, and its final direction as t_i): a joint that fails is a fault of the witness
+            joints.push(joint(j, pin.prev, e));
+            if (joints.items.back().find("verdict")->text != "proved")
+                rd.reject(w + ".curves[" + std::to_string(chosen) + "]", "does not continue segment " + std::to_string(j - 1) +
+                                                                          "'s chosen curve: the joint's position, frame or direction differ (" +
+                                                                          brief(*joints.items.back().find("evidence"), 120) + ")");
+        }
         pin.on = true;
         pin.prev = e;
         t_i = rational_vector(VR(round_to_bits(e.t1.x, 64), round_to_bits(e.t1.y, 64), round_to_bits(e.t1.z, 64)));
     }
     if (wsegs.items.size() != j) rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments, the checker derives " + std::to_string(j));
+    // the motion's shape, measured again on the verified witness (when the witness holds the whole motion)
+    {
+        std::vector<std::array<double, 3>> keys;
+        for (const auto& node : spline.nodes) keys.push_back(key_of(node[0]));
+        check_measures(rd, rd.member(ann, "annotations", "shape"), shape_measures(wsegs, keys), "annotations.shape");
+    }
     compare(rd, rd.member(root, "certificate", "segments"), segments, "segments");
     compare(rd, rd.member(root, "certificate", "joints"), joints, "joints");
     Jv all = Jv::array();
@@ -149,7 +168,8 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
                             " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
     v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" + std::to_string(exact_signs) + " signs decided in the exact tower)");
     v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
-    v.annotations.push_back("segments' double_run, enclosures, stages, deviations: recorded; checked as for a segment");
+    v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
+    v.annotations.push_back("segments' double_run, enclosures, stages: recorded; checked as for a segment");
 }
 
 }  // namespace rmdf::verify_detail

@@ -115,7 +115,7 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
 
 Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem) {
     Verification v;
-    Reader rd(v.failures);
+    Reader rd(v.failures, &v.derived);
     Jv root;
     std::string error;
     const std::string trusted = trusted_key_pem.empty() ? "" : public_key_hex(trusted_key_pem);
@@ -133,7 +133,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
         v.kind = rd.word(rd.member(root, "certificate", "kind"), "kind", {"segment", "spline", "audit"});
         if (root.find("signature")) {
             if (!signature_valid(root, error, v.signer)) rd.fail("signature", error);
-            else v.checked.push_back("signature: Ed25519 by " + v.signer.substr(0, 16) + "..., over the whole certificate");
+            else v.checked.push_back("signature: Ed25519 by " + utf8_prefix(v.signer, 16) + "..., over the whole certificate");
         }
         if (!trusted.empty() && v.signer != trusted)
             rd.reject("signature", v.signer.empty() ? "missing or not valid: the certificate must be signed by " + trusted_key_pem
@@ -146,7 +146,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
     } catch (const Lazy_undecidable& e) {
         if (v.failures.empty()) {
             v.status = Verification::Status::cannot_verify;
-            v.undecidable = e.what();
+            v.undecidable = utf8_clean(e.what());
             return v;
         }
     } catch (const std::domain_error& e) {

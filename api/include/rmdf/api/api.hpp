@@ -32,7 +32,7 @@ struct Options {
     long max_degree = 0;           ///< 0: no limit; else refuse an interpolant whose rho needs a larger k
     std::string parametrization;   ///< "paper" or "balanced"; empty: paper for a segment, balanced for a spline
     int samples = 11;              ///< sample: t = j/(N-1); at most 1e8 in double (streamed), 1e6 otherwise
-    double exact_seconds = 30;     ///< time budget of the exact (CORE) stage
+    double exact_seconds = 3;     ///< time budget of the exact (CORE) stage
 };
 
 /// Called with each warning a command prints on stderr (an admissible branch refused by

@@ -42,7 +42,7 @@ struct Exact_data {
 
 /// Filter, then escalate (see above).  \throws Input_error for bad expressions.
 /// \param exact_seconds  the time budget of the CORE fallback.
-Exact_data exact_data(const Segment_input& in, double exact_seconds = 30);
+Exact_data exact_data(const Segment_input& in, double exact_seconds = 3);
 
 /// The exact sign of n - q for q = -mu s_i / c_i of (46), branch br, from the closed form of
 /// rmdf/numeric/degree_bound.hpp: in the tower of quadratic extensions when it is short enough,

@@ -1,8 +1,8 @@
 // Lazy exact real numbers: filter, then escalate (as CGAL's Lazy_exact_nt and Filtered_predicate).
 //
 // A Lazy is a node of a DAG of rationals, +, -, *, / and sqrt, owned by the current Lazy_arena.
-// Its sign is decided by an outward-rounded enclosure (MPFI) at the rising precisions of
-// `ladder_digits`, each memoized per node; only when every enclosure holds 0 is the node's exact
+// Its sign is decided by an outward-rounded enclosure (MPFI) at the rising precisions of the
+// schedule (rmdf/exact/precision.hpp), each memoized per node; only when every enclosure holds 0 is the node's exact
 // value formed, in the tower of quadratic extensions of its radicands (quadratic_tower.hpp), where
 // a zero is decided as such.  So a nonzero sign costs one enclosure, and a true zero costs the
 // exact value of that sub-DAG alone, not of the whole computation.
@@ -57,8 +57,6 @@ public:
     /// A rational leaf (no operation): the value, without the tower.
     bool is_leaf(Rational& q) const;
 
-    /// The precisions (decimal digits) of the filter, in order.
-    static constexpr unsigned ladder_digits[] = {20, 40, 80, 160, 320};
 
 private:
     friend class Lazy_arena;
@@ -109,6 +107,7 @@ struct Scalar_traits<Lazy> {
     static double to_double(const Lazy& x);
     static bool is_finite(const Lazy&) { return true; }
     static const char* name() { return "lazy"; }
+    static Lazy from_rational(const Rational& q) { return Lazy(q); }
 
     // (the construction's degree k of rho (46), an integer of any size)
     using Integer = mpz_class;

@@ -78,8 +78,14 @@ class Tower {
 public:
     static constexpr int max_generators = 64;        ///< (the bits of Tnum::Mask)
     static constexpr std::size_t max_terms = 1 << 14;  ///< per number
-    /// rational products per tower (under a second): a hostile input meets this limit, not a hang
-    static constexpr unsigned long long max_work = 1ull << 21;
+    /// The work of a tower, in limb products (each rational product costs the product of its
+    /// operands' sizes in 64-bit limbs, or n log^2 n for large ones, plus 16): about a second.  A hostile
+    /// input meets this limit, not a hang (docs/trusted-base.md).
+    static constexpr unsigned long long max_work = 1ull << 26;
+    /// The largest coefficient, in limbs (2^21 bits): memory stays bounded with max_terms.
+    static constexpr std::size_t max_coefficient_limbs = std::size_t(1) << 15;
+    /// The largest number, in limbs over all its coefficients (32 MiB).
+    static constexpr std::size_t max_number_limbs = std::size_t(1) << 22;
     /// Makes `tower` the current one for the lifetime of the scope.
     struct Scope {
         explicit Scope(Tower& t);
@@ -89,9 +95,9 @@ public:
     int size() const { return static_cast<int>(radicands_.size()); }
     const Tnum& radicand(int j) const { return radicands_[static_cast<std::size_t>(j)]; }
     static Tower& current();
-    /// The rational products spent so far.
+    /// The work spent so far (limb products).
     unsigned long long work() const { return work_; }
-    /// Counts n rational products.  \throws Tower_limit beyond max_work.
+    /// Counts n limb products.  \throws Tower_limit beyond max_work.
     void spend(std::size_t n) const;
 
 private:
@@ -116,6 +122,7 @@ struct Scalar_traits<Tnum> {
     static double to_double(const Tnum& x) { return x.to_double(); }
     static bool is_finite(const Tnum&) { return true; }
     static const char* name() { return "tower"; }
+    static Tnum from_rational(const Rational& q) { return Tnum(q); }
 };
 
 }  // namespace rmdf

@@ -4,12 +4,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "rmdf/numeric/utf8.hpp"
+
 namespace rmdf {
 
-/// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).
+/// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).  The message may quote the input: it
+/// is kept valid UTF-8 (a quotation cut inside a character is repaired), so that it can be printed
+/// as JSON or handed to Python as a str.
 struct Input_error : std::runtime_error {
     Input_error(std::string field_, const std::string& msg)
-        : std::runtime_error(field_ + ": " + msg), field(std::move(field_)) {}
+        : std::runtime_error(utf8_clean(field_ + ": " + msg)), field(utf8_clean(field_)) {}
     std::string field;
 };
 

@@ -24,6 +24,7 @@
 //   successor(n)        the least Integer above n (a float beyond 2^p: the next float)
 //   from_integer(n), integer_text(n), integer_from_text(s)
 //   log2_estimate(x)    log2 |x| approximately, over the whole exponent range (a choice, not a branch)
+//   from_rational(q)    (exact types) the exact value of a rational
 //   power_one_minus(t, n)  (1 - t)^n for t in [0, 1], accurate for tiny t and huge n
 //                       (exp(n log1p(-t))); used to evaluate rho (44), never by the construction
 #pragma once

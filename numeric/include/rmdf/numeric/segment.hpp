@@ -35,6 +35,44 @@ struct Completed_frame {
     Frame_defect<T> defect;
 };
 
+/// The tolerance as an exact rational: the shortest decimal that reads back as the double (as a
+/// certificate writes it, statement.options.tolerance), so that every exact type decides the frame
+/// checks exactly as the checker does.
+inline mpq_class tolerance_rational(double tolerance) {
+    char buf[40];
+    for (int p = 1; p <= 17; ++p) {
+        std::snprintf(buf, sizeof buf, "%.*e", p - 1, tolerance);
+        if (std::strtod(buf, nullptr) == tolerance) break;
+    }
+    // buf = d.ddde[+-]XX
+    const std::string s(buf);
+    const std::size_t e = s.find('e');
+    std::string digits;
+    for (char c : s.substr(0, e))
+        if (c >= '0' && c <= '9') digits += c;
+    const long exp10 = std::strtol(s.c_str() + e + 1, nullptr, 10) - static_cast<long>(digits.size()) + 1;
+    mpz_class m(digits, 10), p10;
+    mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
+    mpq_class q = exp10 < 0 ? mpq_class(m, p10) : mpq_class(m * p10);
+    q.canonicalize();
+    return q;
+}
+
+/// |x| > tolerance, decided as T can: exactly for an exact T (against tolerance_rational), only
+/// when certain for an enclosure (an enclosure that cannot tell leaves it to the exact stage, which
+/// the certifier also runs on the data), on the value for a floating T.
+template <class T>
+bool exceeds_tolerance(const T& x, double tolerance) {
+    using Tr = Scalar_traits<T>;
+    if constexpr (Tr::is_exact) {
+        // x > t or -x > t (not |x| > t: the sign of x itself may be an exact zero, for the tower)
+        const T t = Tr::from_rational(tolerance_rational(tolerance));
+        return Tr::sign(x - t).value() > 0 || Tr::sign(-x - t).value() > 0;
+    }
+    else if constexpr (Tr::is_enclosure) return Tr::sign(Tr::abs(x) - T(tolerance)).certainly_positive();
+    else return !(std::abs(Tr::to_double(x)) <= tolerance);
+}
+
 /// Completes (p/|p|, u, v) to an orthonormal right-handed frame: o = p/|p|,
 /// u' = the unit part of u orthogonal to o, v' = o x u'.
 /// \throws Input_error naming the field when a vector is zero or the frame is
@@ -57,7 +95,7 @@ Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3
     e.u_dot_o = dot(u, f.o);
     e.v_dot_o = dot(v, f.o);
     e.handedness = dot(cross(u, v), f.o) - T(1);
-    auto too_big = [&](const T& x) { return !(std::abs(Tr::to_double(x)) <= tolerance); };
+    auto too_big = [&](const T& x) { return exceeds_tolerance(x, tolerance); };
     auto tol = [&] { return " exceeds the tolerance " + short_decimal(tolerance) + " (option --tolerance)"; };
     if (Tr::to_double(dot(cross(u, v), f.o)) < 0)
         throw Input_error(fu + ", " + fv, "the frame (p/|p|, u, v) is left-handed: u x v must equal o = p/|p|");

@@ -52,7 +52,7 @@ nlohmann::json toolkit_json();
 /// Completes a certificate: its digests, as the checker derives them.
 void seal(nlohmann::json& cert);
 
-/// The certificate file of a segment (format version 3).  `given_text` is the input file as read.
+/// The certificate file of a segment (format version 4).  `given_text` is the input file as read.
 /// The same input gives the same bytes (no times, no paths, sorted keys).
 nlohmann::json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in,
                                 const Certify_options& opt);

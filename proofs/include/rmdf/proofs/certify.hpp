@@ -42,12 +42,18 @@ struct Certify_options {
     double tolerance = 1e-5;     ///< frame checks, as for construct
     Parametrization parametrization = Parametrization::paper;
     long max_degree = 0;         ///< refuse (leave out, with the reason) an interpolant whose rho needs a larger k (0: none)
-    double exact_seconds = 30;   ///< time budget of the CORE stage
+    double exact_seconds = 3;    ///< time budget of the CORE stage, in total for the certification (each child gets what is left)
+    /// (set by certify(): when the CORE stage's budget runs out, steady_clock seconds; 0 before)
+    double core_deadline = 0;
     /// When set (splines), every emitted curve starts exactly where this one ends:
     /// its rotation quaternion becomes q B(1) (-i) and its rho_0 the other's rho_k, so that
     /// position and frame are continuous in Q; the claims are made on the pinned curves.
     const Rational_curve* pin_start = nullptr;
 };
+
+/// What is left of the CORE stage's budget (exact_seconds from the start of the certification), at
+/// least 0.1 s so that a child can say why it stopped.
+double core_budget(const Certify_options& opt);
 
 /// Step 1: what an ordinary implementation computes (the construction in double).
 struct Double_run {

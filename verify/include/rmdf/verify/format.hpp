@@ -1,4 +1,4 @@
-// The certificate format, version 3 (reports/CERTIFICATE.md): its names, its constants and the
+// The certificate format, version 4 (reports/CERTIFICATE.md): its names, its constants and the
 // words of its claims.  Shared by the writer (proofs/) and the checker (verify/): a constant of the
 // format is never a field a certificate could raise, and a statement's text is a function of what
 // the checker derives, so that it can require it word for word.
@@ -11,13 +11,17 @@
 namespace rmdf::format {
 
 inline constexpr const char* name = "rmdf-certificate";
-inline constexpr int version = 3;
+inline constexpr int version = 4;
 
 /// The frame checks' tolerance (statement.options.tolerance) is at most this: a frame defect
 /// larger than 1e-3 is no camera frame, and a statement may not define it away.  The option is
 /// written as the shortest decimal that reads back as its double (one text per value).
 inline mpq_class max_tolerance() { return mpq_class(1, 1000); }
 inline constexpr double max_tolerance_double = 1e-3;
+
+/// The degree k of rho is written with at most this many digits: the exact stage takes floors only
+/// below 10^100000 (rmdf/exact/precision.hpp), and past that the least degree is undecided.
+inline constexpr std::size_t max_degree_digits = 100001;
 
 /// Significant digits of every decimal a claim's evidence holds (rmdf/exact/decimal.hpp).
 inline constexpr int digits = 7;

@@ -3,14 +3,18 @@
 // A certificate is read once into Jv values: every number keeps its literal text (so "2" and "2.0"
 // and "2" as a string are three different things), object members keep their order, and a
 // duplicate key, a nesting deeper than max_depth, a text larger than max_bytes, a string longer
-// than max_string, an object of more than max_members members, more than max_values values or
-// invalid UTF-8 is refused while reading (time and memory stay bounded whatever the input).  canonical() is the compact text with keys sorted, as nlohmann::json::dump() writes it:
+// than max_string, an object of more than max_members members, more than max_values values,
+// invalid UTF-8, a byte-order mark or a NUL (raw, or as the escape \u0000 in a string: other
+// readers stop at it or refuse it, so what this reader checks would not be what they read) is
+// refused while reading (time and memory stay bounded whatever the input).  canonical() is the compact text with keys sorted, as nlohmann::json::dump() writes it:
 // the bytes that digests and signatures cover.
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "rmdf/numeric/utf8.hpp"
 
 namespace rmdf {
 
@@ -56,7 +60,8 @@ bool parse_json_strict(const std::string& text, Jv& out, std::string& error);
 /// The compact text with keys sorted (nlohmann::json::dump()'s bytes for the same value).
 std::string canonical(const Jv& v);
 
-/// A one-line rendering for messages, cut to at most `max` characters.
+/// A one-line rendering for messages, cut to at most `max` bytes (on a character boundary).
 std::string brief(const Jv& v, std::size_t max = 60);
+
 
 }  // namespace rmdf

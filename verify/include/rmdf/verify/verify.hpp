@@ -33,6 +33,11 @@ struct Verification {
     std::string kind;                      ///< segment, spline or audit
     std::string verdict;                   ///< the certificate's overall verdict (when valid)
     std::string signer;                    ///< the hex Ed25519 public key of a valid signature, when signed
+    /// What the checker derived for each field it compares with the certificate ("claims",
+    /// "annotations.double_agreement", "digests", ...), in the order compared: the values a
+    /// certificate must hold there.  A forger can read them off the failures too; the red team
+    /// (tests/redteam.hpp) writes them back, so that only the semantics can reject a forgery.
+    std::vector<std::pair<std::string, Jv>> derived;
     bool ok() const { return status == Status::valid; }
 };
 

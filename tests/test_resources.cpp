@@ -1,0 +1,168 @@
+// Hostile inputs against the checker's and the certifier's resources: small files that ask for
+// exact work without end (a least degree k of tens of thousands of digits, values within 1e-340 of
+// zero in a tower of 16 to 62 nested square roots, many generators of long digits).  Each runs as
+// its own process under 1 GB of address space and a 5-second limit (docs/trusted-base.md states
+// the budgets): it must end within both, with a documented exit code -- valid, rejected, bad input
+// or "cannot verify" (10), never a crash, a kill or a timeout.
+#include <cstdio>
+#include <fstream>
+
+#include "redteam.hpp"
+#include "support.hpp"
+
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
+#include "rmdf/verify/verify.hpp"
+
+using namespace rmdf;
+using namespace rmdf::test;
+using json = nlohmann::json;
+
+namespace {
+
+std::string text_of(const std::string& file) { return read_file_limited(source_dir() + "/" + file); }
+
+std::string reseal_plain(Jv c) {
+    c.set("digests", section_digests(c));
+    return canonical(c);
+}
+
+/// 2 + sqrt(2 + ... sqrt(2 + 3)) with n square roots, and its value to 400 digits (a decimal that
+/// differs from it by about 1e-340: the filter's 320 digits cannot tell them apart).
+std::string nested(int n) {
+    std::string s = "3";
+    for (int k = 0; k < n; ++k) s = "sqrt(2+" + s + ")";
+    return s;
+}
+std::string decimal_of(const std::string& expr) {
+    const Interval_precision prec(420);
+    const Expr e = Expr::parse(expr, "x");
+    const Mpfr v = e.evaluate<Mpfr>([](const Expr_node& node) { return Mpfr(node.digits + "e" + std::to_string(node.exp10)); },
+                                    [](const Mpfr& x) { return Mpfr(boost::multiprecision::sqrt(x)); }, [](const Mpfr& x) { return x == 0; }, "x");
+    return v.str(340, std::ios_base::fixed).substr(0, 342);
+}
+
+json example1() { return json::parse(text_of("examples/example1.json")); }
+
+/// The hostile inputs: name -> (segment JSON, tolerance text).
+std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
+    std::vector<std::tuple<std::string, json, std::string>> out;
+    for (int n : {2, 10, 19, 450}) {
+        // t_i within 1e-(1000 n) of -o_i: c_i tiny, the least degree k of rho about 10^(1000 n)
+        std::string eps = "1e-1000";
+        for (int k = 1; k < n; ++k) eps += "*1e-1000";
+        json d = example1();
+        d["t_i"] = json::array({"-1", "-2*" + eps, "3*" + eps});
+        out.emplace_back("t_i within 1e-" + std::to_string(1000 * n) + " of -o_i", d, "0.0");
+    }
+    for (int n : {16, 24, 40, 62}) {
+        // |u_i|^2 - 1 about 1e-340 through n nested roots: undecided by every enclosure of the filter
+        const std::string r = nested(n);
+        json d = example1();
+        d["u_i"] = json::array({"0", "-1-(" + r + "-" + decimal_of(r) + ")", "0"});
+        out.emplace_back(std::to_string(n) + " nested square roots within 1e-340 of a decimal", d, "0.0");
+    }
+    {
+        // valid data with 14 square roots of integers of 40 to 138 digits, exactly orthonormal frames
+        // (tolerance 0: every frame check is an exact zero, in the tower of these roots)
+        std::string N[14];
+        for (int k = 0; k < 14; ++k) {
+            N[k] = std::to_string(k + 1);
+            while (N[k].size() < static_cast<std::size_t>(40 + 7 * k)) N[k] += std::to_string((3 * k + N[k].size()) % 10);
+        }
+        auto sum = [](const std::string& a, const std::string& b) { return mpz_class(mpz_class(a) + mpz_class(b)).get_str(); };
+        const std::string a1 = "sqrt(" + N[0] + ")/sqrt(" + sum(N[0], N[1]) + ")", b1 = "sqrt(" + N[1] + ")/sqrt(" + sum(N[0], N[1]) + ")";
+        const std::string a2 = "sqrt(" + N[2] + ")/sqrt(" + sum(N[2], N[3]) + ")", b2 = "sqrt(" + N[3] + ")/sqrt(" + sum(N[2], N[3]) + ")";
+        json d = example1();
+        d["u_i"] = json::array({"0", "-" + a1, "-" + b1});
+        d["v_i"] = json::array({"0", b1, "-" + a1});
+        d["u_f"] = json::array({"-" + b2, "0", "-" + a2});
+        d["v_f"] = json::array({"-" + a2, "0", b2});
+        d["t_i"] = json::array({"-1/sqrt(" + N[4] + ")", "-2/sqrt(" + N[5] + ")", "3/sqrt(" + N[6] + ")+sqrt(" + N[7] + ")/sqrt(" + N[8] + ")"});
+        d["p_f"] = json::array({"0", "2*sqrt(" + N[9] + ")*sqrt(" + N[10] + ")/sqrt(" + mpz_class(mpz_class(N[9]) * mpz_class(N[10])).get_str() + ")",
+                                "sqrt(" + N[11] + ")*sqrt(" + N[12] + ")-sqrt(" + mpz_class(mpz_class(N[11]) * mpz_class(N[12])).get_str() + ")+0*sqrt(" + N[13] + ")"});
+        out.emplace_back("valid data over 14 roots of 40 to 138 digits, frames exact", d, "0.0");
+    }
+    {
+        // 14 square roots of integers of 40 to 138 digits in the data, frames exact (tolerance 0)
+        std::string g[14];
+        for (int k = 0; k < 14; ++k) {
+            g[k] = std::to_string(k + 2);
+            while (g[k].size() < static_cast<std::size_t>(40 + 7 * k)) g[k] += std::to_string((7 * k + g[k].size()) % 10);
+        }
+        json d = example1();
+        d["p_i"] = json::array({"3*sqrt(" + g[0] + ")/sqrt(" + g[0] + ")", "sqrt(" + g[1] + ")-sqrt(" + g[1] + ")", "0"});
+        d["t_i"] = json::array({"-1+sqrt(" + g[2] + ")/sqrt(" + g[3] + ")-sqrt(" + g[2] + ")/sqrt(" + g[3] + ")", "-2*sqrt(" + g[4] + ")/sqrt(" + g[5] + ")",
+                                "3*sqrt(" + g[6] + ")/sqrt(" + g[7] + ")"});
+        d["p_f"] = json::array({"sqrt(" + g[8] + ")-sqrt(" + g[9] + ")+sqrt(" + g[9] + ")-sqrt(" + g[8] + ")", "2*sqrt(" + g[10] + ")/sqrt(" + g[10] + ")",
+                                "sqrt(" + g[11] + ")*sqrt(" + g[12] + ")-sqrt(" + g[11] + ")*sqrt(" + g[12] + ")+0*sqrt(" + g[13] + ")"});
+        out.emplace_back("14 generators of 40 to 138 digits", d, "0.0");
+    }
+    return out;
+}
+
+/// Runs `command` under 1 GB of address space and 5 s; its exit code (124: timed out; 128 + n: killed by signal n).
+int limited(const std::string& command, double& seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = std::system(("bash -c 'ulimit -v 1048576; exec timeout -s KILL 5 " + command + "' >/dev/null 2>&1").c_str());
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void write(const std::string& path, const std::string& text) {
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+}
+
+}  // namespace
+
+TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker, with a documented exit code", "[resources]") {
+    const json honest = [] {
+        const std::string t = text_of("examples/example1.json");
+        const Segment_input in = read_segment(parse_json_keeping_numbers(t));
+        return certificate_file(certify(in, Certify_options{}), t, in, Certify_options{});
+    }();
+    int n = 0;
+    for (const auto& [name, data, tol] : hostile_inputs()) {
+        INFO(name);
+        // a certificate whose statement is the hostile input (the checker derives its facts from the
+        // statement before it looks at the witness; completing it in this process would run the hostile
+        // work here, unbounded)
+        json c = honest;
+        c["statement"]["input"] = data.dump();
+        c["statement"]["options"]["tolerance"] = tol;
+        try {
+            c["parsed"] = parsed_json(read_segment(parse_json_keeping_numbers(data.dump())));  // (so that the facts are derived)
+        } catch (const Input_error&) {
+        }
+        const std::string path = std::string(RMDF_TEST_TMP) + "/hostile-" + std::to_string(n++) + ".cert.json";
+        write(path, reseal_plain(to_jv(c)));
+        double s = 0;
+        const int code = limited(std::string(RMDF_VERIFY_BINARY) + " " + path, s);
+        INFO("rmdf-verify exit " << code << " after " << s << " s");
+        CHECK((code == 0 || code == 3 || code == 7 || code == 10));
+        CHECK(s < 5.5);
+    }
+}
+
+TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, with a documented exit code", "[resources]") {
+    int n = 0;
+    for (const auto& [name, data, tol] : hostile_inputs()) {
+        INFO(name);
+        const std::string path = std::string(RMDF_TEST_TMP) + "/hostile-" + std::to_string(n++) + ".json";
+        write(path, data.dump());
+        double s = 0;
+        const std::string cert = path + ".certified.json";
+        std::remove(cert.c_str());
+        const int code = limited(std::string(RMDF_BINARY) + " certify " + path + " --tolerance " + (tol == "0.0" ? "0" : tol) + " -o " + cert, s);
+        INFO("rmdf certify exit " << code << " after " << s << " s");
+        CHECK((code == 0 || code == 3 || code == 4 || code == 5 || code == 6 || code == 10));
+        CHECK(s < 5.5);
+        if (code != 0 && code != 5 && code != 6) continue;
+        // the certificate it wrote, checked under the same limits
+        const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + cert, s);
+        INFO("rmdf-verify of that certificate: exit " << v << " after " << s << " s");
+        CHECK((v == 0 || v == 10));
+        CHECK(s < 5.5);
+    }
+}

@@ -1,0 +1,293 @@
+// Forgeries that only the semantics can reject: the witness changed as a forger would change it
+// (a curve moved off the interpolant, a curve that still satisfies (12) and is rotation-minimizing
+// but misses an end, rho_0 moved, the witness of a neighbouring input, a broken spline joint, a
+// turned free roll, a wrong reference in an audit, a turned recovered A), then every field the
+// checker derives written back (tests/redteam.hpp: completed()) and the digests recomputed.  A
+// checker that derived its verdicts from the witness would accept these as "valid, refuted"; the
+// scheme's interpolants are determined by the statement, so each must be rejected, naming the
+// witness.  Also: the bytes (NUL, byte-order mark, U+0000 in the statement's input, ill-formed
+// UTF-8) and --json output for failures that quote such text.
+#include "redteam.hpp"
+#include "support.hpp"
+
+#include "rmdf/api/api.hpp"
+#include "rmdf/campaign/campaign.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/verify/signature.hpp"
+#include "rmdf/verify/verify.hpp"
+
+using namespace rmdf;
+using namespace rmdf::test;
+using json = nlohmann::json;
+using Q = mpq_class;
+
+namespace {
+
+std::string text_of(const std::string& file) { return read_file_limited(source_dir() + "/" + file); }
+
+json segment_certificate(const std::string& text, const Certify_options& opt = {}) {
+    const Segment_input in = read_segment(parse_json_keeping_numbers(text));
+    return certificate_file(certify(in, opt), text, in, opt);
+}
+
+std::string reseal_plain(Jv c) {
+    c.set("digests", section_digests(c));
+    return canonical(c);
+}
+
+Q q_of(const json& s) {
+    Q q(s.get<std::string>());
+    q.canonicalize();
+    return q;
+}
+json qtext(const Q& q) { return q.get_str(); }
+
+Quat<Q> quat_of(const json& a) { return {q_of(a[0]), q_of(a[1]), q_of(a[2]), q_of(a[3])}; }
+json quat_json(const Quat<Q>& q) { return json::array({qtext(q.w), qtext(q.x), qtext(q.y), qtext(q.z)}); }
+
+/// The forged certificate, completed with everything the checker derives, as text.
+std::string forged(const json& c) { return completed(to_jv(c), reseal_plain); }
+
+/// The verdicts of a certificate's claims, by id (for a spline: per segment and joint).
+std::vector<std::string> verdicts(const json& c) {
+    std::vector<std::string> out{c["verdict"].get<std::string>()};
+    auto claims = [&](const json& list, const std::string& where) {
+        for (const json& x : list) out.push_back(where + x["id"].get<std::string>() + " " + x["verdict"].get<std::string>());
+    };
+    if (c.contains("claims")) claims(c["claims"], "");
+    if (c.contains("reference")) claims(c["reference"]["claims"], "reference.");
+    if (c.contains("segments"))
+        for (std::size_t j = 0; j < c["segments"].size(); ++j) claims(c["segments"][j]["claims"], "segments[" + std::to_string(j) + "].");
+    if (c.contains("joints")) claims(c["joints"], "joints.");
+    return out;
+}
+
+/// A verdict is a fact about the statement: the forgery (completed) is rejected, some failure
+/// naming `field`, or -- when the change keeps the curve an interpolant within the format's
+/// thresholds (rho_0 moved by less than the interpolation threshold) -- accepted with exactly the
+/// verdicts of the honest certificate of the same statement.
+void never_false(const std::string& what, const json& honest, const json& c, const std::string& field) {
+    INFO(what);
+    const std::string t = forged(c);
+    const Verification v = verify_certificate(t);
+    std::string all;
+    for (const std::string& f : v.failures) all += f + "\n";
+    INFO("failures:\n" << all << v.undecidable);
+    CHECK(v.status != Verification::Status::cannot_verify);
+    if (v.ok()) {
+        CHECK(verdicts(json::parse(t)) == verdicts(honest));
+        return;
+    }
+    CHECK(all.find(field) != std::string::npos);
+}
+
+/// Rejected (not valid, not "cannot verify"), some failure naming `field`.
+void rejected_semantically(const std::string& what, const json& c, const std::string& field) {
+    INFO(what);
+    const std::string t = forged(c);
+    const Verification v = verify_certificate(t);
+    std::string all;
+    for (const std::string& f : v.failures) all += f + "\n";
+    INFO("failures:\n" << all << v.undecidable << "\nverdict of an accepted forgery: " << v.verdict);
+    CHECK(v.status == Verification::Status::invalid);
+    CHECK(all.find(field) != std::string::npos);
+}
+
+/// A1's j-component moved by d: the curve leaves the interpolant (its W, k and claims then derived).
+json& curve_at(json& c, const std::string& where) {
+    json* n = &c;
+    std::size_t i = 0;
+    while (i < where.size()) {
+        const std::size_t e = where.find('/', i);
+        const std::string k = where.substr(i, e == std::string::npos ? std::string::npos : e - i);
+        n = std::isdigit(static_cast<unsigned char>(k[0])) ? &(*n)[std::stoul(k)] : &(*n)[k];
+        if (e == std::string::npos) break;
+        i = e + 1;
+    }
+    return *n;
+}
+
+void move_A1(json& curve, const Q& d, bool keep_12) {
+    Quat<Q> A1 = quat_of(curve["A"][1]);
+    A1.y += d;
+    curve["A"][1] = quat_json(A1);
+    if (keep_12) {
+        // vect(A2) := A1 i A1*: (12) holds exactly again, the frame (13) is rotation-minimizing, and
+        // the curve misses the end data (o_f, u_f, v_f, p_f)
+        const Vec3<Q> v = sandwich(A1, Vec3<Q>(1, 0, 0));
+        Quat<Q> A2 = quat_of(curve["A"][2]);
+        A2.x = v.x, A2.y = v.y, A2.z = v.z;
+        curve["A"][2] = quat_json(A2);
+    }
+}
+
+/// Every witness forgery of one curve of a certificate (`where`: the curve's path).
+void attack_curve(const std::string& name, const json& cert, const std::string& where, const std::string& field) {
+    REQUIRE(verify_certificate(cert.dump()).ok());
+    // the untouched certificate, completed, is still the same valid certificate (the completion changes nothing)
+    const Verification honest = verify_certificate(forged(cert));
+    INFO(name << ": " << (honest.failures.empty() ? honest.undecidable : honest.failures.front()));
+    REQUIRE(honest.ok());
+    {
+        json c = cert;
+        move_A1(curve_at(c, where), Q(1, 1000), false);
+        rejected_semantically(name + ": A1 moved by 1e-3, W recomputed", c, field);
+    }
+    {
+        json c = cert;
+        move_A1(curve_at(c, where), Q(1, 1000), true);
+        rejected_semantically(name + ": A1 moved by 1e-3, vect(A2) = A1 i A1* ((12) and RM hold exactly)", c, field);
+    }
+    {
+        json c = cert;
+        json& rho = curve_at(c, where)["rho"];
+        rho["rho0"] = qtext(q_of(rho["rho0"]) * Q(1000000000 + 2, 1000000000));
+        never_false(name + ": rho_0 moved by 2e-9 (relative)", cert, c, field);
+    }
+    {
+        json c = cert;
+        json& rho = curve_at(c, where)["rho"];
+        rho["rhof"] = qtext(q_of(rho["rhof"]) * Q(1000000 + 1, 1000000));
+        rejected_semantically(name + ": rho_f scaled by 1 + 1e-6", c, field);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("semantics: a segment's witness curve is the interpolant the statement determines, whatever the claims say", "[semantics]") {
+    for (int n = 1; n <= 3; ++n)
+        attack_curve("Example " + std::to_string(n), segment_certificate(text_of("examples/example" + std::to_string(n) + ".json")), "witness/curves/0",
+                     "witness.curves[0]");
+    // the witness of a neighbouring input: Example 1 with p_f scaled by 1 + 1e-6, its curve in Example 1's certificate
+    json near = json::parse(text_of("examples/example1.json"));
+    for (auto& x : near["p_f"]) x = std::to_string(std::stod(x.is_string() ? x.get<std::string>() : x.dump()) * (1 + 1e-6));
+    const json other = segment_certificate(near.dump());
+    json c = segment_certificate(text_of("examples/example1.json"));
+    c["witness"] = other["witness"];
+    rejected_semantically("Example 1 holding the interpolant of p_f (1 + 1e-6)", c, "witness.curves[0]");
+}
+
+TEST_CASE("semantics: both interpolants of a balanced certificate are pinned", "[semantics]") {
+    Campaign_options o;
+    o.near = "+i";
+    o.seed = 5;
+    o.eps_min = 1e-6;
+    o.eps_max = 1e-3;
+    Certify_options balanced;
+    balanced.parametrization = Parametrization::balanced;
+    for (long i = 0; i < 100; ++i) {
+        double eps;
+        std::string near;
+        const json c = segment_certificate(campaign_case_data(o, i, eps, near).dump(), balanced);
+        if (c["witness"]["curves"].size() != 2) continue;
+        attack_curve("balanced, curve A", c, "witness/curves/0", "witness.curves[0]");
+        attack_curve("balanced, curve B", c, "witness/curves/1", "witness.curves[1]");
+        return;
+    }
+    FAIL("no case with two interpolants");
+}
+
+TEST_CASE("semantics: a spline's segments and joints are the scheme's, a free roll turned is refused", "[semantics]") {
+    const std::string text = text_of("examples/helix4_quarter.json");
+    const json sp = certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
+    attack_curve("spline, segment 0", sp, "witness/segments/0/curves/0", "witness.segments[0]");
+    attack_curve("spline, segment 1", sp, "witness/segments/1/curves/0", "witness.segments[1]");
+    {
+        // a broken joint: segment 1's rotation turned a little (its start frame no longer segment 0's end)
+        json c = sp;
+        json& q = c["witness"]["segments"][1]["curves"][0]["rotation_quaternion"];
+        q[1] = qtext(q_of(q[1]) + q_of(q[0]) / 1000000);
+        rejected_semantically("spline: segment 1 turned at the joint", c, "witness.segments[1]");
+    }
+    // a free roll turned by 1e-3 rad about the view direction of its node
+    const json fr = api::certify(text_of("examples/orbit_free.json"), api::Options{}).certificate;
+    REQUIRE(verify_certificate(fr.dump()).ok());
+    REQUIRE(!fr["witness"]["choice"]["frames"].empty());
+    json c = fr;
+    json& f = c["witness"]["choice"]["frames"][0];
+    const json nodes = json::parse(text_of("examples/orbit_free.json"))["nodes"];
+    const json& p = nodes[f["node"].get<std::size_t>()]["p"];
+    const Vec3<double> o = Vec3<double>(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) / std::sqrt(p[0].get<double>() * p[0].get<double>() + p[1].get<double>() * p[1].get<double>() + p[2].get<double>() * p[2].get<double>());
+    const Vec3<double> u(std::stod(f["u"][0].get<std::string>()), std::stod(f["u"][1].get<std::string>()), std::stod(f["u"][2].get<std::string>()));
+    const double th = 1e-3;
+    const Vec3<double> u2 = u * std::cos(th) + cross(o, u) * std::sin(th), v2 = cross(o, u2);
+    char buf[64];
+    for (int k = 0; k < 3; ++k) {
+        std::snprintf(buf, sizeof buf, "%.17g", u2[k]);
+        f["u"][k] = buf;
+        std::snprintf(buf, sizeof buf, "%.17g", v2[k]);
+        f["v"][k] = buf;
+    }
+    rejected_semantically("free rolls: the chosen roll of a node turned by 1e-3 rad", c, "witness.segments");
+}
+
+TEST_CASE("semantics: an audit rests on certified references, and its recovered A is pinned", "[semantics]") {
+    const std::string data = text_of("examples/example1.json");
+    const json byq = audit_curve(data, text_of("examples/audit/example1_quaternion.json"), Certify_options{});
+    REQUIRE(verify_certificate(byq.dump()).ok());
+    REQUIRE(byq["verdict"] == "proved");
+    {
+        // the same wrong curve as the reference's witness and as the audited curve: matches-interpolant
+        // would be "proved" of a curve that is no interpolant
+        json c = byq;
+        move_A1(c["witness"]["reference"]["curves"][0], Q(1, 1000), true);
+        json g = json::parse(c["statement"]["curve"].get<std::string>());
+        move_A1(g, Q(1, 1000), true);
+        c["statement"]["curve"] = g.dump(1);
+        rejected_semantically("audit: the reference's witness moved with the audited curve", c, "witness.reference.curves[0]");
+    }
+    attack_curve("audit by quaternions, its reference", byq, "witness/reference/curves/0", "witness.reference.curves[0]");
+    // by control points: the recovered A times the unit complex 3/5 + 4/5 i gives the same control points
+    // and turns the frame about o by 2 theta
+    const json bycp = audit_curve(data, text_of("examples/audit/example1_control_points.json"), Certify_options{});
+    REQUIRE(verify_certificate(bycp.dump()).ok());
+    REQUIRE(bycp["verdict"] == "proved");
+    json c = bycp;
+    const Quat<Q> z(Q(3, 5), Q(4, 5), 0, 0);
+    for (auto& a : c["witness"]["recovered"]["A"]) a = quat_json(quat_of(a) * z);
+    rejected_semantically("audit by control points: the recovered A turned by e^(i theta)", c, "witness.recovered.A");
+}
+
+TEST_CASE("semantics: one reading of the bytes (NUL, byte-order mark, U+0000, ill-formed UTF-8)", "[semantics]") {
+    const std::string good = segment_certificate(text_of("examples/example1.json")).dump(2);
+    REQUIRE(verify_certificate(good).ok());
+    auto refused = [&](const std::string& t, const std::string& why) {
+        INFO(why);
+        const Verification v = verify_certificate(t);
+        CHECK(v.status == Verification::Status::invalid);
+        REQUIRE_FALSE(v.failures.empty());
+        CHECK(v.failures.front().rfind("json: ", 0) == 0);
+    };
+    refused(good + std::string(1, '\0') + "{\"forged\": true}", "a NUL after the certificate, then more text");
+    refused(std::string("\xEF\xBB\xBF") + good, "a byte-order mark");
+    refused(good + "\n\xff", "a byte no JSON text holds");
+    // a NUL inside the statement's input, as the escape \u0000: the input reader would stop there
+    json c = json::parse(good);
+    c["statement"]["input"] = c["statement"]["input"].get<std::string>() + std::string(1, '\0') + "{\"p_i\": [1, 2, 3]}";
+    refused(c.dump(), "U+0000 inside statement.input");  // (refused on reading, before the digests)
+    // a signed certificate, a NUL, then a copy re-signed by another key: refused, with or without --trust
+    const std::string dir = RMDF_TEST_TMP;
+    const std::string k1 = dir + "/bytes-key1.pem", k2 = dir + "/bytes-key2.pem", p1 = dir + "/bytes-pub1.pem";
+    REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl genpkey -algorithm ed25519 -out " + k2 +
+                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null").c_str()) == 0);
+    json s1 = json::parse(good), s2 = json::parse(good);
+    sign_certificate(s1, k1);
+    sign_certificate(s2, k2);
+    REQUIRE(verify_certificate(s1.dump(), p1).ok());
+    const std::string both = s1.dump() + std::string(1, '\0') + s2.dump();
+    CHECK_FALSE(verify_certificate(both, p1).ok());
+    CHECK_FALSE(verify_certificate(both).ok());
+}
+
+TEST_CASE("semantics: a failure quoting text cut inside a UTF-8 character still prints as JSON", "[semantics]") {
+    json c = segment_certificate(text_of("examples/example1.json"));
+    // an unknown key of 59 ASCII bytes and then U+2212 (3 bytes): the message cuts keys at 60 bytes
+    c["claims"][0][std::string(59, 'k') + "\xe2\x88\x92"] = 1;
+    // an expression with U+2212 and a no-break space in a long claim statement
+    c["claims"][1]["statement"] = std::string(70, 'x') + "\xe2\x88\x92" + "\xc2\xa0" + std::string(100, 'y');
+    seal(c);
+    const Verification v = verify_certificate(c.dump());
+    REQUIRE(v.status == Verification::Status::invalid);
+    const std::string out = verification_json(v).dump();  // (nlohmann throws on ill-formed UTF-8)
+    CHECK(json::parse(out)["failures"].size() == v.failures.size());
+}
