@@ -5,6 +5,7 @@
 #include "rmdf/exact/core_exact.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/verify.hpp"
+#include "rmdf/numeric/stage_clock.hpp"
 
 using namespace rmdf;
 
@@ -60,8 +61,47 @@ void BM_verify(benchmark::State& st) {
     }
 }
 
+/// The stages of a run, in microseconds per iteration (counters of the benchmark's JSON, so that
+/// scripts/bench_table.py can print where the time goes).
+void report_stages(benchmark::State& st, const Stage_clock& clock) {
+    for (const auto& s : clock.seconds)
+        st.counters[s.first] = benchmark::Counter(s.second * 1e6 / static_cast<double>(st.iterations()));
+}
+
+/// certify with its per-stage, per-claim breakdown.
+void BM_certify_stages(benchmark::State& st) {
+    const Segment_input in = st.range(0) > 0 ? example(static_cast<int>(st.range(0))) : data_file("prop1_violated.json");
+    Stage_clock clock;
+    Stage_clock::current() = &clock;
+    for (auto _ : st) {
+        const Certificate c = certify(in, Certify_options{});
+        benchmark::DoNotOptimize(c.claims.size());
+    }
+    Stage_clock::current() = nullptr;
+    report_stages(st, clock);
+}
+
+/// The checker with its per-stage breakdown.
+void BM_verify_stages(benchmark::State& st) {
+    const std::string path = std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(st.range(0)) + ".json";
+    const std::string text = read_file_limited(path);
+    const Segment_input in = read_segment(parse_json_keeping_numbers(text));
+    const std::string cert = certificate_file(certify(in, Certify_options{}), text, in, Certify_options{}).dump(2) + "\n";
+    Stage_clock clock;
+    Stage_clock::current() = &clock;
+    for (auto _ : st) {
+        const Verification v = verify_certificate(cert);
+        if (!v.ok()) st.SkipWithError("the certificate does not verify");
+        benchmark::DoNotOptimize(v.checked.size());
+    }
+    Stage_clock::current() = nullptr;
+    report_stages(st, clock);
+}
+
 }  // namespace
 
+BENCHMARK(BM_certify_stages)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_verify_stages)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 // 1-3: the paper's examples; 0: rational data outside Proposition 1's hypotheses
 BENCHMARK(BM_certify)->Arg(1)->Arg(2)->Arg(3)->Arg(0)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_exact_data)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);

@@ -37,6 +37,11 @@ bool exact_degree_side(const Segment_input& in, int br, const mpz_class& n, doub
         sign = (Tnum(Rational(n)) - degree_bound(evaluate_tower(in), br)).sign();
         return true;
     } catch (const Tower_limit&) {
+    } catch (const std::domain_error&) {
+        // the closed form divides by 1 + o_i . o_f: it has no value at o_f = -o_i (the construction
+        // over Lazy numbers, the next stage, decides there)
+        why = "the closed form of q has no value at o_f = -o_i";
+        return false;
     }
     const Child_result c = run_in_child(exact_seconds, [&] { return std::to_string(degree_side_over_core(in, br, n)); });
     if (!c.ok) {

@@ -31,7 +31,7 @@ struct Lazy_arena::Impl {
     long exact_signs = 0;
     // hash-consing: one node per leaf value and per (operation, operands), so that a subexpression
     // written twice is one node and x - x is 0 without any arithmetic
-    std::unordered_map<std::string, int> leaves;
+    std::unordered_multimap<std::size_t, int> leaves;
     std::unordered_map<unsigned long long, int> ops;
 
     int add(Op op, int a, int b) {
@@ -50,14 +50,26 @@ struct Lazy_arena::Impl {
         return static_cast<int>(nodes.size()) - 1;
     }
     int leaf(const Rational& q) {
-        std::string key = q.get_str();
-        const auto found = leaves.find(key);
-        if (found != leaves.end()) return found->second;
+        // keyed by a hash of the limbs (no decimal text: a leaf of a 20,000-digit k costs a hash, not a
+        // base conversion), equal values found by comparison
+        const std::size_t h = hash(q);
+        auto range = leaves.equal_range(h);
+        for (auto it = range.first; it != range.second; ++it)
+            if (nodes[static_cast<std::size_t>(it->second)].q == q) return it->second;
         Lazy_node n;
         n.q = q;
         nodes.push_back(std::move(n));
-        leaves.emplace(std::move(key), static_cast<int>(nodes.size()) - 1);
+        leaves.emplace(h, static_cast<int>(nodes.size()) - 1);
         return static_cast<int>(nodes.size()) - 1;
+    }
+    static std::size_t hash(const Rational& q) {
+        std::size_t h = static_cast<std::size_t>(mpz_sgn(q.get_num_mpz_t()) + 2);
+        for (const mpz_srcptr z : {q.get_num_mpz_t(), q.get_den_mpz_t()}) {
+            const std::size_t n = mpz_size(z);
+            h = h * 1000003u ^ n;
+            for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<std::size_t>(mpz_getlimbn(z, static_cast<mp_size_t>(k)))) * 0x100000001b3ull;
+        }
+        return h;
     }
 
     /// The enclosure of node id at `digits` (the caller holds an Interval_precision of `digits`).

@@ -1,6 +1,7 @@
 #include "rmdf/exact/quaternion_poly.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -69,6 +70,64 @@ QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p
 Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]) {
     const QPoly B = poly_of(A) * poly_of(W).conj();
     return (B.conj() * derivative(B)).x;
+}
+
+namespace {
+
+using ZQ = std::array<mpz_class, 4>;  // an integer quaternion (w, x, y, z)
+
+/// The three Bernstein coefficients times the lcm of their 12 denominators, then in the monomial
+/// basis: C0 + 2 (C1 - C0) t + (C0 - 2 C1 + C2) t^2.
+std::array<ZQ, 3> integer_monomial(const QR (&C)[3]) {
+    mpz_class l = 1;
+    for (const QR& q : C)
+        for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
+    std::array<ZQ, 3> b, m;
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 4; ++k) {
+            mpz_divexact(b[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)].get_mpz_t(), l.get_mpz_t(), C[j][k].get_den_mpz_t());
+            b[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)] *= C[j][k].get_num();
+        }
+    for (std::size_t k = 0; k < 4; ++k) {
+        m[0][k] = b[0][k];
+        m[1][k] = 2 * (b[1][k] - b[0][k]);
+        m[2][k] = b[0][k] - 2 * b[1][k] + b[2][k];
+    }
+    return m;
+}
+
+/// r += a * conj(b) (Hamilton product with b conjugated).
+void add_mul_conj(ZQ& r, const ZQ& a, const ZQ& b) {
+    // a * (b.w - b.x i - b.y j - b.z k)
+    r[0] += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    r[1] += -a[0] * b[1] + a[1] * b[0] - a[2] * b[3] + a[3] * b[2];
+    r[2] += -a[0] * b[2] + a[1] * b[3] + a[2] * b[0] - a[3] * b[1];
+    r[3] += -a[0] * b[3] - a[1] * b[2] + a[2] * b[1] + a[3] * b[0];
+}
+
+}  // namespace
+
+bool rm_identity_holds(const QR (&A)[3], const QR (&W)[3]) {
+    const std::array<ZQ, 3> a = integer_monomial(A), w = integer_monomial(W);
+    // B = A W*, degree 4; B' degree 3
+    std::array<ZQ, 5> B;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) add_mul_conj(B[static_cast<std::size_t>(i + j)], a[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(j)]);
+    std::array<ZQ, 4> dB;
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t k = 0; k < 4; ++k) dB[i][k] = static_cast<long>(i + 1) * B[i + 1][k];
+    // (B* B')_i = sum over i + j = n of the i-component of conj(B_i) dB_j:
+    // (p* q)_x = p.w q.x - p.x q.w - p.y q.z + p.z q.y
+    for (int n = 0; n <= 7; ++n) {
+        mpz_class c = 0;
+        for (int i = std::max(0, n - 3); i <= std::min(4, n); ++i) {
+            const ZQ& p = B[static_cast<std::size_t>(i)];
+            const ZQ& q = dB[static_cast<std::size_t>(n - i)];
+            c += p[0] * q[1] - p[1] * q[0] - p[2] * q[3] + p[3] * q[2];
+        }
+        if (c != 0) return false;
+    }
+    return true;
 }
 
 Poly B_norm2(const QR (&A)[3], const QR (&W)[3]) {

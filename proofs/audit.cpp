@@ -87,7 +87,7 @@ bool frame_defined(const Rational_curve& c, const Rational& t) {
 /// s = a t / ((1 - t) + a t) that maps r onto g, a^2 = |o_g'(0)|^2 / |o_r'(0)|^2 (o'(0) scales by
 /// a): the frames at 65 samples within the format's threshold, and g's rho that of (45)-(47) for
 /// mu a (degree k~ = max(2, floor(a q) + 1), q = k_r (1 - rho_1 / rho_0) of r's rho, (46)).
-json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, const Lazy& scale, bool& matches) {
+json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, const Lazy& scale, const Frame_turn& turn, bool& matches) {
     auto speed2 = [](const Rational_curve& c) -> Rational {
         const QR q = c.A[0].conj() * c.A[1];
         const Rational n = norm2(c.A[0]);
@@ -106,8 +106,12 @@ json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, co
         const Lazy s = a * Lazy(t) / (Lazy(1 - t) + a * Lazy(t));
         Vec3<Lazy> f[3];
         frame_at(r, s, f);
-        const VR* mine[3] = {&x.o, &x.u, &x.v};
-        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(lazy(*mine[k]) - f[k]) - thr2).sign() <= 0;
+        Vec3<Lazy> mine[3] = {lazy(x.o), lazy(x.u), lazy(x.v)};
+        if (turn.on) {
+            const Vec3<Lazy> u = turn.c * mine[1] + turn.s * mine[2], v = turn.c * mine[2] - turn.s * mine[1];
+            mine[1] = u, mine[2] = v;
+        }
+        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(mine[k] - f[k]) - thr2).sign() <= 0;
     }
     bool rho = a2 > 0 && r.rho.rho0 != 0;
     const Rational q = rho ? Rational(Rational(r.rho.k) * (1 - r.rho.rho1 / r.rho.rho0)) : Rational(0);
@@ -190,12 +194,14 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         claims.push_back(prove_omega_dot_o({g}, format::audit_statement("omega-dot-o")));
         claims.push_back(prove_r_nonvanishing({g}, format::audit_statement("r-nonvanishing")));
         claims.push_back(prove_rho_positive({g}, format::audit_statement("rho-positive")));
-        claims.push_back(prove_interpolation({g}, data, format::audit_statement("interpolation")));
+        // by control points: the frame claims on the frame turned to the data (A is known up to A e^(i theta))
+        const Frame_turn turn = given.by_control_points ? turn_to_data(g, data) : Frame_turn{};
+        claims.push_back(prove_interpolation({g}, data, format::audit_statement("interpolation"), turn));
         const Lazy scale = (data.initial.d - data.final_.d).sign() >= 0 ? data.initial.d : data.final_.d;
         bool any = false;
         for (const Rational_curve& r : ref.curves) {
             bool m = false;
-            comparisons.push_back(compare_to_interpolant(g, r, scale, m));
+            comparisons.push_back(compare_to_interpolant(g, r, scale, turn, m));
             any = any || m;
             const double a = std::sqrt(Rational(comparisons.back()["moebius_a_squared"].get<std::string>()).get_d());
             if (a > 0) measures.push_back(measured(g, r, a));

@@ -24,19 +24,26 @@ json quat_json(const QR& x) { return json::array({to_string(x.w), to_string(x.x)
 /// exponent, A, W), what a checker can compare with the certified one -- with what those values imply
 /// exactly (the residual of (12), the bound of sup |u' . v|); false when a value is not finite.  (Its
 /// intermediate values, mu, lambda, beta, rho, are not recorded: nothing could check them.)
+/// Whether every value of a double solution is finite (no overflow).
+bool finite(const Solution<double>& s) {
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 4; ++k)
+            if (!std::isfinite(s.A[j][k]) || !std::isfinite(s.W[j][k])) return false;
+    for (double x : {s.rho.rho0, s.rho.rho1, s.rho.rhof, s.cos_beta, s.sin_beta, s.lambda, s.mu, s.rho.k})
+        if (!std::isfinite(x)) return false;
+    return true;
+}
+
 bool solution_json(const Solution<double>& s, json& out) {
+    if (!finite(s)) return false;
     json A = json::array(), W = json::array();
     QR Ae[3], We[3];
     for (int j = 0; j < 3; ++j) {
-        for (int k = 0; k < 4; ++k)
-            if (!std::isfinite(s.A[j][k]) || !std::isfinite(s.W[j][k])) return false;
         A.push_back({s.A[j].w, s.A[j].x, s.A[j].y, s.A[j].z});
         W.push_back({s.W[j].w, s.W[j].x, s.W[j].y, s.W[j].z});
         Ae[j] = QR(exact(s.A[j].w), exact(s.A[j].x), exact(s.A[j].y), exact(s.A[j].z));
         We[j] = QR(exact(s.W[j].w), exact(s.W[j].x), exact(s.W[j].y), exact(s.W[j].z));
     }
-    for (double x : {s.rho.rho0, s.rho.rho1, s.rho.rhof, s.cos_beta, s.sin_beta, s.lambda, s.mu, s.rho.k})
-        if (!std::isfinite(x)) return false;
     const Sup_bound b = sup_ratio(rm_polynomial(Ae, We), B_norm2(Ae, We));
     out = {{"branch", std::string(1, s.label)},
            {"k", mpz_class(s.rho.k).get_str()},
@@ -51,10 +58,8 @@ bool solution_json(const Solution<double>& s, json& out) {
 }  // namespace
 
 std::string double_run_overflow(const Double_run& d) {
-    for (int n = 0; n < d.c.count; ++n) {
-        json s;
-        if (!solution_json(d.c.solution[n], s)) return "the double run's values are not finite (overflow)";
-    }
+    for (int n = 0; n < d.c.count; ++n)
+        if (!finite(d.c.solution[n])) return "the double run's values are not finite (overflow)";
     const Data_predicates<double>& p = d.predicates;
     for (double x : {p.of_dot_f, p.of_dot_g, p.j2_dot_vf, p.k2vf_minus_cos})
         if (!std::isfinite(x)) return "the double run's data predicates are not finite";

@@ -129,7 +129,7 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
         Certified_construction finer;  // a construction at higher precision, when the rounding needs it
         const Certified_construction* src = &cc;
         Rational_curve c;
-        for (int bits = 53;; bits *= 2) {
+        for (int bits = 40;; bits *= 2) {  // (40 bits: misses near 1e-12, well inside 1e-9; shorter numbers for every exact check)
             // the enclosures must carry 8 bits beyond the rounding, so that the emitted curve is a faithful rounding
             // of the true interpolant (near o_f = -i an enclosure loses many digits to the bisector n2)
             unsigned digits = src->digits10;

@@ -24,14 +24,32 @@ Lazy_data lazy_data(const Segment_input& in, double tolerance) {
     return d;
 }
 
-std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_data& d) {
+Frame_turn turn_to_data(const Rational_curve& rc, const Lazy_data& d) {
+    const Rational_jet j0 = evaluate(rc, Rational(0));
+    Frame_turn t;
+    const Lazy zr = dot(d.initial.u, lazy(j0.u)), zi = dot(d.initial.u, lazy(j0.v)), z2 = zr * zr + zi * zi;
+    if (z2.sign() == 0) return t;
+    const Lazy z = z2.sqrt();
+    t.on = true;
+    t.c = zr / z;
+    t.s = zi / z;
+    return t;
+}
+
+std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_data& d, const Frame_turn& turn) {
     const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
     const Lazy scale = (d.initial.d - d.final_.d).sign() >= 0 ? d.initial.d : d.final_.d;
     const Vec3<Lazy> v = lazy(j0.velocity);
+    Vec3<Lazy> u0 = lazy(j0.u), v0 = lazy(j0.v), u1 = lazy(j1.u), v1 = lazy(j1.v);
+    if (turn.on) {
+        const Vec3<Lazy> a0 = turn.c * u0 + turn.s * v0, b0 = turn.c * v0 - turn.s * u0;
+        const Vec3<Lazy> a1 = turn.c * u1 + turn.s * v1, b1 = turn.c * v1 - turn.s * u1;
+        u0 = a0, v0 = b0, u1 = a1, v1 = b1;
+    }
     return {norm(lazy(j0.position) - d.p_i) / scale, norm(lazy(j1.position) - d.p_f) / scale,
-            norm(lazy(j0.u) - d.initial.u),          norm(lazy(j0.v) - d.initial.v),
-            norm(lazy(j1.o) - d.final_.o),           norm(lazy(j1.u) - d.final_.u),
-            norm(lazy(j1.v) - d.final_.v),           norm(v / norm(v) - d.t_unit)};
+            norm(u0 - d.initial.u),                  norm(v0 - d.initial.v),
+            norm(lazy(j1.o) - d.final_.o),           norm(u1 - d.final_.u),
+            norm(v1 - d.final_.v),                   norm(v / norm(v) - d.t_unit)};
 }
 
 std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Prepared<Interval>& p) {
@@ -47,13 +65,13 @@ std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Pre
             distance(j1.v, p.final_.v),         TrI::sqrt_nonneg(norm2(ve / norm(ve) - ti / norm(ti)))};
 }
 
-Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement) {
+Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement, const Frame_turn& turn) {
     Claim ip{"interpolation", statement.empty() ? format::interpolation_statement() : statement, Verdict::proved, format::interval,
              nlohmann::json::object()};
     nlohmann::json eip = nlohmann::json::array();
     const Lazy threshold(format::interpolation_threshold());
     for (const Rational_curve& rc : curves) {
-        const std::array<Lazy, 8> miss = interpolation_misses(rc, data);
+        const std::array<Lazy, 8> miss = interpolation_misses(rc, data, turn);
         nlohmann::json e = nlohmann::json::object();
         for (int k = 0; k < 8; ++k) {
             e[format::miss_names[k]] = decimal_text(miss[static_cast<std::size_t>(k)], format::digits, Rounding::up);

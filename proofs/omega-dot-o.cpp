@@ -21,7 +21,7 @@ Claim prove_omega_dot_o(const std::vector<Rational_curve>& curves, const std::st
             nlohmann::json::object()};
     nlohmann::json ev = nlohmann::json::array();
     for (const Rational_curve& rc : curves) {
-        const bool zero = rm_polynomial(rc.A, rc.W).is_zero();
+        const bool zero = rm_identity_holds(rc.A, rc.W);
         if (!zero) c.verdict = Verdict::refuted;
         nlohmann::json e = {{"branch", std::string(1, rc.label)}, {"identity_holds", zero}};
         if (!zero) e["sup_abs_u_prime_dot_v"] = sup_abs_u_prime_dot_v(rc.A, rc.W);

@@ -4,6 +4,7 @@
 
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
+#include "rmdf/numeric/stage_clock.hpp"
 #include "rmdf/verify/format.hpp"
 
 namespace rmdf {
@@ -81,6 +82,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     Double_run& dbl = cert.double_run.emplace();
     std::string double_error;
     try {
+        const Stage_scope t("certify: 1 double run");
         dbl = run_double(in, opt);
         double_error = double_run_overflow(dbl);
     } catch (const Input_error& e) {
@@ -97,7 +99,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     }
 
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
-    const Exact_data ex = exact_data(in, core_budget(opt));
+    const Exact_data ex = timed("certify: 2 data predicates", [&] { return exact_data(in, core_budget(opt)); });
     if (!double_error.empty()) {
         if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && double_error.rfind("the double run's", 0) != 0)
             throw Input_error("p_f", double_error);
@@ -110,43 +112,51 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     // tolerance 0 an irrational frame's defect is an exact zero, or a tiny nonzero, for the tower)
     std::optional<Lazy_data> lazy;
     try {
-        lazy = lazy_data(in, opt.tolerance);
+        lazy = timed("certify: 2 exact data (Lazy)", [&] { return lazy_data(in, opt.tolerance); });
     } catch (const Lazy_undecidable& e) {
         cert.claims.push_back({"data", format::data_statement(), Verdict::undecided, "",
                                {{"reason", std::string("whether the frames meet the tolerance is beyond the exact stage: ") + e.what()}}});
         return cert;
     }
     const Lazy_data& data = *lazy;
-    cert.claims.push_back(beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }));
+    cert.claims.push_back(timed("certify: claim data", [&] { return beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }); }));
     if (cert.claims.back().verdict != Verdict::proved) return cert;
 
     // 3. the construction over intervals at 64 ... 1064 bits taking the exact data-level
     //    decisions, then the CORE stage for a branch point still undecided
-    const Certified_construction& cc = cert.construction.emplace(certified_construction(in, opt, ex.known));
+    const Certified_construction& cc =
+        timed("certify: 3 interval construction", [&]() -> const Certified_construction& { return cert.construction.emplace(certified_construction(in, opt, ex.known)); });
     cert.stages["construction"] = cc.stages;
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
 
     // 4. the emitted exact curve of each certified interpolant, rounded so that it interpolates
-    if (cc.decided) cert.curves = emit_curves(cc, in, opt, &cert.stages["construction"]);
+    if (cc.decided) cert.curves = timed("certify: 4 emission", [&] { return emit_curves(cc, in, opt, &cert.stages["construction"]); });
 
     // 5. the claims
-    cert.claims.push_back(cc.decided ? prove_lemma_1(cc)
-                                     : undecided_for_construction("lemma-1", "w, w x i, w1, w2, g_i x (w1 x w2) nonzero", cc));
-    cert.claims.push_back(prove_proposition_1(ex, cc));
-    cert.claims.push_back(prove_proposition_3(ex, cc));
-    cert.claims.push_back(prove_proposition_4(ex, cc));
-    cert.claims.push_back(prove_interpolants(cc, cert.curves, opt));
+    cert.claims.push_back(timed("certify: claim lemma-1", [&] {
+        return cc.decided ? prove_lemma_1(cc) : undecided_for_construction("lemma-1", "w, w x i, w1, w2, g_i x (w1 x w2) nonzero", cc);
+    }));
+    {
+        const Stage_scope t("certify: claims proposition-1, -3, -4");
+        cert.claims.push_back(prove_proposition_1(ex, cc));
+        cert.claims.push_back(prove_proposition_3(ex, cc));
+        cert.claims.push_back(prove_proposition_4(ex, cc));
+    }
+    cert.claims.push_back(timed("certify: claim interpolants", [&] { return prove_interpolants(cc, cert.curves, opt); }));
     if (cc.decided && !cert.curves.empty()) {
-        cert.claims.push_back(prove_constraint_12(cert.curves));
-        cert.claims.push_back(prove_omega_dot_o(cert.curves));
-        cert.claims.push_back(prove_r_nonvanishing(cert.curves));
-        cert.claims.push_back(prove_rho_positive(cert.curves));
-        cert.claims.push_back(beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data); }));
+        cert.claims.push_back(timed("certify: claim constraint-12", [&] { return prove_constraint_12(cert.curves); }));
+        cert.claims.push_back(timed("certify: claim omega-dot-o", [&] { return prove_omega_dot_o(cert.curves); }));
+        cert.claims.push_back(timed("certify: claim r-nonvanishing", [&] { return prove_r_nonvanishing(cert.curves); }));
+        cert.claims.push_back(timed("certify: claim rho-positive", [&] { return prove_rho_positive(cert.curves); }));
+        cert.claims.push_back(timed("certify: claim interpolation", [&] {
+            return beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data); });
+        }));
     } else if (!cc.decided) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})
             cert.claims.push_back(undecided_for_construction(id, "needs the certified construction", cc));
     }
-    cert.double_agreement = prove_double_agreement(ex, cc.decided ? cc.c.log : ex.known, cert.curves, dbl);
+    cert.double_agreement =
+        timed("certify: annotation double-agreement", [&] { return prove_double_agreement(ex, cc.decided ? cc.c.log : ex.known, cert.curves, dbl); });
     return cert;
 }
 

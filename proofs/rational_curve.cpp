@@ -102,12 +102,26 @@ std::vector<Rational> Exact_rho::bernstein() const {
 
 
 namespace {
-/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*.
+/// A quadratic in Bernstein form at t, and its derivative (the ends without arithmetic).
+QR bernstein_at(const QR (&C)[3], const Rational& t) {
+    if (t == 0) return C[0];
+    if (t == 1) return C[2];
+    const Rational u = 1 - t, uu = u * u, ut2 = 2 * u * t, tt = t * t;
+    QR x;
+    for (int k = 0; k < 4; ++k) x[k] = uu * C[0][k] + ut2 * C[1][k] + tt * C[2][k];
+    return x;
+}
+QR bernstein_derivative_at(const QR (&C)[3], const Rational& t) {
+    if (t == 0) return Rational(2) * (C[1] - C[0]);
+    if (t == 1) return Rational(2) * (C[2] - C[1]);
+    return Rational(2 * (1 - t)) * (C[1] - C[0]) + Rational(2 * t) * (C[2] - C[1]);
+}
+
+/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*, and B = A W*
+/// (evaluated at the point: no polynomial is formed).
 void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B) {
-    auto at = [&](const QPoly& p) { return QR(p.w(t), p.x(t), p.y(t), p.z(t)); };
-    const QPoly Ap = bernstein_quadratic(c.A), Wp = bernstein_quadratic(c.W);
-    const QR A = at(Ap), dA = at(derivative(Ap));
-    B = at(Ap * Wp.conj());
+    const QR A = bernstein_at(c.A, t), dA = bernstein_derivative_at(c.A, t);
+    B = A * bernstein_at(c.W, t).conj();
     const VR i(1, 0, 0);
     // o' = r'/|A|^2 - r (|A|^2)'/|A|^4
     const Rational a2 = norm2(A), da2 = Rational(2) * dot(A, dA);
@@ -115,6 +129,16 @@ void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B
     o = rr / a2;
     d_o = dr / a2 - rr * Rational(da2 / (a2 * a2));
 }
+
+/// R(q) as its columns, formed once (x -> q x q* / |q|^2).
+struct Rotation {
+    VR col[3];
+    explicit Rotation(const QR& q) {
+        const Rational n = norm2(q);
+        col[0] = sandwich(q, VR(1, 0, 0)) / n, col[1] = sandwich(q, VR(0, 1, 0)) / n, col[2] = sandwich(q, VR(0, 0, 1)) / n;
+    }
+    VR operator()(const VR& x) const { return x.x * col[0] + x.y * col[1] + x.z * col[2]; }
+};
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
 }  // namespace
 
@@ -124,15 +148,16 @@ Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
     polar_std(c, t, o_std, do_std, B);
     const VR i(1, 0, 0), j(0, 1, 0), k(0, 0, 1);
     const Rational N = norm2(B);
+    const Rotation R(c.q);
     Rational_jet r;
-    r.o = rotate(c.q, sandwich(B, i) / N);
-    r.u = rotate(c.q, sandwich(B, j) / N);
-    r.v = rotate(c.q, sandwich(B, k) / N);
+    r.o = R(sandwich(B, i) / N);
+    r.u = R(sandwich(B, j) / N);
+    r.v = R(sandwich(B, k) / N);
     Rational rho, drho;
     r.has_position = c.rho.exact_at(t, rho, drho);
     if (r.has_position) {
-        r.position = rotate(c.q, rho * o_std);
-        r.velocity = rotate(c.q, drho * o_std + rho * do_std);
+        r.position = R(rho * o_std);
+        r.velocity = R(drho * o_std + rho * do_std);
     }
     return r;
 }

@@ -4,6 +4,7 @@
 // exact one has numbers that grow from segment to segment; the joint's tangent gap bounds the
 // rounding); its curves start exactly where that curve ends (Certify_options::pin_start).
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "rmdf/exact/decimal.hpp"
@@ -71,11 +72,21 @@ json certify_spline(const std::string& given_text, const Spline_input& in, const
     return certify_spline(given_text, in, in, std::nullopt, {}, opt);
 }
 
-json certify_spline(const std::string& given_text, const Spline_input& given, const Spline_input& in, const std::optional<Spline_choice>& choice,
-                    const std::vector<char>& labels, const Certify_options& opt0) {
+namespace {
+
+/// The certified chain of segments for given branch picks (by default the least great-circle
+/// deviation, or the motion's labels); it stops at the first segment without an interpolant.
+struct Chain {
     json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
+    bool refuted = false, undecided = false;
+    long failed_at = -1;             ///< the segment without interpolant, or -1
+    std::vector<std::size_t> forks;  ///< the segments where a branch was picked among two
+};
+
+Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, const std::map<std::size_t, int>& overrides, const Certify_options& opt0) {
+    Chain ch;
     Rational_curve prev;
-    bool have_prev = false, refuted = false, undecided = false;
+    bool have_prev = false;
     Expr3 t_i = in.t_i;
     for (std::size_t j = 0; j + 1 < in.nodes.size(); ++j) {
         Segment_input si;
@@ -91,8 +102,8 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
             throw Input_error("segment " + std::to_string(j) + " (nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")", e.what());
         }
         const Verdict v = c.overall();
-        refuted = refuted || v == Verdict::refuted;
-        undecided = undecided || v == Verdict::undecided;
+        ch.refuted = ch.refuted || v == Verdict::refuted;
+        ch.undecided = ch.undecided || v == Verdict::undecided;
         // choose by the least great-circle deviation (section 5)
         int pick = 0;
         json deviations = json::array();
@@ -104,25 +115,78 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
             if (c.curves.size() == 2 && deviations.size() == 2 && deviations[1].get<double>() < deviations[0].get<double>()) pick = 1;
         }
         if (j < labels.size() && c.curves.size() == 2) pick = c.curves[1].label == labels[j] ? 1 : 0;  // the motion's choice
+        if (c.curves.size() == 2) {
+            ch.forks.push_back(j);
+            if (const auto o = overrides.find(j); o != overrides.end()) pick = o->second;
+        }
         w["chosen"] = pick;
-        wsegs.push_back(w);
-        segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
-        asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
-                         {"double_agreement", double_agreement_json(c.double_agreement)},
-                         {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
-                         {"stages", c.stages},
-                         {"deviations", deviations}});
-        if (c.curves.empty()) break;  // no interpolant: the motion stops here
+        ch.wsegs.push_back(w);
+        ch.segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
+        ch.asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                            {"double_agreement", double_agreement_json(c.double_agreement)},
+                            {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
+                            {"stages", c.stages},
+                            {"deviations", deviations}});
+        if (c.curves.empty()) {  // no interpolant: the motion stops here
+            ch.failed_at = static_cast<long>(j);
+            break;
+        }
         const Rational_curve& cur = c.curves[static_cast<std::size_t>(pick)];
         if (have_prev) {
-            joints.push_back(joint_claim(j, prev, cur));
-            refuted = refuted || joints.back()["verdict"] == "refuted";
+            ch.joints.push_back(joint_claim(j, prev, cur));
+            ch.refuted = ch.refuted || ch.joints.back()["verdict"] == "refuted";
         }
         const Rational_jet end = evaluate(cur, Rational(1));
         t_i = rational_vector(VR(round_to_bits(end.velocity.x, 64), round_to_bits(end.velocity.y, 64), round_to_bits(end.velocity.z, 64)));
         prev = cur;
         have_prev = true;
     }
+    return ch;
+}
+
+}  // namespace
+
+json certify_spline(const std::string& given_text, const Spline_input& given, const Spline_input& in, const std::optional<Spline_choice>& choice,
+                    const std::vector<char>& labels, const Certify_options& opt0) {
+    // A segment without interpolant refutes the motion only when its data are the statement's alone:
+    // no free roll up to its end node, no chosen t_i, no branch picked before it (the checker requires
+    // it so: verify/spline.cpp).  Where the picks made it, the other branches are tried (the latest
+    // fork first, at most 16 chains); where rmdf's choice of rolls or t_i made it, there is nothing to
+    // certify: that is said, not refuted.
+    std::map<std::size_t, int> overrides;
+    Chain ch = certify_chain(in, labels, overrides, opt0);
+    auto depends_on_choice = [&](const Chain& c) {
+        if (c.failed_at < 0) return false;
+        if (choice && choice->t_i) return true;
+        if (choice)
+            for (const auto& f : choice->frames)
+                if (f.first <= static_cast<std::size_t>(c.failed_at) + 1) return true;
+        for (std::size_t f : c.forks)
+            if (f < static_cast<std::size_t>(c.failed_at)) return true;
+        return false;
+    };
+    for (int tries = 0; tries < 16 && depends_on_choice(ch); ++tries) {
+        // flip the latest fork not yet flipped before the failure, and keep the earlier picks
+        long fork = -1;
+        for (std::size_t f : ch.forks)
+            if (f < static_cast<std::size_t>(ch.failed_at) && !overrides.count(f)) fork = static_cast<long>(f);
+        if (fork < 0) break;
+        std::map<std::size_t, int> next;
+        for (const auto& o : overrides)
+            if (o.first < static_cast<std::size_t>(fork)) next.insert(o);
+        next[static_cast<std::size_t>(fork)] = 1 - ch.wsegs[static_cast<std::size_t>(fork)]["chosen"].get<int>();
+        overrides = next;
+        ch = certify_chain(in, labels, overrides, opt0);
+    }
+    if (depends_on_choice(ch))
+        throw No_interpolant("segment " + std::to_string(ch.failed_at) + " (nodes " + std::to_string(ch.failed_at) + " -> " +
+                             std::to_string(ch.failed_at + 1) + ") admits no interpolant for the data that the choices before it give it (" +
+                             (choice && (choice->t_i || !choice->frames.empty()) ? "rmdf's free rolls or t_i" : "the branches picked") +
+                             "), and no other pick of branches carried the motion on: this is no refutation of the keys (key every roll "
+                             "and give t_i for one)");
+    json& wsegs = ch.wsegs;
+    const json &segs = ch.segs, &asegs = ch.asegs, &joints = ch.joints;
+    const bool refuted = ch.refuted, undecided = ch.undecided;
     // the motion's shape, measured on the witness curves as the checker measures it again
     json shape;
     {

@@ -11,6 +11,7 @@
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/exact/quadratic_tower.hpp"
+#include "rmdf/exact/quaternion_poly.hpp"
 
 using namespace rmdf;
 
@@ -251,4 +252,33 @@ TEST_CASE("least_degree_above: max(2, floor(q) + 1), exactly, also for an intege
     CHECK(least_degree_above(Lazy(Rational(3, 2))) == 2);
     const mpz_class big = mpz_class(10) * mpz_class("1000000000000000000000000000000000000000000000000");
     CHECK(least_degree_above(Lazy(Rational(big)) + Lazy(2).sqrt() / Lazy(1000)) == big + 1);
+}
+
+TEST_CASE("rm_identity_holds: (B* B')_i == 0 in Z[t] agrees with the identity over Q, on RM curves and perturbed ones", "[exact]") {
+    // an exactly rotation-minimizing curve (docs/derivations.md, 4: A0 = i, A1 random, vect(A2) := A1 i A1*),
+    // then each of its 12 coefficients of A and of W perturbed in turn
+    std::mt19937_64 rng(9);
+    int rm = 0, perturbed = 0;
+    for (int n = 0; n < cases() / 4; ++n) {
+        QR A[3], W[3];
+        A[0] = QR(0, 1, 0, 0);
+        A[1] = QR(random_rational(rng), random_rational(rng), random_rational(rng), random_rational(rng));
+        const VR v = sandwich(A[1], VR(1, 0, 0));
+        A[2] = QR(random_rational(rng), v.x, v.y, v.z);
+        if (norm2(part_1i(A[0].conj() * A[1])) == 0) continue;
+        rmdf_W(A, W);
+        INFO("case " << n);
+        REQUIRE(rm_polynomial(A, W).is_zero());
+        CHECK(rm_identity_holds(A, W));
+        ++rm;
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 4; ++k) {
+                QR B[3] = {A[0], A[1], A[2]}, V[3] = {W[0], W[1], W[2]};
+                (n % 2 ? V : B)[j][k] += Rational(1, 1 << 20);
+                CHECK(rm_identity_holds(B, V) == rm_polynomial(B, V).is_zero());
+                perturbed += !rm_polynomial(B, V).is_zero();
+            }
+    }
+    CHECK(rm > 20);
+    CHECK(perturbed > 200);
 }

@@ -12,6 +12,8 @@
 
 #include "rmdf/api/api.hpp"
 #include "rmdf/campaign/campaign.hpp"
+#include "rmdf/exact/decimal.hpp"
+#include "rmdf/proofs/rational_curve.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/signature.hpp"
 #include "rmdf/verify/verify.hpp"
@@ -245,7 +247,8 @@ TEST_CASE("semantics: an audit rests on certified references, and its recovered 
     json c = bycp;
     const Quat<Q> z(Q(3, 5), Q(4, 5), 0, 0);
     for (auto& a : c["witness"]["recovered"]["A"]) a = quat_json(quat_of(a) * z);
-    rejected_semantically("audit by control points: the recovered A turned by e^(i theta)", c, "witness.recovered.A");
+    // (the claims on the frame are made on the frame turned to the data: the turn changes none of them)
+    never_false("audit by control points: the recovered A turned by e^(i theta)", bycp, c, "witness.recovered.A");
 }
 
 TEST_CASE("semantics: one reading of the bytes (NUL, byte-order mark, U+0000, ill-formed UTF-8)", "[semantics]") {
@@ -290,4 +293,91 @@ TEST_CASE("semantics: a failure quoting text cut inside a UTF-8 character still 
     REQUIRE(v.status == Verification::Status::invalid);
     const std::string out = verification_json(v).dump();  // (nlohmann throws on ill-formed UTF-8)
     CHECK(json::parse(out)["failures"].size() == v.failures.size());
+}
+
+// ---- the second outside red team's findings (tests/data/redteam/: its reproducers, format 4)
+
+namespace {
+std::string redteam(const std::string& name) { return text_of("tests/data/redteam/" + name); }
+}  // namespace
+
+TEST_CASE("semantics: a spline refutes only what its statement determines, not what the witness's choice makes fail", "[semantics]") {
+    // the outside red team's certificates: a free roll, a free t_i, a branch picked -- each chosen so that a
+    // segment has no interpolant; the same statements have valid certificates that prove the motion
+    for (const char* f : {"F1_spline_free_roll_refuted.json", "F1b_spline_free_t_i_refuted.json", "F1c_spline_chosen_branch_refuted.json"}) {
+        INFO(f);
+        const Verification v = verify_certificate(redteam(f));
+        REQUIRE(v.status == Verification::Status::invalid);
+        CHECK(v.failures.front().find("admits no interpolant for the data that the witness's choice gives it") != std::string::npos);
+    }
+    for (const char* f : {"F1_orbit_free_honest_proved.json", "F1c_honest_proved.json"}) CHECK(verify_certificate(redteam(f)).ok());
+    // made here: the branch picked on segment 0 of the red team's input flipped, segment 1 certified for the data that
+    // pick gives it (pinned to the picked curve's end, its final direction as t_i), completed with what the checker derives
+    const std::string input = redteam("F1c_spline_input.json");
+    api::Options o;
+    o.parametrization = "paper";
+    const json honest = api::certify(input, o).certificate;
+    REQUIRE(honest["verdict"] == "proved");
+    REQUIRE(honest["witness"]["segments"][0]["curves"].size() == 2);
+    const api::Resolved_spline r = api::resolve_spline(input, o);
+    Segment_input s0;
+    s0.p_i = r.resolved.nodes[0][0], s0.u_i = r.resolved.nodes[0][1], s0.v_i = r.resolved.nodes[0][2];
+    s0.p_f = r.resolved.nodes[1][0], s0.u_f = r.resolved.nodes[1][1], s0.v_f = r.resolved.nodes[1][2];
+    s0.t_i = r.resolved.t_i;
+    const Certificate c0 = certify(s0, Certify_options{});
+    REQUIRE(c0.curves.size() == 2);
+    const int flipped = 1 - honest["witness"]["segments"][0]["chosen"].get<int>();
+    const Rational_curve& picked = c0.curves[static_cast<std::size_t>(flipped)];
+    const Rational_jet end = evaluate(picked, Rational(1));
+    Segment_input s1;
+    s1.p_i = r.resolved.nodes[1][0], s1.u_i = r.resolved.nodes[1][1], s1.v_i = r.resolved.nodes[1][2];
+    s1.p_f = r.resolved.nodes[2][0], s1.u_f = r.resolved.nodes[2][1], s1.v_f = r.resolved.nodes[2][2];
+    for (int k = 0; k < 3; ++k) s1.t_i[static_cast<std::size_t>(k)] = Expr::parse(to_string(round_to_bits(end.velocity[k], 64)), "t_i");
+    Certify_options pinned;
+    pinned.pin_start = &picked;
+    const Certificate c1 = certify(s1, pinned);
+    json forged = honest;
+    forged["witness"]["segments"][0]["chosen"] = flipped;
+    json w1 = witness_json(c1);
+    w1["chosen"] = 0;
+    forged["witness"]["segments"][1] = w1;
+    forged["annotations"]["segments"][1] = {{"double_run", c1.double_run ? double_run_json(*c1.double_run) : json()},
+                                            {"double_agreement", double_agreement_json(c1.double_agreement)},
+                                            {"enclosures", c1.construction ? enclosures_json(*c1.construction) : json()},
+                                            {"stages", c1.stages},
+                                            {"deviations", json::array()}};
+    if (c1.curves.empty()) {
+        rejected_semantically("the branch of segment 0 flipped, segment 1 without interpolant", forged, "witness.segments[1]");
+    } else {
+        // that pick carries the motion on: the forgery is another motion through the same keys, as true
+        never_false("the branch of segment 0 flipped", honest, forged, "witness.segments");
+    }
+}
+
+TEST_CASE("semantics: an audit by control points says the same whatever unit complex factor its recovered A holds", "[semantics]") {
+    // the red team's data (Example 1 with u_f turned by 6e-10: interpolation holds with u_1 missed by 6e-10) and its two
+    // forgeries (A times 1 -+ 4.5e-10 i, claims re-derived): rejected, and completed they say what the honest one says
+    const json honest = json::parse(redteam("F3_audit_honest_proved.json"));
+    REQUIRE(verify_certificate(honest.dump()).ok());
+    for (const char* f : {"F3_audit_twisted_refuted.json", "F3_audit_twisted_other_evidence.json"}) {
+        INFO(f);
+        CHECK_FALSE(verify_certificate(redteam(f)).ok());
+        never_false(std::string(f) + ", completed", honest, json::parse(redteam(f)), "claims");
+        const Verification v = verify_certificate(forged(json::parse(redteam(f))));
+        CHECK(v.ok());  // (the same claims: the turn changes nothing the checker derives)
+    }
+    // a larger turn, 3/5 + 4/5 i, completed: accepted with the honest verdicts and evidence
+    json c = honest;
+    const Quat<Q> z(Q(3, 5), Q(4, 5), 0, 0);
+    for (auto& a : c["witness"]["recovered"]["A"]) a = quat_json(quat_of(a) * z);
+    const std::string t = forged(c);
+    REQUIRE(verify_certificate(t).ok());
+    CHECK(json::parse(t)["claims"] == honest["claims"]);
+}
+
+TEST_CASE("semantics: o_f = -o_i with an irrational t_i certifies (the closed form of q has no value there)", "[semantics]") {
+    const std::string t = redteam("F2_certify_internal_error_of_minus_oi.json");
+    const json c = segment_certificate(t);
+    CHECK(c["verdict"] == "proved");
+    CHECK(verify_certificate(c.dump()).ok());
 }

@@ -56,7 +56,7 @@ bool frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
 /// |o_r'(0)|^2: frames at t = j/64 within the threshold; g's rho the rho of (45)-(47) for mu a
 /// (k~ = max(2, floor(a q) + 1) with q = k_r (1 - rho_1 / rho_0) of r's rho (46)), coefficient by
 /// coefficient within the threshold relative to max(d_i, d_f).
-Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
+Jv compare(const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches) {
     // (a reference's speed at 0 is not zero: check_segment refuses such a witness; the audited curve's may be)
     const Rational r0 = speed2(r, 0), a2 = r0 == 0 ? Rational(0) : speed2(g, 0) / r0;
     Jv e = Jv::object({{"certified_branch", js(std::string(1, r.branch))}, {"moebius_a_squared", js(text(a2))}});
@@ -71,7 +71,13 @@ Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
             frames = false;
             break;
         }
-        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z)) - fr[k]) - thr2).sign() <= 0;
+        LV lg[3];
+        for (int k = 0; k < 3; ++k) lg[k] = LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z));
+        if (turn.on) {
+            const LV u = turn.c * lg[1] + turn.s * lg[2], v = turn.c * lg[2] - turn.s * lg[1];
+            lg[1] = u, lg[2] = v;
+        }
+        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(lg[k] - fr[k]) - thr2).sign() <= 0;
     }
     if (rho) {
         const Rational q = Rational(r.k) * (1 - r.rho1 / r.rho0);
@@ -96,11 +102,10 @@ Jv compare(const Curve& g, const Curve& r, const Lazy& scale, bool& matches) {
 /// The A a certificate recovered from control points: A i A* = s r(t) with s > 0, exactly.  A is
 /// determined by the control points up to a real factor (which changes no claim: every one is
 /// homogeneous in A) and a unit complex factor A -> A e^(i theta), which keeps r and turns the frame
-/// (13) about o by 2 theta.  That turn is pinned: the frame at t = 0 is the one whose u(0) points
-/// along the data's u_i as seen in the image plane (u_i . v(0) = 0 to 1e-9 of |u_i's projection|,
-/// u_i . u(0) > 0), as `rmdf audit` recovers it; so the claims on the frame are facts about the
-/// control points and the data, not about the witness's choice.
-bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, const Data_facts& facts, Curve& g, Rational& s) {
+/// (13) about o by 2 theta: the claims on the frame are made on the frame turned to the data
+/// (turn_to_data), the same whatever theta the witness holds -- facts about the control points
+/// and the data, not about the witness's choice.
+bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, Curve& g, Rational& s) {
     rd.object(w, "witness.recovered", {"A"});
     const Jv& A = rd.array_of(rd.member(w, "witness.recovered", "A"), "witness.recovered.A", 3);
     for (int j = 0; j < 3; ++j) g.A[j] = rd.quat(A.items[static_cast<std::size_t>(j)], "witness.recovered.A[" + std::to_string(j) + "]");
@@ -115,14 +120,6 @@ bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, const Data
         for (int c = 0; c < 3; ++c) same = same && P[k][c] == s * given.control_points[k][c];
     if (!same) rd.reject("witness.recovered.A", "does not give the audited control points (11) up to a positive factor");
     if (norm2(g.A[0]) == 0 || norm2(g.A[2]) == 0 || !W_of_A(g.A, g.W)) rd.reject("witness.recovered.A", "A0 or A2 is zero, or W of (14) is undefined");
-    // the turn (B(0) = A0 W0* = A0 with W0 = 1; the control points are in the user's coordinates)
-    const Rational n0 = norm2(g.A[0]);
-    const VR u0 = sandwich(g.A[0], VR(0, 1, 0)) / n0, v0 = sandwich(g.A[0], VR(0, 0, 1)) / n0;
-    const Lazy zr = dot(facts.u_i, LV(Lazy(u0.x), Lazy(u0.y), Lazy(u0.z))), zi = dot(facts.u_i, LV(Lazy(v0.x), Lazy(v0.y), Lazy(v0.z)));
-    const Lazy z2 = zr * zr + zi * zi;
-    if (z2.sign() > 0 && (zr.sign() <= 0 || (zi * zi - Lazy(Rational(1, 1000000000) * Rational(1, 1000000000)) * z2).sign() > 0))
-        rd.reject("witness.recovered.A", "its frame at t = 0 is turned about o(0) away from the data's u_i (A e^(i theta) gives the same control "
-                                         "points: the turn is pinned so that u_i . v(0) = 0 and u_i . u(0) > 0)");
     return true;
 }
 
@@ -168,7 +165,7 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         Jv ev = Jv::object({{"reason", js(pre.reason)}});
         if (pre.status == Preimage::Status::found) {
             Rational s;
-            recovered_A(rd, rec, given, facts, g, s);
+            recovered_A(rd, rec, given, g, s);
             g.q = QR(1, 0, 0, 0);
             g.a = g.A[1].x;
             ev = Jv::object({{"scale", js(text(s))}});
@@ -198,14 +195,21 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         for (const char* id : {"constraint-12", "omega-dot-o", "interpolation", "matches-interpolant"})
             claims.push(make_claim(id, audit_statement(id), "undecided", "", Jv::object({{"reason", js(why)}})));
     } else {
-        curve_claims({g}, {g_ends}, facts, true, claims);
+        // by control points: the frame turned to the data (recovered_A); B(0) = A0 W0* = A0 with W0 = 1, and
+        // the control points are in the user's coordinates
+        Turn turn;
+        if (given.by_control_points) {
+            const Rational n0 = norm2(g.A[0]);
+            turn = turn_to_data(facts, sandwich(g.A[0], VR(0, 1, 0)) / n0, sandwich(g.A[0], VR(0, 0, 1)) / n0);
+        }
+        curve_claims({g}, {g_ends}, facts, true, claims, false, nullptr, &turn);
         const Lazy scale = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f;
         Jv comparisons = Jv::array();
         bool any = false, refused = false;
         for (int b = 0; b < 2; ++b) refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
         for (const Curve& r : ref.curves) {
             bool m = false;
-            comparisons.push(compare(g, r, scale, m));
+            comparisons.push(compare(g, r, scale, turn, m));
             any = any || m;
         }
         Jv ev = Jv::object({{"comparisons", comparisons}, {"certified_verdict", js(ref.verdict)}});

@@ -9,7 +9,6 @@ namespace {
 const VR e_i(1, 0, 0), e_j(0, 1, 0), e_k(0, 0, 1);
 QR part(const QR& a) { return {a.w, a.x, 0, 0}; }
 QPoly quadratic(const QR (&A)[3]) { return bernstein_quadratic(A); }
-QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
 }  // namespace
 
 bool W_of_A(const QR (&A)[3], QR (&W)[3]) {
@@ -72,11 +71,6 @@ Ends curve_ends(const Curve& c) {
     e.t0 = tangent(c.A[0], Rational(2) * (c.A[1] - c.A[0]), c.first(), K * (c.second() - c.first()));
     e.t1 = tangent(c.A[2], Rational(2) * (c.A[2] - c.A[1]), c.last(), K * (c.last() - c.second_to_last()));
     return e;
-}
-
-Poly rm_identity(const Curve& c) {
-    const QPoly B = quadratic(c.A) * quadratic(c.W).conj();
-    return (B.conj() * derivative(B)).x;
 }
 
 Poly A_norm2(const Curve& c) { return norm2(quadratic(c.A)); }

@@ -47,10 +47,6 @@ bool W_of_A(const QR (&A)[3], QR (&W)[3]);
 /// The residual A1 i A1* - vect(A2 i A0*) of (12).
 VR residual_12(const QR (&A)[3]);
 
-/// (B* B')_i in Q[t], B = A W*: omega . o = u' . v = (U' . V) / |B|^4 with U = B j B*, V = B k B*,
-/// and U' . V = 2 |B|^2 (B* B')_i for every quaternion polynomial B (docs/derivations.md, "the
-/// reduced RM identity"), so the frame (13) is rotation-minimizing iff this degree-7 polynomial is 0.
-Poly rm_identity(const Curve& c);
 
 /// |A(t)|^2 = |r(t)| (Proposition 2) and |B(t)|^2.
 Poly A_norm2(const Curve& c);

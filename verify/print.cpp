@@ -47,8 +47,22 @@ int print_verification(const Verification& v, bool json) {
     return code;
 }
 
+namespace {
+/// With --json every outcome is one JSON object on stdout, a file that cannot be read and a usage
+/// error too (status "bad-input" or "usage", the message in failures); else the message on stderr.
+int refuse(bool json, const char* status, const std::string& message, int code) {
+    if (json) {
+        const nlohmann::json j = {{"status", status}, {"valid", false}, {"kind", ""}, {"verdict", ""}, {"failures", {utf8_clean(message)}},
+                                  {"checked", nlohmann::json::array()}, {"annotations", nlohmann::json::array()}, {"undecidable", ""}, {"signer", ""}};
+        std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    }
+    std::fprintf(stderr, "%s\n", one_line(message).c_str());
+    return code;
+}
+}  // namespace
+
 int verify_main(int argc, const char* const* argv) {
-    std::string file, trust;
+    std::string file, trust, usage;
     bool json = false;
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
@@ -57,18 +71,15 @@ int verify_main(int argc, const char* const* argv) {
         else if (s == "-h" || s == "--help") {
             std::printf("usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
                         "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
-                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify.\n");
+                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify.  With --json, every\n"
+                        "outcome is one JSON object on stdout.\n");
             return verify_valid;
         } else if (file.empty() && (s == "-" || s.empty() || s[0] != '-')) file = s;
-        else {
-            std::fprintf(stderr, "rmdf-verify: usage error: unexpected argument \"%s\" (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])\n", s.c_str());
-            return verify_usage;
-        }
+        else if (usage.empty()) usage = "unexpected argument \"" + s + "\"";
     }
-    if (file.empty()) {
-        std::fprintf(stderr, "rmdf-verify: usage error: no certificate given (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])\n");
-        return verify_usage;
-    }
+    if (usage.empty() && file.empty()) usage = "no certificate given";
+    if (!usage.empty())
+        return refuse(json, "usage", "rmdf-verify: usage error: " + usage + " (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])", verify_usage);
     std::string text;
     try {
         if (file == "-") {
@@ -79,11 +90,10 @@ int verify_main(int argc, const char* const* argv) {
         }
         return print_verification(verify_certificate(text, trust), json);
     } catch (const Input_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: %s\n", one_line(e.what()).c_str());
+        return refuse(json, "bad-input", std::string("rmdf: bad input: ") + e.what(), verify_bad_input);
     } catch (const Signature_error& e) {
-        std::fprintf(stderr, "rmdf: bad input: --trust: %s\n", one_line(e.what()).c_str());
+        return refuse(json, "bad-input", std::string("rmdf: bad input: --trust: ") + e.what(), verify_bad_input);
     }
-    return verify_bad_input;
 }
 
 }  // namespace rmdf

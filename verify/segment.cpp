@@ -6,6 +6,7 @@
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/precision.hpp"
+#include "rmdf/numeric/stage_clock.hpp"
 #include "rmdf/exact/quaternion_poly.hpp"
 #include "rmdf/verify/format.hpp"
 
@@ -316,18 +317,36 @@ Jv interpolants_claim(const Seg& s) {
 /// Each emitted curve's misses of the end data (README, "Certification"): |rho(0) - p_i| and
 /// |rho(1) - p_f| relative to max(d_i, d_f), the frames against the completed ones, the unit
 /// tangent against t_i / |t_i|.
-std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e) {
+std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e, const Turn* turn) {
     auto L = [](const VR& v) { return LV(Lazy(v.x), Lazy(v.y), Lazy(v.z)); };
     const Lazy scale = (f.d_i - f.d_f).sign() >= 0 ? f.d_i : f.d_f;
     const LV t0 = L(e.t0);
-    return {norm(L(e.p0) - f.p_i) / scale, norm(L(e.p1) - f.p_f) / scale, norm(L(e.u0) - f.u_i), norm(L(e.v0) - f.v_i),
-            norm(L(e.o1) - f.o_f),         norm(L(e.u1) - f.u_f),         norm(L(e.v1) - f.v_f), norm(t0 / norm(t0) - f.t_unit)};
+    LV u0 = L(e.u0), v0 = L(e.v0), u1 = L(e.u1), v1 = L(e.v1);
+    if (turn && turn->on) {
+        const LV a0 = turn->c * u0 + turn->s * v0, b0 = turn->c * v0 - turn->s * u0;
+        const LV a1 = turn->c * u1 + turn->s * v1, b1 = turn->c * v1 - turn->s * u1;
+        u0 = a0, v0 = b0, u1 = a1, v1 = b1;
+    }
+    return {norm(L(e.p0) - f.p_i) / scale, norm(L(e.p1) - f.p_f) / scale, norm(u0 - f.u_i), norm(v0 - f.v_i),
+            norm(L(e.o1) - f.o_f),         norm(u1 - f.u_f),         norm(v1 - f.v_f), norm(t0 / norm(t0) - f.t_unit)};
 }
 
 }  // namespace
 
+Turn turn_to_data(const Data_facts& facts, const VR& u0, const VR& v0) {
+    Turn t;
+    const Lazy zr = dot(facts.u_i, LV(Lazy(u0.x), Lazy(u0.y), Lazy(u0.z))), zi = dot(facts.u_i, LV(Lazy(v0.x), Lazy(v0.y), Lazy(v0.z)));
+    const Lazy z2 = zr * zr + zi * zi;
+    if (z2.sign() == 0) return t;
+    const Lazy z = z2.sqrt();
+    t.on = true;
+    t.c = zr / z;
+    t.s = zi / z;
+    return t;
+}
+
 void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims, bool only_rho,
-                  std::vector<std::string>* faults) {
+                  std::vector<std::string>* faults, const Turn* turn) {
     Jv c12 = Jv::array(), rm = Jv::array(), rn = Jv::array(), rp = Jv::array(), ip = Jv::array();
     bool c12_ok = true, rm_ok = true, ip_ok = true;
     std::string rn_v = "proved", rp_v = "proved";
@@ -355,7 +374,7 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         c12_ok = c12_ok && m == 0;
         if (m != 0) fault(n, "constraint-12 fails: the residual of (12) is " + up(m) + " in absolute value, not 0");
         c12.push(jo({{"branch", br}, {"residual_zero", jb(m == 0)}, {"residual_max_abs", js(text(m))}}));
-        const bool rm_zero = rm_identity(c).is_zero();
+        const bool rm_zero = rm_identity_holds(c.A, c.W);
         rm_ok = rm_ok && rm_zero;
         if (!rm_zero) fault(n, "omega-dot-o fails: (B* B')_i is not the zero polynomial, the frame (13) turns about o");
         Jv e = jo({{"branch", br}, {"identity_holds", jb(rm_zero)}});
@@ -375,7 +394,7 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         positivity(pr, rp_v);
         if (pr.decided && !pr.positive) fault(n, "rho-positive fails: rho(t) has a zero on [0, 1] (" + pr.evidence + ")");
         rp.push(jo({{"branch", br}, {"method", js(pr.method)}, {"evidence", js(pr.evidence)}, {"k", js(c.k.get_str())}}));
-        const std::array<Lazy, 8> miss = misses(facts, ends[n]);
+        const std::array<Lazy, 8> miss = misses(facts, ends[n], turn);
         Jv ub = Jv::object();
         for (int k = 0; k < 8; ++k) {
             ub.set(miss_names[k], js(up(miss[static_cast<std::size_t>(k)])));
@@ -603,7 +622,7 @@ void check_enclosures(Seg& s, const Jv& v) {
 
 Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann,
                              const std::string& wpath, const std::string& apath, std::vector<std::string>& checked) {
-    Seg s{rd, st, pin, wpath, apath, checked, derive_data_facts(st.in, st.tolerance)};
+    Seg s{rd, st, pin, wpath, apath, checked, timed("verify: data facts", [&] { return derive_data_facts(st.in, st.tolerance); })};
     if (!s.facts.invalid.empty()) rd.reject(st.field, s.facts.invalid);
     Segment_result r;
     r.claims = Jv::array();
@@ -623,23 +642,28 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
         return r;
     }
     for (int b = 0; b < 2; ++b) s.admissible[b] = s.facts.branch[b].admissible > 0;
-    read_witness(s, witness);
-    for (std::size_t n = 0; n < s.curves.size(); ++n) check_curve(s, n);
-    r.claims.push(lemma_1_claim(s));
-    for (int prop : {1, 3, 4}) r.claims.push(proposition_claim(s, prop));
-    r.claims.push(interpolants_claim(s));
+    timed("verify: witness (read, W, k, branch)", [&] {
+        read_witness(s, witness);
+        for (std::size_t n = 0; n < s.curves.size(); ++n) check_curve(s, n);
+    });
+    timed("verify: claims lemma-1, propositions, interpolants", [&] {
+        r.claims.push(lemma_1_claim(s));
+        for (int prop : {1, 3, 4}) r.claims.push(proposition_claim(s, prop));
+        r.claims.push(interpolants_claim(s));
+    });
     if (!s.curves.empty()) {
         // A verdict is a fact about the statement: the scheme's interpolants satisfy every curve claim
         // (Proposition 2, (12), the RMDF (13), (45)-(47), (1)-(2)), so a witness curve that refutes one is
         // not the interpolant of its branch -- a fault of the witness, never a "refuted" of the data.
         std::vector<std::string> faults;
-        curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults);
+        timed("verify: curve claims", [&] { curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults); });
         for (std::size_t n = 0; n < faults.size(); ++n)
             if (!faults[n].empty())
                 rd.fail(wpath + ".curves[" + std::to_string(n) + "]", "is not the interpolant of branch " + std::string(1, s.curves[n].branch) +
                                                                        " that the data admit: " + faults[n]);
         if (rd.failed()) throw Rejected{};
     }
+    const Stage_scope t_annotations("verify: annotations (double run, agreement, enclosures)");
     const Double_record d = read_double_run(s, double_run);
     const Jv da = double_agreement(s, d);
     compare(rd, agreement, da, apath + ".double_agreement");

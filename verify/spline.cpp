@@ -104,6 +104,13 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     Jv segments = Jv::array(), joints = Jv::array();
     Expr3 t_i = spline.t_i;
     Pin pin;
+    // the witness's choices: free rolls (by node), a chosen t_i, the latest branch picked among two
+    std::vector<std::size_t> free_nodes;
+    const Jv& wchoice = rd.member(wit, "witness", "choice");
+    const bool chosen_t = !rd.member(wchoice, "witness.choice", "t_i").is(Jv::Kind::null);
+    for (const Jv& f : rd.member(wchoice, "witness.choice", "frames").items)
+        if (const Jv* node = f.find("node")) free_nodes.push_back(static_cast<std::size_t>(std::strtoul(node->text.c_str(), nullptr, 10)));
+    long fork = -1;
     long exact_signs = 0;
     std::size_t j = 0;
     for (; j < n_max; ++j) {
@@ -127,10 +134,22 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
         if (!r.has_interpolant) {
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, 0);
+            // a refutation is a fact about the statement only when this segment's data are the
+            // statement's alone: no free roll up to its end node, no chosen t_i, no branch picked
+            // among two before it (else the witness's choice, not the data, made it fail)
+            std::string why;
+            if (chosen_t) why = "witness.choice.t_i";
+            for (std::size_t node : free_nodes)
+                if (why.empty() && node <= j + 1) why = "the free roll of node " + std::to_string(node) + " (witness.choice.frames)";
+            if (why.empty() && fork >= 0) why = "the branch picked on segment " + std::to_string(fork) + " (witness.segments[" + std::to_string(fork) + "].chosen)";
+            if (!why.empty())
+                rd.reject(w, "admits no interpolant for the data that the witness's choice gives it (" + why +
+                                 "): a certificate refutes only what its statement determines");
             ++j;
             break;
         }
         const std::size_t chosen = static_cast<std::size_t>(rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
+        if (r.curves.size() == 2) fork = static_cast<long>(j);
         const Ends& e = r.ends[chosen];
         if (pin.on) {
             // the scheme's spline starts segment j where segment j - 1's chosen curve ends (its frame and
@@ -160,9 +179,7 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(v.verdict), "verdict");
     v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) + " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
-    const Jv& choice = rd.member(wit, "witness", "choice");
-    const std::size_t free_rolls = rd.member(choice, "witness.choice", "frames").items.size();
-    const bool chosen_t = !rd.member(choice, "witness.choice", "t_i").is(Jv::Kind::null);
+    const std::size_t free_rolls = free_nodes.size();
     if (free_rolls > 0 || chosen_t)
         v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" + (chosen_t ? " and the initial tangent" : "") +
                             " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");

@@ -17,6 +17,7 @@
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/verify/format.hpp"
 #include "rmdf/verify/signature.hpp"
+#include "rmdf/numeric/stage_clock.hpp"
 
 namespace rmdf {
 
@@ -119,7 +120,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
     Jv root;
     std::string error;
     const std::string trusted = trusted_key_pem.empty() ? "" : public_key_hex(trusted_key_pem);
-    if (!parse_json_strict(text, root, error)) {
+    if (!timed("verify: read the JSON", [&] { return parse_json_strict(text, root, error); })) {
         rd.fail("json", error);
         return v;
     }
@@ -138,7 +139,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
         if (!trusted.empty() && v.signer != trusted)
             rd.reject("signature", v.signer.empty() ? "missing or not valid: the certificate must be signed by " + trusted_key_pem
                                                     : "signed by another key than " + trusted_key_pem);
-        compare(rd, rd.member(root, "certificate", "digests"), section_digests(root), "digests");
+        timed("verify: digests", [&] { compare(rd, rd.member(root, "certificate", "digests"), section_digests(root), "digests"); });
         if (v.kind == "segment") check_segment_certificate(rd, v, root);
         else if (v.kind == "spline") check_spline_certificate(rd, v, root);
         else check_audit_certificate(rd, v, root);

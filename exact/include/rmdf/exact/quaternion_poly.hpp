@@ -33,6 +33,11 @@ VR constraint12_residual(const QR (&A)[3]);
 /// (B* B')_i with B = A W*: U' . V = 2 |B|^2 (B* B')_i (docs/derivations.md, 6), so the
 /// frame (13) is rotation-minimizing iff this polynomial is zero.
 Poly rm_polynomial(const QR (&A)[3], const QR (&W)[3]);
+/// Whether rm_polynomial(A, W) is the zero polynomial, decided in Z[t]: A and W are scaled by a
+/// common denominator each (a positive factor; (B* B')_i is homogeneous of degree 2 in B), B = A W*
+/// formed in the monomial basis with integer coefficients, and the 8 coefficients of (B* B')_i
+/// compared with 0 -- no rational arithmetic, no gcd (the prototype's "reduced identity over mpz").
+bool rm_identity_holds(const QR (&A)[3], const QR (&W)[3]);
 /// |B(t)|^2 = |A(t)|^2 |W(t)|^2.
 Poly B_norm2(const QR (&A)[3], const QR (&W)[3]);
 /// |A(t)|^2 = |r(t)| (Proposition 2).

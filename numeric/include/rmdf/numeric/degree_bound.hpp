@@ -19,7 +19,8 @@
 namespace rmdf {
 
 /// q = -mu s_i / c_i of (46) for branch br (0: beta_A, 1: beta_B).
-/// \pre o_f != +-o_i, c_i > 0 and the branch is admissible ((35): w . f_i > 0).
+/// \pre o_f != +-o_i, c_i > 0 and the branch is admissible ((35): w . f_i > 0); at o_f = -o_i an exact T
+/// throws std::domain_error (a division by 1 + o_i . o_f = 0).
 template <class T>
 T degree_bound(const Segment<T>& s, int br) {
     using Tr = Scalar_traits<T>;
