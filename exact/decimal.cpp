@@ -55,7 +55,13 @@ std::string decimal_text(const Lazy& x, int digits, Rounding r) {
     Rational leaf;
     if (x.is_leaf(leaf)) return decimal_text(leaf, digits, r);
     bool tried_exact = false;
-    for (unsigned d = precision::filter[0]; d <= 20480; d *= 2) {
+    // the filter's first stage: both ends of the double enclosure rounding to the same decimal
+    double dlo = 0, dhi = 0;
+    if (x.double_enclosure(dlo, dhi) && (dlo > 0 || dhi < 0)) {
+        const std::string lo = decimal_text(Rational(dlo), digits, r), hi = decimal_text(Rational(dhi), digits, r);
+        if (lo == hi) return lo;
+    }
+    for (unsigned d = precision::filter[0]; d <= precision::rounding_last; d = precision::next(d)) {
         const Interval e = x.enclosure(d);
         if (Scalar_traits<Interval>::is_finite(e) && Scalar_traits<Interval>::sign(e).is_certain()) {
             const std::string lo = decimal_text(to_rational(lower(e)), digits, r), hi = decimal_text(to_rational(upper(e)), digits, r);
@@ -71,7 +77,7 @@ std::string decimal_text(const Lazy& x, int digits, Rounding r) {
             }
         }
     }
-    throw Lazy_undecidable("a decimal rounding stays on a boundary at 20480 digits");
+    throw Lazy_undecidable("a decimal rounding stays on a boundary at " + std::to_string(precision::rounding_last) + " digits");
 }
 
 Rational round_to_bits(const Rational& q, int bits) {

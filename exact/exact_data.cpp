@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "rmdf/exact/precision.hpp"
 #include "rmdf/platform/child_process.hpp"
 #include "rmdf/numeric/degree_bound.hpp"
 #include "rmdf/exact/quadratic_tower.hpp"
@@ -58,7 +59,7 @@ Exact_data exact_data(const Segment_input& in, double exact_seconds) {
     r.rational_data = is_rational(in);
     bool done;
     {
-        const Interval_precision prec(40);
+        const Interval_precision prec(precision::data_predicates);
         done = detail::shallow_signs(evaluate_interval(in), r);
     }
     r.method = "interval";

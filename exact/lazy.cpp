@@ -12,13 +12,58 @@ namespace {
 
 enum class Op : unsigned char { leaf, add, sub, mul, div, neg, sqrt };
 
+/// An enclosure in doubles, [lo, hi], each operation rounded outward by one ulp on either side
+/// (round-to-nearest is within half an ulp): the filter before any MPFI enclosure.  [-inf, inf] when
+/// nothing is known (an overflow, a division by an interval holding 0).
+struct Dint {
+    double lo = -HUGE_VAL, hi = HUGE_VAL;
+    bool known() const { return lo > -HUGE_VAL || hi < HUGE_VAL; }
+    static Dint whole() { return {}; }
+    static Dint outward(double l, double h) {
+        if (std::isnan(l) || std::isnan(h)) return whole();
+        return {std::nextafter(l, -HUGE_VAL), std::nextafter(h, HUGE_VAL)};
+    }
+    static Dint of(const Rational& q) {
+        // mpq_get_d truncates toward zero: q lies between it and the next double away from zero
+        const double d = mpq_get_d(q.get_mpq_t());
+        if (!std::isfinite(d)) return whole();
+        const int s = sgn(q);
+        if (s == 0) return {0, 0};
+        return s > 0 ? Dint{d, std::nextafter(d, HUGE_VAL)} : Dint{std::nextafter(d, -HUGE_VAL), d};
+    }
+    friend Dint operator+(const Dint& a, const Dint& b) { return outward(a.lo + b.lo, a.hi + b.hi); }
+    friend Dint operator-(const Dint& a, const Dint& b) { return outward(a.lo - b.hi, a.hi - b.lo); }
+    friend Dint operator*(const Dint& a, const Dint& b) {
+        const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+        for (double x : p)
+            if (std::isnan(x)) return whole();  // (0 * inf)
+        return outward(std::min(std::min(p[0], p[1]), std::min(p[2], p[3])), std::max(std::max(p[0], p[1]), std::max(p[2], p[3])));
+    }
+    friend Dint operator/(const Dint& a, const Dint& b) {
+        if (!(b.lo > 0 || b.hi < 0)) return whole();
+        const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+        for (double x : p)
+            if (std::isnan(x)) return whole();
+        return outward(std::min(std::min(p[0], p[1]), std::min(p[2], p[3])), std::max(std::max(p[0], p[1]), std::max(p[2], p[3])));
+    }
+    Dint operator-() const { return {-hi, -lo}; }
+    Dint sqrt() const {
+        if (hi < 0) return whole();  // (the exact stage finds the negative radicand)
+        return outward(lo > 0 ? std::sqrt(lo) : 0.0, std::sqrt(hi));
+    }
+    /// -1, +1, or 0 when the enclosure holds 0 (undecided here).
+    int certain_sign() const { return lo > 0 ? 1 : hi < 0 ? -1 : 0; }
+};
+
 struct Lazy_node {
     Op op = Op::leaf;
+    bool has_d = false;
+    signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
     int a = -1, b = -1;
+    Dint d;                                           ///< the double enclosure, once formed
     Rational q;                                       ///< the value of a leaf
     std::vector<std::pair<unsigned, Interval>> enc;   ///< enclosures by decimal digits
     std::unique_ptr<Tnum> exact;                      ///< the exact value, once formed
-    signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
 };
 
 thread_local Lazy_arena* g_arena = nullptr;
@@ -70,6 +115,30 @@ struct Lazy_arena::Impl {
             for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<std::size_t>(mpz_getlimbn(z, static_cast<mp_size_t>(k)))) * 0x100000001b3ull;
         }
         return h;
+    }
+
+    /// The double enclosure of node id (memoized).
+    Dint dint(int id) {
+        {
+            const Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+            if (n.has_d) return n.d;
+        }
+        const Op op = nodes[static_cast<std::size_t>(id)].op;
+        const int x = nodes[static_cast<std::size_t>(id)].a, y = nodes[static_cast<std::size_t>(id)].b;
+        Dint v;
+        switch (op) {
+            case Op::leaf: v = Dint::of(nodes[static_cast<std::size_t>(id)].q); break;
+            case Op::neg: v = -dint(x); break;
+            case Op::sqrt: v = dint(x).sqrt(); break;
+            case Op::add: v = dint(x) + dint(y); break;
+            case Op::sub: v = dint(x) - dint(y); break;
+            case Op::mul: v = dint(x) * dint(y); break;
+            default: v = dint(x) / dint(y); break;
+        }
+        Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+        n.d = v;
+        n.has_d = true;
+        return v;
     }
 
     /// The enclosure of node id at `digits` (the caller holds an Interval_precision of `digits`).
@@ -193,6 +262,12 @@ Lazy operator/(const Lazy& a, const Lazy& b) {
 Lazy Lazy::operator-() const { return id_ == 0 ? *this : Lazy(arena().add(Op::neg, id_, -1), true); }
 Lazy Lazy::sqrt() const { return id_ == 0 ? *this : Lazy(arena().add(Op::sqrt, id_, -1), true); }
 
+bool Lazy::double_enclosure(double& lo, double& hi) const {
+    const Dint d = arena().dint(id_);
+    lo = d.lo, hi = d.hi;
+    return std::isfinite(lo) && std::isfinite(hi);
+}
+
 Interval Lazy::enclosure(unsigned digits10) const {
     const Interval_precision prec(digits10);
     return arena().enclose_at(id_, digits10);
@@ -211,6 +286,8 @@ int Lazy::sign() const {
     if (id_ == 0) return 0;
     Lazy_arena::Impl& a = arena();
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
+        // the filter: doubles rounded outward, then MPFI at the schedule's digits
+        if (const int s = a.dint(id_).certain_sign(); s != 0) return s;
         for (unsigned d : precision::filter) {
             const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
             if (s.is_certain()) return s.value();

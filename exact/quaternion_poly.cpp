@@ -1,5 +1,8 @@
 #include "rmdf/exact/quaternion_poly.hpp"
 
+#include "rmdf/exact/precision.hpp"
+#include "rmdf/input/exact_input.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -105,14 +108,52 @@ void add_mul_conj(ZQ& r, const ZQ& a, const ZQ& b) {
     r[3] += -a[0] * b[3] - a[1] * b[2] + a[2] * b[1] + a[3] * b[0];
 }
 
-}  // namespace
-
-bool rm_identity_holds(const QR (&A)[3], const QR (&W)[3]) {
+/// B = A W* in Z[t] (degree 4), A and W scaled by their common denominators.
+std::array<ZQ, 5> integer_B(const QR (&A)[3], const QR (&W)[3]) {
     const std::array<ZQ, 3> a = integer_monomial(A), w = integer_monomial(W);
-    // B = A W*, degree 4; B' degree 3
     std::array<ZQ, 5> B;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) add_mul_conj(B[static_cast<std::size_t>(i + j)], a[static_cast<std::size_t>(i)], w[static_cast<std::size_t>(j)]);
+    return B;
+}
+
+}  // namespace
+
+Sup_bound sup_rm_ratio(const QR (&A)[3], const QR (&W)[3]) {
+    const std::array<ZQ, 5> B = integer_B(A, W);
+    std::vector<Rational> P(8), N(9);
+    for (int n = 0; n <= 8; ++n) {
+        mpz_class p = 0, q = 0;
+        for (int i = std::max(0, n - 4); i <= std::min(4, n); ++i) {
+            const ZQ& x = B[static_cast<std::size_t>(i)];
+            const ZQ& y = B[static_cast<std::size_t>(n - i)];
+            q += x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3];  // |B|^2
+            if (n <= 7 && n - i <= 3) {
+                // (B* B')_i, B' = sum (j + 1) B_(j+1) t^j
+                const ZQ& z = B[static_cast<std::size_t>(n - i + 1)];
+                const long m = n - i + 1;
+                p += m * (x[0] * z[1] - x[1] * z[0] - x[2] * z[3] + x[3] * z[2]);
+            }
+        }
+        if (n <= 7) P[static_cast<std::size_t>(n)] = Rational(p);
+        N[static_cast<std::size_t>(n)] = Rational(q);
+    }
+    // both divided by one power of two that brings N's largest coefficient near 1 (exactly: the ratio is
+    // the same), so that the subdivision's double filter sees numbers in range
+    std::size_t bits = 0;
+    for (const Rational& x : N) bits = std::max(bits, mpz_sizeinbase(x.get_num_mpz_t(), 2));
+    if (bits > 8) {
+        mpz_class two;
+        mpz_ui_pow_ui(two.get_mpz_t(), 2, bits - 8);
+        const Rational s(1, two);
+        for (Rational& x : P) x *= s;
+        for (Rational& x : N) x *= s;
+    }
+    return sup_ratio(Poly(P), Poly(N));
+}
+
+bool rm_identity_holds(const QR (&A)[3], const QR (&W)[3]) {
+    const std::array<ZQ, 5> B = integer_B(A, W);
     std::array<ZQ, 4> dB;
     for (std::size_t i = 0; i < 4; ++i)
         for (std::size_t k = 0; k < 4; ++k) dB[i][k] = static_cast<long>(i + 1) * B[i + 1][k];
@@ -180,24 +221,23 @@ Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const 
     p.method = "convex-minimum";
     // rho_1 <= 0 < rho_0, rho_f: g'(u*) = 0 at (1 + u*)^(k-1) = c, c = 1 - rho_1 / rho_f >= 1
     const Rational c = 1 - rho1 / rhof;
-    for (unsigned digits = 40; digits <= 1280; digits *= 2) {
-        const unsigned saved_i = Interval::default_precision(), saved_f = Mpfr::default_precision();
-        Interval::default_precision(digits);
-        Mpfr::default_precision(digits);
-        Interval K, K1, lc;
-        mpfi_set_z(K.backend().data(), k.get_mpz_t());
-        K1 = K - Interval(1);
-        mpfi_set_q(lc.backend().data(), c.get_mpq_t());
-        mpfi_log(lc.backend().data(), lc.backend().data());
-        const Interval e1 = lc / K1;                          // log(1 + u*)
-        Interval one_u, one_u_k;
-        mpfi_exp(one_u.backend().data(), e1.backend().data());  // 1 + u*
-        const Interval ek = e1 * K;
-        mpfi_exp(one_u_k.backend().data(), ek.backend().data());  // (1 + u*)^k
-        const Interval u = one_u - Interval(1);
-        const Interval g = enclose(rho0) + K * enclose(rho1) * u + enclose(rhof) * (one_u_k - Interval(1) - K * u);
-        Interval::default_precision(saved_i);
-        Mpfr::default_precision(saved_f);
+    for (unsigned digits = precision::data_predicates; digits <= precision::minimum_last; digits = precision::next(digits)) {
+        Interval g;
+        {
+            const Interval_precision prec(digits);
+            Interval K, K1, lc;
+            mpfi_set_z(K.backend().data(), k.get_mpz_t());
+            K1 = K - Interval(1);
+            mpfi_set_q(lc.backend().data(), c.get_mpq_t());
+            mpfi_log(lc.backend().data(), lc.backend().data());
+            const Interval e1 = lc / K1;                          // log(1 + u*)
+            Interval one_u, one_u_k;
+            mpfi_exp(one_u.backend().data(), e1.backend().data());  // 1 + u*
+            const Interval ek = e1 * K;
+            mpfi_exp(one_u_k.backend().data(), ek.backend().data());  // (1 + u*)^k
+            const Interval u = one_u - Interval(1);
+            g = enclose(rho0) + K * enclose(rho1) * u + enclose(rhof) * (one_u_k - Interval(1) - K * u);
+        }
         const Uncertain_sign s = Scalar_traits<Interval>::sign(g);
         if (s.certainly_positive() || s.certainly_negative()) {
             p.positive = s.certainly_positive();
@@ -207,7 +247,7 @@ Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const 
         }
     }
     p.decided = false;
-    p.evidence = "undecided: rho_1 <= 0, and the minimum of rho on [0, 1] is not separated from 0 at 1280 digits";
+    p.evidence = "undecided: rho_1 <= 0, and the minimum of rho on [0, 1] is not separated from 0 at " + std::to_string(precision::minimum_last) + " digits";
     return p;
 }
 

@@ -44,7 +44,7 @@ bool solution_json(const Solution<double>& s, json& out) {
         Ae[j] = QR(exact(s.A[j].w), exact(s.A[j].x), exact(s.A[j].y), exact(s.A[j].z));
         We[j] = QR(exact(s.W[j].w), exact(s.W[j].x), exact(s.W[j].y), exact(s.W[j].z));
     }
-    const Sup_bound b = sup_ratio(rm_polynomial(Ae, We), B_norm2(Ae, We));
+    const Sup_bound b = sup_rm_ratio(Ae, We);
     out = {{"branch", std::string(1, s.label)},
            {"k", mpz_class(s.rho.k).get_str()},
            {"a_exponent", s.a_exponent},

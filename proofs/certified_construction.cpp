@@ -5,6 +5,7 @@
 #include "rmdf/platform/child_process.hpp"
 #include "rmdf/exact/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
+#include "rmdf/exact/precision.hpp"
 
 namespace rmdf {
 
@@ -40,7 +41,7 @@ namespace {
 void interval_run(const Segment_input& in, const Certify_options& opt, unsigned digits, Context<Interval>& ctx, Certified_construction& cc) {
     cc.p = prepare(evaluate_interval(in), opt.tolerance);
     construct(cc.p.data, ctx, cc.c, construct_options(opt));
-    if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite");
+    if (!finite(cc.c)) throw Undecided("an enclosure of the solution is not finite", Undecided_reason::not_finite);
     cc.digits10 = digits;
     cc.decided = true;
 }
@@ -58,6 +59,7 @@ Certified_construction certified_construction_at(const Segment_input& in, const 
     } catch (const Undecided& u) {
         cc.decided = false;
         cc.undecided_at = u.what_id;
+        cc.undecided_reason = u.reason;
     }
     return cc;
 }
@@ -80,6 +82,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             record["result"] = "undecided";
             record["at"] = u.what_id;
             cc.undecided_at = u.what_id;
+            cc.undecided_reason = u.reason;
         }
         for (int b = 0; b < 2; ++b) {
             if (ctx.log.get_exponent(b) != Decision_log::no_exponent) carry.set_exponent(b, ctx.log.get_exponent(b));
@@ -88,15 +91,14 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
         attempts.push_back(record);
         return cc.decided;
     };
-    const unsigned ladder[] = {20, 40, 80, 160, 320};  // decimal digits: about 64 ... 1064 bits
-    for (unsigned digits : ladder) {
+    for (unsigned digits : precision::filter) {  // (the schedule of rmdf/exact/precision.hpp: about 64 ... 1064 bits)
         if (attempt(digits, carry, {{"stage", "interval"}, {"digits", digits}})) break;
         // q of (46) within 1e-40 of an integer: the exact decision below is cheaper than more digits
-        if (digits >= 40 && cc.undecided_at.rfind("the least degree k of rho", 0) == 0 &&
+        if (digits >= 40 && cc.undecided_reason == Undecided_reason::least_degree &&
             (!carry.get_degree_candidate(0).empty() || !carry.get_degree_candidate(1).empty()))
             break;
     }
-    if (!cc.decided && cc.undecided_at.rfind("the least degree k of rho", 0) == 0) {
+    if (!cc.decided && cc.undecided_reason == Undecided_reason::least_degree) {
         // floor(q) of (46) straddles an integer n at every precision: decide the sign of n - q exactly from the
         // closed form of numeric/include/rmdf/numeric/degree_bound.hpp (the tower of quadratic extensions, else CORE on that form)
         bool settled = false;
@@ -127,7 +129,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
         json record = {{"stage", "lazy"}};
         try {
             const Decision_log decided = lazy_construction_decisions(in, carry, opt.tolerance, construct_options(opt));
-            for (unsigned digits : {40u, 160u, 320u, 640u, 1280u}) {
+            for (unsigned digits : precision::after_exact) {
                 record["digits"] = digits;
                 if (attempt(digits, decided, record)) break;
             }
@@ -149,7 +151,7 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
             // the interval run taking CORE's decisions; data near a pole need more digits for
             // finite enclosures of the solution (q of (46) divides by a nearly vanishing c_i)
             const Decision_log decided = Decision_log::parse(r.output);
-            for (unsigned digits : {40u, 160u, 320u, 640u, 1280u}) {
+            for (unsigned digits : precision::after_exact) {
                 record["digits"] = digits;
                 if (attempt(digits, decided, record)) break;
             }

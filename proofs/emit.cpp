@@ -18,6 +18,8 @@
 // precision.  A curve that still misses is returned as it is (its interpolation claim says so).
 #include <cmath>
 
+#include "rmdf/exact/precision.hpp"
+#include "rmdf/exact/decimal.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/format.hpp"
 
@@ -87,7 +89,10 @@ bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int b
     QR A1(round_bits(s.A[1].w, bits), c.a, round_bits(s.A[1].y, bits), round_bits(s.A[1].z, bits));
     const Rational t2 = t.y * t.y + t.z * t.z;
     if (t2 == 0) return false;
-    const Rational lambda = (A1.y * t.y + A1.z * t.z) / t2;  // (0, y, z) projected on (0, t_y, t_z)
+    // (0, y, z) projected on (0, t_y, t_z), the factor rounded to `bits` as well: A1's (j, k) part is then
+    // a product of two short dyadic numbers (no denominator t_y^2 + t_z^2 to carry through every
+    // exact check), still exactly parallel to the rounded t (the projection's error is of the rounding's size)
+    const Rational lambda = round_to_bits(Rational((A1.y * t.y + A1.z * t.z) / t2), bits);
     if (lambda <= 0) return false;
     A1.y = lambda * t.y;
     A1.z = lambda * t.z;
@@ -133,8 +138,8 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
             // the enclosures must carry 8 bits beyond the rounding, so that the emitted curve is a faithful rounding
             // of the true interpolant (near o_f = -i an enclosure loses many digits to the bisector n2)
             unsigned digits = src->digits10;
-            while (enclosure_bits(src->c.solution[n], src->p) < bits + 8 && digits < 1280) {
-                digits = std::max(digits * 2, static_cast<unsigned>(bits / 3.3) + 6);
+            while (enclosure_bits(src->c.solution[n], src->p) < bits + 8 && digits < precision::minimum_last) {
+                digits = std::max(precision::next(digits), static_cast<unsigned>(bits / 3.3) + 6);
                 finer = certified_construction_at(in, opt, cc.c.log, digits);
                 if (!finer.decided || finer.c.count != cc.c.count) break;  // (cannot happen: every decision is known)
                 src = &finer;

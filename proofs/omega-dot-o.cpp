@@ -10,7 +10,7 @@ namespace rmdf {
 
 nlohmann::json sup_abs_u_prime_dot_v(const QR (&A)[3], const QR (&W)[3]) {
     // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2, refined by Bernstein subdivision to within 2x of a value attained
-    const Sup_bound b = sup_ratio(rm_polynomial(A, W), B_norm2(A, W));
+    const Sup_bound b = sup_rm_ratio(A, W);
     if (b.unbounded) return "unbounded: |B(t)|^2 is not positive on [0, 1]";
     return {{"upper_bound", decimal_text(Rational(2 * b.upper), format::digits, Rounding::up)},
             {"attained_lower_bound", decimal_text(Rational(2 * b.lower), format::digits, Rounding::down)}};

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <optional>
 
+#include "rmdf/exact/precision.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/numeric/stage_clock.hpp"
@@ -88,7 +89,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     } catch (const Input_error& e) {
         // bad input, unless the exact data are valid and only their doubles are not (checked below)
         {
-            const Interval_precision prec(40);
+            const Interval_precision prec(precision::data_predicates);
             const Prepared<Interval> pi = prepare(evaluate_interval(in), opt.tolerance);  // throws for bad input
             dbl.p.initial.defect = to_double(pi.initial.defect);
             dbl.p.final_.defect = to_double(pi.final_.defect);

@@ -244,7 +244,7 @@ bool set_at(Jv& root, const std::string& path, const Jv& value) {
 std::string completed(Jv cert, const std::function<std::string(Jv)>& reseal) {
     std::string text = reseal(cert);
     for (int round = 0; round < 8; ++round) {
-        const Verification v = verify_certificate(text);
+        const Verification v = verify_certificate(text, "", true);
         if (v.ok()) break;
         Jv next;
         std::string error;

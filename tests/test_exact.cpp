@@ -282,3 +282,24 @@ TEST_CASE("rm_identity_holds: (B* B')_i == 0 in Z[t] agrees with the identity ov
     CHECK(rm > 20);
     CHECK(perturbed > 200);
 }
+
+TEST_CASE("sup_rm_ratio: the bound of sup |(B* B')_i| / |B|^2 formed in Z[t] brackets the supremum the one over Q brackets", "[exact]") {
+    // curves that are not rotation-minimizing (a double run's, rounded): the same upper and lower bounds
+    std::mt19937_64 rng(17);
+    for (int n = 0; n < cases() / 10; ++n) {
+        QR A[3], W[3];
+        for (int j = 0; j < 3; ++j) A[j] = QR(random_rational(rng, 30), random_rational(rng, 30), random_rational(rng, 30), random_rational(rng, 30));
+        if (norm2(A[0]) == 0 || norm2(part_1i(A[0].conj() * A[1])) == 0) continue;
+        rmdf_W(A, W);
+        W[1].y += Rational(1, 3);  // (no longer W(A): the identity fails)
+        const Sup_bound q = sup_ratio(rm_polynomial(A, W), B_norm2(A, W)), z = sup_rm_ratio(A, W);
+        INFO("case " << n);
+        CHECK(q.unbounded == z.unbounded);
+        if (!q.unbounded) {
+            // both bracket the same supremum, each within the factor 2 of its lower bound
+            CHECK(z.lower <= q.upper);
+            CHECK(q.lower <= z.upper);
+            CHECK(z.upper <= 2 * z.lower);
+        }
+    }
+}

@@ -33,9 +33,14 @@ public:
     explicit Reader(std::vector<std::string>& failures, std::vector<std::pair<std::string, Jv>>* derived = nullptr)
         : failures_(failures), derived_(derived) {}
 
-    /// Records what the checker derives for the field at `path` (Verification::derived).
+    /// Records what the checker derives for the field at `path` (Verification::derived), when asked to.
     void derived(const std::string& path, const Jv& value) {
         if (derived_) derived_->emplace_back(path, value);
+    }
+    /// The same, the value made only when recorded.
+    template <class F>
+    void derived_by(const std::string& path, F&& make) {
+        if (derived_) derived_->emplace_back(path, make());
     }
 
     /// (a failure may quote the certificate: it is kept valid UTF-8, so that --json prints valid JSON)

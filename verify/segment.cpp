@@ -201,13 +201,13 @@ void check_curve(Seg& s, std::size_t n) {
     if (!(c.A[0] == QR(0, 1, 0, 0))) rd.reject(p + ".A[0]", "is not i (the standard frame's A0 with phi0 = 0, (18))");
     QR W[3];
     if (norm2(c.A[2]) == 0 || !W_of_A(c.A, W)) rd.reject(p + ".A", "A2 = 0 or (A0* A1)_{1,i} = 0: W of (14) is undefined");
-    {
+    rd.derived_by(p + ".W", [&] {
         Jv wj = Jv::array();
         for (const QR& x : W) wj.push(Jv::array({js(text(x.w)), js(text(x.x)), js(text(x.y)), js(text(x.z))}));
-        rd.derived(p + ".W", wj);
-        rd.derived(p + ".parametrization.a", js(text(c.A[1].x)));
-        rd.derived(p + ".rho.k", js(s.k[b].get_str()));
-    }
+        return wj;
+    });
+    rd.derived_by(p + ".parametrization.a", [&] { return js(text(c.A[1].x)); });
+    rd.derived_by(p + ".rho.k", [&] { return js(s.k[b].get_str()); });
     for (int j = 0; j < 3; ++j)
         for (int q = 0; q < 4; ++q)
             if (c.W[j][q] != W[j][q]) rd.reject(p + ".W[" + std::to_string(j) + "][" + std::to_string(q) + "]", "is not the W of A (14): " + text(W[j][q]).substr(0, 40));
@@ -380,7 +380,7 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         Jv e = jo({{"branch", br}, {"identity_holds", jb(rm_zero)}});
         if (!rm_zero) {
             // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 (docs/derivations.md, 6), by the Bernstein subdivision of exact/
-            const Sup_bound b = sup_ratio(rm_polynomial(c.A, c.W), rmdf::B_norm2(c.A, c.W));
+            const Sup_bound b = sup_rm_ratio(c.A, c.W);
             if (b.unbounded) e.set("sup_abs_u_prime_dot_v", js("unbounded: |B(t)|^2 is not positive on [0, 1]"));
             else e.set("sup_abs_u_prime_dot_v", jo({{"upper_bound", js(up(Rational(2 * b.upper)))},
                                                      {"attained_lower_bound", js(decimal_text(Rational(2 * b.lower), digits, Rounding::down))}}));
@@ -484,7 +484,7 @@ Double_record read_double_run(Seg& s, const Jv& v) {
         Rational m = 0;
         for (int c = 0; c < 3; ++c) m = std::max(m, Rational(abs(res[c])));
         compare(rd, rd.member(x, q, "residual_12_max_abs"), js(up(m)), q + ".residual_12_max_abs");
-        const Sup_bound b = sup_ratio(rm_polynomial(ds.A, ds.W), rmdf::B_norm2(ds.A, ds.W));
+        const Sup_bound b = sup_rm_ratio(ds.A, ds.W);
         compare(rd, rd.member(x, q, "sup_abs_u_prime_dot_v_bound"), js(b.unbounded ? "unbounded" : up(Rational(2 * b.upper))), q + ".sup_abs_u_prime_dot_v_bound");
         d.solutions.push_back(ds);
     }
@@ -664,13 +664,13 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
         if (rd.failed()) throw Rejected{};
     }
     const Stage_scope t_annotations("verify: annotations (double run, agreement, enclosures)");
-    const Double_record d = read_double_run(s, double_run);
-    const Jv da = double_agreement(s, d);
+    const Double_record d = timed("verify: annotation double run", [&] { return read_double_run(s, double_run); });
+    const Jv da = timed("verify: annotation double agreement", [&] { return double_agreement(s, d); });
     compare(rd, agreement, da, apath + ".double_agreement");
     r.double_agrees = da.find("agrees")->boolean;
     // the enclosures of the true interpolants: there are some when there are curves (the
     // construction was decided); none, or an empty list, otherwise
-    if (!s.curves.empty() || !enclosures.is(Jv::Kind::null)) check_enclosures(s, enclosures);
+    if (!s.curves.empty() || !enclosures.is(Jv::Kind::null)) timed("verify: annotation enclosures", [&] { check_enclosures(s, enclosures); });
     r.curves = s.curves;
     r.ends = s.ends;
     r.has_interpolant = !s.curves.empty();

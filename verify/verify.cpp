@@ -114,9 +114,9 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
 
 }  // namespace
 
-Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem) {
+Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem, bool record_derived) {
     Verification v;
-    Reader rd(v.failures, &v.derived);
+    Reader rd(v.failures, record_derived ? &v.derived : nullptr);
     Jv root;
     std::string error;
     const std::string trusted = trusted_key_pem.empty() ? "" : public_key_hex(trusted_key_pem);

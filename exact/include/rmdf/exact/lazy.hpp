@@ -52,6 +52,9 @@ public:
     /// An enclosure at `digits10` decimal digits (memoized; the current Interval precision is
     /// left as it was).
     Interval enclosure(unsigned digits10) const;
+    /// An enclosure in doubles (each operation rounded outward; memoized): false when it is not
+    /// finite.  The filter's first, cheapest stage.
+    bool double_enclosure(double& lo, double& hi) const;
     /// The exact value in the arena's tower.  \throws Lazy_undecidable, std::domain_error.
     const Tnum& exact() const;
     /// A rational leaf (no operation): the value, without the tower.

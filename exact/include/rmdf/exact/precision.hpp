@@ -16,6 +16,21 @@ namespace rmdf::precision {
 inline constexpr unsigned filter[] = {20, 40, 80, 160, 320};
 inline constexpr unsigned filter_last = 320;
 
+/// The digits of the interval runs that take exactly decided signs (after the Lazy or CORE stage):
+/// data near a pole need more digits for finite enclosures of the solution (q of (46) divides by a
+/// nearly vanishing c_i).
+inline constexpr unsigned after_exact[] = {40, 160, 320, 640, 1280};
+
+/// The digits of the enclosures of the data-level predicates (and of the interval reading of the
+/// data when the double run fails).
+inline constexpr unsigned data_predicates = 40;
+
+/// An escalation of its own (a decimal rounding that stays on a boundary, the minimum of a rho,
+/// the refinement of an emitted curve): the digits double from `first` while at most `last`.
+inline constexpr unsigned next(unsigned digits) { return 2 * digits; }
+inline constexpr unsigned rounding_last = 20480;  ///< decimal rounding (rmdf/exact/decimal.hpp)
+inline constexpr unsigned minimum_last = 1280;    ///< the minimum of a rho of (45)-(47), the emission's refinement
+
 /// The most decimal digits any enclosure may be asked for (about 332,000 bits: an evaluation of a
 /// data-level expression at this precision takes milliseconds).
 inline constexpr unsigned max_digits = 100000;

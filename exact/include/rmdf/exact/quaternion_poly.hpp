@@ -71,4 +71,10 @@ struct Sup_bound {
 };
 Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio = 2, int max_pieces = 4096);
 
+/// sup_{[0,1]} |u' . v| / 2 = sup |(B* B')_i| / |B|^2 as sup_ratio(P, N) with P, N formed in Z[t] from
+/// A and W scaled by their common denominators (the ratio does not change: both are of degree 2
+/// in B), so that the subdivision works on integers: the same bound as sup_ratio(rm_polynomial(A, W),
+/// B_norm2(A, W)), far cheaper for coefficients with long denominators (a double run's curve).
+Sup_bound sup_rm_ratio(const QR (&A)[3], const QR (&W)[3]);
+
 }  // namespace rmdf

@@ -295,7 +295,8 @@ void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
         // an enclosure makes the choice only when it is narrow (a wide one would choose at random)
         if constexpr (Tr::is_enclosure)
             if (!(Tr::relative_width(s0) < 1.0 / 16) || !(Tr::relative_width(s1) < 1.0 / 16))
-                throw Undecided(std::string("the Moebius factor a (the end speeds' enclosures are too wide), branch ") + char('A' + bi));
+                throw Undecided(std::string("the Moebius factor a (the end speeds' enclosures are too wide), branch ") + char('A' + bi),
+                                Undecided_reason::moebius_factor);
         const double l = Tr::log2_estimate(s1) - Tr::log2_estimate(s0);  // log2 of the squared speed ratio
         if (std::isfinite(l)) e = static_cast<int>(std::floor(l / 4 + 0.5 + 1.0 / 64));
     }
@@ -330,7 +331,7 @@ bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context
     const int bi = is_A ? 0 : 1;
     const T q = -sol.mu * c.s_i / c.c_i;
     if (!Tr::is_finite(q)) {
-        if (Tr::is_enclosure) throw Undecided(std::string("the degree bound of rho (46) is not finite, branch ") + B.label);
+        if (Tr::is_enclosure) throw Undecided(std::string("the degree bound of rho (46) is not finite, branch ") + B.label, Undecided_reason::degree_bound);
         B.overflow = true;  // (a floating-point run that overflowed cannot give k)
         return false;
     }
@@ -349,7 +350,7 @@ bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context
         } else {
             // the enclosure of q holds an integer: which side q lies on is for more bits, or an exact decision
             if (hi - lo == 1) ctx.log.set_degree_candidate(bi, Tr::integer_text(hi));
-            throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label);
+            throw Undecided(std::string("the least degree k of rho (46) for branch ") + B.label, Undecided_reason::least_degree);
         }
     }
     // k - q > 0 and, when k > 2, k - 1 - q <= 0 (the least such k): recorded where decided

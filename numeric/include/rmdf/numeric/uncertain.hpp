@@ -33,12 +33,24 @@ private:
     int lo_, hi_;
 };
 
+/// Why an enclosure run stopped: the kind of branch point it could not decide (the escalation
+/// chooses its next stage by this, never by the words of the message).
+enum class Undecided_reason {
+    data_sign,       ///< a data-level sign of the construction (decisions.hpp's branch points)
+    moebius_factor,  ///< the exponent of the balanced parametrization's factor
+    degree_bound,    ///< the bound q of (46) is not finite in the enclosure
+    least_degree,    ///< the least degree k of rho (46): floor(q) straddles an integer
+    not_finite,      ///< an enclosure of the solution is not finite
+};
+
 /// Thrown when a branch of the construction needs a sign that the current
-/// arithmetic cannot decide.  `what_id` names the branch point.
+/// arithmetic cannot decide.  `what_id` names the branch point (for messages and the stages),
+/// `reason` says what kind it is (for the escalation).
 struct Undecided : std::runtime_error {
-    explicit Undecided(const std::string& id)
-        : std::runtime_error("undecided sign at " + id), what_id(id) {}
+    explicit Undecided(const std::string& id, Undecided_reason r = Undecided_reason::data_sign)
+        : std::runtime_error("undecided sign at " + id), what_id(id), reason(r) {}
     std::string what_id;
+    Undecided_reason reason;
 };
 
 }  // namespace rmdf

@@ -75,6 +75,7 @@ struct Certified_construction {
     nlohmann::json stages;  ///< every attempt: stage, digits, result, where it stayed undecided
     bool decided = false;   ///< false: some branch point stayed undecided (see stages)
     std::string undecided_at;
+    Undecided_reason undecided_reason = Undecided_reason::data_sign;  ///< what kind of branch point (the escalation's choice)
 };
 Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
                                               const Decision_log& known);

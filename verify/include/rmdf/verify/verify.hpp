@@ -45,9 +45,10 @@ struct Verification {
 const char* to_string(Verification::Status s);
 
 /// Checks a certificate (the text of its file).  With `trusted_key_pem`, it must also carry a
-/// valid Ed25519 signature by the key of that PEM file.  Never throws for a bad certificate.
+/// valid Ed25519 signature by the key of that PEM file.  `record_derived`: fill
+/// Verification::derived (for a red team; it costs time).  Never throws for a bad certificate.
 /// \throws Signature_error when the trusted key file cannot be read.
-Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem = "");
+Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem = "", bool record_derived = false);
 
 /// The canonical exact text of an input expression, as the section "parsed" holds it: "p/q" when
 /// rational, else the fully parenthesised tree with every number as "p/q".
