@@ -130,10 +130,10 @@ std::vector<std::vector<Vec3<double>>> frames_of(const Construction<T>& c, const
     return out;
 }
 
-/// The same for the emitted exact curves, evaluated in MPFR at 60 digits (their coefficients
+/// The same for the emitted exact curves, evaluated in MPFR at 30 digits (their coefficients
 /// and rotation converted once; the frame (13) of B = A W*, rotated by R(q)).
 std::vector<std::vector<Vec3<double>>> frames_of(const std::vector<Rational_curve>& curves) {
-    const Interval_precision prec(60);
+    const Interval_precision prec(30);  // (compared with a double run's frames: 30 digits leave no trace in a double)
     auto mp = [](const Rational& q) {
         Mpfr x;
         mpfr_set_q(x.backend().data(), q.get_mpq_t(), MPFR_RNDN);
@@ -373,7 +373,7 @@ json campaign_identity(const Campaign_options& o) {
     return {{"seed", o.seed},       {"cases", o.cases},
             {"near", o.near},       {"eps_min", o.eps_min},
             {"eps_max", o.eps_max}, {"parametrization", to_string(o.parametrization)},
-            {"rmdf", RMDF_VERSION}};
+            {"conditioning_every", o.conditioning_every}, {"rmdf", RMDF_VERSION}};
 }
 
 std::string campaign_case(const Campaign_options& o, long index) {
@@ -412,7 +412,7 @@ std::string campaign_case(const Campaign_options& o, long index) {
         // how differently the double run's camera flies: frames at matched parameters against the emitted curves
         if (!c.curves.empty() && c.double_run->c.count > 0)
             errors["frames"] = frames_distance(frames_of(c.curves), frames_of(c.double_run->c, c.double_run->p.R));
-        try {
+        if (index % o.conditioning_every == 0) try {
             // the exact data-level decisions, and the certified run's choice of a (when the data claim held)
             Decision_log known = c.data_decisions;
             if (c.construction)

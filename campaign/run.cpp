@@ -1,4 +1,5 @@
 // `rmdf fuzz`: running the campaign (worker processes, case order, progress, interrupts, resume).
+#include <chrono>
 #include <glob.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -215,6 +216,7 @@ Campaign_run run_campaign(const Campaign_options& o) {
         if (o.out.empty()) throw Input_error("--resume", "needs --out (the file to resume)");
         held = resume(o, run);
     }
+    const auto started = std::chrono::steady_clock::now();
     std::vector<long> mine;
     long shard_cases = 0;
     for (long i = o.shard; i < o.cases; i += o.shards) {
@@ -249,6 +251,11 @@ Campaign_run run_campaign(const Campaign_options& o) {
     }
     if (o.progress) std::fprintf(stderr, "\n");
     if (!out) throw Input_error(o.out.empty() ? "stdout" : o.out, "cannot be written");
+    // the rate, certified and self-checked cases a minute (the one figure a cluster's planner needs)
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (run.written > 0 && seconds > 0)
+        std::fprintf(stderr, "rmdf fuzz: %ld cases in %.1f s: %.0f certified and self-checked cases a minute (--jobs %d)\n", run.written, seconds,
+                     60.0 * static_cast<double>(run.written) / seconds, o.jobs);
     run.remaining = static_cast<long>(mine.size()) - run.written;
     run.signal = run.remaining > 0 ? static_cast<int>(g_stop) : 0;
     return run;

@@ -22,6 +22,9 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
     fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(CLI::Range(1e-300, 1.0));
     fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(CLI::Range(1e-300, 1.5));
+    fuz->add_option("--conditioning-every", fz.conditioning_every,
+                    "measure the conditioning (eight MPFR constructions of moved data) on every N-th case (default 4; 1: all)")
+        ->check(CLI::Range(1L, 1000000L));
     fuz->add_option("--parametrization", o.parametrization, "paper (default) or balanced: of the certified and the double runs")
         ->check(CLI::IsMember({"paper", "balanced"}));
     fuz->add_flag("--resume", fz.resume, "skip the cases --out already holds (a stopped or killed run continues where it was)");

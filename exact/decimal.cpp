@@ -53,7 +53,7 @@ std::string decimal_text(const Rational& q, int digits, Rounding r) {
 std::string decimal_text(const Lazy& x, int digits, Rounding r) {
     if (x.sign() == 0) return "0";
     Rational leaf;
-    if (x.is_leaf(leaf)) return decimal_text(leaf, digits, r);
+    if (x.is_leaf(leaf) || x.rational_value(leaf)) return decimal_text(leaf, digits, r);
     bool tried_exact = false;
     // the filter's first stage: both ends of the double enclosure rounding to the same decimal
     double dlo = 0, dhi = 0;

@@ -59,6 +59,7 @@ struct Lazy_node {
     Op op = Op::leaf;
     bool has_d = false;
     signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
+    signed char rational = 0;                         ///< free of square roots, its value in q: 1 yes, -1 no, 0 not known yet
     int a = -1, b = -1;
     Dint d;                                           ///< the double enclosure, once formed
     Rational q;                                       ///< the value of a leaf
@@ -100,7 +101,7 @@ struct Lazy_arena::Impl {
         const std::size_t h = hash(q);
         auto range = leaves.equal_range(h);
         for (auto it = range.first; it != range.second; ++it)
-            if (nodes[static_cast<std::size_t>(it->second)].q == q) return it->second;
+            if (nodes[static_cast<std::size_t>(it->second)].op == Op::leaf && nodes[static_cast<std::size_t>(it->second)].q == q) return it->second;
         Lazy_node n;
         n.q = q;
         nodes.push_back(std::move(n));
@@ -115,6 +116,44 @@ struct Lazy_arena::Impl {
             for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<std::size_t>(mpz_getlimbn(z, static_cast<mp_size_t>(k)))) * 0x100000001b3ull;
         }
         return h;
+    }
+
+    /// The exact value of node id when it is free of square roots (memoized in q): false when it is
+    /// not, or when a value would exceed the witness-size bound of exact work (then it is left to the
+    /// enclosures and the tower).
+    bool rational_of(int id) {
+        Lazy_node& n0 = nodes[static_cast<std::size_t>(id)];
+        if (n0.rational != 0) return n0.rational > 0;
+        if (n0.op == Op::leaf) {
+            n0.rational = 1;
+            return true;
+        }
+        bool ok = false;
+        Rational v;
+        const Op op = n0.op;
+        const int x = n0.a, y = n0.b;
+        if (op != Op::sqrt && rational_of(x) && (op == Op::neg || rational_of(y))) {
+            const Rational& a = nodes[static_cast<std::size_t>(x)].q;
+            const Rational& b = op == Op::neg ? a : nodes[static_cast<std::size_t>(y)].q;
+            if (mpz_sizeinbase(a.get_num_mpz_t(), 2) + mpz_sizeinbase(a.get_den_mpz_t(), 2) + mpz_sizeinbase(b.get_num_mpz_t(), 2) +
+                    mpz_sizeinbase(b.get_den_mpz_t(), 2) <=
+                (std::size_t(1) << 16)) {
+                ok = true;
+                switch (op) {
+                    case Op::neg: v = -a; break;
+                    case Op::add: v = a + b; break;
+                    case Op::sub: v = a - b; break;
+                    case Op::mul: v = a * b; break;
+                    default:
+                        if (b == 0) ok = false;
+                        else v = a / b;
+                }
+            }
+        }
+        Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+        n.rational = ok ? 1 : -1;
+        if (ok) n.q = std::move(v);
+        return ok;
     }
 
     /// The double enclosure of node id (memoized).
@@ -276,9 +315,16 @@ Interval Lazy::enclosure(unsigned digits10) const {
 const Tnum& Lazy::exact() const { return arena().exact_of(id_); }
 
 bool Lazy::is_leaf(Rational& q) const {
-    const Lazy_node& n = arena().nodes[static_cast<std::size_t>(id_)];
+    const Lazy_node& n = arena().nodes[static_cast<std::size_t>(id_)];  // (a leaf, not a rational operation)
     if (n.op != Op::leaf) return false;
     q = n.q;
+    return true;
+}
+
+bool Lazy::rational_value(Rational& q) const {
+    Lazy_arena::Impl& a = arena();
+    if (!a.rational_of(id_)) return false;
+    q = a.nodes[static_cast<std::size_t>(id_)].q;
     return true;
 }
 
@@ -286,8 +332,10 @@ int Lazy::sign() const {
     if (id_ == 0) return 0;
     Lazy_arena::Impl& a = arena();
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
-        // the filter: doubles rounded outward, then MPFI at the schedule's digits
+        // the filter: doubles rounded outward, then (free of square roots) the value itself, then MPFI
+        // at the schedule's digits
         if (const int s = a.dint(id_).certain_sign(); s != 0) return s;
+        if (a.rational_of(id_)) return sgn(a.nodes[static_cast<std::size_t>(id_)].q);
         for (unsigned d : precision::filter) {
             const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
             if (s.is_certain()) return s.value();

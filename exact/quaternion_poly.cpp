@@ -52,6 +52,65 @@ QR rotation_quaternion(const Rational (&m)[3][3]) {
 
 VR rotate(const QR& q, const VR& x) { return sandwich(q, x) / norm2(q); }
 
+void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
+    mpz_class l = 1;
+    for (int k = 0; k < 4; ++k) {
+        mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), E[k].get_den_mpz_t());
+        mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), dE[k].get_den_mpz_t());
+    }
+    mpz_class e[4], d[4];
+    for (int k = 0; k < 4; ++k) {
+        mpz_divexact(e[k].get_mpz_t(), l.get_mpz_t(), E[k].get_den_mpz_t());
+        e[k] *= E[k].get_num();
+        mpz_divexact(d[k].get_mpz_t(), l.get_mpz_t(), dE[k].get_den_mpz_t());
+        d[k] *= dE[k].get_num();
+    }
+    // r = E i E*: the first column of the rotation matrix of E times |E|^2; r' its derivative (bilinear)
+    auto col_i = [](const mpz_class (&a)[4], const mpz_class (&b)[4], mpz_class (&r)[3]) {
+        // the symmetric bilinear form of w^2 + x^2 - y^2 - z^2, 2 (xy + wz), 2 (xz - wy)
+        r[0] = a[0] * b[0] + a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+        r[1] = a[1] * b[2] + a[2] * b[1] + a[0] * b[3] + a[3] * b[0];
+        r[2] = a[1] * b[3] + a[3] * b[1] - a[0] * b[2] - a[2] * b[0];
+    };
+    mpz_class r[3], rd[3];
+    col_i(e, e, r);   // (r[1], r[2] carry the factor 2 of the quadratic form as a sum of two products)
+    col_i(e, d, rd);  // half of r': r' = 2 B(E, E')
+    const mpz_class n = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+    const mpz_class dn = 2 * (e[0] * d[0] + e[1] * d[1] + e[2] * d[2] + e[3] * d[3]);
+    Rational oc[3], dc[3];
+    for (int c = 0; c < 3; ++c) {
+        oc[c] = Rational(r[c], n);
+        oc[c].canonicalize();
+        dc[c] = Rational(2 * rd[c] * n - r[c] * dn, n * n);
+        dc[c].canonicalize();
+    }
+    o = VR(oc[0], oc[1], oc[2]);
+    d_o = VR(dc[0], dc[1], dc[2]);
+}
+
+void rotation_columns(const QR& q, VR (&col)[3]) {
+    mpz_class l = 1;
+    for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
+    mpz_class z[4];
+    for (int k = 0; k < 4; ++k) {
+        mpz_divexact(z[k].get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
+        z[k] *= q[k].get_num();
+    }
+    const mpz_class &w = z[0], &x = z[1], &y = z[2], &v = z[3];
+    const mpz_class n = w * w + x * x + y * y + v * v;
+    const mpz_class m[3][3] = {{w * w + x * x - y * y - v * v, 2 * (x * y - w * v), 2 * (x * v + w * y)},
+                               {2 * (x * y + w * v), w * w - x * x + y * y - v * v, 2 * (y * v - w * x)},
+                               {2 * (x * v - w * y), 2 * (y * v + w * x), w * w - x * x - y * y + v * v}};
+    for (int c = 0; c < 3; ++c) {
+        Rational e[3];
+        for (int r = 0; r < 3; ++r) {
+            e[r] = Rational(m[r][c], n);
+            e[r].canonicalize();
+        }
+        col[c] = VR(e[0], e[1], e[2]);
+    }
+}
+
 void rmdf_W(const QR (&A)[3], QR (&W)[3]) {
     const QR a01 = part_1i(A[0].conj() * A[1]);
     const QR a12 = part_1i(A[1].conj() * A[2]);

@@ -122,22 +122,14 @@ QR bernstein_derivative_at(const QR (&C)[3], const Rational& t) {
 void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B) {
     const QR A = bernstein_at(c.A, t), dA = bernstein_derivative_at(c.A, t);
     B = A * bernstein_at(c.W, t).conj();
-    const VR i(1, 0, 0);
-    // o' = r'/|A|^2 - r (|A|^2)'/|A|^4
-    const Rational a2 = norm2(A), da2 = Rational(2) * dot(A, dA);
-    const VR rr = sandwich(A, i), dr = sandwich2(dA, i, A);
-    o = rr / a2;
-    d_o = dr / a2 - rr * Rational(da2 / (a2 * a2));
+    polar_and_derivative(A, dA, o, d_o);  // o' = r'/|A|^2 - r (|A|^2)'/|A|^4, in integers
 }
 
-/// R(q) as its columns, formed once (x -> q x q* / |q|^2).
+/// R(q) as its columns, formed once in integers (x -> q x q* / |q|^2).
 struct Rotation {
     VR col[3];
-    explicit Rotation(const QR& q) {
-        const Rational n = norm2(q);
-        col[0] = sandwich(q, VR(1, 0, 0)) / n, col[1] = sandwich(q, VR(0, 1, 0)) / n, col[2] = sandwich(q, VR(0, 0, 1)) / n;
-    }
-    VR operator()(const VR& x) const { return x.x * col[0] + x.y * col[1] + x.z * col[2]; }
+    explicit Rotation(const QR& q) { rotation_columns(q, col); }
+    VR operator()(const VR& x) const { return apply(col, x); }
 };
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
 }  // namespace
@@ -146,13 +138,11 @@ Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
     VR o_std, do_std;
     QR B;
     polar_std(c, t, o_std, do_std, B);
-    const VR i(1, 0, 0), j(0, 1, 0), k(0, 0, 1);
-    const Rational N = norm2(B);
-    const Rotation R(c.q);
+    const Rotation R(c.q), F(B);  // the frame (13): the columns of R(B)
     Rational_jet r;
-    r.o = R(sandwich(B, i) / N);
-    r.u = R(sandwich(B, j) / N);
-    r.v = R(sandwich(B, k) / N);
+    r.o = R(F.col[0]);
+    r.u = R(F.col[1]);
+    r.v = R(F.col[2]);
     Rational rho, drho;
     r.has_position = c.rho.exact_at(t, rho, drho);
     if (r.has_position) {

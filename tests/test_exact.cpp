@@ -303,3 +303,38 @@ TEST_CASE("sup_rm_ratio: the bound of sup |(B* B')_i| / |B|^2 formed in Z[t] bra
         }
     }
 }
+
+TEST_CASE("rotation_columns: R(q) formed in integers is q x q* / |q|^2 exactly", "[exact]") {
+    std::mt19937_64 rng(23);
+    for (int n = 0; n < cases(); ++n) {
+        const QR q(random_rational(rng), random_rational(rng), random_rational(rng), random_rational(rng));
+        if (norm2(q) == 0) continue;
+        VR col[3];
+        rotation_columns(q, col);
+        const VR e[3] = {VR(1, 0, 0), VR(0, 1, 0), VR(0, 0, 1)};
+        for (int c = 0; c < 3; ++c) {
+            const VR want = sandwich(q, e[c]) / norm2(q);
+            CHECK(col[c].x == want.x);
+            CHECK(col[c].y == want.y);
+            CHECK(col[c].z == want.z);
+        }
+    }
+}
+
+TEST_CASE("polar_and_derivative: o = E i E* / |E|^2 and o' formed in integers are the rational formulas", "[exact]") {
+    std::mt19937_64 rng(29);
+    for (int n = 0; n < cases(); ++n) {
+        const QR E(random_rational(rng), random_rational(rng), random_rational(rng), random_rational(rng));
+        const QR dE(random_rational(rng), random_rational(rng), random_rational(rng), random_rational(rng));
+        if (norm2(E) == 0) continue;
+        VR o, d_o;
+        polar_and_derivative(E, dE, o, d_o);
+        const VR i(1, 0, 0), r = sandwich(E, i), dr = sandwich2(dE, i, E);
+        const Rational n2 = norm2(E), dn2 = Rational(2) * dot(E, dE);
+        const VR want_o = r / n2, want_d = dr / n2 - r * Rational(dn2 / (n2 * n2));
+        for (int c = 0; c < 3; ++c) {
+            CHECK(o[c] == want_o[c]);
+            CHECK(d_o[c] == want_d[c]);
+        }
+    }
+}

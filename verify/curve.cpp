@@ -43,29 +43,30 @@ Rational speed2(const Curve& c, int end) {
 }
 
 Ends curve_ends(const Curve& c) {
-    // R(q) x = q x q* / |q|^2 as a matrix, formed once (a spline's pinned curves carry large q)
-    const Rational q2 = norm2(c.q);
-    const VR col[3] = {sandwich(c.q, e_i) / q2, sandwich(c.q, e_j) / q2, sandwich(c.q, e_k) / q2};
-    auto rot = [&](const VR& x) { return VR(col[0].x * x.x + col[1].x * x.y + col[2].x * x.z, col[0].y * x.x + col[1].y * x.y + col[2].y * x.z,
-                                            col[0].z * x.x + col[1].z * x.y + col[2].z * x.z); };
-    auto frame = [&](const QR& B, const VR& e) { return rot((B * QR::pure(e) * B.conj()).vect() / norm2(B)); };
-    const QR B0 = c.A[0] * c.W[0].conj(), B1 = c.A[2] * c.W[2].conj();
+    // R(q) x = q x q* / |q|^2 as a matrix, formed once in integers (a spline's pinned curves carry large q);
+    // the frames (13) at the ends are the columns of R(B0), R(B1)
+    VR col[3], f0[3], f1[3], a0[3], a2[3];
+    rotation_columns(c.q, col);
+    auto rot = [&](const VR& x) { return apply(col, x); };
+    rotation_columns(c.A[0] * c.W[0].conj(), f0);
+    rotation_columns(c.A[2] * c.W[2].conj(), f1);
+    rotation_columns(c.A[0], a0);
+    rotation_columns(c.A[2], a2);
     Ends e;
     const Rational K(c.compact() ? c.k : mpz_class(static_cast<unsigned long>(c.list.size() - 1)));
-    e.p0 = c.first() * rot(sandwich(c.A[0], e_i) / norm2(c.A[0]));
-    e.p1 = c.last() * rot(sandwich(c.A[2], e_i) / norm2(c.A[2]));
-    e.o0 = frame(B0, e_i);
-    e.u0 = frame(B0, e_j);
-    e.v0 = frame(B0, e_k);
-    e.o1 = frame(B1, e_i);
-    e.u1 = frame(B1, e_j);
-    e.v1 = frame(B1, e_k);
+    e.p0 = c.first() * rot(a0[0]);
+    e.p1 = c.last() * rot(a2[0]);
+    e.o0 = rot(f0[0]);
+    e.u0 = rot(f0[1]);
+    e.v0 = rot(f0[2]);
+    e.o1 = rot(f1[0]);
+    e.u1 = rot(f1[1]);
+    e.v1 = rot(f1[2]);
     // rho'(t) = rho'(t) o(t) + rho(t) o'(t) at an end E = A(t), E' = A'(t): o = r / |E|^2, r = E i E*;
     // A'(0) = 2 (A1 - A0), A'(1) = 2 (A2 - A1); rho'(0) = k (rho_1 - rho_0), rho'(1) = k (rho_k - rho_(k-1))
     auto tangent = [&](const QR& E, const QR& dE, const Rational& rho, const Rational& drho) {
-        const VR r = sandwich(E, e_i), dr = sandwich2(dE, e_i, E);
-        const Rational n2 = norm2(E), dn2 = Rational(2) * dot(E, dE);
-        const VR o = r / n2, d_o = dr / n2 - r * Rational(dn2 / (n2 * n2));
+        VR o, d_o;
+        polar_and_derivative(E, dE, o, d_o);
         return rot(drho * o + rho * d_o);
     };
     e.t0 = tangent(c.A[0], Rational(2) * (c.A[1] - c.A[0]), c.first(), K * (c.second() - c.first()));

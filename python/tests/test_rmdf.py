@@ -62,10 +62,11 @@ def test_mpfr_and_exact_arithmetic():
     assert abs(float(m["mu"]) - d["mu"]) <= 1e-12 * abs(d["mu"])
     e = rmdf.construct(EX1, arith="exact")["solutions"][0]
     # the emitted curve is rational, every number "p/q" text: A0 = i in the standard frame (docs/derivations.md, 7),
-    # and its A1 is the double run's to the rounding of the emission
+    # and its A1 is the double run's to the rounding of the emission (40 bits, and the projection's factor
+    # rounded to 40 bits too: within a few units of 2^-40, relative)
     assert [Fraction(x) for x in e["A"][0]] == [0, 1, 0, 0]
     for x, y in zip(e["A"][1], d["A"][1]):
-        assert abs(float(Fraction(x)) - y) <= 1e-12 * max(1.0, abs(y))
+        assert abs(float(Fraction(x)) - y) <= 4 * 2.0**-40 * max(1.0, abs(y))
 
 
 def test_sample_arrays_interpolate_and_are_orthonormal():

@@ -26,6 +26,9 @@ struct Campaign_options {
     bool progress = false;       ///< a progress bar on standard error
     Parametrization parametrization = Parametrization::paper;  ///< of the certified and the double runs
     bool resume = false;         ///< skip the cases `out` already holds (and gather a killed run's worker files)
+    /// The conditioning (eight MPFR constructions of moved data: most of a case's time) is measured on
+    /// the cases with index % conditioning_every == 0, a stated sample (1: every case).
+    long conditioning_every = 4;
 };
 
 /// The campaign a line belongs to: every option that changes a line (seed, cases, near, the eps

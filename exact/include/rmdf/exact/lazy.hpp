@@ -59,6 +59,9 @@ public:
     const Tnum& exact() const;
     /// A rational leaf (no operation): the value, without the tower.
     bool is_leaf(Rational& q) const;
+    /// The exact value of a number free of square roots (its operations done over Q, memoized),
+    /// while its numbers stay below 2^16 bits; false otherwise.
+    bool rational_value(Rational& q) const;
 
 
 private:

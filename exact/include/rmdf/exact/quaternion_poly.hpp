@@ -23,6 +23,16 @@ QR rotation_quaternion(const double (&M)[3][3]);
 QR rotation_quaternion(const Rational (&M)[3][3]);
 /// R(q) x = q x q* / |q|^2.
 VR rotate(const QR& q, const VR& x);
+/// The columns R(q) i, R(q) j, R(q) k, exactly, formed in integers (q scaled by its common
+/// denominator, one normalisation per entry): the frame (13) of B is the columns of R(B).
+/// \pre q != 0.
+void rotation_columns(const QR& q, VR (&col)[3]);
+/// The polar vector o = E i E* / |E|^2 of a quaternion value E = A(t) and its derivative
+/// o' = r' / |E|^2 - r (|E|^2)' / |E|^4 for E' = A'(t) (r = E i E*), exactly: E and E' scaled by one
+/// common denominator (which changes neither) and formed in integers.  \pre E != 0.
+void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o);
+/// R x from the columns of R.
+inline VR apply(const VR (&col)[3], const VR& x) { return x.x * col[0] + x.y * col[1] + x.z * col[2]; }
 
 /// W from A by the formulas after (14), W0 = 1.
 void rmdf_W(const QR (&A)[3], QR (&W)[3]);

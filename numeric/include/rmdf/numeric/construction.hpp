@@ -237,8 +237,8 @@ void quartic_coefficients(const Beta_branch<T>& B, const Construction<T>& c, Sol
     sol.sin_phi1 = -w1g / (sol.lambda_quarter * w2g * w1i);
     // (18), (23)
     sol.A[0] = Q::pure(i);
-    sol.A[2] = X * (Q::pure(c.n2) * Q::complex(B.cos_beta, B.sin_beta));
-    sol.A[1] = sol.lambda_quarter * (Q::pure(sol.w1) * Q::complex(sol.cos_phi1, sol.sin_phi1));
+    sol.A[2] = X * pure_times_complex(c.n2, B.cos_beta, B.sin_beta);
+    sol.A[1] = sol.lambda_quarter * pure_times_complex(sol.w1, sol.cos_phi1, sol.sin_phi1);
     // (34)
     sol.mu = four * dot(cross(sol.w1, sol.w2), i) / (w1i * w2g);
 }
@@ -246,14 +246,14 @@ void quartic_coefficients(const Beta_branch<T>& B, const Construction<T>& c, Sol
 /// Step 3 (h): the Bezier control points (11) of r(t) = A(t) i A*(t).
 template <class T>
 void control_points(Solution<T>& sol) {
+    // (11), each sandwich in closed form: A i A* = sandwich_i(A), (A i B* + B i A*) / 2 = sandwich_i_bilinear(A, B)
     const T two(2), four(4);
-    const Vec3<T> i = Vec3<T>::i();
     const Quat<T>* A = sol.A;
-    sol.P[0] = sandwich(A[0], i);
-    sol.P[1] = sandwich2(A[0], i, A[1]) / two;
-    sol.P[2] = (sandwich2(A[0], i, A[2]) + four * sandwich(A[1], i)) / T(6);
-    sol.P[3] = sandwich2(A[1], i, A[2]) / two;
-    sol.P[4] = sandwich(A[2], i);
+    sol.P[0] = sandwich_i(A[0]);
+    sol.P[1] = sandwich_i_bilinear(A[0], A[1]);
+    sol.P[2] = (two * sandwich_i_bilinear(A[0], A[2]) + four * sandwich_i(A[1])) / T(6);
+    sol.P[3] = sandwich_i_bilinear(A[1], A[2]);
+    sol.P[4] = sandwich_i(A[2]);
 }
 
 /// Step 3 (i): the coefficients of W (14) that make (13) the RMDF: W0 = 1,

@@ -49,6 +49,23 @@ template <class T> Quat<T> part_1i(const Quat<T>& a) { return {a.w, a.x, T(0), T
 template <class T> Vec3<T> sandwich(const Quat<T>& a, const Vec3<T>& e) {
     return (a * Quat<T>::pure(e) * a.conj()).vect();
 }
+/// vect(A i A*) in closed form: the first column of the unnormalised rotation matrix of A
+/// (12 products instead of two quaternion products).
+template <class T> Vec3<T> sandwich_i(const Quat<T>& a) {
+    const T two(2);
+    return {a.w * a.w + a.x * a.x - a.y * a.y - a.z * a.z, two * (a.x * a.y + a.w * a.z), two * (a.x * a.z - a.w * a.y)};
+}
+/// vect(A i B* + B i A*) / 2 in closed form: the symmetric bilinear form of sandwich_i, so that
+/// sandwich_i(A) = sandwich_i_bilinear(A, A).
+template <class T> Vec3<T> sandwich_i_bilinear(const Quat<T>& a, const Quat<T>& b) {
+    return {a.w * b.w + a.x * b.x - a.y * b.y - a.z * b.z, a.x * b.y + a.y * b.x + a.w * b.z + a.z * b.w,
+            a.x * b.z + a.z * b.x - a.w * b.y - a.y * b.w};
+}
+/// The pure quaternion of v times the complex number c + s i: (0, v)(c + s i).
+template <class T> Quat<T> pure_times_complex(const Vec3<T>& v, const T& c, const T& s) {
+    return {-s * v.x, c * v.x, c * v.y + s * v.z, c * v.z - s * v.y};
+}
+
 /// vect(A e B* + B e A*) / 1: the symmetric sandwich used by (11).
 template <class T> Vec3<T> sandwich2(const Quat<T>& a, const Vec3<T>& e, const Quat<T>& b) {
     const Quat<T> pe = Quat<T>::pure(e);
