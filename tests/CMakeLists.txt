@@ -8,6 +8,9 @@ target_compile_definitions(rmdf_tests PRIVATE
   RMDF_BINARY="$<TARGET_FILE:rmdf>"
   RMDF_VERIFY_BINARY="$<TARGET_FILE:rmdf-verify>"
   RMDF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+if(RMDF_SANITIZE)
+  target_compile_definitions(rmdf_tests PRIVATE RMDF_TEST_SANITIZED=1)
+endif()
 add_dependencies(rmdf_tests rmdf rmdf-verify)
 # A ctest entry whose name matches no test case would pass silently (a ";" in a name splits it in
 # two such entries): a run that matched nothing fails.

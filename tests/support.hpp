@@ -1,6 +1,8 @@
 // Test support: scalar-generic tolerances, random data, running examples.
 #pragma once
 
+#include <algorithm>
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -65,6 +67,24 @@ Segment<T> random_segment(std::mt19937_64& rng) {
 }
 
 inline std::string source_dir() { return RMDF_SOURCE_DIR; }
+
+/// Whether this build is instrumented by AddressSanitizer (ASan reserves terabytes of address space
+/// for its shadow memory, so an address-space limit cannot be applied to its processes).
+constexpr bool sanitized =
+#ifdef RMDF_TEST_SANITIZED
+    true;
+#else
+    false;
+#endif
+
+/// Factor on the wall-clock bounds of the hang guards: the bounds are stated for the ordinary build on
+/// this 2-core machine; an instrumented build runs about ten times slower.  RMDF_TEST_TIME_SCALE
+/// overrides it (a slower machine).  The budgets under test are counted in work, not time: these
+/// bounds only tell a hang from an end.
+inline double time_scale() {
+    if (const char* s = std::getenv("RMDF_TEST_TIME_SCALE")) return std::max(1.0, std::atof(s));
+    return sanitized ? 12.0 : 1.0;
+}
 
 inline Segment_input load_example(int n) {
     return read_segment(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/example" + std::to_string(n) + ".json")));

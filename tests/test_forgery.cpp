@@ -242,7 +242,7 @@ TEST_CASE("hostile certificates are refused within a second: zero quaternions, z
     auto quick = [](const std::string& text, const std::string& field) {
         const auto t0 = std::chrono::steady_clock::now();
         rejected(text, field);
-        CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+        CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0 * time_scale());
     };
     const json base = certificate_of(example_text(1));
     json z = base;
@@ -362,5 +362,5 @@ TEST_CASE("forgery, found by a second red team: tolerances, octal-looking decima
     const std::string forged = text.substr(0, text.rfind('}')) + ", \"x\": " + wide + "}";
     const auto t0 = std::chrono::steady_clock::now();
     rejected(forged, "json");
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0 * time_scale());
 }

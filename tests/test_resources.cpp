@@ -101,10 +101,16 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
     return out;
 }
 
-/// Runs `command` under 1 GB of address space and 5 s; its exit code (124: timed out; 128 + n: killed by signal n).
+/// The wall-clock bound of one hostile run (5 s in the ordinary build).
+double bound() { return 5 * time_scale(); }
+
+/// Runs `command` under 1 GB of address space (not under ASan: see `sanitized`) and `bound()`
+/// seconds; its exit code (124: timed out; 128 + n: killed by signal n).
 int limited(const std::string& command, double& seconds) {
     const auto t0 = std::chrono::steady_clock::now();
-    const int status = std::system(("bash -c 'ulimit -v 1048576; exec timeout -s KILL 5 " + command + "' >/dev/null 2>&1").c_str());
+    const std::string memory = sanitized ? "" : "ulimit -v 1048576; ";
+    const int status = std::system(("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(bound())) + " " + command +
+                                    "' >/dev/null 2>&1").c_str());
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -141,7 +147,7 @@ TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker,
         const int code = limited(std::string(RMDF_VERIFY_BINARY) + " " + path, s);
         INFO("rmdf-verify exit " << code << " after " << s << " s");
         CHECK((code == 0 || code == 3 || code == 7 || code == 10));
-        CHECK(s < 5.5);
+        CHECK(s < bound() + 0.5);
     }
 }
 
@@ -157,12 +163,12 @@ TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, w
         const int code = limited(std::string(RMDF_BINARY) + " certify " + path + " --tolerance " + (tol == "0.0" ? "0" : tol) + " -o " + cert, s);
         INFO("rmdf certify exit " << code << " after " << s << " s");
         CHECK((code == 0 || code == 3 || code == 4 || code == 5 || code == 6 || code == 10));
-        CHECK(s < 5.5);
+        CHECK(s < bound() + 0.5);
         if (code != 0 && code != 5 && code != 6) continue;
         // the certificate it wrote, checked under the same limits
         const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + cert, s);
         INFO("rmdf-verify of that certificate: exit " << v << " after " << s << " s");
         CHECK((v == 0 || v == 10));
-        CHECK(s < 5.5);
+        CHECK(s < bound() + 0.5);
     }
 }
