@@ -63,7 +63,7 @@ function(rmdf_layer name)
 endfunction()
 
 # platform/: child processes with a time budget (fork, poll), the campaign's worker pool
-rmdf_layer(platform SOURCES platform/child_process.cpp)
+rmdf_layer(platform SOURCES platform/child_process.cpp platform/output.cpp)
 # numeric/: the scheme over any scalar T (construction, segment, frames) and what it is written on
 rmdf_layer(numeric SOURCES numeric/frames.cpp numeric/motion_choice.cpp numeric/utf8.cpp
   PUBLIC Boost::headers MPFI::MPFI ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +12,7 @@
 #include "rmdf/numeric/frames.hpp"
 #include "rmdf/api/motion.hpp"
 #include "rmdf/api/output.hpp"
+#include "rmdf/platform/output.hpp"
 #include "rmdf/verify/format.hpp"
 #include "rmdf/verify/signature.hpp"
 
@@ -33,13 +35,28 @@ void report_left_out(const Construction<T>& c, const Options& o, const Warn& war
             refused += (refused.empty() ? "" : ", ") + std::string(1, b.label) + " (k = " + b.refused_k + ")";
         }
         if (b.overflow)
-            throw Input_error("p_f", std::string("the double run overflowed computing the degree k of rho for branch ") + b.label +
-                                         " (o_f too close to o_i for double arithmetic): use --arith mpfr or --arith interval");
+            throw Double_limit("p_f", std::string("the degree k of rho for branch ") + b.label + " overflows double (o_f too close to o_i for double arithmetic)");
     }
     if (c.count == 0 && !refused.empty())
         throw No_interpolant("every admissible interpolant needs a degree k of rho above --max-degree " + std::to_string(o.max_degree) + ": " + refused);
     if (c.count == 0)
         throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
+}
+
+/// A rounded run (double, MPFR) whose condition (35) was decided within rounding of zero may print
+/// an interpolant the data do not have, or miss one they have: said, never silent.
+template <class T>
+void warn_within_rounding(const Decision_log& log, const Construction<T>& c, const Warn& warn) {
+    if (!warn) return;
+    for (int k = 0; k < 2; ++k) {
+        const Branch b = k == 0 ? Branch::admissible_A : Branch::admissible_B;
+        if (!log.within_rounding(b)) continue;
+        char v[64];
+        std::snprintf(v, sizeof v, "%.3g", Scalar_traits<T>::to_double(c.branch[k].w_dot_f));
+        warn(std::string("the ") + Scalar_traits<T>::name() + " run is unreliable here: condition (35) for beta_" + c.branch[k].label + " is w . f_i = " + v +
+             ", within rounding error of 0, so whether branch " + c.branch[k].label +
+             " is admissible is rounding's decision, not the data's: rmdf certify (or --arith interval) decides it exactly");
+    }
 }
 
 /// Steps 1-7 on one segment: the data validated and in the standard frame, and every admissible
@@ -56,6 +73,7 @@ Run<T> run(const Segment<T>& seg, const Options& o, const Warn& warn) {
     Context<T> ctx;
     construct(r.p.data, ctx, r.c, construct_options(o, false));
     report_left_out(r.c, o, warn);
+    warn_within_rounding(ctx.log, r.c, warn);
     return r;
 }
 
@@ -266,7 +284,7 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
                 }
             }
             if (format == "npy") out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(13 * m * sizeof(double)));  // little-endian, as this machine
-            if (!out) throw std::runtime_error("cannot write the samples (disk full?)");
+            if (!out) throw Write_error("the samples' stream", errno ? errno : EIO);  // (the caller names the file)
         }
         if (format == "json") out << "\n      ]\n    }";
     }
@@ -319,7 +337,9 @@ json audit(const std::string& data_text, const std::string& curve_text, const Op
         self_check(cert);
         return cert;
     } catch (const json::exception& e) {  // a field of the wrong JSON type that no check named
-        throw Input_error("curve", std::string("malformed curve: ") + e.what());
+        std::string m = e.what();  // (in the project's words: without nlohmann's "[json.exception.type_error.302] ")
+        if (m.rfind("[json.exception.", 0) == 0 && m.find("] ") != std::string::npos) m = m.substr(m.find("] ") + 2);
+        throw Input_error("curve", "malformed curve: " + m);
     }
 }
 
@@ -347,8 +367,15 @@ Track_audit audit_track_file(const std::string& path, const std::string& format,
                              const std::string& target_node) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
-    return audit_track(read_file_limited(path, std::size_t(1) << 28), format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir,
-                       target, target_node);
+    const std::string bytes = read_file_limited(path, std::size_t(1) << 28);
+    try {
+        return audit_track(bytes, format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir, target, target_node);
+    } catch (const Input_error& e) {
+        // what is wrong in the file is said of the file ("t.csv: line 1: not a CSV track ..."); the options name themselves
+        static const char* const options[] = {"format", "half_fov", "camera", "target", "target_node"};
+        if (std::find(std::begin(options), std::end(options), e.field) != std::end(options)) throw;
+        throw Input_error(path + ": " + e.field, std::string(e.what()).substr(e.field.size() + 2));
+    }
 }
 
 namespace {

@@ -1,6 +1,10 @@
 // `rmdf fuzz-merge` and the reading side of `rmdf fuzz-report`: the lines of one campaign
 // gathered from many files (shards, resumed or repeated runs), checked for completeness.
 #include <glob.h>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <fstream>
@@ -149,8 +153,11 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
     };
     for (std::size_t f = 0; f < set.files.size(); ++f) {
         const std::string& path = set.files[f];
+        struct stat st {};
+        if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Input_error(path, "a directory, not a file of rmdf fuzz's JSON lines");
+        errno = 0;
         std::ifstream in(path, std::ios::binary);
-        if (!in) throw Input_error(path, "cannot open this file");
+        if (!in) throw Input_error(path, std::string("cannot open this file: ") + std::strerror(errno ? errno : ENOENT));
         std::string l;
         bool finished = false;
         long n = 0;
@@ -198,6 +205,11 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
             seen[static_cast<std::size_t>(index)] = true;
         }
     }
+    // a set of files that holds no line at all is not a campaign (an empty file, a file of blank lines)
+    if (set.lines == 0)
+        throw Input_error(set.files.size() == 1 ? set.files.front() : std::to_string(set.files.size()) + " files",
+                          set.unfinished ? "no complete line: expected the JSON lines of rmdf fuzz (one line per case, each ending in a newline)"
+                                         : "empty: expected the JSON lines of rmdf fuzz (one line per case)");
     // one line per case: identical repetitions dropped, different ones are conflicts
     std::stable_sort(refs.begin(), refs.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
     for (std::size_t i = 0; i < refs.size(); ++i) {

@@ -1,5 +1,7 @@
 // `rmdf fuzz`: running the campaign (worker processes, case order, progress, interrupts, resume).
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <glob.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -13,6 +15,7 @@
 #include <set>
 #include <vector>
 
+#include "rmdf/platform/output.hpp"
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/numeric/errors.hpp"
 
@@ -111,13 +114,16 @@ std::set<long> resume(const Campaign_options& o, Campaign_run& run) {
                 ++run.recovered;
             }
             out.flush();
-            if (!out) throw Input_error(o.out, "cannot be written");
+            if (!out) throw Write_error(o.out, errno ? errno : EIO);
             std::remove(part.c_str());
         }
     }
     globfree(&g);
     return held;
 }
+
+/// A worker's exit status when it could not write its file.
+constexpr int worker_write_failed = 11;
 
 /// J worker processes, worker w taking every J-th case; each writes its own file, and the
 /// parent appends the lines in case order as soon as they are all there.  On a stop signal the
@@ -139,12 +145,17 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             // a worker whose parent is killed (SIGKILL) stops after its case; --resume gathers its file
             prctl(PR_SET_PDEATHSIG, SIGTERM);
             if (getppid() != parent) _exit(4);
-            std::ofstream part(base + std::to_string(w));
-            for (std::size_t k = w; k < mine.size(); k += jobs) {
+            const std::string name = base + std::to_string(w);
+            std::ofstream part(name);
+            for (std::size_t k = w; k < mine.size() && part; k += jobs) {
                 if (g_stop) break;
                 part << campaign_case(o, mine[k]) << "\n" << std::flush;
             }
-            _exit(part ? 0 : 3);
+            if (!part) {  // (a full disk: every complete line stays; the parent says so and --resume continues)
+                std::fprintf(stderr, "rmdf: fuzz: %s: cannot be written: %s\n", name.c_str(), std::strerror(errno ? errno : EIO));
+                _exit(worker_write_failed);
+            }
+            _exit(0);
         }
         pids.push_back(pid);
     }
@@ -163,6 +174,7 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
                 return;
             }
             out << l << "\n" << std::flush;
+            if (!out) throw Write_error(o.out.empty() ? "-" : o.out, errno ? errno : EIO);
             ++next;
             ++run.written;
             progress();
@@ -180,9 +192,11 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
         if (r > 0) {
             --alive;
             const bool stopped = passed_on && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+            if (WIFEXITED(status) && WEXITSTATUS(status) == worker_write_failed) run.write_failed = true;
             if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && !stopped && run.failure.empty())
-                run.failure = "a worker process " + (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                                                         : "exited with status " + std::to_string(WEXITSTATUS(status)));
+                run.failure = "a worker process " + (WIFSIGNALED(status)                            ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                     : WEXITSTATUS(status) == worker_write_failed ? std::string("could not write its file (above)")
+                                                                                                  : "exited with status " + std::to_string(WEXITSTATUS(status)));
         } else {
             usleep(20000);
         }
@@ -202,6 +216,7 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             ++run.written;
         }
         out.flush();
+        if (!out) throw Write_error(o.out.empty() ? "-" : o.out, errno ? errno : EIO);
     }
     for (std::size_t w = 0; w < jobs; ++w) std::remove((base + std::to_string(w)).c_str());
 }
@@ -227,7 +242,7 @@ Campaign_run run_campaign(const Campaign_options& o) {
     std::ofstream file;
     if (!o.out.empty()) {
         file.open(o.out, std::ios::app);
-        if (!file) throw Input_error(o.out, "cannot open this file for appending");
+        if (!file) throw Write_error(o.out, errno ? errno : EIO);
     }
     std::ostream& out = o.out.empty() ? std::cout : file;
     auto progress = [&]() {
@@ -243,6 +258,7 @@ Campaign_run run_campaign(const Campaign_options& o) {
         for (long i : mine) {
             if (g_stop) break;
             out << campaign_case(o, i) << "\n" << std::flush;
+            if (!out) throw Write_error(o.out.empty() ? "-" : o.out, errno ? errno : EIO);
             ++run.written;
             progress();
         }
@@ -250,7 +266,7 @@ Campaign_run run_campaign(const Campaign_options& o) {
         run_workers(o, mine, out, run, progress);
     }
     if (o.progress) std::fprintf(stderr, "\n");
-    if (!out) throw Input_error(o.out.empty() ? "stdout" : o.out, "cannot be written");
+    if (!out) throw Write_error(o.out.empty() ? "-" : o.out, errno ? errno : EIO);
     // the rate, certified and self-checked cases a minute (the one figure a cluster's planner needs)
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (run.written > 0 && seconds > 0)

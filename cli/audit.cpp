@@ -17,9 +17,9 @@ CLI::App* add_audit(CLI::App& app, Options& o) {
 
 int run_audit(const Options& o) {
     return guarded([&]() -> int {
-        const json cert = api::audit(read_file_limited(o.file), read_file_limited(o.curve), api_options(o));
+        const json cert = api::audit(read_json_file(o.file), read_json_file(o.curve), api_options(o));
         const std::string text = cert.dump(2) + "\n";
-        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}})) return exit_bad_input;
+        write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}});
         std::string table;
         char line[600];
         for (const json& c : cert["claims"]) {

@@ -40,8 +40,7 @@ int exit_for(const std::string& verdict) {
 int certify_spline_file(const Options& o, const std::string& text) {
     const json cert = api::certify(text, api_options(o), o.sign).certificate;
     const std::string out_text = cert.dump(2) + "\n";
-    if (!write_outputs({{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}}))
-        return exit_bad_input;
+    write_outputs({{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}});
     std::string out;
     char line[512];
     for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
@@ -76,23 +75,22 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_option("--html", o.html, "write a self-contained HTML report");
     cert->add_option("--md", o.md, "write a Markdown report");
     cert->add_option("--sign", o.sign, "sign the certificate (Ed25519) with the private key of this PEM file");
-    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(CLI::Range(0.0, 1e-3));
+    cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(finite_range(0.0, 1e-3));
     add_construction_options(cert, o, "paper for a segment, balanced for a spline");
-    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(CLI::Range(0.1, 86400.0));
+    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(finite_range(0.1, 86400.0));
     return cert;
 }
 
 int run_certify(const Options& o) {
     return guarded([&]() -> int {
-        const std::string input = read_file_limited(o.file);
+        const std::string input = read_json_file(o.file);
         const json raw = parse_json_keeping_numbers(input);
         if (raw.is_object() && raw.contains("nodes")) return certify_spline_file(o, input);
         const api::Certified r = api::certify(input, api_options(o), o.sign);
         const Certificate& c = *r.segment;
         const json& j = r.certificate;
         const std::string text = j.dump(2) + "\n";
-        if (!write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, o.md.empty() ? "" : markdown_report(text)}}))
-            return exit_bad_input;
+        write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, o.md.empty() ? "" : markdown_report(text)}});
         print(o.json_out ? text : table(c));
         return exit_for(to_string(c.overall()));
     });

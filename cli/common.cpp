@@ -1,5 +1,10 @@
 #include "common.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
 #include "rmdf/verify/signature.hpp"
 
 namespace rmdf::cli {
@@ -35,6 +40,39 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
         ->check(CLI::Range(2L, 4000000000000000000L));
 }
 
+CLI::Validator finite_range(double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            char* end = nullptr;
+            errno = 0;
+            const double x = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+            if (!std::isfinite(x) || errno == ERANGE && std::abs(x) > 1) return "'" + text + "' is not a finite number";
+            if (!(x >= lo && x <= hi)) {
+                std::ostringstream m;
+                m << "'" << text << "' is outside [" << lo << ", " << hi << "]";
+                return m.str();
+            }
+            return std::string();
+        },
+        [lo, hi] {
+            std::ostringstream d;
+            d << "FINITE in [" << lo << ", " << hi << "]";
+            return d.str();
+        }());
+}
+
+std::string read_json_file(const std::string& path) {
+    const std::string text = read_file_limited(path);
+    try {
+        parse_json_keeping_numbers(text);
+    } catch (const Input_error& e) {
+        if (e.field == "json") throw Input_error(path == "-" ? std::string("standard input") : path, std::string(e.what()).substr(6));
+        throw;
+    }
+    return text;
+}
+
 int guarded(const std::function<int()>& f) {
     try {
         return f();
@@ -47,6 +85,15 @@ int guarded(const std::function<int()>& f) {
     } catch (const No_interpolant& e) {
         std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
         return exit_no_interpolant;
+    } catch (const Usage_error& e) {
+        std::fprintf(stderr, "rmdf: usage error: %s\n", one_line(e.what()).c_str());
+        return exit_usage;
+    } catch (const Double_limit& e) {
+        std::fprintf(stderr, "rmdf: the double run cannot: %s\n", one_line(e.what()).c_str());
+        return exit_double_limit;
+    } catch (const Write_error& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_write_failed;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "rmdf: internal error: %s\n", one_line(e.what()).c_str());
         return exit_internal;
@@ -57,42 +104,24 @@ namespace {
 bool stdout_taken = false;  // an output written to "-": the command's summary then goes to standard error
 }  // namespace
 
-bool write_atomically(const std::string& path, const std::string& text) {
-    if (path == "-") {  // standard output
-        if (stdout_taken) return false;
-        stdout_taken = true;
-        return std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0;
-    }
-    const std::string tmp = path + ".tmp";
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return false;
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fclose(f) == 0;
-    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
-}
-
-bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs) {
-    int dashes = 0;
+void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs) {
+    Output_set set;
+    int dashes = stdout_taken ? 1 : 0;
     for (const auto& out : outputs) dashes += *out.first == "-";
-    if (dashes > 1) {
-        std::fprintf(stderr, "rmdf: bad input: -: only one output can be standard output\n");
-        return false;
-    }
-    for (const auto& out : outputs)
-        if (!out.first->empty() && !write_atomically(*out.first, out.second)) {
-            std::fprintf(stderr, "rmdf: bad input: %s: cannot write this file\n", one_line(*out.first).c_str());
-            return false;
-        }
-    return true;
+    if (dashes > 1) throw Usage_error("-: only one output can be standard output");
+    for (const auto& out : outputs) set.add(*out.first, out.second);
+    set.commit();
+    for (const auto& out : outputs) stdout_taken = stdout_taken || *out.first == "-";
 }
 
 int print(const std::string& text) {
-    FILE* f = stdout_taken ? stderr : stdout;
-    std::fwrite(text.data(), 1, text.size(), f);
-    return std::fflush(f) == 0 ? exit_ok : exit_internal;
+    if (stdout_taken) {  // (the summary, when standard output holds an output)
+        std::fwrite(text.data(), 1, text.size(), stderr);
+        return exit_ok;
+    }
+    errno = 0;
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) throw Write_error("-", errno ? errno : EIO);
+    return exit_ok;
 }
 
 std::string shape_summary(const nlohmann::json& shape) {

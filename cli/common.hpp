@@ -14,6 +14,7 @@
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certify.hpp"
 #include "rmdf/input/input.hpp"
+#include "rmdf/platform/output.hpp"
 
 namespace rmdf::cli {
 
@@ -56,18 +57,31 @@ api::Options api_options(const Options& o);
 /// The construction and certification options of the command line.
 Construct_options construct_options(const Options& o, bool spline);
 Certify_options certify_options(const Options& o, bool spline = false);
+/// A number option's check: a finite decimal in [lo, hi] ("nan", "inf" and "1e999" are refused,
+/// where CLI::Range lets NaN through).
+CLI::Validator finite_range(double lo, double hi);
+
 /// Declares --parametrization and --max-degree on a command.
 void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization);
+
+/// The text of an input file, checked to be JSON: a syntax error names the file ("ex.json: not
+/// valid JSON at line 3, column 7: ..."), not the parser.  \throws Input_error.
+std::string read_json_file(const std::string& path);
+
+/// A command line that asks for what cannot be done (two outputs on standard output): exit_usage.
+struct Usage_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 /// Runs f, mapping the errors a user can cause to their documented exit codes (one line on stderr).
 int guarded(const std::function<int()>& f);
 
-/// Writes text to path atomically (temporary file, then rename): nothing half-written.
-/// "-" is standard output (once per command; print() then writes to standard error).
-bool write_atomically(const std::string& path, const std::string& text);
-/// Writes each (path, text) whose path is not empty; on failure prints the error and returns false.
-bool write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs);
-/// Prints text on stdout; exit_ok, or exit_internal when stdout cannot be written.
+/// Writes each (path, text) whose path is not empty, all or none (rmdf/platform/output.hpp: each
+/// file through a temporary beside it, renamed when every one was written; a device or a pipe in
+/// place).  "-" is standard output (once per command; print() then writes to standard error).
+/// \throws Write_error naming the file and the cause (guarded() exits with exit_write_failed).
+void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs);
+/// Prints text on stdout (on stderr when an output took stdout); exit_ok.  \throws Write_error.
 int print(const std::string& text);
 /// The motion's shape (annotations.shape, api::spline_json's "shape") in a line, and a warning on
 /// standard error when it is long (length over chord above 1.5) or dips below the lowest key.

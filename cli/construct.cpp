@@ -1,5 +1,7 @@
 // `rmdf construct` and `rmdf sample`: the interpolants of one segment, and samples of them.
 #include "common.hpp"
+
+#include <cerrno>
 #include "rmdf/api/api.hpp"
 
 #include <unistd.h>
@@ -17,7 +19,7 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
     sc->add_option("FILE", o.file, "segment input (JSON)")->required();
     sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
     sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000));
-    sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(CLI::Range(0.0, 1e-3));
+    sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(finite_range(0.0, 1e-3));
     add_construction_options(sc, o, "paper");
     if (sample) {
         sc->add_option("--n", o.samples, "number of samples at t = j/(N-1) (up to 1e8 in double, streamed; 1e6 otherwise)")->check(CLI::Range(1, 100000000));
@@ -25,7 +27,7 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
             ->check(CLI::IsMember({"json", "csv", "npy"}));
         sc->add_option("-o,--output", o.output, "write the samples to this file (streamed, then renamed into place) instead of stdout");
     }
-    sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(CLI::Range(0.1, 86400.0));
+    sc->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(finite_range(0.1, 86400.0));
     return sc;
 }
 
@@ -41,19 +43,30 @@ int run_sample(const Options& o, const std::string& text, const api::Warn& warn)
         }
         // sample_stream raises bad input and "no interpolant" before it writes a byte
         std::fflush(stdout);
-        api::sample_stream(text, api_options(o), o.sample_format, std::cout, warn);
-        std::cout.flush();
-        return std::cout ? exit_ok : exit_internal;
+        try {
+            api::sample_stream(text, api_options(o), o.sample_format, std::cout, warn);
+        } catch (const Write_error& e) {
+            throw Write_error("-", e.err ? e.err : EIO);
+        }
+        finish_stdout();
+        return exit_ok;
     }
-    const std::string tmp = o.output + ".tmp";
+    // a device or a pipe in place; a file through a temporary beside it, renamed when complete
+    const bool direct = special_file(o.output);
+    const std::string tmp = direct ? "" : temporary_beside(o.output);
     try {
-        std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw Input_error("output", "cannot write \"" + o.output + "\"");
-        api::sample_stream(text, api_options(o), o.sample_format, out, warn);
+        std::ofstream out(direct ? o.output : tmp, std::ios::binary);
+        if (!out) throw Write_error(o.output, errno ? errno : EIO);
+        try {
+            api::sample_stream(text, api_options(o), o.sample_format, out, warn);
+        } catch (const Write_error& e) {
+            throw Write_error(o.output, e.err ? e.err : EIO);
+        }
         out.close();
-        if (!out || std::rename(tmp.c_str(), o.output.c_str()) != 0) throw Input_error("output", "cannot write \"" + o.output + "\"");
+        if (!out) throw Write_error(o.output, errno ? errno : EIO);
+        if (!direct) publish(tmp, o.output);
     } catch (...) {
-        std::remove(tmp.c_str());
+        discard_temporary(tmp);
         throw;
     }
     return exit_ok;
@@ -64,7 +77,7 @@ int run_sample(const Options& o, const std::string& text, const api::Warn& warn)
 int run_construct(const Options& o, bool sample) {
     return guarded([&]() -> int {
         const api::Warn warn = [](const std::string& w) { std::fprintf(stderr, "rmdf: warning: %s\n", one_line(w).c_str()); };
-        const std::string text = read_file_limited(o.file);
+        const std::string text = read_json_file(o.file);
         if (sample) return run_sample(o, text, warn);
         return print(api::construct(text, api_options(o), warn).dump(2) + "\n");
     });

@@ -9,6 +9,8 @@
 
 #include "common.hpp"
 
+#include <cerrno>
+
 namespace rmdf::cli {
 
 CLI::App* add_fuzz(CLI::App& app, Options& o) {
@@ -20,8 +22,8 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(CLI::Range(1, 256));
     fuz->add_option("--shard", o.shard, "K/M: this run takes the cases with index % M == K");
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
-    fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(CLI::Range(1e-300, 1.0));
-    fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(CLI::Range(1e-300, 1.5));
+    fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(finite_range(1e-300, 1.0));
+    fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(finite_range(1e-300, 1.5));
     fuz->add_option("--conditioning-every", fz.conditioning_every,
                     "measure the conditioning (eight MPFR constructions of moved data) on every N-th case (default 4; 1: all)")
         ->check(CLI::Range(1L, 1000000L));
@@ -61,7 +63,8 @@ int run_fuzz(Options& o) {
             const json data = campaign_case_data(fz, o.write_case, eps, near);
             const std::string text = data.dump(1) + "\n";
             if (fz.out.empty() || fz.out == "-") return print(text);
-            return write_outputs({{&fz.out, text}}) ? exit_ok : exit_bad_input;
+            write_outputs({{&fz.out, text}});
+            return exit_ok;
         });
     if (fz.resume && fz.out.empty()) {
         std::fprintf(stderr, "rmdf: usage error: --resume needs --out (the file to resume)\n");
@@ -74,7 +77,7 @@ int run_fuzz(Options& o) {
         if (!r.failure.empty()) {
             std::fprintf(stderr, "rmdf: fuzz: %s; %ld of the shard's cases are not in %s (run again with --resume)\n", r.failure.c_str(),
                          r.remaining, where.c_str());
-            return exit_internal;
+            return r.write_failed ? exit_write_failed : exit_internal;
         }
         if (r.signal) {
             std::fprintf(stderr, "rmdf: fuzz: interrupted by %s: %ld cases written to %s, %ld not run (run again with --resume)\n",
@@ -124,7 +127,7 @@ int run_fuzz_report(const Options& o) {
         Campaign_set set;
         const std::string t = campaign_report(o.files, o.html.empty() ? nullptr : &html, o.before.empty() ? nullptr : &before, &set);
         if (set.conflict_count) return judge(set, o.allow_missing, "fuzz-report");
-        if (!o.html.empty() && !write_atomically(o.html, html)) throw Input_error(o.html, "cannot write this file");
+        write_outputs({{&o.html, html}});
         if (print(t) != exit_ok) return exit_internal;
         return judge(set, o.allow_missing, "fuzz-report");
     });
@@ -141,35 +144,32 @@ CLI::App* add_fuzz_merge(CLI::App& app, Options& o) {
 int run_fuzz_merge(const Options& o) {
     return guarded([&]() -> int {
         const Campaign_set set = gather_campaign(o.files);
-        std::fprintf(stderr, "%s", set.summary().c_str());
-        const int verdict = judge(set, o.allow_missing, "fuzz-merge");
-        if (verdict != exit_ok) return verdict;
+        // the summary on stderr after the merge is written (a failed write is then the one line said)
+        const bool writes = !set.conflict_count && (set.identity.is_null() || set.missing.empty() || o.allow_missing);
+        auto summary = [&] {
+            std::fprintf(stderr, "%s", set.summary().c_str());
+            return judge(set, o.allow_missing, "fuzz-merge");
+        };
+        if (!writes) return summary();
         if (o.output.empty() || o.output == "-") {
             write_merged(set, std::cout);
-            std::cout.flush();
-            return std::cout ? exit_ok : exit_internal;
+            finish_stdout();
+            return summary();
         }
         // streamed to a temporary file next to the output, renamed when complete: nothing half-written
-        const std::string tmp = o.output + ".tmp-" + std::to_string(getpid());
-        {
-            std::ofstream f(tmp, std::ios::binary);
-            try {
-                if (f) write_merged(set, f);
-            } catch (...) {
-                std::remove(tmp.c_str());
-                throw;
-            }
-            f.flush();
-            if (!f) {
-                std::remove(tmp.c_str());
-                throw Input_error(o.output, "cannot write this file");
-            }
+        const bool direct = special_file(o.output);
+        const std::string tmp = direct ? "" : temporary_beside(o.output);
+        try {
+            std::ofstream f(direct ? o.output : tmp, std::ios::binary);
+            if (f) write_merged(set, f);
+            f.close();
+            if (!f) throw Write_error(o.output, errno ? errno : EIO);
+            if (!direct) publish(tmp, o.output);
+        } catch (...) {
+            discard_temporary(tmp);
+            throw;
         }
-        if (std::rename(tmp.c_str(), o.output.c_str()) != 0) {
-            std::remove(tmp.c_str());
-            throw Input_error(o.output, "cannot write this file");
-        }
-        return exit_ok;
+        return summary();
     });
 }
 

@@ -2,6 +2,8 @@
 // those of cli/include/rmdf/cli/exit_codes.hpp (README, "Exit codes").
 #include "common.hpp"
 
+#include <cctype>
+
 int main(int argc, char** argv) {
     using namespace rmdf;
     using namespace rmdf::cli;
@@ -34,6 +36,27 @@ int main(int argc, char** argv) {
             return exit_usage;
         }
     }
+    if (argc > 1 && argv[1][0] != '-') {
+        // an option the command does not have is named first (CLI11 would first say that a required
+        // option is missing, and a user who mistyped "--ouput" would add a second --output)
+        const CLI::App* sc = app.get_subcommand(argv[1]);
+        for (int k = 2; k < argc; ++k) {
+            const std::string a = argv[k];
+            if (a == "--") break;  // (the rest is positional)
+            if (k > 2) {  // the value of the option before ("--near -i") is not an option
+                const std::string b = argv[k - 1];
+                const CLI::Option* prev = b.size() > 1 && b[0] == '-' && b.find('=') == std::string::npos ? sc->get_option_no_throw(b) : nullptr;
+                if (prev && prev->get_type_size_max() > 0) continue;
+            }
+            const bool long_name = a.size() > 2 && a[0] == '-' && a[1] == '-';
+            const bool short_name = a.size() > 1 && a[0] == '-' && a[1] != '-' && std::isalpha(static_cast<unsigned char>(a[1]));
+            if (!long_name && !short_name) continue;
+            const std::string name = long_name ? a.substr(0, a.find('=')) : a.substr(0, 2);
+            if (sc->get_option_no_throw(name) || app.get_option_no_throw(name)) continue;
+            std::fprintf(stderr, "rmdf: usage error: rmdf %s has no option %s (try rmdf %s --help)\n", argv[1], one_line(name).c_str(), argv[1]);
+            return exit_usage;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -44,18 +67,27 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());
         return exit_usage;
     }
-    if (construct->parsed()) return run_construct(o, false);
-    if (sample->parsed()) return run_construct(o, true);
-    if (certify->parsed()) return run_certify(o);
-    if (verify->parsed()) return run_verify(o);
-    if (audit->parsed()) return run_audit(o);
-    if (track->parsed()) return run_audit_track(o);
-    if (fuzz->parsed()) return run_fuzz(o);
-    if (fuzz_report->parsed()) return run_fuzz_report(o);
-    if (fuzz_merge->parsed()) return run_fuzz_merge(o);
-    if (spline->parsed()) return run_spline(o);
-    if (helix->parsed()) return run_helix(o);
-    if (study->parsed()) return run_helix_study(o);
-    if (exp->parsed()) return run_export(o);
-    return exit_usage;
+    int code = exit_usage;
+    if (construct->parsed()) code = run_construct(o, false);
+    else if (sample->parsed()) code = run_construct(o, true);
+    else if (certify->parsed()) code = run_certify(o);
+    else if (verify->parsed()) code = run_verify(o);
+    else if (audit->parsed()) code = run_audit(o);
+    else if (track->parsed()) code = run_audit_track(o);
+    else if (fuzz->parsed()) code = run_fuzz(o);
+    else if (fuzz_report->parsed()) code = run_fuzz_report(o);
+    else if (fuzz_merge->parsed()) code = run_fuzz_merge(o);
+    else if (spline->parsed()) code = run_spline(o);
+    else if (helix->parsed()) code = run_helix(o);
+    else if (study->parsed()) code = run_helix_study(o);
+    else if (exp->parsed()) code = run_export(o);
+    // what went to standard output must have arrived there (a full disk, a closed pipe): else the
+    // command failed, whatever it computed
+    if (code != exit_write_failed) try {
+        finish_stdout();
+    } catch (const Write_error& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_write_failed;
+    }
+    return code;
 }

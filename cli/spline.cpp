@@ -6,25 +6,26 @@ namespace rmdf::cli {
 
 namespace {
 void helix_options(CLI::App* sc, Options& o) {
-    sc->add_option("--r", o.helix_r, "radius R")->check(CLI::Range(1e-6, 1e6));
-    sc->add_option("--k", o.helix_k, "pitch K")->check(CLI::Range(-1e6, 1e6));
-    sc->add_option("--theta-max", o.theta_max, "last angle")->check(CLI::Range(1e-6, 1e3));
+    sc->add_option("--r", o.helix_r, "radius R")->check(finite_range(1e-6, 1e6));
+    sc->add_option("--k", o.helix_k, "pitch K")->check(finite_range(-1e6, 1e6));
+    sc->add_option("--theta-max", o.theta_max, "last angle")->check(finite_range(1e-6, 1e3));
 }
 }  // namespace
 
 CLI::App* add_spline(CLI::App& app, Options& o) {
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
     spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}; a later node with p only, or no t_i: rmdf chooses")->required();
-    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(CLI::Range(0.0, 1e-3));
+    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(finite_range(0.0, 1e-3));
     add_construction_options(spl, o, "balanced");
     return spl;
 }
 
 int run_spline(const Options& o) {
     return guarded([&]() -> int {
-        const json j = api::spline_json(read_file_limited(o.file), api_options(o));
-        std::fputs(shape_summary(j["shape"]).c_str(), stderr);  // (stdout holds the JSON)
-        return print(j.dump(2) + "\n");
+        const json j = api::spline_json(read_json_file(o.file), api_options(o));
+        print(j.dump(2) + "\n");
+        std::fputs(shape_summary(j["shape"]).c_str(), stderr);  // (stdout holds the JSON; the summary once it is written)
+        return exit_ok;
     });
 }
 

@@ -3,6 +3,9 @@
 #include "rmdf/numeric/utf8.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -46,8 +49,8 @@ public:
     bool end_object() override { stack_.pop_back(); return true; }
     bool start_array(std::size_t) override { return open(json::array()); }
     bool end_array() override { stack_.pop_back(); return true; }
-    bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
-        error = "malformed JSON near byte " + std::to_string(pos) + " (" + ex.what() + ")";
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
+        error = ex.what();  // (translated by the caller, who has the text)
         return false;
     }
 
@@ -130,13 +133,32 @@ json parse_json_keeping_numbers(const std::string& raw) {
     const std::string text = quote_huge_numbers(raw);
     Literal_dom dom;
     const bool ok = json::sax_parse(text, &dom);
-    if (!ok) throw Input_error("json", dom.error.empty() ? "malformed JSON" : dom.error);
+    if (!ok) throw Input_error("json", dom.error.rfind("[json.exception", 0) == 0 ? json_syntax_error(text, dom.error) : dom.error.empty() ? json_syntax_error(text, "") : dom.error);
     return std::move(dom.root);
 }
 
+std::string json_syntax_error(const std::string& text, const std::string& m) {
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) return "empty: expected a JSON object";
+    std::string where, what;
+    const std::size_t at = m.find(" at line ");
+    if (at != std::string::npos) {
+        const std::size_t colon = m.find(':', at);
+        where = m.substr(at + 4, colon == std::string::npos ? std::string::npos : colon - at - 4);  // "line L, column C"
+    }
+    const std::size_t dash = m.find(" - ");
+    what = dash == std::string::npos ? std::string("not JSON") : m.substr(dash + 3);
+    const std::size_t last = what.find("; last read: ");
+    if (last != std::string::npos) what = what.substr(0, last) + " at " + what.substr(last + 13);
+    if (what.rfind("unexpected end of input", 0) == 0) what = "the text ends too early" + what.substr(23);
+    return "not valid JSON" + (where.empty() ? std::string() : " at " + where) + ": " + utf8_prefix(what, 120);
+}
+
 std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Input_error("file", "\"" + path + "\" is a directory, not a file");
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Input_error("file", "cannot open \"" + path + "\"");
+    if (!in) throw Input_error("file", "cannot open \"" + path + "\": " + std::strerror(errno ? errno : ENOENT));
     std::string s;
     char buf[65536];
     while (in.read(buf, sizeof buf) || in.gcount() > 0) {

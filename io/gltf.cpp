@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "rmdf/numeric/errors.hpp"
+#include "rmdf/input/input.hpp"
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
 
@@ -80,7 +81,20 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
     const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                       static_cast<unsigned>(bytes.size()), dir)
                         : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), dir);
-    if (!ok) throw Input_error(glb ? "glb" : "gltf", one_line(err.empty() ? "not a glTF 2.0 file" : err));
+    if (!ok) {
+        // in the project's words: what the file is, when it is not a glTF at all
+        if (!glb) {
+            nlohmann::json j;
+            try {
+                j = parse_json_keeping_numbers(bytes);
+            } catch (const Input_error& e) {  // ("not valid JSON at line L, column C: ...")
+                throw Input_error("gltf", "not a glTF 2.0 file (nor a GLB): " + std::string(e.what()).substr(e.field.size() + 2));
+            }
+            if (!j.is_object() || !j.contains("asset"))
+                throw Input_error("gltf", "not a glTF 2.0 file: JSON without the \"asset\" object that every glTF holds (expected a .gltf or a .glb)");
+        }
+        throw Input_error(glb ? "glb" : "gltf", "not a readable glTF 2.0 file: " + one_line(err.empty() ? "tinygltf refused it" : err));
+    }
     return m;
 }
 

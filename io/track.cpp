@@ -1,10 +1,12 @@
 #include "rmdf/io/track.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "rmdf/numeric/errors.hpp"
 #include "rmdf/input/input.hpp"
+#include "rmdf/numeric/utf8.hpp"
 
 namespace rmdf {
 
@@ -37,23 +39,31 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
     if (!target_node.empty() && format != "gltf") throw Input_error("target_node", "names a node of a glTF file; a " + format + " track has none");
     std::vector<Track_sample> s;
     if (format == "csv") {
+        // a header line (any first line that is not numbers), then lines of 8 numbers
+        if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+            throw Input_error("track", "empty: expected a CSV track (lines t,x,y,z,qw,qx,qy,qz, a header first)");
         std::istringstream in(text);
         std::string line;
         int n = 0;
         while (std::getline(in, line)) {
             ++n;
-            if (line.empty() || (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-')) continue;
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            if (line.empty() || (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-' && line[0] != '+' && line[0] != '.')) {
+                if (n == 1 && std::count(line.begin(), line.end(), ',') != 7)
+                    throw Input_error("line 1", "not a CSV track: expected the header t,x,y,z,qw,qx,qy,qz or 8 numbers, found \"" + utf8_prefix(line, 40) + "\"");
+                continue;
+            }
             double v[8];
             std::istringstream ls(line);
             std::string cell;
             int k = 0;
             while (k < 8 && std::getline(ls, cell, ',')) v[k++] = num(json(cell), "line " + std::to_string(n));
-            if (k != 8) throw Input_error("line " + std::to_string(n), "expected t,x,y,z,qw,qx,qy,qz");
-            s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7])});
+            if (k != 8 || std::getline(ls, cell, ',')) throw Input_error("line " + std::to_string(n), "expected 8 numbers t,x,y,z,qw,qx,qy,qz");
+            s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7]), std::nullopt});
         }
     } else if (format == "json") {
         const json j = parse_json_keeping_numbers(text);
-        if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "expected an array of samples");
+        if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "missing: not a JSON track (expected {\"samples\": [{\"t\", \"position\", \"rotation\"}, ...]})");
         for (std::size_t k = 0; k < j["samples"].size(); ++k) {
             const json& x = j["samples"][k];
             const std::string f = "track sample " + std::to_string(k);
@@ -64,12 +74,12 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
             if (!p.is_array() || p.size() != 3) throw Input_error(f + ".position", "expected [x, y, z]");
             if (!r.is_array() || r.size() != 4) throw Input_error(f + ".rotation", "expected [w, x, y, z]");
             s.push_back({num(x["t"], f + ".t"), V(num(p[0], f + ".position"), num(p[1], f + ".position"), num(p[2], f + ".position")),
-                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation"))});
+                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation")), std::nullopt});
         }
     } else {
         s = read_gltf_track(text, base_dir, camera, target_node, warnings);
     }
-    if (s.size() < 3) throw Input_error("track", "needs at least 3 samples");
+    if (s.size() < 3) throw Input_error("track", "holds " + std::to_string(s.size()) + " sample" + (s.size() == 1 ? "" : "s") + ": a track needs at least 3");
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (!(norm(s[k].position) > 0)) throw Input_error("track sample " + std::to_string(k), "the camera is at the origin");
         const double n = std::sqrt(norm2(s[k].rotation));
@@ -160,7 +170,7 @@ Track_audit audit_track(const std::vector<Track_sample>& samples, double half_fo
     }
     a.total_excess = std::abs(a.excess_roll.back());
     for (double x : a.off_axis) a.max_off_axis = std::max(a.max_off_axis, x);
-    a.keeps_origin_in_view = a.max_off_axis < half_fov;
+    a.keeps_target_in_view = a.max_off_axis < half_fov;
     return a;
 }
 
@@ -172,7 +182,7 @@ json track_json(const Track_audit& a) {
             {"mean_excess_roll_rate", a.mean_rate()},
             {"max_off_axis_angle", a.max_off_axis},
             {"half_field_of_view", a.half_fov},
-            {"keeps_origin_in_view", a.keeps_origin_in_view},
+            {"keeps_target_in_view", a.keeps_target_in_view},
             {"warnings", a.warnings},
             {"target", a.target_node.empty() ? json::array({a.target.x, a.target.y, a.target.z}) : json(a.target_node)},
             {"t", a.t},
@@ -202,7 +212,7 @@ std::string track_table(const Track_audit& a) {
     std::snprintf(line, sizeof line,
                   "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; target %s %s (max off-axis %.4g rad, half fov %.4g)\n",
                   a.total_excess, a.total_variation, a.mean_rate(), target_text(a).c_str(),
-                  a.keeps_origin_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
+                  a.keeps_target_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
     out += line;
     return out + "method: " + a.method + "\n";
 }

@@ -86,7 +86,10 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
         const Stage_scope t("certify: 1 double run");
         dbl = run_double(in, opt);
         double_error = double_run_overflow(dbl);
-    } catch (const Input_error& e) {
+    } catch (const No_interpolant& e) {
+        double_error = e.what();
+    } catch (const std::runtime_error& e) {
+        if (!dynamic_cast<const Input_error*>(&e) && !dynamic_cast<const Double_limit*>(&e)) throw;
         // bad input, unless the exact data are valid and only their doubles are not (checked below)
         {
             const Interval_precision prec(precision::data_predicates);
@@ -94,8 +97,6 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
             dbl.p.initial.defect = to_double(pi.initial.defect);
             dbl.p.final_.defect = to_double(pi.final_.defect);
         }
-        double_error = e.what();
-    } catch (const No_interpolant& e) {
         double_error = e.what();
     }
 

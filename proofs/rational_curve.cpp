@@ -7,10 +7,6 @@
 
 namespace rmdf {
 
-namespace {
-QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
-}  // namespace
-
 nlohmann::json integer_json(const mpz_class& k) {
     if (abs(k) < (mpz_class(1) << 53)) return k.get_si();
     return k.get_str();

@@ -41,7 +41,7 @@ std::string track_html(const Track_audit& a) {
       << "<tr><th>total variation of the excess roll</th><td>" << sci_text(a.total_variation) << " rad</td></tr>"
       << "<tr><th>mean excess roll rate</th><td>" << sci_text(a.mean_rate()) << " rad/s</td></tr>"
       << "<tr><th>largest angle between the optical axis and the target</th><td>" << sci_text(a.max_off_axis) << " rad</td></tr>"
-      << "<tr><th>target in view (half field of view " << sci_text(a.half_fov) << " rad)</th><td class=\"" << (a.keeps_origin_in_view ? "ok\">yes" : "bad\">no")
+      << "<tr><th>target in view (half field of view " << sci_text(a.half_fov) << " rad)</th><td class=\"" << (a.keeps_target_in_view ? "ok\">yes" : "bad\">no")
       << "</td></tr></table>\n<h2>Excess roll against time</h2>\n<figure>"
       << svg_plot("Excess roll against time", tx, ry, {roll})
       << "<figcaption>The camera's roll about its optical axis beyond the rotation-minimizing directed frame, from t = " << sci_text(t0)

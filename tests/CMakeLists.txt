@@ -66,6 +66,9 @@ if(EXISTS /usr/bin/python3)
 else()
   set(RMDF_PYTHON python3 CACHE FILEPATH "the Python that has mpmath")
 endif()
+# Every command on bad input and failing outputs: the documented code, one line, nothing left behind.
+add_test(NAME every_command_refuses_bad_input_and_failing_writes_with_one_line
+  COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
 add_test(NAME independent_reference_agrees_near_the_poles
   COMMAND ${RMDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference_check.py $<TARGET_FILE:rmdf> 12)
 # rmdf-verify links its trusted base alone, and the README states that base as the build made it.

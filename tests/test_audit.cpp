@@ -302,7 +302,7 @@ TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omeg
     const double rate = a.excess_roll.back() / T;
     CHECK(std::abs(std::abs(rate) - Omega * std::sin(e)) < 1e-3 * Omega * std::sin(e));
     CHECK(std::abs(a.total_excess - 2 * 3.14159265358979323846 * std::sin(e)) < 1e-3);
-    CHECK(a.keeps_origin_in_view);
+    CHECK(a.keeps_target_in_view);
     CHECK(a.max_off_axis < 1e-12);
 }
 
@@ -315,7 +315,7 @@ TEST_CASE("audit-track: an exported rotation-minimizing motion shows only sampli
     CHECK(coarse.total_excess < 1e-3);
     // the transport is second order: 4 times the samples, about 1/16 of the excess
     CHECK(fine.total_excess < coarse.total_excess / 10);
-    CHECK(coarse.keeps_origin_in_view);
+    CHECK(coarse.keeps_target_in_view);
     CHECK_THROWS_AS(read_track("t,x,y,z,qw,qx,qy,qz\n0,1,0,0,1,0,0,0\n", "csv"), Input_error);
 }
 
@@ -344,7 +344,7 @@ TEST_CASE("audit-track about a target away from the origin: on axis, and pi of e
     CHECK(page.find("(1, 0.5, 0.5)") != std::string::npos);
     CHECK(page.find("excess roll at the end (signed") != std::string::npos);
     CHECK(std::abs(a.total_excess - pi) < 1e-4);  // 2 pi sin(30 deg)
-    CHECK(a.keeps_origin_in_view);
+    CHECK(a.keeps_target_in_view);
     // about the origin the same track reads off axis (the add-on's target at (1, 0.5, 0.5): 0.2 rad and more)
     const Track_audit o = api::audit_track(csv, "csv", 0.4, "", "");
     CHECK(o.max_off_axis > 0.1);

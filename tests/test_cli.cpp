@@ -78,7 +78,7 @@ TEST_CASE("every bad input gets a one-line error naming the field and its exit c
         {"division by zero", with("t_i", R"J(["1/(2-2)", 0, 0])J"), "t_i[0]", exit_bad_input},
         {"sqrt of a negative", with("t_i", R"J(["sqrt(-1)", 0, 0])J"), "t_i[0]", exit_bad_input},
         {"huge exponent", with("p_i", R"J(["3e99999", 0, 0])J"), "p_i[0]", exit_bad_input},
-        {"out of double range", with("p_i", R"J(["3e999", 0, 0])J"), "p_i[0]", exit_bad_input},
+        {"out of double range (valid data: the double run says it cannot)", with("p_i", R"J(["3e999", 0, 0])J"), "p_i[0]", exit_double_limit},
         {"missing field", with("v_f", ""), "v_f", exit_bad_input},
         {"unknown field", with("w_f", "[1,2,3]"), "w_f", exit_bad_input},
         {"unknown field with a newline in its name", R"J({"a\nb": 1})J", "unknown field", exit_bad_input},
@@ -324,7 +324,7 @@ TEST_CASE("an unknown command is named, and -o - is standard output with the sum
     CHECK(c.code == exit_ok);
     CHECK(nlohmann::json::parse(c.out)["verdict"] == "proved");  // stdout is the certificate alone
     CHECK(c.err.find("overall: proved") != std::string::npos);
-    CHECK(run("certify " + ex1 + " -o - --html -").code == exit_bad_input);  // one standard output
+    CHECK(run("certify " + ex1 + " -o - --html -").code == exit_usage);  // one standard output
     const Result e = run("export " + ex1 + " --format csv -o -");
     CHECK(e.code == exit_ok);
     CHECK(e.out.rfind("t,x,y,z,qw,qx,qy,qz", 0) == 0);

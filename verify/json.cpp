@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/input/input.hpp"
+
 namespace rmdf {
 
 Jv Jv::of(bool b) {
@@ -129,7 +131,7 @@ public:
         return true;
     }
     bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
-        if (error.empty()) error = "malformed JSON near byte " + std::to_string(pos) + " (" + utf8_prefix(ex.what(), 120) + ")";
+        if (error.empty()) error = std::string("near byte ") + std::to_string(pos) + "|" + ex.what();  // (translated by parse_json_strict)
         return false;
     }
 
@@ -246,11 +248,14 @@ bool parse_json_strict(const std::string& text, Jv& out, std::string& error) {
     try {
         ok = nlohmann::json::sax_parse(text, &dom);
     } catch (const std::exception& e) {
-        error = std::string("malformed JSON (") + utf8_prefix(e.what(), 120) + ")";
+        error = json_syntax_error(text, e.what());
         return false;
     }
     if (!ok) {
-        error = dom.error.empty() ? "malformed JSON" : dom.error;
+        const std::size_t bar = dom.error.find('|');
+        error = dom.error.rfind("near byte ", 0) == 0 && bar != std::string::npos ? json_syntax_error(text, dom.error.substr(bar + 1))
+                : dom.error.empty()                                              ? json_syntax_error(text, "")
+                                                                                 : dom.error;
         return false;
     }
     out = std::move(dom.root);

@@ -1,5 +1,7 @@
 // How the checker's verdict is shown (rmdf-verify and `rmdf verify` alike).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <iterator>
 
@@ -71,7 +73,8 @@ int verify_main(int argc, const char* const* argv) {
         else if (s == "-h" || s == "--help") {
             std::printf("usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
                         "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
-                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify.  With --json, every\n"
+                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
+                        "written.  With --json, every\n"
                         "outcome is one JSON object on stdout.\n");
             return verify_valid;
         } else if (file.empty() && (s == "-" || s.empty() || s[0] != '-')) file = s;
@@ -88,7 +91,17 @@ int verify_main(int argc, const char* const* argv) {
         } else {
             text = read_file_limited(file, Jv::max_bytes);
         }
-        return print_verification(verify_certificate(text, trust), json);
+        Verification v = verify_certificate(text, trust);
+        // a file that is not a JSON document at all is said of the file ("c.json: json: not valid JSON at ...")
+        for (std::string& f : v.failures)
+            if (f.rfind("json: ", 0) == 0) f = (file == "-" ? std::string("standard input") : file) + ": " + f;
+        const int code = print_verification(v, json);
+        // what went to standard output must have arrived (a full disk, a closed pipe)
+        if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+            std::fprintf(stderr, "rmdf: standard output: cannot be written: %s\n", std::strerror(errno ? errno : EIO));
+            return verify_write_failed;
+        }
+        return code;
     } catch (const Input_error& e) {
         return refuse(json, "bad-input", std::string("rmdf: bad input: ") + e.what(), verify_bad_input);
     } catch (const Signature_error& e) {

@@ -114,6 +114,9 @@ namespace {
 
 /// Everything one segment's derivation shares.
 struct Seg {
+    Seg(Reader& rd_, const Segment_statement& st_, const Pin& pin_, const std::string& wpath_, const std::string& apath_,
+        std::vector<std::string>& checked_, Data_facts facts_)
+        : rd(rd_), st(st_), pin(pin_), wpath(wpath_), apath(apath_), checked(checked_), facts(std::move(facts_)) {}
     Reader& rd;
     const Segment_statement& st;
     const Pin& pin;

@@ -16,12 +16,14 @@ equal to the command's JSON output.  Numbers may also be given as strings ("1/3"
     ('proved', True)
 
 Errors raise rmdf.InputError (``field`` names the input field, ``exit_code`` 3),
-rmdf.NoInterpolant (4) or rmdf.Error (1: a bug), the exit codes of the command.
+rmdf.NoInterpolant (4), rmdf.WriteError (11), rmdf.DoubleLimit (12) or rmdf.Error (1: a bug),
+the exit codes of the command.
 """
 
 import json as _json
 import operator as _operator
 import os as _os
+import tempfile as _tempfile
 import warnings as _warnings
 from typing import Any, Dict, List, Optional, Sequence, Union
 
@@ -31,7 +33,7 @@ Json = Dict[str, Any]
 Data = Union[Json, PathLike, bytes, bytearray]
 
 __all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline", "report",
-           "version", "__version__", "Error", "InputError", "NoInterpolant", "RefusedWarning"]
+           "version", "__version__", "Error", "InputError", "NoInterpolant", "DoubleLimit", "WriteError", "RefusedWarning", "UnreliableWarning"]
 
 
 class Error(Exception):
@@ -56,8 +58,32 @@ class NoInterpolant(Error):
     kind = "no_interpolant"
 
 
+class DoubleLimit(Error, ArithmeticError):
+    """Valid data beyond what the double run can compute (a value beyond double's range, an overflow, a
+    sign within rounding error): ``arith="mpfr"``, ``arith="interval"`` or ``certify`` compute it.  Exit code 12."""
+    exit_code = 12
+    kind = "double_limit"
+
+
+class WriteError(Error, OSError):
+    """An output that could not be written (a full disk, a missing folder, no permission): ``path``
+    names it, ``strerror`` says why; nothing half-written is left.  Exit code 11."""
+    exit_code = 11
+    kind = "write_failed"
+
+    def __init__(self, message, path=None, strerror=None):
+        Error.__init__(self, message, "path")
+        self.path = path
+        self.strerror = strerror
+
+
 class RefusedWarning(UserWarning):
     """An admissible interpolant left out because its rho needs a degree above max_degree."""
+
+
+class UnreliableWarning(UserWarning):
+    """The double (or MPFR) run decided condition (35) on a value within its rounding error of zero:
+    whether that branch is admissible is rounding's decision; ``certify`` decides it exactly."""
 
 
 from . import _rmdf  # noqa: E402  (the classes above must exist before the extension raises them)
@@ -134,7 +160,8 @@ def _options(arith=None, digits=None, tolerance=None, max_degree=None, parametri
 
 
 def _warn(message):
-    _warnings.warn(message, RefusedWarning, stacklevel=3)
+    kind = UnreliableWarning if "unreliable" in message else RefusedWarning
+    _warnings.warn(message, kind, stacklevel=3)
 
 
 def construct(data: Data, arith: str = "double", digits: Optional[int] = None, tolerance: Optional[float] = None,
@@ -222,20 +249,37 @@ def _number(x, what):
 
 
 def _write(path, data):
-    """Writes bytes or text to path atomically (a temporary beside it, renamed); an InputError
-    naming the path when that fails."""
+    """Writes bytes or text to path whole or not at all: a regular file through a temporary beside it
+    (flushed, synced, renamed into place), a device or a pipe in place (never replaced by a rename); a
+    WriteError naming the path and the cause when that fails."""
     p = _os.fspath(path)
-    tmp = p + ".tmp"
+    payload = data if isinstance(data, (bytes, bytearray)) else data.encode("utf-8")
     try:
-        with open(tmp, "wb") as f:
-            f.write(data if isinstance(data, (bytes, bytearray)) else data.encode("utf-8"))
+        special = _os.path.exists(p) and not _os.path.isfile(p)
+    except (OSError, ValueError):
+        special = False
+    tmp = None
+    try:
+        if special:
+            with open(p, "wb") as f:
+                f.write(payload)
+            return
+        d = _os.path.dirname(p) or "."
+        fd, tmp = _tempfile.mkstemp(prefix=_os.path.basename(p) + ".tmp-", dir=d)
+        with _os.fdopen(fd, "wb") as f:
+            f.write(payload)
+            f.flush()
+            _os.fsync(f.fileno())
         _os.replace(tmp, p)
+        tmp = None
     except OSError as e:
-        try:
-            _os.remove(tmp)
-        except OSError:
-            pass
-        raise InputError(f"path: cannot write {p!r}: {e.strerror}", "path") from None
+        raise WriteError(f"{p}: cannot be written: {e.strerror}", p, e.strerror) from None
+    finally:
+        if tmp is not None:
+            try:
+                _os.remove(tmp)
+            except OSError:
+                pass
 
 
 def report(certificate: Union[Json, PathLike], path: PathLike) -> str:

@@ -180,11 +180,13 @@ def test_numpy_arrays_and_scalars_are_numbers_and_bad_text_is_an_input_error():
 
 def test_wrong_arguments_are_input_errors_naming_them(tmp_path):
     for call, field in [(lambda: rmdf.sample(EX1, "5"), "n"), (lambda: rmdf.sample(EX1, 2.5), "n"),
-                        (lambda: rmdf.construct(EX1, tolerance="x"), "tolerance"), (lambda: rmdf.export(EX1, fps="30"), "fps"),
-                        (lambda: rmdf.export(EX1, tmp_path / "no" / "such" / "dir.glb"), "path")]:
+                        (lambda: rmdf.construct(EX1, tolerance="x"), "tolerance"), (lambda: rmdf.export(EX1, fps="30"), "fps")]:
         with pytest.raises(rmdf.InputError) as e:
             call()
         assert e.value.field == field
+    with pytest.raises(rmdf.WriteError) as e:  # (a folder that is not there: the output's failure, not the input's)
+        rmdf.export(EX1, tmp_path / "no" / "such" / "dir.glb")
+    assert e.value.field == "path" and not isinstance(e.value, rmdf.InputError)
     assert len(rmdf.sample(EX1, np.int64(3))[0]["t"]) == 3
 
 
@@ -238,9 +240,10 @@ def test_numbers_of_any_magnitude_are_exact(tmp_path):
     r = rmdf.construct(tmp_path / "big.json", arith="exact")
     near = rmdf.construct(EX1, arith="exact")
     assert [s["k"] for s in r["solutions"]] == [s["k"] for s in near["solutions"]]  # k depends on o_f only
-    with pytest.raises(rmdf.InputError) as e:  # the double run says why it cannot
+    with pytest.raises(rmdf.DoubleLimit) as e:  # the double run says why it cannot (valid data: not an InputError)
         rmdf.construct(tmp_path / "big.json")
-    assert e.value.field == "p_f[1]" and "beyond the range of double" in str(e.value)
+    assert e.value.field == "p_f[1]" and "beyond the range of double" in str(e.value) and e.value.exit_code == 12
+    assert not isinstance(e.value, rmdf.InputError)
 
 
 def test_errors_carry_the_field_and_the_exit_code():
@@ -280,3 +283,35 @@ def test_the_docstring_session_is_true():
     import doctest
     r = doctest.testmod(rmdf)
     assert r.attempted >= 5 and r.failed == 0
+
+
+def test_a_failed_write_raises_write_error_and_leaves_nothing(tmp_path):
+    # a full disk: the device is written in place and its ENOSPC is an error, not a success
+    with pytest.raises(rmdf.WriteError) as e:
+        rmdf.export(EX1, "/dev/full", format="csv")
+    assert e.value.exit_code == 11 and e.value.path == "/dev/full" and "No space left" in str(e.value)
+    cert = rmdf.certify(EX1)
+    with pytest.raises(rmdf.WriteError):
+        rmdf.report(cert, "/dev/full")
+    # a missing folder: named, and nothing is left beside it
+    missing = tmp_path / "no such folder" / "motion.gltf"
+    with pytest.raises(rmdf.WriteError) as e:
+        rmdf.export(EX1, missing)
+    assert "no such folder" in str(e.value) and not missing.parent.exists()
+    # an existing file is replaced whole: a failed write leaves the old one as it was (no temporary beside it)
+    target = tmp_path / "motion.csv"
+    target.write_text("old")
+    rmdf.export(EX1, target, format="csv")
+    assert target.read_text().startswith("t,x,y,z,qw,qx,qy,qz") and sorted(os.listdir(tmp_path)) == ["motion.csv"]
+    (tmp_path / "folder").mkdir()
+    with pytest.raises(rmdf.WriteError):
+        rmdf.export(EX1, tmp_path / "folder", format="csv")
+    assert sorted(os.listdir(tmp_path)) == ["folder", "motion.csv"]
+
+
+def test_double_within_rounding_of_zero_warns():
+    # Example 2 turned by a rational rotation and t_i chosen so that o_f . f_i = 0: condition (35) is
+    # exactly 0 for one branch (certify refutes it); double sees +-1e-16 and must say it cannot tell
+    data = load(os.path.join(SRC, "tests/data/within_rounding.json"))
+    with pytest.warns(rmdf.UnreliableWarning, match="within rounding error of 0"):
+        rmdf.construct(data)

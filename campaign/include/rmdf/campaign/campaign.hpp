@@ -62,6 +62,7 @@ struct Campaign_run {
     long remaining = 0;     ///< cases of this shard not written (an interrupted run)
     int signal = 0;         ///< the signal that stopped the run (SIGINT, SIGTERM), 0 if none
     std::string failure;    ///< a worker that died (the run is incomplete)
+    bool write_failed = false;  ///< a worker could not write its file (a full disk): --resume continues
     bool complete() const { return remaining == 0 && failure.empty(); }
 };
 

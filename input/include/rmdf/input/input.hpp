@@ -24,6 +24,10 @@ namespace rmdf {
 /// \throws Input_error (field "json") on malformed JSON, duplicate keys or nesting deeper than 64.
 nlohmann::json parse_json_keeping_numbers(const std::string& text);
 
+/// A JSON syntax error in the project's words: "empty: expected a JSON object", or "not valid JSON
+/// at line L, column C: <what the parser met>" (from nlohmann's message, without its codes).
+std::string json_syntax_error(const std::string& text, const std::string& parser_message);
+
 /// Reads a whole file; \throws Input_error ("file") if it cannot be read or exceeds `max_bytes`.
 std::string read_file_limited(const std::string& path, std::size_t max_bytes = std::size_t(1) << 22);
 

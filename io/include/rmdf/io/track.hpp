@@ -45,7 +45,7 @@ struct Track_audit {
     std::string target_node;      ///< or the glTF node whose position each sample holds (--target-node)
     std::string source;           ///< what was read (the file and camera), for reports
     std::vector<std::string> warnings;  ///< what the reader found suspicious (CUBICSPLINE quaternion keys of opposite signs)
-    bool keeps_origin_in_view = false;  ///< max_off_axis below the half field of view
+    bool keeps_target_in_view = false;  ///< max_off_axis below the half field of view (the target: a point or a node)
     double half_fov = 0;
     std::string method;
     /// The signed excess roll at the end over the duration (times increase: the reader checks).

@@ -52,6 +52,10 @@ public:
     /// Whether the decision was taken from the known log (not decided by the arithmetic of T).
     void set_from_known(Branch b) { from_known_[static_cast<int>(b)] = true; }
     bool from_known(Branch b) const { return from_known_[static_cast<int>(b)]; }
+    /// Whether a rounded run (double, MPFR) decided the sign of a value within its rounding margin
+    /// of zero (Scalar_traits<T>::rounding_margin): the decision may be rounding's, not the data's.
+    void set_within_rounding(Branch b) { within_rounding_[static_cast<int>(b)] = true; }
+    bool within_rounding(Branch b) const { return within_rounding_[static_cast<int>(b)]; }
     /// The degree k of rho chosen for branch 0 (A) or 1 (B), as decimal text; empty when none.
     /// (Recorded by exact and enclosure runs, which hand it to one another.)
     void set_k(int branch, std::string k) { k_[static_cast<std::size_t>(branch)] = std::move(k); }
@@ -95,6 +99,7 @@ public:
 private:
     std::array<int, static_cast<int>(Branch::count)> sign_{};
     std::array<bool, static_cast<int>(Branch::count)> from_known_{};
+    std::array<bool, static_cast<int>(Branch::count)> within_rounding_{};
     std::array<std::string, 2> k_{};
     std::array<std::string, 2> candidate_{};
     std::array<int, 2> e_{};
@@ -119,6 +124,8 @@ struct Context {
             log.set_from_known(b);
         } else {
             const Uncertain_sign s = Scalar_traits<T>::sign(x);
+            if constexpr (!Scalar_traits<T>::is_exact && !Scalar_traits<T>::is_enclosure)
+                if (Scalar_traits<T>::to_double(Scalar_traits<T>::abs(x)) < Scalar_traits<T>::rounding_margin()) log.set_within_rounding(b);
             if (s.is_certain()) {
                 v = s.value();
                 if (Scalar_traits<T>::is_enclosure && known && known->has(b) && known->get(b) != v)

@@ -17,11 +17,20 @@ struct Input_error : std::runtime_error {
     std::string field;
 };
 
-/// A value of the input beyond the range of double: bad input for the double run only (the
-/// exact, interval and MPFR paths read it exactly from its text).
-struct Double_range_error : Input_error {
-    explicit Double_range_error(const std::string& field_)
-        : Input_error(field_, "beyond the range of double: the double run cannot represent it (--arith mpfr, interval and exact read it exactly)") {}
+/// Valid data on which the double run cannot do what was asked: a value beyond double's range, an
+/// overflow in the construction, a sign it cannot tell from rounding.  Not bad input: the message
+/// says what double could not do and points at the arithmetic that can (exit code 12).
+struct Double_limit : std::runtime_error {
+    Double_limit(std::string field_, const std::string& msg)
+        : std::runtime_error(utf8_clean(field_ + ": " + msg + "; --arith mpfr, --arith interval and rmdf certify compute it")),
+          field(utf8_clean(field_)) {}
+    std::string field;
+};
+
+/// A value of the input beyond the range of double (the exact, interval and MPFR paths read it
+/// exactly from its text).
+struct Double_range_error : Double_limit {
+    explicit Double_range_error(const std::string& field_) : Double_limit(field_, "beyond the range of double: the double run cannot represent it") {}
 };
 
 /// Valid data for which the scheme has no interpolant; `condition` names the failed one.

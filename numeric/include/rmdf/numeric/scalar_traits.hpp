@@ -58,6 +58,9 @@ struct Scalar_traits<double> {
     static double pi() { return 3.14159265358979323846; }
     static double atan2(double y, double x) { return std::atan2(y, x); }
     static const char* name() { return "double"; }
+    /// Below this magnitude a value of order 1 computed through the construction may have its sign
+    /// from rounding (about 2^12 units in the last place: the construction's error is tens of them).
+    static double rounding_margin() { return 0x1p-40; }
 
     using Integer = double;
     static void floor_bounds(double x, double& lo, double& hi) { lo = hi = std::floor(x); }
@@ -93,6 +96,8 @@ struct Scalar_traits<Mpfr> {
     static Mpfr pi() { return boost::math::constants::pi<Mpfr>(); }
     static Mpfr atan2(const Mpfr& y, const Mpfr& x) { return boost::multiprecision::atan2(y, x); }
     static const char* name() { return "mpfr"; }
+    /// As for double: about 2^12 units in the last place of the working precision.
+    static double rounding_margin() { return std::ldexp(1.0, 12 - static_cast<int>(3.33 * Mpfr::default_precision())); }
 
     using Integer = Mpfr;
     static void floor_bounds(const Mpfr& x, Mpfr& lo, Mpfr& hi) { lo = hi = Mpfr(boost::multiprecision::floor(x)); }

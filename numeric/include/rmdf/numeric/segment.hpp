@@ -82,9 +82,9 @@ Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3
                                   double tolerance) {
     using Tr = Scalar_traits<T>;
     const std::string fp = "p_" + end, fu = "u_" + end, fv = "v_" + end;
-    if (Tr::sign(norm2(p)).certainly_zero()) throw Input_error(fp, "zero vector (the distance |p| must be positive)");
-    if (Tr::sign(norm2(u)).certainly_zero()) throw Input_error(fu, "zero vector");
-    if (Tr::sign(norm2(v)).certainly_zero()) throw Input_error(fv, "zero vector");
+    if (certainly_zero_vector(p)) throw Input_error(fp, "zero vector (the distance |p| must be positive)");
+    if (certainly_zero_vector(u)) throw Input_error(fu, "zero vector");
+    if (certainly_zero_vector(v)) throw Input_error(fv, "zero vector");
     Completed_frame<T> f;
     f.d = norm(p);
     f.o = p / f.d;
@@ -131,7 +131,7 @@ Prepared<T> prepare(const Segment<T>& s, double tolerance) {
     p.final_ = complete_frame(s.p_f, s.u_f, s.v_f, "f", tolerance);
     if (Tr::sign(norm2(p.initial.o - p.final_.o)).certainly_zero())
         throw Input_error("p_f", "o_f = p_f/|p_f| equals o_i = p_i/|p_i| (the scheme needs o_f != o_i)");
-    if (Tr::sign(norm2(s.t_i)).certainly_zero()) throw Input_error("t_i", "zero vector");
+    if (certainly_zero_vector(s.t_i)) throw Input_error("t_i", "zero vector");
     // c_i of (3): the sine of the angle between t_i and o_i.
     const T tn = norm(s.t_i);
     const T ci = norm(cross(s.t_i, p.initial.o)) / tn;

@@ -1,6 +1,8 @@
 // Vectors of R^3 over a scalar T.
 #pragma once
 
+#include <cmath>
+
 #include "rmdf/numeric/scalar_traits.hpp"
 
 namespace rmdf {
@@ -35,6 +37,19 @@ template <class T> Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
 }
 template <class T> T norm2(const Vec3<T>& a) { return dot(a, a); }
 template <class T> T norm(const Vec3<T>& a) { return Scalar_traits<T>::sqrt(norm2(a)); }
+/// In double, |a| without overflow or underflow of |a|^2: p = (3e300, 0, 0) is at distance 3e300,
+/// not infinitely far (the frame checks then fail for the wrong cause), and (1e-200, 0, 0) is not a
+/// zero vector.  The scaled form (std::hypot) runs only where x^2 + y^2 + z^2 leaves the normal range.
+inline double norm(const Vec3<double>& a) {
+    const double n2 = norm2(a);
+    if (n2 > 0x1p-1000 && n2 < 0x1p1000) return std::sqrt(n2);
+    return std::hypot(a.x, a.y, a.z);
+}
+/// Whether every component of a is certainly zero (for double: is zero; no |a|^2 that underflows).
+template <class T> bool certainly_zero_vector(const Vec3<T>& a) {
+    using Tr = Scalar_traits<T>;
+    return Tr::sign(a.x).certainly_zero() && Tr::sign(a.y).certainly_zero() && Tr::sign(a.z).certainly_zero();
+}
 /// 3x3 matrix, row-major: m[r][c].
 template <class T>
 struct Mat3 {

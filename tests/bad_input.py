@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Every command of rmdf on bad input and failing outputs (issue: no output lost or half-written).
+
+For each case: the exit code is the documented one for its cause (never 0, never 1 "internal",
+never a signal), standard error holds exactly one line that starts with "rmdf:" and names the
+problem (a field, a file or an option, checked by a substring), standard output is empty, and the
+output folder holds afterwards exactly what it held before (no output, no temporary).
+
+Also: the README's exit-code table lists every code of cli/include/rmdf/cli/exit_codes.hpp.
+
+usage: bad_input.py RMDF SOURCE_DIR WORK_DIR
+"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+RMDF, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+OUT = os.path.join(WORK, "out")  # where the outputs of failing commands would land
+os.makedirs(OUT)
+
+
+def path(name):
+    return os.path.join(WORK, name)
+
+
+def write(name, text, mode="w"):
+    with open(path(name), mode) as f:
+        f.write(text)
+    return path(name)
+
+
+def run_ok(args):
+    r = subprocess.run([RMDF] + args, capture_output=True, timeout=300)
+    assert r.returncode == 0, (args, r.returncode, r.stderr.decode())
+    return r.stdout
+
+
+ex1 = os.path.join(SRC, "examples/example1.json")
+spline = os.path.join(SRC, "examples/orbit_keyed.json")
+curve = os.path.join(SRC, "examples/audit/example1_quaternion.json")
+cert = os.path.join(SRC, "tests/golden/example1.cert.json")
+# files of the wrong kind, each valid of its own kind
+campaign = write("campaign.jsonl", run_ok(["fuzz", "--cases", "2", "--seed", "1"]).decode())
+track_csv = path("track.csv")
+run_ok(["export", ex1, "--format", "csv", "-o", track_csv])
+empty = write("empty.json", "")
+blank = write("blank.json", "  \n\n ")
+text = write("text.txt", "hello, world\n")
+binary = write("binary.json", b"\x00\x01\xfe\xff", "wb")
+truncated = write("truncated.json", '{"p_i": [3, 0, 0], "u_i": [0, -1')
+nan_number = write("nan.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": [NaN, 0, 0]'))
+nan_expr = write("nan_expr.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": ["nan", 0, 0]'))
+huge_number = write("huge_number.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": [1e999999999, 0, 0]'))
+beyond_double = write("beyond_double.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": [3e400, 0, 0]'))
+huge_file = write("huge.json", '{"p_i": [' + "0," * 3000000 + "0]}")
+zero_vector = write("zero.json", open(ex1).read().replace('"u_i": [0, -1, 0]', '"u_i": [0, 0, 0]'))
+not_orthonormal = write("skew.json", open(ex1).read().replace('"u_i": [0, -1, 0]', '"u_i": [0, -1, 0.5]'))
+same_ends = write("same.json", json.dumps({"p_i": [3, 0, 0], "u_i": [0, -1, 0], "v_i": [0, 0, -1], "p_f": [6, 0, 0],
+                                           "u_f": [0, -1, 0], "v_f": [0, 0, -1], "t_i": [0, 1, 0]}))
+folder = path("folder")
+os.makedirs(folder)
+missing = path("no_such_file.json")
+unreadable = write("unreadable.json", open(ex1).read())
+os.chmod(unreadable, 0)
+as_root = os.geteuid() == 0  # (root reads a file of mode 0: that case is skipped)
+
+failures = []
+count = 0
+
+
+def case(args, codes, names, stdout_to=None, label=None):
+    """Runs rmdf ARGS; checks the exit code (one of `codes`), one line on stderr naming `names`
+    (each a substring), nothing on stdout, OUT unchanged."""
+    global count
+    count += 1
+    before = sorted(os.listdir(OUT))
+    sink = open(stdout_to, "wb") if stdout_to else subprocess.PIPE
+    try:
+        r = subprocess.run([RMDF] + args, stdout=sink, stderr=subprocess.PIPE, timeout=120)
+    finally:
+        if stdout_to:
+            sink.close()
+    err = r.stderr.decode("utf-8", "replace")
+    lines = [l for l in err.split("\n") if l]
+    what = label or " ".join(a.replace(WORK + "/", "") for a in args)
+    problems = []
+    if r.returncode not in codes:
+        problems.append("exit %d, expected %s" % (r.returncode, codes))
+    if len(lines) != 1:
+        problems.append("%d lines on stderr" % len(lines))
+    elif not lines[0].startswith("rmdf: "):
+        problems.append("stderr does not start with 'rmdf: '")
+    for n in names:
+        if n not in err:
+            problems.append("stderr does not name %r" % n)
+    if not stdout_to and r.stdout:
+        problems.append("%d bytes on stdout" % len(r.stdout))
+    after = sorted(os.listdir(OUT))
+    if after != before:
+        problems.append("left in the output folder: %s" % sorted(set(after) - set(before)))
+        for f in set(after) - set(before):
+            os.remove(os.path.join(OUT, f))
+    if problems:
+        failures.append("%s: %s\n    stderr: %s" % (what, "; ".join(problems), err.strip()[:400]))
+
+
+BAD, USAGE, NO_INTERPOLANT, REJECTED, INCOMPLETE, WRITE = 3, 2, 4, 7, 9, 11
+
+# ---- the readers of every command, on files that are not what they expect
+readers = {
+    # command: (args before FILE, args after FILE, the wrong kinds of file it must refuse)
+    "construct": ([], [], [spline, cert, campaign, track_csv]),
+    "sample": ([], [], [spline, cert, campaign, track_csv]),
+    "certify": ([], [], [cert, campaign, track_csv]),
+    "spline": ([], [], [cert, campaign, track_csv]),  # (a segment file is the spline of its two nodes)
+    "export": ([], ["-o", os.path.join(OUT, "x.gltf")], [cert, campaign, track_csv]),
+    "verify": ([], [], [ex1, spline, campaign, track_csv]),
+    "audit": ([], [curve], [spline, cert, campaign, track_csv]),
+    "audit-track": ([], ["--format", "json"], [ex1, spline, cert, campaign]),
+    "fuzz-report": ([], [], [ex1, spline, cert, track_csv]),
+    "fuzz-merge": ([], ["-o", os.path.join(OUT, "m.jsonl")], [ex1, spline, cert, track_csv]),
+}
+for cmd, (pre, post, wrong) in readers.items():
+    nice_post = [a for a in post]
+    for f, names in [(empty, ["empty"]), (blank, ["empty"]), (text, ["text.txt"]), (binary, ["binary.json"]),
+                     (truncated, ["truncated.json"]), (folder, ["folder", "directory"]),
+                     (missing, ["no_such_file.json", "No such file"]), (huge_file, ["huge.json", "larger than"])]:
+        if cmd in ("fuzz-report", "fuzz-merge") and f == truncated:
+            continue  # (a last line without its newline is a run killed while writing: kept apart, then "empty")
+        # (verify: a file it cannot read is 3, a file that is not a certificate 7, "rejected")
+        codes = [REJECTED] if cmd == "verify" and f not in (folder, missing) else [BAD]
+        if cmd == "verify" and f == huge_file:
+            names = ["huge.json", "JSON values"]  # (the checker reads up to its own limit, then counts values)
+        if cmd in ("fuzz-report", "fuzz-merge") and f == blank:
+            names = ["blank.json"]  # (a line of blanks is not a line of rmdf fuzz)
+        case([cmd] + pre + [f] + post, codes, names[:1] if f not in (folder, missing) else names)
+    if not as_root:
+        case([cmd] + pre + [unreadable] + post, [BAD], ["unreadable.json", "Permission denied"])
+    for f in wrong:
+        case([cmd] + pre + [f] + post, [REJECTED] if cmd == "verify" else [BAD], [], label="%s on %s" % (cmd, os.path.basename(f)))
+    case([cmd, "--bogus"] + pre + [ex1] + post, [USAGE], ["--bogus"])
+    case([cmd] + pre + [ex1, "--ouput", "x"] + post, [USAGE], ["--ouput"])
+
+# ---- values inside a segment file
+for cmd in ["construct", "sample", "certify"]:
+    case([cmd, nan_number], [BAD], ["nan.json"])
+    case([cmd, nan_expr], [BAD], ["p_i"])
+    case([cmd, zero_vector], [BAD], ["u_i", "zero"])
+    case([cmd, not_orthonormal], [BAD], ["u_i"])
+    case([cmd, same_ends], [BAD], ["o_f"])
+case(["construct", huge_number], [BAD], ["p_i", "exponent"])  # (a number that would exhaust memory)
+case(["certify", huge_number], [BAD], ["p_i", "exponent"])
+# valid data beyond double: the double run says what it cannot do, with its own code (certify proves them)
+case(["construct", beyond_double], [12], ["p_i", "range of double", "--arith mpfr"])
+case(["sample", beyond_double], [12], ["p_i", "range of double"])
+
+# ---- numbers on the command line, checked like numbers in files
+for args, name in [(["helix", "--r", "nan"], "--r"), (["helix", "--k", "inf"], "--k"), (["helix", "--theta-max", "-1"], "--theta-max"),
+                   (["helix", "--samples", "1"], "--samples"), (["helix-study", "--r", "nan"], "--r"),
+                   (["fuzz", "--eps-min", "nan"], "--eps-min"), (["fuzz", "--eps-max", "1e999"], "--eps-max"),
+                   (["fuzz", "--cases", "0"], "--cases"), (["fuzz", "--cases", "abc"], "--cases"),
+                   (["certify", ex1, "--tolerance", "nan"], "--tolerance"), (["certify", ex1, "--tolerance", "1"], "--tolerance"),
+                   (["certify", ex1, "--exact-seconds", "inf"], "--exact-seconds"),
+                   (["sample", ex1, "--n", "0"], "--n"), (["construct", ex1, "--digits", "1e9"], "--digits"),
+                   (["construct", ex1, "--arith", "quad"], "--arith"),
+                   (["export", ex1, "--fps", "nan", "-o", os.path.join(OUT, "x.csv")], "--fps"),
+                   (["export", ex1, "--duration", "0", "-o", os.path.join(OUT, "x.csv")], "--duration"),
+                   (["audit-track", track_csv, "--target", "0,nan,0"], "--target"),
+                   (["audit-track", track_csv, "--half-fov", "-0.1"], "--half-fov"),
+                   (["nonsense"], "nonsense"), ([], "")]:
+    case(args, [USAGE], [name] if name else [])
+case(["fuzz", "--shard", "3/2"], [USAGE, BAD], ["--shard"])
+case(["fuzz", "--resume"], [USAGE], ["--resume"])
+case(["export", ex1], [USAGE], ["--output"])
+
+# ---- failing outputs: a full disk, a missing folder, a folder in the way; nothing left behind
+gone = os.path.join(OUT, "no_such_folder", "x")
+writers = [
+    ["certify", ex1, "-o", "{}"], ["certify", ex1, "--html", "{}"], ["certify", ex1, "--md", "{}"],
+    ["sample", ex1, "-o", "{}"], ["sample", ex1, "--format", "npy", "-o", "{}"], ["sample", ex1, "--format", "csv", "-o", "{}"],
+    ["export", ex1, "-o", "{}"], ["export", ex1, "--format", "glb", "-o", "{}"], ["export", ex1, "--format", "csv", "-o", "{}"],
+    ["audit", ex1, curve, "-o", "{}"], ["audit", ex1, curve, "--html", "{}"], ["audit-track", track_csv, "--html", "{}"],
+    ["fuzz-report", campaign, "--html", "{}"], ["fuzz-merge", campaign, "-o", "{}"],
+    ["fuzz", "--cases", "2", "--out", "{}"], ["fuzz", "--write-case", "1", "--out", "{}"],
+]
+for w in writers:
+    for target, names in [("/dev/full", ["/dev/full", "No space left"]), (gone, ["no_such_folder", "No such file"]),
+                          (folder, ["folder"])]:
+        case([a.replace("{}", target) for a in w], [WRITE], names)
+# all outputs or none: the certificate is not left when the report cannot be written
+case(["certify", ex1, "-o", os.path.join(OUT, "c.json"), "--html", gone], [WRITE], ["no_such_folder"])
+case(["certify", ex1, "-o", os.path.join(OUT, "c.json"), "--md", "/dev/full"], [WRITE], ["/dev/full"])
+case(["certify", ex1, "-o", "-", "--html", "-"], [USAGE], ["only one output can be standard output"])
+case(["fuzz", "--near", "-i", "--cases", "0"], [USAGE], ["--cases"])  # (-i is the value of --near, not an option)
+# standard output on a full disk
+for args in [["construct", ex1], ["sample", ex1], ["sample", ex1, "--format", "npy"], ["certify", ex1], ["certify", ex1, "--json"],
+             ["spline", spline], ["helix"], ["audit", ex1, curve], ["audit-track", track_csv], ["fuzz-report", campaign],
+             ["fuzz-merge", campaign], ["fuzz", "--cases", "2"], ["export", ex1, "--format", "csv", "-o", "-"]]:
+    case(args, [WRITE], ["standard output", "No space left"], stdout_to="/dev/full", label=" ".join(args) + " > /dev/full")
+
+# ---- the README's exit-code table holds every documented code
+codes_hpp = open(os.path.join(SRC, "cli/include/rmdf/cli/exit_codes.hpp")).read()
+codes = sorted(int(c) for c in re.findall(r"exit_\w+ = (\d+),", codes_hpp))
+readme = open(os.path.join(SRC, "README.md")).read()
+table = readme[readme.index("### Exit codes"):]
+table = table[:table.index("\n\n", table.index("| code |"))]
+listed = sorted(int(c) for c in re.findall(r"^\| (\d+) \|", table, re.M))
+if listed != codes:
+    failures.append("README's exit-code table lists %s; cli/include/rmdf/cli/exit_codes.hpp defines %s" % (listed, codes))
+
+os.chmod(unreadable, 0o644)
+print("%d cases, %d failures" % (count, len(failures)))
+for f in failures:
+    print("FAIL " + f)
+sys.exit(1 if failures else 0)
