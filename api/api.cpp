@@ -438,11 +438,30 @@ json spline_json(const std::string& text, const Options& o) {
     return j;
 }
 
-std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps, double duration, bool by_arclength) {
+std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps, double duration, const std::string& by, Motion_timing* timing) {
     if (!(fps >= 0.01 && fps <= 10000)) throw Input_error("fps", "must lie in [0.01, 10000]");
     if (!(duration >= 0.001 && duration <= 1e6)) throw Input_error("duration", "must lie in [0.001, 1e6] seconds");
-    if (fps * duration > 1e7) throw Input_error("fps", "fps * duration above 1e7 keys");
-    return keyframes(spline(text, o), fps, duration, by_arclength);
+    if (by != "keys" && by != "t" && by != "arclength") throw Input_error("by", "must be keys, t or arclength");
+    const Resolved_spline r = resolve_spline(text, o);
+    const std::vector<Spline_segment<double>> sp = spline(r, o);
+    if (by != "keys") {
+        if (!r.in.times.empty()) throw Input_error("by", "the nodes carry key times: --by " + by + " would move the keys off them (use --by keys)");
+        if (fps * duration > 1e7) throw Input_error("fps", "fps * duration above 1e7 keys");
+        return keyframes(sp, fps, duration, by == "arclength");
+    }
+    const Motion_timing m = key_timing(sp, r.in.times, duration);
+    if (fps * (m.key_time.back() - m.key_time.front()) > 1e7) throw Input_error("fps", "fps times the key times' span above 1e7 keys");
+    if (timing) *timing = m;
+    return timed_keyframes(sp, m, fps);
+}
+
+std::string export_bytes(const std::vector<Keyframe>& keys, const std::string& format, const std::string& up) {
+    if (format != "gltf" && format != "glb" && format != "csv") throw Input_error("format", "must be gltf, glb or csv");
+    if (up != "z" && up != "y") throw Input_error("up", "must be z (the input is +Z up: converted to glTF's +Y up) or y");
+    if (format == "csv") return to_csv(keys);
+    std::vector<Keyframe> k = keys;
+    if (up == "z") z_up_to_y_up(k);
+    return format == "gltf" ? to_gltf(k) : to_glb(k);
 }
 
 std::string version() { return RMDF_VERSION; }

@@ -8,8 +8,13 @@ CLI::App* add_export(CLI::App& app, Options& o) {
     exp->add_option("FILE", o.file, "spline or segment input (JSON)")->required();
     exp->add_option("--format", o.format, "gltf (JSON, buffer embedded), glb (binary glTF) or csv")->check(CLI::IsMember({"gltf", "glb", "csv"}));
     exp->add_option("--fps", o.fps, "keys per second")->check(finite_range(0.01, 10000.0));
-    exp->add_option("--duration", o.duration, "seconds")->check(finite_range(0.001, 1e6));
-    exp->add_option("--by", o.by, "parameter that runs uniformly in time: t or arclength")->check(CLI::IsMember({"t", "arclength"}));
+    exp->add_option("--duration", o.duration, "seconds, when the nodes carry no times (default 5)")->check(finite_range(0.001, 1e6));
+    exp->add_option("--by", o.by,
+                    "keys (default: each node at its \"time\", else spaced by chord length over --duration; C1 at every key), "
+                    "or t or arclength (uniform over --duration; the speed jumps at the keys)")
+        ->check(CLI::IsMember({"keys", "t", "arclength"}));
+    exp->add_option("--up", o.up, "the input's up axis: z (default; glTF and GLB are written +Y up, (x, y, z) -> (x, z, -y)) or y")
+        ->check(CLI::IsMember({"z", "y"}));
     exp->add_option("-o,--output", o.output, "output file")->required();
     add_construction_options(exp, o, "balanced");
     return exp;
@@ -17,8 +22,8 @@ CLI::App* add_export(CLI::App& app, Options& o) {
 
 int run_export(const Options& o) {
     return guarded([&]() -> int {
-        const std::vector<Keyframe> keys = api::keys(read_json_file(o.file), api_options(o), o.fps, o.duration, o.by == "arclength");
-        const std::string bytes = o.format == "gltf" ? to_gltf(keys) : (o.format == "glb" ? to_glb(keys) : to_csv(keys));
+        const std::vector<Keyframe> keys = api::keys(read_json_file(o.file), api_options(o), o.fps, o.duration, o.by);
+        const std::string bytes = api::export_bytes(keys, o.format, o.up);
         write_outputs({{&o.output, bytes}});
         return print("wrote " + std::to_string(keys.size()) + " keys to " + (o.output == "-" ? std::string("standard output") : o.output) + "\n");
     });

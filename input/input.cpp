@@ -205,6 +205,23 @@ bool Spline_input::has_free() const {
     return free_tangent || std::find(free_roll.begin(), free_roll.end(), 1) != free_roll.end();
 }
 
+std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
+    // o = p/|p|, u = (e3 x p)/|e3 x p| = (-y, x, 0)/sqrt(x^2 + y^2), v = o x u = (-z x, -z y, x^2 + y^2)/(|p| sqrt(x^2 + y^2)):
+    // u x v = o, u has no vertical part (the horizon level), and the camera looks along -o (at the origin)
+    const Expr3 pe = read_vector(p, where + ".p");
+    const Vec3<double> pd = evaluate_vector_double(pe, where + ".p");
+    if (!(pd.x != 0 || pd.y != 0))
+        throw Input_error(where + ".p", "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
+    const std::string x = "(" + p[0].get<std::string>() + ")", y = "(" + p[1].get<std::string>() + ")", z = "(" + p[2].get<std::string>() + ")";
+    const std::string h = "sqrt(" + x + "*" + x + "+" + y + "*" + y + ")";
+    const std::string r = "sqrt(" + x + "*" + x + "+" + y + "*" + y + "+" + z + "*" + z + ")";
+    auto vec = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& name) {
+        return read_vector(json::array({a, b, c}), where + "." + name + " (the level first pose)");
+    };
+    return {vec("-" + y + "/" + h, x + "/" + h, "0", "u"),
+            vec("-" + z + "*" + x + "/(" + r + "*" + h + ")", "-" + z + "*" + y + "/(" + r + "*" + h + ")", h + "/" + r, "v")};
+}
+
 Spline_input read_spline(const json& j) {
     Spline_input s;
     if (j.is_object() && !j.contains("nodes")) {
@@ -216,6 +233,7 @@ Spline_input read_spline(const json& j) {
         return s;
     }
     if (!j.is_object()) throw Input_error("json", "expected an object with fields nodes, t_i");
+    // (the fields of a node: p, and u, v or neither, and time)
     for (auto it = j.begin(); it != j.end(); ++it)
         if (it.key() != "nodes" && it.key() != "t_i") throw Input_error(it.key(), "unknown field (expected nodes, t_i)");
     const json& n = j["nodes"];
@@ -223,21 +241,41 @@ Spline_input read_spline(const json& j) {
     if (n.size() > 100000) throw Input_error("nodes", "more than 100000 nodes");
     for (std::size_t k = 0; k < n.size(); ++k) {
         const std::string f = "nodes[" + std::to_string(k) + "]";
-        if (!n[k].is_object()) throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V} (after the first node, {\"p\": V} alone leaves the roll to rmdf)");
+        if (!n[k].is_object())
+            throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V, \"time\": seconds} ({\"p\": V} alone: rmdf chooses the roll)");
         for (auto it = n[k].begin(); it != n[k].end(); ++it)
-            if (it.key() != "p" && it.key() != "u" && it.key() != "v") throw Input_error(f + "." + it.key(), "unknown field");
+            if (it.key() != "p" && it.key() != "u" && it.key() != "v" && it.key() != "time") throw Input_error(f + "." + it.key(), "unknown field (expected p, u, v, time)");
         if (!n[k].contains("p")) throw Input_error(f + ".p", "missing field");
         const bool has_u = n[k].contains("u"), has_v = n[k].contains("v");
-        if (!has_u && !has_v && k == 0) throw Input_error(f + ".u", "missing field: the first node's frame (u, v) must be given, the motion starts there");
         if (has_u != has_v) throw Input_error(f + (has_u ? ".v" : ".u"), "missing field (give both u and v, or neither to leave the roll to rmdf)");
         std::array<Expr3, 3> node;
         node[0] = read_vector(n[k]["p"], f + ".p");
         if (has_u) {
             node[1] = read_vector(n[k]["u"], f + ".u");
             node[2] = read_vector(n[k]["v"], f + ".v");
+        } else if (k == 0) {
+            // the first pose, when only p is given: level (u horizontal) and looking at the target
+            const std::array<Expr3, 2> level = level_frame_text(n[k]["p"], f);
+            node[1] = level[0];
+            node[2] = level[1];
+            s.level_first = true;
         }
         s.nodes.push_back(node);
-        s.free_roll.push_back(has_u ? 0 : 1);
+        s.free_roll.push_back(has_u || k == 0 ? 0 : 1);
+        // key times: all nodes or none, seconds, strictly increasing
+        if (n[k].contains("time") != n[0].contains("time"))
+            throw Input_error(f + ".time", n[0].contains("time") ? "missing: give every node a time, or none" : "given here but not at node 0: give every node a time, or none");
+        if (n[k].contains("time")) {
+            const json& t = n[k]["time"];
+            const std::string text = t.is_string() ? t.get<std::string>() : std::string();
+            char* end = nullptr;
+            const double v = text.empty() ? NAN : std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(v) || std::fabs(v) > 1e9)
+                throw Input_error(f + ".time", "expected a number of seconds (finite, at most 1e9 in magnitude)");
+            if (!s.times.empty() && !(v > s.times.back()))
+                throw Input_error(f + ".time", "not after the time of node " + std::to_string(k - 1) + ": key times must increase");
+            s.times.push_back(v);
+        }
     }
     s.free_tangent = !j.contains("t_i");
     if (!s.free_tangent) s.t_i = read_vector(j["t_i"], "t_i");

@@ -143,14 +143,14 @@ PYBIND11_MODULE(_rmdf, m) {
         }
         return track_dict(a);
     });
-    m.def("export", [](const std::string& text, const py::dict& o, const std::string& format, double fps, double duration, bool by_arclength) {
+    m.def("export", [](const std::string& text, const py::dict& o, const std::string& format, double fps, double duration, const std::string& by,
+                       const std::string& up) {
         const api::Options opt = options(o);
         std::string out;
         {
             py::gil_scoped_release r;
             if (format != "gltf" && format != "glb" && format != "csv") throw Input_error("format", "must be gltf, glb or csv");
-            const std::vector<Keyframe> k = api::keys(text, opt, fps, duration, by_arclength);
-            out = format == "gltf" ? to_gltf(k) : (format == "glb" ? to_glb(k) : to_csv(k));
+            out = api::export_bytes(api::keys(text, opt, fps, duration, by), format, up);
         }
         return py::bytes(out);
     });

@@ -8,6 +8,9 @@
 #include "rmdf/api/motion.hpp"
 #include "rmdf/io/track.hpp"
 
+#include <algorithm>
+#include <random>
+
 using namespace rmdf;
 using namespace rmdf::test;
 using json = nlohmann::json;
@@ -302,7 +305,11 @@ TEST_CASE("spline input: which nodes may leave their roll to rmdf", "[spline][mo
         }
         return std::string("accepted");
     };
-    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0]}, {"p": [0, 1, 0]}]})") == "nodes[0].u");
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0]}, {"p": [0, 1, 0]}]})") == "accepted");  // (the first pose: level, at the target)
+    CHECK(field_of(R"({"nodes": [{"p": [0, 0, 1]}, {"p": [0, 1, 0]}]})") == "nodes[0].p");  // (straight down: no level roll)
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": 0}, {"p": [0, 1, 0]}]})") == "nodes[1].time");
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": 1}, {"p": [0, 1, 0], "time": 1}]})") == "nodes[1].time");
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": "1s"}, {"p": [0, 1, 0], "time": 2}]})") == "nodes[0].time");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0], "u": [1, 0, 0]}]})") == "nodes[1].v");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})") == "accepted");
     const Spline_input s = read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})"));
@@ -344,4 +351,118 @@ TEST_CASE("keyed rolls, t_i left to rmdf: the chosen tangent gives a motion wher
     freed["nodes"][3].erase("u");
     freed["nodes"][3].erase("v");
     CHECK(api::spline_json(freed.dump(), api::Options{})["segments"].size() == 3);
+}
+
+namespace {
+
+/// A natural scene (as scripts/natural_keys.py): n poses on a rough orbit around the origin, azimuth
+/// steps 30-90 degrees, elevation 10-50, distance 5-10; the first node by position only (the level
+/// pose rmdf gives it), later ones by position only (free rolls), key times when `timed`.
+json natural_scene(std::mt19937_64& rng, int n, bool timed) {
+    std::uniform_real_distribution<double> U(0, 1);
+    double az = 2 * pi * U(rng), t = 0;
+    json nodes = json::array();
+    for (int k = 0; k < n; ++k) {
+        if (k) az += (30 + 60 * U(rng)) * pi / 180;
+        const double el = (10 + 40 * U(rng)) * pi / 180, d = 5 + 5 * U(rng);
+        json node = {{"p", {d * std::cos(el) * std::cos(az), d * std::cos(el) * std::sin(az), d * std::sin(el)}}};
+        if (timed) {
+            if (k) t += 0.5 + 2 * U(rng);
+            node["time"] = t;
+        }
+        nodes.push_back(node);
+    }
+    return {{"nodes", nodes}};
+}
+
+double relative(const Vec3<double>& a, const Vec3<double>& b) { return norm(a - b) / std::max(norm(a), norm(b)); }
+
+}  // namespace
+
+TEST_CASE("key times: every key at its time on a sample, the velocity and angular velocity continuous at every key", "[spline][motion][export]") {
+    std::mt19937_64 rng(29);
+    const api::Options o;
+    int scenes = 0;
+    double worst_v = 0, worst_w = 0, worst_key = 0, linear_median_jump = 0;
+    std::vector<double> linear_jumps;
+    for (int s = 0; s < 24; ++s) {
+        const bool timed = s % 3 != 2;  // (every third scene without times: chord-length spacing)
+        const std::string text = natural_scene(rng, 3 + s % 3, timed).dump();
+        INFO("scene " << s << ": " << text);
+        Motion_timing m;
+        const std::vector<Keyframe> keys = api::keys(text, o, 30, 5, "keys", &m);
+        const std::vector<Spline_segment<double>> sp = api::spline(text, o);
+        const Spline_input in = read_spline(parse_json_keeping_numbers(text));
+        REQUIRE(m.key_time.size() == sp.size() + 1);
+        if (timed) CHECK(m.key_time == in.times);
+        else CHECK(m.key_time.back() == 5.0);
+        for (std::size_t j = 0; j < m.key_time.size(); ++j) {
+            // the key's pose is a sample of the file, at the key's time
+            const auto at = std::find_if(keys.begin(), keys.end(), [&](const Keyframe& k) { return k.time == m.key_time[j]; });
+            REQUIRE(at != keys.end());
+            const Vec3<double> p = evaluate_vector_double(in.nodes[j][0], "p");
+            worst_key = std::max(worst_key, relative(at->position, p));
+            if (j == 0 || j + 1 == m.key_time.size()) continue;
+            // the two one-sided jets at an interior key
+            const Frame_jet<double> L = evaluate_timed(sp, m, m.key_time[j], nullptr, true), R = evaluate_timed(sp, m, m.key_time[j]);
+            CHECK(relative(L.position, R.position) < 1e-12);
+            worst_v = std::max(worst_v, relative(L.velocity, R.velocity));
+            worst_w = std::max(worst_w, relative(cross(L.o, L.do_), cross(R.o, R.do_)));  // omega = o x o' (an RMDF)
+            // the plain linear map of each segment onto its span (every a_j = 1): the speed jumps
+            const Motion_timing lin = key_timing(sp, m.key_time, 0, false);
+            const Frame_jet<double> L0 = evaluate_timed(sp, lin, m.key_time[j], nullptr, true), R0 = evaluate_timed(sp, lin, m.key_time[j]);
+            linear_jumps.push_back(relative(L0.velocity, R0.velocity));
+        }
+        // the factors stay moderate (the chain does not run away)
+        for (double a : m.a) CHECK(std::abs(std::log(a)) < 2.5);
+        // the file's times increase, start at the first key and end at the last
+        CHECK(keys.front().time == m.key_time.front());
+        CHECK(keys.back().time == m.key_time.back());
+        for (std::size_t k = 1; k < keys.size(); ++k) CHECK(keys[k].time > keys[k - 1].time);
+        ++scenes;
+    }
+    std::sort(linear_jumps.begin(), linear_jumps.end());
+    linear_median_jump = linear_jumps[linear_jumps.size() / 2];
+    INFO("worst key position " << worst_key << ", velocity jump " << worst_v << ", angular velocity jump " << worst_w << "; linear map: median jump "
+                               << linear_median_jump);
+    CHECK(scenes == 24);
+    CHECK(worst_key < 1e-9);
+    CHECK(worst_v < 1e-6);
+    CHECK(worst_w < 1e-6);
+    CHECK(linear_median_jump > 1e-2);  // (what the chained factors remove: the test can fail)
+}
+
+TEST_CASE("a first node by position only is level and looks at the target; straight down is refused", "[spline][motion][input]") {
+    const Spline_input in = read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [6, 8, 3]}, {"p": [0, 9, 2]}]})"));
+    CHECK(in.level_first);
+    const std::vector<Node<double>> nodes = evaluate_nodes_double(in);
+    const Vec3<double> p = nodes[0].p, u = nodes[0].u, v = nodes[0].v;
+    CHECK(std::abs(u.z) < 1e-15);                                 // the horizon level
+    CHECK(norm(cross(u, v) - p / norm(p)) < 1e-15);               // u x v = o: the camera looks along -o, at the origin
+    CHECK(v.z > 0);                                               // image up is world up's side
+    CHECK(std::abs(norm(u) - 1) + std::abs(norm(v) - 1) < 1e-15);
+    try {
+        read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [0, 0, 5]}, {"p": [0, 9, 2]}]})"));
+        FAIL("a camera straight above the target was given a level pose");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "nodes[0].p");
+        CHECK(std::string(e.what()).find("straight down") != std::string::npos);
+    }
+}
+
+TEST_CASE("glTF is +Y up: the exported keys are the input's (x, y, z) as (x, z, -y), the view turned alike", "[export]") {
+    const std::string text = example("orbit_free");
+    const std::vector<Keyframe> keys = api::keys(text, api::Options{}, 30, 5);
+    const std::vector<Track_sample> y_up = read_track(api::export_bytes(keys, "glb", "z"), "gltf");
+    const std::vector<Track_sample> as_is = read_track(api::export_bytes(keys, "glb", "y"), "gltf");
+    REQUIRE(y_up.size() == keys.size());
+    REQUIRE(as_is.size() == keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const Vec3<double>& p = keys[k].position;
+        CHECK(norm(y_up[k].position - Vec3<double>(p.x, p.z, -p.y)) < 1e-5 * norm(p));  // (glTF stores float)
+        CHECK(norm(as_is[k].position - p) < 1e-5 * norm(p));
+        // the camera looks along its local -Z, at the origin in both
+        const Vec3<double> look = sandwich(y_up[k].rotation, Vec3<double>(0, 0, -1));
+        CHECK(dot(look, -y_up[k].position / norm(y_up[k].position)) > 1 - 1e-9);
+    }
 }

@@ -228,14 +228,19 @@ def audit_track(track: Union[PathLike, bytes, bytearray], format: Optional[str] 
     return _rmdf.audit_track_file(_os.fspath(track), format or "", half_fov, camera or "", target, target_node or "")
 
 
-def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fps: float = 30, duration: float = 5, by: str = "t",
-           tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None) -> bytes:
+def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fps: float = 30, duration: float = 5, by: str = "keys",
+           up: str = "z", tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None) -> bytes:
     """The camera motion of a spline or segment as glTF 2.0 (.gltf, buffer embedded), .glb or CSV
-    keys (``rmdf export``).  Returns the bytes; with path, also writes them there."""
-    if by not in ("t", "arclength"):
-        raise InputError("by: must be t or arclength", "by")
+    keys (``rmdf export``).  ``by="keys"``: each node at its ``"time"`` (else spaced by chord length
+    over ``duration``), the velocity continuous at every key; ``"t"``, ``"arclength"``: uniform over
+    ``duration``.  glTF and GLB are +Y up (``up="z"`` converts +Z-up input).  Returns the bytes; with
+    path, also writes them there."""
+    if by not in ("keys", "t", "arclength"):
+        raise InputError("by: must be keys, t or arclength", "by")
+    if up not in ("z", "y"):
+        raise InputError("up: must be z or y", "up")
     o = _options(None, None, tolerance, max_degree, parametrization)
-    out = _rmdf.export(_text(data, "data"), o, format, _number(fps, "fps"), _number(duration, "duration"), by == "arclength")
+    out = _rmdf.export(_text(data, "data"), o, format, _number(fps, "fps"), _number(duration, "duration"), by, up)
     if path is not None:
         _write(path, out)
     return out

@@ -55,11 +55,20 @@ struct Spline_input {
     std::vector<char> free_roll;              ///< per node: 1 when u, v were not given
     Expr3 t_i;                                ///< empty when free_tangent
     bool free_tangent = false;
+    /// Each node's key time in seconds ("time", strictly increasing), or empty: then rmdf spaces the
+    /// keys by chord length over the export's duration (io/export.hpp, key_times).  Times shape the
+    /// motion's timing only, never its geometry or its certificate's claims.
+    std::vector<double> times;
+    bool level_first = false;  ///< the first node gave p only: its frame is the level one (level_frame_text)
 
     bool has_free() const;
 };
 /// \throws Input_error naming the field ("nodes[2].u[1]", ...).
 Spline_input read_spline(const nlohmann::json& j);
+/// The level frame (u, v) of a camera at p looking at the origin, world up +Z, as exact expressions
+/// of p's text: u = (e3 x p)/|e3 x p| horizontal, v = o x u.  \throws Input_error when p lies on
+/// the vertical axis (no level roll).
+std::array<Expr3, 2> level_frame_text(const nlohmann::json& p, const std::string& where);
 
 /// What rmdf chose for a spline's free parameters, as exact text (decimals): the initial tangent
 /// when it was free, the frame of every free node.
