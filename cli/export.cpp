@@ -7,7 +7,7 @@ CLI::App* add_export(CLI::App& app, Options& o) {
     CLI::App* exp = app.add_subcommand("export", "export the camera motion to glTF 2.0 (.gltf, .glb) or CSV");
     exp->add_option("FILE", o.file, "spline or segment input (JSON)")->required();
     exp->add_option("--format", o.format, "gltf (JSON, buffer embedded), glb (binary glTF) or csv")->check(CLI::IsMember({"gltf", "glb", "csv"}));
-    exp->add_option("--fps", o.fps, "keys per second")->check(finite_range(0.01, 10000.0));
+    exp->add_option("--fps", o.fps, "frames per second (every key time is a sample too)")->check(finite_range(0.01, 10000.0));
     exp->add_option("--duration", o.duration, "seconds, when the nodes carry no times (default 5)")->check(finite_range(0.001, 1e6));
     exp->add_option("--by", o.by,
                     "keys (default: each node at its \"time\", else spaced by chord length over --duration; C1 at every key), "

@@ -121,7 +121,7 @@ Frame_jet<double> evaluate_timed(const std::vector<Spline_segment<double>>& sp, 
 std::vector<Keyframe> timed_keyframes(const std::vector<Spline_segment<double>>& sp, const Motion_timing& m, double fps) {
     const std::vector<double>& T = m.key_time;
     std::vector<double> times;
-    const double first = std::ceil(T.front() * fps - 1e-9), last = std::floor(T.back() * fps + 1e-9);
+    const double first = std::ceil(T.front() * fps - 1e-9) + 0.0, last = std::floor(T.back() * fps + 1e-9);  // (+ 0.0: no -0)
     if (last - first > 1e7) throw Input_error("fps", "more than 1e7 frames over the key times");
     for (double k = first; k <= last; ++k) times.push_back(k / fps);
     for (double t : T) times.push_back(t);

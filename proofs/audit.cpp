@@ -135,6 +135,7 @@ json measured(const Rational_curve& g, const Rational_curve& r, double a) {
     for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
         const double s = a * t.get_d() / ((1 - t.get_d()) + a * t.get_d());
+        if (!std::isfinite(s)) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
         if (!frame_defined(g, t) || !frame_defined(r, Rational(s))) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
         const Rational_jet x = evaluate(g, t), y = evaluate(r, Rational(s));
         auto d = [](const VR& u, const VR& v) { return std::sqrt(norm2(VR(u - v)).get_d()); };
@@ -204,7 +205,7 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
             comparisons.push_back(compare_to_interpolant(g, r, scale, turn, m));
             any = any || m;
             const double a = std::sqrt(Rational(comparisons.back()["moebius_a_squared"].get<std::string>()).get_d());
-            if (a > 0) measures.push_back(measured(g, r, a));
+            if (a > 0 && std::isfinite(a)) measures.push_back(measured(g, r, a));  // (a^2 beyond double: no measure, as for a = 0)
         }
         const bool refused = !witness_json(ref)["refused"].empty();
         Claim mt{"matches-interpolant", format::audit_statement("matches-interpolant"), any ? Verdict::proved : (refused ? Verdict::undecided : Verdict::refuted),

@@ -157,6 +157,7 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
     Chain ch = certify_chain(in, labels, overrides, opt0);
     auto depends_on_choice = [&](const Chain& c) {
         if (c.failed_at < 0) return false;
+        if (c.failed_at > 0) return true;  // (its t_i is the curve before it's final tangent: the witness's, within tolerance)
         if (choice && choice->t_i) return true;
         if (choice)
             for (const auto& f : choice->frames)
@@ -181,9 +182,11 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
     if (depends_on_choice(ch))
         throw No_interpolant("segment " + std::to_string(ch.failed_at) + " (nodes " + std::to_string(ch.failed_at) + " -> " +
                              std::to_string(ch.failed_at + 1) + ") admits no interpolant for the data that the choices before it give it (" +
-                             (choice && (choice->t_i || !choice->frames.empty()) ? "rmdf's free rolls or t_i" : "the branches picked") +
-                             "), and no other pick of branches carried the motion on: this is no refutation of the keys (key every roll "
-                             "and give t_i for one)");
+                             (choice && (choice->t_i || !choice->frames.empty()) ? "rmdf's free rolls or t_i, "
+                                                                                 : "") +
+                             "the branches picked and the final tangent of the curve before it, which the keys fix only within the "
+                             "interpolation tolerance), and no other pick of branches carried the motion on: this is no refutation of "
+                             "the keys (free the rolls, or split the motion at node " + std::to_string(ch.failed_at) + " and give its t_i)");
     json& wsegs = ch.wsegs;
     const json &segs = ch.segs, &asegs = ch.asegs, &joints = ch.joints;
     const bool refuted = ch.refuted, undecided = ch.undecided;

@@ -201,11 +201,23 @@ TEST_CASE("spline certificates: segments chained exactly, joints proved, and the
         seal(e2);
         CHECK_FALSE(verify_certificate(e2.dump()).ok());
     }
+    // a middle segment without interpolant refutes nothing about the keys: its t_i is the final
+    // tangent of the curve before it, which the keys fix only within the interpolation tolerance
     const std::string text = read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json");
-    const json cert = certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
+    try {
+        certify_spline(text, read_spline(parse_json_keeping_numbers(text)), Certify_options{});
+        FAIL("a refutation resting on segment 0's curve was certified");
+    } catch (const No_interpolant& e) {
+        CHECK(std::string(e.what()).find("segment 1 (nodes 1 -> 2)") != std::string::npos);
+        CHECK(std::string(e.what()).find("no refutation of the keys") != std::string::npos);
+    }
+    // the same two keys as a spline of their own, t_i given (segment 0's final tangent, in decimals):
+    // refuted, and the refutation verifies
+    const std::string first = read_file_limited(source_dir() + "/tests/data/spline_first_fails.json");
+    const json cert = certify_spline(first, read_spline(parse_json_keeping_numbers(first)), Certify_options{});
     CHECK(cert["verdict"] == "refuted");
-    REQUIRE(cert["segments"].size() == 2);  // the motion stops at the segment without an interpolant
-    CHECK(cert["segments"][1]["verdict"] == "refuted");
+    REQUIRE(cert["segments"].size() == 1);
+    CHECK(cert["segments"][0]["verdict"] == "refuted");
     CHECK(cert["joints"].size() == 0);
     CHECK(verify_certificate(cert.dump()).ok());
 }

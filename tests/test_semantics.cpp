@@ -354,6 +354,24 @@ TEST_CASE("semantics: a spline refutes only what its statement determines, not w
     }
 }
 
+TEST_CASE("semantics: the third red team's forgeries -- a middle segment refuted by a curve turned 5e-10, enclosures off by 1e90", "[semantics]") {
+    // F4: segment 0's curve turned by 5e-10 (within the interpolation tolerance) moves segment 1's t_i, the final
+    // tangent of that curve, across (35): the same statement has a valid proved certificate
+    const Verification v4 = verify_certificate(redteam("F4_spline_refuted_by_a_turned_curve.json"));
+    REQUIRE(v4.status == Verification::Status::invalid);
+    CHECK(v4.failures.front().find("the final tangent of segment 0's curve") != std::string::npos);
+    CHECK(verify_certificate(redteam("F4_honest_proved.json")).ok());
+    // F5: branch A 1e-45 inside (35): lambda 2e180 claimed in [1, 2], A_j in [7, 7]; the checker's 40-digit enclosure
+    // is not finite there, so it rises in precision (then exact signs) and finds each claim false
+    const Verification v5 = verify_certificate(redteam("F5_false_enclosures_near_35.json"));
+    REQUIRE(v5.status == Verification::Status::invalid);
+    CHECK(v5.failures.front().find("excludes the true value") != std::string::npos);
+    CHECK(verify_certificate(redteam("F5_honest_proved.json")).ok());
+    // F6 (the certifier): an audited curve whose Moebius factor a^2 is beyond double no longer ends in SIGFPE
+    const json a = api::audit(text_of("examples/example1.json"), redteam("F6_audit_curve_a_beyond_double.json"), api::Options{});
+    CHECK(verify_certificate(a.dump()).ok());
+}
+
 TEST_CASE("semantics: an audit by control points says the same whatever unit complex factor its recovered A holds", "[semantics]") {
     // the red team's data (Example 1 with u_f turned by 6e-10: interpolation holds with u_1 missed by 6e-10) and its two
     // forgeries (A times 1 -+ 4.5e-10 i, claims re-derived): rejected, and completed they say what the honest one says

@@ -14,7 +14,7 @@ schema = json.load(open(f"{src}/reports/certificate-v4.schema.json"))
 validator = jsonschema.Draft202012Validator(schema)
 jobs = [["certify", f"{src}/examples/example{n}.json"] for n in (1, 2, 3)]
 jobs += [["certify", f"{src}/examples/orbit_free.json"], ["certify", f"{src}/examples/helix4_quarter.json"], ["certify", f"{src}/tests/data/rho1_zero_at_k.json"], ["certify", f"{src}/tests/data/no_interpolant.json"],
-         ["certify", f"{src}/tests/data/spline_middle_fails.json"]]
+         ["certify", f"{src}/tests/data/spline_first_fails.json"]]
 jobs += [["audit", f"{src}/examples/example1.json", f"{src}/examples/audit/example1_{kind}.json"]
          for kind in ("quaternion", "matrix", "control_points")]
 jobs += [["audit", f"{src}/examples/example2.json", f"{src}/examples/audit/example1_quaternion.json"]]  # refuted

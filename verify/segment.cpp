@@ -590,13 +590,24 @@ void check_enclosures(Seg& s, const Jv& v) {
         const Branch_facts& f = s.facts.branch[b];
         const Lazy a(s.curves[n].a);
         const Lazy K(Rational(s.k[b]));
+        // the claimed [lo, hi] must hold the true value: proved when the checker's own enclosure lies
+        // inside it, refuted when outside, at rising precision; where neither is decided (an end of the
+        // claim within every enclosure, or no enclosure finite: a divisor below the precision), by the
+        // exact signs of value - lo and hi - value (beyond the exact stage: cannot verify)
         auto meets = [&](const Jv& x, const Lazy& value, const std::string& field) {
             Rational lo, hi;
             rd.enclosure(x, field, lo, hi);
-            const Interval c = value.enclosure(precision::filter[1]);
-            if (!Scalar_traits<Interval>::is_finite(c)) return;
-            if (hi < to_rational(lower(c)) || lo > to_rational(upper(c)))
-                rd.fail(field, "excludes the true value (the checker encloses it in " + enclosure_text(c, 10) + ")");
+            for (std::size_t k = 1; k < std::size(precision::filter); ++k) {
+                const Interval c = value.enclosure(precision::filter[k]);
+                if (!Scalar_traits<Interval>::is_finite(c)) continue;
+                const Rational cl = to_rational(lower(c)), cu = to_rational(upper(c));
+                if (hi < cl || lo > cu) {
+                    rd.fail(field, "excludes the true value (the checker encloses it in " + enclosure_text(c, 10) + ")");
+                    return;
+                }
+                if (lo <= cl && cu <= hi) return;
+            }
+            if ((value - Lazy(lo)).sign() < 0 || (Lazy(hi) - value).sign() < 0) rd.fail(field, "excludes the true value (decided by exact signs)");
         };
         meets(rd.member(e, q, "cos_beta"), f.cos_beta, q + ".cos_beta");
         meets(rd.member(e, q, "sin_beta"), f.sin_beta, q + ".sin_beta");

@@ -136,9 +136,14 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, 0);
             // a refutation is a fact about the statement only when this segment's data are the
             // statement's alone: no free roll up to its end node, no chosen t_i, no branch picked
-            // among two before it (else the witness's choice, not the data, made it fail)
+            // among two before it, and no curve before it: segment j's t_i is the final tangent of
+            // segment j - 1's curve, which the statement fixes only within the interpolation
+            // tolerance (a curve turned by 1e-10 moves it), so only segment 0 can be refuted
             std::string why;
             if (chosen_t) why = "witness.choice.t_i";
+            if (why.empty() && j > 0)
+                why = "its t_i, the final tangent of segment " + std::to_string(j - 1) + "'s curve (witness.segments[" + std::to_string(j - 1) +
+                      "]), which the statement fixes only within the interpolation tolerance";
             for (std::size_t node : free_nodes)
                 if (why.empty() && node <= j + 1) why = "the free roll of node " + std::to_string(node) + " (witness.choice.frames)";
             if (why.empty() && fork >= 0) why = "the branch picked on segment " + std::to_string(fork) + " (witness.segments[" + std::to_string(fork) + "].chosen)";
