@@ -151,23 +151,34 @@ def build(scene, cam, target, certify=True, rolls="FREE"):
         scene.frame_set(f)
         targets.append(target.matrix_world.translation.copy())
     keys, report = [], []
+    # the motion in time: each node keyed at its frame, the velocity continuous at every key
+    # (rmdf export --by keys: a Moebius factor per segment, chained), sampled at every frame
+    fps = scene.render.fps / scene.render.fps_base
+    timed = {"nodes": [dict(n, time=f / fps) for n, f in zip(data["nodes"], frames)]}
+    if "t_i" in data:
+        timed["t_i"] = data["t_i"]
+    for n in timed["nodes"][1:]:
+        if rolls != "KEYED":
+            n.pop("u", None), n.pop("v", None)  # (the rolls rmdf chose are chosen again, the same)
+    try:
+        csv = rmdf.export(timed, format="csv", fps=fps, by="keys", up="z", parametrization="balanced").decode()
+    except rmdf.Error as e:
+        raise RmdfError(str(e)) from None
+    rows = [[float(x) for x in line.split(",")] for line in csv.splitlines()[1:]]
     for j, g in enumerate(spl["segments"]):
-        seg = segment(data, j, g["t_i"])
-        f0, f1 = frames[j], frames[j + 1]
-        n = f1 - f0 + 1
-        s = next(x for x in rmdf.sample(seg, n, parametrization="balanced") if x["branch"] == g["chosen"])
         verdict = "not certified"
         if certify:
-            verdict = rmdf.certify(seg, parametrization="balanced")["verdict"]
-        report.append({"segment": j, "frames": [f0, f1], "chosen": g["chosen"], "admissible": g["admissible"],
+            verdict = rmdf.certify(segment(data, j, g["t_i"]), parametrization="balanced")["verdict"]
+        report.append({"segment": j, "frames": [frames[j], frames[j + 1]], "chosen": g["chosen"], "admissible": g["admissible"],
                        "k": g["k"], "verdict": verdict})
-        for i in range(n if j == len(spl["segments"]) - 1 else n - 1):
-            f = f0 + i
-            w = i / (n - 1)
-            tgt = targets[j].lerp(targets[j + 1], w)  # the target's path between its keyed positions
-            pos = Vector(s["position"][i]) + tgt
-            rot = Matrix((s["u"][i], s["v"][i], s["o"][i])).transposed().to_quaternion()  # columns u, v, o
-            keys.append((f, pos, rot))
+    for t, x, y, z, qw, qx, qy, qz in rows:
+        f = round(t * fps)
+        if abs(f - t * fps) > 1e-6:
+            continue  # (every key is at a frame here: the file holds frames only)
+        j = max(k for k in range(len(frames) - 1) if frames[k] <= f) if f < frames[-1] else len(frames) - 2
+        w = (f - frames[j]) / (frames[j + 1] - frames[j])
+        tgt = targets[j].lerp(targets[j + 1], w)  # the target's path between its keyed positions
+        keys.append((f, Vector((x, y, z)) + tgt, Quaternion((qw, qx, qy, qz))))
     # replace the location and rotation animation
     action = cam.animation_data.action
     for fc in [fc for fc in action.fcurves if fc.data_path in ("location", "rotation_euler", "rotation_quaternion", "rotation_axis_angle")]:

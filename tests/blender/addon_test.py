@@ -81,6 +81,20 @@ def check_motion(sc, cam, target, target_at, keyed=True):
         q = look_at(p, roll).to_matrix()
         for c in range(3 if keyed or n == 0 else 0):  # image axes x, y and the view axis (free rolls: the first pose only)
             assert (Vector(m.col[c][:3]) - q.col[c]).length < 1e-4, (f, c, m, q)
+    # no jerk at a key: the velocity from the frames on either side of each interior key (one-sided second-order
+    # differences) differs by no more than those differences' own error, |p"'| h^2 / 3 on each side (estimated by
+    # the third differences of the same frames); a segment mapped linearly onto its frames jumps by tens of %
+    def at(f):
+        sc.frame_set(f)
+        return cam.matrix_world.translation.copy() - target.matrix_world.translation
+    for f, p, roll in POSES[1:-1]:
+        left = (3 * at(f) - 4 * at(f - 1) + at(f - 2)) / 2
+        right = (-3 * at(f) + 4 * at(f + 1) - at(f + 2)) / 2
+        third = ((at(f) - 3 * at(f - 1) + 3 * at(f - 2) - at(f - 3)).length + (at(f + 3) - 3 * at(f + 2) + 3 * at(f + 1) - at(f)).length) / 3
+        jump = (left - right).length
+        print(f"rmdf add-on test: velocity jump at the key of frame {f}: {jump / right.length:.2e} of the speed "
+              f"(the differences' own error {third / right.length:.2e})")
+        assert jump <= 1.5 * third + 1e-5 * right.length, (f, jump, third, left, right)
     for f in range(1, 101):
         sc.frame_set(f)
         m = cam.matrix_world
