@@ -444,7 +444,7 @@ TEST_CASE("key times: every key at its time on a sample, the velocity and angula
     CHECK(linear_median_jump > 1e-2);  // (what the chained factors remove: the test can fail)
 }
 
-TEST_CASE("a first node by position only is level and looks at the target; straight down is refused", "[spline][motion][input]") {
+TEST_CASE("a first node by position only is level and looks at the target, and straight down is refused", "[spline][motion][input]") {
     const Spline_input in = read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [6, 8, 3]}, {"p": [0, 9, 2]}]})"));
     CHECK(in.level_first);
     const std::vector<Node<double>> nodes = evaluate_nodes_double(in);
