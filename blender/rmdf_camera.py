@@ -12,6 +12,13 @@ the interpolant chosen, the degree k of rho and whether its certificate (`rmdf c
 proved, and the motion's shape: its length over the polyline through the keys, the view's sweep,
 the largest horizon tilt and whether it dips below the lowest key.
 
+The usual rig works as it is: a camera aimed by a Track To (or Damped Track, Locked Track)
+constraint gives its keyed poses as the constraint aims them, the constraint's target is the target
+when the panel names none, and the constraint is muted once the motion is built (said in the
+report: the RMDF keys aim at the target themselves).  Each node is keyed at its frame with the
+velocity continuous there (rmdf export --by keys); the scene's frame range becomes the motion's.
+Every error is one line in Blender's report, never a traceback.
+
 Rolls: "free" (recommended) keeps the first key's pose and only the positions of the later keys:
 rmdf chooses their rolls and the initial direction for the shortest motion (a rotation-minimizing
 camera cannot keep a level horizon on an orbit without looping: keyed level rolls give paths of
@@ -46,10 +53,26 @@ def _import_rmdf():
         pass
     prefs = bpy.context.preferences.addons.get(__name__)
     path = prefs.preferences.module_path if prefs else ""
-    for p in filter(None, [path, os.environ.get("RMDF_PYTHONPATH", "")]):
+    tried = []
+    if path:
+        # "//dir" is relative to the .blend file (Blender's convention), a plain relative path too; an
+        # unsaved file has no folder to resolve it against
+        if path.startswith("//") or not os.path.isabs(path):
+            if not bpy.data.filepath:
+                raise RmdfError(f"the preference's module path '{path}' is relative and this .blend file is not saved: "
+                                "give an absolute path, or save the file")
+            path = os.path.normpath(os.path.join(os.path.dirname(bpy.data.filepath), path[2:] if path.startswith("//") else path))
+        tried.append(path)
+    if os.environ.get("RMDF_PYTHONPATH"):
+        tried.append(os.environ["RMDF_PYTHONPATH"])
+    for p in tried:
         if p not in sys.path:
             sys.path.append(p)
-    import rmdf  # raises ImportError with Python's message
+    try:
+        import rmdf
+    except ImportError as e:
+        raise RmdfError(f"cannot import the rmdf module ({e}); looked in {', '.join(repr(t) for t in tried) or 'sys.path only'} "
+                        "(set the add-on's preference: the folder that holds the package rmdf)") from None
     return rmdf
 
 
@@ -134,9 +157,18 @@ def segment(data, j, t_i):
     return {"p_i": n0["p"], "u_i": n0["u"], "v_i": n0["v"], "p_f": n1["p"], "u_f": n1["u"], "v_f": n1["v"], "t_i": t_i}
 
 
+AIM_CONSTRAINTS = ("TRACK_TO", "DAMPED_TRACK", "LOCKED_TRACK")
+
+
+def aim_constraints(cam):
+    """The camera's active aim constraints (Track To, Damped Track, Locked Track) with a target."""
+    return [c for c in cam.constraints if c.type in AIM_CONSTRAINTS and not c.mute and getattr(c, "target", None) is not None]
+
+
 def build(scene, cam, target, certify=True, rolls="FREE"):
     """Builds the motion and replaces the camera's animation.  Returns the per-segment report."""
     rmdf = _import_rmdf()
+    aims = aim_constraints(cam)  # (they aim the keyed poses, read with them; muted once the motion aims itself)
     if cam.parent is not None:
         raise RmdfError(f"camera '{cam.name}' has a parent: clear it (Alt+P, keep transform) first")
     frames, data, miss = spline_input(scene, cam, target, rolls)
@@ -197,9 +229,14 @@ def build(scene, cam, target, certify=True, rolls="FREE"):
         if fc.data_path in ("location", "rotation_quaternion"):
             for k in fc.keyframe_points:
                 k.interpolation = "LINEAR"
+    warnings = []
+    for c in aims:
+        c.mute = True
+        warnings.append(f"muted the {c.type.replace('_', ' ').title()} constraint '{c.name}': the motion aims at the target itself")
+    # the scene plays the motion: its frame range is the motion's
+    scene.frame_start, scene.frame_end = frames[0], frames[-1]
     scene.frame_set(frames[0])
     shape = spl["shape"]
-    warnings = []
     if shape["length_over_chord"] > 1.5:
         warnings.append(f"long motion: {shape['length_over_chord']:.2f}x the polyline through the keys" +
                         (" (try Rolls: free)" if rolls == "KEYED" else ""))
@@ -228,13 +265,23 @@ class RMDF_OT_build_motion(bpy.types.Operator):
     def execute(self, context):
         scene, cam = context.scene, context.active_object
         target = scene.rmdf_target
+        aims = aim_constraints(cam)
+        if target is None and aims:
+            target = aims[0].target  # the rig's own aim: the object its Track To constraint follows
         if target is None:
             self.report({"ERROR"}, "rmdf: choose the target (the object imaged) in the rmdf panel")
             return {"CANCELLED"}
+        if aims and any(c.target != target for c in aims):
+            self.report({"ERROR"}, f"rmdf: the camera's constraint '{aims[0].name}' aims at '{aims[0].target.name}', "
+                                   f"not at the target '{target.name}': choose one")
+            return {"CANCELLED"}
         try:
             r = build(scene, cam, target, self.certify, scene.rmdf_rolls)
-        except (RmdfError, ImportError) as e:
+        except RmdfError as e:
             self.report({"ERROR"}, f"rmdf: {e}")
+            return {"CANCELLED"}
+        except Exception as e:  # an error of the rmdf module (rmdf.Error) or a bug: said in Blender's report, no traceback
+            self.report({"ERROR"}, f"rmdf: {type(e).__name__}: {e}")
             return {"CANCELLED"}
         scene.rmdf_report = json.dumps(r)
         bad = [s for s in r["segments"] if s["verdict"] not in ("proved", "not certified")]

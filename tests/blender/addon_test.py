@@ -150,5 +150,37 @@ print(f"rmdf-addon: length over the keys' polyline: keyed rolls {kl:.3f}, free r
 assert fl < 1.3 and fl < kl, (fl, kl)
 with open(os.path.join(out, "report_free.json"), "w") as f:
     json.dump(free, f, indent=1)
+# 5. the usual rig: a Track To constraint aims the keyed camera, no target chosen in the panel; the add-on takes the
+# constraint's target, mutes the constraint (saying so) and sets the frame range to the motion's
+sc, cam, target = scene((0, 0, 0))
+sc.rmdf_target = None
+sc.frame_start, sc.frame_end = 0, 250
+c = cam.constraints.new("TRACK_TO")
+c.target, c.track_axis, c.up_axis = target, "TRACK_NEGATIVE_Z", "UP_Y"
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+rig = json.loads(sc.rmdf_report)
+assert c.mute, "the Track To constraint still wins over the RMDF keys"
+assert any("muted the Track To constraint" in w for w in rig["warnings"]), rig["warnings"]
+assert (sc.frame_start, sc.frame_end) == (POSES[0][0], POSES[-1][0]), (sc.frame_start, sc.frame_end)
+for f in range(POSES[0][0], POSES[-1][0] + 1):
+    sc.frame_set(f)
+    m = cam.matrix_world
+    to_target = (target.matrix_world.translation - m.translation).normalized()
+    assert (-Vector(m.col[2][:3])).angle(to_target, 0.0) < 1e-4, f
+for f, p, roll in POSES:
+    sc.frame_set(f)
+    assert (cam.matrix_world.translation - Vector(p)).length < 1e-4, f
+print(f"rmdf-addon: Track To rig: {rig['warnings']}")
+# an error of the module is one line of Blender's report (from a script, the operator raises it), not a traceback:
+# a key straight behind the first one, o_f = o_i
+sc, cam, target = scene((0, 0, 0))
+cam.location = Vector(POSES[0][1]) * 2
+cam.keyframe_insert("location", frame=POSES[1][0])
+try:
+    bpy.ops.rmdf.build_motion()
+    raise AssertionError("a motion was built through o_f = o_i")
+except RuntimeError as e:
+    assert str(e).startswith("Error: rmdf:") and "o_f" in str(e) and "Traceback" not in str(e), str(e)
+    print(f"rmdf-addon: the error reported: {str(e).strip()}")
 print("rmdf-addon: segments", [(s["chosen"], s["k"], s["verdict"]) for s in r["segments"]])
 print("rmdf-addon: ok")
