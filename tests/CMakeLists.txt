@@ -49,6 +49,8 @@ if(TARGET _rmdf)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR}
             ${RMDF_PYTHON_BUILD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
 endif()
+add_test(NAME blender_imports_the_exported_camera_at_every_key_looking_at_the_target
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-import)
 add_test(NAME blender_written_tracks_are_measured_right
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_tracks.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender)
 # Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
