@@ -3,10 +3,13 @@
 #include "common.hpp"
 
 #include <cctype>
+#include <csignal>
 
 int main(int argc, char** argv) {
     using namespace rmdf;
     using namespace rmdf::cli;
+    // a file-size limit (ulimit -f) makes a write fail with EFBIG, said like a full disk, not a kill by SIGXFSZ
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App app{"rmdf: rational rotation-minimizing directed frames for camera motion (Farouki, Giannelli, Sestini 2011)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "rmdf " + api::version());

@@ -29,16 +29,18 @@ double integrate(F f) {
     return s;
 }
 
-/// One segment's best interpolant: the least length; `ok` false when none is admissible.
+/// One segment's best interpolant: the least cost (its length, plus `floor_weight` times how far it
+/// dips below the floor, the lowest key); `ok` false when none is admissible.
 struct Piece {
     bool ok = false;
     double length = 0;
+    double cost = 0;
     char label = 'A';
     V t_f;  ///< final unit tangent (user's coordinates)
 };
 
 Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, const V& vf, const V& t, double tol, const Construct_options& opt,
-            int& count) {
+            int& count, double floor, double floor_weight) {
     Piece best;
     Prepared<double> p;
     try {
@@ -52,12 +54,20 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
     ++count;
     for (int n = 0; n < c.count; ++n) {
         const Solution<double>& s = c.solution[n];
-        const double len = integrate([&](double x) { return norm(evaluate(s, x).velocity); });
-        if (!(len < infeasible) || (best.ok && len >= best.length)) continue;
+        // the length (16-point Gauss) and the lowest height at the same points and the end (user's z)
+        double len = 0, low = floor;
+        for (int h = 0; h < 2; ++h)
+            for (int q = 0; q < 8; ++q) {
+                const Frame_jet<double> f = evaluate(s, 0.5 * h + 0.25 * (gx[q] + 1));
+                len += 0.25 * gw[q] * norm(f.velocity);
+                low = std::min(low, dot(p.R.row[2], f.position));
+            }
+        const double cost = len + (floor_weight > 0 ? floor_weight * (floor - low) : 0.0);
+        if (!(cost < infeasible) || (best.ok && cost >= best.cost)) continue;
         const V tf = p.R * evaluate(s, 1.0).velocity;
         const double l = norm(tf);
         if (!(l > 0)) continue;
-        best = {true, len, s.label, tf / l};
+        best = {true, len, cost, s.label, tf / l};
     }
     return best;
 }
@@ -79,8 +89,11 @@ struct Problem {
     const Choice_options& opt;
     std::vector<std::array<V, 2>> level;  // the level frame of each node
     double chord = 0;
+    double floor = 0;  // the lowest key's height (z): the motion should not dip below it
+    bool penalize = true;  // the cost includes the floor's penalty (false: the length alone)
     int count = 0;
     int reached = 0;  // the most segments any motion tried got through
+    double weight() const { return penalize ? opt.floor_weight : 0.0; }
 
     /// The frame of node k at roll th (keyed nodes: as given).
     std::array<V, 2> frame(std::size_t k, double th) const {
@@ -97,11 +110,11 @@ struct Problem {
         double len = 0;
         for (std::size_t k = 0; k + 1 < m.p.size(); ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
-            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count);
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight());
             if (!s.ok) return infeasible;
             reached = std::max(reached, static_cast<int>(k) + 1);
             if (labels) labels->push_back(s.label);
-            len += s.length;
+            len += s.cost;
             t = s.t_f;
             a = b;
         }
@@ -127,10 +140,10 @@ struct Problem {
                 for (int r = 0; r < R; ++r) {
                     const double th = free ? -pi + 2 * pi * r / R : 0.0;
                     const std::array<V, 2> b = frame(k + 1, th);
-                    const Piece s = piece(m.p[k], P.frame[0], P.frame[1], m.p[k + 1], b[0], b[1], P.t, tol, opt.construct, count);
+                    const Piece s = piece(m.p[k], P.frame[0], P.frame[1], m.p[k + 1], b[0], b[1], P.t, tol, opt.construct, count, floor, weight());
                     if (!s.ok) continue;
                     Partial Q = P;
-                    Q.length += s.length;
+                    Q.length += s.cost;
                     Q.t = s.t_f;
                     Q.frame = b;
                     Q.th[k + 1] = th;
@@ -167,8 +180,9 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
-    Problem pb{m, tolerance, opt, {}, 0, 0, 0};
+    Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, 0, 0};
     for (std::size_t k = 0; k < n; ++k) {
+        pb.floor = std::min(pb.floor, m.p[k].z);
         if (!(norm(m.p[k]) > 0)) throw Input_error("nodes[" + std::to_string(k) + "].p", "zero vector (the distance |p| must be positive)");
         pb.level.push_back(level_frame(m.p[k]));
         if (k + 1 < n) pb.chord += norm(m.p[k + 1] - m.p[k]);
@@ -239,7 +253,19 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
         c.u.push_back(f[0]);
         c.v.push_back(f[1]);
     }
-    c.length_over_chord = pb.evaluate(c.t_i, th, &c.labels);
+    // (the labels of the chosen cost; the length alone, without the floor's penalty)
+    pb.evaluate(c.t_i, th, &c.labels);
+    pb.penalize = false;
+    c.length_over_chord = 0;
+    {
+        V t = c.t_i;
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const Piece s = piece(m.p[k], c.u[k], c.v[k], m.p[k + 1], c.u[k + 1], c.v[k + 1], t, tolerance, opt.construct, pb.count, pb.floor,
+                                  opt.floor_weight);
+            c.length_over_chord += s.length / pb.chord;
+            t = s.t_f;
+        }
+    }
     c.constructions = pb.count;
     return c;
 }

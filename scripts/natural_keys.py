@@ -23,6 +23,8 @@ import subprocess
 import sys
 import tempfile
 
+PEER_TIMING = []
+
 
 def level_pose(az, el, d):
     o = (math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el))
@@ -73,6 +75,40 @@ def quantile(v, q):
     return v[min(len(v) - 1, int(q * len(v)))] if v else float("nan")
 
 
+KEY_SECONDS = 30 / 24  # the peer's keys: Blender frames 1, 31, 61, ... at its default 24 fps
+
+
+def timing(rmdf, spline, tmp, by):
+    """The motion in time, from its export at 240 fps with the keys KEY_SECONDS apart: the largest relative jump
+    of the velocity at an interior key (one-sided second-order differences, whose own error is O(h^2)),
+    and the speed range max/min over the motion.  by "keys": node times and rmdf's C1 timing; "t": each segment
+    mapped linearly onto its span (the same key times: the keys are evenly spaced in time)."""
+    n = len(spline["nodes"])
+    data = json.loads(json.dumps(spline))
+    if by == "keys":
+        for k, node in enumerate(data["nodes"]):
+            node["time"] = repr(KEY_SECONDS * k)
+    path, out = os.path.join(tmp, "timed.json"), os.path.join(tmp, "timed.csv")
+    json.dump(data, open(path, "w"))
+    rc, _, se = run(rmdf, ["export", path, "--format", "csv", "--fps", "240", "--by", by, "--duration", repr(KEY_SECONDS * (n - 1)), "-o", out], tmp)
+    if rc != 0:
+        sys.exit(f"natural_keys: export failed: {se}")
+    rows = [[float(x) for x in line.split(",")] for line in open(out).read().splitlines()[1:]]
+    t = [r[0] for r in rows]
+    P = [r[1:4] for r in rows]
+    def d(i, j, h):
+        return [(P[j][c] - P[i][c]) / h for c in range(3)]
+    speeds = [math.dist(P[i + 1], P[i - 1]) / (t[i + 1] - t[i - 1]) for i in range(1, len(rows) - 1)]
+    jump = 0.0
+    for k in range(1, n - 1):
+        i = min(range(len(t)), key=lambda r: abs(t[r] - KEY_SECONDS * k))
+        h = t[i] - t[i - 1]
+        left = [(3 * P[i][c] - 4 * P[i - 1][c] + P[i - 2][c]) / (2 * h) for c in range(3)]
+        right = [(-3 * P[i][c] + 4 * P[i + 1][c] - P[i + 2][c]) / (2 * h) for c in range(3)]
+        jump = max(jump, math.dist(left, right) / math.hypot(*right))
+    return jump, max(speeds) / min(speeds)
+
+
 def blender_peer(rmdf, scenes):
     """Blender's own interpolation of the keys, measured: a row of the table, and its excess roll and
     aim by audit-track (the rmdf motions are rotation-minimizing and on axis by construction)."""
@@ -85,6 +121,8 @@ def blender_peer(rmdf, scenes):
         if r.returncode != 0:
             sys.exit("natural_keys: Blender failed: " + r.stdout[-2000:] + r.stderr[-2000:])
         m = json.load(open(os.path.join(tmp, "measures.json")))
+        global PEER_TIMING
+        PEER_TIMING = [(x["speed_jump"], x["speed_range"]) for x in m]
         roll, off = [], []
         for s in range(len(scenes)):
             rc, so, se = run(rmdf, ["audit-track", os.path.join(tmp, f"scene{s}.csv"), "--json"], tmp)
@@ -155,6 +193,24 @@ def main():
               f"{quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
     if a.blender:
         blender_peer(rmdf, scenes)
+    # the motion in time: the free motions with the peer's key times, C1 by rmdf's chained Moebius factors or
+    # each segment mapped linearly onto its span; and the peer
+    print(f"\nIn time (keys {KEY_SECONDS} s apart, as the peer's; exported at 240 fps): velocity jump at the keys "
+          "(one-sided second-order differences, whose own error is O(h^2): rmdf's C1 jump is below 1e-6 analytically, by the tests) "
+          "and speed range (max/min over the motion; Blender's default handles ease in and out, so its speed nears 0 at the ends)\n")
+    print("| timing | scenes | speed jump at keys median | p90 | max | speed range median | p90 |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    rows = {"rmdf, C1 (export --by keys, the default)": "keys", "rmdf, each segment linear in time (--by t)": "t"}
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, by in rows.items():
+            meas = [timing(rmdf, spline_input(k, "free"), tmp, by) for k, x in zip(scenes, out["free"]) if x]
+            jumps, ranges = [j for j, _ in meas], [r for _, r in meas]
+            print(f"| {label} | {len(meas)} | {quantile(jumps, .5):.2e} | {quantile(jumps, .9):.2e} | {max(jumps):.2e} | "
+                  f"{quantile(ranges, .5):.3f} | {quantile(ranges, .9):.3f} |")
+    if a.blender:
+        jumps, ranges = [j for j, _ in PEER_TIMING], [r for _, r in PEER_TIMING]
+        print(f"| Blender's interpolation (peer: Bezier, auto-clamped handles) | {len(PEER_TIMING)} | {quantile(jumps, .5):.2e} | "
+              f"{quantile(jumps, .9):.2e} | {max(jumps):.2e} | {quantile(ranges, .5):.3f} | {quantile(ranges, .9):.3f} |")
     if a.certify:
         print(f"\nfree rolls: {certified}/{a.scenes} certified (every claim proved), {verified}/{a.scenes} verified by rmdf verify")
     for m in modes:

@@ -49,6 +49,19 @@ for s, keys in enumerate(scenes):
     length = sum((pts[j + 1] - pts[j]).length for j in range(n))
     chord = sum((Vector(keys[k + 1][0]) - Vector(keys[k][0])).length for k in range(len(keys) - 1))
     lowest_key = min(p[2] for p, _, _ in keys)
-    measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": max(0.0, lowest_key - min(p.z for p in pts))})
+    # in time: the velocity jump at each interior key (one-sided second-order differences over 0.01 frame) and the
+    # speed range max/min over the motion (central differences at the 40 samples per key interval)
+    def at(f):
+        sc.frame_set(int(math.floor(f)), subframe=f - math.floor(f))
+        return cam.matrix_world.translation.copy()
+    jump, h = 0.0, 0.01
+    for k in range(1, len(keys) - 1):
+        f = 1 + 30 * k
+        left = (3 * at(f) - 4 * at(f - h) + at(f - 2 * h)) / (2 * h)
+        right = (-3 * at(f) + 4 * at(f + h) - at(f + 2 * h)) / (2 * h)
+        jump = max(jump, (left - right).length / right.length)
+    speeds = [(at(1 + 30 * (len(keys) - 1) * (j + 0.5) / n) - at(1 + 30 * (len(keys) - 1) * (j - 0.5) / n)).length for j in range(1, n)]
+    measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": max(0.0, lowest_key - min(p.z for p in pts)),
+                     "speed_jump": jump, "speed_range": max(speeds) / min(speeds)})
 json.dump(measures, open(os.path.join(out, "measures.json"), "w"))
 print("natural-keys-blender: ok", len(measures))

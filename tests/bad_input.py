@@ -203,6 +203,22 @@ for args in [["construct", ex1], ["sample", ex1], ["sample", ex1, "--format", "n
              ["fuzz-merge", campaign], ["fuzz", "--cases", "2"], ["export", ex1, "--format", "csv", "-o", "-"]]:
     case(args, [WRITE], ["standard output", "No space left"], stdout_to="/dev/full", label=" ".join(args) + " > /dev/full")
 
+# ---- a campaign whose disk fills up: exit 11 naming the file, every complete line kept, and --resume completes it
+shard = path("full_disk.jsonl")
+r = subprocess.run(["bash", "-c", f"ulimit -f 8; exec {RMDF} fuzz --cases 60 --seed 3 --jobs 2 --out {shard}"], capture_output=True, timeout=300)
+count += 1
+if r.returncode != WRITE or "full_disk.jsonl" not in r.stderr.decode():
+    failures.append(f"fuzz on a full disk: exit {r.returncode}, stderr {r.stderr.decode().strip()[:300]}")
+lines = open(shard).read().split("\n")
+if any(l and not l.endswith("}") for l in lines[:-1]):
+    failures.append("fuzz on a full disk left a line cut in the middle before the last one")
+r = subprocess.run([RMDF, "fuzz", "--cases", "60", "--seed", "3", "--jobs", "2", "--out", shard, "--resume"], capture_output=True, timeout=300)
+r2 = subprocess.run([RMDF, "fuzz-report", shard], capture_output=True, timeout=300)
+count += 1
+if r.returncode != 0 or r2.returncode != 0:
+    failures.append(f"--resume after a full disk: exit {r.returncode} ({r.stderr.decode().strip()[:200]}), fuzz-report exit {r2.returncode} "
+                    f"({r2.stderr.decode().strip()[:200]})")
+
 # ---- the README's exit-code table holds every documented code
 codes_hpp = open(os.path.join(SRC, "cli/include/rmdf/cli/exit_codes.hpp")).read()
 codes = sorted(int(c) for c in re.findall(r"exit_\w+ = (\d+),", codes_hpp))

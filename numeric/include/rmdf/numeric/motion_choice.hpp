@@ -48,10 +48,14 @@ struct Choice_options {
     int tangent_grid = 1;
     int keyed_tangent_grid = 4;
     int keyed_sphere = 400;
+    /// The cost of dipping below the lowest key (world up +Z): the length plus this weight times the
+    /// dip, in the same units (0: the length alone).  scripts/natural_keys.py measures the price.
+    double floor_weight = 10;
     Construct_options construct = flying_options();
 };
 
-/// Chooses the free parameters of the least length over the chord polyline among the motions
+/// Chooses the free parameters of the least cost (length over the chord polyline, plus the floor's
+/// penalty: Choice_options::floor_weight) among the motions
 /// whose every segment admits an interpolant.  Deterministic.
 /// \throws Spline_error naming the first segment that blocks every motion tried, and saying which
 ///         node's roll to free; Input_error for bad data (a node's frame, a tangent along o_0).
