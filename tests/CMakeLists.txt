@@ -14,7 +14,10 @@ endif()
 add_dependencies(rmdf_tests rmdf rmdf-verify)
 # A ctest entry whose name matches no test case would pass silently (a ";" in a name splits it in
 # two such entries): a run that matched nothing fails.
-catch_discover_tests(rmdf_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
+# The red team's mutation passes (minutes each) carry the label "slow": `ctest -LE slow` is the quick
+# run while working; scripts/test.sh (and CI) runs everything.
+catch_discover_tests(rmdf_tests TEST_SPEC "~[redteam]" PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
+catch_discover_tests(rmdf_tests TEST_SPEC "[redteam]" PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched" LABELS slow)
 add_test(NAME report_renders_in_headless_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
 add_test(NAME report_figures_pass_the_layout_harness
@@ -86,5 +89,14 @@ add_test(NAME fuzz_campaign_as_a_slurm_job_array
 add_test(NAME fuzz_campaign_with_gnu_parallel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/parallel_hosts.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-parallel)
 set_tests_properties(fuzz_stops_on_signals_and_resumes fuzz_campaign_as_a_slurm_job_array fuzz_campaign_with_gnu_parallel
-  PROPERTIES LABELS cluster TIMEOUT 900)
+  PROPERTIES LABELS "cluster;slow" TIMEOUT 900)
 set_tests_properties(fuzz_campaign_as_a_slurm_job_array PROPERTIES SKIP_RETURN_CODE 77)
+
+# the other tests of more than a few seconds (Blender, Chromium's layout harness, an installed prefix, mpmath)
+foreach(t blender_addon_flies_the_camera_through_its_keyed_poses blender_written_tracks_are_measured_right
+        blender_imports_the_exported_camera_at_every_key_looking_at_the_target report_figures_pass_the_layout_harness
+        installed_package_serves_cmake_pkgconfig_and_python independent_reference_agrees_near_the_poles)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS slow)
+  endif()
+endforeach()
