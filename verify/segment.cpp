@@ -597,6 +597,13 @@ void check_enclosures(Seg& s, const Jv& v) {
         auto meets = [&](const Jv& x, const Lazy& value, const std::string& field) {
             Rational lo, hi;
             rd.enclosure(x, field, lo, hi);
+            if (lo == hi) {  // a point: the value is exactly lo (one exact zero test, no enclosure can show it)
+                const Interval c = value.enclosure(precision::filter[1]);
+                if ((Scalar_traits<Interval>::is_finite(c) && (hi < to_rational(lower(c)) || lo > to_rational(upper(c)))) ||
+                    (lo == 0 ? value.sign() : (value - Lazy(lo)).sign()) != 0)  // (0: the node's own sign, often decided already)
+                    rd.fail(field, "excludes the true value (a point; the checker encloses it in " + enclosure_text(c, 10) + ")");
+                return;
+            }
             for (std::size_t k = 1; k < std::size(precision::filter); ++k) {
                 const Interval c = value.enclosure(precision::filter[k]);
                 if (!Scalar_traits<Interval>::is_finite(c)) continue;
