@@ -322,12 +322,24 @@ void rho_at(const std::vector<Rational>& b, const Rational& t, Rational& value, 
         derivative = Rational(static_cast<long>(k)) * (b[k] - b[k - 1]);
         return;
     }
-    std::vector<Rational> w = b;
-    const Rational s = 1 - t;
+    // de Casteljau over Z (no gcd per step): with t = p/q and D the common denominator of b, W_j = D b_j,
+    // and each level W_j <- (q - p) W_j + p W_j+1 carries one factor q, divided out once at the end
+    mpz_class D = 1;
+    for (const Rational& x : b) mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), x.get_den_mpz_t());
+    std::vector<mpz_class> W(k + 1);
+    for (std::size_t j = 0; j <= k; ++j) W[j] = b[j].get_num() * (D / b[j].get_den());
+    const mpz_class& p = t.get_num();
+    const mpz_class& q = t.get_den();
+    const mpz_class qp = q - p;
     for (std::size_t r = 1; r < k; ++r)  // stop one level early: the last two points give rho'
-        for (std::size_t j = 0; j + r <= k; ++j) w[j] = s * w[j] + t * w[j + 1];
-    value = s * w[0] + t * w[1];
-    derivative = Rational(static_cast<long>(k)) * (w[1] - w[0]);
+        for (std::size_t j = 0; j + r <= k; ++j) W[j] = qp * W[j] + p * W[j + 1];
+    mpz_class Q;  // D q^(k-1): the denominator of the level's points
+    mpz_pow_ui(Q.get_mpz_t(), q.get_mpz_t(), static_cast<unsigned long>(k - 1));
+    Q *= D;
+    value = Rational(qp * W[0] + p * W[1], Q * q);
+    value.canonicalize();
+    derivative = Rational(mpz_class(static_cast<unsigned long>(k)) * (W[1] - W[0]), Q);
+    derivative.canonicalize();
 }
 
 namespace {

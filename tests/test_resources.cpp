@@ -151,6 +151,21 @@ TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker,
     }
 }
 
+TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digits ends within 5 s in rmdf audit", "[resources]") {
+    // the third outside red team's input: de Casteljau over Q (a gcd per step) took over a minute; over Z, seconds
+    double s = 0;
+    const std::string out = std::string(RMDF_TEST_TMP) + "/audit65.cert.json";
+    const int code = limited(std::string(RMDF_BINARY) + " audit " + source_dir() + "/examples/example1.json " + source_dir() +
+                                 "/tests/data/redteam/F7_audit_curve_65_big_rho_coefficients.json -o " + out,
+                             s);
+    INFO("rmdf audit exit " << code << " after " << s << " s");
+    CHECK(code == 5);  // (refuted: not an interpolant of Example 1)
+    CHECK(s < bound() + 0.5);
+    const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + out, s);
+    CHECK(v == 0);
+    CHECK(s < bound() + 0.5);
+}
+
 TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, with a documented exit code", "[resources]") {
     int n = 0;
     for (const auto& [name, data, tol] : hostile_inputs()) {
