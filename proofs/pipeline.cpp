@@ -6,6 +6,7 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/numeric/stage_clock.hpp"
+#include "rmdf/verify/data_facts.hpp"
 #include "rmdf/verify/format.hpp"
 
 namespace rmdf {
@@ -126,8 +127,32 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
 
     // 3. the construction over intervals at 64 ... 1064 bits taking the exact data-level
     //    decisions, then the CORE stage for a branch point still undecided
-    const Certified_construction& cc =
-        timed("certify: 3 interval construction", [&]() -> const Certified_construction& { return cert.construction.emplace(certified_construction(in, opt, ex.known)); });
+    const Certified_construction& cc = timed("certify: 3 interval construction", [&]() -> const Certified_construction& {
+        cert.construction.emplace(certified_construction(in, opt, ex.known));
+        // balanced and refused by max_degree: the refusal must hold for every factor a that balances the
+        // end speeds (k grows with a; verify/data_facts.hpp, emitted_at_half); where a/2 balances and emits
+        // the branch, the construction runs again with a/2 for it
+        const Certified_construction& first = *cert.construction;
+        if (first.decided && opt.parametrization == Parametrization::balanced && opt.max_degree > 0 &&
+            (first.c.branch[0].refused || first.c.branch[1].refused)) {
+            const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
+            Decision_log known = ex.known;
+            bool again = false;
+            for (int b = 0; b < 2; ++b) {
+                const int e = first.c.log.get_exponent(b);
+                if (!first.c.branch[b].refused || e == Decision_log::no_exponent) continue;
+                const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(mpz_class(1), mpz_class(1) << -e);
+                if (emitted_at_half(facts.branch[b], a, opt.max_degree) != 0) {
+                    for (int o = 0; o < 2; ++o)
+                        if (o != b && first.c.log.get_exponent(o) != Decision_log::no_exponent) known.set_exponent(o, first.c.log.get_exponent(o));
+                    known.set_exponent(b, e - 1);
+                    again = true;
+                }
+            }
+            if (again) cert.construction.emplace(certified_construction(in, opt, known));
+        }
+        return *cert.construction;
+    });
     cert.stages["construction"] = cc.stages;
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
 

@@ -372,6 +372,29 @@ TEST_CASE("semantics: the third red team's forgeries -- a middle segment refuted
     CHECK(verify_certificate(a.dump()).ok());
 }
 
+TEST_CASE("semantics: a refusal by max_degree holds for every balancing a, or the branch is emitted with a/2", "[semantics]") {
+    // a campaign case near -i (seed 11, case 27): branch A balances at a = 1 with k = 9 and at a = 1/2 with k = 5;
+    // with --max-degree 8 the certifier emits it at a = 1/2 (k grows with a), and a certificate that refuses it at
+    // a = 1 (completed with what the checker derives) is rejected: the refusal would rest on the witness's choice of a
+    const std::string t = text_of("tests/data/balanced_refusal_at_half.json");
+    Certify_options o;
+    o.parametrization = Parametrization::balanced;
+    const json full = segment_certificate(t, o);
+    REQUIRE(full["witness"]["curves"].size() == 1);
+    REQUIRE(full["witness"]["curves"][0]["rho"]["k"] == "9");
+    o.max_degree = 8;
+    const json limited = segment_certificate(t, o);
+    REQUIRE(limited["witness"]["refused"].empty());
+    REQUIRE(limited["witness"]["curves"].size() == 1);
+    CHECK(limited["witness"]["curves"][0]["parametrization"]["a"] == "1/2");
+    CHECK(limited["witness"]["curves"][0]["rho"]["k"] == "5");
+    CHECK(verify_certificate(limited.dump()).ok());
+    json forged = limited;
+    forged["witness"]["curves"] = json::array();
+    forged["witness"]["refused"] = json::array({{{"branch", "A"}, {"a", "1"}}});
+    rejected_semantically("branch A refused at a = 1 where a = 1/2 emits it", forged, "witness.refused");
+}
+
 TEST_CASE("semantics: an audit by control points says the same whatever unit complex factor its recovered A holds", "[semantics]") {
     // the red team's data (Example 1 with u_f turned by 6e-10: interpolation holds with u_1 missed by 6e-10) and its two
     // forgeries (A times 1 -+ 4.5e-10 i, claims re-derived): rejected, and completed they say what the honest one says

@@ -4,6 +4,7 @@
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/input/exact_input.hpp"
+#include "rmdf/verify/format.hpp"
 
 namespace rmdf {
 
@@ -150,6 +151,29 @@ Data_facts derive_data_facts(const Segment_input& in, const Rational& tolerance)
     s.n2 = s.o_f_equals_minus_o_i ? LV::j() : unit(of + LV::i());
     branches(s, vf);
     return s;
+}
+
+bool power_of_two(const Rational& a) {
+    if (a <= 0) return false;
+    const mpz_class& n = a.get_num();
+    const mpz_class& d = a.get_den();
+    auto pow2 = [](const mpz_class& x) { return x > 0 && mpz_popcount(x.get_mpz_t()) == 1 && mpz_sizeinbase(x.get_mpz_t(), 2) <= 4097; };
+    return (d == 1 && pow2(n)) || (n == 1 && pow2(d));
+}
+
+bool balances(const Branch_facts& b, const Rational& a) {
+    const Lazy s0 = end_speed2(b.A, 0), s1 = end_speed2(b.A, 1);
+    const Lazy a4 = Lazy(a * a * a * a), lim = Lazy(format::balance_limit2());
+    // speeds under t -> a t / ((1 - t) + a t): |o'(0)| a, |o'(1)| / a; ratio^2 = s1 / (s0 a^4)
+    const Lazy r = s1 / (s0 * a4);
+    return (r - lim).sign() <= 0 && (Lazy(1) - r * lim).sign() <= 0;
+}
+
+mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_degree) {
+    const Rational half = a / 2;
+    if (max_degree <= 0 || !power_of_two(half) || !balances(b, half)) return 0;
+    const mpz_class k = least_degree_above(b.q * Lazy(half));
+    return k <= max_degree ? k : mpz_class(0);
 }
 
 }  // namespace rmdf

@@ -133,24 +133,6 @@ struct Seg {
     std::vector<Ends> ends;
 };
 
-/// a = 2^e for an integer e (|e| <= 4096): the balanced parametrization's factors.
-bool power_of_two(const Rational& a) {
-    if (a <= 0) return false;
-    const mpz_class& n = a.get_num();
-    const mpz_class& d = a.get_den();
-    auto pow2 = [](const mpz_class& x) { return x > 0 && mpz_popcount(x.get_mpz_t()) == 1 && mpz_sizeinbase(x.get_mpz_t(), 2) <= 4097; };
-    return (d == 1 && pow2(n)) || (n == 1 && pow2(d));
-}
-
-/// The true interpolant's end speeds under the factor a: within the balance limit (enclosures).
-int balanced_for(const Branch_facts& b, const Rational& a) {
-    const Lazy s0 = end_speed2(b.A, 0), s1 = end_speed2(b.A, 1);
-    const Lazy a4 = Lazy(a * a * a * a), lim = Lazy(balance_limit2());
-    // speeds under t -> a t / ((1 - t) + a t): |o'(0)| a, |o'(1)| / a; ratio^2 = s1 / (s0 a^4)
-    const Lazy r = s1 / (s0 * a4);
-    return (r - lim).sign() <= 0 && (Lazy(1) - r * lim).sign() <= 0;
-}
-
 /// The witness's refusals ({"branch", "a"}) and curves, held to what the statement implies.
 void read_witness(Seg& s, const Jv& witness) {
     Reader& rd = s.rd;
@@ -168,7 +150,7 @@ void read_witness(Seg& s, const Jv& witness) {
         s.refused[b] = true;
         s.a[b] = rd.rational(rd.member(refused.items[n], p, "a"), p + ".a");
         if (!s.st.balanced && s.a[b] != 1) rd.reject(p + ".a", "the paper's parametrization has a = 1");
-        if (s.st.balanced && (!power_of_two(s.a[b]) || !balanced_for(s.facts.branch[b], s.a[b])))
+        if (s.st.balanced && (!power_of_two(s.a[b]) || !balances(s.facts.branch[b], s.a[b])))
             rd.reject(p + ".a", "not a power of two that balances the end speeds within 2.1");
     }
     for (std::size_t n = 0; n < curves.items.size(); ++n) {
@@ -184,6 +166,10 @@ void read_witness(Seg& s, const Jv& witness) {
         if (must_refuse != s.refused[b])
             rd.reject(w + ".refused", "branch " + label(b) + (must_refuse ? " needs" : " does not need") + " a degree k = " + s.k[b].get_str() +
                                           " above max_degree " + std::to_string(s.st.max_degree) + (must_refuse ? ": it must be refused" : ": it is refused"));
+        if (s.refused[b] && s.st.balanced)
+            if (const mpz_class k2 = emitted_at_half(s.facts.branch[b], s.a[b], static_cast<long>(s.st.max_degree)); k2 != 0)
+                rd.reject(w + ".refused", "branch " + label(b) + " is refused at a = " + to_string(s.a[b]) + ", but a/2 balances the end speeds too and needs k = " +
+                                              k2.get_str() + " within max_degree: a refusal must hold for every balancing a (emit it with a/2)");
         if (!s.refused[b]) s.emitted.push_back(b);
     }
     std::string want, have;

@@ -73,6 +73,17 @@ struct Data_facts {
 ///         Lazy_undecidable when a sign is beyond the exact stage.
 Data_facts derive_data_facts(const Segment_input& in, const Rational& tolerance);
 
+/// a = 2^e for an integer e (|e| <= 4096): the balanced parametrization's factors.
+bool power_of_two(const Rational& a);
+/// Whether the factor a balances the true interpolant's end speeds within the format's limit
+/// (format::balance_limit2: the squared speed ratio within [1/4.41, 4.41]), decided exactly.
+bool balances(const Branch_facts& b, const Rational& a);
+/// A refusal by max_degree in the balanced parametrization is a fact of the data only when no other
+/// balancing factor emits the branch: k grows with a (k = max(2, floor(q a) + 1)), so the one to try is
+/// a/2.  Returns its degree k when a/2 is a power of two that balances and needs k <= max_degree (then the
+/// branch must be emitted with a/2, by the certifier and in the checker's eyes), else 0.
+mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_degree);
+
 /// 16 |o'(t)|^2 at t = 0 (end 0) or 1 (end 1) of o = A i A* / |A|^2 for a quadratic A (9).
 template <class T>
 T end_speed2(const Quat<T> (&A)[3], int end) {
