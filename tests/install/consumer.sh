@@ -26,7 +26,8 @@ got=$("$work/pc-consumer" "$ex1")
 [ "$got" = "$want" ] || { echo "FAIL pkg-config consumer printed '$got'"; exit 1; }
 echo "ok   pkg-config consumer: $got"
 
-"$prefix/bin/rmdf" certify "$ex1" >/dev/null && echo "ok   installed command certifies Example 1"
+"$prefix/bin/rmdf" certify "$ex1" -o "$work/installed.cert.json" >/dev/null && echo "ok   installed command certifies Example 1"
+"$prefix/bin/rmdf-verify" "$work/installed.cert.json" >/dev/null && echo "ok   installed checker rmdf-verify accepts it"
 
 pydir=$(find "$prefix" -type d -name rmdf -path "*dist-packages*" | head -1)
 [ -n "$pydir" ] || { echo "FAIL the Python package is not installed"; exit 1; }
