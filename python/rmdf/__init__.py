@@ -86,6 +86,10 @@ class UnreliableWarning(UserWarning):
     whether that branch is admissible is rounding's decision; ``certify`` decides it exactly."""
 
 
+try:
+    import numpy as _numpy  # noqa: F401,E402  (sample's arrays: said at import, not in the middle of a call)
+except ImportError:  # pragma: no cover
+    raise ImportError("rmdf needs numpy for its sample arrays (Debian: apt-get install python3-numpy; or pip install numpy)") from None
 from . import _rmdf  # noqa: E402  (the classes above must exist before the extension raises them)
 
 __version__ = _rmdf.version()
@@ -112,18 +116,42 @@ def _decode(b, what):
         raise InputError(f"{what}: not UTF-8 text (byte {e.start}: {e.reason})", what) from None
 
 
+def _nonfinite(x, path):
+    """The path of the first NaN or infinity in a JSON-like value (numpy values too), or None."""
+    if hasattr(x, "tolist") and not isinstance(x, (str, bytes)):
+        x = x.tolist()
+    elif hasattr(x, "item") and not isinstance(x, (str, bytes, dict, list, tuple)):
+        x = x.item()
+    if isinstance(x, float):
+        return path if x != x or x in (float("inf"), float("-inf")) else None
+    if isinstance(x, dict):
+        for k, v in x.items():
+            p = _nonfinite(v, f"{path}.{k}" if path else str(k))
+            if p:
+                return p
+    if isinstance(x, (list, tuple)):
+        for i, v in enumerate(x):
+            p = _nonfinite(v, f"{path}[{i}]")
+            if p:
+                return p
+    return None
+
+
 def _text(x, what):
-    """JSON text of a dict (numbers may be numpy arrays and scalars), or the text of the file a str /
-    PathLike names, or bytes as text."""
+    """JSON text of a dict (numbers may be numpy arrays and scalars), a JSON text given as a str that
+    starts with "{", the text of the file a str / PathLike names, or bytes as text."""
     if isinstance(x, dict):
         try:
             return _json.dumps(x, allow_nan=False, default=_plain)
-        except ValueError as e:  # NaN or infinity
-            raise InputError(f"{what}: {e} (numbers must be finite)", what) from None
+        except ValueError:  # NaN or infinity: named by its place
+            field = _nonfinite(x, "") or what
+            raise InputError(f"{field}: not a finite number (NaN and infinities are not data)", field) from None
         except TypeError as e:
             raise InputError(f"{what}: {e}", what) from None
     if isinstance(x, (bytes, bytearray)):
         return _decode(bytes(x), what)
+    if isinstance(x, str) and x.lstrip().startswith("{"):
+        return x  # (JSON text, not a file name)
     if isinstance(x, (str, _os.PathLike)):
         try:
             with open(x, "rb") as f:
@@ -218,9 +246,14 @@ def audit_track(track: Union[PathLike, bytes, bytearray], format: Optional[str] 
     (then give format).  camera: the camera's name in a glTF file with several.  target: the
     point the camera images (x, y, z), the origin unless given; target_node: in a glTF file, the
     node whose position at each sample is the target instead."""
-    target = tuple(float(c) for c in target)
+    if isinstance(target, (str, bytes)):
+        raise InputError(f"target: expected three numbers (x, y, z), got the text {target!r}", "target")
+    try:
+        target = tuple(_number(c, "target") for c in target)
+    except TypeError:
+        raise InputError(f"target: expected three numbers (x, y, z), got {type(target).__name__}", "target") from None
     if len(target) != 3:
-        raise InputError("target: expected (x, y, z)", "target")
+        raise InputError(f"target: expected three numbers (x, y, z), got {len(target)}", "target")
     if isinstance(track, (bytes, bytearray)):
         if not format:
             format = "gltf"

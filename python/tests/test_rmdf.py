@@ -315,3 +315,24 @@ def test_double_within_rounding_of_zero_warns():
     data = load(os.path.join(SRC, "tests/data/within_rounding.json"))
     with pytest.warns(rmdf.UnreliableWarning, match="within rounding error of 0"):
         rmdf.construct(data)
+
+
+def test_inputs_as_a_user_gives_them():
+    # a NaN is named by its place; a JSON text given as a str is read as JSON, not as a file name
+    bad = load(EX1)
+    bad["p_f"] = [0, float("nan"), 0]
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(bad)
+    assert e.value.field == "p_f[1]" and "finite" in str(e.value)
+    bad["p_f"] = np.array([0.0, 2.0, np.inf])
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct(bad)
+    assert e.value.field == "p_f[2]"
+    text = open(EX1).read()
+    assert rmdf.construct(text) == rmdf.construct(EX1)
+    # a target given as text is an InputError naming target, not a bare ValueError
+    csv = rmdf.export(EX1, format="csv")
+    for target in ["0,0,0", (0, 0), (0, "x", 0)]:
+        with pytest.raises(rmdf.InputError) as e:
+            rmdf.audit_track(csv, format="csv", target=target)
+        assert e.value.field == "target"
