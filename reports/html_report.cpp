@@ -197,15 +197,29 @@ std::string axis_triad(const View& w) {
     }
     return out;
 }
-/// A legend box inside the figure, top right: (colour, text) rows.
-std::string legend(const std::vector<std::pair<std::string, std::string>>& rows) {
+/// A legend box inside the figure: (colour, text) rows, in the corner (top right, top left, bottom
+/// right; the axis triad holds the bottom left) that the fewest of `avoid` (the figure's points, its
+/// dots and their labels, projected by w) fall into, top right on a tie.
+std::string legend(const std::vector<std::pair<std::string, std::string>>& rows, const View* w = nullptr, const std::vector<V>& avoid = {}) {
     std::size_t wide = 0;
     for (const auto& r : rows) wide = std::max(wide, r.second.size());
-    const double width = 30 + 6.2 * static_cast<double>(wide), x = 394 - width;
-    std::string out = "<rect x=\"" + f2(x) + "\" y=\"6\" width=\"" + f2(width) + "\" height=\"" + f2(8 + 15.0 * static_cast<double>(rows.size())) +
+    const double width = 30 + 6.2 * static_cast<double>(wide), height = 8 + 15.0 * static_cast<double>(rows.size());
+    const double corners[3][2] = {{394 - width, 6}, {6, 6}, {394 - width, 394 - height}};
+    double x = corners[0][0], top = corners[0][1];
+    std::size_t fewest = static_cast<std::size_t>(-1);
+    for (const auto& c : corners) {
+        std::size_t inside = 0;
+        if (w)
+            for (const V& p : avoid) {
+                const double px = w->x(p), py = w->y(p);
+                inside += px > c[0] - 8 && px < c[0] + width + 8 && py > c[1] - 8 && py < c[1] + height + 8;
+            }
+        if (inside < fewest) fewest = inside, x = c[0], top = c[1];
+    }
+    std::string out = "<rect x=\"" + f2(x) + "\" y=\"" + f2(top) + "\" width=\"" + f2(width) + "\" height=\"" + f2(height) +
                       "\" fill=\"#fff\" fill-opacity=\"0.9\" stroke=\"#bbb\"/>\n";
     for (std::size_t k = 0; k < rows.size(); ++k) {
-        const double y = 19 + 15.0 * static_cast<double>(k);
+        const double y = top + 13 + 15.0 * static_cast<double>(k);
         out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" + rows[k].first +
                "\" stroke-width=\"2.5\"/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second + "</text>\n";
     }
@@ -302,15 +316,20 @@ std::string curve_figures(const Curve& c, int n) {
     out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
     out += triad(w2, ps.front(), 0.25 * size) + triad(w2, ps.back(), 0.25 * size);
     out += dot_at(w2, ps.front().p, "#34495e", "p_i", labels) + dot_at(w2, ps.back().p, "#34495e", "p_f", labels);
-    out += axis_triad(w2) + legend(frame_legend) + labels;
-    out += "</svg><figcaption>Figure 2" + letter + ": the camera path rho(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
+    // (what the legend must not cover: the path, the frames' ends, the object and the labels beside the dots)
+    std::vector<V> avoid = fit;
+    for (const V& d : {V(0, 0, 0), ps.front().p, ps.back().p})
+        for (double dx : {0.0, 20.0, 45.0}) avoid.push_back(d + (dx / w2.s) * w2.e1 + (8 / w2.s) * w2.e2);
+    avoid.push_back(V(0, 0, 0));
+    out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
+    out += "</svg><figcaption>Figure 2" + letter + ": the camera path r(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
     // Figure 3: the camera motion sampled along the path
     labels.clear();
     out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
     out += polyline(w2, path, "stroke=\"#95a5a6\" stroke-width=\"1.5\"");
     out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
     for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
-    out += axis_triad(w2) + legend(frame_legend) + labels;
+    out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
     out += "</svg><figcaption>Figure 3" + letter + ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
     return out;
 }
