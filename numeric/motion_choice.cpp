@@ -62,6 +62,8 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
                 len += 0.25 * gw[q] * norm(f.velocity);
                 low = std::min(low, dot(p.R.row[2], f.position));
             }
+        if (floor_weight > 0)  // (the lowest point between the Gauss points too: 17 more heights)
+            for (int q = 0; q <= 16; ++q) low = std::min(low, dot(p.R.row[2], evaluate(s, q / 16.0).position));
         const double cost = len + (floor_weight > 0 ? floor_weight * (floor - low) : 0.0);
         if (!(cost < infeasible) || (best.ok && cost >= best.cost)) continue;
         const V tf = p.R * evaluate(s, 1.0).velocity;

@@ -81,6 +81,7 @@ struct Chain {
     bool refuted = false, undecided = false;
     long failed_at = -1;             ///< the segment without interpolant, or -1
     std::vector<std::size_t> forks;  ///< the segments where a branch was picked among two
+    std::size_t witness_bytes = 0;   ///< the JSON of the witness curves so far (format::max_spline_witness_bytes)
 };
 
 Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, const std::map<std::size_t, int>& overrides, const Certify_options& opt0) {
@@ -121,6 +122,18 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
         }
         w["chosen"] = pick;
         ch.wsegs.push_back(w);
+        // the curves' numbers grow along the spline (each pinned to the end of the one before): past the
+        // checker's budget no certificate could be verified, so none is made
+        // (a segment's curve holds at least the numbers of the one before it, so this segment's size times
+        // the segments still to come, added to the sum so far, is a lower bound of the whole: stop as soon as
+        // even that is past the budget)
+        const std::size_t here = w.dump().size(), to_come = in.nodes.size() - 2 - j;
+        ch.witness_bytes += here;
+        if (ch.witness_bytes + here * to_come > format::max_spline_witness_bytes)
+            throw Input_error("nodes", "the spline's exact curves would pass the checker's budget of " + std::to_string(format::max_spline_witness_bytes) +
+                                           " bytes (" + std::to_string(ch.witness_bytes) + " after segment " + std::to_string(j) + " of " +
+                                           std::to_string(in.nodes.size() - 1) + ", about " + std::to_string(here) +
+                                           " more each; docs/trusted-base.md, Budgets): certify it as shorter splines, each starting where the one before ends");
         ch.segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
         ch.asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
                             {"double_agreement", double_agreement_json(c.double_agreement)},

@@ -53,6 +53,7 @@ BUDGETS = [
     ("verify/include/rmdf/verify/json.hpp", "max_members", "members of one object"),
     ("verify/include/rmdf/verify/json.hpp", "max_values", "JSON values in a certificate"),
     ("verify/reader.hpp", "max_witness_bits", "bits of one rational of a witness"),
+    ("verify/include/rmdf/verify/format.hpp", "max_spline_witness_bytes", "bytes of numbers in a spline's witness curves, all segments"),
     ("verify/include/rmdf/verify/format.hpp", "max_degree_digits", "digits of a degree k of rho"),
     ("input/include/rmdf/input/expr.hpp", "max_length", "characters of one input expression"),
     ("input/include/rmdf/input/expr.hpp", "max_depth", "nesting of an input expression"),

@@ -13,6 +13,8 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"
 #include "rmdf/verify/verify.hpp"
+#include "rmdf/api/api.hpp"
+#include "rmdf/api/motion.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -163,6 +165,28 @@ TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digi
     CHECK(s < bound() + 0.5);
     const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + out, s);
     CHECK(v == 0);
+    CHECK(s < bound() + 0.5);
+}
+
+TEST_CASE("resources: a spline whose exact curves would pass the checker's budget ends within 5 s in both", "[resources]") {
+    // the third outside red team's input: 256 helix keys, 14 MB of exact curves (each pinned to the one before):
+    // 194 s to certify, 52 s to verify; now the certifier stops at once, naming the budget, and the checker
+    // says "cannot verify" (10) before any exact work
+    const std::string in = std::string(RMDF_TEST_TMP) + "/helix256.json", cert = std::string(RMDF_TEST_TMP) + "/helix256.cert.json";
+    write(in, api::helix_input(Helix{2, 1}, 2 * 3.14159265358979323846, 256).dump());
+    double s = 0;
+    const int code = limited(std::string(RMDF_BINARY) + " certify " + in + " -o " + cert, s);
+    INFO("rmdf certify exit " << code << " after " << s << " s");
+    CHECK(code == 3);
+    CHECK(s < bound() + 0.5);
+    // a spline certificate whose witness holds more bytes than the budget (a string of 1.1 MB), re-digested
+    json c = json::parse(api::certify(text_of("examples/helix4_quarter.json"), api::Options{}).certificate.dump());
+    c["witness"]["segments"][0]["pad"] = std::string(1100000, '7');
+    const std::string path = std::string(RMDF_TEST_TMP) + "/padded.cert.json";
+    write(path, reseal_plain(to_jv(c)));
+    const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + path, s);
+    INFO("rmdf-verify exit " << v << " after " << s << " s");
+    CHECK(v == 10);
     CHECK(s < bound() + 0.5);
 }
 

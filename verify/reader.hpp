@@ -28,6 +28,7 @@ struct Rejected {};
 /// rho_1 of (46) carries the digits of k, and k < 10^100000, format::max_degree_digits).
 inline constexpr std::size_t max_witness_bits = std::size_t(1) << 19;
 
+
 class Reader {
 public:
     explicit Reader(std::vector<std::string>& failures, std::vector<std::pair<std::string, Jv>>* derived = nullptr)

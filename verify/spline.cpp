@@ -98,6 +98,21 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     // witness; the segments are derived from the statement with it filled in (no search here)
     spline = resolved_by_choice(rd, spline, rd.member(wit, "witness", "choice"));
     const Jv& wsegs = rd.array(rd.member(wit, "witness", "segments"), "witness.segments", 1, n_max);
+    {
+        // the exact work grows with the witness's numbers along the spline: bounded before any is done
+        std::size_t bytes = 0;
+        std::vector<const Jv*> todo{&wsegs};
+        while (!todo.empty()) {
+            const Jv* x = todo.back();
+            todo.pop_back();
+            bytes += x->text.size();
+            for (const Jv& i : x->items) todo.push_back(&i);
+            for (const auto& m : x->members) todo.push_back(&m.second);
+        }
+        if (bytes > format::max_spline_witness_bytes)
+            throw Lazy_undecidable("witness.segments: the spline's curves hold " + std::to_string(bytes) + " bytes of numbers, above the checker's budget of " +
+                                   std::to_string(format::max_spline_witness_bytes) + " (docs/trusted-base.md, Budgets): split the motion into shorter splines");
+    }
     const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments", "shape"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
     const Jv& asegs = rd.array_of(rd.member(ann, "annotations", "segments"), "annotations.segments", wsegs.items.size());

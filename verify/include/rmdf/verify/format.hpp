@@ -34,6 +34,11 @@ inline constexpr const char* interpolation_threshold_text = "1e-09";
 inline mpq_class agreement_threshold() { return mpq_class(1, 1000000); }
 /// A spline's joints: unit tangents within this.
 inline mpq_class tangent_gap_threshold() { return mpq_class(1, 1000000000); }
+/// Bytes of numbers and strings in a spline's witness curves, all segments together: each segment is pinned
+/// to the end of the one before, so its rationals grow along the spline and the exact work with their
+/// square; past this the checker says it cannot verify within a second, and the certifier stops (64 helix keys hold 0.9 MB and
+/// verify in about 2 s; 256 hold 14 MB and took 52 s).
+inline constexpr std::size_t max_spline_witness_bytes = std::size_t(1) << 20;
 /// The balanced parametrization: end speeds |o'(0)|, |o'(1)| within a factor 2.1 (their squares 4.41).
 inline mpq_class balance_limit2() { return mpq_class(441, 100); }
 /// audit's matches-interpolant: frames and paths within this at 65 samples.
