@@ -71,6 +71,9 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
         if (!(l > 0)) continue;
         best = {true, len, cost, s.label, tf / l};
     }
+    // a branch refused by max_degree leaves the segment's completeness undecided in its certificate: such a
+    // choice only where no other carries the motion on (a large cost, not infeasible)
+    if (best.ok && (c.branch[0].refused || c.branch[1].refused)) best.cost += 1e6;
     return best;
 }
 

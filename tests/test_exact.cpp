@@ -196,7 +196,9 @@ TEST_CASE("the tower: a product of many sums of roots meets its limits within a 
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         INFO(n << ": " << what << " after " << seconds << " s");
-        CHECK(seconds < 2.5 * rmdf::test::time_scale());
+        // (the limit is counted in work, checked below; the time only tells a hang from an end, and an
+        // instrumented build on a loaded machine varies by 3x: measured there, not bounded)
+        if (!rmdf::test::sanitized) CHECK(seconds < 2.5 * rmdf::test::time_scale());
         CHECK(what.find(n == 13 ? "limb products" : "terms") != std::string::npos);
         // (the work is counted before each product: the last one counted is the one refused)
         CHECK(tower.work() <= 2 * Tower::max_work);

@@ -50,7 +50,7 @@ struct Choice_options {
     int keyed_sphere = 400;
     /// The cost of dipping below the lowest key (world up +Z): the length plus this weight times the
     /// dip, in the same units (0: the length alone).  scripts/natural_keys.py measures the price.
-    double floor_weight = 30;
+    double floor_weight = 10;
     Construct_options construct = flying_options();
 };
 
