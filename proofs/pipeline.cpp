@@ -135,19 +135,23 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
         const Certified_construction& first = *cert.construction;
         if (first.decided && opt.parametrization == Parametrization::balanced && opt.max_degree > 0 &&
             (first.c.branch[0].refused || first.c.branch[1].refused)) {
-            const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
             Decision_log known = ex.known;
             bool again = false;
-            for (int b = 0; b < 2; ++b) {
-                const int e = first.c.log.get_exponent(b);
-                if (!first.c.branch[b].refused || e == Decision_log::no_exponent) continue;
-                const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(mpz_class(1), mpz_class(1) << -e);
-                if (emitted_at_half(facts.branch[b], a, opt.max_degree) != 0) {
-                    for (int o = 0; o < 2; ++o)
-                        if (o != b && first.c.log.get_exponent(o) != Decision_log::no_exponent) known.set_exponent(o, first.c.log.get_exponent(o));
-                    known.set_exponent(b, e - 1);
-                    again = true;
+            try {
+                const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
+                for (int b = 0; b < 2; ++b) {
+                    const int e = first.c.log.get_exponent(b);
+                    if (!first.c.branch[b].refused || e == Decision_log::no_exponent) continue;
+                    const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(mpz_class(1), mpz_class(1) << -e);
+                    if (emitted_at_half(facts.branch[b], a, opt.max_degree) != 0) {
+                        for (int o = 0; o < 2; ++o)
+                            if (o != b && first.c.log.get_exponent(o) != Decision_log::no_exponent) known.set_exponent(o, first.c.log.get_exponent(o));
+                        known.set_exponent(b, e - 1);
+                        again = true;
+                    }
                 }
+            } catch (const Lazy_undecidable&) {
+                // (the facts beyond the exact stage: the checker cannot decide them either, and says so)
             }
             if (again) cert.construction.emplace(certified_construction(in, opt, known));
         }
