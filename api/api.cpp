@@ -388,7 +388,25 @@ std::string decimal_of(double x) {
 std::array<std::string, 3> decimals(const Vec3<double>& v) { return {decimal_of(v.x), decimal_of(v.y), decimal_of(v.z)}; }
 }  // namespace
 
+namespace {
+Resolved_spline resolve_spline_in_double(const std::string& text, const Options& o);
+}  // namespace
+
 Resolved_spline resolve_spline(const std::string& text, const Options& o) {
+    try {
+        Resolved_spline r = resolve_spline_in_double(text, o);
+        for (std::size_t k = 0; k < r.resolved.nodes.size(); ++k)  // (the motion is measured and flown in double)
+            evaluate_vector_double(r.resolved.nodes[k][0], "nodes[" + std::to_string(k) + "].p");
+        return r;
+    } catch (const Double_limit& e) {
+        // a spline's free parameters, its shape and its export are computed in double: for a spline a value
+        // beyond double is bad input (a segment's certify reads it exactly)
+        throw Input_error(e.field, "beyond the range of double: a spline's choices, shape and export are computed in double (scale the scene)");
+    }
+}
+
+namespace {
+Resolved_spline resolve_spline_in_double(const std::string& text, const Options& o) {
     check(o);
     Resolved_spline r;
     r.in = read_spline(parse_json_keeping_numbers(text));
@@ -415,6 +433,7 @@ Resolved_spline resolve_spline(const std::string& text, const Options& o) {
     r.constructions = mc.constructions;
     return r;
 }
+}  // namespace
 
 std::vector<Spline_segment<double>> spline(const Resolved_spline& r, const Options& o) {
     return construct_spline(evaluate_nodes_double(r.resolved), evaluate_vector_double(r.resolved.t_i, "t_i"), o.tolerance, construct_options(o, true),

@@ -21,6 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         opt.exact_seconds = 1;
         rmdf::certify(s, opt);
     } catch (const rmdf::Input_error&) {
+    } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
     } catch (const rmdf::No_interpolant&) {
     }
     return 0;

@@ -17,12 +17,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             rmdf::evaluate_double(s);
             if (rmdf::is_rational(s)) rmdf::evaluate_rational(s);
         } catch (const rmdf::Input_error&) {
+        } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
         }
         try {
             rmdf::evaluate_nodes_double(rmdf::read_spline(j));
         } catch (const rmdf::Input_error&) {
+        } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
         }
     } catch (const rmdf::Input_error&) {
+    } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
     }
     return 0;
 }

@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         try {
             rmdf::api::audit_track(bytes, format);
         } catch (const rmdf::Input_error&) {
+        } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
         }
     }
     return 0;

@@ -212,9 +212,13 @@ std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
     // o = p/|p|, u = (e3 x p)/|e3 x p| = (-y, x, 0)/sqrt(x^2 + y^2), v = o x u = (-z x, -z y, x^2 + y^2)/(|p| sqrt(x^2 + y^2)):
     // u x v = o, u has no vertical part (the horizon level), and the camera looks along -o (at the origin)
     const Expr3 pe = read_vector(p, where + ".p");
-    const Vec3<double> pd = evaluate_vector_double(pe, where + ".p");
-    if (!(pd.x != 0 || pd.y != 0))
-        throw Input_error(where + ".p", "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
+    try {
+        const Vec3<double> pd = evaluate_vector_double(pe, where + ".p");
+        if (!(pd.x != 0 || pd.y != 0))
+            throw Input_error(where + ".p", "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
+    } catch (const Double_limit&) {
+        // (p beyond double: the exact evaluation of the frame below says it, a division by zero, if p is on the axis)
+    }
     const std::string x = "(" + p[0].get<std::string>() + ")", y = "(" + p[1].get<std::string>() + ")", z = "(" + p[2].get<std::string>() + ")";
     const std::string h = "sqrt(" + x + "*" + x + "+" + y + "*" + y + ")";
     const std::string r = "sqrt(" + x + "*" + x + "+" + y + "*" + y + "+" + z + "*" + z + ")";

@@ -156,6 +156,9 @@ Verification verify_certificate(const std::string& text, const std::string& trus
         // an input the statement holds that reads but cannot be evaluated exactly (a division by
         // zero, a number beyond the limits): the certificate states a problem that has none
         rd.fail("statement.input", std::string("cannot be evaluated: ") + e.what());
+    } catch (const Double_limit& e) {
+        // (a value beyond double where the checker measures in double: the shape of a spline's keys)
+        rd.fail("statement.input", std::string("cannot be measured in double: ") + e.what());
     }
     v.status = v.failures.empty() ? Verification::Status::valid : Verification::Status::invalid;
     if (!v.ok()) v.checked.clear();
