@@ -52,23 +52,7 @@ int run_sample(const Options& o, const std::string& text, const api::Warn& warn)
         return exit_ok;
     }
     // a device or a pipe in place; a file through a temporary beside it, renamed when complete
-    const bool direct = special_file(o.output);
-    const std::string tmp = direct ? "" : temporary_beside(o.output);
-    try {
-        std::ofstream out(direct ? o.output : tmp, std::ios::binary);
-        if (!out) throw Write_error(o.output, errno ? errno : EIO);
-        try {
-            api::sample_stream(text, api_options(o), o.sample_format, out, warn);
-        } catch (const Write_error& e) {
-            throw Write_error(o.output, e.err ? e.err : EIO);
-        }
-        out.close();
-        if (!out) throw Write_error(o.output, errno ? errno : EIO);
-        if (!direct) publish(tmp, o.output);
-    } catch (...) {
-        discard_temporary(tmp);
-        throw;
-    }
+    stream_to(o.output, [&](std::ostream& out) { api::sample_stream(text, api_options(o), o.sample_format, out, warn); });
     return exit_ok;
 }
 

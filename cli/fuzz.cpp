@@ -157,18 +157,7 @@ int run_fuzz_merge(const Options& o) {
             return summary();
         }
         // streamed to a temporary file next to the output, renamed when complete: nothing half-written
-        const bool direct = special_file(o.output);
-        const std::string tmp = direct ? "" : temporary_beside(o.output);
-        try {
-            std::ofstream f(direct ? o.output : tmp, std::ios::binary);
-            if (f) write_merged(set, f);
-            f.close();
-            if (!f) throw Write_error(o.output, errno ? errno : EIO);
-            if (!direct) publish(tmp, o.output);
-        } catch (...) {
-            discard_temporary(tmp);
-            throw;
-        }
+        stream_to(o.output, [&](std::ostream& f) { write_merged(set, f); });
         return summary();
     });
 }

@@ -98,18 +98,7 @@ Frame_jet<double> evaluate_timed(const std::vector<Spline_segment<double>>& sp, 
     const double h = T[j + 1] - T[j], s = std::min(1.0, std::max(0.0, (time - T[j]) / h)), a = m.a[j];
     const double den = (1 - s) + a * s;
     const double t = a * s / den, dt = a / (den * den) / h;  // dt/dtime
-    // (segment j's own curve, also at t = 1: evaluate_spline(j + 1) would be segment j + 1's start)
-    const Spline_segment<double>& g = sp[j];
-    Frame_jet<double> f = evaluate(g.c.solution[g.chosen], t);
-    const Mat3<double>& R = g.p.R;
-    f.position = R * f.position;
-    f.velocity = R * f.velocity;
-    f.o = R * f.o;
-    f.u = R * f.u;
-    f.v = R * f.v;
-    f.do_ = R * f.do_;
-    f.du = R * f.du;
-    f.dv = R * f.dv;
+    Frame_jet<double> f = evaluate_segment(sp[j], t);  // (segment j's own curve, also at t = 1)
     if (s_out) *s_out = static_cast<double>(j) + t;
     f.velocity = f.velocity * dt;
     f.do_ = f.do_ * dt;

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 
 #include <fcntl.h>
@@ -82,26 +83,34 @@ void Output_set::discard() {
 
 Output_set::~Output_set() { discard(); }
 
+namespace {
+/// Writes bytes to the file at `at` (opened with `flags`), fsync'ed when `sync`, closed, each step
+/// checked; a failure names `name`.
+void write_file(const std::string& at, int flags, const std::string& bytes, const std::string& name, bool sync) {
+    const int fd = ::open(at.c_str(), flags | O_CLOEXEC);
+    if (fd < 0) throw Write_error(name, errno);
+    try {
+        write_all(fd, bytes, name);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (sync && ::fsync(fd) != 0 && errno != EINVAL) {
+        const int e = errno;
+        ::close(fd);
+        throw Write_error(name, e);
+    }
+    if (::close(fd) != 0) throw Write_error(name, errno);
+}
+}  // namespace
+
 void Output_set::commit() {
     try {
         // 1. the regular files, to temporaries
         for (Item& i : items_) {
             if (i.path == "-" || special_file(i.path)) continue;
             i.tmp = temporary_beside(i.path);
-            const int fd = ::open(i.tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-            if (fd < 0) throw Write_error(i.path, errno);
-            try {
-                write_all(fd, i.bytes, i.path);
-            } catch (...) {
-                ::close(fd);
-                throw;
-            }
-            if (::fsync(fd) != 0 && errno != EINVAL) {
-                const int e = errno;
-                ::close(fd);
-                throw Write_error(i.path, e);
-            }
-            if (::close(fd) != 0) throw Write_error(i.path, errno);
+            write_file(i.tmp, O_WRONLY | O_TRUNC, i.bytes, i.path, true);
         }
         // 2. devices, pipes and standard output, in place
         for (Item& i : items_) {
@@ -112,15 +121,7 @@ void Output_set::commit() {
                 write_all(STDOUT_FILENO, i.bytes, "-");
                 continue;
             }
-            const int fd = ::open(i.path.c_str(), O_WRONLY | O_CLOEXEC);
-            if (fd < 0) throw Write_error(i.path, errno);
-            try {
-                write_all(fd, i.bytes, i.path);
-            } catch (...) {
-                ::close(fd);
-                throw;
-            }
-            if (::close(fd) != 0) throw Write_error(i.path, errno);
+            write_file(i.path, O_WRONLY, i.bytes, i.path, false);
         }
         // 3. every output written: the temporaries into place
         for (Item& i : items_)
@@ -130,6 +131,26 @@ void Output_set::commit() {
             }
     } catch (...) {
         discard();
+        throw;
+    }
+}
+
+void stream_to(const std::string& path, const std::function<void(std::ostream&)>& write) {
+    const bool direct = special_file(path);
+    const std::string tmp = direct ? "" : temporary_beside(path);
+    try {
+        std::ofstream out(direct ? path : tmp, std::ios::binary);
+        if (!out) throw Write_error(path, errno ? errno : EIO);
+        try {
+            write(out);
+        } catch (const Write_error& e) {  // (a writer that names no file: this one)
+            throw Write_error(path, e.err ? e.err : EIO);
+        }
+        out.close();
+        if (!out) throw Write_error(path, errno ? errno : EIO);
+        if (!direct) publish(tmp, path);
+    } catch (...) {
+        discard_temporary(tmp);
         throw;
     }
 }

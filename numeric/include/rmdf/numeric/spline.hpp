@@ -104,15 +104,10 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
     return out;
 }
 
-/// Position and frame of a spline at global parameter s in [0, segments]: segment
-/// floor(s), local t = s - floor(s); in the user's coordinates.
+/// Position and frame of one segment's chosen interpolant at its own t in [0, 1], in the user's
+/// coordinates (t = 1 is this segment's end, not the next one's start).
 template <class T>
-Frame_jet<T> evaluate_spline(const std::vector<Spline_segment<T>>& sp, double s) {
-    int j = static_cast<int>(s);
-    if (j >= static_cast<int>(sp.size())) j = static_cast<int>(sp.size()) - 1;
-    if (j < 0) j = 0;
-    const T t = T(s - j);
-    const Spline_segment<T>& g = sp[static_cast<std::size_t>(j)];
+Frame_jet<T> evaluate_segment(const Spline_segment<T>& g, const T& t) {
     Frame_jet<T> f = evaluate(g.c.solution[g.chosen], t);
     const Mat3<T>& R = g.p.R;
     f.position = R * f.position;
@@ -124,6 +119,16 @@ Frame_jet<T> evaluate_spline(const std::vector<Spline_segment<T>>& sp, double s)
     f.du = R * f.du;
     f.dv = R * f.dv;
     return f;
+}
+
+/// Position and frame of a spline at global parameter s in [0, segments]: segment
+/// floor(s), local t = s - floor(s); in the user's coordinates.
+template <class T>
+Frame_jet<T> evaluate_spline(const std::vector<Spline_segment<T>>& sp, double s) {
+    int j = static_cast<int>(s);
+    if (j >= static_cast<int>(sp.size())) j = static_cast<int>(sp.size()) - 1;
+    if (j < 0) j = 0;
+    return evaluate_segment(sp[static_cast<std::size_t>(j)], T(s - j));
 }
 
 }  // namespace rmdf

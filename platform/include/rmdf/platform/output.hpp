@@ -5,6 +5,8 @@
 // that names the file and the cause (errno) after removing what it had begun.
 #pragma once
 
+#include <functional>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +55,11 @@ std::string temporary_beside(const std::string& path);
 /// Renames the temporary into place (fsync'ed first).  \throws Write_error.
 void publish(const std::string& tmp, const std::string& path);
 void discard_temporary(const std::string& tmp);
+
+/// A streamed output: `write` fills a stream on a temporary beside `path` (a device or a pipe in
+/// place), renamed into place when it was written whole; a Write_error from `write` is said of `path`.
+/// \throws Write_error (the temporary removed).
+void stream_to(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Flushes standard output and checks that nothing written to it was lost (a full disk, a closed
 /// pipe).  \throws Write_error("standard output", errno).
