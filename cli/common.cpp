@@ -85,6 +85,9 @@ int guarded(const std::function<int()>& f) {
     } catch (const No_interpolant& e) {
         std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
         return exit_no_interpolant;
+    } catch (const Undecided_by_choice& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_undecided;
     } catch (const Usage_error& e) {
         std::fprintf(stderr, "rmdf: usage error: %s\n", one_line(e.what()).c_str());
         return exit_usage;

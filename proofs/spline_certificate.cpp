@@ -80,6 +80,7 @@ struct Chain {
     json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
     bool refuted = false, undecided = false;
     long failed_at = -1;             ///< the segment without interpolant, or -1
+    long unproved_at = -1;           ///< the first segment whose verdict is not proved (failed_at too), or -1
     std::vector<std::size_t> forks;  ///< the segments where a branch was picked among two
     std::size_t witness_bytes = 0;   ///< the JSON of the witness curves so far (format::max_spline_witness_bytes)
 };
@@ -105,6 +106,7 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
         const Verdict v = c.overall();
         ch.refuted = ch.refuted || v == Verdict::refuted;
         ch.undecided = ch.undecided || v == Verdict::undecided;
+        if (v != Verdict::proved && ch.unproved_at < 0) ch.unproved_at = static_cast<long>(j);
         // choose by the least great-circle deviation (section 5)
         int pick = 0;
         json deviations = json::array();
@@ -161,29 +163,31 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
 
 json certify_spline(const std::string& given_text, const Spline_input& given, const Spline_input& in, const std::optional<Spline_choice>& choice,
                     const std::vector<char>& labels, const Certify_options& opt0) {
-    // A segment without interpolant refutes the motion only when its data are the statement's alone:
-    // no free roll up to its end node, no chosen t_i, no branch picked before it (the checker requires
-    // it so: verify/spline.cpp).  Where the picks made it, the other branches are tried (the latest
-    // fork first, at most 16 chains); where rmdf's choice of rolls or t_i made it, there is nothing to
+    // A segment without interpolant refutes the motion, and a segment left undecided leaves it
+    // undecided, only when its data are the statement's alone: no free roll up to its end node, no
+    // chosen t_i, no branch picked before it, no curve before it (the checker requires it so:
+    // verify/spline.cpp).  Where the picks made it, the other branches are tried (the latest fork
+    // first, at most 16 chains); where rmdf's choice of rolls or t_i made it, there is nothing to
     // certify: that is said, not refuted.
     std::map<std::size_t, int> overrides;
     Chain ch = certify_chain(in, labels, overrides, opt0);
     auto depends_on_choice = [&](const Chain& c) {
-        if (c.failed_at < 0) return false;
-        if (c.failed_at > 0) return true;  // (its t_i is the curve before it's final tangent: the witness's, within tolerance)
+        const long at = c.unproved_at;
+        if (at < 0) return false;
+        if (at > 0) return true;  // (its t_i is the curve before it's final tangent: the witness's, within tolerance)
         if (choice && choice->t_i) return true;
         if (choice)
             for (const auto& f : choice->frames)
-                if (f.first <= static_cast<std::size_t>(c.failed_at) + 1) return true;
+                if (f.first <= static_cast<std::size_t>(at) + 1) return true;
         for (std::size_t f : c.forks)
-            if (f < static_cast<std::size_t>(c.failed_at)) return true;
+            if (f < static_cast<std::size_t>(at)) return true;
         return false;
     };
     for (int tries = 0; tries < 16 && depends_on_choice(ch); ++tries) {
-        // flip the latest fork not yet flipped before the failure, and keep the earlier picks
+        // flip the latest fork not yet flipped before the first unproved segment, and keep the earlier picks
         long fork = -1;
         for (std::size_t f : ch.forks)
-            if (f < static_cast<std::size_t>(ch.failed_at) && !overrides.count(f)) fork = static_cast<long>(f);
+            if (f < static_cast<std::size_t>(ch.unproved_at) && !overrides.count(f)) fork = static_cast<long>(f);
         if (fork < 0) break;
         std::map<std::size_t, int> next;
         for (const auto& o : overrides)
@@ -191,6 +195,19 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
         next[static_cast<std::size_t>(fork)] = 1 - ch.wsegs[static_cast<std::size_t>(fork)]["chosen"].get<int>();
         overrides = next;
         ch = certify_chain(in, labels, overrides, opt0);
+    }
+    if (depends_on_choice(ch) && ch.failed_at < 0) {
+        const std::string seg = "segment " + std::to_string(ch.unproved_at) + " (nodes " + std::to_string(ch.unproved_at) + " -> " + std::to_string(ch.unproved_at + 1) + ")";
+        std::string why;
+        for (const auto& c : ch.segs[static_cast<std::size_t>(ch.unproved_at)]["claims"])
+            if (c["verdict"] != "proved") {
+                why = c["id"].get<std::string>() + " " + c["verdict"].get<std::string>();
+                if (c.contains("evidence") && c["evidence"].contains("reason")) why += ": " + c["evidence"]["reason"].get<std::string>();
+                break;
+            }
+        throw Undecided_by_choice(seg + " is not proved for the data that the choices before it give it (" + why +
+                                  "), and no other pick of branches proves it: a spline's verdict rests on its keys alone, so no certificate is made "
+                                  "(raise --max-degree, free the rolls, or split the motion at node " + std::to_string(ch.unproved_at) + " and give its t_i)");
     }
     if (depends_on_choice(ch))
         throw No_interpolant("segment " + std::to_string(ch.failed_at) + " (nodes " + std::to_string(ch.failed_at) + " -> " +

@@ -70,6 +70,8 @@ PYBIND11_MODULE(_rmdf, m) {
             raise("InputError", e.what(), "key");
         } catch (const No_interpolant& e) {
             raise("NoInterpolant", e.what(), nullptr);
+        } catch (const Undecided_by_choice& e) {
+            raise("UndecidedByChoice", e.what(), nullptr);
         } catch (const Double_limit& e) {
             raise("DoubleLimit", e.what(), e.field.c_str());
         } catch (const py::error_already_set&) {

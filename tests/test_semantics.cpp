@@ -372,6 +372,43 @@ TEST_CASE("semantics: the third red team's forgeries -- a middle segment refuted
     CHECK(verify_certificate(a.dump()).ok());
 }
 
+TEST_CASE("semantics: a spline is left undecided only by what its statement determines, not by the witness's choice", "[semantics]") {
+    // F8 (the third outside red team): node 1 given by p only (F8_free.json) or t_i left to rmdf (F8_free_t.json), with
+    // --max-degree 8: a roll (or t_i) chosen so that segment 0's branch B needs k = 10 leaves "interpolants" undecided,
+    // where rmdf's own choice proves the motion; both forgeries carry the free statement and re-computed digests
+    for (const char* f : {"F8_spline_undecided_by_its_free_roll.json", "F8_spline_undecided_by_its_t_i.json"}) {
+        INFO(f);
+        const Verification v = verify_certificate(redteam(f));
+        REQUIRE(v.status == Verification::Status::invalid);
+        CHECK(v.failures.front().find("is undecided for the data that the witness's choice gives it") != std::string::npos);
+    }
+    CHECK(verify_certificate(redteam("F8_honest_proved.json")).ok());
+    api::Options o;
+    o.parametrization = "paper";
+    o.max_degree = 8;
+    for (const char* f : {"F8_free.json", "F8_free_t.json"}) {
+        INFO(f);
+        const json honest = api::certify(redteam(f), o).certificate;
+        CHECK(honest["verdict"] == "proved");
+        CHECK(verify_certificate(honest.dump()).ok());
+    }
+    // a keyed spline whose segment 1 (t_i the final tangent of segment 0's curve) needs k above --max-degree 4 on one
+    // branch: no certificate (it would say undecided of data the keys fix only within the tolerance), and the reason;
+    // with the default degree limit the same keys are proved
+    const std::string keyed = text_of("tests/data/spline_undecided_after_a_curve.json");
+    api::Options low;
+    low.max_degree = 4;
+    try {
+        (void)api::certify(keyed, low);
+        FAIL("certified a spline undecided at segment 1");
+    } catch (const Undecided_by_choice& e) {
+        CHECK(std::string(e.what()).find("segment 1 (nodes 1 -> 2) is not proved") != std::string::npos);
+        CHECK(std::string(e.what()).find("above max_degree 4") != std::string::npos);
+    }
+    const json full = api::certify(keyed, api::Options{}).certificate;
+    CHECK(full["verdict"] == "proved");
+}
+
 TEST_CASE("semantics: a refusal by max_degree holds for every balancing a, or the branch is emitted with a/2", "[semantics]") {
     // a campaign case near -i (seed 11, case 27): branch A balances at a = 1 with k = 9 and at a = 1/2 with k = 5;
     // with --max-degree 8 the certifier emits it at a = 1/2 (k grows with a), and a certificate that refuses it at

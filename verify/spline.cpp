@@ -147,26 +147,36 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
                        a + ".deviations");
         exact_signs += arena.exact_signs();
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
+        // a verdict other than proved is a fact about the statement only when this segment's data are
+        // the statement's alone: no free roll up to its end node, no chosen t_i, no branch picked among
+        // two before it, and no curve before it (segment j's t_i is the final tangent of segment j - 1's
+        // curve, which the statement fixes only within the interpolation tolerance: a curve turned by
+        // 1e-10 moves it), so only segment 0 can be refuted or left undecided; elsewhere another choice
+        // may carry the motion on (or prove what this one leaves open)
+        auto rests_on_choice = [&]() -> std::string {
+            if (chosen_t) return "witness.choice.t_i";
+            if (j > 0)
+                return "its t_i, the final tangent of segment " + std::to_string(j - 1) + "'s curve (witness.segments[" + std::to_string(j - 1) +
+                       "]), which the statement fixes only within the interpolation tolerance";
+            for (std::size_t node : free_nodes)
+                if (node <= j + 1) return "the free roll of node " + std::to_string(node) + " (witness.choice.frames)";
+            if (fork >= 0) return "the branch picked on segment " + std::to_string(fork) + " (witness.segments[" + std::to_string(fork) + "].chosen)";
+            return "";
+        };
         if (!r.has_interpolant) {
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, 0);
-            // a refutation is a fact about the statement only when this segment's data are the
-            // statement's alone: no free roll up to its end node, no chosen t_i, no branch picked
-            // among two before it, and no curve before it: segment j's t_i is the final tangent of
-            // segment j - 1's curve, which the statement fixes only within the interpolation
-            // tolerance (a curve turned by 1e-10 moves it), so only segment 0 can be refuted
-            std::string why;
-            if (chosen_t) why = "witness.choice.t_i";
-            if (why.empty() && j > 0)
-                why = "its t_i, the final tangent of segment " + std::to_string(j - 1) + "'s curve (witness.segments[" + std::to_string(j - 1) +
-                      "]), which the statement fixes only within the interpolation tolerance";
-            for (std::size_t node : free_nodes)
-                if (why.empty() && node <= j + 1) why = "the free roll of node " + std::to_string(node) + " (witness.choice.frames)";
-            if (why.empty() && fork >= 0) why = "the branch picked on segment " + std::to_string(fork) + " (witness.segments[" + std::to_string(fork) + "].chosen)";
+            const std::string why = rests_on_choice();
             if (!why.empty())
                 rd.reject(w, "admits no interpolant for the data that the witness's choice gives it (" + why +
                                  "): a certificate refutes only what its statement determines");
             ++j;
             break;
+        }
+        if (r.verdict != "proved") {
+            const std::string why = rests_on_choice();
+            if (!why.empty())
+                rd.reject(w, "is " + r.verdict + " for the data that the witness's choice gives it (" + why +
+                                 "): a spline's verdict rests only on what its statement determines, so every segment after a choice must be proved");
         }
         const std::size_t chosen = static_cast<std::size_t>(rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
         if (r.curves.size() == 2) fork = static_cast<long>(j);

@@ -16,7 +16,7 @@ equal to the command's JSON output.  Numbers may also be given as strings ("1/3"
     ('proved', True)
 
 Errors raise rmdf.InputError (``field`` names the input field, ``exit_code`` 3),
-rmdf.NoInterpolant (4), rmdf.WriteError (11), rmdf.DoubleLimit (12) or rmdf.Error (1: a bug),
+rmdf.NoInterpolant (4), rmdf.UndecidedByChoice (6), rmdf.WriteError (11), rmdf.DoubleLimit (12) or rmdf.Error (1: a bug),
 the exit codes of the command.
 """
 
@@ -33,7 +33,7 @@ Json = Dict[str, Any]
 Data = Union[Json, PathLike, bytes, bytearray]
 
 __all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline", "report",
-           "version", "__version__", "Error", "InputError", "NoInterpolant", "DoubleLimit", "WriteError", "RefusedWarning", "UnreliableWarning"]
+           "version", "__version__", "Error", "InputError", "NoInterpolant", "UndecidedByChoice", "DoubleLimit", "WriteError", "RefusedWarning", "UnreliableWarning"]
 
 
 class Error(Exception):
@@ -56,6 +56,14 @@ class NoInterpolant(Error):
     """Valid data that admit no interpolant; the message says which condition failed.  Exit code 4."""
     exit_code = 4
     kind = "no_interpolant"
+
+
+class UndecidedByChoice(Error):
+    """A spline whose certificate would leave a segment unproved that its keys do not determine
+    alone (its data rest on the curve before it, a branch or a free roll): no certificate is made;
+    the message says which claim and what to change.  Exit code 6."""
+    exit_code = 6
+    kind = "undecided_by_choice"
 
 
 class DoubleLimit(Error, ArithmeticError):

@@ -271,6 +271,16 @@ def test_no_interpolant_is_its_own_class():
     assert e.value.exit_code == 4 and "(35)" in str(e.value)
 
 
+def test_a_spline_undecided_after_a_choice_is_its_own_class():
+    # segment 1's t_i is segment 0's final tangent; with max_degree 4 one branch needs more: no certificate
+    keys = os.path.join(SRC, "tests", "data", "spline_undecided_after_a_curve.json")
+    with pytest.raises(rmdf.UndecidedByChoice) as e:
+        with pytest.warns(rmdf.RefusedWarning):
+            rmdf.certify(keys, max_degree=4)
+    assert e.value.exit_code == 6 and "segment 1 (nodes 1 -> 2) is not proved" in str(e.value)
+    assert rmdf.certify(keys)["verdict"] == "proved"
+
+
 def test_a_refused_branch_warns():
     near = rmdf.construct(EX1)
     k = int(near["solutions"][0]["k"])

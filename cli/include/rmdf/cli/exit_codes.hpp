@@ -11,7 +11,7 @@ enum Exit_code : int {
     exit_bad_input = 3,      // the input file or a value in it is invalid
     exit_no_interpolant = 4, // valid data that admit no interpolant (the message says why)
     exit_refuted = 5,        // certify: some claim was refuted
-    exit_undecided = 6,      // certify: no claim refuted, some undecided
+    exit_undecided = 6,      // certify: no claim refuted, some undecided (a spline: no certificate, a segment after a choice stays unproved)
     exit_rejected = 7,       // verify: the certificate does not check
     exit_interrupted = 8,    // fuzz: stopped by SIGINT/SIGTERM (every complete line kept; --resume continues)
     exit_incomplete = 9,     // fuzz-merge, fuzz-report: cases missing, or lines of another campaign

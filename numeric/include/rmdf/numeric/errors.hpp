@@ -38,4 +38,11 @@ struct No_interpolant : std::runtime_error {
     explicit No_interpolant(const std::string& condition) : std::runtime_error("no interpolant: " + condition) {}
 };
 
+/// Valid data on which a spline's certificate would leave a segment undecided (or refuted) that
+/// the keys do not determine alone: its data rest on the choices before it (a curve's final
+/// tangent, a branch, a free roll), so the verdict would not be a fact about the keys (exit code 6).
+struct Undecided_by_choice : std::runtime_error {
+    explicit Undecided_by_choice(const std::string& why) : std::runtime_error("no certificate: " + why) {}
+};
+
 }  // namespace rmdf
