@@ -181,6 +181,8 @@ struct Lazy_arena::Impl {
     }
 
     /// The enclosure of node id at `digits` (the caller holds an Interval_precision of `digits`).
+    /// Each enclosure is formed in place by MPFI (one allocation a node and precision: the operands
+    /// are read where they are kept; the node vector does not grow here, so they stay put).
     const Interval& enclose_at(int id, unsigned digits) {
         {
             Lazy_node& n = nodes[static_cast<std::size_t>(id)];
@@ -188,26 +190,32 @@ struct Lazy_arena::Impl {
                 if (e.first == digits) return e.second;
         }
         const Op op = nodes[static_cast<std::size_t>(id)].op;
-        Interval v;
         if (op == Op::leaf) {
-            v = enclose(nodes[static_cast<std::size_t>(id)].q);
-        } else {
-            const int a = nodes[static_cast<std::size_t>(id)].a, b = nodes[static_cast<std::size_t>(id)].b;
-            const Interval x = enclose_at(a, digits);
-            switch (op) {
-                case Op::neg: v = -x; break;
-                case Op::sqrt:
-                    if (Scalar_traits<Interval>::sign(x).certainly_negative()) throw std::domain_error("Lazy: sqrt of a negative number");
-                    v = Scalar_traits<Interval>::sqrt_nonneg(x);
-                    break;
-                default: {
-                    const Interval y = enclose_at(b, digits);
-                    v = op == Op::add ? x + y : op == Op::sub ? x - y : op == Op::mul ? x * y : x / y;
-                }
-            }
+            Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+            n.enc.emplace_back(digits, enclose(n.q));
+            return n.enc.back().second;
         }
+        const int a = nodes[static_cast<std::size_t>(id)].a, b = nodes[static_cast<std::size_t>(id)].b;
+        const Interval& x = enclose_at(a, digits);
+        if (op == Op::sqrt) {
+            if (Scalar_traits<Interval>::sign(x).certainly_negative()) throw std::domain_error("Lazy: sqrt of a negative number");
+            Interval v = Scalar_traits<Interval>::sqrt_nonneg(x);
+            Lazy_node& n = nodes[static_cast<std::size_t>(id)];
+            n.enc.emplace_back(digits, std::move(v));
+            return n.enc.back().second;
+        }
+        const Interval* y = op == Op::neg ? nullptr : &enclose_at(b, digits);
         Lazy_node& n = nodes[static_cast<std::size_t>(id)];
-        n.enc.emplace_back(digits, v);
+        n.enc.emplace_back(digits, Interval());
+        mpfi_ptr v = n.enc.back().second.backend().data();
+        mpfi_srcptr xs = x.backend().data();
+        switch (op) {
+            case Op::neg: mpfi_neg(v, xs); break;
+            case Op::add: mpfi_add(v, xs, y->backend().data()); break;
+            case Op::sub: mpfi_sub(v, xs, y->backend().data()); break;
+            case Op::mul: mpfi_mul(v, xs, y->backend().data()); break;
+            default: mpfi_div(v, xs, y->backend().data()); break;
+        }
         return n.enc.back().second;
     }
 

@@ -88,19 +88,32 @@ void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
     d_o = VR(dc[0], dc[1], dc[2]);
 }
 
-void rotation_columns(const QR& q, VR (&col)[3]) {
+namespace {
+/// q scaled by the lcm of its denominators: the same rotation, integer components.
+void integer_quaternion(const QR& q, mpz_class (&z)[4]) {
     mpz_class l = 1;
     for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
-    mpz_class z[4];
     for (int k = 0; k < 4; ++k) {
         mpz_divexact(z[k].get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
         z[k] *= q[k].get_num();
     }
+}
+/// The integer matrix of q x q* (entries of R(q) times |q|^2) and |q|^2.
+void integer_rotation(const QR& q, mpz_class (&m)[3][3], mpz_class& n) {
+    mpz_class z[4];
+    integer_quaternion(q, z);
     const mpz_class &w = z[0], &x = z[1], &y = z[2], &v = z[3];
-    const mpz_class n = w * w + x * x + y * y + v * v;
-    const mpz_class m[3][3] = {{w * w + x * x - y * y - v * v, 2 * (x * y - w * v), 2 * (x * v + w * y)},
-                               {2 * (x * y + w * v), w * w - x * x + y * y - v * v, 2 * (y * v - w * x)},
-                               {2 * (x * v - w * y), 2 * (y * v + w * x), w * w - x * x - y * y + v * v}};
+    const mpz_class ww = w * w, xx = x * x, yy = y * y, vv = v * v;
+    n = ww + xx + yy + vv;
+    m[0][0] = ww + xx - yy - vv, m[0][1] = 2 * (x * y - w * v), m[0][2] = 2 * (x * v + w * y);
+    m[1][0] = 2 * (x * y + w * v), m[1][1] = ww - xx + yy - vv, m[1][2] = 2 * (y * v - w * x);
+    m[2][0] = 2 * (x * v - w * y), m[2][1] = 2 * (y * v + w * x), m[2][2] = ww - xx - yy + vv;
+}
+}  // namespace
+
+void rotation_columns(const QR& q, VR (&col)[3]) {
+    mpz_class m[3][3], n;
+    integer_rotation(q, m, n);
     for (int c = 0; c < 3; ++c) {
         Rational e[3];
         for (int r = 0; r < 3; ++r) {
@@ -109,6 +122,25 @@ void rotation_columns(const QR& q, VR (&col)[3]) {
         }
         col[c] = VR(e[0], e[1], e[2]);
     }
+}
+
+Integer_rotation::Integer_rotation(const QR& q) { integer_rotation(q, m, n); }
+
+VR Integer_rotation::operator()(const VR& x) const {
+    mpz_class l = 1;
+    for (int k = 0; k < 3; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x[k].get_den_mpz_t());
+    mpz_class X[3];
+    for (int k = 0; k < 3; ++k) {
+        mpz_divexact(X[k].get_mpz_t(), l.get_mpz_t(), x[k].get_den_mpz_t());
+        X[k] *= x[k].get_num();
+    }
+    const mpz_class d = n * l;
+    Rational e[3];
+    for (int r = 0; r < 3; ++r) {
+        e[r] = Rational(m[r][0] * X[0] + m[r][1] * X[1] + m[r][2] * X[2], d);
+        e[r].canonicalize();
+    }
+    return VR(e[0], e[1], e[2]);
 }
 
 void rmdf_W(const QR (&A)[3], QR (&W)[3]) {

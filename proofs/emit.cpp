@@ -127,13 +127,17 @@ double enclosure_bits(const Solution<Interval>& s, const Prepared<Interval>& p) 
 }  // namespace
 
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
-                                        nlohmann::json* stages) {
+                                        nlohmann::json* stages, std::vector<End_jets>* ends) {
     std::vector<Rational_curve> out;
+    if (ends) ends->clear();
+    bool all_jets = true;  // (a curve whose rounding failed has none: then the caller evaluates them)
     for (int n = 0; n < cc.c.count; ++n) {
         const Interval_precision prec0(cc.digits10);
         Certified_construction finer;  // a construction at higher precision, when the rounding needs it
         const Certified_construction* src = &cc;
         Rational_curve c;
+        End_jets jets;
+        bool have_jets = false;
         for (int bits = 40;; bits *= 2) {  // (40 bits: misses near 1e-12, well inside 1e-9; shorter numbers for every exact check)
             // the enclosures must carry 8 bits beyond the rounding, so that the emitted curve is a faithful rounding
             // of the true interpolant (near o_f = -i an enclosure loses many digits to the bisector n2)
@@ -147,16 +151,21 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
             const Interval_precision prec(src->digits10);
             const bool ok = round_curve(src->c.solution[n], src->p, bits, opt.pin_start, c);
             bool within = ok;
+            have_jets = ok;
+            if (ok) jets = end_jets(c);
             if (ok)
-                for (const Interval& m : interpolation_misses(c, src->p))
+                for (const Interval& m : interpolation_misses(jets, src->p))
                     within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
             if (stages && bits > 53)
                 stages->push_back({{"stage", "emission"}, {"branch", std::string(1, c.label)}, {"bits", bits}, {"digits", src->digits10},
                                    {"result", within ? "interpolates" : "refined"}});
             if (within || bits >= 4096) break;
         }
+        all_jets = all_jets && have_jets;
+        if (ends) ends->push_back(std::move(jets));
         out.push_back(c);
     }
+    if (ends && !all_jets) ends->clear();
     return out;
 }
 

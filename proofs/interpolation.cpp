@@ -36,8 +36,8 @@ Frame_turn turn_to_data(const Rational_curve& rc, const Lazy_data& d) {
     return t;
 }
 
-std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_data& d, const Frame_turn& turn) {
-    const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
+std::array<Lazy, 8> interpolation_misses(const End_jets& ends, const Lazy_data& d, const Frame_turn& turn) {
+    const Rational_jet &j0 = ends.at0, &j1 = ends.at1;
     const Lazy scale = (d.initial.d - d.final_.d).sign() >= 0 ? d.initial.d : d.final_.d;
     const Vec3<Lazy> v = lazy(j0.velocity);
     Vec3<Lazy> u0 = lazy(j0.u), v0 = lazy(j0.v), u1 = lazy(j1.u), v1 = lazy(j1.v);
@@ -52,12 +52,12 @@ std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_da
             norm(v1 - d.final_.v),                   norm(v / norm(v) - d.t_unit)};
 }
 
-std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Prepared<Interval>& p) {
+std::array<Interval, 8> interpolation_misses(const End_jets& ends, const Prepared<Interval>& p) {
     using TrI = Scalar_traits<Interval>;
     const Interval dscale = TrI::to_double(p.initial.d) > TrI::to_double(p.final_.d) ? p.initial.d : p.final_.d;
     const Vec3<Interval> pi = p.initial.d * p.initial.o, pf = p.final_.d * p.final_.o;
     const Vec3<Interval> ti = p.R * p.data.t_i;  // the user's t_i (exactly rotated back)
-    const Rational_jet j0 = evaluate(rc, Rational(0)), j1 = evaluate(rc, Rational(1));
+    const Rational_jet &j0 = ends.at0, &j1 = ends.at1;
     const Vec3<Interval> ve = enclosed(j0.velocity);
     return {distance(j0.position, pi) / dscale, distance(j1.position, pf) / dscale,
             distance(j0.u, p.initial.u),        distance(j0.v, p.initial.v),
@@ -65,13 +65,17 @@ std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Pre
             distance(j1.v, p.final_.v),         TrI::sqrt_nonneg(norm2(ve / norm(ve) - ti / norm(ti)))};
 }
 
-Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement, const Frame_turn& turn) {
+Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement, const Frame_turn& turn,
+                          const std::vector<End_jets>* ends) {
     Claim ip{"interpolation", statement.empty() ? format::interpolation_statement() : statement, Verdict::proved, format::interval,
              nlohmann::json::object()};
     nlohmann::json eip = nlohmann::json::array();
     const Lazy threshold(format::interpolation_threshold());
-    for (const Rational_curve& rc : curves) {
-        const std::array<Lazy, 8> miss = interpolation_misses(rc, data, turn);
+    for (std::size_t n = 0; n < curves.size(); ++n) {
+        const Rational_curve& rc = curves[n];
+        const bool given = ends && ends->size() == curves.size();
+        const End_jets own = given ? End_jets{} : end_jets(rc);
+        const std::array<Lazy, 8> miss = interpolation_misses(given ? (*ends)[n] : own, data, turn);
         nlohmann::json e = nlohmann::json::object();
         for (int k = 0; k < 8; ++k) {
             e[format::miss_names[k]] = decimal_text(miss[static_cast<std::size_t>(k)], format::digits, Rounding::up);

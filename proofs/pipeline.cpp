@@ -161,7 +161,8 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     const Interval_precision prec(cc.decided ? cc.digits10 : 40);
 
     // 4. the emitted exact curve of each certified interpolant, rounded so that it interpolates
-    if (cc.decided) cert.curves = timed("certify: 4 emission", [&] { return emit_curves(cc, in, opt, &cert.stages["construction"]); });
+    std::vector<End_jets> ends;  // (the jets at t = 0, 1 of each emitted curve, for the interpolation claim)
+    if (cc.decided) cert.curves = timed("certify: 4 emission", [&] { return emit_curves(cc, in, opt, &cert.stages["construction"], &ends); });
 
     // 5. the claims
     cert.claims.push_back(timed("certify: claim lemma-1", [&] {
@@ -180,7 +181,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
         cert.claims.push_back(timed("certify: claim r-nonvanishing", [&] { return prove_r_nonvanishing(cert.curves); }));
         cert.claims.push_back(timed("certify: claim rho-positive", [&] { return prove_rho_positive(cert.curves); }));
         cert.claims.push_back(timed("certify: claim interpolation", [&] {
-            return beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data); });
+            return beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data, "", {}, &ends); });
         }));
     } else if (!cc.decided) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})

@@ -121,12 +121,6 @@ void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B
     polar_and_derivative(A, dA, o, d_o);  // o' = r'/|A|^2 - r (|A|^2)'/|A|^4, in integers
 }
 
-/// R(q) as its columns, formed once in integers (x -> q x q* / |q|^2).
-struct Rotation {
-    VR col[3];
-    explicit Rotation(const QR& q) { rotation_columns(q, col); }
-    VR operator()(const VR& x) const { return apply(col, x); }
-};
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
 }  // namespace
 
@@ -134,14 +128,18 @@ Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
     VR o_std, do_std;
     QR B;
     polar_std(c, t, o_std, do_std, B);
-    const Rotation R(c.q), F(B);  // the frame (13): the columns of R(B)
+    // the frame (13) in the user's coordinates is R(q) R(B) = R(q B): the columns of R(q B), formed
+    // once in integers; the position and velocity rotated by R(q) as an integer matrix
+    VR F[3];
+    rotation_columns(c.q * B, F);
     Rational_jet r;
-    r.o = R(F.col[0]);
-    r.u = R(F.col[1]);
-    r.v = R(F.col[2]);
+    r.o = F[0];
+    r.u = F[1];
+    r.v = F[2];
     Rational rho, drho;
     r.has_position = c.rho.exact_at(t, rho, drho);
     if (r.has_position) {
+        const Integer_rotation R(c.q);
         r.position = R(rho * o_std);
         r.velocity = R(drho * o_std + rho * do_std);
     }

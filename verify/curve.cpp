@@ -43,25 +43,22 @@ Rational speed2(const Curve& c, int end) {
 }
 
 Ends curve_ends(const Curve& c) {
-    // R(q) x = q x q* / |q|^2 as a matrix, formed once in integers (a spline's pinned curves carry large q);
-    // the frames (13) at the ends are the columns of R(B0), R(B1)
-    VR col[3], f0[3], f1[3], a0[3], a2[3];
-    rotation_columns(c.q, col);
-    auto rot = [&](const VR& x) { return apply(col, x); };
-    rotation_columns(c.A[0] * c.W[0].conj(), f0);
-    rotation_columns(c.A[2] * c.W[2].conj(), f1);
-    rotation_columns(c.A[0], a0);
-    rotation_columns(c.A[2], a2);
+    // R(q) x = q x q* / |q|^2 as an integer matrix over one denominator (a spline's pinned curves carry
+    // large q); the frames (13) at the ends are R(q) R(B0), R(q) R(B1): the columns of R(q B0), R(q B1)
+    const Integer_rotation rot(c.q);
+    VR f0[3], f1[3];
+    rotation_columns(c.q * (c.A[0] * c.W[0].conj()), f0);
+    rotation_columns(c.q * (c.A[2] * c.W[2].conj()), f1);
     Ends e;
     const Rational K(c.compact() ? c.k : mpz_class(static_cast<unsigned long>(c.list.size() - 1)));
-    e.p0 = c.first() * rot(a0[0]);
-    e.p1 = c.last() * rot(a2[0]);
-    e.o0 = rot(f0[0]);
-    e.u0 = rot(f0[1]);
-    e.v0 = rot(f0[2]);
-    e.o1 = rot(f1[0]);
-    e.u1 = rot(f1[1]);
-    e.v1 = rot(f1[2]);
+    e.p0 = c.first() * Integer_rotation(c.q * c.A[0])(e_i);  // (rho_0 o(0): o = R(q A0) i)
+    e.p1 = c.last() * Integer_rotation(c.q * c.A[2])(e_i);
+    e.o0 = f0[0];
+    e.u0 = f0[1];
+    e.v0 = f0[2];
+    e.o1 = f1[0];
+    e.u1 = f1[1];
+    e.v1 = f1[2];
     // rho'(t) = rho'(t) o(t) + rho(t) o'(t) at an end E = A(t), E' = A'(t): o = r / |E|^2, r = E i E*;
     // A'(0) = 2 (A1 - A0), A'(1) = 2 (A2 - A1); rho'(0) = k (rho_1 - rho_0), rho'(1) = k (rho_k - rho_(k-1))
     auto tangent = [&](const QR& E, const QR& dE, const Rational& rho, const Rational& drho) {

@@ -33,6 +33,15 @@ void rotation_columns(const QR& q, VR (&col)[3]);
 void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o);
 /// R x from the columns of R.
 inline VR apply(const VR (&col)[3], const VR& x) { return x.x * col[0] + x.y * col[1] + x.z * col[2]; }
+/// R(q) as an integer matrix M over one denominator n (q scaled to integers): R(q) x = M X / (n L)
+/// for X = L x over the common denominator L of x -- nine integer products and three
+/// normalisations, where applying the rational columns costs 15 rational operations, each with its
+/// gcd.  Exactly rotate(q, x).  \pre q != 0.
+struct Integer_rotation {
+    mpz_class m[3][3], n;
+    explicit Integer_rotation(const QR& q);
+    VR operator()(const VR& x) const;
+};
 
 /// W from A by the formulas after (14), W0 = 1.
 void rmdf_W(const QR (&A)[3], QR (&W)[3]);

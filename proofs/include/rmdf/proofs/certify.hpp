@@ -106,9 +106,10 @@ Certified_construction certified_construction_at(const Segment_input& in, const 
 
 /// Step 4: the emitted curves of a certified construction (docs/derivations.md, 7; proofs/emit.cpp), pinned
 /// to the end of opt.pin_start when it is set, rounded finely enough that they interpolate the
-/// data to within the format's threshold (rmdf/verify/format.hpp).  Each refinement is recorded in `stages`.
+/// data to within the format's threshold (rmdf/verify/format.hpp).  Each refinement is recorded in `stages`;
+/// `ends`, when given, receives end_jets of each emitted curve.
 std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
-                                        nlohmann::json* stages = nullptr);
+                                        nlohmann::json* stages = nullptr, std::vector<End_jets>* ends = nullptr);
 
 /// Pins c to start where prev ends (see Certify_options::pin_start).
 void pin_to_end_of(Rational_curve& c, const Rational_curve& prev);

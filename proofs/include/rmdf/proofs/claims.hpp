@@ -45,7 +45,7 @@ Claim prove_rho_positive(const std::vector<Rational_curve>& curves, const std::s
 /// Enclosures of the misses of the end data by a curve: position_0, position_1 (relative to the
 /// larger distance), u_0, v_0, o_1, u_1, v_1, tangent_0 (unit vectors), against the enclosed data p
 /// (the emission's refinement loop).
-std::array<Interval, 8> interpolation_misses(const Rational_curve& rc, const Prepared<Interval>& p);
+std::array<Interval, 8> interpolation_misses(const End_jets& ends, const Prepared<Interval>& p);
 /// A constant turn of a curve's frame about o, u' = c u + s v, v' = c v - s u: an audited curve by
 /// control points has its A only up to A e^(i theta), and its frame claims are made on the frame
 /// turned so that u(0) points along the data's u_i in the image plane (as the checker does).
@@ -56,10 +56,11 @@ struct Frame_turn {
 /// That turn of rc's frame at t = 0 (none when u_i lies along o(0)).
 Frame_turn turn_to_data(const Rational_curve& rc, const Lazy_data& data);
 /// The same misses as exact (Lazy) numbers (the frame turned by `turn`, when on).
-std::array<Lazy, 8> interpolation_misses(const Rational_curve& rc, const Lazy_data& data, const Frame_turn& turn = {});
-/// interpolation: each miss rounded up, against the format's threshold.
+std::array<Lazy, 8> interpolation_misses(const End_jets& ends, const Lazy_data& data, const Frame_turn& turn = {});
+/// interpolation: each miss rounded up, against the format's threshold.  `ends`, when given, holds
+/// end_jets of each curve (the emission has them already).
 Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_data& data, const std::string& statement = "",
-                          const Frame_turn& turn = {});
+                          const Frame_turn& turn = {}, const std::vector<End_jets>* ends = nullptr);
 /// double-agreement: the double run found the emitted interpolants (count, k, coefficients).
 /// \param certified  the certified construction's decisions (its data-level branch points)
 Claim prove_double_agreement(const Exact_data& ex, const Decision_log& certified, const std::vector<Rational_curve>& curves, const Double_run& d);

@@ -74,6 +74,11 @@ struct Rational_jet {
     bool has_position = true;
 };
 Rational_jet evaluate(const Rational_curve& c, const Rational& t);
+/// The jets at t = 0 and t = 1 (what the interpolation claim and the emission's refinement read).
+struct End_jets {
+    Rational_jet at0, at1;
+};
+inline End_jets end_jets(const Rational_curve& c) { return {evaluate(c, Rational(0)), evaluate(c, Rational(1))}; }
 /// Enclosures of the position and velocity at t (any degree of rho), at the current precision.
 void enclose_position(const Rational_curve& c, const Rational& t, Vec3<Interval>& position, Vec3<Interval>& velocity);
 
