@@ -344,14 +344,36 @@ int Lazy::sign() const {
         // at the schedule's digits
         if (const int s = a.dint(id_).certain_sign(); s != 0) return s;
         if (a.rational_of(id_)) return sgn(a.nodes[static_cast<std::size_t>(id_)].q);
+        bool narrow_zero = false;  // (a product, quotient, negation, root or sum of terms >= 0: its operands' signs settle it)
         for (unsigned d : precision::filter) {
-            const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
+            const Interval e = enclosure(d);
+            const Uncertain_sign s = Scalar_traits<Interval>::sign(e);
             if (s.is_certain()) return s.value();
+            if (d == precision::likely_zero_digits && Scalar_traits<Interval>::is_finite(e) &&
+                boost::multiprecision::width(e) < precision::likely_zero_width) {
+                // an enclosure of ordinary operands this narrow about 0 is nearly always an exact zero
+                // (a frame given exactly, a curve that meets the data exactly), which no precision
+                // settles: the tower is asked now, and the filter goes on only if it cannot answer
+                const Lazy_node& n = a.nodes[static_cast<std::size_t>(id_)];
+                if ((n.op != Op::add && n.op != Op::sub) || (n.op == Op::add && a.nonnegative(n.a) && a.nonnegative(n.b))) {
+                    narrow_zero = true;
+                    break;
+                }
+                try {
+                    const Tnum& x = exact();
+                    const Tower::Scope scope(a.tower);
+                    const int sx = x.sign();
+                    ++a.exact_signs;
+                    return sx;
+                } catch (const Lazy_undecidable&) {
+                } catch (const Tower_limit&) {
+                }
+            }
         }
         // an enclosure wide in absolute terms comes of large operands that cancel: the digits their
         // magnitude needs (about 10^-320 of it is the width at the filter's last precision) settle a
         // nonzero difference of ordinary size without the tower (a least degree k of 20,000 digits)
-        {
+        if (!narrow_zero) {
             const Interval e = enclosure(precision::filter_last);
             if (Scalar_traits<Interval>::is_finite(e)) {
                 long ex = 0;

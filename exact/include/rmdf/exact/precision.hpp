@@ -16,6 +16,13 @@ namespace rmdf::precision {
 inline constexpr unsigned filter[] = {20, 40, 80, 160, 320};
 inline constexpr unsigned filter_last = 320;
 
+/// A sign whose enclosure at `likely_zero_digits` holds 0 and is narrower than `likely_zero_width`
+/// (operands of ordinary size: the width is about 10^-digits of them) is asked of the exact tower
+/// before the filter's higher precisions, which cannot settle an exact zero; if the tower cannot
+/// answer, the filter goes on.
+inline constexpr unsigned likely_zero_digits = 40;
+inline constexpr double likely_zero_width = 1e-30;
+
 /// The digits of the interval runs that take exactly decided signs (after the Lazy or CORE stage):
 /// data near a pole need more digits for finite enclosures of the solution (q of (46) divides by a
 /// nearly vanishing c_i).
