@@ -37,6 +37,7 @@ struct Piece {
     double cost = 0;
     char label = 'A';
     V t_f;  ///< final unit tangent (user's coordinates)
+    double low = 0;  ///< the lowest height at the sampled points (user's z)
 };
 
 Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, const V& vf, const V& t, double tol, const Construct_options& opt,
@@ -69,7 +70,7 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
         const V tf = p.R * evaluate(s, 1.0).velocity;
         const double l = norm(tf);
         if (!(l > 0)) continue;
-        best = {true, len, cost, s.label, tf / l};
+        best = {true, len, cost, s.label, tf / l, low};
     }
     // a branch refused by max_degree leaves the segment's completeness undecided in its certificate: such a
     // choice only where no other carries the motion on (a large cost, not infeasible)
@@ -181,7 +182,9 @@ std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p) {
     return {u, cross(o, u)};
 }
 
-Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
+namespace {
+
+Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
@@ -264,15 +267,48 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     c.length_over_chord = 0;
     {
         V t = c.t_i;
+        double low = pb.floor, mean = 0;
         for (std::size_t k = 0; k + 1 < n; ++k) {
             const Piece s = piece(m.p[k], c.u[k], c.v[k], m.p[k + 1], c.u[k + 1], c.v[k + 1], t, tolerance, opt.construct, pb.count, pb.floor,
-                                  opt.floor_weight);
+                                  std::max(opt.floor_weight, 1e-9));  // (a weight > 0: the 17 heights between the Gauss points too)
             c.length_over_chord += s.length / pb.chord;
+            low = std::min(low, s.low);
             t = s.t_f;
         }
+        for (std::size_t k = 0; k < n; ++k) mean += norm(m.p[k]) / static_cast<double>(n);
+        c.dip_relative = (pb.floor - low) / mean;
     }
     c.constructions = pb.count;
     return c;
+}
+
+}  // namespace
+
+Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
+    // the least length with a light floor penalty; where that motion still dips deeper than
+    // Choice_options::dip_allowance, the search again with the heavy weight, whose motion is taken when
+    // it dips less and is at most dip_length_price times as long, or whatever its length when the
+    // light one dips deeper than deep_dip.  A heavy weight from the start costs
+    // length everywhere (scripts/natural_keys.py: p90 of length over chord 1.14 -> 1.52 at weight 100):
+    // its beam keeps other partial motions and the descent stops in longer optima
+    Motion_choice light = search(m, tolerance, opt);
+    if (!(light.dip_relative > opt.dip_allowance) || !(opt.heavy_floor_weight > opt.floor_weight)) return light;
+    Choice_options heavy_opt = opt;
+    heavy_opt.floor_weight = opt.heavy_floor_weight;
+    Motion_choice heavy;
+    try {
+        heavy = search(m, tolerance, heavy_opt);
+    } catch (const Spline_error&) {
+        return light;
+    }
+    heavy.constructions += light.constructions;
+    light.constructions = heavy.constructions;
+    // the heavy motion when it is shallower, at a price in length of at most dip_length_price (any price
+    // where the light one dips deeper than deep_dip)
+    if (heavy.dip_relative < light.dip_relative &&
+        (light.dip_relative > opt.deep_dip || heavy.length_over_chord <= opt.dip_length_price * light.length_over_chord))
+        return heavy;
+    return light;
 }
 
 Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const std::vector<Vec3<double>>& keys) {
@@ -301,7 +337,10 @@ Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const 
     }
     s.length_over_chord = s.chord > 0 ? s.length / s.chord : 0;
     s.sweep_over_great_circle = s.great_circle > 0 ? s.sweep / s.great_circle : 0;
-    s.below_lowest_key = std::max(0.0, s.lowest_key_z - s.lowest_z);
+    // (a key's own height, evaluated again, may come out an ulp below it: that is no dip; the same
+    // rule as the certificate's shape, verify/shape.cpp)
+    const double d = s.lowest_key_z - s.lowest_z;
+    s.below_lowest_key = d > 1e-12 * std::max(1.0, std::abs(s.lowest_key_z)) ? d : 0.0;
     s.below_relative = mean > 0 ? s.below_lowest_key / mean : 0;
     return s;
 }

@@ -47,6 +47,16 @@ def scene(rng, n):
     return keys
 
 
+def dips(xs):
+    """How many motions dip below the lowest key (a key's own height evaluated again an ulp lower is no
+    dip: the shape measure's rule), deeper than 1e-4 and 1e-3 of the keys' mean distance from the
+    target, and the deepest (per cent of that distance)."""
+    rel = [x["below_relative"] for x in xs]
+    n = max(1, len(rel))
+    pc = lambda c: f"{100 * sum(1 for r in rel if r > c) / n:.1f}%"
+    return f"{pc(0)} / {pc(1e-4)} / {pc(1e-3)} | {100 * max(rel, default=0):.2f}%"
+
+
 def num(x):
     return repr(float(x))  # exact decimal text of the double
 
@@ -132,9 +142,8 @@ def blender_peer(rmdf, scenes):
                 off.append(t["max_off_axis_angle"])
     lc = [x["length_over_chord"] for x in m]
     tilt = [math.degrees(x["horizon_tilt"]) for x in m]
-    below = sum(1 for x in m if x["below_lowest_key"] > 0)
     print(f"| Blender's interpolation (peer) | {len(m)}/{len(scenes)} | {quantile(lc, .5):.3f} | {quantile(lc, .9):.3f} | {max(lc):.3f} | - | - | "
-          f"{100 * below / len(m):.0f}% | {quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
+          f"{dips(m)} | {quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
     print(f"\nBlender's interpolation, by rmdf audit-track ({len(roll)} tracks): roll beyond the rotation-minimizing one (total variation) "
           f"median {quantile(roll, .5):.3f} rad, p90 {quantile(roll, .9):.3f}; aim off the target median {quantile(off, .5):.3f} rad, p90 {quantile(off, .9):.3f} "
           f"(the rmdf motions: rotation-minimizing and on the target by construction)")
@@ -179,17 +188,17 @@ def main():
             if (s + 1) % 20 == 0:
                 print(f"{s + 1}/{a.scenes} scenes", file=sys.stderr)
     print(f"{a.scenes} scenes (seed {a.seed}; 3, 4 and 5 keys in turn)\n")
-    print("| rolls, t_i | motion exists | length/chord median | p90 | max | sweep/great-circle median | p90 | below lowest key | horizon tilt median (deg) | p90 |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| rolls, t_i | motion exists | length/chord median | p90 | max | sweep/great-circle median | p90 | "
+          "dips below the lowest key / deeper than 1e-4 / 1e-3 of the keys' mean distance | deepest | horizon tilt median (deg) | p90 |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for m in modes:
         ok = [x for x in out[m] if x]
         lc = [x["length_over_chord"] for x in ok]
         sw = [x["sweep_over_great_circle"] for x in ok]
         tilt = [math.degrees(x["horizon_tilt"]) for x in ok]
-        below = sum(1 for x in ok if x["below_lowest_key"] > 0)
         four = [x for x, k in zip(out[m], scenes) if len(k) == 4]
         print(f"| {m} | {len(ok)}/{a.scenes} ({sum(1 for x in four if x)}/{len(four)} of 4 keys) | {quantile(lc, .5):.3f} | {quantile(lc, .9):.3f} | "
-              f"{max(lc) if lc else float('nan'):.3f} | {quantile(sw, .5):.3f} | {quantile(sw, .9):.3f} | {100 * below / max(1, len(ok)):.0f}% | "
+              f"{max(lc) if lc else float('nan'):.3f} | {quantile(sw, .5):.3f} | {quantile(sw, .9):.3f} | {dips(ok)} | "
               f"{quantile(tilt, .5):.1f} | {quantile(tilt, .9):.1f} |")
     if a.blender:
         blender_peer(rmdf, scenes)

@@ -61,7 +61,10 @@ for s, keys in enumerate(scenes):
         right = (-3 * at(f) + 4 * at(f + h) - at(f + 2 * h)) / (2 * h)
         jump = max(jump, (left - right).length / right.length)
     speeds = [(at(1 + 30 * (len(keys) - 1) * (j + 0.5) / n) - at(1 + 30 * (len(keys) - 1) * (j - 0.5) / n)).length for j in range(1, n)]
-    measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": max(0.0, lowest_key - min(p.z for p in pts)),
+    mean_distance = sum(Vector(k[0]).length for k in keys) / len(keys)
+    below = max(0.0, lowest_key - min(p.z for p in pts))
+    measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": below,
+                     "below_relative": below / mean_distance,
                      "speed_jump": jump, "speed_range": max(speeds) / min(speeds)})
 json.dump(measures, open(os.path.join(out, "measures.json"), "w"))
 print("natural-keys-blender: ok", len(measures))

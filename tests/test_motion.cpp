@@ -478,3 +478,32 @@ TEST_CASE("glTF is +Y up: the exported keys are the input's (x, y, z) as (x, z, 
         CHECK(dot(look, -y_up[k].position / norm(y_up[k].position)) > 1 - 1e-9);
     }
 }
+
+TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched again, never deeper, at a bounded price", "[spline][motion]") {
+    // natural scenes (the first pose level, later ones by position, t_i free): the light floor penalty
+    // alone (dip_allowance infinite) against the default, which searches a dipping motion again with
+    // the heavy weight (scripts/natural_keys.py measures the same on 200 scenes of two seeds)
+    std::mt19937_64 rng(31);
+    Choice_options light;
+    light.dip_allowance = HUGE_VAL;
+    const Choice_options dflt;
+    int searched_again = 0, light_deep = 0;
+    double worst = 0;
+    for (int s = 0; s < 16; ++s) {
+        const json scene = natural_scene(rng, 3 + s % 3, false);
+        Motion_freedom m;
+        for (const json& n : scene["nodes"]) m.p.push_back({n["p"][0].get<double>(), n["p"][1].get<double>(), n["p"][2].get<double>()});
+        m.frame.resize(m.p.size());
+        m.frame[0] = level_frame(m.p[0]);
+        INFO("scene " << s << ": " << scene.dump());
+        const Motion_choice a = choose_motion(m, 1e-5, light), b = choose_motion(m, 1e-5, dflt);
+        CHECK(b.dip_relative <= a.dip_relative + 1e-12);
+        if (a.dip_relative > dflt.dip_allowance) ++searched_again;
+        if (a.dip_relative > dflt.deep_dip) ++light_deep;
+        else CHECK(b.length_over_chord <= dflt.dip_length_price * a.length_over_chord * (1 + 1e-12));
+        worst = std::max(worst, b.dip_relative);
+    }
+    INFO("searched again " << searched_again << ", the light choice deeper than 1e-3 in " << light_deep << ", the deepest dip now " << worst);
+    CHECK(searched_again >= 1);  // (the second stage ran: the test can fail)
+    CHECK(worst < 0.01);         // never deeper than 1% of the keys' mean distance
+}

@@ -35,6 +35,7 @@ struct Motion_choice {
     std::vector<Vec3<double>> u, v;
     std::vector<char> labels;
     double length_over_chord = 0;
+    double dip_relative = 0;  ///< how far it dips below the lowest key (sampled), over the keys' mean distance
     int constructions = 0;  ///< how many segment constructions the search ran
 };
 
@@ -51,6 +52,13 @@ struct Choice_options {
     /// The cost of dipping below the lowest key (world up +Z): the length plus this weight times the
     /// dip, in the same units (0: the length alone).  scripts/natural_keys.py measures the price.
     double floor_weight = 10;
+    /// A motion that dips deeper than this fraction of the keys' mean distance is searched again
+    /// with `heavy_floor_weight`, and that motion taken when it dips less and is at most
+    /// `dip_length_price` times as long -- at any length when the first dips deeper than `deep_dip`.
+    double dip_allowance = 1e-5;
+    double heavy_floor_weight = 1000;
+    double dip_length_price = 1.2;
+    double deep_dip = 1e-3;
     Construct_options construct = flying_options();
 };
 
