@@ -240,9 +240,101 @@ void npy_header(std::ostream& out, int solutions, long n) {
 
 }  // namespace
 
+bool is_spline_text(const std::string& text) {
+    try {
+        const json j = parse_json_keeping_numbers(text);
+        return j.is_object() && j.contains("nodes");
+    } catch (const Input_error&) {
+        return false;  // (the segment's reader says what is wrong)
+    }
+}
+
+Spline_samples sample_spline(const std::string& text, const Options& o) {
+    check(o);
+    if (o.arith != "double") throw Input_error("arith", "a spline's motion is sampled in double (its choices and timing are): use --arith double");
+    if (o.samples > 10000000) throw Input_error("n", "more than 1e7 samples of a spline");
+    if (!(o.duration >= 0.001 && o.duration <= 1e6)) throw Input_error("duration", "must lie in [0.001, 1e6] seconds");
+    const Resolved_spline r = resolve_spline(text, o);
+    const std::vector<Spline_segment<double>> sp = spline(r, o);
+    const Motion_timing m = key_timing(sp, r.in.times, o.duration);
+    Spline_samples out;
+    out.key_time = m.key_time;
+    const auto n = static_cast<std::size_t>(o.samples);
+    const double t0 = m.key_time.front(), t1 = m.key_time.back();
+    const int last = static_cast<int>(sp.size()) - 1;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double time = n == 1 ? t0 : (j + 1 == n ? t1 : t0 + (t1 - t0) * static_cast<double>(j) / static_cast<double>(n - 1));
+        double s = 0;
+        const Frame_jet<double> f = evaluate_timed(sp, m, time, &s);
+        const int seg = std::clamp(static_cast<int>(std::floor(s)), 0, last);
+        out.time.push_back(time);
+        out.segment.push_back(seg);
+        out.t.push_back(s - seg);
+        for (const Vec3<double>* v : {&f.position, &f.o, &f.u, &f.v}) {
+            std::vector<double>& dst = v == &f.position ? out.position : v == &f.o ? out.o : v == &f.u ? out.u : out.v;
+            dst.insert(dst.end(), {v->x, v->y, v->z});
+        }
+    }
+    return out;
+}
+
+namespace {
+void spline_sample_stream(const std::string& text, const Options& o, const std::string& format, std::ostream& out) {
+    const Spline_samples s = sample_spline(text, o);
+    const std::size_t n = s.time.size();
+    char line[640];
+    if (format == "json") {
+        out << "{\n  \"kind\": \"spline\",\n  \"key_times\": [";
+        for (std::size_t k = 0; k < s.key_time.size(); ++k) {
+            std::snprintf(line, sizeof line, "%s%.17g", k ? ", " : "", s.key_time[k]);
+            out << line;
+        }
+        out << "],\n  \"samples\": [\n";
+    }
+    if (format == "csv") out << "time,segment,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
+    if (format == "npy") {
+        const std::string shape = "(" + std::to_string(n) + ", 15)";
+        std::string h = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
+        while ((10 + h.size() + 1) % 64 != 0) h += ' ';
+        h += '\n';
+        out.write("\x93NUMPY\x01\x00", 8);
+        const unsigned short len = static_cast<unsigned short>(h.size());
+        out.put(static_cast<char>(len & 0xff));
+        out.put(static_cast<char>(len >> 8));
+        out << h;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+        const double* P = &s.position[3 * j];
+        const double* O = &s.o[3 * j];
+        const double* U = &s.u[3 * j];
+        const double* V = &s.v[3 * j];
+        if (format == "json") {
+            std::snprintf(line, sizeof line,
+                          "    {\"time\": %.17g, \"segment\": %d, \"t\": %.17g, \"position\": [%.17g, %.17g, %.17g], \"o\": [%.17g, %.17g, %.17g], "
+                          "\"u\": [%.17g, %.17g, %.17g], \"v\": [%.17g, %.17g, %.17g]}%s\n",
+                          s.time[j], s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2], j + 1 < n ? "," : "");
+            out << line;
+        } else if (format == "csv") {
+            std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.time[j], s.segment[j],
+                          s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
+            out << line;
+        } else {
+            const double row[15] = {s.time[j], static_cast<double>(s.segment[j]), s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]};
+            out.write(reinterpret_cast<const char*>(row), sizeof row);
+        }
+    }
+    if (format == "json") out << "  ]\n}\n";
+    if (!out) throw Write_error("the samples' stream", errno ? errno : EIO);  // (the caller names the file)
+}
+}  // namespace
+
 void sample_stream(const std::string& text, const Options& o, const std::string& format, std::ostream& out, const Warn& warn) {
     check(o);
     if (format != "json" && format != "csv" && format != "npy") throw Input_error("format", "must be json, csv or npy");
+    if (is_spline_text(text)) {
+        spline_sample_stream(text, o, format, out);
+        return;
+    }
     if (o.arith != "double") {
         if (format != "json") throw Input_error("format", "csv and npy samples are written in double: use --arith double");
         out << sample(text, o, warn).dump(2) << "\n";

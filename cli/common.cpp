@@ -25,6 +25,7 @@ api::Options api_options(const Options& o) {
     a.parametrization = o.parametrization;
     a.samples = o.samples;
     a.exact_seconds = o.exact_seconds;
+    a.duration = o.duration;
     return a;
 }
 

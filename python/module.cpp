@@ -29,7 +29,8 @@ api::Options options(const py::dict& d) {
         else if (key == "parametrization") o.parametrization = py::str(v);
         else if (key == "n") o.samples = v.cast<int>();
         else if (key == "exact_seconds") o.exact_seconds = v.cast<double>();
-        else throw Input_error(key, "not an option (arith, digits, tolerance, max_degree, parametrization, n, exact_seconds)");
+        else if (key == "duration") o.duration = v.cast<double>();
+        else throw Input_error(key, "not an option (arith, digits, tolerance, max_degree, parametrization, n, exact_seconds, duration)");
     }
     return o;
 }
@@ -86,6 +87,32 @@ PYBIND11_MODULE(_rmdf, m) {
         py::gil_scoped_release r;
         return api::construct(text, opt, warner(warn)).dump();
     });
+    m.def("sample_spline", [](const std::string& text, const py::dict& o) {
+        const api::Options opt = options(o);
+        api::Spline_samples s;
+        {
+            py::gil_scoped_release r;
+            s = api::sample_spline(text, opt);
+        }
+        auto vec = [](const std::vector<double>& x) {
+            py::array_t<double> a(static_cast<py::ssize_t>(x.size()));
+            std::copy(x.begin(), x.end(), a.mutable_data());
+            return a;
+        };
+        py::array_t<int> seg(static_cast<py::ssize_t>(s.segment.size()));
+        std::copy(s.segment.begin(), s.segment.end(), seg.mutable_data());
+        py::dict d;
+        d["key_times"] = vec(s.key_time);
+        d["time"] = vec(s.time);
+        d["segment"] = seg;
+        d["t"] = vec(s.t);
+        d["position"] = rows(s.position);
+        d["o"] = rows(s.o);
+        d["u"] = rows(s.u);
+        d["v"] = rows(s.v);
+        return d;
+    });
+    m.def("is_spline_text", &api::is_spline_text);
     m.def("sample", [](const std::string& text, const py::dict& o, const py::object& warn) {
         const api::Options opt = options(o);
         std::vector<api::Sampled> s;

@@ -507,3 +507,35 @@ TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched 
     CHECK(searched_again >= 1);  // (the second stage ran: the test can fail)
     CHECK(worst < 0.01);         // never deeper than 1% of the keys' mean distance
 }
+
+TEST_CASE("sample of a spline: the whole motion in time, each sample with its segment, each key time's sample at the key", "[spline][motion][api]") {
+    // key times 0, 1, 2.5: 6 samples over [0, 2.5] fall on 0, 0.5, 1, 1.5, 2, 2.5 -- the keys at 0, 1 and 2.5
+    const std::string text = R"({"nodes": [{"p": [6, 0, 2], "time": 0}, {"p": [3, 5, 3], "time": 1}, {"p": [-6, -1, 4], "time": 2.5}]})";
+    CHECK(api::is_spline_text(text));
+    CHECK_FALSE(api::is_spline_text(read_file_limited(source_dir() + "/examples/example1.json")));
+    api::Options o;
+    o.samples = 6;
+    const api::Spline_samples s = api::sample_spline(text, o);
+    REQUIRE(s.time.size() == 6);
+    CHECK(s.key_time == std::vector<double>{0, 1, 2.5});
+    CHECK(s.segment == std::vector<int>{0, 0, 1, 1, 1, 1});
+    const double keys[3][3] = {{6, 0, 2}, {3, 5, 3}, {-6, -1, 4}};
+    const int at[3] = {0, 2, 5};
+    for (int k = 0; k < 3; ++k) {
+        const Vec3<double> p(s.position[3 * at[k]], s.position[3 * at[k] + 1], s.position[3 * at[k] + 2]);
+        CHECK(relative(p, Vec3<double>(keys[k][0], keys[k][1], keys[k][2])) < 1e-9);
+    }
+    CHECK(s.t[2] == 0.0);  // (the key at 1: the segment that starts there, at its own t = 0)
+    CHECK(s.t[5] == 1.0);
+    // the same poses as the export's evaluation in time, and a frame looking at the target
+    const std::vector<Spline_segment<double>> sp = api::spline(text, o);
+    const Motion_timing m = key_timing(sp, {0, 1, 2.5}, 5);
+    for (std::size_t j = 0; j < 6; ++j) {
+        const Frame_jet<double> f = evaluate_timed(sp, m, s.time[j]);
+        const Vec3<double> p(s.position[3 * j], s.position[3 * j + 1], s.position[3 * j + 2]), oo(s.o[3 * j], s.o[3 * j + 1], s.o[3 * j + 2]);
+        CHECK(relative(p, f.position) < 1e-15);
+        CHECK(norm(oo - p / norm(p)) < 1e-12);
+    }
+    o.arith = "mpfr";
+    CHECK_THROWS_AS(api::sample_spline(text, o), Input_error);
+}

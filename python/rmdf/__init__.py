@@ -212,12 +212,23 @@ def construct(data: Data, arith: str = "double", digits: Optional[int] = None, t
 
 def sample(data: Data, n: int, arith: str = "double", digits: Optional[int] = None, tolerance: Optional[float] = None,
            max_degree: Optional[int] = None, parametrization: Optional[str] = None,
-           exact_seconds: Optional[float] = None) -> List[Dict[str, Any]]:
-    """n samples at t = j/(n-1) of each interpolant: a list (branch A before B) of dicts with
-    "branch", "t" (shape (n,)) and numpy arrays "position", "o", "u", "v" of shape (n, 3) in the
-    user's coordinates.  arith "mpfr" and "exact" give the nearest doubles of their values."""
+           exact_seconds: Optional[float] = None, duration: Optional[float] = None) -> Union[List[Dict[str, Any]], Dict[str, Any]]:
+    """A segment: n samples at t = j/(n-1) of each interpolant, a list (branch A before B) of dicts
+    with "branch", "t" (shape (n,)) and numpy arrays "position", "o", "u", "v" of shape (n, 3) in the
+    user's coordinates; arith "mpfr" and "exact" give the nearest doubles of their values.
+    A spline: its whole motion at n times spread evenly over the key times (the nodes' "time", else
+    chord-length spacing over ``duration`` seconds, default 5), C1 at every key as exported: one dict
+    with "key_times", "time", "segment" (the segment of each sample), "t" (its own parameter) and
+    "position", "o", "u", "v" of shape (n, 3)."""
     o = _options(arith, digits, tolerance, max_degree, parametrization, n, exact_seconds)
-    return _rmdf.sample(_text(data, "data"), o, _warn)
+    if duration is not None:
+        o["duration"] = _number(duration, "duration")
+    text = _text(data, "data")
+    if _rmdf.is_spline_text(text):
+        return _rmdf.sample_spline(text, o)
+    if "duration" in o:
+        raise InputError("duration: a segment's samples are by its parameter t (duration is for a spline)", "duration")
+    return _rmdf.sample(text, o, _warn)
 
 
 def certify(data: Data, tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None,

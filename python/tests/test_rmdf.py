@@ -281,6 +281,29 @@ def test_a_spline_undecided_after_a_choice_is_its_own_class():
     assert rmdf.certify(keys)["verdict"] == "proved"
 
 
+def test_sample_of_a_spline_is_the_motion_in_time():
+    spline = {"nodes": [{"p": [6, 0, 2], "time": 0}, {"p": [3, 5, 3], "time": 1}, {"p": [-6, -1, 4], "time": 2.5}]}
+    s = rmdf.sample(spline, 6)
+    assert list(s["key_times"]) == [0, 1, 2.5] and list(s["time"]) == [0, 0.5, 1, 1.5, 2, 2.5]
+    assert list(s["segment"]) == [0, 0, 1, 1, 1, 1] and s["position"].shape == (6, 3)
+    for row, key in ((0, [6, 0, 2]), (2, [3, 5, 3]), (5, [-6, -1, 4])):
+        assert np.allclose(s["position"][row], key, rtol=0, atol=1e-9)
+    # o looks from the target (o = p / |p|), the frame orthonormal
+    p = s["position"]
+    assert np.allclose(s["o"], p / np.linalg.norm(p, axis=1)[:, None], atol=1e-12)
+    assert np.allclose(np.einsum("ij,ij->i", s["u"], s["v"]), 0, atol=1e-12)
+    # the command's samples are the same numbers
+    rc, out, err = command("sample", os.path.join(SRC, "examples", "orbit_free.json"), "--n", "7", "--duration", "3")
+    assert rc == 0, err
+    cli = json.loads(out)
+    py = rmdf.sample(os.path.join(SRC, "examples", "orbit_free.json"), 7, duration=3)
+    assert cli["kind"] == "spline" and cli["key_times"][-1] == 3.0
+    assert np.array_equal(np.array([x["position"] for x in cli["samples"]]), py["position"])
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.sample(EX1, 5, duration=2)
+    assert e.value.field == "duration"
+
+
 def test_a_refused_branch_warns():
     near = rmdf.construct(EX1)
     k = int(near["solutions"][0]["k"])

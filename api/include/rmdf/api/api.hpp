@@ -33,6 +33,7 @@ struct Options {
     std::string parametrization;   ///< "paper" or "balanced"; empty: paper for a segment, balanced for a spline
     int samples = 11;              ///< sample: t = j/(N-1); at most 1e8 in double (streamed), 1e6 otherwise
     double exact_seconds = 3;     ///< time budget of the exact (CORE) stage
+    double duration = 5;           ///< sample of a spline whose nodes carry no times: its span in seconds (chord-length spacing)
 };
 
 /// Called with each warning a command prints on stderr (an admissible branch refused by
@@ -60,11 +61,27 @@ struct Sampled {
 /// is refused (an enclosure is not one number).
 std::vector<Sampled> sample_arrays(const std::string& segment_text, const Options& o, const Warn& warn = {});
 
+/// Whether the text is a spline file's (an object with "nodes"): `rmdf sample` and Python's
+/// `sample` then sample the whole motion in time.
+bool is_spline_text(const std::string& text);
+/// A spline's motion sampled in time: o.samples times spread evenly from the first key's time to
+/// the last's (the nodes' "time" fields, else chord-length spacing over o.duration), C1 at every key
+/// as exported (io/export.hpp, Motion_timing); for each, the segment it lies on (at a key time the
+/// one that starts there; the last key: the last segment) and that segment's own parameter t.
+struct Spline_samples {
+    std::vector<double> key_time, time, t, position, o, u, v;
+    std::vector<int> segment;
+};
+Spline_samples sample_spline(const std::string& spline_text, const Options& o);
+
 /// `rmdf sample` streamed to `out` in memory that does not grow with o.samples: format "json"
 /// (the same text as sample(...).dump(2)), "csv" (a header, then one row per sample: branch, t,
 /// x, y, z, ox, oy, oz, ux, uy, uz, vx, vy, vz) or "npy" (NumPy's format 1.0: float64 of shape
 /// (interpolants, n, 13), columns as the CSV's without the branch, interpolants A before B).
 /// csv and npy are written in double (arith double only).
+/// A spline's text: its motion in time (sample_spline), as JSON ({"kind": "spline", "key_times",
+/// "samples": [{time, segment, t, position, o, u, v}]}), CSV (time, segment, t, x, y, z, ox, ..., vz)
+/// or npy (float64 of shape (n, 15), the CSV's columns).
 void sample_stream(const std::string& segment_text, const Options& o, const std::string& format, std::ostream& out, const Warn& warn = {});
 
 /// The result of `rmdf certify`: the certificate file and the verdict.
