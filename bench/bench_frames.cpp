@@ -1,4 +1,4 @@
-// Frames (issue 13, item 4): rmdf's batched evaluation of position, o, u, v (frames.hpp)
+// Frames: rmdf's batched evaluation of position, o, u, v (frames.hpp)
 // against evaluate() per parameter, and the double-reflection method (Wang, Juttler, Zheng,
 // Liu, ACM TOG 2008) and the rotation method as peers on the same curve and the same N.
 //

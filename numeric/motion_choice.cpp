@@ -287,8 +287,8 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
 Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     // the least length with a light floor penalty; where that motion still dips deeper than
     // Choice_options::dip_allowance, the search again with the heavy weight, whose motion is taken when
-    // it dips less and is at most dip_length_price times as long, or whatever its length when the
-    // light one dips deeper than deep_dip.  A heavy weight from the start costs
+    // it dips less and is at most dip_length_price times as long, or whatever its length when it brings
+    // a dip deeper than deep_dip within it.  A heavy weight from the start costs
     // length everywhere (scripts/natural_keys.py: p90 of length over chord 1.14 -> 1.52 at weight 100):
     // its beam keeps other partial motions and the descent stops in longer optima
     Motion_choice light = search(m, tolerance, opt);
@@ -303,10 +303,11 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     }
     heavy.constructions += light.constructions;
     light.constructions = heavy.constructions;
-    // the heavy motion when it is shallower, at a price in length of at most dip_length_price (any price
-    // where the light one dips deeper than deep_dip)
-    if (heavy.dip_relative < light.dip_relative &&
-        (light.dip_relative > opt.deep_dip || heavy.length_over_chord <= opt.dip_length_price * light.length_over_chord))
+    // the heavy motion when it is shallower, at a price in length of at most dip_length_price -- at any
+    // price when it brings a dip deeper than deep_dip within it (keyed rolls that loop below the keys
+    // whatever the tangent keep their length)
+    const bool fixes_deep = light.dip_relative > opt.deep_dip && !(heavy.dip_relative > opt.deep_dip);
+    if (heavy.dip_relative < light.dip_relative && (fixes_deep || heavy.length_over_chord <= opt.dip_length_price * light.length_over_chord))
         return heavy;
     return light;
 }

@@ -62,7 +62,10 @@ for s, keys in enumerate(scenes):
         jump = max(jump, (left - right).length / right.length)
     speeds = [(at(1 + 30 * (len(keys) - 1) * (j + 0.5) / n) - at(1 + 30 * (len(keys) - 1) * (j - 0.5) / n)).length for j in range(1, n)]
     mean_distance = sum(Vector(k[0]).length for k in keys) / len(keys)
-    below = max(0.0, lowest_key - min(p.z for p in pts))
+    # (Blender's positions are float32: a key's own height evaluated again may come out ~1e-7 of it
+    # lower, which is no dip -- the rule of rmdf's shape measure with float32's rounding)
+    below = lowest_key - min(p.z for p in pts)
+    below = below if below > 1e-6 * max(1.0, abs(lowest_key)) else 0.0
     measures.append({"length_over_chord": length / chord, "horizon_tilt": tilt, "below_lowest_key": below,
                      "below_relative": below / mean_distance,
                      "speed_jump": jump, "speed_range": max(speeds) / min(speeds)})

@@ -115,7 +115,7 @@ BAD, USAGE, NO_INTERPOLANT, REJECTED, INCOMPLETE, WRITE = 3, 2, 4, 7, 9, 11
 readers = {
     # command: (args before FILE, args after FILE, the wrong kinds of file it must refuse)
     "construct": ([], [], [spline, cert, campaign, track_csv]),
-    "sample": ([], [], [spline, cert, campaign, track_csv]),
+    "sample": ([], [], [cert, campaign, track_csv]),  # (a spline: its motion in time)
     "certify": ([], [], [cert, campaign, track_csv]),
     "spline": ([], [], [cert, campaign, track_csv]),  # (a segment file is the spline of its two nodes)
     "export": ([], ["-o", os.path.join(OUT, "x.gltf")], [cert, campaign, track_csv]),

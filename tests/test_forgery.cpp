@@ -1,4 +1,4 @@
-// Forged certificates, one named test per family a third party tried (issue 20): each forgery
+// Forged certificates, one named test per family a third party tried: each forgery
 // recomputes the digests, as anyone can, and the checker must still reject it, naming the field;
 // hostile certificates are refused quickly.  The mutation red team (test_redteam.cpp) attacks
 // every field; these are the forgeries a person would write.

@@ -222,7 +222,7 @@ TEST_CASE("spline certificates: segments chained exactly, joints proved, and the
     CHECK(verify_certificate(cert.dump()).ok());
 }
 
-// ---- free rolls and a chosen initial tangent (issue 21)
+// ---- free rolls and a chosen initial tangent
 
 namespace {
 std::string example(const std::string& name) { return read_file_limited(source_dir() + "/examples/" + name + ".json"); }

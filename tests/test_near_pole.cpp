@@ -1,4 +1,4 @@
-// Near o_f = +i (issue 11): rho of any degree, the closed forms of beta and of the degree
+// Near o_f = +i: rho of any degree, the closed forms of beta and of the degree
 // bound, the balanced parametrization, completeness, refusal by --max-degree, the emitted
 // curve's own interpolation, and the refined bound of sup |omega . o|.
 #include <sys/stat.h>

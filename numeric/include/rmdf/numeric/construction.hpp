@@ -360,7 +360,6 @@ bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context
             ctx.log.set(b, sg.value());
         } else if (ctx.known && ctx.known->has(b)) {
             ctx.log.set(b, ctx.known->get(b));
-            ctx.log.set_from_known(b);
         }
     };
     record(is_A ? Branch::rho_k_A : Branch::rho_k_B, Tr::from_integer(k) - q);

@@ -49,9 +49,6 @@ public:
     void set(Branch b, int s) { sign_[static_cast<int>(b)] = s; }
     bool has(Branch b) const { return sign_[static_cast<int>(b)] != none; }
     int get(Branch b) const { return sign_[static_cast<int>(b)]; }
-    /// Whether the decision was taken from the known log (not decided by the arithmetic of T).
-    void set_from_known(Branch b) { from_known_[static_cast<int>(b)] = true; }
-    bool from_known(Branch b) const { return from_known_[static_cast<int>(b)]; }
     /// Whether a rounded run (double, MPFR) decided the sign of a value within its rounding margin
     /// of zero (Scalar_traits<T>::rounding_margin): the decision may be rounding's, not the data's.
     void set_within_rounding(Branch b) { within_rounding_[static_cast<int>(b)] = true; }
@@ -98,7 +95,6 @@ public:
 
 private:
     std::array<int, static_cast<int>(Branch::count)> sign_{};
-    std::array<bool, static_cast<int>(Branch::count)> from_known_{};
     std::array<bool, static_cast<int>(Branch::count)> within_rounding_{};
     std::array<std::string, 2> k_{};
     std::array<std::string, 2> candidate_{};
@@ -121,7 +117,6 @@ struct Context {
         int v;
         if (!Scalar_traits<T>::is_enclosure && known && known->has(b)) {
             v = known->get(b);
-            log.set_from_known(b);
         } else {
             const Uncertain_sign s = Scalar_traits<T>::sign(x);
             if constexpr (!Scalar_traits<T>::is_exact && !Scalar_traits<T>::is_enclosure)
@@ -132,8 +127,7 @@ struct Context {
                     throw std::logic_error(std::string("an enclosure contradicts the exact decision at ") + branch_name(b) + " (" + std::to_string(v) + " vs " + std::to_string(known->get(b)) + ")");
             } else if (known && known->has(b) && s.lo() <= known->get(b) && known->get(b) <= s.hi()) {
                 v = known->get(b);
-                log.set_from_known(b);
-            } else {
+                } else {
                 throw Undecided(branch_name(b));
             }
         }

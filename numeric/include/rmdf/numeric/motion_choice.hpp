@@ -54,7 +54,8 @@ struct Choice_options {
     double floor_weight = 10;
     /// A motion that dips deeper than this fraction of the keys' mean distance is searched again
     /// with `heavy_floor_weight`, and that motion taken when it dips less and is at most
-    /// `dip_length_price` times as long -- at any length when the first dips deeper than `deep_dip`.
+    /// `dip_length_price` times as long -- at any length when it brings a dip deeper than `deep_dip`
+    /// within it.
     double dip_allowance = 1e-5;
     double heavy_floor_weight = 1000;
     double dip_length_price = 1.2;

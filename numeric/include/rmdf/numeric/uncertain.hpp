@@ -27,7 +27,6 @@ public:
     constexpr bool certainly_positive() const { return lo_ > 0; }
     constexpr bool certainly_negative() const { return hi_ < 0; }
     constexpr bool certainly_zero() const { return lo_ == 0 && hi_ == 0; }
-    constexpr bool possibly_zero() const { return lo_ <= 0 && hi_ >= 0; }
 
 private:
     int lo_, hi_;

@@ -1,4 +1,4 @@
-// A small SVG plot for the reports (issue 16): axes with ticks and units (decade ticks on log
+// A small SVG plot for the reports: axes with ticks and units (decade ticks on log
 // axes), the legend inside the plot, a least range so that noise is not magnified, series
 // clipped to the plot area.  Self-contained SVG text, no script.
 #pragma once

@@ -33,7 +33,6 @@ public:
     std::vector<Jv> items;                            ///< an array's elements
     std::vector<std::pair<std::string, Jv>> members;  ///< an object's members, in the order read
 
-    static Jv null_value() { return Jv(); }
     static Jv of(bool b);
     static Jv string_value(std::string s);
     static Jv number(std::string literal);
