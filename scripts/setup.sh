@@ -8,7 +8,7 @@ packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev l
           nlohmann-json3-dev libcli11-dev libssl-dev libfmt-dev libbenchmark-dev chromium clang libclang-rt-14-dev
           python3 python3-jsonschema python3-mpmath
           munge slurmctld slurmd slurm-client parallel
-          libtinygltf-dev pybind11-dev python3-dev python3-numpy python3-pytest pkg-config blender)
+          libtinygltf-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-setuptools python3-pip pkg-config blender)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -48,6 +48,10 @@ if(TARGET _rmdf)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/install ${RMDF_PYTHON_EXECUTABLE})
   set_tests_properties(installed_package_serves_cmake_pkgconfig_and_python PROPERTIES TIMEOUT 900)
+  add_test(NAME pip_installs_the_module_into_a_fresh_venv
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/pip_venv.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip-venv
+            ${RMDF_PYTHON_EXECUTABLE})
+  set_tests_properties(pip_installs_the_module_into_a_fresh_venv PROPERTIES TIMEOUT 900)
   add_test(NAME blender_addon_flies_the_camera_through_its_keyed_poses
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR}
             ${RMDF_PYTHON_BUILD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
@@ -95,7 +99,7 @@ set_tests_properties(fuzz_campaign_as_a_slurm_job_array PROPERTIES SKIP_RETURN_C
 # the other tests of more than a few seconds (Blender, Chromium's layout harness, an installed prefix, mpmath)
 foreach(t blender_addon_flies_the_camera_through_its_keyed_poses blender_written_tracks_are_measured_right
         blender_imports_the_exported_camera_at_every_key_looking_at_the_target report_figures_pass_the_layout_harness
-        installed_package_serves_cmake_pkgconfig_and_python independent_reference_agrees_near_the_poles)
+        installed_package_serves_cmake_pkgconfig_and_python pip_installs_the_module_into_a_fresh_venv independent_reference_agrees_near_the_poles)
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES LABELS slow)
   endif()
