@@ -83,10 +83,12 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     // 1. the double run, as an ordinary implementation would do it
     Double_run& dbl = cert.double_run.emplace();
     std::string double_error;
+    bool double_overflow = false;  // (the double run ran and overflowed, as against an error it raised)
     try {
         const Stage_scope t("certify: 1 double run");
         dbl = run_double(in, opt);
         double_error = double_run_overflow(dbl);
+        double_overflow = !double_error.empty();
     } catch (const No_interpolant& e) {
         double_error = e.what();
     } catch (const std::runtime_error& e) {
@@ -104,7 +106,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
     const Exact_data ex = timed("certify: 2 data predicates", [&] { return exact_data(in, core_budget(opt)); });
     if (!double_error.empty()) {
-        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && double_error.rfind("the double run's", 0) != 0)
+        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && !double_overflow)
             throw Input_error("p_f", double_error);
         dbl.failure = double_error;
     }
