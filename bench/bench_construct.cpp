@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "peer/straight_line.hpp"
 #include "rmdf/input/input.hpp"
 #include "rmdf/numeric/segment.hpp"
 
@@ -34,6 +35,21 @@ void BM_construct(benchmark::State& st) {
         Context<T> ctx;
         construct(p.data, ctx, c);
         benchmark::DoNotOptimize(c.solution[0].rho.rho1);
+    }
+}
+
+/// The straight-line peer on the same standard-frame data (bench/peer/straight_line.hpp).
+void BM_construct_peer(benchmark::State& st) {
+    const Prepared<double> p = prepare(example<double>(static_cast<int>(st.range(0))), 1e-5);
+    const Standard_data<double>& d = p.data;
+    auto v3 = [](const Vec3<double>& v) { return rmdf_peer::V3<double>{v.x, v.y, v.z}; };
+    const Vec3<double> t = d.t_i / norm(d.t_i);
+    const rmdf_peer::Input<double> in{v3(t), v3(d.o_f), v3(d.u_f), v3(d.v_f), d.d_i, d.d_f};
+    rmdf_peer::Result<double> r;
+    for (auto _ : st) {
+        benchmark::DoNotOptimize(in);
+        rmdf_peer::construct_fast(in, r);
+        benchmark::DoNotOptimize(r);
     }
 }
 
@@ -68,6 +84,7 @@ void BM_frame(benchmark::State& st) {
 
 // args: example number, MPFR digits (ignored for double)
 BENCHMARK_TEMPLATE(BM_construct, double)->Args({1, 50})->Args({2, 50})->Args({3, 50});
+BENCHMARK(BM_construct_peer)->Arg(1)->Arg(2)->Arg(3);
 BENCHMARK_TEMPLATE(BM_construct, Mpfr)->Args({1, 50})->Args({3, 50})->Args({3, 100});
 BENCHMARK_TEMPLATE(BM_segment, double)->Args({1, 50});
 BENCHMARK_TEMPLATE(BM_segment, Mpfr)->Args({1, 50});

@@ -55,14 +55,21 @@ def main():
     what = {"BM_construct<double>": "the construction, both branches, double", "BM_construct<Mpfr>": "the same in MPFR",
             "BM_segment<double>": "validation + step 1 + construction, double", "BM_segment<Mpfr>": "the same in MPFR",
             "BM_frame<double>": "one frame (13) with derivatives at a t, double", "BM_frame<Mpfr>": "the same in MPFR"}
+    ns = lambda b: b["real_time"] if b.get("time_unit") == "ns" else b["real_time"] * 1000
+    # the straight-line peer of the same run (bench/peer/straight_line.hpp), per example
+    peer = {m.group(1): ns(b) for b in construct for m in [re.match(r"BM_construct_peer/(\d+)$", b["name"])] if m}
     for b in construct:
         m = re.match(r"(BM_[a-z]+<[A-Za-z]+>)/(\d+)/(\d+)", b["name"])
         if not m or m.group(1) not in what:
             continue
-        t = b["real_time"] if b.get("time_unit") == "ns" else b["real_time"] * 1000
+        t = ns(b)
         digits = "" if "double" in m.group(1) else f", {m.group(3)} digits"
-        target = "1.25x a straight-line peer (about 100 ns; no peer in the tree yet)" if m.group(1) == "BM_construct<double>" else ""
-        lines.append(f"| {what[m.group(1)]}, Example {m.group(2)}{digits} | {t / 1000:.2f} µs | {target} | |")
+        target, where = "", ""
+        if m.group(1) == "BM_construct<double>":
+            p = peer.get(m.group(2))
+            target = f"1.25x the straight-line peer ({p:.0f} ns)" if p else "1.25x a straight-line peer (not measured)"
+            where = f"{t / p:.2f}x the peer" if p else ""
+        lines.append(f"| {what[m.group(1)]}, Example {m.group(2)}{digits} | {t / 1000:.2f} µs | {target} | {where} |")
     if rate:
         lines.append(f"| campaign, both poles, --jobs 2, {cases} cases | {int(rate.group(1)):,} cases/min | 30,000 cases/min | "
                      "certify, its self-check, the frames against the double run, the conditioning on every 4th case |")
