@@ -409,6 +409,26 @@ TEST_CASE("semantics: a spline is left undecided only by what its statement dete
     CHECK(full["verdict"] == "proved");
 }
 
+TEST_CASE("semantics: a witness curve written with thousands of bits cannot make a verdict undecided", "[semantics]") {
+    // G1 (the fourth outside red team): A1's w, y, z moved by a rational of ~3000 bits and size ~2^-60, vect(A2) = A1 i
+    // A1* again, W from A, every derived field completed and the digests recomputed: the interpolation misses move by
+    // 1e-18, but |A(t)|^2's Sturm sequence passes the exact stage's bound, so r-nonvanishing is undecided -- of the
+    // witness's numbers, not of the statement (a spline fully keyed, and the same data as a segment, both proved)
+    for (const char* f : {"G1_spline_undecided_by_long_numbers.json", "G1_segment_undecided_by_long_numbers.json"}) {
+        INFO(f);
+        const Verification v = verify_certificate(redteam(f));
+        REQUIRE(v.status == Verification::Status::cannot_verify);
+        CHECK(v.undecidable.find("r-nonvanishing") != std::string::npos);
+        CHECK(v.undecidable.find("would rest on the witness") != std::string::npos);
+    }
+    for (const char* f : {"G1_spline_honest_proved.json", "G1_segment_honest_proved.json"}) {
+        INFO(f);
+        const Verification v = verify_certificate(redteam(f));
+        CHECK(v.ok());
+        CHECK(v.verdict == "proved");
+    }
+}
+
 TEST_CASE("semantics: a refusal by max_degree holds for every balancing a, or the branch is emitted with a/2", "[semantics]") {
     // a campaign case near -i (seed 11, case 27): branch A balances at a = 1 with k = 9 and at a = 1/2 with k = 5;
     // with --max-degree 8 the certifier emits it at a = 1/2 (k grows with a), and a certificate that refuses it at

@@ -335,7 +335,7 @@ Turn turn_to_data(const Data_facts& facts, const VR& u0, const VR& v0) {
 }
 
 void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims, bool only_rho,
-                  std::vector<std::string>* faults, const Turn* turn) {
+                  std::vector<std::string>* faults, const Turn* turn, std::vector<std::string>* open) {
     Jv c12 = Jv::array(), rm = Jv::array(), rn = Jv::array(), rp = Jv::array(), ip = Jv::array();
     bool c12_ok = true, rm_ok = true, ip_ok = true;
     std::string rn_v = "proved", rp_v = "proved";
@@ -344,9 +344,13 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         else if (p.decided && !p.positive) v = "refuted";
     };
     if (faults) faults->assign(curves.size(), "");
+    if (open) open->assign(curves.size(), "");
     // the first claim curve n refutes, with what the checker found
     auto fault = [&](std::size_t n, const std::string& why) {
         if (faults && (*faults)[n].empty()) (*faults)[n] = why;
+    };
+    auto undecided = [&](std::size_t n, const std::string& why) {
+        if (open && (*open)[n].empty()) (*open)[n] = why;
     };
     for (std::size_t n = 0; n < curves.size(); ++n) {
         const Curve& c = curves[n];
@@ -378,10 +382,12 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
         const Positivity pa = positive_on_unit_interval(A_norm2(c));
         positivity(pa, rn_v);
         if (pa.decided && !pa.positive) fault(n, "r-nonvanishing fails: |A(t)|^2 has a zero on [0, 1] (" + pa.evidence + ")");
+        if (!pa.decided) undecided(n, "r-nonvanishing: whether |A(t)|^2 > 0 on [0, 1] (" + pa.evidence + ")");
         rn.push(jo({{"branch", br}, {"method", js(pa.method)}, {"evidence", js(pa.evidence)}}));
         const Positivity pr = rho_positive(c);
         positivity(pr, rp_v);
         if (pr.decided && !pr.positive) fault(n, "rho-positive fails: rho(t) has a zero on [0, 1] (" + pr.evidence + ")");
+        if (!pr.decided) undecided(n, "rho-positive: whether rho(t) > 0 on [0, 1] (" + pr.evidence + ")");
         rp.push(jo({{"branch", br}, {"method", js(pr.method)}, {"evidence", js(pr.evidence)}, {"k", js(c.k.get_str())}}));
         const std::array<Lazy, 8> miss = misses(facts, ends[n], turn);
         Jv ub = Jv::object();
@@ -662,13 +668,21 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
         // A verdict is a fact about the statement: the scheme's interpolants satisfy every curve claim
         // (Proposition 2, (12), the RMDF (13), (45)-(47), (1)-(2)), so a witness curve that refutes one is
         // not the interpolant of its branch -- a fault of the witness, never a "refuted" of the data.
-        std::vector<std::string> faults;
-        timed("verify: curve claims", [&] { curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults); });
+        std::vector<std::string> faults, open;
+        timed("verify: curve claims", [&] { curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults, nullptr, &open); });
         for (std::size_t n = 0; n < faults.size(); ++n)
             if (!faults[n].empty())
                 rd.fail(wpath + ".curves[" + std::to_string(n) + "]", "is not the interpolant of branch " + std::string(1, s.curves[n].branch) +
                                                                        " that the data admit: " + faults[n]);
         if (rd.failed()) throw Rejected{};
+        // the scheme's interpolant satisfies every curve claim, so one the checker cannot decide for the
+        // witness's curve is left open by the witness's numbers (a curve within the tolerance, written with
+        // thousands of bits), not by the statement: never a verdict "undecided", but "cannot verify"
+        for (std::size_t n = 0; n < open.size(); ++n)
+            if (!open[n].empty())
+                throw Lazy_undecidable(wpath + ".curves[" + std::to_string(n) + "]: " + open[n] +
+                                       " is beyond the exact stage for the witness's numbers; the interpolant of branch " + std::string(1, s.curves[n].branch) +
+                                       " satisfies it, so an undecided verdict would rest on the witness, not on the statement");
     }
     const Stage_scope t_annotations("verify: annotations (double run, agreement, enclosures)");
     const Double_record d = timed("verify: annotation double run", [&] { return read_double_run(s, double_run); });

@@ -69,9 +69,11 @@ struct Turn {
 Turn turn_to_data(const Data_facts& facts, const VR& u0, const VR& v0);
 
 /// `faults` (when given): for each curve, the first of these claims it refutes and why, or "".
-/// `turn` (when given): the frame claims on the turned frame.
+/// `turn` (when given): the frame claims on the turned frame.  `open` (when given): for each curve,
+/// the first claim the checker leaves undecided for it (a positivity beyond the exact stage), or "".
 void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims,
-                  bool only_rho = false, std::vector<std::string>* faults = nullptr, const Turn* turn = nullptr);
+                  bool only_rho = false, std::vector<std::string>* faults = nullptr, const Turn* turn = nullptr,
+                  std::vector<std::string>* open = nullptr);
 
 /// Compares what a certificate says with what the checker derives: every key, every value;
 /// each difference is a failure naming its path.
