@@ -80,7 +80,7 @@ struct Chain {
     json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
     bool refuted = false, undecided = false;
     long failed_at = -1;             ///< the segment without interpolant, or -1
-    long unproved_at = -1;           ///< the first segment whose verdict is not proved (failed_at too), or -1
+    std::vector<long> unproved;      ///< the segments whose verdict is not proved (failed_at too), in order
     std::vector<std::size_t> forks;  ///< the segments where a branch was picked among two
     std::size_t witness_bytes = 0;   ///< the JSON of the witness curves so far (format::max_spline_witness_bytes)
 };
@@ -106,7 +106,7 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
         const Verdict v = c.overall();
         ch.refuted = ch.refuted || v == Verdict::refuted;
         ch.undecided = ch.undecided || v == Verdict::undecided;
-        if (v != Verdict::proved && ch.unproved_at < 0) ch.unproved_at = static_cast<long>(j);
+        if (v != Verdict::proved) ch.unproved.push_back(static_cast<long>(j));
         // choose by the least great-circle deviation (section 5)
         int pick = 0;
         json deviations = json::array();
@@ -171,8 +171,8 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
     // certify: that is said, not refuted.
     std::map<std::size_t, int> overrides;
     Chain ch = certify_chain(in, labels, overrides, opt0);
-    auto depends_on_choice = [&](const Chain& c) {
-        const long at = c.unproved_at;
+    // whether segment `at` (a failure, or the first unproved one) has data the choices made
+    auto dep_at = [&](const Chain& c, long at) {
         if (at < 0) return false;
         if (at > 0) return true;  // (its t_i is the curve before it's final tangent: the witness's, within tolerance)
         if (choice && choice->t_i) return true;
@@ -183,11 +183,19 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
             if (f < static_cast<std::size_t>(at)) return true;
         return false;
     };
+    // the first segment whose verdict (not proved: undecided, refuted or without interpolant) rests on a choice
+    auto dependent = [&](const Chain& c) {
+        for (long at : c.unproved)
+            if (dep_at(c, at)) return at;
+        return -1L;
+    };
+    auto depends_on_choice = [&](const Chain& c) { return dependent(c) >= 0; };
     for (int tries = 0; tries < 16 && depends_on_choice(ch); ++tries) {
-        // flip the latest fork not yet flipped before the first unproved segment, and keep the earlier picks
+        // flip the latest fork not yet flipped before that segment, and keep the earlier picks
+        const long at = dependent(ch);
         long fork = -1;
         for (std::size_t f : ch.forks)
-            if (f < static_cast<std::size_t>(ch.unproved_at) && !overrides.count(f)) fork = static_cast<long>(f);
+            if (f < static_cast<std::size_t>(at) && !overrides.count(f)) fork = static_cast<long>(f);
         if (fork < 0) break;
         std::map<std::size_t, int> next;
         for (const auto& o : overrides)
@@ -196,10 +204,11 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
         overrides = next;
         ch = certify_chain(in, labels, overrides, opt0);
     }
-    if (depends_on_choice(ch) && ch.failed_at < 0) {
-        const std::string seg = "segment " + std::to_string(ch.unproved_at) + " (nodes " + std::to_string(ch.unproved_at) + " -> " + std::to_string(ch.unproved_at + 1) + ")";
+    if (depends_on_choice(ch) && dependent(ch) != ch.failed_at) {
+        const long at = dependent(ch);
+        const std::string seg = "segment " + std::to_string(at) + " (nodes " + std::to_string(at) + " -> " + std::to_string(at + 1) + ")";
         std::string why;
-        for (const auto& c : ch.segs[static_cast<std::size_t>(ch.unproved_at)]["claims"])
+        for (const auto& c : ch.segs[static_cast<std::size_t>(at)]["claims"])
             if (c["verdict"] != "proved") {
                 why = c["id"].get<std::string>() + " " + c["verdict"].get<std::string>();
                 if (c.contains("evidence") && c["evidence"].contains("reason")) why += ": " + c["evidence"]["reason"].get<std::string>();
@@ -207,7 +216,7 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
             }
         throw Undecided_by_choice(seg + " is not proved for the data that the choices before it give it (" + why +
                                   "), and no other pick of branches proves it: a spline's verdict rests on its keys alone, so no certificate is made "
-                                  "(raise --max-degree, free the rolls, or split the motion at node " + std::to_string(ch.unproved_at) + " and give its t_i)");
+                                  "(raise --max-degree, free the rolls, or split the motion at node " + std::to_string(at) + " and give its t_i)");
     }
     if (depends_on_choice(ch))
         throw No_interpolant("segment " + std::to_string(ch.failed_at) + " (nodes " + std::to_string(ch.failed_at) + " -> " +

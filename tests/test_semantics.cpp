@@ -407,6 +407,14 @@ TEST_CASE("semantics: a spline is left undecided only by what its statement dete
     }
     const json full = api::certify(keyed, api::Options{}).certificate;
     CHECK(full["verdict"] == "proved");
+    // segment 0 undecided by the keys alone (a branch above --max-degree 4), segment 1 without interpolant for the
+    // data segment 0's curve gives it: no interpolant is said (exit 4), not a certificate the checker rejects
+    try {
+        (void)api::certify(text_of("tests/data/spline_undecided_then_no_interpolant.json"), low);
+        FAIL("certified a spline whose segment 1 has no interpolant after a curve");
+    } catch (const No_interpolant& e) {
+        CHECK(std::string(e.what()).find("segment 1 (nodes 1 -> 2) admits no interpolant") != std::string::npos);
+    }
 }
 
 TEST_CASE("semantics: a witness curve written with thousands of bits cannot make a verdict undecided", "[semantics]") {
