@@ -227,8 +227,9 @@ void json_sample(std::ostream& out, double t, const double* p, const double* o, 
     out << "        }";
 }
 
-void npy_header(std::ostream& out, int solutions, long n) {
-    std::string h = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(solutions) + ", " + std::to_string(n) + ", 13), }";
+/// NumPy's format 1.0 header of a little-endian float64 array of `shape` (Python's tuple text).
+void npy_header(std::ostream& out, const std::string& shape) {
+    std::string h = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
     while ((10 + h.size() + 1) % 64 != 0) h += ' ';
     h += '\n';
     const unsigned short len = static_cast<unsigned short>(h.size());
@@ -270,10 +271,11 @@ Spline_samples sample_spline(const std::string& text, const Options& o) {
         out.time.push_back(time);
         out.segment.push_back(seg);
         out.t.push_back(s - seg);
-        for (const Vec3<double>* v : {&f.position, &f.o, &f.u, &f.v}) {
-            std::vector<double>& dst = v == &f.position ? out.position : v == &f.o ? out.o : v == &f.u ? out.u : out.v;
-            dst.insert(dst.end(), {v->x, v->y, v->z});
-        }
+        auto push = [](std::vector<double>& dst, const Vec3<double>& v) { dst.insert(dst.end(), {v.x, v.y, v.z}); };
+        push(out.position, f.position);
+        push(out.o, f.o);
+        push(out.u, f.u);
+        push(out.v, f.v);
     }
     return out;
 }
@@ -292,17 +294,7 @@ void spline_sample_stream(const std::string& text, const Options& o, const std::
         out << "],\n  \"samples\": [\n";
     }
     if (format == "csv") out << "time,segment,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
-    if (format == "npy") {
-        const std::string shape = "(" + std::to_string(n) + ", 15)";
-        std::string h = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
-        while ((10 + h.size() + 1) % 64 != 0) h += ' ';
-        h += '\n';
-        out.write("\x93NUMPY\x01\x00", 8);
-        const unsigned short len = static_cast<unsigned short>(h.size());
-        out.put(static_cast<char>(len & 0xff));
-        out.put(static_cast<char>(len >> 8));
-        out << h;
-    }
+    if (format == "npy") npy_header(out, "(" + std::to_string(n) + ", 15)");
     for (std::size_t j = 0; j < n; ++j) {
         const double* P = &s.position[3 * j];
         const double* O = &s.o[3 * j];
@@ -348,7 +340,7 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
     std::vector<double> t(chunk), pos(3 * chunk), fo(3 * chunk), fu(3 * chunk), fv(3 * chunk), row(13 * chunk);
     if (format == "json") out << "{\n  \"arith\": \"double\",\n  \"solutions\": [";
     if (format == "csv") out << "branch,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
-    if (format == "npy") npy_header(out, c.count, static_cast<long>(n));
+    if (format == "npy") npy_header(out, "(" + std::to_string(c.count) + ", " + std::to_string(n) + ", 13)");
     char line[512];
     for (int s = 0; s < c.count; ++s) {
         const Frame_kernel K = frame_kernel(c.solution[s], p.R);

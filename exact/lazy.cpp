@@ -339,6 +339,16 @@ bool Lazy::rational_value(Rational& q) const {
 int Lazy::sign() const {
     if (id_ == 0) return 0;
     Lazy_arena::Impl& a = arena();
+    // the sign in the exact tower (within its work limit: past it, Lazy_undecidable)
+    auto tower_sign = [&]() {
+        const Tnum& x = exact();
+        const Tower::Scope scope(a.tower);
+        try {
+            return x.sign();
+        } catch (const Tower_limit& e) {
+            throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
+        }
+    };
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
         // the filter: doubles rounded outward, then (free of square roots) the value itself, then MPFI
         // at the schedule's digits
@@ -360,13 +370,10 @@ int Lazy::sign() const {
                     break;
                 }
                 try {
-                    const Tnum& x = exact();
-                    const Tower::Scope scope(a.tower);
-                    const int sx = x.sign();
+                    const int sx = tower_sign();
                     ++a.exact_signs;
                     return sx;
                 } catch (const Lazy_undecidable&) {
-                } catch (const Tower_limit&) {
                 }
             }
         }
@@ -416,13 +423,7 @@ int Lazy::sign() const {
         }
         ++a.exact_signs;
     }
-    const Tnum& x = exact();
-    const Tower::Scope scope(a.tower);
-    try {
-        return x.sign();
-    } catch (const Tower_limit& e) {
-        throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
-    }
+    return tower_sign();
 }
 
 double Scalar_traits<Lazy>::to_double(const Lazy& x) {
