@@ -38,6 +38,21 @@ find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_package(MPFI REQUIRED)   # cmake/FindMPFI.cmake: MPFI ships no CMake config
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_package(CGAL 5 REQUIRED COMPONENTS Core)
+# The programs (rmdf, rmdf-verify, the benchmarks) allocate through tcmalloc-minimal (gperftools,
+# Debian libgoogle-perftools-dev): GMP, MPFR and MPFI allocate and free a few limbs per operation,
+# and glibc's malloc took about 40% of certify's time (perf); with tcmalloc certify and verify are
+# 20-30% faster, their output the same bytes.  Not in the libraries (the Python module and a
+# user's program keep their own allocator) and not under the sanitizers (ASan has its own).
+option(RMDF_TCMALLOC "Link the programs with tcmalloc-minimal" ON)
+set(RMDF_MALLOC_LIBRARY "")
+if(RMDF_TCMALLOC AND NOT RMDF_SANITIZE)
+  find_library(RMDF_MALLOC_LIBRARY_PATH tcmalloc_minimal)
+  if(RMDF_MALLOC_LIBRARY_PATH)
+    set(RMDF_MALLOC_LIBRARY -Wl,--no-as-needed ${RMDF_MALLOC_LIBRARY_PATH} -Wl,--as-needed)
+  else()
+    message(STATUS "rmdf: tcmalloc-minimal not found (libgoogle-perftools-dev): the programs use the C library's malloc")
+  endif()
+endif()
 
 # ---- the layers, each a library in its own folder, with its headers in <layer>/include/rmdf/<layer>/
 # and included as "rmdf/<layer>/x.hpp".  A layer uses only the layers below it, in this order
@@ -90,7 +105,7 @@ rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE Open
 # rmdf-verify: the checker as a program of its own, linked with its trusted base alone (no
 # construction, no certifier, no CGAL, tinygltf or CLI11: tests/verify_links.sh checks it)
 add_executable(rmdf-verify verify/tool/rmdf-verify.cpp)
-target_link_libraries(rmdf-verify PRIVATE rmdf::verify)
+target_link_libraries(rmdf-verify PRIVATE rmdf::verify ${RMDF_MALLOC_LIBRARY})
 # the link map names every object the program holds: the trusted base, as the build made it
 # (scripts/trusted_base.py reads it; tests/verify_links.sh checks it)
 target_link_options(rmdf-verify PRIVATE "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}/rmdf-verify.map")
@@ -121,11 +136,11 @@ target_compile_definitions(rmdf_api PRIVATE RMDF_VERSION="${PROJECT_VERSION}")
 rmdf_layer(cli PUBLIC rmdf::api)
 add_executable(rmdf cli/main.cpp cli/common.cpp cli/construct.cpp cli/certify.cpp cli/verify.cpp cli/audit.cpp
   cli/audit_track.cpp cli/spline.cpp cli/export.cpp cli/fuzz.cpp)
-target_link_libraries(rmdf PRIVATE rmdf::cli rmdf::campaign CLI11::CLI11)
+target_link_libraries(rmdf PRIVATE rmdf::cli rmdf::campaign CLI11::CLI11 ${RMDF_MALLOC_LIBRARY})
 
 # The libFuzzer targets fuzz/fuzz_<name>.cpp, each with its corpus fuzz/corpus/<corpus>
 # (scripts/fuzz.sh runs them); in other builds the same code with a replay driver, run over its
-# corpus by ctest, so that the targets compile and run in every build.
+# corpus by ctest, so that the targets compile and run in every build with the tests.
 set(RMDF_FUZZ_TARGETS input certify verify audit track)
 set(RMDF_FUZZ_LIB_input rmdf::input)
 set(RMDF_FUZZ_LIB_certify rmdf::proofs)
@@ -134,6 +149,9 @@ foreach(t audit track)
   set(RMDF_FUZZ_LIB_${t} rmdf::api)
 endforeach()
 foreach(t ${RMDF_FUZZ_TARGETS})
+  if(NOT RMDF_BUILD_FUZZERS AND NOT RMDF_BUILD_TESTS)
+    continue()  # (the replay drivers are tests: the main job does not build them)
+  endif()
   if(RMDF_BUILD_FUZZERS)
     add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Runs the whole test suite (builds first if needed).  Fails when no test ran.
+# Runs the whole test suite: installs the test rig and builds the suite first when needed
+# (scripts/setup.sh --tests).  Fails when no test ran.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -d build ] || bash scripts/setup.sh
-cmake --build build -j "$(nproc)"
+bash scripts/setup.sh --tests
 ctest --test-dir build --output-on-failure --no-tests=error -j "$(nproc)"

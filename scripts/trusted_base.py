@@ -104,7 +104,9 @@ def main():
         for n, f in rows:
             print(f"| {n} | `{f}` |")
         print(f"| **{total}** | {len(rows)} files |")
-        print("\nSystem libraries: " + ", ".join(f"`{l}`" for l in libs) + ".")
+        print("\nSystem libraries: " + ", ".join(f"`{l}`" for l in libs) + "."
+              + (" (`libtcmalloc_minimal` is gperftools' allocator, which GMP, MPFR and MPFI allocate through: "
+                 "CMake's RMDF_TCMALLOC, off under the sanitizers.)" if any("tcmalloc" in l for l in libs) else ""))
         print("\n## Budgets\n\nWhat bounds the checker's time and memory whatever the certificate (and the certifier's exact stage "
               "whatever the input), read from the headers that define it. Past one of them the answer is a rejection naming the "
               "field, or *cannot verify* (exit 10), within seconds and below 1 GB (`tests/test_resources.cpp` runs hostile inputs "
