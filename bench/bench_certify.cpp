@@ -6,6 +6,10 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/verify.hpp"
 #include "rmdf/numeric/stage_clock.hpp"
+#include "rmdf/api/api.hpp"
+
+#include <cstring>
+#include <filesystem>
 
 using namespace rmdf;
 
@@ -98,6 +102,48 @@ void BM_verify_stages(benchmark::State& st) {
     report_stages(st, clock);
 }
 
+/// The cost-growth inputs (scripts/cost_growth.py writes them): `--growth-dir=DIR` registers, for
+/// each DIR/NAME.json, the command's certify (api::certify: the certifier and its self-check, as
+/// `rmdf certify` runs them) and the checker alone (api::verify) on its certificate; a NAME
+/// containing ".balanced" is certified in the balanced parametrization.  Counters: the degree k of
+/// each branch (segments) and the certificate's size.
+void register_growth(const std::string& dir) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+        const std::string name = f.stem().string();
+        api::Options o;
+        if (name.find(".balanced") != std::string::npos) o.parametrization = "balanced";
+        const std::string text = read_file_limited(f.string());
+        auto cert = std::make_shared<std::string>();
+        auto counters = std::make_shared<std::map<std::string, double>>();
+        try {
+            const api::Certified c = api::certify(text, o);
+            *cert = c.certificate.dump(2) + "\n";
+            (*counters)["bytes"] = static_cast<double>(cert->size());
+            if (c.segment)
+                for (const Rational_curve& rc : c.segment->curves)
+                    (*counters)[std::string("k_") + rc.label] = rc.rho.k.get_d();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "growth: %s: %s\n", name.c_str(), e.what());
+            continue;
+        }
+        benchmark::RegisterBenchmark(("BM_growth_certify/" + name).c_str(), [text, o, counters](benchmark::State& st) {
+            for (auto _ : st) benchmark::DoNotOptimize(api::certify(text, o).verdict.size());
+            for (const auto& c : *counters) st.counters[c.first] = c.second;
+        })->Unit(benchmark::kMicrosecond);
+        benchmark::RegisterBenchmark(("BM_growth_verify/" + name).c_str(), [cert](benchmark::State& st) {
+            for (auto _ : st) {
+                const Verification v = api::verify(*cert);
+                if (!v.ok()) st.SkipWithError("the certificate does not verify");
+                benchmark::DoNotOptimize(v.checked.size());
+            }
+        })->Unit(benchmark::kMicrosecond);
+    }
+}
+
 }  // namespace
 
 BENCHMARK(BM_certify_stages)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
@@ -108,4 +154,18 @@ BENCHMARK(BM_exact_data)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_interval_construction)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_exact_curve_checks)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_verify)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+
+int main(int argc, char** argv) {
+    // (--growth-dir=DIR is ours: taken out before Google Benchmark reads the rest)
+    std::vector<char*> args;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strncmp(argv[i], "--growth-dir=", 13) == 0) register_growth(argv[i] + 13);
+        else args.push_back(argv[i]);
+    }
+    int n = static_cast<int>(args.size());
+    benchmark::Initialize(&n, args.data());
+    if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -60,6 +60,7 @@ struct Lazy_node {
     bool has_d = false;
     signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
     signed char rational = 0;                         ///< free of square roots, its value in q: 1 yes, -1 no, 0 not known yet
+    signed char sign = 2;                             ///< the exact sign once decided (2: not yet)
     int a = -1, b = -1;
     Dint d;                                           ///< the double enclosure, once formed
     Rational q;                                       ///< the value of a leaf
@@ -338,6 +339,15 @@ bool Lazy::rational_value(Rational& q) const {
 
 int Lazy::sign() const {
     if (id_ == 0) return 0;
+    Lazy_arena::Impl& a = arena();
+    const signed char known = a.nodes[static_cast<std::size_t>(id_)].sign;
+    if (known != 2) return known;
+    const int s = decide_sign();  // (may add nodes: the node is looked up again)
+    a.nodes[static_cast<std::size_t>(id_)].sign = static_cast<signed char>(s);
+    return s;
+}
+
+int Lazy::decide_sign() const {
     Lazy_arena::Impl& a = arena();
     // the sign in the exact tower (within its work limit: past it, Lazy_undecidable)
     auto tower_sign = [&]() {

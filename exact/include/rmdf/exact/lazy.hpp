@@ -47,8 +47,12 @@ public:
     /// \pre *this >= 0 (the exact stage checks it).
     Lazy sqrt() const;
 
-    /// -1, 0, +1, exactly.  \throws Lazy_undecidable.
+    /// -1, 0, +1, exactly (memoized: a node's sign is decided once).  \throws Lazy_undecidable.
     int sign() const;
+private:
+    int decide_sign() const;
+
+public:
     /// An enclosure at `digits10` decimal digits (memoized; the current Interval precision is
     /// left as it was).
     Interval enclosure(unsigned digits10) const;
