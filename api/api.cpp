@@ -381,11 +381,8 @@ namespace {
 void self_check(const json& cert) {
     const Verification v = verify_certificate(cert.dump(2) + "\n");
     if (v.ok()) return;
-    if (v.status == Verification::Status::cannot_verify) {
-        // data beyond the checker's exact stage: the certificate is written, and says which claims it leaves undecided
-        std::fprintf(stderr, "rmdf: warning: the checker cannot verify this certificate: %s\n", v.undecidable.c_str());
-        return;
-    }
+    // data beyond the checker's exact stage: a certificate nobody can check is not one
+    if (v.status == Verification::Status::cannot_verify) throw Cannot_certify(v.undecidable);
     std::string why;
     for (std::size_t k = 0; k < v.failures.size() && k < 5; ++k) why += (why.empty() ? "" : "; ") + v.failures[k];
     throw std::logic_error("the checker does not accept the certificate written for these data (please report): " + why);

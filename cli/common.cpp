@@ -89,6 +89,9 @@ int guarded(const std::function<int()>& f) {
     } catch (const Undecided_by_choice& e) {
         std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
         return exit_undecided;
+    } catch (const Cannot_certify& e) {
+        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+        return exit_cannot_verify;
     } catch (const Usage_error& e) {
         std::fprintf(stderr, "rmdf: usage error: %s\n", one_line(e.what()).c_str());
         return exit_usage;

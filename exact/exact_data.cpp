@@ -7,6 +7,7 @@
 #include "rmdf/platform/child_process.hpp"
 #include "rmdf/numeric/degree_bound.hpp"
 #include "rmdf/exact/quadratic_tower.hpp"
+#include "rmdf/exact/lazy.hpp"
 #include "rmdf/exact/shallow_signs.hpp"
 
 namespace rmdf {
@@ -74,6 +75,24 @@ Exact_data exact_data(const Segment_input& in, double exact_seconds) {
             r.method = "exact-algebraic";
             r.decided_by = "quadratic-tower";
         } catch (const Tower_limit&) {
+            // the tower of the whole expressions is too tall: the Lazy DAG (one node per subexpression,
+            // so S - S is 0 with no arithmetic; signs by enclosures, then the tower of the smaller
+            // subexpression a sign needs) decides what the checker decides; CORE in a child after it
+            r = Exact_data();
+            r.rational_data = is_rational(in);
+            try {
+                Lazy_arena arena;
+                const Lazy_arena::Scope scope(arena);
+                if (detail::shallow_signs(evaluate_lazy(in), r)) {
+                    r.method = "exact-algebraic";
+                    r.decided_by = "lazy";
+                    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    return r;
+                }
+            } catch (const Lazy_undecidable&) {
+            }
+            r = Exact_data();
+            r.rational_data = is_rational(in);
             const Child_result c = run_in_child(exact_seconds, [&] { return exact_data_over_core(in).serialize(); });
             const bool rational = r.rational_data;
             if (c.ok) {

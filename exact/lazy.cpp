@@ -407,6 +407,13 @@ int Lazy::decide_sign() const {
                     }
                 }
             }
+            // a nonzero value far below its operands (c_i of (3) near o_f = +-i at eps = 1e-300 is
+            // about 1e-600): more digits settle it in milliseconds, where its tower may pass the limit
+            for (unsigned d : precision::deep) {
+                const Interval e = enclosure(d);
+                const Uncertain_sign s = Scalar_traits<Interval>::sign(e);
+                if (s.is_certain()) return s.value();
+            }
         }
         // every enclosure holds 0: a product, a quotient, a negation or a square root is 0 exactly
         // when an operand is, and a sum of terms >= 0 (squares, roots) when each is -- decided
@@ -501,15 +508,22 @@ mpz_class lazy_floor(const Lazy& x) {
         const unsigned d = precision::for_magnitude(static_cast<double>(ex) * 0.30103, 20);
         if (d == 0) throw Lazy_undecidable("the floor of a number beyond 10^" + std::to_string(precision::max_digits) +
                                            " (the exact stage's limit, docs/trusted-base.md)");
-        if (d > d0) e = x.enclosure(d);
         mpz_class lo, hi;
-        mpfr_get_z(lo.get_mpz_t(), &e.backend().data()->left, MPFR_RNDD);
-        mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDD);
+        for (unsigned dd = std::max(d, d0);; dd = precision::next(dd)) {
+            if (dd > d0) e = x.enclosure(dd);
+            if (!Scalar_traits<Interval>::is_finite(e)) throw Lazy_undecidable("a floor whose enclosure is not finite at " + std::to_string(dd) + " digits");
+            mpfr_get_z(lo.get_mpz_t(), &e.backend().data()->left, MPFR_RNDD);
+            mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDD);
+            // an enclosure much wider than 1 at the digits the magnitude asks for: the expression cancels
+            // (a value near a pole of it, k of (46) near o_f = +-i): more digits, within the schedule's limit
+            if (mpz_sizeinbase(mpz_class(hi - lo).get_mpz_t(), 2) <= 64) break;
+            if (precision::next(dd) > precision::max_digits)
+                throw Lazy_undecidable("a floor whose enclosure stays wider than 2^64 at " + std::to_string(dd) + " digits");
+        }
         if (lo == hi) return lo;
         if (hi == lo + 1) return above(hi) ? lo : hi;
         // (an enclosure still wider than 1: bisect its bracket lo <= x < hi + 1 by exact signs)
         hi += 1;
-        if (mpz_sizeinbase(mpz_class(hi - lo).get_mpz_t(), 2) > 64) throw Lazy_undecidable("a floor whose enclosure stays wider than 2^64");
         while (hi - lo > 1) {
             const mpz_class mid = (lo + hi) / 2;
             (above(mid) ? hi : lo) = mid;

@@ -3,7 +3,9 @@
 #include <dirent.h>
 #include <poll.h>
 #include <signal.h>
+#include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -71,6 +73,19 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
         std::string out;
         int code = 0;
         if (chdir(dir) != 0) _exit(5);
+        // what a library prints (GMP's "Cannot allocate memory" before it aborts) goes to the
+        // diagnostics, not to the command's one line on stderr
+        const int err = open("stderr", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (err >= 0) {
+            dup2(err, 2);
+            close(err);
+        }
+#if !defined(__SANITIZE_ADDRESS__) && !defined(RMDF_NO_CHILD_MEMORY_LIMIT)
+        // the budget's memory half (docs/trusted-base.md): an exact stage that would take more
+        // address space than this fails (its allocation throws or GMP aborts) instead of exhausting the machine
+        const rlimit as{child_address_space, child_address_space};
+        setrlimit(RLIMIT_AS, &as);
+#endif
         try {
             out = "ok " + f();
         } catch (const std::exception& e) {
@@ -123,7 +138,9 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
     } else if (got.rfind("error ", 0) == 0) {
         r.why = "the exact stage failed: " + got.substr(6);
     } else {
-        r.why = "the exact stage failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+        r.why = WIFSIGNALED(status) ? "the exact stage died of signal " + std::to_string(WTERMSIG(status)) +
+                                          " (an allocation past its " + std::to_string(child_address_space >> 20) + " MiB, or a library's abort)"
+                                    : "the exact stage failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
     }
     return r;
 }

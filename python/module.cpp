@@ -73,6 +73,8 @@ PYBIND11_MODULE(_rmdf, m) {
             raise("NoInterpolant", e.what(), nullptr);
         } catch (const Undecided_by_choice& e) {
             raise("UndecidedByChoice", e.what(), nullptr);
+        } catch (const Cannot_certify& e) {
+            raise("CannotVerify", e.what(), nullptr);
         } catch (const Double_limit& e) {
             raise("DoubleLimit", e.what(), e.field.c_str());
         } catch (const py::error_already_set&) {

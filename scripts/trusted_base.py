@@ -61,12 +61,14 @@ BUDGETS = [
     ("input/include/rmdf/input/expr.hpp", "max_exponent", "decimal exponent of one input number, in absolute value"),
     ("input/include/rmdf/input/exact_input.hpp", "max_rational_bits", "bits of an input value formed exactly (a rational expression)"),
     ("exact/include/rmdf/exact/precision.hpp", "filter", "decimal digits of the enclosures tried before exact arithmetic"),
+    ("exact/include/rmdf/exact/precision.hpp", "deep", "decimal digits tried after the filter, before the exact tower (a nonzero sign far below its operands)"),
     ("exact/include/rmdf/exact/precision.hpp", "max_digits", "decimal digits of any enclosure (a floor or a sign among large operands)"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_generators", "distinct square roots in the exact tower"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_terms", "terms of one number of the tower"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_work", "work of the tower, in limb products (about a second)"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_coefficient_limbs", "64-bit limbs of one coefficient of the tower"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_number_limbs", "64-bit limbs of one number of the tower"),
+    ("platform/include/rmdf/platform/child_process.hpp", "child_address_space", "bytes of address space of the certifier's CORE stage (a child process; not the checker's)"),
 ]
 
 

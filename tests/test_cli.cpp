@@ -2,12 +2,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
 #include "support.hpp"
 
 #include "rmdf/api/output.hpp"
+#include "rmdf/proofs/certificate.hpp"
+#include "rmdf/proofs/certify.hpp"
 #include "rmdf/cli/exit_codes.hpp"
 
 using namespace rmdf;
@@ -298,9 +301,23 @@ TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each 
     }
     const std::string deep = write_input(with("p_i", "[\"3 + (" + s1 + ") - (" + s2 + ")\", 0, 0]"));
     const std::string dc = std::string(RMDF_TEST_TMP) + "/rv-deep.json";
+    // certify makes no certificate its checker cannot verify: exit 10, one line, nothing written
+    std::remove(dc.c_str());
     const Result c = run("certify " + deep + " -o " + dc + " --exact-seconds 5");
     INFO(c.err);
-    CHECK((c.code == exit_ok || c.code == exit_undecided));
+    CHECK(c.code == exit_cannot_verify);
+    CHECK(c.err.find("rmdf: no certificate: the checker could not verify it (") == 0);
+    CHECK(std::count(c.err.begin(), c.err.end(), '\n') == 1);
+    CHECK(!std::ifstream(dc).good());
+    // the certificate the certifier makes (in process, without the command's self-check): rmdf-verify
+    // cannot verify it
+    {
+        const std::string text = slurp(deep);
+        const Segment_input in = read_segment(parse_json_keeping_numbers(text));
+        Certify_options opt;
+        opt.exact_seconds = 5;
+        std::ofstream(dc) << certificate_file(certify(in, opt), text, in, opt).dump(2) << "\n";
+    }
     const Result cv = run_verify(dc);
     INFO(cv.err);
     CHECK(cv.code == 10);

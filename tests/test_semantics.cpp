@@ -487,3 +487,19 @@ TEST_CASE("semantics: o_f = -o_i with an irrational t_i certifies (the closed fo
     CHECK(c["verdict"] == "proved");
     CHECK(verify_certificate(c.dump()).ok());
 }
+
+TEST_CASE("semantics: what the checker decides the certifier decides, and it writes no certificate the checker cannot verify", "[semantics]") {
+    // the fifth outside red team: (A) p_f[0] = S - S with S 28 square roots deep (exactly 0): the tower of the whole
+    // data is too tall, the checker's Lazy DAG decides it (S - S is one node: 0), the certifier took CORE in a child
+    // (1.2 GB, out of time) and wrote a certificate without curves its checker rejected; (C) o_f within 1e-50 and
+    // 1e-300 of +i (k about 1e52, and c_i about 1e-600): certify proved, the checker could not verify (a floor wider
+    // than 2^64 at the digits the magnitude asks for; a sign past the tower's limit) -- certify wrote it anyway
+    for (const char* f : {"H1_nested_square_roots_that_cancel.json", "H3_near_plus_i_k_about_1e52.json", "H3_near_plus_i_eps_1e-300.json"}) {
+        INFO(f);
+        const api::Certified c = api::certify(redteam(f), api::Options{});  // (its self-check: the checker accepts it)
+        if (std::string(f).find("1e-300") == std::string::npos) CHECK(c.verdict == "proved");
+        const Verification v = verify_certificate(c.certificate.dump(2) + "\n");
+        CHECK(v.ok());
+        CHECK(v.verdict == c.verdict);
+    }
+}

@@ -16,7 +16,7 @@ equal to the command's JSON output.  Numbers may also be given as strings ("1/3"
     ('proved', True)
 
 Errors raise rmdf.InputError (``field`` names the input field, ``exit_code`` 3),
-rmdf.NoInterpolant (4), rmdf.UndecidedByChoice (6), rmdf.WriteError (11), rmdf.DoubleLimit (12) or rmdf.Error (1: a bug),
+rmdf.NoInterpolant (4), rmdf.UndecidedByChoice (6), rmdf.CannotVerify (10), rmdf.WriteError (11), rmdf.DoubleLimit (12) or rmdf.Error (1: a bug),
 the exit codes of the command.
 """
 
@@ -33,7 +33,7 @@ Json = Dict[str, Any]
 Data = Union[Json, PathLike, bytes, bytearray]
 
 __all__ = ["construct", "sample", "certify", "verify", "audit", "audit_track", "export", "spline", "report",
-           "version", "__version__", "Error", "InputError", "NoInterpolant", "UndecidedByChoice", "DoubleLimit", "WriteError", "RefusedWarning", "UnreliableWarning"]
+           "version", "__version__", "Error", "InputError", "NoInterpolant", "UndecidedByChoice", "CannotVerify", "DoubleLimit", "WriteError", "RefusedWarning", "UnreliableWarning"]
 
 
 class Error(Exception):
@@ -64,6 +64,13 @@ class UndecidedByChoice(Error):
     the message says which claim and what to change.  Exit code 6."""
     exit_code = 6
     kind = "undecided_by_choice"
+
+
+class CannotVerify(Error):
+    """certify or audit: the checker could not verify the certificate made for these data (a fact beyond
+    its exact stage's limits, docs/trusted-base.md), so none is returned.  Exit code 10."""
+    exit_code = 10
+    kind = "cannot_verify"
 
 
 class DoubleLimit(Error, ArithmeticError):

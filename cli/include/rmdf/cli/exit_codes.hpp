@@ -15,7 +15,7 @@ enum Exit_code : int {
     exit_rejected = 7,       // verify: the certificate does not check
     exit_interrupted = 8,    // fuzz: stopped by SIGINT/SIGTERM (every complete line kept; --resume continues)
     exit_incomplete = 9,     // fuzz-merge, fuzz-report: cases missing, or lines of another campaign
-    exit_cannot_verify = 10, // verify: a fact is beyond the checker's exact stage (never "valid")
+    exit_cannot_verify = 10, // verify: a fact is beyond the checker's exact stage (never "valid"); certify, audit: so no certificate
     exit_write_failed = 11,  // an output could not be written (the file and the cause named; nothing half-written is left)
     exit_double_limit = 12,  // valid data beyond what the double run can compute (overflow, a sign within rounding): use --arith mpfr or certify
 };

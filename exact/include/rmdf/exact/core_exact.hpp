@@ -30,7 +30,7 @@ struct Exact_data {
     /// "interval" when enclosures decided every sign, "exact-algebraic" when the exact tower
     /// (or CORE) decided them
     std::string method;
-    std::string decided_by;      ///< "interval", "quadratic-tower" or "core" (the stage that decided)
+    std::string decided_by;      ///< "interval", "quadratic-tower", "lazy" or "core" (the stage that decided)
     std::string diagnostics;     ///< what CORE reported, when it ran
     bool decided = true;         ///< false only when the CORE fallback ran out of time (the signs are then unknown)
     std::string undecided_why;

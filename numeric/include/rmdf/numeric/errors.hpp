@@ -45,4 +45,11 @@ struct Undecided_by_choice : std::runtime_error {
     explicit Undecided_by_choice(const std::string& why) : std::runtime_error("no certificate: " + why) {}
 };
 
+/// A certificate the certifier made that the checker cannot verify (a fact beyond its exact stage's
+/// limits, docs/trusted-base.md): it is not written (exit code 10, as `verify` would answer).
+struct Cannot_certify : std::runtime_error {
+    explicit Cannot_certify(const std::string& why)
+        : std::runtime_error("no certificate: the checker could not verify it (" + why + "); nothing is written") {}
+};
+
 }  // namespace rmdf

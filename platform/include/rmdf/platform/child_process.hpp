@@ -2,6 +2,7 @@
 // CORE::Expr (signs of deep radicals may take very long) and nothing else.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -15,10 +16,14 @@ struct Child_result {
     double seconds = 0;
 };
 
+/// The address space of the child (bytes): 1 GiB.
+inline constexpr std::size_t child_address_space = std::size_t(1) << 30;
+
 /// Runs f() in a forked child with `seconds` of wall time, in a fresh temporary working
 /// directory (so that a library writing files there, as CORE writes "Core_Diagnostics", leaves
 /// nothing in the user's directory; the files' text is returned in `diagnostics` and the
-/// directory removed).  f's exceptions make the result not ok, with their message.
+/// directory removed; the child's stderr is one of those files), at most child_address_space of
+/// address space.  f's exceptions, or its death, make the result not ok, with their message.
 Child_result run_in_child(double seconds, const std::function<std::string()>& f);
 
 }  // namespace rmdf
