@@ -163,7 +163,7 @@ Construct_options construct_options(const Options& o, bool spline) {
 
 Certify_options certify_options(const Options& o, bool spline) {
     Certify_options co;
-    co.tolerance = o.tolerance;
+    co.tolerance = o.tolerance + 0.0;  // (-0 is 0: a certificate never says "-0.0")
     co.max_degree = o.max_degree;
     co.exact_seconds = o.exact_seconds;
     co.parametrization = parametrization(o, spline);
@@ -448,7 +448,7 @@ Track_audit audit_track_file(const std::string& path, const std::string& format,
                              const std::string& target_node) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
-    const std::string bytes = read_file_limited(path, std::size_t(1) << 28);
+    const std::string bytes = read_file_limited(path, max_track_bytes);
     try {
         return audit_track(bytes, format.empty() ? track_format(path) : format, half_fov, camera, dir.empty() ? "/" : dir, target, target_node);
     } catch (const Input_error& e) {

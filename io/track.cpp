@@ -79,6 +79,9 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
     } else {
         s = read_gltf_track(text, base_dir, camera, target_node, warnings);
     }
+    if (s.size() > max_track_samples)
+        throw Input_error("track", "holds " + std::to_string(s.size()) + " samples: at most " + std::to_string(max_track_samples) +
+                                       " (11.5 hours at 24 fps); audit it in parts");
     if (s.size() < 3) throw Input_error("track", "holds " + std::to_string(s.size()) + " sample" + (s.size() == 1 ? "" : "s") + ": a track needs at least 3");
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (!(norm(s[k].position) > 0)) throw Input_error("track sample " + std::to_string(k), "the camera is at the origin");

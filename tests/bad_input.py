@@ -158,6 +158,12 @@ case(["certify", huge_number], [BAD], ["p_i", "exponent"])
 # valid data beyond double: the double run says what it cannot do, with its own code (certify proves them)
 case(["construct", beyond_double], [12], ["p_i", "range of double", "--arith mpfr"])
 case(["sample", beyond_double], [12], ["p_i", "range of double"])
+# a track beyond what audit-track reads (64 MiB: a sparse file, nothing written to disk)
+huge_track = os.path.join(WORK, "huge_track.csv")
+with open(huge_track, "wb") as f:
+    f.write(b"t,x,y,z,qw,qx,qy,qz\n")
+    f.truncate((64 << 20) + 1)
+case(["audit-track", huge_track], [BAD], ["huge_track.csv", "larger than"])
 
 # ---- numbers on the command line, checked like numbers in files
 for args, name in [(["helix", "--r", "nan"], "--r"), (["helix", "--k", "inf"], "--k"), (["helix", "--theta-max", "-1"], "--theta-max"),

@@ -503,3 +503,15 @@ TEST_CASE("semantics: what the checker decides the certifier decides, and it wri
         CHECK(v.verdict == c.verdict);
     }
 }
+
+TEST_CASE("semantics: a signature under a key of small order proves nothing, and is refused", "[semantics][signature]") {
+    // H4 (the fifth outside red team): public key 01 00..00 (the identity point) and signature R = identity, S = 0
+    // verify for every message; OpenSSL accepts them, libsodium refuses small-order keys and R
+    const Verification v = verify_certificate(redteam("H4_signed_by_the_identity_point.json"));
+    REQUIRE(!v.ok());
+    std::string all;
+    for (const std::string& f : v.failures) all += f;
+    CHECK(all.find("small order") != std::string::npos);
+    CHECK_THROWS_AS(api::verify(redteam("H4_signed_by_the_identity_point.json"), source_dir() + "/tests/data/redteam/H4_identity_point.pem"),
+                    Signature_error);
+}

@@ -35,6 +35,32 @@ bool unhex(const std::string& s, std::vector<unsigned char>& out) {
 
 using Key = std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)>;
 
+/// Whether 32 bytes encode a point of small order (order 1, 2, 4 or 8), canonically or not: the
+/// identity, its negative and the torsion points (libsodium's list, each checked to give 8 P = 0;
+/// the sign bit ignored).  Under such a public key a signature whose R is small and S = 0 verifies
+/// for every message, so a key or an R of small order is refused, as libsodium refuses it.
+bool small_order(const unsigned char* b) {
+    static const unsigned char list[7][32] = {
+        {0},
+        {1},
+        {0x26, 0xe8, 0x95, 0x8f, 0xc2, 0xb2, 0x27, 0xb0, 0x45, 0xc3, 0xf4, 0x89, 0xf2, 0xef, 0x98, 0xf0,
+         0xd5, 0xdf, 0xac, 0x05, 0xd3, 0xc6, 0x33, 0x39, 0xb1, 0x38, 0x02, 0x88, 0x6d, 0x53, 0xfc, 0x05},
+        {0xc7, 0x17, 0x6a, 0x70, 0x3d, 0x4d, 0xd8, 0x4f, 0xba, 0x3c, 0x0b, 0x76, 0x0d, 0x10, 0x67, 0x0f,
+         0x2a, 0x20, 0x53, 0xfa, 0x2c, 0x39, 0xcc, 0xc6, 0x4e, 0xc7, 0xfd, 0x77, 0x92, 0xac, 0x03, 0x7a},
+        {0xec, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+         0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f},
+        {0xed, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+         0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f},
+        {0xee, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+         0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f}};
+    for (const auto& e : list) {
+        bool same = (b[31] & 0x7f) == e[31];
+        for (int i = 0; i < 31 && same; ++i) same = b[i] == e[i];
+        if (same) return true;
+    }
+    return false;
+}
+
 /// A key from a PEM file: private when `want_private`, else public (from a private or public file).
 Key read_key(const std::string& path, bool want_private) {
     FILE* f = std::fopen(path.c_str(), "r");
@@ -76,7 +102,13 @@ std::string signed_bytes(const Jv& cert) {
     return canonical(c);
 }
 
-std::string public_key_hex(const std::string& pem_path) { return raw_public(read_key(pem_path, false).get()); }
+std::string public_key_hex(const std::string& pem_path) {
+    const std::string h = raw_public(read_key(pem_path, false).get());
+    std::vector<unsigned char> b;
+    if (unhex(h, b) && b.size() == 32 && small_order(b.data()))
+        throw Signature_error(pem_path + ": a public key of small order (the identity or a torsion point): any signature verifies under it");
+    return h;
+}
 
 void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_path) {
     const Key key = read_key(private_key_pem_path, true);
@@ -93,6 +125,7 @@ void sign_certificate(nlohmann::json& cert, const std::string& private_key_pem_p
     cert["signature"] = {{"algorithm", "Ed25519"}, {"public_key", raw_public(key.get())}, {"value", hex(sig, n)}};
 }
 
+
 bool signature_valid(const Jv& cert, std::string& why, std::string& signer) {
     const Jv* s = cert.find("signature");
     if (!s) {
@@ -107,6 +140,11 @@ bool signature_valid(const Jv& cert, std::string& why, std::string& signer) {
         !pk->is(Jv::Kind::string) || !val->is(Jv::Kind::string) || !unhex(pk->text, pub) || !unhex(val->text, sig) || pub.size() != 32 ||
         sig.size() != 64) {
         why = "malformed (expected exactly {\"algorithm\": \"Ed25519\", \"public_key\": 64 hex digits, \"value\": 128 hex digits})";
+        return false;
+    }
+    if (small_order(pub.data()) || small_order(sig.data())) {
+        why = std::string(small_order(pub.data()) ? "the public key" : "the signature's R") +
+              " is a point of small order (the identity or a torsion point): such a signature verifies for any certificate";
         return false;
     }
     EVP_PKEY* k = EVP_PKEY_new_raw_public_key(EVP_PKEY_ED25519, nullptr, pub.data(), pub.size());

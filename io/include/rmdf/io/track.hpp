@@ -21,6 +21,11 @@ struct Track_sample {
     std::optional<Vec3<double>> target;  ///< the point imaged at this sample (glTF --target-node), if the track says
 };
 
+/// The most a track may hold: a file of 64 MiB (audit-track reads it whole), 1,000,000 samples
+/// (11.5 hours at 24 fps) -- a bound on time and memory (about 2 s and 0.5 GB at the limit).
+inline constexpr std::size_t max_track_bytes = std::size_t(64) << 20;
+inline constexpr std::size_t max_track_samples = 1000000;
+
 /// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
 /// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
 /// .gltf or .glb).  \throws Input_error naming the field or line.
