@@ -9,6 +9,7 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/audit_curve.hpp"
+#include "rmdf/verify/data_facts.hpp"
 #include "rmdf/verify/format.hpp"
 
 namespace rmdf {
@@ -83,49 +84,32 @@ bool frame_defined(const Rational_curve& c, const Rational& t) {
     return norm2(at(c.A)) != 0 && norm2(at(c.W)) != 0;
 }
 
-/// The given curve g against a reference interpolant r under the Moebius reparametrization
-/// s = a t / ((1 - t) + a t) that maps r onto g, a^2 = |o_g'(0)|^2 / |o_r'(0)|^2 (o'(0) scales by
-/// a): the frames at 65 samples within the format's threshold, and g's rho that of (45)-(47) for
-/// mu a (degree k~ = max(2, floor(a q) + 1), q = k_r (1 - rho_1 / rho_0) of r's rho, (46)).
-json compare_to_interpolant(const Rational_curve& g, const Rational_curve& r, const Lazy& scale, const Frame_turn& turn, bool& matches) {
-    auto speed2 = [](const Rational_curve& c) -> Rational {
-        const QR q = c.A[0].conj() * c.A[1];
-        const Rational n = norm2(c.A[0]);
-        return (q.y * q.y + q.z * q.z) / (n * n);
-    };
-    const Rational sr = speed2(r), a2 = sr == 0 ? Rational(0) : speed2(g) / sr;
-    const Lazy a = Lazy(a2).sqrt(), thr2(format::match_threshold() * format::match_threshold());
-    bool frames = a2 > 0;
-    for (int j = 0; j <= 64 && frames; ++j) {
+/// The given curve g against the true interpolant of r's branch, as the checker derives it (the
+/// data's facts, rmdf/verify/data_facts.hpp: match_true_interpolant), up to the Moebius
+/// reparametrization s = a t / ((1 - t) + a t) that maps it onto g; `a` (out) in double for the
+/// measured annotation.
+json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Lazy& scale, const Frame_turn& turn,
+                            bool& matches, double& a) {
+    std::vector<std::array<Vec3<Lazy>, 3>> frames;  // (up to the first sample where g's frame is undefined)
+    for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
-        if (!frame_defined(g, t)) {
-            frames = false;
-            break;
-        }
+        if (!frame_defined(g, t)) break;
         const Rational_jet x = evaluate(g, t);
-        const Lazy s = a * Lazy(t) / (Lazy(1 - t) + a * Lazy(t));
-        Vec3<Lazy> f[3];
-        frame_at(r, s, f);
-        Vec3<Lazy> mine[3] = {lazy(x.o), lazy(x.u), lazy(x.v)};
+        std::array<Vec3<Lazy>, 3> mine = {lazy(x.o), lazy(x.u), lazy(x.v)};
         if (turn.on) {
             const Vec3<Lazy> u = turn.c * mine[1] + turn.s * mine[2], v = turn.c * mine[2] - turn.s * mine[1];
             mine[1] = u, mine[2] = v;
         }
-        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(mine[k] - f[k]) - thr2).sign() <= 0;
+        frames.push_back(mine);
     }
-    bool rho = a2 > 0 && r.rho.rho0 != 0;
-    const Rational q = rho ? Rational(Rational(r.rho.k) * (1 - r.rho.rho1 / r.rho.rho0)) : Rational(0);
-    const mpz_class k = rho ? least_degree_above(a * Lazy(q)) : mpz_class(2);
-    const Lazy K{Rational(k)}, rho1 = Lazy(r.rho.rho0) * (Lazy(1) - a * Lazy(q) / K);
-    rho = rho && g.rho.degree() == k;
-    for (mpz_class j = 0; rho && j <= k && (g.rho.compact() ? j < 3 : true); ++j) {
-        const Lazy want = j == 0 ? Lazy(r.rho.rho0) : (j == 1 ? rho1 : Lazy(r.rho.rhof));
-        const Lazy d = Lazy(g.rho.coefficient(j)) - want;
-        rho = (d * d - thr2 * scale * scale).sign() <= 0;
-    }
-    matches = frames && rho;
-    return {{"certified_branch", std::string(1, r.label)}, {"moebius_a_squared", to_string(a2)}, {"frames_match", frames},
-            {"rho_matches", rho}, {"matches", matches}};
+    std::vector<Rational> rho;
+    for (mpz_class j = 0; j <= g.rho.degree() && (g.rho.compact() ? j < 3 : true); ++j) rho.push_back(g.rho.coefficient(j));
+    const True_match t = match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho,
+                                                format::match_threshold(), scale);
+    matches = t.matches;
+    a = std::sqrt(Scalar_traits<Lazy>::to_double(t.a2));
+    return {{"certified_branch", std::string(1, r.label)}, {"moebius_a_squared", decimal_text(t.a2, format::digits, Rounding::away)},
+            {"frames_match", t.frames}, {"rho_matches", t.rho}, {"matches", t.matches}};
 }
 
 /// What the certifier measured of the comparison, in double (an annotation): the largest distance
@@ -200,11 +184,12 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         claims.push_back(prove_interpolation({g}, data, format::audit_statement("interpolation"), turn));
         const Lazy scale = (data.initial.d - data.final_.d).sign() >= 0 ? data.initial.d : data.final_.d;
         bool any = false;
+        const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
         for (const Rational_curve& r : ref.curves) {
             bool m = false;
-            comparisons.push_back(compare_to_interpolant(g, r, scale, turn, m));
+            double a = 0;
+            comparisons.push_back(compare_to_interpolant(facts, g, r, scale, turn, m, a));
             any = any || m;
-            const double a = std::sqrt(Rational(comparisons.back()["moebius_a_squared"].get<std::string>()).get_d());
             if (a > 0 && std::isfinite(a)) measures.push_back(measured(g, r, a));  // (a^2 beyond double: no measure, as for a = 0)
         }
         const bool refused = !witness_json(ref)["refused"].empty();

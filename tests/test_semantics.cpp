@@ -515,3 +515,29 @@ TEST_CASE("semantics: a signature under a key of small order proves nothing, and
     CHECK_THROWS_AS(api::verify(redteam("H4_signed_by_the_identity_point.json"), source_dir() + "/tests/data/redteam/H4_identity_point.pem"),
                     Signature_error);
 }
+
+TEST_CASE("semantics: whether an audited curve matches an interpolant is decided against the true interpolant, not the reference", "[semantics][audit]") {
+    // H2 (the fifth outside red team): a curve 8e-12 past (and one within) the match threshold; the forger moves the
+    // reference curve's A1 (j, k) by 1 -+ 1e-11 (still within the interpolation tolerance of the data), recomputes A2,
+    // W, every derived field and the digests: matches-interpolant flipped, both certificates valid.  Now the checker
+    // compares with the algebraic interpolant the statement determines; the reference's numbers play no part.
+    const std::string data = text_of("examples/example1.json");
+    const std::pair<const char*, const char*> cases[] = {
+        {"H2_audit_curve_just_past_the_match_threshold.json", "H2_audit_past_forged_reference_says_matches.json"},
+        {"H2_audit_curve_just_within_the_match_threshold.json", "H2_audit_within_forged_reference_says_no_match.json"}};
+    std::vector<std::string> honest_verdicts;
+    for (const auto& c : cases) {
+        INFO(c.first);
+        const json honest = api::audit(data, redteam(c.first), api::Options{});
+        std::string mine;
+        for (const json& x : honest["claims"])
+            if (x["id"] == "matches-interpolant") mine = x["verdict"];
+        honest_verdicts.push_back(mine);
+        const std::string f = forged(json::parse(redteam(c.second)));  // completed with what the checker derives
+        const Verification v = verify_certificate(f);
+        const json fj = json::parse(f);
+        for (const json& x : fj["claims"])
+            if (x["id"] == "matches-interpolant") CHECK((!v.ok() || x["verdict"] == mine));
+    }
+    CHECK(honest_verdicts == std::vector<std::string>{"refuted", "proved"});
+}

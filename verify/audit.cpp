@@ -5,6 +5,7 @@
 // Moebius reparametrization.  Part of the checker's trusted base.
 #include "check.hpp"
 
+#include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/recover.hpp"
 #include "rmdf/verify/audit_curve.hpp"
 #include "rmdf/verify/format.hpp"
@@ -30,73 +31,48 @@ Curve curve_of(const Audited_curve& a) {
     return c;
 }
 
-/// The frame (13) at t of a curve, in the user's coordinates, over T (Rational, or Lazy for an
-/// irrational parameter).
-bool is_zero(const Rational& x) { return x == 0; }
-bool is_zero(const Lazy& x) { return x.sign() == 0; }
-
-/// false (f untouched) where |B(t)| = 0: the frame is undefined there.
-template <class T>
-bool frame_at(const Curve& c, const T& t, Vec3<T> (&f)[3]) {
-    const T u = T(1) - t;
+/// The frame (13) at t of a curve, in the user's coordinates; false (f untouched) where
+/// |B(t)| = 0: the frame is undefined there.
+bool frame_at(const Curve& c, const Rational& t, VR (&f)[3]) {
+    const Rational u = 1 - t;
     auto at = [&](const QR (&C)[3]) {
-        Quat<T> x;
-        for (int k = 0; k < 4; ++k) x[k] = u * u * T(C[0][k]) + T(2) * u * t * T(C[1][k]) + t * t * T(C[2][k]);
+        QR x;
+        for (int k = 0; k < 4; ++k) x[k] = u * u * C[0][k] + 2 * u * t * C[1][k] + t * t * C[2][k];
         return x;
     };
-    const Quat<T> B = at(c.A) * at(c.W).conj(), q(T(c.q.w), T(c.q.x), T(c.q.y), T(c.q.z));
-    const T n = norm2(B) * norm2(q);
-    if (is_zero(n)) return false;
-    const Vec3<T> e[3] = {Vec3<T>::i(), Vec3<T>::j(), Vec3<T>::k()};
-    for (int k = 0; k < 3; ++k) f[k] = sandwich(q * B, e[k]) / n;
+    const QR B = at(c.A) * at(c.W).conj();
+    const Rational n = norm2(B) * norm2(c.q);
+    if (n == 0) return false;
+    const VR e[3] = {VR::i(), VR::j(), VR::k()};
+    for (int k = 0; k < 3; ++k) f[k] = sandwich(c.q * B, e[k]) / n;
     return true;
 }
 
-/// g against a reference interpolant r under s = a t / ((1 - t) + a t), a^2 = |o_g'(0)|^2 /
-/// |o_r'(0)|^2: frames at t = j/64 within the threshold; g's rho the rho of (45)-(47) for mu a
-/// (k~ = max(2, floor(a q) + 1) with q = k_r (1 - rho_1 / rho_0) of r's rho (46)), coefficient by
-/// coefficient within the threshold relative to max(d_i, d_f).
-Jv compare(const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches) {
-    // (a reference's speed at 0 is not zero: check_segment refuses such a witness; the audited curve's may be)
-    const Rational r0 = speed2(r, 0), a2 = r0 == 0 ? Rational(0) : speed2(g, 0) / r0;
-    Jv e = Jv::object({{"certified_branch", js(std::string(1, r.branch))}, {"moebius_a_squared", js(text(a2))}});
-    bool frames = a2 > 0, rho = a2 > 0 && r.rho0 != 0;
-    const Lazy a = Lazy(a2).sqrt(), thr2(match_threshold() * match_threshold());
-    for (int j = 0; j <= 64 && frames; ++j) {
-        const Rational t(j, 64);
+/// g against the true interpolant of r's branch (data_facts.hpp, match_true_interpolant): the
+/// witness's reference curve r names the branch, its numbers play no part (a reference moved within
+/// the interpolation tolerance cannot move the verdict).
+Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches) {
+    std::vector<std::array<LV, 3>> frames;  // (up to the first sample where g's frame is undefined: then it matches nothing)
+    for (int j = 0; j <= 64; ++j) {
         VR fg[3];
-        LV fr[3];
-        // a curve whose A (or B) vanishes at a sample has no frame there: it matches nothing
-        if (!frame_at(g, t, fg) || !frame_at(r, a * Lazy(t) / (Lazy(Rational(1 - t)) + a * Lazy(t)), fr)) {
-            frames = false;
-            break;
-        }
-        LV lg[3];
-        for (int k = 0; k < 3; ++k) lg[k] = LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z));
+        if (!frame_at(g, Rational(j, 64), fg)) break;
+        std::array<LV, 3> lg;
+        for (int k = 0; k < 3; ++k) lg[static_cast<std::size_t>(k)] = LV(Lazy(fg[k].x), Lazy(fg[k].y), Lazy(fg[k].z));
         if (turn.on) {
             const LV u = turn.c * lg[1] + turn.s * lg[2], v = turn.c * lg[2] - turn.s * lg[1];
             lg[1] = u, lg[2] = v;
         }
-        for (int k = 0; k < 3 && frames; ++k) frames = (norm2(lg[k] - fr[k]) - thr2).sign() <= 0;
+        frames.push_back(lg);
     }
-    if (rho) {
-        const Rational q = Rational(r.k) * (1 - r.rho1 / r.rho0);
-        const mpz_class k = least_degree_above(a * Lazy(q));
-        const Lazy K{Rational(k)}, rho1 = Lazy(r.rho0) * (Lazy(1) - a * Lazy(q) / K);
-        const mpz_class kg = g.compact() ? g.k : mpz_class(static_cast<unsigned long>(g.list.size() - 1));
-        rho = kg == k;
-        const std::size_t n = g.compact() ? 3 : g.list.size();
-        for (std::size_t j = 0; j < n && rho; ++j) {
-            const Rational mine = g.compact() ? (j == 0 ? g.rho0 : j == 1 ? g.rho1 : g.rhof) : g.list[j];
-            const Lazy d = Lazy(mine) - (j == 0 ? Lazy(r.rho0) : j == 1 ? rho1 : Lazy(r.rhof));
-            rho = (d * d - thr2 * scale * scale).sign() <= 0;
-        }
-    }
-    matches = frames && rho;
-    e.set("frames_match", jb(frames));
-    e.set("rho_matches", jb(rho));
-    e.set("matches", jb(matches));
-    return e;
+    const std::vector<Rational> rho = g.compact() ? std::vector<Rational>{g.rho0, g.rho1, g.rhof} : g.list;
+    const mpz_class kg = g.compact() ? g.k : mpz_class(static_cast<unsigned long>(g.list.size() - 1));
+    const True_match t = match_true_interpolant(facts, r.branch - 'A', end_speed2(g.A, 0), frames, kg, rho, match_threshold(), scale);
+    matches = t.matches;
+    return Jv::object({{"certified_branch", js(std::string(1, r.branch))},
+                       {"moebius_a_squared", js(decimal_text(t.a2, digits, Rounding::away))},
+                       {"frames_match", jb(t.frames)},
+                       {"rho_matches", jb(t.rho)},
+                       {"matches", jb(t.matches)}});
 }
 
 /// The A a certificate recovered from control points: A i A* = s r(t) with s > 0, exactly.  A is
@@ -209,7 +185,7 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         for (int b = 0; b < 2; ++b) refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
         for (const Curve& r : ref.curves) {
             bool m = false;
-            comparisons.push(compare(g, r, scale, turn, m));
+            comparisons.push(compare(facts, g, r, scale, turn, m));
             any = any || m;
         }
         Jv ev = Jv::object({{"comparisons", comparisons}, {"certified_verdict", js(ref.verdict)}});

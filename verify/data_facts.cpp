@@ -176,4 +176,42 @@ mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_deg
     return k <= max_degree ? k : mpz_class(0);
 }
 
+True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
+                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale) {
+    True_match m;
+    const Branch_facts& B = facts.branch[b];
+    const LQ(&A)[3] = B.A;
+    // W of the true A, by the formulas after (14): W0 = 1, W1 = (A0* A1)_{1,i} / |A0|^2, W2 = (A0* A1)_{1,i} (A1* A2)_{1,i} / |(A0* A1)_{1,i}|^2
+    const LQ a01 = part_1i(A[0].conj() * A[1]), a12 = part_1i(A[1].conj() * A[2]);
+    const LQ W[3] = {LQ(Lazy(1), Lazy(0), Lazy(0), Lazy(0)), a01 / norm2(A[0]), (a01 * a12) / norm2(a01)};
+    m.a2 = g_speed2_0 == 0 ? Lazy(0) : Lazy(g_speed2_0) / end_speed2(A, 0);
+    if (g_speed2_0 == 0) return m;
+    const Lazy a = m.a2.sqrt(), thr2(threshold * threshold);
+    const LV e[3] = {LV::i(), LV::j(), LV::k()};
+    m.frames = g_frames.size() == 65;
+    for (int j = 0; j <= 64 && m.frames; ++j) {
+        const Lazy t(Rational(j, 64)), s = a * t / ((Lazy(1) - t) + a * t), u = Lazy(1) - s;
+        auto at = [&](const LQ(&C)[3]) {
+            LQ x;
+            for (int c = 0; c < 4; ++c) x[c] = u * u * C[0][c] + Lazy(2) * u * s * C[1][c] + s * s * C[2][c];
+            return x;
+        };
+        const LQ Bs = at(A) * at(W).conj();
+        const Lazy n = norm2(Bs);
+        for (int k = 0; k < 3 && m.frames; ++k) {
+            const LV f = facts.to_user(sandwich(Bs, e[k]) / n);
+            m.frames = (norm2(g_frames[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)] - f) - thr2).sign() <= 0;
+        }
+    }
+    const mpz_class k = least_degree_above(a * B.q);
+    const Lazy K{Rational(k)}, rho1 = facts.d_i * (Lazy(1) - a * B.q / K);
+    m.rho = g_k == k && !g_rho.empty();
+    for (std::size_t j = 0; j < g_rho.size() && m.rho; ++j) {
+        const Lazy d = Lazy(g_rho[j]) - (j == 0 ? facts.d_i : j == 1 ? rho1 : facts.d_f);
+        m.rho = (d * d - thr2 * scale * scale).sign() <= 0;
+    }
+    m.matches = m.frames && m.rho;
+    return m;
+}
+
 }  // namespace rmdf

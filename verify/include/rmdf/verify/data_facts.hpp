@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/numeric/quaternion.hpp"
@@ -83,6 +84,21 @@ bool balances(const Branch_facts& b, const Rational& a);
 /// a/2.  Returns its degree k when a/2 is a power of two that balances and needs k <= max_degree (then the
 /// branch must be emitted with a/2, by the certifier and in the checker's eyes), else 0.
 mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_degree);
+
+/// An audited curve g against the true interpolant of branch b (its facts), up to the Moebius
+/// reparametrization s = a t / ((1 - t) + a t) with a^2 = g's end speed at 0 over the true one's
+/// (end_speed2): g's frames (13) at t = j/64, j = 0..64 (the user's coordinates, as the audit turns
+/// them; none where g's frame is undefined: no match) within `threshold` of the true frames at s, and
+/// g's rho of the degree k = max(2, floor(a q) + 1) of (46) with the Bernstein coefficients rho_0 = d_i,
+/// rho_1 = d_i (1 - a q / k), rho_f = d_f (every later one) within threshold * scale.  Decided exactly
+/// against the interpolant the statement determines, never against a witness's rounding of it; the
+/// certifier and the checker both call it.  \pre b admissible, a Lazy_arena current.
+struct True_match {
+    Lazy a2;  ///< the Moebius factor squared (0 when g's end speed at 0 is 0: no match)
+    bool frames = false, rho = false, matches = false;
+};
+True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
+                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale);
 
 /// 16 |o'(t)|^2 at t = 0 (end 0) or 1 (end 1) of o = A i A* / |A|^2 for a quadratic A (9).
 template <class T>
