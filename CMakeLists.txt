@@ -57,7 +57,7 @@ endif()
 # ---- the layers, each a library in its own folder, with its headers in <layer>/include/rmdf/<layer>/
 # and included as "rmdf/<layer>/x.hpp".  A layer uses only the layers below it, in this order
 # (tests/layers.py checks every include against it; README, "How it is built"):
-#   platform  numeric  input  exact  verify  proofs  io  reports  campaign  api  cli
+#   platform  numeric  input  exact  verify  exact_core  proofs  io  reports  campaign  api  cli
 # A library sees the include directories of the layers it links, and no others.
 function(rmdf_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -91,12 +91,6 @@ rmdf_layer(input SOURCES input/expr.cpp input/input.cpp input/exact_input.cpp
 rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/recover.cpp exact/quaternion_poly.cpp
   exact/lazy.cpp exact/decimal.cpp
   PUBLIC rmdf::input)
-# the exact stages of the certifier: the Lazy construction, and the CORE bridge (CORE is slow to
-# compile: it is in core_exact.cpp alone)
-add_library(rmdf_exact_core exact/core_exact.cpp exact/exact_data.cpp exact/lazy_construction.cpp)
-target_link_libraries(rmdf_exact_core PUBLIC rmdf::exact rmdf::platform PRIVATE CGAL::CGAL CGAL::CGAL_Core)
-add_library(rmdf::exact_core ALIAS rmdf_exact_core)
-set_target_properties(rmdf_exact_core PROPERTIES EXPORT_NAME exact_core)
 
 # verify/: the certificate checker (its trusted base: README, "Certificates and reports")
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
@@ -109,6 +103,12 @@ target_link_libraries(rmdf-verify PRIVATE rmdf::verify ${RMDF_MALLOC_LIBRARY})
 # the link map names every object the program holds: the trusted base, as the build made it
 # (scripts/trusted_base.py reads it; tests/verify_links.sh checks it)
 target_link_options(rmdf-verify PRIVATE "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}/rmdf-verify.map")
+
+# exact_core/: the certifier's exact stages, outside the checker's trusted base: the data-level
+# predicates and the construction's signs over the Lazy DAG, then over CGAL's CORE::Expr in a child
+# process with a time budget (CORE is slow to compile: it is in core_exact.cpp alone)
+rmdf_layer(exact_core SOURCES exact_core/core_exact.cpp exact_core/exact_data.cpp exact_core/lazy_construction.cpp
+  PUBLIC rmdf::exact rmdf::platform PRIVATE CGAL::CGAL CGAL::CGAL_Core)
 
 # proofs/: the certifiers, one per claim, the certified construction, the emitted curves and
 # the certificate writer (segments, splines, audits)

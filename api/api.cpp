@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/numeric/frames.hpp"
 #include "rmdf/api/motion.hpp"
 #include "rmdf/api/output.hpp"

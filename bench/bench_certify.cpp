@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "rmdf/proofs/claims.hpp"
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/verify.hpp"
 #include "rmdf/numeric/stage_clock.hpp"

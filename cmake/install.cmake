@@ -8,12 +8,12 @@
 include(CMakePackageConfigHelpers)
 set(RMDF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rmdf)
 
-set(RMDF_LAYERS platform numeric input exact verify proofs io reports campaign api cli)
+set(RMDF_LAYERS platform numeric input exact verify exact_core proofs io reports campaign api cli)
 foreach(dir ${RMDF_LAYERS})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 list(TRANSFORM RMDF_LAYERS PREPEND rmdf_ OUTPUT_VARIABLE RMDF_LAYER_TARGETS)
-install(TARGETS ${RMDF_LAYER_TARGETS} rmdf_exact_core EXPORT rmdfTargets
+install(TARGETS ${RMDF_LAYER_TARGETS} EXPORT rmdfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

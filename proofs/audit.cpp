@@ -57,21 +57,6 @@ Rational_curve curve_of(const Audited_curve& g) {
 
 Vec3<Lazy> lazy(const VR& v) { return {Lazy(v.x), Lazy(v.y), Lazy(v.z)}; }
 
-/// The frame (13) of a reference curve at a Lazy parameter s, in the user's coordinates.
-void frame_at(const Rational_curve& r, const Lazy& s, Vec3<Lazy> (&f)[3]) {
-    const Lazy u = Lazy(1) - s;
-    auto at = [&](const QR (&C)[3]) {
-        Quat<Lazy> x;
-        for (int k = 0; k < 4; ++k) x[k] = u * u * Lazy(C[0][k]) + Lazy(2) * u * s * Lazy(C[1][k]) + s * s * Lazy(C[2][k]);
-        return x;
-    };
-    const Quat<Lazy> B = at(r.A) * at(r.W).conj();
-    const Quat<Lazy> q(Lazy(r.q.w), Lazy(r.q.x), Lazy(r.q.y), Lazy(r.q.z));
-    const Lazy n = norm2(B) * norm2(q);
-    const Vec3<Lazy> e[3] = {Vec3<Lazy>::i(), Vec3<Lazy>::j(), Vec3<Lazy>::k()};
-    for (int k = 0; k < 3; ++k) f[k] = sandwich(q * B, e[k]) / n;
-}
-
 /// Whether the frame (13) of c is defined at t: |B(t)|^2 = |A(t)|^2 |W(t)|^2 != 0 (an audited curve
 /// may pass through A = 0, where (13) divides by zero).
 bool frame_defined(const Rational_curve& c, const Rational& t) {

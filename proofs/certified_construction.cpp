@@ -3,7 +3,7 @@
 // construction over CORE::Expr (signs only) in a child process with a time budget.
 #include "rmdf/proofs/certify.hpp"
 #include "rmdf/platform/child_process.hpp"
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/exact/precision.hpp"
 

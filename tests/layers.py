@@ -13,7 +13,7 @@ import os
 import re
 import sys
 
-ORDER = ["platform", "numeric", "input", "exact", "verify", "proofs", "io", "reports", "campaign", "api", "cli"]
+ORDER = ["platform", "numeric", "input", "exact", "verify", "exact_core", "proofs", "io", "reports", "campaign", "api", "cli"]
 FRONT_ENDS = ["python", "fuzz", "bench", "tests"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

@@ -5,7 +5,7 @@
 #include "support.hpp"
 
 #include "rmdf/proofs/claims.hpp"
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

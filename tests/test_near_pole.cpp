@@ -12,7 +12,7 @@
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/numeric/degree_bound.hpp"
 #include "rmdf/exact/quadratic_tower.hpp"
 

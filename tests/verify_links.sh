@@ -13,7 +13,7 @@ for lib in proofs exact_core io reports campaign api cli; do
   if grep -q "librmdf_$lib" <<<"$link"; then echo "FAIL: rmdf-verify links librmdf_$lib"; fail=1; fi
 done
 if grep -qiE "cli11|tinygltf|cgal|boost_|python" <<<"$link"; then echo "FAIL: rmdf-verify links $(grep -oiE 'cli11|tinygltf|cgal|boost_[a-z]*|python[0-9.]*' <<<"$link" | head -1)"; fail=1; fi
-# the objects the link pulled in: verify/, exact/ (but the CORE bridge), input/; nothing else of the project
+# the objects the link pulled in: verify/, exact/, input/, numeric/; nothing else of the project (not exact_core/)
 objs=$(grep -oE "librmdf_[a-z_]+\.a\([^)]+\.o\)" "$build/rmdf-verify.map" | sort -u)
 echo "objects linked:"; sed 's/^/  /' <<<"$objs"
 bad=$(grep -vE "^librmdf_(verify|exact|input|numeric)\.a\(" <<<"$objs" || true)

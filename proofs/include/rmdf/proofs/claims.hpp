@@ -4,7 +4,7 @@
 // (rmdf/verify/format.hpp); the curve claims take another statement for audits.
 #pragma once
 
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/proofs/certify.hpp"
 

@@ -1,7 +1,7 @@
 // The construction over Lazy exact numbers (rmdf/exact/lazy.hpp): every branch point decided by
 // enclosures at rising precision and, where they all hold 0, exactly in the tower of quadratic
 // extensions of the data -- the stage between the interval ladder and CORE::Expr.
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/numeric/construction_decisions.hpp"
 

@@ -1,5 +1,5 @@
 // The only translation unit that includes CORE.
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 
 #include <cmath>
 
@@ -11,7 +11,7 @@
 #include "rmdf/numeric/construction_decisions.hpp"
 #include "rmdf/numeric/segment.hpp"
 #include "rmdf/numeric/degree_bound.hpp"
-#include "rmdf/exact/shallow_signs.hpp"
+#include "rmdf/exact_core/shallow_signs.hpp"
 
 namespace rmdf {
 

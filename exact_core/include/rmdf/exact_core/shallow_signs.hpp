@@ -3,7 +3,7 @@
 // tower (quadratic_tower.hpp) and the CORE fallback.
 #pragma once
 
-#include "rmdf/exact/core_exact.hpp"
+#include "rmdf/exact_core/core_exact.hpp"
 
 namespace rmdf::detail {
 

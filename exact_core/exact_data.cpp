@@ -8,7 +8,7 @@
 #include "rmdf/numeric/degree_bound.hpp"
 #include "rmdf/exact/quadratic_tower.hpp"
 #include "rmdf/exact/lazy.hpp"
-#include "rmdf/exact/shallow_signs.hpp"
+#include "rmdf/exact_core/shallow_signs.hpp"
 
 namespace rmdf {
 
