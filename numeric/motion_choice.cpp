@@ -109,15 +109,44 @@ struct Problem {
         return {u, cross(o, u)};
     }
 
+    /// The segments of the last evaluate(): a call that changes only the rolls from node j on
+    /// reuses segments 0 .. j-2 (segment k depends on t0 and the rolls of nodes 1 .. k+1 alone), the
+    /// same numbers added in the same order -- so the coordinate descent, which moves one roll at a
+    /// time, costs O(n) segments per step only for the first nodes' rolls
+    struct Memo {
+        bool valid = false;
+        V t0;
+        double weight = 0;
+        std::vector<double> th;
+        std::vector<Piece> seg;  ///< the segments computed, in order (up to the first infeasible one)
+    } memo;
+
     /// The motion's length over the chord with tangent t and rolls th (one per node); labels out.
     double evaluate(const V& t0, const std::vector<double>& th, std::vector<char>* labels = nullptr) {
+        std::size_t k0 = 0;  // the first segment to construct
+        if (memo.valid && memo.weight == weight() && memo.th.size() == th.size() && memo.t0.x == t0.x && memo.t0.y == t0.y && memo.t0.z == t0.z) {
+            std::size_t j = 1;
+            while (j < th.size() && th[j] == memo.th[j]) ++j;
+            k0 = std::min(j - 1, memo.seg.size());
+        }
+        memo.seg.resize(k0);
+        memo.valid = true;
+        memo.t0 = t0;
+        memo.weight = weight();
+        memo.th = th;
         V t = t0;
-        std::array<V, 2> a = frame(0, 0);
         double len = 0;
-        for (std::size_t k = 0; k + 1 < m.p.size(); ++k) {
+        for (std::size_t k = 0; k < k0; ++k) {
+            if (labels) labels->push_back(memo.seg[k].label);
+            len += memo.seg[k].cost;
+            t = memo.seg[k].t_f;
+        }
+        std::array<V, 2> a = frame(k0, k0 == 0 ? 0.0 : th[k0]);
+        for (std::size_t k = k0; k + 1 < m.p.size(); ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
             const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight());
             if (!s.ok) return infeasible;
+            memo.seg.push_back(s);
             reached = std::max(reached, static_cast<int>(k) + 1);
             if (labels) labels->push_back(s.label);
             len += s.cost;
@@ -188,7 +217,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
-    Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, 0, 0};
+    Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, 0, 0, {}};
     for (std::size_t k = 0; k < n; ++k) {
         pb.floor = std::min(pb.floor, m.p[k].z);
         if (!(norm(m.p[k]) > 0)) throw Input_error("nodes[" + std::to_string(k) + "].p", "zero vector (the distance |p| must be positive)");
