@@ -56,7 +56,7 @@ endif()
 
 # ---- the layers, each a library in its own folder, with its headers in <layer>/include/rmdf/<layer>/
 # and included as "rmdf/<layer>/x.hpp".  A layer uses only the layers below it, in this order
-# (tests/layers.py checks every include against it; README, "How it is built"):
+# (tests/layers.py checks every include against it; docs/building.md):
 #   platform  numeric  input  exact  verify  exact_core  proofs  io  reports  campaign  api  cli
 # A library sees the include directories of the layers it links, and no others.
 function(rmdf_layer name)
@@ -92,7 +92,7 @@ rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/re
   exact/lazy.cpp exact/decimal.cpp
   PUBLIC rmdf::input)
 
-# verify/: the certificate checker (its trusted base: README, "Certificates and reports")
+# verify/: the certificate checker (its trusted base: docs/certificates.md)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 file(GLOB RMDF_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
 rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto)

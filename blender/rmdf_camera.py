@@ -1,7 +1,7 @@
 """rmdf camera: replace a camera's keyed animation by a G1 rational rotation-minimizing motion.
 
-A Blender add-on (Blender 3.4, Debian's; it uses the Python module of rmdf, see the README,
-"Blender add-on").  In the 3D View's sidebar, tab "rmdf": choose the target (the object imaged)
+A Blender add-on (Blender 3.4, Debian's; it uses the Python module of rmdf, see
+docs/blender.md).  In the 3D View's sidebar, tab "rmdf": choose the target (the object imaged)
 and press "Build RMDF motion" with the camera selected.  The camera's keyed poses (every frame
 that has a location or rotation key) become the nodes of a G1 spline of rational RMDF segments
 (Farouki, Giannelli, Sestini 2011) in the balanced parametrization; the camera's location and

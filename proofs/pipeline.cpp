@@ -1,4 +1,4 @@
-// The certification of one segment, as the README's five steps: filter, then escalate.
+// The certification of one segment, as docs/certificates.md's five steps: filter, then escalate.
 #include <chrono>
 #include <optional>
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The README's benchmark tables, printed from the benchmarks' own JSON (never typed).
+"""The benchmark tables of docs/benchmarks.md, printed from the benchmarks' own JSON (never typed).
 
-usage: bench_table.py BUILD_DIR [--readme README.md] [--json OUT.json] [--campaign-cases N]
+usage: bench_table.py BUILD_DIR [--readme docs/benchmarks.md] [--json OUT.json] [--campaign-cases N]
 
 Runs build/bench/rmdf_bench_certify (certify and verify of Examples 1-3 with their per-stage
 breakdown, Stage_clock), build/bench/rmdf_bench (the double construction) and a campaign

@@ -1,4 +1,4 @@
-# The README's figure of the Blender add-on: the scene of tests/blender/addon_test.py after
+# docs/blender.md's figure of the Blender add-on: the scene of tests/blender/addon_test.py after
 # "Build RMDF motion" with Rolls: free (the camera's path as a blue tube, its view axis every 5
 # frames as a thin cone pointing at the target, the keyed poses as larger cones) beside the same
 # keys with Rolls: keyed (the path as a red tube), rendered with Cycles (CPU):

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The README's cost-growth table, printed from the benchmark's JSON (never typed).
+"""The cost-growth tables of docs/benchmarks.md, printed from the benchmark's JSON (never typed).
 
-usage: cost_growth.py BUILD_DIR [--readme README.md] [--json OUT.json] [--min-time S]
+usage: cost_growth.py BUILD_DIR [--readme docs/benchmarks.md] [--json OUT.json] [--min-time S]
 
 Writes the inputs into a temporary folder and runs build/bench/rmdf_bench_certify --growth-dir on
 them (BM_growth_certify: `rmdf certify`'s work in process, the certifier and its self-check;

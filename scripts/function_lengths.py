@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Lists C++ function bodies longer than a limit (default 150 lines).
+"""Lists C++ function bodies longer than a limit (default 150 lines), and classes longer than
+another (default 300 lines: a class or struct definition, from its head to its closing brace).
 
 A small, dependency-free scanner: comments, string and character literals are
 blanked out, then every top-level brace block that follows a parameter list
@@ -7,7 +8,7 @@ blanked out, then every top-level brace block that follows a parameter list
 namespace, enum or initializer) is measured from the line of its signature to
 its closing brace.  Used by the test `no_function_over_150_lines` (issue 14).
 
-usage: function_lengths.py [--limit N] DIR_OR_FILE...   (exit 1 if any is longer)
+usage: function_lengths.py [--limit N] [--class-limit M] DIR_OR_FILE...   (exit 1 if any is longer)
 """
 import os
 import re
@@ -65,21 +66,28 @@ def functions(path):
             is_func = bool(re.search(r"\)\s*(const|noexcept|override|final|mutable|->[^{]*|\s)*$", s)) and \
                 not re.match(r"^(if|for|while|switch|catch|else|do)\b", s) and \
                 not re.search(r"\b(if|for|while|switch|catch)\s*\(", s.split("\n")[-1] if s else "")
-            if is_func and any(f[1] for f in stack):
+            if is_func and any(f[1] == "function" for f in stack):
                 is_func = False  # nested blocks (lambdas, local classes) count towards the enclosing function
+            cls = None if is_func else re.match(r"^(?:template\s*<[^{]*>\s*)?(?:class|struct)\s+(?:\[\[[^\]]*\]\]\s*)?(\w+)[^;(){]*$", s)
             start = line_of[i - len(head) + k + 1 + (len(stmt) - len(stmt.lstrip()))] if s else line_of[i]
-            stack.append((i, is_func, start, s.split("(")[0].split()[-1] if is_func and s.split("(")[0].split() else "?"))
+            kind = "function" if is_func else ("class" if cls else "")
+            name = (s.split("(")[0].split()[-1] if s.split("(")[0].split() else "?") if is_func else (cls.group(1) if cls else "?")
+            stack.append((i, kind, start, name))
         elif ch == "}" and stack:
-            j, is_func, start, name = stack.pop()
-            if is_func:
-                found.append((start, line_of[i], name))
+            j, kind, start, name = stack.pop()
+            if kind:
+                found.append((start, line_of[i], name, kind))
     return found
 
 
 def main(argv):
-    limit = 150
-    if len(argv) > 2 and argv[1] == "--limit":
-        limit = int(argv[2]); argv = argv[2:]
+    limit, class_limit = 150, 300
+    while len(argv) > 2 and argv[1] in ("--limit", "--class-limit"):
+        if argv[1] == "--limit":
+            limit = int(argv[2])
+        else:
+            class_limit = int(argv[2])
+        argv = argv[2:]
     paths = []
     for a in argv[1:]:
         if os.path.isdir(a):
@@ -89,9 +97,10 @@ def main(argv):
             paths.append(a)
     bad = 0
     for p in sorted(paths):
-        for start, end, name in functions(p):
-            if end - start + 1 > limit:
-                print(f"{p}:{start}: {name}: {end - start + 1} lines (limit {limit})")
+        for start, end, name, kind in functions(p):
+            lim = limit if kind == "function" else class_limit
+            if end - start + 1 > lim:
+                print(f"{p}:{start}: {kind} {name}: {end - start + 1} lines (limit {lim})")
                 bad += 1
     return 1 if bad else 0
 

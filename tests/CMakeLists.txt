@@ -60,11 +60,12 @@ add_test(NAME blender_imports_the_exported_camera_at_every_key_looking_at_the_ta
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-import)
 add_test(NAME blender_written_tracks_are_measured_right
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_tracks.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender)
-# Structure (issue 14): no function in the library, the command or the campaign is longer than 150 lines.
-add_test(NAME no_function_over_150_lines
-  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150
+# Structure: no function in the library, the command or the campaign is longer than 150 lines, no
+# class or struct longer than 300.
+add_test(NAME no_function_over_150_lines_no_class_over_300
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 150 --class-limit 300
           ${PROJECT_SOURCE_DIR}/platform ${PROJECT_SOURCE_DIR}/numeric ${PROJECT_SOURCE_DIR}/input ${PROJECT_SOURCE_DIR}/exact
-          ${PROJECT_SOURCE_DIR}/verify ${PROJECT_SOURCE_DIR}/proofs ${PROJECT_SOURCE_DIR}/io ${PROJECT_SOURCE_DIR}/reports
+          ${PROJECT_SOURCE_DIR}/exact_core ${PROJECT_SOURCE_DIR}/verify ${PROJECT_SOURCE_DIR}/proofs ${PROJECT_SOURCE_DIR}/io ${PROJECT_SOURCE_DIR}/reports
           ${PROJECT_SOURCE_DIR}/campaign ${PROJECT_SOURCE_DIR}/api ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/fuzz
           ${PROJECT_SOURCE_DIR}/python)
 # The folders are the layers: every include goes downward (platform < numeric < ... < cli).
@@ -104,3 +105,18 @@ foreach(t blender_addon_flies_the_camera_through_its_keyed_poses blender_written
     set_tests_properties(${t} PROPERTIES LABELS slow)
   endif()
 endforeach()
+
+# The documentation is true (issue 30): what README.md and docs/*.md name exists (paths, targets, headers,
+# subcommands, links), and the README's C++ program (against an installed prefix, CMake and pkg-config) and
+# every Python snippet run.
+add_test(NAME docs_name_only_what_exists
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/docs-static $<TARGET_FILE:rmdf> --static)
+set_tests_properties(docs_name_only_what_exists PROPERTIES LABELS docs)
+if(TARGET _rmdf)
+  add_test(NAME docs_snippets_build_and_run
+    COMMAND ${RMDF_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/docs $<TARGET_FILE:rmdf>)
+  set_tests_properties(docs_snippets_build_and_run PROPERTIES LABELS "docs;slow" TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${RMDF_PYTHON_BUILD_DIR};RMDF_DOCS_PYTHON=${RMDF_PYTHON_EXECUTABLE}")
+endif()

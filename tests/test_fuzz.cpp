@@ -115,7 +115,7 @@ TEST_CASE("campaign data: o_f is exactly at angle 2 atan(s) from the pole, the f
 
 TEST_CASE("near both poles the double run loses no more than one ulp of the data forces (the stable formulas)", "[fuzz]") {
     // Before the stable forms of 1 - delta^2 and |w| + w_x (construction.hpp), the double run's error near +i
-    // at eps ~ 1e-7 was about 1e6 times the forced error (README, "Fuzzing"), and before beta = arg(e^{i eta} -
+    // at eps ~ 1e-7 was about 1e6 times the forced error (docs/campaigns.md), and before beta = arg(e^{i eta} -
     // delta) it picked the wrong root of the squared (51) near its double root; the same check near -i guards
     // the form of 1 + o_x.  Coefficients and camera frames, both parametrizations, eps down to 1e-12.
     for (const Parametrization par : {Parametrization::paper, Parametrization::balanced})

@@ -23,7 +23,7 @@ namespace {
 
 LV unit(const LV& a) { return a / norm(a); }
 
-/// The tool's own checks of one frame (p, u, v) against the tolerance (README, "Input"); "" when
+/// The tool's own checks of one frame (p, u, v) against the tolerance (docs/commands.md); "" when
 /// it passes.  The defects are recorded either way.
 std::string check_frame(const LV& p, const LV& u, const LV& v, const std::string& end, const Rational& tol,
                         std::array<Lazy, 8>& d, LV& o, LV& uc, LV& vc) {
@@ -115,7 +115,7 @@ Data_facts derive_data_facts(const Segment_input& in, const Rational& tolerance)
     const Segment<Lazy> x = evaluate_lazy(in);
     s.p_i = x.p_i;
     s.p_f = x.p_f;
-    // the tool's checks of the input (README, "Input"): the frames, then t_i
+    // the tool's checks of the input (docs/commands.md): the frames, then t_i
     s.invalid = check_frame(x.p_i, x.u_i, x.v_i, "i", tolerance, s.defect[0], s.o_i, s.u_i, s.v_i);
     if (s.invalid.empty()) s.invalid = check_frame(x.p_f, x.u_f, x.v_f, "f", tolerance, s.defect[1], s.o_f, s.u_f, s.v_f);
     if (!s.invalid.empty()) return s;

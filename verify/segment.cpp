@@ -303,7 +303,7 @@ Jv interpolants_claim(const Seg& s) {
     return make_claim("interpolants", interpolants_statement(n), verdict, exact_algebraic, ev);
 }
 
-/// Each emitted curve's misses of the end data (README, "Certification"): |rho(0) - p_i| and
+/// Each emitted curve's misses of the end data (docs/certificates.md): |rho(0) - p_i| and
 /// |rho(1) - p_f| relative to max(d_i, d_f), the frames against the completed ones, the unit
 /// tangent against t_i / |t_i|.
 std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e, const Turn* turn) {

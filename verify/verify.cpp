@@ -1,7 +1,7 @@
 // The checker's entry point (rmdf/verify/verify.hpp): the certificate read once, strictly; its
 // kind dispatched (segment here, spline.cpp, audit.cpp); the digests and the signature derived.
 //
-// Trusted base (README, "The checker"; the build lists it and tests/verify_links.sh checks it):
+// Trusted base (docs/certificates.md; the build lists it and tests/verify_links.sh checks it):
 // verify/ (this file, json, reader, data_facts, segment, curve, spline, audit, digests,
 // signature), the input reader (input/: expressions, JSON, evaluation), exact/ (rationals,
 // polynomials and Sturm, quaternion polynomials, the tower of quadratic extensions, Lazy

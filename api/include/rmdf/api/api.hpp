@@ -24,7 +24,7 @@ namespace rmdf::api {
 
 using json = nlohmann::json;
 
-/// The options the commands share (README "The command").
+/// The options the commands share (docs/commands.md).
 struct Options {
     std::string arith = "double";  ///< construct, sample: double, mpfr, interval or exact
     int digits = 50;               ///< --arith mpfr: significant decimal digits printed (10 guard digits more are carried)

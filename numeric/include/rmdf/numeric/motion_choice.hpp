@@ -7,7 +7,7 @@
 // (beta_A or beta_B, where both satisfy (35)) decide the shape.  The measure minimized is the
 // path length over the chord polyline through the keys: it is what an operator sees first (a path
 // twice the polyline loops), it is cheap and smooth in the free parameters, and on natural scenes
-// the view sweep over the great-circle angles follows it (README, "Choosing the data": the table
+// the view sweep over the great-circle angles follows it (docs/motions.md: the table
 // of scripts/natural_keys.py).  Everything here is double: the choice is then written as exact
 // decimals and certified as any keyed spline.
 #pragma once
