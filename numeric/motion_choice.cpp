@@ -57,17 +57,22 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
         const Solution<double>& s = c.solution[n];
         // the length (16-point Gauss) and the lowest height at the same points and the end (user's z)
         double len = 0, low = floor;
+        V x, dx;
         for (int h = 0; h < 2; ++h)
             for (int q = 0; q < 8; ++q) {
-                const Frame_jet<double> f = evaluate(s, 0.5 * h + 0.25 * (gx[q] + 1));
-                len += 0.25 * gw[q] * norm(f.velocity);
-                low = std::min(low, dot(p.R.row[2], f.position));
+                position_velocity(s, 0.5 * h + 0.25 * (gx[q] + 1), x, dx);
+                len += 0.25 * gw[q] * norm(dx);
+                low = std::min(low, dot(p.R.row[2], x));
             }
         if (floor_weight > 0)  // (the lowest point between the Gauss points too: 17 more heights)
-            for (int q = 0; q <= 16; ++q) low = std::min(low, dot(p.R.row[2], evaluate(s, q / 16.0).position));
+            for (int q = 0; q <= 16; ++q) {
+                position_velocity(s, q / 16.0, x, dx);
+                low = std::min(low, dot(p.R.row[2], x));
+            }
         const double cost = len + (floor_weight > 0 ? floor_weight * (floor - low) : 0.0);
         if (!(cost < infeasible) || (best.ok && cost >= best.cost)) continue;
-        const V tf = p.R * evaluate(s, 1.0).velocity;
+        position_velocity(s, 1.0, x, dx);
+        const V tf = p.R * dx;
         const double l = norm(tf);
         if (!(l > 0)) continue;
         best = {true, len, cost, s.label, tf / l, low};

@@ -67,6 +67,8 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
         // it; and the child dies with its parent rather than run on alone
         signal(SIGINT, SIG_IGN);
         signal(SIGTERM, SIG_IGN);
+        // the parent's handlers of a crash (a test framework's, an interpreter's) are not the child's: it dies of it
+        for (int sig : {SIGABRT, SIGSEGV, SIGFPE, SIGBUS, SIGILL}) signal(sig, SIG_DFL);
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (getppid() != parent) _exit(6);
         close(fd[0]);

@@ -45,7 +45,7 @@ def sources(build, src, objs):
 
 # The budgets of the checker (and of the certifier's exact stage), read from the headers that define
 # them: (file, constant, what it bounds).  Past any of them the answer is "cannot verify" (exit 10) or a
-# rejection naming the field, within seconds and far below 1 GB (tests/test_resources.cpp measures it).
+# rejection naming the field, within seconds and far below 1 GB (tests/verify/test_resources.cpp measures it).
 BUDGETS = [
     ("verify/include/rmdf/verify/json.hpp", "max_bytes", "bytes of a certificate"),
     ("verify/include/rmdf/verify/json.hpp", "max_depth", "nesting of JSON values"),
@@ -111,7 +111,7 @@ def main():
                  "CMake's RMDF_TCMALLOC, off under the sanitizers.)" if any("tcmalloc" in l for l in libs) else ""))
         print("\n## Budgets\n\nWhat bounds the checker's time and memory whatever the certificate (and the certifier's exact stage "
               "whatever the input), read from the headers that define it. Past one of them the answer is a rejection naming the "
-              "field, or *cannot verify* (exit 10), within seconds and below 1 GB (`tests/test_resources.cpp` runs hostile inputs "
+              "field, or *cannot verify* (exit 10), within seconds and below 1 GB (`tests/verify/test_resources.cpp` runs hostile inputs "
               "under 5 s and 1 GB). The certifier's CORE stage has a time budget of its own, `--exact-seconds` (3 s in all).\n")
         print("| bound | value | where |\n| --- | ---: | --- |")
         for path, name, what in BUDGETS:

@@ -1,6 +1,11 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(rmdf_tests tests_main.cpp test_exact.cpp test_redteam.cpp redteam.cpp test_construction.cpp test_input.cpp test_cli.cpp test_certify.cpp test_reports.cpp test_motion.cpp test_audit.cpp test_fuzz.cpp test_near_pole.cpp test_forgery.cpp test_semantics.cpp test_resources.cpp)
+add_executable(rmdf_tests tests_main.cpp
+  # the tests of each layer in the folder of its name (tests/<layer>/), as the sources are
+  exact/test_exact.cpp input/test_input.cpp numeric/test_construction.cpp numeric/test_motion.cpp
+  platform/test_child_process.cpp verify/test_json.cpp verify/test_forgery.cpp verify/test_semantics.cpp
+  verify/test_redteam.cpp verify/redteam.cpp verify/test_resources.cpp proofs/test_certify.cpp proofs/test_audit.cpp
+  proofs/test_near_pole.cpp reports/test_reports.cpp campaign/test_fuzz.cpp cli/test_cli.cpp)
 target_link_libraries(rmdf_tests PRIVATE rmdf::cli rmdf::campaign Catch2::Catch2)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 target_compile_definitions(rmdf_tests PRIVATE

@@ -122,7 +122,7 @@ void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Constr
     // (19): n2 = m/|m| with m = o_f + i, or j when o_f = -i.  The reflections (38)
     // j2, k2 need no square root: n2 n2^T = m m^T / |m|^2.  Near o_f = -i, 1 + o_x
     // cancels; with |o_f| = 1 it equals (o_y^2 + o_z^2) / (1 - o_x), which does not
-    // (a choice between equal formulas, not a branch; see README, "Fuzzing").
+    // (a choice between equal formulas, not a branch; see docs/campaigns.md).
     const T one_plus_ox = Tr::to_double(d.o_f.x) < 0 ? ofx2 / (one - d.o_f.x) : one + d.o_f.x;
     const V m(one_plus_ox, d.o_f.y, d.o_f.z);
     const T m2 = norm2(m);
@@ -143,7 +143,7 @@ void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Constr
     c.delta = c.n2.x;
     // Near o_f = i, delta -> 1 and 1 - delta^2 computed as such cancels (relative error
     // ~ u / eps^2 at angular distance eps); m2 - m.x^2 = o_y^2 + o_z^2 exactly, so this form
-    // does not (an equal formula, not a branch; see README, "Fuzzing", conditioning).
+    // does not (an equal formula, not a branch; see docs/campaigns.md, conditioning).
     c.one_minus_delta2 = ofx2 / m2;
 }
 
@@ -434,6 +434,20 @@ void frame_of(const Quat<T>& B, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
 template <class T>
 void frame_at(const Solution<T>& s, const T& t, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
     frame_of(Quat<T>(bernstein2(s.A, t) * bernstein2(s.W, t).conj()), o, u, v);
+}
+
+/// The position rho(t) o(t) and the velocity at t alone, in the standard frame, without the frame
+/// (13): o = A i A* / |A|^2 (W is complex, so B i B* = |W|^2 A i A*), o' from (A i A*)' = 2
+/// vect(A' i A* + A i A'*) / 2.  What a search over motions measures (length, height) at many t.
+template <class T>
+void position_velocity(const Solution<T>& s, const T& t, Vec3<T>& position, Vec3<T>& velocity) {
+    const Quat<T> A = bernstein2(s.A, t), dA = bernstein2_derivative(s.A, t);
+    const Vec3<T> X = sandwich_i(A), dX = T(2) * sandwich_i_bilinear(dA, A);
+    const T N = norm2(A), dN = T(2) * dot(A, dA);
+    const Vec3<T> o = X / N, d_o = dX / N - X * (dN / (N * N));
+    const T rho = s.rho.value(t), drho = s.rho.derivative(t);
+    position = rho * o;
+    velocity = drho * o + rho * d_o;
 }
 
 /// Evaluates (13) with B = A W*, and rho(t) = rho(t) o(t).

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/api/output.hpp"
 #include "rmdf/proofs/certificate.hpp"

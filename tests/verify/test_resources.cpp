@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "redteam.hpp"
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"

@@ -1,4 +1,4 @@
-// The mutation red team of the checker (tests/test_redteam.cpp): every field of a certificate
+// The mutation red team of the checker (tests/verify/test_redteam.cpp): every field of a certificate
 // deleted, added to, duplicated, retyped, changed in value and renamed with look-alike characters;
 // the digests recomputed (and a signed certificate re-signed by the forger's own key), as anyone
 // can; the checker must reject each mutation that changes what the certificate says, naming a

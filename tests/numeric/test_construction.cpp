@@ -1,6 +1,6 @@
 // The construction against the paper's table (the paper's printed values), and the laws every
 // interpolant must satisfy, run for every scalar.
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/api/output.hpp"
 

@@ -8,7 +8,7 @@
 #include <map>
 
 #include "redteam.hpp"
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/api/api.hpp"
 

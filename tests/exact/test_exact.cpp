@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/lazy.hpp"

@@ -1,5 +1,5 @@
 // Input expressions and the JSON reader.
-#include "support.hpp"
+#include "../support.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;

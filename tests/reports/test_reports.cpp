@@ -2,7 +2,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/reports/html_report.hpp"
 #include "rmdf/proofs/certificate.hpp"

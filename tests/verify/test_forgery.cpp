@@ -4,7 +4,7 @@
 // every field; these are the forgeries a person would write.
 #include <chrono>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certificate.hpp"

@@ -2,7 +2,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/api/api.hpp"
 #include "rmdf/api/motion.hpp"

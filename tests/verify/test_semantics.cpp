@@ -8,7 +8,7 @@
 // witness.  Also: the bytes (NUL, byte-order mark, U+0000 in the statement's input, ill-formed
 // UTF-8) and --json output for failures that quote such text.
 #include "redteam.hpp"
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/api/api.hpp"
 #include "rmdf/campaign/campaign.hpp"

@@ -2,7 +2,7 @@
 // exactly, a broken curve refuted, and containment of every enclosure.
 #include <cstdlib>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/exact_core/core_exact.hpp"

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/proofs/certificate.hpp"

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/input/exact_input.hpp"

@@ -1,5 +1,5 @@
 // `rmdf audit`: curves made elsewhere get certified verdicts.
-#include "support.hpp"
+#include "../support.hpp"
 
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"
