@@ -29,7 +29,7 @@ int run_audit(const Options& o) {
         }
         table += "overall: " + cert["verdict"].get<std::string>() + "\n";
         print(o.json_out ? text : table);
-        return cert["verdict"] == "proved" ? exit_ok : (cert["verdict"] == "refuted" ? exit_refuted : exit_undecided);
+        return exit_for(cert["verdict"].get<std::string>());
     });
 }
 

@@ -33,10 +33,6 @@ std::string table(const Certificate& c) {
     return out;
 }
 
-int exit_for(const std::string& verdict) {
-    return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided);
-}
-
 int certify_spline_file(const Options& o, const std::string& text) {
     const json cert = api::certify(text, api_options(o), o.sign).certificate;
     const std::string out_text = cert.dump(2) + "\n";

@@ -74,6 +74,10 @@ std::string read_json_file(const std::string& path) {
     return text;
 }
 
+int exit_for(const std::string& verdict) {
+    return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided);
+}
+
 int guarded(const std::function<int()>& f) {
     try {
         return f();

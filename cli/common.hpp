@@ -75,6 +75,8 @@ struct Usage_error : std::runtime_error {
 
 /// Runs f, mapping the errors a user can cause to their documented exit codes (one line on stderr).
 int guarded(const std::function<int()>& f);
+/// The exit code of a certificate's overall verdict (certify, audit): 0, 5 (refuted) or 6 (undecided).
+int exit_for(const std::string& verdict);
 
 /// Writes each (path, text) whose path is not empty, all or none (rmdf/platform/output.hpp: each
 /// file through a temporary beside it, renamed when every one was written; a device or a pipe in

@@ -8,13 +8,7 @@
 
 namespace rmdf {
 
-bool Data_facts::hypotheses() const {
-    switch (proposition()) {
-        case 1: return of_dot_f * of_dot_g * j2_dot_vf <= 0 && k2vf_minus_cos >= 0;  // (41)
-        case 3: return k2vf_minus_cos > 0;                                         // (52)
-        default: return !v_f_equals_k2;                                            // Proposition 4
-    }
-}
+bool Data_facts::hypotheses() const { return cases().hypotheses(); }
 
 LV Data_facts::to_standard(const LV& x) const { return LV(dot(x, o_i), -dot(x, u_i), -dot(x, v_i)); }
 LV Data_facts::to_user(const LV& x) const { return x.x * o_i - x.y * u_i - x.z * v_i; }

@@ -9,8 +9,7 @@ using namespace format;
 
 namespace {
 
-const char* const decision_names[] = {"o_f = i", "o_f = -i", "o_f . i", "sign of -j2 . v_f (eta_A)", "(35) for beta_A", "(35) for beta_B",
-                                      "rho_1 > 0 at k (A)", "rho_1 > 0 at k-1 (A)", "rho_1 > 0 at k (B)", "rho_1 > 0 at k-1 (B)"};
+const auto& decision_names = branch_names;  // (rmdf/numeric/branch_points.hpp: the construction's own names)
 const char* const predicate_names[4] = {"o_f . f_i", "o_f . g_i", "j2 . v_f", "k2 . v_f - cos 2eta^"};
 
 }  // namespace
@@ -103,7 +102,7 @@ Jv double_agreement(const Seg& s, const Double_record& d) {
         if (dsign[k] != cert_signs[k])
             diffs.push(jo({{"predicate", js(predicate_names[k])}, {"double_sign", ji(dsign[k])}, {"certified_sign", ji(cert_signs[k])}}));
     }
-    const int dprop = dsign[1] == 0 ? 3 : (dsign[0] == 0 ? 4 : 1);
+    const int dprop = Proposition_case{dsign[0], dsign[1]}.which();
     if (dprop != s.facts.proposition()) diffs.push(jo({{"proposition", js("which applies")}, {"double", ji(dprop)}, {"certified", ji(s.facts.proposition())}}));
     bool same = d.solutions.size() == s.curves.size();
     for (const Curve& c : s.curves) {

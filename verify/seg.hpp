@@ -4,6 +4,7 @@
 #pragma once
 
 #include "segment.hpp"
+#include "rmdf/numeric/branch_points.hpp"
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/precision.hpp"
 #include "rmdf/numeric/stage_clock.hpp"

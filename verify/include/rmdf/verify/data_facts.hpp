@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rmdf/exact/lazy.hpp"
+#include "rmdf/numeric/proposition_case.hpp"
 #include "rmdf/numeric/quaternion.hpp"
 
 namespace rmdf {
@@ -59,7 +60,9 @@ struct Data_facts {
     Branch_facts branch[2];
 
     /// 1, 3 or 4: the proposition whose case the data are in.
-    int proposition() const { return of_dot_g == 0 ? 3 : (of_dot_f == 0 ? 4 : 1); }
+    int proposition() const { return cases().which(); }
+    /// The signs as the rule of rmdf/numeric/proposition_case.hpp takes them.
+    Proposition_case cases() const { return {of_dot_f, of_dot_g, j2_dot_vf, k2vf_minus_cos, v_f_equals_k2 ? 0 : 1}; }
     /// Its hypotheses: (41), (52), or v_f != k2.
     bool hypotheses() const;
     int admissible_count() const { return (branch[0].admissible > 0) + (branch[1].admissible > 0); }

@@ -8,6 +8,8 @@
 
 #include <gmpxx.h>
 
+#include "rmdf/numeric/branch_points.hpp"
+
 namespace rmdf::format {
 
 inline constexpr const char* name = "rmdf-certificate";
@@ -104,8 +106,8 @@ inline constexpr const char* miss_names[8] = {"position_0", "position_1", "u_0",
 
 /// The data-level branch points of the construction that double-agreement compares (the rest,
 /// "rho_1 > 0 at k" and at k - 1, follow from k, which it compares itself).
-inline constexpr const char* compared_decisions[6] = {"o_f = i", "o_f = -i", "o_f . i", "sign of -j2 . v_f (eta_A)", "(35) for beta_A",
-                                                     "(35) for beta_B"};
+inline constexpr const char* compared_decisions[6] = {branch_names[0], branch_names[1], branch_names[2],
+                                                     branch_names[3], branch_names[4], branch_names[5]};
 
 /// The methods: the arithmetic in which a decided claim is decided (an undecided claim has none).
 inline constexpr const char* exact_rational = "exact-rational";
