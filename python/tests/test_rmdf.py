@@ -369,3 +369,17 @@ def test_inputs_as_a_user_gives_them():
         with pytest.raises(rmdf.InputError) as e:
             rmdf.audit_track(csv, format="csv", target=target)
         assert e.value.field == "target"
+
+
+def test_a_certificate_the_checker_cannot_verify_is_not_returned():
+    # Example 1 with p_i[0] = 3 + (a sum of 70 square roots) - (the same sum written backwards): exactly 3, but
+    # the exact zero needs more square roots than the checker's tower holds (64): no certificate, CannotVerify (10)
+    primes = [p for p in range(2, 400) if all(p % d for d in range(2, int(p ** 0.5) + 1))][:70]
+    s1 = "+".join("sqrt(%d)" % p for p in primes)
+    s2 = "+".join("sqrt(%d)" % p for p in reversed(primes))
+    seg = json.load(open(os.path.join(SRC, "examples", "example1.json")))
+    seg["p_i"] = ["3 + (%s) - (%s)" % (s1, s2), 0, 0]
+    with pytest.raises(rmdf.CannotVerify) as e:
+        rmdf.certify(seg, exact_seconds=5)
+    assert e.value.exit_code == 10
+    assert "the checker could not verify it" in str(e.value)
