@@ -24,8 +24,7 @@ Segment_input read_segment_text(const std::string& text) { return read_segment(p
 
 /// An admissible interpolant is never dropped silently: one refused by max_degree is warned
 /// about (and listed in the output's "refused"); with none left the command fails with the reason.
-template <class T>
-void report_left_out(const Construction<T>& c, const Options& o, const Warn& warn) {
+template <class T> void report_left_out(const Construction<T>& c, const Options& o, const Warn& warn) {
     std::string refused;
     for (const Beta_branch<T>& b : c.branch) {
         if (b.refused) {
@@ -35,39 +34,37 @@ void report_left_out(const Construction<T>& c, const Options& o, const Warn& war
             refused += (refused.empty() ? "" : ", ") + std::string(1, b.label) + " (k = " + b.refused_k + ")";
         }
         if (b.overflow)
-            throw Double_limit("p_f", std::string("the degree k of rho for branch ") + b.label + " overflows double (o_f too close to o_i for double arithmetic)");
+            throw Double_limit(
+                "p_f", std::string("the degree k of rho for branch ") + b.label + " overflows double (o_f too close to o_i for double arithmetic)");
     }
     if (c.count == 0 && !refused.empty())
-        throw No_interpolant("every admissible interpolant needs a degree k of rho above --max-degree " + std::to_string(o.max_degree) + ": " + refused);
-    if (c.count == 0)
-        throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
+        throw No_interpolant("every admissible interpolant needs a degree k of rho above --max-degree " + std::to_string(o.max_degree) + ": " +
+                             refused);
+    if (c.count == 0) throw No_interpolant("condition (35), o_f . f_i cos(beta) + o_f . g_i sin(beta) > 0, fails for both beta_A and beta_B");
 }
 
 /// A rounded run (double, MPFR) whose condition (35) was decided within rounding of zero may print
 /// an interpolant the data do not have, or miss one they have: said, never silent.
-template <class T>
-void warn_within_rounding(const Decision_log& log, const Construction<T>& c, const Warn& warn) {
+template <class T> void warn_within_rounding(const Decision_log& log, const Construction<T>& c, const Warn& warn) {
     if (!warn) return;
     for (int k = 0; k < 2; ++k) {
         const Branch b = k == 0 ? Branch::admissible_A : Branch::admissible_B;
         if (!log.within_rounding(b)) continue;
         char v[64];
         std::snprintf(v, sizeof v, "%.3g", Scalar_traits<T>::to_double(c.branch[k].w_dot_f));
-        warn(std::string("the ") + Scalar_traits<T>::name() + " run is unreliable here: condition (35) for beta_" + c.branch[k].label + " is w . f_i = " + v +
-             ", within rounding error of 0, so whether branch " + c.branch[k].label +
+        warn(std::string("the ") + Scalar_traits<T>::name() + " run is unreliable here: condition (35) for beta_" + c.branch[k].label +
+             " is w . f_i = " + v + ", within rounding error of 0, so whether branch " + c.branch[k].label +
              " is admissible is rounding's decision, not the data's: rmdf certify (or --arith interval) decides it exactly");
     }
 }
 
 /// Steps 1-7 on one segment: the data validated and in the standard frame, and every admissible
 /// interpolant (none dropped silently).
-template <class T>
-struct Run {
+template <class T> struct Run {
     Prepared<T> p;
     Construction<T> c;
 };
-template <class T>
-Run<T> run(const Segment<T>& seg, const Options& o, const Warn& warn) {
+template <class T> Run<T> run(const Segment<T>& seg, const Options& o, const Warn& warn) {
     Run<T> r;
     r.p = prepare(seg, o.tolerance);
     Context<T> ctx;
@@ -77,8 +74,7 @@ Run<T> run(const Segment<T>& seg, const Options& o, const Warn& warn) {
     return r;
 }
 
-template <class T>
-json construct_or_sample(const Segment<T>& seg, const Options& o, bool sample, int digits, const Warn& warn) {
+template <class T> json construct_or_sample(const Segment<T>& seg, const Options& o, bool sample, int digits, const Warn& warn) {
     const Run<T> r = run(seg, o, warn);
     const Prepared<T>& p = r.p;
     const Construction<T>& c = r.c;
@@ -201,7 +197,8 @@ std::vector<Sampled> sample_arrays(const std::string& text, const Options& o, co
         a.branch = sol["branch"].get<std::string>()[0];
         for (const json& smp : sol["samples"]) {
             a.t.push_back(num(smp["t"]));
-            for (const auto& [key, dst] : {std::pair<const char*, std::vector<double>*>{"position", &a.position}, {"o", &a.o}, {"u", &a.u}, {"v", &a.v}})
+            for (const auto& [key, dst] :
+                 {std::pair<const char*, std::vector<double>*>{"position", &a.position}, {"o", &a.o}, {"u", &a.u}, {"v", &a.v}})
                 for (const json& x : smp[key]) dst->push_back(num(x));
         }
         out.push_back(std::move(a));
@@ -304,14 +301,16 @@ void spline_sample_stream(const std::string& text, const Options& o, const std::
             std::snprintf(line, sizeof line,
                           "    {\"time\": %.17g, \"segment\": %d, \"t\": %.17g, \"position\": [%.17g, %.17g, %.17g], \"o\": [%.17g, %.17g, %.17g], "
                           "\"u\": [%.17g, %.17g, %.17g], \"v\": [%.17g, %.17g, %.17g]}%s\n",
-                          s.time[j], s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2], j + 1 < n ? "," : "");
+                          s.time[j], s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2],
+                          j + 1 < n ? "," : "");
             out << line;
         } else if (format == "csv") {
-            std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.time[j], s.segment[j],
-                          s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
+            std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.time[j],
+                          s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
             out << line;
         } else {
-            const double row[15] = {s.time[j], static_cast<double>(s.segment[j]), s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]};
+            const double row[15] = {
+                s.time[j], static_cast<double>(s.segment[j]), s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]};
             out.write(reinterpret_cast<const char*>(row), sizeof row);
         }
     }
@@ -358,8 +357,8 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
                     if (base + j) out << ",\n";
                     json_sample(out, t[j], P, O, U, V);
                 } else if (format == "csv") {
-                    std::snprintf(line, sizeof line, "%c,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", c.solution[s].label, t[j],
-                                  P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
+                    std::snprintf(line, sizeof line, "%c,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                                  c.solution[s].label, t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
                     out << line;
                 } else {
                     double* r = &row[13 * j];
@@ -367,7 +366,9 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
                     for (int q = 0; q < 3; ++q) r[1 + q] = P[q], r[4 + q] = O[q], r[7 + q] = U[q], r[10 + q] = V[q];
                 }
             }
-            if (format == "npy") out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(13 * m * sizeof(double)));  // little-endian, as this machine
+            if (format == "npy")
+                out.write(reinterpret_cast<const char*>(row.data()),
+                          static_cast<std::streamsize>(13 * m * sizeof(double)));     // little-endian, as this machine
             if (!out) throw Write_error("the samples' stream", errno ? errno : EIO);  // (the caller names the file)
         }
         if (format == "json") out << "\n      ]\n    }";
@@ -418,7 +419,7 @@ json audit(const std::string& data_text, const std::string& curve_text, const Op
         self_check(cert);
         return cert;
     } catch (const json::exception& e) {  // a field of the wrong JSON type that no check named
-        std::string m = e.what();  // (in the project's words: without nlohmann's "[json.exception.type_error.302] ")
+        std::string m = e.what();         // (in the project's words: without nlohmann's "[json.exception.type_error.302] ")
         if (m.rfind("[json.exception.", 0) == 0 && m.find("] ") != std::string::npos) m = m.substr(m.find("] ") + 2);
         throw Input_error("curve", "malformed curve: " + m);
     }
@@ -436,16 +437,18 @@ Track_audit audit_track(const std::string& bytes, const std::string& format, dou
                         const Vec3<double>& target, const std::string& target_node) {
     if (format != "gltf" && format != "glb" && format != "csv" && format != "json") throw Input_error("format", "must be gltf, glb, csv or json");
     if (!(half_fov >= 0 && half_fov <= 3.2)) throw Input_error("half_fov", "must lie in [0, 3.2] radians");
-    if (!camera.empty() && (format == "csv" || format == "json")) throw Input_error("camera", "names a camera of a glTF file; a " + format + " track holds one");
+    if (!camera.empty() && (format == "csv" || format == "json"))
+        throw Input_error("camera", "names a camera of a glTF file; a " + format + " track holds one");
     std::vector<std::string> warnings;
-    Track_audit a = rmdf::audit_track(read_track(bytes, format == "glb" ? "gltf" : format, camera, base_dir, target_node, &warnings), half_fov, target);
+    Track_audit a =
+        rmdf::audit_track(read_track(bytes, format == "glb" ? "gltf" : format, camera, base_dir, target_node, &warnings), half_fov, target);
     a.target_node = target_node;
     a.warnings = warnings;
     return a;
 }
 
-Track_audit audit_track_file(const std::string& path, const std::string& format, double half_fov, const std::string& camera, const Vec3<double>& target,
-                             const std::string& target_node) {
+Track_audit audit_track_file(const std::string& path, const std::string& format, double half_fov, const std::string& camera,
+                             const Vec3<double>& target, const std::string& target_node) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
     const std::string bytes = read_file_limited(path, max_track_bytes);
@@ -498,7 +501,9 @@ Resolved_spline resolve_spline_in_double(const std::string& text, const Options&
         const std::string f = "nodes[" + std::to_string(k) + "]";
         m.p.push_back(evaluate_vector_double(r.in.nodes[k][0], f + ".p"));
         if (r.in.free_roll[k]) m.frame.emplace_back();
-        else m.frame.push_back(std::array<Vec3<double>, 2>{evaluate_vector_double(r.in.nodes[k][1], f + ".u"), evaluate_vector_double(r.in.nodes[k][2], f + ".v")});
+        else
+            m.frame.push_back(
+                std::array<Vec3<double>, 2>{evaluate_vector_double(r.in.nodes[k][1], f + ".u"), evaluate_vector_double(r.in.nodes[k][2], f + ".v")});
     }
     if (!r.in.free_tangent) m.t_i = evaluate_vector_double(r.in.t_i, "t_i");
     Choice_options co;

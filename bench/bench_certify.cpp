@@ -16,8 +16,8 @@ using namespace rmdf;
 namespace {
 
 Segment_input example(int n) {
-    return read_segment(parse_json_keeping_numbers(
-        read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json")));
+    return read_segment(
+        parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json")));
 }
 Segment_input data_file(const char* name) {
     return read_segment(parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/tests/data/" + name)));
@@ -68,8 +68,7 @@ void BM_verify(benchmark::State& st) {
 /// The stages of a run, in microseconds per iteration (counters of the benchmark's JSON, so that
 /// scripts/bench_table.py can print where the time goes).
 void report_stages(benchmark::State& st, const Stage_clock& clock) {
-    for (const auto& s : clock.seconds)
-        st.counters[s.first] = benchmark::Counter(s.second * 1e6 / static_cast<double>(st.iterations()));
+    for (const auto& s : clock.seconds) st.counters[s.first] = benchmark::Counter(s.second * 1e6 / static_cast<double>(st.iterations()));
 }
 
 /// certify with its per-stage, per-claim breakdown.
@@ -124,8 +123,7 @@ void register_growth(const std::string& dir) {
             *cert = c.certificate.dump(2) + "\n";
             (*counters)["bytes"] = static_cast<double>(cert->size());
             if (c.segment)
-                for (const Rational_curve& rc : c.segment->curves)
-                    (*counters)[std::string("k_") + rc.label] = rc.rho.k.get_d();
+                for (const Rational_curve& rc : c.segment->curves) (*counters)[std::string("k_") + rc.label] = rc.rho.k.get_d();
         } catch (const std::exception& e) {
             std::fprintf(stderr, "growth: %s: %s\n", name.c_str(), e.what());
             continue;

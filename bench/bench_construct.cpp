@@ -13,21 +13,17 @@ using namespace rmdf;
 
 namespace {
 
-template <class T>
-Segment<T> example(int n);
-template <>
-Segment<double> example<double>(int n) {
-    return evaluate_double(read_segment(parse_json_keeping_numbers(
-        read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json"))));
+template <class T> Segment<T> example(int n);
+template <> Segment<double> example<double>(int n) {
+    return evaluate_double(read_segment(
+        parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json"))));
 }
-template <>
-Segment<Mpfr> example<Mpfr>(int n) {
-    return evaluate_mpfr(read_segment(parse_json_keeping_numbers(
-        read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json"))));
+template <> Segment<Mpfr> example<Mpfr>(int n) {
+    return evaluate_mpfr(read_segment(
+        parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example" + std::to_string(n) + ".json"))));
 }
 
-template <class T>
-void BM_construct(benchmark::State& st) {
+template <class T> void BM_construct(benchmark::State& st) {
     Mpfr::default_precision(static_cast<unsigned>(st.range(1)));
     const Prepared<T> p = prepare(example<T>(static_cast<int>(st.range(0))), 1e-5);
     Construction<T> c;
@@ -53,8 +49,7 @@ void BM_construct_peer(benchmark::State& st) {
     }
 }
 
-template <class T>
-void BM_segment(benchmark::State& st) {
+template <class T> void BM_segment(benchmark::State& st) {
     Mpfr::default_precision(static_cast<unsigned>(st.range(1)));
     const Segment<T> s = example<T>(static_cast<int>(st.range(0)));
     Construction<T> c;
@@ -66,8 +61,7 @@ void BM_segment(benchmark::State& st) {
     }
 }
 
-template <class T>
-void BM_frame(benchmark::State& st) {
+template <class T> void BM_frame(benchmark::State& st) {
     Mpfr::default_precision(static_cast<unsigned>(st.range(1)));
     const Prepared<T> p = prepare(example<T>(1), 1e-5);
     Construction<T> c;

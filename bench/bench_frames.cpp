@@ -27,9 +27,9 @@ struct Curve {
     Frame_kernel K;
     V Xq[6];  // Bezier control points of X(t) = integral_0^t r (standard frame)
     Curve() {
-        p = prepare(evaluate_double(read_segment(parse_json_keeping_numbers(
-                        read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example1.json")))),
-                    1e-5);
+        p = prepare(
+            evaluate_double(read_segment(parse_json_keeping_numbers(read_file_limited(std::string(RMDF_SOURCE_DIR) + "/examples/example1.json")))),
+            1e-5);
         Context<double> ctx;
         construct(p.data, ctx, c);
         K = frame_kernel(c.solution[0], p.R);
@@ -72,8 +72,8 @@ void accuracy(benchmark::State& st, const Samples& s, const std::vector<V>& u) {
 }
 
 void per_frame(benchmark::State& st, std::size_t n) {
-    st.counters["ns_per_frame"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    st.counters["ns_per_frame"] =
+        benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_frames_rmdf(benchmark::State& st) {

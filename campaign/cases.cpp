@@ -31,8 +31,7 @@ double as_double(const json& j) {
     if (j.is_string()) {
         try {
             return std::stod(j.get<std::string>());
-        } catch (const std::exception&) {
-        }
+        } catch (const std::exception&) {}
     }
     return std::nan("");
 }
@@ -40,8 +39,7 @@ double as_double(const json& j) {
 /// How far the solutions of y are from those of x (the reference): for each solution of x the
 /// nearest of y, by the largest coefficient difference of A relative to max(1, |coefficient of x|),
 /// and the worst of these (the measure of double-agreement, without the enclosure).  \pre y.count > 0.
-template <class T>
-double coefficient_distance(const Construction<Mpfr>& x, const Construction<T>& y) {
+template <class T> double coefficient_distance(const Construction<Mpfr>& x, const Construction<T>& y) {
     using Tr = Scalar_traits<Mpfr>;
     double worst = 0;
     for (int n = 0; n < x.count; ++n) {
@@ -91,8 +89,12 @@ json campaign_case_data(const Campaign_options& o, long index, double& eps, std:
     QR Q(small(rng), small(rng), small(rng), small(rng));
     if (norm2(Q) == 0) Q = QR(1, 0, 0, 0);
     auto R = [&](const VR& x) { return rotate(Q, x); };
-    return {{"p_i", vec(di * R(VR(1, 0, 0)))}, {"u_i", vec(R(VR(0, -1, 0)))}, {"v_i", vec(R(VR(0, 0, -1)))},
-            {"p_f", vec(df * R(of))},          {"u_f", vec(R(uf))},           {"v_f", vec(R(vf))},
+    return {{"p_i", vec(di * R(VR(1, 0, 0)))},
+            {"u_i", vec(R(VR(0, -1, 0)))},
+            {"v_i", vec(R(VR(0, 0, -1)))},
+            {"p_f", vec(df * R(of))},
+            {"u_f", vec(R(uf))},
+            {"v_f", vec(R(vf))},
             {"t_i", vec(R(t))}};
 }
 
@@ -114,8 +116,7 @@ const std::vector<std::pair<long, int>>& frame_samples() {
 }
 
 /// The frames (o, u, v) in the user's coordinates of every solution at the sample parameters.
-template <class T>
-std::vector<std::vector<Vec3<double>>> frames_of(const Construction<T>& c, const Mat3<T>& R) {
+template <class T> std::vector<std::vector<Vec3<double>>> frames_of(const Construction<T>& c, const Mat3<T>& R) {
     std::vector<std::vector<Vec3<double>>> out;
     for (int n = 0; n < c.count; ++n) {
         std::vector<Vec3<double>> f;
@@ -178,8 +179,8 @@ double frames_distance(const std::vector<std::vector<Vec3<double>>>& x, const st
 
 }  // namespace
 
-json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance,
-                           const Double_run* dbl, const Decision_log* known) {
+json campaign_conditioning(const Segment_input& in, const Campaign_options& o, long index, double tolerance, const Double_run* dbl,
+                           const Decision_log* known) {
     // The exact data moved by one unit in the last place of their doubles (each coordinate, a random
     // sign), and rounded to their doubles (what the double run is given); the movement of the solution
     // is then forced by the problem, whatever formulas compute it.  Both solutions in MPFR at 60 digits, matched by the curve.
@@ -370,10 +371,14 @@ void end_data_errors(const Segment_input& in, const Double_run& d, double tolera
 }  // namespace
 
 json campaign_identity(const Campaign_options& o) {
-    return {{"seed", o.seed},       {"cases", o.cases},
-            {"near", o.near},       {"eps_min", o.eps_min},
-            {"eps_max", o.eps_max}, {"parametrization", to_string(o.parametrization)},
-            {"conditioning_every", o.conditioning_every}, {"rmdf", RMDF_VERSION}};
+    return {{"seed", o.seed},
+            {"cases", o.cases},
+            {"near", o.near},
+            {"eps_min", o.eps_min},
+            {"eps_max", o.eps_max},
+            {"parametrization", to_string(o.parametrization)},
+            {"conditioning_every", o.conditioning_every},
+            {"rmdf", RMDF_VERSION}};
 }
 
 std::string campaign_case(const Campaign_options& o, long index) {
@@ -413,14 +418,14 @@ std::string campaign_case(const Campaign_options& o, long index) {
         if (!c.curves.empty() && c.double_run->c.count > 0)
             errors["frames"] = frames_distance(frames_of(c.curves), frames_of(c.double_run->c, c.double_run->p.R));
         if (index % o.conditioning_every == 0) try {
-            // the exact data-level decisions, and the certified run's choice of a (when the data claim held)
-            Decision_log known = c.data_decisions;
-            if (c.construction)
-                for (int b = 0; b < 2; ++b) known.set_exponent(b, c.construction->c.log.get_exponent(b));
-            line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &*c.double_run, c.construction ? &known : nullptr);
-        } catch (const std::exception& e) {
-            line["conditioning"] = {{"error", e.what()}};
-        }
+                // the exact data-level decisions, and the certified run's choice of a (when the data claim held)
+                Decision_log known = c.data_decisions;
+                if (c.construction)
+                    for (int b = 0; b < 2; ++b) known.set_exponent(b, c.construction->c.log.get_exponent(b));
+                line["conditioning"] = campaign_conditioning(in, o, index, opt.tolerance, &*c.double_run, c.construction ? &known : nullptr);
+            } catch (const std::exception& e) {
+                line["conditioning"] = {{"error", e.what()}};
+            }
         line["double_errors"] = errors;
     } catch (const std::exception& e) {
         line["verdict"] = "error";

@@ -21,7 +21,7 @@ using json = nlohmann::json;
 namespace {
 
 constexpr std::size_t max_line = std::size_t(1) << 24;  // a campaign line is about 1 KB
-constexpr std::size_t max_listed = 10;                   // conflicts named one by one
+constexpr std::size_t max_listed = 10;                  // conflicts named one by one
 
 /// The next line of `in` without its newline; false at the end.  `finished`: it ended with a
 /// newline (a last line without one was being written when its run was killed).
@@ -75,7 +75,8 @@ std::string difference(const json& a, const json& b) {
 std::string ranges(const std::vector<std::pair<long, long>>& r) {
     std::string s;
     for (std::size_t i = 0; i < r.size() && i < max_listed; ++i)
-        s += (i ? ", " : "") + (r[i].first == r[i].second ? std::to_string(r[i].first) : std::to_string(r[i].first) + ".." + std::to_string(r[i].second));
+        s += (i ? ", " : "") +
+             (r[i].first == r[i].second ? std::to_string(r[i].first) : std::to_string(r[i].first) + ".." + std::to_string(r[i].second));
     if (r.size() > max_listed) s += ", ... (" + std::to_string(r.size()) + " ranges)";
     return s;
 }

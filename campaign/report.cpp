@@ -30,8 +30,7 @@ double number(const json& j) {
     if (j.is_number()) return j.get<double>();
     if (j.is_string()) try {
             return std::stod(j.get<std::string>());
-        } catch (const std::exception&) {
-        }
+        } catch (const std::exception&) {}
     return -1;
 }
 
@@ -107,14 +106,12 @@ std::string sci(double x) {
 
 struct Group {
     std::vector<const Case*> cases;
-    template <class F>
-    std::vector<double> values(F f) const {
+    template <class F> std::vector<double> values(F f) const {
         std::vector<double> v;
         for (const Case* c : cases) v.push_back(f(*c));
         return v;
     }
-    template <class F>
-    long count(F f) const {
+    template <class F> long count(F f) const {
         long n = 0;
         for (const Case* c : cases) n += f(*c) ? 1 : 0;
         return n;
@@ -136,8 +133,8 @@ std::string label(const Key& k) {
 std::string results_table(const std::map<Key, Group>& groups) {
     std::string out;
     char row[400];
-    std::snprintf(row, sizeof row, "%-19s %6s %7s %7s %7s %7s %10s %10s %10s %10s %10s %8s\n", "param.   pole decade", "cases",
-                  "wrong", "camera", "labels", "undec.", "coef med", "coef worst", "frame med", "frame max", "k max", "ms/case");
+    std::snprintf(row, sizeof row, "%-19s %6s %7s %7s %7s %7s %10s %10s %10s %10s %10s %8s\n", "param.   pole decade", "cases", "wrong", "camera",
+                  "labels", "undec.", "coef med", "coef worst", "frame med", "frame max", "k max", "ms/case");
     out += row;
     for (const auto& [key, g] : groups) {
         const long n = static_cast<long>(g.cases.size());
@@ -153,20 +150,20 @@ std::string results_table(const std::map<Key, Group>& groups) {
                       sci(worst(g.values([](const Case& c) { return c.kmax; }))).c_str(), 1000 * secs / std::max(n, 1L));
         out += row;
     }
-    out += "wrong: the double run's interpolants are proved to differ from the certified ones (number, k, or coefficients\n"
-           "certainly beyond 1e-6); camera: a different number of interpolants, or camera frames (o, u, v) farther than\n"
-           "1e-6 from the certified (emitted exact) curve's at 47 matched parameters; labels: it labels an interpolant A/B\n"
-           "differently; coef: its largest coefficient error (certified bound, relative to max(1, |coefficient|)); frame:\n"
-           "its largest frame distance; k max: the largest certified degree of rho.\n";
+    out +=
+        "wrong: the double run's interpolants are proved to differ from the certified ones (number, k, or coefficients\n"
+        "certainly beyond 1e-6); camera: a different number of interpolants, or camera frames (o, u, v) farther than\n"
+        "1e-6 from the certified (emitted exact) curve's at 47 matched parameters; labels: it labels an interpolant A/B\n"
+        "differently; coef: its largest coefficient error (certified bound, relative to max(1, |coefficient|)); frame:\n"
+        "its largest frame distance; k max: the largest certified degree of rho.\n";
     return out;
 }
 
 std::string conditioning_table(const std::map<Key, Group>& groups) {
     std::string out = "\nConditioning: how far the exact solution moves when the exact data move by one ulp (MPFR, 60 digits)\n";
     char row[400];
-    std::snprintf(row, sizeof row, "%-19s %6s %9s %10s %10s %10s %10s %10s %10s %10s %9s %9s\n", "param.   pole decade", "cases",
-                  "n changes", "forced med", "forced max", "double med", "excess med", "fr. forced", "fr. double", "fr. excess",
-                  "wrong w.c", "cam. w.c.");
+    std::snprintf(row, sizeof row, "%-19s %6s %9s %10s %10s %10s %10s %10s %10s %10s %9s %9s\n", "param.   pole decade", "cases", "n changes",
+                  "forced med", "forced max", "double med", "excess med", "fr. forced", "fr. double", "fr. excess", "wrong w.c", "cam. w.c.");
     out += row;
     for (const auto& [key, g] : groups) {
         std::vector<double> forced, measured, excess, fforced, fmeasured, fexcess;
@@ -198,21 +195,22 @@ std::string conditioning_table(const std::map<Key, Group>& groups) {
                       pct(wrong_well, n), pct(camera_well, n));
         out += row;
     }
-    out += "n changes: the number of interpolants changes under such a perturbation (a decision no arithmetic on rounded\n"
-           "data can make right); forced: the solution's movement (coefficients, same measure as coef; fr.: camera frames);\n"
-           "double: the double run's error against the same MPFR solution; excess: double / forced per case (about 1: the\n"
-           "double path loses no more than the problem forces; much more: the formulas add error); wrong w.c., cam. w.c.:\n"
-           "double wrong (by coefficients, as a camera) where the problem is well conditioned (forced < 1e-8, no change of the\n"
-           "number of interpolants, nor, by coefficients, of a degree k); the perturbations: the data rounded to double, the\n"
-           "final frame rolled by +-2^-53 rad, and four sign patterns of one ulp.\n";
+    out +=
+        "n changes: the number of interpolants changes under such a perturbation (a decision no arithmetic on rounded\n"
+        "data can make right); forced: the solution's movement (coefficients, same measure as coef; fr.: camera frames);\n"
+        "double: the double run's error against the same MPFR solution; excess: double / forced per case (about 1: the\n"
+        "double path loses no more than the problem forces; much more: the formulas add error); wrong w.c., cam. w.c.:\n"
+        "double wrong (by coefficients, as a camera) where the problem is well conditioned (forced < 1e-8, no change of the\n"
+        "number of interpolants, nor, by coefficients, of a degree k); the perturbations: the data rounded to double, the\n"
+        "final frame rolled by +-2^-53 rad, and four sign patterns of one ulp.\n";
     return out;
 }
 
 std::string before_after_table(const std::map<Key, Group>& after, const std::map<Key, Group>& before) {
     std::string out = "\nBefore / after (the first file is after)\n";
     char row[400];
-    std::snprintf(row, sizeof row, "%-19s %21s %21s %17s %17s %21s\n", "param.   pole decade", "double med (coef)", "double max (coef)",
-                  "wrong", "camera", "frames med");
+    std::snprintf(row, sizeof row, "%-19s %21s %21s %17s %17s %21s\n", "param.   pole decade", "double med (coef)", "double max (coef)", "wrong",
+                  "camera", "frames med");
     out += row;
     std::snprintf(row, sizeof row, "%-19s %10s %10s %10s %10s %8s %8s %8s %8s %10s %10s\n", "", "before", "after", "before", "after", "before",
                   "after", "before", "after", "before", "after");
@@ -262,7 +260,8 @@ std::string plot_html(const std::vector<Case>& cases, const std::string& tables)
       << tables << "</pre><figure>" << svg_plot("Coefficient error of the double run against eps", x, y, {forced, plus, minus}, 960, 520)
       << "<figcaption>Each dot is one case: the double run's largest coefficient error relative to the certified solution (against the "
          "MPFR solution of the same rounded data where the conditioning was measured), and, as rings, the error that moving every "
-         "coordinate of the data by one ulp forces on the exact solution. Errors below 1e-18 are drawn at 1e-18.</figcaption></figure></body></html>\n";
+         "coordinate of the data by one ulp forces on the exact solution. Errors below 1e-18 are drawn at "
+         "1e-18.</figcaption></figure></body></html>\n";
     return h.str();
 }
 

@@ -30,7 +30,8 @@ void on_signal(int s) { g_stop = s; }
 
 /// SIGINT and SIGTERM set g_stop for the lifetime of the object (the previous handlers come back).
 struct Stop_on_signals {
-    struct sigaction old_int {}, old_term {};
+    struct sigaction old_int {
+    }, old_term{};
     Stop_on_signals() {
         g_stop = 0;
         struct sigaction sa {};
@@ -87,8 +88,9 @@ std::set<long> resume(const Campaign_options& o, Campaign_run& run) {
         cut_unfinished(o.out);
         const Campaign_set set = gather_campaign({o.out});
         if (set.lines > 0 && set.identity != id)
-            throw Input_error(o.out, "holds lines of another campaign (seed, cases, near, eps range, parametrization or rmdf version "
-                                     "differ): resume with its options, or write to another --out");
+            throw Input_error(o.out,
+                              "holds lines of another campaign (seed, cases, near, eps range, parametrization or rmdf version "
+                              "differ): resume with its options, or write to another --out");
         if (set.conflict_count) throw Input_error(o.out, set.conflicts.front());
         for (const auto& r : set.cases) held.insert(r.index);
     }
@@ -194,9 +196,10 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             const bool stopped = passed_on && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
             if (WIFEXITED(status) && WEXITSTATUS(status) == worker_write_failed) run.write_failed = true;
             if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && !stopped && run.failure.empty())
-                run.failure = "a worker process " + (WIFSIGNALED(status)                            ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                                     : WEXITSTATUS(status) == worker_write_failed ? std::string("could not write its file (above)")
-                                                                                                  : "exited with status " + std::to_string(WEXITSTATUS(status)));
+                run.failure = "a worker process " + (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                     : WEXITSTATUS(status) == worker_write_failed
+                                                         ? std::string("could not write its file (above)")
+                                                         : "exited with status " + std::to_string(WEXITSTATUS(status)));
         } else {
             usleep(20000);
         }

@@ -8,7 +8,9 @@ namespace rmdf::cli {
 CLI::App* add_audit(CLI::App& app, Options& o) {
     CLI::App* aud = app.add_subcommand("audit", "certified verdicts on a curve computed elsewhere");
     aud->add_option("DATA", o.file, "segment input (JSON)")->required();
-    aud->add_option("CURVE", o.curve, "the curve: {\"A\", \"W\"?, \"rho\", \"frame\", \"rotation_quaternion\" or \"rotation_matrix\"} or {\"control_points\", \"rho\"}")->required();
+    aud->add_option("CURVE", o.curve,
+                    "the curve: {\"A\", \"W\"?, \"rho\", \"frame\", \"rotation_quaternion\" or \"rotation_matrix\"} or {\"control_points\", \"rho\"}")
+        ->required();
     aud->add_option("-o,--output", o.output, "write the certificate (JSON)");
     aud->add_option("--html", o.html, "write an HTML report");
     aud->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");

@@ -14,14 +14,15 @@ std::string table(const Certificate& c) {
     std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", "claim", "verdict", "method", "statement");
     out += line;
     for (const Claim& cl : c.claims) {
-        std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", cl.id.c_str(), to_string(cl.verdict), cl.method.c_str(),
-                      cl.statement.c_str());
+        std::snprintf(line, sizeof line, "%-18s %-10s %-16s %s\n", cl.id.c_str(), to_string(cl.verdict), cl.method.c_str(), cl.statement.c_str());
         out += line;
     }
     if (c.double_agreement) {  // an annotation: it does not enter the overall verdict nor the exit code
         const Verdict v = c.double_agreement->verdict;
         out += std::string("annotation: the double run ") +
-               (v == Verdict::proved ? "agrees with" : v == Verdict::refuted ? "is proved to differ from" : "was not decided against") +
+               (v == Verdict::proved    ? "agrees with"
+                : v == Verdict::refuted ? "is proved to differ from"
+                                        : "was not decided against") +
                " the certified interpolants (no part of the verdict)\n";
         for (const json& d : c.double_agreement->evidence.value("disagreements", json::array())) {
             std::string what;
@@ -36,7 +37,8 @@ std::string table(const Certificate& c) {
 int certify_spline_file(const Options& o, const std::string& text) {
     const json cert = api::certify(text, api_options(o), o.sign).certificate;
     const std::string out_text = cert.dump(2) + "\n";
-    write_outputs({{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}});
+    write_outputs(
+        {{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}});
     std::string out;
     char line[512];
     for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
@@ -64,7 +66,8 @@ int certify_spline_file(const Options& o, const std::string& text) {
 }  // namespace
 
 CLI::App* add_certify(CLI::App& app, Options& o) {
-    CLI::App* cert = app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment, or on every segment and joint of a spline");
+    CLI::App* cert =
+        app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment, or on every segment and joint of a spline");
     cert->add_option("FILE", o.file, "segment or spline input (JSON)")->required();
     cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
     cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
@@ -73,7 +76,8 @@ CLI::App* add_certify(CLI::App& app, Options& o) {
     cert->add_option("--sign", o.sign, "sign the certificate (Ed25519) with the private key of this PEM file");
     cert->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(finite_range(0.0, 1e-3));
     add_construction_options(cert, o, "paper for a segment, balanced for a spline");
-    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")->check(finite_range(0.1, 86400.0));
+    cert->add_option("--exact-seconds", o.exact_seconds, "time budget of the exact (CORE) stage, in total (default 3 s)")
+        ->check(finite_range(0.1, 86400.0));
     return cert;
 }
 

@@ -15,7 +15,6 @@ std::string one_line(std::string s) {
     return s;
 }
 
-
 api::Options api_options(const Options& o) {
     api::Options a;
     a.arith = o.arith;
@@ -74,9 +73,7 @@ std::string read_json_file(const std::string& path) {
     return text;
 }
 
-int exit_for(const std::string& verdict) {
-    return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided);
-}
+int exit_for(const std::string& verdict) { return verdict == "proved" ? exit_ok : (verdict == "refuted" ? exit_refuted : exit_undecided); }
 
 int guarded(const std::function<int()>& f) {
     try {
@@ -144,7 +141,8 @@ std::string shape_summary(const nlohmann::json& shape) {
                   shape["length"].get<double>(), shape["length_over_chord"].get<double>(), shape["sweep_over_great_circle"].get<double>(),
                   shape["horizon_tilt"].get<double>() * 57.29577951308232, shape["below_lowest_key"].get<double>());
     if (shape["length_over_chord"].get<double>() > 1.5)
-        std::fprintf(stderr, "rmdf: warning: the motion is long: %.2f x the chord polyline through the keys (free the rolls: give later nodes p only)\n",
+        std::fprintf(stderr,
+                     "rmdf: warning: the motion is long: %.2f x the chord polyline through the keys (free the rolls: give later nodes p only)\n",
                      shape["length_over_chord"].get<double>());
     if (shape["below_lowest_key"].get<double>() > 0)
         std::fprintf(stderr, "rmdf: warning: the motion dips %.3g below the lowest key\n", shape["below_lowest_key"].get<double>());

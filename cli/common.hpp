@@ -26,8 +26,8 @@ struct Options {
     std::string arith = "double";
     int digits = 50;
     double tolerance = 1e-5;
-    std::vector<double> target;  ///< audit-track --target X,Y,Z
-    std::string target_node;     ///< audit-track --target-node NAME
+    std::vector<double> target;   ///< audit-track --target X,Y,Z
+    std::string target_node;      ///< audit-track --target-node NAME
     long max_degree = 0;          ///< 0: no limit (--max-degree K refuses larger degrees of rho)
     std::string parametrization;  ///< "paper" or "balanced"; empty: the command's default
     int samples = 11;
@@ -43,14 +43,13 @@ struct Options {
     std::vector<std::string> files;  ///< fuzz-report, fuzz-merge: the campaign's files (or glob patterns)
     bool allow_missing = false;
     long write_case = -1;
-    std::string camera;      ///< audit-track --camera NAME
+    std::string camera;                  ///< audit-track --camera NAME
     std::string sample_format = "json";  ///< sample --format json|csv|npy
-    std::string sign, trust;  ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
+    std::string sign, trust;             ///< certify --sign KEY.pem, verify --trust PUBLIC.pem
 };
 
 /// Messages stay on one line whatever the input held.
 std::string one_line(std::string s);
-
 
 /// The library's options (api/include/rmdf/api/api.hpp) of the command line.
 api::Options api_options(const Options& o);

@@ -75,14 +75,16 @@ int run_fuzz(Options& o) {
         const std::string where = fz.out.empty() ? std::string("standard output") : fz.out;
         if (r.recovered) std::fprintf(stderr, "rmdf: fuzz: %ld lines recovered from the worker files of an earlier run\n", r.recovered);
         if (!r.failure.empty()) {
-            std::fprintf(stderr, "rmdf: fuzz: %s; %ld of the shard's cases are not in %s (run again with --resume)\n", r.failure.c_str(),
-                         r.remaining, where.c_str());
+            std::fprintf(stderr, "rmdf: fuzz: %s; %ld of the shard's cases are not in %s (run again with --resume)\n", r.failure.c_str(), r.remaining,
+                         where.c_str());
             return r.write_failed ? exit_write_failed : exit_internal;
         }
         if (r.signal) {
             std::fprintf(stderr, "rmdf: fuzz: interrupted by %s: %ld cases written to %s, %ld not run (run again with --resume)\n",
-                         r.signal == SIGINT ? "SIGINT" : r.signal == SIGTERM ? "SIGTERM" : strsignal(r.signal), r.already + r.written,
-                         where.c_str(), r.remaining);
+                         r.signal == SIGINT    ? "SIGINT"
+                         : r.signal == SIGTERM ? "SIGTERM"
+                                               : strsignal(r.signal),
+                         r.already + r.written, where.c_str(), r.remaining);
             return exit_interrupted;
         }
         return exit_ok;
@@ -94,12 +96,14 @@ namespace {
 /// Prints the campaign's summary on stderr when it is not complete; the exit code it deserves.
 int judge(const Campaign_set& set, bool allow_missing, const char* command) {
     if (set.conflict_count) {
-        std::fprintf(stderr, "rmdf: %s: %s: %s\n", command, set.files.size() == 1 ? set.files[0].c_str() : "the files",
-                     (std::to_string(set.conflict_count) + " conflicting lines (another campaign, or a case with two results): " +
-                      set.conflicts.front()).c_str());
+        std::fprintf(
+            stderr, "rmdf: %s: %s: %s\n", command, set.files.size() == 1 ? set.files[0].c_str() : "the files",
+            (std::to_string(set.conflict_count) + " conflicting lines (another campaign, or a case with two results): " + set.conflicts.front())
+                .c_str());
         return exit_incomplete;
     }
-    if (set.identity.is_null()) std::fprintf(stderr, "rmdf: %s: the lines record no campaign (an older rmdf): completeness is not checked\n", command);
+    if (set.identity.is_null())
+        std::fprintf(stderr, "rmdf: %s: the lines record no campaign (an older rmdf): completeness is not checked\n", command);
     else if (!set.missing.empty()) {
         std::fprintf(stderr, "rmdf: %s: incomplete campaign: %ld of %ld cases missing%s\n", command, set.missing_count(), set.expected(),
                      allow_missing ? " (--allow-missing)" : "");
@@ -134,7 +138,8 @@ int run_fuzz_report(const Options& o) {
 }
 
 CLI::App* add_fuzz_merge(CLI::App& app, Options& o) {
-    CLI::App* m = app.add_subcommand("fuzz-merge", "merge the shards of one campaign into one file in case order, checking that every case is there once");
+    CLI::App* m =
+        app.add_subcommand("fuzz-merge", "merge the shards of one campaign into one file in case order, checking that every case is there once");
     m->add_option("FILES", o.files, "JSONL files of rmdf fuzz, or glob patterns ('shards/*.jsonl')")->required();
     m->add_option("-o,--output", o.output, "the merged JSONL (written atomically); default standard output");
     m->add_flag("--allow-missing", o.allow_missing, "write the merge although cases are missing");

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
             known = known || sc->get_name() == argv[1];
         }
         if (!known) {
-            std::fprintf(stderr, "rmdf: usage error: unknown command '%s' (commands: %s; try rmdf --help)\n", one_line(argv[1]).c_str(), names.c_str());
+            std::fprintf(stderr, "rmdf: usage error: unknown command '%s' (commands: %s; try rmdf --help)\n", one_line(argv[1]).c_str(),
+                         names.c_str());
             return exit_usage;
         }
     }
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
         for (int k = 2; k < argc; ++k) {
             const std::string a = argv[k];
             if (a == "--") break;  // (the rest is positional)
-            if (k > 2) {  // the value of the option before ("--near -i") is not an option
+            if (k > 2) {           // the value of the option before ("--near -i") is not an option
                 const std::string b = argv[k - 1];
                 const CLI::Option* prev = b.size() > 1 && b[0] == '-' && b.find('=') == std::string::npos ? sc->get_option_no_throw(b) : nullptr;
                 if (prev && prev->get_type_size_max() > 0) continue;
@@ -87,10 +88,10 @@ int main(int argc, char** argv) {
     // what went to standard output must have arrived there (a full disk, a closed pipe): else the
     // command failed, whatever it computed
     if (code != exit_write_failed) try {
-        finish_stdout();
-    } catch (const Write_error& e) {
-        std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-        return exit_write_failed;
-    }
+            finish_stdout();
+        } catch (const Write_error& e) {
+            std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+            return exit_write_failed;
+        }
     return code;
 }

@@ -14,7 +14,9 @@ void helix_options(CLI::App* sc, Options& o) {
 
 CLI::App* add_spline(CLI::App& app, Options& o) {
     CLI::App* spl = app.add_subcommand("spline", "construct a G1 spline motion through keyed camera poses");
-    spl->add_option("FILE", o.file, "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}; a later node with p only, or no t_i: rmdf chooses")->required();
+    spl->add_option("FILE", o.file,
+                    "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}; a later node with p only, or no t_i: rmdf chooses")
+        ->required();
     spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(finite_range(0.0, 1e-3));
     add_construction_options(spl, o, "balanced");
     return spl;

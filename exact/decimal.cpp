@@ -73,8 +73,7 @@ std::string decimal_text(const Lazy& x, int digits, Rounding r) {
             try {
                 const Tnum& t = x.exact();
                 if (t.is_rational()) return decimal_text(t.rational_value(), digits, r);
-            } catch (const Lazy_undecidable&) {
-            }
+            } catch (const Lazy_undecidable&) {}
         }
     }
     throw Lazy_undecidable("a decimal rounding stays on a boundary at " + std::to_string(precision::rounding_last) + " digits");

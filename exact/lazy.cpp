@@ -58,14 +58,14 @@ struct Dint {
 struct Lazy_node {
     Op op = Op::leaf;
     bool has_d = false;
-    signed char nonneg = 0;                           ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
-    signed char rational = 0;                         ///< free of square roots, its value in q: 1 yes, -1 no, 0 not known yet
-    signed char sign = 2;                             ///< the exact sign once decided (2: not yet)
+    signed char nonneg = 0;    ///< >= 0 by structure: 1 yes, -1 no, 0 not known yet
+    signed char rational = 0;  ///< free of square roots, its value in q: 1 yes, -1 no, 0 not known yet
+    signed char sign = 2;      ///< the exact sign once decided (2: not yet)
     int a = -1, b = -1;
-    Dint d;                                           ///< the double enclosure, once formed
-    Rational q;                                       ///< the value of a leaf
-    std::vector<std::pair<unsigned, Interval>> enc;   ///< enclosures by decimal digits
-    std::unique_ptr<Tnum> exact;                      ///< the exact value, once formed
+    Dint d;                                          ///< the double enclosure, once formed
+    Rational q;                                      ///< the value of a leaf
+    std::vector<std::pair<unsigned, Interval>> enc;  ///< enclosures by decimal digits
+    std::unique_ptr<Tnum> exact;                     ///< the exact value, once formed
 };
 
 thread_local Lazy_arena* g_arena = nullptr;
@@ -82,7 +82,8 @@ struct Lazy_arena::Impl {
     std::unordered_map<unsigned long long, int> ops;
 
     int add(Op op, int a, int b) {
-        const unsigned long long key = (static_cast<unsigned long long>(op) << 56) ^ (static_cast<unsigned long long>(static_cast<unsigned>(a)) << 28) ^
+        const unsigned long long key = (static_cast<unsigned long long>(op) << 56) ^
+                                       (static_cast<unsigned long long>(static_cast<unsigned>(a)) << 28) ^
                                        static_cast<unsigned long long>(static_cast<unsigned>(b + 1));
         const auto found = ops.find(key);
         if (found != ops.end() && nodes[static_cast<std::size_t>(found->second)].op == op && nodes[static_cast<std::size_t>(found->second)].a == a &&
@@ -383,8 +384,7 @@ int Lazy::decide_sign() const {
                     const int sx = tower_sign();
                     ++a.exact_signs;
                     return sx;
-                } catch (const Lazy_undecidable&) {
-                }
+                } catch (const Lazy_undecidable&) {}
             }
         }
         // an enclosure wide in absolute terms comes of large operands that cancel: the digits their
@@ -400,8 +400,9 @@ int Lazy::decide_sign() const {
                     const double log10_operands = static_cast<double>(ex) * 0.30103 + precision::filter_last;
                     if (log10_operands > 30) {
                         const unsigned d = precision::for_magnitude(log10_operands, 40);
-                        if (d == 0) throw Lazy_undecidable("a sign of a difference of numbers beyond 10^" + std::to_string(precision::max_digits) +
-                                                           " (the exact stage's limit, docs/trusted-base.md)");
+                        if (d == 0)
+                            throw Lazy_undecidable("a sign of a difference of numbers beyond 10^" + std::to_string(precision::max_digits) +
+                                                   " (the exact stage's limit, docs/trusted-base.md)");
                         const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
                         if (s.is_certain()) return s.value();
                     }
@@ -506,12 +507,14 @@ mpz_class lazy_floor(const Lazy& x) {
         const Mpfr m = std::max(Mpfr(abs(Mpfr(lower(e)))), Mpfr(abs(Mpfr(upper(e)))));
         if (m > 0) mpfr_get_d_2exp(&ex, m.backend().data(), MPFR_RNDN);
         const unsigned d = precision::for_magnitude(static_cast<double>(ex) * 0.30103, 20);
-        if (d == 0) throw Lazy_undecidable("the floor of a number beyond 10^" + std::to_string(precision::max_digits) +
-                                           " (the exact stage's limit, docs/trusted-base.md)");
+        if (d == 0)
+            throw Lazy_undecidable("the floor of a number beyond 10^" + std::to_string(precision::max_digits) +
+                                   " (the exact stage's limit, docs/trusted-base.md)");
         mpz_class lo, hi;
         for (unsigned dd = std::max(d, d0);; dd = precision::next(dd)) {
             if (dd > d0) e = x.enclosure(dd);
-            if (!Scalar_traits<Interval>::is_finite(e)) throw Lazy_undecidable("a floor whose enclosure is not finite at " + std::to_string(dd) + " digits");
+            if (!Scalar_traits<Interval>::is_finite(e))
+                throw Lazy_undecidable("a floor whose enclosure is not finite at " + std::to_string(dd) + " digits");
             mpfr_get_z(lo.get_mpz_t(), &e.backend().data()->left, MPFR_RNDD);
             mpfr_get_z(hi.get_mpz_t(), &e.backend().data()->right, MPFR_RNDD);
             // an enclosure much wider than 1 at the digits the magnitude asks for: the expression cancels

@@ -69,8 +69,7 @@ std::vector<Rational> Poly::bernstein(int n) const {
 
 std::size_t Poly::max_bits() const {
     std::size_t m = 0;
-    for (const auto& x : c_)
-        m = std::max({m, mpz_sizeinbase(x.get_num_mpz_t(), 2), mpz_sizeinbase(x.get_den_mpz_t(), 2)});
+    for (const auto& x : c_) m = std::max({m, mpz_sizeinbase(x.get_num_mpz_t(), 2), mpz_sizeinbase(x.get_den_mpz_t(), 2)});
     return m;
 }
 
@@ -128,8 +127,7 @@ Positivity positive_on_unit_interval(const Poly& p) {
     if (std::all_of(b.begin(), b.end(), [](const Rational& x) { return x > 0; })) {
         r.positive = true;
         r.method = "bernstein";
-        r.evidence = "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " +
-                     std::to_string(p.degree()) + ")";
+        r.evidence = "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " + std::to_string(p.degree()) + ")";
         return r;
     }
     r.method = "sturm";

@@ -30,8 +30,7 @@ int top_of(const Terms& x) {
 std::size_t limbs(const Rational& q);
 
 void check_size(const Terms& x) {
-    if (x.size() > Tower::max_terms)
-        throw Tower_limit("a number of more than " + std::to_string(Tower::max_terms) + " terms in the tower");
+    if (x.size() > Tower::max_terms) throw Tower_limit("a number of more than " + std::to_string(Tower::max_terms) + " terms in the tower");
     std::size_t total = 0;
     for (const auto& t : x) total += limbs(t.second);
     if (total > Tower::max_number_limbs)
@@ -246,13 +245,11 @@ Tnum Tnum::sqrt() const {
         if (rational_sqrt(q, r)) return Tnum(r);
         // a rational square times an existing rational radicand: sqrt(q) = sqrt(q / g) r_j
         for (int j = 0; j < tw.size(); ++j)
-            if (tw.radicand(j).is_rational() && rational_sqrt(Rational(q / tw.radicand(j).rational_value()), r))
-                return Tnum(Terms{{bit(j), r}}, 0);
+            if (tw.radicand(j).is_rational() && rational_sqrt(Rational(q / tw.radicand(j).rational_value()), r)) return Tnum(Terms{{bit(j), r}}, 0);
     }
     for (int j = 0; j < tw.size(); ++j)
         if ((*this - tw.radicand(j)).sign() == 0) return Tnum(Terms{{bit(j), Rational(1)}}, 0);
-    if (tw.size() >= Tower::max_generators)
-        throw Tower_limit("more than " + std::to_string(Tower::max_generators) + " distinct square roots");
+    if (tw.size() >= Tower::max_generators) throw Tower_limit("more than " + std::to_string(Tower::max_generators) + " distinct square roots");
     const double a = to_double();
     tw.radicands_.push_back(*this);
     tw.approx_.push_back(std::sqrt(a > 0 ? a : 0.0));
@@ -266,13 +263,12 @@ Segment<Tnum> evaluate_tower(const Segment_input& s) {
         for (int c = 0; c < 3; ++c) {
             const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
             const Expr& e = s.field(n)[static_cast<std::size_t>(c)];
-            (*dst[n])[c] = e.evaluate<Tnum>(
-                [&](const Expr_node& node) { return Tnum(number_value(node)); },
-                [&](const Tnum& x) {
-                    if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
-                    return x.sqrt();
-                },
-                [](const Tnum& x) { return x.sign() == 0; }, f);
+            (*dst[n])[c] = e.evaluate<Tnum>([&](const Expr_node& node) { return Tnum(number_value(node)); },
+                                            [&](const Tnum& x) {
+                                                if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
+                                                return x.sqrt();
+                                            },
+                                            [](const Tnum& x) { return x.sign() == 0; }, f);
         }
     return out;
 }

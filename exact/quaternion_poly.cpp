@@ -20,8 +20,7 @@ namespace {
 
 /// Shepperd's method: the row of the table with the largest of 4w^2, 4x^2, 4y^2, 4z^2 (for
 /// stability); each row is proportional to q, so it is exact for an exact rotation matrix.
-template <class T>
-void shepperd(const T (&m)[3][3], T (&q)[4]) {
+template <class T> void shepperd(const T (&m)[3][3], T (&q)[4]) {
     const T tr = m[0][0] + m[1][1] + m[2][2];
     if (tr >= m[0][0] && tr >= m[1][1] && tr >= m[2][2]) {
         q[0] = 1 + tr, q[1] = m[2][1] - m[1][2], q[2] = m[0][2] - m[2][0], q[3] = m[1][0] - m[0][1];
@@ -66,7 +65,7 @@ void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
         d[k] *= dE[k].get_num();
     }
     // r = E i E*: the first column of the rotation matrix of E times |E|^2; r' its derivative (bilinear)
-    auto col_i = [](const mpz_class (&a)[4], const mpz_class (&b)[4], mpz_class (&r)[3]) {
+    auto col_i = [](const mpz_class(&a)[4], const mpz_class(&b)[4], mpz_class(&r)[3]) {
         // the symmetric bilinear form of w^2 + x^2 - y^2 - z^2, 2 (xy + wz), 2 (xz - wy)
         r[0] = a[0] * b[0] + a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
         r[1] = a[1] * b[2] + a[2] * b[1] + a[0] * b[3] + a[3] * b[0];
@@ -289,8 +288,8 @@ Positivity positive_bernstein(const std::vector<Rational>& b) {
         Positivity p;
         p.positive = true;
         p.method = "bernstein";
-        p.evidence = "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " +
-                     std::to_string(b.size() - 1) + ")";
+        p.evidence =
+            "all " + std::to_string(b.size()) + " Bernstein coefficients on [0, 1] are positive (degree " + std::to_string(b.size() - 1) + ")";
         return p;
     }
     return positive_on_unit_interval(rho_polynomial(b));
@@ -306,7 +305,8 @@ Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const 
         return p;
     }
     if (rho0 <= 0 || rhof <= 0) {
-        p.evidence = rho0 <= 0 ? "rho(0) = rho_0 = " + to_string(rho0) + " is not positive" : "rho(1) = rho_f = " + to_string(rhof) + " is not positive";
+        p.evidence =
+            rho0 <= 0 ? "rho(0) = rho_0 = " + to_string(rho0) + " is not positive" : "rho(1) = rho_f = " + to_string(rhof) + " is not positive";
         return p;
     }
     p.method = "convex-minimum";
@@ -321,7 +321,7 @@ Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const 
             K1 = K - Interval(1);
             mpfi_set_q(lc.backend().data(), c.get_mpq_t());
             mpfi_log(lc.backend().data(), lc.backend().data());
-            const Interval e1 = lc / K1;                          // log(1 + u*)
+            const Interval e1 = lc / K1;  // log(1 + u*)
             Interval one_u, one_u_k;
             mpfi_exp(one_u.backend().data(), e1.backend().data());  // 1 + u*
             const Interval ek = e1 * K;
@@ -338,7 +338,8 @@ Positivity compact_rho_positive(const mpz_class& k, const Rational& rho0, const 
         }
     }
     p.decided = false;
-    p.evidence = "undecided: rho_1 <= 0, and the minimum of rho on [0, 1] is not separated from 0 at " + std::to_string(precision::minimum_last) + " digits";
+    p.evidence =
+        "undecided: rho_1 <= 0, and the minimum of rho on [0, 1] is not separated from 0 at " + std::to_string(precision::minimum_last) + " digits";
     return p;
 }
 
@@ -435,8 +436,7 @@ struct Double_arith {
 /// sup |P| / N on [0, 1] by Bernstein subdivision in the arithmetic Ar: the piece with the
 /// largest (or no) upper bound is halved until that bound is within `ratio` of a value attained.
 /// False when N is not proved positive on some piece (no finite bound follows).
-template <class Ar>
-bool subdivide(const Poly& P, const Poly& N, typename Ar::Bound ratio, int max_pieces, Sup_bound& out) {
+template <class Ar> bool subdivide(const Poly& P, const Poly& N, typename Ar::Bound ratio, int max_pieces, Sup_bound& out) {
     using C = typename Ar::Coef;
     using B = typename Ar::Bound;
     struct Piece {

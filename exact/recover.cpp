@@ -163,7 +163,8 @@ Preimage recover_preimage(const Vec3<Poly>& r) {
     }
     Rational s;
     if (!rational_sqrt(L, s)) {
-        out.reason = "|r(t)| = sqrt(" + to_string(L) + ") m(t) with a leading factor that is not a rational square, so every A "
+        out.reason = "|r(t)| = sqrt(" + to_string(L) +
+                     ") m(t) with a leading factor that is not a rational square, so every A "
                      "with A i A* = r has irrational coefficients (an algebraic extension this version does not build)";
         return out;
     }
@@ -171,15 +172,16 @@ Preimage recover_preimage(const Vec3<Poly>& r) {
     const Poly alpha = (out.sigma + r.x) / Poly(2), beta = (out.sigma - r.x) / Poly(2);
     const GPoly ab = gauss(-r.z / Poly(2), r.y / Poly(2));
     if (alpha.is_zero() || beta.is_zero() || ab.empty()) {
-        out.reason = "r(t) is a multiple of a constant vector (|a|^2, |b|^2 or a b vanishes identically), and then A is not "
-                     "determined by r up to the factor e^(i theta); the audit needs the coefficients A";
+        out.reason =
+            "r(t) is a multiple of a constant vector (|a|^2, |b|^2 or a b vanishes identically), and then A is not "
+            "determined by r up to the factor e^(i theta); the audit needs the coefficients A";
         return out;
     }
     const GPoly ga = gauss(alpha, Poly());
     const GPoly g = gcd(ab, ga);
     if (2 * degree(g) != alpha.degree()) {
-        out.reason = "gcd(a b, |a|^2) has degree " + std::to_string(degree(g)) + ", not deg|a|^2 / 2 = " +
-                     std::to_string(alpha.degree() / 2) + ": r(t) has more than one quaternion preimage up to e^(i theta) "
+        out.reason = "gcd(a b, |a|^2) has degree " + std::to_string(degree(g)) + ", not deg|a|^2 / 2 = " + std::to_string(alpha.degree() / 2) +
+                     ": r(t) has more than one quaternion preimage up to e^(i theta) "
                      "(a root of a coincides with a conjugate root of b); the audit needs the coefficients A";
         return out;
     }

@@ -17,8 +17,7 @@ namespace rmdf {
 
 using Core = CORE::Expr;
 
-template <>
-struct Scalar_traits<Core> {
+template <> struct Scalar_traits<Core> {
     static constexpr bool is_exact = true;
     static constexpr bool is_enclosure = false;
     static Uncertain_sign sign(const Core& x) { return x.sign(); }
@@ -56,13 +55,13 @@ Segment<Core> evaluate_core(const Segment_input& s) {
         for (int c = 0; c < 3; ++c) {
             const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
             const Expr& e = s.field(n)[static_cast<std::size_t>(c)];
-            (*dst[n])[c] = e.evaluate<Core>(leaf,
-                                            [&](const Core& x) {
-                                                if (x.sign() < 0)
-                                                    throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
-                                                return CORE::sqrt(x);
-                                            },
-                                            [](const Core& x) { return x.sign() == 0; }, f);
+            (*dst[n])[c] = e.evaluate<Core>(
+                leaf,
+                [&](const Core& x) {
+                    if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
+                    return CORE::sqrt(x);
+                },
+                [](const Core& x) { return x.sign() == 0; }, f);
         }
     return out;
 }
@@ -82,8 +81,7 @@ int degree_side_over_core(const Segment_input& in, int br, const mpz_class& n) {
     return (Scalar_traits<Core>::from_integer(n) - degree_bound(seg, br)).sign();
 }
 
-Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
-                                          const Construct_options& opt) {
+Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance, const Construct_options& opt) {
     return construction_decisions(evaluate_core(in), known, tolerance, opt);
 }
 

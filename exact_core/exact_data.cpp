@@ -14,17 +14,17 @@ namespace rmdf {
 
 std::string Exact_data::serialize() const {
     std::ostringstream o;
-    o << signs.of_dot_f << ' ' << signs.of_dot_g << ' ' << signs.j2_dot_vf << ' ' << signs.k2vf_minus_cos << ' '
-      << signs.vf_minus_k2 << ' ' << o_f_equals_o_i << ' ' << o_f_equals_minus_o_i << ' ' << c_i_sign << ' '
-      << rational_data << ' ' << method << ' ' << decided_by << ' ' << known.serialize();
+    o << signs.of_dot_f << ' ' << signs.of_dot_g << ' ' << signs.j2_dot_vf << ' ' << signs.k2vf_minus_cos << ' ' << signs.vf_minus_k2 << ' '
+      << o_f_equals_o_i << ' ' << o_f_equals_minus_o_i << ' ' << c_i_sign << ' ' << rational_data << ' ' << method << ' ' << decided_by << ' '
+      << known.serialize();
     return o.str();
 }
 
 Exact_data Exact_data::parse(const std::string& text) {
     std::istringstream in(text);
     Exact_data r;
-    in >> r.signs.of_dot_f >> r.signs.of_dot_g >> r.signs.j2_dot_vf >> r.signs.k2vf_minus_cos >> r.signs.vf_minus_k2 >>
-        r.o_f_equals_o_i >> r.o_f_equals_minus_o_i >> r.c_i_sign >> r.rational_data >> r.method >> r.decided_by;
+    in >> r.signs.of_dot_f >> r.signs.of_dot_g >> r.signs.j2_dot_vf >> r.signs.k2vf_minus_cos >> r.signs.vf_minus_k2 >> r.o_f_equals_o_i >>
+        r.o_f_equals_minus_o_i >> r.c_i_sign >> r.rational_data >> r.method >> r.decided_by;
     if (!in) throw std::invalid_argument("exact data: malformed");
     std::string rest;
     std::getline(in, rest);
@@ -89,8 +89,7 @@ Exact_data exact_data(const Segment_input& in, double exact_seconds) {
                     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                     return r;
                 }
-            } catch (const Lazy_undecidable&) {
-            }
+            } catch (const Lazy_undecidable&) {}
             r = Exact_data();
             r.rational_data = is_rational(in);
             const Child_result c = run_in_child(exact_seconds, [&] { return exact_data_over_core(in).serialize(); });

@@ -7,8 +7,7 @@
 
 namespace rmdf {
 
-Decision_log lazy_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
-                                         const Construct_options& opt) {
+Decision_log lazy_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance, const Construct_options& opt) {
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
     return construction_decisions(evaluate_lazy(in), known, tolerance, opt);

@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         rmdf::api::audit(example1, text, o);
     } catch (const rmdf::Input_error&) {
     } catch (const rmdf::Double_limit&) {  // (valid data beyond what double can: said, exit 12)
-    } catch (const rmdf::No_interpolant&) {
-    }
+    } catch (const rmdf::No_interpolant&) {}
     return 0;
 }

@@ -17,18 +17,14 @@ namespace {
 
 Rational leaf(const Expr_node& n) { return number_value(n); }
 
-std::size_t bits(const Rational& q) {
-    return mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2);
-}
+std::size_t bits(const Rational& q) { return mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2); }
 
-template <class T, class F>
-Segment<T> each(const Segment_input& s, F&& f) {
+template <class T, class F> Segment<T> each(const Segment_input& s, F&& f) {
     Segment<T> out;
     Vec3<T>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
     for (int n = 0; n < 7; ++n)
         for (int c = 0; c < 3; ++c)
-            (*dst[n])[c] = f(s.field(n)[static_cast<std::size_t>(c)],
-                             std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]");
+            (*dst[n])[c] = f(s.field(n)[static_cast<std::size_t>(c)], std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]");
     return out;
 }
 
@@ -36,8 +32,7 @@ Segment<T> each(const Segment_input& s, F&& f) {
 
 Rational evaluate_rational(const Expr& e, const std::string& field) {
     auto guard = [&](Rational q) {
-        if (bits(q) > max_rational_bits)
-            throw Input_error(field, "exact value needs more than " + std::to_string(max_rational_bits) + " bits");
+        if (bits(q) > max_rational_bits) throw Input_error(field, "exact value needs more than " + std::to_string(max_rational_bits) + " bits");
         return q;
     };
     struct R {
@@ -54,9 +49,11 @@ Rational evaluate_rational(const Expr& e, const std::string& field) {
         Q operator-() const { return {-v, g}; }
     };
     const std::function<Rational(Rational)> gf = guard;
-    const Q r = e.evaluate<Q>([&](const Expr_node& n) { return Q{guard(leaf(n)), &gf}; },
-                              [&](const Q&) -> Q { throw std::logic_error("evaluate_rational of an expression with sqrt"); },
-                              [](const Q& x) { return x.v == 0; }, field);
+    const Q r = e.evaluate<Q>(
+        [&](const Expr_node& n) {
+            return Q{guard(leaf(n)), &gf};
+        },
+        [&](const Q&) -> Q { throw std::logic_error("evaluate_rational of an expression with sqrt"); }, [](const Q& x) { return x.v == 0; }, field);
     return r.v;
 }
 

@@ -13,8 +13,7 @@ namespace {
 
 class Parser {
 public:
-    Parser(const std::string& s, const std::string& field, std::vector<Expr_node>& nodes)
-        : s_(s), field_(field), nodes_(nodes) {}
+    Parser(const std::string& s, const std::string& field, std::vector<Expr_node>& nodes) : s_(s), field_(field), nodes_(nodes) {}
 
     int parse_all() {
         skip();
@@ -40,7 +39,10 @@ private:
     }
     bool eat(char c) {
         skip();
-        if (pos_ < s_.size() && s_[pos_] == c) { ++pos_; return true; }
+        if (pos_ < s_.size() && s_[pos_] == c) {
+            ++pos_;
+            return true;
+        }
         return false;
     }
     int add(Expr_node n) {
@@ -110,10 +112,17 @@ private:
         std::string digits;
         long frac = 0;
         bool any = false;
-        while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) { digits += s_[pos_++]; any = true; }
+        while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+            digits += s_[pos_++];
+            any = true;
+        }
         if (pos_ < s_.size() && s_[pos_] == '.') {
             ++pos_;
-            while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) { digits += s_[pos_++]; ++frac; any = true; }
+            while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+                digits += s_[pos_++];
+                ++frac;
+                any = true;
+            }
         }
         if (!any) fail("a number needs a digit");
         long ex = 0;

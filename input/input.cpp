@@ -36,7 +36,10 @@ public:
         }
         return value(json(s));
     }
-    bool binary(binary_t&) override { error = "binary values are not JSON"; return false; }
+    bool binary(binary_t&) override {
+        error = "binary values are not JSON";
+        return false;
+    }
     bool start_object(std::size_t) override { return open(json::object()); }
     bool key(string_t& k) override {
         if (stack_.back()->contains(k)) {
@@ -46,9 +49,15 @@ public:
         key_ = k;
         return true;
     }
-    bool end_object() override { stack_.pop_back(); return true; }
+    bool end_object() override {
+        stack_.pop_back();
+        return true;
+    }
     bool start_array(std::size_t) override { return open(json::array()); }
-    bool end_array() override { stack_.pop_back(); return true; }
+    bool end_array() override {
+        stack_.pop_back();
+        return true;
+    }
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
         error = ex.what();  // (translated by the caller, who has the text)
         return false;
@@ -133,7 +142,10 @@ json parse_json_keeping_numbers(const std::string& raw) {
     const std::string text = quote_huge_numbers(raw);
     Literal_dom dom;
     const bool ok = json::sax_parse(text, &dom);
-    if (!ok) throw Input_error("json", dom.error.rfind("[json.exception", 0) == 0 ? json_syntax_error(text, dom.error) : dom.error.empty() ? json_syntax_error(text, "") : dom.error);
+    if (!ok)
+        throw Input_error("json", dom.error.rfind("[json.exception", 0) == 0 ? json_syntax_error(text, dom.error)
+                                  : dom.error.empty()                        ? json_syntax_error(text, "")
+                                                                             : dom.error);
     return std::move(dom.root);
 }
 
@@ -163,8 +175,7 @@ std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
     char buf[65536];
     while (in.read(buf, sizeof buf) || in.gcount() > 0) {
         s.append(buf, static_cast<std::size_t>(in.gcount()));
-        if (s.size() > max_bytes)
-            throw Input_error("file", "\"" + path + "\" is larger than " + std::to_string(max_bytes) + " bytes");
+        if (s.size() > max_bytes) throw Input_error("file", "\"" + path + "\" is larger than " + std::to_string(max_bytes) + " bytes");
     }
     if (in.bad()) throw Input_error("file", "cannot read \"" + path + "\"");
     return s;
@@ -188,8 +199,9 @@ Expr3 read_vector(const json& j, const std::string& name) {
 Segment_input read_segment(const json& j) {
     if (!j.is_object()) throw Input_error("json", "expected an object with fields p_i, u_i, v_i, p_f, u_f, v_f, t_i");
     if (j.contains("nodes"))
-        throw Input_error("nodes", "a spline (nodes), where one segment (p_i, u_i, v_i, p_f, u_f, v_f, t_i) is expected: rmdf spline, certify and "
-                                   "export take splines, and export --format csv samples the motion (Python: rmdf.export)");
+        throw Input_error("nodes",
+                          "a spline (nodes), where one segment (p_i, u_i, v_i, p_f, u_f, v_f, t_i) is expected: rmdf spline, certify and "
+                          "export take splines, and export --format csv samples the motion (Python: rmdf.export)");
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* n : Segment_input::field_names) known = known || it.key() == n;
@@ -204,9 +216,7 @@ Segment_input read_segment(const json& j) {
     return s;
 }
 
-bool Spline_input::has_free() const {
-    return free_tangent || std::find(free_roll.begin(), free_roll.end(), 1) != free_roll.end();
-}
+bool Spline_input::has_free() const { return free_tangent || std::find(free_roll.begin(), free_roll.end(), 1) != free_roll.end(); }
 
 std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
     // o = p/|p|, u = (e3 x p)/|e3 x p| = (-y, x, 0)/sqrt(x^2 + y^2), v = o x u = (-z x, -z y, x^2 + y^2)/(|p| sqrt(x^2 + y^2)):
@@ -215,7 +225,9 @@ std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
     try {
         const Vec3<double> pd = evaluate_vector_double(pe, where + ".p");
         if (!(pd.x != 0 || pd.y != 0))
-            throw Input_error(where + ".p", "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
+            throw Input_error(
+                where + ".p",
+                "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
     } catch (const Double_limit&) {
         // (p beyond double: the exact evaluation of the frame below says it, a division by zero, if p is on the axis)
     }
@@ -251,7 +263,8 @@ Spline_input read_spline(const json& j) {
         if (!n[k].is_object())
             throw Input_error(f, "expected an object {\"p\": V, \"u\": V, \"v\": V, \"time\": seconds} ({\"p\": V} alone: rmdf chooses the roll)");
         for (auto it = n[k].begin(); it != n[k].end(); ++it)
-            if (it.key() != "p" && it.key() != "u" && it.key() != "v" && it.key() != "time") throw Input_error(f + "." + it.key(), "unknown field (expected p, u, v, time)");
+            if (it.key() != "p" && it.key() != "u" && it.key() != "v" && it.key() != "time")
+                throw Input_error(f + "." + it.key(), "unknown field (expected p, u, v, time)");
         if (!n[k].contains("p")) throw Input_error(f + ".p", "missing field");
         const bool has_u = n[k].contains("u"), has_v = n[k].contains("v");
         if (has_u != has_v) throw Input_error(f + (has_u ? ".v" : ".u"), "missing field (give both u and v, or neither to leave the roll to rmdf)");
@@ -271,7 +284,8 @@ Spline_input read_spline(const json& j) {
         s.free_roll.push_back(has_u || k == 0 ? 0 : 1);
         // key times: all nodes or none, seconds, strictly increasing
         if (n[k].contains("time") != n[0].contains("time"))
-            throw Input_error(f + ".time", n[0].contains("time") ? "missing: give every node a time, or none" : "given here but not at node 0: give every node a time, or none");
+            throw Input_error(f + ".time", n[0].contains("time") ? "missing: give every node a time, or none"
+                                                                 : "given here but not at node 0: give every node a time, or none");
         if (n[k].contains("time")) {
             const json& t = n[k]["time"];
             const std::string text = t.is_string() ? t.get<std::string>() : std::string();
@@ -305,22 +319,23 @@ Spline_input resolved(const Spline_input& in, const Spline_choice& c, const std:
         if (!in.free_roll[k]) continue;
         const std::string w = where + ".frames[" + std::to_string(f) + "]";
         if (f >= c.frames.size()) throw Input_error(where + ".frames", "misses node " + std::to_string(k) + ", whose roll the input leaves to rmdf");
-        if (c.frames[f].first != k) throw Input_error(w + ".node", "is " + std::to_string(c.frames[f].first) + ", the next free node is " + std::to_string(k));
+        if (c.frames[f].first != k)
+            throw Input_error(w + ".node", "is " + std::to_string(c.frames[f].first) + ", the next free node is " + std::to_string(k));
         out.nodes[k][1] = vec(c.frames[f].second[0], w + ".u");
         out.nodes[k][2] = vec(c.frames[f].second[1], w + ".v");
         out.free_roll[k] = 0;
         ++f;
     }
-    if (f != c.frames.size()) throw Input_error(where + ".frames", "holds " + std::to_string(c.frames.size()) + " frames, the input has " + std::to_string(f) + " free nodes");
+    if (f != c.frames.size())
+        throw Input_error(where + ".frames",
+                          "holds " + std::to_string(c.frames.size()) + " frames, the input has " + std::to_string(f) + " free nodes");
     return out;
 }
 
 namespace {
 
 Mpfr eval_mpfr(const Expr& e, const std::string& field) {
-    auto make = [](const Expr_node& n) {
-        return Mpfr(n.digits + "e" + std::to_string(n.exp10));
-    };
+    auto make = [](const Expr_node& n) { return Mpfr(n.digits + "e" + std::to_string(n.exp10)); };
     auto root = [&](const Mpfr& x) {
         if (x.sign() < 0) throw Input_error(field, "square root of a negative number in \"" + e.text() + "\"");
         return Mpfr(boost::multiprecision::sqrt(x));
@@ -331,8 +346,7 @@ Mpfr eval_mpfr(const Expr& e, const std::string& field) {
     return v;
 }
 
-template <class T, class F>
-Segment<T> evaluate_with(const Segment_input& s, F&& conv) {
+template <class T, class F> Segment<T> evaluate_with(const Segment_input& s, F&& conv) {
     Segment<T> out;
     Vec3<T>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
     for (int n = 0; n < 7; ++n)

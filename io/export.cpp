@@ -65,7 +65,8 @@ Motion_timing key_timing(const std::vector<Spline_segment<double>>& sp, const st
         // chord-length spacing: each segment's share of the duration is its chord's share of the polyline
         std::vector<double> cum{0};
         for (std::size_t j = 0; j < n; ++j)
-            cum.push_back(cum.back() + norm(evaluate_spline(sp, static_cast<double>(j + 1)).position - evaluate_spline(sp, static_cast<double>(j)).position));
+            cum.push_back(cum.back() +
+                          norm(evaluate_spline(sp, static_cast<double>(j + 1)).position - evaluate_spline(sp, static_cast<double>(j)).position));
         for (double c : cum) m.key_time.push_back(duration * c / cum.back());  // (cum.back() > 0: consecutive keys differ, o_f != o_i)
         m.key_time.back() = duration;
         m.spacing = "chord-length";
@@ -98,7 +99,7 @@ Frame_jet<double> evaluate_timed(const std::vector<Spline_segment<double>>& sp, 
     const double h = T[j + 1] - T[j], s = std::min(1.0, std::max(0.0, (time - T[j]) / h)), a = m.a[j];
     const double den = (1 - s) + a * s;
     const double t = a * s / den, dt = a / (den * den) / h;  // dt/dtime
-    Frame_jet<double> f = evaluate_segment(sp[j], t);  // (segment j's own curve, also at t = 1)
+    Frame_jet<double> f = evaluate_segment(sp[j], t);        // (segment j's own curve, also at t = 1)
     if (s_out) *s_out = static_cast<double>(j) + t;
     f.velocity = f.velocity * dt;
     f.do_ = f.do_ * dt;
@@ -151,8 +152,8 @@ std::string to_csv(const std::vector<Keyframe>& keys) {
     std::string out = "t,x,y,z,qw,qx,qy,qz\n";
     char line[512];
     for (const Keyframe& k : keys) {
-        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k.time, k.position.x, k.position.y,
-                      k.position.z, k.rotation.w, k.rotation.x, k.rotation.y, k.rotation.z);
+        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k.time, k.position.x, k.position.y, k.position.z,
+                      k.rotation.w, k.rotation.x, k.rotation.y, k.rotation.z);
         out += line;
     }
     return out;

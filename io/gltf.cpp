@@ -91,7 +91,8 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
                 throw Input_error("gltf", "not a glTF 2.0 file (nor a GLB): " + std::string(e.what()).substr(e.field.size() + 2));
             }
             if (!j.is_object() || !j.contains("asset"))
-                throw Input_error("gltf", "not a glTF 2.0 file: JSON without the \"asset\" object that every glTF holds (expected a .gltf or a .glb)");
+                throw Input_error("gltf",
+                                  "not a glTF 2.0 file: JSON without the \"asset\" object that every glTF holds (expected a .gltf or a .glb)");
         }
         throw Input_error(glb ? "glb" : "gltf", "not a readable glTF 2.0 file: " + one_line(err.empty() ? "tinygltf refused it" : err));
     }
@@ -139,7 +140,8 @@ struct Channel {
         const int stride = interpolation == "CUBICSPLINE" ? 3 : 1;
         auto value = [&](std::size_t k, int part) {  // part: 0 in-tangent, 1 value, 2 out-tangent
             std::vector<double> v(static_cast<std::size_t>(n));
-            const std::size_t base = (k * static_cast<std::size_t>(stride) + static_cast<std::size_t>(stride == 3 ? part : 0)) * static_cast<std::size_t>(n);
+            const std::size_t base =
+                (k * static_cast<std::size_t>(stride) + static_cast<std::size_t>(stride == 3 ? part : 0)) * static_cast<std::size_t>(n);
             for (int c = 0; c < n; ++c) v[static_cast<std::size_t>(c)] = y[base + static_cast<std::size_t>(c)];
             return v;
         };
@@ -210,9 +212,9 @@ M4 mul(const M4& a, const M4& b) {
 }
 M4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::vector<double>& s) {
     const double x = r[0], y = r[1], z = r[2], w = r[3];
-    const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),   // column 0
-                         2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),   // column 1
-                         2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)};  // column 2
+    const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),       // column 0
+                         2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),       // column 1
+                         2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};  // column 2
     M4 m{};
     for (int c = 0; c < 3; ++c)
         for (int rr = 0; rr < 3; ++rr) m[static_cast<std::size_t>(c * 4 + rr)] = R[c * 3 + rr] * s[static_cast<std::size_t>(c)];
@@ -240,8 +242,8 @@ int named_node(const tinygltf::Model& m, const std::string& name) {
 
 }  // namespace
 
-std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera, const std::string& target_node,
-                                          std::vector<std::string>* warnings) {
+std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera,
+                                          const std::string& target_node, std::vector<std::string>* warnings) {
     const tinygltf::Model m = load(bytes, base_dir);
     const int cam = camera_node(m, camera);
     std::vector<int> parent(m.nodes.size(), -1);
@@ -273,8 +275,8 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
             const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
             const std::pair<int, std::string> key{ch.target_node, ch.target_path};
             if (owner.count(key))
-                throw Input_error(where, "animates the " + ch.target_path + " of node " + std::to_string(ch.target_node) + " already animated by " + owner[key] +
-                                             " (one animation per node and property is read)");
+                throw Input_error(where, "animates the " + ch.target_path + " of node " + std::to_string(ch.target_node) + " already animated by " +
+                                             owner[key] + " (one animation per node and property is read)");
             if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= an.samplers.size()) throw Input_error(where, "sampler index out of range");
             const tinygltf::AnimationSampler& smp = an.samplers[static_cast<std::size_t>(ch.sampler)];
             Channel k;
@@ -303,8 +305,10 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                     if (d < 0 && flips++ == 0) first = j;
                 }
                 if (flips > 0)
-                    warnings->push_back(where + ": " + std::to_string(flips) + " pair(s) of neighbouring CUBICSPLINE rotation keys have opposite signs "
-                                        "(first: keys " + std::to_string(first - 1) + " and " + std::to_string(first) +
+                    warnings->push_back(where + ": " + std::to_string(flips) +
+                                        " pair(s) of neighbouring CUBICSPLINE rotation keys have opposite signs "
+                                        "(first: keys " +
+                                        std::to_string(first - 1) + " and " + std::to_string(first) +
                                         "): the rotation swings the long way round there as the file is played, and is measured so");
             }
             owner[key] = "gltf.animations[" + std::to_string(a) + "] ('" + an.name + "')";
@@ -321,7 +325,8 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                 for (int q = 1; q < 16; ++q) times.push_back(ch.t[j] + (ch.t[j + 1] - ch.t[j]) * q / 16.0);
         }
     std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }),
+                times.end());
     if (times.size() > 10000000) throw Input_error("gltf.animations", "more than 1e7 samples");
     std::vector<Track_sample> s;
     s.reserve(times.size());
@@ -355,14 +360,16 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         // the camera's world orientation: the columns of the upper 3x3, scale removed
         V col[3];
         for (int c = 0; c < 3; ++c) {
-            col[c] = V(world[static_cast<std::size_t>(c * 4)], world[static_cast<std::size_t>(c * 4 + 1)], world[static_cast<std::size_t>(c * 4 + 2)]);
+            col[c] =
+                V(world[static_cast<std::size_t>(c * 4)], world[static_cast<std::size_t>(c * 4 + 1)], world[static_cast<std::size_t>(c * 4 + 2)]);
             const double l = norm(col[c]);
             if (!(l > 1e-12)) throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is singular (a zero scale)");
             col[c] = col[c] / l;
         }
         if (std::abs(dot(col[0], col[1])) > 1e-4 || std::abs(dot(col[0], col[2])) > 1e-4 || std::abs(dot(col[1], col[2])) > 1e-4 ||
             dot(cross(col[0], col[1]), col[2]) < 0)
-            throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
+            throw Input_error("gltf.nodes[" + std::to_string(cam) + "]",
+                              "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
         s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2]), std::nullopt});
         if (!tchain.empty()) {
             const M4 tw = world_of(tchain, t);
@@ -389,7 +396,8 @@ tinygltf::Model motion_model(const std::vector<Keyframe>& keys) {
     for (const Keyframe& k : keys)
         for (std::size_t c = 0; c < 3; ++c) put(pmin, pmax, c, k.position[static_cast<int>(c)]);
     for (const Keyframe& k : keys) {  // glTF order (x, y, z, w), renormalised in float
-        float q[4] = {static_cast<float>(k.rotation.x), static_cast<float>(k.rotation.y), static_cast<float>(k.rotation.z), static_cast<float>(k.rotation.w)};
+        float q[4] = {static_cast<float>(k.rotation.x), static_cast<float>(k.rotation.y), static_cast<float>(k.rotation.z),
+                      static_cast<float>(k.rotation.w)};
         const float l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         for (std::size_t c = 0; c < 4; ++c) put(qmin, qmax, c, q[c] / l);
     }

@@ -23,8 +23,7 @@ double num(const json& j, const std::string& f) {
             std::size_t n = 0;
             const double d = std::stod(j.get<std::string>(), &n);
             if (n == j.get<std::string>().size() && std::isfinite(d)) return d;
-        } catch (const std::exception&) {
-        }
+        } catch (const std::exception&) {}
     }
     throw Input_error(f, "expected a finite number");
 }
@@ -48,9 +47,11 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
         while (std::getline(in, line)) {
             ++n;
             if (!line.empty() && line.back() == '\r') line.pop_back();
-            if (line.empty() || (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-' && line[0] != '+' && line[0] != '.')) {
+            if (line.empty() ||
+                (n == 1 && !std::isdigit(static_cast<unsigned char>(line[0])) && line[0] != '-' && line[0] != '+' && line[0] != '.')) {
                 if (n == 1 && std::count(line.begin(), line.end(), ',') != 7)
-                    throw Input_error("line 1", "not a CSV track: expected the header t,x,y,z,qw,qx,qy,qz or 8 numbers, found \"" + utf8_prefix(line, 40) + "\"");
+                    throw Input_error(
+                        "line 1", "not a CSV track: expected the header t,x,y,z,qw,qx,qy,qz or 8 numbers, found \"" + utf8_prefix(line, 40) + "\"");
                 continue;
             }
             double v[8];
@@ -63,7 +64,8 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
         }
     } else if (format == "json") {
         const json j = parse_json_keeping_numbers(text);
-        if (!j.contains("samples") || !j["samples"].is_array()) throw Input_error("samples", "missing: not a JSON track (expected {\"samples\": [{\"t\", \"position\", \"rotation\"}, ...]})");
+        if (!j.contains("samples") || !j["samples"].is_array())
+            throw Input_error("samples", "missing: not a JSON track (expected {\"samples\": [{\"t\", \"position\", \"rotation\"}, ...]})");
         for (std::size_t k = 0; k < j["samples"].size(); ++k) {
             const json& x = j["samples"][k];
             const std::string f = "track sample " + std::to_string(k);
@@ -74,7 +76,8 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
             if (!p.is_array() || p.size() != 3) throw Input_error(f + ".position", "expected [x, y, z]");
             if (!r.is_array() || r.size() != 4) throw Input_error(f + ".rotation", "expected [w, x, y, z]");
             s.push_back({num(x["t"], f + ".t"), V(num(p[0], f + ".position"), num(p[1], f + ".position"), num(p[2], f + ".position")),
-                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation")), std::nullopt});
+                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation")),
+                         std::nullopt});
         }
     } else {
         s = read_gltf_track(text, base_dir, camera, target_node, warnings);
@@ -82,7 +85,8 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
     if (s.size() > max_track_samples)
         throw Input_error("track", "holds " + std::to_string(s.size()) + " samples: at most " + std::to_string(max_track_samples) +
                                        " (11.5 hours at 24 fps); audit it in parts");
-    if (s.size() < 3) throw Input_error("track", "holds " + std::to_string(s.size()) + " sample" + (s.size() == 1 ? "" : "s") + ": a track needs at least 3");
+    if (s.size() < 3)
+        throw Input_error("track", "holds " + std::to_string(s.size()) + " sample" + (s.size() == 1 ? "" : "s") + ": a track needs at least 3");
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (!(norm(s[k].position) > 0)) throw Input_error("track sample " + std::to_string(k), "the camera is at the origin");
         const double n = std::sqrt(norm2(s[k].rotation));
@@ -106,9 +110,11 @@ std::vector<Track_sample> about_target(const std::vector<Track_sample>& in, cons
         if (!std::isfinite(x.t)) throw Input_error(f + ".t", "not a finite number");
         if (!std::isfinite(x.position.x) || !std::isfinite(x.position.y) || !std::isfinite(x.position.z))
             throw Input_error(f + ".position", "not finite");
-        if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw Input_error(f + ".rotation", "not finite");
+        if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+            throw Input_error(f + ".rotation", "not finite");
         const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-        if (!(std::abs(qn - 1) <= 1e-4)) throw Input_error(f + ".rotation", "not a unit quaternion (|q| = " + std::to_string(qn) + "): not an orthonormal frame");
+        if (!(std::abs(qn - 1) <= 1e-4))
+            throw Input_error(f + ".rotation", "not a unit quaternion (|q| = " + std::to_string(qn) + "): not an orthonormal frame");
         x.rotation = Quat<double>(q.w / qn, q.x / qn, q.y / qn, q.z / qn);
         const V at = x.target ? *x.target : target;
         if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) throw Input_error(f + ".target", "not finite");
@@ -129,8 +135,9 @@ Track_audit audit_track(const std::vector<Track_sample>& samples, double half_fo
     Track_audit a;
     a.half_fov = half_fov;
     a.target = target;
-    a.method = "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
-               "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
+    a.method =
+        "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
+        "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
     V o = s[0].position / norm(s[0].position);
     // initial RM frame: the camera's own u, made orthogonal to o
     V cu = sandwich(s[0].rotation, V::i());
@@ -214,8 +221,8 @@ std::string track_table(const Track_audit& a) {
     }
     std::snprintf(line, sizeof line,
                   "total excess roll %.6e rad, total variation %.6e rad, mean rate %.6e rad/s; target %s %s (max off-axis %.4g rad, half fov %.4g)\n",
-                  a.total_excess, a.total_variation, a.mean_rate(), target_text(a).c_str(),
-                  a.keeps_target_in_view ? "in view" : "NOT in view", a.max_off_axis, a.half_fov);
+                  a.total_excess, a.total_variation, a.mean_rate(), target_text(a).c_str(), a.keeps_target_in_view ? "in view" : "NOT in view",
+                  a.max_off_axis, a.half_fov);
     out += line;
     return out + "method: " + a.method + "\n";
 }

@@ -12,8 +12,7 @@ constexpr std::size_t block = 16;
 
 /// (1-t)^e for e = k - 2: by multiplications for the small degrees that are the rule, else
 /// exp(e log1p(-t)) (accurate for the huge k near o_f = +i).
-template <int E>
-inline void small_power(const double (&s)[block], double (&p)[block]) {
+template <int E> inline void small_power(const double (&s)[block], double (&p)[block]) {
     for (std::size_t i = 0; i < block; ++i) {
         double r = 1;
         for (int q = 0; q < E; ++q) r *= s[i];
@@ -28,8 +27,8 @@ inline void small_power(const double (&s)[block], double (&p)[block]) {
 #endif
 
 RMDF_FRAMES_CLONES
-void frames(const Frame_kernel& K, const double* __restrict t, std::size_t n, double* __restrict pos, double* __restrict o,
-            double* __restrict u, double* __restrict v) {
+void frames(const Frame_kernel& K, const double* __restrict t, std::size_t n, double* __restrict pos, double* __restrict o, double* __restrict u,
+            double* __restrict v) {
     double b[4][5];
     for (int q = 0; q < 4; ++q)
         for (int j = 0; j < 5; ++j) b[q][j] = K.b[q][j];
@@ -40,8 +39,7 @@ void frames(const Frame_kernel& K, const double* __restrict t, std::size_t n, do
         double x[block], c[4][block], s[block], p2[block];
         for (std::size_t i = 0; i < block; ++i) x[i] = t[base + std::min(i, m - 1)];
         for (int q = 0; q < 4; ++q)
-            for (std::size_t i = 0; i < block; ++i)
-                c[q][i] = (((b[q][4] * x[i] + b[q][3]) * x[i] + b[q][2]) * x[i] + b[q][1]) * x[i] + b[q][0];
+            for (std::size_t i = 0; i < block; ++i) c[q][i] = (((b[q][4] * x[i] + b[q][3]) * x[i] + b[q][2]) * x[i] + b[q][1]) * x[i] + b[q][0];
         for (std::size_t i = 0; i < block; ++i) s[i] = 1 - x[i];
         switch (small) {
             case 0: small_power<0>(s, p2); break;

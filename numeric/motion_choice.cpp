@@ -21,8 +21,7 @@ constexpr double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.313706645877
                           0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
 
 /// integral over [0, 1] of f(t), 16 points
-template <class F>
-double integrate(F f) {
+template <class F> double integrate(F f) {
     double s = 0;
     for (int h = 0; h < 2; ++h)
         for (int q = 0; q < 8; ++q) s += 0.25 * gw[q] * f(0.5 * h + 0.25 * (gx[q] + 1));
@@ -36,7 +35,7 @@ struct Piece {
     double length = 0;
     double cost = 0;
     char label = 'A';
-    V t_f;  ///< final unit tangent (user's coordinates)
+    V t_f;           ///< final unit tangent (user's coordinates)
     double low = 0;  ///< the lowest height at the sampled points (user's z)
 };
 
@@ -100,7 +99,7 @@ struct Problem {
     const Choice_options& opt;
     std::vector<std::array<V, 2>> level;  // the level frame of each node
     double chord = 0;
-    double floor = 0;  // the lowest key's height (z): the motion should not dip below it
+    double floor = 0;      // the lowest key's height (z): the motion should not dip below it
     bool penalize = true;  // the cost includes the floor's penalty (false: the length alone)
     int count = 0;
     int reached = 0;  // the most segments any motion tried got through
@@ -266,9 +265,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         throw Spline_error(s, why);
     }
     // coordinate descent on (a, b) and the free rolls
-    auto J = [&](double a_, double b_, const std::vector<double>& th_) {
-        return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_);
-    };
+    auto J = [&](double a_, double b_, const std::vector<double>& th_) { return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_); };
     best = J(a, b, th);
     for (double h = 0.05; h > 1e-5;) {
         bool improved = false;

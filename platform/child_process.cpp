@@ -140,8 +140,8 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
     } else if (got.rfind("error ", 0) == 0) {
         r.why = "the exact stage failed: " + got.substr(6);
     } else {
-        r.why = WIFSIGNALED(status) ? "the exact stage died of signal " + std::to_string(WTERMSIG(status)) +
-                                          " (an allocation past its " + std::to_string(child_address_space >> 20) + " MiB, or a library's abort)"
+        r.why = WIFSIGNALED(status) ? "the exact stage died of signal " + std::to_string(WTERMSIG(status)) + " (an allocation past its " +
+                                          std::to_string(child_address_space >> 20) + " MiB, or a library's abort)"
                                     : "the exact stage failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
     }
     return r;

@@ -61,7 +61,7 @@ Vec3<Lazy> lazy(const VR& v) { return {Lazy(v.x), Lazy(v.y), Lazy(v.z)}; }
 /// may pass through A = 0, where (13) divides by zero).
 bool frame_defined(const Rational_curve& c, const Rational& t) {
     const Rational u = 1 - t;
-    auto at = [&](const QR (&C)[3]) {
+    auto at = [&](const QR(&C)[3]) {
         QR x;
         for (int k = 0; k < 4; ++k) x[k] = u * u * C[0][k] + 2 * u * t * C[1][k] + t * t * C[2][k];
         return x;
@@ -89,12 +89,15 @@ json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, co
     }
     std::vector<Rational> rho;
     for (mpz_class j = 0; j <= g.rho.degree() && (g.rho.compact() ? j < 3 : true); ++j) rho.push_back(g.rho.coefficient(j));
-    const True_match t = match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho,
-                                                format::match_threshold(), scale);
+    const True_match t =
+        match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold(), scale);
     matches = t.matches;
     a = std::sqrt(Scalar_traits<Lazy>::to_double(t.a2));
-    return {{"certified_branch", std::string(1, r.label)}, {"moebius_a_squared", decimal_text(t.a2, format::digits, Rounding::away)},
-            {"frames_match", t.frames}, {"rho_matches", t.rho}, {"matches", t.matches}};
+    return {{"certified_branch", std::string(1, r.label)},
+            {"moebius_a_squared", decimal_text(t.a2, format::digits, Rounding::away)},
+            {"frames_match", t.frames},
+            {"rho_matches", t.rho},
+            {"matches", t.matches}};
 }
 
 /// What the certifier measured of the comparison, in double (an annotation): the largest distance
@@ -105,7 +108,8 @@ json measured(const Rational_curve& g, const Rational_curve& r, double a) {
         const Rational t(j, 64);
         const double s = a * t.get_d() / ((1 - t.get_d()) + a * t.get_d());
         if (!std::isfinite(s)) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
-        if (!frame_defined(g, t) || !frame_defined(r, Rational(s))) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
+        if (!frame_defined(g, t) || !frame_defined(r, Rational(s)))
+            return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
         const Rational_jet x = evaluate(g, t), y = evaluate(r, Rational(s));
         auto d = [](const VR& u, const VR& v) { return std::sqrt(norm2(VR(u - v)).get_d()); };
         df = std::max({df, d(x.o, y.o), d(x.u, y.u), d(x.v, y.v)});
@@ -145,20 +149,24 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         claims.push_back(pq);
         if (!have_A) {
             const Positivity pn = positive_on_unit_interval(norm2(r));
-            claims.push_back({"r-nonvanishing", "|r(t)| > 0 on [0, 1]", !pn.decided ? Verdict::undecided : pn.positive ? Verdict::proved : Verdict::refuted,
-                              format::exact_rational, {{"method", pn.method}, {"evidence", pn.evidence}}});
+            claims.push_back({"r-nonvanishing",
+                              "|r(t)| > 0 on [0, 1]",
+                              !pn.decided   ? Verdict::undecided
+                              : pn.positive ? Verdict::proved
+                                            : Verdict::refuted,
+                              format::exact_rational,
+                              {{"method", pn.method}, {"evidence", pn.evidence}}});
             claims.push_back(prove_rho_positive({g}, format::audit_statement("rho-positive")));
-            const std::string why = pre.status == Preimage::Status::not_p_curve ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
-                                                                                 : "A was not recovered with rational coefficients: " + pre.reason;
+            const std::string why = pre.status == Preimage::Status::not_p_curve
+                                        ? "no quaternion polynomial A gives these control points (see the claim pythagorean)"
+                                        : "A was not recovered with rational coefficients: " + pre.reason;
             for (const char* id : {"constraint-12", "omega-dot-o", "interpolation", "matches-interpolant"})
                 claims.push_back({id, format::audit_statement(id), Verdict::undecided, "", {{"reason", why}}});
         }
     }
     json comparisons = json::array(), measures = json::array();
-    if (have_A && norm2(evaluate(g, Rational(0)).velocity) == 0)
-        throw Input_error("curve", "rho'(0) = 0: the curve has no direction at t = 0");
-    if (have_A && norm2(evaluate(g, Rational(1)).velocity) == 0)
-        throw Input_error("curve", "rho'(1) = 0: the curve has no direction at t = 1");
+    if (have_A && norm2(evaluate(g, Rational(0)).velocity) == 0) throw Input_error("curve", "rho'(0) = 0: the curve has no direction at t = 0");
+    if (have_A && norm2(evaluate(g, Rational(1)).velocity) == 0) throw Input_error("curve", "rho'(1) = 0: the curve has no direction at t = 1");
     if (have_A) {
         claims.push_back(prove_constraint_12({g}, format::audit_statement("constraint-12")));
         claims.push_back(prove_omega_dot_o({g}, format::audit_statement("omega-dot-o")));
@@ -178,8 +186,11 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
             if (a > 0 && std::isfinite(a)) measures.push_back(measured(g, r, a));  // (a^2 beyond double: no measure, as for a = 0)
         }
         const bool refused = !witness_json(ref)["refused"].empty();
-        Claim mt{"matches-interpolant", format::audit_statement("matches-interpolant"), any ? Verdict::proved : (refused ? Verdict::undecided : Verdict::refuted),
-                 format::exact_algebraic, {{"comparisons", comparisons}, {"certified_verdict", to_string(ref.overall())}}};
+        Claim mt{"matches-interpolant",
+                 format::audit_statement("matches-interpolant"),
+                 any ? Verdict::proved : (refused ? Verdict::undecided : Verdict::refuted),
+                 format::exact_algebraic,
+                 {{"comparisons", comparisons}, {"certified_verdict", to_string(ref.overall())}}};
         if (!any && refused) mt.evidence["reason"] = "an interpolant of the data is refused by max_degree: the curve may be that one";
         else if (ref.curves.empty()) mt.evidence["reason"] = "the data admit no certified interpolant";
         claims.push_back(mt);
@@ -197,12 +208,14 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
                  {"claims", claims_json(claims)},
                  {"reference", {{"claims", claims_json(ref.claims)}, {"verdict", to_string(ref.overall())}}},
                  {"verdict", to_string(out.overall())},
-                 {"annotations", {{"toolkit", toolkit_json()},
-                                  {"reference", {{"double_run", ref.double_run ? double_run_json(*ref.double_run) : json()},
-                                                 {"double_agreement", double_agreement_json(ref.double_agreement)},
-                                                 {"enclosures", ref.construction ? enclosures_json(*ref.construction) : json()},
-                                                 {"stages", ref.stages}}},
-                                  {"comparisons", measures}}}};
+                 {"annotations",
+                  {{"toolkit", toolkit_json()},
+                   {"reference",
+                    {{"double_run", ref.double_run ? double_run_json(*ref.double_run) : json()},
+                     {"double_agreement", double_agreement_json(ref.double_agreement)},
+                     {"enclosures", ref.construction ? enclosures_json(*ref.construction) : json()},
+                     {"stages", ref.stages}}},
+                   {"comparisons", measures}}}};
     seal(cert);
     return cert;
 }

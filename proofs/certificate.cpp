@@ -45,13 +45,14 @@ bool solution_json(const Solution<double>& s, json& out) {
         We[j] = QR(exact(s.W[j].w), exact(s.W[j].x), exact(s.W[j].y), exact(s.W[j].z));
     }
     const Sup_bound b = sup_rm_ratio(Ae, We);
-    out = {{"branch", std::string(1, s.label)},
-           {"k", mpz_class(s.rho.k).get_str()},
-           {"a_exponent", s.a_exponent},
-           {"A", A},
-           {"W", W},
-           {"residual_12_max_abs", decimal_text(max_abs(constraint12_residual(Ae)), format::digits, Rounding::up)},
-           {"sup_abs_u_prime_dot_v_bound", b.unbounded ? std::string("unbounded") : decimal_text(Rational(2 * b.upper), format::digits, Rounding::up)}};
+    out = {
+        {"branch", std::string(1, s.label)},
+        {"k", mpz_class(s.rho.k).get_str()},
+        {"a_exponent", s.a_exponent},
+        {"A", A},
+        {"W", W},
+        {"residual_12_max_abs", decimal_text(max_abs(constraint12_residual(Ae)), format::digits, Rounding::up)},
+        {"sup_abs_u_prime_dot_v_bound", b.unbounded ? std::string("unbounded") : decimal_text(Rational(2 * b.upper), format::digits, Rounding::up)}};
     return true;
 }
 
@@ -87,7 +88,8 @@ json double_run_json(const Double_run& d) {
     return {{"failure", nullptr},
             {"solutions", sols},
             {"decisions", dec},
-            {"predicates", {{"o_f . f_i", p.of_dot_f}, {"o_f . g_i", p.of_dot_g}, {"j2 . v_f", p.j2_dot_vf}, {"k2 . v_f - cos 2eta^", p.k2vf_minus_cos}}}};
+            {"predicates",
+             {{"o_f . f_i", p.of_dot_f}, {"o_f . g_i", p.of_dot_g}, {"j2 . v_f", p.j2_dot_vf}, {"k2 . v_f - cos 2eta^", p.k2vf_minus_cos}}}};
 }
 
 json enclosures_json(const Certified_construction& cc) {
@@ -100,10 +102,16 @@ json enclosures_json(const Certified_construction& cc) {
             A.push_back({enclosure_text(s.A[j].w), enclosure_text(s.A[j].x), enclosure_text(s.A[j].y), enclosure_text(s.A[j].z)});
             W.push_back({enclosure_text(s.W[j].w), enclosure_text(s.W[j].x), enclosure_text(s.W[j].y), enclosure_text(s.W[j].z)});
         }
-        enc.push_back({{"branch", std::string(1, s.label)}, {"cos_beta", enclosure_text(s.cos_beta)},
-                       {"sin_beta", enclosure_text(s.sin_beta)}, {"cos_phi1", enclosure_text(s.cos_phi1)},
-                       {"sin_phi1", enclosure_text(s.sin_phi1)}, {"lambda", enclosure_text(s.lambda)},
-                       {"mu", enclosure_text(s.mu)}, {"rho1", enclosure_text(s.rho.rho1)}, {"A", A}, {"W", W}});
+        enc.push_back({{"branch", std::string(1, s.label)},
+                       {"cos_beta", enclosure_text(s.cos_beta)},
+                       {"sin_beta", enclosure_text(s.sin_beta)},
+                       {"cos_phi1", enclosure_text(s.cos_phi1)},
+                       {"sin_phi1", enclosure_text(s.sin_phi1)},
+                       {"lambda", enclosure_text(s.lambda)},
+                       {"mu", enclosure_text(s.mu)},
+                       {"rho1", enclosure_text(s.rho.rho1)},
+                       {"A", A},
+                       {"W", W}});
     }
     return enc;
 }
@@ -181,11 +189,12 @@ json certificate_file(const Certificate& c, const std::string& given_text, const
                  {"witness", witness_json(c)},
                  {"claims", claims_json(c.claims)},
                  {"verdict", to_string(c.overall())},
-                 {"annotations", {{"toolkit", toolkit_json()},
-                                  {"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
-                                  {"double_agreement", double_agreement_json(c.double_agreement)},
-                                  {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
-                                  {"stages", c.stages}}}};
+                 {"annotations",
+                  {{"toolkit", toolkit_json()},
+                   {"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
+                   {"double_agreement", double_agreement_json(c.double_agreement)},
+                   {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
+                   {"stages", c.stages}}}};
     seal(cert);
     return cert;
 }

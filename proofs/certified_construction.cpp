@@ -48,8 +48,8 @@ void interval_run(const Segment_input& in, const Certify_options& opt, unsigned 
 
 }  // namespace
 
-Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt,
-                                                 const Decision_log& decisions, unsigned digits) {
+Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt, const Decision_log& decisions,
+                                                 unsigned digits) {
     Certified_construction cc;
     const Interval_precision prec(digits);
     Context<Interval> ctx;
@@ -64,8 +64,7 @@ Certified_construction certified_construction_at(const Segment_input& in, const 
     return cc;
 }
 
-Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
-                                              const Decision_log& known) {
+Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt, const Decision_log& known) {
     Certified_construction cc;
     json attempts = json::array();
     // the exact data-level decisions, and the choices made so far (the Moebius exponents)
@@ -142,9 +141,8 @@ Certified_construction certified_construction(const Segment_input& in, const Cer
     if (!cc.decided) {
         // the construction over CORE::Expr, signs only, in a child process with a time budget
         const Decision_log given = carry;
-        const Child_result r = run_in_child(core_budget(opt), [&] {
-            return exact_construction_decisions(in, given, opt.tolerance, construct_options(opt)).serialize();
-        });
+        const Child_result r = run_in_child(
+            core_budget(opt), [&] { return exact_construction_decisions(in, given, opt.tolerance, construct_options(opt)).serialize(); });
         json record = {{"stage", "exact"}};  // (no time: the same input gives the same certificate)
         if (!r.diagnostics.empty()) record["core_diagnostics"] = r.diagnostics.substr(0, 2000);
         if (r.ok) {

@@ -15,10 +15,9 @@ Claim prove_data(const Exact_data& ex, const Lazy_data& data) {
     c.verdict = !ex.decided ? Verdict::undecided : ok ? Verdict::proved : Verdict::refuted;
     auto defect = [](const Frame_defect<Lazy>& f) {
         auto d = [](const Lazy& x) { return decimal_text(x, format::digits, Rounding::away); };
-        return nlohmann::json{{"unit_u", d(f.unit_u)},         {"unit_v", d(f.unit_v)},
-                              {"u_dot_v", d(f.u_dot_v)},       {"u_dot_o", d(f.u_dot_o)},
-                              {"v_dot_o", d(f.v_dot_o)},       {"handedness", d(f.handedness)},
-                              {"completion_u", d(f.completion_u)}, {"completion_v", d(f.completion_v)}};
+        return nlohmann::json{
+            {"unit_u", d(f.unit_u)},   {"unit_v", d(f.unit_v)},         {"u_dot_v", d(f.u_dot_v)},           {"u_dot_o", d(f.u_dot_o)},
+            {"v_dot_o", d(f.v_dot_o)}, {"handedness", d(f.handedness)}, {"completion_u", d(f.completion_u)}, {"completion_v", d(f.completion_v)}};
     };
     c.evidence = {{"o_f_equals_o_i", ex.o_f_equals_o_i},
                   {"o_f_equals_minus_o_i", ex.o_f_equals_minus_o_i},

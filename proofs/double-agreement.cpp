@@ -31,19 +31,17 @@ void predicate_disagreements(const Exact_data& ex, const Double_run& d, json& di
     const auto sgn = [](double x) { return (x > 0) - (x < 0); };
     const Proposition_case& pc = ex.signs;
     const Data_predicates<double>& dpd = d.predicates;
-    const std::pair<const char*, std::pair<int, double>> preds[] = {
-        {"o_f . f_i", {pc.of_dot_f, dpd.of_dot_f}},
-        {"o_f . g_i", {pc.of_dot_g, dpd.of_dot_g}},
-        {"j2 . v_f", {pc.j2_dot_vf, dpd.j2_dot_vf}},
-        {"k2 . v_f - cos 2eta^", {pc.k2vf_minus_cos, dpd.k2vf_minus_cos}}};
+    const std::pair<const char*, std::pair<int, double>> preds[] = {{"o_f . f_i", {pc.of_dot_f, dpd.of_dot_f}},
+                                                                    {"o_f . g_i", {pc.of_dot_g, dpd.of_dot_g}},
+                                                                    {"j2 . v_f", {pc.j2_dot_vf, dpd.j2_dot_vf}},
+                                                                    {"k2 . v_f - cos 2eta^", {pc.k2vf_minus_cos, dpd.k2vf_minus_cos}}};
     for (const auto& pr : preds)
         if (sgn(pr.second.second) != pr.second.first)
             diffs.push_back({{"predicate", pr.first}, {"double_sign", sgn(pr.second.second)}, {"certified_sign", pr.second.first}});
     Proposition_case dcase;
     dcase.of_dot_f = sgn(dpd.of_dot_f);
     dcase.of_dot_g = sgn(dpd.of_dot_g);
-    if (dcase.which() != pc.which())
-        diffs.push_back({{"proposition", "which applies"}, {"double", dcase.which()}, {"certified", pc.which()}});
+    if (dcase.which() != pc.which()) diffs.push_back({{"proposition", "which applies"}, {"double", dcase.which()}, {"certified", pc.which()}});
 }
 
 int exponent_of(const Rational& a) {

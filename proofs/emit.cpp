@@ -72,8 +72,7 @@ VR tangent_in_frame(const Prepared<Interval>& p, const QR& q, int bits) {
 
 /// The emitted curve of solution s at `bits`; false when the rounding leaves rho_1 <= 0 or
 /// o'(0) against t_i (the rounding is then too coarse).
-bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int bits,
-                 const Rational_curve* pin, Rational_curve& c) {
+bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int bits, const Rational_curve* pin, Rational_curve& c) {
     c = Rational_curve();
     c.label = s.label;
     c.parametrization = s.parametrization;
@@ -126,8 +125,8 @@ double enclosure_bits(const Solution<Interval>& s, const Prepared<Interval>& p) 
 
 }  // namespace
 
-std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt,
-                                        nlohmann::json* stages, std::vector<End_jets>* ends) {
+std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const Segment_input& in, const Certify_options& opt, nlohmann::json* stages,
+                                        std::vector<End_jets>* ends) {
     std::vector<Rational_curve> out;
     if (ends) ends->clear();
     bool all_jets = true;  // (a curve whose rounding failed has none: then the caller evaluates them)
@@ -157,7 +156,10 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
                 for (const Interval& m : interpolation_misses(jets, src->p))
                     within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
             if (stages && bits > 53)
-                stages->push_back({{"stage", "emission"}, {"branch", std::string(1, c.label)}, {"bits", bits}, {"digits", src->digits10},
+                stages->push_back({{"stage", "emission"},
+                                   {"branch", std::string(1, c.label)},
+                                   {"bits", bits},
+                                   {"digits", src->digits10},
                                    {"result", within ? "interpolates" : "refined"}});
             if (within || bits >= 4096) break;
         }

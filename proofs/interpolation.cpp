@@ -46,10 +46,14 @@ std::array<Lazy, 8> interpolation_misses(const End_jets& ends, const Lazy_data& 
         const Vec3<Lazy> a1 = turn.c * u1 + turn.s * v1, b1 = turn.c * v1 - turn.s * u1;
         u0 = a0, v0 = b0, u1 = a1, v1 = b1;
     }
-    return {norm(lazy(j0.position) - d.p_i) / scale, norm(lazy(j1.position) - d.p_f) / scale,
-            norm(u0 - d.initial.u),                  norm(v0 - d.initial.v),
-            norm(lazy(j1.o) - d.final_.o),           norm(u1 - d.final_.u),
-            norm(v1 - d.final_.v),                   norm(v / norm(v) - d.t_unit)};
+    return {norm(lazy(j0.position) - d.p_i) / scale,
+            norm(lazy(j1.position) - d.p_f) / scale,
+            norm(u0 - d.initial.u),
+            norm(v0 - d.initial.v),
+            norm(lazy(j1.o) - d.final_.o),
+            norm(u1 - d.final_.u),
+            norm(v1 - d.final_.v),
+            norm(v / norm(v) - d.t_unit)};
 }
 
 std::array<Interval, 8> interpolation_misses(const End_jets& ends, const Prepared<Interval>& p) {

@@ -31,8 +31,7 @@ Verdict Certificate::overall() const {
 namespace {
 
 /// A claim whose exact numbers go beyond the exact stage (Lazy_undecidable) is undecided, with why.
-template <class F>
-Claim beyond_exact(const std::string& id, const std::string& statement, F&& prove) {
+template <class F> Claim beyond_exact(const std::string& id, const std::string& statement, F&& prove) {
     try {
         return prove();
     } catch (const Lazy_undecidable& e) {
@@ -106,8 +105,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     // 2. the data-level predicates in shallow form: intervals first, CORE::Expr when one holds 0
     const Exact_data ex = timed("certify: 2 data predicates", [&] { return exact_data(in, core_budget(opt)); });
     if (!double_error.empty()) {
-        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && !double_overflow)
-            throw Input_error("p_f", double_error);
+        if (ex.decided && (ex.o_f_equals_o_i || ex.c_i_sign <= 0) && !double_overflow) throw Input_error("p_f", double_error);
         dbl.failure = double_error;
     }
     cert.stages["data_predicates"] = ex.method;
@@ -119,12 +117,16 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     try {
         lazy = timed("certify: 2 exact data (Lazy)", [&] { return lazy_data(in, opt.tolerance); });
     } catch (const Lazy_undecidable& e) {
-        cert.claims.push_back({"data", format::data_statement(), Verdict::undecided, "",
+        cert.claims.push_back({"data",
+                               format::data_statement(),
+                               Verdict::undecided,
+                               "",
                                {{"reason", std::string("whether the frames meet the tolerance is beyond the exact stage: ") + e.what()}}});
         return cert;
     }
     const Lazy_data& data = *lazy;
-    cert.claims.push_back(timed("certify: claim data", [&] { return beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }); }));
+    cert.claims.push_back(
+        timed("certify: claim data", [&] { return beyond_exact("data", format::data_statement(), [&] { return prove_data(ex, data); }); }));
     if (cert.claims.back().verdict != Verdict::proved) return cert;
 
     // 3. the construction over intervals at 64 ... 1064 bits taking the exact data-level
@@ -147,7 +149,8 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
                     const Rational a = e >= 0 ? Rational(mpz_class(1) << e) : Rational(mpz_class(1), mpz_class(1) << -e);
                     if (emitted_at_half(facts.branch[b], a, opt.max_degree) != 0) {
                         for (int o = 0; o < 2; ++o)
-                            if (o != b && first.c.log.get_exponent(o) != Decision_log::no_exponent) known.set_exponent(o, first.c.log.get_exponent(o));
+                            if (o != b && first.c.log.get_exponent(o) != Decision_log::no_exponent)
+                                known.set_exponent(o, first.c.log.get_exponent(o));
                         known.set_exponent(b, e - 1);
                         again = true;
                     }
@@ -183,7 +186,8 @@ Certificate certify(const Segment_input& in, const Certify_options& opt0) {
         cert.claims.push_back(timed("certify: claim r-nonvanishing", [&] { return prove_r_nonvanishing(cert.curves); }));
         cert.claims.push_back(timed("certify: claim rho-positive", [&] { return prove_rho_positive(cert.curves); }));
         cert.claims.push_back(timed("certify: claim interpolation", [&] {
-            return beyond_exact("interpolation", format::interpolation_statement(), [&] { return prove_interpolation(cert.curves, data, "", {}, &ends); });
+            return beyond_exact("interpolation", format::interpolation_statement(),
+                                [&] { return prove_interpolation(cert.curves, data, "", {}, &ends); });
         }));
     } else if (!cc.decided) {
         for (const char* id : {"constraint-12", "omega-dot-o", "r-nonvanishing", "rho-positive", "interpolation"})

@@ -9,8 +9,11 @@ Claim prove_proposition(int prop, const Exact_data& ex, const Certified_construc
     const Proposition_case& pc = ex.signs;
     int admissible = -1;
     if (cc.decided) admissible = (cc.c.log.get(Branch::admissible_A) > 0) + (cc.c.log.get(Branch::admissible_B) > 0);
-    const nlohmann::json signs = {{"o_f . f_i", pc.of_dot_f}, {"o_f . g_i", pc.of_dot_g}, {"j2 . v_f", pc.j2_dot_vf},
-                                  {"k2 . v_f - cos 2eta^", pc.k2vf_minus_cos}, {"v_f != k2", pc.vf_minus_k2 != 0}};
+    const nlohmann::json signs = {{"o_f . f_i", pc.of_dot_f},
+                                  {"o_f . g_i", pc.of_dot_g},
+                                  {"j2 . v_f", pc.j2_dot_vf},
+                                  {"k2 . v_f - cos 2eta^", pc.k2vf_minus_cos},
+                                  {"v_f != k2", pc.vf_minus_k2 != 0}};
     const bool applies = pc.which() == prop, hyp = pc.hypotheses();
     Claim c;
     c.id = "proposition-" + std::to_string(prop);

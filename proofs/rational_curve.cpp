@@ -19,7 +19,6 @@ nlohmann::json integer_json(double k) {
     return std::string(buf);
 }
 
-
 // ---- Exact_rho
 
 Rational Exact_rho::coefficient(const mpz_class& j) const {
@@ -27,9 +26,7 @@ Rational Exact_rho::coefficient(const mpz_class& j) const {
     return j == 0 ? rho0 : (j == 1 ? rho1 : rhof);
 }
 
-Rational Exact_rho::derivative0() const {
-    return Rational(degree()) * (coefficient(1) - coefficient(0));
-}
+Rational Exact_rho::derivative0() const { return Rational(degree()) * (coefficient(1) - coefficient(0)); }
 
 Rational Exact_rho::derivative1() const {
     const mpz_class K = degree();
@@ -95,7 +92,6 @@ std::vector<Rational> Exact_rho::bernstein() const {
     b[1] = rho1;
     return b;
 }
-
 
 namespace {
 /// A quadratic in Bernstein form at t, and its derivative (the ends without arithmetic).

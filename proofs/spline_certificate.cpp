@@ -39,7 +39,10 @@ json joint_claim(std::size_t j, const Rational_curve& prev, const Rational_curve
     };
     const Lazy gap = norm(unit(e.velocity) - unit(s.velocity));
     const bool g1 = (gap - Lazy(format::tangent_gap_threshold())).sign() <= 0;
-    Claim c{"joint", format::joint_statement(j - 1), cont && g1 ? Verdict::proved : Verdict::refuted, format::exact_rational,
+    Claim c{"joint",
+            format::joint_statement(j - 1),
+            cont && g1 ? Verdict::proved : Verdict::refuted,
+            format::exact_rational,
             {{"position_and_frame_equal", cont}, {"tangent_gap_bound", decimal_text(gap, format::digits, Rounding::up)}}};
     return claims_json({c})[0];
 }
@@ -85,7 +88,8 @@ struct Chain {
     std::size_t witness_bytes = 0;   ///< the JSON of the witness curves so far (format::max_spline_witness_bytes)
 };
 
-Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, const std::map<std::size_t, int>& overrides, const Certify_options& opt0) {
+Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, const std::map<std::size_t, int>& overrides,
+                    const Certify_options& opt0) {
     Chain ch;
     Rational_curve prev;
     bool have_prev = false;
@@ -132,10 +136,11 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
         const std::size_t here = w.dump().size(), to_come = in.nodes.size() - 2 - j;
         ch.witness_bytes += here;
         if (ch.witness_bytes + here * to_come > format::max_spline_witness_bytes)
-            throw Input_error("nodes", "the spline's exact curves would pass the checker's budget of " + std::to_string(format::max_spline_witness_bytes) +
-                                           " bytes (" + std::to_string(ch.witness_bytes) + " after segment " + std::to_string(j) + " of " +
-                                           std::to_string(in.nodes.size() - 1) + ", about " + std::to_string(here) +
-                                           " more each; docs/trusted-base.md, Budgets): certify it as shorter splines, each starting where the one before ends");
+            throw Input_error(
+                "nodes", "the spline's exact curves would pass the checker's budget of " + std::to_string(format::max_spline_witness_bytes) +
+                             " bytes (" + std::to_string(ch.witness_bytes) + " after segment " + std::to_string(j) + " of " +
+                             std::to_string(in.nodes.size() - 1) + ", about " + std::to_string(here) +
+                             " more each; docs/trusted-base.md, Budgets): certify it as shorter splines, each starting where the one before ends");
         ch.segs.push_back({{"parsed", parsed_json(si)}, {"claims", claims_json(c.claims)}, {"verdict", to_string(v)}});
         ch.asegs.push_back({{"double_run", c.double_run ? double_run_json(*c.double_run) : json()},
                             {"double_agreement", double_agreement_json(c.double_agreement)},
@@ -216,16 +221,17 @@ json certify_spline(const std::string& given_text, const Spline_input& given, co
             }
         throw Undecided_by_choice(seg + " is not proved for the data that the choices before it give it (" + why +
                                   "), and no other pick of branches proves it: a spline's verdict rests on its keys alone, so no certificate is made "
-                                  "(raise --max-degree, free the rolls, or split the motion at node " + std::to_string(at) + " and give its t_i)");
+                                  "(raise --max-degree, free the rolls, or split the motion at node " +
+                                  std::to_string(at) + " and give its t_i)");
     }
     if (depends_on_choice(ch))
         throw No_interpolant("segment " + std::to_string(ch.failed_at) + " (nodes " + std::to_string(ch.failed_at) + " -> " +
                              std::to_string(ch.failed_at + 1) + ") admits no interpolant for the data that the choices before it give it (" +
-                             (choice && (choice->t_i || !choice->frames.empty()) ? "rmdf's free rolls or t_i, "
-                                                                                 : "") +
+                             (choice && (choice->t_i || !choice->frames.empty()) ? "rmdf's free rolls or t_i, " : "") +
                              "the branches picked and the final tangent of the curve before it, which the keys fix only within the "
                              "interpolation tolerance), and no other pick of branches carried the motion on: this is no refutation of "
-                             "the keys (free the rolls, or split the motion at node " + std::to_string(ch.failed_at) + " and give its t_i)");
+                             "the keys (free the rolls, or split the motion at node " +
+                             std::to_string(ch.failed_at) + " and give its t_i)");
     json& wsegs = ch.wsegs;
     const json &segs = ch.segs, &asegs = ch.asegs, &joints = ch.joints;
     const bool refuted = ch.refuted, undecided = ch.undecided;

@@ -155,8 +155,8 @@ PYBIND11_MODULE(_rmdf, m) {
         py::gil_scoped_release r;
         return api::audit(data, curve, opt).dump();
     });
-    m.def("audit_track_file", [](const std::string& path, const std::string& format, double half_fov, const std::string& camera, const std::array<double, 3>& t,
-                                 const std::string& node) {
+    m.def("audit_track_file", [](const std::string& path, const std::string& format, double half_fov, const std::string& camera,
+                                 const std::array<double, 3>& t, const std::string& node) {
         Track_audit a;
         {
             py::gil_scoped_release r;
@@ -164,8 +164,8 @@ PYBIND11_MODULE(_rmdf, m) {
         }
         return track_dict(a);
     });
-    m.def("audit_track_bytes", [](const py::bytes& b, const std::string& format, double half_fov, const std::string& camera, const std::array<double, 3>& t,
-                                  const std::string& node) {
+    m.def("audit_track_bytes", [](const py::bytes& b, const std::string& format, double half_fov, const std::string& camera,
+                                  const std::array<double, 3>& t, const std::string& node) {
         const std::string bytes = b;
         Track_audit a;
         {

@@ -98,7 +98,7 @@ struct Pose {
 };
 
 Pose pose(const Curve& c, double t) {
-    auto b2 = [&](const Q (&k)[3]) { return ((1 - t) * (1 - t)) * k[0] + (2 * (1 - t) * t) * k[1] + (t * t) * k[2]; };
+    auto b2 = [&](const Q(&k)[3]) { return ((1 - t) * (1 - t)) * k[0] + (2 * (1 - t) * t) * k[1] + (t * t) * k[2]; };
     const Q A = b2(c.A), W = b2(c.W), B = A * W.conj();
     const double n = norm2(B), qn = norm2(c.q);
     auto rot = [&](const V& x) { return sandwich(c.q, x) / qn; };
@@ -133,8 +133,10 @@ struct View {
     void fit(const std::vector<V>& pts) {
         double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
         for (const V& p : pts) {
-            x0 = std::min(x0, dot(p, e1)); x1 = std::max(x1, dot(p, e1));
-            y0 = std::min(y0, dot(p, e2)); y1 = std::max(y1, dot(p, e2));
+            x0 = std::min(x0, dot(p, e1));
+            x1 = std::max(x1, dot(p, e1));
+            y0 = std::min(y0, dot(p, e2));
+            y1 = std::max(y1, dot(p, e2));
         }
         cx = (x0 + x1) / 2;
         cy = (y0 + y1) / 2;
@@ -154,13 +156,15 @@ std::string polyline(const View& w, const std::vector<V>& pts, const std::string
     return s + "\"/>\n";
 }
 std::string line(const View& w, const V& a, const V& b, const std::string& color, double width = 2) {
-    return "<line x1=\"" + f2(w.x(a)) + "\" y1=\"" + f2(w.y(a)) + "\" x2=\"" + f2(w.x(b)) + "\" y2=\"" + f2(w.y(b)) +
-           "\" stroke=\"" + color + "\" stroke-width=\"" + f2(width) + "\"/>\n";
+    return "<line x1=\"" + f2(w.x(a)) + "\" y1=\"" + f2(w.y(a)) + "\" x2=\"" + f2(w.x(b)) + "\" y2=\"" + f2(w.y(b)) + "\" stroke=\"" + color +
+           "\" stroke-width=\"" + f2(width) + "\"/>\n";
 }
 /// A labelled point; the label has a white halo (drawn last, it stays readable over any line).
 std::string dot_at(const View& w, const V& p, const std::string& color, const std::string& label, std::string& labels) {
-    labels += "<text x=\"" + f2(w.x(p) + 6) + "\" y=\"" + f2(w.y(p) - 6) + "\" font-size=\"13\" stroke=\"#fff\" stroke-width=\"3\" "
-              "paint-order=\"stroke\">" + label + "</text>\n";
+    labels += "<text x=\"" + f2(w.x(p) + 6) + "\" y=\"" + f2(w.y(p) - 6) +
+              "\" font-size=\"13\" stroke=\"#fff\" stroke-width=\"3\" "
+              "paint-order=\"stroke\">" +
+              label + "</text>\n";
     return "<circle cx=\"" + f2(w.x(p)) + "\" cy=\"" + f2(w.y(p)) + "\" r=\"4\" fill=\"" + color + "\"/>\n";
 }
 /// A polyline on the unit sphere, its hidden half (facing away from the viewer) fainter and dashed.
@@ -170,8 +174,9 @@ std::string sphere_polyline(const View& w, const std::vector<V>& pts, const std:
     bool front = !pts.empty() && w.front(pts[0]);
     auto flush = [&]() {
         if (run.size() >= 2)
-            out += polyline(w, run, "stroke=\"" + color + "\" stroke-width=\"" + f2(front ? width : 0.6 * width) + "\"" +
-                                        (front ? std::string() : " stroke-opacity=\"0.35\" stroke-dasharray=\"4 3\""));
+            out += polyline(w, run,
+                            "stroke=\"" + color + "\" stroke-width=\"" + f2(front ? width : 0.6 * width) + "\"" +
+                                (front ? std::string() : " stroke-opacity=\"0.35\" stroke-dasharray=\"4 3\""));
         run.clear();
     };
     for (const V& p : pts) {
@@ -192,8 +197,10 @@ std::string axis_triad(const View& w) {
     const V e[3] = {V::i(), V::j(), V::k()};
     for (int a = 0; a < 3; ++a) {
         const double dx = 22 * dot(e[a], w.e1), dy = -22 * dot(e[a], w.e2);
-        out += "<line x1=\"40\" y1=\"360\" x2=\"" + f2(40 + dx) + "\" y2=\"" + f2(360 + dy) + "\" stroke=\"#555\" stroke-width=\"1.5\"/>"
-               "<text x=\"" + f2(40 + 1.45 * dx - 4) + "\" y=\"" + f2(360 + 1.45 * dy + 4) + "\" font-size=\"11\" fill=\"#555\">" + names[a] + "</text>\n";
+        out += "<line x1=\"40\" y1=\"360\" x2=\"" + f2(40 + dx) + "\" y2=\"" + f2(360 + dy) +
+               "\" stroke=\"#555\" stroke-width=\"1.5\"/>"
+               "<text x=\"" +
+               f2(40 + 1.45 * dx - 4) + "\" y=\"" + f2(360 + 1.45 * dy + 4) + "\" font-size=\"11\" fill=\"#555\">" + names[a] + "</text>\n";
     }
     return out;
 }
@@ -220,19 +227,20 @@ std::string legend(const std::vector<std::pair<std::string, std::string>>& rows,
                       "\" fill=\"#fff\" fill-opacity=\"0.9\" stroke=\"#bbb\"/>\n";
     for (std::size_t k = 0; k < rows.size(); ++k) {
         const double y = top + 13 + 15.0 * static_cast<double>(k);
-        out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" + rows[k].first +
-               "\" stroke-width=\"2.5\"/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second + "</text>\n";
+        out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" +
+               rows[k].first + "\" stroke-width=\"2.5\"/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second +
+               "</text>\n";
     }
     return out;
 }
 /// A camera frame: the optical axis -o (towards the origin) red, u green, v blue.
 std::string triad(const View& w, const Pose& p, double len) {
-    return line(w, p.p, p.p - len * p.o, "#c0392b") + line(w, p.p, p.p + len * p.u, "#27ae60") +
-           line(w, p.p, p.p + len * p.v, "#2e86c1");
+    return line(w, p.p, p.p - len * p.o, "#c0392b") + line(w, p.p, p.p + len * p.u, "#27ae60") + line(w, p.p, p.p + len * p.v, "#2e86c1");
 }
 
 std::string svg_open(const std::string& id, const std::string& title) {
-    return "<figure><svg id=\"" + id + "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"400\" viewBox=\"0 0 400 400\">"
+    return "<figure><svg id=\"" + id +
+           "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"400\" viewBox=\"0 0 400 400\">"
            "<rect width=\"400\" height=\"400\" fill=\"#fbfbfb\" stroke=\"#ccc\"/>\n" +
            "<title>" + title + "</title>\n";
 }
@@ -248,7 +256,6 @@ std::string esc(const std::string& s) {
     }
     return o;
 }
-
 
 std::string verdict_span(const std::string& v) { return "<span class=\"" + esc(v) + "\">" + esc(v) + "</span>"; }
 
@@ -322,7 +329,8 @@ std::string curve_figures(const Curve& c, int n) {
         for (double dx : {0.0, 20.0, 45.0}) avoid.push_back(d + (dx / w2.s) * w2.e1 + (8 / w2.s) * w2.e2);
     avoid.push_back(V(0, 0, 0));
     out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
-    out += "</svg><figcaption>Figure 2" + letter + ": the camera path r(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
+    out += "</svg><figcaption>Figure 2" + letter +
+           ": the camera path r(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
     // Figure 3: the camera motion sampled along the path
     labels.clear();
     out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
@@ -330,7 +338,8 @@ std::string curve_figures(const Curve& c, int n) {
     out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
     for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
     out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
-    out += "</svg><figcaption>Figure 3" + letter + ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
+    out += "</svg><figcaption>Figure 3" + letter +
+           ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
     return out;
 }
 
@@ -359,7 +368,8 @@ std::string spline_figure(const std::vector<Curve>& cs) {
     for (std::size_t k = 0; k < cs.size(); ++k) out += dot_at(w, pose(cs[k], 0).p, "#34495e", "node " + std::to_string(k), labels);
     if (!cs.empty()) out += dot_at(w, pose(cs.back(), 1).p, "#34495e", "node " + std::to_string(cs.size()), labels);
     out += axis_triad(w) + legend({{"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}}) + labels;
-    return out + "</svg><figcaption>The whole motion: every segment's chosen curve, with the camera frames every quarter segment.</figcaption></figure>\n";
+    return out +
+           "</svg><figcaption>The whole motion: every segment's chosen curve, with the camera frames every quarter segment.</figcaption></figure>\n";
 }
 
 struct Report {
@@ -396,7 +406,9 @@ std::string case_section(const Jv& claims) {
             bool first = true;
             for (const auto& m : signs.members) {
                 const std::string shown = m.second.is(Jv::Kind::boolean) ? (m.second.boolean ? ": true" : ": false")
-                                          : m.second.text == "1" ? " &gt; 0" : m.second.text == "-1" ? " &lt; 0" : " = 0";
+                                          : m.second.text == "1"         ? " &gt; 0"
+                                          : m.second.text == "-1"        ? " &lt; 0"
+                                                                         : " = 0";
                 h += (first ? "" : ", ") + esc(m.first) + shown;
                 first = false;
             }
@@ -412,16 +424,18 @@ std::string disagreements(const Jv& agreement) {
     if (!agreement.is(Jv::Kind::object)) return "<p>Not compared: the certificate records no double run to compare.</p>\n";
     std::string h;
     for (const Jv& d : at(at(agreement, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
-    const std::string head = "<p>An annotation, no part of the verdict, derived by the checker from the double run the certificate records (a record of "
-                             "what a plain double implementation computed: the checker does not run it again): " +
-                             esc(str(at(agreement, "statement"))) + " &mdash; " +
-                             (at(agreement, "agrees").boolean ? "it does" : "it does not") + ".</p>\n";
+    const std::string head =
+        "<p>An annotation, no part of the verdict, derived by the checker from the double run the certificate records (a record of "
+        "what a plain double implementation computed: the checker does not run it again): " +
+        esc(str(at(agreement, "statement"))) + " &mdash; " + (at(agreement, "agrees").boolean ? "it does" : "it does not") + ".</p>\n";
     return head + (h.empty() ? "<p>Nowhere: every decision of the double run matched the certified one.</p>\n" : "<ul>\n" + h + "</ul>\n");
 }
 
 std::string checker_section(const Verification& v) {
     if (v.ok()) {
-        std::string h = "<p class=\"proved\">Checked: the checker (rmdf-verify) derives every claim below from the statement and the witness, field for field.</p>\n<ul>";
+        std::string h =
+            "<p class=\"proved\">Checked: the checker (rmdf-verify) derives every claim below from the statement and the witness, field for "
+            "field.</p>\n<ul>";
         for (const std::string& c : v.checked) h += "<li>" + esc(c) + "</li>";
         return h + "</ul>\n";
     }
@@ -433,17 +447,20 @@ std::string checker_section(const Verification& v) {
 }
 
 std::string annotations_section(const Jv& ann) {
-    std::string h = "<p><b>Records, not checked</b>: what the certifier wrote beside the claims; nothing above rests on them. The double run's "
-                    "k, A and W are what it computed (the residual of (12) and the bound of sup |u' &middot; v| are derived from that A by the "
-                    "checker); every enclosure of the true values is checked to contain them; the stages and the toolkit are read, not used. ";
+    std::string h =
+        "<p><b>Records, not checked</b>: what the certifier wrote beside the claims; nothing above rests on them. The double run's "
+        "k, A and W are what it computed (the residual of (12) and the bound of sup |u' &middot; v| are derived from that A by the "
+        "checker); every enclosure of the true values is checked to contain them; the stages and the toolkit are read, not used. ";
     h += "toolkit " + esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
     const Jv& dr = at(ann, "double_run");
     if (dr.is(Jv::Kind::object)) {
-        h += "<p>The double run: " + (at(dr, "failure").is(Jv::Kind::null) ? std::to_string(at(dr, "solutions").items.size()) + " solution(s)"
-                                                                          : "failed: " + esc(str(at(dr, "failure")))) + ".</p>\n<ul>";
+        h += "<p>The double run: " +
+             (at(dr, "failure").is(Jv::Kind::null) ? std::to_string(at(dr, "solutions").items.size()) + " solution(s)"
+                                                   : "failed: " + esc(str(at(dr, "failure")))) +
+             ".</p>\n<ul>";
         for (const Jv& s : at(dr, "solutions").items)
-            h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) +
-                 ", residual of (12) " + esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' . v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
+            h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) + ", residual of (12) " +
+                 esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' . v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
         h += "</ul>\n";
     }
     const Jv& st = at(ann, "stages");
@@ -539,7 +556,8 @@ std::string audit_body(const Jv& cert) {
 
 std::string data_section(const Jv& cert) {
     std::string h = "<h2>Statement</h2>\n<p>The input as given:</p><pre>" + esc(str(at(at(cert, "statement"), "input"))) + "</pre>\n";
-    if (at(at(cert, "statement"), "curve").is(Jv::Kind::string)) h += "<p>The audited curve as given:</p><pre>" + esc(str(at(at(cert, "statement"), "curve"))) + "</pre>\n";
+    if (at(at(cert, "statement"), "curve").is(Jv::Kind::string))
+        h += "<p>The audited curve as given:</p><pre>" + esc(str(at(at(cert, "statement"), "curve"))) + "</pre>\n";
     h += "<p>Options: " + esc(canonical(at(at(cert, "statement"), "options"))) + "</p>\n";
     if (!at(cert, "parsed").is(Jv::Kind::null)) h += "<p>As parsed (exact):</p><pre>" + esc(canonical(at(cert, "parsed"))) + "</pre>\n";
     return h;
@@ -575,9 +593,9 @@ std::string markdown_report(const std::string& text) {
     const Report r = read(text);
     std::ostringstream m;
     m << "# rmdf certificate (" << r.kind << "): " << str(at(r.cert, "verdict")) << "\n\n";
-    m << (r.check.ok() ? "Checked: the checker derives every claim below, field for field.\n"
-                       : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + r.check.undecidable + "\n"
-                                                                               : "The checker rejects this certificate: nothing below is established.\n");
+    m << (r.check.ok()                                            ? "Checked: the checker derives every claim below, field for field.\n"
+          : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + r.check.undecidable + "\n"
+                                                                  : "The checker rejects this certificate: nothing below is established.\n");
     // a table cell holds no bare "|" (|A(t)|^2 in a statement would split the row)
     auto cell = [](const std::string& x) {
         std::string out;

@@ -36,8 +36,8 @@ std::string tick_text(double v, double step) {
 
 struct Scale {
     bool log = false;
-    double lo = 0, hi = 1;   // in data units (log: exponents)
-    double p0 = 0, p1 = 1;   // pixels
+    double lo = 0, hi = 1;  // in data units (log: exponents)
+    double p0 = 0, p1 = 1;  // pixels
     double at(double v) const {
         const double u = log ? std::log10(v) : v;
         return p0 + (p1 - p0) * (u - lo) / (hi - lo);
@@ -157,9 +157,14 @@ std::string svg_plot(const std::string& title, Plot_axis xa, Plot_axis ya, const
     for (std::size_t s = 0; s < series.size(); ++s) {
         const Plot_series& p = series[s];
         const double cy = ly + 14 + 18.0 * static_cast<double>(s);
-        if (p.line) h << "<line x1=\"" << L + 14 << "\" y1=\"" << cy - 4 << "\" x2=\"" << L + 30 << "\" y2=\"" << cy - 4 << "\" stroke=\"" << p.color << "\" stroke-width=\"2\"/>";
-        else h << "<circle cx=\"" << L + 22 << "\" cy=\"" << cy - 4 << "\" r=\"4\" " << (p.hollow ? "fill=\"none\" stroke=\"" + p.color + "\"" : "fill=\"" + p.color + "\"") << "/>";
-        h << "<text x=\"" << L + 36 << "\" y=\"" << cy << "\">" << esc(p.name) << (hidden[s] ? " (" + std::to_string(hidden[s]) + " not drawn: <= 0)" : "") << "</text>";
+        if (p.line)
+            h << "<line x1=\"" << L + 14 << "\" y1=\"" << cy - 4 << "\" x2=\"" << L + 30 << "\" y2=\"" << cy - 4 << "\" stroke=\"" << p.color
+              << "\" stroke-width=\"2\"/>";
+        else
+            h << "<circle cx=\"" << L + 22 << "\" cy=\"" << cy - 4 << "\" r=\"4\" "
+              << (p.hollow ? "fill=\"none\" stroke=\"" + p.color + "\"" : "fill=\"" + p.color + "\"") << "/>";
+        h << "<text x=\"" << L + 36 << "\" y=\"" << cy << "\">" << esc(p.name)
+          << (hidden[s] ? " (" + std::to_string(hidden[s]) + " not drawn: <= 0)" : "") << "</text>";
     }
     h << "</svg>";
     return h.str();

@@ -32,8 +32,7 @@ template <class T> double dbl(const T& x) { return Scalar_traits<T>::to_double(x
 template <class T> double dist(const Vec3<T>& a, const Vec3<T>& b) { return dbl(norm(a - b)); }
 
 /// A uniformly random rotation, from a normalised Gaussian quaternion (computed in T).
-template <class T>
-Mat3<T> random_rotation(std::mt19937_64& rng) {
+template <class T> Mat3<T> random_rotation(std::mt19937_64& rng) {
     std::normal_distribution<double> g;
     Quat<T> q(T(g(rng)), T(g(rng)), T(g(rng)), T(g(rng)));
     q = q / Scalar_traits<T>::sqrt(norm2(q));
@@ -44,8 +43,7 @@ Mat3<T> random_rotation(std::mt19937_64& rng) {
 /// Random segment data: frames exactly orthonormal in T (columns of rotations),
 /// distances in [0.5, 3], a tangent at least 0.3 rad away from o_i.
 /// Well-conditioned: |o_i . o_f| <= 0.8.
-template <class T>
-Segment<T> random_segment(std::mt19937_64& rng) {
+template <class T> Segment<T> random_segment(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     for (;;) {
         const Mat3<T> Ri = random_rotation<T>(rng), Rf = random_rotation<T>(rng);
@@ -95,8 +93,7 @@ template <> inline Segment<double> evaluate_as<double>(const Segment_input& s) {
 template <> inline Segment<Mpfr> evaluate_as<Mpfr>(const Segment_input& s) { return evaluate_mpfr(s); }
 
 /// prepare + construct with the default options.
-template <class T>
-struct Built {
+template <class T> struct Built {
     Prepared<T> p;
     Construction<T> c;
     explicit Built(const Segment<T>& s, double tol = 1e-5) {

@@ -35,7 +35,7 @@ Curve curve_of(const Audited_curve& a) {
 /// |B(t)| = 0: the frame is undefined there.
 bool frame_at(const Curve& c, const Rational& t, VR (&f)[3]) {
     const Rational u = 1 - t;
-    auto at = [&](const QR (&C)[3]) {
+    auto at = [&](const QR(&C)[3]) {
         QR x;
         for (int k = 0; k < 4; ++k) x[k] = u * u * C[0][k] + 2 * u * t * C[1][k] + t * t * C[2][k];
         return x;
@@ -95,14 +95,16 @@ bool recovered_A(Reader& rd, const Jv& w, const Audited_curve& given, Curve& g, 
     for (int k = 0; k < 5 && same; ++k)
         for (int c = 0; c < 3; ++c) same = same && P[k][c] == s * given.control_points[k][c];
     if (!same) rd.reject("witness.recovered.A", "does not give the audited control points (11) up to a positive factor");
-    if (norm2(g.A[0]) == 0 || norm2(g.A[2]) == 0 || !W_of_A(g.A, g.W)) rd.reject("witness.recovered.A", "A0 or A2 is zero, or W of (14) is undefined");
+    if (norm2(g.A[0]) == 0 || norm2(g.A[2]) == 0 || !W_of_A(g.A, g.W))
+        rd.reject("witness.recovered.A", "A0 or A2 is zero, or W of (14) is undefined");
     return true;
 }
 
 }  // namespace
 
 void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
-    rd.object(root, "certificate", {"format", "version", "kind", "statement", "parsed", "witness", "claims", "reference", "verdict", "annotations", "digests"},
+    rd.object(root, "certificate",
+              {"format", "version", "kind", "statement", "parsed", "witness", "claims", "reference", "verdict", "annotations", "digests"},
               {"signature"});
     const Jv& stj = rd.object(rd.member(root, "certificate", "statement"), "statement", {"input", "curve", "options"});
     Segment_statement st = read_options(rd, stj, "statement");
@@ -117,17 +119,19 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
     } catch (const Input_error& e) {
         rd.reject("statement.curve", std::string("does not read as a curve: ") + e.what());
     }
-    compare(rd, rd.member(root, "certificate", "parsed"), to_jv(nlohmann::json{{"data", nlohmann::json::parse(canonical(parsed_of(st.in)))}, {"curve", parsed_json(given)}}),
-            "parsed");
+    compare(rd, rd.member(root, "certificate", "parsed"),
+            to_jv(nlohmann::json{{"data", nlohmann::json::parse(canonical(parsed_of(st.in)))}, {"curve", parsed_json(given)}}), "parsed");
     const Jv& wit = rd.object(rd.member(root, "certificate", "witness"), "witness", {"recovered", "reference"});
     const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "reference", "comparisons"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
-    const Jv& aref = rd.object(rd.member(ann, "annotations", "reference"), "annotations.reference", {"double_run", "double_agreement", "enclosures", "stages"});
+    const Jv& aref =
+        rd.object(rd.member(ann, "annotations", "reference"), "annotations.reference", {"double_run", "double_agreement", "enclosures", "stages"});
     check_stages(rd, rd.member(aref, "annotations.reference", "stages"), "annotations.reference.stages");
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
     // the reference: the certified interpolants of the data, checked as a segment certificate
-    const Segment_result ref = check_segment(rd, st, Pin{}, rd.member(wit, "witness", "reference"), aref, "witness.reference", "annotations.reference", v.checked);
+    const Segment_result ref =
+        check_segment(rd, st, Pin{}, rd.member(wit, "witness", "reference"), aref, "witness.reference", "annotations.reference", v.checked);
     compare(rd, rd.member(root, "certificate", "reference"), Jv::object({{"claims", ref.claims}, {"verdict", js(ref.verdict)}}), "reference");
     const Data_facts facts = derive_data_facts(st.in, st.tolerance);
     // the audited curve
@@ -137,7 +141,9 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
     const Jv& rec = rd.member(wit, "witness", "recovered");
     if (given.by_control_points) {
         const Preimage pre = recover_preimage(quartic_from_control_points(given.control_points));
-        const std::string verdict = pre.status == Preimage::Status::found ? "proved" : pre.status == Preimage::Status::not_p_curve ? "refuted" : "undecided";
+        const std::string verdict = pre.status == Preimage::Status::found         ? "proved"
+                                    : pre.status == Preimage::Status::not_p_curve ? "refuted"
+                                                                                  : "undecided";
         Jv ev = Jv::object({{"reason", js(pre.reason)}});
         if (pre.status == Preimage::Status::found) {
             Rational s;
@@ -152,8 +158,11 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         claims.push(make_claim("pythagorean", audit_statement("pythagorean"), verdict, exact_rational, ev));
         if (!have_A) {
             const Positivity pn = positive_on_unit_interval(norm2(quartic_from_control_points(given.control_points)));
-            claims.push(make_claim("r-nonvanishing", "|r(t)| > 0 on [0, 1]", !pn.decided ? "undecided" : pn.positive ? "proved" : "refuted", exact_rational,
-                                   Jv::object({{"method", js(pn.method)}, {"evidence", js(pn.evidence)}})));
+            claims.push(make_claim("r-nonvanishing", "|r(t)| > 0 on [0, 1]",
+                                   !pn.decided   ? "undecided"
+                                   : pn.positive ? "proved"
+                                                 : "refuted",
+                                   exact_rational, Jv::object({{"method", js(pn.method)}, {"evidence", js(pn.evidence)}})));
         }
     } else if (!rec.is(Jv::Kind::null)) {
         rd.reject("witness.recovered", "a curve given by A has no recovered A: expected null");
@@ -182,7 +191,8 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         const Lazy scale = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f;
         Jv comparisons = Jv::array();
         bool any = false, refused = false;
-        for (int b = 0; b < 2; ++b) refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
+        for (int b = 0; b < 2; ++b)
+            refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
         for (const Curve& r : ref.curves) {
             bool m = false;
             comparisons.push(compare(facts, g, r, scale, turn, m));
@@ -208,8 +218,10 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         rd.word(rd.member(cmp.items[n], p, "certified_branch"), p + ".certified_branch", {"A", "B"});
         rd.double_number(rd.member(cmp.items[n], p, "max_frame_difference"), p + ".max_frame_difference");
     }
-    v.checked.push_back("statement: the data read as a segment, the curve as an audited curve" + std::string(given.by_control_points ? " by control points" : ""));
-    v.checked.push_back("reference: the certified interpolants of the data, checked as a segment certificate (" + std::to_string(ref.curves.size()) + " curve(s))");
+    v.checked.push_back("statement: the data read as a segment, the curve as an audited curve" +
+                        std::string(given.by_control_points ? " by control points" : ""));
+    v.checked.push_back("reference: the certified interpolants of the data, checked as a segment certificate (" + std::to_string(ref.curves.size()) +
+                        " curve(s))");
     v.checked.push_back("claims: " + std::to_string(claims.items.size()) + " on the audited curve, each derived, field for field (" +
                         std::to_string(arena.exact_signs()) + " signs decided in the exact tower)");
     v.annotations.push_back("reference's double_run, enclosures, stages; comparisons (the certifier's measured frame distances): recorded");

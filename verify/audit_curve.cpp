@@ -47,11 +47,13 @@ void rotation_from_matrix(const json& m, const std::string& f, double tolerance,
     }
     Rational defect = 0;  // max |M M^T - I|
     for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) defect = std::max(defect, Rational(abs(M[a][0] * M[b][0] + M[a][1] * M[b][1] + M[a][2] * M[b][2] - (a == b ? 1 : 0))));
+        for (int b = 0; b < 3; ++b)
+            defect = std::max(defect, Rational(abs(M[a][0] * M[b][0] + M[a][1] * M[b][1] + M[a][2] * M[b][2] - (a == b ? 1 : 0))));
     const Rational det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
                          M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
     if (defect > Rational(tolerance))
-        throw Input_error(f, "not a rotation: max |M M^T - I| = " + decimal_text(defect, 3, Rounding::up) + " exceeds the tolerance (option --tolerance)");
+        throw Input_error(
+            f, "not a rotation: max |M M^T - I| = " + decimal_text(defect, 3, Rounding::up) + " exceeds the tolerance (option --tolerance)");
     if (det < 0) throw Input_error(f, "a reflection (det M < 0), not a rotation");
     c.q = rotation_quaternion(M);
     if (norm2(c.q) == 0) throw Input_error(f, "not a rotation");
@@ -74,8 +76,10 @@ void read_rho(const json& curve, Audited_curve& c) {
         for (const char* f : {"k", "rho0", "rho1", "rhof"})
             if (!j.contains(f)) throw Input_error(std::string("curve.rho.") + f, "missing");
         const std::string kt = j["k"].is_string() ? j["k"].get<std::string>() : "";
-        if (kt.empty() || kt.size() > format::max_degree_digits || kt.find_first_not_of("0123456789") != std::string::npos || (kt.size() > 1 && kt[0] == '0'))
-            throw Input_error("curve.rho.k", "expected the degree k as a whole number (at most " + std::to_string(format::max_degree_digits) + " digits)");
+        if (kt.empty() || kt.size() > format::max_degree_digits || kt.find_first_not_of("0123456789") != std::string::npos ||
+            (kt.size() > 1 && kt[0] == '0'))
+            throw Input_error("curve.rho.k",
+                              "expected the degree k as a whole number (at most " + std::to_string(format::max_degree_digits) + " digits)");
         c.k = mpz_class(kt, 10);
         if (c.k < 2) throw Input_error("curve.rho.k", "the degree k of rho must be at least 2");
         c.rho0 = exact_number(j["rho0"], "curve.rho.rho0");
@@ -119,7 +123,8 @@ Audited_curve read_audited_curve(const json& curve, double tolerance) {
         c.W_given = true;
         if (!curve["W"].is_array() || curve["W"].size() != 3) throw Input_error("curve.W", "expected the three quaternions [W0, W1, W2] of (14)");
         for (int j = 0; j < 3; ++j) c.W[j] = quat(curve["W"][static_cast<std::size_t>(j)], "curve.W[" + std::to_string(j) + "]");
-        if (norm2(c.W[0]) == 0 || norm2(c.W[2]) == 0) throw Input_error("curve.W", "W0 and W2 must be nonzero (the frame (13) is undefined at an end)");
+        if (norm2(c.W[0]) == 0 || norm2(c.W[2]) == 0)
+            throw Input_error("curve.W", "W0 and W2 must be nonzero (the frame (13) is undefined at an end)");
     } else {
         if (norm2(part_1i(c.A[0].conj() * c.A[1])) == 0) throw Input_error("curve.A", "(A0* A1)_{1,i} = 0: W2 of (14) is undefined");
         rmdf_W(c.A, c.W);
@@ -164,8 +169,12 @@ json parsed_json(const Audited_curve& c) {
         for (const VR& x : c.control_points) p.push_back(v(x));
         return {{"control_points", p}, {"rho", rho}};
     }
-    json out = {{"A", {q(c.A[0]), q(c.A[1]), q(c.A[2])}}, {"W", {q(c.W[0]), q(c.W[1]), q(c.W[2])}}, {"W_given", c.W_given},
-                {"rotation_quaternion", q(c.q)}, {"rho", rho}, {"rotation_from_matrix", nullptr}};
+    json out = {{"A", {q(c.A[0]), q(c.A[1]), q(c.A[2])}},
+                {"W", {q(c.W[0]), q(c.W[1]), q(c.W[2])}},
+                {"W_given", c.W_given},
+                {"rotation_quaternion", q(c.q)},
+                {"rho", rho},
+                {"rotation_from_matrix", nullptr}};
     if (c.from_matrix)
         out["rotation_from_matrix"] = {{"orthogonality_defect", c.matrix_defect.get_str()}, {"max_abs_R_q_minus_M", c.matrix_distance.get_str()}};
     return out;

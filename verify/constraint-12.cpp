@@ -17,8 +17,8 @@ Jv constraint_12_claim(const std::vector<Curve>& curves, bool audit, const Curve
         if (m != 0) notes.fault(n, "constraint-12 fails: the residual of (12) is " + up(m) + " in absolute value, not 0");
         c12.push(jo({{"branch", js(std::string(1, curves[n].branch))}, {"residual_zero", jb(m == 0)}, {"residual_max_abs", js(text(m))}}));
     }
-    return make_claim("constraint-12", curve_statement(audit, "constraint-12", constraint_12_statement()), c12_ok ? "proved" : "refuted", exact_rational,
-                      jo({{"branches", c12}}));
+    return make_claim("constraint-12", curve_statement(audit, "constraint-12", constraint_12_statement()), c12_ok ? "proved" : "refuted",
+                      exact_rational, jo({{"branches", c12}}));
 }
 
 }  // namespace rmdf::verify_detail

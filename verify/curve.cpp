@@ -74,8 +74,6 @@ Ends curve_ends(const Curve& c) {
 Poly A_norm2(const Curve& c) { return norm2(quadratic(c.A)); }
 Poly B_norm2(const Curve& c) { return norm2(quadratic(c.A) * quadratic(c.W).conj()); }
 
-Positivity rho_positive(const Curve& c) {
-    return c.compact() ? compact_rho_positive(c.k, c.rho0, c.rho1, c.rhof) : positive_bernstein(c.list);
-}
+Positivity rho_positive(const Curve& c) { return c.compact() ? compact_rho_positive(c.k, c.rho0, c.rho1, c.rhof) : positive_bernstein(c.list); }
 
 }  // namespace rmdf::verify_detail

@@ -47,7 +47,6 @@ bool W_of_A(const QR (&A)[3], QR (&W)[3]);
 /// The residual A1 i A1* - vect(A2 i A0*) of (12).
 VR residual_12(const QR (&A)[3]);
 
-
 /// |A(t)|^2 = |r(t)| (Proposition 2) and |B(t)|^2.
 Poly A_norm2(const Curve& c);
 Poly B_norm2(const Curve& c);

@@ -19,8 +19,8 @@ LV unit(const LV& a) { return a / norm(a); }
 
 /// The tool's own checks of one frame (p, u, v) against the tolerance (docs/commands.md); "" when
 /// it passes.  The defects are recorded either way.
-std::string check_frame(const LV& p, const LV& u, const LV& v, const std::string& end, const Rational& tol,
-                        std::array<Lazy, 8>& d, LV& o, LV& uc, LV& vc) {
+std::string check_frame(const LV& p, const LV& u, const LV& v, const std::string& end, const Rational& tol, std::array<Lazy, 8>& d, LV& o, LV& uc,
+                        LV& vc) {
     const std::string fp = "p_" + end, fu = "u_" + end, fv = "v_" + end;
     if (norm2(p).sign() == 0) return fp + ": zero vector (the distance |p| must be positive)";
     if (norm2(u).sign() == 0) return fu + ": zero vector";
@@ -36,13 +36,13 @@ std::string check_frame(const LV& p, const LV& u, const LV& v, const std::string
     d[7] = norm(vc - v);
     if (h.sign() < 0) return fu + ", " + fv + ": the frame (p/|p|, u, v) is left-handed: u x v must equal o = p/|p|";
     const Lazy t(tol);
-    const char* what[6] = {"not a unit vector: |u|^2 - 1", "not a unit vector: |v|^2 - 1", "not orthogonal: u . v",
+    const char* what[6] = {"not a unit vector: |u|^2 - 1",       "not a unit vector: |v|^2 - 1",       "not orthogonal: u . v",
                            "not orthogonal to o = p/|p|: u . o", "not orthogonal to o = p/|p|: v . o", "(u x v) . o - 1"};
     const std::string field[6] = {fu, fv, fu + ", " + fv, fu, fv, fu + ", " + fv};
     for (int k = 0; k < 6; ++k)
         if ((Scalar_traits<Lazy>::abs(d[static_cast<std::size_t>(k)]) - t).sign() > 0)
-            return field[k] + ": " + what[k] + " = " + decimal_text(d[static_cast<std::size_t>(k)], 3, Rounding::away) +
-                   " exceeds the tolerance " + decimal_text(tol, 3, Rounding::up);
+            return field[k] + ": " + what[k] + " = " + decimal_text(d[static_cast<std::size_t>(k)], 3, Rounding::away) + " exceeds the tolerance " +
+                   decimal_text(tol, 3, Rounding::up);
     return "";
 }
 
@@ -57,10 +57,10 @@ void true_interpolant(const Data_facts& s, const LV& w, Branch_facts& b) {
     const Lazy w1i = w1.x, w1g = dot(w1, s.g), w2g = dot(w2, s.g);
     const Lazy X = (w1g * w1g + w2g * w2g) / (w1i * w1i * w2g * w2g);  // sqrt(lambda), (33)
     b.lambda = X * X;
-    const Lazy lq = X.sqrt();  // lambda^(1/4)
-    b.cos_phi1 = Lazy(1) / (lq * w1i);           // (32), phi0 = 0
+    const Lazy lq = X.sqrt();           // lambda^(1/4)
+    b.cos_phi1 = Lazy(1) / (lq * w1i);  // (32), phi0 = 0
     b.sin_phi1 = -w1g / (lq * w2g * w1i);
-    b.A[0] = LQ::pure(i);                        // (18)
+    b.A[0] = LQ::pure(i);  // (18)
     b.A[2] = X * (LQ::pure(s.n2) * LQ::complex(b.cos_beta, b.sin_beta));
     b.A[1] = lq * (LQ::pure(w1) * LQ::complex(b.cos_phi1, b.sin_phi1));  // (23)
     b.mu = Lazy(4) * dot(cross(w1, w2), i) / (w1i * w2g);                // (34)
@@ -72,9 +72,9 @@ void true_interpolant(const Data_facts& s, const LV& w, Branch_facts& b) {
 void branches(Data_facts& s, const LV& v_f_std) {
     const LV i = LV::i(), j = LV::j(), k = LV::k();
     const LV j2 = Lazy(2) * dot(j, s.n2) * s.n2 - j, k2 = Lazy(2) * dot(k, s.n2) * s.n2 - k;  // (38)
-    const Lazy delta = s.n2.x;  // (39): n0 = i
-    const Lazy cos_2eta_hat = Lazy(2) * delta * delta - Lazy(1);  // (40)
-    const Lazy S = -dot(j2, v_f_std), C = dot(k2, v_f_std);        // (49): (sin 2eta, cos 2eta)
+    const Lazy delta = s.n2.x;                                                                // (39): n0 = i
+    const Lazy cos_2eta_hat = Lazy(2) * delta * delta - Lazy(1);                              // (40)
+    const Lazy S = -dot(j2, v_f_std), C = dot(k2, v_f_std);                                   // (49): (sin 2eta, cos 2eta)
     s.j2_dot_vf = (-S).sign();
     s.S_sign = S.sign();
     s.k2vf_minus_cos = (C - cos_2eta_hat).sign();
@@ -92,7 +92,7 @@ void branches(Data_facts& s, const LV& v_f_std) {
         B.sin_beta = s_eta / r;
         B.w = B.cos_beta * s.n2 + B.sin_beta * cross(s.n2, i);  // (22)
         const LV& w = B.w;
-        B.admissible = dot(w, s.f).sign();                              // (35) (and its footnote at o_f = -i)
+        B.admissible = dot(w, s.f).sign();  // (35) (and its footnote at o_f = -i)
         if (B.admissible <= 0) continue;
         true_interpolant(s, w, B);
         // (46): rho_1 > 0 iff k > q with q = -mu s_i / c_i, mu = 4 (|w| - w . i) / (w . f_i) (docs/derivations.md)

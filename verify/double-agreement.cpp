@@ -25,15 +25,17 @@ Double_record read_double_run(Seg& s, const Jv& v) {
     d.failed = !f.is(Jv::Kind::null);
     if (d.failed) d.failure = rd.string(f, p + ".failure", 1000);
     const Jv& sols = rd.array(rd.member(v, p, "solutions"), p + ".solutions", 0, d.failed ? 0 : 2);
-    const Jv& dec = rd.object(rd.member(v, p, "decisions"), p + ".decisions", {}, {decision_names[0], decision_names[1], decision_names[2], decision_names[3],
-                                                                                  decision_names[4], decision_names[5], decision_names[6], decision_names[7],
-                                                                                  decision_names[8], decision_names[9]});
+    const Jv& dec = rd.object(rd.member(v, p, "decisions"), p + ".decisions", {},
+                              {decision_names[0], decision_names[1], decision_names[2], decision_names[3], decision_names[4], decision_names[5],
+                               decision_names[6], decision_names[7], decision_names[8], decision_names[9]});
     for (const char* name : decision_names)
         if (const Jv* x = dec.find(name)) d.decisions.emplace_back(name, static_cast<int>(rd.integer(*x, p + ".decisions." + name, -1, 1)));
     const Jv& pr = d.failed ? rd.object(rd.member(v, p, "predicates"), p + ".predicates", {})
-                            : rd.object(rd.member(v, p, "predicates"), p + ".predicates", {predicate_names[0], predicate_names[1], predicate_names[2], predicate_names[3]});
+                            : rd.object(rd.member(v, p, "predicates"), p + ".predicates",
+                                        {predicate_names[0], predicate_names[1], predicate_names[2], predicate_names[3]});
     for (int k = 0; k < 4 && !d.failed; ++k)
-        d.predicates[static_cast<std::size_t>(k)] = {predicate_names[k], rd.double_number(rd.member(pr, p + ".predicates", predicate_names[k]), p + ".predicates." + predicate_names[k])};
+        d.predicates[static_cast<std::size_t>(k)] = {
+            predicate_names[k], rd.double_number(rd.member(pr, p + ".predicates", predicate_names[k]), p + ".predicates." + predicate_names[k])};
     for (std::size_t n = 0; n < sols.items.size(); ++n) {
         const std::string q = p + ".solutions[" + std::to_string(n) + "]";
         const Jv& x = rd.object(sols.items[n], q, {"branch", "k", "a_exponent", "A", "W", "residual_12_max_abs", "sup_abs_u_prime_dot_v_bound"});
@@ -46,8 +48,12 @@ Double_record read_double_run(Seg& s, const Jv& v) {
         for (int j = 0; j < 3; ++j)
             for (int c = 0; c < 4; ++c) {
                 const std::string jc = "[" + std::to_string(j) + "][" + std::to_string(c) + "]";
-                ds.A[j][c] = rd.double_number(rd.array_of(A.items[static_cast<std::size_t>(j)], q + ".A[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], q + ".A" + jc);
-                ds.W[j][c] = rd.double_number(rd.array_of(W.items[static_cast<std::size_t>(j)], q + ".W[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], q + ".W" + jc);
+                ds.A[j][c] = rd.double_number(
+                    rd.array_of(A.items[static_cast<std::size_t>(j)], q + ".A[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)],
+                    q + ".A" + jc);
+                ds.W[j][c] = rd.double_number(
+                    rd.array_of(W.items[static_cast<std::size_t>(j)], q + ".W[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)],
+                    q + ".W" + jc);
             }
         // derived from the recorded values: they must be what they are
         const VR res = residual_12(ds.A);
@@ -55,7 +61,8 @@ Double_record read_double_run(Seg& s, const Jv& v) {
         for (int c = 0; c < 3; ++c) m = std::max(m, Rational(abs(res[c])));
         compare(rd, rd.member(x, q, "residual_12_max_abs"), js(up(m)), q + ".residual_12_max_abs");
         const Sup_bound b = sup_rm_ratio(ds.A, ds.W);
-        compare(rd, rd.member(x, q, "sup_abs_u_prime_dot_v_bound"), js(b.unbounded ? "unbounded" : up(Rational(2 * b.upper))), q + ".sup_abs_u_prime_dot_v_bound");
+        compare(rd, rd.member(x, q, "sup_abs_u_prime_dot_v_bound"), js(b.unbounded ? "unbounded" : up(Rational(2 * b.upper))),
+                q + ".sup_abs_u_prime_dot_v_bound");
         d.solutions.push_back(ds);
     }
     return d;
@@ -103,7 +110,8 @@ Jv double_agreement(const Seg& s, const Double_record& d) {
             diffs.push(jo({{"predicate", js(predicate_names[k])}, {"double_sign", ji(dsign[k])}, {"certified_sign", ji(cert_signs[k])}}));
     }
     const int dprop = Proposition_case{dsign[0], dsign[1]}.which();
-    if (dprop != s.facts.proposition()) diffs.push(jo({{"proposition", js("which applies")}, {"double", ji(dprop)}, {"certified", ji(s.facts.proposition())}}));
+    if (dprop != s.facts.proposition())
+        diffs.push(jo({{"proposition", js("which applies")}, {"double", ji(dprop)}, {"certified", ji(s.facts.proposition())}}));
     bool same = d.solutions.size() == s.curves.size();
     for (const Curve& c : s.curves) {
         Rational scale = 1;  // relative to max(1, the largest |coefficient|)

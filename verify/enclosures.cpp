@@ -63,8 +63,10 @@ void check_enclosures(Seg& s, const Jv& v) {
         for (int j = 0; j < 3; ++j, aj = aj * a)
             for (int c = 0; c < 4; ++c) {
                 const std::string jc = "[" + std::to_string(j) + "][" + std::to_string(c) + "]";
-                meets(rd.array_of(EA.items[static_cast<std::size_t>(j)], q + ".A[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], aj * f.A[j][c], q + ".A" + jc);
-                meets(rd.array_of(EW.items[static_cast<std::size_t>(j)], q + ".W[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)], aj * W[j][c], q + ".W" + jc);
+                meets(rd.array_of(EA.items[static_cast<std::size_t>(j)], q + ".A[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)],
+                      aj * f.A[j][c], q + ".A" + jc);
+                meets(rd.array_of(EW.items[static_cast<std::size_t>(j)], q + ".W[" + std::to_string(j) + "]", 4).items[static_cast<std::size_t>(c)],
+                      aj * W[j][c], q + ".W" + jc);
             }
     }
 }

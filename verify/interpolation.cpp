@@ -21,8 +21,14 @@ std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e, const Turn* turn)
         const LV a1 = turn->c * u1 + turn->s * v1, b1 = turn->c * v1 - turn->s * u1;
         u0 = a0, v0 = b0, u1 = a1, v1 = b1;
     }
-    return {norm(L(e.p0) - f.p_i) / scale, norm(L(e.p1) - f.p_f) / scale, norm(u0 - f.u_i), norm(v0 - f.v_i),
-            norm(L(e.o1) - f.o_f),         norm(u1 - f.u_f),         norm(v1 - f.v_f), norm(t0 / norm(t0) - f.t_unit)};
+    return {norm(L(e.p0) - f.p_i) / scale,
+            norm(L(e.p1) - f.p_f) / scale,
+            norm(u0 - f.u_i),
+            norm(v0 - f.v_i),
+            norm(L(e.o1) - f.o_f),
+            norm(u1 - f.u_f),
+            norm(v1 - f.v_f),
+            norm(t0 / norm(t0) - f.t_unit)};
 }
 
 }  // namespace

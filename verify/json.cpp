@@ -254,8 +254,8 @@ bool parse_json_strict(const std::string& text, Jv& out, std::string& error) {
     if (!ok) {
         const std::size_t bar = dom.error.find('|');
         error = dom.error.rfind("near byte ", 0) == 0 && bar != std::string::npos ? json_syntax_error(text, dom.error.substr(bar + 1))
-                : dom.error.empty()                                              ? json_syntax_error(text, "")
-                                                                                 : dom.error;
+                : dom.error.empty()                                               ? json_syntax_error(text, "")
+                                                                                  : dom.error;
         return false;
     }
     out = std::move(dom.root);
@@ -273,7 +273,5 @@ std::string brief(const Jv& v, std::size_t max) {
     if (s.size() > max) s = utf8_prefix(s, max - 3) + "...";
     return s;
 }
-
-
 
 }  // namespace rmdf

@@ -20,8 +20,9 @@ Jv omega_dot_o_claim(const std::vector<Curve>& curves, bool audit, const Curve_n
             // sup |u' . v| = sup 2 |(B* B')_i| / |B|^2 (docs/derivations.md, 6), by the Bernstein subdivision of exact/
             const Sup_bound b = sup_rm_ratio(c.A, c.W);
             if (b.unbounded) e.set("sup_abs_u_prime_dot_v", js("unbounded: |B(t)|^2 is not positive on [0, 1]"));
-            else e.set("sup_abs_u_prime_dot_v", jo({{"upper_bound", js(up(Rational(2 * b.upper)))},
-                                                     {"attained_lower_bound", js(decimal_text(Rational(2 * b.lower), digits, Rounding::down))}}));
+            else
+                e.set("sup_abs_u_prime_dot_v", jo({{"upper_bound", js(up(Rational(2 * b.upper)))},
+                                                   {"attained_lower_bound", js(decimal_text(Rational(2 * b.lower), digits, Rounding::down))}}));
         }
         rm.push(e);
     }

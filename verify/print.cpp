@@ -24,9 +24,15 @@ const char* to_string(Verification::Status s) {
 }
 
 nlohmann::json verification_json(const Verification& v) {
-    return {{"status", to_string(v.status)}, {"valid", v.ok()},          {"kind", v.kind},
-            {"verdict", v.verdict},            {"failures", v.failures},   {"checked", v.checked},
-            {"annotations", v.annotations},    {"undecidable", v.undecidable}, {"signer", v.signer}};
+    return {{"status", to_string(v.status)},
+            {"valid", v.ok()},
+            {"kind", v.kind},
+            {"verdict", v.verdict},
+            {"failures", v.failures},
+            {"checked", v.checked},
+            {"annotations", v.annotations},
+            {"undecidable", v.undecidable},
+            {"signer", v.signer}};
 }
 
 int print_verification(const Verification& v, bool json) {
@@ -54,8 +60,15 @@ namespace {
 /// error too (status "bad-input" or "usage", the message in failures); else the message on stderr.
 int refuse(bool json, const char* status, const std::string& message, int code) {
     if (json) {
-        const nlohmann::json j = {{"status", status}, {"valid", false}, {"kind", ""}, {"verdict", ""}, {"failures", {utf8_clean(message)}},
-                                  {"checked", nlohmann::json::array()}, {"annotations", nlohmann::json::array()}, {"undecidable", ""}, {"signer", ""}};
+        const nlohmann::json j = {{"status", status},
+                                  {"valid", false},
+                                  {"kind", ""},
+                                  {"verdict", ""},
+                                  {"failures", {utf8_clean(message)}},
+                                  {"checked", nlohmann::json::array()},
+                                  {"annotations", nlohmann::json::array()},
+                                  {"undecidable", ""},
+                                  {"signer", ""}};
         std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     }
     std::fprintf(stderr, "%s\n", one_line(message).c_str());
@@ -71,11 +84,12 @@ int verify_main(int argc, const char* const* argv) {
         if (s == "--trust" && a + 1 < argc) trust = argv[++a];
         else if (s == "--json") json = true;
         else if (s == "-h" || s == "--help") {
-            std::printf("usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
-                        "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
-                        "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
-                        "written.  With --json, every\n"
-                        "outcome is one JSON object on stdout.\n");
+            std::printf(
+                "usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
+                "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
+                "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
+                "written.  With --json, every\n"
+                "outcome is one JSON object on stdout.\n");
             return verify_valid;
         } else if (file.empty() && (s == "-" || s.empty() || s[0] != '-')) file = s;
         else if (usage.empty()) usage = "unexpected argument \"" + s + "\"";

@@ -21,8 +21,8 @@ Jv proposition_claim(const Seg& s, int prop) {
     if (applies) ev.set("hypotheses", jb(hyp));
     const std::string verdict = !applies || !hyp || n == 1 ? "proved" : "refuted";
     return make_claim("proposition-" + std::to_string(prop),
-                      proposition_statement(prop, applies, hyp, proposition_not_applying(prop, f.of_dot_f, f.of_dot_g)), verdict,
-                      exact_algebraic, ev);
+                      proposition_statement(prop, applies, hyp, proposition_not_applying(prop, f.of_dot_f, f.of_dot_g)), verdict, exact_algebraic,
+                      ev);
 }
 
 }  // namespace rmdf::verify_detail

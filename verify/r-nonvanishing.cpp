@@ -16,7 +16,8 @@ Jv r_nonvanishing_claim(const std::vector<Curve>& curves, bool audit, const Curv
         if (!pa.decided) notes.undecided(n, "r-nonvanishing: whether |A(t)|^2 > 0 on [0, 1] (" + pa.evidence + ")");
         rn.push(jo({{"branch", js(std::string(1, curves[n].branch))}, {"method", js(pa.method)}, {"evidence", js(pa.evidence)}}));
     }
-    return make_claim("r-nonvanishing", curve_statement(audit, "r-nonvanishing", r_nonvanishing_statement()), rn_v, exact_rational, jo({{"branches", rn}}));
+    return make_claim("r-nonvanishing", curve_statement(audit, "r-nonvanishing", r_nonvanishing_statement()), rn_v, exact_rational,
+                      jo({{"branches", rn}}));
 }
 
 }  // namespace rmdf::verify_detail

@@ -19,9 +19,7 @@ std::string list(std::initializer_list<const char*> keys) {
 }
 }  // namespace
 
-const Jv& Reader::object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys) {
-    return object(v, field, keys, {});
-}
+const Jv& Reader::object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys) { return object(v, field, keys, {}); }
 
 const Jv& Reader::object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys,
                          std::initializer_list<const char*> optional) {
@@ -134,8 +132,8 @@ Rational Reader::double_number(const Jv& v, const std::string& field) {
 void Reader::enclosure(const Jv& v, const std::string& field, Rational& lo, Rational& hi) {
     const std::string t = string(v, field, 200);
     const std::size_t comma = t.find(", ");
-    if (t.size() < 6 || t.front() != '[' || t.back() != ']' || comma == std::string::npos ||
-        !decimal_value(t.substr(1, comma - 1), lo) || !decimal_value(t.substr(comma + 2, t.size() - comma - 3), hi))
+    if (t.size() < 6 || t.front() != '[' || t.back() != ']' || comma == std::string::npos || !decimal_value(t.substr(1, comma - 1), lo) ||
+        !decimal_value(t.substr(comma + 2, t.size() - comma - 3), hi))
         reject(field, "expected an enclosure \"[lo, hi]\" with finite decimal ends, found \"" + utf8_prefix(t, 60) + "\"");
     if (lo > hi) reject(field, "lo > hi");
 }

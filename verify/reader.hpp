@@ -28,7 +28,6 @@ struct Rejected {};
 /// rho_1 of (46) carries the digits of k, and k < 10^100000, format::max_degree_digits).
 inline constexpr std::size_t max_witness_bits = std::size_t(1) << 19;
 
-
 class Reader {
 public:
     explicit Reader(std::vector<std::string>& failures, std::vector<std::pair<std::string, Jv>>* derived = nullptr)
@@ -39,8 +38,7 @@ public:
         if (derived_) derived_->emplace_back(path, value);
     }
     /// The same, the value made only when recorded.
-    template <class F>
-    void derived_by(const std::string& path, F&& make) {
+    template <class F> void derived_by(const std::string& path, F&& make) {
         if (derived_) derived_->emplace_back(path, make());
     }
 
@@ -55,8 +53,7 @@ public:
     /// An object whose keys are exactly `keys` (each present; none other).
     const Jv& object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys);
     /// The same, where `optional` keys may be absent.
-    const Jv& object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys,
-                     std::initializer_list<const char*> optional);
+    const Jv& object(const Jv& v, const std::string& field, std::initializer_list<const char*> keys, std::initializer_list<const char*> optional);
     const Jv& member(const Jv& obj, const std::string& field, const char* key);
     const Jv& array(const Jv& v, const std::string& field, std::size_t min_size, std::size_t max_size);
     const Jv& array_of(const Jv& v, const std::string& field, std::size_t size) { return array(v, field, size, size); }

@@ -35,7 +35,7 @@ struct Seg {
     Rational a[2] = {Rational(1), Rational(1)};  ///< each admissible branch's Moebius factor
     mpz_class k[2];                              ///< its least degree of rho (46) for that factor
     bool refused[2] = {false, false};
-    std::vector<int> emitted;                    ///< the branches with a curve, A before B
+    std::vector<int> emitted;  ///< the branches with a curve, A before B
     std::vector<Curve> curves;
     std::vector<Ends> ends;
 };

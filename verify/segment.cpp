@@ -130,11 +130,13 @@ void read_witness(Seg& s, const Jv& witness) {
         const bool must_refuse = s.st.max_degree > 0 && s.k[b] > static_cast<long>(s.st.max_degree);
         if (must_refuse != s.refused[b])
             rd.reject(w + ".refused", "branch " + label(b) + (must_refuse ? " needs" : " does not need") + " a degree k = " + s.k[b].get_str() +
-                                          " above max_degree " + std::to_string(s.st.max_degree) + (must_refuse ? ": it must be refused" : ": it is refused"));
+                                          " above max_degree " + std::to_string(s.st.max_degree) +
+                                          (must_refuse ? ": it must be refused" : ": it is refused"));
         if (s.refused[b] && s.st.balanced)
             if (const mpz_class k2 = emitted_at_half(s.facts.branch[b], s.a[b], static_cast<long>(s.st.max_degree)); k2 != 0)
-                rd.reject(w + ".refused", "branch " + label(b) + " is refused at a = " + to_string(s.a[b]) + ", but a/2 balances the end speeds too and needs k = " +
-                                              k2.get_str() + " within max_degree: a refusal must hold for every balancing a (emit it with a/2)");
+                rd.reject(w + ".refused", "branch " + label(b) + " is refused at a = " + to_string(s.a[b]) +
+                                              ", but a/2 balances the end speeds too and needs k = " + k2.get_str() +
+                                              " within max_degree: a refusal must hold for every balancing a (emit it with a/2)");
         if (!s.refused[b]) s.emitted.push_back(b);
     }
     std::string want, have;
@@ -164,7 +166,8 @@ void check_curve(Seg& s, std::size_t n) {
     rd.derived_by(p + ".rho.k", [&] { return js(s.k[b].get_str()); });
     for (int j = 0; j < 3; ++j)
         for (int q = 0; q < 4; ++q)
-            if (c.W[j][q] != W[j][q]) rd.reject(p + ".W[" + std::to_string(j) + "][" + std::to_string(q) + "]", "is not the W of A (14): " + text(W[j][q]).substr(0, 40));
+            if (c.W[j][q] != W[j][q])
+                rd.reject(p + ".W[" + std::to_string(j) + "][" + std::to_string(q) + "]", "is not the W of A (14): " + text(W[j][q]).substr(0, 40));
     Ends ends;
     const std::string why = curve_defined(c, ends);
     if (!why.empty()) rd.reject(p, why);
@@ -173,7 +176,8 @@ void check_curve(Seg& s, std::size_t n) {
     if (!s.st.balanced && c.a != 1) rd.reject(p + ".parametrization.a", "the paper's parametrization has a = 1");
     // (43): o'(0) = mu f_i with mu > 0; o'(1) = 0 would need A1 = A2 z with z complex, and then (12)
     // puts w (22) along o_f, which is not in the span of n2 and n2 x i when o_f != i
-    if (speed2(c, 0) == 0) rd.reject(p + ".A[1]", "o'(0) = 0: the polar indicatrix stands still at t = 0 (an interpolant has o'(0) = mu f_i, mu > 0, (43))");
+    if (speed2(c, 0) == 0)
+        rd.reject(p + ".A[1]", "o'(0) = 0: the polar indicatrix stands still at t = 0 (an interpolant has o'(0) = mu f_i, mu > 0, (43))");
     if (speed2(c, 1) == 0) rd.reject(p + ".A[1]", "o'(1) = 0: the polar indicatrix stands still at t = 1 (an interpolant's does not when o_f != i)");
     if (s.st.balanced) {
         const Rational r = speed2(c, 1) / speed2(c, 0);
@@ -187,7 +191,8 @@ void check_curve(Seg& s, std::size_t n) {
         const LV& w = s.facts.branch[br].w;
         return dot(v2, w) / norm(w);
     };
-    if ((cosine(b) - cosine(1 - b)).sign() <= 0) rd.reject(p + ".branch", "the curve is branch " + label(1 - b) + "'s interpolant, not " + label(b) + "'s");
+    if ((cosine(b) - cosine(1 - b)).sign() <= 0)
+        rd.reject(p + ".branch", "the curve is branch " + label(1 - b) + "'s interpolant, not " + label(b) + "'s");
     s.ends.push_back(ends);
 }
 
@@ -221,8 +226,8 @@ void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& end
     claims.push(interpolation_claim(curves, ends, facts, turn, audit, notes));
 }
 
-Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann,
-                             const std::string& wpath, const std::string& apath, std::vector<std::string>& checked) {
+Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann, const std::string& wpath,
+                             const std::string& apath, std::vector<std::string>& checked) {
     Seg s{rd, st, pin, wpath, apath, checked, timed("verify: data facts", [&] { return derive_data_facts(st.in, st.tolerance); })};
     if (!s.facts.invalid.empty()) rd.reject(st.field, s.facts.invalid);
     Segment_result r;
@@ -260,8 +265,8 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
         timed("verify: curve claims", [&] { curve_claims(s.curves, s.ends, s.facts, false, r.claims, false, &faults, nullptr, &open); });
         for (std::size_t n = 0; n < faults.size(); ++n)
             if (!faults[n].empty())
-                rd.fail(wpath + ".curves[" + std::to_string(n) + "]", "is not the interpolant of branch " + std::string(1, s.curves[n].branch) +
-                                                                       " that the data admit: " + faults[n]);
+                rd.fail(wpath + ".curves[" + std::to_string(n) + "]",
+                        "is not the interpolant of branch " + std::string(1, s.curves[n].branch) + " that the data admit: " + faults[n]);
         if (rd.failed()) throw Rejected{};
         // the scheme's interpolant satisfies every curve claim, so one the checker cannot decide for the
         // witness's curve is left open by the witness's numbers (a curve within the tolerance, written with
@@ -269,7 +274,8 @@ Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin&
         for (std::size_t n = 0; n < open.size(); ++n)
             if (!open[n].empty())
                 throw Lazy_undecidable(wpath + ".curves[" + std::to_string(n) + "]: " + open[n] +
-                                       " is beyond the exact stage for the witness's numbers; the interpolant of branch " + std::string(1, s.curves[n].branch) +
+                                       " is beyond the exact stage for the witness's numbers; the interpolant of branch " +
+                                       std::string(1, s.curves[n].branch) +
                                        " satisfies it, so an undecided verdict would rest on the witness, not on the statement");
     }
     const Stage_scope t_annotations("verify: annotations (double run, agreement, enclosures)");

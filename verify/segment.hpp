@@ -16,10 +16,10 @@ namespace rmdf::verify_detail {
 struct Segment_statement {
     Segment_input in;
     Rational tolerance;
-    long long max_degree = 0;  ///< 0: no limit
-    bool balanced = false;     ///< the parametrization: balanced (else the paper's)
+    long long max_degree = 0;               ///< 0: no limit
+    bool balanced = false;                  ///< the parametrization: balanced (else the paper's)
     std::string field = "statement.input";  ///< where a fault of the statement is reported
-    bool spline = false;       ///< a spline's segment: its witness also names the chosen curve
+    bool spline = false;                    ///< a spline's segment: its witness also names the chosen curve
 };
 
 /// A spline's segment j > 0 starts where the previous chosen curve ends.
@@ -44,8 +44,8 @@ struct Segment_result {
 ///                     consistency; an array when there are curves)
 /// Failures go to the reader, each naming its field under `wpath` (witness) or `apath` (annotations).
 /// \throws Rejected (a failure that ends the check), Lazy_undecidable.
-Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann,
-                             const std::string& wpath, const std::string& apath, std::vector<std::string>& checked);
+Segment_result check_segment(Reader& rd, const Segment_statement& st, const Pin& pin, const Jv& witness, const Jv& ann, const std::string& wpath,
+                             const std::string& apath, std::vector<std::string>& checked);
 
 /// A claim as the format writes it: id, statement, verdict, method (for a decided verdict only),
 /// evidence.

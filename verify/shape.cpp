@@ -157,10 +157,11 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
     }
     // (a key's own height, evaluated again, may come out an ulp below it: that is no dip)
     const double below = lowest_key - lowest > 1e-12 * std::max(1.0, std::abs(lowest_key)) ? lowest_key - lowest : 0.0;
-    const double values[11] = {length, chord, chord > 0 ? length / chord : 0, sweep, great, great > 0 ? sweep / great : 0, tilt,
-                               lowest_key, lowest, below, mean > 0 ? below / mean : 0};
-    static const char* const names[11] = {"length", "chord", "length_over_chord", "sweep", "great_circle", "sweep_over_great_circle",
-                                          "horizon_tilt", "lowest_key_z", "lowest_z", "below_lowest_key", "below_relative"};
+    const double values[11] = {length, chord, chord > 0 ? length / chord : 0, sweep, great, great > 0 ? sweep / great : 0, tilt, lowest_key,
+                               lowest, below, mean > 0 ? below / mean : 0};
+    static const char* const names[11] = {
+        "length",       "chord",    "length_over_chord", "sweep",         "great_circle", "sweep_over_great_circle", "horizon_tilt",
+        "lowest_key_z", "lowest_z", "below_lowest_key",  "below_relative"};
     Jv out = Jv::object();
     for (int k = 0; k < 11; ++k) {
         if (!std::isfinite(values[k])) return Jv();

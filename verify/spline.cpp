@@ -44,7 +44,8 @@ Spline_input resolved_by_choice(Reader& rd, const Spline_input& in, const Jv& ch
         for (std::size_t c = 0; c < 3; ++c) {
             out[c] = rd.string(a.items[c], f + "[" + std::to_string(c) + "]", 400);
             Rational q;
-            if (!decimal_value(out[c], q)) rd.reject(f + "[" + std::to_string(c) + "]", "expected a decimal, found \"" + utf8_prefix(out[c], 40) + "\"");
+            if (!decimal_value(out[c], q))
+                rd.reject(f + "[" + std::to_string(c) + "]", "expected a decimal, found \"" + utf8_prefix(out[c], 40) + "\"");
         }
         return out;
     };
@@ -110,8 +111,9 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
             for (const auto& m : x->members) todo.push_back(&m.second);
         }
         if (bytes > format::max_spline_witness_bytes)
-            throw Lazy_undecidable("witness.segments: the spline's curves hold " + std::to_string(bytes) + " bytes of numbers, above the checker's budget of " +
-                                   std::to_string(format::max_spline_witness_bytes) + " (docs/trusted-base.md, Budgets): split the motion into shorter splines");
+            throw Lazy_undecidable("witness.segments: the spline's curves hold " + std::to_string(bytes) +
+                                   " bytes of numbers, above the checker's budget of " + std::to_string(format::max_spline_witness_bytes) +
+                                   " (docs/trusted-base.md, Budgets): split the motion into shorter splines");
     }
     const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "segments", "shape"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
@@ -130,7 +132,9 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     std::size_t j = 0;
     for (; j < n_max; ++j) {
         const std::string w = "witness.segments[" + std::to_string(j) + "]", a = "annotations.segments[" + std::to_string(j) + "]";
-        if (j >= wsegs.items.size()) rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments; the spline has an interpolant on segment " + std::to_string(j - 1) + ", so segment " + std::to_string(j) + " must follow");
+        if (j >= wsegs.items.size())
+            rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments; the spline has an interpolant on segment " +
+                                              std::to_string(j - 1) + ", so segment " + std::to_string(j) + " must follow");
         Segment_statement st = options;
         st.in.p_i = spline.nodes[j][0], st.in.u_i = spline.nodes[j][1], st.in.v_i = spline.nodes[j][2];
         st.in.p_f = spline.nodes[j + 1][0], st.in.u_f = spline.nodes[j + 1][1], st.in.v_f = spline.nodes[j + 1][2];
@@ -178,7 +182,8 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
                 rd.reject(w, "is " + r.verdict + " for the data that the witness's choice gives it (" + why +
                                  "): a spline's verdict rests only on what its statement determines, so every segment after a choice must be proved");
         }
-        const std::size_t chosen = static_cast<std::size_t>(rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
+        const std::size_t chosen = static_cast<std::size_t>(
+            rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
         if (r.curves.size() == 2) fork = static_cast<long>(j);
         const Ends& e = r.ends[chosen];
         if (pin.on) {
@@ -187,14 +192,15 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
             joints.push(joint(j, pin.prev, e));
             if (joints.items.back().find("verdict")->text != "proved")
                 rd.reject(w + ".curves[" + std::to_string(chosen) + "]", "does not continue segment " + std::to_string(j - 1) +
-                                                                          "'s chosen curve: the joint's position, frame or direction differ (" +
-                                                                          brief(*joints.items.back().find("evidence"), 120) + ")");
+                                                                             "'s chosen curve: the joint's position, frame or direction differ (" +
+                                                                             brief(*joints.items.back().find("evidence"), 120) + ")");
         }
         pin.on = true;
         pin.prev = e;
         t_i = rational_vector(VR(round_to_bits(e.t1.x, 64), round_to_bits(e.t1.y, 64), round_to_bits(e.t1.z, 64)));
     }
-    if (wsegs.items.size() != j) rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments, the checker derives " + std::to_string(j));
+    if (wsegs.items.size() != j)
+        rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments, the checker derives " + std::to_string(j));
     // the motion's shape, measured again on the verified witness (when the witness holds the whole motion)
     {
         std::vector<std::array<double, 3>> keys;
@@ -208,12 +214,15 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     for (const Jv& c : joints.items) all.push(Jv::object({{"verdict", *c.find("verdict")}}));
     v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(v.verdict), "verdict");
-    v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) + " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
+    v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) +
+                        " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
     const std::size_t free_rolls = free_nodes.size();
     if (free_rolls > 0 || chosen_t)
-        v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" + (chosen_t ? " and the initial tangent" : "") +
+        v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" +
+                            (chosen_t ? " and the initial tangent" : "") +
                             " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
-    v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" + std::to_string(exact_signs) + " signs decided in the exact tower)");
+    v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" +
+                        std::to_string(exact_signs) + " signs decided in the exact tower)");
     v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
     v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
     v.annotations.push_back("segments' double_run, enclosures, stages: recorded; checked as for a segment");

@@ -91,7 +91,8 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
         rd.reject("statement.input", std::string("does not read as a segment: ") + e.what());
     }
     compare(rd, rd.member(root, "certificate", "parsed"), parsed_of(st.in), "parsed");
-    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations", {"toolkit", "double_run", "double_agreement", "enclosures", "stages"});
+    const Jv& ann = rd.object(rd.member(root, "certificate", "annotations"), "annotations",
+                              {"toolkit", "double_run", "double_agreement", "enclosures", "stages"});
     check_toolkit(rd, rd.member(ann, "annotations", "toolkit"), "annotations.toolkit");
     check_stages(rd, rd.member(ann, "annotations", "stages"), "annotations.stages");
     Lazy_arena arena;

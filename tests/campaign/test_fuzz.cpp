@@ -75,7 +75,7 @@ TEST_CASE("the campaign is deterministic for a seed whatever the jobs, and shard
         CHECK(j["eps"].get<double>() >= o.eps_min * 0.999);
         CHECK(j["eps"].get<double>() <= o.eps_max * 1.001);
         CHECK(j.contains("verdicts"));
-        if (j["verdicts"].contains("constraint-12"))  // (absent when the data admit no interpolant)
+        if (j["verdicts"].contains("constraint-12"))            // (absent when the data admit no interpolant)
             CHECK(j["verdicts"]["constraint-12"] == "proved");  // the emitted curves are exact whatever the data
     }
     std::string html;

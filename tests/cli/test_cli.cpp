@@ -72,8 +72,7 @@ TEST_CASE("every bad input gets a one-line error naming the field and its exit c
         {"u_i not unit", with("u_i", "[0,-2,0]"), "u_i", exit_bad_input},
         {"u_f not orthogonal to o_f", with("u_f", R"J([0, "0.1", -1])J"), "u_f", exit_bad_input},
         {"left-handed final frame", with("v_f", "[1,0,0]"), "u_f, v_f", exit_bad_input},
-        {"o_f = o_i",
-         R"J({"p_i": [3,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [7,0,0], "u_f": [0,-1,0], "v_f": [0,0,-1], "t_i": [0,1,0]})J",
+        {"o_f = o_i", R"J({"p_i": [3,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [7,0,0], "u_f": [0,-1,0], "v_f": [0,0,-1], "t_i": [0,1,0]})J",
          "p_f", exit_bad_input},
         {"tangent parallel to o_i", with("t_i", "[-2,0,0]"), "t_i", exit_bad_input},
         {"zero tangent", with("t_i", "[0,0,0]"), "t_i", exit_bad_input},
@@ -88,8 +87,8 @@ TEST_CASE("every bad input gets a one-line error naming the field and its exit c
         {"vector of 2", with("t_i", "[1,2]"), "t_i", exit_bad_input},
         {"boolean coordinate", with("t_i", "[true,0,0]"), "t_i[0]", exit_bad_input},
         {"no interpolant (Proposition 4 with v_f = k2)J",
-         R"J({"p_i": [1,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [0,0,2], "u_f": [0,-1,0], "v_f": [1,0,0], "t_i": [0,1,0]})J",
-         "no interpolant", exit_no_interpolant},
+         R"J({"p_i": [1,0,0], "u_i": [0,-1,0], "v_i": [0,0,-1], "p_f": [0,0,2], "u_f": [0,-1,0], "v_f": [1,0,0], "t_i": [0,1,0]})J", "no interpolant",
+         exit_no_interpolant},
     };
     for (const Bad& b : table) {
         INFO(b.name);
@@ -156,8 +155,7 @@ TEST_CASE("sample interpolates the end data in the user's frame", "[cli]") {
     const auto& smp = j["solutions"][0]["samples"];
     REQUIRE(smp.size() == 5);
     auto near = [](const nlohmann::json& v, double x, double y, double z) {
-        return std::abs(v[0].get<double>() - x) < 1e-12 && std::abs(v[1].get<double>() - y) < 1e-12 &&
-               std::abs(v[2].get<double>() - z) < 1e-12;
+        return std::abs(v[0].get<double>() - x) < 1e-12 && std::abs(v[1].get<double>() - y) < 1e-12 && std::abs(v[2].get<double>() - z) < 1e-12;
     };
     CHECK(near(smp[0]["position"], 0, 3, 0));
     CHECK(near(smp[0]["u"], 0, 0, -1));

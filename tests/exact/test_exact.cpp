@@ -134,12 +134,12 @@ TEST_CASE("Lazy: exact zeros are decided as zeros, in the tower", "[exact]") {
         const Rational a = abs(random_rational(rng, 10)) + 1, b = abs(random_rational(rng, 10)) + 2;
         const Lazy ra = Lazy(a).sqrt(), rb = Lazy(b).sqrt(), rab = Lazy(Rational(a * b)).sqrt();
         INFO("a = " << a.get_str() << ", b = " << b.get_str());
-        CHECK((ra * rb - rab).sign() == 0);                                 // sqrt(a) sqrt(b) = sqrt(ab)
+        CHECK((ra * rb - rab).sign() == 0);  // sqrt(a) sqrt(b) = sqrt(ab)
         CHECK(((ra + rb) * (ra + rb) - Lazy(a) - Lazy(b) - Lazy(2) * rab).sign() == 0);
         CHECK(((ra + rb) * (ra - rb) - Lazy(a) + Lazy(b)).sign() == 0);
-        const Lazy nested = (Lazy(a) + rb).sqrt();                           // sqrt(a + sqrt(b))^2 = a + sqrt(b)
+        const Lazy nested = (Lazy(a) + rb).sqrt();  // sqrt(a + sqrt(b))^2 = a + sqrt(b)
         CHECK((nested * nested - Lazy(a) - rb).sign() == 0);
-        CHECK((ra * rb - rab + Lazy(Rational(1, 1000000))).sign() > 0);      // and a tiny nonzero one is not
+        CHECK((ra * rb - rab + Lazy(Rational(1, 1000000))).sign() > 0);                     // and a tiny nonzero one is not
         CHECK(decimal_text(ra * ra, 7, Rounding::up) == decimal_text(a, 7, Rounding::up));  // a tie settled exactly
     }
 }

@@ -27,8 +27,7 @@ Fraction exact(const Expr& e) {
         F operator/(const F& o) const { return {{f.num * o.f.den * (o.f.num < 0 ? -1 : 1), f.den * std::llabs(o.f.num)}}; }
         F operator-() const { return {{-f.num, f.den}}; }
     };
-    F r = e.evaluate<F>([&](const Expr_node& n) { return F{make(n)}; }, [](const F& x) { return x; },
-                        [](const F& x) { return x.f.num == 0; }, "x");
+    F r = e.evaluate<F>([&](const Expr_node& n) { return F{make(n)}; }, [](const F& x) { return x; }, [](const F& x) { return x.f.num == 0; }, "x");
     return r.f;
 }
 
@@ -39,8 +38,7 @@ Mpfr value(const std::string& s) {
     Segment_input in;
     const Expr e = Expr::parse(s, "x");
     return e.evaluate<Mpfr>([](const Expr_node& n) { return Mpfr(n.digits + "e" + std::to_string(n.exp10)); },
-                            [](const Mpfr& x) { return Mpfr(boost::multiprecision::sqrt(x)); },
-                            [](const Mpfr& x) { return x.sign() == 0; }, "x");
+                            [](const Mpfr& x) { return Mpfr(boost::multiprecision::sqrt(x)); }, [](const Mpfr& x) { return x.sign() == 0; }, "x");
 }
 
 }  // namespace

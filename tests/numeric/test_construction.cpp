@@ -63,8 +63,7 @@ TEST_CASE("Example 3 with o_f = p_f/|p_f| exactly gives mu = 8.1936602 (the pape
 
 namespace {
 
-template <class T>
-void check_interpolant(const Segment<T>& seg, const Built<T>& b, const Solution<T>& s, double tol) {
+template <class T> void check_interpolant(const Segment<T>& seg, const Built<T>& b, const Solution<T>& s, double tol) {
     const Mat3<T>& R = b.p.R;
     const Frame_jet<T> a = evaluate(s, T(0)), e = evaluate(s, T(1));
     const double scale = 1 + dbl(norm(seg.p_i)) + dbl(norm(seg.p_f));
@@ -208,7 +207,7 @@ TEST_CASE("the batched frames equal evaluate in the user's frame, for any degree
         for (int s = 0; s < 2 * b.c.count; ++s) {
             Solution<double> sol = b.c.solution[s / 2];
             if (s % 2) sol.rho.k += 40;  // a degree of rho beyond the unrolled powers (rho_1 stays what it is: only the formula is compared)
-            const std::size_t n = 37;  // not a multiple of the block of 16
+            const std::size_t n = 37;    // not a multiple of the block of 16
             std::vector<double> t(n), pos(3 * n), o(3 * n), u(3 * n), v(3 * n);
             for (std::size_t j = 0; j < n; ++j) t[j] = static_cast<double>(j) / (n - 1);
             evaluate_frames(frame_kernel(sol, b.p.R), t.data(), n, pos.data(), o.data(), u.data(), v.data());

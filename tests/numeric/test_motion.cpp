@@ -52,12 +52,11 @@ TEST_CASE("Example 4: the three helix configurations give G1 motions", "[helix][
         const auto sp = helix_spline(h, tm, 4);
         REQUIRE(sp.size() == 3);
         for (std::size_t j = 0; j + 1 < sp.size(); ++j) {
-            const Frame_jet<double> a = evaluate_spline(sp, static_cast<double>(j) + 1 - 1e-300),
-                                    b = evaluate_spline(sp, static_cast<double>(j + 1));
+            const Frame_jet<double> a = evaluate_spline(sp, static_cast<double>(j) + 1 - 1e-300), b = evaluate_spline(sp, static_cast<double>(j + 1));
             const Frame_jet<double> e = evaluate(sp[j].c.solution[sp[j].chosen], 1.0);
             const Vec3<double> pe = sp[j].p.R * e.position, ve = sp[j].p.R * e.velocity;
-            CHECK(norm(pe - b.position) < 1e-12);                                         // G0
-            CHECK(norm(sp[j].p.R * e.u - b.u) < 1e-12);                                   // frames
+            CHECK(norm(pe - b.position) < 1e-12);                                                            // G0
+            CHECK(norm(sp[j].p.R * e.u - b.u) < 1e-12);                                                      // frames
             CHECK(norm(Vec3<double>(ve / norm(ve)) - Vec3<double>(b.velocity / norm(b.velocity))) < 1e-12);  // G1
             (void)a;
         }
@@ -81,8 +80,7 @@ TEST_CASE("the spline converges to the helix and its RMDF with order 3", "[helix
 }
 
 TEST_CASE("a spline whose middle segment admits no interpolant names the segment", "[spline]") {
-    const Spline_input si =
-        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json")));
+    const Spline_input si = read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/tests/data/spline_middle_fails.json")));
     try {
         construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
         FAIL("constructed");
@@ -251,8 +249,10 @@ TEST_CASE("free rolls and a free t_i: a four-key orbit flown short, certified an
     for (const json& f : free["choice"]["frames"]) {
         const std::size_t k = f["node"].get<std::size_t>();
         const Vec3<double> p = evaluate_vector_double(in.nodes[k][0], "p");
-        const Vec3<double> u(std::stod(f["u"][0].get<std::string>()), std::stod(f["u"][1].get<std::string>()), std::stod(f["u"][2].get<std::string>()));
-        const Vec3<double> v(std::stod(f["v"][0].get<std::string>()), std::stod(f["v"][1].get<std::string>()), std::stod(f["v"][2].get<std::string>()));
+        const Vec3<double> u(std::stod(f["u"][0].get<std::string>()), std::stod(f["u"][1].get<std::string>()),
+                             std::stod(f["u"][2].get<std::string>()));
+        const Vec3<double> v(std::stod(f["v"][0].get<std::string>()), std::stod(f["v"][1].get<std::string>()),
+                             std::stod(f["v"][2].get<std::string>()));
         CHECK(std::abs(norm(u) - 1) < 1e-14);
         CHECK(std::abs(dot(u, v)) < 1e-14);
         CHECK(norm(cross(u, v) - p / norm(p)) < 1e-14);
@@ -317,14 +317,15 @@ TEST_CASE("spline input: which nodes may leave their roll to rmdf", "[spline][mo
         }
         return std::string("accepted");
     };
-    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0]}, {"p": [0, 1, 0]}]})") == "accepted");  // (the first pose: level, at the target)
+    CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0]}, {"p": [0, 1, 0]}]})") == "accepted");    // (the first pose: level, at the target)
     CHECK(field_of(R"({"nodes": [{"p": [0, 0, 1]}, {"p": [0, 1, 0]}]})") == "nodes[0].p");  // (straight down: no level roll)
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": 0}, {"p": [0, 1, 0]}]})") == "nodes[1].time");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": 1}, {"p": [0, 1, 0], "time": 1}]})") == "nodes[1].time");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "time": "1s"}, {"p": [0, 1, 0], "time": 2}]})") == "nodes[0].time");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0], "u": [1, 0, 0]}]})") == "nodes[1].v");
     CHECK(field_of(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})") == "accepted");
-    const Spline_input s = read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})"));
+    const Spline_input s =
+        read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [1, 0, 0], "u": [0, 1, 0], "v": [0, 0, 1]}, {"p": [0, 1, 0]}]})"));
     CHECK(s.free_tangent);
     CHECK(s.free_roll == std::vector<char>{0, 1});
     CHECK_THROWS_AS(certify_spline("", s, Certify_options{}), Input_error);  // a free parameter must be chosen first
@@ -449,9 +450,9 @@ TEST_CASE("a first node by position only is level and looks at the target, and s
     CHECK(in.level_first);
     const std::vector<Node<double>> nodes = evaluate_nodes_double(in);
     const Vec3<double> p = nodes[0].p, u = nodes[0].u, v = nodes[0].v;
-    CHECK(std::abs(u.z) < 1e-15);                                 // the horizon level
-    CHECK(norm(cross(u, v) - p / norm(p)) < 1e-15);               // u x v = o: the camera looks along -o, at the origin
-    CHECK(v.z > 0);                                               // image up is world up's side
+    CHECK(std::abs(u.z) < 1e-15);                    // the horizon level
+    CHECK(norm(cross(u, v) - p / norm(p)) < 1e-15);  // u x v = o: the camera looks along -o, at the origin
+    CHECK(v.z > 0);                                  // image up is world up's side
     CHECK(std::abs(norm(u) - 1) + std::abs(norm(v) - 1) < 1e-15);
     try {
         read_spline(parse_json_keeping_numbers(R"({"nodes": [{"p": [0, 0, 5]}, {"p": [0, 9, 2]}]})"));

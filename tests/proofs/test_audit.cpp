@@ -101,7 +101,7 @@ TEST_CASE("the rotation may be given as a 3x3 matrix: exact, rounded, or refused
     };
     const json j = curve_json(c.curves[0]);
     json curve = {{"A", j["A"]}, {"rho", j["rho"]}, {"frame", "standard"}};
-        curve["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x); });
+    curve["rotation_matrix"] = matrix([](const Rational& x) { return to_string(x); });
     const json exact = audit_curve(text, curve, Certify_options{});
     CHECK(exact["verdict"] == "proved");
     CHECK(exact["parsed"]["curve"]["rotation_from_matrix"]["max_abs_R_q_minus_M"] == "0");
@@ -307,8 +307,7 @@ TEST_CASE("audit-track: a look-at camera with world up on a circle rolls at Omeg
 }
 
 TEST_CASE("audit-track: an exported rotation-minimizing motion shows only sampling error", "[track]") {
-    const Spline_input si =
-        read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/helix4_full.json")));
+    const Spline_input si = read_spline(parse_json_keeping_numbers(read_file_limited(source_dir() + "/examples/helix4_full.json")));
     const auto sp = construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), 1e-5);
     const Track_audit coarse = audit_track(read_track(to_gltf(keyframes(sp, 30, 4, false)), "gltf"));
     const Track_audit fine = audit_track(read_track(to_csv(keyframes(sp, 120, 4, false)), "csv"));
@@ -361,7 +360,7 @@ TEST_CASE("audit-track about a target away from the origin: on axis, and pi of e
     CHECK(field_of("1,5,0,1,0.5,0.5,0.5,0.5\n") == "accepted");
     CHECK(field_of("1,5,0,1,0.25,0.25,0.25,0.25\n").find("track sample 2") == 0);  // |q| = 1/2: no orthonormal frame
     CHECK(field_of("1,0,0,0,0.5,0.5,0.5,0.5\n").find("track sample 2") == 0);      // at the target
-    CHECK(field_of("1,nan,0,1,0.5,0.5,0.5,0.5\n") == "line 4");  // the reader names the line
+    CHECK(field_of("1,nan,0,1,0.5,0.5,0.5,0.5\n") == "line 4");                    // the reader names the line
     // the line of sight along the image x-axis: the camera at (0, 5, 0) with X = (0, 1, 0)
     CHECK(field_of("1,0,5,0,0.5,0.5,0.5,0.5\n") == "track sample 2.rotation");
 }

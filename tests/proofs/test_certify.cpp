@@ -13,9 +13,7 @@ using json = nlohmann::json;
 
 namespace {
 
-Segment_input load(const std::string& path) {
-    return read_segment(parse_json_keeping_numbers(read_file_limited(path)));
-}
+Segment_input load(const std::string& path) { return read_segment(parse_json_keeping_numbers(read_file_limited(path))); }
 
 const Claim& claim(const Certificate& c, const std::string& id) {
     for (const Claim& cl : c.claims)
@@ -69,7 +67,8 @@ TEST_CASE("Example 2: j2 . v_f = 0 is decided exactly and double's decisions are
     // with beta = arg(e^{i eta} - delta) (construction.hpp) the double run needs no root selection at this double
     // root of the squared (51): it finds the one interpolant, A, as the certificate does
     CHECK(dis.empty());
-    REQUIRE(c.double_agreement); CHECK(c.double_agreement->verdict == Verdict::proved);
+    REQUIRE(c.double_agreement);
+    CHECK(c.double_agreement->verdict == Verdict::proved);
     CHECK(claim(c, "proposition-1").evidence["applies"] == true);
     // with eta_A = 0 exactly, the one interpolant is beta_A = 0
     CHECK(c.curves[0].label == 'A');

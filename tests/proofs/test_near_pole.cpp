@@ -30,8 +30,7 @@ const Claim& claim(const Certificate& c, const std::string& id) {
 }
 
 /// Case `index` of a campaign near `pole` with eps in [lo, hi] (and its text).
-Segment_input campaign_input(const char* pole, long index, double lo, double hi, double& eps, std::uint64_t seed = 5,
-                             std::string* text = nullptr) {
+Segment_input campaign_input(const char* pole, long index, double lo, double hi, double& eps, std::uint64_t seed = 5, std::string* text = nullptr) {
     Campaign_options o;
     o.near = pole;
     o.seed = seed;
@@ -88,8 +87,8 @@ TEST_CASE("the closed form of the degree bound equals -mu s_i / c_i of the const
                 const Tnum qt = degree_bound(evaluate_tower(in), br);
                 if (degenerate) continue;
                 const mpz_class k(Scalar_traits<Mpfr>::integer_text(sol.rho.k));
-                CHECK((Tnum(Rational(k)) - qt).sign() > 0);                   // rho_1 > 0 at k
-                if (k > 2) CHECK((Tnum(Rational(k - 1)) - qt).sign() <= 0);   // and not at k - 1
+                CHECK((Tnum(Rational(k)) - qt).sign() > 0);                  // rho_1 > 0 at k
+                if (k > 2) CHECK((Tnum(Rational(k - 1)) - qt).sign() <= 0);  // and not at k - 1
             }
         }
 }

@@ -22,9 +22,9 @@ Jv& at(Jv& root, const std::vector<std::size_t>& loc, std::size_t depth) {
 
 /// A look-alike: the first Latin letter that has a Cyrillic twin replaced by it, else a zero-width space appended.
 std::string homoglyph(const std::string& s) {
-    static const std::pair<char, const char*> twins[] = {{'a', "\xd0\xb0"}, {'e', "\xd0\xb5"}, {'o', "\xd0\xbe"}, {'i', "\xd1\x96"}, {'c', "\xd1\x81"},
-                                                         {'p', "\xd1\x80"}, {'x', "\xd1\x85"}, {'y', "\xd1\x83"}, {'k', "\xd0\xba"}, {'A', "\xd0\x90"},
-                                                         {'B', "\xd0\x92"}, {'E', "\xd0\x95"}};
+    static const std::pair<char, const char*> twins[] = {{'a', "\xd0\xb0"}, {'e', "\xd0\xb5"}, {'o', "\xd0\xbe"}, {'i', "\xd1\x96"},
+                                                         {'c', "\xd1\x81"}, {'p', "\xd1\x80"}, {'x', "\xd1\x85"}, {'y', "\xd1\x83"},
+                                                         {'k', "\xd0\xba"}, {'A', "\xd0\x90"}, {'B', "\xd0\x92"}, {'E', "\xd0\x95"}};
     for (std::size_t i = 0; i < s.size(); ++i)
         for (const auto& t : twins)
             if (s[i] == t.first) return s.substr(0, i) + t.second + s.substr(i + 1);

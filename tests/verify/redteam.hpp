@@ -16,9 +16,9 @@
 namespace rmdf::test {
 
 struct Mutation {
-    std::string path;  ///< "claims[3].evidence.signs.o_f . f_i"
-    std::string what;  ///< "delete", "retype to a number", "value: proved -> refuted", ...
-    std::string text;  ///< the mutated certificate (digests recomputed)
+    std::string path;            ///< "claims[3].evidence.signs.o_f . f_i"
+    std::string what;            ///< "delete", "retype to a number", "value: proved -> refuted", ...
+    std::string text;            ///< the mutated certificate (digests recomputed)
     bool same_rotation = false;  ///< a rotation quaternion's component changed, and the rotation is the same (q scaled)
 };
 

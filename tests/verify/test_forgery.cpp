@@ -93,8 +93,11 @@ TEST_CASE("forgery, deleting: a claim that would fail removed, or a refuted clai
 
 TEST_CASE("forgery, adding or repeating: an unknown claim, a repeated id, a look-alike id, an unknown section, duplicate keys", "[forgery]") {
     json c = certificate_of(example_text(1));
-    c["claims"].push_back({{"id", "global-optimality"}, {"statement", "the motion is globally optimal"}, {"verdict", "proved"},
-                           {"method", "exact-rational"}, {"evidence", json::object()}});
+    c["claims"].push_back({{"id", "global-optimality"},
+                           {"statement", "the motion is globally optimal"},
+                           {"verdict", "proved"},
+                           {"method", "exact-rational"},
+                           {"evidence", json::object()}});
     rejected(resealed(c), "claims");
     json r = certificate_of(example_text(1));
     json first = claim(r, "interpolation");
@@ -221,7 +224,8 @@ TEST_CASE("forgery, rewriting what a reader sees: statements, methods, evidence,
              {"claims.constraint-12.evidence", [](json& c) { claim(c, "constraint-12")["evidence"]["branches"][0]["residual_max_abs"] = "1/1000"; }},
              {"claims.rho-positive.evidence", [](json& c) { claim(c, "rho-positive")["evidence"]["branches"][0]["k"] = "7"; }},
              {"claims.lemma-1.evidence", [](json& c) { claim(c, "lemma-1")["evidence"]["branches"][0]["|w|^2 > 0"] = false; }},
-             {"claims.interpolation.evidence", [](json& c) { claim(c, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["position_1"] = "1.000000e-30"; }},
+             {"claims.interpolation.evidence",
+              [](json& c) { claim(c, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["position_1"] = "1.000000e-30"; }},
              {"statement.options.interpolation_threshold", [](json& c) { c["statement"]["options"]["interpolation_threshold"] = "1"; }},
              {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[nan, nan]"; }},
              {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[-inf, inf]"; }},
@@ -295,7 +299,8 @@ TEST_CASE("signatures: only the trusted key is accepted, an edit after signing i
     const std::string k1 = dir + "/key1.pem", k2 = dir + "/key2.pem", p1 = dir + "/pub1.pem", p2 = dir + "/pub2.pem";
     REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl genpkey -algorithm ed25519 -out " + k2 +
                          " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null && openssl pkey -in " + k2 +
-                         " -pubout -out " + p2 + " 2>/dev/null").c_str()) == 0);
+                         " -pubout -out " + p2 + " 2>/dev/null")
+                            .c_str()) == 0);
     json c = certificate_of(example_text(1));
     const std::string unsigned_text = c.dump(2);
     sign_certificate(c, k1);

@@ -37,15 +37,15 @@ TEST_CASE("checker's JSON: numbers keep their literal text, members their order"
 }
 
 TEST_CASE("checker's JSON: what another reader would read differently is refused, with a reason", "[verify][json]") {
-    CHECK_FALSE(reads(R"({"a": 1, "a": 2})"));                  // a duplicate key: which one counts?
+    CHECK_FALSE(reads(R"({"a": 1, "a": 2})"));                      // a duplicate key: which one counts?
     CHECK_FALSE(reads(std::string("{\"a\": 1}\0{\"a\": 2}", 17)));  // bytes after a NUL
-    CHECK_FALSE(reads(R"({"a": "x\u0000y"})"));                 // a NUL inside a string
-    CHECK_FALSE(reads("\xEF\xBB\xBF{}"));                        // a byte-order mark
-    CHECK_FALSE(reads("{\"a\": \"\xC3\"}"));                     // a UTF-8 sequence cut short
-    CHECK_FALSE(reads("{\"a\": \"\xC0\xAF\"}"));                 // an overlong encoding
-    CHECK_FALSE(reads(R"({"a": 1} {"b": 2})"));                 // two values
-    CHECK_FALSE(reads(R"({"a": 1,})"));                         // a trailing comma
-    CHECK_FALSE(reads(R"({"a": 01})"));                         // a leading zero
+    CHECK_FALSE(reads(R"({"a": "x\u0000y"})"));                     // a NUL inside a string
+    CHECK_FALSE(reads("\xEF\xBB\xBF{}"));                           // a byte-order mark
+    CHECK_FALSE(reads("{\"a\": \"\xC3\"}"));                        // a UTF-8 sequence cut short
+    CHECK_FALSE(reads("{\"a\": \"\xC0\xAF\"}"));                    // an overlong encoding
+    CHECK_FALSE(reads(R"({"a": 1} {"b": 2})"));                     // two values
+    CHECK_FALSE(reads(R"({"a": 1,})"));                             // a trailing comma
+    CHECK_FALSE(reads(R"({"a": 01})"));                             // a leading zero
     CHECK_FALSE(reads(R"({"a": NaN})"));
     CHECK_FALSE(reads(""));
     for (const std::string& t : {std::string(R"({"a": 1, "a": 2})"), std::string(R"({"a": 1,})")}) {

@@ -201,8 +201,8 @@ Tally attack(const std::string& name, const json& cert, const std::function<std:
     }
     attack_bytes(text, t);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("red team, %s: %zu mutations in %.1f s: %zu rejected, %zu cannot verify, %zu accepted (allowed:", name.c_str(), t.total, s, t.rejected,
-                t.cannot, t.allowed);
+    std::printf("red team, %s: %zu mutations in %.1f s: %zu rejected, %zu cannot verify, %zu accepted (allowed:", name.c_str(), t.total, s,
+                t.rejected, t.cannot, t.allowed);
     for (const auto& k : t.allowed_kinds) std::printf(" %s %zu", k.first.c_str(), k.second);
     std::printf("); %zu completed forgeries (%zu accepted, each truthful); %zu raw-byte forgeries\n", t.completed, t.completed_accepted, t.bytes);
     CHECK(t.rejected > 0);
@@ -272,7 +272,8 @@ TEST_CASE("red team: a signed certificate, re-signed by the forger's own key", "
     const std::string dir = RMDF_TEST_TMP;
     const std::string k1 = dir + "/redteam-key1.pem", k2 = dir + "/redteam-key2.pem", p1 = dir + "/redteam-pub1.pem";
     REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl genpkey -algorithm ed25519 -out " + k2 +
-                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null").c_str()) == 0);
+                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null")
+                            .c_str()) == 0);
     json c = segment_certificate(text_of("examples/example1.json"));
     sign_certificate(c, k1);
     REQUIRE(verify_certificate(c.dump(), p1).ok());

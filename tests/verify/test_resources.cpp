@@ -81,8 +81,9 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
         d["u_f"] = json::array({"-" + b2, "0", "-" + a2});
         d["v_f"] = json::array({"-" + a2, "0", b2});
         d["t_i"] = json::array({"-1/sqrt(" + N[4] + ")", "-2/sqrt(" + N[5] + ")", "3/sqrt(" + N[6] + ")+sqrt(" + N[7] + ")/sqrt(" + N[8] + ")"});
-        d["p_f"] = json::array({"0", "2*sqrt(" + N[9] + ")*sqrt(" + N[10] + ")/sqrt(" + mpz_class(mpz_class(N[9]) * mpz_class(N[10])).get_str() + ")",
-                                "sqrt(" + N[11] + ")*sqrt(" + N[12] + ")-sqrt(" + mpz_class(mpz_class(N[11]) * mpz_class(N[12])).get_str() + ")+0*sqrt(" + N[13] + ")"});
+        d["p_f"] = json::array(
+            {"0", "2*sqrt(" + N[9] + ")*sqrt(" + N[10] + ")/sqrt(" + mpz_class(mpz_class(N[9]) * mpz_class(N[10])).get_str() + ")",
+             "sqrt(" + N[11] + ")*sqrt(" + N[12] + ")-sqrt(" + mpz_class(mpz_class(N[11]) * mpz_class(N[12])).get_str() + ")+0*sqrt(" + N[13] + ")"});
         out.emplace_back("valid data over 14 roots of 40 to 138 digits, frames exact", d, "0.0");
     }
     {
@@ -94,10 +95,11 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
         }
         json d = example1();
         d["p_i"] = json::array({"3*sqrt(" + g[0] + ")/sqrt(" + g[0] + ")", "sqrt(" + g[1] + ")-sqrt(" + g[1] + ")", "0"});
-        d["t_i"] = json::array({"-1+sqrt(" + g[2] + ")/sqrt(" + g[3] + ")-sqrt(" + g[2] + ")/sqrt(" + g[3] + ")", "-2*sqrt(" + g[4] + ")/sqrt(" + g[5] + ")",
-                                "3*sqrt(" + g[6] + ")/sqrt(" + g[7] + ")"});
-        d["p_f"] = json::array({"sqrt(" + g[8] + ")-sqrt(" + g[9] + ")+sqrt(" + g[9] + ")-sqrt(" + g[8] + ")", "2*sqrt(" + g[10] + ")/sqrt(" + g[10] + ")",
-                                "sqrt(" + g[11] + ")*sqrt(" + g[12] + ")-sqrt(" + g[11] + ")*sqrt(" + g[12] + ")+0*sqrt(" + g[13] + ")"});
+        d["t_i"] = json::array({"-1+sqrt(" + g[2] + ")/sqrt(" + g[3] + ")-sqrt(" + g[2] + ")/sqrt(" + g[3] + ")",
+                                "-2*sqrt(" + g[4] + ")/sqrt(" + g[5] + ")", "3*sqrt(" + g[6] + ")/sqrt(" + g[7] + ")"});
+        d["p_f"] =
+            json::array({"sqrt(" + g[8] + ")-sqrt(" + g[9] + ")+sqrt(" + g[9] + ")-sqrt(" + g[8] + ")", "2*sqrt(" + g[10] + ")/sqrt(" + g[10] + ")",
+                         "sqrt(" + g[11] + ")*sqrt(" + g[12] + ")-sqrt(" + g[11] + ")*sqrt(" + g[12] + ")+0*sqrt(" + g[13] + ")"});
         out.emplace_back("14 generators of 40 to 138 digits", d, "0.0");
     }
     return out;
@@ -111,8 +113,8 @@ double bound() { return 5 * time_scale(); }
 int limited(const std::string& command, double& seconds) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::string memory = sanitized ? "" : "ulimit -v 1048576; ";
-    const int status = std::system(("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(bound())) + " " + command +
-                                    "' >/dev/null 2>&1").c_str());
+    const int status = std::system(
+        ("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(bound())) + " " + command + "' >/dev/null 2>&1").c_str());
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -141,8 +143,7 @@ TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker,
         c["statement"]["options"]["tolerance"] = tol;
         try {
             c["parsed"] = parsed_json(read_segment(parse_json_keeping_numbers(data.dump())));  // (so that the facts are derived)
-        } catch (const Input_error&) {
-        }
+        } catch (const Input_error&) {}
         const std::string path = std::string(RMDF_TEST_TMP) + "/hostile-" + std::to_string(n++) + ".cert.json";
         write(path, reseal_plain(to_jv(c)));
         double s = 0;

@@ -158,8 +158,8 @@ void attack_curve(const std::string& name, const json& cert, const std::string& 
 
 TEST_CASE("semantics: a segment's witness curve is the interpolant the statement determines, whatever the claims say", "[semantics]") {
     for (int n = 1; n <= 3; ++n)
-        attack_curve("Example " + std::to_string(n), segment_certificate(text_of("examples/example" + std::to_string(n) + ".json")), "witness/curves/0",
-                     "witness.curves[0]");
+        attack_curve("Example " + std::to_string(n), segment_certificate(text_of("examples/example" + std::to_string(n) + ".json")),
+                     "witness/curves/0", "witness.curves[0]");
     // the witness of a neighbouring input: Example 1 with p_f scaled by 1 + 1e-6, its curve in Example 1's certificate
     json near = json::parse(text_of("examples/example1.json"));
     for (auto& x : near["p_f"]) x = std::to_string(std::stod(x.is_string() ? x.get<std::string>() : x.dump()) * (1 + 1e-6));
@@ -209,7 +209,9 @@ TEST_CASE("semantics: a spline's segments and joints are the scheme's, a free ro
     json& f = c["witness"]["choice"]["frames"][0];
     const json nodes = json::parse(text_of("examples/orbit_free.json"))["nodes"];
     const json& p = nodes[f["node"].get<std::size_t>()]["p"];
-    const Vec3<double> o = Vec3<double>(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) / std::sqrt(p[0].get<double>() * p[0].get<double>() + p[1].get<double>() * p[1].get<double>() + p[2].get<double>() * p[2].get<double>());
+    const Vec3<double> o =
+        Vec3<double>(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) /
+        std::sqrt(p[0].get<double>() * p[0].get<double>() + p[1].get<double>() * p[1].get<double>() + p[2].get<double>() * p[2].get<double>());
     const Vec3<double> u(std::stod(f["u"][0].get<std::string>()), std::stod(f["u"][1].get<std::string>()), std::stod(f["u"][2].get<std::string>()));
     const double th = 1e-3;
     const Vec3<double> u2 = u * std::cos(th) + cross(o, u) * std::sin(th), v2 = cross(o, u2);
@@ -272,7 +274,8 @@ TEST_CASE("semantics: one reading of the bytes (NUL, byte-order mark, U+0000, il
     const std::string dir = RMDF_TEST_TMP;
     const std::string k1 = dir + "/bytes-key1.pem", k2 = dir + "/bytes-key2.pem", p1 = dir + "/bytes-pub1.pem";
     REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + k1 + " 2>/dev/null && openssl genpkey -algorithm ed25519 -out " + k2 +
-                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null").c_str()) == 0);
+                         " 2>/dev/null && openssl pkey -in " + k1 + " -pubout -out " + p1 + " 2>/dev/null")
+                            .c_str()) == 0);
     json s1 = json::parse(good), s2 = json::parse(good);
     sign_certificate(s1, k1);
     sign_certificate(s2, k2);
@@ -516,7 +519,8 @@ TEST_CASE("semantics: a signature under a key of small order proves nothing, and
                     Signature_error);
 }
 
-TEST_CASE("semantics: whether an audited curve matches an interpolant is decided against the true interpolant, not the reference", "[semantics][audit]") {
+TEST_CASE("semantics: whether an audited curve matches an interpolant is decided against the true interpolant, not the reference",
+          "[semantics][audit]") {
     // H2 (the fifth outside red team): a curve 8e-12 past (and one within) the match threshold; the forger moves the
     // reference curve's A1 (j, k) by 1 -+ 1e-11 (still within the interpolation tolerance of the data), recomputes A2,
     // W, every derived field and the digests: matches-interpolant flipped, both certificates valid.  Now the checker

@@ -32,7 +32,7 @@ struct Options {
     long max_degree = 0;           ///< 0: no limit; else refuse an interpolant whose rho needs a larger k
     std::string parametrization;   ///< "paper" or "balanced"; empty: paper for a segment, balanced for a spline
     int samples = 11;              ///< sample: t = j/(N-1); at most 1e8 in double (streamed), 1e6 otherwise
-    double exact_seconds = 3;     ///< time budget of the exact (CORE) stage
+    double exact_seconds = 3;      ///< time budget of the exact (CORE) stage
     double duration = 5;           ///< sample of a spline whose nodes carry no times: its span in seconds (chord-length spacing)
 };
 
@@ -86,9 +86,9 @@ void sample_stream(const std::string& segment_text, const Options& o, const std:
 
 /// The result of `rmdf certify`: the certificate file and the verdict.
 struct Certified {
-    json certificate;                        ///< the certificate file (segment or spline)
-    std::string verdict;                     ///< proved, refuted or undecided
-    std::optional<Certificate> segment;    ///< a segment's claims (none for a spline)
+    json certificate;                    ///< the certificate file (segment or spline)
+    std::string verdict;                 ///< proved, refuted or undecided
+    std::optional<Certificate> segment;  ///< a segment's claims (none for a spline)
 };
 /// `rmdf certify` on a segment or spline file's text; signed with the Ed25519 PEM key file
 /// `sign_key` unless empty.

@@ -15,65 +15,53 @@ using json = nlohmann::json;
 
 /// How a scalar is written: doubles as JSON numbers (shortest text that reads
 /// back exactly), MPFR values as decimal strings with `digits` significant digits.
-template <class T>
-struct Writer;
+template <class T> struct Writer;
 
-template <>
-struct Writer<double> {
+template <> struct Writer<double> {
     int digits = 17;
     json operator()(double x) const { return x; }
 };
 
-template <>
-struct Writer<Mpfr> {
+template <> struct Writer<Mpfr> {
     int digits = 50;
     json operator()(const Mpfr& x) const { return x.str(digits - 1, std::ios_base::scientific); }  // d.ddd: digits significant
 };
 
-template <>
-struct Writer<Interval> {
+template <> struct Writer<Interval> {
     int digits = 17;
     json operator()(const Interval& x) const { return enclosure_text(x, digits); }
 };
 
-template <class T, class W>
-json vec(const Vec3<T>& v, const W& w) { return json::array({w(v.x), w(v.y), w(v.z)}); }
-template <class T, class W>
-json quat(const Quat<T>& q, const W& w) { return json::array({w(q.w), w(q.x), w(q.y), w(q.z)}); }
+template <class T, class W> json vec(const Vec3<T>& v, const W& w) { return json::array({w(v.x), w(v.y), w(v.z)}); }
+template <class T, class W> json quat(const Quat<T>& q, const W& w) { return json::array({w(q.w), w(q.x), w(q.y), w(q.z)}); }
 
 /// The angle of (c, s) in [0, 2 pi).
-template <class T>
-T angle(const T& c, const T& s) {
+template <class T> T angle(const T& c, const T& s) {
     using Tr = Scalar_traits<T>;
     T a = Tr::atan2(s, c);
     if (Tr::sign(a).certainly_negative()) a += T(2) * Tr::pi();
     return a;
 }
 
-template <class T, class W>
-json frame_defect_json(const Frame_defect<T>& d, const W& w) {
-    return {{"unit_u", w(d.unit_u)},         {"unit_v", w(d.unit_v)},           {"u_dot_v", w(d.u_dot_v)},
-            {"u_dot_o", w(d.u_dot_o)},       {"v_dot_o", w(d.v_dot_o)},         {"handedness", w(d.handedness)},
-            {"completion_u", w(d.completion_u)}, {"completion_v", w(d.completion_v)}};
+template <class T, class W> json frame_defect_json(const Frame_defect<T>& d, const W& w) {
+    return {{"unit_u", w(d.unit_u)},   {"unit_v", w(d.unit_v)},         {"u_dot_v", w(d.u_dot_v)},           {"u_dot_o", w(d.u_dot_o)},
+            {"v_dot_o", w(d.v_dot_o)}, {"handedness", w(d.handedness)}, {"completion_u", w(d.completion_u)}, {"completion_v", w(d.completion_v)}};
 }
 
 /// The degree k of rho as JSON: a number below 2^53, else its decimal text.
-template <class T>
-json degree_json(const typename Scalar_traits<T>::Integer& k) {
+template <class T> json degree_json(const typename Scalar_traits<T>::Integer& k) {
     return integer_json(mpz_class(Scalar_traits<T>::integer_text(k)));
 }
 
 /// The admissible branches left out because their rho needs a degree above --max-degree.
-template <class T>
-json refused_json(const Construction<T>& c) {
+template <class T> json refused_json(const Construction<T>& c) {
     json r = json::array();
     for (const Beta_branch<T>& b : c.branch)
         if (b.refused) r.push_back({{"branch", std::string(1, b.label)}, {"k", integer_json(mpz_class(b.refused_k))}});
     return r;
 }
 
-template <class T, class W>
-json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) {
+template <class T, class W> json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) {
     json sols = json::array();
     for (int n = 0; n < c.count; ++n) {
         const Solution<T>& s = c.solution[n];
@@ -114,26 +102,31 @@ json construct_json(const Prepared<T>& p, const Construction<T>& c, const W& w) 
             {"refused", refused_json(c)},
             {"branches", branches},
             {"standard_frame",
-             {{"o_f", vec(p.data.o_f, w)}, {"u_f", vec(p.data.u_f, w)}, {"v_f", vec(p.data.v_f, w)},
-              {"f_i", vec(c.f_i, w)}, {"g_i", vec(c.g_i, w)}, {"s_i", w(c.s_i)}, {"c_i", w(c.c_i)},
-              {"n2", vec(c.n2, w)}, {"delta", w(c.delta)}, {"j2_dot_v_f", w(T(-c.S))}, {"k2_dot_v_f", w(c.C)},
-              {"o_f_dot_f_i", w(dot(p.data.o_f, c.f_i))}, {"o_f_dot_g_i", w(dot(p.data.o_f, c.g_i))}}},
+             {{"o_f", vec(p.data.o_f, w)},
+              {"u_f", vec(p.data.u_f, w)},
+              {"v_f", vec(p.data.v_f, w)},
+              {"f_i", vec(c.f_i, w)},
+              {"g_i", vec(c.g_i, w)},
+              {"s_i", w(c.s_i)},
+              {"c_i", w(c.c_i)},
+              {"n2", vec(c.n2, w)},
+              {"delta", w(c.delta)},
+              {"j2_dot_v_f", w(T(-c.S))},
+              {"k2_dot_v_f", w(c.C)},
+              {"o_f_dot_f_i", w(dot(p.data.o_f, c.f_i))},
+              {"o_f_dot_g_i", w(dot(p.data.o_f, c.g_i))}}},
             {"frame_defect", {{"initial", frame_defect_json(p.initial.defect, w)}, {"final", frame_defect_json(p.final_.defect, w)}}}};
 }
 
-template <class T, class W>
-json sample_json(const Prepared<T>& p, const Construction<T>& c, int n, const W& w) {
+template <class T, class W> json sample_json(const Prepared<T>& p, const Construction<T>& c, int n, const W& w) {
     json sols = json::array();
     for (int s = 0; s < c.count; ++s) {
         json samples = json::array();
         for (int j = 0; j < n; ++j) {
             const T t = n == 1 ? T(0) : T(j) / T(n - 1);
             const Frame_jet<T> f = evaluate(c.solution[s], t);
-            samples.push_back({{"t", w(t)},
-                               {"position", vec(p.R * f.position, w)},
-                               {"o", vec(p.R * f.o, w)},
-                               {"u", vec(p.R * f.u, w)},
-                               {"v", vec(p.R * f.v, w)}});
+            samples.push_back(
+                {{"t", w(t)}, {"position", vec(p.R * f.position, w)}, {"o", vec(p.R * f.o, w)}, {"u", vec(p.R * f.u, w)}, {"v", vec(p.R * f.v, w)}});
         }
         sols.push_back({{"branch", std::string(1, c.solution[s].label)}, {"samples", samples}});
     }
@@ -164,13 +157,14 @@ inline json exact_construct_json(const std::vector<Rational_curve>& curves) {
     auto v = [](const VR& x) { return json::array({to_string(x.x), to_string(x.y), to_string(x.z)}); };
     json sols = json::array();
     for (const Rational_curve& c : curves) {
-        const json rho = c.rho.compact() ? json{{"k", c.rho.k.get_str()}, {"rho0", to_string(c.rho.rho0)}, {"rho1", to_string(c.rho.rho1)},
-                                                {"rhof", to_string(c.rho.rhof)}}
-                                         : json{{"bernstein", json::array()}};
+        const json rho =
+            c.rho.compact()
+                ? json{{"k", c.rho.k.get_str()}, {"rho0", to_string(c.rho.rho0)}, {"rho1", to_string(c.rho.rho1)}, {"rhof", to_string(c.rho.rhof)}}
+                : json{{"bernstein", json::array()}};
         const VR i(1, 0, 0);
         const VR P[5] = {sandwich(c.A[0], i), sandwich2(c.A[0], i, c.A[1]) / Rational(2),
-                         (sandwich2(c.A[0], i, c.A[2]) + Rational(4) * sandwich(c.A[1], i)) / Rational(6),
-                         sandwich2(c.A[1], i, c.A[2]) / Rational(2), sandwich(c.A[2], i)};
+                         (sandwich2(c.A[0], i, c.A[2]) + Rational(4) * sandwich(c.A[1], i)) / Rational(6), sandwich2(c.A[1], i, c.A[2]) / Rational(2),
+                         sandwich(c.A[2], i)};
         json cp = json::array();
         for (const VR& p : P) cp.push_back(v(p));
         json R = json::array();
@@ -193,8 +187,9 @@ inline json exact_construct_json(const std::vector<Rational_curve>& curves) {
                         {"final_tangent", json::array({tx / tn, ty / tn, tz / tn})}});
     }
     return {{"arith", "exact"},
-            {"note", "the emitted rational curves: (12) and U'.V == 0 hold exactly; A, W, control points in the standard "
-                     "frame, rotation = R(q) x = q x q*/|q|^2 to the user's; final_tangent is the double nearest the exact direction"},
+            {"note",
+             "the emitted rational curves: (12) and U'.V == 0 hold exactly; A, W, control points in the standard "
+             "frame, rotation = R(q) x = q x q*/|q|^2 to the user's; final_tangent is the double nearest the exact direction"},
             {"solutions", sols}};
 }
 

@@ -22,10 +22,10 @@ struct Campaign_options {
     int jobs = 1;
     long shard = 0, shards = 1;  ///< this run takes the cases with index % shards == shard
     double eps_min = 1e-12, eps_max = 1e-1;
-    std::string out;             ///< JSONL file; empty: standard output
-    bool progress = false;       ///< a progress bar on standard error
+    std::string out;                                           ///< JSONL file; empty: standard output
+    bool progress = false;                                     ///< a progress bar on standard error
     Parametrization parametrization = Parametrization::paper;  ///< of the certified and the double runs
-    bool resume = false;         ///< skip the cases `out` already holds (and gather a killed run's worker files)
+    bool resume = false;                                       ///< skip the cases `out` already holds (and gather a killed run's worker files)
     /// The conditioning (eight MPFR constructions of moved data: most of a case's time) is measured on
     /// the cases with index % conditioning_every == 0, a stated sample (1: every case).
     long conditioning_every = 4;
@@ -56,12 +56,12 @@ nlohmann::json campaign_conditioning(const Segment_input& in, const Campaign_opt
 std::string campaign_case(const Campaign_options& o, long index);
 
 struct Campaign_run {
-    long written = 0;       ///< lines written by this run
-    long already = 0;       ///< cases of this shard the output held before (--resume; with the recovered ones)
-    long recovered = 0;     ///< lines gathered from the worker files of a killed run (--resume)
-    long remaining = 0;     ///< cases of this shard not written (an interrupted run)
-    int signal = 0;         ///< the signal that stopped the run (SIGINT, SIGTERM), 0 if none
-    std::string failure;    ///< a worker that died (the run is incomplete)
+    long written = 0;           ///< lines written by this run
+    long already = 0;           ///< cases of this shard the output held before (--resume; with the recovered ones)
+    long recovered = 0;         ///< lines gathered from the worker files of a killed run (--resume)
+    long remaining = 0;         ///< cases of this shard not written (an interrupted run)
+    int signal = 0;             ///< the signal that stopped the run (SIGINT, SIGTERM), 0 if none
+    std::string failure;        ///< a worker that died (the run is incomplete)
     bool write_failed = false;  ///< a worker could not write its file (a full disk): --resume continues
     bool complete() const { return remaining == 0 && failure.empty(); }
 };
@@ -81,17 +81,17 @@ struct Campaign_set {
         std::uint64_t offset = 0;  ///< of the line in its file
         std::size_t digest = 0;    ///< of the line without its timing and shard
     };
-    nlohmann::json identity;            ///< of the first line (null: lines of an rmdf that recorded none)
+    nlohmann::json identity;  ///< of the first line (null: lines of an rmdf that recorded none)
     std::vector<std::string> files;
-    std::vector<Ref> cases;             ///< sorted by case, one line per case
-    long lines = 0;                     ///< complete lines read
-    long repeated = 0;                  ///< identical repetitions of a case (dropped)
-    long unfinished = 0;                ///< last lines without their newline (a run killed while writing; ignored)
-    long conflict_count = 0;            ///< cases with two different results, and lines of another campaign
-    std::vector<std::string> conflicts; ///< the first of them, each naming file:line
+    std::vector<Ref> cases;                      ///< sorted by case, one line per case
+    long lines = 0;                              ///< complete lines read
+    long repeated = 0;                           ///< identical repetitions of a case (dropped)
+    long unfinished = 0;                         ///< last lines without their newline (a run killed while writing; ignored)
+    long conflict_count = 0;                     ///< cases with two different results, and lines of another campaign
+    std::vector<std::string> conflicts;          ///< the first of them, each naming file:line
     std::vector<std::pair<long, long>> missing;  ///< ranges [a, b] of the campaign's cases that no file holds
     std::vector<std::pair<long, long>> shards;   ///< (K, M) of the shards seen
-    long expected() const;              ///< the campaign's number of cases (-1: unknown)
+    long expected() const;                       ///< the campaign's number of cases (-1: unknown)
     long missing_count() const;
     bool complete() const { return conflict_count == 0 && missing.empty() && !identity.is_null(); }
     /// "campaign seed 1, 400 cases, near both, eps [1e-12, 0.1], paper, rmdf 0.1.0: 4 files, ..."

@@ -33,9 +33,9 @@ class Lazy_arena;
 
 class Lazy {
 public:
-    Lazy();                       ///< 0
-    Lazy(int v);                  // NOLINT: integer constants convert (T(2) in generic code)
-    Lazy(const Rational& q);      // NOLINT
+    Lazy();                   ///< 0
+    Lazy(int v);              // NOLINT: integer constants convert (T(2) in generic code)
+    Lazy(const Rational& q);  // NOLINT
 
     friend Lazy operator+(const Lazy& a, const Lazy& b);
     friend Lazy operator-(const Lazy& a, const Lazy& b);
@@ -49,6 +49,7 @@ public:
 
     /// -1, 0, +1, exactly (memoized: a node's sign is decided once).  \throws Lazy_undecidable.
     int sign() const;
+
 private:
     int decide_sign() const;
 
@@ -66,7 +67,6 @@ public:
     /// The exact value of a number free of square roots (its operations done over Q, memoized),
     /// while its numbers stay below 2^16 bits; false otherwise.
     bool rational_value(Rational& q) const;
-
 
 private:
     friend class Lazy_arena;
@@ -106,8 +106,7 @@ mpz_class least_degree_above(const Lazy& q);
 Segment<Lazy> evaluate_lazy(const Segment_input& s);
 Vec3<Lazy> evaluate_lazy(const Expr3& v, const std::string& name);
 
-template <>
-struct Scalar_traits<Lazy> {
+template <> struct Scalar_traits<Lazy> {
     static constexpr bool is_exact = true;
     static constexpr bool is_enclosure = false;
     static Uncertain_sign sign(const Lazy& x) { return x.sign(); }

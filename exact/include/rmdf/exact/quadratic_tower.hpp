@@ -32,8 +32,8 @@ class Tnum {
 public:
     using Mask = unsigned long long;  ///< bit j: the basis element has the factor r_j
     Tnum() = default;
-    Tnum(int v);                      // NOLINT: integer constants convert (T(2) in generic code)
-    Tnum(const Rational& q);          // NOLINT
+    Tnum(int v);              // NOLINT: integer constants convert (T(2) in generic code)
+    Tnum(const Rational& q);  // NOLINT
     /// 1 + the highest generator used (0: rational).
     int level() const;
     bool is_rational() const;
@@ -76,7 +76,7 @@ struct Tower_limit : std::runtime_error {
 /// The generators r_j = sqrt(g_j).  Arithmetic on Tnum uses the tower of the innermost Scope.
 class Tower {
 public:
-    static constexpr int max_generators = 64;        ///< (the bits of Tnum::Mask)
+    static constexpr int max_generators = 64;          ///< (the bits of Tnum::Mask)
     static constexpr std::size_t max_terms = 1 << 14;  ///< per number
     /// The work of a tower, in limb products (each rational product costs the product of its
     /// operands' sizes in 64-bit limbs, or n log^2 n for large ones, plus 16): about a second.  A hostile
@@ -111,8 +111,7 @@ private:
 /// evaluators (negative radicand, division by zero), Tower_limit beyond max_generators.
 Segment<Tnum> evaluate_tower(const Segment_input& s);
 
-template <>
-struct Scalar_traits<Tnum> {
+template <> struct Scalar_traits<Tnum> {
     static constexpr bool is_exact = true;
     static constexpr bool is_enclosure = false;
     static Uncertain_sign sign(const Tnum& x) { return x.sign(); }

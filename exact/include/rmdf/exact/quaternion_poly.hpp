@@ -84,8 +84,8 @@ Rational bernstein_ratio_bound(const Poly& P, const Poly& N);
 /// until the certified upper bound is within `ratio` (2) of a lower bound attained at a sample
 /// point, or `max_pieces` pieces are used.  \pre N > 0 on [0, 1] (else `unbounded` is set).
 struct Sup_bound {
-    Rational upper, lower;  ///< upper >= sup |P|/N >= lower
-    bool unbounded = false; ///< N has a nonpositive value on [0, 1] (no finite bound exists, or N was not proved positive)
+    Rational upper, lower;   ///< upper >= sup |P|/N >= lower
+    bool unbounded = false;  ///< N has a nonpositive value on [0, 1] (no finite bound exists, or N was not proved positive)
     int pieces = 0;
 };
 Sup_bound sup_ratio(const Poly& P, const Poly& N, const Rational& ratio = 2, int max_pieces = 4096);

@@ -38,14 +38,14 @@ void control_points_of(const QR (&A)[3], VR (&p)[5]);
 
 struct Preimage {
     enum class Status {
-        found,         ///< A holds a rational preimage: A i A* = scale * r, with A0, A2 nonzero
-        not_p_curve,   ///< |r|^2 is not the square of a polynomial: no A exists (refutation)
-        undecided      ///< an A may exist, but not with rational coefficients found here (reason)
+        found,        ///< A holds a rational preimage: A i A* = scale * r, with A0, A2 nonzero
+        not_p_curve,  ///< |r|^2 is not the square of a polynomial: no A exists (refutation)
+        undecided     ///< an A may exist, but not with rational coefficients found here (reason)
     } status = Status::undecided;
-    QR A[3];                  ///< Bernstein coefficients of (9), in the coordinates of r
-    Rational scale;           ///< A i A* = scale * r, scale > 0
-    Poly sigma;               ///< |r(t)| when it is a rational polynomial
-    std::string reason;       ///< for not_p_curve and undecided: a sentence
+    QR A[3];             ///< Bernstein coefficients of (9), in the coordinates of r
+    Rational scale;      ///< A i A* = scale * r, scale > 0
+    Poly sigma;          ///< |r(t)| when it is a rational polynomial
+    std::string reason;  ///< for not_p_curve and undecided: a sentence
 };
 
 /// \pre r is not the zero polynomial.

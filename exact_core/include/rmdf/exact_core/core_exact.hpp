@@ -21,7 +21,7 @@
 namespace rmdf {
 
 struct Exact_data {
-    Proposition_case signs;      ///< o_f . f_i, o_f . g_i, j2 . v_f, k2 . v_f - cos 2eta^, v_f != k2
+    Proposition_case signs;  ///< o_f . f_i, o_f . g_i, j2 . v_f, k2 . v_f - cos 2eta^, v_f != k2
     bool o_f_equals_o_i = false;
     bool o_f_equals_minus_o_i = false;
     int c_i_sign = 1;
@@ -30,9 +30,9 @@ struct Exact_data {
     /// "interval" when enclosures decided every sign, "exact-algebraic" when the exact tower
     /// (or CORE) decided them
     std::string method;
-    std::string decided_by;      ///< "interval", "quadratic-tower", "lazy" or "core" (the stage that decided)
-    std::string diagnostics;     ///< what CORE reported, when it ran
-    bool decided = true;         ///< false only when the CORE fallback ran out of time (the signs are then unknown)
+    std::string decided_by;   ///< "interval", "quadratic-tower", "lazy" or "core" (the stage that decided)
+    std::string diagnostics;  ///< what CORE reported, when it ran
+    bool decided = true;      ///< false only when the CORE fallback ran out of time (the signs are then unknown)
     std::string undecided_why;
     double seconds = 0;
 
@@ -58,12 +58,10 @@ Exact_data exact_data_over_core(const Segment_input& in);
 /// Every branch point of construct() over Lazy exact numbers (enclosures, then the tower of
 /// quadratic extensions), taking `known` as given: in process, before CORE.
 /// \throws Lazy_undecidable when a sign needs a taller tower.
-Decision_log lazy_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
-                                         const Construct_options& opt);
+Decision_log lazy_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance, const Construct_options& opt);
 
 /// Every branch point of construct() over CORE::Expr, taking `known` as given (call it in a
 /// child process: see run_in_child).
-Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance,
-                                          const Construct_options& opt);
+Decision_log exact_construction_decisions(const Segment_input& in, const Decision_log& known, double tolerance, const Construct_options& opt);
 
 }  // namespace rmdf

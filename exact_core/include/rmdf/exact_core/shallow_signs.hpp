@@ -8,13 +8,12 @@
 namespace rmdf::detail {
 
 /// Fills r from the signs of the shallow predicates over T; false when one is undecided.
-template <class T>
-bool shallow_signs(const Segment<T>& seg, Exact_data& r) {
+template <class T> bool shallow_signs(const Segment<T>& seg, Exact_data& r) {
     const Shallow_predicates<T> p = shallow_predicates(seg);
-    const Uncertain_sign u[] = {Scalar_traits<T>::sign(p.of_cross_oi), Scalar_traits<T>::sign(p.of_dot_oi),
-                                Scalar_traits<T>::sign(p.ci),          Scalar_traits<T>::sign(p.of_dot_f),
-                                Scalar_traits<T>::sign(p.of_dot_g),    Scalar_traits<T>::sign(p.j2_dot_vf),
-                                Scalar_traits<T>::sign(p.k2vf_minus_cos), Scalar_traits<T>::sign(p.k2vf_minus_one)};
+    const Uncertain_sign u[] = {
+        Scalar_traits<T>::sign(p.of_cross_oi),    Scalar_traits<T>::sign(p.of_dot_oi),     Scalar_traits<T>::sign(p.ci),
+        Scalar_traits<T>::sign(p.of_dot_f),       Scalar_traits<T>::sign(p.of_dot_g),      Scalar_traits<T>::sign(p.j2_dot_vf),
+        Scalar_traits<T>::sign(p.k2vf_minus_cos), Scalar_traits<T>::sign(p.k2vf_minus_one)};
     for (const Uncertain_sign& x : u)
         if (!x.is_certain()) return false;
     const bool collinear = u[0].value() == 0;

@@ -36,7 +36,10 @@ using Expr3 = std::array<Expr, 3>;
 struct Segment_input {
     Expr3 p_i, u_i, v_i, p_f, u_f, v_f, t_i;
     static constexpr const char* field_names[7] = {"p_i", "u_i", "v_i", "p_f", "u_f", "v_f", "t_i"};
-    Expr3& field(int n) { Expr3* f[] = {&p_i, &u_i, &v_i, &p_f, &u_f, &v_f, &t_i}; return *f[n]; }
+    Expr3& field(int n) {
+        Expr3* f[] = {&p_i, &u_i, &v_i, &p_f, &u_f, &v_f, &t_i};
+        return *f[n];
+    }
     const Expr3& field(int n) const { return const_cast<Segment_input*>(this)->field(n); }
 };
 

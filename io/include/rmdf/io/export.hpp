@@ -15,8 +15,8 @@
 namespace rmdf {
 
 struct Keyframe {
-    double time = 0;   ///< seconds
-    double s = 0;      ///< global spline parameter in [0, segments]
+    double time = 0;  ///< seconds
+    double s = 0;     ///< global spline parameter in [0, segments]
     Vec3<double> position;
     Quat<double> rotation;  ///< unit quaternion (w, x, y, z) of the camera node
 };

@@ -30,7 +30,8 @@ inline constexpr std::size_t max_track_samples = 1000000;
 /// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
 /// .gltf or .glb).  \throws Input_error naming the field or line.
 std::vector<Track_sample> read_track(const std::string& bytes, const std::string& format, const std::string& camera = "",
-                                     const std::string& base_dir = "", const std::string& target_node = "", std::vector<std::string>* warnings = nullptr);
+                                     const std::string& base_dir = "", const std::string& target_node = "",
+                                     std::vector<std::string>* warnings = nullptr);
 /// The camera track of a glTF 2.0 file (.gltf with embedded or separate buffers, or .glb): the
 /// world transform of the camera node (`camera`: its name or its camera's; empty: the only
 /// one) composed through its parents, sampled at every key time of every channel that moves
@@ -43,14 +44,14 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
 
 struct Track_audit {
     std::vector<double> t, excess_roll, roll_rate, off_axis;  ///< per sample (rate: central differences)
-    double total_excess = 0;      ///< |excess roll at the end|
-    double total_variation = 0;   ///< sum of |changes| of the excess roll
-    double max_off_axis = 0;      ///< largest angle between the optical axis and the direction to the target
-    Vec3<double> target;          ///< the point imaged (the origin unless given)
-    std::string target_node;      ///< or the glTF node whose position each sample holds (--target-node)
-    std::string source;           ///< what was read (the file and camera), for reports
-    std::vector<std::string> warnings;  ///< what the reader found suspicious (CUBICSPLINE quaternion keys of opposite signs)
-    bool keeps_target_in_view = false;  ///< max_off_axis below the half field of view (the target: a point or a node)
+    double total_excess = 0;                                  ///< |excess roll at the end|
+    double total_variation = 0;                               ///< sum of |changes| of the excess roll
+    double max_off_axis = 0;                                  ///< largest angle between the optical axis and the direction to the target
+    Vec3<double> target;                                      ///< the point imaged (the origin unless given)
+    std::string target_node;                                  ///< or the glTF node whose position each sample holds (--target-node)
+    std::string source;                                       ///< what was read (the file and camera), for reports
+    std::vector<std::string> warnings;                        ///< what the reader found suspicious (CUBICSPLINE quaternion keys of opposite signs)
+    bool keeps_target_in_view = false;                        ///< max_off_axis below the half field of view (the target: a point or a node)
     double half_fov = 0;
     std::string method;
     /// The signed excess roll at the end over the duration (times increase: the reader checks).

@@ -7,13 +7,11 @@
 namespace rmdf {
 
 /// A(t) = A0 (1-t)^2 + A1 2(1-t)t + A2 t^2, and its derivative.
-template <class T>
-Quat<T> bernstein2(const Quat<T> (&c)[3], const T& t) {
+template <class T> Quat<T> bernstein2(const Quat<T> (&c)[3], const T& t) {
     const T s = T(1) - t;
     return (s * s) * c[0] + (T(2) * s * t) * c[1] + (t * t) * c[2];
 }
-template <class T>
-Quat<T> bernstein2_derivative(const Quat<T> (&c)[3], const T& t) {
+template <class T> Quat<T> bernstein2_derivative(const Quat<T> (&c)[3], const T& t) {
     const T s = T(1) - t;
     return (T(2) * s) * (c[1] - c[0]) + (T(2) * t) * (c[2] - c[1]);
 }
@@ -25,8 +23,7 @@ Quat<T> bernstein2_derivative(const Quat<T> (&c)[3], const T& t) {
 ///   rho(t)  = rho_f + (rho_0 - rho_f)(1-t)^k + k (rho_1 - rho_f) t (1-t)^(k-1),
 ///   rho'(t) = k [(rho_1 - rho_0)(1-t)^(k-1) + (k-1)(rho_f - rho_1) t (1-t)^(k-2)],
 /// in O(1) operations (one power).  rho > 0 on [0, 1] once rho_0, rho_1, rho_f > 0.
-template <class T>
-struct Rho {
+template <class T> struct Rho {
     using Integer = typename Scalar_traits<T>::Integer;
     Integer k{2};
     T rho0{0}, rho1{0}, rhof{0};

@@ -18,8 +18,7 @@ namespace rmdf {
 
 /// The data of one segment after step 1 of the Algorithm: the initial frame is
 /// (i, -j, -k) and o_i = i.
-template <class T>
-struct Standard_data {
+template <class T> struct Standard_data {
     Vec3<T> o_f, u_f, v_f;  ///< final frame, orthonormal and right-handed, o_f != i
     Vec3<T> t_i;            ///< initial direction, nonzero, not parallel to i (any length)
     T d_i{1}, d_f{1};       ///< polar distances, > 0
@@ -33,22 +32,20 @@ struct Construct_options {
 };
 
 /// One of the two values of beta = phi2 - phi0 (Appendix) and the test (35).
-template <class T>
-struct Beta_branch {
+template <class T> struct Beta_branch {
     char label = 'A';
     T cos_eta{1}, sin_eta{0};    ///< eta of (49): eta_A in [0, pi), eta_B = eta_A - pi
     T cos_beta{1}, sin_beta{0};  ///< beta_A in [0, pi), beta_B in [-pi, 0), solving (51)
     Vec3<T> w;                   ///< (22)
     T w_dot_f{0};                ///< w . f_i: (35) holds iff it is > 0 (a positive multiple of (35))
     bool admissible = false;
-    bool refused = false;        ///< admissible, but its rho needs a degree above Construct_options::max_degree
-    std::string refused_k;       ///< that degree (decimal), when refused
-    bool overflow = false;       ///< admissible, but a floating-point run overflowed before giving k
+    bool refused = false;   ///< admissible, but its rho needs a degree above Construct_options::max_degree
+    std::string refused_k;  ///< that degree (decimal), when refused
+    bool overflow = false;  ///< admissible, but a floating-point run overflowed before giving k
 };
 
 /// One interpolant: the quartic P curve (8)-(11), its RMDF (13)-(14) and rho (44).
-template <class T>
-struct Solution {
+template <class T> struct Solution {
     char label = 'A';
     T cos_beta{1}, sin_beta{0};  ///< phi2 = beta (phi0 = 0)
     Vec3<T> n1, w1, w2;          ///< (24), (26)
@@ -62,13 +59,12 @@ struct Solution {
     Rho<T> rho;                  ///< (44)-(47)
     bool k_minimal = true;       ///< k is the least degree with rho_1 > 0 (decided)
     Parametrization parametrization = Parametrization::paper;
-    int a_exponent = 0;          ///< the Moebius factor a = 2^a_exponent (0 for the paper's parametrization)
+    int a_exponent = 0;  ///< the Moebius factor a = 2^a_exponent (0 for the paper's parametrization)
     T a{1};
 };
 
 /// Everything the construction computes, including the inadmissible branch.
-template <class T>
-struct Construction {
+template <class T> struct Construction {
     // step 2: the decomposition (3) and (15)
     T s_i{0}, c_i{1};
     Vec3<T> f_i, g_i;
@@ -85,13 +81,11 @@ struct Construction {
     Decision_log log;
 };
 
-
 // ---- The Algorithm's steps (sections 4-7), each a function named after what it computes.
 
 /// Step 2 of the Algorithm: the decomposition (3) t_i = c_i f_i + s_i o_i with o_i = i,
 /// c_i > 0, and g_i = i x f_i (15).  \pre t_i is not parallel to i.
-template <class T>
-void decompose_tangent(const Vec3<T>& t_i, Construction<T>& c) {
+template <class T> void decompose_tangent(const Vec3<T>& t_i, Construction<T>& c) {
     const T zero(0);
     const Vec3<T> i = Vec3<T>::i();
     const T tn = norm(t_i);
@@ -103,8 +97,7 @@ void decompose_tangent(const Vec3<T>& t_i, Construction<T>& c) {
 }
 
 /// o_f = i is excluded by the paper (o_f != o_i).  \throws No_interpolant when o_f = i.
-template <class T>
-void require_of_not_oi(const Standard_data<T>& d, Context<T>& ctx) {
+template <class T> void require_of_not_oi(const Standard_data<T>& d, Context<T>& ctx) {
     const T ofx2 = d.o_f.y * d.o_f.y + d.o_f.z * d.o_f.z;
     if (ctx.sign(Branch::of_is_plus_i, ofx2) == 0 && ctx.sign(Branch::of_dot_i, d.o_f.x) > 0)
         throw No_interpolant("o_f = o_i: the paper requires o_f != o_i");
@@ -113,8 +106,7 @@ void require_of_not_oi(const Standard_data<T>& d, Context<T>& ctx) {
 /// Step 3.1 (section 5, step 1): the unit bisector n2 of i and o_f (19), the reflections
 /// j2, k2 of j, k in n2 (38) and delta = n0 . n2 (39), with 1 - delta^2 kept free of
 /// cancellation near o_f = i.
-template <class T>
-void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& c) {
+template <class T> void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& c) {
     using Tr = Scalar_traits<T>;
     using V = Vec3<T>;
     const T zero(0), one(1), two(2);
@@ -149,8 +141,7 @@ void bisector_and_reflections(const Standard_data<T>& d, Context<T>& ctx, Constr
 
 /// The angle eta of (49), (sin 2eta, cos 2eta) = (-j2 . v_f, k2 . v_f): eta_A in [0, pi) as
 /// (cos, sin); eta_B = eta_A - pi.  Returns the decided sign of S = sin 2eta.
-template <class T>
-int end_frame_angle(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& c, T& cos_eta_A, T& sin_eta_A) {
+template <class T> int end_frame_angle(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& c, T& cos_eta_A, T& sin_eta_A) {
     using Tr = Scalar_traits<T>;
     const T two(2);
     c.C = dot(c.k2, d.v_f);
@@ -181,8 +172,7 @@ int end_frame_angle(const Standard_data<T>& d, Context<T>& ctx, Construction<T>&
 /// spurious one, and near o_f = i (delta -> 1, eta -> 0, where the squared equation's two roots
 /// nearly coincide) cos eta - delta is formed without cancellation:
 ///     cos eta - delta = (1 - delta^2) / (1 + delta) - sin^2 eta / (1 + cos eta)   (cos eta >= 0).
-template <class T>
-void select_beta(int br, const T& cos_eta_A, const T& sin_eta_A, Context<T>& ctx, Construction<T>& c) {
+template <class T> void select_beta(int br, const T& cos_eta_A, const T& sin_eta_A, Context<T>& ctx, Construction<T>& c) {
     using Tr = Scalar_traits<T>;
     Beta_branch<T>& B = c.branch[br];
     B.label = br == 0 ? 'A' : 'B';
@@ -190,9 +180,8 @@ void select_beta(int br, const T& cos_eta_A, const T& sin_eta_A, Context<T>& ctx
     B.sin_eta = br == 0 ? sin_eta_A : -sin_eta_A;
     const T one(1);
     // a choice between equal formulas (no branch of the mathematics): the first cancels near eta = 0
-    const T x = Tr::to_double(B.cos_eta) >= 0
-                    ? c.one_minus_delta2 / (one + c.delta) - B.sin_eta * B.sin_eta / (one + B.cos_eta)
-                    : B.cos_eta - c.delta;
+    const T x =
+        Tr::to_double(B.cos_eta) >= 0 ? c.one_minus_delta2 / (one + c.delta) - B.sin_eta * B.sin_eta / (one + B.cos_eta) : B.cos_eta - c.delta;
     const T r = Tr::sqrt(x * x + B.sin_eta * B.sin_eta);
     B.cos_beta = x / r;
     B.sin_beta = B.sin_eta / r;
@@ -204,8 +193,7 @@ void select_beta(int br, const T& cos_eta_A, const T& sin_eta_A, Context<T>& ctx
 
 /// Step 3 (a), (b), (d)-(g) and step 4 for an admissible beta: n1, w1, w2 (24), (26),
 /// lambda (33), phi1 (32), the quaternion coefficients A0, A1, A2 (18), (23), and mu (34).
-template <class T>
-void quartic_coefficients(const Beta_branch<T>& B, const Construction<T>& c, Solution<T>& sol) {
+template <class T> void quartic_coefficients(const Beta_branch<T>& B, const Construction<T>& c, Solution<T>& sol) {
     using Tr = Scalar_traits<T>;
     using V = Vec3<T>;
     using Q = Quat<T>;
@@ -244,8 +232,7 @@ void quartic_coefficients(const Beta_branch<T>& B, const Construction<T>& c, Sol
 }
 
 /// Step 3 (h): the Bezier control points (11) of r(t) = A(t) i A*(t).
-template <class T>
-void control_points(Solution<T>& sol) {
+template <class T> void control_points(Solution<T>& sol) {
     // (11), each sandwich in closed form: A i A* = sandwich_i(A), (A i B* + B i A*) / 2 = sandwich_i_bilinear(A, B)
     const T two(2), four(4);
     const Quat<T>* A = sol.A;
@@ -258,8 +245,7 @@ void control_points(Solution<T>& sol) {
 
 /// Step 3 (i): the coefficients of W (14) that make (13) the RMDF: W0 = 1,
 /// W1 = (A0* A1)_{1,i}/|A0|^2, W2 = (A0* A1)_{1,i} (A1* A2)_{1,i} / |(A0* A1)_{1,i}|^2.
-template <class T>
-void rmdf_coefficients(Solution<T>& sol) {
+template <class T> void rmdf_coefficients(Solution<T>& sol) {
     using Q = Quat<T>;
     const Q* A = sol.A;
     const Q a01 = part_1i(A[0].conj() * A[1]);
@@ -281,8 +267,7 @@ void rmdf_coefficients(Solution<T>& sol) {
 /// an estimate's rounding would decide.)  The choice of e is a choice between valid
 /// parametrizations, not a branch of the mathematics: it is made on an estimate and handed on
 /// through the decision log.
-template <class T>
-void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
+template <class T> void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
     using Tr = Scalar_traits<T>;
     int e = 0;
     if (ctx.known && ctx.known->get_exponent(bi) != Decision_log::no_exponent) {
@@ -323,23 +308,23 @@ void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
 /// and marks the branch, when k exceeds opt.max_degree (refused) or a floating-point run
 /// overflowed (overflow).
 template <class T>
-bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context<T>& ctx, const Construct_options& opt,
-                    Beta_branch<T>& B, Solution<T>& sol) {
+bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context<T>& ctx, const Construct_options& opt, Beta_branch<T>& B,
+                    Solution<T>& sol) {
     using Tr = Scalar_traits<T>;
     using Integer = typename Tr::Integer;
     const bool is_A = B.label == 'A';
     const int bi = is_A ? 0 : 1;
     const T q = -sol.mu * c.s_i / c.c_i;
     if (!Tr::is_finite(q)) {
-        if (Tr::is_enclosure) throw Undecided(std::string("the degree bound of rho (46) is not finite, branch ") + B.label, Undecided_reason::degree_bound);
+        if (Tr::is_enclosure)
+            throw Undecided(std::string("the degree bound of rho (46) is not finite, branch ") + B.label, Undecided_reason::degree_bound);
         B.overflow = true;  // (a floating-point run that overflowed cannot give k)
         return false;
     }
     Integer k;
     if (ctx.known && !ctx.known->get_k(bi).empty()) {
         k = Tr::integer_from_text(ctx.known->get_k(bi));  // decided by an exact run
-        if (Tr::sign(Tr::from_integer(k) - q).hi() <= 0)
-            throw std::logic_error("an enclosure contradicts the exact degree k of rho");
+        if (Tr::sign(Tr::from_integer(k) - q).hi() <= 0) throw std::logic_error("an enclosure contradicts the exact degree k of rho");
     } else {
         Integer lo, hi;
         Tr::floor_bounds(q, lo, hi);
@@ -373,23 +358,22 @@ bool polar_distance(const Standard_data<T>& d, const Construction<T>& c, Context
     if constexpr (Tr::is_exact || Tr::is_enclosure) ctx.log.set_k(bi, Tr::integer_text(k));
     const T K = Tr::from_integer(k);
     sol.rho.k = k;
-    sol.rho.rho0 = d.d_i;                  // (45)
-    sol.rho.rhof = d.d_f;                  // (45), (47)
-    sol.rho.rho1 = d.d_i * (K - q) / K;    // (46): d_i (1 + mu s_i / (k c_i))
+    sol.rho.rho0 = d.d_i;                // (45)
+    sol.rho.rhof = d.d_f;                // (45), (47)
+    sol.rho.rho1 = d.d_i * (K - q) / K;  // (46): d_i (1 + mu s_i / (k c_i))
     return true;
 }
 
 /// Steps 2-5 of the Algorithm (section 7) in the standard frame: the paper's summary, step by step.
 /// \pre d is valid (see Standard_data); \throws No_interpolant when o_f = i,
 ///      Undecided when T cannot decide a sign and ctx knows no decision for it.
-template <class T>
-void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, const Construct_options& opt = {}) {
+template <class T> void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out, const Construct_options& opt = {}) {
     Construction<T>& c = out;
     decompose_tangent(d.t_i, c);          // step 2: (3), (15)
     require_of_not_oi(d, ctx);            // o_f != o_i
     bisector_and_reflections(d, ctx, c);  // section 5, step 1: (19), (38), (39)
     T cos_eta_A, sin_eta_A;
-    end_frame_angle(d, ctx, c, cos_eta_A, sin_eta_A);                   // (49)
+    end_frame_angle(d, ctx, c, cos_eta_A, sin_eta_A);                              // (49)
     for (int br = 0; br < 2; ++br) select_beta(br, cos_eta_A, sin_eta_A, ctx, c);  // section 5, step 2: (51), (22), (35)
     c.count = 0;
     for (int br = 0; br < 2; ++br) {  // section 5, step 3, for each admissible beta (c)
@@ -400,18 +384,17 @@ void construct(const Standard_data<T>& d, Context<T>& ctx, Construction<T>& out,
         sol.parametrization = Parametrization::paper;
         sol.a_exponent = 0;
         sol.a = T(1);
-        quartic_coefficients(B, c, sol);  // (a), (b), (d)-(g) and step 4: (24)-(34)
-        control_points(sol);              // (h): (11)
-        rmdf_coefficients(sol);           // (i): (13), (14)
+        quartic_coefficients(B, c, sol);                                              // (a), (b), (d)-(g) and step 4: (24)-(34)
+        control_points(sol);                                                          // (h): (11)
+        rmdf_coefficients(sol);                                                       // (i): (13), (14)
         if (opt.parametrization == Parametrization::balanced) balance(br, ctx, sol);  // beyond the paper
-        if (polar_distance(d, c, ctx, opt, B, sol)) ++c.count;  // step 5: (44)-(47)
+        if (polar_distance(d, c, ctx, opt, B, sol)) ++c.count;                        // step 5: (44)-(47)
     }
     c.log = ctx.log;
 }
 
 /// Position, frame and their derivatives at t, in the standard frame.
-template <class T>
-struct Frame_jet {
+template <class T> struct Frame_jet {
     Vec3<T> position, velocity;  ///< rho(t) and rho'(t)
     Vec3<T> o, u, v;             ///< (13)
     Vec3<T> do_, du, dv;         ///< their derivatives
@@ -419,8 +402,7 @@ struct Frame_jet {
 };
 
 /// The frame (13) of a quaternion B: the columns of the rotation x -> B x B* / |B|^2.
-template <class T>
-void frame_of(const Quat<T>& B, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
+template <class T> void frame_of(const Quat<T>& B, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
     const T w = B.w, x = B.x, y = B.y, z = B.z;
     const T ww = w * w, xx = x * x, yy = y * y, zz = z * z;
     const T inv = T(1) / (ww + xx + yy + zz), two = T(2);
@@ -431,16 +413,14 @@ void frame_of(const Quat<T>& B, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
 }
 
 /// The frame (13) alone at t (no derivatives), in the standard frame.
-template <class T>
-void frame_at(const Solution<T>& s, const T& t, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
+template <class T> void frame_at(const Solution<T>& s, const T& t, Vec3<T>& o, Vec3<T>& u, Vec3<T>& v) {
     frame_of(Quat<T>(bernstein2(s.A, t) * bernstein2(s.W, t).conj()), o, u, v);
 }
 
 /// The position rho(t) o(t) and the velocity at t alone, in the standard frame, without the frame
 /// (13): o = A i A* / |A|^2 (W is complex, so B i B* = |W|^2 A i A*), o' from (A i A*)' = 2
 /// vect(A' i A* + A i A'*) / 2.  What a search over motions measures (length, height) at many t.
-template <class T>
-void position_velocity(const Solution<T>& s, const T& t, Vec3<T>& position, Vec3<T>& velocity) {
+template <class T> void position_velocity(const Solution<T>& s, const T& t, Vec3<T>& position, Vec3<T>& velocity) {
     const Quat<T> A = bernstein2(s.A, t), dA = bernstein2_derivative(s.A, t);
     const Vec3<T> X = sandwich_i(A), dX = T(2) * sandwich_i_bilinear(dA, A);
     const T N = norm2(A), dN = T(2) * dot(A, dA);
@@ -451,8 +431,7 @@ void position_velocity(const Solution<T>& s, const T& t, Vec3<T>& position, Vec3
 }
 
 /// Evaluates (13) with B = A W*, and rho(t) = rho(t) o(t).
-template <class T>
-Frame_jet<T> evaluate(const Solution<T>& s, const T& t) {
+template <class T> Frame_jet<T> evaluate(const Solution<T>& s, const T& t) {
     using V = Vec3<T>;
     using Q = Quat<T>;
     const Q A = bernstein2(s.A, t), dA = bernstein2_derivative(s.A, t);

@@ -15,7 +15,6 @@
 
 namespace rmdf {
 
-
 /// One decided sign per branch point (a branch point is met at most once per run), and the
 /// two choices a run makes that are not signs: the degree k of rho (an integer of any size,
 /// as decimal text) and the exponent e of the Moebius factor a = 2^e (balanced parametrization).
@@ -89,8 +88,7 @@ private:
 /// its own sign, must agree with a known one when it is certain, and takes the
 /// known one when it is not.  Without a known decision an
 /// undecided sign throws Undecided.
-template <class T>
-struct Context {
+template <class T> struct Context {
     const Decision_log* known = nullptr;
     Decision_log log;
 
@@ -105,10 +103,11 @@ struct Context {
             if (s.is_certain()) {
                 v = s.value();
                 if (Scalar_traits<T>::is_enclosure && known && known->has(b) && known->get(b) != v)
-                    throw std::logic_error(std::string("an enclosure contradicts the exact decision at ") + branch_name(b) + " (" + std::to_string(v) + " vs " + std::to_string(known->get(b)) + ")");
+                    throw std::logic_error(std::string("an enclosure contradicts the exact decision at ") + branch_name(b) + " (" +
+                                           std::to_string(v) + " vs " + std::to_string(known->get(b)) + ")");
             } else if (known && known->has(b) && s.lo() <= known->get(b) && known->get(b) <= s.hi()) {
                 v = known->get(b);
-                } else {
+            } else {
                 throw Undecided(branch_name(b));
             }
         }

@@ -21,8 +21,7 @@ namespace rmdf {
 /// q = -mu s_i / c_i of (46) for branch br (0: beta_A, 1: beta_B).
 /// \pre o_f != +-o_i, c_i > 0 and the branch is admissible ((35): w . f_i > 0); at o_f = -o_i an exact T
 /// throws std::domain_error (a division by 1 + o_i . o_f = 0).
-template <class T>
-T degree_bound(const Segment<T>& s, int br) {
+template <class T> T degree_bound(const Segment<T>& s, int br) {
     using Tr = Scalar_traits<T>;
     using V = Vec3<T>;
     const T one(1), two(2), four(4);
@@ -50,7 +49,7 @@ T degree_bound(const Segment<T>& s, int br) {
     const V tp = cross(P, t);
     const T ntp = Tr::sqrt(norm2(tp));
     const T of_f = (P2 * dot(Q, t) - dot(t, P) * dot(Q, P)) / (nQ * nP * ntp);  // o_f . f_i
-    const T of_g = dot(Q, tp) / (nQ * ntp);                                      // o_f . g_i
+    const T of_g = dot(Q, tp) / (nQ * ntp);                                     // o_f . g_i
     const T w_i = x * delta;
     const T w_f = (x * of_f + sin_eta * of_g) / (two * delta);
     const T w_n = Tr::sqrt(x * x + sin_eta * sin_eta * (one - delta * delta));

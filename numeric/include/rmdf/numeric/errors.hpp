@@ -12,8 +12,7 @@ namespace rmdf {
 /// is kept valid UTF-8 (a quotation cut inside a character is repaired), so that it can be printed
 /// as JSON or handed to Python as a str.
 struct Input_error : std::runtime_error {
-    Input_error(std::string field_, const std::string& msg)
-        : std::runtime_error(utf8_clean(field_ + ": " + msg)), field(utf8_clean(field_)) {}
+    Input_error(std::string field_, const std::string& msg) : std::runtime_error(utf8_clean(field_ + ": " + msg)), field(utf8_clean(field_)) {}
     std::string field;
 };
 

@@ -47,8 +47,7 @@ struct Frame_kernel {
 inline Frame_kernel frame_kernel(const Solution<double>& s, const Mat3<double>& R) {
     using Q = Quat<double>;
     // R's columns are the images of the standard axes
-    const Vec3<double> c0(R.row[0].x, R.row[1].x, R.row[2].x), c1(R.row[0].y, R.row[1].y, R.row[2].y),
-        c2(R.row[0].z, R.row[1].z, R.row[2].z);
+    const Vec3<double> c0(R.row[0].x, R.row[1].x, R.row[2].x), c1(R.row[0].y, R.row[1].y, R.row[2].y), c2(R.row[0].z, R.row[1].z, R.row[2].z);
     const Q qR = rotation_of_columns(c0, c1, c2);
     // A, W* in power form: A(t) = A0 + 2 (A1 - A0) t + (A0 - 2 A1 + A2) t^2
     const Q a[3] = {s.A[0], 2.0 * (s.A[1] - s.A[0]), s.A[0] - 2.0 * s.A[1] + s.A[2]};

@@ -85,8 +85,7 @@ inline void helix_rmdf_ode(const Helix& h, double th, Vec3<double>& u, Vec3<doub
     const double dt = th / n;
     for (int k = 0; k < n; ++k) {
         const double s = k * dt;
-        const Vec3<double> k1 = f(s, u), k2 = f(s + dt / 2, u + (dt / 2) * k1), k3 = f(s + dt / 2, u + (dt / 2) * k2),
-                           k4 = f(s + dt, u + dt * k3);
+        const Vec3<double> k1 = f(s, u), k2 = f(s + dt / 2, u + (dt / 2) * k1), k3 = f(s + dt / 2, u + (dt / 2) * k2), k4 = f(s + dt, u + dt * k3);
         u = u + (dt / 6) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     Vec3<double> o, o1, o2;

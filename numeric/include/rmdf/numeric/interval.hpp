@@ -41,15 +41,13 @@ inline Rational to_rational(const Mpfr& x) {
     return q;
 }
 
-template <>
-struct Scalar_traits<Interval> {
+template <> struct Scalar_traits<Interval> {
     static constexpr bool is_exact = false;
     static constexpr bool is_enclosure = true;
     static Uncertain_sign sign(const Interval& x) {
         const int lo = mpfr_sgn(&x.backend().data()->left);
         const int hi = mpfr_sgn(&x.backend().data()->right);
-        if (mpfr_nan_p(&x.backend().data()->left) || mpfr_nan_p(&x.backend().data()->right))
-            return Uncertain_sign::indeterminate();
+        if (mpfr_nan_p(&x.backend().data()->left) || mpfr_nan_p(&x.backend().data()->right)) return Uncertain_sign::indeterminate();
         return {lo > 0 ? 1 : (lo < 0 ? -1 : 0), hi > 0 ? 1 : (hi < 0 ? -1 : 0)};
     }
     static Interval sqrt(const Interval& x) { return boost::multiprecision::sqrt(x); }
@@ -62,9 +60,7 @@ struct Scalar_traits<Interval> {
     }
     static Interval abs(const Interval& x) { return boost::multiprecision::abs(x); }
     static double to_double(const Interval& x) { return boost::multiprecision::median(x).convert_to<double>(); }
-    static bool is_finite(const Interval& x) {
-        return mpfr_number_p(&x.backend().data()->left) && mpfr_number_p(&x.backend().data()->right);
-    }
+    static bool is_finite(const Interval& x) { return mpfr_number_p(&x.backend().data()->left) && mpfr_number_p(&x.backend().data()->right); }
     static Interval pi() { return boost::math::constants::pi<Interval>(); }
     static Interval atan2(const Interval& y, const Interval& x) { return boost::multiprecision::atan2(y, x); }
     static Interval hull(const Interval& a, const Interval& b) { return boost::multiprecision::hull(a, b); }

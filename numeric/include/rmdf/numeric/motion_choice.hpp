@@ -36,7 +36,7 @@ struct Motion_choice {
     std::vector<char> labels;
     double length_over_chord = 0;
     double dip_relative = 0;  ///< how far it dips below the lowest key (sampled), over the keys' mean distance
-    int constructions = 0;  ///< how many segment constructions the search ran
+    int constructions = 0;    ///< how many segment constructions the search ran
 };
 
 /// The search's effort: R rolls per free node on a grid (beam of B partial motions kept by
@@ -76,9 +76,9 @@ std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p);
 
 /// The shape of a motion as a camera operator judges it.
 struct Motion_shape {
-    double length = 0, chord = 0, length_over_chord = 0;       ///< path length, polyline through the keys
+    double length = 0, chord = 0, length_over_chord = 0;              ///< path length, polyline through the keys
     double sweep = 0, great_circle = 0, sweep_over_great_circle = 0;  ///< integral of |o'|, sum of angles(o_k, o_k+1)
-    double horizon_tilt = 0;      ///< max over the motion of the angle between u (image x) and the plane z = 0, rad
+    double horizon_tilt = 0;  ///< max over the motion of the angle between u (image x) and the plane z = 0, rad
     double lowest_key_z = 0, lowest_z = 0;
     double below_lowest_key = 0;  ///< max(0, lowest key's z - the motion's lowest z)
     double below_relative = 0;    ///< that over the keys' mean distance from the target

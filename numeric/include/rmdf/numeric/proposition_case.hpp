@@ -16,8 +16,8 @@ struct Proposition_case {
     bool hypotheses() const {
         switch (which()) {
             case 1: return of_dot_f * of_dot_g * j2_dot_vf <= 0 && k2vf_minus_cos >= 0;  // (41)
-            case 3: return k2vf_minus_cos > 0;                                         // (52)
-            default: return vf_minus_k2 != 0;                                          // v_f != k2
+            case 3: return k2vf_minus_cos > 0;                                           // (52)
+            default: return vf_minus_k2 != 0;                                            // v_f != k2
         }
     }
 };

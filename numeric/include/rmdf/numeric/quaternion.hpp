@@ -5,8 +5,7 @@
 
 namespace rmdf {
 
-template <class T>
-struct Quat {
+template <class T> struct Quat {
     T w{0}, x{0}, y{0}, z{0};
 
     Quat() = default;
@@ -31,10 +30,8 @@ template <class T> Quat<T> operator/(const Quat<T>& a, const T& s) { return {a.w
 
 /// Hamilton product.
 template <class T> Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) {
-    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 template <class T> bool operator==(const Quat<T>& a, const Quat<T>& b) { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
@@ -46,9 +43,7 @@ template <class T> T dot(const Quat<T>& a, const Quat<T>& b) { return a.w * b.w 
 template <class T> Quat<T> part_1i(const Quat<T>& a) { return {a.w, a.x, T(0), T(0)}; }
 
 /// vect(A e A*) for a pure unit e given as a vector: the map x -> A x A* (not normalised).
-template <class T> Vec3<T> sandwich(const Quat<T>& a, const Vec3<T>& e) {
-    return (a * Quat<T>::pure(e) * a.conj()).vect();
-}
+template <class T> Vec3<T> sandwich(const Quat<T>& a, const Vec3<T>& e) { return (a * Quat<T>::pure(e) * a.conj()).vect(); }
 /// vect(A i A*) in closed form: the first column of the unnormalised rotation matrix of A
 /// (12 products instead of two quaternion products).
 template <class T> Vec3<T> sandwich_i(const Quat<T>& a) {

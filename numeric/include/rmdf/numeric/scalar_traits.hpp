@@ -42,11 +42,9 @@
 
 namespace rmdf {
 
-template <class T>
-struct Scalar_traits;  // specialised per scalar type
+template <class T> struct Scalar_traits;  // specialised per scalar type
 
-template <>
-struct Scalar_traits<double> {
+template <> struct Scalar_traits<double> {
     static constexpr bool is_exact = false;
     static constexpr bool is_enclosure = false;
     static Uncertain_sign sign(double x) { return (x > 0) - (x < 0); }
@@ -83,8 +81,7 @@ struct Scalar_traits<double> {
 /// templates are off so that generic code can mix T with Vec3<T> and Quat<T>.
 using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
 
-template <>
-struct Scalar_traits<Mpfr> {
+template <> struct Scalar_traits<Mpfr> {
     static constexpr bool is_exact = false;
     static constexpr bool is_enclosure = false;
     static Uncertain_sign sign(const Mpfr& x) { return x.sign() > 0 ? 1 : (x.sign() < 0 ? -1 : 0); }

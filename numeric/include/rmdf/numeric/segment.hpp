@@ -20,16 +20,14 @@ inline std::string short_decimal(double x) {
 
 /// How far a given frame (p/|p|, u, v) is from orthonormal and right-handed, and
 /// how much its completion moved it.
-template <class T>
-struct Frame_defect {
-    T unit_u{0}, unit_v{0};       ///< |u|^2 - 1, |v|^2 - 1
+template <class T> struct Frame_defect {
+    T unit_u{0}, unit_v{0};  ///< |u|^2 - 1, |v|^2 - 1
     T u_dot_v{0}, u_dot_o{0}, v_dot_o{0};
-    T handedness{0};              ///< (u x v) . o - 1
+    T handedness{0};                     ///< (u x v) . o - 1
     T completion_u{0}, completion_v{0};  ///< |u' - u|, |v' - v| for the completed frame (o, u', v')
 };
 
-template <class T>
-struct Completed_frame {
+template <class T> struct Completed_frame {
     Vec3<T> o, u, v;
     T d{1};
     Frame_defect<T> defect;
@@ -61,15 +59,13 @@ inline mpq_class tolerance_rational(double tolerance) {
 /// |x| > tolerance, decided as T can: exactly for an exact T (against tolerance_rational), only
 /// when certain for an enclosure (an enclosure that cannot tell leaves it to the exact stage, which
 /// the certifier also runs on the data), on the value for a floating T.
-template <class T>
-bool exceeds_tolerance(const T& x, double tolerance) {
+template <class T> bool exceeds_tolerance(const T& x, double tolerance) {
     using Tr = Scalar_traits<T>;
     if constexpr (Tr::is_exact) {
         // x > t or -x > t (not |x| > t: the sign of x itself may be an exact zero, for the tower)
         const T t = Tr::from_rational(tolerance_rational(tolerance));
         return Tr::sign(x - t).value() > 0 || Tr::sign(-x - t).value() > 0;
-    }
-    else if constexpr (Tr::is_enclosure) return Tr::sign(Tr::abs(x) - T(tolerance)).certainly_positive();
+    } else if constexpr (Tr::is_enclosure) return Tr::sign(Tr::abs(x) - T(tolerance)).certainly_positive();
     else return !(std::abs(Tr::to_double(x)) <= tolerance);
 }
 
@@ -77,9 +73,7 @@ bool exceeds_tolerance(const T& x, double tolerance) {
 /// u' = the unit part of u orthogonal to o, v' = o x u'.
 /// \throws Input_error naming the field when a vector is zero or the frame is
 ///         not orthonormal and right-handed within `tolerance`.
-template <class T>
-Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3<T>& v, const std::string& end,
-                                  double tolerance) {
+template <class T> Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3<T>& v, const std::string& end, double tolerance) {
     using Tr = Scalar_traits<T>;
     const std::string fp = "p_" + end, fu = "u_" + end, fv = "v_" + end;
     if (certainly_zero_vector(p)) throw Input_error(fp, "zero vector (the distance |p| must be positive)");
@@ -115,16 +109,14 @@ Completed_frame<T> complete_frame(const Vec3<T>& p, const Vec3<T>& u, const Vec3
 
 /// A segment ready for construct(): the data in the standard frame and the
 /// rotation R (columns o_i, -u_i, -v_i) taking standard coordinates to the user's.
-template <class T>
-struct Prepared {
+template <class T> struct Prepared {
     Mat3<T> R;
     Standard_data<T> data;
     Completed_frame<T> initial, final_;
 };
 
 /// Step 1 of the Algorithm, after validating the data.
-template <class T>
-Prepared<T> prepare(const Segment<T>& s, double tolerance) {
+template <class T> Prepared<T> prepare(const Segment<T>& s, double tolerance) {
     using Tr = Scalar_traits<T>;
     Prepared<T> p;
     p.initial = complete_frame(s.p_i, s.u_i, s.v_i, "i", tolerance);
@@ -136,8 +128,8 @@ Prepared<T> prepare(const Segment<T>& s, double tolerance) {
     const T tn = norm(s.t_i);
     const T ci = norm(cross(s.t_i, p.initial.o)) / tn;
     if (!(Tr::to_double(ci) >= tolerance))
-        throw Input_error("t_i", "parallel to o_i (c_i = " + short_decimal(Tr::to_double(ci)) +
-                                     " in (3) must be positive; at least the tolerance " + short_decimal(tolerance) + ")");
+        throw Input_error("t_i", "parallel to o_i (c_i = " + short_decimal(Tr::to_double(ci)) + " in (3) must be positive; at least the tolerance " +
+                                     short_decimal(tolerance) + ")");
     p.R = Mat3<T>::from_columns(p.initial.o, -p.initial.u, -p.initial.v);
     p.data.o_f = p.R.transpose_times(p.final_.o);
     p.data.u_f = p.R.transpose_times(p.final_.u);

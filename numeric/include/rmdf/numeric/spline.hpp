@@ -13,8 +13,7 @@ namespace rmdf {
 /// suggestion, section 5): the largest distance of o(t) from the plane of the great
 /// circle through o_i and o_f, |o(t) . n| with n = o_i x o_f / |o_i x o_f|, over 64
 /// samples.  When o_f = -o_i no great circle is singled out and the measure is 0.
-template <class T>
-T great_circle_deviation(const Solution<T>& s, const Vec3<T>& o_f_std) {
+template <class T> T great_circle_deviation(const Solution<T>& s, const Vec3<T>& o_f_std) {
     using Tr = Scalar_traits<T>;
     const Vec3<T> n = cross(Vec3<T>::i(), o_f_std);
     const T nn = norm2(n);
@@ -29,21 +28,19 @@ T great_circle_deviation(const Solution<T>& s, const Vec3<T>& o_f_std) {
     return worst;
 }
 
-template <class T>
-struct Spline_segment {
+template <class T> struct Spline_segment {
     Prepared<T> p;
     Construction<T> c;
-    int chosen = 0;            ///< index into c.solution of the interpolant used
-    T deviation[2];            ///< the shape measure of each admissible interpolant
-    Vec3<T> t_i;               ///< the initial tangent used (user's coordinates)
-    Vec3<T> t_f;               ///< its final unit tangent (user's coordinates)
+    int chosen = 0;  ///< index into c.solution of the interpolant used
+    T deviation[2];  ///< the shape measure of each admissible interpolant
+    Vec3<T> t_i;     ///< the initial tangent used (user's coordinates)
+    Vec3<T> t_f;     ///< its final unit tangent (user's coordinates)
 };
 
 /// Thrown when a segment of a spline admits no interpolant; names the segment.
 struct Spline_error : No_interpolant {
     Spline_error(int seg, const std::string& why)
-        : No_interpolant("segment " + std::to_string(seg) + " (nodes " + std::to_string(seg) + " -> " +
-                         std::to_string(seg + 1) + "): " + why),
+        : No_interpolant("segment " + std::to_string(seg) + " (nodes " + std::to_string(seg) + " -> " + std::to_string(seg + 1) + "): " + why),
           segment(seg) {}
     int segment;
 };
@@ -75,7 +72,8 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
             // rename p_i/p_f ... to the nodes they come from
             std::string f = e.field;
             const std::string node = "nodes[" + std::to_string(f.find("_f") != std::string::npos ? j + 1 : j) + "]";
-            if (f == "t_i") f = j == 0 ? "t_i" : "t_i of segment " + std::to_string(j) + " (the final tangent of segment " + std::to_string(j - 1) + ")";
+            if (f == "t_i")
+                f = j == 0 ? "t_i" : "t_i of segment " + std::to_string(j) + " (the final tangent of segment " + std::to_string(j - 1) + ")";
             else f = node + "." + f.substr(0, 1);
             throw Input_error(f, std::string(e.what()).substr(e.field.size() + 2));
         }
@@ -84,9 +82,9 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
         if (seg.c.count == 0)
             throw Spline_error(static_cast<int>(j), seg.c.branch[0].refused || seg.c.branch[1].refused
                                                         ? "every admissible interpolant needs a degree k of rho above --max-degree"
-                                                        : seg.c.branch[0].overflow || seg.c.branch[1].overflow
-                                                              ? "the double run overflowed (o_f too close to o_i for double arithmetic)"
-                                                              : "condition (35) fails for both beta_A and beta_B");
+                                                    : seg.c.branch[0].overflow || seg.c.branch[1].overflow
+                                                        ? "the double run overflowed (o_f too close to o_i for double arithmetic)"
+                                                        : "condition (35) fails for both beta_A and beta_B");
         for (int n = 0; n < seg.c.count; ++n) seg.deviation[n] = great_circle_deviation(seg.c.solution[n], seg.p.data.o_f);
         seg.chosen = 0;
         if (j < labels.size()) {
@@ -106,8 +104,7 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
 
 /// Position and frame of one segment's chosen interpolant at its own t in [0, 1], in the user's
 /// coordinates (t = 1 is this segment's end, not the next one's start).
-template <class T>
-Frame_jet<T> evaluate_segment(const Spline_segment<T>& g, const T& t) {
+template <class T> Frame_jet<T> evaluate_segment(const Spline_segment<T>& g, const T& t) {
     Frame_jet<T> f = evaluate(g.c.solution[g.chosen], t);
     const Mat3<T>& R = g.p.R;
     f.position = R * f.position;
@@ -123,8 +120,7 @@ Frame_jet<T> evaluate_segment(const Spline_segment<T>& g, const T& t) {
 
 /// Position and frame of a spline at global parameter s in [0, segments]: segment
 /// floor(s), local t = s - floor(s); in the user's coordinates.
-template <class T>
-Frame_jet<T> evaluate_spline(const std::vector<Spline_segment<T>>& sp, double s) {
+template <class T> Frame_jet<T> evaluate_spline(const std::vector<Spline_segment<T>>& sp, double s) {
     int j = static_cast<int>(s);
     if (j >= static_cast<int>(sp.size())) j = static_cast<int>(sp.size()) - 1;
     if (j < 0) j = 0;

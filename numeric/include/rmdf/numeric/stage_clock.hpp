@@ -47,8 +47,7 @@ private:
 };
 
 /// f(), timed as `stage`.
-template <class F>
-decltype(auto) timed(const char* stage, F&& f) {
+template <class F> decltype(auto) timed(const char* stage, F&& f) {
     const Stage_scope s(stage);
     return f();
 }

@@ -7,8 +7,7 @@
 
 namespace rmdf {
 
-template <class T>
-struct Vec3 {
+template <class T> struct Vec3 {
     T x{0}, y{0}, z{0};
 
     Vec3() = default;
@@ -19,8 +18,18 @@ struct Vec3 {
     static Vec3 k() { return {T(0), T(0), T(1)}; }
 
     Vec3 operator-() const { return {-x, -y, -z}; }
-    Vec3& operator+=(const Vec3& b) { x += b.x; y += b.y; z += b.z; return *this; }
-    Vec3& operator-=(const Vec3& b) { x -= b.x; y -= b.y; z -= b.z; return *this; }
+    Vec3& operator+=(const Vec3& b) {
+        x += b.x;
+        y += b.y;
+        z += b.z;
+        return *this;
+    }
+    Vec3& operator-=(const Vec3& b) {
+        x -= b.x;
+        y -= b.y;
+        z -= b.z;
+        return *this;
+    }
     const T& operator[](int n) const { return n == 0 ? x : (n == 1 ? y : z); }
     T& operator[](int n) { return n == 0 ? x : (n == 1 ? y : z); }
 };
@@ -32,9 +41,7 @@ template <class T> Vec3<T> operator*(const Vec3<T>& a, const T& s) { return {a.x
 template <class T> Vec3<T> operator/(const Vec3<T>& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
 
 template <class T> T dot(const Vec3<T>& a, const Vec3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+template <class T> Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 template <class T> T norm2(const Vec3<T>& a) { return dot(a, a); }
 template <class T> T norm(const Vec3<T>& a) { return Scalar_traits<T>::sqrt(norm2(a)); }
 /// In double, |a| without overflow or underflow of |a|^2: p = (3e300, 0, 0) is at distance 3e300,
@@ -51,8 +58,7 @@ template <class T> bool certainly_zero_vector(const Vec3<T>& a) {
     return Tr::sign(a.x).certainly_zero() && Tr::sign(a.y).certainly_zero() && Tr::sign(a.z).certainly_zero();
 }
 /// 3x3 matrix, row-major: m[r][c].
-template <class T>
-struct Mat3 {
+template <class T> struct Mat3 {
     Vec3<T> row[3];
     static Mat3 from_columns(const Vec3<T>& c0, const Vec3<T>& c1, const Vec3<T>& c2) {
         Mat3 m;
@@ -61,9 +67,7 @@ struct Mat3 {
     }
     Vec3<T> operator*(const Vec3<T>& v) const { return {dot(row[0], v), dot(row[1], v), dot(row[2], v)}; }
     /// M^T v
-    Vec3<T> transpose_times(const Vec3<T>& v) const {
-        return row[0] * v.x + row[1] * v.y + row[2] * v.z;
-    }
+    Vec3<T> transpose_times(const Vec3<T>& v) const { return row[0] * v.x + row[1] * v.y + row[2] * v.z; }
 };
 
 }  // namespace rmdf

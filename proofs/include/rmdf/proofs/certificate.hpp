@@ -54,8 +54,7 @@ void seal(nlohmann::json& cert);
 
 /// The certificate file of a segment (format version 4).  `given_text` is the input file as read.
 /// The same input gives the same bytes (no times, no paths, sorted keys).
-nlohmann::json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in,
-                                const Certify_options& opt);
+nlohmann::json certificate_file(const Certificate& c, const std::string& given_text, const Segment_input& in, const Certify_options& opt);
 
 /// A G1 spline: each segment certified (segment j + 1 starting with the exact final
 /// unit direction of segment j's emitted curve, as rationals, and pinned to its end),

@@ -34,15 +34,15 @@ struct Claim {
     std::string id;         ///< "data", "lemma-1", "proposition-1", ...
     std::string statement;  ///< what is claimed, in words
     Verdict verdict = Verdict::undecided;
-    std::string method;     ///< "exact-rational", "exact-algebraic", "interval"
+    std::string method;  ///< "exact-rational", "exact-algebraic", "interval"
     nlohmann::json evidence = nlohmann::json::object();
 };
 
 struct Certify_options {
-    double tolerance = 1e-5;     ///< frame checks, as for construct
+    double tolerance = 1e-5;  ///< frame checks, as for construct
     Parametrization parametrization = Parametrization::paper;
-    long max_degree = 0;         ///< refuse (leave out, with the reason) an interpolant whose rho needs a larger k (0: none)
-    double exact_seconds = 3;    ///< time budget of the CORE stage, in total for the certification (each child gets what is left)
+    long max_degree = 0;       ///< refuse (leave out, with the reason) an interpolant whose rho needs a larger k (0: none)
+    double exact_seconds = 3;  ///< time budget of the CORE stage, in total for the certification (each child gets what is left)
     /// (set by certify(): when the CORE stage's budget runs out, steady_clock seconds; 0 before)
     double core_deadline = 0;
     /// When set (splines), every emitted curve starts exactly where this one ends:
@@ -77,18 +77,17 @@ struct Certified_construction {
     std::string undecided_at;
     Undecided_reason undecided_reason = Undecided_reason::data_sign;  ///< what kind of branch point (the escalation's choice)
 };
-Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt,
-                                              const Decision_log& known);
+Certified_construction certified_construction(const Segment_input& in, const Certify_options& opt, const Decision_log& known);
 /// The construction options that certification uses.
 Construct_options construct_options(const Certify_options& opt);
 
 struct Certificate {
     std::vector<Claim> claims;
-    std::vector<Rational_curve> curves;  ///< the emitted exact curves, A before B
-    nlohmann::json stages;               ///< how the data and the construction were decided
+    std::vector<Rational_curve> curves;                  ///< the emitted exact curves, A before B
+    nlohmann::json stages;                               ///< how the data and the construction were decided
     std::optional<Double_run> double_run;                ///< step 1 (absent in an audit)
     std::optional<Certified_construction> construction;  ///< steps 2-3: the enclosures (absent in an audit)
-    Decision_log data_decisions;                          ///< step 2: the data-level decisions, exactly
+    Decision_log data_decisions;                         ///< step 2: the data-level decisions, exactly
     /// Whether the double run found the certified interpolants: an annotation, not a claim (the
     /// double run is recorded, not proved), so it has no part in overall(); absent when the data
     /// claim does not hold.  (Its verdict reads proved: agrees, refuted: disagrees.)
@@ -101,8 +100,7 @@ Certificate certify(const Segment_input& in, const Certify_options& opt);
 
 /// The same at one precision, taking every decision from `decisions` (a complete log: no
 /// branch point is undecided then) -- a finer enclosure of a certified construction.
-Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt,
-                                                 const Decision_log& decisions, unsigned digits);
+Certified_construction certified_construction_at(const Segment_input& in, const Certify_options& opt, const Decision_log& decisions, unsigned digits);
 
 /// Step 4: the emitted curves of a certified construction (docs/derivations.md, 7; proofs/emit.cpp), pinned
 /// to the end of opt.pin_start when it is set, rounded finely enough that they interpolate the

@@ -24,8 +24,8 @@ namespace rmdf {
 /// an audited curve, any list of Bernstein coefficients.
 struct Exact_rho {
     mpz_class k = 2;
-    Rational rho0, rho1, rhof;       ///< the compact form (general is empty)
-    std::vector<Rational> general;   ///< the general form: Bernstein coefficients, k = size - 1
+    Rational rho0, rho1, rhof;      ///< the compact form (general is empty)
+    std::vector<Rational> general;  ///< the general form: Bernstein coefficients, k = size - 1
 
     bool compact() const { return general.empty(); }
     mpz_class degree() const { return compact() ? k : mpz_class(static_cast<unsigned long>(general.size() - 1)); }
@@ -51,12 +51,12 @@ struct Exact_rho {
 
 struct Rational_curve {
     char label = 'A';
-    QR q;                      ///< rotation: user = R(q) standard
-    QR A[3], W[3];             ///< standard frame, (9) and (14)
-    Exact_rho rho;             ///< (44)-(47)
+    QR q;           ///< rotation: user = R(q) standard
+    QR A[3], W[3];  ///< standard frame, (9) and (14)
+    Exact_rho rho;  ///< (44)-(47)
     Parametrization parametrization = Parametrization::paper;
-    Rational a = 1;            ///< the Moebius factor (balanced: A_j, W_j are a^j times the paper's)
-    bool given = false;        ///< handed in (audit), not emitted: its parametrization is its own
+    Rational a = 1;      ///< the Moebius factor (balanced: A_j, W_j are a^j times the paper's)
+    bool given = false;  ///< handed in (audit), not emitted: its parametrization is its own
 
     const mpz_class& k() const { return rho.k; }
 };

@@ -22,12 +22,12 @@ namespace rmdf {
 
 struct Audited_curve {
     bool by_control_points = false;
-    QR A[3], W[3];          ///< (9), (14) in the standard frame (by_control_points: none)
+    QR A[3], W[3];  ///< (9), (14) in the standard frame (by_control_points: none)
     bool W_given = false;
-    QR q{1, 0, 0, 0};       ///< the rotation to the user's coordinates
+    QR q{1, 0, 0, 0};  ///< the rotation to the user's coordinates
     bool from_matrix = false;
     Rational matrix_defect, matrix_distance;  ///< max |M M^T - I| and max |R(q) - M|, exactly
-    VR control_points[5];   ///< by_control_points
+    VR control_points[5];                     ///< by_control_points
     // rho: the compact form (list empty) or the listed Bernstein coefficients
     mpz_class k = 2;
     Rational rho0, rho1, rhof;

@@ -34,8 +34,8 @@ struct Branch_facts {
     std::array<int, 5> lemma_1{};  ///< signs of |w|^2, |w x i|^2, |w1|^2, |w2|^2, |g_i x (w1 x w2)|^2
     // the true interpolant in the paper's parametrization (admissible branches)
     Lazy lambda, cos_phi1, sin_phi1, mu;  ///< (33), (32), (34)
-    LQ A[3];                               ///< (18), (23)
-    Lazy q;                                ///< -mu s_i / c_i of (46): rho_1 > 0 iff k > q a (a: the Moebius factor)
+    LQ A[3];                              ///< (18), (23)
+    Lazy q;                               ///< -mu s_i / c_i of (46): rho_1 > 0 iff k > q a (a: the Moebius factor)
 };
 
 struct Data_facts {
@@ -46,7 +46,8 @@ struct Data_facts {
     /// The given frames' defects (initial, final): |u|^2 - 1, |v|^2 - 1, u . v, u . o, v . o,
     /// (u x v) . o - 1, |u' - u|, |v' - v|.
     std::array<std::array<Lazy, 8>, 2> defect;
-    static constexpr const char* defect_names[8] = {"unit_u", "unit_v", "u_dot_v", "u_dot_o", "v_dot_o", "handedness", "completion_u", "completion_v"};
+    static constexpr const char* defect_names[8] = {"unit_u",  "unit_v",     "u_dot_v",      "u_dot_o",
+                                                    "v_dot_o", "handedness", "completion_u", "completion_v"};
 
     // the user's data, completed (valid only when the data claim holds)
     LV p_i, p_f, o_i, u_i, v_i, o_f, u_f, v_f, t_unit;
@@ -104,8 +105,7 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
                                   const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale);
 
 /// 16 |o'(t)|^2 at t = 0 (end 0) or 1 (end 1) of o = A i A* / |A|^2 for a quadratic A (9).
-template <class T>
-T end_speed2(const Quat<T> (&A)[3], int end) {
+template <class T> T end_speed2(const Quat<T> (&A)[3], int end) {
     const Quat<T> q = end == 0 ? A[0].conj() * A[1] : A[2].conj() * A[1];
     const T n = norm2(end == 0 ? A[0] : A[2]);
     return (q.y * q.y + q.z * q.z) / (n * n);

@@ -49,9 +49,7 @@ inline mpq_class match_threshold() { return mpq_class(1, 1000000); }
 // ---- claims: ids, in the order a certificate lists them, and their statements
 
 inline std::string data_statement() { return "o_f != o_i and c_i > 0 in (3) (the scheme's hypotheses on the data)"; }
-inline std::string lemma_1_statement() {
-    return "for each admissible beta, w, w x i, w1, w2 and g_i x (w1 x w2) are nonzero (Lemma 1)";
-}
+inline std::string lemma_1_statement() { return "for each admissible beta, w, w x i, w1, w2 and g_i x (w1 x w2) are nonzero (Lemma 1)"; }
 /// \param not_applying  why it does not apply (its case's condition that fails)
 inline std::string proposition_statement(int prop, bool applies, bool hypotheses, const std::string& not_applying) {
     const std::string p = "Proposition " + std::to_string(prop);
@@ -107,7 +105,7 @@ inline constexpr const char* miss_names[8] = {"position_0", "position_1", "u_0",
 /// The data-level branch points of the construction that double-agreement compares (the rest,
 /// "rho_1 > 0 at k" and at k - 1, follow from k, which it compares itself).
 inline constexpr const char* compared_decisions[6] = {branch_names[0], branch_names[1], branch_names[2],
-                                                     branch_names[3], branch_names[4], branch_names[5]};
+                                                      branch_names[3], branch_names[4], branch_names[5]};
 
 /// The methods: the arithmetic in which a decided claim is decided (an undecided claim has none).
 inline constexpr const char* exact_rational = "exact-rational";

@@ -24,7 +24,7 @@ public:
     static constexpr std::size_t max_bytes = std::size_t(32) << 20;
     static constexpr std::size_t max_depth = 64;
     static constexpr std::size_t max_string = std::size_t(4) << 20;
-    static constexpr std::size_t max_members = 256;              ///< per object
+    static constexpr std::size_t max_members = 256;                  ///< per object
     static constexpr std::size_t max_values = std::size_t(1) << 20;  ///< per text (about 100 MB read)
 
     Kind kind = Kind::null;
@@ -61,6 +61,5 @@ std::string canonical(const Jv& v);
 
 /// A one-line rendering for messages, cut to at most `max` bytes (on a character boundary).
 std::string brief(const Jv& v, std::size_t max = 60);
-
 
 }  // namespace rmdf

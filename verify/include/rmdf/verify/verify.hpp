@@ -66,7 +66,14 @@ Jv to_jv(const nlohmann::json& j);
 namespace rmdf {
 
 /// The exit codes of rmdf-verify and `rmdf verify` (README, "Exit codes").
-enum Verify_exit : int { verify_valid = 0, verify_usage = 2, verify_bad_input = 3, verify_invalid = 7, verify_cannot_verify = 10, verify_write_failed = 11 };
+enum Verify_exit : int {
+    verify_valid = 0,
+    verify_usage = 2,
+    verify_bad_input = 3,
+    verify_invalid = 7,
+    verify_cannot_verify = 10,
+    verify_write_failed = 11
+};
 
 /// Prints a verification as both commands do -- valid: what was checked and what is recorded
 /// (stdout), then "certificate valid"; invalid: each failure on its own line (stderr, nothing on
