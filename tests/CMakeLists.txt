@@ -125,3 +125,16 @@ if(TARGET _rmdf)
   set_tests_properties(docs_snippets_build_and_run PROPERTIES LABELS "docs;slow" TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${RMDF_PYTHON_BUILD_DIR};RMDF_DOCS_PYTHON=${RMDF_PYTHON_EXECUTABLE}")
 endif()
+
+# The tree follows .clang-format (bench/peer/ is the vendored prototype, kept as it came).
+find_program(RMDF_CLANG_FORMAT clang-format)
+if(RMDF_CLANG_FORMAT)
+  file(GLOB_RECURSE RMDF_FORMATTED_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/platform/*.[ch]pp ${PROJECT_SOURCE_DIR}/numeric/*.[ch]pp ${PROJECT_SOURCE_DIR}/input/*.[ch]pp
+    ${PROJECT_SOURCE_DIR}/exact/*.[ch]pp ${PROJECT_SOURCE_DIR}/exact_core/*.[ch]pp ${PROJECT_SOURCE_DIR}/verify/*.[ch]pp
+    ${PROJECT_SOURCE_DIR}/proofs/*.[ch]pp ${PROJECT_SOURCE_DIR}/io/*.[ch]pp ${PROJECT_SOURCE_DIR}/reports/*.[ch]pp
+    ${PROJECT_SOURCE_DIR}/campaign/*.[ch]pp ${PROJECT_SOURCE_DIR}/api/*.[ch]pp ${PROJECT_SOURCE_DIR}/cli/*.[ch]pp
+    ${PROJECT_SOURCE_DIR}/python/*.[ch]pp ${PROJECT_SOURCE_DIR}/fuzz/*.[ch]pp ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp
+    ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_test(NAME the_tree_follows_clang_format COMMAND ${RMDF_CLANG_FORMAT} --dry-run --Werror ${RMDF_FORMATTED_SOURCES})
+endif()
