@@ -255,6 +255,10 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         std::vector<int> ch;
         for (int n = node; n >= 0; n = parent[static_cast<std::size_t>(n)]) {
             if (ch.size() > m.nodes.size()) throw Input_error("gltf.nodes", "the node hierarchy has a cycle");
+            // (each sample composes the whole chain: its depth times the samples is the work)
+            if (ch.size() >= max_track_depth)
+                throw Input_error("gltf.nodes", "the camera or target node lies more than " + std::to_string(max_track_depth) +
+                                                    " levels deep in the node hierarchy (the most audit-track composes)");
             ch.insert(ch.begin(), n);
         }
         return ch;
@@ -318,6 +322,11 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     if (channels.empty()) throw Input_error("gltf.animations", "no animation moves the camera node or its parents");
     // sample times: every key time; CUBICSPLINE keys are subdivided (the motion between them is curved)
     std::vector<double> times;
+    std::size_t planned = 0;  // (the samples before the merge of equal times: refused before any is evaluated)
+    for (const auto& [key, ch] : channels) planned += ch.interpolation == "CUBICSPLINE" && !ch.t.empty() ? 16 * ch.t.size() - 15 : ch.t.size();
+    if (planned > 4 * max_track_samples)
+        throw Input_error("gltf.animations", "the channels hold " + std::to_string(planned) + " sample times (CUBICSPLINE keys count 16): at most " +
+                                                 std::to_string(max_track_samples) + " samples are audited");
     for (const auto& [key, ch] : channels)
         for (std::size_t j = 0; j < ch.t.size(); ++j) {
             times.push_back(ch.t[j]);
@@ -327,7 +336,9 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }),
                 times.end());
-    if (times.size() > 10000000) throw Input_error("gltf.animations", "more than 1e7 samples");
+    if (times.size() > max_track_samples)
+        throw Input_error("gltf.animations", "holds " + std::to_string(times.size()) + " sample times: at most " + std::to_string(max_track_samples) +
+                                                 " (11.5 hours at 24 fps); audit it in parts");
     std::vector<Track_sample> s;
     s.reserve(times.size());
     auto world_of = [&](const std::vector<int>& nodes, double t) {

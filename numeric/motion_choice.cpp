@@ -220,6 +220,10 @@ namespace {
 Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
+    if (n > max_chosen_nodes)
+        throw Input_error("nodes", std::to_string(n) + " nodes with rolls or t_i left free: rmdf chooses them for at most " +
+                                       std::to_string(max_chosen_nodes) +
+                                       " nodes (the search grows with the square of the count); key the rolls and t_i, or split the motion");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
     Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, 0, 0, {}};
     for (std::size_t k = 0; k < n; ++k) {

@@ -82,7 +82,12 @@ Child_result run_in_child(double seconds, const std::function<std::string()>& f)
             dup2(err, 2);
             close(err);
         }
-#if !defined(__SANITIZE_ADDRESS__) && !defined(RMDF_NO_CHILD_MEMORY_LIMIT)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RMDF_CHILD_UNDER_ASAN 1  // (clang's spelling; GCC defines __SANITIZE_ADDRESS__)
+#endif
+#endif
+#if !defined(__SANITIZE_ADDRESS__) && !defined(RMDF_CHILD_UNDER_ASAN) && !defined(RMDF_NO_CHILD_MEMORY_LIMIT)
         // the budget's memory half (docs/trusted-base.md): an exact stage that would take more
         // address space than this fails (its allocation throws or GMP aborts) instead of exhausting the machine
         const rlimit as{child_address_space, child_address_space};

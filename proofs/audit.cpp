@@ -74,7 +74,7 @@ bool frame_defined(const Rational_curve& c, const Rational& t) {
 /// reparametrization s = a t / ((1 - t) + a t) that maps it onto g; `a` (out) in double for the
 /// measured annotation.
 json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Lazy& scale, const Frame_turn& turn,
-                            bool& matches, double& a) {
+                            bool& matches, bool& beyond, double& a) {
     std::vector<std::array<Vec3<Lazy>, 3>> frames;  // (up to the first sample where g's frame is undefined)
     for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
@@ -92,7 +92,12 @@ json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, co
     const True_match t =
         match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold(), scale);
     matches = t.matches;
+    beyond = t.beyond;
     a = std::sqrt(Scalar_traits<Lazy>::to_double(t.a2));
+    if (t.beyond)
+        return {{"certified_branch", std::string(1, r.label)},
+                {"moebius_a_squared", decimal_text(t.a2, format::digits, Rounding::away)},
+                {"compared", false}};
     return {{"certified_branch", std::string(1, r.label)},
             {"moebius_a_squared", decimal_text(t.a2, format::digits, Rounding::away)},
             {"frames_match", t.frames},
@@ -176,22 +181,25 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         const Frame_turn turn = given.by_control_points ? turn_to_data(g, data) : Frame_turn{};
         claims.push_back(prove_interpolation({g}, data, format::audit_statement("interpolation"), turn));
         const Lazy scale = (data.initial.d - data.final_.d).sign() >= 0 ? data.initial.d : data.final_.d;
-        bool any = false;
+        bool any = false, beyond = false;
         const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
         for (const Rational_curve& r : ref.curves) {
-            bool m = false;
+            bool m = false, far = false;
             double a = 0;
-            comparisons.push_back(compare_to_interpolant(facts, g, r, scale, turn, m, a));
+            comparisons.push_back(compare_to_interpolant(facts, g, r, scale, turn, m, far, a));
             any = any || m;
-            if (a > 0 && std::isfinite(a)) measures.push_back(measured(g, r, a));  // (a^2 beyond double: no measure, as for a = 0)
+            beyond = beyond || far;
+            // (a^2 beyond double or beyond the comparison's budget: no measure, as for a = 0)
+            if (!far && a > 0 && std::isfinite(a)) measures.push_back(measured(g, r, a));
         }
         const bool refused = !witness_json(ref)["refused"].empty();
         Claim mt{"matches-interpolant",
                  format::audit_statement("matches-interpolant"),
-                 any ? Verdict::proved : (refused ? Verdict::undecided : Verdict::refuted),
+                 any ? Verdict::proved : (refused || beyond ? Verdict::undecided : Verdict::refuted),
                  format::exact_algebraic,
                  {{"comparisons", comparisons}, {"certified_verdict", to_string(ref.overall())}}};
         if (!any && refused) mt.evidence["reason"] = "an interpolant of the data is refused by max_degree: the curve may be that one";
+        else if (!any && beyond) mt.evidence["reason"] = format::moebius_beyond_reason();
         else if (ref.curves.empty()) mt.evidence["reason"] = "the data admit no certified interpolant";
         claims.push_back(mt);
     }

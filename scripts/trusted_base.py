@@ -55,6 +55,8 @@ BUDGETS = [
     ("verify/reader.hpp", "max_witness_bits", "bits of one rational of a witness"),
     ("verify/include/rmdf/verify/format.hpp", "max_spline_witness_bytes", "bytes of numbers in a spline's witness curves, all segments"),
     ("verify/include/rmdf/verify/format.hpp", "max_degree_digits", "digits of a degree k of rho"),
+    ("verify/include/rmdf/verify/audit_curve.hpp", "max_number_bits", "bits of one number of an audited curve (numerator and denominator)"),
+    ("verify/include/rmdf/verify/data_facts.hpp", "max_moebius_log2", "|log2 a^2| of the Moebius factor an audit compares under (past it: matches-interpolant undecided)"),
     ("input/include/rmdf/input/expr.hpp", "max_length", "characters of one input expression"),
     ("input/include/rmdf/input/expr.hpp", "max_depth", "nesting of an input expression"),
     ("input/include/rmdf/input/expr.hpp", "max_digits", "digits of one input number"),

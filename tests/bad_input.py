@@ -11,6 +11,7 @@ Also: the README's exit-code table lists every code of cli/include/rmdf/cli/exit
 usage: bad_input.py RMDF SOURCE_DIR WORK_DIR
 """
 import json
+import math
 import os
 import re
 import shutil
@@ -164,6 +165,15 @@ with open(huge_track, "wb") as f:
     f.write(b"t,x,y,z,qw,qx,qy,qz\n")
     f.truncate((64 << 20) + 1)
 case(["audit-track", huge_track], [BAD], ["huge_track.csv", "larger than"])
+# a spline of 33 nodes with free rolls: the search chooses them for at most 32 (the sixth red team: 200 nodes ran past
+# 100 s), refused before any work
+orbit33 = write("orbit33.json", json.dumps({"nodes": [{"p": [round(6 * math.cos(2 * math.pi * j / 7), 6), round(6 * math.sin(2 * math.pi * j / 7), 6),
+                                                            round(2 + 0.25 * j, 6)]} for j in range(33)]}))
+for cmd in (["spline", orbit33], ["certify", orbit33]):
+    case(cmd, [BAD], ["nodes", "at most 32 nodes"])
+# a camera 70 nodes deep in the glTF hierarchy: each sample composes the whole chain (the sixth red team: 1000 deep
+# with 100,000 samples took 20 s)
+case(["audit-track", os.path.join(SRC, "tests", "data", "redteam", "I4_track_camera_70_levels_deep.glb")], [BAD], ["gltf.nodes", "64 levels deep"])
 
 # ---- numbers on the command line, checked like numbers in files
 for args, name in [(["helix", "--r", "nan"], "--r"), (["helix", "--k", "inf"], "--k"), (["helix", "--theta-max", "-1"], "--theta-max"),

@@ -51,7 +51,7 @@ bool frame_at(const Curve& c, const Rational& t, VR (&f)[3]) {
 /// g against the true interpolant of r's branch (data_facts.hpp, match_true_interpolant): the
 /// witness's reference curve r names the branch, its numbers play no part (a reference moved within
 /// the interpolation tolerance cannot move the verdict).
-Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches) {
+Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches, bool& beyond) {
     std::vector<std::array<LV, 3>> frames;  // (up to the first sample where g's frame is undefined: then it matches nothing)
     for (int j = 0; j <= 64; ++j) {
         VR fg[3];
@@ -68,6 +68,11 @@ Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& 
     const mpz_class kg = g.compact() ? g.k : mpz_class(static_cast<unsigned long>(g.list.size() - 1));
     const True_match t = match_true_interpolant(facts, r.branch - 'A', end_speed2(g.A, 0), frames, kg, rho, match_threshold(), scale);
     matches = t.matches;
+    beyond = t.beyond;
+    if (t.beyond)
+        return Jv::object({{"certified_branch", js(std::string(1, r.branch))},
+                           {"moebius_a_squared", js(decimal_text(t.a2, digits, Rounding::away))},
+                           {"compared", jb(false)}});
     return Jv::object({{"certified_branch", js(std::string(1, r.branch))},
                        {"moebius_a_squared", js(decimal_text(t.a2, digits, Rounding::away))},
                        {"frames_match", jb(t.frames)},
@@ -190,19 +195,21 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
         curve_claims({g}, {g_ends}, facts, true, claims, false, nullptr, &turn);
         const Lazy scale = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f;
         Jv comparisons = Jv::array();
-        bool any = false, refused = false;
+        bool any = false, refused = false, beyond = false;
         for (int b = 0; b < 2; ++b)
             refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
         for (const Curve& r : ref.curves) {
-            bool m = false;
-            comparisons.push(compare(facts, g, r, scale, turn, m));
+            bool m = false, far = false;
+            comparisons.push(compare(facts, g, r, scale, turn, m, far));
             any = any || m;
+            beyond = beyond || far;
         }
         Jv ev = Jv::object({{"comparisons", comparisons}, {"certified_verdict", js(ref.verdict)}});
         if (!any && refused) ev.set("reason", js("an interpolant of the data is refused by max_degree: the curve may be that one"));
+        else if (!any && beyond) ev.set("reason", js(moebius_beyond_reason()));
         else if (ref.curves.empty()) ev.set("reason", js("the data admit no certified interpolant"));
-        claims.push(make_claim("matches-interpolant", audit_statement("matches-interpolant"), any ? "proved" : (refused ? "undecided" : "refuted"),
-                               exact_algebraic, ev));
+        claims.push(make_claim("matches-interpolant", audit_statement("matches-interpolant"),
+                               any ? "proved" : (refused || beyond ? "undecided" : "refuted"), exact_algebraic, ev));
     }
     compare(rd, rd.member(root, "certificate", "claims"), claims, "claims");
     // the audit's verdict includes its reference's: a claim about "the certified interpolants" is only

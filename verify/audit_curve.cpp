@@ -15,7 +15,12 @@ Rational exact_number(const json& j, const std::string& field) {
     if (!j.is_string()) throw Input_error(field, "expected a number or an exact expression string");
     const Expr e = Expr::parse(j.get<std::string>(), field);
     if (!e.is_rational()) throw Input_error(field, "must be rational (no sqrt): the audit treats the numbers as exact");
-    return evaluate_rational(e, field);
+    const Rational q = evaluate_rational(e, field);
+    const std::size_t bits = mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2);
+    if (bits > Audited_curve::max_number_bits)
+        throw Input_error(field, "a number of " + std::to_string(bits) + " bits: an audited curve's numbers hold at most " +
+                                     std::to_string(Audited_curve::max_number_bits) + " bits (numerator and denominator; a double is at most 1,100)");
+    return q;
 }
 
 QR quat(const json& j, const std::string& f) {

@@ -180,6 +180,11 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
     const LQ W[3] = {LQ(Lazy(1), Lazy(0), Lazy(0), Lazy(0)), a01 / norm2(A[0]), (a01 * a12) / norm2(a01)};
     m.a2 = g_speed2_0 == 0 ? Lazy(0) : Lazy(g_speed2_0) / end_speed2(A, 0);
     if (g_speed2_0 == 0) return m;
+    const Lazy big(Rational(mpz_class(1) << max_moebius_log2));
+    if ((m.a2 - big).sign() > 0 || (m.a2 * big - Lazy(1)).sign() < 0) {
+        m.beyond = true;
+        return m;
+    }
     const Lazy a = m.a2.sqrt(), thr2(threshold * threshold);
     const LV e[3] = {LV::i(), LV::j(), LV::k()};
     m.frames = g_frames.size() == 65;

@@ -3,6 +3,8 @@
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -62,8 +64,26 @@ bool small_order(const unsigned char* b) {
 
 /// A key from a PEM file: private when `want_private`, else public (from a private or public file).
 Key read_key(const std::string& path, bool want_private) {
+    // a regular file of one PEM block: a FIFO or a device would block or never end, and of two keys
+    // in one file only the first would count
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) throw Signature_error(path + ": cannot read this key file");
+    if (!S_ISREG(st.st_mode)) throw Signature_error(path + ": not a regular file (a key file is a PEM file)");
+    if (st.st_size > 65536) throw Signature_error(path + ": larger than 64 KiB: not a PEM key file");
     FILE* f = std::fopen(path.c_str(), "r");
     if (!f) throw Signature_error(path + ": cannot read this key file");
+    {
+        std::string text(static_cast<std::size_t>(st.st_size), '\0');
+        const std::size_t got = std::fread(&text[0], 1, text.size(), f);
+        text.resize(got);
+        std::size_t blocks = 0;
+        for (std::size_t at = text.find("-----BEGIN "); at != std::string::npos; at = text.find("-----BEGIN ", at + 1)) ++blocks;
+        if (blocks > 1) {
+            std::fclose(f);
+            throw Signature_error(path + ": holds " + std::to_string(blocks) + " PEM blocks: a key file holds one key");
+        }
+        std::rewind(f);
+    }
     EVP_PKEY* k = PEM_read_PrivateKey(f, nullptr, nullptr, nullptr);
     if (!k && !want_private) {
         std::rewind(f);

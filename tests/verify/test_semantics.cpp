@@ -7,6 +7,8 @@
 // scheme's interpolants are determined by the statement, so each must be rejected, naming the
 // witness.  Also: the bytes (NUL, byte-order mark, U+0000 in the statement's input, ill-formed
 // UTF-8) and --json output for failures that quote such text.
+#include <sys/stat.h>
+
 #include "redteam.hpp"
 #include "../support.hpp"
 
@@ -497,7 +499,11 @@ TEST_CASE("semantics: what the checker decides the certifier decides, and it wri
     // (1.2 GB, out of time) and wrote a certificate without curves its checker rejected; (C) o_f within 1e-50 and
     // 1e-300 of +i (k about 1e52, and c_i about 1e-600): certify proved, the checker could not verify (a floor wider
     // than 2^64 at the digits the magnitude asks for; a sign past the tower's limit) -- certify wrote it anyway
-    for (const char* f : {"H1_nested_square_roots_that_cancel.json", "H3_near_plus_i_k_about_1e52.json", "H3_near_plus_i_eps_1e-300.json"}) {
+    // (I1, the sixth: o_f within 1e-1300 and less of -i, c_i about 1e-2600: the interval runs after the exact
+    // decisions stopped at 1280 digits, so the certifier had no curve where the checker derives one, and a spline
+    // with a free roll said "no interpolant", exit 4)
+    for (const char* f : {"H1_nested_square_roots_that_cancel.json", "H3_near_plus_i_k_about_1e52.json", "H3_near_plus_i_eps_1e-300.json",
+                          "I1_near_minus_i_eps_1e-2000.json", "I1_spline_near_minus_i_free_roll.json"}) {
         INFO(f);
         const api::Certified c = api::certify(redteam(f), api::Options{});  // (its self-check: the checker accepts it)
         if (std::string(f).find("1e-300") == std::string::npos) CHECK(c.verdict == "proved");
@@ -517,6 +523,23 @@ TEST_CASE("semantics: a signature under a key of small order proves nothing, and
     CHECK(all.find("small order") != std::string::npos);
     CHECK_THROWS_AS(api::verify(redteam("H4_signed_by_the_identity_point.json"), source_dir() + "/tests/data/redteam/H4_identity_point.pem"),
                     Signature_error);
+    // I3 (the sixth): a --trust file of two keys counted only the first; a FIFO as the key file hung the checker
+    try {
+        api::verify(redteam("H4_signed_by_the_identity_point.json"), source_dir() + "/tests/data/redteam/I3_two_public_keys.pem");
+        FAIL("no error");
+    } catch (const Signature_error& e) {
+        CHECK(std::string(e.what()).find("holds 2 PEM blocks") != std::string::npos);
+    }
+    const std::string fifo = std::string(RMDF_TEST_TMP) + "/trust.fifo";
+    std::remove(fifo.c_str());
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    try {
+        api::verify(redteam("H4_signed_by_the_identity_point.json"), fifo);
+        FAIL("no error");
+    } catch (const Signature_error& e) {
+        CHECK(std::string(e.what()).find("not a regular file") != std::string::npos);
+    }
+    std::remove(fifo.c_str());
 }
 
 TEST_CASE("semantics: whether an audited curve matches an interpolant is decided against the true interpolant, not the reference",
@@ -544,4 +567,29 @@ TEST_CASE("semantics: whether an audited curve matches an interpolant is decided
             if (x["id"] == "matches-interpolant") CHECK((!v.ok() || x["verdict"] == mine));
     }
     CHECK(honest_verdicts == std::vector<std::string>{"refuted", "proved"});
+}
+
+TEST_CASE("semantics: an audit's budgets: numbers of at most 4096 bits, a Moebius factor within 2^-512 .. 2^512", "[semantics][audit]") {
+    // I2 (the sixth outside red team): Example 1's interpolant under a = 7/20 10^-3000, written as 1e-1000*...: 29 s to
+    // audit, 24 s to verify (the exact claims on 10,000-bit numbers) -- now refused as input, naming the number; the same
+    // curve at a = 7/20 10^-600 (numbers of at most 4,000 bits) is audited, its match undecided by the factor's budget
+    const std::string data = text_of("examples/example1.json");
+    try {
+        api::audit(data, redteam("I2_audit_curve_of_10000_bit_numbers.json"), api::Options{});
+        FAIL("no error");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "curve.A[1][0]");
+        CHECK(std::string(e.what()).find("at most 4096 bits") != std::string::npos);
+    }
+    const json a = api::audit(data, redteam("I2_audit_curve_moebius_factor_1e-600.json"), api::Options{});
+    bool seen = false;
+    for (const json& c : a["claims"])
+        if (c["id"] == "matches-interpolant") {
+            seen = true;
+            CHECK(c["verdict"] == "undecided");
+            CHECK(c["evidence"]["reason"].get<std::string>().find("beyond 2^-512 .. 2^512") != std::string::npos);
+            CHECK(c["evidence"]["comparisons"][0]["compared"] == false);
+        }
+    CHECK(seen);
+    CHECK(verify_certificate(a.dump(2) + "\n").ok());
 }

@@ -30,7 +30,7 @@ inline constexpr unsigned deep[] = {640, 1280, 2560, 5120};
 /// The digits of the interval runs that take exactly decided signs (after the Lazy or CORE stage):
 /// data near a pole need more digits for finite enclosures of the solution (q of (46) divides by a
 /// nearly vanishing c_i).
-inline constexpr unsigned after_exact[] = {40, 160, 320, 640, 1280};
+inline constexpr unsigned after_exact[] = {40, 160, 320, 640, 1280, 2560, 5120, 10240};
 
 /// The digits of the enclosures of the data-level predicates (and of the interval reading of the
 /// data when the double run fails).

@@ -25,6 +25,8 @@ struct Track_sample {
 /// (11.5 hours at 24 fps) -- a bound on time and memory (about 2 s and 0.5 GB at the limit).
 inline constexpr std::size_t max_track_bytes = std::size_t(64) << 20;
 inline constexpr std::size_t max_track_samples = 1000000;
+/// The deepest node a glTF track's camera or target may be (each sample composes the chain from the root).
+inline constexpr std::size_t max_track_depth = 64;
 
 /// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
 /// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:

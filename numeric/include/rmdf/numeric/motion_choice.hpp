@@ -39,6 +39,10 @@ struct Motion_choice {
     int constructions = 0;    ///< how many segment constructions the search ran
 };
 
+/// The most nodes whose free rolls and t_i the search chooses: its time grows steeply with the count
+/// (a rising orbit: 16 keys 0.5 s, 32 keys 4.6 s, 48 keys 39 s).
+inline constexpr std::size_t max_chosen_nodes = 32;
+
 /// The search's effort: R rolls per free node on a grid (beam of B partial motions kept by
 /// length), tangents on a (2T + 1)^2 grid of angles around the first chord (keyed rolls: a finer
 /// grid and `keyed_sphere` directions spread over the sphere), then coordinate descent on every

@@ -33,6 +33,9 @@ struct Audited_curve {
     Rational rho0, rho1, rhof;
     std::vector<Rational> rho_list;
     static constexpr std::size_t max_listed = 64;
+    /// The bits of one number of the curve, numerator and denominator (a budget: the exact claims on
+    /// a curve of 10,000-bit numbers took seconds; docs/trusted-base.md).
+    static constexpr std::size_t max_number_bits = 4096;
 };
 
 /// \throws Input_error naming the field ("curve.A[1][2]", "curve.rotation_matrix", ...).

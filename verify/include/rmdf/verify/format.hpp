@@ -107,6 +107,12 @@ inline constexpr const char* miss_names[8] = {"position_0", "position_1", "u_0",
 inline constexpr const char* compared_decisions[6] = {branch_names[0], branch_names[1], branch_names[2],
                                                       branch_names[3], branch_names[4], branch_names[5]};
 
+/// Why an audit's matches-interpolant is undecided when the Moebius factor is past its budget.
+inline std::string moebius_beyond_reason() {
+    return "the Moebius factor that would map the interpolant onto the curve has a^2 beyond 2^-512 .. 2^512 (the comparison's budget, "
+           "docs/trusted-base.md): not compared";
+}
+
 /// The methods: the arithmetic in which a decided claim is decided (an undecided claim has none).
 inline constexpr const char* exact_rational = "exact-rational";
 inline constexpr const char* exact_algebraic = "exact-algebraic";
