@@ -351,13 +351,28 @@ int Lazy::sign() const {
 int Lazy::decide_sign() const {
     Lazy_arena::Impl& a = arena();
     // the sign in the exact tower (within its work limit: past it, Lazy_undecidable)
+    // the tower past its limit: a nonzero value far below its operands (c_i of (3) near o_f = +-i at
+    // eps = 1e-300 is about 1e-600) is settled by more digits in milliseconds (after the tower, which
+    // settles an exact zero, the commoner case, at once)
+    auto deep_sign = [&]() {
+        for (unsigned d : precision::deep) {
+            const Uncertain_sign s = Scalar_traits<Interval>::sign(enclosure(d));
+            if (s.is_certain()) return s.value();
+        }
+        return 2;
+    };
     auto tower_sign = [&]() {
-        const Tnum& x = exact();
-        const Tower::Scope scope(a.tower);
         try {
-            return x.sign();
-        } catch (const Tower_limit& e) {
-            throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
+            const Tnum& x = exact();
+            const Tower::Scope scope(a.tower);
+            try {
+                return x.sign();
+            } catch (const Tower_limit& e) {
+                throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
+            }
+        } catch (const Lazy_undecidable&) {
+            if (const int s = deep_sign(); s != 2) return s;
+            throw;
         }
     };
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
@@ -407,13 +422,6 @@ int Lazy::decide_sign() const {
                         if (s.is_certain()) return s.value();
                     }
                 }
-            }
-            // a nonzero value far below its operands (c_i of (3) near o_f = +-i at eps = 1e-300 is
-            // about 1e-600): more digits settle it in milliseconds, where its tower may pass the limit
-            for (unsigned d : precision::deep) {
-                const Interval e = enclosure(d);
-                const Uncertain_sign s = Scalar_traits<Interval>::sign(e);
-                if (s.is_certain()) return s.value();
             }
         }
         // every enclosure holds 0: a product, a quotient, a negation or a square root is 0 exactly

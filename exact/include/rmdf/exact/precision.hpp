@@ -23,8 +23,8 @@ inline constexpr unsigned filter_last = 320;
 inline constexpr unsigned likely_zero_digits = 40;
 inline constexpr double likely_zero_width = 1e-30;
 
-/// After the filter, before the exact tower: the digits that settle a nonzero sign far below its
-/// operands (a value of 1e-600 among operands of size 1), which the tower may not within its limit.
+/// After the exact tower has passed its limit: the digits that settle a nonzero sign far below its
+/// operands (a value of 1e-600 among operands of size 1).
 inline constexpr unsigned deep[] = {640, 1280, 2560, 5120};
 
 /// The digits of the interval runs that take exactly decided signs (after the Lazy or CORE stage):
