@@ -6,8 +6,8 @@ usage: cost_growth.py BUILD_DIR [--readme docs/benchmarks.md] [--json OUT.json] 
 Writes the inputs into a temporary folder and runs build/bench/rmdf_bench_certify --growth-dir on
 them (BM_growth_certify: `rmdf certify`'s work in process, the certifier and its self-check;
 BM_growth_verify: the checker alone on that certificate), then prints how the time grows with
-  - the distance eps from each pole (o_f near +i and -i; the campaign's case 0 of seed 1 at that
-    eps, `rmdf fuzz --write-case`), in both parametrizations, with the degree k of rho it needs;
+  - the distance eps from each pole (o_f near +i and -i; the first case of seed 1 at that eps that
+    certify proves, `rmdf fuzz --write-case`), in both parametrizations, with the degree k of rho it needs;
   - the digits of the input (Example 2's data, whose exact numbers hold sqrt(21) and sqrt(14),
     written as decimals of n significant digits);
   - the length of a spline (n keys on a rising orbit, the first pose level, the rolls and the
@@ -59,8 +59,15 @@ def write_inputs(rmdf, d):
     for pole in ["+i", "-i"]:
         for e in POLE_DECADES:
             eps = "1e-%d" % e
-            r = subprocess.run([rmdf, "fuzz", "--near", pole, "--eps-min", eps, "--eps-max", eps, "--seed", "1", "--write-case", "0"],
-                               capture_output=True, text=True, check=True)
+            # the first case of seed 1 whose data admit an interpolant that certify proves (a refuted one measures less)
+            for case in range(20):
+                r = subprocess.run([rmdf, "fuzz", "--near", pole, "--eps-min", eps, "--eps-max", eps, "--seed", "1", "--write-case", str(case)],
+                                   capture_output=True, text=True, check=True)
+                probe = os.path.join(d, "probe.json")
+                open(probe, "w").write(r.stdout)
+                if subprocess.run([rmdf, "certify", probe], capture_output=True).returncode == 0:
+                    break
+            os.remove(probe)
             for par in ["", ".balanced"]:
                 name = f"pole{pole}_eps{eps}{par}"
                 open(os.path.join(d, name + ".json"), "w").write(r.stdout)
@@ -135,9 +142,9 @@ def main():
     print(table)
     if readme:
         text = open(readme, encoding="utf-8").read()
-        new = re.sub(r"(<!-- growth:begin -->\n).*?(\n<!-- growth:end -->)", lambda m: m.group(1) + table + m.group(2), text, flags=re.S)
-        if new == text and "<!-- growth:begin -->" not in text:
-            sys.exit("cost_growth: no <!-- growth:begin --> block in " + readme)
+        if "<!-- growth:begin -->" not in text or "<!-- growth:end -->" not in text:
+            sys.exit("cost_growth: no <!-- growth:begin --> ... <!-- growth:end --> block in " + readme)
+        new = re.sub(r"(<!-- growth:begin -->\n).*?(<!-- growth:end -->)", lambda m: m.group(1) + table + "\n" + m.group(2), text, flags=re.S)
         open(readme, "w", encoding="utf-8").write(new)
 
 
