@@ -24,7 +24,7 @@ from decimal import Decimal, getcontext
 
 POLE_DECADES = [1, 2, 4, 8, 16, 32, 64, 150, 300]
 DIGITS = [8, 16, 32, 64, 128, 256, 512]
-KEYS = [2, 4, 8, 16, 32, 64]
+KEYS = [2, 4, 8, 16, 32]  # (rmdf chooses free rolls on at most 32 nodes: motion_choice.hpp)
 
 
 def example2(n):
@@ -123,18 +123,13 @@ def main():
                 c, v = by.get(("certify", name)), by.get(("verify", name))
                 row += [k(c), fmt_us(c), fmt_us(v)]
             lines.append("| " + " | ".join(row) + " |")
-    lines += ["", "| input digits (Example 2) | certify | verify | certificate |", "| ---: | ---: | ---: | ---: |"]
-    for n in DIGITS:
-        name = "digits_%03d" % n
-        c, v = by.get(("certify", name)), by.get(("verify", name))
-        size = f"{c['bytes'] / 1024:,.0f} KiB" if c and "bytes" in c else "-"
-        lines.append(f"| {n} | {fmt_us(c)} | {fmt_us(v)} | {size} |")
-    lines += ["", "| spline keys (orbit, rolls free) | certify | verify | certificate |", "| ---: | ---: | ---: | ---: |"]
-    for n in KEYS:
-        name = "spline_keys_%03d" % n
-        c, v = by.get(("certify", name)), by.get(("verify", name))
-        size = f"{c['bytes'] / 1024:,.0f} KiB" if c and "bytes" in c else "-"
-        lines.append(f"| {n} | {fmt_us(c)} | {fmt_us(v)} | {size} |")
+    # the digits of the input and the keys of a spline: certify, verify and the certificate's size per row
+    for title, values, pattern in [("input digits (Example 2)", DIGITS, "digits_%03d"), ("spline keys (orbit, rolls free)", KEYS, "spline_keys_%03d")]:
+        lines += ["", f"| {title} | certify | verify | certificate |", "| ---: | ---: | ---: | ---: |"]
+        for n in values:
+            c, v = by.get(("certify", pattern % n)), by.get(("verify", pattern % n))
+            size = f"{c['bytes'] / 1024:,.0f} KiB" if c and "bytes" in c else "-"
+            lines.append(f"| {n} | {fmt_us(c)} | {fmt_us(v)} | {size} |")
     for s in skipped:
         lines.append("")
         lines.append("Not certified: " + s[len("growth: "):])
