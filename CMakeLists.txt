@@ -109,6 +109,14 @@ target_link_options(rmdf-verify PRIVATE "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}
 # process with a time budget (CORE is slow to compile: it is in core_exact.cpp alone)
 rmdf_layer(exact_core SOURCES exact_core/core_exact.cpp exact_core/exact_data.cpp exact_core/lazy_construction.cpp
   PUBLIC rmdf::exact rmdf::platform PRIVATE CGAL::CGAL CGAL::CGAL_Core)
+# CORE's extLong (CGAL/CORE/extLong_impl.h, operator*=) detects an overflowing product of two longs by
+# computing it and comparing with the product in double: it relies on signed wraparound, which -fwrapv
+# makes defined (without it the comparison is undefined behaviour; UBSan stops the exact stage there).
+# Clang's UBSan checks signed overflow even under -fwrapv, so the check is off for this one file.
+set_property(SOURCE exact_core/core_exact.cpp APPEND PROPERTY COMPILE_OPTIONS -fwrapv)
+if(RMDF_SANITIZE)
+  set_property(SOURCE exact_core/core_exact.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=signed-integer-overflow)
+endif()
 
 # proofs/: the certifiers, one per claim, the certified construction, the emitted curves and
 # the certificate writer (segments, splines, audits)

@@ -113,12 +113,13 @@ endforeach()
 
 # The documentation is true (issue 30): what README.md and docs/*.md name exists (paths, targets, headers,
 # subcommands, links), and the README's C++ program (against an installed prefix, CMake and pkg-config) and
-# every Python snippet run.
-add_test(NAME docs_name_only_what_exists
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/docs-static $<TARGET_FILE:rmdf> --static)
-set_tests_properties(docs_name_only_what_exists PROPERTIES LABELS docs)
-if(TARGET _rmdf)
+# every Python snippet run. The documentation describes the full build (the Python module, the benchmarks),
+# so it is checked in a build that has them: not in build-asan/ or build-fuzz/, which leave them out.
+if(TARGET _rmdf AND RMDF_BUILD_BENCHMARKS AND NOT RMDF_SANITIZE)
+  add_test(NAME docs_name_only_what_exists
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/docs-static $<TARGET_FILE:rmdf> --static)
+  set_tests_properties(docs_name_only_what_exists PROPERTIES LABELS docs)
   add_test(NAME docs_snippets_build_and_run
     COMMAND ${RMDF_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/docs $<TARGET_FILE:rmdf>)
