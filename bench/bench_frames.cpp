@@ -105,43 +105,39 @@ void BM_frames_evaluate(benchmark::State& st) {
     per_frame(st, n);
 }
 
-void BM_frames_double_reflection(benchmark::State& st) {
+/// A frame propagated from sample to sample by `step(s, u_j, j)` (the frame u_{j+1}), timed per frame.
+template <class Step> void propagated_frames(benchmark::State& st, Step step) {
     const std::size_t n = static_cast<std::size_t>(st.range(0));
     Samples s(n);
     std::vector<V> u(n);
     for (auto _ : st) {
         u[0] = s.u_at(0);
-        for (std::size_t j = 0; j + 1 < n; ++j) {
-            const V v1 = s.x[j + 1] - s.x[j];
-            const double c1 = dot(v1, v1);
-            const V rL = u[j] - (2 / c1) * dot(v1, u[j]) * v1;
-            const V tL = s.tan[j] - (2 / c1) * dot(v1, s.tan[j]) * v1;
-            const V v2 = s.tan[j + 1] - tL;
-            const double c2 = dot(v2, v2);
-            u[j + 1] = c2 > 0 ? rL - (2 / c2) * dot(v2, rL) * v2 : rL;
-        }
+        for (std::size_t j = 0; j + 1 < n; ++j) u[j + 1] = step(s, u[j], j);
         benchmark::DoNotOptimize(u.data());
     }
     accuracy(st, s, u);
     per_frame(st, n);
 }
 
+void BM_frames_double_reflection(benchmark::State& st) {
+    propagated_frames(st, [](const Samples& s, const V& uj, std::size_t j) {
+        const V v1 = s.x[j + 1] - s.x[j];
+        const double c1 = dot(v1, v1);
+        const V rL = uj - (2 / c1) * dot(v1, uj) * v1;
+        const V tL = s.tan[j] - (2 / c1) * dot(v1, s.tan[j]) * v1;
+        const V v2 = s.tan[j + 1] - tL;
+        const double c2 = dot(v2, v2);
+        return c2 > 0 ? rL - (2 / c2) * dot(v2, rL) * v2 : rL;
+    });
+}
+
 void BM_frames_rotation_method(benchmark::State& st) {
-    const std::size_t n = static_cast<std::size_t>(st.range(0));
-    Samples s(n);
-    std::vector<V> u(n);
-    for (auto _ : st) {
-        u[0] = s.u_at(0);
-        for (std::size_t j = 0; j + 1 < n; ++j) {  // the minimal rotation taking o_j to o_{j+1}
-            const V a = s.tan[j], b = s.tan[j + 1], w = cross(a, b);
-            const double c = dot(a, b);
-            const V wu = cross(w, u[j]);
-            u[j + 1] = u[j] + wu + cross(w, wu) / (1 + c);
-        }
-        benchmark::DoNotOptimize(u.data());
-    }
-    accuracy(st, s, u);
-    per_frame(st, n);
+    propagated_frames(st, [](const Samples& s, const V& uj, std::size_t j) {  // the minimal rotation taking o_j to o_{j+1}
+        const V a = s.tan[j], b = s.tan[j + 1], w = cross(a, b);
+        const double c = dot(a, b);
+        const V wu = cross(w, uj);
+        return V(uj + wu + cross(w, wu) / (1 + c));
+    });
 }
 
 }  // namespace

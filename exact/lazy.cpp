@@ -1,6 +1,7 @@
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/exact/precision.hpp"
 
+#include "rmdf/input/evaluate.hpp"
 #include "rmdf/input/exact_input.hpp"
 
 #include <cmath>
@@ -480,27 +481,18 @@ double Scalar_traits<Lazy>::log2_estimate(const Lazy& x) {
     throw Lazy_undecidable("no enclosure of a speed excludes 0");
 }
 
-Vec3<Lazy> evaluate_lazy(const Expr3& v, const std::string& name) {
-    Vec3<Lazy> out;
-    for (int c = 0; c < 3; ++c) {
-        const std::string f = name + "[" + std::to_string(c) + "]";
-        const Expr& e = v[static_cast<std::size_t>(c)];
-        out[c] = e.evaluate<Lazy>([](const Expr_node& node) { return Lazy(number_value(node)); },
-                                  [&](const Lazy& x) {
-                                      if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
-                                      return x.sqrt();
-                                  },
-                                  [](const Lazy& x) { return x.sign() == 0; }, f);
-    }
-    return out;
-}
+namespace {
+struct Lazy_ops {
+    Lazy number(const Expr_node& n) const { return Lazy(number_value(n)); }
+    bool negative(const Lazy& x) const { return x.sign() < 0; }
+    Lazy sqrt(const Lazy& x) const { return x.sqrt(); }
+    bool zero(const Lazy& x) const { return x.sign() == 0; }
+};
+}  // namespace
 
-Segment<Lazy> evaluate_lazy(const Segment_input& s) {
-    Segment<Lazy> out;
-    Vec3<Lazy>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
-    for (int n = 0; n < 7; ++n) *dst[n] = evaluate_lazy(s.field(n), Segment_input::field_names[n]);
-    return out;
-}
+Vec3<Lazy> evaluate_lazy(const Expr3& v, const std::string& name) { return evaluate_vector<Lazy>(v, name, Lazy_ops{}); }
+
+Segment<Lazy> evaluate_lazy(const Segment_input& s) { return evaluate_segment<Lazy>(s, Lazy_ops{}); }
 
 mpz_class lazy_floor(const Lazy& x) {
     auto above = [&](const mpz_class& n) { return (Lazy(Rational(n)) - x).sign() > 0; };  // n > x

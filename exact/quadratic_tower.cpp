@@ -1,6 +1,7 @@
 #include "rmdf/exact/quadratic_tower.hpp"
 
 #include "rmdf/exact/recover.hpp"
+#include "rmdf/input/evaluate.hpp"
 
 #include <cmath>
 
@@ -257,20 +258,13 @@ Tnum Tnum::sqrt() const {
 }
 
 Segment<Tnum> evaluate_tower(const Segment_input& s) {
-    Segment<Tnum> out;
-    Vec3<Tnum>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
-    for (int n = 0; n < 7; ++n)
-        for (int c = 0; c < 3; ++c) {
-            const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
-            const Expr& e = s.field(n)[static_cast<std::size_t>(c)];
-            (*dst[n])[c] = e.evaluate<Tnum>([&](const Expr_node& node) { return Tnum(number_value(node)); },
-                                            [&](const Tnum& x) {
-                                                if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
-                                                return x.sqrt();
-                                            },
-                                            [](const Tnum& x) { return x.sign() == 0; }, f);
-        }
-    return out;
+    struct Ops {
+        Tnum number(const Expr_node& n) const { return Tnum(number_value(n)); }
+        bool negative(const Tnum& x) const { return x.sign() < 0; }
+        Tnum sqrt(const Tnum& x) const { return x.sqrt(); }
+        bool zero(const Tnum& x) const { return x.sign() == 0; }
+    };
+    return evaluate_segment<Tnum>(s, Ops{});
 }
 
 }  // namespace rmdf

@@ -7,6 +7,7 @@
 
 #include <CGAL/CORE/Expr.h>
 
+#include "rmdf/input/evaluate.hpp"
 #include "rmdf/input/exact_input.hpp"
 #include "rmdf/numeric/construction_decisions.hpp"
 #include "rmdf/numeric/segment.hpp"
@@ -49,21 +50,13 @@ Core leaf(const Expr_node& n) {
 }
 
 Segment<Core> evaluate_core(const Segment_input& s) {
-    Segment<Core> out;
-    Vec3<Core>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
-    for (int n = 0; n < 7; ++n)
-        for (int c = 0; c < 3; ++c) {
-            const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
-            const Expr& e = s.field(n)[static_cast<std::size_t>(c)];
-            (*dst[n])[c] = e.evaluate<Core>(
-                leaf,
-                [&](const Core& x) {
-                    if (x.sign() < 0) throw Input_error(f, "square root of a negative number in \"" + e.text() + "\"");
-                    return CORE::sqrt(x);
-                },
-                [](const Core& x) { return x.sign() == 0; }, f);
-        }
-    return out;
+    struct Ops {
+        Core number(const Expr_node& n) const { return leaf(n); }
+        bool negative(const Core& x) const { return x.sign() < 0; }
+        Core sqrt(const Core& x) const { return CORE::sqrt(x); }
+        bool zero(const Core& x) const { return x.sign() == 0; }
+    };
+    return evaluate_segment<Core>(s, Ops{});
 }
 
 }  // namespace

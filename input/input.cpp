@@ -1,4 +1,6 @@
 #include "rmdf/input/input.hpp"
+
+#include "rmdf/input/evaluate.hpp"
 #include "rmdf/input/exact_input.hpp"
 #include "rmdf/numeric/utf8.hpp"
 
@@ -334,27 +336,25 @@ Spline_input resolved(const Spline_input& in, const Spline_choice& c, const std:
 
 namespace {
 
+/// The input's numbers in MPFR at the current default precision (the double path rounds these once).
+struct Mpfr_ops {
+    Mpfr number(const Expr_node& n) const { return Mpfr(n.digits + "e" + std::to_string(n.exp10)); }
+    bool negative(const Mpfr& x) const { return x.sign() < 0; }
+    Mpfr sqrt(const Mpfr& x) const { return Mpfr(boost::multiprecision::sqrt(x)); }
+    bool zero(const Mpfr& x) const { return x.sign() == 0; }
+};
+
 Mpfr eval_mpfr(const Expr& e, const std::string& field) {
-    auto make = [](const Expr_node& n) { return Mpfr(n.digits + "e" + std::to_string(n.exp10)); };
-    auto root = [&](const Mpfr& x) {
-        if (x.sign() < 0) throw Input_error(field, "square root of a negative number in \"" + e.text() + "\"");
-        return Mpfr(boost::multiprecision::sqrt(x));
-    };
-    auto is_zero = [](const Mpfr& x) { return x.sign() == 0; };
-    Mpfr v = e.evaluate<Mpfr>(make, root, is_zero, field);
+    Mpfr v = evaluate_expr<Mpfr>(e, field, Mpfr_ops{});
     if (!boost::multiprecision::isfinite(v)) throw Input_error(field, "value is not finite");
     return v;
 }
 
-template <class T, class F> Segment<T> evaluate_with(const Segment_input& s, F&& conv) {
-    Segment<T> out;
-    Vec3<T>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
-    for (int n = 0; n < 7; ++n)
-        for (int c = 0; c < 3; ++c) {
-            const std::string f = std::string(Segment_input::field_names[n]) + "[" + std::to_string(c) + "]";
-            (*dst[n])[c] = conv(eval_mpfr(s.field(n)[static_cast<std::size_t>(c)], f), f);
-        }
-    return out;
+/// A double, rounded once from MPFR; one that is not finite is named.
+double eval_double(const Expr& e, const std::string& field) {
+    const double d = eval_mpfr(e, field).convert_to<double>();
+    if (!std::isfinite(d)) throw Double_range_error(field);
+    return d;
 }
 
 /// Restores the MPFR default precision on scope exit.
@@ -366,20 +366,11 @@ struct Precision_guard {
 
 }  // namespace
 
-Segment<Mpfr> evaluate_mpfr(const Segment_input& s) {
-    return evaluate_with<Mpfr>(s, [](const Mpfr& x, const std::string&) { return x; });
-}
+Segment<Mpfr> evaluate_mpfr(const Segment_input& s) { return evaluate_fields<Mpfr>(s, eval_mpfr); }
 
 Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name) {
     const Precision_guard guard(80);
-    Vec3<double> out;
-    for (int c = 0; c < 3; ++c) {
-        const std::string f = name + "[" + std::to_string(c) + "]";
-        const double d = eval_mpfr(v[static_cast<std::size_t>(c)], f).convert_to<double>();
-        if (!std::isfinite(d)) throw Double_range_error(f);
-        out[c] = d;
-    }
-    return out;
+    return evaluate_components<double>(v, name, eval_double);
 }
 
 std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
@@ -395,11 +386,7 @@ std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
 
 Segment<double> evaluate_double(const Segment_input& s) {
     const Precision_guard guard(80);  // about 266 bits
-    return evaluate_with<double>(s, [](const Mpfr& x, const std::string& f) {
-        const double d = x.convert_to<double>();
-        if (!std::isfinite(d)) throw Double_range_error(f);
-        return d;
-    });
+    return evaluate_fields<double>(s, eval_double);
 }
 
 }  // namespace rmdf

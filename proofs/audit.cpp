@@ -79,7 +79,7 @@ json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, co
     for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
         if (!frame_defined(g, t)) break;
-        const Rational_jet x = evaluate(g, t);
+        const Rational_jet x = evaluate_frame(g, t);
         std::array<Vec3<Lazy>, 3> mine = {lazy(x.o), lazy(x.u), lazy(x.v)};
         if (turn.on) {
             const Vec3<Lazy> u = turn.c * mine[1] + turn.s * mine[2], v = turn.c * mine[2] - turn.s * mine[1];
@@ -115,7 +115,7 @@ json measured(const Rational_curve& g, const Rational_curve& r, double a) {
         if (!std::isfinite(s)) return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
         if (!frame_defined(g, t) || !frame_defined(r, Rational(s)))
             return {{"certified_branch", std::string(1, r.label)}, {"max_frame_difference", 2.0}};
-        const Rational_jet x = evaluate(g, t), y = evaluate(r, Rational(s));
+        const Rational_jet x = evaluate_frame(g, t), y = evaluate_frame(r, Rational(s));
         auto d = [](const VR& u, const VR& v) { return std::sqrt(norm2(VR(u - v)).get_d()); };
         df = std::max({df, d(x.o, y.o), d(x.u, y.u), d(x.v, y.v)});
     }

@@ -26,14 +26,7 @@ Lazy_data lazy_data(const Segment_input& in, double tolerance) {
 
 Frame_turn turn_to_data(const Rational_curve& rc, const Lazy_data& d) {
     const Rational_jet j0 = evaluate(rc, Rational(0));
-    Frame_turn t;
-    const Lazy zr = dot(d.initial.u, lazy(j0.u)), zi = dot(d.initial.u, lazy(j0.v)), z2 = zr * zr + zi * zi;
-    if (z2.sign() == 0) return t;
-    const Lazy z = z2.sqrt();
-    t.on = true;
-    t.c = zr / z;
-    t.s = zi / z;
-    return t;
+    return turn_toward(d.initial.u, lazy(j0.u), lazy(j0.v));
 }
 
 std::array<Lazy, 8> interpolation_misses(const End_jets& ends, const Lazy_data& d, const Frame_turn& turn) {

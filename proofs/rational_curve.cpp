@@ -120,25 +120,38 @@ void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
 }  // namespace
 
-Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
-    VR o_std, do_std;
+namespace {
+/// The frame (13) in the user's coordinates, R(q) R(B) = R(q B): the columns of R(q B), formed once in integers.
+Rational_jet frame_at(const Rational_curve& c, const Rational& t, VR& o_std, VR& do_std) {
     QR B;
     polar_std(c, t, o_std, do_std, B);
-    // the frame (13) in the user's coordinates is R(q) R(B) = R(q B): the columns of R(q B), formed
-    // once in integers; the position and velocity rotated by R(q) as an integer matrix
     VR F[3];
     rotation_columns(c.q * B, F);
     Rational_jet r;
     r.o = F[0];
     r.u = F[1];
     r.v = F[2];
+    return r;
+}
+}  // namespace
+
+Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
+    VR o_std, do_std;
+    Rational_jet r = frame_at(c, t, o_std, do_std);
     Rational rho, drho;
     r.has_position = c.rho.exact_at(t, rho, drho);
-    if (r.has_position) {
+    if (r.has_position) {  // the position and velocity rotated by R(q) as an integer matrix
         const Integer_rotation R(c.q);
         r.position = R(rho * o_std);
         r.velocity = R(drho * o_std + rho * do_std);
     }
+    return r;
+}
+
+Rational_jet evaluate_frame(const Rational_curve& c, const Rational& t) {
+    VR o_std, do_std;
+    Rational_jet r = frame_at(c, t, o_std, do_std);
+    r.has_position = false;
     return r;
 }
 

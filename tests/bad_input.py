@@ -44,8 +44,9 @@ def run_ok(args):
 ex1 = os.path.join(SRC, "examples/example1.json")
 spline = os.path.join(SRC, "examples/orbit_keyed.json")
 curve = os.path.join(SRC, "examples/audit/example1_quaternion.json")
-cert = os.path.join(SRC, "tests/golden/example1.cert.json")
 # files of the wrong kind, each valid of its own kind
+cert = path("example1.cert.json")
+run_ok(["certify", ex1, "-o", cert])
 campaign = write("campaign.jsonl", run_ok(["fuzz", "--cases", "2", "--seed", "1"]).decode())
 track_csv = path("track.csv")
 run_ok(["export", ex1, "--format", "csv", "-o", track_csv])

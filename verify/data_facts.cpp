@@ -213,4 +213,15 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
     return m;
 }
 
+Frame_turn turn_toward(const LV& u_i, const LV& u0, const LV& v0) {
+    Frame_turn t;
+    const Lazy zr = dot(u_i, u0), zi = dot(u_i, v0), z2 = zr * zr + zi * zi;
+    if (z2.sign() == 0) return t;
+    const Lazy z = z2.sqrt();
+    t.on = true;
+    t.c = zr / z;
+    t.s = zi / z;
+    return t;
+}
+
 }  // namespace rmdf

@@ -199,15 +199,7 @@ void check_curve(Seg& s, std::size_t n) {
 }  // namespace
 
 Turn turn_to_data(const Data_facts& facts, const VR& u0, const VR& v0) {
-    Turn t;
-    const Lazy zr = dot(facts.u_i, LV(Lazy(u0.x), Lazy(u0.y), Lazy(u0.z))), zi = dot(facts.u_i, LV(Lazy(v0.x), Lazy(v0.y), Lazy(v0.z)));
-    const Lazy z2 = zr * zr + zi * zi;
-    if (z2.sign() == 0) return t;
-    const Lazy z = z2.sqrt();
-    t.on = true;
-    t.c = zr / z;
-    t.s = zi / z;
-    return t;
+    return turn_toward(facts.u_i, LV(Lazy(u0.x), Lazy(u0.y), Lazy(u0.z)), LV(Lazy(v0.x), Lazy(v0.y), Lazy(v0.z)));
 }
 
 void curve_claims(const std::vector<Curve>& curves, const std::vector<Ends>& ends, const Data_facts& facts, bool audit, Jv& claims, bool only_rho,

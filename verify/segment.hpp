@@ -56,14 +56,8 @@ std::string overall(const Jv& claims);
 /// The five claims on curves -- constraint-12, omega-dot-o, r-nonvanishing, rho-positive,
 /// interpolation (against the data) -- with the segment's statements, or the audit's; `only_rho`:
 /// rho-positive alone (an audited curve without A).
-/// A constant turn of a curve's frame about o, u' = c u + s v, v' = -s u + c v (c^2 + s^2 = 1): an
-/// audited curve given by control points has its A only up to A e^(i theta), and its claims on the
-/// frame are made on the turn that puts u(0) along the data's u_i (turn_to_data), whatever theta
-/// its witness holds.
-struct Turn {
-    bool on = false;
-    Lazy c, s;
-};
+/// The turn of the frame claims of an audited curve by control points (data_facts.hpp: Frame_turn).
+using Turn = Frame_turn;
 /// The turn of the frame (u0, v0) at t = 0 that points u along the data's u_i in the image plane
 /// (none when u_i is along o(0)).  \pre a Lazy_arena is current.
 Turn turn_to_data(const Data_facts& facts, const VR& u0, const VR& v0);

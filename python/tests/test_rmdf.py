@@ -1,4 +1,9 @@
-"""The Python module against the command and against the mathematics (issue 12).
+"""The Python module against the mathematics, and its binding against the command.
+
+The tests named test_the_binding_* compare the module with `rmdf` on the same input: both call the
+same library function (api::), so they check the binding (arguments, file names, arrays, numbers
+passed through bit for bit), not the mathematics; the others check values computed independently
+(the paper's table, exact fractions, orthonormality, containments).
 
 Run under ctest (python_module_pytest) with PYTHONPATH pointing at the build tree's python/,
 RMDF_BINARY at the command and RMDF_SOURCE_DIR at the sources.
@@ -37,7 +42,7 @@ def test_version_matches_the_command():
 
 
 @pytest.mark.parametrize("example", ["example1.json", "example2.json", "example3.json"])
-def test_construct_equals_the_commands_json(example):
+def test_the_binding_returns_the_commands_json_for_construct(example):
     path = os.path.join(SRC, "examples", example)
     code, out, _ = command("construct", path)
     assert code == 0
@@ -86,7 +91,7 @@ def test_sample_arrays_interpolate_and_are_orthonormal():
     np.testing.assert_allclose(v[-1], [-1, 0, 0], atol=1e-12)
 
 
-def test_sample_equals_the_commands_samples():
+def test_the_binding_passes_the_commands_samples_through_bit_for_bit():
     code, out, _ = command("sample", EX1, "--n", "7")
     assert code == 0
     want = json.loads(out)["solutions"][0]["samples"]

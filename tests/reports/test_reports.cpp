@@ -1,4 +1,6 @@
-// Certificates: byte-identical output, independent verification, tampering, reports.
+// Certificates: what Example 1's shows (the paper's table), the same bytes on every run, independent
+// verification, tampering, reports.
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -29,10 +31,61 @@ bool names(const Verification& v, const std::string& field) {
 
 }  // namespace
 
-TEST_CASE("the certificate of Example 1 equals the golden file byte for byte", "[reports]") {
-    const std::string golden = read_file_limited(source_dir() + "/tests/golden/example1.cert.json", 1 << 24);
-    CHECK(certificate_text(example_path(1)) == golden);
-    CHECK(certificate_text(example_path(1)) == certificate_text(example_path(1)));
+/// The midpoint of an enclosure as the certificate writes it, "[lo, hi]", and its width.
+std::pair<double, double> enclosure(const json& e) {
+    const std::string s = e.get<std::string>();
+    const double lo = std::stod(s.substr(1)), hi = std::stod(s.substr(s.find(',') + 1));
+    return {(lo + hi) / 2, hi - lo};
+}
+
+TEST_CASE("the certificate of Example 1 shows the paper's Example 1, and the same bytes on every run", "[reports]") {
+    const std::string text = certificate_text(example_path(1));
+    CHECK(text == certificate_text(example_path(1)));  // deterministic: a certificate can be compared byte for byte
+    const json c = json::parse(text);
+    CHECK(c["kind"] == "segment");
+    CHECK(c["verdict"] == "proved");
+    // every claim of a segment, in the format's order, proved by the method that can prove it
+    const std::vector<std::pair<std::string, std::string>> claims = {{"data", "exact-algebraic"},          {"lemma-1", "interval"},
+                                                                     {"proposition-1", "exact-algebraic"}, {"proposition-3", "exact-algebraic"},
+                                                                     {"proposition-4", "exact-algebraic"}, {"interpolants", "exact-algebraic"},
+                                                                     {"constraint-12", "exact-rational"},  {"omega-dot-o", "exact-rational"},
+                                                                     {"r-nonvanishing", "exact-rational"}, {"rho-positive", "exact-rational"},
+                                                                     {"interpolation", "interval"}};
+    REQUIRE(c["claims"].size() == claims.size());
+    for (std::size_t n = 0; n < claims.size(); ++n) {
+        INFO(claims[n].first);
+        CHECK(c["claims"][n]["id"] == claims[n].first);
+        CHECK(c["claims"][n]["method"] == claims[n].second);
+        CHECK(c["claims"][n]["verdict"] == "proved");
+    }
+    // the paper's table (section 8, Example 1): one interpolant, phi = (0, 0.519146, 3.605240),
+    // mu = 10.301575, rho of degree 3
+    REQUIRE(c["witness"]["curves"].size() == 1);
+    const json& curve = c["witness"]["curves"][0];
+    CHECK(curve["rho"]["k"] == "3");
+    const json& e = c["annotations"]["enclosures"][0];
+    CHECK(std::abs(enclosure(e["mu"]).first - 10.301575) <= 5e-7);
+    CHECK(enclosure(e["mu"]).second <= 1e-12);
+    const double phi1 = std::atan2(enclosure(e["sin_phi1"]).first, enclosure(e["cos_phi1"]).first);
+    const double phi2 = std::atan2(enclosure(e["sin_beta"]).first, enclosure(e["cos_beta"]).first) + 2 * M_PI;  // (in [0, 2 pi))
+    CHECK(std::abs(phi1 - 0.519146) <= 5e-7);
+    CHECK(std::abs(phi2 - 3.605240) <= 5e-7);
+    // the witness in exact rationals: A0 = i (phi0 = 0), o(0) = p_i / |p_i| exactly, o(1) = A2 i A2* / |A2|^2
+    // within 1e-9 of p_f / |p_f| = j, and rho from d_i = 3 to d_f = 2 (computed here over Q, not by the checker)
+    const auto q = [](const json& a) {
+        mpq_class w(a[0].get<std::string>()), x(a[1].get<std::string>()), y(a[2].get<std::string>()), z(a[3].get<std::string>());
+        for (mpq_class* r : {&w, &x, &y, &z}) r->canonicalize();
+        return Quat<mpq_class>(w, x, y, z);
+    };
+    CHECK(curve["A"][0] == json::array({"0", "1", "0", "0"}));
+    const Quat<mpq_class> A2 = q(curve["A"][2]);
+    const Vec3<mpq_class> o1 = sandwich(A2, Vec3<mpq_class>(1, 0, 0)) / norm2(A2);
+    CHECK(std::abs(o1.x.get_d()) <= 1e-9);
+    CHECK(std::abs(o1.y.get_d() - 1) <= 1e-9);
+    CHECK(std::abs(o1.z.get_d()) <= 1e-9);
+    CHECK(curve["rho"]["rho0"] == "3");
+    CHECK(curve["rho"]["rhof"] == "2");
+    CHECK(curve["rotation_quaternion"] == json::array({"1", "0", "0", "0"}));  // (Example 1's o_i, u_i, v_i are i, -j, -k)
 }
 
 TEST_CASE("every example's certificate verifies", "[reports]") {

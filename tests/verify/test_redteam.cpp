@@ -9,6 +9,7 @@
 
 #include "redteam.hpp"
 #include "../support.hpp"
+#include "certificates.hpp"
 
 #include "rmdf/api/api.hpp"
 
@@ -28,36 +29,10 @@ std::size_t env(const char* name, std::size_t fallback) {
     return v && *v ? static_cast<std::size_t>(std::strtoul(v, nullptr, 10)) : fallback;
 }
 
-std::string text_of(const std::string& file) { return read_file_limited(source_dir() + "/" + file); }
-
-json segment_certificate(const std::string& text, const Certify_options& opt = {}) {
-    const Segment_input in = read_segment(parse_json_keeping_numbers(text));
-    return certificate_file(certify(in, opt), text, in, opt);
-}
-
-std::string reseal_plain(Jv c) {
-    c.set("digests", section_digests(c));
-    return canonical(c);
-}
-
 struct Tally {
     std::size_t total = 0, rejected = 0, allowed = 0, cannot = 0, completed = 0, completed_accepted = 0, bytes = 0;
     std::map<std::string, std::size_t> allowed_kinds;
 };
-
-/// The verdicts a certificate states: overall, and of every claim, segment, joint and reference claim.
-std::vector<std::string> verdicts(const json& c) {
-    std::vector<std::string> out{c.value("verdict", "")};
-    auto claims = [&](const json& list, const std::string& where) {
-        for (const json& x : list) out.push_back(where + x.value("id", "") + " " + x.value("verdict", ""));
-    };
-    if (c.contains("claims")) claims(c["claims"], "");
-    if (c.contains("reference")) claims(c["reference"]["claims"], "reference.");
-    if (c.contains("segments"))
-        for (std::size_t j = 0; j < c["segments"].size(); ++j) claims(c["segments"][j]["claims"], "segments[" + std::to_string(j) + "].");
-    if (c.contains("joints")) claims(c["joints"], "joints.");
-    return out;
-}
 
 /// What the certifier itself says of the certificate's statement (its verdicts), for a statement the
 /// red team changed: an independent derivation of what an accepted certificate must say.
@@ -230,27 +205,13 @@ TEST_CASE("red team: a certificate with a refuted claim (no interpolant), and on
 }
 
 TEST_CASE("red team: two interpolants in the balanced parametrization, and a branch refused by max_degree", "[redteam]") {
-    Campaign_options o;
-    o.near = "+i";
-    o.seed = 5;
-    o.eps_min = 1e-6;
-    o.eps_max = 1e-3;
-    Certify_options balanced;
-    balanced.parametrization = Parametrization::balanced;
-    for (long i = 0; i < 100; ++i) {
-        double eps;
-        std::string near;
-        const std::string t = campaign_case_data(o, i, eps, near).dump();
-        const json c = segment_certificate(t, balanced);
-        if (c["witness"]["curves"].size() != 2) continue;
-        attack("two interpolants, balanced", c);
-        Certify_options refusing;
-        refusing.max_degree = 2;
-        const json r = segment_certificate(t, refusing);
-        if (!r["witness"]["refused"].empty()) attack("a branch refused", r);
-        return;
-    }
-    FAIL("no case with two interpolants");
+    const auto two = balanced_case_with_two_interpolants();
+    REQUIRE(two);
+    attack("two interpolants, balanced", two->certificate);
+    Certify_options refusing;
+    refusing.max_degree = 2;
+    const json r = segment_certificate(two->text, refusing);
+    if (!r["witness"]["refused"].empty()) attack("a branch refused", r);
 }
 
 TEST_CASE("red team: a spline (Example 4, a quarter turn of the helix)", "[redteam]") {

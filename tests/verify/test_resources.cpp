@@ -9,6 +9,7 @@
 
 #include "redteam.hpp"
 #include "../support.hpp"
+#include "certificates.hpp"
 
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/certify.hpp"
@@ -21,13 +22,6 @@ using namespace rmdf::test;
 using json = nlohmann::json;
 
 namespace {
-
-std::string text_of(const std::string& file) { return read_file_limited(source_dir() + "/" + file); }
-
-std::string reseal_plain(Jv c) {
-    c.set("digests", section_digests(c));
-    return canonical(c);
-}
 
 /// 2 + sqrt(2 + ... sqrt(2 + 3)) with n square roots, and its value to 400 digits (a decimal that
 /// differs from it by about 1e-340: the filter's 320 digits cannot tell them apart).

@@ -11,6 +11,7 @@
 
 #include "redteam.hpp"
 #include "../support.hpp"
+#include "certificates.hpp"
 
 #include "rmdf/api/api.hpp"
 #include "rmdf/campaign/campaign.hpp"
@@ -27,18 +28,6 @@ using Q = mpq_class;
 
 namespace {
 
-std::string text_of(const std::string& file) { return read_file_limited(source_dir() + "/" + file); }
-
-json segment_certificate(const std::string& text, const Certify_options& opt = {}) {
-    const Segment_input in = read_segment(parse_json_keeping_numbers(text));
-    return certificate_file(certify(in, opt), text, in, opt);
-}
-
-std::string reseal_plain(Jv c) {
-    c.set("digests", section_digests(c));
-    return canonical(c);
-}
-
 Q q_of(const json& s) {
     Q q(s.get<std::string>());
     q.canonicalize();
@@ -51,20 +40,6 @@ json quat_json(const Quat<Q>& q) { return json::array({qtext(q.w), qtext(q.x), q
 
 /// The forged certificate, completed with everything the checker derives, as text.
 std::string forged(const json& c) { return completed(to_jv(c), reseal_plain); }
-
-/// The verdicts of a certificate's claims, by id (for a spline: per segment and joint).
-std::vector<std::string> verdicts(const json& c) {
-    std::vector<std::string> out{c["verdict"].get<std::string>()};
-    auto claims = [&](const json& list, const std::string& where) {
-        for (const json& x : list) out.push_back(where + x["id"].get<std::string>() + " " + x["verdict"].get<std::string>());
-    };
-    if (c.contains("claims")) claims(c["claims"], "");
-    if (c.contains("reference")) claims(c["reference"]["claims"], "reference.");
-    if (c.contains("segments"))
-        for (std::size_t j = 0; j < c["segments"].size(); ++j) claims(c["segments"][j]["claims"], "segments[" + std::to_string(j) + "].");
-    if (c.contains("joints")) claims(c["joints"], "joints.");
-    return out;
-}
 
 /// A verdict is a fact about the statement: the forgery (completed) is rejected, some failure
 /// naming `field`, or -- when the change keeps the curve an interpolant within the format's
@@ -172,23 +147,10 @@ TEST_CASE("semantics: a segment's witness curve is the interpolant the statement
 }
 
 TEST_CASE("semantics: both interpolants of a balanced certificate are pinned", "[semantics]") {
-    Campaign_options o;
-    o.near = "+i";
-    o.seed = 5;
-    o.eps_min = 1e-6;
-    o.eps_max = 1e-3;
-    Certify_options balanced;
-    balanced.parametrization = Parametrization::balanced;
-    for (long i = 0; i < 100; ++i) {
-        double eps;
-        std::string near;
-        const json c = segment_certificate(campaign_case_data(o, i, eps, near).dump(), balanced);
-        if (c["witness"]["curves"].size() != 2) continue;
-        attack_curve("balanced, curve A", c, "witness/curves/0", "witness.curves[0]");
-        attack_curve("balanced, curve B", c, "witness/curves/1", "witness.curves[1]");
-        return;
-    }
-    FAIL("no case with two interpolants");
+    const auto two = balanced_case_with_two_interpolants();
+    REQUIRE(two);
+    attack_curve("balanced, curve A", two->certificate, "witness/curves/0", "witness.curves[0]");
+    attack_curve("balanced, curve B", two->certificate, "witness/curves/1", "witness.curves[1]");
 }
 
 TEST_CASE("semantics: a spline's segments and joints are the scheme's, a free roll turned is refused", "[semantics]") {

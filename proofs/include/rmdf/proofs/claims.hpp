@@ -7,6 +7,7 @@
 #include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/exact/lazy.hpp"
 #include "rmdf/proofs/certify.hpp"
+#include "rmdf/verify/data_facts.hpp"
 
 namespace rmdf {
 
@@ -46,14 +47,7 @@ Claim prove_rho_positive(const std::vector<Rational_curve>& curves, const std::s
 /// larger distance), u_0, v_0, o_1, u_1, v_1, tangent_0 (unit vectors), against the enclosed data p
 /// (the emission's refinement loop).
 std::array<Interval, 8> interpolation_misses(const End_jets& ends, const Prepared<Interval>& p);
-/// A constant turn of a curve's frame about o, u' = c u + s v, v' = c v - s u: an audited curve by
-/// control points has its A only up to A e^(i theta), and its frame claims are made on the frame
-/// turned so that u(0) points along the data's u_i in the image plane (as the checker does).
-struct Frame_turn {
-    bool on = false;
-    Lazy c, s;
-};
-/// That turn of rc's frame at t = 0 (none when u_i lies along o(0)).
+/// The turn of rc's frame at t = 0 toward the data's u_i (rmdf/verify/data_facts.hpp: Frame_turn).
 Frame_turn turn_to_data(const Rational_curve& rc, const Lazy_data& data);
 /// The same misses as exact (Lazy) numbers (the frame turned by `turn`, when on).
 std::array<Lazy, 8> interpolation_misses(const End_jets& ends, const Lazy_data& data, const Frame_turn& turn = {});

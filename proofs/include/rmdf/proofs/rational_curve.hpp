@@ -74,6 +74,9 @@ struct Rational_jet {
     bool has_position = true;
 };
 Rational_jet evaluate(const Rational_curve& c, const Rational& t);
+/// The frame alone (o, u, v; has_position false): what comparing frames needs, without rho's
+/// evaluation (de Casteljau over Z, costly for a rho of high degree and long coefficients).
+Rational_jet evaluate_frame(const Rational_curve& c, const Rational& t);
 /// The jets at t = 0 and t = 1 (what the interpolation claim and the emission's refinement read).
 struct End_jets {
     Rational_jet at0, at1;

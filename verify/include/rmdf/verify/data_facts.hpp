@@ -108,6 +108,18 @@ inline constexpr int max_moebius_log2 = 512;
 True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
                                   const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale);
 
+/// A constant turn of a curve's frame about o, u' = c u + s v, v' = -s u + c v (c^2 + s^2 = 1): an
+/// audited curve given by control points has its A only up to A e^(i theta), and its claims on the
+/// frame are made on the turn that puts u(0) along the data's u_i in the image plane, whatever theta
+/// its witness holds (the certifier and the checker both take it from here).
+struct Frame_turn {
+    bool on = false;
+    Lazy c, s;
+};
+/// That turn of the frame (u0, v0) at t = 0 toward u_i: c + i s = (u_i . u0 + i u_i . v0) / |...|
+/// (none when u_i lies along o(0)).  \pre a Lazy_arena is current.
+Frame_turn turn_toward(const LV& u_i, const LV& u0, const LV& v0);
+
 /// 16 |o'(t)|^2 at t = 0 (end 0) or 1 (end 1) of o = A i A* / |A|^2 for a quadratic A (9).
 template <class T> T end_speed2(const Quat<T> (&A)[3], int end) {
     const Quat<T> q = end == 0 ? A[0].conj() * A[1] : A[2].conj() * A[1];
