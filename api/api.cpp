@@ -551,11 +551,9 @@ std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps
     const std::vector<Spline_segment<double>> sp = spline(r, o);
     if (by != "keys") {
         if (!r.in.times.empty()) throw Input_error("by", "the nodes carry key times: --by " + by + " would move the keys off them (use --by keys)");
-        if (fps * duration > 1e7) throw Input_error("fps", "fps * duration above 1e7 keys");
         return keyframes(sp, fps, duration, by == "arclength");
     }
     const Motion_timing m = key_timing(sp, r.in.times, duration);
-    if (fps * (m.key_time.back() - m.key_time.front()) > 1e7) throw Input_error("fps", "fps times the key times' span above 1e7 keys");
     if (timing) *timing = m;
     return timed_keyframes(sp, m, fps);
 }

@@ -1,5 +1,6 @@
 // `rmdf fuzz-merge` and the reading side of `rmdf fuzz-report`: the lines of one campaign
 // gathered from many files (shards, resumed or repeated runs), checked for completeness.
+#include <cmath>
 #include <glob.h>
 #include <sys/stat.h>
 
@@ -79,6 +80,50 @@ std::string ranges(const std::vector<std::pair<long, long>>& r) {
              (r[i].first == r[i].second ? std::to_string(r[i].first) : std::to_string(r[i].first) + ".." + std::to_string(r[i].second));
     if (r.size() > max_listed) s += ", ... (" + std::to_string(r.size()) + " ranges)";
     return s;
+}
+
+/// What a line of rmdf fuzz holds as `rmdf fuzz` writes it: its campaign's identity (cases in
+/// [1, 1e8], near +i, -i or both, 0 < eps_min <= eps_max <= 1.5, as the command's options allow),
+/// the case's pole, its eps within the campaign's range, its shard K/M with 0 <= K < M.  A line
+/// outside these is not one rmdf wrote, and what a report would say of it would be false.
+void check_line(const json& j, const std::string& where) {
+    auto number_in = [](const json& x, double lo, double hi) { return x.is_number() && x.get<double>() >= lo && x.get<double>() <= hi; };
+    double eps_min = 1e-300, eps_max = 1.5;
+    if (j.contains("campaign")) {
+        const json& c = j["campaign"];
+        if (!c.is_object()) throw Input_error(where + ".campaign", "not an object (not a line of rmdf fuzz)");
+        if (!c.contains("cases") || !c["cases"].is_number_integer() || c["cases"].get<long>() < 1 || c["cases"].get<long>() > 100000000)
+            throw Input_error(where + ".campaign.cases", "missing or not an integer in [1, 1e8] (not a line of rmdf fuzz)");
+        if (!c.contains("near") || !c["near"].is_string() || (c["near"] != "+i" && c["near"] != "-i" && c["near"] != "both"))
+            throw Input_error(where + ".campaign.near", "missing or not one of +i, -i, both (not a line of rmdf fuzz)");
+        if (!c.contains("eps_min") || !number_in(c["eps_min"], 1e-300, 1.0))
+            throw Input_error(where + ".campaign.eps_min", "missing or not a number in [1e-300, 1] (not a line of rmdf fuzz)");
+        if (!c.contains("eps_max") || !number_in(c["eps_max"], c["eps_min"].get<double>(), 1.5))
+            throw Input_error(where + ".campaign.eps_max", "missing or not a number in [eps_min, 1.5] (not a line of rmdf fuzz)");
+        eps_min = c["eps_min"].get<double>();
+        eps_max = c["eps_max"].get<double>();
+        if (j.contains("near") && c["near"] != "both" && j["near"] != c["near"])
+            throw Input_error(where + ".near", "is not the campaign's pole " + c["near"].get<std::string>() + " (not a line of rmdf fuzz)");
+    }
+    if (j.contains("near") && (!j["near"].is_string() || (j["near"] != "+i" && j["near"] != "-i")))
+        throw Input_error(where + ".near", "not +i or -i (not a line of rmdf fuzz)");
+    // (the case's eps is 2 atan(tan(e / 2)) of an e drawn in [eps_min, eps_max]: within rounding of that range)
+    if (j.contains("eps") && !number_in(j["eps"], eps_min * (1 - 1e-9), eps_max * (1 + 1e-9)))
+        throw Input_error(where + ".eps", "not a number within the campaign's [eps_min, eps_max] (not a line of rmdf fuzz)");
+    if (j.contains("seconds") && !number_in(j["seconds"], 0, 1e9))
+        throw Input_error(where + ".seconds", "not a time in [0, 1e9] s (not a line of rmdf fuzz)");
+    // (the measured errors are distances and residuals: non-negative, or null where not measured)
+    for (const char* group : {"double_errors", "conditioning"})
+        if (j.contains(group) && j[group].is_object())
+            for (const auto& [k, v] : j[group].items())
+                if (v.is_number() && !(v.get<double>() >= 0 && std::isfinite(v.get<double>())))
+                    throw Input_error(where + "." + group + "." + k, "not a finite non-negative number (not a line of rmdf fuzz)");
+    if (j.contains("shard")) {
+        const json& sh = j["shard"];
+        if (!sh.is_array() || sh.size() != 2 || !sh[0].is_number_integer() || !sh[1].is_number_integer() || sh[0].get<long>() < 0 ||
+            sh[1].get<long>() < 1 || sh[0].get<long>() >= sh[1].get<long>())
+            throw Input_error(where + ".shard", "not [K, M] with 0 <= K < M (not a line of rmdf fuzz)");
+    }
 }
 
 }  // namespace
@@ -181,6 +226,7 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
             if (!j.is_object() || !j.contains("case") || !j["case"].is_number_integer() || j["case"].get<long>() < 0 ||
                 j["case"].get<long>() >= 100000000)
                 throw Input_error(where + ".case", "missing or not an integer in [0, 1e8) (not a line of rmdf fuzz)");
+            check_line(j, where);
             ++set.lines;
             const json id = j.contains("campaign") ? j["campaign"] : json();
             if (first) {
@@ -195,8 +241,7 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
                 conflict(where + ": case " + std::to_string(index) + " beyond the campaign's " + std::to_string(set.expected()) + " cases");
                 continue;
             }
-            if (j.contains("shard") && j["shard"].is_array() && j["shard"].size() == 2)
-                shards.insert({j["shard"][0].get<long>(), j["shard"][1].get<long>()});
+            if (j.contains("shard")) shards.insert({j["shard"][0].get<long>(), j["shard"][1].get<long>()});
             json normal = j;
             normal.erase("seconds");
             normal.erase("shard");

@@ -295,8 +295,11 @@ Spline_input read_spline(const json& j) {
             const double v = text.empty() ? NAN : std::strtod(text.c_str(), &end);
             if (text.empty() || *end != '\0' || !std::isfinite(v) || std::fabs(v) > 1e9)
                 throw Input_error(f + ".time", "expected a number of seconds (finite, at most 1e9 in magnitude)");
-            if (!s.times.empty() && !(v > s.times.back()))
-                throw Input_error(f + ".time", "not after the time of node " + std::to_string(k - 1) + ": key times must increase");
+            // (read as doubles: 1e-1000 after 0 is 0; a microsecond is a frame at 10^6 fps, and at |t| <= 1e9 a double
+            // resolves it)
+            if (!s.times.empty() && !(v - s.times.back() >= 1e-6))
+                throw Input_error(f + ".time", "not at least 1e-6 s after the time of node " + std::to_string(k - 1) +
+                                                   ": key times must increase, by a microsecond at least");
             s.times.push_back(v);
         }
     }

@@ -12,6 +12,7 @@ namespace rmdf {
 Quat<double> camera_rotation(const Vec3<double>& u, const Vec3<double>& v, const Vec3<double>& o) { return rotation_of_columns(u, v, o); }
 
 std::vector<Keyframe> keyframes(const std::vector<Spline_segment<double>>& sp, double fps, double duration, bool by_arclength) {
+    if (!(fps * duration <= max_frames)) throw Input_error("fps", "fps * duration above 1e6 frames (a file holds at most 1e6)");
     const int n = std::max(1, static_cast<int>(std::lround(fps * duration)));
     const double S = static_cast<double>(sp.size());
     // arc length table: 256 chords per segment
@@ -112,7 +113,12 @@ std::vector<Keyframe> timed_keyframes(const std::vector<Spline_segment<double>>&
     const std::vector<double>& T = m.key_time;
     std::vector<double> times;
     const double first = std::ceil(T.front() * fps - 1e-9) + 0.0, last = std::floor(T.back() * fps + 1e-9);  // (+ 0.0: no -0)
-    if (last - first > 1e7) throw Input_error("fps", "more than 1e7 frames over the key times");
+    for (std::size_t j = 0; j + 1 < T.size(); ++j)
+        if (!(T[j + 1] - T[j] >= 1e-6))
+            throw Input_error(m.spacing == "given" ? "nodes[" + std::to_string(j + 1) + "].time" : "duration",
+                              "keys " + std::to_string(j) + " and " + std::to_string(j + 1) + " less than 1e-6 s apart");
+    if (last - first > max_frames)
+        throw Input_error("fps", "fps times the key times' span above 1e6 frames (a file holds at most 1e6, and the key times)");
     for (double k = first; k <= last; ++k) times.push_back(k / fps);
     for (double t : T) times.push_back(t);
     std::sort(times.begin(), times.end());

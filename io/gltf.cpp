@@ -404,6 +404,11 @@ tinygltf::Model motion_model(const std::vector<Keyframe>& keys) {
         hi[c] = std::max(hi[c], static_cast<double>(f));
     };
     for (const Keyframe& k : keys) put(tmin, tmax, 0, k.time);
+    // glTF holds times as 32-bit floats, which must increase strictly: near 1e8 s they are 8 s apart
+    for (std::size_t j = 1; j < n; ++j)
+        if (!(data[j] > data[j - 1]))
+            throw Input_error("time", "glTF holds times as 32-bit floats: samples at " + std::to_string(keys[j - 1].time) + " and " +
+                                          std::to_string(keys[j].time) + " s are the same float (give key times nearer 0, or export CSV)");
     for (const Keyframe& k : keys)
         for (std::size_t c = 0; c < 3; ++c) put(pmin, pmax, c, k.position[static_cast<int>(c)]);
     for (const Keyframe& k : keys) {  // glTF order (x, y, z, w), renormalised in float

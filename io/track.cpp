@@ -18,12 +18,11 @@ namespace {
 
 double num(const json& j, const std::string& f) {
     if (j.is_number()) return j.get<double>();
-    if (j.is_string()) {
-        try {
-            std::size_t n = 0;
-            const double d = std::stod(j.get<std::string>(), &n);
-            if (n == j.get<std::string>().size() && std::isfinite(d)) return d;
-        } catch (const std::exception&) {}
+    if (j.is_string()) {  // (strtod, not stod: a subnormal such as 1e-310 is a finite number, stod's out_of_range)
+        const std::string& t = j.get_ref<const std::string&>();
+        char* end = nullptr;
+        const double d = t.empty() || std::isspace(static_cast<unsigned char>(t[0])) ? NAN : std::strtod(t.c_str(), &end);
+        if (end == t.c_str() + t.size() && std::isfinite(d)) return d;
     }
     throw Input_error(f, "expected a finite number");
 }
@@ -150,6 +149,12 @@ Track_audit audit_track(const std::vector<Track_sample>& samples, double half_fo
             // minimal rotation taking o to ok, applied to u (Rodrigues)
             const V axis = cross(o, ok);
             const double sn = norm(axis), cs = dot(o, ok);
+            // (o and ok opposite: a half turn about any axis normal to o takes one to the other, and the transported
+            // roll would be any number)
+            if (cs < 0 && sn < 1e-6)
+                throw Input_error("track sample " + std::to_string(k) + ".position",
+                                  "seen from the target, opposite to sample " + std::to_string(k - 1) +
+                                      " (within 1e-6 rad): the least rotation between them is not unique; sample the track more finely");
             if (sn > 0) {
                 const V n = axis / sn;
                 u = cs * u + sn * cross(n, u) + (1 - cs) * dot(n, u) * n;

@@ -10,6 +10,7 @@ Also: the README's exit-code table lists every code of cli/include/rmdf/cli/exit
 
 usage: bad_input.py RMDF SOURCE_DIR WORK_DIR
 """
+import copy
 import json
 import math
 import os
@@ -43,6 +44,7 @@ def run_ok(args):
 
 ex1 = os.path.join(SRC, "examples/example1.json")
 spline = os.path.join(SRC, "examples/orbit_keyed.json")
+orbit_free = os.path.join(SRC, "examples/orbit_free.json")
 curve = os.path.join(SRC, "examples/audit/example1_quaternion.json")
 # files of the wrong kind, each valid of its own kind
 cert = path("example1.cert.json")
@@ -175,6 +177,54 @@ for cmd in (["spline", orbit33], ["certify", orbit33]):
 # a camera 70 nodes deep in the glTF hierarchy: each sample composes the whole chain (the sixth red team: 1000 deep
 # with 100,000 samples took 20 s)
 case(["audit-track", os.path.join(SRC, "tests", "data", "redteam", "I4_track_camera_70_levels_deep.glb")], [BAD], ["gltf.nodes", "64 levels deep"])
+
+# ---- lines of a campaign that rmdf fuzz cannot have written: a report of them would be false (the seventh red team:
+# cases -1 or 2^63 read as "complete: every case 0..-2 exactly once", a pole "+j" got a row of its own)
+camp_lines = [json.loads(l) for l in open(campaign).read().splitlines() if l.strip()]
+for field, value in [("campaign.cases", -1), ("campaign.cases", 2**63), ("campaign.cases", 1.5), ("campaign.cases", "6"),
+                     ("campaign.near", "+j"), ("near", "+j"), ("eps", 1e308), ("eps", -1.0), ("shard", [3, 2]), ("shard", [0, 0]),
+                     ("seconds", -1), ("double_errors.end_point", -1e308)]:
+    lines = copy.deepcopy(camp_lines)
+    for l in lines:
+        where = l
+        keys = field.split(".")
+        for k in keys[:-1]:
+            where = where[k]
+        where[keys[-1]] = value
+    forged = write("forged_campaign.jsonl", "".join(json.dumps(l) + "\n" for l in lines))
+    for cmd in (["fuzz-report", forged], ["fuzz-merge", forged, "-o", os.path.join(OUT, "m.jsonl")]):
+        case(cmd, [BAD], [field], label="%s with %s = %r" % (cmd[0], field, value))
+
+# ---- key times an export cannot hold (the seventh red team: times near 1e8 s wrote a glTF of 46 equal float times, and
+# times 1e-320 apart a file of one key, both exit 0; 1e7 keys took 4 GB)
+def timed(times):
+    nodes = [{"p": [6, 0, 2], "u": ["0", "1.0", "0"], "v": ["-0.31622776601683794", "0", "0.9486832980505138"]},
+             {"p": [3, 5, 3]}, {"p": [-4, 4, 2.5]}, {"p": [-6, -1, 4]}]
+    for n, t in zip(nodes, times):
+        n["time"] = t
+    return json.dumps({"nodes": nodes})
+far = write("times_near_1e8.json", timed([100000000, 100000000.5, 100000001, 100000001.5]))
+for fmt in ("gltf", "glb"):
+    case(["export", far, "--format", fmt, "-o", os.path.join(OUT, "x." + fmt)], [BAD], ["time", "32-bit floats"])
+for times, name in [(["0", "1e-320", "2e-320", "3e-320"], "subnormal"), (["0", "1e-1000", "1", "2"], "1e-1000"), ([0, 1e-7, 1, 2], "1e-7")]:
+    f = write("times_%s.json" % name, timed(times))
+    case(["export", f, "--format", "csv", "-o", os.path.join(OUT, "x.csv")], [BAD], ["nodes[1].time", "1e-6 s"])
+case(["export", orbit_free, "--format", "glb", "--fps", "10000", "--duration", "999", "-o", os.path.join(OUT, "x.glb")], [BAD], ["fps", "1e6"])
+case(["export", orbit_free, "--by", "t", "--format", "csv", "--fps", "10000", "--duration", "1000", "-o", os.path.join(OUT, "x.csv")], [BAD],
+     ["fps", "1e6"])
+
+# ---- a track whose consecutive samples look from opposite sides of the target: the least rotation between them is not
+# unique, and the roll transported across it any number (the seventh red team: exit 0, excess roll 0)
+antipodal = write("antipodal.csv", "t,x,y,z,qw,qx,qy,qz\n0,5,0,0,0.70710678118654752,0,0.70710678118654752,0\n"
+                  "1,-5,0,0,0.70710678118654752,0,-0.70710678118654752,0\n2,5,0,0,0.70710678118654752,0,0.70710678118654752,0\n")
+case(["audit-track", antipodal], [BAD], ["track sample 1", "opposite to sample 0"])
+# a subnormal number is a finite number (it was refused as "expected a finite number")
+track_lines = open(track_csv).read().splitlines(True)
+cols = track_lines[2].split(",")
+cols[3] = "1e-310"  # (the second sample's z)
+track_lines[2] = ",".join(cols)
+subnormal = write("subnormal.csv", "".join(track_lines))
+run_ok(["audit-track", subnormal])
 
 # ---- numbers on the command line, checked like numbers in files
 for args, name in [(["helix", "--r", "nan"], "--r"), (["helix", "--k", "inf"], "--k"), (["helix", "--theta-max", "-1"], "--theta-max"),

@@ -59,6 +59,10 @@ std::vector<Keyframe> timed_keyframes(const std::vector<Spline_segment<double>>&
 /// are +Z up.  `z_up_to_y_up` maps (x, y, z) to (x, z, -y), positions and camera rotations alike.
 void z_up_to_y_up(std::vector<Keyframe>& keys);
 
+/// The most samples one exported file holds (a budget: a glTF of 10^7 keys took 4 GB to write; 10^6
+/// is 69 minutes at 240 fps).
+inline constexpr double max_frames = 1e6;
+
 /// Keys at times k / fps for k = 0 .. round(fps * duration), the spline parameter
 /// running uniformly in t (`by_arclength` false) or in arc length.  Quaternion signs
 /// are chosen for continuity (each within 90 degrees of the previous).
