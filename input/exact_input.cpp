@@ -59,14 +59,17 @@ Segment<Rational> evaluate_rational(const Segment_input& s) {
     return evaluate_fields<Rational>(s, [](const Expr& e, const std::string& f) { return evaluate_rational(e, f); });
 }
 
-Segment<Interval> evaluate_interval(const Segment_input& s) {
-    struct Ops {
-        Interval number(const Expr_node& n) const { return enclose(leaf(n)); }
-        bool negative(const Interval& x) const { return Scalar_traits<Interval>::sign(x).certainly_negative(); }
-        Interval sqrt(const Interval& x) const { return Scalar_traits<Interval>::sqrt_nonneg(x); }
-        bool zero(const Interval& x) const { return Scalar_traits<Interval>::sign(x).certainly_zero(); }
-    };
-    return evaluate_segment<Interval>(s, Ops{});
-}
+namespace {
+struct Interval_ops {
+    Interval number(const Expr_node& n) const { return enclose(leaf(n)); }
+    bool negative(const Interval& x) const { return Scalar_traits<Interval>::sign(x).certainly_negative(); }
+    Interval sqrt(const Interval& x) const { return Scalar_traits<Interval>::sqrt_nonneg(x); }
+    bool zero(const Interval& x) const { return Scalar_traits<Interval>::sign(x).certainly_zero(); }
+};
+}  // namespace
+
+Segment<Interval> evaluate_interval(const Segment_input& s) { return evaluate_segment<Interval>(s, Interval_ops{}); }
+
+Interval evaluate_interval(const Expr& e, const std::string& field) { return evaluate_expr<Interval>(e, field, Interval_ops{}); }
 
 }  // namespace rmdf

@@ -224,14 +224,15 @@ std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
     // o = p/|p|, u = (e3 x p)/|e3 x p| = (-y, x, 0)/sqrt(x^2 + y^2), v = o x u = (-z x, -z y, x^2 + y^2)/(|p| sqrt(x^2 + y^2)):
     // u x v = o, u has no vertical part (the horizon level), and the camera looks along -o (at the origin)
     const Expr3 pe = read_vector(p, where + ".p");
-    try {
-        const Vec3<double> pd = evaluate_vector_double(pe, where + ".p");
-        if (!(pd.x != 0 || pd.y != 0))
+    {
+        // on the axis when x = y = 0 exactly: decided on enclosures (1e-330 is not 0, though it is in double); one that
+        // cannot tell is left to the exact evaluation of the frame, where h = 0 is a division by zero, naming the field
+        const Interval_precision prec(40);
+        const Interval x = evaluate_interval(pe[0], where + ".p[0]"), y = evaluate_interval(pe[1], where + ".p[1]");
+        if (Scalar_traits<Interval>::sign(x).certainly_zero() && Scalar_traits<Interval>::sign(y).certainly_zero())
             throw Input_error(
                 where + ".p",
                 "on the vertical axis through the target: the camera looks straight down or up, so no roll is level; give the node's u and v");
-    } catch (const Double_limit&) {
-        // (p beyond double: the exact evaluation of the frame below says it, a division by zero, if p is on the axis)
     }
     const std::string x = "(" + p[0].get<std::string>() + ")", y = "(" + p[1].get<std::string>() + ")", z = "(" + p[2].get<std::string>() + ")";
     const std::string h = "sqrt(" + x + "*" + x + "+" + y + "*" + y + ")";
@@ -239,8 +240,18 @@ std::array<Expr3, 2> level_frame_text(const json& p, const std::string& where) {
     auto vec = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& name) {
         return read_vector(json::array({a, b, c}), where + "." + name + " (the level first pose)");
     };
-    return {vec("-" + y + "/" + h, x + "/" + h, "0", "u"),
-            vec("-" + z + "*" + x + "/(" + r + "*" + h + ")", "-" + z + "*" + y + "/(" + r + "*" + h + ")", h + "/" + r, "v")};
+    try {
+        return {vec("-" + y + "/" + h, x + "/" + h, "0", "u"),
+                vec("-" + z + "*" + x + "/(" + r + "*" + h + ")", "-" + z + "*" + y + "/(" + r + "*" + h + ")", h + "/" + r, "v")};
+    } catch (const Input_error&) {
+        // (the frame's expressions are p's inside two more square roots and a quotient: within the limits for p, past
+        // them for the frame; the user wrote p, so p is named)
+        throw Input_error(where + ".p",
+                          "the level first pose derived from it (u and v from p's expressions, two levels deeper) is past the "
+                          "input's limits (nesting " +
+                              std::to_string(Expr_limits::max_depth) + ", " + std::to_string(Expr_limits::max_length) +
+                              " characters): give the node's u and v, or p in fewer levels");
+    }
 }
 
 Spline_input read_spline(const json& j) {

@@ -82,7 +82,7 @@ namespace {
 struct Chain {
     json wsegs = json::array(), segs = json::array(), asegs = json::array(), joints = json::array();
     bool refuted = false, undecided = false;
-    long failed_at = -1;             ///< the segment without interpolant, or -1
+    long failed_at = -1;             ///< the segment without interpolant (its claims say so), or -1
     std::vector<long> unproved;      ///< the segments whose verdict is not proved (failed_at too), in order
     std::vector<std::size_t> forks;  ///< the segments where a branch was picked among two
     std::size_t witness_bytes = 0;   ///< the JSON of the witness curves so far (format::max_spline_witness_bytes)
@@ -147,8 +147,10 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
                             {"enclosures", c.construction ? enclosures_json(*c.construction) : json()},
                             {"stages", c.stages},
                             {"deviations", deviations}});
-        if (c.curves.empty()) {  // no interpolant: the motion stops here
-            ch.failed_at = static_cast<long>(j);
+        if (c.curves.empty()) {  // no curve: the motion stops here
+            // (without interpolant only when that is what the segment's claims say; a construction left
+            // undecided, by a budget of the exact stage, has no curve either, and is no proof that there is none)
+            if (v != Verdict::undecided) ch.failed_at = static_cast<long>(j);
             break;
         }
         const Rational_curve& cur = c.curves[static_cast<std::size_t>(pick)];

@@ -226,6 +226,18 @@ track_lines[2] = ",".join(cols)
 subnormal = write("subnormal.csv", "".join(track_lines))
 run_ok(["audit-track", subnormal])
 
+# ---- a level first pose (p alone): on the vertical axis exactly when x = y = 0, decided on enclosures (1e-330 underflows
+# in double and was refused as "on the vertical axis"); a p within the input's limits whose derived frame is not names p
+near_axis = write("near_axis.json", json.dumps({"nodes": [{"p": ["1e-330", "1e-330", 1]}, {"p": [3, 5, 3]}]}))
+run_ok(["spline", near_axis])
+on_axis = write("on_axis.json", json.dumps({"nodes": [{"p": [0, "0", 2]}, {"p": [3, 5, 3]}]}))
+case(["spline", on_axis], [BAD], ["nodes[0].p", "vertical axis"])
+deep = "2"
+for _ in range(62):
+    deep = "sqrt(" + deep + ")"
+deep_p = write("deep_p.json", json.dumps({"nodes": [{"p": [deep, "1", "1"]}, {"p": [3, 5, 3]}]}))
+case(["spline", deep_p], [BAD], ["nodes[0].p", "level first pose"])
+
 # ---- numbers on the command line, checked like numbers in files
 for args, name in [(["helix", "--r", "nan"], "--r"), (["helix", "--k", "inf"], "--k"), (["helix", "--theta-max", "-1"], "--theta-max"),
                    (["helix", "--samples", "1"], "--samples"), (["helix-study", "--r", "nan"], "--r"),

@@ -475,6 +475,23 @@ TEST_CASE("semantics: what the checker decides the certifier decides, and it wri
     }
 }
 
+TEST_CASE("semantics: a spline segment left undecided by an exact budget is not one without interpolant", "[semantics]") {
+    // the seventh outside red team: a level first pose at p_0 = (sqrt nested 9 deep of 2, 1, 1), one free node: the
+    // tower's work budget leaves segment 0 undecided, and certify said "admits no interpolant" (exit 4), a false
+    // statement; it is undecided after rmdf's choice (exit 6), naming the budget
+    const std::string t = redteam("J6_spline_exact_budget_is_not_no_interpolant.json");
+    try {
+        api::certify(t, api::Options{});
+        FAIL("certified");
+    } catch (const No_interpolant& e) {
+        FAIL(e.what());
+    } catch (const Undecided_by_choice& e) {
+        CHECK(std::string(e.what()).find("limb products") != std::string::npos);
+    } catch (const Cannot_certify&) {
+        SUCCEED("the checker could not verify it");
+    }
+}
+
 TEST_CASE("semantics: a signature under a key of small order proves nothing, and is refused", "[semantics][signature]") {
     // H4 (the fifth outside red team): public key 01 00..00 (the identity point) and signature R = identity, S = 0
     // verify for every message; OpenSSL accepts them, libsodium refuses small-order keys and R

@@ -24,6 +24,8 @@ Segment<Rational> evaluate_rational(const Segment_input& s);
 /// Rigorous enclosures at the current Interval::default_precision().
 /// \throws Input_error when a radicand is certainly negative.
 Segment<Interval> evaluate_interval(const Segment_input& s);
+/// One expression's enclosure (`field` names it in an Input_error).
+Interval evaluate_interval(const Expr& e, const std::string& field);
 
 /// Sets the Interval (and MPFR) default precision, in decimal digits, for a scope.
 struct Interval_precision {
