@@ -160,7 +160,11 @@ std::string json_syntax_error(const std::string& text, const std::string& m) {
         where = m.substr(at + 4, colon == std::string::npos ? std::string::npos : colon - at - 4);  // "line L, column C"
     }
     const std::size_t dash = m.find(" - ");
-    what = dash == std::string::npos ? std::string("not JSON") : m.substr(dash + 3);
+    what = dash != std::string::npos ? m.substr(dash + 3)
+           : m.rfind("[json.exception.", 0) == 0 && m.find("] ") != std::string::npos
+               ? m.substr(m.find("] ") + 2)  // ("number overflow parsing '1e400'")
+               : std::string("not JSON");
+    if (what.rfind("number overflow", 0) == 0) what = "a number beyond the range of a double (" + what + ")";
     const std::size_t last = what.find("; last read: ");
     if (last != std::string::npos) what = what.substr(0, last) + " at " + what.substr(last + 13);
     if (what.rfind("unexpected end of input", 0) == 0) what = "the text ends too early" + what.substr(23);

@@ -506,7 +506,10 @@ std::string motion_section(const Jv& choice, const Jv& shape) {
 }
 
 std::string spline_body(const Jv& cert) {
-    std::string h = "<h2>Segments and joints</h2>\n<table><tr><th>segment</th><th>verdict</th><th>claims not proved</th></tr>\n";
+    std::string h =
+        "<h2>Segments and joints</h2>\n<table><tr><th>segment</th><th>verdict</th><th>claims not proved</th><th>branch (great-circle "
+        "deviation)</th></tr>\n";
+    const Jv& asegs = at(at(cert, "annotations"), "segments");
     std::vector<Curve> chosen;
     const Jv& ws = at(at(cert, "witness"), "segments");
     for (std::size_t j = 0; j < at(cert, "segments").items.size(); ++j) {
@@ -514,11 +517,25 @@ std::string spline_body(const Jv& cert) {
         std::string weak;
         for (const Jv& c : at(s, "claims").items)
             if (str(at(c, "verdict")) != "proved") weak += esc(str(at(c, "id"))) + ": " + verdict_span(str(at(c, "verdict"))) + " ";
-        h += "<tr><td>" + std::to_string(j) + " (nodes " + std::to_string(j) + " -&gt; " + std::to_string(j + 1) + ")</td><td>" +
-             verdict_span(str(at(s, "verdict"))) + "</td><td>" + (weak.empty() ? "none" : weak) + "</td></tr>\n";
         const Jv& w = at(ws, j);
         const long pick = std::strtol(str(at(w, "chosen")).c_str(), nullptr, 10);
         const Jv& c = at(at(w, "curves"), static_cast<std::size_t>(std::max(0L, pick)));
+        // the pick and the deviations the checker measured again (a pick of larger deviation is the witness's: said so)
+        std::string branch = c.is(Jv::Kind::object) ? esc(str(at(c, "branch"))) : "none";
+        const Jv& dev = at(at(asegs, j), "deviations");
+        if (dev.is(Jv::Kind::array) && dev.items.size() == 2 && (pick == 0 || pick == 1)) {
+            const double mine = std::strtod(str(at(dev, static_cast<std::size_t>(pick))).c_str(), nullptr),
+                         other = std::strtod(str(at(dev, static_cast<std::size_t>(1 - pick))).c_str(), nullptr);
+            char b[96];
+            std::snprintf(b, sizeof b, " (%.3g; the other %.3g%s)", mine, other, mine > other ? ": not the least" : "");
+            branch += b;
+        } else if (dev.is(Jv::Kind::array) && dev.items.size() == 1) {
+            char b[64];
+            std::snprintf(b, sizeof b, " (%.3g; the only interpolant)", std::strtod(str(at(dev, std::size_t(0))).c_str(), nullptr));
+            branch += b;
+        }
+        h += "<tr><td>" + std::to_string(j) + " (nodes " + std::to_string(j) + " -&gt; " + std::to_string(j + 1) + ")</td><td>" +
+             verdict_span(str(at(s, "verdict"))) + "</td><td>" + (weak.empty() ? "none" : weak) + "</td><td>" + branch + "</td></tr>\n";
         if (c.is(Jv::Kind::object)) chosen.push_back(curve(c, str(at(c, "branch"))));
     }
     h += "</table>\n<p>Joints:</p>" + claims_table(at(cert, "joints"));

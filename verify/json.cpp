@@ -253,9 +253,11 @@ bool parse_json_strict(const std::string& text, Jv& out, std::string& error) {
     }
     if (!ok) {
         const std::size_t bar = dom.error.find('|');
-        error = dom.error.rfind("near byte ", 0) == 0 && bar != std::string::npos ? json_syntax_error(text, dom.error.substr(bar + 1))
-                : dom.error.empty()                                               ? json_syntax_error(text, "")
-                                                                                  : dom.error;
+        error = dom.error.rfind("near byte ", 0) == 0 && bar != std::string::npos
+                    ? json_syntax_error(text, dom.error.substr(bar + 1)) +
+                          (dom.error.find(" at line ") == std::string::npos ? " (" + dom.error.substr(0, bar) + ")" : "")
+                : dom.error.empty() ? json_syntax_error(text, "")
+                                    : dom.error;
         return false;
     }
     out = std::move(dom.root);

@@ -19,6 +19,12 @@ Expr3 rational_vector(const VR& v) {
     return e;
 }
 
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+}
+
 bool equal(const VR& a, const VR& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 Jv joint(std::size_t j, const Ends& prev, const Ends& cur) {
@@ -128,6 +134,7 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     for (const Jv& f : rd.member(wchoice, "witness.choice", "frames").items)
         if (const Jv* node = f.find("node")) free_nodes.push_back(static_cast<std::size_t>(std::strtoul(node->text.c_str(), nullptr, 10)));
     long fork = -1;
+    std::vector<std::string> other_picks;  // the forks where the witness picked the branch of larger deviation
     long exact_signs = 0;
     std::size_t j = 0;
     for (; j < n_max; ++j) {
@@ -147,8 +154,8 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         const Lazy_arena::Scope scope(arena);
         const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], as, w, a, v.checked);
         // the great-circle deviation of each verified curve, measured again
-        check_measures(rd, rd.member(as, a, "deviations"), deviations(wsegs.items[j], key_of(spline.nodes[j][0]), key_of(spline.nodes[j + 1][0])),
-                       a + ".deviations");
+        const Jv devs = deviations(wsegs.items[j], key_of(spline.nodes[j][0]), key_of(spline.nodes[j + 1][0]));
+        check_measures(rd, rd.member(as, a, "deviations"), devs, a + ".deviations");
         exact_signs += arena.exact_signs();
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
         // a verdict other than proved is a fact about the statement only when this segment's data are
@@ -184,7 +191,16 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         }
         const std::size_t chosen = static_cast<std::size_t>(
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
-        if (r.curves.size() == 2) fork = static_cast<long>(j);
+        if (r.curves.size() == 2) {
+            fork = static_cast<long>(j);
+            // which branch the witness picked is its choice (rmdf's: the least great-circle deviation, unless a later
+            // segment then has no interpolant, or a free motion's search picks for length): said as it is
+            if (devs.items.size() == 2 &&
+                std::strtod(devs.items[chosen].text.c_str(), nullptr) > std::strtod(devs.items[1 - chosen].text.c_str(), nullptr))
+                other_picks.push_back("segment " + std::to_string(j) + " picks " + std::string(1, r.curves[chosen].branch) +
+                                      ", of larger great-circle deviation (" + devs.items[chosen].text + " against " +
+                                      std::string(1, r.curves[1 - chosen].branch) + "'s " + devs.items[1 - chosen].text + ")");
+        }
         const Ends& e = r.ends[chosen];
         if (pin.on) {
             // the scheme's spline starts segment j where segment j - 1's chosen curve ends (its frame and
@@ -225,6 +241,9 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
                         std::to_string(exact_signs) + " signs decided in the exact tower)");
     v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
     v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
+    v.checked.push_back(other_picks.empty()
+                            ? std::string("branch picks: where a segment has two interpolants, the one of least great-circle deviation")
+                            : "branch picks: " + joined(other_picks) + ": the witness's picks, and the motion is certified as picked");
     v.annotations.push_back("segments' double_run, enclosures, stages: recorded; checked as for a segment");
 }
 

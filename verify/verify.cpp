@@ -9,6 +9,7 @@
 // nlohmann-json and OpenSSL's libcrypto.  Nothing of the construction or of the certifier.
 #include "rmdf/verify/verify.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +32,14 @@ Segment_statement read_options(Reader& rd, const Jv& statement, const std::strin
     const std::string tol = rd.string(rd.member(o, p + ".options", "tolerance"), p + ".options.tolerance", 64);
     // one text per value: the shortest decimal that reads back as its double (as the writer prints it)
     if (!decimal_value(tol, st.tolerance) || st.tolerance < 0 || st.tolerance > format::max_tolerance() ||
-        nlohmann::json(std::strtod(tol.c_str(), nullptr)).dump() != tol)
-        rd.reject(p + ".options.tolerance", "expected the shortest decimal of a double in [0, 1e-3], found \"" + tol + "\"");
+        nlohmann::json(std::strtod(tol.c_str(), nullptr)).dump() != tol) {
+        // (name the one spelling: "0.001" for 1e-3, "0.0" for 0, as certify writes them)
+        const double v = std::strtod(tol.c_str(), nullptr);
+        const std::string hint =
+            std::isfinite(v) && v >= 0 && v <= format::max_tolerance_double ? " (write it \"" + nlohmann::json(v).dump() + "\")" : "";
+        rd.reject(p + ".options.tolerance",
+                  "expected the shortest decimal of a double in [0, 0.001], as certify writes it, found \"" + tol + "\"" + hint);
+    }
     st.max_degree = rd.integer(rd.member(o, p + ".options", "max_degree"), p + ".options.max_degree", 0, 1000000000000000LL);
     st.balanced = rd.word(rd.member(o, p + ".options", "parametrization"), p + ".options.parametrization", {"paper", "balanced"}) == "balanced";
     return st;

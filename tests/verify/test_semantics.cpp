@@ -20,6 +20,7 @@
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/signature.hpp"
 #include "rmdf/verify/verify.hpp"
+#include "rmdf/reports/html_report.hpp"
 
 using namespace rmdf;
 using namespace rmdf::test;
@@ -319,6 +320,30 @@ TEST_CASE("semantics: a spline refutes only what its statement determines, not w
         // that pick carries the motion on: the forgery is another motion through the same keys, as true
         never_false("the branch of segment 0 flipped", honest, forged, "witness.segments");
     }
+}
+
+TEST_CASE("semantics: a spline whose witness picks the branch of larger deviation says so, in the checker and the report", "[semantics]") {
+    // the seventh outside red team: segment 0 has two interpolants; chosen flipped to the one of larger great-circle
+    // deviation and the shape measured anew: valid, and nothing said that rmdf would pick the other
+    const json honest = api::certify(redteam("J1_spline_segment_with_two_interpolants.json"), api::Options{}).certificate;
+    REQUIRE(honest["witness"]["segments"][0]["curves"].size() == 2);
+    const Verification hv = verify_certificate(honest.dump());
+    REQUIRE(hv.ok());
+    auto says = [](const Verification& v, const std::string& what) {
+        for (const std::string& c : v.checked)
+            if (c.find(what) != std::string::npos) return true;
+        return false;
+    };
+    CHECK(says(hv, "branch picks: where a segment has two interpolants, the one of least great-circle deviation"));
+    json f = honest;
+    f["witness"]["segments"][0]["chosen"] = 1 - honest["witness"]["segments"][0]["chosen"].get<int>();
+    const std::string t = forged(f);
+    const Verification v = verify_certificate(t);
+    REQUIRE(v.ok());  // (another motion through the same keys: every claim as true)
+    CHECK(says(v, "segment 0 picks"));
+    CHECK(says(v, "of larger great-circle deviation"));
+    CHECK(html_report(json::parse(t)).find("not the least") != std::string::npos);
+    CHECK(html_report(honest).find("not the least") == std::string::npos);
 }
 
 TEST_CASE("semantics: the third red team's forgeries -- a middle segment refuted by a curve turned 5e-10, enclosures off by 1e90", "[semantics]") {
