@@ -22,7 +22,8 @@ CLI::App* add_export(CLI::App& app, Options& o) {
 
 int run_export(const Options& o) {
     return guarded([&]() -> int {
-        const std::vector<Keyframe> keys = api::keys(read_json_file(o.file), api_options(o), o.fps, o.duration, o.by);
+        const api::Warn warn = [](const std::string& w) { std::fprintf(stderr, "rmdf: warning: %s\n", one_line(w).c_str()); };
+        const std::vector<Keyframe> keys = api::keys(read_json_file(o.file), api_options(o), o.fps, o.duration, o.by, nullptr, warn);
         const std::string bytes = api::export_bytes(keys, o.format, o.up);
         write_outputs({{&o.output, bytes}});
         return print("wrote " + std::to_string(keys.size()) + " keys to " + (o.output == "-" ? std::string("standard output") : o.output) + "\n");

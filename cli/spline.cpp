@@ -24,7 +24,8 @@ CLI::App* add_spline(CLI::App& app, Options& o) {
 
 int run_spline(const Options& o) {
     return guarded([&]() -> int {
-        const json j = api::spline_json(read_json_file(o.file), api_options(o));
+        const api::Warn warn = [](const std::string& w) { std::fprintf(stderr, "rmdf: warning: %s\n", one_line(w).c_str()); };
+        const json j = api::spline_json(read_json_file(o.file), api_options(o), warn);
         print(j.dump(2) + "\n");
         std::fputs(shape_summary(j["shape"]).c_str(), stderr);  // (stdout holds the JSON; the summary once it is written)
         return exit_ok;

@@ -175,20 +175,20 @@ PYBIND11_MODULE(_rmdf, m) {
         return track_dict(a);
     });
     m.def("export", [](const std::string& text, const py::dict& o, const std::string& format, double fps, double duration, const std::string& by,
-                       const std::string& up) {
+                       const std::string& up, const py::object& warn) {
         const api::Options opt = options(o);
         std::string out;
         {
             py::gil_scoped_release r;
             if (format != "gltf" && format != "glb" && format != "csv") throw Input_error("format", "must be gltf, glb or csv");
-            out = api::export_bytes(api::keys(text, opt, fps, duration, by), format, up);
+            out = api::export_bytes(api::keys(text, opt, fps, duration, by, nullptr, warner(warn)), format, up);
         }
         return py::bytes(out);
     });
-    m.def("spline", [](const std::string& text, const py::dict& o) {
+    m.def("spline", [](const std::string& text, const py::dict& o, const py::object& warn) {
         const api::Options opt = options(o);
         py::gil_scoped_release r;
-        return api::spline_json(text, opt).dump();
+        return api::spline_json(text, opt, warner(warn)).dump();
     });
     m.def("report", [](const std::string& certificate_text, bool markdown) {
         py::gil_scoped_release r;

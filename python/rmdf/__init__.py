@@ -299,7 +299,7 @@ def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fp
     if up not in ("z", "y"):
         raise InputError("up: must be z or y", "up")
     o = _options(None, None, tolerance, max_degree, parametrization)
-    out = _rmdf.export(_text(data, "data"), o, format, _number(fps, "fps"), _number(duration, "duration"), by, up)
+    out = _rmdf.export(_text(data, "data"), o, format, _number(fps, "fps"), _number(duration, "duration"), by, up, _warn)
     if path is not None:
         _write(path, out)
     return out
@@ -330,6 +330,10 @@ def _write(path, data):
             return
         d = _os.path.dirname(p) or "."
         fd, tmp = _tempfile.mkstemp(prefix=_os.path.basename(p) + ".tmp-", dir=d)
+        # (mkstemp makes the file 0600; a file written with open() gets 0666 less the umask, as the command's do)
+        umask = _os.umask(0)
+        _os.umask(umask)
+        _os.fchmod(fd, 0o666 & ~umask)
         with _os.fdopen(fd, "wb") as f:
             f.write(payload)
             f.flush()
@@ -361,4 +365,4 @@ def report(certificate: Union[Json, PathLike], path: PathLike) -> str:
 def spline(data: Data, tolerance: Optional[float] = None, max_degree: Optional[int] = None, parametrization: Optional[str] = None) -> Json:
     """Every segment of a G1 spline, the interpolant chosen and why (``rmdf spline``)."""
     o = _options(None, None, tolerance, max_degree, parametrization)
-    return _json.loads(_rmdf.spline(_text(data, "data"), o))
+    return _json.loads(_rmdf.spline(_text(data, "data"), o, _warn))

@@ -388,3 +388,25 @@ def test_a_certificate_the_checker_cannot_verify_is_not_returned():
         rmdf.certify(seg, exact_seconds=5)
     assert e.value.exit_code == 10
     assert "the checker could not verify it" in str(e.value)
+
+
+def test_a_written_file_has_the_commands_permissions(tmp_path):
+    # files the module writes get 0666 less the umask, as `rmdf export -o` does (they were 0600: the temporary's mode)
+    import stat
+    umask = os.umask(0o022)
+    try:
+        p = tmp_path / "m.csv"
+        rmdf.export(EX1, p, format="csv")
+        code, _, _ = command("export", EX1, "--format", "csv", "-o", str(tmp_path / "c.csv"))
+        assert code == 0
+        assert stat.S_IMODE(p.stat().st_mode) == stat.S_IMODE((tmp_path / "c.csv").stat().st_mode) == 0o644
+    finally:
+        os.umask(umask)
+
+
+def test_spline_and_export_warn_where_the_double_branch_is_roundings_pick():
+    path = os.path.join(SRC, "tests", "data", "redteam", "J9_spline_double_run_within_rounding.json")
+    with pytest.warns(rmdf.UnreliableWarning, match="may not be the one certify proves"):
+        rmdf.spline(path)
+    with pytest.warns(rmdf.UnreliableWarning, match="segment 0"):
+        rmdf.export(path, format="csv")

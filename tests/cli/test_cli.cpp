@@ -349,3 +349,19 @@ TEST_CASE("an unknown command is named, and -o - is standard output with the sum
     CHECK(nlohmann::json::parse(s.out).is_array() == nlohmann::json::parse(run("sample " + ex1 + " --n 3").out).is_array());
     CHECK(access("-", F_OK) != 0);  // no file named "-"
 }
+
+TEST_CASE("spline and export say where the double run's branch is rounding's pick, not the data's", "[cli]") {
+    // the seventh outside red team: fuzz seed 5, case 22 near +i as a 2-node spline: the double run decides (35)
+    // within rounding of zero, flies branch A, and certify proves B; spline and export said nothing of it
+    const std::string f = source_dir() + "/tests/data/redteam/J9_spline_double_run_within_rounding.json";
+    for (const std::string& cmd : {"spline " + f, "export " + f + " --format csv -o " + std::string(RMDF_TEST_TMP) + "/j9.csv"}) {
+        INFO(cmd);
+        const Result r = run(cmd);
+        CHECK(r.code == 0);
+        CHECK(r.err.find("segment 0 (nodes 0 -> 1): the double run is unreliable here") != std::string::npos);
+        CHECK(r.err.find("may not be the one certify proves") != std::string::npos);
+    }
+    // and a spline whose double decisions are clear says nothing of the kind
+    const Result plain = run("spline " + source_dir() + "/examples/orbit_keyed.json");
+    CHECK(plain.err.find("unreliable") == std::string::npos);
+}

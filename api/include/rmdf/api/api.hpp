@@ -129,13 +129,15 @@ std::vector<Spline_segment<double>> spline(const std::string& spline_text, const
 std::vector<Spline_segment<double>> spline(const Resolved_spline& r, const Options& o);
 /// `rmdf spline`: every segment, the interpolant chosen and why, rmdf's choice of the free
 /// parameters, and the shape measures.
-json spline_json(const std::string& spline_text, const Options& o);
+/// `warn`: each segment whose double run decided (35) within rounding of zero (the branch flown there
+/// is rounding's pick, and may not be the one `certify` proves).
+json spline_json(const std::string& spline_text, const Options& o, const Warn& warn = {});
 /// `rmdf export`: the keys of the motion at fps.  `by` "keys" (the default): each node at its time
 /// (the spline's "time" fields, or chord-length spacing over `duration`), C1 at every key
 /// (io/export.hpp, Motion_timing), every key time a sample; "t" or "arclength": the old uniform maps
 /// over `duration` (the velocity jumps at the keys).  `timing`, when given, receives the timing.
 std::vector<Keyframe> keys(const std::string& spline_text, const Options& o, double fps, double duration, const std::string& by = "keys",
-                           Motion_timing* timing = nullptr);
+                           Motion_timing* timing = nullptr, const Warn& warn = {});
 /// The motion's file bytes: "gltf", "glb" (both +Y up: `up` "z" converts the input's +Z-up
 /// coordinates, "y" keeps data already +Y up) or "csv" (the input's coordinates).
 std::string export_bytes(const std::vector<Keyframe>& keys, const std::string& format, const std::string& up = "z");
