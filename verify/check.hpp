@@ -11,6 +11,8 @@ namespace rmdf::verify_detail {
 
 /// statement.options: {"tolerance": decimal text, "max_degree": integer, "parametrization": "paper" | "balanced"}.
 Segment_statement read_options(Reader& rd, const Jv& statement, const std::string& path);
+/// The recorded digests against the sections' own, an edited section named as such.
+void compare_digests(Reader& rd, const Jv& recorded, const Jv& derived);
 /// statement.<key>: a text of at most 4 MiB (the reader's limit for input files).
 std::string read_input_text(Reader& rd, const Jv& statement, const std::string& path, const char* key);
 /// The parsed section of a segment: each coordinate's canonical exact text.

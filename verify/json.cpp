@@ -272,7 +272,8 @@ std::string canonical(const Jv& v) {
 
 std::string brief(const Jv& v, std::size_t max) {
     std::string s = canonical(v);
-    if (s.size() > max) s = utf8_prefix(s, max - 3) + "...";
+    // (a string cut short keeps its closing quote: "3c1257...")
+    if (s.size() > max) s = v.is(Jv::Kind::string) ? utf8_prefix(s, max - 4) + "...\"" : utf8_prefix(s, max - 3) + "...";
     return s;
 }
 

@@ -26,6 +26,23 @@ using namespace verify_detail;
 
 namespace verify_detail {
 
+/// The recorded digests against the sections' own: a section whose SHA-256 differs is named as an
+/// edited section (its digest and the field the edit is in are named next, by the checks of that
+/// section); missing or extra digests as any derived field.
+void compare_digests(Reader& rd, const Jv& recorded, const Jv& derived) {
+    Jv rec = recorded;
+    if (rec.is(Jv::Kind::object))
+        for (auto& m : rec.members) {
+            const Jv* d = derived.find(m.first);
+            if (!d || !m.second.is(Jv::Kind::string) || m.second == *d) continue;
+            rd.fail("digests." + utf8_prefix(m.first, 40), "the section " + m.first + " hashes to " + d->text.substr(0, 16) +
+                                                               "..., the certificate records " + utf8_prefix(m.second.text, 16) + "...: `" + m.first +
+                                                               "` (or its digest) was edited after the certificate was written");
+            m.second = *d;
+        }
+    compare(rd, rec, derived, "digests");
+}
+
 Segment_statement read_options(Reader& rd, const Jv& statement, const std::string& p) {
     const Jv& o = rd.object(rd.member(statement, p, "options"), p + ".options", {"tolerance", "max_degree", "parametrization"});
     Segment_statement st;
@@ -147,7 +164,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
         if (!trusted.empty() && v.signer != trusted)
             rd.reject("signature", v.signer.empty() ? "missing or not valid: the certificate must be signed by " + trusted_key_pem
                                                     : "signed by another key than " + trusted_key_pem);
-        timed("verify: digests", [&] { compare(rd, rd.member(root, "certificate", "digests"), section_digests(root), "digests"); });
+        timed("verify: digests", [&] { compare_digests(rd, rd.member(root, "certificate", "digests"), section_digests(root)); });
         if (v.kind == "segment") check_segment_certificate(rd, v, root);
         else if (v.kind == "spline") check_spline_certificate(rd, v, root);
         else check_audit_certificate(rd, v, root);

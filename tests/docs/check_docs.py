@@ -31,7 +31,7 @@ import sys
 SOURCE_EXT = (".cpp", ".hpp", ".py", ".sh", ".cmake", ".in", ".json", ".md", ".toml", ".txt", ".js",
               ".html", ".png", ".sbatch")
 # folders the documentation names that a build, an install or a run makes, not the repository
-MADE = ("P/", "out/", "lib/", "env/", "camp/", "build-asan", "build-fuzz", "build-pip", "tools/gltf",
+MADE = ("P/", "out/", "app/", "lib/", "env/", "camp/", "build-asan", "build-fuzz", "build-pip", "tools/gltf",
         "/", "$", "~")
 # bare file names the documentation uses for what a reader writes (the README's consumer) or a run makes
 MADE_NAMES = {"app.cpp"}
@@ -261,8 +261,7 @@ def run_snippets(src, build, work, readme):
     app = os.path.join(work, "app")
     os.makedirs(app)
     open(os.path.join(app, "app.cpp"), "w").write(cpp[0] + "\n")
-    open(os.path.join(app, "CMakeLists.txt"), "w").write(
-        "cmake_minimum_required(VERSION 3.18)\nproject(app LANGUAGES CXX)\nset(CMAKE_CXX_STANDARD 17)\n" + cmake[0] + "\n")
+    open(os.path.join(app, "CMakeLists.txt"), "w").write(cmake[0] + "\n")  # (the README's whole file, as a user copies it)
     r = sh(["cmake", "-S", app, "-B", os.path.join(app, "build"), "-DCMAKE_PREFIX_PATH=" + prefix,
             "-DCMAKE_BUILD_TYPE=Release"], work, what="the README's CMake lines: configure")
     if r.returncode == 0:
@@ -291,6 +290,7 @@ def run_python(pages, build, work, python):
     os.makedirs(run)
     src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     os.symlink(os.path.join(src, "examples"), os.path.join(run, "examples"))
+    os.makedirs(os.path.join(run, "out"))  # (the README's snippets write into out/, which the quick start makes)
     n = 0
     for name, text in pages:
         for i, (lang, body) in enumerate(b for b in blocks(text)[0] if b[0] == "python"):
