@@ -46,6 +46,7 @@ int certify_spline_file(const Options& o, const std::string& text) {
         out += line;
         for (const json& c : cert["segments"][j]["claims"])
             if (c["verdict"] != "proved") out += " " + c["id"].get<std::string>() + ":" + c["verdict"].get<std::string>();
+        while (!out.empty() && out.back() == ' ') out.pop_back();  // (no claim left open: no empty column)
         out += "\n";
     }
     for (const json& j : cert["joints"]) {
