@@ -52,11 +52,13 @@ if(TARGET _rmdf)
   add_test(NAME installed_package_serves_cmake_pkgconfig_and_python
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/install ${RMDF_PYTHON_EXECUTABLE})
-  set_tests_properties(installed_package_serves_cmake_pkgconfig_and_python PROPERTIES TIMEOUT 900)
+  # (both read the build's Python module, and pip's build may relink it: one at a time, or the install copies a
+  # half-written .so -- "file too short")
+  set_tests_properties(installed_package_serves_cmake_pkgconfig_and_python PROPERTIES TIMEOUT 900 RESOURCE_LOCK rmdf_python_module)
   add_test(NAME pip_installs_the_module_into_a_fresh_venv
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/pip_venv.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip-venv
             ${RMDF_PYTHON_EXECUTABLE})
-  set_tests_properties(pip_installs_the_module_into_a_fresh_venv PROPERTIES TIMEOUT 900)
+  set_tests_properties(pip_installs_the_module_into_a_fresh_venv PROPERTIES TIMEOUT 900 RESOURCE_LOCK rmdf_python_module)
   add_test(NAME blender_addon_flies_the_camera_through_its_keyed_poses
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR}
             ${RMDF_PYTHON_BUILD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)

@@ -25,6 +25,17 @@ std::string joined(const std::vector<std::string>& v) {
     return s;
 }
 
+/// Which branch a witness picked is its choice (rmdf's: the least great-circle deviation, unless a
+/// later segment then has no interpolant, or a free motion's search picks for length): a pick of the
+/// larger deviation said as it is ("segment 0 picks B, of larger ..."), else "".
+std::string larger_deviation_pick(std::size_t j, const Jv& devs, char mine, char other, std::size_t chosen) {
+    if (devs.items.size() != 2 ||
+        !(std::strtod(devs.items[chosen].text.c_str(), nullptr) > std::strtod(devs.items[1 - chosen].text.c_str(), nullptr)))
+        return "";
+    return "segment " + std::to_string(j) + " picks " + std::string(1, mine) + ", of larger great-circle deviation (" + devs.items[chosen].text +
+           " against " + std::string(1, other) + "'s " + devs.items[1 - chosen].text + ")";
+}
+
 bool equal(const VR& a, const VR& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 Jv joint(std::size_t j, const Ends& prev, const Ends& cur) {
@@ -84,6 +95,24 @@ void check_measures(Reader& rd, const Jv& recorded, const Jv& derived, const std
 std::array<double, 3> key_of(const Expr3& p) {
     const Vec3<double> v = evaluate_vector_double(p, "p");
     return {v.x, v.y, v.z};
+}
+
+/// What a spline's check established, in the words the checker prints.
+void say_checked(Verification& v, std::size_t nodes, std::size_t free_rolls, bool chosen_t, std::size_t j, long exact_signs, std::size_t joint_count,
+                 const std::vector<std::string>& other_picks) {
+    v.checked.push_back("statement: the spline reads (" + std::to_string(nodes) +
+                        " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
+    if (free_rolls > 0 || chosen_t)
+        v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" +
+                            (chosen_t ? " and the initial tangent" : "") +
+                            " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
+    v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" +
+                        std::to_string(exact_signs) + " signs decided in the exact tower)");
+    v.checked.push_back("joints: " + std::to_string(joint_count) + ", position and frame compared exactly, the tangent gap bounded");
+    v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
+    v.checked.push_back(other_picks.empty()
+                            ? std::string("branch picks: where a segment has two interpolants, the one of least great-circle deviation")
+                            : "branch picks: " + joined(other_picks) + ": the witness's picks, and the motion is certified as picked");
 }
 
 }  // namespace
@@ -193,13 +222,8 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
         if (r.curves.size() == 2) {
             fork = static_cast<long>(j);
-            // which branch the witness picked is its choice (rmdf's: the least great-circle deviation, unless a later
-            // segment then has no interpolant, or a free motion's search picks for length): said as it is
-            if (devs.items.size() == 2 &&
-                std::strtod(devs.items[chosen].text.c_str(), nullptr) > std::strtod(devs.items[1 - chosen].text.c_str(), nullptr))
-                other_picks.push_back("segment " + std::to_string(j) + " picks " + std::string(1, r.curves[chosen].branch) +
-                                      ", of larger great-circle deviation (" + devs.items[chosen].text + " against " +
-                                      std::string(1, r.curves[1 - chosen].branch) + "'s " + devs.items[1 - chosen].text + ")");
+            const std::string note = larger_deviation_pick(j, devs, r.curves[chosen].branch, r.curves[1 - chosen].branch, chosen);
+            if (!note.empty()) other_picks.push_back(note);
         }
         const Ends& e = r.ends[chosen];
         if (pin.on) {
@@ -230,20 +254,7 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     for (const Jv& c : joints.items) all.push(Jv::object({{"verdict", *c.find("verdict")}}));
     v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), Jv::string_value(v.verdict), "verdict");
-    v.checked.push_back("statement: the spline reads (" + std::to_string(spline.nodes.size()) +
-                        " nodes); segment j's data are nodes j, j + 1 and, for j > 0, the previous chosen curve's final velocity rounded to 64 bits");
-    const std::size_t free_rolls = free_nodes.size();
-    if (free_rolls > 0 || chosen_t)
-        v.checked.push_back("witness.choice: rmdf's choice of " + std::to_string(free_rolls) + " free roll(s)" +
-                            (chosen_t ? " and the initial tangent" : "") +
-                            " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
-    v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" +
-                        std::to_string(exact_signs) + " signs decided in the exact tower)");
-    v.checked.push_back("joints: " + std::to_string(joints.items.size()) + ", position and frame compared exactly, the tangent gap bounded");
-    v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
-    v.checked.push_back(other_picks.empty()
-                            ? std::string("branch picks: where a segment has two interpolants, the one of least great-circle deviation")
-                            : "branch picks: " + joined(other_picks) + ": the witness's picks, and the motion is certified as picked");
+    say_checked(v, spline.nodes.size(), free_nodes.size(), chosen_t, j, exact_signs, joints.items.size(), other_picks);
     v.annotations.push_back("segments' double_run, enclosures, stages: recorded; checked as for a segment");
 }
 
