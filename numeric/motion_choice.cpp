@@ -160,6 +160,41 @@ struct Problem {
         return len / chord;
     }
 
+    /// The length over the chord (without the floor's penalty) and the dip below the lowest key over
+    /// the keys' mean distance of the motion with tangent t0 and rolls th (33 heights per segment);
+    /// {infinity, infinity} where a segment has no interpolant.
+    std::array<double, 2> shape_of(const V& t0, const std::vector<double>& th) {
+        V t = t0;
+        double len = 0, low = floor, mean = 0;
+        std::array<V, 2> a = frame(0, 0.0);
+        for (std::size_t k = 0; k + 1 < m.p.size(); ++k) {
+            const std::array<V, 2> b = frame(k + 1, th[k + 1]);
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, std::max(opt.floor_weight, 1e-9));
+            if (!s.ok) return {infeasible, infeasible};
+            len += s.length;
+            low = std::min(low, s.low);
+            t = s.t_f;
+            a = b;
+        }
+        for (const V& p : m.p) mean += norm(p) / static_cast<double>(m.p.size());
+        return {len / chord, (floor - low) / mean};
+    }
+
+    /// The final unit tangent at node L (L >= 1) of the motion with tangent t0 and rolls th: segment
+    /// L - 1's; a zero vector where a segment before it has no interpolant.
+    V tangent_at_node(const V& t0, const std::vector<double>& th, std::size_t L) {
+        V t = t0;
+        std::array<V, 2> a = frame(0, 0.0);
+        for (std::size_t k = 0; k < L; ++k) {
+            const std::array<V, 2> b = frame(k + 1, th[k + 1]);
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, 0.0);
+            if (!s.ok) return V(0, 0, 0);
+            t = s.t_f;
+            a = b;
+        }
+        return t;
+    }
+
     struct Partial {
         double length = 0;
         V t;
@@ -288,6 +323,55 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
             }
         }
         if (!improved) h /= 2;
+    }
+    // a motion through its lowest key along a sloping tangent dips below it (on one side or the other):
+    // where the chosen motion dips and the tangent at the lowest key is free -- t_i at node 0, the roll of
+    // node L (which turns segment L - 1's final tangent) -- that tangent is made horizontal, and the motion
+    // taken when it dips less and is at most dip_length_price times as long
+    if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
+        const V t_now = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
+        const std::array<double, 2> now = pb.shape_of(t_now, th);
+        std::size_t L = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (m.p[k].z < m.p[L].z) L = k;
+        if (now[1] > 0 && L == 0 && !m.t_i) {
+            // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
+            const V e = tangent_at(chord0, o0, a, 0.0);
+            const double b0 = std::abs(o0.z) > 1e-12 ? std::atan(-e.z / o0.z) : b;
+            const V t_flat = tangent_at(chord0, o0, a, b0);
+            const std::array<double, 2> flat = pb.shape_of(t_flat, th);
+            if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) b = b0;
+        } else if (now[1] > 0 && L > 0 && !m.frame[L]) {
+            // the root of z(theta) of the tangent at node L nearest the chosen roll (a scan of +-0.6 rad, then bisection)
+            auto tz = [&](double x) {
+                std::vector<double> th2 = th;
+                th2[L] = x;
+                const V t = pb.tangent_at_node(t_now, th2, L);
+                return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+            };
+            double best_root = std::numeric_limits<double>::quiet_NaN();
+            const double z0 = tz(th[L]);
+            for (int q = 1; q <= 24 && std::isnan(best_root) && std::isfinite(z0); ++q)
+                for (double sg : {1.0, -1.0}) {
+                    const double x = th[L] + sg * 0.025 * q, zx = tz(x);
+                    if (!std::isfinite(zx) || (zx > 0) == (z0 > 0)) continue;
+                    double lo = th[L] + sg * 0.025 * (q - 1), hi = x, zlo = tz(lo);
+                    for (int it = 0; it < 40 && std::isfinite(zlo); ++it) {
+                        const double mid = 0.5 * (lo + hi), zm = tz(mid);
+                        if (!std::isfinite(zm)) break;
+                        if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                        else hi = mid;
+                    }
+                    best_root = 0.5 * (lo + hi);
+                    break;
+                }
+            if (!std::isnan(best_root)) {
+                std::vector<double> th2 = th;
+                th2[L] = best_root;
+                const std::array<double, 2> flat = pb.shape_of(t_now, th2);
+                if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) th = th2;
+            }
+        }
     }
     Motion_choice c;
     c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);

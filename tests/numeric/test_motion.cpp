@@ -509,6 +509,30 @@ TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched 
     CHECK(worst < 0.01);         // never deeper than 1% of the keys' mean distance
 }
 
+TEST_CASE("a dipping motion gets a horizontal tangent at its lowest key where that tangent is free: never deeper, at a bounded price",
+          "[spline][motion]") {
+    // natural scenes as above, the flattening step off against on: no scene dips deeper or costs more than
+    // dip_length_price, and some scene dips less (the step ran: the test can fail)
+    std::mt19937_64 rng(47);
+    Choice_options off;
+    off.flatten_lowest_tangent = false;
+    const Choice_options on;
+    int shallower = 0;
+    for (int s = 0; s < 24; ++s) {
+        const json scene = natural_scene(rng, 3 + s % 3, false);
+        Motion_freedom m;
+        for (const json& n : scene["nodes"]) m.p.push_back({n["p"][0].get<double>(), n["p"][1].get<double>(), n["p"][2].get<double>()});
+        m.frame.resize(m.p.size());
+        m.frame[0] = level_frame(m.p[0]);
+        INFO("scene " << s << ": " << scene.dump());
+        const Motion_choice a = choose_motion(m, 1e-5, off), b = choose_motion(m, 1e-5, on);
+        CHECK(b.dip_relative <= a.dip_relative + 1e-12);
+        CHECK(b.length_over_chord <= on.dip_length_price * a.length_over_chord * (1 + 1e-12));
+        if (b.dip_relative < a.dip_relative - 1e-12) ++shallower;
+    }
+    CHECK(shallower >= 1);
+}
+
 TEST_CASE("sample of a spline: the whole motion in time, each sample with its segment, each key time's sample at the key", "[spline][motion][api]") {
     // key times 0, 1, 2.5: 6 samples over [0, 2.5] fall on 0, 0.5, 1, 1.5, 2, 2.5 -- the keys at 0, 1 and 2.5
     const std::string text = R"({"nodes": [{"p": [6, 0, 2], "time": 0}, {"p": [3, 5, 3], "time": 1}, {"p": [-6, -1, 4], "time": 2.5}]})";

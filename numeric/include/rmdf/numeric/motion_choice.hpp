@@ -64,6 +64,9 @@ struct Choice_options {
     double heavy_floor_weight = 1000;
     double dip_length_price = 1.2;
     double deep_dip = 1e-3;
+    /// A motion that still dips has its tangent at the lowest key made horizontal where that tangent is
+    /// free (t_i at node 0, else the lowest node's roll), taken on the same terms.
+    bool flatten_lowest_tangent = true;
     Construct_options construct = flying_options();
 };
 
