@@ -1,4 +1,4 @@
-# The installed package (issue 12): `cmake --install build --prefix P` puts
+# The installed package: `cmake --install build --prefix P` puts
 #   P/include/rmdf/<layer>/*.hpp            the headers of every library layer
 #   P/lib/librmdf_*.a                       the libraries
 #   P/lib/cmake/rmdf/rmdfConfig.cmake       find_package(rmdf CONFIG): rmdf::numeric, rmdf::input,

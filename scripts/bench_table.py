@@ -6,7 +6,7 @@ usage: bench_table.py BUILD_DIR [--readme docs/benchmarks.md] [--json OUT.json] 
 Runs build/bench/rmdf_bench_certify (certify and verify of Examples 1-3 with their per-stage
 breakdown, Stage_clock), build/bench/rmdf_bench (the double construction) and a campaign
 (`rmdf fuzz --near both --jobs 2`, its printed rate), all in one run, and prints Markdown tables:
-each figure beside its target (issue 28).  --readme rewrites the block between the markers
+each figure beside its target.  --readme rewrites the block between the markers
 <!-- bench:begin --> and <!-- bench:end --> of that file; --json keeps the raw results."""
 import json
 import os

@@ -6,7 +6,7 @@ A small, dependency-free scanner: comments, string and character literals are
 blanked out, then every top-level brace block that follows a parameter list
 `) ... {` (a function or lambda at namespace/class scope, not a struct, class,
 namespace, enum or initializer) is measured from the line of its signature to
-its closing brace.  Used by the test `no_function_over_150_lines` (issue 14).
+its closing brace.  Used by the test `no_function_over_150_lines_no_class_over_300`.
 
 usage: function_lengths.py [--limit N] [--class-limit M] DIR_OR_FILE...   (exit 1 if any is longer)
 """

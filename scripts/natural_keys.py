@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Natural camera keys (issue 21): seeded scenes of 3-5 poses on a rough orbit around a target at the
+"""Natural camera keys: seeded scenes of 3-5 poses on a rough orbit around a target at the
 origin (azimuth steps 30-90 deg, elevation 10-50 deg, distance 5-10), each looking at the target with a
 level horizon (Blender: image x = camera X horizontal).  For each scene, three ways to fly it with rmdf:
 

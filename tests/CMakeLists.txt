@@ -43,7 +43,7 @@ if(NOT RMDF_BUILD_FUZZERS)
       COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/fuzz/seed_corpus.sh ${corpus} $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/corpus-${t} && $<TARGET_FILE:fuzz_${t}> ${CMAKE_CURRENT_BINARY_DIR}/corpus-${t}/*")
   endforeach()
 endif()
-# The library as others use it (issue 12): the Python module, the installed package, Blender's files.
+# The library as others use it: the Python module, the installed package, Blender's files.
 if(TARGET _rmdf)
   add_test(NAME python_module_pytest
     COMMAND ${RMDF_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
@@ -77,7 +77,7 @@ add_test(NAME no_function_over_150_lines_no_class_over_300
           ${PROJECT_SOURCE_DIR}/python)
 # The folders are the layers: every include goes downward (platform < numeric < ... < cli).
 add_test(NAME includes_go_down_the_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
-# An independent reference (mpmath, root search on (51)) agrees on campaign cases near both poles (issue 11).
+# An independent reference (mpmath, root search on (51)) agrees on campaign cases near both poles.
 if(EXISTS /usr/bin/python3)
   set(RMDF_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python that has Debian's python3-mpmath")
 else()
@@ -93,7 +93,7 @@ add_test(NAME independent_reference_agrees_near_the_poles
 if(NOT RMDF_SANITIZE)
   add_test(NAME rmdf_verify_links_only_its_trusted_base COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_links.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
-# Campaigns on clusters (issue 17): signals and resume, a private Slurm job array, GNU parallel.
+# Campaigns on clusters: signals and resume, a private Slurm job array, GNU parallel.
 add_test(NAME fuzz_stops_on_signals_and_resumes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/fuzz_signals.sh $<TARGET_FILE:rmdf> ${CMAKE_CURRENT_BINARY_DIR}/cluster-signals)
 add_test(NAME fuzz_campaign_as_a_slurm_job_array
@@ -113,7 +113,7 @@ foreach(t blender_addon_flies_the_camera_through_its_keyed_poses blender_written
   endif()
 endforeach()
 
-# The documentation is true (issue 30): what README.md and docs/*.md name exists (paths, targets, headers,
+# The documentation is true: what README.md and docs/*.md name exists (paths, targets, headers,
 # subcommands, links), and the README's C++ program (against an installed prefix, CMake and pkg-config) and
 # every Python snippet run. The documentation describes the full build (the Python module, the benchmarks),
 # so it is checked in a build that has them: not in build-asan/ or build-fuzz/, which leave them out.

@@ -1,4 +1,4 @@
-// The benchmark peer of issue 28's target "double construction <= 1.25x a straight-line peer": the
+// The benchmark peer of the target "double construction <= 1.25x a straight-line peer": the
 // straight-line construction of the scheme from the shared performance prototype
 // (shared/perf-prototype/src/rmdf.hpp, construct_fast), vendored here unchanged but for its namespace
 // (rmdf -> rmdf_peer), so that a clean clone builds it.  Not part of rmdf: bench/ only measures

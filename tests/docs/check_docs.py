@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The documentation is true (issue 30): what README.md and docs/*.md name exists, and their snippets run.
+"""The documentation is true: what README.md and docs/*.md name exists, and their snippets run.
 
   - every repository path they name (in backticks, in Markdown links, and the paths of their shell
     blocks) exists: `build/...` in the build directory, `<id>`-style placeholders and globs match at

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The installed package (issue 12): `cmake --install` into a fresh prefix, then a consumer
+# The installed package: `cmake --install` into a fresh prefix, then a consumer
 # project built with find_package(rmdf CONFIG REQUIRED), a program compiled with pkg-config
 # alone, the installed command, and the installed Python module, each run on Example 1.
 # Usage: consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR PYTHON
