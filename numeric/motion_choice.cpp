@@ -187,7 +187,8 @@ struct Problem {
         std::array<V, 2> a = frame(0, 0.0);
         for (std::size_t k = 0; k < L; ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
-            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, 0.0);
+            const Piece s =
+                piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight());  // (the branches evaluate() picks)
             if (!s.ok) return V(0, 0, 0);
             t = s.t_f;
             a = b;

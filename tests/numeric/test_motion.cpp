@@ -480,6 +480,17 @@ TEST_CASE("glTF is +Y up: the exported keys are the input's (x, y, z) as (x, z, 
     }
 }
 
+namespace {
+/// A natural scene's freedom as the search sees it: the positions, the first pose level, later rolls and t_i free.
+Motion_freedom natural_freedom(const json& scene) {
+    Motion_freedom m;
+    for (const json& n : scene["nodes"]) m.p.push_back({n["p"][0].get<double>(), n["p"][1].get<double>(), n["p"][2].get<double>()});
+    m.frame.resize(m.p.size());
+    m.frame[0] = level_frame(m.p[0]);
+    return m;
+}
+}  // namespace
+
 TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched again, never deeper, at a bounded price", "[spline][motion]") {
     // natural scenes (the first pose level, later ones by position, t_i free): the light floor penalty
     // alone (dip_allowance infinite) against the default, which searches a dipping motion again with
@@ -492,10 +503,7 @@ TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched 
     double worst = 0;
     for (int s = 0; s < 16; ++s) {
         const json scene = natural_scene(rng, 3 + s % 3, false);
-        Motion_freedom m;
-        for (const json& n : scene["nodes"]) m.p.push_back({n["p"][0].get<double>(), n["p"][1].get<double>(), n["p"][2].get<double>()});
-        m.frame.resize(m.p.size());
-        m.frame[0] = level_frame(m.p[0]);
+        const Motion_freedom m = natural_freedom(scene);
         INFO("scene " << s << ": " << scene.dump());
         const Motion_choice a = choose_motion(m, 1e-5, light), b = choose_motion(m, 1e-5, dflt);
         CHECK(b.dip_relative <= a.dip_relative + 1e-12);
@@ -520,10 +528,7 @@ TEST_CASE("a dipping motion gets a horizontal tangent at its lowest key where th
     int shallower = 0;
     for (int s = 0; s < 24; ++s) {
         const json scene = natural_scene(rng, 3 + s % 3, false);
-        Motion_freedom m;
-        for (const json& n : scene["nodes"]) m.p.push_back({n["p"][0].get<double>(), n["p"][1].get<double>(), n["p"][2].get<double>()});
-        m.frame.resize(m.p.size());
-        m.frame[0] = level_frame(m.p[0]);
+        const Motion_freedom m = natural_freedom(scene);
         INFO("scene " << s << ": " << scene.dump());
         const Motion_choice a = choose_motion(m, 1e-5, off), b = choose_motion(m, 1e-5, on);
         CHECK(b.dip_relative <= a.dip_relative + 1e-12);
