@@ -45,7 +45,8 @@ int print_verification(const Verification& v, bool json) {
     if (v.ok()) {
         for (const std::string& c : v.checked) std::printf("checked: %s\n", one_line(c).c_str());
         for (const std::string& a : v.annotations) std::printf("annotation (recorded, checked for consistency): %s\n", one_line(a).c_str());
-        if (!v.signer.empty()) std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
+        if (v.signer_trusted) std::printf("signed: by the Ed25519 key %s, the key --trust requires\n", v.signer.c_str());
+        else if (!v.signer.empty()) std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
         std::printf("certificate valid (%s; its verdict: %s)\n", v.kind.c_str(), v.verdict.c_str());
     } else if (v.status == Verification::Status::cannot_verify) {
         std::fprintf(stderr, "rmdf: cannot verify: %s\n", one_line(v.undecidable).c_str());

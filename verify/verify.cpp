@@ -161,6 +161,7 @@ Verification verify_certificate(const std::string& text, const std::string& trus
             if (!signature_valid(root, error, v.signer)) rd.fail("signature", error);
             else v.checked.push_back("signature: Ed25519 by " + utf8_prefix(v.signer, 16) + "..., over the whole certificate");
         }
+        v.signer_trusted = !trusted.empty() && !v.signer.empty() && v.signer == trusted;
         if (!trusted.empty() && v.signer != trusted)
             rd.reject("signature", v.signer.empty() ? "missing or not valid: the certificate must be signed by " + trusted_key_pem
                                                     : "signed by another key than " + trusted_key_pem);

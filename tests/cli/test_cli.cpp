@@ -365,3 +365,18 @@ TEST_CASE("spline and export say where the double run's branch is rounding's pic
     const Result plain = run("spline " + source_dir() + "/examples/orbit_keyed.json");
     CHECK(plain.err.find("unreliable") == std::string::npos);
 }
+
+TEST_CASE("rmdf-verify --trust says that the signer is the required key", "[cli][verify][signature]") {
+    // (a new user found the output the same with and without --trust)
+    const std::string dir = std::string(RMDF_TEST_TMP) + "/trust" + std::to_string(getpid());
+    REQUIRE(std::system(("mkdir -p " + dir + " && openssl genpkey -algorithm ed25519 -out " + dir + "/key.pem 2>/dev/null && openssl pkey -in " +
+                         dir + "/key.pem -pubout -out " + dir + "/public.pem 2>/dev/null")
+                            .c_str()) == 0);
+    REQUIRE(run("certify " + source_dir() + "/examples/example1.json --sign " + dir + "/key.pem -o " + dir + "/c.json").code == 0);
+    const Result plain = run_verify(dir + "/c.json"), trusted = run_verify(dir + "/c.json --trust " + dir + "/public.pem");
+    CHECK(plain.code == 0);
+    CHECK(plain.out.find("give --trust PUBLIC.pem to require it") != std::string::npos);
+    CHECK(trusted.code == 0);
+    CHECK(trusted.out.find("the key --trust requires") != std::string::npos);
+    CHECK(trusted.out.find("give --trust") == std::string::npos);
+}

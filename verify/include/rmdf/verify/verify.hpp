@@ -33,6 +33,7 @@ struct Verification {
     std::string kind;                      ///< segment, spline or audit
     std::string verdict;                   ///< the certificate's overall verdict (when valid)
     std::string signer;                    ///< the hex Ed25519 public key of a valid signature, when signed
+    bool signer_trusted = false;           ///< the signer is the key the check was asked to require (--trust)
     /// What the checker derived for each field it compares with the certificate ("claims",
     /// "annotations.double_agreement", "digests", ...), in the order compared: the values a
     /// certificate must hold there.  A forger can read them off the failures too; the red team
