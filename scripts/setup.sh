@@ -15,10 +15,11 @@ packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev l
 # what the tests build against and drive: Catch2, Google Benchmark, Chromium (the reports' layout),
 # clang and its libFuzzer runtime, clang-format (the tree's style), the reference checks (jsonschema, mpmath), pytest and pip (the
 # module's tests and its install), Slurm and GNU parallel (the cluster tests), Blender (the add-on and
-# glTF import), pkg-config (an installed prefix), Node's npm (the Khronos glTF validator)
+# glTF import), pkg-config (an installed prefix), the openssl command (keys for the signature tests), Node's npm
+# (the Khronos glTF validator)
 if [ $tests = 1 ]; then
   packages+=(catch2 libbenchmark-dev chromium clang clang-format libclang-rt-14-dev python3-jsonschema python3-mpmath
-             python3-pytest python3-venv python3-setuptools python3-pip pkg-config
+             python3-pytest python3-venv python3-setuptools python3-pip pkg-config openssl
              munge slurmctld slurmd slurm-client parallel blender)
   command -v npm >/dev/null || packages+=(nodejs npm)  # (a machine may have Node from elsewhere)
 fi
