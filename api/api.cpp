@@ -530,13 +530,10 @@ std::vector<Spline_segment<double>> spline(const std::string& text, const Option
 
 namespace {
 /// The segments of a double spline whose (35) was decided within rounding of zero, said (warn_within_rounding).
-void warn_unreliable_segments(const std::vector<Spline_segment<double>>& sp, const Options& o, const Warn& warn) {
+void warn_unreliable_segments(const std::vector<Spline_segment<double>>& sp, const Warn& warn) {
     if (!warn) return;
     for (std::size_t j = 0; j < sp.size(); ++j) {
-        Context<double> ctx;
-        Construction<double> c;
-        construct(sp[j].p.data, ctx, c, construct_options(o, true));
-        warn_within_rounding(ctx.log, c, [&](const std::string& w) {
+        warn_within_rounding(sp[j].log, sp[j].c, [&](const std::string& w) {
             warn("segment " + std::to_string(j) + " (nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + "): " + w +
                  "; the branch flown here may not be the one certify proves");
         });
@@ -547,7 +544,7 @@ void warn_unreliable_segments(const std::vector<Spline_segment<double>>& sp, con
 json spline_json(const std::string& text, const Options& o, const Warn& warn) {
     const Resolved_spline r = resolve_spline(text, o);
     const std::vector<Spline_segment<double>> sp = spline(r, o);
-    warn_unreliable_segments(sp, o, warn);
+    warn_unreliable_segments(sp, warn);
     json j = api::spline_json(sp);
     if (!r.labels.empty())
         for (json& s : j["segments"])
@@ -567,7 +564,7 @@ std::vector<Keyframe> keys(const std::string& text, const Options& o, double fps
     if (by != "keys" && by != "t" && by != "arclength") throw Input_error("by", "must be keys, t or arclength");
     const Resolved_spline r = resolve_spline(text, o);
     const std::vector<Spline_segment<double>> sp = spline(r, o);
-    warn_unreliable_segments(sp, o, warn);
+    warn_unreliable_segments(sp, warn);
     if (by != "keys") {
         if (!r.in.times.empty()) throw Input_error("by", "the nodes carry key times: --by " + by + " would move the keys off them (use --by keys)");
         return keyframes(sp, fps, duration, by == "arclength");

@@ -31,10 +31,11 @@ template <class T> T great_circle_deviation(const Solution<T>& s, const Vec3<T>&
 template <class T> struct Spline_segment {
     Prepared<T> p;
     Construction<T> c;
-    int chosen = 0;  ///< index into c.solution of the interpolant used
-    T deviation[2];  ///< the shape measure of each admissible interpolant
-    Vec3<T> t_i;     ///< the initial tangent used (user's coordinates)
-    Vec3<T> t_f;     ///< its final unit tangent (user's coordinates)
+    int chosen = 0;    ///< index into c.solution of the interpolant used
+    T deviation[2];    ///< the shape measure of each admissible interpolant
+    Vec3<T> t_i;       ///< the initial tangent used (user's coordinates)
+    Vec3<T> t_f;       ///< its final unit tangent (user's coordinates)
+    Decision_log log;  ///< the construction's decisions (which of them were within rounding of zero)
 };
 
 /// Thrown when a segment of a spline admits no interpolant; names the segment.
@@ -79,6 +80,7 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
         }
         Context<T> ctx;
         construct(seg.p.data, ctx, seg.c, opt);
+        seg.log = ctx.log;
         if (seg.c.count == 0)
             throw Spline_error(static_cast<int>(j), seg.c.branch[0].refused || seg.c.branch[1].refused
                                                         ? "every admissible interpolant needs a degree k of rho above --max-degree"
