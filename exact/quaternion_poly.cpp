@@ -1,5 +1,7 @@
 #include "rmdf/exact/quaternion_poly.hpp"
 
+#include <initializer_list>
+
 #include "rmdf/exact/precision.hpp"
 #include "rmdf/input/exact_input.hpp"
 
@@ -97,10 +99,32 @@ void integer_quaternion(const QR& q, mpz_class (&z)[4]) {
         z[k] *= q[k].get_num();
     }
 }
-/// The integer matrix of q x q* (entries of R(q) times |q|^2) and |q|^2.
-void integer_rotation(const QR& q, mpz_class (&m)[3][3], mpz_class& n) {
-    mpz_class z[4];
-    integer_quaternion(q, z);
+/// a b over Z (the Hamilton product of quaternion.hpp).
+void integer_product(const mpz_class (&a)[4], const mpz_class (&b)[4], mpz_class (&z)[4]) {
+    z[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+    z[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+    z[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+    z[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+/// The integer quaternion of the product of the factors, each scaled to integers first: a nonzero
+/// multiple of the product, so the same rotation -- no rational operation, no gcd.
+void integer_quaternion(std::initializer_list<QR> factors, mpz_class (&z)[4]) {
+    bool first = true;
+    for (const QR& f : factors) {
+        mpz_class x[4];
+        integer_quaternion(f, x);
+        if (first) {
+            for (int k = 0; k < 4; ++k) z[k] = x[k];
+            first = false;
+        } else {
+            mpz_class y[4];
+            integer_product(z, x, y);
+            for (int k = 0; k < 4; ++k) z[k] = y[k];
+        }
+    }
+}
+/// The integer matrix of z x z* (entries of R(z) times |z|^2) and |z|^2, z an integer quaternion.
+void integer_rotation(const mpz_class (&z)[4], mpz_class (&m)[3][3], mpz_class& n) {
     const mpz_class &w = z[0], &x = z[1], &y = z[2], &v = z[3];
     const mpz_class ww = w * w, xx = x * x, yy = y * y, vv = v * v;
     n = ww + xx + yy + vv;
@@ -108,11 +132,13 @@ void integer_rotation(const QR& q, mpz_class (&m)[3][3], mpz_class& n) {
     m[1][0] = 2 * (x * y + w * v), m[1][1] = ww - xx + yy - vv, m[1][2] = 2 * (y * v - w * x);
     m[2][0] = 2 * (x * v - w * y), m[2][1] = 2 * (y * v + w * x), m[2][2] = ww - xx - yy + vv;
 }
-}  // namespace
-
-void rotation_columns(const QR& q, VR (&col)[3]) {
-    mpz_class m[3][3], n;
-    integer_rotation(q, m, n);
+void integer_rotation(const QR& q, mpz_class (&m)[3][3], mpz_class& n) {
+    mpz_class z[4];
+    integer_quaternion(q, z);
+    integer_rotation(z, m, n);
+}
+/// The columns of R from its integer matrix over n, one normalisation an entry.
+void columns_of(const mpz_class (&m)[3][3], const mpz_class& n, VR (&col)[3]) {
     for (int c = 0; c < 3; ++c) {
         Rational e[3];
         for (int r = 0; r < 3; ++r) {
@@ -122,8 +148,28 @@ void rotation_columns(const QR& q, VR (&col)[3]) {
         col[c] = VR(e[0], e[1], e[2]);
     }
 }
+}  // namespace
+
+void rotation_columns(const QR& q, VR (&col)[3]) {
+    mpz_class m[3][3], n;
+    integer_rotation(q, m, n);
+    columns_of(m, n, col);
+}
+
+void rotation_columns(std::initializer_list<QR> factors, VR (&col)[3]) {
+    mpz_class z[4], m[3][3], n;
+    integer_quaternion(factors, z);
+    integer_rotation(z, m, n);
+    columns_of(m, n, col);
+}
 
 Integer_rotation::Integer_rotation(const QR& q) { integer_rotation(q, m, n); }
+
+Integer_rotation::Integer_rotation(std::initializer_list<QR> factors) {
+    mpz_class z[4];
+    integer_quaternion(factors, z);
+    integer_rotation(z, m, n);
+}
 
 VR Integer_rotation::operator()(const VR& x) const {
     mpz_class l = 1;

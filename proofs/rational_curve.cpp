@@ -109,11 +109,12 @@ QR bernstein_derivative_at(const QR (&C)[3], const Rational& t) {
     return Rational(2 * (1 - t)) * (C[1] - C[0]) + Rational(2 * t) * (C[2] - C[1]);
 }
 
-/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*, and B = A W*
+/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*, and A, W* (B = A W*)
 /// (evaluated at the point: no polynomial is formed).
-void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& B) {
-    const QR A = bernstein_at(c.A, t), dA = bernstein_derivative_at(c.A, t);
-    B = A * bernstein_at(c.W, t).conj();
+void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& A, QR& Wc) {
+    A = bernstein_at(c.A, t);
+    const QR dA = bernstein_derivative_at(c.A, t);
+    Wc = bernstein_at(c.W, t).conj();
     polar_and_derivative(A, dA, o, d_o);  // o' = r'/|A|^2 - r (|A|^2)'/|A|^4, in integers
 }
 
@@ -123,10 +124,10 @@ Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.
 namespace {
 /// The frame (13) in the user's coordinates, R(q) R(B) = R(q B): the columns of R(q B), formed once in integers.
 Rational_jet frame_at(const Rational_curve& c, const Rational& t, VR& o_std, VR& do_std) {
-    QR B;
-    polar_std(c, t, o_std, do_std, B);
+    QR A, Wc;
+    polar_std(c, t, o_std, do_std, A, Wc);
     VR F[3];
-    rotation_columns(c.q * B, F);
+    rotation_columns({c.q, A, Wc}, F);  // (R(q B), B = A W*, the product formed over Z)
     Rational_jet r;
     r.o = F[0];
     r.u = F[1];
@@ -157,8 +158,8 @@ Rational_jet evaluate_frame(const Rational_curve& c, const Rational& t) {
 
 void enclose_position(const Rational_curve& c, const Rational& t, Vec3<Interval>& position, Vec3<Interval>& velocity) {
     VR o_std, do_std;
-    QR B;
-    polar_std(c, t, o_std, do_std, B);
+    QR A, Wc;
+    polar_std(c, t, o_std, do_std, A, Wc);
     Interval rho, drho;
     c.rho.enclose_at(enclose(t), rho, drho);
     // rotate the standard-frame vectors exactly, then scale by the enclosures of rho, rho'

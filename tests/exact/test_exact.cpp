@@ -340,3 +340,73 @@ TEST_CASE("polar_and_derivative: o = E i E* / |E|^2 and o' formed in integers ar
         }
     }
 }
+
+namespace {
+/// The dyadic point a subdivision names in "p(t = a/b) <= 0".
+Rational named_point(const std::string& evidence) {
+    const std::size_t at = evidence.find("p(t = ");
+    if (at == std::string::npos) return Rational(-1);
+    return Rational(evidence.substr(at + 6, evidence.find(')', at) - at - 6));
+}
+}  // namespace
+
+TEST_CASE("positivity past the Sturm bound: subdivision of the Bernstein form decides a small minimum, a small dip, and stops at a double root",
+          "[exact][limits]") {
+    // ((t - c)^2 +- e) f with f = (t - c')^2 + 1/7 > 0, c a rational of 20,000-bit terms near 1/3 and e = 2^-200:
+    // the Sturm sequence's coefficients outgrow max_exact_bits, the Bernstein coefficients on [0, 1]
+    // are not all positive; known: the first is positive (a square plus e), the second has two roots
+    // at c +- 2^-100, the third (e = 0) a double root at c, off every dyadic point
+    const mpz_class big = mpz_class(1) << 20000;
+    const Rational c3(3 * (big / 3 + 1) + 1, 3 * big);  // a factor 3 in its denominator: not dyadic
+    const Rational e(mpz_class(1), mpz_class(1) << 200);
+    const Poly t = Poly::t(), d = t - Poly(c3), d2 = t - Poly(Rational(big + 7, 5 * big));
+    const Poly sq = d * d * (d2 * d2 + Poly(Rational(1, 7)));  // (degree 4: a second, positive factor)
+    const Poly f2 = d2 * d2 + Poly(Rational(1, 7));
+    const Positivity up = positive_on_unit_interval(sq + Poly(e) * f2);
+    INFO(up.method << ": " << up.evidence);
+    CHECK(up.decided);
+    CHECK(up.positive);
+    CHECK(up.method == "bernstein-subdivision");
+    CHECK(up.evidence.find("exceeded") != std::string::npos);  // (the Sturm sequence did stop first)
+    const Positivity down = positive_on_unit_interval(sq - Poly(e) * f2);
+    INFO(down.method << ": " << down.evidence);
+    CHECK(down.decided);
+    CHECK_FALSE(down.positive);
+    const Rational tq = named_point(down.evidence);  // a dyadic t with p(t) <= 0, checked here exactly
+    CHECK(tq >= 0);
+    CHECK((sq - Poly(e) * f2)(tq) <= 0);
+    const Subdivision never = subdivide_bernstein(sq.bernstein());
+    CHECK(never.outcome == Subdivision::undecided);
+    CHECK(never.evidence.find("bound") != std::string::npos);
+    // and what the fallback must not change: where Bernstein or Sturm decide, they do
+    CHECK(positive_on_unit_interval((t - Poly(Rational(1, 3))) * (t - Poly(Rational(1, 3))) + Poly(e)).method == "sturm");
+}
+
+TEST_CASE("Bernstein coefficients: sum_k b_k C(n, k) t^k (1 - t)^(n - k) is p(t), exactly, for random rational p and degrees n", "[exact]") {
+    std::mt19937_64 rng(29);
+    for (int trial = 0; trial < 60; ++trial) {
+        const int deg = static_cast<int>(rng() % 9), n = deg + static_cast<int>(rng() % 6) + (trial % 7 == 0 ? 60 : 0);
+        std::vector<Rational> c;
+        for (int j = 0; j <= deg; ++j) {
+            Rational x(static_cast<long>(rng() % 2001) - 1000, static_cast<long>(rng() % 97) + 1);
+            x.canonicalize();
+            c.push_back(x);
+        }
+        const Poly p(c);
+        const std::vector<Rational> b = p.bernstein(n);
+        REQUIRE(b.size() == static_cast<std::size_t>(std::max(n, p.degree())) + 1);
+        for (const Rational t : {Rational(1, 3), Rational(5, 7), Rational(-2, 9), Rational(3, 2)}) {
+            Rational sum = 0;
+            const int m = static_cast<int>(b.size()) - 1;
+            for (int k = 0; k <= m; ++k) {
+                mpz_class ck;
+                mpz_bin_uiui(ck.get_mpz_t(), static_cast<unsigned long>(m), static_cast<unsigned long>(k));
+                Rational term = Rational(ck) * b[static_cast<std::size_t>(k)];
+                for (int e = 0; e < k; ++e) term *= t;
+                for (int e = 0; e < m - k; ++e) term *= 1 - t;
+                sum += term;
+            }
+            CHECK(sum == p(t));
+        }
+    }
+}

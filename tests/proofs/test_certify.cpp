@@ -300,9 +300,10 @@ TEST_CASE("every enclosure contains the 100-digit MPFR value (random exact data)
     CHECK(checked == cases);
 }
 
-TEST_CASE("exact positivity stops with 'undecided' when the Sturm sequence outgrows the bit limit", "[certify][limits]") {
+TEST_CASE("exact positivity past the Sturm bit limit: the subdivision names a point where p <= 0", "[certify][limits]") {
     // a degree-200 polynomial with 200-bit coefficients, positive at 0 and 1 but with negative
-    // Bernstein coefficients: its Sturm sequence over Q grows past max_exact_bits
+    // Bernstein coefficients: its Sturm sequence over Q grows past max_exact_bits; the subdivision of
+    // its Bernstein form then finds a dyadic point where it is not positive (checked here exactly)
     std::mt19937_64 rng(11);
     std::vector<Rational> c;
     for (int j = 0; j <= 200; ++j) {
@@ -315,7 +316,13 @@ TEST_CASE("exact positivity stops with 'undecided' when the Sturm sequence outgr
     if (p(Rational(1)) <= 0) p = p + Poly(Rational(1) - p(Rational(1)) + abs(c[0]));
     const Positivity r = positive_on_unit_interval(p);
     INFO(r.method << ": " << r.evidence);
-    CHECK_FALSE(r.decided);
+    CHECK(r.decided);
     CHECK_FALSE(r.positive);
-    CHECK(r.evidence.find("bits") != std::string::npos);
+    CHECK(r.evidence.find("exceeded 16384 bits") != std::string::npos);
+    const std::size_t at = r.evidence.find("p(t = ");
+    REQUIRE(at != std::string::npos);
+    const Rational t(r.evidence.substr(at + 6, r.evidence.find(')', at) - at - 6));
+    CHECK(t > 0);
+    CHECK(t < 1);
+    CHECK(p(t) <= 0);
 }

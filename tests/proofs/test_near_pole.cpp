@@ -253,3 +253,28 @@ TEST_CASE("CORE writes nothing into the working directory", "[near-pole][exact]"
     INFO(text);
     CHECK(text.find("overall:") != std::string::npos);
 }
+
+TEST_CASE("|A(t)|^2 > 0 with coefficients past the Sturm bound is proved by subdivision, and the checker agrees", "[near-pole][certify]") {
+    // cases 486 and 1278 of `rmdf fuzz --near both --cases 2000 --seed 1 --eps-min 1e-300 --eps-max 1e-1`
+    // (near +i): the Sturm sequence of |A(t)|^2 outgrows 16384 bits a coefficient, so the claim was
+    // undecided and the self-check refused it (exit 10); the subdivision of the Bernstein form decides it
+    for (const long index : {486L, 1278L}) {
+        Campaign_options o;
+        o.near = "both";
+        o.seed = 1;
+        o.cases = 2000;
+        o.eps_min = 1e-300;
+        o.eps_max = 1e-1;
+        double eps = 0;
+        std::string near;
+        const std::string given = campaign_case_data(o, index, eps, near).dump();
+        const Segment_input in = read_segment(parse_json_keeping_numbers(given));
+        const Certificate c = certify(in, Certify_options{});
+        INFO("case " << index << " near " << near << " eps " << eps);
+        const Claim& rn = claim(c, "r-nonvanishing");
+        CHECK(rn.verdict == Verdict::proved);
+        CHECK(rn.evidence.dump().find("bernstein-subdivision") != std::string::npos);
+        CHECK(c.overall() == Verdict::proved);
+        CHECK(verify_certificate(certificate_file(c, given, in, Certify_options{}).dump(2)).ok());
+    }
+}

@@ -59,7 +59,7 @@ private:
 struct Positivity {
     bool positive = false;
     bool decided = true;   ///< false: the exact computation hit max_exact_bits (then positive is false)
-    std::string method;    ///< "bernstein" (all Bernstein coefficients > 0) or "sturm"
+    std::string method;    ///< "bernstein" (all Bernstein coefficients > 0), "sturm" or "bernstein-subdivision"
     std::string evidence;  ///< a sentence: what was found
 };
 
@@ -71,8 +71,22 @@ struct Exact_limit : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Decides exactly whether p(t) > 0 for every t in [0, 1]; undecided (decided = false) only
-/// when the Sturm sequence's coefficients exceed max_exact_bits.
+/// p(t) > 0 on [0, 1] from the Bernstein coefficients b of p, by exact subdivision at midpoints (de
+/// Casteljau over Z): positive when every piece has all coefficients positive, not_positive when a
+/// piece's end value (a value of p) is <= 0, undecided past the bounds below (a zero of even
+/// multiplicity off the dyadic points is never decided).
+struct Subdivision {
+    enum Outcome { positive, not_positive, undecided } outcome = undecided;
+    std::string evidence;
+};
+constexpr unsigned long max_subdivision_depth = 4096;
+constexpr std::size_t max_subdivision_bits = std::size_t(1) << 17;
+constexpr double max_subdivision_work = 1 << 26;  ///< word operations (about 0.1 s)
+Subdivision subdivide_bernstein(const std::vector<Rational>& b);
+
+/// Decides exactly whether p(t) > 0 for every t in [0, 1]: the Bernstein coefficients, else a Sturm
+/// sequence, else (the sequence's coefficients past max_exact_bits) subdivide_bernstein; undecided
+/// (decided = false) only past the bounds of both.
 Positivity positive_on_unit_interval(const Poly& p);
 
 /// Number of distinct real roots of p in the open interval (0, 1) (Sturm's theorem); \pre p(0), p(1) != 0.

@@ -3,6 +3,8 @@
 // (docs/derivations.md, 6), |A|^2 and |B|^2, rho in Bernstein form, and sup |P| / N by Bernstein subdivision.
 #pragma once
 
+#include <initializer_list>
+
 #include <vector>
 
 #include "rmdf/exact/polynomial.hpp"
@@ -27,6 +29,9 @@ VR rotate(const QR& q, const VR& x);
 /// denominator, one normalisation per entry): the frame (13) of B is the columns of R(B).
 /// \pre q != 0.
 void rotation_columns(const QR& q, VR (&col)[3]);
+/// The same of the product of the factors (R(q B) = R(q) R(B)), the product formed over Z from each
+/// factor scaled to integers (a multiple of the product: the same rotation, no rational operation).
+void rotation_columns(std::initializer_list<QR> factors, VR (&col)[3]);
 /// The polar vector o = E i E* / |E|^2 of a quaternion value E = A(t) and its derivative
 /// o' = r' / |E|^2 - r (|E|^2)' / |E|^4 for E' = A'(t) (r = E i E*), exactly: E and E' scaled by one
 /// common denominator (which changes neither) and formed in integers.  \pre E != 0.
@@ -40,6 +45,8 @@ inline VR apply(const VR (&col)[3], const VR& x) { return x.x * col[0] + x.y * c
 struct Integer_rotation {
     mpz_class m[3][3], n;
     explicit Integer_rotation(const QR& q);
+    /// R of the product of the factors, formed over Z (as rotation_columns of factors).
+    explicit Integer_rotation(std::initializer_list<QR> factors);
     VR operator()(const VR& x) const;
 };
 
