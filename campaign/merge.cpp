@@ -142,10 +142,12 @@ std::string Campaign_set::summary() const {
     std::string s = "campaign: ";
     if (identity.is_object()) {
         const json& c = identity;
+        // (a member of another type is shown as JSON: nlohmann's value() would throw a type_error)
+        auto text = [&](const char* k) { return !c.contains(k) ? std::string("?") : c[k].is_string() ? c[k].get<std::string>() : c[k].dump(); };
         char b[400];
         std::snprintf(b, sizeof b, "seed %s, %s cases, near %s, eps [%s, %s], parametrization %s, rmdf %s", c.value("seed", json()).dump().c_str(),
-                      c.value("cases", json()).dump().c_str(), c.value("near", "?").c_str(), c.value("eps_min", json()).dump().c_str(),
-                      c.value("eps_max", json()).dump().c_str(), c.value("parametrization", "?").c_str(), c.value("rmdf", "?").c_str());
+                      c.value("cases", json()).dump().c_str(), text("near").c_str(), c.value("eps_min", json()).dump().c_str(),
+                      c.value("eps_max", json()).dump().c_str(), text("parametrization").c_str(), text("rmdf").c_str());
         s += b;
     } else {
         s += "not recorded (lines of an rmdf before 0.1.0)";

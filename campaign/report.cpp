@@ -36,34 +36,58 @@ double number(const json& j) {
 
 double member(const json& j, const char* key) { return j.is_object() && j.contains(key) ? number(j[key]) : -1; }
 
+/// The members a report reads, of the type rmdf fuzz writes them (absent: `dflt`); another type is a line rmdf fuzz
+/// did not write, named with its field (nlohmann's value() would throw a type_error: "internal error").
+std::string text_member(const json& j, const char* key, const char* dflt, const std::string& where) {
+    if (!j.is_object() || !j.contains(key)) return dflt;
+    if (!j[key].is_string()) throw Input_error(where + "." + key, "not a string (not a line of rmdf fuzz)");
+    return j[key].get<std::string>();
+}
+bool flag_member(const json& j, const char* key, bool dflt, const std::string& where) {
+    if (!j.is_object() || !j.contains(key)) return dflt;
+    if (!j[key].is_boolean()) throw Input_error(where + "." + key, "not true or false (not a line of rmdf fuzz)");
+    return j[key].get<bool>();
+}
+int count_member(const json& j, const char* key, const std::string& where) {
+    if (!j.is_object() || !j.contains(key)) return 0;
+    const json& x = j[key];
+    if (!x.is_number_integer() || x.get<long long>() < 0 || x.get<long long>() > 1000)
+        throw Input_error(where + "." + key, "not an integer in [0, 1000] (not a line of rmdf fuzz)");
+    return x.get<int>();
+}
+
 Case read_case(const json& j, const std::string& where) {
     if (!j.is_object() || !j.contains("eps") || !j["eps"].is_number() || !(j["eps"].get<double>() > 0))
         throw Input_error(where + ".eps", "missing or not a positive number");
     Case c;
     c.eps = j["eps"].get<double>();
-    c.pole = j.value("near", "?");
-    c.parametrization = j.value("parametrization", "paper");
-    c.seconds = j.value("seconds", 0.0);
-    c.undecided = j.value("verdict", "") == "undecided" || j.value("verdict", "") == "error";
+    c.pole = text_member(j, "near", "?", where);
+    c.parametrization = text_member(j, "parametrization", "paper", where);
+    if (j.contains("seconds") && !j["seconds"].is_number()) throw Input_error(where + ".seconds", "not a number (not a line of rmdf fuzz)");
+    c.seconds = j.contains("seconds") ? j["seconds"].get<double>() : 0.0;
+    const std::string verdict = text_member(j, "verdict", "", where);
+    c.undecided = verdict == "undecided" || verdict == "error";
     // wrong: the certificate proves the double run's result different (an undecided agreement is not counted)
-    c.wrong = j.contains("double_disagrees") ? j.value("double_disagrees", false) : !j.value("double_agrees", true);
+    c.wrong = j.contains("double_disagrees") ? flag_member(j, "double_disagrees", false, where) : !flag_member(j, "double_agrees", true, where);
     if (j.contains("disagreements") && j["disagreements"].is_array())
         for (const json& d : j["disagreements"]) c.label = c.label || (d.is_object() && d.contains("label"));
     const json& de = j.contains("double_errors") ? j["double_errors"] : json();
     c.coef = member(de, "coefficients");
     c.point = member(de, "end_point");
     c.frames = member(de, "frames");
-    if (j.contains("certified") && j["certified"].is_object() && j["certified"].contains("k"))
+    if (j.contains("certified") && j["certified"].is_object() && j["certified"].contains("k")) {
+        if (!j["certified"]["k"].is_array()) throw Input_error(where + ".certified.k", "not an array of degrees (not a line of rmdf fuzz)");
         for (const json& k : j["certified"]["k"]) c.kmax = std::max(c.kmax, number(k));
-    const int ccount = j.contains("certified") && j["certified"].is_object() ? j["certified"].value("count", 0) : 0;
-    const int dcount = j.contains("double") && j["double"].is_object() ? j["double"].value("count", 0) : 0;
+    }
+    const int ccount = j.contains("certified") ? count_member(j["certified"], "count", where + ".certified") : 0;
+    const int dcount = j.contains("double") ? count_member(j["double"], "count", where + ".double") : 0;
     // wrong as a camera: a different number of interpolants, or frames that differ by more than 1e-6
     c.wrong_camera = !c.undecided && (ccount != dcount || c.frames > 1e-6);
     const json& cj = j.contains("conditioning") ? j["conditioning"] : json();
     if (ccount > 0 && cj.is_object() && cj.contains("forced_coefficients")) {
         c.conditioned = true;
-        c.count_changes = cj.value("count_changes", false);
-        c.degree_changes = cj.value("degree_changes", false);
+        c.count_changes = flag_member(cj, "count_changes", false, where + ".conditioning");
+        c.degree_changes = flag_member(cj, "degree_changes", false, where + ".conditioning");
         c.forced = member(cj, "forced_coefficients");
         c.measured = member(cj, "double_coefficients");
         c.forced_frames = member(cj, "forced_frames");
@@ -257,7 +281,7 @@ std::string plot_html(const std::vector<Case>& cases, const std::string& tables)
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf fuzz report</title>"
          "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}pre{background:#f4f4f4;padding:8px;overflow-x:auto}"
          "figcaption{max-width:900px;font-size:13px}</style></head><body><h1>Double arithmetic near o_f = +-i</h1><pre>"
-      << tables << "</pre><figure>" << svg_plot("Coefficient error of the double run against eps", x, y, {forced, plus, minus}, 960, 520)
+      << html_text(tables) << "</pre><figure>" << svg_plot("Coefficient error of the double run against eps", x, y, {forced, plus, minus}, 960, 520)
       << "<figcaption>Each dot is one case: the double run's largest coefficient error relative to the certified solution (against the "
          "MPFR solution of the same rounded data where the conditioning was measured), and, as rings, the error that moving every "
          "coordinate of the data by one ulp forces on the exact solution. Errors below 1e-18 are drawn at "

@@ -4,14 +4,19 @@
 #include <cstring>
 #include <glob.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <new>
 #include <set>
 #include <vector>
 
@@ -127,15 +132,71 @@ std::set<long> resume(const Campaign_options& o, Campaign_run& run) {
 /// A worker's exit status when it could not write its file.
 constexpr int worker_write_failed = 11;
 
-/// J worker processes, worker w taking every J-th case; each writes its own file, and the
-/// parent appends the lines in case order as soon as they are all there.  On a stop signal the
-/// parent passes SIGTERM to the workers, which stop after their case in progress; the lines
-/// past the first gap are then appended out of order.
+/// What the workers and the parent share (an anonymous shared mapping made before fork): the next
+/// case to claim, and for each of the last `window` claimed positions the worker that took it.  A
+/// worker claims the next case when it is free (the cases near o_f = +i cost about 1.6 times those
+/// near -i, and `--near both` alternates them: a fixed share, worker w every J-th case, left one
+/// worker idle a third of the run), so the shares even out whatever the cases cost.
+struct Work_queue {
+    static constexpr std::size_t window = 1 << 16;  ///< claims at most this far ahead of the parent
+    std::atomic<std::size_t> next{0};               ///< the next position of `mine` to claim
+    std::atomic<std::size_t> appended{0};           ///< positions the parent has appended
+    std::atomic<bool> unbounded{false};             ///< a worker died: claim without waiting (no order kept)
+    std::atomic<int> owner[window];                 ///< position % window: its worker, or -1
+
+    static Work_queue* make() {
+        void* m = mmap(nullptr, sizeof(Work_queue), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+        if (m == MAP_FAILED) return nullptr;
+        Work_queue* q = new (m) Work_queue;
+        for (auto& o : q->owner) o.store(-1, std::memory_order_relaxed);
+        return q;
+    }
+    static void unmap(Work_queue* q) {
+        if (q) munmap(q, sizeof(Work_queue));
+    }
+    /// The worker's next position, or `size` when none is left (or the run stops).
+    std::size_t claim(int worker, std::size_t size) {
+        const std::size_t k = next.fetch_add(1);
+        if (k >= size) return size;
+        while (k - appended.load() >= window && !unbounded.load()) {  // (the parent is behind: wait for it)
+            if (g_stop) return size;
+            usleep(1000);
+        }
+        owner[k % window].store(worker, std::memory_order_release);
+        return k;
+    }
+};
+
+/// J worker processes, each claiming the next case when it is free (Work_queue); each writes its
+/// own file (its cases in increasing order), and the parent appends the lines in case order as soon
+/// as they are there.  On a stop signal the parent passes SIGTERM to the workers, which stop after
+/// their case in progress; the lines past the first gap are then appended out of order.
 void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::ostream& out, Campaign_run& run,
                  const std::function<void()>& progress) {
     const std::string base = (o.out.empty() ? std::string("/tmp/rmdf-fuzz") : o.out) + ".part-" + std::to_string(getpid()) + "-";
     const std::size_t jobs = static_cast<std::size_t>(o.jobs);
+    const std::unique_ptr<Work_queue, void (*)(Work_queue*)> queue(Work_queue::make(), Work_queue::unmap);
+    if (!queue) {
+        run.failure = std::string("mmap() failed: ") + std::strerror(errno);
+        return;
+    }
     std::vector<pid_t> pids;
+    // a failure of the parent's own output (Write_error out of drain()): the workers are stopped, and
+    // without --out (nothing to --resume) their files are removed; with --out they stay for --resume
+    struct On_failure {
+        const std::vector<pid_t>& pids;
+        const std::string& base;
+        std::size_t jobs;
+        bool remove_parts;
+        int exceptions = std::uncaught_exceptions();
+        ~On_failure() {
+            if (std::uncaught_exceptions() <= exceptions) return;  // (the normal end removes the files itself)
+            for (pid_t p : pids) kill(p, SIGTERM);
+            for (pid_t p : pids) waitpid(p, nullptr, 0);
+            if (remove_parts)
+                for (std::size_t w = 0; w < jobs; ++w) std::remove((base + std::to_string(w)).c_str());
+        }
+    } on_failure{pids, base, jobs, o.out.empty()};
     const pid_t parent = getpid();
     for (std::size_t w = 0; w < jobs; ++w) {
         const pid_t pid = fork();
@@ -149,10 +210,8 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             if (getppid() != parent) _exit(4);
             const std::string name = base + std::to_string(w);
             std::ofstream part(name);
-            for (std::size_t k = w; k < mine.size() && part; k += jobs) {
-                if (g_stop) break;
+            for (std::size_t k; part && !g_stop && (k = queue->claim(static_cast<int>(w), mine.size())) < mine.size();)
                 part << campaign_case(o, mine[k]) << "\n" << std::flush;
-            }
             if (!part) {  // (a full disk: every complete line stays; the parent says so and --resume continues)
                 std::fprintf(stderr, "rmdf: fuzz: %s: cannot be written: %s\n", name.c_str(), std::strerror(errno ? errno : EIO));
                 _exit(worker_write_failed);
@@ -164,10 +223,13 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
     std::vector<std::ifstream> parts(jobs);
     std::size_t next = 0;
     auto drain = [&]() {
-        // append every line whose turn has come
-        while (next < mine.size() && pids.size() == jobs) {
-            std::ifstream& p = parts[next % jobs];
-            if (!p.is_open()) p.open(base + std::to_string(next % jobs));
+        // append every line whose turn has come: position `next` is the next line of the file of the
+        // worker that claimed it (a worker's positions increase)
+        while (next < mine.size() && pids.size() == jobs && !queue->unbounded.load()) {
+            const int w = queue->owner[next % Work_queue::window].load(std::memory_order_acquire);
+            if (w < 0) return;
+            std::ifstream& p = parts[static_cast<std::size_t>(w)];
+            if (!p.is_open()) p.open(base + std::to_string(w));
             const auto pos = p.tellg();
             std::string l;
             if (!(p.is_open() && std::getline(p, l) && !p.eof())) {
@@ -177,7 +239,9 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             }
             out << l << "\n" << std::flush;
             if (!out) throw Write_error(o.out.empty() ? "-" : o.out, errno ? errno : EIO);
+            queue->owner[next % Work_queue::window].store(-1, std::memory_order_relaxed);
             ++next;
+            queue->appended.store(next);
             ++run.written;
             progress();
         }
@@ -195,6 +259,7 @@ void run_workers(const Campaign_options& o, const std::vector<long>& mine, std::
             --alive;
             const bool stopped = passed_on && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
             if (WIFEXITED(status) && WEXITSTATUS(status) == worker_write_failed) run.write_failed = true;
+            if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && !stopped) queue->unbounded = true;  // (its claimed case never comes)
             if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && !stopped && run.failure.empty())
                 run.failure = "a worker process " + (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
                                                      : WEXITSTATUS(status) == worker_write_failed
