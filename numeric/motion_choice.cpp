@@ -1,6 +1,7 @@
 // The choice of a motion's free parameters (rmdf/numeric/motion_choice.hpp): a beam search over
 // the rolls of the free nodes, a grid of initial tangents, then coordinate descent on all of them.
 #include "rmdf/numeric/motion_choice.hpp"
+#include "rmdf/numeric/quadrature.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,19 +15,10 @@ using V = Vec3<double>;
 constexpr double pi = 3.14159265358979323846;
 constexpr double infeasible = std::numeric_limits<double>::infinity();
 
-// 8-point Gauss-Legendre on [-1, 1], applied on [0, 1/2] and [1/2, 1]
-constexpr double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                          0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                          0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
-
-/// integral over [0, 1] of f(t), 16 points
-template <class F> double integrate(F f) {
-    double s = 0;
-    for (int h = 0; h < 2; ++h)
-        for (int q = 0; q < 8; ++q) s += 0.25 * gw[q] * f(0.5 * h + 0.25 * (gx[q] + 1));
-    return s;
-}
+// the search's own measure of length: 8-point Gauss-Legendre on [0, 1/2] and [1/2, 1] (rmdf/numeric/quadrature.hpp;
+// the shape it reports is measured with the refined rule there)
+using quadrature::gw;
+using quadrature::gx;
 
 /// One segment's best interpolant: the least cost (its length, plus `floor_weight` times how far it
 /// dips below the floor, the lowest key); `ok` false when none is admissible.
@@ -447,14 +439,26 @@ Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const 
     }
     s.lowest_z = s.lowest_key_z;
     for (std::size_t j = 0; j < sp.size(); ++j) {
+        // (the rule and the search of the certificate's shape, rmdf/numeric/quadrature.hpp)
         const Solution<double>& sol = sp[j].c.solution[sp[j].chosen];
-        s.length += integrate([&](double t) { return norm(evaluate(sol, t).velocity); });
-        s.sweep += integrate([&](double t) { return norm(evaluate(sol, t).do_); });
-        for (int q = 0; q <= 64; ++q) {
-            const Frame_jet<double> f = evaluate_spline(sp, static_cast<double>(j) + q / 64.0);
-            s.lowest_z = std::min(s.lowest_z, f.position.z);
-            s.horizon_tilt = std::max(s.horizon_tilt, std::asin(std::min(1.0, std::abs(f.u.z) / norm(f.u))));
-        }
+        const double k = static_cast<double>(sol.rho.k);
+        const quadrature::Values<2> m = quadrature::integrate<2>(
+            [&](double t) {
+                const Frame_jet<double> f = evaluate(sol, t);
+                return quadrature::Values<2>{norm(f.velocity), norm(f.do_)};
+            },
+            k);
+        s.length += m[0];
+        s.sweep += m[1];
+        const std::vector<double> ts = quadrature::samples(k);
+        const double at = static_cast<double>(j);
+        s.lowest_z = std::min(s.lowest_z, -quadrature::refined_max([&](double t) { return -evaluate_spline(sp, at + t).position.z; }, ts));
+        s.horizon_tilt = std::max(s.horizon_tilt, quadrature::refined_max(
+                                                      [&](double t) {
+                                                          const Frame_jet<double> f = evaluate_spline(sp, at + t);
+                                                          return std::asin(std::min(1.0, std::abs(f.u.z) / norm(f.u)));
+                                                      },
+                                                      ts));
     }
     s.length_over_chord = s.chord > 0 ? s.length / s.chord : 0;
     s.sweep_over_great_circle = s.great_circle > 0 ? s.sweep / s.great_circle : 0;

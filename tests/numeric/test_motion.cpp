@@ -569,3 +569,40 @@ TEST_CASE("sample of a spline: the whole motion in time, each sample with its se
     o.arith = "mpfr";
     CHECK_THROWS_AS(api::sample_spline(text, o), Input_error);
 }
+
+TEST_CASE("helix and helix-study: one quadrature pass over [0, theta_max], the frames those of the quadrature from 0", "[helix]") {
+    // (the eighth red team: each sample integrated from 0, samples x theta_max: helix --samples 10000 --theta-max 1000
+    // ran past 60 s, helix-study --theta-max 1000 42 s)
+    const Helix h{1.5, 0.7};
+    const Helix_rmdf_table table(h, -1, 60);
+    for (double th : {-0.7, 0.0, 1.0 / 64, 0.3, 1.0, pi, 17.25, 59.99}) {
+        Vec3<double> u, v, u1, v1;
+        helix_rmdf_quadrature(h, th, u, v);
+        table.frame(th, u1, v1);
+        CHECK(norm(u - u1) < 1e-11);
+        CHECK(norm(v - v1) < 1e-11);
+    }
+    // (the sizes the red team ran: about 0.4 s now, more than 100 s before; timed in no test)
+    const json in = api::helix_input(Helix{1, 0}, 1000, 10000);
+    const std::string study = api::helix_study(Helix{1, 0}, 1000, 1e-5);
+    CHECK(in["nodes"].size() == 10000);
+    CHECK(study.find("    64 ") != std::string::npos);
+}
+
+TEST_CASE("helix-study refuses a helix it cannot sample naming the options, not the nodes it generated", "[helix]") {
+    // (the eighth red team: --r 1e-6 --k 1e6 --theta-max 1000 blamed "nodes[1].u: not orthogonal")
+    // a helix so steep that its frames in double are not orthogonal to o: refused naming the option, not the nodes
+    try {
+        api::helix_study(Helix{1e-6, 1e6}, 1000, 1e-5);
+        FAIL("accepted");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "--k");
+    }
+    // a helix whose samples are no spline input: named by the options
+    try {
+        api::helix_study(Helix{1e-6, 1}, 1000, 1e-5);
+        FAIL("accepted");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "--r, --k, --theta-max");
+    }
+}

@@ -92,7 +92,8 @@ template <class T> void decompose_tangent(const Vec3<T>& t_i, Construction<T>& c
     c.s_i = t_i.x / tn;
     const Vec3<T> perp(zero, t_i.y / tn, t_i.z / tn);
     c.c_i = norm(perp);
-    c.f_i = perp / c.c_i;
+    // perp / c_i, whose first coordinate is 0 (no division for it)
+    c.f_i = Vec3<T>(zero, perp.y / c.c_i, perp.z / c.c_i);
     c.g_i = cross(i, c.f_i);  // (15)
 }
 
@@ -228,31 +229,48 @@ template <class T> void quartic_coefficients(const Beta_branch<T>& B, const Cons
     sol.A[2] = X * pure_times_complex(c.n2, B.cos_beta, B.sin_beta);
     sol.A[1] = sol.lambda_quarter * pure_times_complex(sol.w1, sol.cos_phi1, sol.sin_phi1);
     // (34)
-    sol.mu = four * dot(cross(sol.w1, sol.w2), i) / (w1i * w2g);
+    // (w1 x w2) . i = w1.y w2.z - w1.z w2.y, nonzero by Lemma 1 (w1 x w2 = |w| (n1 (n1 . i) - i) and
+    // w x i != 0), so equal to dot(cross(w1, w2), i) to the last bit
+    sol.mu = four * (sol.w1.y * sol.w2.z - sol.w1.z * sol.w2.y) / (w1i * w2g);
 }
 
 /// Step 3 (h): the Bezier control points (11) of r(t) = A(t) i A*(t).
+/// \pre A0 = i (18) and A1 . i > 0 (vect(A1) . i = 1 by (28), times a > 0 when balanced).
 template <class T> void control_points(Solution<T>& sol) {
     // (11), each sandwich in closed form: A i A* = sandwich_i(A), (A i B* + B i A*) / 2 = sandwich_i_bilinear(A, B)
-    const T two(2), four(4);
+    const T zero(0), two(2), four(4);
     const Quat<T>* A = sol.A;
-    sol.P[0] = sandwich_i(A[0]);
-    sol.P[1] = sandwich_i_bilinear(A[0], A[1]);
-    sol.P[2] = (two * sandwich_i_bilinear(A[0], A[2]) + four * sandwich_i(A[1])) / T(6);
+    // A0 = i: i i i* = i, and (i i A1* + A1 i i*) / 2 = vect(A1).  (+ 0 gives a zero coordinate the
+    // sign sandwich_i_bilinear(A0, A1) gives it, its terms 0 * A1.x being +0 when A1 . i > 0.)
+    sol.P[0] = Vec3<T>::i();
+    sol.P[1] = Vec3<T>(A[1].x, A[1].y + zero, A[1].z + zero);
+    sol.P[2] = (two * A[2].vect() + four * sandwich_i(A[1])) / T(6);  // (i i A2* + A2 i i*) / 2 = vect(A2)
     sol.P[3] = sandwich_i_bilinear(A[1], A[2]);
     sol.P[4] = sandwich_i(A[2]);
 }
 
+/// (A B)_{1,i}: the 1, i parts of the Hamilton product alone, by the product's own expressions
+/// (the same operations, so the same rounding, as part_1i(a * b)).
+template <class T> Quat<T> part_1i_of_product(const Quat<T>& a, const Quat<T>& b) {
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, T(0), T(0)};
+}
+
 /// Step 3 (i): the coefficients of W (14) that make (13) the RMDF: W0 = 1,
 /// W1 = (A0* A1)_{1,i}/|A0|^2, W2 = (A0* A1)_{1,i} (A1* A2)_{1,i} / |(A0* A1)_{1,i}|^2.
+/// \pre A0 = i (18), so that |A0|^2 = 1 and W1 = (A0* A1)_{1,i} = A1 . i - (A1)_1 i; and A1 . i > 0 (28).
 template <class T> void rmdf_coefficients(Solution<T>& sol) {
     using Q = Quat<T>;
     const Q* A = sol.A;
-    const Q a01 = part_1i(A[0].conj() * A[1]);
-    const Q a12 = part_1i(A[1].conj() * A[2]);
+    // (A0* A1)_{1,i} with A0* = -i: (A1.x, 0 - A1.w), the 0 - giving a zero the sign the product
+    // (-i) A1 gives it (its terms 0 * A1.x being +0 when A1 . i > 0)
+    const Q a01 = Q::complex(A[1].x, T(0) - A[1].w);
+    const Q a12 = part_1i_of_product(A[1].conj(), A[2]);
     sol.W[0] = Q::complex(T(1), T(0));
-    sol.W[1] = a01 / norm2(A[0]);
-    sol.W[2] = (a01 * a12) / norm2(a01);
+    sol.W[1] = a01;  // / |A0|^2 = 1
+    // a product of two complex numbers (1, i parts) is complex: only its 1, i parts are divided
+    const Q p = a01 * a12;
+    const T n01 = norm2(a01);
+    sol.W[2] = Q(p.w / n01, p.x / n01, p.y, p.z);
 }
 
 /// Beyond the paper (docs/derivations.md, 5): the Moebius reparametrization t -> a t / ((1 - t) + a t)
@@ -266,7 +284,7 @@ template <class T> void rmdf_coefficients(Solution<T>& sol) {
 /// ratio of exactly 4^j / 2, as symmetric configurations produce, are not on a threshold, where
 /// an estimate's rounding would decide.)  The choice of e is a choice between valid
 /// parametrizations, not a branch of the mathematics: it is made on an estimate and handed on
-/// through the decision log.
+/// through the decision log.  (The control points (11) of the scaled A are computed after it.)
 template <class T> void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
     using Tr = Scalar_traits<T>;
     int e = 0;
@@ -297,7 +315,6 @@ template <class T> void balance(int bi, Context<T>& ctx, Solution<T>& sol) {
     sol.W[1] = a * sol.W[1];
     sol.W[2] = a2 * sol.W[2];
     sol.mu = a * sol.mu;
-    control_points(sol);
 }
 
 /// Step 5: rho (44) with (45)-(47).  By (46), rho_1 > 0 iff k c_i + mu s_i > 0 iff k > q with
@@ -385,10 +402,13 @@ template <class T> void construct(const Standard_data<T>& d, Context<T>& ctx, Co
         sol.a_exponent = 0;
         sol.a = T(1);
         quartic_coefficients(B, c, sol);                                              // (a), (b), (d)-(g) and step 4: (24)-(34)
-        control_points(sol);                                                          // (h): (11)
         rmdf_coefficients(sol);                                                       // (i): (13), (14)
         if (opt.parametrization == Parametrization::balanced) balance(br, ctx, sol);  // beyond the paper
-        if (polar_distance(d, c, ctx, opt, B, sol)) ++c.count;                        // step 5: (44)-(47)
+        // step 5 before (h): k hangs on mu alone, and the control points of the final A need no
+        // decision (so the chain mu -> q -> k -> rho_1 starts as soon as mu is known)
+        const bool accepted = polar_distance(d, c, ctx, opt, B, sol);  // step 5: (44)-(47)
+        control_points(sol);                                           // (h): (11)
+        if (accepted) ++c.count;
     }
     c.log = ctx.log;
 }

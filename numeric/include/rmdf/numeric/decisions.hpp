@@ -26,6 +26,22 @@ public:
         sign_.fill(none);
         e_.fill(no_exponent);
     }
+    Decision_log(const Decision_log&) = default;
+    Decision_log(Decision_log&&) = default;
+    Decision_log& operator=(Decision_log&&) = default;
+    /// The copy every construction makes of its context's log (construct()): a run over double or
+    /// MPFR records no k and no candidate, so the texts are copied only when one of them is set
+    /// (an out-of-line string assignment per text would cost more than the signs).
+    Decision_log& operator=(const Decision_log& o) {
+        sign_ = o.sign_;
+        within_rounding_ = o.within_rounding_;
+        e_ = o.e_;
+        for (std::size_t b = 0; b < 2; ++b) {
+            if (!k_[b].empty() || !o.k_[b].empty()) k_[b] = o.k_[b];
+            if (!candidate_[b].empty() || !o.candidate_[b].empty()) candidate_[b] = o.candidate_[b];
+        }
+        return *this;
+    }
     void set(Branch b, int s) { sign_[static_cast<int>(b)] = s; }
     bool has(Branch b) const { return sign_[static_cast<int>(b)] != none; }
     int get(Branch b) const { return sign_[static_cast<int>(b)]; }
