@@ -47,12 +47,12 @@ Ends curve_ends(const Curve& c) {
     // large q); the frames (13) at the ends are R(q) R(B0), R(q) R(B1): the columns of R(q B0), R(q B1)
     const Integer_rotation rot(c.q);
     VR f0[3], f1[3];
-    rotation_columns(c.q * (c.A[0] * c.W[0].conj()), f0);
-    rotation_columns(c.q * (c.A[2] * c.W[2].conj()), f1);
+    rotation_columns({c.q, c.A[0], c.W[0].conj()}, f0);
+    rotation_columns({c.q, c.A[2], c.W[2].conj()}, f1);
     Ends e;
     const Rational K(c.compact() ? c.k : mpz_class(static_cast<unsigned long>(c.list.size() - 1)));
-    e.p0 = c.first() * Integer_rotation(c.q * c.A[0])(e_i);  // (rho_0 o(0): o = R(q A0) i)
-    e.p1 = c.last() * Integer_rotation(c.q * c.A[2])(e_i);
+    e.p0 = c.first() * Integer_rotation({c.q, c.A[0]})(e_i);  // (rho_0 o(0): o = R(q A0) i)
+    e.p1 = c.last() * Integer_rotation({c.q, c.A[2]})(e_i);
     e.o0 = f0[0];
     e.u0 = f0[1];
     e.v0 = f0[2];

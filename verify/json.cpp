@@ -1,6 +1,7 @@
 #include "rmdf/verify/json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -92,6 +93,12 @@ bool operator==(const Jv& a, const Jv& b) {
     }
 }
 
+std::string double_text(double x) {
+    char buf[64];
+    char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, x);  // (the serializer's own, dump_float)
+    return std::string(buf, end);
+}
+
 namespace {
 
 /// Builds Jv values from nlohmann's SAX events, refusing what a certificate may not hold.
@@ -104,7 +111,11 @@ public:
     bool boolean(bool b) override { return value(Jv::of(b)); }
     bool number_integer(number_integer_t v) override { return value(Jv::number(std::to_string(v))); }
     bool number_unsigned(number_unsigned_t v) override { return value(Jv::number(std::to_string(v))); }
-    bool number_float(number_float_t, const string_t& s) override { return value(Jv::number(s)); }
+    // a number with a fraction or an exponent is the double it denotes (what every JSON reader takes it
+    // for), written as nlohmann writes that double: "-0.002489552872116868" (Python's shortest) and
+    // "-0.0024895528721168682" (nlohmann's) are one number, with one digest (the certifier writes
+    // nlohmann's text, so its certificates read as written)
+    bool number_float(number_float_t x, const string_t& s) override { return value(Jv::number(std::isfinite(x) ? double_text(x) : s)); }
     bool string(string_t& s) override {
         if (s.size() > Jv::max_string) return fail("a string longer than " + std::to_string(Jv::max_string) + " bytes");
         if (s.find('\0') != std::string::npos) return fail("a string holding the character U+0000 (other readers end the text there)");

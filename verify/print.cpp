@@ -91,6 +91,10 @@ int verify_main(int argc, const char* const* argv) {
                 "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
                 "written.  With --json, every\n"
                 "outcome is one JSON object on stdout.\n");
+            if (std::fflush(stdout) != 0 || std::ferror(stdout)) {  // (as below: the help must have arrived too)
+                std::fprintf(stderr, "rmdf: standard output: cannot be written: %s\n", std::strerror(errno ? errno : EIO));
+                return verify_write_failed;
+            }
             return verify_valid;
         } else if (file.empty() && (s == "-" || s.empty() || s[0] != '-')) file = s;
         else if (usage.empty()) usage = "unexpected argument \"" + s + "\"";

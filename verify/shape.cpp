@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/numeric/quadrature.hpp"
 #include "segment.hpp"
 
 namespace rmdf {
@@ -19,11 +20,6 @@ namespace {
 using D3 = std::array<double, 3>;
 using DQ = std::array<double, 4>;
 
-constexpr double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                          0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                          0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
-
 DQ dq(const QR& q) { return {q.w.get_d(), q.x.get_d(), q.y.get_d(), q.z.get_d()}; }
 DQ mul(const DQ& a, const DQ& b) {
     return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
@@ -34,7 +30,24 @@ DQ operator+(const DQ& a, const DQ& b) { return {a[0] + b[0], a[1] + b[1], a[2] 
 double n2(const DQ& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]; }
 D3 vect(const DQ& a) { return {a[1], a[2], a[3]}; }
 double dot(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len(const D3& a) { return std::sqrt(dot(a, a)); }
+/// |a| without underflow or overflow of |a|^2 (a scene scaled by 1e-200 or 1e200 measures as it would
+/// at size 1): the scaled form (std::hypot) runs only where a . a leaves the normal range.
+double len(const D3& a) {
+    const double n2 = dot(a, a);
+    if (n2 > 0x1p-1000 && n2 < 0x1p1000) return std::sqrt(n2);
+    return std::hypot(a[0], a[1], a[2]);
+}
+D3 unit(const D3& a) {
+    const double l = len(a);
+    return {a[0] / l, a[1] / l, a[2] / l};
+}
+/// The cosine of the angle between a and b, clamped to [-1, 1]; formed from the unit vectors where
+/// the product |a| |b| leaves the normal range.
+double cos_between(const D3& a, const D3& b) {
+    const double ll = len(a) * len(b);
+    const double c = ll > 0x1p-1000 && ll < 0x1p1000 ? dot(a, b) / ll : dot(unit(a), unit(b));
+    return std::max(-1.0, std::min(1.0, c));
+}
 
 /// A witness curve in double: its coefficients, the rotation R(q) as a matrix, rho's compact form.
 struct Dcurve {
@@ -128,7 +141,7 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
         if (k + 1 < keys.size()) {
             const D3 d{keys[k + 1][0] - keys[k][0], keys[k + 1][1] - keys[k][1], keys[k + 1][2] - keys[k][2]};
             chord += len(d);
-            great += std::acos(std::max(-1.0, std::min(1.0, dot(keys[k], keys[k + 1]) / (len(keys[k]) * len(keys[k + 1])))));
+            great += std::acos(cos_between(keys[k], keys[k + 1]));
         }
     }
     double lowest = lowest_key;
@@ -143,17 +156,22 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
         if (c.k > (mpz_class(1) << 40)) return Jv();
         const Dcurve d(c);
         D3 pos, vel, d_o, u;
-        for (int h = 0; h < 2; ++h)
-            for (int q = 0; q < 8; ++q) {
-                d.eval(0.5 * h + 0.25 * (gx[q] + 1), pos, vel, d_o, u);
-                length += 0.25 * gw[q] * len(vel);
-                sweep += 0.25 * gw[q] * len(d_o);
-            }
-        for (int q = 0; q <= 64; ++q) {
-            d.eval(q / 64.0, pos, vel, d_o, u);
-            lowest = std::min(lowest, pos[2]);
-            tilt = std::max(tilt, std::asin(std::min(1.0, std::abs(u[2]) / len(u))));
-        }
+        const quadrature::Values<2> m = quadrature::integrate<2>(
+            [&](double t) {
+                d.eval(t, pos, vel, d_o, u);
+                return quadrature::Values<2>{len(vel), len(d_o)};
+            },
+            d.k);
+        length += m[0];
+        sweep += m[1];
+        const std::vector<double> ts = quadrature::samples(d.k);
+        lowest = std::min(lowest, -quadrature::refined_max([&](double t) { return d.eval(t, pos, vel, d_o, u), -pos[2]; }, ts));
+        tilt = std::max(tilt, quadrature::refined_max(
+                                  [&](double t) {
+                                      d.eval(t, pos, vel, d_o, u);
+                                      return std::asin(std::min(1.0, std::abs(u[2]) / len(u)));
+                                  },
+                                  ts));
     }
     // (a key's own height, evaluated again, may come out an ulp below it: that is no dip)
     const double below = lowest_key - lowest > 1e-12 * std::max(1.0, std::abs(lowest_key)) ? lowest_key - lowest : 0.0;
@@ -172,28 +190,39 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
 
 Jv deviations(const Jv& w, const D3& pi, const D3& pf) {
     Jv out = Jv::array();
-    D3 n{pi[1] * pf[2] - pi[2] * pf[1], pi[2] * pf[0] - pi[0] * pf[2], pi[0] * pf[1] - pi[1] * pf[0]};
-    const double nn = len(n);
+    auto cross = [](const D3& a, const D3& b) { return D3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+    D3 n = cross(pi, pf);
+    double nn = len(n);
+    if (!(nn > 0x1p-900) && len(pi) > 0 && len(pf) > 0) {  // (tiny or huge keys: the normal of their unit vectors)
+        n = cross(unit(pi), unit(pf));
+        nn = len(n);
+    }
     const Jv* curves = w.find("curves");
     if (!(nn > 0) || !curves) return out;
     for (double& x : n) x /= nn;
     for (std::size_t m = 0; m < curves->items.size(); ++m) {
         const Dcurve d(curve_at(curves->items[m], "curves[" + std::to_string(m) + "]"));
-        double worst = 0;
-        for (int q = 0; q <= 64; ++q) worst = std::max(worst, std::abs(dot(d.o_at(q / 64.0), n)));
-        out.push(measure_number(worst));
+        const std::vector<double> ts = quadrature::samples(0);
+        out.push(measure_number(quadrature::refined_max([&](double t) { return std::abs(dot(d.o_at(t), n)); }, ts)));
     }
     return out;
 }
 
-bool same_measures(const Jv& rec, const Jv& der, std::string& why) {
+namespace {
+/// The measures of annotations.shape that are lengths (compared relative to the scene, the keys' chord).
+bool is_length(const std::string& name) {
+    return name == "length" || name == "chord" || name == "lowest_key_z" || name == "lowest_z" || name == "below_lowest_key";
+}
+}  // namespace
+
+bool same_measures(const Jv& rec, const Jv& der, std::string& why, double scale) {
     if (rec.kind != der.kind) {
         why = "is " + brief(rec) + ", the checker measures " + brief(der);
         return false;
     }
     if (der.is(Jv::Kind::number)) {
         const double a = std::strtod(rec.text.c_str(), nullptr), b = std::strtod(der.text.c_str(), nullptr);
-        if (std::abs(a - b) <= shape_tolerance * std::max(1.0, std::abs(b))) return true;
+        if (std::abs(a - b) <= shape_tolerance * std::max(scale, std::abs(b))) return true;
         why = "is " + rec.text + ", the checker measures " + der.text + " on the witness";
         return false;
     }
@@ -202,9 +231,12 @@ bool same_measures(const Jv& rec, const Jv& der, std::string& why) {
             why = "holds other measures than " + brief(der, 120);
             return false;
         }
+        // a length relative to the scene (the chord of the keys, as measured here), whatever its units
+        const Jv* chord = der.find("chord");
+        const double scene = chord && chord->is(Jv::Kind::number) ? std::strtod(chord->text.c_str(), nullptr) : 0;
         for (const auto& m : der.members) {
             const Jv* r = rec.find(m.first);
-            if (!r || !same_measures(*r, m.second, why)) {
+            if (!r || !same_measures(*r, m.second, why, is_length(m.first) && scene > 0 ? scene : scale)) {
                 why = m.first + ": " + (r ? why : "missing");
                 return false;
             }
@@ -217,7 +249,7 @@ bool same_measures(const Jv& rec, const Jv& der, std::string& why) {
             return false;
         }
         for (std::size_t k = 0; k < der.items.size(); ++k)
-            if (!same_measures(rec.items[k], der.items[k], why)) {
+            if (!same_measures(rec.items[k], der.items[k], why, scale)) {
                 why = "[" + std::to_string(k) + "] " + why;
                 return false;
             }

@@ -109,7 +109,9 @@ void say_checked(Verification& v, std::size_t nodes, std::size_t free_rolls, boo
     v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" +
                         std::to_string(exact_signs) + " signs decided in the exact tower)");
     v.checked.push_back("joints: " + std::to_string(joint_count) + ", position and frame compared exactly, the tangent gap bounded");
-    v.checked.push_back("annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9");
+    v.checked.push_back(
+        "annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9 (lengths relative to "
+        "the keys' chord)");
     v.checked.push_back(other_picks.empty()
                             ? std::string("branch picks: where a segment has two interpolants, the one of least great-circle deviation")
                             : "branch picks: " + joined(other_picks) + ": the witness's picks, and the motion is certified as picked");
@@ -165,6 +167,12 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     long fork = -1;
     std::vector<std::string> other_picks;  // the forks where the witness picked the branch of larger deviation
     long exact_signs = 0;
+    struct Measure {
+        const Jv* recorded;
+        Jv derived;
+        std::string path;
+    };
+    std::vector<Measure> measures;
     std::size_t j = 0;
     for (; j < n_max; ++j) {
         const std::string w = "witness.segments[" + std::to_string(j) + "]", a = "annotations.segments[" + std::to_string(j) + "]";
@@ -182,9 +190,9 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         Lazy_arena arena;
         const Lazy_arena::Scope scope(arena);
         const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], as, w, a, v.checked);
-        // the great-circle deviation of each verified curve, measured again
-        const Jv devs = deviations(wsegs.items[j], key_of(spline.nodes[j][0]), key_of(spline.nodes[j + 1][0]));
-        check_measures(rd, rd.member(as, a, "deviations"), devs, a + ".deviations");
+        // the great-circle deviation of each verified curve, measured again (compared after the claims)
+        measures.push_back({&rd.member(as, a, "deviations"), deviations(wsegs.items[j], key_of(spline.nodes[j][0]), key_of(spline.nodes[j + 1][0])),
+                            a + ".deviations"});
         exact_signs += arena.exact_signs();
         segments.push(Jv::object({{"parsed", parsed_of(st.in)}, {"claims", r.claims}, {"verdict", Jv::string_value(r.verdict)}}));
         // a verdict other than proved is a fact about the statement only when this segment's data are
@@ -222,7 +230,7 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
             rd.integer(rd.member(wsegs.items[j], w, "chosen"), w + ".chosen", 0, static_cast<long long>(r.curves.size()) - 1));
         if (r.curves.size() == 2) {
             fork = static_cast<long>(j);
-            const std::string note = larger_deviation_pick(j, devs, r.curves[chosen].branch, r.curves[1 - chosen].branch, chosen);
+            const std::string note = larger_deviation_pick(j, measures.back().derived, r.curves[chosen].branch, r.curves[1 - chosen].branch, chosen);
             if (!note.empty()) other_picks.push_back(note);
         }
         const Ends& e = r.ends[chosen];
@@ -241,14 +249,16 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
     }
     if (wsegs.items.size() != j)
         rd.reject("witness.segments", "holds " + std::to_string(wsegs.items.size()) + " segments, the checker derives " + std::to_string(j));
-    // the motion's shape, measured again on the verified witness (when the witness holds the whole motion)
+    compare(rd, rd.member(root, "certificate", "segments"), segments, "segments");
+    compare(rd, rd.member(root, "certificate", "joints"), joints, "joints");
+    // the segments' deviations and the motion's shape, measured again on the verified witness (when the
+    // witness holds the whole motion; after the claims, so that a wrong verdict is the first failure named)
+    for (const Measure& m : measures) check_measures(rd, *m.recorded, m.derived, m.path);
     {
         std::vector<std::array<double, 3>> keys;
         for (const auto& node : spline.nodes) keys.push_back(key_of(node[0]));
         check_measures(rd, rd.member(ann, "annotations", "shape"), shape_measures(wsegs, keys), "annotations.shape");
     }
-    compare(rd, rd.member(root, "certificate", "segments"), segments, "segments");
-    compare(rd, rd.member(root, "certificate", "joints"), joints, "joints");
     Jv all = Jv::array();
     for (const Jv& s : segments.items) all.push(Jv::object({{"verdict", *s.find("verdict")}}));
     for (const Jv& c : joints.items) all.push(Jv::object({{"verdict", *c.find("verdict")}}));

@@ -364,3 +364,31 @@ TEST_CASE("audit-track about a target away from the origin: on axis, and pi of e
     // the line of sight along the image x-axis: the camera at (0, 5, 0) with X = (0, 1, 0)
     CHECK(field_of("1,0,5,0,0.5,0.5,0.5,0.5\n") == "track sample 2.rotation");
 }
+
+TEST_CASE("audit-track: positions whose distance from the target exceeds the largest double are measured by their direction", "[track]") {
+    // (the eighth red team: p = (1.7e308, 0, 1.7e308) has |p| = inf, and p / |p| = 0 read "in view, 0 rad off axis")
+    const std::string huge = read_file_limited(source_dir() + "/tests/data/redteam/K2_track_beyond_the_largest_norm.csv");
+    // the same track 1e300 times smaller: the same directions from the target, so the same angles
+    std::istringstream in(huge);
+    std::string line, small;
+    std::getline(in, line);
+    small = line + "\n";
+    while (std::getline(in, line)) {
+        double v[8];
+        REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5, v + 6, v + 7) == 8);
+        char b[400];
+        std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[0], v[1] * 1e-300, v[2] * 1e-300, v[3] * 1e-300, v[4], v[5],
+                      v[6], v[7]);
+        small += b;
+    }
+    const Track_audit a = api::audit_track(huge, "csv", 0.4, "", ""), b = api::audit_track(small, "csv", 0.4, "", "");
+    REQUIRE(b.max_off_axis > 0.4);  // (the scaled-down track is off axis: its camera does not look at the origin)
+    CHECK(std::abs(a.max_off_axis - b.max_off_axis) < 1e-12);
+    CHECK(!a.keeps_target_in_view);
+    CHECK(std::abs(a.total_excess - b.total_excess) < 1e-12);
+    // a target as far on the other side: p - target itself overflows, finite points both
+    const Track_audit c = api::audit_track(small, "csv", 0.4, "", "", Vec3<double>(-1.7e8, 0, -1.7e8));
+    const Track_audit d = api::audit_track(huge, "csv", 0.4, "", "", Vec3<double>(-1.7e308, 0, -1.7e308));
+    REQUIRE(c.max_off_axis > 0);
+    CHECK(std::abs(c.max_off_axis - d.max_off_axis) < 1e-9);
+}

@@ -22,7 +22,7 @@ std::string why(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("checker's JSON: numbers keep their literal text, members their order", "[verify][json]") {
+TEST_CASE("checker's JSON: an integer keeps its literal text, a double is the one it denotes, members keep their order", "[verify][json]") {
     Jv v;
     std::string error;
     REQUIRE(parse_json_strict(R"({"b": 2, "a": 2.0, "c": "2", "d": [1e0, -0]})", v, error));
@@ -32,8 +32,17 @@ TEST_CASE("checker's JSON: numbers keep their literal text, members their order"
     CHECK(v.find("b")->text == "2");
     CHECK(v.find("a")->text == "2.0");
     CHECK(v.find("c")->is(Jv::Kind::string));
-    CHECK(v.find("d")->items[0].text == "1e0");
-    CHECK(v.find("d")->items[1].text == "0");  // (the integer -0 is 0, as nlohmann reads and writes it)
+    CHECK(v.find("d")->items[0].text == "1.0");  // (the double 1, as nlohmann writes it)
+    CHECK(v.find("d")->items[1].text == "0");    // (the integer -0 is 0, as nlohmann reads and writes it)
+    // Python's shortest text and nlohmann's of one double read alike; a neighbouring double does not
+    Jv a, b, c;
+    REQUIRE(parse_json_strict("[-0.002489552872116868]", a, error));
+    REQUIRE(parse_json_strict("[-0.0024895528721168682]", b, error));
+    REQUIRE(parse_json_strict("[-0.0024895528721168686]", c, error));
+    CHECK(a == b);
+    CHECK(canonical(a) == canonical(b));
+    CHECK(a.items[0].text == nlohmann::json(-0.002489552872116868).dump());
+    CHECK_FALSE(c == b);
 }
 
 TEST_CASE("checker's JSON: what another reader would read differently is refused, with a reason", "[verify][json]") {

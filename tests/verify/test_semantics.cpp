@@ -9,6 +9,9 @@
 // UTF-8) and --json output for failures that quote such text.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cstring>
+
 #include "redteam.hpp"
 #include "../support.hpp"
 #include "certificates.hpp"
@@ -412,14 +415,16 @@ TEST_CASE("semantics: a spline is left undecided only by what its statement dete
 TEST_CASE("semantics: a witness curve written with thousands of bits cannot make a verdict undecided", "[semantics]") {
     // G1 (the fourth outside red team): A1's w, y, z moved by a rational of ~3000 bits and size ~2^-60, vect(A2) = A1 i
     // A1* again, W from A, every derived field completed and the digests recomputed: the interpolation misses move by
-    // 1e-18, but |A(t)|^2's Sturm sequence passes the exact stage's bound, so r-nonvanishing is undecided -- of the
-    // witness's numbers, not of the statement (a spline fully keyed, and the same data as a segment, both proved)
+    // 1e-18, but |A(t)|^2's Sturm sequence passes the exact stage's bound, so r-nonvanishing was undecided -- of the
+    // witness's numbers, not of the statement (a spline fully keyed, and the same data as a segment, both proved).
+    // The subdivision of the Bernstein form past the Sturm bound now decides it: the checker derives "proved" and
+    // the certificate's "undecided" is rejected
     for (const char* f : {"G1_spline_undecided_by_long_numbers.json", "G1_segment_undecided_by_long_numbers.json"}) {
         INFO(f);
         const Verification v = verify_certificate(redteam(f));
-        REQUIRE(v.status == Verification::Status::cannot_verify);
-        CHECK(v.undecidable.find("r-nonvanishing") != std::string::npos);
-        CHECK(v.undecidable.find("would rest on the witness") != std::string::npos);
+        REQUIRE(v.status == Verification::Status::invalid);
+        REQUIRE(!v.failures.empty());
+        CHECK(v.failures.front().find("r-nonvanishing.verdict: is \"undecided\", the checker derives \"proved\"") != std::string::npos);
     }
     for (const char* f : {"G1_spline_honest_proved.json", "G1_segment_honest_proved.json"}) {
         INFO(f);
@@ -596,4 +601,156 @@ TEST_CASE("semantics: an audit's budgets: numbers of at most 4096 bits, a Moebiu
         }
     CHECK(seen);
     CHECK(verify_certificate(a.dump(2) + "\n").ok());
+}
+
+TEST_CASE("semantics: a spline's shape is scale-free, a forged length of a small scene is rejected, a subnormal scene is bad input", "[semantics]") {
+    // the scheme is scale-free: the orbit's keys times 1e-200 (or 1e200) must measure as the orbit,
+    // lengths times the scale and angles equal (the squares of 1e-200 underflow: the certificate said
+    // length 0, chord 0, great circle 0 under the checked banner, and a length of 1e-10 passed as
+    // within 1e-9 of 2e-199)
+    const json orbit = json::parse(text_of("examples/orbit_free.json"));
+    auto scaled = [&](double s) {
+        json j = orbit;
+        for (json& n : j["nodes"])
+            for (json& x : n["p"]) x = x.get<double>() * s;
+        return j.dump();
+    };
+    const json base = api::certify(orbit.dump(), api::Options{}).certificate["annotations"]["shape"];
+    REQUIRE(base.is_object());
+    for (const double s : {1e-200, 1e200}) {
+        INFO("scale " << s);
+        const json c = api::certify(scaled(s), api::Options{}).certificate;
+        REQUIRE(verify_certificate(c.dump()).ok());
+        const json& sh = c["annotations"]["shape"];
+        REQUIRE(sh.is_object());
+        for (const char* f : {"length", "chord", "lowest_z"}) CHECK(std::abs(sh[f].get<double>() / s / base[f].get<double>() - 1) < 1e-6);
+        for (const char* f : {"great_circle", "sweep", "length_over_chord", "sweep_over_great_circle", "horizon_tilt"})
+            CHECK(std::abs(sh[f].get<double>() - base[f].get<double>()) < 1e-6);
+        for (const json& seg : c["annotations"]["segments"]) CHECK(!seg["deviations"].empty());
+        if (s < 1) {
+            json forged_length = c;
+            forged_length["annotations"]["shape"]["length"] = 1e-10;                        // (within an absolute 1e-9 of 2e-199)
+            const Verification v = verify_certificate(reseal_plain(to_jv(forged_length)));  // (digests recomputed, nothing completed)
+            CHECK(v.status == Verification::Status::invalid);
+            CHECK((!v.failures.empty() && v.failures.front().find("annotations.shape: length") != std::string::npos));
+        }
+    }
+    try {
+        api::certify(scaled(1e-320), api::Options{});
+        FAIL("a scene of subnormal keys was certified");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "nodes[0].p");
+        CHECK(std::string(e.what()).find("scale the scene") != std::string::npos);
+    }
+}
+
+TEST_CASE("semantics: a double is the number it denotes: another writer's text of the same doubles keeps the digests, another double does not",
+          "[semantics]") {
+    // Python writes -0.002489552872116868 where nlohmann wrote -0.0024895528721168682 (the same double):
+    // rmdf.verify(rmdf.certify(...)) said "edited after the certificate was written".  Rewritten here
+    // with %.17e (a third text for each double) the certificate must stay valid; one double moved
+    // by an ulp must not
+    const std::string cert = segment_certificate(text_of("examples/example2.json")).dump(2);
+    std::string rewritten, moved;
+    std::size_t floats = 0;
+    bool moved_one = false;
+    for (std::size_t i = 0; i < cert.size();) {
+        // a JSON number outside strings: [-]digit... with '.' or 'e'
+        const bool in_string = std::count(cert.begin(), cert.begin() + static_cast<long>(i), '"') % 2 == 1;
+        const char c = cert[i];
+        if (!in_string && (c == '-' || (c >= '0' && c <= '9')) && i > 0 && (cert[i - 1] == ' ' || cert[i - 1] == '[' || cert[i - 1] == ':')) {
+            std::size_t j = i + 1;
+            while (j < cert.size() && std::strchr("0123456789.eE+-", cert[j])) ++j;
+            const std::string lit = cert.substr(i, j - i);
+            if (lit.find_first_of(".eE") != std::string::npos) {
+                const double x = std::strtod(lit.c_str(), nullptr);
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "%.17e", x);
+                rewritten += buf;
+                if (!moved_one && x != 0) {
+                    std::snprintf(buf, sizeof buf, "%.17e", std::nextafter(x, 2 * x));
+                    moved_one = true;
+                }
+                moved += buf;
+                ++floats;
+            } else {
+                rewritten += lit;
+                moved += lit;
+            }
+            i = j;
+            continue;
+        }
+        rewritten += c;
+        moved += c;
+        ++i;
+    }
+    REQUIRE(floats > 20);
+    CHECK(rewritten != cert);
+    const Verification same = verify_certificate(rewritten);
+    INFO((same.failures.empty() ? std::string() : same.failures.front()));
+    CHECK(same.ok());
+    const Verification other = verify_certificate(moved);
+    CHECK(other.status == Verification::Status::invalid);
+}
+
+TEST_CASE("semantics: a spline's checked length and lowest point are the curve's, inside rho's boundary layer too", "[semantics]") {
+    // L1 (the ninth outside red team): two keys and a t_i 3.5e-5 rad from radial, k = 129135: rho falls
+    // from 30 to 3.2 within t ~ 1e-4, which a Gauss rule with nodes from t = 0.0099 never saw (length
+    // 18.25 recorded and checked, "0.662 x the chord"; the curve's is 45.05).  Reference: the polyline
+    // through 200,001 points of the double run's curve, graded as t = s^4 towards the layer
+    const std::string text = redteam("L1_spline_boundary_layer.json");
+    const json c = api::certify(text, api::Options{}).certificate;
+    REQUIRE(verify_certificate(c.dump()).ok());
+    const json& sh = c["annotations"]["shape"];
+    const std::vector<Spline_segment<double>> sp = api::spline(text, api::Options{});
+    REQUIRE(sp.size() == 1);
+    double length = 0, lowest = HUGE_VAL;
+    Vec3<double> last = evaluate_spline(sp, 0.0).position;
+    for (int q = 1; q <= 200000; ++q) {
+        const double s = q / 200000.0;
+        const Vec3<double> p = evaluate_spline(sp, s * s * s * s).position;
+        length += norm(p - last);
+        lowest = std::min(lowest, p.z);
+        last = p;
+    }
+    INFO("recorded length " << sh["length"] << ", polyline " << length << "; lowest_z " << sh["lowest_z"] << ", sampled " << lowest);
+    CHECK(std::abs(sh["length"].get<double>() - length) < 1e-6 * length);
+    CHECK(sh["length_over_chord"].get<double>() > 1);
+    CHECK(sh["lowest_z"].get<double>() <= lowest + 1e-9);
+    CHECK(sh["lowest_z"].get<double>() >= lowest - 1e-6);
+}
+
+TEST_CASE("semantics: a spline's checked lowest point, tilt and deviations are the curve's extremes, between the samples too", "[semantics]") {
+    // M1 (the tenth outside red team): a dip of 1e-4 below the lowest key between t = 32/64 and 33/64,
+    // where both samples lie above it, recorded as 0; a tilt 8e-3 rad and a deviation 1e-3 above their
+    // largest samples.  Reference: 100,001 points of the double run's curves
+    for (const char* f : {"M1_dip_missed.json", "M1_tilt_missed.json", "M1_dev_missed.json"}) {
+        INFO(f);
+        const std::string text = redteam(f);
+        const json c = api::certify(text, api::Options{}).certificate;
+        REQUIRE(verify_certificate(c.dump()).ok());
+        const json& sh = c["annotations"]["shape"];
+        const std::vector<Spline_segment<double>> sp = api::spline(text, api::Options{});
+        const Spline_input in = read_spline(parse_json_keeping_numbers(text));
+        double lowest = HUGE_VAL, tilt = 0;
+        for (std::size_t j = 0; j < sp.size(); ++j) {
+            auto key = [&](std::size_t k) { return evaluate_vector_double(in.nodes[k][0], "p"); };
+            const Vec3<double> n = cross(key(j), key(j + 1)) / norm(cross(key(j), key(j + 1)));
+            double dev = 0;
+            for (int q = 0; q <= 100000; ++q) {
+                const Frame_jet<double> x = evaluate_spline(sp, static_cast<double>(j) + q / 100000.0);
+                lowest = std::min(lowest, x.position.z);
+                tilt = std::max(tilt, std::asin(std::min(1.0, std::abs(x.u.z) / norm(x.u))));
+                dev = std::max(dev, std::abs(dot(x.position / norm(x.position), n)));
+            }
+            const json& devs = c["annotations"]["segments"][j]["deviations"];
+            const double recorded = devs[c["witness"]["segments"][j]["chosen"].get<std::size_t>()].get<double>();
+            CHECK(recorded >= dev - 1e-9);
+            CHECK(recorded <= dev + 1e-6);
+        }
+        CHECK(sh["lowest_z"].get<double>() <= lowest + 1e-9);
+        CHECK(sh["lowest_z"].get<double>() >= lowest - 1e-6);
+        CHECK(sh["horizon_tilt"].get<double>() >= tilt - 1e-9);
+        CHECK(sh["horizon_tilt"].get<double>() <= tilt + 1e-6);
+    }
 }

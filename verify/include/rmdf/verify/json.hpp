@@ -1,7 +1,9 @@
 // The checker's JSON: a strict reader and the canonical text of a value.
 //
-// A certificate is read once into Jv values: every number keeps its literal text (so "2" and "2.0"
-// and "2" as a string are three different things), object members keep their order, and a
+// A certificate is read once into Jv values: an integer keeps its literal text, a number with a
+// fraction or an exponent is the double it denotes, written as nlohmann writes it (double_text: a
+// reader that writes doubles its own way, as Python does, changes no digest); "2" and "2.0" and "2"
+// as a string are three different things; object members keep their order, and a
 // duplicate key, a nesting deeper than max_depth, a text larger than max_bytes, a string longer
 // than max_string, an object of more than max_members members, more than max_values values,
 // invalid UTF-8, a byte-order mark or a NUL (raw, or as the escape \u0000 in a string: other
@@ -55,6 +57,9 @@ inline bool operator!=(const Jv& a, const Jv& b) { return !(a == b); }
 
 /// Reads `text`; false (with `error` set to a one-line reason) when it is not such JSON.
 bool parse_json_strict(const std::string& text, Jv& out, std::string& error);
+
+/// A finite double as nlohmann::json::dump() writes it (its shortest-form serializer).
+std::string double_text(double x);
 
 /// The compact text with keys sorted (nlohmann::json::dump()'s bytes for the same value).
 std::string canonical(const Jv& v);
