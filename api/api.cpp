@@ -495,7 +495,32 @@ Resolved_spline resolve_spline_in_double(const std::string& text, const Options&
     Resolved_spline r;
     r.in = read_spline(parse_json_keeping_numbers(text));
     r.resolved = r.in;
+    // a spline's choices (free rolls, t_i, branches) and its shape are made in double: a key whose
+    // coordinates are subnormal has lost its digits there (orbit keys times 1e-320 came out "no
+    // interpolant"); the scheme is scale-free, so the user can scale the scene
+    double nearest = HUGE_VAL, farthest = 0;
+    std::size_t near_node = 0, far_node = 0;
+    for (std::size_t k = 0; k < r.in.nodes.size(); ++k) {
+        const std::string f = "nodes[" + std::to_string(k) + "].p";
+        const double d = norm(evaluate_vector_double(r.in.nodes[k][0], f));
+        if (d > 0 && !(d >= 1e-300 && d <= 1e300)) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.3g", d);
+            throw Input_error(f, std::string("|p| = ") + buf +
+                                     " is outside [1e-300, 1e300], where a spline's choices, made in double, lose their digits (scale the scene)");
+        }
+        if (d > 0 && d < nearest) nearest = d, near_node = k;
+        if (d > farthest) farthest = d, far_node = k;
+    }
     if (!r.in.has_free()) return r;
+    // distances 60 decades apart: the search for the free parameters takes seconds (1e300 apart: 9.5 s)
+    if (farthest > 1e60 * nearest) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "|p| = %.3g is below 1e-60 times |nodes[%zu].p| = %.3g", nearest, far_node, farthest);
+        throw Input_error(
+            "nodes[" + std::to_string(near_node) + "].p",
+            std::string(buf) + ": a spline with free rolls or t_i spans at most 60 decades of distance (key them, or split the motion)");
+    }
     Motion_freedom m;
     for (std::size_t k = 0; k < r.in.nodes.size(); ++k) {
         const std::string f = "nodes[" + std::to_string(k) + "]";

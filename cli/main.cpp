@@ -61,12 +61,23 @@ int main(int argc, char** argv) {
             return exit_usage;
         }
     }
+    // what went to standard output must have arrived there (a full disk, a closed pipe): else the
+    // command failed, whatever it computed -- its help and version too
+    auto arrived = [](int code) {
+        if (code != exit_write_failed) try {
+                finish_stdout();
+            } catch (const Write_error& e) {
+                std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
+                return static_cast<int>(exit_write_failed);
+            }
+        return code;
+    };
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return arrived(app.exit(e));
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return arrived(app.exit(e));
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());
         return exit_usage;
@@ -85,13 +96,5 @@ int main(int argc, char** argv) {
     else if (helix->parsed()) code = run_helix(o);
     else if (study->parsed()) code = run_helix_study(o);
     else if (exp->parsed()) code = run_export(o);
-    // what went to standard output must have arrived there (a full disk, a closed pipe): else the
-    // command failed, whatever it computed
-    if (code != exit_write_failed) try {
-            finish_stdout();
-        } catch (const Write_error& e) {
-            std::fprintf(stderr, "rmdf: %s\n", one_line(e.what()).c_str());
-            return exit_write_failed;
-        }
-    return code;
+    return arrived(code);
 }

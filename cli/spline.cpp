@@ -7,8 +7,9 @@ namespace rmdf::cli {
 namespace {
 void helix_options(CLI::App* sc, Options& o) {
     sc->add_option("--r", o.helix_r, "radius R")->check(finite_range(1e-6, 1e6));
-    sc->add_option("--k", o.helix_k, "pitch K")->check(finite_range(-1e6, 1e6));
-    sc->add_option("--theta-max", o.theta_max, "last angle")->check(finite_range(1e-6, 1e3));
+    sc->add_option("--k", o.helix_k, "pitch K (|K| / R at most 1e6)")->check(finite_range(-1e6, 1e6));
+    sc->add_option("--theta-max", o.theta_max, "last angle (the cost grows with it: one quadrature pass over [0, theta-max])")
+        ->check(finite_range(1e-6, 1e3));
 }
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -111,13 +112,22 @@ std::vector<double> floats(const tinygltf::Model& m, int index, int components, 
     const tinygltf::BufferView& bv = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
     if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size()) throw Input_error(f, "buffer index out of range");
     const std::vector<unsigned char>& b = m.buffers[static_cast<std::size_t>(bv.buffer)].data;
-    const std::size_t stride = bv.byteStride ? bv.byteStride : 4u * static_cast<std::size_t>(components);
-    const std::size_t off = bv.byteOffset + a.byteOffset;
+    const std::string fv = "gltf.bufferViews[" + std::to_string(a.bufferView) + "]";
+    // every sum and product below is checked before it is formed: the offsets, lengths and counts are the file's
+    // 64-bit numbers, and a sum that wraps round 2^64 would pass a plain bounds check
+    if (bv.byteOffset > b.size() || bv.byteLength > b.size() - bv.byteOffset) throw Input_error(fv, "runs past its buffer");
+    const std::size_t element = 4u * static_cast<std::size_t>(components);
+    const std::size_t stride = bv.byteStride ? bv.byteStride : element;
+    if (stride < element)
+        throw Input_error(fv + ".byteStride", std::to_string(stride) + " is less than the " + std::to_string(element) + "-byte element of " + f);
     if (a.count == 0) throw Input_error(f, "is empty");
-    const std::size_t last = off + stride * (a.count - 1) + 4u * static_cast<std::size_t>(components);
-    if (last > b.size() || last > bv.byteOffset + bv.byteLength) throw Input_error(f, "runs past its buffer view");
+    // the accessor's elements inside the view: byteOffset + stride * (count - 1) + element <= byteLength
+    if (a.byteOffset > bv.byteLength || element > bv.byteLength - a.byteOffset || a.count - 1 > (bv.byteLength - a.byteOffset - element) / stride)
+        throw Input_error(f, "runs past its buffer view (byteOffset " + std::to_string(a.byteOffset) + ", count " + std::to_string(a.count) +
+                                 ", stride " + std::to_string(stride) + ", view length " + std::to_string(bv.byteLength) + ")");
+    const std::size_t off = bv.byteOffset + a.byteOffset;  // <= b.size(): checked above
     std::vector<double> out;
-    out.reserve(a.count * static_cast<std::size_t>(components));
+    out.reserve(a.count * static_cast<std::size_t>(components));  // count <= byteLength / 4: bounded by the buffer
     for (std::size_t k = 0; k < a.count; ++k)
         for (int c = 0; c < components; ++c) {
             float x;
@@ -210,6 +220,30 @@ M4 mul(const M4& a, const M4& b) {
         }
     return c;
 }
+/// Each node's parent (-1 for a root).
+std::vector<int> parents_of(const tinygltf::Model& m) {
+    std::vector<int> parent(m.nodes.size(), -1);
+    for (std::size_t k = 0; k < m.nodes.size(); ++k)
+        for (int c : m.nodes[k].children)
+            if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) parent[static_cast<std::size_t>(c)] = static_cast<int>(k);
+    return parent;
+}
+
+/// A node's matrix, translation, rotation and scale: absent, or of glTF's 16, 3, 4, 3 finite numbers
+/// (tinygltf keeps these arrays at whatever length the file gives; [1] was read past its end).
+void check_node_arrays(const tinygltf::Node& node, int n) {
+    const std::string where = "gltf.nodes[" + std::to_string(n) + "]";
+    for (const auto& [name, a, len] : {std::tuple<const char*, const std::vector<double>*, std::size_t>{"matrix", &node.matrix, 16},
+                                       {"translation", &node.translation, 3},
+                                       {"rotation", &node.rotation, 4},
+                                       {"scale", &node.scale, 3}}) {
+        if (!a->empty() && a->size() != len)
+            throw Input_error(where + "." + name, "expected " + std::to_string(len) + " numbers, found " + std::to_string(a->size()));
+        for (const double x : *a)
+            if (!std::isfinite(x)) throw Input_error(where + "." + name, "holds a number that is not finite");
+    }
+}
+
 M4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::vector<double>& s) {
     const double x = r[0], y = r[1], z = r[2], w = r[3];
     const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),       // column 0
@@ -246,10 +280,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                                           const std::string& target_node, std::vector<std::string>* warnings) {
     const tinygltf::Model m = load(bytes, base_dir);
     const int cam = camera_node(m, camera);
-    std::vector<int> parent(m.nodes.size(), -1);
-    for (std::size_t k = 0; k < m.nodes.size(); ++k)
-        for (int c : m.nodes[k].children)
-            if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) parent[static_cast<std::size_t>(c)] = static_cast<int>(k);
+    const std::vector<int> parent = parents_of(m);
     // the chains root .. camera node and root .. target node
     auto chain_of = [&](int node) {
         std::vector<int> ch;
@@ -345,6 +376,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
         for (int n : nodes) {
             const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
+            check_node_arrays(node, n);
             M4 local;
             if (node.matrix.size() == 16) {
                 if (channels.count({n, "translation"}) || channels.count({n, "rotation"}) || channels.count({n, "scale"}))
@@ -373,9 +405,12 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
         for (int c = 0; c < 3; ++c) {
             col[c] =
                 V(world[static_cast<std::size_t>(c * 4)], world[static_cast<std::size_t>(c * 4 + 1)], world[static_cast<std::size_t>(c * 4 + 2)]);
-            const double l = norm(col[c]);
-            if (!(l > 1e-12)) throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is singular (a zero scale)");
-            col[c] = col[c] / l;
+            if (!std::isfinite(col[c].x) || !std::isfinite(col[c].y) || !std::isfinite(col[c].z))
+                throw Input_error("gltf.nodes[" + std::to_string(cam) + "]",
+                                  "the camera's world transform is not finite at t = " + std::to_string(t) + " (its scales overflow)");
+            if (!(norm(col[c]) > 1e-12))
+                throw Input_error("gltf.nodes[" + std::to_string(cam) + "]", "the camera's world transform is singular (a zero scale)");
+            col[c] = direction_of(col[c]);  // (|col| may exceed the largest double: a scale of 1e38 composed with 1e38 ...)
         }
         if (std::abs(dot(col[0], col[1])) > 1e-4 || std::abs(dot(col[0], col[2])) > 1e-4 || std::abs(dot(col[1], col[2])) > 1e-4 ||
             dot(cross(col[0], col[1]), col[2]) < 0)

@@ -117,10 +117,14 @@ std::vector<Track_sample> about_target(const std::vector<Track_sample>& in, cons
         x.rotation = Quat<double>(q.w / qn, q.x / qn, q.y / qn, q.z / qn);
         const V at = x.target ? *x.target : target;
         if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) throw Input_error(f + ".target", "not finite");
-        x.position = x.position - at;
-        const double d = norm(x.position);
-        if (!(d > 0)) throw Input_error(f + ".position", "the camera is at the target: no line of sight");
-        const V o = x.position / d, cam_u = sandwich(x.rotation, V::i());
+        // (two finite points can lie further apart than the largest double: halved, exactly, their difference is finite)
+        const V rel = x.position - at;
+        x.position = std::isfinite(rel.x) && std::isfinite(rel.y) && std::isfinite(rel.z) ? rel : x.position * 0.5 - at * 0.5;
+        if (x.position.x == 0 && x.position.y == 0 && x.position.z == 0)
+            throw Input_error(f + ".position", "the camera is at the target: no line of sight");
+        // (only the direction from the target is used below: |p| may exceed the largest double)
+        x.position = direction_of(x.position);
+        const V o = x.position, cam_u = sandwich(x.rotation, V::i());
         if (!(norm(cam_u - dot(cam_u, o) * o) > 1e-9))
             throw Input_error(f + ".rotation", "the line of sight lies along the image x-axis: the roll about it is undefined");
     }
@@ -137,14 +141,14 @@ Track_audit audit_track(const std::vector<Track_sample>& samples, double half_fo
     a.method =
         "parallel transport of u along the great-circle arcs between the sampled polar directions o_k = p_k/|p_k| "
         "(minimal rotation o_k -> o_{k+1}); O(h^2) from the RMDF of the sampled path";
-    V o = s[0].position / norm(s[0].position);
+    V o = s[0].position;  // (about_target: the unit directions from the target)
     // initial RM frame: the camera's own u, made orthogonal to o
     V cu = sandwich(s[0].rotation, V::i());
     V u = cu - dot(cu, o) * o;
     u = u / norm(u);
     double unwrap = 0, prev = 0;
     for (std::size_t k = 0; k < s.size(); ++k) {
-        const V ok = s[k].position / norm(s[k].position);
+        const V ok = s[k].position;
         if (k > 0) {
             // minimal rotation taking o to ok, applied to u (Rodrigues)
             const V axis = cross(o, ok);

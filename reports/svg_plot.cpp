@@ -9,11 +9,7 @@ namespace rmdf {
 
 namespace {
 
-std::string esc(const std::string& s) {
-    std::string o;
-    for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-    return o;
-}
+std::string esc(const std::string& s) { return html_text(s); }
 
 std::string num(double x) {
     char b[32];
@@ -168,6 +164,12 @@ std::string svg_plot(const std::string& title, Plot_axis xa, Plot_axis ya, const
     }
     h << "</svg>";
     return h.str();
+}
+
+std::string html_text(const std::string& s) {
+    std::string o;
+    for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+    return o;
 }
 
 }  // namespace rmdf

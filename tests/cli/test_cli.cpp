@@ -380,3 +380,21 @@ TEST_CASE("rmdf-verify --trust says that the signer is the required key", "[cli]
     CHECK(trusted.out.find("the key --trust requires") != std::string::npos);
     CHECK(trusted.out.find("give --trust") == std::string::npos);
 }
+
+TEST_CASE("help and version on a full disk: exit 11 naming standard output, like every other output", "[cli][verify]") {
+    // (the eighth red team: rmdf --help, --version, certify --help and rmdf-verify --help exited 0, nothing written)
+    const std::string err = std::string(RMDF_TEST_TMP) + "/help_full" + std::to_string(getpid()) + ".err";
+    for (const std::string& cmd : {std::string(RMDF_BINARY) + " --help", std::string(RMDF_BINARY) + " --version",
+                                   std::string(RMDF_BINARY) + " certify --help", std::string(RMDF_VERIFY_BINARY) + " --help"}) {
+        CAPTURE(cmd);
+        const int ok = std::system((cmd + " >/dev/null 2>" + err).c_str());
+        CHECK((WIFEXITED(ok) && WEXITSTATUS(ok) == 0));
+        const int full = std::system((cmd + " >/dev/full 2>" + err).c_str());
+        CHECK((WIFEXITED(full) && WEXITSTATUS(full) == 11));
+        const std::string said = slurp(err);
+        CHECK(said.find("rmdf: ") == 0);
+        CHECK(said.find("standard output") != std::string::npos);
+        CHECK(said.find("No space left") != std::string::npos);
+        CHECK(std::count(said.begin(), said.end(), '\n') == 1);
+    }
+}

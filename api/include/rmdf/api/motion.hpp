@@ -40,13 +40,28 @@ inline json spline_json(const std::vector<Spline_segment<double>>& sp) {
     return {{"segments", segs}, {"shape_measure", "max over 65 samples of |o(t) . n|, n the unit normal of the great circle through o_i and o_f"}};
 }
 
+/// The steepest helix `rmdf helix` samples: |K| / R at most this.
+inline constexpr double max_helix_pitch_ratio = 1e6;
+
 /// `rmdf helix`: spline input sampled from the helix, frames from its RMDF (quadrature).
 inline json helix_input(const Helix& h, double theta_max, int samples) {
+    // (the frames are computed in double from o' = (r' - |r|' o) / |r|, which cancels to a part of relative size
+    // R / |K| far along the helix: their error u . o grows as 1e-16 |K| / R -- 1e-4 at R = 1e-6, K = 1e6, the
+    // eighth red team, whose nodes the reader refused)
+    if (std::abs(h.K) > max_helix_pitch_ratio * h.R) {
+        char b[200];
+        std::snprintf(b, sizeof b,
+                      "|K| / R = %.3g: at most %.0e (a helix so steep is nearly its axis, and its frames in double are not "
+                      "orthogonal to o within 1e-10)",
+                      std::abs(h.K) / h.R, max_helix_pitch_ratio);
+        throw Input_error("--k", b);
+    }
     json nodes = json::array();
+    const Helix_rmdf_table rmdf(h, 0, theta_max);
     for (int j = 0; j < samples; ++j) {
         const double th = theta_max * j / (samples - 1);
         Vec3<double> u, v;
-        helix_rmdf_quadrature(h, th, u, v);
+        rmdf.frame(th, u, v);
         nodes.push_back({{"p", vec_json(h.r(th))}, {"u", vec_json(u)}, {"v", vec_json(v)}});
     }
     const Vec3<double> t = h.dr(0);
@@ -62,6 +77,7 @@ struct Deviation {
 inline Deviation spline_deviation(const Helix& h, const std::vector<Spline_segment<double>>& sp, double theta_max) {
     Deviation d;
     const double dth = theta_max / static_cast<double>(sp.size());
+    const Helix_rmdf_table rmdf(h, -0.5 * dth, (static_cast<double>(sp.size()) + 0.5) * dth);
     for (std::size_t j = 0; j < sp.size(); ++j)
         for (int m = 0; m <= 32; ++m) {
             const Frame_jet<double> f = evaluate_spline(sp, static_cast<double>(j) + m / 32.0);
@@ -78,7 +94,7 @@ inline Deviation spline_deviation(const Helix& h, const std::vector<Spline_segme
             }
             const double th = (a + b) / 2;
             Vec3<double> u, v;
-            helix_rmdf_quadrature(h, th, u, v);
+            rmdf.frame(th, u, v);
             d.position = std::max(d.position, std::sqrt(dist2(th)));
             d.frame = std::max({d.frame, norm(f.u - u), norm(f.v - v)});
         }
@@ -96,8 +112,16 @@ inline std::string helix_study(const Helix& h, double theta_max, double toleranc
     double prev_p = 0, prev_f = 0, prev_h = 0;
     for (int n : {4, 8, 16, 32, 64}) {
         const json in = helix_input(h, theta_max, n);
-        const Spline_input si = read_spline(parse_json_keeping_numbers(in.dump()));
-        const auto sp = construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), tolerance);
+        std::vector<Spline_segment<double>> sp;
+        try {
+            const Spline_input si = read_spline(parse_json_keeping_numbers(in.dump()));
+            sp = construct_spline(evaluate_nodes_double(si), evaluate_vector_double(si.t_i, "t_i"), tolerance);
+        } catch (const Input_error& e) {  // (the nodes are the study's own: what the user chose is the helix)
+            char b[200];
+            std::snprintf(b, sizeof b, "the helix R = %g, K = %g on [0, %g] sampled at %d nodes is no spline input rmdf can use: ", h.R, h.K,
+                          theta_max, n);
+            throw Input_error("--r, --k, --theta-max", b + std::string(e.what()));
+        }
         const Deviation d = spline_deviation(h, sp, theta_max);
         const double step = theta_max / (n - 1);
         char op[16] = "", of[16] = "";

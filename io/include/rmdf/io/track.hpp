@@ -1,6 +1,7 @@
 // `rmdf audit-track`: the roll of a camera track beyond the rotation-minimizing minimum.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,16 @@ struct Track_sample {
     Quat<double> rotation;
     std::optional<Vec3<double>> target;  ///< the point imaged at this sample (glTF --target-node), if the track says
 };
+
+/// a / |a| for a finite a whose |a| may exceed the largest double: a = (1.7e308, 0, 1.7e308) has |a| = inf, and
+/// a / |a| = 0 (the eighth red team: a camera there was "in view, 0 rad off axis"). Scaled by its largest component
+/// first; the zero vector stays zero, a vector not finite gives NaN.
+inline Vec3<double> direction_of(const Vec3<double>& a) {
+    const double m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+    if (!(m > 0) || !std::isfinite(m)) return m == 0 ? a : Vec3<double>(NAN, NAN, NAN);
+    const Vec3<double> b(a.x / m, a.y / m, a.z / m);  // the largest component +-1: |b| in [1, sqrt 3]
+    return b / norm(b);
+}
 
 /// The most a track may hold: a file of 64 MiB (audit-track reads it whole), 1,000,000 samples
 /// (11.5 hours at 24 fps) -- a bound on time and memory (about 2 s and 0.5 GB at the limit).

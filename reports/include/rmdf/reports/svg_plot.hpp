@@ -35,4 +35,7 @@ std::string svg_plot(const std::string& title, Plot_axis x, Plot_axis y, const s
 /// keeps its width whatever the magnitude.
 std::string sci_text(double x, int digits = 3);
 
+/// s as HTML text: < > & " escaped (for every text of a report that comes from its input).
+std::string html_text(const std::string& s);
+
 }  // namespace rmdf
