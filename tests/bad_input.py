@@ -177,6 +177,34 @@ for cmd in (["spline", orbit33], ["certify", orbit33]):
 # a camera 70 nodes deep in the glTF hierarchy: each sample composes the whole chain (the sixth red team: 1000 deep
 # with 100,000 samples took 20 s)
 case(["audit-track", os.path.join(SRC, "tests", "data", "redteam", "I4_track_camera_70_levels_deep.glb")], [BAD], ["gltf.nodes", "64 levels deep"])
+# glTF offsets, counts and strides whose sums or products wrap round 2^64 (the eighth red team: an accessor byteOffset of
+# 2^64 - 2^30 passed the bounds check and read before the buffer, SIGSEGV; counts 2^62 + 1 and 2^57 + 1 at stride 128
+# were reserved: "internal error")
+for name, field in [("K1_gltf_accessor_offset_wrap.gltf", "gltf.accessors[2]"), ("K1_gltf_count_wrap_2e62.gltf", "gltf.accessors[0]"),
+                    ("K1_gltf_count_wrap_stride_128.gltf", "gltf.accessors[2]")]:
+    case(["audit-track", os.path.join(SRC, "tests", "data", "redteam", name)], [BAD], [field, "runs past its buffer view"])
+wrap = json.load(open(os.path.join(SRC, "tests", "data", "redteam", "K1_gltf_accessor_offset_wrap.gltf")))
+wrap["accessors"][2].update(count=153, byteOffset=0)
+del wrap["bufferViews"][2]["byteStride"]
+run_ok(["audit-track", write("unwrapped.gltf", json.dumps(wrap))])  # (the file mended: read)
+for view, names in [({"byteOffset": 2**64 - 2448}, ["gltf.bufferViews[2]", "runs past its buffer"]),
+                    ({"byteLength": 2**64 - 1}, ["gltf.bufferViews[2]", "runs past its buffer"]),
+                    ({"byteStride": 4}, ["gltf.bufferViews[2].byteStride", "16-byte element of gltf.accessors[2]"])]:
+    forged = copy.deepcopy(wrap)
+    forged["bufferViews"][2].update(view)
+    case(["audit-track", write("wrapped_view.gltf", json.dumps(forged))], [BAD], names, label="audit-track with bufferViews[2] %r" % view)
+
+# a node's translation, rotation, scale or matrix of another length than glTF's 3, 4, 3, 16 (the ninth red team: tinygltf
+# keeps them as written, and "translation": [1] was read past its end: a wrong audit, exit 0; ASan: heap-buffer-overflow)
+for key, value, names in [("translation", [1], ["gltf.nodes[1].translation", "expected 3 numbers, found 1"]),
+                          ("rotation", [0, 1], ["gltf.nodes[1].rotation", "expected 4 numbers, found 2"]),
+                          ("scale", [1, 1, 1, 1], ["gltf.nodes[1].scale", "expected 3 numbers, found 4"]),
+                          ("matrix", [1, 0, 0, 1], ["gltf.nodes[1].matrix", "expected 16 numbers, found 4"])]:
+    g = copy.deepcopy(wrap)
+    g["nodes"].append({"name": "parent", "children": [0], key: value})
+    g["scenes"][g.get("scene", 0)]["nodes"] = [len(g["nodes"]) - 1]
+    case(["audit-track", write("short_trs.gltf", json.dumps(g))], [BAD], [n.replace("nodes[1]", "nodes[%d]" % (len(g["nodes"]) - 1)) for n in names],
+         label="audit-track with a parent node's %s = %r" % (key, value))
 
 # ---- lines of a campaign that rmdf fuzz cannot have written: a report of them would be false (the seventh red team:
 # cases -1 or 2^63 read as "complete: every case 0..-2 exactly once", a pole "+j" got a row of its own)
@@ -194,6 +222,27 @@ for field, value in [("campaign.cases", -1), ("campaign.cases", 2**63), ("campai
     forged = write("forged_campaign.jsonl", "".join(json.dumps(l) + "\n" for l in lines))
     for cmd in (["fuzz-report", forged], ["fuzz-merge", forged, "-o", os.path.join(OUT, "m.jsonl")]):
         case(cmd, [BAD], [field], label="%s with %s = %r" % (cmd[0], field, value))
+
+# members a report reads, of another type than rmdf fuzz writes (the eighth red team: "internal error: type must be string,
+# but is number" from nlohmann's value(); a count 1e300 or k an object were read as something): the file, line and field
+for name, field in [("param_int", ":1.parametrization"), ("verdict_int", ":1.verdict"), ("disagree_str", ":1.double_disagrees"),
+                    ("count_str", ":1.certified.count"), ("count_big", ":1.certified.count"), ("cc_str", ":1.conditioning.count_changes"),
+                    ("k_obj", ":1.certified.k")]:
+    f = os.path.join(SRC, "tests", "data", "redteam", "K3_fuzz_report_%s.jsonl" % name)
+    case(["fuzz-report", f], [BAD], ["K3_fuzz_report_%s.jsonl%s" % (name, field)])
+# a campaign identity of another type: shown, not an internal error
+lines = copy.deepcopy(camp_lines)
+for l in lines:
+    l["campaign"]["parametrization"] = 5
+forged = write("forged_campaign.jsonl", "".join(json.dumps(l) + "\n" for l in lines))
+run_ok(["fuzz-report", forged])
+# the HTML report escapes what comes from its input (a parametrization "<script>alert(1)</script>" was copied as it was)
+page = path("fr_html.html")
+run_ok(["fuzz-report", os.path.join(SRC, "tests", "data", "redteam", "K3_fuzz_report_html.jsonl"), "--html", page])
+count += 1
+html = open(page).read()
+if "<script" in html or "&lt;script&gt;alert(1)&lt;/script&gt;" not in html:
+    failures.append("fuzz-report --html: the parametrization <script>alert(1)</script> is not escaped in the page")
 
 # ---- key times an export cannot hold (the seventh red team: times near 1e8 s wrote a glTF of 46 equal float times, and
 # times 1e-320 apart a file of one key, both exit 0; 1e7 keys took 4 GB)
@@ -281,6 +330,15 @@ for args in [["construct", ex1], ["sample", ex1], ["sample", ex1, "--format", "n
              ["spline", spline], ["helix"], ["audit", ex1, curve], ["audit-track", track_csv], ["fuzz-report", campaign],
              ["fuzz-merge", campaign], ["fuzz", "--cases", "2"], ["export", ex1, "--format", "csv", "-o", "-"]]:
     case(args, [WRITE], ["standard output", "No space left"], stdout_to="/dev/full", label=" ".join(args) + " > /dev/full")
+# workers whose parent cannot write standard output leave no files (the ninth red team: /tmp/rmdf-fuzz.part-PID-W stayed,
+# and without --out no --resume can gather them)
+import glob
+before = set(glob.glob("/tmp/rmdf-fuzz.part-*"))
+case(["fuzz", "--cases", "20", "--jobs", "2", "--seed", "1"], [WRITE], ["standard output", "No space left"], stdout_to="/dev/full",
+     label="fuzz --jobs 2 > /dev/full")
+count += 1
+if set(glob.glob("/tmp/rmdf-fuzz.part-*")) - before:
+    failures.append("fuzz --jobs 2 > /dev/full left worker files: %s" % sorted(set(glob.glob("/tmp/rmdf-fuzz.part-*")) - before))
 
 # ---- a campaign whose disk fills up: exit 11 naming the file, every complete line kept, and --resume completes it
 shard = path("full_disk.jsonl")

@@ -117,6 +117,17 @@ def version() -> str:
 
 def _plain(x):
     """numpy arrays and scalars (and anything with tolist / item) as JSON values."""
+    if isinstance(x, _numpy.generic):
+        v = x.item()
+        if not isinstance(v, _numpy.generic):
+            return v
+        # a long double: no Python number holds it (its item() is itself, and json would ask again, without end):
+        # its shortest exact text, read exactly as numbers given as strings are
+        if isinstance(x, _numpy.floating):
+            if not _numpy.isfinite(x):
+                raise ValueError("not a finite number")
+            return str(x)
+        raise TypeError(f"Object of type {type(x).__name__} is not a number, a list or a dict")
     if hasattr(x, "tolist"):
         return x.tolist()
     if hasattr(x, "item"):
@@ -137,6 +148,8 @@ def _nonfinite(x, path):
         x = x.tolist()
     elif hasattr(x, "item") and not isinstance(x, (str, bytes, dict, list, tuple)):
         x = x.item()
+    if isinstance(x, _numpy.floating) and not isinstance(x, float):  # (a long double's item() is itself)
+        return None if _numpy.isfinite(x) else path
     if isinstance(x, float):
         return path if x != x or x in (float("inf"), float("-inf")) else None
     if isinstance(x, dict):
@@ -152,6 +165,16 @@ def _nonfinite(x, path):
     return None
 
 
+def _certificate_text(certificate):
+    """The JSON text of a certificate given as a dict (as rmdf-verify reads a file), or InputError."""
+    try:
+        return _json.dumps(certificate, indent=2) + "\n"
+    except (TypeError, ValueError) as e:  # (an object() or a set among its values: the ninth red team)
+        raise InputError(f"certificate: not JSON data: {e}", "certificate") from None
+    except RecursionError:
+        raise InputError("certificate: nested too deeply to be JSON data", "certificate") from None
+
+
 def _text(x, what):
     """JSON text of a dict (numbers may be numpy arrays and scalars), a JSON text given as a str that
     starts with "{", the text of the file a str / PathLike names, or bytes as text."""
@@ -163,11 +186,14 @@ def _text(x, what):
             raise InputError(f"{field}: not a finite number (NaN and infinities are not data)", field) from None
         except TypeError as e:
             raise InputError(f"{what}: {e}", what) from None
+        except RecursionError:  # (a dict nested 100,000 deep: the ninth red team)
+            raise InputError(f"{what}: nested too deeply to be JSON data", what) from None
     if isinstance(x, (bytes, bytearray)):
         return _decode(bytes(x), what)
     if isinstance(x, str) and x.lstrip().startswith("{"):
         return x  # (JSON text, not a file name)
     if isinstance(x, (str, _os.PathLike)):
+        x = _path(x, "file")
         try:
             with open(x, "rb") as f:
                 return _decode(f.read(1 << 26), what)
@@ -176,23 +202,71 @@ def _text(x, what):
     raise InputError(f"{what}: expected a dict or a file name, got {type(x).__name__}", what)
 
 
-def _integer(x, what):
-    """An integer (also numpy's), else an InputError naming the argument."""
+# The checks of the arguments, one per kind, that every public function makes before the library sees them (the
+# eighth red team: 10**30 was "internal error: Unable to cast", 10**400 a raw OverflowError, format=5 pybind's
+# TypeError, a file name with a NUL a ValueError).
+
+def _short(x):
+    """repr(x), at most 40 characters (10**400 is 401 digits)."""
+    r = repr(x)
+    return r if len(r) <= 40 else f"{r[:20]}...({len(r)} characters)"
+
+
+def _integer(x, what, lo=-2**31, hi=2**31 - 1):
+    """An integer (also numpy's) in [lo, hi] (the range of the library's int), else an InputError naming the argument."""
     if isinstance(x, bool):
         raise InputError(f"{what}: expected an integer, got bool", what)
     try:
-        return _operator.index(x)
+        v = _operator.index(x)
     except TypeError:
-        raise InputError(f"{what}: expected an integer, got {type(x).__name__} {x!r}", what) from None
+        raise InputError(f"{what}: expected an integer, got {type(x).__name__} {_short(x)}", what) from None
+    if not lo <= v <= hi:
+        raise InputError(f"{what}: {_short(v)} is out of range (an integer in [{lo}, {hi}])", what)
+    return v
+
+
+def _number(x, what):
+    """A finite real number (also numpy's), else an InputError naming the argument."""
+    if isinstance(x, bool) or not hasattr(x, "__float__") or isinstance(x, (str, bytes)):
+        raise InputError(f"{what}: expected a number, got {type(x).__name__}", what)
+    try:
+        v = float(x)
+    except (OverflowError, ValueError, TypeError):  # (10**400: beyond double)
+        raise InputError(f"{what}: {_short(x)} is not a finite number within the range of double", what) from None
+    if v != v or v in (float("inf"), float("-inf")):
+        raise InputError(f"{what}: expected a finite number, got {v}", what)
+    return v
+
+
+def _string(x, what, optional=False):
+    """A str (None too when optional: then ""), else an InputError naming the argument."""
+    if x is None and optional:
+        return ""
+    if not isinstance(x, str):
+        raise InputError(f"{what}: expected a string, got {type(x).__name__}", what)
+    if "\0" in x:
+        raise InputError(f"{what}: holds a NUL character", what)
+    return x
+
+
+def _path(x, what):
+    """A file name (str or os.PathLike), else an InputError naming the argument."""
+    try:
+        p = _os.fspath(x)
+    except TypeError:
+        raise InputError(f"{what}: expected a file name (str or os.PathLike), got {type(x).__name__}", what) from None
+    if isinstance(p, bytes):
+        p = _os.fsdecode(p)
+    if "\0" in p:
+        raise InputError(f"{what}: the file name {p!r} holds a NUL character", what)
+    return p
 
 
 def _options(arith=None, digits=None, tolerance=None, max_degree=None, parametrization=None, n=None, exact_seconds=None):
     o = {}
     for k, v in dict(arith=arith, parametrization=parametrization).items():
         if v is not None:
-            if not isinstance(v, str):
-                raise InputError(f"{k}: expected a string, got {type(v).__name__}", k)
-            o[k] = v
+            o[k] = _string(v, k)
     for k, v in dict(digits=digits, max_degree=max_degree, n=n).items():
         if v is not None:
             o[k] = _integer(v, k)
@@ -243,7 +317,7 @@ def certify(data: Data, tolerance: Optional[float] = None, max_degree: Optional[
     """The certificate of a segment or spline (``rmdf certify``): every claim proved, refuted or
     undecided; its "verdict" is the overall one.  sign: an Ed25519 private key PEM file."""
     o = _options(None, None, tolerance, max_degree, parametrization, None, exact_seconds)
-    return _json.loads(_rmdf.certify(_text(data, "data"), o, _os.fspath(sign) if sign else ""))
+    return _json.loads(_rmdf.certify(_text(data, "data"), o, _path(sign, "sign") if sign else ""))
 
 
 def verify(certificate: Union[Json, PathLike, bytes], trust: Optional[PathLike] = None) -> Json:
@@ -253,10 +327,10 @@ def verify(certificate: Union[Json, PathLike, bytes], trust: Optional[PathLike] 
     "undecidable" (why it cannot verify) and "signer".
     trust: accept only a certificate signed by the Ed25519 public key of this PEM file."""
     if isinstance(certificate, dict):
-        text = _json.dumps(certificate, indent=2) + "\n"
+        text = _certificate_text(certificate)
     else:
         text = _text(certificate, "certificate")
-    return _json.loads(_rmdf.verify(text, _os.fspath(trust) if trust else ""))
+    return _json.loads(_rmdf.verify(text, _path(trust, "trust") if trust else ""))
 
 
 def audit(data: Data, curve: Data, tolerance: Optional[float] = None, exact_seconds: Optional[float] = None) -> Json:
@@ -280,11 +354,11 @@ def audit_track(track: Union[PathLike, bytes, bytearray], format: Optional[str] 
         raise InputError(f"target: expected three numbers (x, y, z), got {type(target).__name__}", "target") from None
     if len(target) != 3:
         raise InputError(f"target: expected three numbers (x, y, z), got {len(target)}", "target")
+    format, camera, target_node = _string(format, "format", True), _string(camera, "camera", True), _string(target_node, "target_node", True)
+    half_fov = _number(half_fov, "half_fov")
     if isinstance(track, (bytes, bytearray)):
-        if not format:
-            format = "gltf"
-        return _rmdf.audit_track_bytes(bytes(track), format, half_fov, camera or "", target, target_node or "")
-    return _rmdf.audit_track_file(_os.fspath(track), format or "", half_fov, camera or "", target, target_node or "")
+        return _rmdf.audit_track_bytes(bytes(track), format or "gltf", half_fov, camera, target, target_node)
+    return _rmdf.audit_track_file(_path(track, "track"), format, half_fov, camera, target, target_node)
 
 
 def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fps: float = 30, duration: float = 5, by: str = "keys",
@@ -294,6 +368,9 @@ def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fp
     over ``duration``), the velocity continuous at every key; ``"t"``, ``"arclength"``: uniform over
     ``duration``.  glTF and GLB are +Y up (``up="z"`` converts +Z-up input).  Returns the bytes; with
     path, also writes them there."""
+    format, by, up = _string(format, "format"), _string(by, "by"), _string(up, "up")
+    if path is not None:
+        _path(path, "path")  # (refused before the work)
     if by not in ("keys", "t", "arclength"):
         raise InputError("by: must be keys, t or arclength", "by")
     if up not in ("z", "y"):
@@ -305,18 +382,11 @@ def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fp
     return out
 
 
-def _number(x, what):
-    """A real number (also numpy's), else an InputError naming the argument."""
-    if isinstance(x, bool) or not hasattr(x, "__float__") or isinstance(x, (str, bytes)):
-        raise InputError(f"{what}: expected a number, got {type(x).__name__}", what)
-    return float(x)
-
-
 def _write(path, data):
     """Writes bytes or text to path whole or not at all: a regular file through a temporary beside it
     (flushed, synced, renamed into place), a device or a pipe in place (never replaced by a rename); a
     WriteError naming the path and the cause when that fails."""
-    p = _os.fspath(path)
+    p = _path(path, "path")
     payload = data if isinstance(data, (bytes, bytearray)) else data.encode("utf-8")
     try:
         special = _os.path.exists(p) and not _os.path.isfile(p)
@@ -354,10 +424,10 @@ def report(certificate: Union[Json, PathLike], path: PathLike) -> str:
     """Writes the report of a certificate (a dict, or its file) to path: HTML, or Markdown when
     path ends in .md (``rmdf certify --html / --md``).  Returns the report's text."""
     if isinstance(certificate, dict):
-        text = _json.dumps(certificate, indent=2) + "\n"
+        text = _certificate_text(certificate)
     else:
         text = _text(certificate, "certificate")
-    out = _rmdf.report(text, _os.fspath(path).endswith(".md"))
+    out = _rmdf.report(text, _path(path, "path").endswith(".md"))
     _write(path, out)
     return out
 

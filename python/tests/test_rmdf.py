@@ -410,3 +410,79 @@ def test_spline_and_export_warn_where_the_double_branch_is_roundings_pick():
         rmdf.spline(path)
     with pytest.warns(rmdf.UnreliableWarning, match="segment 0"):
         rmdf.export(path, format="csv")
+
+
+# Arguments of the wrong type or range: rmdf.InputError naming the argument, exit_code 3, as docs/library.md promises
+# (the eighth red team: 10**30 was "internal error: Unable to cast Python instance to C++ type", 10**400 a raw
+# OverflowError, format=5 pybind's TypeError, a long double array a RecursionError, a NUL in a file name a ValueError)
+ORBIT_FREE = os.path.join(SRC, "examples", "orbit_free.json")
+
+
+def _track_csv(tmp_path):
+    path = tmp_path / "track.csv"
+    rmdf.export(ORBIT_FREE, path, format="csv")
+    return path
+
+
+@pytest.mark.parametrize("name, call", [
+    ("max_degree", lambda t: rmdf.construct(EX1, max_degree=10**30)),
+    ("n", lambda t: rmdf.sample(EX1, 10**30)),
+    ("digits", lambda t: rmdf.construct(EX1, arith="mpfr", digits=10**30)),
+    ("tolerance", lambda t: rmdf.construct(EX1, tolerance=10**400)),
+    ("exact_seconds", lambda t: rmdf.certify(EX1, exact_seconds=10**400)),
+    ("fps", lambda t: rmdf.export(ORBIT_FREE, fps=10**400)),
+    ("duration", lambda t: rmdf.export(ORBIT_FREE, duration=10**400)),
+    ("format", lambda t: rmdf.export(ORBIT_FREE, format=5)),
+    ("by", lambda t: rmdf.export(ORBIT_FREE, by=5)),
+    ("path", lambda t: rmdf.export(ORBIT_FREE, path=5)),
+    ("path", lambda t: rmdf.export(ORBIT_FREE, path=str(t / "x\0.gltf"))),
+    ("target", lambda t: rmdf.audit_track(_track_csv(t), target=(10**400, 0, 0))),
+    ("camera", lambda t: rmdf.audit_track(_track_csv(t), camera=5)),
+    ("format", lambda t: rmdf.audit_track(_track_csv(t), format=5)),
+    ("target_node", lambda t: rmdf.audit_track(_track_csv(t), target_node=5)),
+    ("half_fov", lambda t: rmdf.audit_track(_track_csv(t), half_fov="x")),
+    ("half_fov", lambda t: rmdf.audit_track(_track_csv(t), half_fov=10**400)),
+    ("track", lambda t: rmdf.audit_track(5)),
+    ("track", lambda t: rmdf.audit_track(str(t / "a\0b.csv"))),
+    ("file", lambda t: rmdf.construct("abc\0def")),
+    ("sign", lambda t: rmdf.certify(EX1, sign="key\0.pem")),
+    ("trust", lambda t: rmdf.verify({"a": 1}, trust=5)),
+    ("arith", lambda t: rmdf.construct(EX1, arith=5)),
+])
+def test_arguments_of_the_wrong_type_raise_input_error_naming_them(tmp_path, name, call):
+    with pytest.raises(rmdf.InputError) as e:
+        call(tmp_path)
+    assert e.value.exit_code == 3
+    assert e.value.field == name
+    assert str(e.value).startswith(name + ":")
+
+
+def test_a_long_double_array_is_read_as_its_exact_value():
+    # (np.longdouble's item() is itself: json's default was asked again without end, RecursionError)
+    seg = load(EX1)
+    as_long = rmdf.construct({**seg, "p_i": np.array(seg["p_i"], dtype=np.longdouble)})
+    assert as_long == rmdf.construct(seg)
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.construct({**seg, "p_i": np.array([np.inf, 0, 0], dtype=np.longdouble)})
+    assert e.value.field == "p_i[0]"
+
+
+def _deep(n):
+    x = {}
+    for _ in range(n):
+        x = {"a": x}
+    return x
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda: rmdf.verify({"a": object()}), "certificate"),
+    (lambda tmp: rmdf.report({"a": {1, 2}}, tmp / "r.html"), "certificate"),
+    (lambda: rmdf.verify(_deep(100000)), "certificate"),
+    (lambda: rmdf.certify(_deep(100000)), "data"),
+])
+def test_a_dict_that_is_not_json_data_is_input_error(call, field, tmp_path):
+    # (the ninth red team: json.dumps raised a bare TypeError or RecursionError)
+    with pytest.raises(rmdf.InputError) as e:
+        call(tmp_path) if call.__code__.co_argcount else call()
+    assert e.value.field == field
+    assert e.value.exit_code == 3
