@@ -268,7 +268,8 @@ def run_snippets(src, build, work, readme):
         r = sh(["cmake", "--build", os.path.join(app, "build")], work, what="the README's CMake lines: build")
     binaries = [("find_package(rmdf)", os.path.join(app, "build", "app"))] if r.returncode == 0 else []
     env = dict(os.environ, PKG_CONFIG_PATH=os.path.join(prefix, "lib", "pkgconfig"))
-    r = sh(pc.group(1) + " -o app-pc", app, env=env, what=f"the README's pkg-config line ({pc.group(1)})")
+    line = re.sub(r"\s-o\s+\S+", "", pc.group(1))  # (its own output name replaced by ours)
+    r = sh(line + " -o app-pc", app, env=env, what=f"the README's pkg-config line ({pc.group(1)})")
     if r.returncode == 0:
         binaries.append(("pkg-config", os.path.join(app, "app-pc")))
     for how, exe in binaries:
