@@ -417,7 +417,7 @@ std::string campaign_case(const Campaign_options& o, long index) {
         // how differently the double run's camera flies: frames at matched parameters against the emitted curves
         if (!c.curves.empty() && c.double_run->c.count > 0)
             errors["frames"] = frames_distance(frames_of(c.curves), frames_of(c.double_run->c, c.double_run->p.R));
-        if (index % o.conditioning_every == 0) try {
+        if (conditioning_sampled(o, index)) try {
                 // the exact data-level decisions, and the certified run's choice of a (when the data claim held)
                 Decision_log known = c.data_decisions;
                 if (c.construction)

@@ -69,6 +69,19 @@ TEST_CASE("the campaign is deterministic for a seed whatever the jobs, and shard
         run_campaign(os);
     }
     CHECK(lines(cat) == one);
+    // the conditioning's sample holds cases near both poles (near both alternates the poles with the index:
+    // every 4th index alone picked only +i), two of every 8 cases
+    {
+        int conditioned[2] = {0, 0};
+        for (const std::string& l : one) {
+            const json j = json::parse(l);
+            const bool has = j.contains("conditioning");
+            CHECK(has == conditioning_sampled(o, j["case"].get<long>()));
+            if (has) ++conditioned[j["near"] == "+i" ? 0 : 1];
+        }
+        CHECK(conditioned[0] == 2);
+        CHECK(conditioned[1] == 2);
+    }
     // the cases are what they claim: o_f at the stated distance from the stated pole
     for (const std::string& l : one) {
         const json j = json::parse(l);

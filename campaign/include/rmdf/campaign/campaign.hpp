@@ -27,9 +27,16 @@ struct Campaign_options {
     Parametrization parametrization = Parametrization::paper;  ///< of the certified and the double runs
     bool resume = false;                                       ///< skip the cases `out` already holds (and gather a killed run's worker files)
     /// The conditioning (eight MPFR constructions of moved data: most of a case's time) is measured on
-    /// the cases with index % conditioning_every == 0, a stated sample (1: every case).
+    /// a stated sample (1: every case): the cases with index % conditioning_every == 0, and with near
+    /// "both", whose poles alternate with the index, the pairs (2m, 2m + 1) with m % conditioning_every
+    /// == 0 (the index alone, for an even N, picked only the cases near +i).
     long conditioning_every = 4;
 };
+
+/// Whether case `index` of the campaign measures the conditioning (Campaign_options::conditioning_every).
+inline bool conditioning_sampled(const Campaign_options& o, long index) {
+    return (o.near == "both" ? index / 2 : index) % o.conditioning_every == 0;
+}
 
 /// The campaign a line belongs to: every option that changes a line (seed, cases, near, the eps
 /// range, the parametrization) and the version of rmdf.  Every line carries it as "campaign";
