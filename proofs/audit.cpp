@@ -37,7 +37,9 @@ QR alignment(const QR& A0, const Segment_input& in) {
     const Rational zr = dot(ui, u0), zi = dot(ui, v0), z2 = zr * zr + zi * zi;
     if (z2 == 0) return QR(1, 0, 0, 0);
     Rational mod;
-    if (!rational_sqrt(z2, mod)) mod = to_rational(sqrt(Mpfr(z2.get_str())));
+    // (numerator over denominator: Mpfr reads no "p/q" text -- "5/9" was an internal error for every curve
+    // whose frame at t = 0 must turn toward u_i by an irrational angle)
+    if (!rational_sqrt(z2, mod)) mod = to_rational(sqrt(Mpfr(z2.get_num().get_str()) / Mpfr(z2.get_den().get_str())));
     QR w(mod + zr, zi, 0, 0);
     if (norm2(w) == 0) w = QR(0, 1, 0, 0);  // z = -|z|: a half turn, w = i
     return w;
@@ -140,9 +142,17 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         const Preimage pre = recover_preimage(r);
         Claim pq{"pythagorean", format::audit_statement("pythagorean"), Verdict::refuted, format::exact_rational, {{"reason", pre.reason}}};
         if (pre.status == Preimage::Status::found) {
+            // (as for a curve given by A, read_audited_curve: a P quartic whose A has no frame (13) -- A0 or A2
+            // zero, (A0* A1)_{1,i} = 0, W2 = 0 -- is no camera motion; it was a division by zero)
+            if (norm2(pre.A[0]) == 0 || norm2(pre.A[2]) == 0)
+                throw Input_error("curve.control_points", "the A recovered from them has A0 or A2 zero: the frame (13) is undefined at an end");
+            if (norm2(part_1i(pre.A[0].conj() * pre.A[1])) == 0)
+                throw Input_error("curve.control_points", "the A recovered from them has (A0* A1)_{1,i} = 0: W of (14), the frame (13), is undefined");
             const QR w = alignment(pre.A[0], in);
             for (int k = 0; k < 3; ++k) g.A[k] = pre.A[k] * w;
             rmdf_W(g.A, g.W);
+            if (norm2(g.W[2]) == 0)
+                throw Input_error("curve.control_points", "the A recovered from them gives W2 of (14) = 0: the frame (13) is undefined at t = 1");
             g.q = QR(1, 0, 0, 0);  // the control points are in the user's coordinates
             pq.verdict = Verdict::proved;
             pq.evidence = {{"scale", to_string(pre.scale * norm2(w))}};

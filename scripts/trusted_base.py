@@ -57,6 +57,8 @@ BUDGETS = [
     ("verify/include/rmdf/verify/format.hpp", "max_degree_digits", "digits of a degree k of rho"),
     ("verify/include/rmdf/verify/audit_curve.hpp", "max_number_bits", "bits of one number of an audited curve (numerator and denominator)"),
     ("verify/include/rmdf/verify/data_facts.hpp", "max_moebius_log2", "|log2 a^2| of the Moebius factor an audit compares under (past it: matches-interpolant undecided)"),
+    ("verify/include/rmdf/verify/data_facts.hpp", "max_rho_elevation_degree", "degree to which an audited rho of another degree and the interpolant's are elevated to be compared (past it: undecided)"),
+    ("verify/include/rmdf/verify/data_facts.hpp", "max_rho_elevation_work", "(n + 1)(m + 1) of the elevation of an audited rho from degree m to n"),
     ("input/include/rmdf/input/expr.hpp", "max_length", "characters of one input expression"),
     ("input/include/rmdf/input/expr.hpp", "max_depth", "nesting of an input expression"),
     ("input/include/rmdf/input/expr.hpp", "max_digits", "digits of one input number"),
@@ -108,6 +110,8 @@ def main():
     except OSError:
         pass
     if md:
+        print("# The checker's trusted base\n\nThe source files whose code rmdf-verify links (read from its link map), and the "
+              "budgets that bound its work.\n")
         print("| lines | file |\n| ---: | --- |")
         for n, f in rows:
             print(f"| {n} | `{f}` |")
@@ -121,7 +125,8 @@ def main():
               "under 5 s and 1 GB). The certifier's CORE stage has a time budget of its own, `--exact-seconds` (3 s in all).\n")
         print("| bound | value | where |\n| --- | ---: | --- |")
         for path, name, what in BUDGETS:
-            print(f"| {what} | {budget_value(src, path, name)} | `{os.path.basename(path)}`: `{name}` |")
+            cell = what.replace("|", "\\|")  # (|log2 a^2| in a cell would split its row)
+            print(f"| {cell} | {budget_value(src, path, name)} | `{os.path.basename(path)}`: `{name}` |")
     else:
         for n, f in rows:
             print(f"{n:7d} {f}")

@@ -204,10 +204,51 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
     }
     const mpz_class k = least_degree_above(a * B.q);
     const Lazy K{Rational(k)}, rho1 = facts.d_i * (Lazy(1) - a * B.q / K);
-    m.rho = g_k == k && !g_rho.empty();
-    for (std::size_t j = 0; j < g_rho.size() && m.rho; ++j) {
-        const Lazy d = Lazy(g_rho[j]) - (j == 0 ? facts.d_i : j == 1 ? rho1 : facts.d_f);
-        m.rho = (d * d - thr2 * scale * scale).sign() <= 0;
+    const Lazy tol2 = thr2 * scale * scale;
+    if (g_rho.empty() || g_k < 2) {
+        m.rho = false;
+    } else if (g_k == k) {
+        m.rho = true;
+        for (std::size_t j = 0; j < g_rho.size() && m.rho; ++j) {
+            const Lazy d = Lazy(g_rho[j]) - (j == 0 ? facts.d_i : j == 1 ? rho1 : facts.d_f);
+            m.rho = (d * d - tol2).sign() <= 0;
+        }
+    } else if (m.frames) {
+        // rho as a function, not as a list: g's rho of another degree (a Bernstein list written in a higher
+        // degree, as an exporter of uniform degree writes it, is the same polynomial) is compared with the
+        // true rho in the degree n = max(k, g's), each elevated to it: the true rho = d_f + (d_i - d_f) B_0^k +
+        // (rho_1 - d_f) B_1^k, whose coefficients in degree n are d_f + (d_i - d_f) C(n-k, j)/C(n, j) +
+        // (rho_1 - d_f) k C(n-k, j-1)/C(n, j); g's by B_i^m = sum_j C(m, i) C(n-m, j-i)/C(n, j) B_j^n
+        const mpz_class n = std::max(k, g_k);
+        if (n > max_rho_elevation_degree || (g_k < n && (n + 1) * (g_k + 1) > max_rho_elevation_work)) {
+            m.beyond = true;  // (not compared: the claim is undecided)
+            return m;
+        }
+        const unsigned long N = n.get_ui(), kt = k.get_ui(), kg = g_k.get_ui();
+        // g's coefficients in its own degree (the compact form: rho_0, rho_1, then rho_f)
+        std::vector<Rational> G = g_rho;
+        if (G.size() != kg + 1) {
+            G.assign(kg + 1, g_rho.back());
+            G[0] = g_rho[0], G[1] = g_rho[1];
+        }
+        auto bin = [](unsigned long a_, unsigned long b_) {
+            mpz_class c;
+            mpz_bin_uiui(c.get_mpz_t(), a_, b_);
+            return c;
+        };
+        m.rho = true;
+        for (unsigned long j = 0; j <= N && m.rho; ++j) {
+            const mpz_class cnj = bin(N, j);
+            Rational gj = 0;
+            for (unsigned long i = (j + kg > N ? j + kg - N : 0); i <= std::min(j, kg); ++i) gj += G[i] * Rational(bin(kg, i) * bin(N - kg, j - i), cnj);
+            gj.canonicalize();
+            Rational b0 = j <= N - kt ? Rational(bin(N - kt, j), cnj) : Rational(0);
+            Rational b1 = j >= 1 && j - 1 <= N - kt ? Rational(bin(N - kt, j - 1) * kt, cnj) : Rational(0);
+            b0.canonicalize();
+            b1.canonicalize();
+            const Lazy d = Lazy(gj) - (facts.d_f + (facts.d_i - facts.d_f) * Lazy(b0) + (rho1 - facts.d_f) * Lazy(b1));
+            m.rho = (d * d - tol2).sign() <= 0;
+        }
     }
     m.matches = m.frames && m.rho;
     return m;

@@ -392,3 +392,41 @@ TEST_CASE("audit-track: positions whose distance from the target exceeds the lar
     REQUIRE(c.max_off_axis > 0);
     CHECK(std::abs(c.max_off_axis - d.max_off_axis) < 1e-9);
 }
+
+TEST_CASE("an audited rho is a polynomial: written in a higher degree it is the interpolant's, and the checker agrees", "[audit]") {
+    // (the eleventh red team: Example 1's interpolant with rho elevated from degree 3 to 4, exactly the same function,
+    // was "matches-interpolant refuted", and the checker accepted the refutation)
+    for (const char* f : {"N1_audit_curve_rho_degree_elevated.json", "N1b_audit_control_points_rho_degree_elevated.json"}) {
+        const std::string curve = read_file_limited(source_dir() + "/tests/data/redteam/" + f);
+        const json cert = audit_curve(example_text(1), curve, Certify_options{});
+        INFO(f << ": " << claim(cert, "matches-interpolant").dump());
+        CHECK(claim(cert, "matches-interpolant")["verdict"] == "proved");
+        const Verification v = verify_certificate(cert.dump(2) + "\n");
+        INFO((v.failures.empty() ? "" : v.failures[0]));
+        CHECK(v.ok());
+        CHECK(v.verdict == "proved");
+    }
+    // the same list with one coefficient moved by 1e-3 is another polynomial: refuted, and that verifies
+    json moved = json::parse(read_file_limited(source_dir() + "/tests/data/redteam/N1_audit_curve_rho_degree_elevated.json"));
+    moved["rho"][2] = to_string(Rational(moved["rho"][2].get<std::string>()) + Rational(1, 1000));
+    const json cert = audit_curve(example_text(1), moved.dump(), Certify_options{});
+    CHECK(claim(cert, "matches-interpolant")["verdict"] == "refuted");
+    CHECK(verify_certificate(cert.dump(2) + "\n").ok());
+}
+
+TEST_CASE("control points whose recovered A has no frame (13) are refused naming them, not a division by zero", "[audit]") {
+    // (the eleventh red team: "5/9" given to a floating-point reader, then a SIGFPE in W of (14))
+    const std::string curve = read_file_limited(source_dir() + "/tests/data/redteam/N8_audit_control_points_internal_error.json");
+    try {
+        audit_curve(example_text(1), curve, Certify_options{});
+        FAIL("accepted");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "curve.control_points");
+    }
+    // a generic P quartic that starts off o_i: its frame is turned by an irrational angle; refuted, and that verifies
+    const std::string generic = read_file_limited(source_dir() + "/tests/data/redteam/N8c_audit_control_points_internal_error_generic.json");
+    const json cert = audit_curve(example_text(1), generic, Certify_options{});
+    CHECK(claim(cert, "pythagorean")["verdict"] == "proved");
+    CHECK(claim(cert, "interpolation")["verdict"] == "refuted");
+    CHECK(verify_certificate(cert.dump(2) + "\n").ok());
+}

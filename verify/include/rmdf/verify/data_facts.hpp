@@ -93,18 +93,26 @@ mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_deg
 /// reparametrization s = a t / ((1 - t) + a t) with a^2 = g's end speed at 0 over the true one's
 /// (end_speed2): g's frames (13) at t = j/64, j = 0..64 (the user's coordinates, as the audit turns
 /// them; none where g's frame is undefined: no match) within `threshold` of the true frames at s, and
-/// g's rho of the degree k = max(2, floor(a q) + 1) of (46) with the Bernstein coefficients rho_0 = d_i,
-/// rho_1 = d_i (1 - a q / k), rho_f = d_f (every later one) within threshold * scale.  Decided exactly
+/// g's rho the true one: of the degree k = max(2, floor(a q) + 1) of (46) with the Bernstein coefficients
+/// rho_0 = d_i, rho_1 = d_i (1 - a q / k), rho_f = d_f (every later one) within threshold * scale -- or,
+/// of another degree m, the same within threshold * scale when both are elevated to the degree max(k, m)
+/// (a polynomial, not a list: written in a higher degree it is the same rho), not compared (`beyond`)
+/// past max_rho_elevation_degree or, when g's must be elevated, max_rho_elevation_work.  Decided exactly
 /// against the interpolant the statement determines, never against a witness's rounding of it; the
 /// certifier and the checker both call it.  \pre b admissible, a Lazy_arena current.
 struct True_match {
     Lazy a2;  ///< the Moebius factor squared (0 when g's end speed at 0 is 0: no match)
     bool frames = false, rho = false, matches = false;
-    bool beyond = false;  ///< a^2 outside [2^-max_moebius_log2, 2^max_moebius_log2]: not compared (the claim is undecided)
+    bool beyond = false;  ///< a^2 outside [2^-max_moebius_log2, 2^max_moebius_log2], or rho past its elevation budgets: not compared (the claim is undecided)
 };
 /// The largest |log2 a^2| of a Moebius factor the comparison takes on (a budget, docs/trusted-base.md:
 /// past it the samples s = a t / ((1 - t) + a t) are numbers of thousands of digits at every t).
 inline constexpr int max_moebius_log2 = 512;
+/// The largest degree to which an audited rho of another degree than the interpolant's, and the
+/// interpolant's, are elevated to be compared, and the largest (n + 1)(m + 1) of an elevation of g's
+/// rho from degree m to n (budgets, docs/trusted-base.md).
+inline constexpr unsigned long max_rho_elevation_degree = 4096;
+inline constexpr unsigned long max_rho_elevation_work = 1 << 16;
 True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
                                   const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale);
 

@@ -109,8 +109,9 @@ inline constexpr const char* compared_decisions[6] = {branch_names[0], branch_na
 
 /// Why an audit's matches-interpolant is undecided when the Moebius factor is past its budget.
 inline std::string moebius_beyond_reason() {
-    return "the Moebius factor that would map the interpolant onto the curve has a^2 beyond 2^-512 .. 2^512 (the comparison's budget, "
-           "docs/trusted-base.md): not compared";
+    return "the Moebius factor that would map the interpolant onto the curve has a^2 beyond 2^-512 .. 2^512, or the curve's rho "
+           "and the interpolant's are of different degrees past the budget of their elevation to one degree (docs/trusted-base.md): "
+           "not compared";
 }
 
 /// The methods: the arithmetic in which a decided claim is decided (an undecided claim has none).
