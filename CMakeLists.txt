@@ -96,6 +96,7 @@ rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/re
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 file(GLOB RMDF_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
 rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto)
+target_compile_definitions(rmdf_verify PRIVATE RMDF_VERSION="${PROJECT_VERSION}")  # (rmdf-verify --version)
 # rmdf-verify: the checker as a program of its own, linked with its trusted base alone (no
 # construction, no certifier, no CGAL, tinygltf or CLI11: tests/verify_links.sh checks it)
 add_executable(rmdf-verify verify/tool/rmdf-verify.cpp)

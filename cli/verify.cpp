@@ -13,7 +13,7 @@ CLI::App* add_verify(CLI::App& app, Options& o) {
 }
 
 int run_verify(const Options& o) {
-    std::vector<const char*> argv = {"rmdf-verify", o.file.c_str()};
+    std::vector<const char*> argv = {"rmdf", o.file.c_str()};  // (its messages start "rmdf: ")
     if (!o.trust.empty()) argv.insert(argv.end(), {"--trust", o.trust.c_str()});
     if (o.json_out) argv.push_back("--json");
     return verify_main(static_cast<int>(argv.size()), argv.data());

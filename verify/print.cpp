@@ -12,10 +12,22 @@
 namespace rmdf {
 
 namespace {
+/// One line that a terminal shows as text: a line break becomes a space, every other control character
+/// (C0, DEL, and C1 as UTF-8, U+0080..U+009F) '?' -- a key or a value of the input quoted in a message could
+/// otherwise move the cursor, erase the line and print "certificate valid" over a rejection.
 std::string one_line(std::string s) {
-    for (char& c : s)
-        if (c == '\n' || c == '\r') c = ' ';
-    return s;
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == '\n' || c == '\r') out += ' ';
+        else if (c < 32 || c == 127) out += '?';
+        else if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 && static_cast<unsigned char>(s[i + 1]) <= 0x9F) {
+            out += '?';
+            ++i;
+        } else out += static_cast<char>(c);
+    }
+    return out;
 }
 }  // namespace
 
@@ -35,6 +47,11 @@ nlohmann::json verification_json(const Verification& v) {
             {"signer", v.signer}};
 }
 
+namespace {
+/// The name messages start with: "rmdf" for `rmdf verify`, "rmdf-verify" for the program of its own.
+std::string g_program = "rmdf-verify";
+}  // namespace
+
 int print_verification(const Verification& v, bool json) {
     const int code = v.ok() ? verify_valid : v.status == Verification::Status::cannot_verify ? verify_cannot_verify : verify_invalid;
     if (json) {
@@ -49,9 +66,9 @@ int print_verification(const Verification& v, bool json) {
         else if (!v.signer.empty()) std::printf("signed: by the Ed25519 key %s (give --trust PUBLIC.pem to require it)\n", v.signer.c_str());
         std::printf("certificate valid (%s; its verdict: %s)\n", v.kind.c_str(), v.verdict.c_str());
     } else if (v.status == Verification::Status::cannot_verify) {
-        std::fprintf(stderr, "rmdf: cannot verify: %s\n", one_line(v.undecidable).c_str());
+        std::fprintf(stderr, "%s: cannot verify: %s\n", g_program.c_str(), one_line(v.undecidable).c_str());
     } else {
-        for (const std::string& f : v.failures) std::fprintf(stderr, "rmdf: certificate rejected: %s\n", one_line(f).c_str());
+        for (const std::string& f : v.failures) std::fprintf(stderr, "%s: certificate rejected: %s\n", g_program.c_str(), one_line(f).c_str());
     }
     return code;
 }
@@ -80,19 +97,31 @@ int refuse(bool json, const char* status, const std::string& message, int code) 
 int verify_main(int argc, const char* const* argv) {
     std::string file, trust, usage;
     bool json = false;
+    {
+        const std::string a0 = argc > 0 && argv[0] ? argv[0] : "rmdf-verify";
+        g_program = a0.substr(a0.find_last_of('/') + 1) == "rmdf" ? "rmdf" : "rmdf-verify";
+    }
+    const std::string P = g_program + ": ";
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
         if (s == "--trust" && a + 1 < argc) trust = argv[++a];
         else if (s == "--json") json = true;
-        else if (s == "-h" || s == "--help") {
+        else if (s == "--version") {
+            std::printf("rmdf-verify %s\n", RMDF_VERSION);
+            if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+                std::fprintf(stderr, "%sstandard output: cannot be written: %s\n", P.c_str(), std::strerror(errno ? errno : EIO));
+                return verify_write_failed;
+            }
+            return verify_valid;
+        } else if (s == "-h" || s == "--help") {
             std::printf(
-                "usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json]\n"
+                "usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json] (--version: its version)\n"
                 "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
                 "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
                 "written.  With --json, every\n"
                 "outcome is one JSON object on stdout.\n");
             if (std::fflush(stdout) != 0 || std::ferror(stdout)) {  // (as below: the help must have arrived too)
-                std::fprintf(stderr, "rmdf: standard output: cannot be written: %s\n", std::strerror(errno ? errno : EIO));
+                std::fprintf(stderr, "%sstandard output: cannot be written: %s\n", P.c_str(), std::strerror(errno ? errno : EIO));
                 return verify_write_failed;
             }
             return verify_valid;
@@ -101,7 +130,7 @@ int verify_main(int argc, const char* const* argv) {
     }
     if (usage.empty() && file.empty()) usage = "no certificate given";
     if (!usage.empty())
-        return refuse(json, "usage", "rmdf-verify: usage error: " + usage + " (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])", verify_usage);
+        return refuse(json, "usage", P + "usage error: " + usage + " (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])", verify_usage);
     std::string text;
     try {
         if (file == "-") {
@@ -117,14 +146,14 @@ int verify_main(int argc, const char* const* argv) {
         const int code = print_verification(v, json);
         // what went to standard output must have arrived (a full disk, a closed pipe)
         if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-            std::fprintf(stderr, "rmdf: standard output: cannot be written: %s\n", std::strerror(errno ? errno : EIO));
+            std::fprintf(stderr, "%sstandard output: cannot be written: %s\n", P.c_str(), std::strerror(errno ? errno : EIO));
             return verify_write_failed;
         }
         return code;
     } catch (const Input_error& e) {
-        return refuse(json, "bad-input", std::string("rmdf: bad input: ") + e.what(), verify_bad_input);
+        return refuse(json, "bad-input", P + "bad input: " + e.what(), verify_bad_input);
     } catch (const Signature_error& e) {
-        return refuse(json, "bad-input", std::string("rmdf: bad input: --trust: ") + e.what(), verify_bad_input);
+        return refuse(json, "bad-input", P + "bad input: --trust: " + e.what(), verify_bad_input);
     }
 }
 

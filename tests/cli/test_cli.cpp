@@ -279,8 +279,25 @@ TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each 
     const Result no = run_verify(bad);
     CHECK(no.code == 7);
     CHECK(no.out.empty());
-    CHECK(no.err.find("rmdf: certificate rejected: ") == 0);
+    CHECK(no.err.find("rmdf-verify: certificate rejected: ") == 0);
     CHECK(run("verify " + bad).code == 7);
+    CHECK(run("verify " + bad).err.find("rmdf: certificate rejected: ") == 0);
+    {
+        // a key that is a terminal's control sequence (erase the line, then a forged "valid"): quoted as text
+        auto e = nlohmann::json::parse(slurp(cert));
+        e["\u001b[2K\r\u001b[1Acertificate valid\u009b"] = 1;
+        const Result esc = run_verify(write_input(e.dump()));
+        CHECK(esc.code == 7);
+        CHECK(esc.err.find('\x1b') == std::string::npos);
+        CHECK(esc.err.find("\xc2\x9b") == std::string::npos);
+        CHECK(esc.err.find('\r') == std::string::npos);
+        CHECK(esc.err.find("?[2K ?[1Acertificate valid?") != std::string::npos);
+    }
+    {
+        const Result ver = run_verify("--version");
+        CHECK(ver.code == 0);
+        CHECK(ver.out.rfind("rmdf-verify ", 0) == 0);
+    }
     CHECK(run_verify(write_input("{]")).code == 7);
     // cannot verify: data whose exact zero needs more square roots than the checker's tower holds
     // (two spellings of the same sum of 70 square roots cancel in p_i[0]; the tower holds 64)
@@ -320,7 +337,7 @@ TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each 
     INFO(cv.err);
     CHECK(cv.code == 10);
     CHECK(cv.out.empty());
-    CHECK(cv.err.find("rmdf: cannot verify: ") == 0);
+    CHECK(cv.err.find("rmdf-verify: cannot verify: ") == 0);
     // bad input and usage
     CHECK(run_verify("/nonexistent/cert.json").code == 3);
     CHECK(run_verify("").code == 2);
