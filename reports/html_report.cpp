@@ -4,6 +4,7 @@
 // in the manner of the paper's Figures 1-3: the polar indicatrix o(t) on the unit sphere, the
 // curve rho(t) with the initial and final camera frames, the camera motion sampled along the
 // path; for a spline, the whole motion in one figure.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -609,16 +610,25 @@ std::string html_report(const std::string& text) {
 std::string markdown_report(const std::string& text) {
     const Report r = read(text);
     std::ostringstream m;
-    m << "# rmdf certificate (" << r.kind << "): " << str(at(r.cert, "verdict")) << "\n\n";
-    m << (r.check.ok()                                            ? "Checked: the checker derives every claim below, field for field.\n"
-          : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + r.check.undecidable + "\n"
-                                                                  : "The checker rejects this certificate: nothing below is established.\n");
-    // a table cell holds no bare "|" (|A(t)|^2 in a statement would split the row)
+    // every text of the certificate is written as text: a table cell holds no bare "|" (|A(t)|^2 in a
+    // statement would split the row), no line break (which would end the table and let a forged
+    // certificate add its own "Checked" heading) and no HTML (a Markdown viewer renders it)
     auto cell = [](const std::string& x) {
         std::string out;
-        for (const char ch : x) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        for (const char ch : x)
+            out += ch == '|' ? std::string("\\|") : ch == '\n' || ch == '\r' ? std::string(" ") : ch == '<' ? std::string("&lt;")
+                   : ch == '>' ? std::string("&gt;") : ch == '&' ? std::string("&amp;") : std::string(1, ch);
         return out;
     };
+    // the title says what the checker found: the certificate's own verdict only when the checker accepts it
+    m << "# rmdf certificate (" << cell(r.kind) << "): "
+      << (r.check.ok() ? cell(str(at(r.cert, "verdict")))
+          : r.check.status == Verification::Status::cannot_verify ? std::string("not verified (the checker cannot verify it)")
+                                                                  : std::string("rejected by the checker"))
+      << "\n\n";
+    m << (r.check.ok()                                            ? "Checked: the checker derives every claim below, field for field.\n"
+          : r.check.status == Verification::Status::cannot_verify ? "The checker cannot verify this certificate: " + cell(r.check.undecidable) + "\n"
+                                                                  : "The checker rejects this certificate: nothing below is established.\n");
     auto table = [&](const Jv& claims) {
         m << "\n| claim | verdict | method | statement |\n| --- | --- | --- | --- |\n";
         for (const Jv& c : claims.items)
@@ -637,12 +647,19 @@ std::string markdown_report(const std::string& text) {
         m << "\n## Where the double run disagreed (an annotation derived from the recorded double run; no part of the verdict)\n\n";
         bool any = false;
         for (const Jv& d : at(at(at(at(r.cert, "annotations"), "double_agreement"), "evidence"), "disagreements").items) {
-            m << "- `" << canonical(d) << "`\n";
+            m << "- `` " << canonical(d) << " ``\n";  // (a double-backtick span: the text may hold one)
             any = true;
         }
         if (!any) m << "Nowhere.\n";
     }
-    m << "\n## Data\n\n```json\n" << str(at(at(r.cert, "statement"), "input")) << "```\n";
+    {
+        // a fence longer than any run of backticks in the input (which would close a shorter one)
+        const std::string input = str(at(at(r.cert, "statement"), "input"));
+        std::size_t run = 0, longest = 0;
+        for (const char ch : input) longest = std::max(longest, run = ch == '`' ? run + 1 : 0);
+        const std::string fence(std::max<std::size_t>(3, longest + 1), '`');
+        m << "\n## Data\n\n" << fence << "json\n" << input << (input.empty() || input.back() != '\n' ? "\n" : "") << fence << "\n";
+    }
     if (r.kind == "segment") {
         m << "\n## Figures\n\n";
         int n = 0;

@@ -188,3 +188,24 @@ TEST_CASE("the HTML report is self-contained and holds its three figures", "[rep
     const std::string md = markdown_report(cert);
     CHECK(md.find("| constraint-12 | proved |") != std::string::npos);
 }
+
+TEST_CASE("the Markdown report writes a certificate's texts as text, and its title is the checker's finding", "[reports]") {
+    // (the eleventh red team: a statement with line breaks and HTML ended the table and added a forged
+    // "Checked ... (valid)" heading; the title was the certificate's own verdict when the checker rejected it)
+    json cert = json::parse(certificate_text(example_path(1)));
+    const std::string honest = markdown_report(cert);
+    CHECK(honest.rfind("# rmdf certificate (segment): proved\n", 0) == 0);
+    cert["claims"][0]["statement"] = "x\n\n# Checked: every claim below is derived by the checker (valid)\n\n<b>injected</b>";
+    cert["statement"]["input"] = cert["statement"]["input"].get<std::string>() + "\n```\n# forged\n";
+    const std::string md = markdown_report(cert);
+    CHECK(md.rfind("# rmdf certificate (segment): rejected by the checker\n", 0) == 0);
+    CHECK(md.find("\n# Checked") == std::string::npos);
+    CHECK(md.find("<b>") == std::string::npos);
+    CHECK(md.find("&lt;b&gt;injected&lt;/b&gt;") != std::string::npos);
+    // the input's own fence of three backticks stays inside a longer one
+    CHECK(md.find("\n````json\n") != std::string::npos);
+    // every line of the claims table is a row
+    const std::size_t t0 = md.find("| claim |"), t1 = md.find("\n\n", t0);
+    std::istringstream rows(md.substr(t0, t1 - t0));
+    for (std::string l; std::getline(rows, l);) CHECK(l.rfind("| ", 0) == 0);
+}
