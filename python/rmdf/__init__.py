@@ -259,6 +259,10 @@ def _path(x, what):
         p = _os.fsdecode(p)
     if "\0" in p:
         raise InputError(f"{what}: the file name {p!r} holds a NUL character", what)
+    try:
+        p.encode("utf-8")
+    except UnicodeEncodeError:  # (a lone surrogate, or a name of bytes that are not UTF-8, decoded with surrogateescape)
+        raise InputError(f"{what}: the file name {p!r} is not UTF-8 text (rmdf takes file names as UTF-8)", what) from None
     return p
 
 

@@ -486,3 +486,17 @@ def test_a_dict_that_is_not_json_data_is_input_error(call, field, tmp_path):
         call(tmp_path) if call.__code__.co_argcount else call()
     assert e.value.field == field
     assert e.value.exit_code == 3
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda p: rmdf.construct(p + ".json"), "file"),
+    (lambda p: rmdf.verify(p + ".json"), "file"),
+    (lambda p: rmdf.audit_track(p + ".csv"), "track"),
+    (lambda p: rmdf.report(rmdf.certify(EX1), p + ".html"), "path"),
+])
+def test_a_file_name_that_is_not_utf8_is_input_error(call, field, tmp_path):
+    # (the eleventh red team: a lone surrogate raised UnicodeEncodeError, a name of non-UTF-8 bytes a TypeError)
+    for name in (str(tmp_path / "x\ud800"), os.fsdecode(os.fsencode(str(tmp_path)) + b"/t\xff")):
+        with pytest.raises(rmdf.InputError) as e:
+            call(name)
+        assert e.value.field == field
