@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace rmdf {
@@ -31,9 +32,16 @@ struct Piece {
     double low = 0;  ///< the lowest height at the sampled points (user's z)
 };
 
+/// How a piece's lowest height (its floor penalty) is found: `samples`, at the 33 heights of the search's
+/// own cost (16 Gauss points and t = q/16), which miss a shallow dip between them (1e-5 to 4e-4 of the
+/// keys' distance in natural scenes); `searched`, the coordinate descent's: 33 samples t = q/32 and rho's
+/// boundary layer, then a golden-section search about each local minimum down to brackets of 1e-6;
+/// `measured`, as the shape is measured (measure_shape, the checker: 65 samples, brackets of 1e-15).
+enum class Low { samples, searched, measured };
 Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, const V& vf, const V& t, double tol, const Construct_options& opt,
-            int& count, double floor, double floor_weight) {
+            int& count, double floor, double floor_weight, Low low_by = Low::samples) {
     Piece best;
+    int chosen = -1;
     Prepared<double> p;
     try {
         p = prepare(Segment<double>{pi_, ui, vi, pf, uf, vf, t}, tol);
@@ -67,6 +75,22 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
         const double l = norm(tf);
         if (!(l > 0)) continue;
         best = {true, len, cost, s.label, tf / l, low};
+        chosen = n;
+    }
+    if (low_by != Low::samples && best.ok) {
+        const Solution<double>& s = c.solution[chosen];
+        const V up = p.R.row[2];
+        const double highest_minus = quadrature::refined_max(
+            [&](double u) {
+                V x, dx;
+                position_velocity(s, u, x, dx);
+                return -dot(up, x);
+            },
+            // (the descent's own: 33 samples, brackets to 1e-6, a height within about 1e-12 z'' of the extreme's)
+            low_by == Low::measured ? quadrature::samples(static_cast<double>(s.rho.k)) : quadrature::samples(static_cast<double>(s.rho.k), 32),
+            low_by == Low::measured ? 1e-15 : 1e-6);
+        best.low = std::min(floor, -highest_minus);
+        if (floor_weight > 0) best.cost = best.length + floor_weight * (floor - best.low);
     }
     // a branch refused by max_degree leaves the segment's completeness undecided in its certificate: such a
     // choice only where no other carries the motion on (a large cost, not infeasible)
@@ -93,9 +117,11 @@ struct Problem {
     double chord = 0;
     double floor = 0;      // the lowest key's height (z): the motion should not dip below it
     bool penalize = true;  // the cost includes the floor's penalty (false: the length alone)
+    bool true_low = false;  // the floor penalty of the searched lowest point (Low::searched), not the 33 heights'
     int count = 0;
     int reached = 0;  // the most segments any motion tried got through
-    double weight() const { return penalize ? opt.floor_weight : 0.0; }
+    double heavy = 0;       // > 0: the floor penalty's weight in place of opt.floor_weight (the descent continued from a dipping motion)
+    double weight() const { return penalize ? (heavy > 0 ? heavy : opt.floor_weight) : 0.0; }
 
     /// The frame of node k at roll th (keyed nodes: as given).
     std::array<V, 2> frame(std::size_t k, double th) const {
@@ -113,6 +139,7 @@ struct Problem {
         bool valid = false;
         V t0;
         double weight = 0;
+        bool true_low = false;
         std::vector<double> th;
         std::vector<Piece> seg;  ///< the segments computed, in order (up to the first infeasible one)
     } memo;
@@ -120,7 +147,7 @@ struct Problem {
     /// The motion's length over the chord with tangent t and rolls th (one per node); labels out.
     double evaluate(const V& t0, const std::vector<double>& th, std::vector<char>* labels = nullptr) {
         std::size_t k0 = 0;  // the first segment to construct
-        if (memo.valid && memo.weight == weight() && memo.th.size() == th.size() && memo.t0.x == t0.x && memo.t0.y == t0.y && memo.t0.z == t0.z) {
+        if (memo.valid && memo.weight == weight() && memo.true_low == true_low && memo.th.size() == th.size() && memo.t0.x == t0.x && memo.t0.y == t0.y && memo.t0.z == t0.z) {
             std::size_t j = 1;
             while (j < th.size() && th[j] == memo.th[j]) ++j;
             k0 = std::min(j - 1, memo.seg.size());
@@ -129,6 +156,7 @@ struct Problem {
         memo.valid = true;
         memo.t0 = t0;
         memo.weight = weight();
+        memo.true_low = true_low;
         memo.th = th;
         V t = t0;
         double len = 0;
@@ -140,7 +168,7 @@ struct Problem {
         std::array<V, 2> a = frame(k0, k0 == 0 ? 0.0 : th[k0]);
         for (std::size_t k = k0; k + 1 < m.p.size(); ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
-            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight());
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight(), true_low ? Low::searched : Low::samples);
             if (!s.ok) return infeasible;
             memo.seg.push_back(s);
             reached = std::max(reached, static_cast<int>(k) + 1);
@@ -161,7 +189,7 @@ struct Problem {
         std::array<V, 2> a = frame(0, 0.0);
         for (std::size_t k = 0; k + 1 < m.p.size(); ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
-            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, std::max(opt.floor_weight, 1e-9));
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight(), Low::measured);
             if (!s.ok) return {infeasible, infeasible};
             len += s.length;
             low = std::min(low, s.low);
@@ -296,27 +324,40 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
         throw Spline_error(s, why);
     }
-    // coordinate descent on (a, b) and the free rolls
+    // coordinate descent on (a, b) and the free rolls; in a tied descent coordinate `tied` is not moved but
+    // solved by `tie` after each move (false where no solution is near: infeasible)
     auto J = [&](double a_, double b_, const std::vector<double>& th_) { return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_); };
-    best = J(a, b, th);
-    for (double h = 0.05; h > 1e-5;) {
-        bool improved = false;
-        for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
-            if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
-            for (double sg : {1.0, -1.0}) {
-                double a2 = a, b2 = b;
-                std::vector<double> th2 = th;
-                (d == 0 ? a2 : d == 1 ? b2 : th2[d - 1]) += sg * h;
-                const double j = J(a2, b2, th2);
-                if (j < best) {
-                    best = j, a = a2, b = b2, th = th2;
-                    improved = true;
-                    break;
+    std::size_t tied = n + 1;
+    std::function<bool(double, double&, std::vector<double>&)> tie;
+    auto Jt = [&](double a_, double& b_, std::vector<double>& th_) { return tie && !tie(a_, b_, th_) ? infeasible : J(a_, b_, th_); };
+    auto descend = [&](double h0) {
+        best = Jt(a, b, th);
+        for (double h = h0; h > 1e-5;) {
+            bool improved = false;
+            for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
+                if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
+                if (d == tied) continue;
+                for (double sg : {1.0, -1.0}) {
+                    double a2 = a, b2 = b;
+                    std::vector<double> th2 = th;
+                    (d == 0 ? a2 : d == 1 ? b2 : th2[d - 1]) += sg * h;
+                    const double j = Jt(a2, b2, th2);
+                    if (j < best) {
+                        best = j, a = a2, b = b2, th = th2;
+                        improved = true;
+                        break;
+                    }
                 }
             }
+            if (!improved) h /= 2;
         }
-        if (!improved) h /= 2;
-    }
+    };
+    // twice: on the cost whose floor penalty is taken at the 33 heights, then from its optimum on the cost
+    // whose penalty is the searched lowest point (Low::searched: a dip between the heights is seen).  The
+    // second alone, from the beam's motion, ends in other optima, some dipping deeper.
+    descend(0.05);
+    pb.true_low = true;
+    descend(0.05);
     // a motion through its lowest key along a sloping tangent dips below it (on one side or the other):
     // where the chosen motion dips and the tangent at the lowest key is free -- t_i at node 0, the roll of
     // node L (which turns segment L - 1's final tangent) -- that tangent is made horizontal, and the motion
@@ -366,6 +407,97 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
             }
         }
     }
+    // a motion that still dips deeper than dip_allowance: the descent continued from it with the heavy
+    // weight, on the same terms as the heavy search of choose_motion (which starts from its own beam and
+    // ends in longer motions: from the short motion the descent finds a shallow one near it)
+    if (pb.penalize && opt.heavy_floor_weight > opt.floor_weight) {
+        const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+        if (now[1] > opt.dip_allowance) {
+            const double a0 = a, b0 = b;
+            const std::vector<double> th0 = th;
+            pb.heavy = opt.heavy_floor_weight;
+            descend(0.05);
+            const std::array<double, 2> after = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+            const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
+            if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0, pb.heavy = 0;
+        }
+    }
+    // a motion through its lowest key L along a sloping tangent dips below it on one side whatever the
+    // penalty (by about slope^2 times the radius of curvature: the descents leave slopes of 1e-3 to
+    // 1e-6): where it still dips, the descent again with the tangent at L held horizontal -- the roll of
+    // node L (or t_i's angle b at node 0) solved for it after each move, by the secant method from its
+    // value -- taken on the same terms
+    if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
+        std::size_t L = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (m.p[k].z < m.p[L].z) L = k;
+        const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+        if (now[1] > 0 && (L > 0 ? !m.frame[L] : !m.t_i)) {
+            const double a0 = a, b0 = b;
+            const std::vector<double> th0 = th;
+            if (L == 0) {
+                // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
+                tie = [&](double a_, double& b_, std::vector<double>&) {
+                    if (!(std::abs(o0.z) > 1e-12)) return false;
+                    b_ = std::atan(-tangent_at(chord0, o0, a_, 0.0).z / o0.z);
+                    return true;
+                };
+                tied = 1;
+            } else {
+                bool scan_allowed = true;
+                tie = [&, scan_allowed](double a_, double& b_, std::vector<double>& th_) mutable {
+                    const V t0 = m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_);
+                    auto tz = [&](double x) {
+                        std::vector<double> th2 = th_;
+                        th2[L] = x;
+                        const V t = pb.tangent_at_node(t0, th2, L);
+                        return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+                    };
+                    const double guess = th_[L], z0 = tz(guess);
+                    if (!std::isfinite(z0)) return false;
+                    if (std::abs(z0) < 1e-13) return true;
+                    double x0 = guess, f0 = z0, x1 = x0 + 1e-3, f1 = tz(x1);
+                    for (int it = 0; it < 24 && std::isfinite(f1) && f1 != f0; ++it) {
+                        const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+                        if (!(std::abs(x2 - guess) < 0.6)) break;
+                        x0 = x1, f0 = f1, x1 = x2, f1 = tz(x2);
+                        if (std::abs(f1) < 1e-13) {
+                            th_[L] = x1;
+                            return true;
+                        }
+                    }
+                    // (the secant method left the window or stalled: at the start of the descent, the sign change
+                    // nearest the guess by a scan of +-0.6 rad, then bisection to the last bits; on a move, no
+                    // solution near -- a scan at every move took 28 s for 5 keys)
+                    if (!scan_allowed) return false;
+                    scan_allowed = false;
+                    for (int q = 1; q <= 24; ++q)
+                        for (double sg : {1.0, -1.0}) {
+                            double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
+                            const double zhi = tz(hi);
+                            if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
+                            for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
+                                const double mid = 0.5 * (lo + hi), zm = tz(mid);
+                                if (!std::isfinite(zm)) return false;
+                                if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                                else hi = mid;
+                            }
+                            th_[L] = lo;
+                            return true;
+                        }
+                    return false;
+                };
+                tied = L + 1;
+            }
+            descend(0.05);
+            const std::array<double, 2> after = best < infeasible ? pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th)
+                                                                  : std::array<double, 2>{infeasible, infeasible};
+            const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
+            if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0;
+            tie = nullptr;
+            tied = n + 1;
+        }
+    }
     Motion_choice c;
     c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
     for (std::size_t k = 0; k < n; ++k) {
@@ -375,6 +507,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
     }
     // (the labels of the chosen cost; the length alone, without the floor's penalty)
     pb.evaluate(c.t_i, th, &c.labels);
+    const double chosen_weight = pb.weight();
     pb.penalize = false;
     c.length_over_chord = 0;
     {
@@ -382,7 +515,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         double low = pb.floor, mean = 0;
         for (std::size_t k = 0; k + 1 < n; ++k) {
             const Piece s = piece(m.p[k], c.u[k], c.v[k], m.p[k + 1], c.u[k + 1], c.v[k + 1], t, tolerance, opt.construct, pb.count, pb.floor,
-                                  std::max(opt.floor_weight, 1e-9));  // (a weight > 0: the 17 heights between the Gauss points too)
+                                  chosen_weight, Low::measured);  // (the branches of the chosen cost; the lowest point as the shape measures it)
             c.length_over_chord += s.length / pb.chord;
             low = std::min(low, s.low);
             t = s.t_f;

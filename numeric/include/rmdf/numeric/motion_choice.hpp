@@ -65,7 +65,9 @@ struct Choice_options {
     double dip_length_price = 1.2;
     double deep_dip = 1e-3;
     /// A motion that still dips has its tangent at the lowest key made horizontal where that tangent is
-    /// free (t_i at node 0, else the lowest node's roll), taken on the same terms.
+    /// free (t_i at node 0, else the lowest node's roll), and then the descent runs again with that
+    /// tangent held horizontal (the roll, or t_i's elevation, solved for it after each move); each taken
+    /// on the same terms.
     bool flatten_lowest_tangent = true;
     Construct_options construct = flying_options();
 };

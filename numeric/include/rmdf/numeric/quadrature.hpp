@@ -79,10 +79,10 @@ template <std::size_t N, class F> Values<N> integrate(F&& f, double k) {
     return out;
 }
 
-/// The samples of a curve's extremes: t = q/64 (q = 0..64) and, for a degree k, rho's boundary layer.
-inline std::vector<double> samples(double k) {
+/// The samples of a curve's extremes: t = q/n (q = 0..n; the shape's measure n = 64) and, for a degree k, rho's boundary layer.
+inline std::vector<double> samples(double k, int n = 64) {
     std::vector<double> ts = boundary_layer(k);
-    for (int q = 0; q <= 64; ++q) ts.push_back(q / 64.0);
+    for (int q = 0; q <= n; ++q) ts.push_back(q / static_cast<double>(n));
     std::sort(ts.begin(), ts.end());
     return ts;
 }
@@ -91,7 +91,9 @@ inline std::vector<double> samples(double k) {
 /// neighbours of each sample that is a local maximum of them (at most 32, the largest first), a
 /// golden-section search (f smooth there).  An extreme narrower than the samples' spacing with no
 /// local maximum of the samples beside it can still be missed.
-template <class F> double refined_max(F&& f, const std::vector<double>& ts) {
+/// `width`: the searches stop at brackets that narrow (the shape's measure: 1e-15, to the last bits;
+/// the choice of a motion's free parameters, which evaluates thousands of motions, a coarser one).
+template <class F> double refined_max(F&& f, const std::vector<double>& ts, double width = 1e-15) {
     std::vector<double> v(ts.size());
     for (std::size_t q = 0; q < ts.size(); ++q) v[q] = f(ts[q]);
     std::vector<std::size_t> peaks;
@@ -104,7 +106,7 @@ template <class F> double refined_max(F&& f, const std::vector<double>& ts) {
     for (const std::size_t q : peaks) {
         double a = ts[q > 0 ? q - 1 : 0], b = ts[std::min(q + 1, ts.size() - 1)];
         double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = f(x1), f2 = f(x2);
-        for (int it = 0; it < 80 && b - a > 1e-15; ++it) {
+        for (int it = 0; it < 80 && b - a > width; ++it) {
             if (f1 > f2) {
                 b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = f(x1);
             } else {
