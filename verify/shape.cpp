@@ -190,7 +190,14 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
 
 Jv deviations(const Jv& w, const D3& pi, const D3& pf) {
     Jv out = Jv::array();
-    auto cross = [](const D3& a, const D3& b) { return D3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+    // a b - c d to within about an ulp of the result (Kahan's difference of products: the rounding error of
+    // c d recovered by an fma): for keys nearly opposite p_i x p_f cancels, and the plain products left n
+    // wrong by 1e-16 / sin(angle) -- deviations 5e-7 below the curve's, the eleventh red team
+    auto dop = [](double a, double b, double c, double d) {
+        const double w = c * d;
+        return std::fma(a, b, -w) + std::fma(-c, d, w);
+    };
+    auto cross = [&](const D3& a, const D3& b) { return D3{dop(a[1], b[2], a[2], b[1]), dop(a[2], b[0], a[0], b[2]), dop(a[0], b[1], a[1], b[0])}; };
     D3 n = cross(pi, pf);
     double nn = len(n);
     if (!(nn > 0x1p-900) && len(pi) > 0 && len(pf) > 0) {  // (tiny or huge keys: the normal of their unit vectors)

@@ -37,7 +37,10 @@ inline json spline_json(const std::vector<Spline_segment<double>>& sp) {
                         {"t_i", vec_json(g.t_i)},
                         {"final_tangent", vec_json(g.t_f)}});
     }
-    return {{"segments", segs}, {"shape_measure", "max over 65 samples of |o(t) . n|, n the unit normal of the great circle through o_i and o_f"}};
+    return {{"segments", segs},
+            {"shape_measure",
+             "each segment's deviation: the largest |o(t) . n| (65 samples t = q/64, then a golden-section search about each local maximum), n the "
+             "unit normal of the plane of its keys p_i, p_f (the great circle through o_i and o_f)"}};
 }
 
 /// The steepest helix `rmdf helix` samples: |K| / R at most this.
