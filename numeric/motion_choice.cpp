@@ -115,12 +115,12 @@ struct Problem {
     const Choice_options& opt;
     std::vector<std::array<V, 2>> level;  // the level frame of each node
     double chord = 0;
-    double floor = 0;      // the lowest key's height (z): the motion should not dip below it
-    bool penalize = true;  // the cost includes the floor's penalty (false: the length alone)
+    double floor = 0;       // the lowest key's height (z): the motion should not dip below it
+    bool penalize = true;   // the cost includes the floor's penalty (false: the length alone)
     bool true_low = false;  // the floor penalty of the searched lowest point (Low::searched), not the 33 heights'
     int count = 0;
-    int reached = 0;  // the most segments any motion tried got through
-    double heavy = 0;       // > 0: the floor penalty's weight in place of opt.floor_weight (the descent continued from a dipping motion)
+    int reached = 0;   // the most segments any motion tried got through
+    double heavy = 0;  // > 0: the floor penalty's weight in place of opt.floor_weight (the descent continued from a dipping motion)
     double weight() const { return penalize ? (heavy > 0 ? heavy : opt.floor_weight) : 0.0; }
 
     /// The frame of node k at roll th (keyed nodes: as given).
@@ -147,7 +147,8 @@ struct Problem {
     /// The motion's length over the chord with tangent t and rolls th (one per node); labels out.
     double evaluate(const V& t0, const std::vector<double>& th, std::vector<char>* labels = nullptr) {
         std::size_t k0 = 0;  // the first segment to construct
-        if (memo.valid && memo.weight == weight() && memo.true_low == true_low && memo.th.size() == th.size() && memo.t0.x == t0.x && memo.t0.y == t0.y && memo.t0.z == t0.z) {
+        if (memo.valid && memo.weight == weight() && memo.true_low == true_low && memo.th.size() == th.size() && memo.t0.x == t0.x &&
+            memo.t0.y == t0.y && memo.t0.z == t0.z) {
             std::size_t j = 1;
             while (j < th.size() && th[j] == memo.th[j]) ++j;
             k0 = std::min(j - 1, memo.seg.size());
@@ -168,7 +169,8 @@ struct Problem {
         std::array<V, 2> a = frame(k0, k0 == 0 ? 0.0 : th[k0]);
         for (std::size_t k = k0; k + 1 < m.p.size(); ++k) {
             const std::array<V, 2> b = frame(k + 1, th[k + 1]);
-            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight(), true_low ? Low::searched : Low::samples);
+            const Piece s = piece(m.p[k], a[0], a[1], m.p[k + 1], b[0], b[1], t, tol, opt.construct, count, floor, weight(),
+                                  true_low ? Low::searched : Low::samples);
             if (!s.ok) return infeasible;
             memo.seg.push_back(s);
             reached = std::max(reached, static_cast<int>(k) + 1);
@@ -273,6 +275,211 @@ std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p) {
 
 namespace {
 
+/// The second half of search(): coordinate descent on (a, b) and the free rolls from the beam's motion,
+/// then the steps that keep the motion above its lowest key.  In a tied descent the coordinates `tied`
+/// are not moved but solved by `tie` after each move (false where no solution is near: infeasible).
+struct Refinement {
+    Problem& pb;
+    const Motion_freedom& m;
+    const Choice_options& opt;
+    const V& chord0;
+    const V& o0;
+    double& a;
+    double& b;
+    std::vector<double>& th;
+    std::size_t n = m.p.size();
+    double best = infeasible;
+    std::size_t tied = n + 1;
+    std::function<bool(double, double&, std::vector<double>&)> tie;
+
+    double J(double a_, double b_, const std::vector<double>& th_) { return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_); }
+    double Jt(double a_, double& b_, std::vector<double>& th_) { return tie && !tie(a_, b_, th_) ? infeasible : J(a_, b_, th_); }
+
+    void descend(double h0) {
+        best = Jt(a, b, th);
+        for (double h = h0; h > 1e-5;) {
+            bool improved = false;
+            for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
+                if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
+                if (d == tied) continue;
+                for (double sg : {1.0, -1.0}) {
+                    double a2 = a, b2 = b;
+                    std::vector<double> th2 = th;
+                    (d == 0 ? a2 : d == 1 ? b2 : th2[d - 1]) += sg * h;
+                    const double j = Jt(a2, b2, th2);
+                    if (j < best) {
+                        best = j, a = a2, b = b2, th = th2;
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+            if (!improved) h /= 2;
+        }
+    }
+
+    void flatten() {
+        // a motion through its lowest key along a sloping tangent dips below it (on one side or the other):
+        // where the chosen motion dips and the tangent at the lowest key is free -- t_i at node 0, the roll of
+        // node L (which turns segment L - 1's final tangent) -- that tangent is made horizontal, and the motion
+        // taken when it dips less and is at most dip_length_price times as long
+        if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
+            const V t_now = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
+            const std::array<double, 2> now = pb.shape_of(t_now, th);
+            std::size_t L = 0;
+            for (std::size_t k = 1; k < n; ++k)
+                if (m.p[k].z < m.p[L].z) L = k;
+            if (now[1] > 0 && L == 0 && !m.t_i) {
+                // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
+                const V e = tangent_at(chord0, o0, a, 0.0);
+                const double b0 = std::abs(o0.z) > 1e-12 ? std::atan(-e.z / o0.z) : b;
+                const V t_flat = tangent_at(chord0, o0, a, b0);
+                const std::array<double, 2> flat = pb.shape_of(t_flat, th);
+                if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) b = b0;
+            } else if (now[1] > 0 && L > 0 && !m.frame[L]) {
+                // the root of z(theta) of the tangent at node L nearest the chosen roll (a scan of +-0.6 rad, then bisection)
+                auto tz = [&](double x) {
+                    std::vector<double> th2 = th;
+                    th2[L] = x;
+                    const V t = pb.tangent_at_node(t_now, th2, L);
+                    return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+                };
+                double best_root = std::numeric_limits<double>::quiet_NaN();
+                const double z0 = tz(th[L]);
+                for (int q = 1; q <= 24 && std::isnan(best_root) && std::isfinite(z0); ++q)
+                    for (double sg : {1.0, -1.0}) {
+                        const double x = th[L] + sg * 0.025 * q, zx = tz(x);
+                        if (!std::isfinite(zx) || (zx > 0) == (z0 > 0)) continue;
+                        double lo = th[L] + sg * 0.025 * (q - 1), hi = x, zlo = tz(lo);
+                        for (int it = 0; it < 40 && std::isfinite(zlo); ++it) {
+                            const double mid = 0.5 * (lo + hi), zm = tz(mid);
+                            if (!std::isfinite(zm)) break;
+                            if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                            else hi = mid;
+                        }
+                        best_root = 0.5 * (lo + hi);
+                        break;
+                    }
+                if (!std::isnan(best_root)) {
+                    std::vector<double> th2 = th;
+                    th2[L] = best_root;
+                    const std::array<double, 2> flat = pb.shape_of(t_now, th2);
+                    if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) th = th2;
+                }
+            }
+        }
+    }
+
+    void heavy_descent() {
+        // a motion that still dips deeper than dip_allowance: the descent continued from it with the heavy
+        // weight, on the same terms as the heavy search of choose_motion (which starts from its own beam and
+        // ends in longer motions: from the short motion the descent finds a shallow one near it)
+        if (pb.penalize && opt.heavy_floor_weight > opt.floor_weight) {
+            const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+            if (now[1] > opt.dip_allowance) {
+                const double a0 = a, b0 = b;
+                const std::vector<double> th0 = th;
+                pb.heavy = opt.heavy_floor_weight;
+                descend(0.05);
+                const std::array<double, 2> after = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
+                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0, pb.heavy = 0;
+            }
+        }
+    }
+
+    void hold_level() {
+        // a motion through its lowest key L along a sloping tangent dips below it on one side whatever the
+        // penalty (by about slope^2 times the radius of curvature: the descents leave slopes of 1e-3 to
+        // 1e-6): where it still dips, the descent again with the tangent at L held horizontal -- the roll of
+        // node L (or t_i's angle b at node 0) solved for it after each move, by the secant method from its
+        // value -- taken on the same terms
+        if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
+            std::size_t L = 0;
+            for (std::size_t k = 1; k < n; ++k)
+                if (m.p[k].z < m.p[L].z) L = k;
+            const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
+            if (now[1] > 0 && (L > 0 ? !m.frame[L] : !m.t_i)) {
+                const double a0 = a, b0 = b;
+                const std::vector<double> th0 = th;
+                if (L == 0) {
+                    // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
+                    tie = [&](double a_, double& b_, std::vector<double>&) {
+                        if (!(std::abs(o0.z) > 1e-12)) return false;
+                        b_ = std::atan(-tangent_at(chord0, o0, a_, 0.0).z / o0.z);
+                        return true;
+                    };
+                    tied = 1;
+                } else {
+                    bool scan_allowed = true;
+                    tie = [&, scan_allowed](double a_, double& b_, std::vector<double>& th_) mutable {
+                        const V t0 = m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_);
+                        auto tz = [&](double x) {
+                            std::vector<double> th2 = th_;
+                            th2[L] = x;
+                            const V t = pb.tangent_at_node(t0, th2, L);
+                            return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+                        };
+                        const double guess = th_[L], z0 = tz(guess);
+                        if (!std::isfinite(z0)) return false;
+                        if (std::abs(z0) < 1e-13) return true;
+                        double x0 = guess, f0 = z0, x1 = x0 + 1e-3, f1 = tz(x1);
+                        for (int it = 0; it < 24 && std::isfinite(f1) && f1 != f0; ++it) {
+                            const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+                            if (!(std::abs(x2 - guess) < 0.6)) break;
+                            x0 = x1, f0 = f1, x1 = x2, f1 = tz(x2);
+                            if (std::abs(f1) < 1e-13) {
+                                th_[L] = x1;
+                                return true;
+                            }
+                        }
+                        // (the secant method left the window or stalled: at the start of the descent, the sign change
+                        // nearest the guess by a scan of +-0.6 rad, then bisection to the last bits; on a move, no
+                        // solution near -- a scan at every move took 28 s for 5 keys)
+                        if (!scan_allowed) return false;
+                        scan_allowed = false;
+                        for (int q = 1; q <= 24; ++q)
+                            for (double sg : {1.0, -1.0}) {
+                                double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
+                                const double zhi = tz(hi);
+                                if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
+                                for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
+                                    const double mid = 0.5 * (lo + hi), zm = tz(mid);
+                                    if (!std::isfinite(zm)) return false;
+                                    if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                                    else hi = mid;
+                                }
+                                th_[L] = lo;
+                                return true;
+                            }
+                        return false;
+                    };
+                    tied = L + 1;
+                }
+                descend(0.05);
+                const std::array<double, 2> after = best < infeasible ? pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th)
+                                                                      : std::array<double, 2>{infeasible, infeasible};
+                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
+                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0;
+                tie = nullptr;
+                tied = n + 1;
+            }
+        }
+    }
+
+    void run() {
+        // twice: on the cost whose floor penalty is taken at the 33 heights, then from its optimum on the cost
+        // whose penalty is the searched lowest point (Low::searched: a dip between the heights is seen).  The
+        // second alone, from the beam's motion, ends in other optima, some dipping deeper.
+        descend(0.05);
+        pb.true_low = true;
+        descend(0.05);
+        flatten();
+        heavy_descent();
+        hold_level();
+    }
+};
+
 Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
@@ -324,180 +531,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
         throw Spline_error(s, why);
     }
-    // coordinate descent on (a, b) and the free rolls; in a tied descent coordinate `tied` is not moved but
-    // solved by `tie` after each move (false where no solution is near: infeasible)
-    auto J = [&](double a_, double b_, const std::vector<double>& th_) { return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_); };
-    std::size_t tied = n + 1;
-    std::function<bool(double, double&, std::vector<double>&)> tie;
-    auto Jt = [&](double a_, double& b_, std::vector<double>& th_) { return tie && !tie(a_, b_, th_) ? infeasible : J(a_, b_, th_); };
-    auto descend = [&](double h0) {
-        best = Jt(a, b, th);
-        for (double h = h0; h > 1e-5;) {
-            bool improved = false;
-            for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
-                if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
-                if (d == tied) continue;
-                for (double sg : {1.0, -1.0}) {
-                    double a2 = a, b2 = b;
-                    std::vector<double> th2 = th;
-                    (d == 0 ? a2 : d == 1 ? b2 : th2[d - 1]) += sg * h;
-                    const double j = Jt(a2, b2, th2);
-                    if (j < best) {
-                        best = j, a = a2, b = b2, th = th2;
-                        improved = true;
-                        break;
-                    }
-                }
-            }
-            if (!improved) h /= 2;
-        }
-    };
-    // twice: on the cost whose floor penalty is taken at the 33 heights, then from its optimum on the cost
-    // whose penalty is the searched lowest point (Low::searched: a dip between the heights is seen).  The
-    // second alone, from the beam's motion, ends in other optima, some dipping deeper.
-    descend(0.05);
-    pb.true_low = true;
-    descend(0.05);
-    // a motion through its lowest key along a sloping tangent dips below it (on one side or the other):
-    // where the chosen motion dips and the tangent at the lowest key is free -- t_i at node 0, the roll of
-    // node L (which turns segment L - 1's final tangent) -- that tangent is made horizontal, and the motion
-    // taken when it dips less and is at most dip_length_price times as long
-    if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
-        const V t_now = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
-        const std::array<double, 2> now = pb.shape_of(t_now, th);
-        std::size_t L = 0;
-        for (std::size_t k = 1; k < n; ++k)
-            if (m.p[k].z < m.p[L].z) L = k;
-        if (now[1] > 0 && L == 0 && !m.t_i) {
-            // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
-            const V e = tangent_at(chord0, o0, a, 0.0);
-            const double b0 = std::abs(o0.z) > 1e-12 ? std::atan(-e.z / o0.z) : b;
-            const V t_flat = tangent_at(chord0, o0, a, b0);
-            const std::array<double, 2> flat = pb.shape_of(t_flat, th);
-            if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) b = b0;
-        } else if (now[1] > 0 && L > 0 && !m.frame[L]) {
-            // the root of z(theta) of the tangent at node L nearest the chosen roll (a scan of +-0.6 rad, then bisection)
-            auto tz = [&](double x) {
-                std::vector<double> th2 = th;
-                th2[L] = x;
-                const V t = pb.tangent_at_node(t_now, th2, L);
-                return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
-            };
-            double best_root = std::numeric_limits<double>::quiet_NaN();
-            const double z0 = tz(th[L]);
-            for (int q = 1; q <= 24 && std::isnan(best_root) && std::isfinite(z0); ++q)
-                for (double sg : {1.0, -1.0}) {
-                    const double x = th[L] + sg * 0.025 * q, zx = tz(x);
-                    if (!std::isfinite(zx) || (zx > 0) == (z0 > 0)) continue;
-                    double lo = th[L] + sg * 0.025 * (q - 1), hi = x, zlo = tz(lo);
-                    for (int it = 0; it < 40 && std::isfinite(zlo); ++it) {
-                        const double mid = 0.5 * (lo + hi), zm = tz(mid);
-                        if (!std::isfinite(zm)) break;
-                        if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
-                        else hi = mid;
-                    }
-                    best_root = 0.5 * (lo + hi);
-                    break;
-                }
-            if (!std::isnan(best_root)) {
-                std::vector<double> th2 = th;
-                th2[L] = best_root;
-                const std::array<double, 2> flat = pb.shape_of(t_now, th2);
-                if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) th = th2;
-            }
-        }
-    }
-    // a motion that still dips deeper than dip_allowance: the descent continued from it with the heavy
-    // weight, on the same terms as the heavy search of choose_motion (which starts from its own beam and
-    // ends in longer motions: from the short motion the descent finds a shallow one near it)
-    if (pb.penalize && opt.heavy_floor_weight > opt.floor_weight) {
-        const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
-        if (now[1] > opt.dip_allowance) {
-            const double a0 = a, b0 = b;
-            const std::vector<double> th0 = th;
-            pb.heavy = opt.heavy_floor_weight;
-            descend(0.05);
-            const std::array<double, 2> after = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
-            const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
-            if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0, pb.heavy = 0;
-        }
-    }
-    // a motion through its lowest key L along a sloping tangent dips below it on one side whatever the
-    // penalty (by about slope^2 times the radius of curvature: the descents leave slopes of 1e-3 to
-    // 1e-6): where it still dips, the descent again with the tangent at L held horizontal -- the roll of
-    // node L (or t_i's angle b at node 0) solved for it after each move, by the secant method from its
-    // value -- taken on the same terms
-    if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
-        std::size_t L = 0;
-        for (std::size_t k = 1; k < n; ++k)
-            if (m.p[k].z < m.p[L].z) L = k;
-        const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
-        if (now[1] > 0 && (L > 0 ? !m.frame[L] : !m.t_i)) {
-            const double a0 = a, b0 = b;
-            const std::vector<double> th0 = th;
-            if (L == 0) {
-                // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
-                tie = [&](double a_, double& b_, std::vector<double>&) {
-                    if (!(std::abs(o0.z) > 1e-12)) return false;
-                    b_ = std::atan(-tangent_at(chord0, o0, a_, 0.0).z / o0.z);
-                    return true;
-                };
-                tied = 1;
-            } else {
-                bool scan_allowed = true;
-                tie = [&, scan_allowed](double a_, double& b_, std::vector<double>& th_) mutable {
-                    const V t0 = m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_);
-                    auto tz = [&](double x) {
-                        std::vector<double> th2 = th_;
-                        th2[L] = x;
-                        const V t = pb.tangent_at_node(t0, th2, L);
-                        return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
-                    };
-                    const double guess = th_[L], z0 = tz(guess);
-                    if (!std::isfinite(z0)) return false;
-                    if (std::abs(z0) < 1e-13) return true;
-                    double x0 = guess, f0 = z0, x1 = x0 + 1e-3, f1 = tz(x1);
-                    for (int it = 0; it < 24 && std::isfinite(f1) && f1 != f0; ++it) {
-                        const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-                        if (!(std::abs(x2 - guess) < 0.6)) break;
-                        x0 = x1, f0 = f1, x1 = x2, f1 = tz(x2);
-                        if (std::abs(f1) < 1e-13) {
-                            th_[L] = x1;
-                            return true;
-                        }
-                    }
-                    // (the secant method left the window or stalled: at the start of the descent, the sign change
-                    // nearest the guess by a scan of +-0.6 rad, then bisection to the last bits; on a move, no
-                    // solution near -- a scan at every move took 28 s for 5 keys)
-                    if (!scan_allowed) return false;
-                    scan_allowed = false;
-                    for (int q = 1; q <= 24; ++q)
-                        for (double sg : {1.0, -1.0}) {
-                            double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
-                            const double zhi = tz(hi);
-                            if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
-                            for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
-                                const double mid = 0.5 * (lo + hi), zm = tz(mid);
-                                if (!std::isfinite(zm)) return false;
-                                if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
-                                else hi = mid;
-                            }
-                            th_[L] = lo;
-                            return true;
-                        }
-                    return false;
-                };
-                tied = L + 1;
-            }
-            descend(0.05);
-            const std::array<double, 2> after = best < infeasible ? pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th)
-                                                                  : std::array<double, 2>{infeasible, infeasible};
-            const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
-            if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0;
-            tie = nullptr;
-            tied = n + 1;
-        }
-    }
+    Refinement{pb, m, opt, chord0, o0, a, b, th}.run();
     Motion_choice c;
     c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
     for (std::size_t k = 0; k < n; ++k) {

@@ -493,11 +493,12 @@ Motion_freedom natural_freedom(const json& scene) {
 
 TEST_CASE("free rolls stay above the lowest key: a motion that dips is searched again, never deeper, at a bounded price", "[spline][motion]") {
     // natural scenes (the first pose level, later ones by position, t_i free): the light floor penalty
-    // alone (dip_allowance infinite) against the default, which searches a dipping motion again with
-    // the heavy weight (scripts/natural_keys.py measures the same on 200 scenes of two seeds)
+    // alone (dip_allowance infinite, no flattening) against the default, which searches a dipping motion
+    // again with the heavy weight (scripts/natural_keys.py measures the same on 200 scenes of five seeds)
     std::mt19937_64 rng(31);
     Choice_options light;
     light.dip_allowance = HUGE_VAL;
+    light.flatten_lowest_tangent = false;
     const Choice_options dflt;
     int searched_again = 0, light_deep = 0;
     double worst = 0;
