@@ -25,7 +25,8 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(finite_range(1e-300, 1.0));
     fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(finite_range(1e-300, 1.5));
     fuz->add_option("--conditioning-every", fz.conditioning_every,
-                    "measure the conditioning (eight MPFR constructions of moved data) on every N-th case, with --near both every N-th pair (default 4; 1: all)")
+                    "measure the conditioning (eight MPFR constructions of moved data) on every N-th case, with --near both every N-th pair (default "
+                    "4; 1: all)")
         ->check(CLI::Range(1L, 1000000L));
     fuz->add_option("--parametrization", o.parametrization, "paper (default) or balanced: of the certified and the double runs")
         ->check(CLI::IsMember({"paper", "balanced"}));

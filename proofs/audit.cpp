@@ -147,7 +147,8 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
             if (norm2(pre.A[0]) == 0 || norm2(pre.A[2]) == 0)
                 throw Input_error("curve.control_points", "the A recovered from them has A0 or A2 zero: the frame (13) is undefined at an end");
             if (norm2(part_1i(pre.A[0].conj() * pre.A[1])) == 0)
-                throw Input_error("curve.control_points", "the A recovered from them has (A0* A1)_{1,i} = 0: W of (14), the frame (13), is undefined");
+                throw Input_error("curve.control_points",
+                                  "the A recovered from them has (A0* A1)_{1,i} = 0: W of (14), the frame (13), is undefined");
             const QR w = alignment(pre.A[0], in);
             for (int k = 0; k < 3; ++k) g.A[k] = pre.A[k] * w;
             rmdf_W(g.A, g.W);

@@ -616,13 +616,17 @@ std::string markdown_report(const std::string& text) {
     auto cell = [](const std::string& x) {
         std::string out;
         for (const char ch : x)
-            out += ch == '|' ? std::string("\\|") : ch == '\n' || ch == '\r' ? std::string(" ") : ch == '<' ? std::string("&lt;")
-                   : ch == '>' ? std::string("&gt;") : ch == '&' ? std::string("&amp;") : std::string(1, ch);
+            out += ch == '|'                  ? std::string("\\|")
+                   : ch == '\n' || ch == '\r' ? std::string(" ")
+                   : ch == '<'                ? std::string("&lt;")
+                   : ch == '>'                ? std::string("&gt;")
+                   : ch == '&'                ? std::string("&amp;")
+                                              : std::string(1, ch);
         return out;
     };
     // the title says what the checker found: the certificate's own verdict only when the checker accepts it
     m << "# rmdf certificate (" << cell(r.kind) << "): "
-      << (r.check.ok() ? cell(str(at(r.cert, "verdict")))
+      << (r.check.ok()                                            ? cell(str(at(r.cert, "verdict")))
           : r.check.status == Verification::Status::cannot_verify ? std::string("not verified (the checker cannot verify it)")
                                                                   : std::string("rejected by the checker"))
       << "\n\n";

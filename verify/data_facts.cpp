@@ -240,7 +240,8 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
         for (unsigned long j = 0; j <= N && m.rho; ++j) {
             const mpz_class cnj = bin(N, j);
             Rational gj = 0;
-            for (unsigned long i = (j + kg > N ? j + kg - N : 0); i <= std::min(j, kg); ++i) gj += G[i] * Rational(bin(kg, i) * bin(N - kg, j - i), cnj);
+            for (unsigned long i = (j + kg > N ? j + kg - N : 0); i <= std::min(j, kg); ++i)
+                gj += G[i] * Rational(bin(kg, i) * bin(N - kg, j - i), cnj);
             gj.canonicalize();
             Rational b0 = j <= N - kt ? Rational(bin(N - kt, j), cnj) : Rational(0);
             Rational b1 = j >= 1 && j - 1 <= N - kt ? Rational(bin(N - kt, j - 1) * kt, cnj) : Rational(0);

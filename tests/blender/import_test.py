@@ -1,6 +1,8 @@
 # rmdf's GLB export read by Blender's own glTF importer, headless:
-#   blender -b --factory-startup --python tests/blender/import_test.py -- SPLINE.json FILE.glb FPS
-# The spline's nodes carry key times; the importer puts the camera at each key's time (frame = time * fps,
+#   blender -b --factory-startup --python tests/blender/import_test.py -- SPLINE.json FILE.glb FPS [DURATION]
+# (the README's tutorial: -- examples/orbit_free.json out/orbit.glb 30, the export's --fps, default 30).
+# The key times are the nodes' "time", or where the nodes carry none export's chord-length spacing over
+# DURATION seconds (its --duration, default 5); the importer puts the camera at each key's time (frame = time * fps,
 # a fractional frame where the time is not a frame).  Checked at every key: the camera's world position is the
 # node's p in Blender's +Z-up world (rmdf writes glTF's +Y up; the importer turns it back), and it looks at the
 # target (the origin) along its local -Z.  Prints "rmdf-import: ok"; any failure raises.
@@ -11,8 +13,10 @@ import sys
 import bpy
 from mathutils import Vector
 
-spline_path, glb, fps = sys.argv[sys.argv.index("--") + 1:][:3]
+args = sys.argv[sys.argv.index("--") + 1:]
+spline_path, glb, fps = args[:3]
 fps = float(fps)
+duration = float(args[3]) if len(args) > 3 else 5.0
 bpy.ops.wm.read_factory_settings(use_empty=True)
 sc = bpy.context.scene
 sc.render.fps, sc.render.fps_base = round(fps), 1.0
@@ -21,6 +25,14 @@ cams = [o for o in sc.objects if o.type == "CAMERA"]
 assert len(cams) == 1, [o.name for o in sc.objects]
 cam = cams[0]
 nodes = json.load(open(spline_path))["nodes"]
+if not all("time" in n for n in nodes):
+    # export's chord-length spacing: each segment's share of the duration is its chord's share of the polyline
+    ps = [Vector([float(x) for x in n["p"]]) for n in nodes]
+    cum = [0.0]
+    for a, b in zip(ps, ps[1:]):
+        cum.append(cum[-1] + (b - a).length)
+    for n, c in zip(nodes, cum):
+        n["time"] = duration * c / cum[-1]
 worst_p = worst_a = 0.0
 for n in nodes:
     f = n["time"] * fps

@@ -409,7 +409,7 @@ TEST_CASE("help and version on a full disk: exit 11 naming standard output, like
         const int full = std::system((cmd + " >/dev/full 2>" + err).c_str());
         CHECK((WIFEXITED(full) && WEXITSTATUS(full) == 11));
         const std::string said = slurp(err);
-        CHECK(said.find("rmdf: ") == 0);
+        CHECK(said.find(cmd.find("rmdf-verify") != std::string::npos ? "rmdf-verify: " : "rmdf: ") == 0);
         CHECK(said.find("standard output") != std::string::npos);
         CHECK(said.find("No space left") != std::string::npos);
         CHECK(std::count(said.begin(), said.end(), '\n') == 1);

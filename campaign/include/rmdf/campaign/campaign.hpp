@@ -34,9 +34,7 @@ struct Campaign_options {
 };
 
 /// Whether case `index` of the campaign measures the conditioning (Campaign_options::conditioning_every).
-inline bool conditioning_sampled(const Campaign_options& o, long index) {
-    return (o.near == "both" ? index / 2 : index) % o.conditioning_every == 0;
-}
+inline bool conditioning_sampled(const Campaign_options& o, long index) { return (o.near == "both" ? index / 2 : index) % o.conditioning_every == 0; }
 
 /// The campaign a line belongs to: every option that changes a line (seed, cases, near, the eps
 /// range, the parametrization) and the version of rmdf.  Every line carries it as "campaign";

@@ -103,7 +103,8 @@ mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_deg
 struct True_match {
     Lazy a2;  ///< the Moebius factor squared (0 when g's end speed at 0 is 0: no match)
     bool frames = false, rho = false, matches = false;
-    bool beyond = false;  ///< a^2 outside [2^-max_moebius_log2, 2^max_moebius_log2], or rho past its elevation budgets: not compared (the claim is undecided)
+    bool beyond =
+        false;  ///< a^2 outside [2^-max_moebius_log2, 2^max_moebius_log2], or rho past its elevation budgets: not compared (the claim is undecided)
 };
 /// The largest |log2 a^2| of a Moebius factor the comparison takes on (a budget, docs/trusted-base.md:
 /// past it the samples s = a t / ((1 - t) + a t) are numbers of thousands of digits at every t).
