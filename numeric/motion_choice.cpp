@@ -488,7 +488,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
                                        std::to_string(max_chosen_nodes) +
                                        " nodes (the search grows with the square of the count); key the rolls and t_i, or split the motion");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
-    Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, 0, 0, {}};
+    Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, false, 0, 0, 0, {}};
     for (std::size_t k = 0; k < n; ++k) {
         pb.floor = std::min(pb.floor, m.p[k].z);
         if (!(norm(m.p[k]) > 0)) throw Input_error("nodes[" + std::to_string(k) + "].p", "zero vector (the distance |p| must be positive)");
@@ -531,7 +531,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
         throw Spline_error(s, why);
     }
-    Refinement{pb, m, opt, chord0, o0, a, b, th}.run();
+    Refinement{pb, m, opt, chord0, o0, a, b, th, n, infeasible, n + 1, nullptr}.run();
     Motion_choice c;
     c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
     for (std::size_t k = 0; k < n; ++k) {

@@ -1,4 +1,3 @@
-#include <chrono>
 // The exact layer alone: Lazy numbers, decimal rounding, the tower of quadratic extensions, the
 // least degree -- randomized against MPFR at high precision (containment of every enclosure, every
 // sign, every rounding) and on constructed exact zeros.  RMDF_EXACT_CASES scales the random cases
@@ -177,11 +176,10 @@ TEST_CASE("Lazy: a subexpression written twice is one node, so x - x is 0 withou
     CHECK_THROWS_AS((u - v).sign(), Lazy_undecidable);
 }
 
-TEST_CASE("the tower: a product of many sums of roots meets its limits within a second, not a hang", "[exact]") {
+TEST_CASE("the tower: a product of many sums of roots meets its limits (terms, work), not a hang", "[exact]") {
     // (1 + sqrt 2)(1 + sqrt 3)...: 2^n terms; then products of such numbers -- the term and work
     // limits stop it (a hostile input's square roots), with Tower_limit
     for (int n : {13, 16}) {  // 2^13 terms squared: the work limit; 2^16 terms: the term limit
-        const auto t0 = std::chrono::steady_clock::now();
         Tower tower;
         const Tower::Scope scope(tower);
         std::string what;
@@ -194,11 +192,9 @@ TEST_CASE("the tower: a product of many sums of roots meets its limits within a 
         } catch (const Tower_limit& e) {
             what = e.what();
         }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        INFO(n << ": " << what << " after " << seconds << " s");
-        // (the limit is counted in work, checked below; the time only tells a hang from an end, and an
-        // instrumented build on a loaded machine varies by 3x: measured there, not bounded)
-        if (!rmdf::test::sanitized) CHECK(seconds < 2.5 * rmdf::test::time_scale());
+        INFO(n << ": " << what);
+        // (the limit is counted in work, not timed: a timed check failed on a loaded machine, 2.75 s; the
+        // benchmarks time the tower)
         CHECK(what.find(n == 13 ? "limb products" : "terms") != std::string::npos);
         // (the work is counted before each product: the last one counted is the one refused)
         CHECK(tower.work() <= 2 * Tower::max_work);
