@@ -5,27 +5,12 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "rmdf/numeric/utf8.hpp"
 #include "rmdf/verify/signature.hpp"
 
 namespace rmdf::cli {
 
-/// One line that a terminal shows as text: a line break becomes a space, every other control character
-/// (C0, DEL, and C1 as UTF-8, U+0080..U+009F) '?' -- a key or a value of the input quoted in a message could
-/// otherwise move the cursor, erase the line and print "certificate valid" over a rejection.
-std::string one_line(std::string s) {
-    std::string out;
-    out.reserve(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        if (c == '\n' || c == '\r') out += ' ';
-        else if (c < 32 || c == 127) out += '?';
-        else if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 && static_cast<unsigned char>(s[i + 1]) <= 0x9F) {
-            out += '?';
-            ++i;
-        } else out += static_cast<char>(c);
-    }
-    return out;
-}
+std::string one_line(std::string s) { return terminal_line(s); }
 
 api::Options api_options(const Options& o) {
     api::Options a;

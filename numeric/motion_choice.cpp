@@ -318,6 +318,35 @@ struct Refinement {
         }
     }
 
+    /// The roll of node K nearest th_[K] at which the tangent there (with tangent t0 at node 0) is
+    /// horizontal: a scan of +-0.6 rad in steps of 0.025, then bisection to |t.z| < 1e-13 (th_[K] set);
+    /// false where no sign change is in the window.
+    bool level_roll_by_scan(std::size_t K, const V& t0, std::vector<double>& th_) {
+        auto tz = [&](double x) {
+            std::vector<double> th2 = th_;
+            th2[K] = x;
+            const V t = pb.tangent_at_node(t0, th2, K);
+            return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+        };
+        const double guess = th_[K], z0 = tz(guess);
+        if (!std::isfinite(z0)) return false;
+        for (int q = 1; q <= 24; ++q)
+            for (double sg : {1.0, -1.0}) {
+                double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
+                const double zhi = tz(hi);
+                if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
+                for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
+                    const double mid = 0.5 * (lo + hi), zm = tz(mid);
+                    if (!std::isfinite(zm)) return false;
+                    if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                    else hi = mid;
+                }
+                th_[K] = lo;
+                return true;
+            }
+        return false;
+    }
+
     void flatten() {
         // a motion through its lowest key along a sloping tangent dips below it (on one side or the other):
         // where the chosen motion dips and the tangent at the lowest key is free -- t_i at node 0, the roll of
@@ -337,32 +366,8 @@ struct Refinement {
                 const std::array<double, 2> flat = pb.shape_of(t_flat, th);
                 if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) b = b0;
             } else if (now[1] > 0 && L > 0 && !m.frame[L]) {
-                // the root of z(theta) of the tangent at node L nearest the chosen roll (a scan of +-0.6 rad, then bisection)
-                auto tz = [&](double x) {
-                    std::vector<double> th2 = th;
-                    th2[L] = x;
-                    const V t = pb.tangent_at_node(t_now, th2, L);
-                    return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
-                };
-                double best_root = std::numeric_limits<double>::quiet_NaN();
-                const double z0 = tz(th[L]);
-                for (int q = 1; q <= 24 && std::isnan(best_root) && std::isfinite(z0); ++q)
-                    for (double sg : {1.0, -1.0}) {
-                        const double x = th[L] + sg * 0.025 * q, zx = tz(x);
-                        if (!std::isfinite(zx) || (zx > 0) == (z0 > 0)) continue;
-                        double lo = th[L] + sg * 0.025 * (q - 1), hi = x, zlo = tz(lo);
-                        for (int it = 0; it < 40 && std::isfinite(zlo); ++it) {
-                            const double mid = 0.5 * (lo + hi), zm = tz(mid);
-                            if (!std::isfinite(zm)) break;
-                            if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
-                            else hi = mid;
-                        }
-                        best_root = 0.5 * (lo + hi);
-                        break;
-                    }
-                if (!std::isnan(best_root)) {
-                    std::vector<double> th2 = th;
-                    th2[L] = best_root;
+                std::vector<double> th2 = th;
+                if (level_roll_by_scan(L, t_now, th2)) {
                     const std::array<double, 2> flat = pb.shape_of(t_now, th2);
                     if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) th = th2;
                 }
@@ -438,21 +443,7 @@ struct Refinement {
                         // solution near -- a scan at every move took 28 s for 5 keys)
                         if (!scan_allowed) return false;
                         scan_allowed = false;
-                        for (int q = 1; q <= 24; ++q)
-                            for (double sg : {1.0, -1.0}) {
-                                double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
-                                const double zhi = tz(hi);
-                                if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
-                                for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
-                                    const double mid = 0.5 * (lo + hi), zm = tz(mid);
-                                    if (!std::isfinite(zm)) return false;
-                                    if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
-                                    else hi = mid;
-                                }
-                                th_[L] = lo;
-                                return true;
-                            }
-                        return false;
+                        return level_roll_by_scan(L, t0, th_);
                     };
                     tied = L + 1;
                 }

@@ -50,4 +50,19 @@ std::string utf8_clean(const std::string& s) {
     return out;
 }
 
+std::string terminal_line(const std::string& s) {
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == '\n' || c == '\r') out += ' ';
+        else if (c < 32 || c == 127) out += '?';
+        else if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 && static_cast<unsigned char>(s[i + 1]) <= 0x9F) {
+            out += '?';
+            ++i;
+        } else out += static_cast<char>(c);
+    }
+    return out;
+}
+
 }  // namespace rmdf

@@ -10,5 +10,9 @@ namespace rmdf {
 std::string utf8_prefix(const std::string& s, std::size_t max);
 /// `s` with every byte that is not part of a well-formed UTF-8 sequence replaced by '?'.
 std::string utf8_clean(const std::string& s);
+/// One line that a terminal shows as text: a line break becomes a space, every other control character
+/// (C0, DEL, and C1 as UTF-8, U+0080..U+009F) '?' -- a key or a value of the input quoted in a message could
+/// otherwise move the cursor, erase the line and print "certificate valid" over a rejection.
+std::string terminal_line(const std::string& s);
 
 }  // namespace rmdf
