@@ -77,6 +77,7 @@ struct Lazy_arena::Impl {
     std::vector<Lazy_node> nodes;
     Tower tower;
     long exact_signs = 0;
+    bool digits_first = false;  ///< (decide_sign: the deep digits before the tower)
     // hash-consing: one node per leaf value and per (operation, operands), so that a subexpression
     // written twice is one node and x - x is 0 without any arithmetic
     std::unordered_multimap<std::size_t, int> leaves;
@@ -362,19 +363,33 @@ int Lazy::decide_sign() const {
         }
         return 2;
     };
-    auto tower_sign = [&]() {
+    // the tower first within an eighth of its work (a nonzero sign far below its operands, which the
+    // deep digits settle, must not spend what later exact zeros need: Example 1 near -i at eps =
+    // 1e-2000), then the deep digits, then the tower with all that is left (what the first attempt
+    // formed is kept in the nodes)
+    auto tower_attempt = [&](unsigned long long slice) {
+        const Tower::Cap cap(a.tower, slice);
+        const Tnum& x = exact();
+        const Tower::Scope scope(a.tower);
         try {
-            const Tnum& x = exact();
-            const Tower::Scope scope(a.tower);
-            try {
-                return x.sign();
-            } catch (const Tower_limit& e) {
-                throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
-            }
-        } catch (const Lazy_undecidable&) {
-            if (const int s = deep_sign(); s != 2) return s;
-            throw;
+            return x.sign();
+        } catch (const Tower_limit& e) {
+            throw Lazy_undecidable(std::string("an exact sign needs ") + e.what());
         }
+    };
+    auto tower_sign = [&]() {
+        if (!a.digits_first) {
+            try {
+                return tower_attempt(Tower::max_work / 8);
+            } catch (const Lazy_undecidable&) {}
+        }
+        if (const int s = deep_sign(); s != 2) {
+            // such signs come in families (the same small factor in many expressions): the digits first
+            // for the rest of the arena, which leaves the tower's work to the exact zeros
+            a.digits_first = true;
+            return s;
+        }
+        return tower_attempt(~0ull);
     };
     if (!a.nodes[static_cast<std::size_t>(id_)].exact) {
         // the filter: doubles rounded outward, then (free of square roots) the value itself, then MPFI

@@ -3,6 +3,7 @@
 #include "rmdf/exact/recover.hpp"
 #include "rmdf/input/evaluate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rmdf {
@@ -10,6 +11,7 @@ namespace rmdf {
 namespace {
 
 thread_local Tower* g_current = nullptr;
+thread_local Tower_budget* g_budget = nullptr;
 
 using Mask = Tnum::Mask;
 using Terms = std::vector<std::pair<Mask, Rational>>;  // sorted by mask, no zero coefficient
@@ -38,29 +40,41 @@ void check_size(const Terms& x) {
         throw Tower_limit("a number of more than " + std::to_string(Tower::max_number_limbs * 8 / 1048576) + " MiB in the tower");
 }
 
+std::size_t product_work(std::size_t la, std::size_t lb);
+
 Terms add(const Terms& a, const Terms& b, bool subtract) {
     Terms r;
     r.reserve(a.size() + b.size());
-    std::size_t i = 0, j = 0;
+    std::size_t i = 0, j = 0, work = 0;
     while (i < a.size() || j < b.size()) {
         if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+            work += limbs(a[i].second) / 4 + 8;  // a copy (two allocations)
             r.push_back(a[i++]);
         } else if (i == a.size() || b[j].first < a[i].first) {
+            work += limbs(b[j].second) / 4 + 8;
             r.emplace_back(b[j].first, subtract ? Rational(-b[j].second) : b[j].second);
             ++j;
         } else {
+            // a rational sum: linear in the sizes over one denominator (integers, the common case),
+            // otherwise cross products and the gcd of the normalisation, about what a product costs
+            const Rational &x = a[i].second, &y = b[j].second;
+            work += mpz_cmp(x.get_den_mpz_t(), y.get_den_mpz_t()) == 0 ? limbs(x) + limbs(y) + 16 : product_work(limbs(x) + 1, limbs(y) + 1);
             Rational c = subtract ? Rational(a[i].second - b[j].second) : Rational(a[i].second + b[j].second);
             if (c != 0) r.emplace_back(a[i].first, std::move(c));
             ++i;
             ++j;
         }
     }
+    if (g_current) g_current->spend(work);
     check_size(r);
     return r;
 }
 
 /// x = a + b r_L with a, b free of r_L.
 void split(const Terms& x, int L, Terms& a, Terms& b) {
+    std::size_t work = 0;
+    for (const auto& t : x) work += limbs(t.second) / 4 + 8;  // a copy of each term
+    if (g_current) g_current->spend(work);
     for (const auto& t : x) {
         if (t.first & bit(L)) b.emplace_back(t.first & ~bit(L), t.second);
         else a.push_back(t);
@@ -77,23 +91,25 @@ Terms times_generator(Terms b, int L) {
 /// The size of a rational in limbs (numerator and denominator).
 std::size_t limbs(const Rational& q) { return mpz_size(q.get_num_mpz_t()) + mpz_size(q.get_den_mpz_t()); }
 
+/// The work of a rational product of operands of la and lb limbs: it grows with their sizes, la lb
+/// limb products while one is small (schoolbook), about (la + lb) log^2 (la + lb) beyond (GMP's
+/// subquadratic products and the gcds of the normalisation), plus the product's own overhead
+/// (allocation, normalisation): a few terms of huge coefficients cost what many small ones do.
+std::size_t product_work(std::size_t la, std::size_t lb) {
+    if (std::min(la, lb) <= 64) return la * lb + 16;
+    const std::size_t n = la + lb;
+    std::size_t lg = 1;
+    while ((std::size_t(1) << lg) < n) ++lg;
+    return n * lg * lg;
+}
+
 Terms scaled(const Terms& x, const Rational& c, const Tower& tw) {
     if (c == 0) return {};
-    // the work of each rational product grows with its operands' sizes: la lb limb products while one
-    // is small (schoolbook), about (la + lb) log^2 (la + lb) beyond (GMP's subquadratic products and
-    // the gcds of the normalisation): a few terms of huge coefficients cost what many small ones do
     const std::size_t lc = limbs(c) + 1;
     std::size_t work = 0, largest = 0;
     for (const auto& t : x) {
         const std::size_t l = limbs(t.second) + 1;
-        if (std::min(l, lc) <= 64) {
-            work += l * lc + 16;  // (and the product's own overhead: allocation, normalisation)
-        } else {
-            const std::size_t n = l + lc;
-            std::size_t lg = 1;
-            while ((std::size_t(1) << lg) < n) ++lg;
-            work += n * lg * lg;
-        }
+        work += product_work(l, lc);
         largest = std::max(largest, l + lc);
     }
     tw.spend(work);
@@ -162,8 +178,22 @@ Tower::Scope::~Scope() { g_current = saved; }
 
 void Tower::spend(std::size_t n) const {
     work_ += n;
+    if (g_budget) g_budget->spent_ += n;
     if (work_ > max_work) throw Tower_limit("more than " + std::to_string(max_work) + " limb products of exact arithmetic in the tower");
+    if (g_budget && g_budget->spent_ > g_budget->max_)
+        throw Tower_limit("more than " + std::to_string(g_budget->max_) + " limb products of exact arithmetic in the towers of this run");
+    if (work_ > cap_) throw Tower_limit("more than the slice of the tower's work a first attempt may spend");
 }
+
+Tower::Cap::Cap(const Tower& t, unsigned long long slice) : tower(t), saved(t.cap_) {
+    t.cap_ = std::min(t.cap_, slice > ~0ull - t.work_ ? ~0ull : t.work_ + slice);
+}
+Tower::Cap::~Cap() { tower.cap_ = saved; }
+
+Tower_budget::Tower_budget(unsigned long long max_work) : max_(max_work) {}
+Tower_budget::Scope::Scope(Tower_budget& b) : saved(g_budget) { g_budget = &b; }
+Tower_budget::Scope::~Scope() { g_budget = saved; }
+Tower_budget* Tower_budget::current() { return g_budget; }
 
 Tower& Tower::current() {
     if (!g_current) throw std::logic_error("Tnum arithmetic outside a Tower::Scope");

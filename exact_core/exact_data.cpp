@@ -1,5 +1,6 @@
 // exact_data(): the data-level predicates, filter then escalate -- intervals, then the exact
 // tower of quadratic extensions, then (for towers too tall) CORE::Expr in a child process.
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -92,7 +93,9 @@ Exact_data exact_data(const Segment_input& in, double exact_seconds) {
             } catch (const Lazy_undecidable&) {}
             r = Exact_data();
             r.rational_data = is_rational(in);
-            const Child_result c = run_in_child(exact_seconds, [&] { return exact_data_over_core(in).serialize(); });
+            // the CORE stage gets what is left of the budget after the tower and the Lazy DAG
+            const double left = exact_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const Child_result c = run_in_child(std::max(0.1, left), [&] { return exact_data_over_core(in).serialize(); });
             const bool rational = r.rational_data;
             if (c.ok) {
                 r = Exact_data::parse(c.output);

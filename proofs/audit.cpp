@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 #include "rmdf/exact/recover.hpp"
 #include "rmdf/input/exact_input.hpp"
 #include "rmdf/proofs/certificate.hpp"
@@ -130,6 +131,8 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
     const Segment_input in = read_segment(parse_json_keeping_numbers(data_text));
     const Audited_curve given = read_audited_curve(curve_text, opt.tolerance);
     const Certificate ref = certify(in, opt);  // the certified interpolants of the data
+    Tower_budget budget(Tower::max_run_work);  // the comparisons their own tower work
+    const Tower_budget::Scope budget_scope(budget);
     Lazy_arena arena;
     const Lazy_arena::Scope scope(arena);
     const Lazy_data data = lazy_data(in, opt.tolerance);

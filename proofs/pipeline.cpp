@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "rmdf/exact/precision.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/numeric/stage_clock.hpp"
@@ -75,6 +76,8 @@ double core_budget(const Certify_options& opt) {
 Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     Certify_options opt = opt0;
     if (opt.core_deadline <= 0) opt.core_deadline = now_seconds() + opt.exact_seconds;
+    Tower_budget budget(Tower::max_run_work);  // the tower work of this segment's certification, every stage
+    const Tower_budget::Scope budget_scope(budget);
     Lazy_arena arena;  // the exact numbers of this certification (the data compared with the curves)
     const Lazy_arena::Scope scope(arena);
     Certificate cert;

@@ -230,7 +230,7 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
     v.checked.push_back("reference: the certified interpolants of the data, checked as a segment certificate (" + std::to_string(ref.curves.size()) +
                         " curve(s))");
     v.checked.push_back("claims: " + std::to_string(claims.items.size()) + " on the audited curve, each derived, field for field (" +
-                        std::to_string(arena.exact_signs()) + " signs decided in the exact tower)");
+                        exact_signs_text(arena.exact_signs()) + ")");
     v.annotations.push_back("reference's double_run, enclosures, stages; comparisons (the certifier's measured frame distances): recorded");
 }
 

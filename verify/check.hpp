@@ -20,6 +20,9 @@ Jv parsed_of(const Segment_input& in);
 void check_toolkit(Reader& rd, const Jv& v, const std::string& path);
 void check_stages(Reader& rd, const Jv& v, const std::string& path);
 
+/// "n signs decided in the exact tower" (1 sign).
+inline std::string exact_signs_text(long n) { return std::to_string(n) + (n == 1 ? " sign" : " signs") + " decided in the exact tower"; }
+
 void check_spline_certificate(Reader& rd, Verification& v, const Jv& root);
 void check_audit_certificate(Reader& rd, Verification& v, const Jv& root);
 

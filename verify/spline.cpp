@@ -6,6 +6,7 @@
 #include "check.hpp"
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 #include "rmdf/verify/format.hpp"
 #include "rmdf/verify/shape.hpp"
 
@@ -107,7 +108,7 @@ void say_checked(Verification& v, std::size_t nodes, std::size_t free_rolls, boo
                             (chosen_t ? " and the initial tangent" : "") +
                             " fills exactly what the statement leaves free; each segment's data checks hold the chosen frames to the tolerance");
     v.checked.push_back("segments: " + std::to_string(j) + ", each derived as a segment certificate is, field for field (" +
-                        std::to_string(exact_signs) + " signs decided in the exact tower)");
+                        exact_signs_text(exact_signs) + ")");
     v.checked.push_back("joints: " + std::to_string(joint_count) + ", position and frame compared exactly, the tangent gap bounded");
     v.checked.push_back(
         "annotations.shape and each segment's deviations: measured again on the verified witness curves, equal to within 1e-9 (lengths relative to "
@@ -187,6 +188,8 @@ void check_spline_certificate(Reader& rd, Verification& v, const Jv& root) {
         st.spline = true;
         const Jv& as = rd.object(asegs.items[j], a, {"double_run", "double_agreement", "enclosures", "stages", "deviations"});
         check_stages(rd, rd.member(as, a, "stages"), a + ".stages");
+        Tower_budget budget(Tower::max_run_work);  // each segment's check its own tower work
+        const Tower_budget::Scope budget_scope(budget);
         Lazy_arena arena;
         const Lazy_arena::Scope scope(arena);
         const Segment_result r = check_segment(rd, st, pin, wsegs.items[j], as, w, a, v.checked);

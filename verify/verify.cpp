@@ -16,6 +16,7 @@
 
 #include "check.hpp"
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/exact/quadratic_tower.hpp"
 #include "rmdf/verify/format.hpp"
 #include "rmdf/verify/signature.hpp"
 #include "rmdf/numeric/stage_clock.hpp"
@@ -129,7 +130,7 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
     v.checked.push_back("witness: " + std::to_string(r.curves.size()) +
                         " curve(s), each the interpolant of its branch (A0 = i, W of A, the parametrization, the least degree k)");
     v.checked.push_back("claims: " + std::to_string(r.claims.items.size()) + ", each derived from the statement and the witness, field for field (" +
-                        std::to_string(arena.exact_signs()) + " signs decided in the exact tower)");
+                        exact_signs_text(arena.exact_signs()) + ")");
     v.annotations.push_back("double_run: what a double run computed (a record, not proved); its derived quantities checked");
     v.annotations.push_back("double_agreement: derived from the recorded double run and the witness -- " +
                             std::string(r.double_agrees ? "the double run agrees" : "the double run disagrees") + " (no part of the verdict)");
@@ -142,6 +143,10 @@ void check_segment_certificate(Reader& rd, Verification& v, const Jv& root) {
 Verification verify_certificate(const std::string& text, const std::string& trusted_key_pem, bool record_derived) {
     Verification v;
     Reader rd(v.failures, record_derived ? &v.derived : nullptr);
+    // the tower work of this check, statement and witness together (a spline's segments each their
+    // own: verify/spline.cpp)
+    Tower_budget budget(Tower::max_run_work);
+    const Tower_budget::Scope budget_scope(budget);
     Jv root;
     std::string error;
     const std::string trusted = trusted_key_pem.empty() ? "" : public_key_hex(trusted_key_pem);

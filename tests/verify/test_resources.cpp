@@ -96,6 +96,28 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
                          "sqrt(" + g[11] + ")*sqrt(" + g[12] + ")-sqrt(" + g[11] + ")*sqrt(" + g[12] + ")+0*sqrt(" + g[13] + ")"});
         out.emplace_back("14 generators of 40 to 138 digits", d, "0.0");
     }
+    {
+        // Example 2 with p_i, p_f and t_i scaled by sums of k square roots of distinct primes: the
+        // directions, and with them the exact zeros j2 . v_f = 0 and v_f = k2, stay (the eleventh outside
+        // red team's N2: each tower of the certifier and of its self-check had a second of its own, 8.5 s)
+        const json ex2 = json::parse(text_of("examples/example2.json"));
+        const int primes[] = {2,  3,   5,   7,   11,  13,  17,  19,  23,  29,  31,  37,  41,  43,  47,  53,  59,  61,  67,  71,  73,  79,  83,  89,
+                              97, 101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157, 163, 167, 173, 179, 181, 191, 193, 197, 199, 211, 223};
+        for (int k : {5, 12, 16}) {
+            int next = 0;
+            auto sum = [&] {
+                std::string t;
+                for (int j = 0; j < k; ++j) t += (j ? "+sqrt(" : "sqrt(") + std::to_string(primes[next++]) + ")";
+                return "(" + t + ")";
+            };
+            json d = ex2;
+            for (const char* f : {"p_i", "p_f", "t_i"}) {
+                const std::string scale = sum();
+                for (auto& c : d[f]) c = "(" + (c.is_string() ? c.get<std::string>() : c.dump()) + ")*" + scale;
+            }
+            out.emplace_back("Example 2 scaled by sums of " + std::to_string(k) + " square roots", d, "1e-05");
+        }
+    }
     return out;
 }
 

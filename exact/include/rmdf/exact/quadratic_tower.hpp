@@ -73,15 +73,43 @@ struct Tower_limit : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// The tower work of one run (a segment's certification, a certificate's check): every tower built
+/// while a Scope of it is in force spends from it as well as from its own max_work, so that a
+/// hostile input cannot buy a fresh budget with each tower a run builds (the certifier's data stage,
+/// its Lazy arenas; the checker's derivation) and the whole run stays within about a second of tower
+/// work (docs/trusted-base.md).  The innermost Scope is in force.
+class Tower_budget {
+public:
+    explicit Tower_budget(unsigned long long max_work);
+    struct Scope {
+        explicit Scope(Tower_budget& b);
+        ~Scope();
+        Scope(const Scope&) = delete;
+        Scope& operator=(const Scope&) = delete;
+        Tower_budget* saved;
+    };
+    unsigned long long spent() const { return spent_; }
+    unsigned long long max_work() const { return max_; }
+    /// The budget in force, or null.
+    static Tower_budget* current();
+
+private:
+    friend class Tower;
+    unsigned long long max_, spent_ = 0;
+};
+
 /// The generators r_j = sqrt(g_j).  Arithmetic on Tnum uses the tower of the innermost Scope.
 class Tower {
 public:
     static constexpr int max_generators = 64;          ///< (the bits of Tnum::Mask)
     static constexpr std::size_t max_terms = 1 << 14;  ///< per number
     /// The work of a tower, in limb products (each rational product costs the product of its
-    /// operands' sizes in 64-bit limbs, or n log^2 n for large ones, plus 16): about a second.  A hostile
-    /// input meets this limit, not a hang (docs/trusted-base.md).
+    /// operands' sizes in 64-bit limbs, or n log^2 n for large ones, plus 16; a sum over one
+    /// denominator the sum of the sizes, over two what a product costs; a copy a quarter of the
+    /// size, a split of a term 8): 0.3-0.7 s measured (Example 2 scaled by sums of 5 to 16 roots).  A hostile input meets this limit, not a hang (docs/trusted-base.md).
     static constexpr unsigned long long max_work = 1ull << 26;
+    /// The tower work of one run over all its towers (Tower_budget): the same.
+    static constexpr unsigned long long max_run_work = 1ull << 26;
     /// The largest coefficient, in limbs (2^21 bits): memory stays bounded with max_terms.
     static constexpr std::size_t max_coefficient_limbs = std::size_t(1) << 15;
     /// The largest number, in limbs over all its coefficients (32 MiB).
@@ -92,12 +120,24 @@ public:
         ~Scope();
         Tower* saved;
     };
+    /// Caps the tower's work for the lifetime of the scope at `slice` more than it has spent (a
+    /// first attempt at a sign that more digits may settle instead: it must not spend what later
+    /// exact zeros need).
+    struct Cap {
+        Cap(const Tower& t, unsigned long long slice);
+        ~Cap();
+        Cap(const Cap&) = delete;
+        Cap& operator=(const Cap&) = delete;
+        const Tower& tower;
+        unsigned long long saved;
+    };
     int size() const { return static_cast<int>(radicands_.size()); }
     const Tnum& radicand(int j) const { return radicands_[static_cast<std::size_t>(j)]; }
     static Tower& current();
     /// The work spent so far (limb products).
     unsigned long long work() const { return work_; }
-    /// Counts n limb products.  \throws Tower_limit beyond max_work.
+    /// Counts n limb products, here and in the Tower_budget in force.  \throws Tower_limit beyond
+    /// max_work or beyond that budget.
     void spend(std::size_t n) const;
 
 private:
@@ -105,6 +145,7 @@ private:
     std::vector<Tnum> radicands_;
     std::vector<double> approx_;  ///< r_j as a double
     mutable unsigned long long work_ = 0;
+    mutable unsigned long long cap_ = ~0ull;  ///< (Cap)
 };
 
 /// The data of a segment in the tower of its square roots.  \throws Input_error as the other

@@ -16,8 +16,9 @@ struct Child_result {
     double seconds = 0;
 };
 
-/// The address space of the child (bytes): 1 GiB.
-inline constexpr std::size_t child_address_space = std::size_t(1) << 30;
+/// The address space of the child (bytes): 768 MiB, so that the child and its parent together stay
+/// below 1 GB.
+inline constexpr std::size_t child_address_space = std::size_t(768) << 20;
 
 /// Runs f() in a forked child with `seconds` of wall time, in a fresh temporary working
 /// directory (so that a library writing files there, as CORE writes "Core_Diagnostics", leaves
