@@ -123,8 +123,10 @@ Pose pose(const Curve& c, double t) {
 struct View {
     V d, e1, e2;  ///< d towards the viewer
     double s = 1, cx = 0, cy = 0;
-    View() {
-        d = V(1.0, 0.8, 0.6) / norm(V(1.0, 0.8, 0.6));
+    View() : View(V(1.0, 0.8, 0.6)) {}
+    /// From direction `towards` (not along z: +z stays up on the screen).
+    explicit View(const V& towards) {
+        d = towards / norm(towards);
         e1 = cross(V::k(), d) / norm(cross(V::k(), d));
         e2 = cross(d, e1);
     }
@@ -360,8 +362,42 @@ std::string spline_figure(const std::vector<Curve>& cs) {
         frames.push_back(all[k]);
         for (const V& e : {V(-all[k].o), all[k].u, all[k].v}) fit.push_back(all[k].p + 0.12 * size * e);
     }
+    // the default oblique view, unless the object falls on (or near) the path there, as it does for a
+    // path around it: then the view, of elevations 20-50 degrees all round, that keeps the object
+    // farthest from the path on the screen
+    auto clearance = [&](const View& v) {
+        const double ox = v.x(V(0, 0, 0)), oy = v.y(V(0, 0, 0));
+        double c = 1e300;
+        for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+            const double ax = v.x(path[k]), ay = v.y(path[k]), dx = v.x(path[k + 1]) - ax, dy = v.y(path[k + 1]) - ay, l2 = dx * dx + dy * dy;
+            const double t = l2 > 0 ? std::clamp(((ox - ax) * dx + (oy - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+            c = std::min(c, std::hypot(ax + t * dx - ox, ay + t * dy - oy));
+        }
+        return c;
+    };
     View w;
     w.fit(fit);
+    if (clearance(w) < 24) {
+        View best = w;
+        double most = clearance(w);
+        // (the axis triad's labels 1.45 x 22 px from its corner: at least 14 px apart, so none hides another)
+        auto triad_readable = [](const View& v) {
+            const V e[3] = {V::i(), V::j(), V::k()};
+            for (int a = 0; a < 3; ++a)
+                for (int b = a + 1; b < 3; ++b)
+                    if (32 * std::hypot(dot(e[a] - e[b], v.e1), dot(e[a] - e[b], v.e2)) < 14) return false;
+            return true;
+        };
+        for (int e = 20; e <= 50; e += 10)
+            for (int a = 0; a < 360; a += 15) {
+                const double el = e * 3.14159265358979323846 / 180, az = a * 3.14159265358979323846 / 180;
+                View v(V(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)));
+                if (!triad_readable(v)) continue;
+                v.fit(fit);
+                if (const double c = clearance(v); c > most + 1e-9) most = c, best = v;
+            }
+        w = best;
+    }
     std::string labels, out = svg_open("spline", "the spline motion");
     out += polyline(w, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
     out += dot_at(w, V(0, 0, 0), "#e67e22", "object", labels);
