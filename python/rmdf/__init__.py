@@ -440,3 +440,6 @@ def spline(data: Data, tolerance: Optional[float] = None, max_degree: Optional[i
     """Every segment of a G1 spline, the interpolant chosen and why (``rmdf spline``)."""
     o = _options(None, None, tolerance, max_degree, parametrization)
     return _json.loads(_rmdf.spline(_text(data, "data"), o, _warn))
+
+# (the typing names served the annotations above; they are not the module's: dir(rmdf) lists its own)
+del Any, Dict, List, Optional, Sequence, Union
