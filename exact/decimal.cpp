@@ -1,6 +1,8 @@
 #include "rmdf/exact/decimal.hpp"
 #include "rmdf/exact/precision.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace rmdf {
@@ -57,11 +59,18 @@ std::string decimal_text(const Lazy& x, int digits, Rounding r) {
     bool tried_exact = false;
     // the filter's first stage: both ends of the double enclosure rounding to the same decimal
     double dlo = 0, dhi = 0;
+    unsigned first = precision::filter[0];
     if (x.double_enclosure(dlo, dhi) && (dlo > 0 || dhi < 0)) {
         const std::string lo = decimal_text(Rational(dlo), digits, r), hi = decimal_text(Rational(dhi), digits, r);
         if (lo == hi) return lo;
+        // the double enclosure's relative width over double's rounding is what the operands' cancellation
+        // amplifies (a miss of 1e-12 among operands of size 1: 1e4): the rungs of the schedule whose digits
+        // cannot give `digits` (and 3 more, for a value near a rounding boundary) are skipped
+        const double rel = (dhi - dlo) / std::min(std::fabs(dlo), std::fabs(dhi)), amplification = std::max(1.0, rel / 2.3e-16);
+        const double needed = digits + 3 + std::log10(amplification);
+        while (first < precision::filter_last && first < needed) first = precision::next(first);
     }
-    for (unsigned d = precision::filter[0]; d <= precision::rounding_last; d = precision::next(d)) {
+    for (unsigned d = first; d <= precision::rounding_last; d = precision::next(d)) {
         const Interval e = x.enclosure(d);
         if (Scalar_traits<Interval>::is_finite(e) && Scalar_traits<Interval>::sign(e).is_certain()) {
             const std::string lo = decimal_text(to_rational(lower(e)), digits, r), hi = decimal_text(to_rational(upper(e)), digits, r);

@@ -37,6 +37,7 @@ bool exact_degree_side(const Segment_input& in, int br, const mpz_class& n, doub
     try {
         Tower tower;
         const Tower::Scope scope(tower);
+        const Tower::Cap cap(tower, Tower::max_certifier_run_work - Tower::max_run_work);  // (a first try: quadratic_tower.hpp)
         sign = (Tnum(Rational(n)) - degree_bound(evaluate_tower(in), br)).sign();
         return true;
     } catch (const Tower_limit&) {
@@ -72,7 +73,8 @@ Exact_data exact_data(const Segment_input& in, double exact_seconds) {
         try {
             Tower tower;
             const Tower::Scope scope(tower);
-            detail::shallow_signs(evaluate_tower(in), r);  // exact: every sign is certain
+            const Tower::Cap cap(tower, Tower::max_certifier_run_work - Tower::max_run_work);  // (a first try: quadratic_tower.hpp)
+            detail::shallow_signs(evaluate_tower(in), r);                                      // exact: every sign is certain
             r.method = "exact-algebraic";
             r.decided_by = "quadratic-tower";
         } catch (const Tower_limit&) {

@@ -297,7 +297,8 @@ struct Refinement {
 
     void descend(double h0) {
         best = Jt(a, b, th);
-        for (double h = h0; h > 1e-5;) {
+        // (past the search's budget of constructions no more steps: the motion so far is taken)
+        for (double h = h0; h > 1e-5 && pb.count <= opt.max_constructions;) {
             bool improved = false;
             for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
                 if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
@@ -562,9 +563,11 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     // length everywhere (scripts/natural_keys.py: p90 of length over chord 1.14 -> 1.52 at weight 100):
     // its beam keeps other partial motions and the descent stops in longer optima
     Motion_choice light = search(m, tolerance, opt);
-    if (!(light.dip_relative > opt.dip_allowance) || !(opt.heavy_floor_weight > opt.floor_weight)) return light;
+    if (!(light.dip_relative > opt.dip_allowance) || !(opt.heavy_floor_weight > opt.floor_weight) || light.constructions >= opt.max_constructions)
+        return light;
     Choice_options heavy_opt = opt;
     heavy_opt.floor_weight = opt.heavy_floor_weight;
+    heavy_opt.max_constructions = opt.max_constructions - light.constructions;  // (one budget for both searches)
     Motion_choice heavy;
     try {
         heavy = search(m, tolerance, heavy_opt);

@@ -76,7 +76,7 @@ double core_budget(const Certify_options& opt) {
 Certificate certify(const Segment_input& in, const Certify_options& opt0) {
     Certify_options opt = opt0;
     if (opt.core_deadline <= 0) opt.core_deadline = now_seconds() + opt.exact_seconds;
-    Tower_budget budget(Tower::max_run_work);  // the tower work of this segment's certification, every stage
+    Tower_budget budget(Tower::max_certifier_run_work);  // the tower work of this segment's certification, every stage
     const Tower_budget::Scope budget_scope(budget);
     Lazy_arena arena;  // the exact numbers of this certification (the data compared with the curves)
     const Lazy_arena::Scope scope(arena);

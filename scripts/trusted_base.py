@@ -75,6 +75,7 @@ BUDGETS = [
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_terms", "terms of one number of the tower"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_work", "work of one tower, in limb products (a product, a sum, a copy of a term; measured 0.3-0.7 s)"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_run_work", "work of all the towers of one run (a segment's certification; a certificate's check, each spline segment apart), in limb products"),
+    ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_certifier_run_work", "the same for a segment's certification: the checker's and half again, its first try (one tower of the whole expressions) capped at that half"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_coefficient_limbs", "64-bit limbs of one coefficient of the tower"),
     ("exact/include/rmdf/exact/quadratic_tower.hpp", "max_number_limbs", "64-bit limbs of one number of the tower"),
     ("platform/include/rmdf/platform/child_process.hpp", "child_address_space", "bytes of address space of the certifier's CORE stage (a child process; not the checker's)"),
@@ -123,7 +124,8 @@ def main():
         print("\n## Budgets\n\nWhat bounds the checker's time and memory whatever the certificate (and the certifier's exact stage "
               "whatever the input), read from the headers that define it. Past one of them the answer is a rejection naming the "
               "field, or *cannot verify* (exit 10), within seconds and below 1 GB (`tests/verify/test_resources.cpp` runs hostile inputs "
-              "under 5 s and 1 GB). The certifier's CORE stage has a time budget of its own, `--exact-seconds` (3 s in all).\n")
+              "under 5 s of CPU and 1 GB). The certifier's CORE stage has a time budget of its own, `--exact-seconds` (3 s in all, "
+              "counted from the start of a segment's certification).\n")
         print("| bound | value | where |\n| --- | ---: | --- |")
         for path, name, what in BUDGETS:
             cell = what.replace("|", "\\|")  # (|log2 a^2| in a cell would split its row)

@@ -181,7 +181,9 @@ def _text(x, what):
     if isinstance(x, dict):
         try:
             return _json.dumps(x, allow_nan=False, default=_plain)
-        except ValueError:  # NaN or infinity: named by its place
+        except ValueError as e:  # NaN or infinity: named by its place
+            if "ircular" in str(e):  # (a dict that holds itself: the twelfth red team)
+                raise InputError(f"{what}: holds itself (a circular reference is no JSON data)", what) from None
             field = _nonfinite(x, "") or what
             raise InputError(f"{field}: not a finite number (NaN and infinities are not data)", field) from None
         except TypeError as e:

@@ -474,11 +474,20 @@ def _deep(n):
     return x
 
 
+def _holding_itself():
+    # (the twelfth red team: a dict that contains itself raised RecursionError)
+    with open(EX1) as f:
+        d = json.load(f)
+    d["p_i"] = d
+    return d
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: rmdf.verify({"a": object()}), "certificate"),
     (lambda tmp: rmdf.report({"a": {1, 2}}, tmp / "r.html"), "certificate"),
     (lambda: rmdf.verify(_deep(100000)), "certificate"),
     (lambda: rmdf.certify(_deep(100000)), "data"),
+    (lambda: rmdf.construct(_holding_itself()), "data"),
 ])
 def test_a_dict_that_is_not_json_data_is_input_error(call, field, tmp_path):
     # (the ninth red team: json.dumps raised a bare TypeError or RecursionError)

@@ -1,11 +1,13 @@
 // Hostile inputs against the checker's and the certifier's resources: small files that ask for
 // exact work without end (a least degree k of tens of thousands of digits, values within 1e-340 of
 // zero in a tower of 16 to 62 nested square roots, many generators of long digits).  Each runs as
-// its own process under 1 GB of address space and a 5-second limit (docs/trusted-base.md states
+// its own process under 1 GB of address space and a limit of 5 s of CPU (docs/trusted-base.md states
 // the budgets): it must end within both, with a documented exit code -- valid, rejected, bad input
 // or "cannot verify" (10), never a crash, a kill or a timeout.
 #include <cstdio>
+#include <sys/resource.h>
 #include <fstream>
+#include <functional>
 
 #include "redteam.hpp"
 #include "../support.hpp"
@@ -97,41 +99,65 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
         out.emplace_back("14 generators of 40 to 138 digits", d, "0.0");
     }
     {
-        // Example 2 with p_i, p_f and t_i scaled by sums of k square roots of distinct primes: the
-        // directions, and with them the exact zeros j2 . v_f = 0 and v_f = k2, stay (the eleventh outside
-        // red team's N2: each tower of the certifier and of its self-check had a second of its own, 8.5 s)
-        const json ex2 = json::parse(text_of("examples/example2.json"));
+        // Examples 2 and 3 with p_i, p_f and t_i scaled by sums of k square roots of distinct primes, or by
+        // n-deep nested roots: the directions, and with them the exact zeros (j2 . v_f = 0 and v_f = k2;
+        // o_f . g_i = 0), stay.  The eleventh outside red team's N2 (each tower of the certifier and of its
+        // self-check had a second of its own: 8.5 s); the twelfth's Q1 (the certifier's first tower spent the
+        // run's budget, its construction then ran out where its checker did not: "internal error")
         const int primes[] = {2,  3,   5,   7,   11,  13,  17,  19,  23,  29,  31,  37,  41,  43,  47,  53,  59,  61,  67,  71,  73,  79,  83,  89,
                               97, 101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157, 163, 167, 173, 179, 181, 191, 193, 197, 199, 211, 223};
-        for (int k : {5, 12, 16}) {
-            int next = 0;
-            auto sum = [&] {
-                std::string t;
-                for (int j = 0; j < k; ++j) t += (j ? "+sqrt(" : "sqrt(") + std::to_string(primes[next++]) + ")";
-                return "(" + t + ")";
-            };
-            json d = ex2;
+        auto scaled = [&](const char* example, const std::function<std::string(int)>& scale, const std::string& name) {
+            json d = json::parse(text_of(std::string("examples/") + example + ".json"));
+            int field = 0;
             for (const char* f : {"p_i", "p_f", "t_i"}) {
-                const std::string scale = sum();
-                for (auto& c : d[f]) c = "(" + (c.is_string() ? c.get<std::string>() : c.dump()) + ")*" + scale;
+                const std::string by = scale(field++);
+                for (auto& c : d[f]) c = "(" + (c.is_string() ? c.get<std::string>() : c.dump()) + ")*" + by;
             }
-            out.emplace_back("Example 2 scaled by sums of " + std::to_string(k) + " square roots", d, "1e-05");
-        }
+            out.emplace_back(std::string(example) + " scaled by " + name, d, "1e-05");
+        };
+        for (const auto& [example, k] :
+             std::vector<std::pair<const char*, int>>{{"example2", 5}, {"example2", 12}, {"example2", 16}, {"example3", 5}})
+            scaled(
+                example,
+                [&, k = k](int field) {
+                    std::string t;
+                    for (int j = 0; j < k; ++j) t += (j ? "+sqrt(" : "sqrt(") + std::to_string(primes[field * k + j]) + ")";
+                    return "(" + t + ")";
+                },
+                "sums of " + std::to_string(k) + " square roots");
+        for (int depth : {5, 6})
+            scaled(
+                "example3",
+                [depth](int field) {
+                    std::string t = std::to_string(2 + 5 * field) + "+" + std::to_string(2 + 5 * field);
+                    for (int j = 0; j < depth; ++j) t = "sqrt(" + t + ")" + (j + 1 < depth ? "+" + std::to_string(3 + 5 * field + j) : "");
+                    return t;
+                },
+                std::to_string(depth) + "-deep nested square roots");
     }
     return out;
 }
 
-/// The wall-clock bound of one hostile run (5 s in the ordinary build).
+/// The bound of one hostile run: 5 s of CPU (user + sys of the process and its children, CORE's
+/// included) in the ordinary build -- the figure that does not depend on the machine's load (on an idle
+/// machine it is the wall time; under ctest -j on two cores a 3.4 s run took 9 s of wall time).
 double bound() { return 5 * time_scale(); }
 
-/// Runs `command` under 1 GB of address space (not under ASan: see `sanitized`) and `bound()`
-/// seconds; its exit code (124: timed out; 128 + n: killed by signal n).
+/// Runs `command` under 1 GB of address space (not under ASan: see `sanitized`), killed after 3 bound()
+/// seconds of wall time (a hang); its exit code (137: killed; 128 + n: killed by signal n) and the CPU
+/// seconds it took.
 int limited(const std::string& command, double& seconds) {
-    const auto t0 = std::chrono::steady_clock::now();
+    rusage r0{}, r1{};
+    getrusage(RUSAGE_CHILDREN, &r0);
     const std::string memory = sanitized ? "" : "ulimit -v 1048576; ";
     const int status = std::system(
-        ("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(bound())) + " " + command + "' >/dev/null 2>&1").c_str());
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(3 * bound())) + " " + command + "' >/dev/null 2>&1")
+            .c_str());
+    getrusage(RUSAGE_CHILDREN, &r1);
+    auto cpu = [](const rusage& r) {
+        return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) + 1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+    };
+    seconds = cpu(r1) - cpu(r0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -164,7 +190,7 @@ TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker,
         write(path, reseal_plain(to_jv(c)));
         double s = 0;
         const int code = limited(std::string(RMDF_VERIFY_BINARY) + " " + path, s);
-        INFO("rmdf-verify exit " << code << " after " << s << " s");
+        INFO("rmdf-verify exit " << code << " after " << s << " s of CPU");
         CHECK((code == 0 || code == 3 || code == 7 || code == 10));
         CHECK(s < bound() + 0.5);
     }
@@ -177,7 +203,7 @@ TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digi
     const int code = limited(std::string(RMDF_BINARY) + " audit " + source_dir() + "/examples/example1.json " + source_dir() +
                                  "/tests/data/redteam/F7_audit_curve_65_big_rho_coefficients.json -o " + out,
                              s);
-    INFO("rmdf audit exit " << code << " after " << s << " s");
+    INFO("rmdf audit exit " << code << " after " << s << " s of CPU");
     CHECK(code == 5);  // (refuted: not an interpolant of Example 1)
     CHECK(s < bound() + 0.5);
     const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + out, s);
@@ -193,7 +219,7 @@ TEST_CASE("resources: a spline whose exact curves would pass the checker's budge
     write(in, api::helix_input(Helix{2, 1}, 2 * 3.14159265358979323846, 256).dump());
     double s = 0;
     const int code = limited(std::string(RMDF_BINARY) + " certify " + in + " -o " + cert, s);
-    INFO("rmdf certify exit " << code << " after " << s << " s");
+    INFO("rmdf certify exit " << code << " after " << s << " s of CPU");
     CHECK(code == 3);
     CHECK(s < bound() + 0.5);
     // a spline certificate whose witness holds more bytes than the budget (a string of 1.1 MB), re-digested
@@ -202,9 +228,25 @@ TEST_CASE("resources: a spline whose exact curves would pass the checker's budge
     const std::string path = std::string(RMDF_TEST_TMP) + "/padded.cert.json";
     write(path, reseal_plain(to_jv(c)));
     const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + path, s);
-    INFO("rmdf-verify exit " << v << " after " << s << " s");
+    INFO("rmdf-verify exit " << v << " after " << s << " s of CPU");
     CHECK(v == 10);
     CHECK(s < bound() + 0.5);
+}
+
+TEST_CASE("resources: rolls left free on 32 keys of an orbit end within 5 s in rmdf spline and rmdf certify", "[resources]") {
+    // the twelfth outside red team's P1: the search had no bound (14.7 million segment constructions,
+    // 46 s); now Choice_options::max_constructions
+    const std::string in = source_dir() + "/tests/data/redteam/P1_orbit_32_free_nodes.json", cert = std::string(RMDF_TEST_TMP) + "/p1.cert.json";
+    double s = 0;
+    int code = limited(std::string(RMDF_BINARY) + " spline " + in, s);
+    INFO("rmdf spline exit " << code << " after " << s << " s of CPU");
+    CHECK(code == 0);
+    CHECK(s < bound() + 0.5);
+    code = limited(std::string(RMDF_BINARY) + " certify " + in + " -o " + cert, s);
+    INFO("rmdf certify exit " << code << " after " << s << " s of CPU");
+    CHECK(code == 0);
+    CHECK(s < bound() + 0.5);
+    CHECK(limited(std::string(RMDF_VERIFY_BINARY) + " " + cert, s) == 0);
 }
 
 TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, with a documented exit code", "[resources]") {
@@ -217,13 +259,13 @@ TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, w
         const std::string cert = path + ".certified.json";
         std::remove(cert.c_str());
         const int code = limited(std::string(RMDF_BINARY) + " certify " + path + " --tolerance " + (tol == "0.0" ? "0" : tol) + " -o " + cert, s);
-        INFO("rmdf certify exit " << code << " after " << s << " s");
+        INFO("rmdf certify exit " << code << " after " << s << " s of CPU");
         CHECK((code == 0 || code == 3 || code == 4 || code == 5 || code == 6 || code == 10));
         CHECK(s < bound() + 0.5);
         if (code != 0 && code != 5 && code != 6) continue;
         // the certificate it wrote, checked under the same limits
         const int v = limited(std::string(RMDF_VERIFY_BINARY) + " " + cert, s);
-        INFO("rmdf-verify of that certificate: exit " << v << " after " << s << " s");
+        INFO("rmdf-verify of that certificate: exit " << v << " after " << s << " s of CPU");
         CHECK((v == 0 || v == 10));
         CHECK(s < bound() + 0.5);
     }

@@ -110,6 +110,10 @@ public:
     static constexpr unsigned long long max_work = 1ull << 26;
     /// The tower work of one run over all its towers (Tower_budget): the same.
     static constexpr unsigned long long max_run_work = 1ull << 26;
+    /// The certifier's: half as much again, its first try at the data in one tower of the whole
+    /// expressions (exact_core/exact_data.cpp) capped at that half, so that its stages over Lazy numbers
+    /// have at least what the checker has for the same decisions.
+    static constexpr unsigned long long max_certifier_run_work = 3ull << 25;
     /// The largest coefficient, in limbs (2^21 bits): memory stays bounded with max_terms.
     static constexpr std::size_t max_coefficient_limbs = std::size_t(1) << 15;
     /// The largest number, in limbs over all its coefficients (32 MiB).

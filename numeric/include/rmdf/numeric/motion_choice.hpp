@@ -40,7 +40,8 @@ struct Motion_choice {
 };
 
 /// The most nodes whose free rolls and t_i the search chooses: its time grows steeply with the count
-/// (a rising orbit: 16 keys 0.5 s, 32 keys 4.6 s, 48 keys 39 s).
+/// (a rising orbit: 16 keys 0.5 s, 32 keys 4.6 s, 48 keys 39 s; Choice_options::max_constructions
+/// bounds it).
 inline constexpr std::size_t max_chosen_nodes = 32;
 
 /// The search's effort: R rolls per free node on a grid (beam of B partial motions kept by
@@ -48,6 +49,11 @@ inline constexpr std::size_t max_chosen_nodes = 32;
 /// grid and `keyed_sphere` directions spread over the sphere), then coordinate descent on every
 /// continuous parameter (steps 0.05 rad halved to 1e-5).
 struct Choice_options {
+    /// The search's budget, in segment constructions (about 3 us each): past it the descents take no
+    /// more steps and the motion found so far is the choice (a natural scene of 3-5 keys takes 20,000 to
+    /// 100,000; 32 keys of an orbit took 14.7 million, 46 s).  Counted, not timed: the same input
+    /// gives the same choice on every machine.
+    int max_constructions = 1 << 20;
     int rolls = 96;
     int beam = 8;
     int tangent_grid = 1;
