@@ -49,9 +49,10 @@ int certify_spline_file(const Options& o, const std::string& text) {
         while (!out.empty() && out.back() == ' ') out.pop_back();  // (no claim left open: no empty column)
         out += "\n";
     }
-    for (const json& j : cert["joints"]) {
-        std::snprintf(line, sizeof line, "%-12s %-10s %s\n", j["id"].get<std::string>().c_str(), j["verdict"].get<std::string>().c_str(),
-                      j["evidence"].dump().c_str());
+    for (std::size_t k = 0; k < cert["joints"].size(); ++k) {
+        const json& j = cert["joints"][k];  // (joint k + 1: where segments k and k + 1 meet, at node k + 1)
+        std::snprintf(line, sizeof line, "%-12s %-10s %s\n", (j["id"].get<std::string>() + " " + std::to_string(k + 1)).c_str(),
+                      j["verdict"].get<std::string>().c_str(), j["evidence"].dump().c_str());
         out += line;
     }
     const json& choice = cert["witness"]["choice"];

@@ -363,8 +363,8 @@ std::string spline_figure(const std::vector<Curve>& cs) {
         for (const V& e : {V(-all[k].o), all[k].u, all[k].v}) fit.push_back(all[k].p + 0.12 * size * e);
     }
     // the default oblique view, unless the object falls on (or near) the path there, as it does for a
-    // path around it: then the view, of elevations 20-50 degrees all round, that keeps the object
-    // farthest from the path on the screen
+    // path around it: then a view of elevations 20-50 degrees all round that keeps the object 24 px off
+    // the path on the screen (else the one that keeps it farthest)
     auto clearance = [&](const View& v) {
         const double ox = v.x(V(0, 0, 0)), oy = v.y(V(0, 0, 0));
         double c = 1e300;
@@ -377,9 +377,22 @@ std::string spline_figure(const std::vector<Curve>& cs) {
     };
     View w;
     w.fit(fit);
+    // among the views that keep it 24 px off, the one that foreshortens the segments least (the least
+    // ratio of a segment's drawn chord to its chord: a view along a segment draws it as a stub)
+    std::vector<V> ends;
+    for (const Curve& c : cs) ends.push_back(pose(c, 0).p);
+    if (!cs.empty()) ends.push_back(pose(cs.back(), 1).p);
+    auto foreshortening = [&](const View& v) {
+        double r = 1;
+        for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+            const V d = ends[k + 1] - ends[k];
+            if (norm(d) > 0) r = std::min(r, std::hypot(dot(d, v.e1), dot(d, v.e2)) / norm(d));
+        }
+        return r;
+    };
     if (clearance(w) < 24) {
         View best = w;
-        double most = clearance(w);
+        double most = clearance(w), flattest = -1;
         // (the axis triad's labels 1.45 x 22 px from its corner: at least 14 px apart, so none hides another)
         auto triad_readable = [](const View& v) {
             const V e[3] = {V::i(), V::j(), V::k()};
@@ -394,7 +407,8 @@ std::string spline_figure(const std::vector<Curve>& cs) {
                 View v(V(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)));
                 if (!triad_readable(v)) continue;
                 v.fit(fit);
-                if (const double c = clearance(v); c > most + 1e-9) most = c, best = v;
+                const double c = clearance(v), f = foreshortening(v);
+                if (c >= 24 ? (most < 24 || f > flattest + 1e-9) : (most < 24 && c > most + 1e-9)) most = c, flattest = f, best = v;
             }
         w = best;
     }
@@ -485,10 +499,11 @@ std::string checker_section(const Verification& v) {
 
 std::string annotations_section(const Jv& ann) {
     std::string h =
-        "<p><b>Records, not checked</b>: what the certifier wrote beside the claims; nothing above rests on them. The double run's "
-        "k, A and W are what it computed (the residual of (12) and the bound of sup |u' &middot; v| are derived from that A by the "
-        "checker); every enclosure of the true values is checked to contain them; the stages and the toolkit are read, not used. ";
-    h += "toolkit " + esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
+        "<p><b>Annotations</b>: what the certifier wrote beside the claims; no verdict above rests on them. The double run's "
+        "k, A and W are a record of what it computed, not proved (the checker derives the residual of (12) and the bound of "
+        "sup |u' &middot; v| from that A and requires them equal); each enclosure of the true values is checked to contain "
+        "the checker's own; the stages are read, not used; the toolkit that wrote the certificate: ";
+    h += esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
     const Jv& dr = at(ann, "double_run");
     if (dr.is(Jv::Kind::object)) {
         h += "<p>The double run: " +
@@ -497,7 +512,7 @@ std::string annotations_section(const Jv& ann) {
              ".</p>\n<ul>";
         for (const Jv& s : at(dr, "solutions").items)
             h += "<li>branch " + esc(str(at(s, "branch"))) + ": k = " + esc(str(at(s, "k"))) + ", residual of (12) " +
-                 esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' . v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
+                 esc(str(at(s, "residual_12_max_abs"))) + ", sup |u' &middot; v| &lt;= " + esc(str(at(s, "sup_abs_u_prime_dot_v_bound"))) + "</li>";
         h += "</ul>\n";
     }
     const Jv& st = at(ann, "stages");
