@@ -21,7 +21,7 @@ for n in 1 2 3; do
   ./build/rmdf verify "$out/example$n.cert.json" | tail -n 1
   ./build/rmdf sample "$ex" --n 33 > "$out/example$n.samples.json.tmp"
   mv "$out/example$n.samples.json.tmp" "$out/example$n.samples.json"
-  python3 - "$out/example$n.double.json" "$n" <<'PY' 2>/dev/null || echo "example $n: written to $out/"
+  /usr/bin/python3 - "$out/example$n.double.json" "$n" <<'PY'  # (Debian's, which setup.sh installs)
 import json, sys
 d = json.load(open(sys.argv[1]))
 for s in d["solutions"]:
