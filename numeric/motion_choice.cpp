@@ -319,16 +319,20 @@ struct Refinement {
         }
     }
 
+    /// The slope (z of the unit tangent) at node K with tangent t0 at node 0 and the rolls th_, node K's
+    /// roll set to x; NaN where the motion has no tangent there.
+    double slope_at(std::size_t K, const V& t0, const std::vector<double>& th_, double x) {
+        std::vector<double> th2 = th_;
+        th2[K] = x;
+        const V t = pb.tangent_at_node(t0, th2, K);
+        return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
+    }
+
     /// The roll of node K nearest th_[K] at which the tangent there (with tangent t0 at node 0) is
     /// horizontal: a scan of +-0.6 rad in steps of 0.025, then bisection to |t.z| < 1e-13 (th_[K] set);
     /// false where no sign change is in the window.
     bool level_roll_by_scan(std::size_t K, const V& t0, std::vector<double>& th_) {
-        auto tz = [&](double x) {
-            std::vector<double> th2 = th_;
-            th2[K] = x;
-            const V t = pb.tangent_at_node(t0, th2, K);
-            return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
-        };
+        auto tz = [&](double x) { return slope_at(K, t0, th_, x); };
         const double guess = th_[K], z0 = tz(guess);
         if (!std::isfinite(z0)) return false;
         for (int q = 1; q <= 24; ++q)
@@ -420,12 +424,7 @@ struct Refinement {
                     bool scan_allowed = true;
                     tie = [&, scan_allowed](double a_, double& b_, std::vector<double>& th_) mutable {
                         const V t0 = m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_);
-                        auto tz = [&](double x) {
-                            std::vector<double> th2 = th_;
-                            th2[L] = x;
-                            const V t = pb.tangent_at_node(t0, th2, L);
-                            return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
-                        };
+                        auto tz = [&](double x) { return slope_at(L, t0, th_, x); };
                         const double guess = th_[L], z0 = tz(guess);
                         if (!std::isfinite(z0)) return false;
                         if (std::abs(z0) < 1e-13) return true;

@@ -378,7 +378,7 @@ std::string spline_figure(const std::vector<Curve>& cs) {
     View w;
     w.fit(fit);
     // among the views that keep it 24 px off, the one that foreshortens the segments least (the least
-    // ratio of a segment's drawn chord to its chord: a view along a segment draws it as a stub)
+    // ratio of a segment's drawn chord to its chord: a view along a segment draws it a few pixels long)
     std::vector<V> ends;
     for (const Curve& c : cs) ends.push_back(pose(c, 0).p);
     if (!cs.empty()) ends.push_back(pose(cs.back(), 1).p);
