@@ -225,17 +225,18 @@ struct Problem {
         std::vector<double> th;
     };
 
-    /// Beam search over the free nodes' rolls for one initial tangent; th out.
-    double beam(const V& t0, std::vector<double>& th_out) {
+    /// Beam search over the free nodes' rolls for one initial tangent; th out.  With `upto` > 0 the
+    /// rolls of nodes 1 .. upto are th_out's as given, the search runs over the later ones.
+    double beam(const V& t0, std::vector<double>& th_out, std::size_t upto = 0) {
         const std::size_t n = m.p.size();
-        std::vector<Partial> cur{Partial{0, t0, frame(0, 0), std::vector<double>(n, 0.0)}};
+        std::vector<Partial> cur{Partial{0, t0, frame(0, 0), upto > 0 ? th_out : std::vector<double>(n, 0.0)}};
         for (std::size_t k = 0; k + 1 < n; ++k) {
-            const bool free = !m.frame[k + 1];
+            const bool free = !m.frame[k + 1] && k + 1 > upto;
             const int R = free ? opt.rolls : 1;
             std::vector<Partial> next;
             for (const Partial& P : cur)
                 for (int r = 0; r < R; ++r) {
-                    const double th = free ? -pi + 2 * pi * r / R : 0.0;
+                    const double th = free ? -pi + 2 * pi * r / R : P.th[k + 1];
                     const std::array<V, 2> b = frame(k + 1, th);
                     const Piece s = piece(m.p[k], P.frame[0], P.frame[1], m.p[k + 1], b[0], b[1], P.t, tol, opt.construct, count, floor, weight());
                     if (!s.ok) continue;
@@ -276,8 +277,8 @@ std::array<Vec3<double>, 2> level_frame(const Vec3<double>& p) {
 namespace {
 
 /// The second half of search(): coordinate descent on (a, b) and the free rolls from the beam's motion,
-/// then the steps that keep the motion above its lowest key.  In a tied descent the coordinates `tied`
-/// are not moved but solved by `tie` after each move (false where no solution is near: infeasible).
+/// then the steps that keep the motion above its lowest key.  In a tied descent the coordinates marked in
+/// `tied` are not moved but solved by `tie` after each move (false where no solution is near: infeasible).
 struct Refinement {
     Problem& pb;
     const Motion_freedom& m;
@@ -289,20 +290,20 @@ struct Refinement {
     std::vector<double>& th;
     std::size_t n = m.p.size();
     double best = infeasible;
-    std::size_t tied = n + 1;
+    std::vector<bool> tied = std::vector<bool>(n + 1, false);  ///< by coordinate: 0 a, 1 b, d >= 2 the roll of node d - 1
     std::function<bool(double, double&, std::vector<double>&)> tie;
 
     double J(double a_, double b_, const std::vector<double>& th_) { return pb.evaluate(m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_), th_); }
     double Jt(double a_, double& b_, std::vector<double>& th_) { return tie && !tie(a_, b_, th_) ? infeasible : J(a_, b_, th_); }
 
-    void descend(double h0) {
+    /// (past `limit` constructions, or the search's budget, no more steps: the motion so far is taken)
+    void descend(double h0, int limit = std::numeric_limits<int>::max()) {
         best = Jt(a, b, th);
-        // (past the search's budget of constructions no more steps: the motion so far is taken)
-        for (double h = h0; h > 1e-5 && pb.count <= opt.max_constructions;) {
+        for (double h = h0; h > 1e-5 && pb.count <= opt.max_constructions && pb.count <= limit;) {
             bool improved = false;
             for (std::size_t d = 0; d < n + 1 && !improved; ++d) {
                 if (d < 2 ? m.t_i.has_value() : m.frame[d - 1].has_value()) continue;  // a fixed parameter (d >= 2: node d - 1)
-                if (d == tied) continue;
+                if (tied[d]) continue;
                 for (double sg : {1.0, -1.0}) {
                     double a2 = a, b2 = b;
                     std::vector<double> th2 = th;
@@ -328,28 +329,32 @@ struct Refinement {
         return norm(t) > 0 ? t.z / norm(t) : std::numeric_limits<double>::quiet_NaN();
     }
 
-    /// The roll of node K nearest th_[K] at which the tangent there (with tangent t0 at node 0) is
-    /// horizontal: a scan of +-0.6 rad in steps of 0.025, then bisection to |t.z| < 1e-13 (th_[K] set);
-    /// false where no sign change is in the window.
-    bool level_roll_by_scan(std::size_t K, const V& t0, std::vector<double>& th_) {
+    /// The rolls of node K nearest th_[K] at which the tangent there (with tangent t0 at node 0) changes
+    /// sign, nearest first, at most `most`: a scan of +-window rad in steps of 0.025, then bisection to
+    /// |t.z| < 1e-13 or to the last bits of a jump where the branch changes (`jumps`: taken too, else
+    /// skipped -- a motion at a jump is ill-conditioned: written as decimals it may take the other branch);
+    /// a stretch without interpolant skipped.
+    std::vector<double> level_rolls(std::size_t K, const V& t0, const std::vector<double>& th_, double window, std::size_t most, bool jumps) {
         auto tz = [&](double x) { return slope_at(K, t0, th_, x); };
+        std::vector<double> found;
         const double guess = th_[K], z0 = tz(guess);
-        if (!std::isfinite(z0)) return false;
-        for (int q = 1; q <= 24; ++q)
+        if (!std::isfinite(z0)) return found;
+        const int steps = static_cast<int>(window / 0.025 + 0.5);
+        for (int q = 1; q <= steps && found.size() < most; ++q)
             for (double sg : {1.0, -1.0}) {
                 double lo = guess + sg * 0.025 * (q - 1), hi = guess + sg * 0.025 * q, zlo = q == 1 ? z0 : tz(lo);
                 const double zhi = tz(hi);
                 if (!std::isfinite(zlo) || !std::isfinite(zhi) || (zhi > 0) == (zlo > 0)) continue;
-                for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13; ++it) {
+                bool gap = false;
+                for (int it = 0; it < 60 && std::abs(zlo) >= 1e-13 && !gap; ++it) {
                     const double mid = 0.5 * (lo + hi), zm = tz(mid);
-                    if (!std::isfinite(zm)) return false;
-                    if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
+                    if (!std::isfinite(zm)) gap = true;
+                    else if ((zm > 0) == (zlo > 0)) lo = mid, zlo = zm;
                     else hi = mid;
                 }
-                th_[K] = lo;
-                return true;
+                if (!gap && (jumps || std::abs(zlo) < 1e-10) && found.size() < most) found.push_back(lo);
             }
-        return false;
+        return found;
     }
 
     void flatten() {
@@ -372,7 +377,9 @@ struct Refinement {
                 if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) b = b0;
             } else if (now[1] > 0 && L > 0 && !m.frame[L]) {
                 std::vector<double> th2 = th;
-                if (level_roll_by_scan(L, t_now, th2)) {
+                const std::vector<double> r = level_rolls(L, t_now, th, 0.6, 1, true);
+                if (!r.empty()) {
+                    th2[L] = r[0];
                     const std::array<double, 2> flat = pb.shape_of(t_now, th2);
                     if (flat[1] < now[1] && flat[0] <= opt.dip_length_price * now[0]) th = th2;
                 }
@@ -398,63 +405,131 @@ struct Refinement {
         }
     }
 
-    void hold_level() {
-        // a motion through its lowest key L along a sloping tangent dips below it on one side whatever the
-        // penalty (by about slope^2 times the radius of curvature: the descents leave slopes of 1e-3 to
-        // 1e-6): where it still dips, the descent again with the tangent at L held horizontal -- the roll of
-        // node L (or t_i's angle b at node 0) solved for it after each move, by the secant method from its
-        // value -- taken on the same terms
-        if (pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent) {
-            std::size_t L = 0;
-            for (std::size_t k = 1; k < n; ++k)
-                if (m.p[k].z < m.p[L].z) L = k;
-            const std::array<double, 2> now = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
-            if (now[1] > 0 && (L > 0 ? !m.frame[L] : !m.t_i)) {
-                const double a0 = a, b0 = b;
-                const std::vector<double> th0 = th;
-                if (L == 0) {
-                    // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
-                    tie = [&](double a_, double& b_, std::vector<double>&) {
-                        if (!(std::abs(o0.z) > 1e-12)) return false;
-                        b_ = std::atan(-tangent_at(chord0, o0, a_, 0.0).z / o0.z);
-                        return true;
-                    };
-                    tied = 1;
-                } else {
-                    bool scan_allowed = true;
-                    tie = [&, scan_allowed](double a_, double& b_, std::vector<double>& th_) mutable {
-                        const V t0 = m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_);
-                        auto tz = [&](double x) { return slope_at(L, t0, th_, x); };
-                        const double guess = th_[L], z0 = tz(guess);
-                        if (!std::isfinite(z0)) return false;
-                        if (std::abs(z0) < 1e-13) return true;
-                        double x0 = guess, f0 = z0, x1 = x0 + 1e-3, f1 = tz(x1);
-                        for (int it = 0; it < 24 && std::isfinite(f1) && f1 != f0; ++it) {
-                            const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-                            if (!(std::abs(x2 - guess) < 0.6)) break;
-                            x0 = x1, f0 = f1, x1 = x2, f1 = tz(x2);
-                            if (std::abs(f1) < 1e-13) {
-                                th_[L] = x1;
-                                return true;
-                            }
-                        }
-                        // (the secant method left the window or stalled: at the start of the descent, the sign change
-                        // nearest the guess by a scan of +-0.6 rad, then bisection to the last bits; on a move, no
-                        // solution near -- a scan at every move took 28 s for 5 keys)
-                        if (!scan_allowed) return false;
-                        scan_allowed = false;
-                        return level_roll_by_scan(L, t0, th_);
-                    };
-                    tied = L + 1;
-                }
-                descend(0.05);
-                const std::array<double, 2> after = best < infeasible ? pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th)
-                                                                      : std::array<double, 2>{infeasible, infeasible};
-                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
-                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0;
-                tie = nullptr;
-                tied = n + 1;
+    /// Where the motion with tangent t0 and rolls th_ dips deepest (Low::measured): the segment, and the
+    /// slopes (z of the unit tangent) at its two ends; segment n (none) where no segment has an interpolant.
+    struct Deepest {
+        std::size_t segment;
+        double low, slope_start, slope_end;
+    };
+    Deepest deepest(const V& t0, const std::vector<double>& th_) {
+        Deepest d{n, infeasible, 0, 0};
+        V t = t0;
+        std::array<V, 2> fa = pb.frame(0, 0.0);
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const std::array<V, 2> fb = pb.frame(k + 1, th_[k + 1]);
+            const Piece s = piece(m.p[k], fa[0], fa[1], m.p[k + 1], fb[0], fb[1], t, pb.tol, opt.construct, pb.count, pb.floor, pb.weight(),
+                                  Low::measured);
+            if (!s.ok) return {n, infeasible, 0, 0};
+            if (s.low < d.low) d = {k, s.low, t.z / norm(t), s.t_f.z / norm(s.t_f)};
+            t = s.t_f;
+            fa = fb;
+        }
+        return d;
+    }
+
+    /// The roll of node K solved for a horizontal tangent there (with tangent t0 at node 0) by the secant
+    /// method from its value, within +-0.6 rad; false where it leaves that window or stalls.
+    bool level_roll(std::size_t K, const V& t0, std::vector<double>& th_) {
+        auto tz = [&](double x) { return slope_at(K, t0, th_, x); };
+        const double guess = th_[K], z0 = tz(guess);
+        if (!std::isfinite(z0)) return false;
+        if (std::abs(z0) < 1e-13) return true;
+        double x0 = guess, f0 = z0, x1 = x0 + 1e-3, f1 = tz(x1);
+        for (int it = 0; it < 24 && std::isfinite(f1) && f1 != f0; ++it) {
+            const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+            if (!(std::abs(x2 - guess) < 0.6)) break;
+            x0 = x1, f0 = f1, x1 = x2, f1 = tz(x2);
+            if (std::abs(f1) < 1e-13) {
+                th_[K] = x1;
+                return true;
             }
+        }
+        return false;
+    }
+
+    void hold_level() {
+        // a motion through a low key along a sloping tangent dips below it on one side whatever the penalty
+        // (by about slope^2 times the radius of curvature: the descents leave slopes of 1e-3 to 1e-6): where
+        // it still dips, the descent again with the tangent held horizontal at the lowest key L -- the roll of
+        // node L (or t_i's angle b at node 0) solved for it after each move by the secant method -- taken on
+        // the same terms.  Where it then still dips, the node next to the deepest dip (a key just above the
+        // floor left steeply downhill, or reached steeply uphill) is held level too, and the descent runs
+        // again: up to three held nodes.  The newly held roll starts from the level roll nearest its value (a
+        // scan of the whole turn; Choice_options::level_starts of them, the shortest motion taken).  The
+        // tangent at node K depends on t_i and the rolls up to K alone: the held rolls are solved in the
+        // order of the nodes.
+        if (!(pb.penalize && opt.floor_weight > 0 && opt.flatten_lowest_tangent)) return;
+        std::size_t L = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (m.p[k].z < m.p[L].z) L = k;
+        auto t_of = [&](double a_, double b_) { return m.t_i ? *m.t_i : tangent_at(chord0, o0, a_, b_); };
+        auto free_tangent = [&](std::size_t K) { return K > 0 ? !m.frame[K] : !m.t_i; };
+        // the held tangents made horizontal in the order of the nodes (t_i's b in closed form; a roll by the
+        // secant method from its value); false where one has no solution near
+        auto solve = [&](const std::vector<std::size_t>& held, double a_, double& b_, std::vector<double>& th_) {
+            for (std::size_t K : held) {
+                if (K == 0) {
+                    // tangent_at(a, b) = cos b (cos a e1 + sin a e2) + sin b o0: its z is 0 at tan b = -(cos a e1.z + sin a e2.z) / o0.z
+                    if (!(std::abs(o0.z) > 1e-12)) return false;
+                    b_ = std::atan(-tangent_at(chord0, o0, a_, 0.0).z / o0.z);
+                } else if (!level_roll(K, t_of(a_, b_), th_)) {
+                    return false;
+                }
+            }
+            return true;
+        };
+        std::vector<std::size_t> level;  // the held nodes, ascending
+        std::vector<std::size_t> tried;
+        std::size_t next = L;
+        for (int round = 0; round < 3; ++round) {
+            if (!free_tangent(next) || std::find(tried.begin(), tried.end(), next) != tried.end()) return;
+            tried.push_back(next);
+            const std::array<double, 2> now = pb.shape_of(t_of(a, b), th);
+            if (!(now[1] > 0)) return;
+            std::vector<std::size_t> held = level;
+            held.insert(std::upper_bound(held.begin(), held.end(), next), next);
+            const double a0 = a, b0 = b;
+            const std::vector<double> th0 = th;
+            // the starts: the newly held tangent level (node 0: t_i's b; else each of the nearest level rolls)
+            std::vector<double> starts{0.0};
+            if (next > 0) starts = level_rolls(next, t_of(a0, b0), th0, pi, opt.level_starts, false);
+            double best_a = a0, best_b = b0;
+            std::vector<double> best_th = th0;
+            std::array<double, 2> best_after{infeasible, infeasible};
+            for (double x : starts) {
+                a = a0, b = b0, th = th0;
+                // (the held nodes after `next` solved again; where the later segments then have no interpolant,
+                // their free rolls searched again by the beam)
+                std::vector<std::size_t> others;
+                for (std::size_t K : held)
+                    if (K != next || next == 0) others.push_back(K);
+                if (next > 0) th[next] = x;
+                if (!solve(others, a, b, th)) continue;
+                if (!(J(a, b, th) < infeasible) && !(pb.beam(t_of(a, b), th, next) < infeasible)) continue;
+                tie = [&](double a_, double& b_, std::vector<double>& th_) { return solve(held, a_, b_, th_); };
+                tied.assign(n + 1, false);
+                for (std::size_t K : held) tied[K == 0 ? 1 : K + 1] = true;
+                // (a held descent solves its held rolls at every move: a sixteenth of the search's budget each)
+                descend(0.05, pb.count + opt.max_constructions / 16);
+                tie = nullptr;
+                tied.assign(n + 1, false);
+                if (!(best < infeasible)) continue;
+                const std::array<double, 2> after = pb.shape_of(t_of(a, b), th);
+                // (of the motions taken on the terms of the heavy search, the shortest of those within deep_dip, else the shortest)
+                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
+                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) continue;
+                const bool deep = after[1] > opt.deep_dip, best_deep = best_after[1] > opt.deep_dip;
+                if (best_after[0] == infeasible || (deep == best_deep ? after[0] < best_after[0] : !deep))
+                    best_after = after, best_a = a, best_b = b, best_th = th;
+            }
+            const bool taken = best_after[0] < infeasible;
+            if (taken) a = best_a, b = best_b, th = best_th, level = held;
+            else a = a0, b = b0, th = th0;
+            // the next node to hold: the end of the deepest dipping segment that leaves it downhill or reaches it uphill
+            const Deepest d = deepest(t_of(a, b), th);
+            if (d.segment >= n || !(d.low < pb.floor)) return;
+            next = d.slope_start < 0 && !(d.slope_end > -d.slope_start) ? d.segment : d.segment + 1;
+            if (!free_tangent(next) || std::find(tried.begin(), tried.end(), next) != tried.end()) next = next == d.segment ? d.segment + 1 : d.segment;
         }
     }
 
@@ -522,7 +597,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         if (m.t_i) why += "; leaving t_i out lets rmdf choose the initial tangent";
         throw Spline_error(s, why);
     }
-    Refinement{pb, m, opt, chord0, o0, a, b, th, n, infeasible, n + 1, nullptr}.run();
+    Refinement{pb, m, opt, chord0, o0, a, b, th, n, infeasible, std::vector<bool>(n + 1, false), nullptr}.run();
     Motion_choice c;
     c.t_i = m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b);
     for (std::size_t k = 0; k < n; ++k) {
@@ -554,7 +629,9 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
 
 }  // namespace
 
-Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
+namespace {
+
+Motion_choice choose_at(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     // the least length with a light floor penalty; where that motion still dips deeper than
     // Choice_options::dip_allowance, the search again with the heavy weight, whose motion is taken when
     // it dips less and is at most dip_length_price times as long, or whatever its length when it brings
@@ -582,6 +659,29 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     if (heavy.dip_relative < light.dip_relative && (fixes_deep || heavy.length_over_chord <= opt.dip_length_price * light.length_over_chord))
         return heavy;
     return light;
+}
+
+}  // namespace
+
+Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
+    // where the motion still dips deeper than deep_dip, the whole choice again on the fine grid of rolls
+    // (Choice_options::fine_rolls), taken on the same terms as the heavy search's
+    Motion_choice c = choose_at(m, tolerance, opt);
+    if (!(c.dip_relative > opt.deep_dip) || !(opt.fine_rolls > opt.rolls) || c.constructions >= opt.max_constructions) return c;
+    Choice_options fine_opt = opt;
+    fine_opt.rolls = opt.fine_rolls;
+    fine_opt.max_constructions = opt.max_constructions - c.constructions;
+    Motion_choice f;
+    try {
+        f = choose_at(m, tolerance, fine_opt);
+    } catch (const Spline_error&) {
+        return c;
+    }
+    f.constructions += c.constructions;
+    c.constructions = f.constructions;
+    const bool fixes_deep = !(f.dip_relative > opt.deep_dip);
+    if (f.dip_relative < c.dip_relative && (fixes_deep || f.length_over_chord <= opt.dip_length_price * c.length_over_chord)) return f;
+    return c;
 }
 
 Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const std::vector<Vec3<double>>& keys) {

@@ -539,6 +539,28 @@ TEST_CASE("a dipping motion gets a horizontal tangent at its lowest key where th
     CHECK(shallower >= 1);
 }
 
+TEST_CASE("a steep descent into a key just above the floor: tangents held level at two keys, the motion within 1% of the floor",
+          "[spline][motion]") {
+    // four natural scenes of scripts/natural_keys.py (the first pose level, later ones by position) whose
+    // free motions dipped 1.4-3.5% of the keys' mean distance below the lowest key: the segment after a
+    // key reached steeply downhill, the lowest key just beyond it.  Held level at the lowest key alone, the
+    // search found no motion above the floor; now also at the key next to the deepest dip, and on the fine
+    // grid of rolls.  Measured as the shape of the spline built from the choice (the certificate's measure).
+    const std::pair<const char*, const char*> scenes[] = {
+        {"seed 5 scene 59", R"({"nodes": [{"p": [-5.51765584695456, -4.62217709241475, 2.3874060366419743]}, {"p": [5.164745892524674, -7.738070388976914, 3.3060839300324685]}, {"p": [4.489550636992093, 0.5002891891626219, 2.177583214194864]}, {"p": [3.9771087241177807, 6.824720643535214, 2.4338740488601682]}, {"p": [-4.4856319627465355, 3.2901231612984714, 5.8430434509919005]}]})"},
+        {"seed 13 scene 197", R"({"nodes": [{"p": [-5.845575736544684, -0.7915885076475905, 3.1539495813543623]}, {"p": [-0.2717320992762495, -7.971492597525211, 5.730171989011536]}, {"p": [3.2959758543695474, -4.0538082601404595, 2.35849215594494]}, {"p": [7.876849633750388, -0.9929939825810585, 2.339241347221023]}, {"p": [4.496383656454069, 4.099971844918052, 5.519762878949178]}]})"},
+        {"seed 2 scene 169", R"({"nodes": [{"p": [0.23225440462038113, 4.598380457931175, 3.8205861686519307]}, {"p": [-8.534445413908253, 1.2988981283116525, 4.558436777747643]}, {"p": [-2.473039121902054, -3.9822728857249423, 3.7897280453844857]}, {"p": [2.8966844669531175, -2.3428228885998292, 4.378673821391224]}]})"},
+        {"seed 4 scene 53", R"({"nodes": [{"p": [5.25707802321105, 2.9129625004188147, 6.597720742530533]}, {"p": [-0.4927340200122096, 5.3477953856918425, 3.3236875697899624]}, {"p": [-5.101147591445863, 6.367070300161805, 4.525778159361683]}, {"p": [-5.548568786377742, 0.8542698817007416, 3.0989788153963866]}, {"p": [-2.8750415961676135, -5.5713310365054225, 7.057814228965102]}]})"},
+    };
+    const api::Options o;
+    for (const auto& [name, text] : scenes) {
+        INFO(name);
+        const json shape = api::spline_json(text, o)["shape"];
+        CHECK(shape["below_relative"].get<double>() < 0.01);
+        CHECK(shape["length_over_chord"].get<double>() < 1.6);
+    }
+}
+
 TEST_CASE("sample of a spline: the whole motion in time, each sample with its segment, each key time's sample at the key", "[spline][motion][api]") {
     // key times 0, 1, 2.5: 6 samples over [0, 2.5] fall on 0, 0.5, 1, 1.5, 2, 2.5 -- the keys at 0, 1 and 2.5
     const std::string text = R"({"nodes": [{"p": [6, 0, 2], "time": 0}, {"p": [3, 5, 3], "time": 1}, {"p": [-6, -1, 4], "time": 2.5}]})";

@@ -55,6 +55,10 @@ struct Choice_options {
     /// gives the same choice on every machine.
     int max_constructions = 1 << 20;
     int rolls = 96;
+    /// A motion that still dips deeper than `deep_dip` is chosen again with this many rolls per free node
+    /// (the dip and the length depend on the roll more finely than 96 steps resolve), and that motion
+    /// taken on the terms of the heavy search.
+    int fine_rolls = 360;
     int beam = 8;
     int tangent_grid = 1;
     int keyed_tangent_grid = 4;
@@ -72,9 +76,13 @@ struct Choice_options {
     double deep_dip = 1e-3;
     /// A motion that still dips has its tangent at the lowest key made horizontal where that tangent is
     /// free (t_i at node 0, else the lowest node's roll), and then the descent runs again with that
-    /// tangent held horizontal (the roll, or t_i's elevation, solved for it after each move); each taken
-    /// on the same terms.
+    /// tangent held horizontal (the roll, or t_i's elevation, solved for it after each move); where it
+    /// still dips, the tangent next to the deepest dip is held too (up to three nodes); each taken on the
+    /// same terms.
     bool flatten_lowest_tangent = true;
+    /// How many level rolls of a newly held node (the nearest first) each start a held descent, the
+    /// shortest motion taken (1: the nearest alone).
+    int level_starts = 1;
     Construct_options construct = flying_options();
 };
 
