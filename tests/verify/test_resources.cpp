@@ -5,7 +5,13 @@
 // the budgets): it must end within both, with a documented exit code -- valid, rejected, bad input
 // or "cannot verify" (10), never a crash, a kill or a timeout.
 #include <cstdio>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 #include <fstream>
 #include <functional>
 
@@ -143,21 +149,44 @@ std::vector<std::tuple<std::string, json, std::string>> hostile_inputs() {
 /// machine it is the wall time; under ctest -j on two cores a 3.4 s run took 9 s of wall time).
 double bound() { return 5 * time_scale(); }
 
-/// Runs `command` under 1 GB of address space (not under ASan: see `sanitized`), killed after 3 bound()
-/// seconds of wall time (a hang); its exit code (137: killed; 128 + n: killed by signal n) and the CPU
-/// seconds it took.
+/// Runs `command` (by /bin/sh, its output discarded) under 1 GB of address space (not under ASan: see
+/// `sanitized`) and 3 bound() seconds of CPU (RLIMIT_CPU: past it the kernel ends the process with
+/// SIGXCPU, whatever the machine's load), killed after 30 bound() seconds of wall time (a hang that
+/// burns no CPU); its exit code (128 + n: ended by signal n) and the CPU seconds (user + sys) it and its
+/// children took, from wait4 -- a killed run's too.
 int limited(const std::string& command, double& seconds) {
-    rusage r0{}, r1{};
-    getrusage(RUSAGE_CHILDREN, &r0);
-    const std::string memory = sanitized ? "" : "ulimit -v 1048576; ";
-    const int status = std::system(
-        ("bash -c '" + memory + "exec timeout -s KILL " + std::to_string(static_cast<int>(3 * bound())) + " " + command + "' >/dev/null 2>&1")
-            .c_str());
-    getrusage(RUSAGE_CHILDREN, &r1);
-    auto cpu = [](const rusage& r) {
-        return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) + 1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
-    };
-    seconds = cpu(r1) - cpu(r0);
+    const std::string line = "exec " + command;  // (built before the fork: the child only calls async-signal-safe functions)
+    const rlim_t cpu = static_cast<rlim_t>(3 * bound());
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        setpgid(0, 0);
+        if (!sanitized) {
+            const rlimit as{rlim_t{1} << 30, rlim_t{1} << 30};
+            setrlimit(RLIMIT_AS, &as);
+        }
+        const rlimit c{cpu, cpu + 1};
+        setrlimit(RLIMIT_CPU, &c);
+        const int null = open("/dev/null", O_WRONLY);
+        dup2(null, 1);
+        dup2(null, 2);
+        execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    int status = 0;
+    rusage r{};
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(30 * bound());
+    for (;;) {
+        const pid_t w = wait4(pid, &status, WNOHANG, &r);
+        if (w == pid) break;
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(-pid, SIGKILL);
+            wait4(pid, &status, 0, &r);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    seconds = static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) + 1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
