@@ -97,6 +97,14 @@ def keyed_frames(cam):
     return frames
 
 
+def angle_between(a, b):
+    """The angle between two vectors, in double precision: mathutils' Vector.angle works in float32 and
+    returns 0 for any angle below about 3.4e-4 rad (its cosine rounds to 1)."""
+    a, b = [float(x) for x in a], [float(x) for x in b]
+    c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return math.atan2(math.sqrt(sum(x * x for x in c)), sum(x * y for x, y in zip(a, b)))
+
+
 def pose(scene, cam, target, frame):
     """(p, u, v) of the camera at a frame: p relative to the target; o = p/|p| (the camera looks
     along its local -Z, at the target), u its image x axis made orthogonal to o, v = o x u.
@@ -108,7 +116,7 @@ def pose(scene, cam, target, frame):
         raise RmdfError(f"frame {frame}: the camera is at the target")
     o = p.normalized()
     z = Vector(m.col[2][:3]).normalized()
-    miss = z.angle(o, 0.0)
+    miss = angle_between(z, o)
     x = Vector(m.col[0][:3])
     u = x - x.dot(o) * o
     if u.length <= 1e-9:

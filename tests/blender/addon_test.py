@@ -100,7 +100,7 @@ def check_motion(sc, cam, target, target_at, keyed=True):
         m = cam.matrix_world
         to_target = (target.matrix_world.translation - m.translation).normalized()
         view = -Vector(m.col[2][:3]).normalized()
-        assert view.angle(to_target, 0.0) < 1e-4, (f, view.angle(to_target, 0.0))
+        assert rmdf_camera.angle_between(view, to_target) < 1e-4, (f, rmdf_camera.angle_between(view, to_target))
     return r
 
 
@@ -166,7 +166,7 @@ for f in range(POSES[0][0], POSES[-1][0] + 1):
     sc.frame_set(f)
     m = cam.matrix_world
     to_target = (target.matrix_world.translation - m.translation).normalized()
-    assert (-Vector(m.col[2][:3])).angle(to_target, 0.0) < 1e-4, f
+    assert rmdf_camera.angle_between(-Vector(m.col[2][:3]), to_target) < 1e-4, f
 for f, p, roll in POSES:
     sc.frame_set(f)
     assert (cam.matrix_world.translation - Vector(p)).length < 1e-4, f

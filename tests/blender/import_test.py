@@ -13,6 +13,14 @@ import sys
 import bpy
 from mathutils import Vector
 
+
+def angle_between(a, b):
+    """The angle between two vectors, in double precision: mathutils' Vector.angle works in float32 and
+    returns 0 for any angle below about 3.4e-4 rad (its cosine rounds to 1)."""
+    a, b = [float(x) for x in a], [float(x) for x in b]
+    c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return math.atan2(math.sqrt(sum(x * x for x in c)), sum(x * y for x, y in zip(a, b)))
+
 args = sys.argv[sys.argv.index("--") + 1:]
 spline_path, glb, fps = args[:3]
 fps = float(fps)
@@ -41,7 +49,7 @@ for n in nodes:
     want = Vector([float(x) for x in n["p"]])
     dp = (m.translation - want).length / want.length
     view = -Vector(m.col[2][:3]).normalized()
-    da = view.angle(-want.normalized(), 0.0)
+    da = angle_between(view, -want)
     print(f"rmdf-import: key at {n['time']} s (frame {f:.3f}): position off by {dp:.2e} of |p|, view off the target by {da:.2e} rad")
     worst_p, worst_a = max(worst_p, dp), max(worst_a, da)
     assert dp < 1e-5, (n, tuple(m.translation))  # (glTF stores float32)
@@ -51,5 +59,5 @@ for f in range(int(nodes[0]["time"] * fps), int(nodes[-1]["time"] * fps) + 1):
     sc.frame_set(f)
     m = cam.matrix_world
     view = -Vector(m.col[2][:3]).normalized()
-    assert view.angle(-m.translation.normalized(), 0.0) < 1e-3, f
+    assert angle_between(view, -m.translation) < 1e-3, f
 print(f"rmdf-import: ok ({len(nodes)} keys; worst position {worst_p:.2e} of |p|, worst view {worst_a:.2e} rad)")
