@@ -456,6 +456,13 @@ std::string case_section(const Jv& claims) {
             h += ", decided from the exact signs ";
             bool first = true;
             for (const auto& m : signs.members) {
+                // (a fact named as an inequality, "v_f != k2", shown as what holds: "v_f = k2" where it is false)
+                const std::size_t ne = m.first.find(" != ");
+                if (m.second.is(Jv::Kind::boolean) && ne != std::string::npos) {
+                    h += (first ? "" : ", ") + esc(m.second.boolean ? m.first : m.first.substr(0, ne) + " = " + m.first.substr(ne + 4));
+                    first = false;
+                    continue;
+                }
                 const std::string shown = m.second.is(Jv::Kind::boolean) ? (m.second.boolean ? ": true" : ": false")
                                           : m.second.text == "1"         ? " &gt; 0"
                                           : m.second.text == "-1"        ? " &lt; 0"
@@ -623,11 +630,22 @@ std::string audit_body(const Jv& cert) {
     return h;
 }
 
+/// The statement's options as "name value" pairs, max_degree 0 said to be no limit (the format's
+/// spelling of "no --max-degree given").
+std::string options_text(const Jv& options) {
+    std::string out;
+    for (const auto& [k, v] : options.members) {
+        const std::string value = v.is(Jv::Kind::string) ? v.text : canonical(v);
+        out += (out.empty() ? "" : ", ") + k + " " + value + (k == "max_degree" && value == "0" ? " (no limit)" : "");
+    }
+    return out.empty() ? canonical(options) : out;
+}
+
 std::string data_section(const Jv& cert) {
     std::string h = "<h2>Statement</h2>\n<p>The input as given:</p><pre>" + esc(str(at(at(cert, "statement"), "input"))) + "</pre>\n";
     if (at(at(cert, "statement"), "curve").is(Jv::Kind::string))
         h += "<p>The audited curve as given:</p><pre>" + esc(str(at(at(cert, "statement"), "curve"))) + "</pre>\n";
-    h += "<p>Options: " + esc(canonical(at(at(cert, "statement"), "options"))) + "</p>\n";
+    h += "<p>Options: " + esc(options_text(at(at(cert, "statement"), "options"))) + "</p>\n";
     if (!at(cert, "parsed").is(Jv::Kind::null)) h += "<p>As parsed (exact):</p><pre>" + esc(canonical(at(cert, "parsed"))) + "</pre>\n";
     return h;
 }

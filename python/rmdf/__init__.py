@@ -426,14 +426,24 @@ def _write(path, data):
                 pass
 
 
-def report(certificate: Union[Json, PathLike], path: PathLike) -> str:
-    """Writes the report of a certificate (a dict, or its file) to path: HTML, or Markdown when
-    path ends in .md (``rmdf certify --html / --md``).  Returns the report's text."""
+def report(certificate: Union[Json, PathLike], path: PathLike, format: Optional[str] = None) -> str:
+    """Writes the report of a certificate (a dict, or its file) to path: HTML or Markdown
+    (``rmdf certify --html / --md``), as format says ("html" or "md") or else as path ends
+    (.html or .htm, .md; any other name is an InputError naming "path": give format).  Returns the
+    report's text."""
+    name = _path(path, "path")
+    ext = _os.path.splitext(name)[1].lower()
+    if format is None:
+        if ext not in (".html", ".htm", ".md"):
+            raise InputError(f"path: {name!r} ends in neither .html nor .md: give format=\"html\" or \"md\"", "path")
+        format = "md" if ext == ".md" else "html"
+    if format not in ("html", "md"):
+        raise InputError(f"format: {format!r}: expected \"html\" or \"md\"", "format")
     if isinstance(certificate, dict):
         text = _certificate_text(certificate)
     else:
         text = _text(certificate, "certificate")
-    out = _rmdf.report(text, _path(path, "path").endswith(".md"))
+    out = _rmdf.report(text, format == "md")
     _write(path, out)
     return out
 

@@ -213,6 +213,14 @@ def test_report_writes_html_and_markdown(tmp_path):
     assert (tmp_path / "r.html").read_text() == html
     md = rmdf.report(c, tmp_path / "r.md")
     assert md.startswith("#") and "proved" in md
+    # a name that says neither: refused, nothing written, unless the format is given
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.report(c, tmp_path / "r.txt")
+    assert e.value.field == "path" and not (tmp_path / "r.txt").exists()
+    assert rmdf.report(c, tmp_path / "r.txt", format="md") == md
+    with pytest.raises(rmdf.InputError) as e:
+        rmdf.report(c, tmp_path / "r.html", format="pdf")
+    assert e.value.field == "format"
 
 
 def test_audit_track_about_a_target(tmp_path):
@@ -330,7 +338,7 @@ def test_a_failed_write_raises_write_error_and_leaves_nothing(tmp_path):
     assert e.value.exit_code == 11 and e.value.path == "/dev/full" and "No space left" in str(e.value)
     cert = rmdf.certify(EX1)
     with pytest.raises(rmdf.WriteError):
-        rmdf.report(cert, "/dev/full")
+        rmdf.report(cert, "/dev/full", format="html")
     # a missing folder: named, and nothing is left beside it
     missing = tmp_path / "no such folder" / "motion.gltf"
     with pytest.raises(rmdf.WriteError) as e:
