@@ -13,6 +13,7 @@ the lowest key.  --certify also certifies and verifies every free motion.  --ble
 Blender's own interpolation of the same keys (scripts/natural_keys_blender.py), its roll and aim
 measured by `rmdf audit-track`.  Prints a Markdown table and writes the raw measures as JSON (--json).
   python3 scripts/natural_keys.py --rmdf build/rmdf --scenes 200 --seed 7 [--certify] [--blender] [--json OUT]
+  python3 scripts/natural_keys.py --rmdf build/rmdf --scenes 200 --seeds 1,2,3   (the free row alone, per seed)
 """
 import argparse
 import json
@@ -149,6 +150,36 @@ def blender_peer(rmdf, scenes):
           f"(the rmdf motions: rotation-minimizing and on the target by construction)")
 
 
+def seeds_table(rmdf, seeds, n):
+    """The free row alone on many seeds (the dips are rare: one seed's 200 scenes say little of the worst),
+    one line per seed and the whole; two rmdf processes at a time."""
+    import concurrent.futures
+    jobs = []
+    for seed in seeds:
+        rng = random.Random(seed)
+        jobs += [(seed, spline_input(scene(rng, 3 + s % 3), "free")) for s in range(n)]
+
+    def one(job):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "in.json")
+            json.dump(job[1], open(path, "w"))
+            rc, so, _ = run(rmdf, ["spline", path], tmp)
+            return job[0], json.loads(so)["shape"] if rc == 0 else None
+
+    with concurrent.futures.ThreadPoolExecutor(2) as ex:
+        res = list(ex.map(one, jobs))
+    print(f"The free row on {len(seeds)} seeds ({n} scenes each; 3, 4 and 5 keys in turn)\n")
+    print("| seed | motion exists | dips below the lowest key / deeper than 1e-4 / 1e-3 of the keys' mean distance | deepest | "
+          "deeper than 1% | length/chord median | p90 |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for seed in seeds + ["all"]:
+        xs = [x for sd, x in res if seed == "all" or sd == seed]
+        ok = [x for x in xs if x]
+        lc = [x["length_over_chord"] for x in ok]
+        print(f"| {seed} | {len(ok)}/{len(xs)} | {dips(ok)} | {sum(1 for x in ok if x['below_relative'] > 0.01)} | "
+              f"{quantile(lc, .5):.3f} | {quantile(lc, .9):.3f} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rmdf", default="build/rmdf")
@@ -157,8 +188,12 @@ def main():
     ap.add_argument("--certify", action="store_true")
     ap.add_argument("--json")
     ap.add_argument("--blender", action="store_true")
+    ap.add_argument("--seeds", help="comma-separated seeds: the free row alone on each, one table (no other output)")
     a = ap.parse_args()
     rmdf = os.path.abspath(a.rmdf)
+    if a.seeds:
+        seeds_table(rmdf, [int(x) for x in a.seeds.split(",")], a.scenes)
+        return
     rng = random.Random(a.seed)
     modes = ["keyed+chord", "keyed+free-t", "free"]
     out = {m: [] for m in modes}
