@@ -93,9 +93,10 @@ rmdf_layer(exact SOURCES exact/polynomial.cpp exact/quadratic_tower.cpp exact/re
   PUBLIC rmdf::input)
 
 # verify/: the certificate checker (its trusted base: docs/certificates.md)
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # (Ed25519 signatures)
+find_package(Nettle REQUIRED)                      # cmake/FindNettle.cmake: SHA-256 of the digests
 file(GLOB RMDF_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
-rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto)
+rmdf_layer(verify SOURCES ${RMDF_VERIFY_SOURCES} PUBLIC rmdf::exact PRIVATE OpenSSL::Crypto Nettle::Nettle)
 target_compile_definitions(rmdf_verify PRIVATE RMDF_VERSION="${PROJECT_VERSION}")  # (rmdf-verify --version)
 # rmdf-verify: the checker as a program of its own, linked with its trusted base alone (no
 # construction, no certifier, no CGAL, tinygltf or CLI11: tests/verify_links.sh checks it)

@@ -19,7 +19,7 @@ install(TARGETS ${RMDF_LAYER_TARGETS} EXPORT rmdfTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rmdf rmdf-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT rmdfTargets NAMESPACE rmdf:: DESTINATION ${RMDF_CMAKE_DIR})
-install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindMPFI.cmake DESTINATION ${RMDF_CMAKE_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindMPFI.cmake ${PROJECT_SOURCE_DIR}/cmake/FindNettle.cmake DESTINATION ${RMDF_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rmdfConfig.cmake.in ${PROJECT_BINARY_DIR}/rmdfConfig.cmake
   INSTALL_DESTINATION ${RMDF_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rmdfConfigVersion.cmake COMPATIBILITY SameMinorVersion)

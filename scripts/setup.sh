@@ -10,7 +10,7 @@ if [ "${1:-}" = "--tests" ]; then tests=1; shift; fi
 
 # what the programs and the module are built from
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libboost-dev
-          nlohmann-json3-dev libcli11-dev libssl-dev libtinygltf-dev libgoogle-perftools-dev
+          nlohmann-json3-dev libcli11-dev libssl-dev nettle-dev libtinygltf-dev libgoogle-perftools-dev
           pybind11-dev python3 python3-dev python3-numpy)
 # what the tests build against and drive: Catch2, Google Benchmark, Chromium (the reports' layout),
 # clang and its libFuzzer runtime, clang-format (the tree's style), the reference checks (jsonschema, mpmath), pytest and pip (the

@@ -24,7 +24,7 @@ syms=$(nm -C "$bin" | grep -E " (rmdf::construct|rmdf::certify|rmdf::prepare|rmd
 if [ -n "$syms" ]; then echo "FAIL: symbols of the construction or the certifier: $syms"; fail=1; fi
 libs=$(ldd "$bin" | awk '/=>/ {print $1}')
 for l in $libs; do
-  case "$l" in libgmp.so*|libgmpxx.so*|libmpfr.so*|libmpfi.so*|libcrypto.so*|libstdc++.so*|libm.so*|libgcc_s.so*|libc.so*|libtcmalloc_minimal.so*|libz.so*|libzstd.so*) ;;
+  case "$l" in libgmp.so*|libgmpxx.so*|libmpfr.so*|libmpfi.so*|libcrypto.so*|libnettle.so*|libstdc++.so*|libm.so*|libgcc_s.so*|libc.so*|libtcmalloc_minimal.so*|libz.so*|libzstd.so*) ;;
     *) echo "FAIL: rmdf-verify loads $l"; fail=1 ;;
   esac
 done

@@ -2,9 +2,11 @@
 
 #include <openssl/evp.h>
 #include <openssl/pem.h>
+#include <nettle/sha2.h>
 
 #include <sys/stat.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -106,10 +108,14 @@ std::string raw_public(EVP_PKEY* k) {
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
-    unsigned char md[EVP_MAX_MD_SIZE];
-    unsigned int n = 0;
-    if (EVP_Digest(bytes.data(), bytes.size(), md, &n, EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256 failed");
-    return hex(md, n);
+    // (Nettle's, not OpenSSL's EVP_Digest: OpenSSL 3 loads its default provider on the first digest, 15%
+    // of a certify process's instructions; the Ed25519 signatures stay OpenSSL's)
+    sha256_ctx ctx;
+    sha256_init(&ctx);
+    sha256_update(&ctx, bytes.size(), reinterpret_cast<const std::uint8_t*>(bytes.data()));
+    std::uint8_t md[SHA256_DIGEST_SIZE];
+    sha256_digest(&ctx, SHA256_DIGEST_SIZE, md);
+    return hex(md, SHA256_DIGEST_SIZE);
 }
 
 std::string signed_bytes(const Jv& cert) {

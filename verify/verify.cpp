@@ -6,7 +6,7 @@
 // signature), the input reader (input/: expressions, JSON, evaluation), exact/ (rationals,
 // polynomials and Sturm, quaternion polynomials, the tower of quadratic extensions, Lazy
 // numbers, decimals), numeric/'s vectors, quaternions and MPFI intervals; GMP, MPFR, MPFI,
-// nlohmann-json and OpenSSL's libcrypto.  Nothing of the construction or of the certifier.
+// nlohmann-json, Nettle (SHA-256) and OpenSSL's libcrypto (Ed25519).  Nothing of the construction or of the certifier.
 #include "rmdf/verify/verify.hpp"
 
 #include <cmath>
