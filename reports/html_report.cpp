@@ -528,7 +528,7 @@ std::string annotations_section(const Jv& ann) {
 }
 
 const char* style =
-    "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}table{border-collapse:collapse}"
+    "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;padding:0 1.5em;color:#222}table{border-collapse:collapse}"
     "td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}.proved{color:#1e8449;font-weight:bold}"
     ".refuted{color:#c0392b;font-weight:bold}.undecided{color:#b9770e;font-weight:bold}figure{display:inline-block;margin:8px}"
     "figcaption{max-width:400px;font-size:13px}pre{background:#f4f4f4;padding:8px;white-space:pre-wrap}</style>";
