@@ -240,6 +240,22 @@ TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digi
     CHECK(s < bound() + 0.5);
 }
 
+TEST_CASE("resources: a two-key spline whose key directions agree in double ends at once in rmdf certify", "[resources]") {
+    // (the thirteenth red team's S2: a dolly along one ray, 3 (1, 2, 3) with float noise then (1, 2, 3), and Example 1
+    // with o_f 1e-300 from o_i; the shape's view sweep, rounding noise throughout, refined a full tree of 48
+    // levels: 10 minutes of CPU and counting; quadrature.hpp's max_refinements)
+    for (const char* f : {"S2_spline_dolly_keyed.json", "S2b_spline_near_plus_pole_1e-300.json"}) {
+        const std::string in = source_dir() + "/tests/data/redteam/" + f, cert = std::string(RMDF_TEST_TMP) + "/s2.cert.json";
+        double s = 0;
+        const int code = limited(std::string(RMDF_BINARY) + " certify " + in + " -o " + cert, s);
+        INFO(f << ": rmdf certify exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 0);  // (proved: the segment certifier proves o_f != o_i exactly)
+        CHECK(s < bound());
+        CHECK(limited(std::string(RMDF_VERIFY_BINARY) + " " + cert, s) == 0);
+        CHECK(s < bound());
+    }
+}
+
 TEST_CASE("resources: a spline whose exact curves would pass the checker's budget ends within 5 s in both", "[resources]") {
     // the third outside red team's input: 256 helix keys, 14 MB of exact curves (each pinned to the one before):
     // 194 s to certify, 52 s to verify; now the certifier stops at once, naming the budget, and the checker

@@ -45,21 +45,31 @@ template <std::size_t N, class F> Values<N> gauss8(F& f, double a, double b) {
 }
 
 /// The rule on [a, b] where its two halves agree with it to 1e-12 of the whole (scale), else the
-/// halves, each in turn (at most 48 levels deep).
-template <std::size_t N, class F> Values<N> adaptive(F& f, double a, double b, const Values<N>& coarse, const Values<N>& scale, int depth) {
+/// halves, each in turn (at most 48 levels deep, and at most `budget` refinements in all: an integrand
+/// that is rounding noise throughout -- the view sweep of keys whose directions agree to the last bits
+/// -- never meets the test, and 48 levels of a full tree never end; past the budget a piece keeps its
+/// rule).
+template <std::size_t N, class F> Values<N> adaptive(F& f, double a, double b, const Values<N>& coarse, const Values<N>& scale, int depth, int& budget) {
     const double mid = 0.5 * (a + b);
+    if (budget <= 0 || depth >= 48 || !(mid > a && b > mid)) return coarse;
+    --budget;
     const Values<N> l = gauss8<N>(f, a, mid), r = gauss8<N>(f, mid, b);
     bool close = true;
     for (std::size_t i = 0; i < N; ++i) close = close && std::abs(l[i] + r[i] - coarse[i]) <= 1e-12 * scale[i];
-    if (close || depth >= 48 || !(mid > a && b > mid)) return coarse;
-    const Values<N> x = adaptive<N>(f, a, mid, l, scale, depth + 1), y = adaptive<N>(f, mid, b, r, scale, depth + 1);
+    if (close) return coarse;
+    const Values<N> x = adaptive<N>(f, a, mid, l, scale, depth + 1, budget), y = adaptive<N>(f, mid, b, r, scale, depth + 1, budget);
     Values<N> out{};
     for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + y[i];
     return out;
 }
 
+/// The refinements integrate() makes at most, over all its pieces (a smooth curve of the natural scenes
+/// takes a few dozen; each is 16 evaluations).
+inline constexpr int max_refinements = 4096;
+
 /// The integrals over [0, 1] of f's N values for a curve whose rho has degree k: the rule on [0, 1/2]
-/// (cut at boundary_layer(k)) and [1/2, 1], each piece refined where its halves disagree with it.
+/// (cut at boundary_layer(k)) and [1/2, 1], each piece refined where its halves disagree with it
+/// (max_refinements in all).
 template <std::size_t N, class F> Values<N> integrate(F&& f, double k) {
     std::vector<double> cuts{0};
     for (const double t : boundary_layer(k)) cuts.push_back(t);
@@ -72,8 +82,9 @@ template <std::size_t N, class F> Values<N> integrate(F&& f, double k) {
         for (std::size_t i = 0; i < N; ++i) scale[i] += std::abs(rough.back()[i]);
     }
     Values<N> out{};
+    int budget = max_refinements;
     for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
-        const Values<N> m = adaptive<N>(f, cuts[p], cuts[p + 1], rough[p], scale, 0);
+        const Values<N> m = adaptive<N>(f, cuts[p], cuts[p + 1], rough[p], scale, 0, budget);
         for (std::size_t i = 0; i < N; ++i) out[i] += m[i];
     }
     return out;
