@@ -76,7 +76,7 @@ bool frame_defined(const Rational_curve& c, const Rational& t) {
 /// data's facts, rmdf/verify/data_facts.hpp: match_true_interpolant), up to the Moebius
 /// reparametrization s = a t / ((1 - t) + a t) that maps it onto g; `a` (out) in double for the
 /// measured annotation.
-json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Lazy& scale, const Frame_turn& turn,
+json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Frame_turn& turn,
                             bool& matches, bool& beyond, double& a) {
     std::vector<std::array<Vec3<Lazy>, 3>> frames;  // (up to the first sample where g's frame is undefined)
     for (int j = 0; j <= 64; ++j) {
@@ -93,7 +93,7 @@ json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, co
     std::vector<Rational> rho;
     for (mpz_class j = 0; j <= g.rho.degree() && (g.rho.compact() ? j < 3 : true); ++j) rho.push_back(g.rho.coefficient(j));
     const True_match t =
-        match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold(), scale);
+        match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold());
     matches = t.matches;
     beyond = t.beyond;
     a = std::sqrt(Scalar_traits<Lazy>::to_double(t.a2));
@@ -194,13 +194,12 @@ json audit_curve(const std::string& data_text, const std::string& curve_text, co
         // by control points: the frame claims on the frame turned to the data (A is known up to A e^(i theta))
         const Frame_turn turn = given.by_control_points ? turn_to_data(g, data) : Frame_turn{};
         claims.push_back(prove_interpolation({g}, data, format::audit_statement("interpolation"), turn));
-        const Lazy scale = (data.initial.d - data.final_.d).sign() >= 0 ? data.initial.d : data.final_.d;
         bool any = false, beyond = false;
         const Data_facts facts = derive_data_facts(in, tolerance_rational(opt.tolerance));
         for (const Rational_curve& r : ref.curves) {
             bool m = false, far = false;
             double a = 0;
-            comparisons.push_back(compare_to_interpolant(facts, g, r, scale, turn, m, far, a));
+            comparisons.push_back(compare_to_interpolant(facts, g, r, turn, m, far, a));
             any = any || m;
             beyond = beyond || far;
             // (a^2 beyond double or beyond the comparison's budget: no measure, as for a = 0)

@@ -78,6 +78,11 @@ Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_
             e[format::miss_names[k]] = decimal_text(miss[static_cast<std::size_t>(k)], format::digits, Rounding::up);
             if ((miss[static_cast<std::size_t>(k)] - threshold).sign() > 0) ip.verdict = Verdict::refuted;
         }
+        // (the points' misses are recorded over the larger distance; each must also be within the threshold of
+        // its own point's distance: over the larger alone a curve could end 50% off the nearer key)
+        const Lazy larger = (data.initial.d - data.final_.d).sign() >= 0 ? data.initial.d : data.final_.d;
+        if ((miss[0] * larger - threshold * data.initial.d).sign() > 0 || (miss[1] * larger - threshold * data.final_.d).sign() > 0)
+            ip.verdict = Verdict::refuted;
         eip.push_back({{"branch", std::string(1, rc.label)}, {"upper_bounds", e}});
     }
     ip.evidence = {{"branches", eip}};

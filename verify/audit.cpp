@@ -51,7 +51,7 @@ bool frame_at(const Curve& c, const Rational& t, VR (&f)[3]) {
 /// g against the true interpolant of r's branch (data_facts.hpp, match_true_interpolant): the
 /// witness's reference curve r names the branch, its numbers play no part (a reference moved within
 /// the interpolation tolerance cannot move the verdict).
-Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& scale, const Turn& turn, bool& matches, bool& beyond) {
+Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Turn& turn, bool& matches, bool& beyond) {
     std::vector<std::array<LV, 3>> frames;  // (up to the first sample where g's frame is undefined: then it matches nothing)
     for (int j = 0; j <= 64; ++j) {
         VR fg[3];
@@ -66,7 +66,7 @@ Jv compare(const Data_facts& facts, const Curve& g, const Curve& r, const Lazy& 
     }
     const std::vector<Rational> rho = g.compact() ? std::vector<Rational>{g.rho0, g.rho1, g.rhof} : g.list;
     const mpz_class kg = g.compact() ? g.k : mpz_class(static_cast<unsigned long>(g.list.size() - 1));
-    const True_match t = match_true_interpolant(facts, r.branch - 'A', end_speed2(g.A, 0), frames, kg, rho, match_threshold(), scale);
+    const True_match t = match_true_interpolant(facts, r.branch - 'A', end_speed2(g.A, 0), frames, kg, rho, match_threshold());
     matches = t.matches;
     beyond = t.beyond;
     if (t.beyond)
@@ -193,14 +193,13 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
             turn = turn_to_data(facts, sandwich(g.A[0], VR(0, 1, 0)) / n0, sandwich(g.A[0], VR(0, 0, 1)) / n0);
         }
         curve_claims({g}, {g_ends}, facts, true, claims, false, nullptr, &turn);
-        const Lazy scale = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f;
         Jv comparisons = Jv::array();
         bool any = false, refused = false, beyond = false;
         for (int b = 0; b < 2; ++b)
             refused = refused || (facts.branch[b].admissible > 0 && (ref.curves.size() < static_cast<std::size_t>(facts.admissible_count())));
         for (const Curve& r : ref.curves) {
             bool m = false, far = false;
-            comparisons.push(compare(facts, g, r, scale, turn, m, far));
+            comparisons.push(compare(facts, g, r, turn, m, far));
             any = any || m;
             beyond = beyond || far;
         }

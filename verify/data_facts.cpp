@@ -171,7 +171,7 @@ mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_deg
 }
 
 True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
-                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale) {
+                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold) {
     True_match m;
     const Branch_facts& B = facts.branch[b];
     const LQ(&A)[3] = B.A;
@@ -204,14 +204,19 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
     }
     const mpz_class k = least_degree_above(a * B.q);
     const Lazy K{Rational(k)}, rho1 = facts.d_i * (Lazy(1) - a * B.q / K);
-    const Lazy tol2 = thr2 * scale * scale;
+    // (each coefficient within threshold of its own size, at least the nearer key's distance)
+    const Lazy near = (facts.d_i - facts.d_f).sign() <= 0 ? facts.d_i : facts.d_f, near2 = near * near;
+    auto within = [&](const Lazy& d, const Lazy& c) {
+        const Lazy c2 = c * c;
+        return (d * d - thr2 * ((c2 - near2).sign() >= 0 ? c2 : near2)).sign() <= 0;
+    };
     if (g_rho.empty() || g_k < 2) {
         m.rho = false;
     } else if (g_k == k) {
         m.rho = true;
         for (std::size_t j = 0; j < g_rho.size() && m.rho; ++j) {
-            const Lazy d = Lazy(g_rho[j]) - (j == 0 ? facts.d_i : j == 1 ? rho1 : facts.d_f);
-            m.rho = (d * d - tol2).sign() <= 0;
+            const Lazy c = j == 0 ? facts.d_i : j == 1 ? rho1 : facts.d_f;
+            m.rho = within(Lazy(g_rho[j]) - c, c);
         }
     } else if (m.frames) {
         // rho as a function, not as a list: g's rho of another degree (a Bernstein list written in a higher
@@ -247,8 +252,8 @@ True_match match_true_interpolant(const Data_facts& facts, int b, const Rational
             Rational b1 = j >= 1 && j - 1 <= N - kt ? Rational(bin(N - kt, j - 1) * kt, cnj) : Rational(0);
             b0.canonicalize();
             b1.canonicalize();
-            const Lazy d = Lazy(gj) - (facts.d_f + (facts.d_i - facts.d_f) * Lazy(b0) + (rho1 - facts.d_f) * Lazy(b1));
-            m.rho = (d * d - tol2).sign() <= 0;
+            const Lazy c = facts.d_f + (facts.d_i - facts.d_f) * Lazy(b0) + (rho1 - facts.d_f) * Lazy(b1);
+            m.rho = within(Lazy(gj) - c, c);
         }
     }
     m.matches = m.frames && m.rho;

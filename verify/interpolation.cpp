@@ -7,8 +7,8 @@ namespace rmdf::verify_detail {
 using namespace format;
 
 /// Each emitted curve's misses of the end data (docs/certificates.md): |rho(0) - p_i| and
-/// |rho(1) - p_f| relative to max(d_i, d_f), the frames against the completed ones, the unit
-/// tangent against t_i / |t_i|.
+/// |rho(1) - p_f| relative to max(d_i, d_f) (and, for the verdict, each within the threshold of its own
+/// point's distance too), the frames against the completed ones, the unit tangent against t_i / |t_i|.
 namespace {
 
 std::array<Lazy, 8> misses(const Data_facts& f, const Ends& e, const Turn* turn) {
@@ -39,6 +39,15 @@ Jv interpolation_claim(const std::vector<Curve>& curves, const std::vector<Ends>
     bool ip_ok = true;
     for (std::size_t n = 0; n < curves.size(); ++n) {
         const std::array<Lazy, 8> miss = misses(facts, ends[n], turn);
+        // (over the larger distance alone a curve could end 50% off the nearer key: each point's miss within
+        // the threshold of its own distance as well)
+        const Lazy larger = (facts.d_i - facts.d_f).sign() >= 0 ? facts.d_i : facts.d_f, thr(interpolation_threshold());
+        for (int k = 0; k < 2; ++k)
+            if ((miss[static_cast<std::size_t>(k)] * larger - thr * (k == 0 ? facts.d_i : facts.d_f)).sign() > 0) {
+                ip_ok = false;
+                notes.fault(n, std::string("interpolation fails: it misses ") + miss_names[k] + " by more than " + interpolation_threshold_text +
+                                   " of that point's own distance");
+            }
         Jv ub = Jv::object();
         for (int k = 0; k < 8; ++k) {
             ub.set(miss_names[k], js(up(miss[static_cast<std::size_t>(k)])));

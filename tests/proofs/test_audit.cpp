@@ -430,3 +430,26 @@ TEST_CASE("control points whose recovered A has no frame (13) are refused naming
     CHECK(claim(cert, "interpolation")["verdict"] == "refuted");
     CHECK(verify_certificate(cert.dump(2) + "\n").ok());
 }
+
+TEST_CASE("a point's miss is held to its own distance: a curve 50% off the nearer key is no interpolant", "[audit]") {
+    // (the thirteenth red team's S1: p_i 3e9 from the object, p_f 2; Example 1's interpolant with its last rho
+    // coefficients moved from 2 to 3 ends at (0, 3, 0): "interpolation" and "matches-interpolant" were proved,
+    // both measured over the larger distance; a forged segment certificate of it was accepted)
+    const std::string data = read_file_limited(source_dir() + "/tests/data/redteam/S1_far_pi_3e9_input.json");
+    const json off = audit_curve(data, read_file_limited(source_dir() + "/tests/data/redteam/S1_audit_curve_ends_at_0_3_0.json"), Certify_options{});
+    CHECK(claim(off, "interpolation")["verdict"] == "refuted");
+    CHECK(claim(off, "matches-interpolant")["verdict"] == "refuted");
+    Verification v = verify_certificate(off.dump(2) + "\n");
+    CHECK(v.ok());
+    CHECK(v.verdict == "refuted");
+    // the honest interpolant of the same data: both proved, and that verifies
+    const json honest = audit_curve(data, read_file_limited(source_dir() + "/tests/data/redteam/S1_audit_curve_honest.json"), Certify_options{});
+    CHECK(claim(honest, "interpolation")["verdict"] == "proved");
+    CHECK(claim(honest, "matches-interpolant")["verdict"] == "proved");
+    CHECK(verify_certificate(honest.dump(2) + "\n").ok());
+    // the forged segment certificate (the curve's rho_f 2 -> 3, its digests and bounds recomputed): rejected
+    v = verify_certificate(read_file_limited(source_dir() + "/tests/data/redteam/S1_segment_forged_curve_ends_at_0_3_0.json"));
+    CHECK_FALSE(v.ok());
+    REQUIRE_FALSE(v.failures.empty());
+    CHECK(v.failures[0].find("position_1") != std::string::npos);
+}

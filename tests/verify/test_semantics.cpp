@@ -575,7 +575,19 @@ TEST_CASE("semantics: whether an audited curve matches an interpolant is decided
         for (const json& x : fj["claims"])
             if (x["id"] == "matches-interpolant") CHECK((!v.ok() || x["verdict"] == mine));
     }
-    CHECK(honest_verdicts == std::vector<std::string>{"refuted", "proved"});
+    // (both refuted since each rho coefficient is held to its own size, at least the nearer key's distance, 2
+    // here: the curves' rho_1 is 1/7 + 3e-6 -+ 6e-12, made for the earlier threshold of 1e-6 of the larger
+    // distance, 3; the thirteenth red team's S1)
+    CHECK(honest_verdicts == std::vector<std::string>{"refuted", "refuted"});
+    // the same boundary for the rule now: rho_1 = 1/7 + 2e-6 -+ 1e-11
+    std::vector<std::string> now;
+    for (const char* f : {"S1_audit_curve_rho1_just_past_its_own_scale.json", "S1_audit_curve_rho1_just_within_its_own_scale.json"}) {
+        const json a = api::audit(data, redteam(f), api::Options{});
+        for (const json& x : a["claims"])
+            if (x["id"] == "matches-interpolant") now.push_back(x["verdict"]);
+        CHECK(verify_certificate(a.dump(2) + "\n").ok());
+    }
+    CHECK(now == std::vector<std::string>{"refuted", "proved"});
 }
 
 TEST_CASE("semantics: an audit's budgets: numbers of at most 4096 bits, a Moebius factor within 2^-512 .. 2^512", "[semantics][audit]") {

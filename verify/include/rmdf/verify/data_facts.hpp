@@ -94,8 +94,11 @@ mpz_class emitted_at_half(const Branch_facts& b, const Rational& a, long max_deg
 /// (end_speed2): g's frames (13) at t = j/64, j = 0..64 (the user's coordinates, as the audit turns
 /// them; none where g's frame is undefined: no match) within `threshold` of the true frames at s, and
 /// g's rho the true one: of the degree k = max(2, floor(a q) + 1) of (46) with the Bernstein coefficients
-/// rho_0 = d_i, rho_1 = d_i (1 - a q / k), rho_f = d_f (every later one) within threshold * scale -- or,
-/// of another degree m, the same within threshold * scale when both are elevated to the degree max(k, m)
+/// rho_0 = d_i, rho_1 = d_i (1 - a q / k), rho_f = d_f (every later one), each within threshold times
+/// its own size (|c_j|, and at least min(d_i, d_f): a coefficient near 0 is held to the nearer key's
+/// distance; relative to the larger distance alone a curve could end 50% off a key 1e9 times nearer
+/// than the other, the thirteenth red team's S1) -- or, of another degree m, the same when both are
+/// elevated to the degree max(k, m)
 /// (a polynomial, not a list: written in a higher degree it is the same rho), not compared (`beyond`)
 /// past max_rho_elevation_degree or, when g's must be elevated, max_rho_elevation_work.  Decided exactly
 /// against the interpolant the statement determines, never against a witness's rounding of it; the
@@ -115,7 +118,7 @@ inline constexpr int max_moebius_log2 = 512;
 inline constexpr unsigned long max_rho_elevation_degree = 4096;
 inline constexpr unsigned long max_rho_elevation_work = 1 << 16;
 True_match match_true_interpolant(const Data_facts& facts, int b, const Rational& g_speed2_0, const std::vector<std::array<LV, 3>>& g_frames,
-                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold, const Lazy& scale);
+                                  const mpz_class& g_k, const std::vector<Rational>& g_rho, const Rational& threshold);
 
 /// A constant turn of a curve's frame about o, u' = c u + s v, v' = -s u + c v (c^2 + s^2 = 1): an
 /// audited curve given by control points has its A only up to A e^(i theta), and its claims on the
