@@ -85,15 +85,15 @@ template <class T> json construct_or_sample(const Segment<T>& seg, const Options
 
 /// arith interval and exact: the certified construction (intervals, escalating to exact signs).
 json certified_output(const Segment_input& in, const Options& o, bool sample, const Warn& warn) {
-    // validate exactly as the double path does (same errors, same order); data beyond double
-    // range are validated in MPFR instead
+    // validate exactly as the double path does (same errors, same order; o_f = o_i decided exactly
+    // below: in double directions 1e-300 apart are one); data beyond double range are validated in MPFR instead
     try {
-        prepare(evaluate_double(in), o.tolerance);
+        prepare(evaluate_double(in), o.tolerance, Distinct_check::exactly_later);
     } catch (const Double_range_error&) {
         const unsigned saved = Mpfr::default_precision();
         Mpfr::default_precision(60);
         try {
-            prepare(evaluate_mpfr(in), o.tolerance);
+            prepare(evaluate_mpfr(in), o.tolerance, Distinct_check::exactly_later);
         } catch (...) {
             Mpfr::default_precision(saved);
             throw;

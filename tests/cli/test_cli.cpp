@@ -211,6 +211,19 @@ TEST_CASE("construct --arith interval and exact", "[cli][certify]") {
     CHECK(std::abs(s["solutions"][0]["samples"][2]["position"][0].get<double>() - 2 * -0.963624) < 1e-5);
 }
 
+TEST_CASE("construct --arith interval and exact decide o_f != o_i exactly, as certify does", "[cli][certify][near-pole]") {
+    // (the thirteenth red team's S4: Example 1 with o_f 1e-300 from o_i; the double validation said "o_f equals
+    // o_i", exit 3, in the modes that compute exactly; certify proved o_f != o_i)
+    const std::string f = source_dir() + "/tests/data/redteam/S4_o_f_1e-300_from_o_i.json";
+    CHECK(run("construct " + f).code == exit_bad_input);  // (the double run: the directions are one double)
+    for (const char* a : {"interval", "exact"}) {
+        INFO(a);
+        CHECK(run("construct " + f + " --arith " + a).code == exit_ok);
+    }
+    CHECK(run("sample " + f + " --arith exact --n 3").code == exit_ok);
+    CHECK(run("certify " + f).code == exit_ok);
+}
+
 TEST_CASE("the options parametrization and max-degree: balanced curves, refusals named, never a silent drop", "[cli][near-pole]") {
     const std::string ex1 = source_dir() + "/examples/example1.json";  // k = 3 in the paper's parametrization
     for (const char* cmd : {"construct", "sample", "certify"}) {

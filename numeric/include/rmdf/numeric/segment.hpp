@@ -115,13 +115,17 @@ template <class T> struct Prepared {
     Completed_frame<T> initial, final_;
 };
 
+/// Whether prepare() refuses o_f = o_i as T sees it: `exactly_later`, where the caller decides it exactly
+/// (the certified paths: in double two directions 1e-300 apart are one).
+enum class Distinct_check { here, exactly_later };
+
 /// Step 1 of the Algorithm, after validating the data.
-template <class T> Prepared<T> prepare(const Segment<T>& s, double tolerance) {
+template <class T> Prepared<T> prepare(const Segment<T>& s, double tolerance, Distinct_check distinct = Distinct_check::here) {
     using Tr = Scalar_traits<T>;
     Prepared<T> p;
     p.initial = complete_frame(s.p_i, s.u_i, s.v_i, "i", tolerance);
     p.final_ = complete_frame(s.p_f, s.u_f, s.v_f, "f", tolerance);
-    if (Tr::sign(norm2(p.initial.o - p.final_.o)).certainly_zero())
+    if (distinct == Distinct_check::here && Tr::sign(norm2(p.initial.o - p.final_.o)).certainly_zero())
         throw Input_error("p_f", "o_f = p_f/|p_f| equals o_i = p_i/|p_i| (the scheme needs o_f != o_i)");
     if (certainly_zero_vector(s.t_i)) throw Input_error("t_i", "zero vector");
     // c_i of (3): the sine of the angle between t_i and o_i.
