@@ -38,7 +38,8 @@ std::string table(const Certificate& c) {
                 }
             }
             const bool sign = d.contains("certified_sign");
-            out += "  double run disagreed: " + what + ": certified " + (sign ? "sign " : "") + certified + ", double " + (sign ? "sign " : "") + dbl + "\n";
+            out += "  double run disagreed: " + what + ": certified " + (sign ? "sign " : "") + certified + ", double " + (sign ? "sign " : "") +
+                   dbl + "\n";
         }
     }
     out += std::string("overall: ") + to_string(c.overall()) + "\n";

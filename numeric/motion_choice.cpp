@@ -417,8 +417,8 @@ struct Refinement {
         std::array<V, 2> fa = pb.frame(0, 0.0);
         for (std::size_t k = 0; k + 1 < n; ++k) {
             const std::array<V, 2> fb = pb.frame(k + 1, th_[k + 1]);
-            const Piece s = piece(m.p[k], fa[0], fa[1], m.p[k + 1], fb[0], fb[1], t, pb.tol, opt.construct, pb.count, pb.floor, pb.weight(),
-                                  Low::measured);
+            const Piece s =
+                piece(m.p[k], fa[0], fa[1], m.p[k + 1], fb[0], fb[1], t, pb.tol, opt.construct, pb.count, pb.floor, pb.weight(), Low::measured);
             if (!s.ok) return {n, infeasible, 0, 0};
             if (s.low < d.low) d = {k, s.low, t.z / norm(t), s.t_f.z / norm(s.t_f)};
             t = s.t_f;
@@ -529,7 +529,8 @@ struct Refinement {
             const Deepest d = deepest(t_of(a, b), th);
             if (d.segment >= n || !(d.low < pb.floor)) return;
             next = d.slope_start < 0 && !(d.slope_end > -d.slope_start) ? d.segment : d.segment + 1;
-            if (!free_tangent(next) || std::find(tried.begin(), tried.end(), next) != tried.end()) next = next == d.segment ? d.segment + 1 : d.segment;
+            if (!free_tangent(next) || std::find(tried.begin(), tried.end(), next) != tried.end())
+                next = next == d.segment ? d.segment + 1 : d.segment;
         }
     }
 

@@ -76,8 +76,8 @@ bool frame_defined(const Rational_curve& c, const Rational& t) {
 /// data's facts, rmdf/verify/data_facts.hpp: match_true_interpolant), up to the Moebius
 /// reparametrization s = a t / ((1 - t) + a t) that maps it onto g; `a` (out) in double for the
 /// measured annotation.
-json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Frame_turn& turn,
-                            bool& matches, bool& beyond, double& a) {
+json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, const Rational_curve& r, const Frame_turn& turn, bool& matches,
+                            bool& beyond, double& a) {
     std::vector<std::array<Vec3<Lazy>, 3>> frames;  // (up to the first sample where g's frame is undefined)
     for (int j = 0; j <= 64; ++j) {
         const Rational t(j, 64);
@@ -92,8 +92,7 @@ json compare_to_interpolant(const Data_facts& facts, const Rational_curve& g, co
     }
     std::vector<Rational> rho;
     for (mpz_class j = 0; j <= g.rho.degree() && (g.rho.compact() ? j < 3 : true); ++j) rho.push_back(g.rho.coefficient(j));
-    const True_match t =
-        match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold());
+    const True_match t = match_true_interpolant(facts, r.label - 'A', end_speed2(g.A, 0), frames, g.rho.degree(), rho, format::match_threshold());
     matches = t.matches;
     beyond = t.beyond;
     a = std::sqrt(Scalar_traits<Lazy>::to_double(t.a2));

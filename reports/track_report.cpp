@@ -53,8 +53,8 @@ std::string track_html(const Track_audit& a) {
       << "<tr><th>target in view (half field of view " << seconds_text(a.half_fov) << " rad)</th><td class=\""
       << (a.keeps_target_in_view ? "ok\">yes" : "bad\">no") << "</td></tr></table>\n<h2>Excess roll against time</h2>\n<figure>"
       << svg_plot("Excess roll against time", tx, ry, {roll})
-      << "<figcaption>The camera's roll about its optical axis beyond the rotation-minimizing directed frame, from t = " << seconds_text(t0) << " s to "
-      << seconds_text(t1) << " s; it ranges over [" << sci_text(lo) << ", " << sci_text(hi)
+      << "<figcaption>The camera's roll about its optical axis beyond the rotation-minimizing directed frame, from t = " << seconds_text(t0)
+      << " s to " << seconds_text(t1) << " s; it ranges over [" << sci_text(lo) << ", " << sci_text(hi)
       << "] rad (the vertical scale shows at least 0.01 rad, so that rounding noise is not magnified).</figcaption></figure>\n"
       << "<h2>Samples</h2>\n<table><tr><th>t (s)</th><th>excess roll (rad)</th><th>rate (rad/s)</th><th>off-axis (rad)</th></tr>\n";
     const std::size_t every = std::max<std::size_t>(1, (a.t.size() + 24) / 25);

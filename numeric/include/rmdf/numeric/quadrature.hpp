@@ -49,7 +49,8 @@ template <std::size_t N, class F> Values<N> gauss8(F& f, double a, double b) {
 /// that is rounding noise throughout -- the view sweep of keys whose directions agree to the last bits
 /// -- never meets the test, and 48 levels of a full tree never end; past the budget a piece keeps its
 /// rule).
-template <std::size_t N, class F> Values<N> adaptive(F& f, double a, double b, const Values<N>& coarse, const Values<N>& scale, int depth, int& budget) {
+template <std::size_t N, class F>
+Values<N> adaptive(F& f, double a, double b, const Values<N>& coarse, const Values<N>& scale, int depth, int& budget) {
     const double mid = 0.5 * (a + b);
     if (budget <= 0 || depth >= 48 || !(mid > a && b > mid)) return coarse;
     --budget;
