@@ -379,8 +379,9 @@ void sample_stream(const std::string& text, const Options& o, const std::string&
 namespace {
 /// Every certificate the library writes is first checked by the checker: one it rejects is a bug
 /// (of the certifier or of the checker), reported as such and never written.
-void self_check(const json& cert) {
-    const Verification v = verify_certificate(cert.dump(2) + "\n");
+/// The checker on the certificate's own bytes (the text written; dumped once, #28).
+void self_check_text(const std::string& text) {
+    const Verification v = verify_certificate(text);
     if (v.ok()) return;
     // data beyond the checker's exact stage: a certificate nobody can check is not one
     if (v.status == Verification::Status::cannot_verify) throw Cannot_certify(v.undecidable);
@@ -388,6 +389,7 @@ void self_check(const json& cert) {
     for (std::size_t k = 0; k < v.failures.size() && k < 5; ++k) why += (why.empty() ? "" : "; ") + v.failures[k];
     throw std::logic_error("the checker does not accept the certificate written for these data (please report): " + why);
 }
+void self_check(const json& cert) { self_check_text(cert.dump(2) + "\n"); }
 }  // namespace
 
 Certified certify(const std::string& text, const Options& o, const std::string& sign_key) {
@@ -405,8 +407,12 @@ Certified certify(const std::string& text, const Options& o, const std::string& 
         out.certificate = certificate_file(*out.segment, text, in, co);
         out.verdict = to_string(out.segment->overall());
     }
-    self_check(out.certificate);
-    if (!sign_key.empty()) sign_certificate(out.certificate, sign_key);
+    out.text = out.certificate.dump(2) + "\n";
+    self_check_text(out.text);
+    if (!sign_key.empty()) {
+        sign_certificate(out.certificate, sign_key);
+        out.text = out.certificate.dump(2) + "\n";
+    }
     return out;
 }
 

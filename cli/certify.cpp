@@ -47,8 +47,9 @@ std::string table(const Certificate& c) {
 }
 
 int certify_spline_file(const Options& o, const std::string& text) {
-    const json cert = api::certify(text, api_options(o), o.sign).certificate;
-    const std::string out_text = cert.dump(2) + "\n";
+    const api::Certified r = api::certify(text, api_options(o), o.sign);
+    const json& cert = r.certificate;
+    const std::string& out_text = r.text;
     write_outputs(
         {{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}});
     std::string out;
@@ -102,8 +103,7 @@ int run_certify(const Options& o) {
         if (raw.is_object() && raw.contains("nodes")) return certify_spline_file(o, input);
         const api::Certified r = api::certify(input, api_options(o), o.sign);
         const Certificate& c = *r.segment;
-        const json& j = r.certificate;
-        const std::string text = j.dump(2) + "\n";
+        const std::string& text = r.text;
         write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, o.md.empty() ? "" : markdown_report(text)}});
         print(o.json_out ? text : table(c));
         return exit_for(to_string(c.overall()));

@@ -140,7 +140,7 @@ PYBIND11_MODULE(_rmdf, m) {
     m.def("certify", [](const std::string& text, const py::dict& o, const std::string& sign) {
         const api::Options opt = options(o);
         py::gil_scoped_release r;
-        return api::certify(text, opt, sign).certificate.dump(2) + "\n";
+        return api::certify(text, opt, sign).text;
     });
     m.def("verify", [](const std::string& text, const std::string& trust) {
         Verification v;

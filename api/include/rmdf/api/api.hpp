@@ -87,6 +87,7 @@ void sample_stream(const std::string& segment_text, const Options& o, const std:
 /// The result of `rmdf certify`: the certificate file and the verdict.
 struct Certified {
     json certificate;                    ///< the certificate file (segment or spline)
+    std::string text;                    ///< its bytes, certificate.dump(2) + "\n": the text the checker accepted (signed: with the signature)
     std::string verdict;                 ///< proved, refuted or undecided
     std::optional<Certificate> segment;  ///< a segment's claims (none for a spline)
 };
