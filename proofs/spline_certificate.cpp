@@ -158,10 +158,18 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
             ch.joints.push_back(joint_claim(j, prev, cur));
             ch.refuted = ch.refuted || ch.joints.back()["verdict"] == "refuted";
         }
-        const Rational_jet end = evaluate(cur, Rational(1));
-        t_i = rational_vector(VR(round_to_bits(end.velocity.x, 64), round_to_bits(end.velocity.y, 64), round_to_bits(end.velocity.z, 64)));
         prev = cur;
         have_prev = true;
+        if (j + 2 >= in.nodes.size()) break;  // (the last segment: no tangent to chain)
+        const Rational_jet end = evaluate(cur, Rational(1));
+        try {
+            t_i = rational_vector(VR(round_to_bits(end.velocity.x, 64), round_to_bits(end.velocity.y, 64), round_to_bits(end.velocity.z, 64)));
+        } catch (const Input_error&) {
+            // (the next segment's t_i is this one's final tangent, written in the certificate; a number past the
+            // input reader's digits is one the checker cannot read back: not the user's t_i, the thirteenth red team's S3)
+            throw Cannot_certify("segment " + std::to_string(j + 1) + "'s initial tangent, the final tangent of segment " + std::to_string(j) +
+                                 " rounded to 64 bits, has more digits than the input reader takes");
+        }
     }
     return ch;
 }

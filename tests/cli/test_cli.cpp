@@ -211,6 +211,15 @@ TEST_CASE("construct --arith interval and exact", "[cli][certify]") {
     CHECK(std::abs(s["solutions"][0]["samples"][2]["position"][0].get<double>() - 2 * -0.963624) < 1e-5);
 }
 
+TEST_CASE("a spline certificate whose chained numbers pass the reader's digits says cannot verify, never bad input", "[cli][certify][near-pole]") {
+    // (the thirteenth red team's S3: Example 1 as a 2-key spline with o_f 1e-999 from o_i: "bad input: t_i: cannot
+    // parse" a 1000-digit number rmdf had made itself, the final tangent chained after the last segment)
+    const Result r = run("certify " + source_dir() + "/tests/data/redteam/S3_spline_near_plus_pole_1e-999.json");
+    CHECK(r.code == exit_cannot_verify);
+    CHECK(r.err.find("cannot parse") == std::string::npos);
+    CHECK(r.err.find("bad input") == std::string::npos);
+}
+
 TEST_CASE("construct --arith interval and exact decide o_f != o_i exactly, as certify does", "[cli][certify][near-pole]") {
     // (the thirteenth red team's S4: Example 1 with o_f 1e-300 from o_i; the double validation said "o_f equals
     // o_i", exit 3, in the modes that compute exactly; certify proved o_f != o_i)
