@@ -135,6 +135,10 @@ Jv measure_number(double x) { return Jv::number(nlohmann::json(x).dump()); }
 
 Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
     double length = 0, chord = 0, sweep = 0, great = 0, tilt = 0, mean = 0, lowest_key = keys.empty() ? 0 : keys[0][2];
+    // (a key whose distance is not a normal double -- 2e-400 rounds to 0 -- has no direction in double: its
+    // great-circle angle would read 0 for keys 90 degrees apart; no measures then, the thirteenth red team's L2)
+    for (const D3& key : keys)
+        if (!(len(key) >= std::numeric_limits<double>::min())) return Jv();
     for (std::size_t k = 0; k < keys.size(); ++k) {
         mean += len(keys[k]) / static_cast<double>(keys.size());
         lowest_key = std::min(lowest_key, keys[k][2]);

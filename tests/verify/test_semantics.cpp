@@ -766,3 +766,18 @@ TEST_CASE("semantics: a spline's checked lowest point, tilt and deviations are t
         CHECK(sh["horizon_tilt"].get<double>() <= tilt + 1e-6);
     }
 }
+
+TEST_CASE("semantics: a spline whose key distance is no normal double has no shape measures, not false ones", "[semantics][spline]") {
+    // (the thirteenth red team's L2: Example 1 as a keyed spline with p_f = (0, 2e-400, 0): in double p_f is 0,
+    // and the checked annotation said great_circle 0 for keys 90 degrees apart)
+    const api::Certified c = api::certify(redteam("L2_spline_p_f_2e-400.json"), api::Options{});
+    CHECK(c.verdict == "proved");
+    CHECK(c.certificate["annotations"]["shape"].is_null());
+    const Verification v = verify_certificate(c.text);
+    INFO((v.failures.empty() ? std::string() : v.failures[0]));
+    CHECK(v.ok());
+    // and a forger who writes the measures in is refused: they are not what the checker derives
+    json f = c.certificate;
+    f["annotations"]["shape"] = json::parse(R"({"great_circle": 0.0})");
+    CHECK_FALSE(verify_certificate(reseal_plain(to_jv(f))).ok());
+}
