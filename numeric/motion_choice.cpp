@@ -109,6 +109,15 @@ V tangent_at(const V& chord, const V& o0, double a, double b) {
     return std::cos(b) * (std::cos(a) * e1 + std::sin(a) * e2) + std::sin(b) * e3;
 }
 
+/// The terms on which a later step's motion (dip over the keys' mean distance, length over the chord)
+/// replaces the one so far: it dips less and is at most dip_length_price times as long -- at any length
+/// when it brings a dip deeper than deep_dip within it (keyed rolls that loop below the keys whatever the
+/// tangent keep their length).
+bool replaces(double dip_now, double length_now, double dip_new, double length_new, const Choice_options& opt) {
+    const bool fixes_deep = dip_now > opt.deep_dip && !(dip_new > opt.deep_dip);
+    return dip_new < dip_now && (fixes_deep || length_new <= opt.dip_length_price * length_now);
+}
+
 struct Problem {
     const Motion_freedom& m;
     double tol;
@@ -399,8 +408,7 @@ struct Refinement {
                 pb.heavy = opt.heavy_floor_weight;
                 descend(0.05);
                 const std::array<double, 2> after = pb.shape_of(m.t_i ? *m.t_i : tangent_at(chord0, o0, a, b), th);
-                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
-                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) a = a0, b = b0, th = th0, pb.heavy = 0;
+                if (!replaces(now[1], now[0], after[1], after[0], opt)) a = a0, b = b0, th = th0, pb.heavy = 0;
             }
         }
     }
@@ -516,8 +524,7 @@ struct Refinement {
                 if (!(best < infeasible)) continue;
                 const std::array<double, 2> after = pb.shape_of(t_of(a, b), th);
                 // (of the motions taken on the terms of the heavy search, the shortest of those within deep_dip, else the shortest)
-                const bool fixes_deep = now[1] > opt.deep_dip && !(after[1] > opt.deep_dip);
-                if (!(after[1] < now[1] && (fixes_deep || after[0] <= opt.dip_length_price * now[0]))) continue;
+                if (!replaces(now[1], now[0], after[1], after[0], opt)) continue;
                 const bool deep = after[1] > opt.deep_dip, best_deep = best_after[1] > opt.deep_dip;
                 if (best_after[0] == infeasible || (deep == best_deep ? after[0] < best_after[0] : !deep))
                     best_after = after, best_a = a, best_b = b, best_th = th;
@@ -653,13 +660,8 @@ Motion_choice choose_at(const Motion_freedom& m, double tolerance, const Choice_
     }
     heavy.constructions += light.constructions;
     light.constructions = heavy.constructions;
-    // the heavy motion when it is shallower, at a price in length of at most dip_length_price -- at any
-    // price when it brings a dip deeper than deep_dip within it (keyed rolls that loop below the keys
-    // whatever the tangent keep their length)
-    const bool fixes_deep = light.dip_relative > opt.deep_dip && !(heavy.dip_relative > opt.deep_dip);
-    if (heavy.dip_relative < light.dip_relative && (fixes_deep || heavy.length_over_chord <= opt.dip_length_price * light.length_over_chord))
-        return heavy;
-    return light;
+    // the heavy motion on the terms of replaces()
+    return replaces(light.dip_relative, light.length_over_chord, heavy.dip_relative, heavy.length_over_chord, opt) ? heavy : light;
 }
 
 }  // namespace
@@ -680,9 +682,7 @@ Motion_choice choose_motion(const Motion_freedom& m, double tolerance, const Cho
     }
     f.constructions += c.constructions;
     c.constructions = f.constructions;
-    const bool fixes_deep = !(f.dip_relative > opt.deep_dip);
-    if (f.dip_relative < c.dip_relative && (fixes_deep || f.length_over_chord <= opt.dip_length_price * c.length_over_chord)) return f;
-    return c;
+    return replaces(c.dip_relative, c.length_over_chord, f.dip_relative, f.length_over_chord, opt) ? f : c;
 }
 
 Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const std::vector<Vec3<double>>& keys) {
