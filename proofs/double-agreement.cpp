@@ -52,7 +52,8 @@ int exponent_of(const Rational& a) {
 }
 
 /// Matches each emitted curve with the nearest double solution (by the A coefficients, exactly,
-/// not by the label) and records the error, the labels and the degrees.
+/// not by the label) and records the error, the labels and the degrees; the matched solution's W
+/// must agree too.
 json match_solutions(const std::vector<Rational_curve>& curves, const Double_run& d, json& diffs, bool& same) {
     const Construction<double>& cd = d.c;
     json sols = json::array();
@@ -86,7 +87,18 @@ json match_solutions(const std::vector<Rational_curve>& curves, const Double_run
         if (dk != c.k()) diffs.push_back({{"degree k of rho", cl}, {"double", dk.get_str()}, {"certified", c.k().get_str()}});
         const int ce = exponent_of(c.a);
         if (ds.a_exponent != ce) diffs.push_back({{"parametrization a = 2^e", cl}, {"double", ds.a_exponent}, {"certified", ce}});
-        same = same && dk == c.k() && best <= format::agreement_threshold();
+        // W (14) too, relative to max(1, its largest |coefficient|): named where A agrees (where A
+        // does not, W, a function of A, follows it)
+        Rational wscale = 1, werr = 0;
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 4; ++k) {
+                wscale = std::max(wscale, Rational(abs(c.W[j][k])));
+                werr = std::max(werr, Rational(abs(exact(ds.W[j][k]) - c.W[j][k])));
+            }
+        werr /= wscale;
+        if (best <= format::agreement_threshold() && werr > format::agreement_threshold())
+            diffs.push_back({{"W of (14)", cl}, {"relative_error", decimal_text(werr, format::digits, Rounding::up)}});
+        same = same && dk == c.k() && best <= format::agreement_threshold() && werr <= format::agreement_threshold();
         sols.push_back(e);
     }
     return sols;

@@ -143,7 +143,17 @@ Jv double_agreement(const Seg& s, const Double_record& d) {
         for (Rational a = c.a; a > 1; a /= 2) ++e2;
         for (Rational a = c.a; a < 1; a *= 2) --e2;
         if (ds.a_exponent != e2) diffs.push(jo({{"parametrization a = 2^e", js(bl)}, {"double", ji(ds.a_exponent)}, {"certified", ji(e2)}}));
-        same = same && ds.k == c.k && best_err <= agreement_threshold();
+        // W (14) too, relative to max(1, its largest |coefficient|): named where A agrees
+        Rational wscale = 1, werr = 0;
+        for (int j = 0; j < 3; ++j)
+            for (int q = 0; q < 4; ++q) {
+                wscale = std::max(wscale, Rational(abs(c.W[j][q])));
+                werr = std::max(werr, Rational(abs(ds.W[j][q] - c.W[j][q])));
+            }
+        werr /= wscale;
+        if (best_err <= agreement_threshold() && werr > agreement_threshold())
+            diffs.push(jo({{"W of (14)", js(bl)}, {"relative_error", js(up(werr))}}));
+        same = same && ds.k == c.k && best_err <= agreement_threshold() && werr <= agreement_threshold();
         sols.push(e);
     }
     ev.set("solutions", sols);

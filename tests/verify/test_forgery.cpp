@@ -242,6 +242,20 @@ TEST_CASE("forgery, rewriting what a reader sees: statements, methods, evidence,
     }
 }
 
+TEST_CASE("the double run's W is compared too: a recorded W zeroed does not 'agree'", "[forgery]") {
+    // (the thirteenth red team's L1: Example 1's certificate with the double run's W2 set to 0, its derived
+    // sup bound rewritten to "unbounded" as the checker derives it, digests recomputed: the annotation said
+    // "coefficients within 1e-06" and agrees, comparing A only)
+    const Verification v = verify_certificate(read_file_limited(source_dir() + "/tests/data/redteam/L1_double_run_W_wrong.json"));
+    CHECK_FALSE(v.ok());
+    REQUIRE_FALSE(v.failures.empty());
+    CHECK(v.failures[0].find("annotations.double_agreement") != std::string::npos);
+    // the honest certificate agrees, with no W disagreement
+    const json c = certificate_of(example_text(1));
+    CHECK(c["annotations"]["double_agreement"]["agrees"] == true);
+    CHECK(c["annotations"]["double_agreement"]["evidence"]["disagreements"].empty());
+}
+
 TEST_CASE("hostile certificates are refused within a second: zero quaternions, zero speeds, wrong types, deep nesting, long rho", "[forgery]") {
     auto quick = [](const std::string& text, const std::string& field) {
         const auto t0 = std::chrono::steady_clock::now();
