@@ -2,6 +2,7 @@
 // (JSON); rmdf/__init__.py turns dicts into text and back, and sample arrays into numpy arrays.
 // The library's exceptions become rmdf.InputError (field, exit code 3), rmdf.NoInterpolant
 // (exit code 4) and rmdf.Error (exit code 1: a bug), classes of rmdf/__init__.py.
+#include <cctype>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -35,11 +36,36 @@ api::Options options(const py::dict& d) {
     return o;
 }
 
+/// A library message in the module's spelling: the CLI's options named as the keyword arguments
+/// (--max-degree 2 -> max_degree 2), the rest as the library wrote it.
+std::string python_spelling(std::string m) {
+    static const std::pair<const char*, const char*> names[] = {{"--max-degree", "max_degree"},
+                                                                {"--exact-seconds", "exact_seconds"},
+                                                                {"--parametrization", "parametrization"},
+                                                                {"--tolerance", "tolerance"},
+                                                                {"--arith", "arith"},
+                                                                {"--format", "format"},
+                                                                {"--by", "by"}};
+    for (const auto& n : names) {
+        const std::string from = n.first;
+        for (std::size_t at = m.find(from); at != std::string::npos; at = m.find(from, at)) {
+            const std::size_t end = at + from.size();
+            if (end < m.size() && (std::isalnum(static_cast<unsigned char>(m[end])) || m[end] == '-')) {
+                at = end;
+                continue;
+            }
+            m.replace(at, from.size(), n.second);
+            at += std::string(n.second).size();
+        }
+    }
+    return m;
+}
+
 api::Warn warner(const py::object& f) {
     if (f.is_none()) return {};
     return [f](const std::string& w) {
         py::gil_scoped_acquire g;
-        f(w);
+        f(python_spelling(w));
     };
 }
 
@@ -58,7 +84,7 @@ PYBIND11_MODULE(_rmdf, m) {
     // the exception classes live in rmdf/__init__.py (Error, InputError, NoInterpolant)
     py::register_exception_translator([](std::exception_ptr p) {
         auto raise = [](const char* cls, const std::string& msg0, const char* field) {
-            const std::string msg = utf8_clean(msg0);  // (a str: a message quoting input cut inside a character would not decode)
+            const std::string msg = python_spelling(utf8_clean(msg0));  // (a str: a message quoting input cut inside a character would not decode)
             const py::object c = py::module_::import("rmdf").attr(cls);
             const py::object x = field ? c(msg, py::str(utf8_clean(field))) : c(msg);
             PyErr_SetObject(c.ptr(), x.ptr());

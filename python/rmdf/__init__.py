@@ -200,7 +200,7 @@ def _text(x, what):
             with open(x, "rb") as f:
                 return _decode(f.read(1 << 26), what)
         except OSError as e:
-            raise InputError(f"file: cannot read {x!r}: {e.strerror}", "file") from None
+            raise InputError(f"file: cannot open \"{x}\": {e.strerror}", "file") from None
     raise InputError(f"{what}: expected a dict or a file name, got {type(x).__name__}", what)
 
 

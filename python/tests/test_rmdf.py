@@ -274,6 +274,14 @@ def test_errors_carry_the_field_and_the_exit_code():
     with pytest.raises(rmdf.InputError) as e:
         rmdf.construct(os.path.join(SRC, "no such file.json"))
     assert e.value.field == "file"
+    assert str(e.value).startswith('file: cannot open "') and "No such file" in str(e.value)  # (the CLI's words)
+
+
+def test_messages_name_the_keyword_not_the_cli_option():
+    # Example 1's interpolant needs k = 3: refused by max_degree=2, and the message says max_degree, as the call did
+    with pytest.raises(rmdf.NoInterpolant) as e:
+        rmdf.construct(EX1, max_degree=2)
+    assert "max_degree 2" in str(e.value) and "--" not in str(e.value)
 
 
 def test_no_interpolant_is_its_own_class():
