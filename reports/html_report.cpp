@@ -6,6 +6,8 @@
 // path; for a spline, the whole motion in one figure.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include <gmpxx.h>
@@ -162,24 +164,122 @@ std::string line(const View& w, const V& a, const V& b, const std::string& color
     return "<line x1=\"" + f2(w.x(a)) + "\" y1=\"" + f2(w.y(a)) + "\" x2=\"" + f2(w.x(b)) + "\" y2=\"" + f2(w.y(b)) + "\" stroke=\"" + color +
            "\" stroke-width=\"" + f2(width) + "\"/>\n";
 }
-/// A labelled point; the label has a white halo (drawn last, it stays readable over any line).
-std::string dot_at(const View& w, const V& p, const std::string& color, const std::string& label, std::string& labels) {
-    labels += "<text x=\"" + f2(w.x(p) + 6) + "\" y=\"" + f2(w.y(p) - 6) +
-              "\" font-size=\"13\" stroke=\"#fff\" stroke-width=\"3\" "
-              "paint-order=\"stroke\">" +
-              label + "</text>\n";
+/// A point's label, placed once the figure's strokes are drawn (place_labels).
+struct Label {
+    double x, y;  ///< the dot, on the screen
+    std::string text;
+};
+/// A box on the screen (a placed label).
+struct Box {
+    double x0, y0, x1, y1;
+};
+/// A labelled point: the dot now, its label later (place_labels).
+std::string dot_at(const View& w, const V& p, const std::string& color, const std::string& label, std::vector<Label>& labels) {
+    labels.push_back({w.x(p), w.y(p), label});
     return "<circle cx=\"" + f2(w.x(p)) + "\" cy=\"" + f2(w.y(p)) + "\" r=\"4\" fill=\"" + color + "\"/>\n";
 }
+
+/// The segments of the strokes in `svg` (its <line>s and <polyline>s, as this file writes them; not the
+/// faint grid, class "grid") and its dots (<circle>s of radius 4), on the screen.
+void strokes_of(const std::string& svg, std::vector<Box>& segments, std::vector<Box>& dots) {
+    auto attr = [&](std::size_t at, std::size_t end, const char* name, double& v) {
+        const std::size_t k = svg.find(std::string(" ") + name + "=\"", at);
+        if (k == std::string::npos || k > end) return false;
+        v = std::strtod(svg.c_str() + k + std::strlen(name) + 3, nullptr);
+        return true;
+    };
+    for (std::size_t at = svg.find('<'); at != std::string::npos; at = svg.find('<', at + 1)) {
+        const std::size_t end = svg.find('>', at);
+        if (end == std::string::npos) break;
+        const std::string tag = svg.substr(at + 1, svg.find_first_of(" >", at) - at - 1);
+        if (svg.find("class=\"grid\"", at) < end) continue;
+        Box b{};
+        if (tag == "line" && attr(at, end, "x1", b.x0) && attr(at, end, "y1", b.y0) && attr(at, end, "x2", b.x1) && attr(at, end, "y2", b.y1))
+            segments.push_back(b);
+        else if (tag == "circle" && svg.find(" r=\"4\"", at) < end && attr(at, end, "cx", b.x0) && attr(at, end, "cy", b.y0))
+            dots.push_back({b.x0 - 4, b.y0 - 4, b.x0 + 4, b.y0 + 4});
+        else if (tag == "polyline") {
+            const std::size_t k = svg.find(" points=\"", at);
+            if (k == std::string::npos || k > end) continue;
+            const char* c = svg.c_str() + k + 9;
+            double px = 0, py = 0;
+            bool first = true;
+            for (;;) {
+                char* e = nullptr;
+                const double x = std::strtod(c, &e);
+                if (e == c || *e != ',') break;
+                const double y = std::strtod(e + 1, &e);
+                if (!first) segments.push_back({px, py, x, y});
+                px = x, py = y, first = false;
+                c = e;
+            }
+        }
+    }
+}
+/// Whether the segment crosses the box (Liang-Barsky).
+bool crosses(const Box& s, const Box& b) {
+    double t0 = 0, t1 = 1;
+    const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
+    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {s.x0 - b.x0, b.x1 - s.x0, s.y0 - b.y0, b.y1 - s.y0};
+    for (int k = 0; k < 4; ++k) {
+        if (p[k] == 0) {
+            if (q[k] < 0) return false;
+        } else {
+            const double r = q[k] / p[k];
+            if (p[k] < 0) t0 = std::max(t0, r);
+            else t1 = std::min(t1, r);
+            if (t0 > t1) return false;
+        }
+    }
+    return true;
+}
+bool overlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+/// The labels' text, each beside its dot where its box (13 px type, white halo) crosses none of the strokes and
+/// dots of `svg` and no label placed before it, inside the figure: of eight places around the dot the first that
+/// does (then of eight 12 px farther out), else the one that crosses fewest.  The boxes taken are added to `placed` (the legend keeps clear of them).
+std::string place_labels(const std::string& svg, const std::vector<Label>& labels, std::vector<Box>& placed) {
+    std::vector<Box> segments, dots;
+    strokes_of(svg, segments, dots);
+    std::string out;
+    for (const Label& l : labels) {
+        const double w = 7.4 * static_cast<double>(l.text.size()), x = l.x, y = l.y;  // (about 0.57 em a character)
+        // the text's start and baseline: NE, E, SE, S, SW, W, NW, N beside the dot, then 12 px farther out
+        double at[16][2];
+        for (int r = 0; r < 2; ++r) {
+            const double d = 12.0 * r;
+            const double ring[8][2] = {{x + 6 + d, y - 6 - d},      {x + 8 + d, y + 4},     {x + 6 + d, y + 16 + d},    {x - w / 2, y + 19 + d},
+                                       {x - 6 - w - d, y + 16 + d}, {x - 8 - w - d, y + 4}, {x - 6 - w - d, y - 6 - d}, {x - w / 2, y - 9 - d}};
+            for (int k = 0; k < 8; ++k) at[8 * r + k][0] = ring[k][0], at[8 * r + k][1] = ring[k][1];
+        }
+        int best = 0;
+        std::size_t fewest = static_cast<std::size_t>(-1);
+        for (int k = 0; k < 16; ++k) {
+            const Box b{at[k][0] - 1, at[k][1] - 12, at[k][0] + w + 1, at[k][1] + 4};
+            std::size_t n = (b.x0 < 2 || b.y0 < 2 || b.x1 > 398 || b.y1 > 398) ? 1000 : 0;
+            for (const Box& s : segments) n += crosses(s, b);
+            for (const Box& d : dots) n += overlap(d, b);
+            for (const Box& p : placed) n += 10 * overlap(p, b);
+            if (n < fewest) fewest = n, best = k;
+            if (n == 0) break;
+        }
+        placed.push_back({at[best][0] - 1, at[best][1] - 12, at[best][0] + w + 1, at[best][1] + 4});
+        out += "<text x=\"" + f2(at[best][0]) + "\" y=\"" + f2(at[best][1]) +
+               "\" font-size=\"13\" stroke=\"#fff\" stroke-width=\"3\" paint-order=\"stroke\">" + l.text + "</text>\n";
+    }
+    return out;
+}
 /// A polyline on the unit sphere, its hidden half (facing away from the viewer) fainter and dashed.
-std::string sphere_polyline(const View& w, const std::vector<V>& pts, const std::string& color, double width) {
+std::string sphere_polyline(const View& w, const std::vector<V>& pts, const std::string& color, double width, bool grid = false) {
     std::string out;
     std::vector<V> run;
     bool front = !pts.empty() && w.front(pts[0]);
     auto flush = [&]() {
         if (run.size() >= 2)
-            out += polyline(w, run,
-                            "stroke=\"" + color + "\" stroke-width=\"" + f2(front ? width : 0.6 * width) + "\"" +
-                                (front ? std::string() : " stroke-opacity=\"0.35\" stroke-dasharray=\"4 3\""));
+            out +=
+                polyline(w, run,
+                         std::string(grid ? "class=\"grid\" " : "") + "stroke=\"" + color + "\" stroke-width=\"" + f2(front ? width : 0.6 * width) +
+                             "\"" + (front ? std::string() : " stroke-opacity=\"0.35\" stroke-dasharray=\"4 3\""));
         run.clear();
     };
     for (const V& p : pts) {
@@ -208,9 +308,10 @@ std::string axis_triad(const View& w) {
     return out;
 }
 /// A legend box inside the figure: (colour, text) rows, in the corner (top right, top left, bottom
-/// right; the axis triad holds the bottom left) that the fewest of `avoid` (the figure's points, its
-/// dots and their labels, projected by w) fall into, top right on a tie.
-std::string legend(const std::vector<std::pair<std::string, std::string>>& rows, const View* w = nullptr, const std::vector<V>& avoid = {}) {
+/// right; the axis triad holds the bottom left) that the fewest of `avoid` (the figure's points and
+/// dots, projected by w) fall into and no placed label crosses, top right on a tie.
+std::string legend(const std::vector<std::pair<std::string, std::string>>& rows, const View* w = nullptr, const std::vector<V>& avoid = {},
+                   const std::vector<Box>& labels = {}) {
     std::size_t wide = 0;
     for (const auto& r : rows) wide = std::max(wide, r.second.size());
     const double width = 30 + 6.2 * static_cast<double>(wide), height = 8 + 15.0 * static_cast<double>(rows.size());
@@ -224,6 +325,7 @@ std::string legend(const std::vector<std::pair<std::string, std::string>>& rows,
                 const double px = w->x(p), py = w->y(p);
                 inside += px > c[0] - 8 && px < c[0] + width + 8 && py > c[1] - 8 && py < c[1] + height + 8;
             }
+        for (const Box& b : labels) inside += 100 * overlap(b, {c[0] - 4, c[1] - 4, c[0] + width + 4, c[1] + height + 4});  // (a label hidden)
         if (inside < fewest) fewest = inside, x = c[0], top = c[1];
     }
     std::string out = "<rect x=\"" + f2(x) + "\" y=\"" + f2(top) + "\" width=\"" + f2(width) + "\" height=\"" + f2(height) +
@@ -277,7 +379,9 @@ std::string curve_figures(const Curve& c, int n) {
     View w;
     w.s = 150;
     w.cx = w.cy = 0;
-    std::string labels;
+    std::vector<Label> labels;
+    std::vector<Box> placed;
+    std::size_t fig = out.size();
     out += svg_open("indicatrix-" + id, "polar indicatrix o(t), branch " + c.label);
     out += "<circle cx=\"200\" cy=\"200\" r=\"150\" fill=\"#eef3f8\" stroke=\"#888\"/>\n";
     for (int k = -2; k <= 2; ++k) {  // parallels and meridians
@@ -288,13 +392,15 @@ std::string curve_figures(const Curve& c, int n) {
             const double m = 3.141592653589793 * (k + 2) / 5;
             mer.push_back(V(std::cos(a) * std::cos(m), std::cos(a) * std::sin(m), std::sin(a)));
         }
-        out += sphere_polyline(w, par, "#b8c6d6", 1) + sphere_polyline(w, mer, "#b8c6d6", 1);
+        out += sphere_polyline(w, par, "#b8c6d6", 1, true) + sphere_polyline(w, mer, "#b8c6d6", 1, true);
     }
     std::vector<V> o;
     for (const Pose& p : ps) o.push_back(p.o);
     out += sphere_polyline(w, o, "#8e44ad", 3);
     out += dot_at(w, ps.front().o, "#000", "o_i", labels) + dot_at(w, ps.back().o, "#000", "o_f", labels);
-    out += axis_triad(w) + legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + labels;
+    out += axis_triad(w);
+    std::string text = place_labels(out.substr(fig), labels, placed);
+    out += legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + text;
     out += "</svg><figcaption>Figure 1" + letter + ": the polar indicatrix o(t) = r(t)/|r(t)| on the unit sphere (branch " + c.label +
            "); the half of the sphere facing away is drawn dashed and faint.</figcaption></figure>\n";
     // Figure 2: the curve with the initial and final camera frames; the fit holds the frames' axes too
@@ -321,6 +427,8 @@ std::string curve_figures(const Curve& c, int n) {
     const std::vector<std::pair<std::string, std::string>> frame_legend = {
         {"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}};
     labels.clear();
+    placed.clear();
+    fig = out.size();
     out += svg_open("path-" + id, "camera path rho(t) with end frames, branch " + c.label);
     out += polyline(w2, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
     out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
@@ -328,19 +436,23 @@ std::string curve_figures(const Curve& c, int n) {
     out += dot_at(w2, ps.front().p, "#34495e", "p_i", labels) + dot_at(w2, ps.back().p, "#34495e", "p_f", labels);
     // (what the legend must not cover: the path, the frames' ends, the object and the labels beside the dots)
     std::vector<V> avoid = fit;
-    for (const V& d : {V(0, 0, 0), ps.front().p, ps.back().p})
-        for (double dx : {0.0, 20.0, 45.0}) avoid.push_back(d + (dx / w2.s) * w2.e1 + (8 / w2.s) * w2.e2);
     avoid.push_back(V(0, 0, 0));
-    out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
+    out += axis_triad(w2);
+    text = place_labels(out.substr(fig), labels, placed);
+    out += legend(frame_legend, &w2, avoid, placed) + text;
     out += "</svg><figcaption>Figure 2" + letter +
            ": the camera path r(t) = rho(t) o(t) with the initial and final camera frames.</figcaption></figure>\n";
     // Figure 3: the camera motion sampled along the path
     labels.clear();
+    placed.clear();
+    fig = out.size();
     out += svg_open("motion-" + id, "camera motion sampled along the path, branch " + c.label);
     out += polyline(w2, path, "stroke=\"#95a5a6\" stroke-width=\"1.5\"");
     out += dot_at(w2, V(0, 0, 0), "#e67e22", "object", labels);
     for (const Pose& p : even) out += triad(w2, p, 0.15 * size);
-    out += axis_triad(w2) + legend(frame_legend, &w2, avoid) + labels;
+    out += axis_triad(w2);
+    text = place_labels(out.substr(fig), labels, placed);
+    out += legend(frame_legend, &w2, avoid, placed) + text;
     out += "</svg><figcaption>Figure 3" + letter +
            ": the camera frames at 13 points of equal arc length along the path, oriented by the rational RMDF.</figcaption></figure>\n";
     return out;
@@ -412,13 +524,19 @@ std::string spline_figure(const std::vector<Curve>& cs) {
             }
         w = best;
     }
-    std::string labels, out = svg_open("spline", "the spline motion");
+    std::vector<Label> labels;
+    std::vector<Box> placed;
+    std::string out = svg_open("spline", "the spline motion");
     out += polyline(w, path, "stroke=\"#34495e\" stroke-width=\"2.5\"");
     out += dot_at(w, V(0, 0, 0), "#e67e22", "object", labels);
     for (const Pose& p : frames) out += triad(w, p, 0.12 * size);
     for (std::size_t k = 0; k < cs.size(); ++k) out += dot_at(w, pose(cs[k], 0).p, "#34495e", "node " + std::to_string(k), labels);
     if (!cs.empty()) out += dot_at(w, pose(cs.back(), 1).p, "#34495e", "node " + std::to_string(cs.size()), labels);
-    out += axis_triad(w) + legend({{"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}}) + labels;
+    out += axis_triad(w);
+    const std::string text = place_labels(out, labels, placed);
+    std::vector<V> avoid = fit;
+    avoid.push_back(V(0, 0, 0));
+    out += legend({{"#c0392b", "optical axis -o"}, {"#27ae60", "u (image x)"}, {"#2e86c1", "v (image y)"}}, &w, avoid, placed) + text;
     return out +
            "</svg><figcaption>The whole motion: every segment's chosen curve, with the camera frames every quarter segment.</figcaption></figure>\n";
 }

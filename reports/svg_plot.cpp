@@ -110,13 +110,13 @@ std::string svg_plot(const std::string& title, Plot_axis xa, Plot_axis ya, const
       << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << R - L << "\" height=\"" << B - T << "\" fill=\"#fbfbfb\" stroke=\"#888\"/>";
     for (std::size_t k = 0; k < xt.size(); ++k) {
         const double px = X.p0 + (X.p1 - X.p0) * (xt[k] - X.lo) / (X.hi - X.lo);
-        h << "<line x1=\"" << num(px) << "\" y1=\"" << T << "\" x2=\"" << num(px) << "\" y2=\"" << B + 5 << "\" stroke=\"#e3e3e3\"/>"
+        h << "<line x1=\"" << num(px) << "\" y1=\"" << T << "\" x2=\"" << num(px) << "\" y2=\"" << B + 5 << "\" class=\"grid\" stroke=\"#e3e3e3\"/>"
           << "<line x1=\"" << num(px) << "\" y1=\"" << B << "\" x2=\"" << num(px) << "\" y2=\"" << B + 5 << "\" stroke=\"#555\"/>"
           << "<text x=\"" << num(px) << "\" y=\"" << B + 18 << "\" text-anchor=\"middle\">" << xl[k] << "</text>";
     }
     for (std::size_t k = 0; k < yt.size(); ++k) {
         const double py = Y.p0 + (Y.p1 - Y.p0) * (yt[k] - Y.lo) / (Y.hi - Y.lo);
-        h << "<line x1=\"" << L - 5 << "\" y1=\"" << num(py) << "\" x2=\"" << R << "\" y2=\"" << num(py) << "\" stroke=\"#e3e3e3\"/>"
+        h << "<line x1=\"" << L - 5 << "\" y1=\"" << num(py) << "\" x2=\"" << R << "\" y2=\"" << num(py) << "\" class=\"grid\" stroke=\"#e3e3e3\"/>"
           << "<line x1=\"" << L - 5 << "\" y1=\"" << num(py) << "\" x2=\"" << L << "\" y2=\"" << num(py) << "\" stroke=\"#555\"/>"
           << "<text x=\"" << L - 8 << "\" y=\"" << num(py + 4) << "\" text-anchor=\"end\">" << yl[k] << "</text>";
     }

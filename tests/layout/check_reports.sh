@@ -2,7 +2,8 @@
 # The reports as a reader sees them: every kind of report (the certificates of Examples 1, 2 and 3,
 # of a spline, an audit of a curve, audit-track of an exported motion, fuzz-report of a small
 # campaign) is loaded in headless
-# Chromium by harness.html, which checks every SVG figure (elements inside the viewBox, no two
+# Chromium by harness.html, which checks every SVG figure (elements inside the viewBox, no stroke
+# but the faint grid across a text, no two
 # text boxes overlapping), and screenshotted into WORK_DIR (kept as test artifacts).
 # Usage: check_reports.sh RMDF SOURCE_DIR WORK_DIR
 set -euo pipefail
