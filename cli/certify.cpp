@@ -50,8 +50,9 @@ int certify_spline_file(const Options& o, const std::string& text) {
     const api::Certified r = api::certify(text, api_options(o), o.sign);
     const json& cert = r.certificate;
     const std::string& out_text = r.text;
-    write_outputs(
-        {{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, o.md.empty() ? "" : markdown_report(out_text)}});
+    std::vector<std::pair<std::string, std::string>> figures;
+    const std::string md = markdown_output(o.md, out_text, figures);
+    write_outputs({{&o.output, out_text}, {&o.html, o.html.empty() ? "" : html_report(out_text)}, {&o.md, md}}, figures);
     std::string out;
     char line[512];
     for (std::size_t j = 0; j < cert["segments"].size(); ++j) {
@@ -104,7 +105,9 @@ int run_certify(const Options& o) {
         const api::Certified r = api::certify(input, api_options(o), o.sign);
         const Certificate& c = *r.segment;
         const std::string& text = r.text;
-        write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, o.md.empty() ? "" : markdown_report(text)}});
+        std::vector<std::pair<std::string, std::string>> figures;
+        const std::string md = markdown_output(o.md, text, figures);
+        write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}, {&o.md, md}}, figures);
         print(o.json_out ? text : table(c));
         return exit_for(to_string(c.overall()));
     });

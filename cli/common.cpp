@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "rmdf/numeric/utf8.hpp"
+#include "rmdf/platform/output.hpp"
+#include "rmdf/reports/html_report.hpp"
 #include "rmdf/verify/signature.hpp"
 
 namespace rmdf::cli {
@@ -109,14 +111,24 @@ namespace {
 bool stdout_taken = false;  // an output written to "-": the command's summary then goes to standard error
 }  // namespace
 
-void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs) {
+void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
+                   const std::vector<std::pair<std::string, std::string>>& more) {
     Output_set set;
     int dashes = stdout_taken ? 1 : 0;
     for (const auto& out : outputs) dashes += *out.first == "-";
     if (dashes > 1) throw Usage_error("-: only one output can be standard output");
     for (const auto& out : outputs) set.add(*out.first, out.second);
+    for (const auto& out : more) set.add(out.first, out.second);
     set.commit();
     for (const auto& out : outputs) stdout_taken = stdout_taken || *out.first == "-";
+}
+
+std::string markdown_output(const std::string& path, const std::string& certificate_text, std::vector<std::pair<std::string, std::string>>& figures) {
+    if (path.empty()) return "";
+    if (path == "-" || special_file(path)) return markdown_report(certificate_text);
+    Markdown_report r = markdown_report_files(certificate_text, figure_stem(path));
+    figures = std::move(r.figures);
+    return r.text;
 }
 
 int print(const std::string& text) {

@@ -81,7 +81,11 @@ int exit_for(const std::string& verdict);
 /// file through a temporary beside it, renamed when every one was written; a device or a pipe in
 /// place).  "-" is standard output (once per command; print() then writes to standard error).
 /// \throws Write_error naming the file and the cause (guarded() exits with exit_write_failed).
-void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs);
+void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
+                   const std::vector<std::pair<std::string, std::string>>& more = {});
+/// The Markdown report for `path` ("" when path is empty); its figures' files go to `figures`
+/// (none for standard output or a device: the figures are then inline SVG).
+std::string markdown_output(const std::string& path, const std::string& certificate_text, std::vector<std::pair<std::string, std::string>>& figures);
 /// Prints text on stdout (on stderr when an output took stdout); exit_ok.  \throws Write_error.
 int print(const std::string& text);
 /// The motion's shape (annotations.shape, api::spline_json's "shape") in a line, and a warning on

@@ -220,4 +220,13 @@ PYBIND11_MODULE(_rmdf, m) {
         py::gil_scoped_release r;
         return markdown ? markdown_report(certificate_text) : html_report(certificate_text);
     });
+    m.def("markdown_report_files", [](const std::string& certificate_text, const std::string& stem) {
+        Markdown_report r;
+        {
+            py::gil_scoped_release g;
+            r = markdown_report_files(certificate_text, stem);
+        }
+        return py::make_tuple(r.text, r.figures);
+    });
+    m.def("figure_stem", &figure_stem);
 }

@@ -794,7 +794,9 @@ std::string html_report(const std::string& text) {
     return h.str();
 }
 
-std::string markdown_report(const std::string& text) {
+namespace {
+/// The Markdown report; its figures inline, or as files of `stem` (figures gets them) when `files`.
+std::string markdown_text(const std::string& text, bool files, const std::string& stem, std::vector<std::pair<std::string, std::string>>& figures) {
     const Report r = read(text);
     std::ostringstream m;
     // every text of the certificate is written as text: a table cell holds no bare "|" (|A(t)|^2 in a
@@ -854,9 +856,45 @@ std::string markdown_report(const std::string& text) {
     if (r.kind == "segment") {
         m << "\n## Figures\n\n";
         int n = 0;
-        for (const Jv& c : at(at(r.cert, "witness"), "curves").items) m << curve_figures(curve(c, str(at(c, "branch"))), n++);
+        for (const Jv& c : at(at(r.cert, "witness"), "curves").items) {
+            const std::string f = curve_figures(curve(c, str(at(c, "branch"))), n);
+            if (!files) {
+                m << f;
+            } else {
+                // each <figure><svg>...</svg><figcaption>C</figcaption></figure> as a file and an image with C as its text
+                const std::string base = stem.substr(stem.find_last_of('/') == std::string::npos ? 0 : stem.find_last_of('/') + 1);
+                for (std::size_t at0 = f.find("<figure>"); at0 != std::string::npos; at0 = f.find("<figure>", at0 + 1)) {
+                    const std::size_t s0 = f.find("<svg", at0), s1 = f.find("</svg>", at0), c0 = f.find("<figcaption>", at0),
+                                      c1 = f.find("</figcaption>", at0);
+                    if (s1 == std::string::npos || c1 == std::string::npos) break;
+                    const std::string caption = f.substr(c0 + 12, c1 - c0 - 12);
+                    const std::string number = caption.substr(7, caption.find(':') - 7);  // ("Figure 2a: ...")
+                    const std::string name = ".figure-" + number + ".svg";
+                    figures.emplace_back(stem + name, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.substr(s0, s1 + 6 - s0) + "\n");
+                    m << "![Figure " << number << "](" << base << name << ")\n\n" << caption << "\n\n";
+                }
+            }
+            ++n;
+        }
     }
     return m.str();
+}
+}  // namespace
+
+std::string markdown_report(const std::string& text) {
+    std::vector<std::pair<std::string, std::string>> none;
+    return markdown_text(text, false, "", none);
+}
+
+Markdown_report markdown_report_files(const std::string& text, const std::string& stem) {
+    Markdown_report r;
+    r.text = markdown_text(text, true, stem, r.figures);
+    return r;
+}
+
+std::string figure_stem(const std::string& path) {
+    const std::size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
+    return dot != std::string::npos && dot > 0 && (slash == std::string::npos || dot > slash + 1) ? path.substr(0, dot) : path;
 }
 
 std::string html_report(const nlohmann::json& cert) { return html_report(cert.dump(2) + "\n"); }

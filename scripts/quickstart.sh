@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled examples: installs and builds (scripts/setup.sh), then
 # certifies the paper's Examples 1-3 (out/exampleN.cert.json and the reports
-# out/exampleN.report.{html,md}; the verdict table on the terminal), verifies each
+# out/exampleN.report.{html,md}, the Markdown one's figures out/exampleN.report.figure-*.svg;
+# the verdict table on the terminal), verifies each
 # certificate independently, and writes the constructions in double and MPFR and
 # samples to out/.
 set -euo pipefail

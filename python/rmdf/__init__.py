@@ -429,8 +429,9 @@ def _write(path, data):
 def report(certificate: Union[Json, PathLike], path: PathLike, format: Optional[str] = None) -> str:
     """Writes the report of a certificate (a dict, or its file) to path: HTML or Markdown
     (``rmdf certify --html / --md``), as format says ("html" or "md") or else as path ends
-    (.html or .htm, .md; any other name is an InputError naming "path": give format).  Returns the
-    report's text."""
+    (.html or .htm, .md; any other name is an InputError naming "path": give format).  A Markdown
+    report's figures are SVG files beside it (PATH less its extension, then ".figure-1a.svg", ...; inline SVG
+    when path is a device or a pipe).  Returns the report's text."""
     name = _path(path, "path")
     ext = _os.path.splitext(name)[1].lower()
     if format is None:
@@ -443,7 +444,14 @@ def report(certificate: Union[Json, PathLike], path: PathLike, format: Optional[
         text = _certificate_text(certificate)
     else:
         text = _text(certificate, "certificate")
-    out = _rmdf.report(text, format == "md")
+    special = _os.path.exists(name) and not _os.path.isfile(name)
+    if format == "md" and not special:
+        # the figures as SVG files beside it, PATH less its extension + ".figure-1a.svg", ... (as rmdf certify --md writes them)
+        out, figures = _rmdf.markdown_report_files(text, _rmdf.figure_stem(name))
+        for figure, svg in figures:
+            _write(figure, svg)
+    else:
+        out = _rmdf.report(text, format == "md")
     _write(path, out)
     return out
 

@@ -213,6 +213,10 @@ def test_report_writes_html_and_markdown(tmp_path):
     assert (tmp_path / "r.html").read_text() == html
     md = rmdf.report(c, tmp_path / "r.md")
     assert md.startswith("#") and "proved" in md
+    # its figures are SVG files beside it, linked by name (Markdown viewers show images, not inline SVG)
+    assert "<svg" not in md and "![Figure 2a](r.figure-2a.svg)" in md
+    for f in ("1a", "2a", "3a"):
+        assert (tmp_path / f"r.figure-{f}.svg").read_text().startswith("<?xml")
     # a name that says neither: refused, nothing written, unless the format is given
     with pytest.raises(rmdf.InputError) as e:
         rmdf.report(c, tmp_path / "r.txt")

@@ -187,6 +187,19 @@ TEST_CASE("the HTML report is self-contained and holds its three figures", "[rep
     CHECK(count("<script") == 0);
     const std::string md = markdown_report(cert);
     CHECK(md.find("| constraint-12 | proved |") != std::string::npos);
+    // with its figures as files: an image link each, and the files standalone SVG with the inline figures' content
+    const Markdown_report files = markdown_report_files(cert.dump(2) + "\n", "out/x.report");
+    REQUIRE(files.figures.size() == 3);
+    CHECK(files.figures[0].first == "out/x.report.figure-1a.svg");
+    CHECK(files.figures[2].first == "out/x.report.figure-3a.svg");
+    CHECK(files.text.find("![Figure 2a](x.report.figure-2a.svg)") != std::string::npos);
+    CHECK(files.text.find("<svg") == std::string::npos);
+    for (const auto& f : files.figures) {
+        CHECK(f.second.rfind("<?xml", 0) == 0);
+        CHECK(f.second.find("xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
+        const std::string body = f.second.substr(f.second.find("<svg"));
+        CHECK(md.find(body.substr(0, body.size() - 1)) != std::string::npos);  // (the same figure as inline)
+    }
 }
 
 TEST_CASE("the Markdown report writes a certificate's texts as text, and its title is the checker's finding", "[reports]") {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -12,8 +14,19 @@ namespace rmdf {
 /// A self-contained HTML report of the certificate file's text.
 std::string html_report(const std::string& certificate_text);
 std::string html_report(const nlohmann::json& cert);
-/// The same as Markdown (the figures as inline SVG).
+/// The same as Markdown, the figures as inline SVG (for a stream: standard output, a pipe).
 std::string markdown_report(const std::string& certificate_text);
 std::string markdown_report(const nlohmann::json& cert);
+
+/// A Markdown report whose figures are SVG files beside it (Markdown viewers, GitHub's among them,
+/// show an image, not an inline <svg>): `text` links each figure by its file name, and `figures`
+/// holds (path, SVG) for each, the path `stem` + ".figure-1a.svg" (and 2a, 3a, 1b, ...).
+struct Markdown_report {
+    std::string text;
+    std::vector<std::pair<std::string, std::string>> figures;
+};
+Markdown_report markdown_report_files(const std::string& certificate_text, const std::string& stem);
+/// The stem of a report's figure files for a Markdown report written to `path` (path less its extension).
+std::string figure_stem(const std::string& path);
 
 }  // namespace rmdf
