@@ -137,7 +137,8 @@ void check(const Options& o) {
         throw Input_error("arith", "must be double, mpfr, interval or exact (got '" + o.arith + "')");
     if (o.digits < 10 || o.digits > 10000) throw Input_error("digits", "must lie in [10, 10000]");
     if (!(o.tolerance >= 0 && o.tolerance <= format::max_tolerance_double)) throw Input_error("tolerance", "must lie in [0, 1e-3]");
-    if (o.max_degree != 0 && o.max_degree < 2) throw Input_error("max_degree", "must be 0 (no limit) or at least 2");
+    if (o.max_degree != 0 && (o.max_degree < 2 || o.max_degree > format::max_degree_option))
+        throw Input_error("max_degree", "must be 0 (no limit) or from 2 to " + std::to_string(format::max_degree_option));
     if (!o.parametrization.empty() && o.parametrization != "paper" && o.parametrization != "balanced")
         throw Input_error("parametrization", "must be paper or balanced (got '" + o.parametrization + "')");
     if (o.samples < 1 || o.samples > 100000000) throw Input_error("n", "the number of samples must lie in [1, 1e8]");

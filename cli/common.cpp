@@ -8,6 +8,7 @@
 #include "rmdf/numeric/utf8.hpp"
 #include "rmdf/platform/output.hpp"
 #include "rmdf/reports/html_report.hpp"
+#include "rmdf/verify/format.hpp"
 #include "rmdf/verify/signature.hpp"
 
 namespace rmdf::cli {
@@ -36,7 +37,7 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
                        default_parametrization)
         ->check(CLI::IsMember({"paper", "balanced"}));
     sc->add_option("--max-degree", o.max_degree, "refuse an interpolant whose rho needs a degree k above K (default: no limit)")
-        ->check(CLI::Range(2L, 4000000000000000000L));
+        ->check(CLI::Range(2L, static_cast<long>(format::max_degree_option)));
 }
 
 CLI::Validator finite_range(double lo, double hi) {

@@ -58,7 +58,8 @@ Segment_statement read_options(Reader& rd, const Jv& statement, const std::strin
         rd.reject(p + ".options.tolerance",
                   "expected the shortest decimal of a double in [0, 0.001], as certify writes it, found \"" + tol + "\"" + hint);
     }
-    st.max_degree = rd.integer(rd.member(o, p + ".options", "max_degree"), p + ".options.max_degree", 0, 1000000000000000LL);
+    st.max_degree = rd.integer(rd.member(o, p + ".options", "max_degree"), p + ".options.max_degree", 0, format::max_degree_option);
+    if (st.max_degree == 1) rd.reject(p + ".options.max_degree", "1 is no limit certify can be given (0: no limit, else at least 2)");
     st.balanced = rd.word(rd.member(o, p + ".options", "parametrization"), p + ".options.parametrization", {"paper", "balanced"}) == "balanced";
     return st;
 }

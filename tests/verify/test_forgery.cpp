@@ -227,6 +227,8 @@ TEST_CASE("forgery, rewriting what a reader sees: statements, methods, evidence,
              {"claims.interpolation.evidence",
               [](json& c) { claim(c, "interpolation")["evidence"]["branches"][0]["upper_bounds"]["position_1"] = "1.000000e-30"; }},
              {"statement.options.interpolation_threshold", [](json& c) { c["statement"]["options"]["interpolation_threshold"] = "1"; }},
+             // (the thirteenth red team's N1: a limit certify cannot be given, accepted where no claim depends on it)
+             {"statement.options.max_degree", [](json& c) { c["statement"]["options"]["max_degree"] = 1; }},
              {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[nan, nan]"; }},
              {"annotations.enclosures[0].mu", [](json& c) { c["annotations"]["enclosures"][0]["mu"] = "[-inf, inf]"; }},
              {"annotations.enclosures[0].lambda", [](json& c) { c["annotations"]["enclosures"][0]["lambda"] = nullptr; }},

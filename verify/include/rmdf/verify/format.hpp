@@ -24,6 +24,8 @@ inline constexpr double max_tolerance_double = 1e-3;
 /// The degree k of rho is written with at most this many digits: the exact stage takes floors only
 /// below 10^100000 (rmdf/exact/precision.hpp), and past that the least degree is undecided.
 inline constexpr std::size_t max_degree_digits = 100001;
+/// The largest max_degree a statement can give (certify's --max-degree: 2 to this, or 0 for no limit).
+inline constexpr long long max_degree_option = 1000000000000000LL;
 
 /// Significant digits of every decimal a claim's evidence holds (rmdf/exact/decimal.hpp).
 inline constexpr int digits = 7;
