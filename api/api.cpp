@@ -489,7 +489,7 @@ Resolved_spline resolve_spline(const std::string& text, const Options& o) {
         for (std::size_t k = 0; k < r.resolved.nodes.size(); ++k)  // (the motion is measured and flown in double)
             evaluate_vector_double(r.resolved.nodes[k][0], "nodes[" + std::to_string(k) + "].p");
         return r;
-    } catch (const Double_limit& e) {
+    } catch (const Double_range_error& e) {
         // a spline's free parameters, its shape and its export are computed in double: for a spline a value
         // beyond double is bad input (a segment's certify reads it exactly)
         throw Input_error(e.field, "beyond the range of double: a spline's choices, shape and export are computed in double (scale the scene)");

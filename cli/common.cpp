@@ -144,11 +144,14 @@ int print(const std::string& text) {
 
 std::string shape_summary(const nlohmann::json& shape) {
     if (!shape.is_object()) return "shape: not measured (no double motion through every node)\n";
-    char line[400];
+    char line[400], sweep[120];
+    // (no ratio where the keys' great-circle angles sum to less than 1e-6 rad: their rounding would decide it)
+    if (shape["sweep_over_great_circle"].is_number())
+        std::snprintf(sweep, sizeof sweep, "%.3f x the great-circle angles", shape["sweep_over_great_circle"].get<double>());
+    else std::snprintf(sweep, sizeof sweep, "%.3g rad (the keys' directions within 1e-6 rad: no ratio)", shape["sweep"].get<double>());
     std::snprintf(line, sizeof line,
-                  "shape: length %.4g = %.3f x the chord polyline, view sweep %.3f x the great-circle angles, horizon tilt up to %.1f deg, "
-                  "%.3g below the lowest key\n",
-                  shape["length"].get<double>(), shape["length_over_chord"].get<double>(), shape["sweep_over_great_circle"].get<double>(),
+                  "shape: length %.4g = %.3f x the chord polyline, view sweep %s, horizon tilt up to %.1f deg, %.3g below the lowest key\n",
+                  shape["length"].get<double>(), shape["length_over_chord"].get<double>(), sweep,
                   shape["horizon_tilt"].get<double>() * 57.29577951308232, shape["below_lowest_key"].get<double>());
     if (shape["length_over_chord"].get<double>() > 1.5)
         std::fprintf(stderr,

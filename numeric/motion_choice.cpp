@@ -598,6 +598,17 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
     }
     if (!(best < infeasible)) {
         const int s = pb.reached;  // the first segment no motion got through
+        // (a segment whose ends lie on one ray from the object within 1e-12, o_f = o_i to double's eye: a
+        // fact about double, not the data, whose exact directions may differ; the thirteenth red team's N3)
+        if (s >= 0 && s + 1 < static_cast<int>(n)) {
+            const std::size_t k = static_cast<std::size_t>(s);
+            if (norm(m.p[k] / norm(m.p[k]) - m.p[k + 1] / norm(m.p[k + 1])) < 1e-12)
+                throw Double_limit("nodes[" + std::to_string(k + 1) + "].p",
+                                   "segment " + std::to_string(s) + " (nodes " + std::to_string(s) + " -> " + std::to_string(s + 1) +
+                                       ") runs along one ray from the object within 1e-12, where the rolls and t_i, chosen in double, "
+                                       "give no curve (o_f = o_i in double)",
+                                   "give t_i and every node's u and v (a keyed spline: certify decides it exactly), or move a node off the ray");
+        }
         std::string why = "no interpolant for any ";
         why += m.t_i ? "roll tried" : (any_free ? "initial tangent and roll tried" : "initial tangent tried");
         if (s + 1 < static_cast<int>(n) && m.frame[static_cast<std::size_t>(s) + 1])
@@ -694,8 +705,9 @@ Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const 
         s.lowest_key_z = std::min(s.lowest_key_z, keys[k].z);
         if (k + 1 < keys.size()) {
             s.chord += norm(keys[k + 1] - keys[k]);
-            const double c = dot(keys[k], keys[k + 1]) / (norm(keys[k]) * norm(keys[k + 1]));
-            s.great_circle += std::acos(std::clamp(c, -1.0, 1.0));
+            // (atan2(|a x b|, a . b): acos of the cosine lost 1e-16 / angle, keys 1e-8 rad apart read 0)
+            const V a = keys[k] / norm(keys[k]), b = keys[k + 1] / norm(keys[k + 1]);
+            s.great_circle += std::atan2(norm(cross(a, b)), dot(a, b));
         }
     }
     s.lowest_z = s.lowest_key_z;

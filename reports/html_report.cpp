@@ -671,12 +671,15 @@ std::string motion_section(const Jv& choice, const Jv& shape) {
                                            std::to_string(rolls) + " free roll(s)" + (t ? " and the initial tangent" : "") + ".</p>\n";
     if (!shape.is(Jv::Kind::object)) return h + "<p>Shape: not measured.</p>\n";
     auto num = [&](const char* k) { return std::strtod(str(at(shape, k)).c_str(), nullptr); };
-    char line[600];
+    char line[700], sweep[160];
+    if (at(shape, "sweep_over_great_circle").is(Jv::Kind::number))
+        std::snprintf(sweep, sizeof sweep, "%.3f&times; the great-circle angles between the keys", num("sweep_over_great_circle"));
+    else std::snprintf(sweep, sizeof sweep, "%.3g rad (the keys' directions lie within 1e-6 rad: no ratio to their great circle)", num("sweep"));
     std::snprintf(line, sizeof line,
                   "<p>Shape (measured in double on the certified curves; the checker measures it again and finds the same to 1e-9): length %.4g, "
                   "%.3f&times; the chord polyline through the keys; the view sweeps "
-                  "%.3f&times; the great-circle angles between the keys; horizon tilt up to %.1f&deg;; %s.</p>\n",
-                  num("length"), num("length_over_chord"), num("sweep_over_great_circle"), num("horizon_tilt") * 57.29577951308232,
+                  "%s; horizon tilt up to %.1f&deg;; %s.</p>\n",
+                  num("length"), num("length_over_chord"), sweep, num("horizon_tilt") * 57.29577951308232,
                   num("below_lowest_key") > 0 ? ("dips " + std::to_string(num("below_lowest_key")).substr(0, 6) + " below the lowest key").c_str()
                                               : "never below the lowest key");
     return h + line;

@@ -41,13 +41,26 @@ D3 unit(const D3& a) {
     const double l = len(a);
     return {a[0] / l, a[1] / l, a[2] / l};
 }
-/// The cosine of the angle between a and b, clamped to [-1, 1]; formed from the unit vectors where
-/// the product |a| |b| leaves the normal range.
-double cos_between(const D3& a, const D3& b) {
-    const double ll = len(a) * len(b);
-    const double c = ll > 0x1p-1000 && ll < 0x1p1000 ? dot(a, b) / ll : dot(unit(a), unit(b));
-    return std::max(-1.0, std::min(1.0, c));
+/// a b - c d to within about an ulp of the result (Kahan's difference of products: the rounding error of
+/// c d recovered by an fma): for keys nearly opposite or nearly the same direction a x b cancels, and the
+/// plain products left it wrong by 1e-16 / sin(angle) (the eleventh red team's deviations 5e-7 off)
+double dop(double a, double b, double c, double d) {
+    const double w = c * d;
+    return std::fma(a, b, -w) + std::fma(-c, d, w);
 }
+D3 cross(const D3& a, const D3& b) { return D3{dop(a[1], b[2], a[2], b[1]), dop(a[2], b[0], a[0], b[2]), dop(a[0], b[1], a[1], b[0])}; }
+/// The angle between a and b as atan2(|a x b|, a . b), of their unit vectors: within an ulp or two of the
+/// angle between these doubles at any angle (acos of the cosine lost 1e-16 / angle: keys 1e-8 rad apart
+/// read 0, the fourteenth red team's A1).
+double angle_between(const D3& a, const D3& b) {
+    const D3 ua = unit(a), ub = unit(b);
+    return std::atan2(len(cross(ua, ub)), dot(ua, ub));
+}
+
+/// Keys' directions closer than this (rad; or as close to opposite) do not fix a plane, nor a great circle
+/// shorter than it a ratio: their
+/// rounding to double (1e-16 of each) turns the plane's normal by 1e-16 / angle, past shape_tolerance.
+constexpr double least_great_circle = 1e-6;
 
 /// A witness curve in double: its coefficients, the rotation R(q) as a matrix, rho's compact form.
 struct Dcurve {
@@ -145,7 +158,7 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
         if (k + 1 < keys.size()) {
             const D3 d{keys[k + 1][0] - keys[k][0], keys[k + 1][1] - keys[k][1], keys[k + 1][2] - keys[k][2]};
             chord += len(d);
-            great += std::acos(cos_between(keys[k], keys[k + 1]));
+            great += angle_between(keys[k], keys[k + 1]);
         }
     }
     double lowest = lowest_key;
@@ -179,29 +192,26 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
     }
     // (a key's own height, evaluated again, may come out an ulp below it: that is no dip)
     const double below = lowest_key - lowest > 1e-12 * std::max(1.0, std::abs(lowest_key)) ? lowest_key - lowest : 0.0;
-    const double values[11] = {length, chord, chord > 0 ? length / chord : 0, sweep, great, great > 0 ? sweep / great : 0, tilt, lowest_key,
-                               lowest, below, mean > 0 ? below / mean : 0};
+    // (the ratio to a great circle of less than 1e-6 rad, which the keys' rounding decides, is none: null)
+    const double values[11] = {
+        length, chord, chord > 0 ? length / chord : 0, sweep, great, great >= least_great_circle ? sweep / great : 0, tilt, lowest_key,
+        lowest, below, mean > 0 ? below / mean : 0};
     static const char* const names[11] = {
         "length",       "chord",    "length_over_chord", "sweep",         "great_circle", "sweep_over_great_circle", "horizon_tilt",
         "lowest_key_z", "lowest_z", "below_lowest_key",  "below_relative"};
     Jv out = Jv::object();
     for (int k = 0; k < 11; ++k) {
         if (!std::isfinite(values[k])) return Jv();
-        out.set(names[k], measure_number(values[k]));
+        out.set(names[k], k == 5 && !(great >= least_great_circle) ? Jv() : measure_number(values[k]));
     }
     return out;
 }
 
 Jv deviations(const Jv& w, const D3& pi, const D3& pf) {
     Jv out = Jv::array();
-    // a b - c d to within about an ulp of the result (Kahan's difference of products: the rounding error of
-    // c d recovered by an fma): for keys nearly opposite p_i x p_f cancels, and the plain products left n
-    // wrong by 1e-16 / sin(angle) -- deviations 5e-7 below the curve's, the eleventh red team
-    auto dop = [](double a, double b, double c, double d) {
-        const double w = c * d;
-        return std::fma(a, b, -w) + std::fma(-c, d, w);
-    };
-    auto cross = [&](const D3& a, const D3& b) { return D3{dop(a[1], b[2], a[2], b[1]), dop(a[2], b[0], a[0], b[2]), dop(a[0], b[1], a[1], b[0])}; };
+    // (keys whose directions are within 1e-6 rad of the same or the opposite fix no plane: none, as for
+    // parallel keys)
+    if (!(len(pi) > 0) || !(len(pf) > 0) || !(len(cross(unit(pi), unit(pf))) >= least_great_circle)) return out;
     D3 n = cross(pi, pf);
     double nn = len(n);
     if (!(nn > 0x1p-900) && len(pi) > 0 && len(pf) > 0) {  // (tiny or huge keys: the normal of their unit vectors)

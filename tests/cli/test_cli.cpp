@@ -405,6 +405,19 @@ TEST_CASE("spline and export say where the double run's branch is rounding's pic
     CHECK(plain.err.find("unreliable") == std::string::npos);
 }
 
+TEST_CASE("a free-roll segment along one ray in double is a limit of double (exit 12), not 'no interpolant'", "[cli]") {
+    // (the thirteenth red team's N3: a dolly whose node 0 carries float noise, 1e-16 off node 1's ray, with free
+    // rolls: exit 4 "no interpolant for any initial tangent and roll tried", where the keyed segment is proved)
+    const std::string f = source_dir() + "/tests/data/redteam/N3_free_roll_dolly.json";
+    for (const std::string& cmd : {"spline " + f, "certify " + f}) {
+        INFO(cmd);
+        const Result r = run(cmd);
+        CHECK(r.code == exit_double_limit);
+        CHECK(r.err.find("nodes[1].p: segment 0 (nodes 0 -> 1) runs along one ray from the object within 1e-12") != std::string::npos);
+        CHECK(r.err.find("no interpolant") == std::string::npos);
+    }
+}
+
 TEST_CASE("rmdf-verify --trust says that the signer is the required key", "[cli][verify][signature]") {
     // (a new user found the output the same with and without --trust)
     const std::string dir = std::string(RMDF_TEST_TMP) + "/trust" + std::to_string(getpid());

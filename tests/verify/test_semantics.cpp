@@ -656,6 +656,29 @@ TEST_CASE("semantics: a spline's shape is scale-free, a forged length of a small
     }
 }
 
+TEST_CASE("semantics: keys 1e-8 rad apart: the great circle is their angle, and no ratio or plane that their rounding decides", "[semantics]") {
+    // (the fourteenth red team's A1: Example 1's first key and (2, 1e-8, sqrt(3) 1e-8), the same frame: the checked
+    // shape said great_circle 0 (acos of a cosine within an ulp of 1) and sweep_over_great_circle 0, true 1.23)
+    const json c = api::certify(text_of("tests/data/redteam/A1_spline_keys_1e-8_apart.json"), api::Options{}).certificate;
+    REQUIRE(verify_certificate(c.dump()).ok());
+    const json& sh = c["annotations"]["shape"];
+    REQUIRE(sh.is_object());
+    // the angle between (3, 0, 0) and (2, 1e-8, sqrt(3) 1e-8): atan(|(1e-8, sqrt(3) 1e-8)| / 2) = atan(1e-8)
+    CHECK(std::abs(sh["great_circle"].get<double>() - std::atan(1e-8)) < 1e-22);
+    CHECK(sh["sweep_over_great_circle"].is_null());
+    CHECK(c["annotations"]["segments"][0]["deviations"].empty());
+    // a forger's ratio or deviation is refused
+    json forged = c;
+    forged["annotations"]["shape"]["sweep_over_great_circle"] = 0.0;
+    Verification v = verify_certificate(reseal_plain(to_jv(forged)));
+    CHECK(v.status == Verification::Status::invalid);
+    CHECK((!v.failures.empty() && v.failures.front().find("sweep_over_great_circle") != std::string::npos));
+    forged = c;
+    forged["annotations"]["segments"][0]["deviations"] = json::array({0.0});
+    v = verify_certificate(reseal_plain(to_jv(forged)));
+    CHECK(v.status == Verification::Status::invalid);
+}
+
 TEST_CASE("semantics: a double is the number it denotes: another writer's text of the same doubles keeps the digests, another double does not",
           "[semantics]") {
     // Python writes -0.002489552872116868 where nlohmann wrote -0.0024895528721168682 (the same double):

@@ -23,6 +23,9 @@ struct Double_limit : std::runtime_error {
     Double_limit(std::string field_, const std::string& msg)
         : std::runtime_error(utf8_clean(field_ + ": " + msg + "; --arith mpfr, --arith interval and rmdf certify compute it")),
           field(utf8_clean(field_)) {}
+    /// With its own remedy (where the other arithmetics do not apply: a choice made in double).
+    Double_limit(std::string field_, const std::string& msg, const std::string& remedy)
+        : std::runtime_error(utf8_clean(field_ + ": " + msg + "; " + remedy)), field(utf8_clean(field_)) {}
     std::string field;
 };
 

@@ -8,7 +8,8 @@
 //   piece halved until its halves agree with it to 1e-12 of the whole); horizon_tilt (the largest
 //   angle between u and the plane z = 0) and lowest_z: at t = q/64, q = 0..64, and those 2^-m, then
 //   a golden-section search between the neighbours of each sample that is a local extreme of them
-//   (at most 32 a curve); chord, great_circle: of the keys (the nodes' p); deviation of a curve:
+//   (at most 32 a curve); chord, great_circle: of the keys (the nodes' p; each angle atan2(|a x b|, a . b));
+//   sweep_over_great_circle null when great_circle < 1e-6 (the keys' rounding decides it); deviation of a curve:
 //   max |o(t) . n| the same way from the 65 samples q/64, n the unit normal of the plane of its
 //   segment's p_i, p_f (the great circle, section 5).  An extreme narrower than the samples'
 //   spacing, with no local extreme of the samples beside it, can still be missed.
@@ -34,7 +35,8 @@ inline constexpr double shape_tolerance = 1e-9;
 Jv shape_measures(const Jv& witness_segments, const std::vector<std::array<double, 3>>& keys);
 
 /// The great-circle deviation of each curve of a segment's witness ({"curves": [...]}), p_i and p_f
-/// the segment's end points: an array of numbers (empty when p_i, p_f are parallel).
+/// the segment's end points: an array of numbers (empty when the directions of p_i, p_f are within
+/// 1e-6 rad of the same or of the opposite: no plane their doubles fix).
 Jv deviations(const Jv& witness_segment, const std::array<double, 3>& p_i, const std::array<double, 3>& p_f);
 
 /// The number a measure holds (nlohmann's shortest text of a double), for both sides.
