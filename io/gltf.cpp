@@ -5,6 +5,7 @@
 // File access is ours, not tinygltf's default: its default ExpandFilePath runs wordexp() on
 // URIs from the file (shell expansion), so a buffer URI is only ever a relative path inside
 // the file's directory, read with a size limit.
+#include <string_view>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -69,6 +70,48 @@ std::string one_line(std::string s) {
     return s;
 }
 
+/// The JSON values a glTF's JSON may hold: tinygltf reads it as a document of about 100 bytes a value
+/// (the fourteenth red team's T4: 21 million empty arrays in an ignored "extras", a 63 MB .gltf, took 2 GB
+/// and aborted under a 1 GB limit); a scene of 100,000 nodes holds about 2 million.
+constexpr std::size_t max_gltf_json_values = std::size_t(1) << 22;
+
+/// Counts the values of a JSON text without keeping them, up to max_gltf_json_values.
+struct Value_count : nlohmann::json_sax<nlohmann::json> {
+    std::size_t n = 0;
+    bool more() { return ++n <= max_gltf_json_values; }
+    bool null() override { return more(); }
+    bool boolean(bool) override { return more(); }
+    bool number_integer(number_integer_t) override { return more(); }
+    bool number_unsigned(number_unsigned_t) override { return more(); }
+    bool number_float(number_float_t, const string_t&) override { return more(); }
+    bool string(string_t&) override { return more(); }
+    bool binary(binary_t&) override { return more(); }
+    bool start_object(std::size_t) override { return more(); }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return more(); }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }  // (tinygltf says why)
+};
+
+/// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) holds more than max_gltf_json_values values.
+void check_json_size(const std::string& bytes, bool glb) {
+    std::string_view text(bytes);
+    if (glb) {
+        if (bytes.size() < 20 || bytes.compare(16, 4, "JSON") != 0) return;  // (tinygltf refuses it)
+        const auto u = [&](std::size_t at) { return static_cast<std::size_t>(static_cast<unsigned char>(bytes[at])); };
+        const std::size_t len = u(12) | u(13) << 8 | u(14) << 16 | u(15) << 24;
+        if (len > bytes.size() - 20) return;
+        text = text.substr(20, len);
+    }
+    Value_count c;
+    nlohmann::json::sax_parse(text.begin(), text.end(), &c, nlohmann::json::input_format_t::json, false);
+    if (c.n > max_gltf_json_values)
+        throw Input_error(glb ? "glb" : "gltf", "its JSON holds more than " + std::to_string(max_gltf_json_values) +
+                                                    " values (nodes, accessors, extras ...): more than a camera's scene needs; "
+                                                    "export the camera's part of the scene");
+}
+
 tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
     tinygltf::TinyGLTF loader;
     std::string dir = base_dir;
@@ -79,6 +122,7 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
     std::string err, warn;
     if (bytes.size() > 0xffffffffu) throw Input_error("gltf", "file larger than 4 GiB");
     const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    check_json_size(bytes, glb);
     const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                       static_cast<unsigned>(bytes.size()), dir)
                         : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), dir);
@@ -225,7 +269,16 @@ std::vector<int> parents_of(const tinygltf::Model& m) {
     std::vector<int> parent(m.nodes.size(), -1);
     for (std::size_t k = 0; k < m.nodes.size(); ++k)
         for (int c : m.nodes[k].children)
-            if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) parent[static_cast<std::size_t>(c)] = static_cast<int>(k);
+            if (c >= 0 && static_cast<std::size_t>(c) < m.nodes.size()) {
+                // (glTF 2.0, 3.5.3: the node hierarchy is a set of disjoint trees; a node of two parents was measured
+                // through whichever came last, the fourteenth red team's T1)
+                int& p = parent[static_cast<std::size_t>(c)];
+                if (p >= 0 && p != static_cast<int>(k))
+                    throw Input_error("gltf.nodes[" + std::to_string(c) + "]", "is a child of nodes " + std::to_string(p) + " and " +
+                                                                                   std::to_string(k) +
+                                                                                   ": a glTF node has at most one parent (glTF 2.0, 3.5.3)");
+                p = static_cast<int>(k);
+            }
     return parent;
 }
 
@@ -370,36 +423,75 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     if (times.size() > max_track_samples)
         throw Input_error("gltf.animations", "holds " + std::to_string(times.size()) + " sample times: at most " + std::to_string(max_track_samples) +
                                                  " (11.5 hours at 24 fps); audit it in parts");
-    std::vector<Track_sample> s;
-    s.reserve(times.size());
-    auto world_of = [&](const std::vector<int>& nodes, double t) {
-        M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    // each node of a chain once: its channels, or its fixed local transform (a node no channel moves)
+    struct Link {
+        int n;
+        const Channel *r = nullptr, *t = nullptr, *sc = nullptr;
+        M4 fixed{};
+    };
+    auto links_of = [&](const std::vector<int>& nodes) {
+        std::vector<Link> out;
         for (int n : nodes) {
             const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
             check_node_arrays(node, n);
-            M4 local;
+            Link l{n};
+            auto find = [&](const char* path) -> const Channel* {
+                const auto it = channels.find({n, path});
+                return it == channels.end() ? nullptr : &it->second;
+            };
+            l.r = find("rotation"), l.t = find("translation"), l.sc = find("scale");
+            const bool animated = l.r || l.t || l.sc;
             if (node.matrix.size() == 16) {
-                if (channels.count({n, "translation"}) || channels.count({n, "rotation"}) || channels.count({n, "scale"}))
-                    throw Input_error("gltf.nodes[" + std::to_string(n) + "]", "an animated node must not have a matrix (glTF 2.0, 5.25)");
-                std::copy(node.matrix.begin(), node.matrix.end(), local.begin());
-            } else {
-                auto get = [&](const char* path, const std::vector<double>& still, std::vector<double> dflt) {
-                    const auto it = channels.find({n, path});
-                    if (it != channels.end()) return it->second.at(t);
-                    return still.empty() ? dflt : still;
-                };
-                std::vector<double> r = get("rotation", node.rotation, {0, 0, 0, 1});
+                if (animated) throw Input_error("gltf.nodes[" + std::to_string(n) + "]", "an animated node must not have a matrix (glTF 2.0, 5.25)");
+                std::copy(node.matrix.begin(), node.matrix.end(), l.fixed.begin());
+            } else if (!animated) {
+                std::vector<double> r = node.rotation.empty() ? std::vector<double>{0, 0, 0, 1} : node.rotation;
                 const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
                 if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(n) + "].rotation", "is not a rotation (zero quaternion)");
                 for (double& x : r) x /= rn;
-                local = trs(get("translation", node.translation, {0, 0, 0}), r, get("scale", node.scale, {1, 1, 1}));
+                l.fixed = trs(node.translation.empty() ? std::vector<double>{0, 0, 0} : node.translation, r,
+                              node.scale.empty() ? std::vector<double>{1, 1, 1} : node.scale);
             }
-            world = mul(world, local);
+            out.push_back(l);
+        }
+        return out;
+    };
+    const std::vector<Link> links = links_of(chain), tlinks = links_of(tchain);
+    // (the work: every sample composes each animated node of the chains; 1M samples through 64 animated
+    // parents took 20 s, the fourteenth red team's T3)
+    std::size_t animated = 0;
+    for (const std::vector<Link>* ls : {&links, &tlinks})
+        for (const Link& l : *ls) animated += l.r || l.t || l.sc;
+    if (static_cast<double>(animated) * static_cast<double>(times.size()) > static_cast<double>(max_track_transforms))
+        throw Input_error("gltf.animations", std::to_string(times.size()) + " sample times through " + std::to_string(animated) +
+                                                 " animated nodes (the camera's and the target's parents) are " +
+                                                 std::to_string(animated * times.size()) + " node transforms: at most " +
+                                                 std::to_string(max_track_transforms) +
+                                                 " (a few seconds); bake the camera's animation onto one node, or audit the track in parts");
+    std::vector<Track_sample> s;
+    s.reserve(times.size());
+    auto world_of = [&](const std::vector<Link>& ls, double t) {
+        M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+        for (const Link& l : ls) {
+            if (!(l.r || l.t || l.sc)) {
+                world = mul(world, l.fixed);
+                continue;
+            }
+            const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(l.n)];
+            auto get = [&](const Channel* c, const std::vector<double>& still, std::vector<double> dflt) {
+                if (c) return c->at(t);
+                return still.empty() ? dflt : still;
+            };
+            std::vector<double> r = get(l.r, node.rotation, {0, 0, 0, 1});
+            const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+            if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(l.n) + "].rotation", "is not a rotation (zero quaternion)");
+            for (double& x : r) x /= rn;
+            world = mul(world, trs(get(l.t, node.translation, {0, 0, 0}), r, get(l.sc, node.scale, {1, 1, 1})));
         }
         return world;
     };
     for (double t : times) {
-        const M4 world = world_of(chain, t);
+        const M4 world = world_of(links, t);
         // the camera's world orientation: the columns of the upper 3x3, scale removed
         V col[3];
         for (int c = 0; c < 3; ++c) {
@@ -418,7 +510,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                               "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
         s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2]), std::nullopt});
         if (!tchain.empty()) {
-            const M4 tw = world_of(tchain, t);
+            const M4 tw = world_of(tlinks, t);
             s.back().target = V(tw[12], tw[13], tw[14]);
         }
     }

@@ -30,6 +30,125 @@ double num(const json& j, const std::string& f) {
 /// Signed angle from a to b about the unit axis n (a, b orthogonal to n).
 double angle_about(const V& a, const V& b, const V& n) { return std::atan2(dot(cross(a, b), n), dot(a, b)); }
 
+/// A JSON track read as it is parsed, with no document in memory (the fourteenth red team's T4: a
+/// 63 MB track whose ignored member held 21 million empty arrays took 2 GB as a document, and its
+/// 1 M samples alone 1 GB): {"samples": [{"t": T, "position": [x, y, z], "rotation": [w, x, y, z]}, ...]},
+/// other members of the top object skipped unread (numbers may be strings, as num() reads them).
+class Track_sax : public nlohmann::json_sax<json> {
+public:
+    std::vector<Track_sample> samples;
+    std::string error, field;  ///< (the first failure: its field and cause)
+    bool seen_samples = false;
+
+    bool null() override { return scalar(nullptr); }
+    bool boolean(bool) override { return scalar(nullptr); }
+    bool number_integer(number_integer_t v) override { return number(static_cast<double>(v), nullptr); }
+    bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v), nullptr); }
+    bool number_float(number_float_t v, const string_t&) override { return number(v, nullptr); }
+    bool string(string_t& x) override { return number(0, &x); }
+    bool binary(binary_t&) override { return fail("track", "binary values are not JSON"); }
+    bool start_object(std::size_t) override {
+        if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return ++skip_, ++depth_, true;
+        if (depth_ == 0) return ++depth_, true;
+        if (depth_ == 2 && in_samples_) {  // a sample
+            sample_ = Track_sample{};
+            have_ = 0;
+            ++depth_;
+            return true;
+        }
+        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected a number");
+    }
+    bool key(string_t& k) override {
+        if (skip_ > 0) return true;
+        key_ = k;
+        if (depth_ == 1 && k == "samples") {
+            if (seen_samples) return fail("samples", "given twice");
+            seen_samples = true;
+        }
+        if (depth_ == 3 && k != "t" && k != "position" && k != "rotation")
+            return fail(sample_field(), "holds \"" + utf8_prefix(k, 40) + "\": expected only t, position and rotation");
+        return true;
+    }
+    bool end_object() override {
+        --depth_;
+        if (skip_ > 0) return --skip_, true;
+        if (depth_ == 2) {
+            if (have_ != 7) return fail(sample_field(), "expected {\"t\", \"position\": [x, y, z], \"rotation\": [w, x, y, z]}");
+            if (samples.size() >= max_track_samples)
+                return fail("track", "holds more than " + std::to_string(max_track_samples) + " samples (11.5 hours at 24 fps); audit it in parts");
+            samples.push_back(sample_);
+        }
+        return true;
+    }
+    bool start_array(std::size_t) override {
+        if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return ++skip_, ++depth_, true;
+        if (depth_ == 1) return in_samples_ = true, ++depth_, true;
+        if (depth_ == 3 && (key_ == "position" || key_ == "rotation")) {
+            if (have_ & (key_ == "position" ? 2 : 4)) return fail(sample_field() + "." + key_, "given twice");
+            count_ = 0;
+            ++depth_;
+            return true;
+        }
+        return fail(depth_ == 0 ? std::string("track") : where(), depth_ == 0 ? "expected an object {\"samples\": [...]}" : "expected a number");
+    }
+    bool end_array() override {
+        --depth_;
+        if (skip_ > 0) return --skip_, true;
+        if (depth_ == 1) return in_samples_ = false, true;
+        if (depth_ == 3) {
+            const bool pos = key_ == "position";
+            if (count_ != (pos ? 3 : 4)) return fail(sample_field() + "." + key_, pos ? "expected [x, y, z]" : "expected [w, x, y, z]");
+            have_ |= pos ? 2 : 4;
+        }
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
+        if (error.empty()) field = "json", error = ex.what();
+        return false;
+    }
+
+private:
+    int depth_ = 0, skip_ = 0, have_ = 0, count_ = 0;
+    bool in_samples_ = false;
+    std::string key_;
+    Track_sample sample_{};
+
+    bool fail(const std::string& f, const std::string& why) {
+        if (error.empty()) field = f, error = why;
+        return false;
+    }
+    std::string sample_field() const { return "track sample " + std::to_string(samples.size()); }
+    std::string where() const { return depth_ >= 2 ? sample_field() : std::string("samples"); }
+    bool scalar(std::nullptr_t) {
+        if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return true;
+        if (depth_ == 0) return fail("track", "expected an object {\"samples\": [...]}");
+        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected a number");
+    }
+    bool number(double v, const string_t* text) {
+        if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return true;
+        if (depth_ == 0) return fail("track", "expected an object {\"samples\": [...]}");
+        if (depth_ == 3 && key_ == "t") {
+            if (have_ & 1) return fail(sample_field() + ".t", "given twice");
+            sample_.t = text ? num(json(*text), sample_field() + ".t") : v;
+            if (!std::isfinite(sample_.t)) return fail(sample_field() + ".t", "expected a finite number");
+            have_ |= 1;
+            return true;
+        }
+        if (depth_ == 4) {
+            const bool pos = key_ == "position";
+            const std::string f = sample_field() + "." + key_;
+            if (count_ >= (pos ? 3 : 4)) return fail(f, pos ? "expected [x, y, z]" : "expected [w, x, y, z]");
+            const double x = text ? num(json(*text), f) : v;
+            if (!std::isfinite(x)) return fail(f, "expected a finite number");
+            if (pos) sample_.position[count_] = x;
+            else sample_.rotation[count_] = x;
+            ++count_;
+            return true;
+        }
+        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected {\"t\", \"position\", \"rotation\"}");
+    }
+};
+
 }  // namespace
 
 std::vector<Track_sample> read_track(const std::string& text, const std::string& format, const std::string& camera, const std::string& base_dir,
@@ -62,22 +181,15 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
             s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7]), std::nullopt});
         }
     } else if (format == "json") {
-        const json j = parse_json_keeping_numbers(text);
-        if (!j.contains("samples") || !j["samples"].is_array())
+        if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+            throw Input_error("json", "byte " + std::to_string(nul) + " is NUL: JSON text holds no NUL byte");
+        Track_sax sax;
+        if (!json::sax_parse(text, &sax) || !sax.error.empty())
+            throw Input_error(sax.field.empty() ? "json" : sax.field,
+                              sax.field == "json" || sax.field.empty() ? json_syntax_error(text, sax.error) : sax.error);
+        if (!sax.seen_samples)
             throw Input_error("samples", "missing: not a JSON track (expected {\"samples\": [{\"t\", \"position\", \"rotation\"}, ...]})");
-        for (std::size_t k = 0; k < j["samples"].size(); ++k) {
-            const json& x = j["samples"][k];
-            const std::string f = "track sample " + std::to_string(k);
-            if (!x.is_object() || !x.contains("t") || !x.contains("position") || !x.contains("rotation"))
-                throw Input_error(f, "expected {\"t\", \"position\": [x, y, z], \"rotation\": [w, x, y, z]}");
-            const json& p = x["position"];
-            const json& r = x["rotation"];
-            if (!p.is_array() || p.size() != 3) throw Input_error(f + ".position", "expected [x, y, z]");
-            if (!r.is_array() || r.size() != 4) throw Input_error(f + ".rotation", "expected [w, x, y, z]");
-            s.push_back({num(x["t"], f + ".t"), V(num(p[0], f + ".position"), num(p[1], f + ".position"), num(p[2], f + ".position")),
-                         Q(num(r[0], f + ".rotation"), num(r[1], f + ".rotation"), num(r[2], f + ".rotation"), num(r[3], f + ".rotation")),
-                         std::nullopt});
-        }
+        s = std::move(sax.samples);
     } else {
         s = read_gltf_track(text, base_dir, camera, target_node, warnings);
     }

@@ -453,3 +453,16 @@ TEST_CASE("a point's miss is held to its own distance: a curve 50% off the neare
     REQUIRE_FALSE(v.failures.empty());
     CHECK(v.failures[0].find("position_1") != std::string::npos);
 }
+
+TEST_CASE("audit-track: a glTF node of two parents is refused, naming it (the measure depended on the nodes' order)", "[track]") {
+    // (the fourteenth red team's T1: the camera node listed as a child of two nodes was measured through the last,
+    // 0.748 or 3.150 rad of excess roll as the parents were ordered)
+    const std::string g = read_file_limited(source_dir() + "/tests/data/redteam/T1_gltf_camera_with_two_parents.gltf");
+    try {
+        read_track(g, "gltf");
+        FAIL("a node of two parents was read");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "gltf.nodes[0]");
+        CHECK(std::string(e.what()).find("at most one parent") != std::string::npos);
+    }
+}

@@ -315,3 +315,105 @@ TEST_CASE("resources: hostile inputs end within 5 s and 1 GB in the certifier, w
         CHECK(s < bound() + 0.5);
     }
 }
+
+namespace {
+/// RFC 4648 base64 of bytes (a glTF's data URI).
+std::string base64(const std::string& in) {
+    static const char* const abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::size_t k = 0;
+    for (; k + 2 < in.size(); k += 3) {
+        const unsigned v =
+            static_cast<unsigned char>(in[k]) << 16 | static_cast<unsigned char>(in[k + 1]) << 8 | static_cast<unsigned char>(in[k + 2]);
+        out += {abc[v >> 18], abc[(v >> 12) & 63], abc[(v >> 6) & 63], abc[v & 63]};
+    }
+    if (k + 1 == in.size()) {
+        const unsigned v = static_cast<unsigned char>(in[k]) << 16;
+        out += {abc[v >> 18], abc[(v >> 12) & 63], '=', '='};
+    } else if (k + 2 == in.size()) {
+        const unsigned v = static_cast<unsigned char>(in[k]) << 16 | static_cast<unsigned char>(in[k + 1]) << 8;
+        out += {abc[v >> 18], abc[(v >> 12) & 63], abc[(v >> 6) & 63], '='};
+    }
+    return out;
+}
+}  // namespace
+
+TEST_CASE("resources: camera tracks that would take 2 GB or 20 s of rmdf audit-track end within 5 s and 1 GB", "[resources]") {
+    // the fourteenth outside red team's T4 and T3
+    const std::string dir = RMDF_TEST_TMP;
+    double s = 0;
+    // T4: a JSON track of 3 samples and an ignored member of 21 million empty arrays (63 MB, under the 64 MiB limit):
+    // 2 GB as a document, now read as it is parsed -- audited
+    {
+        std::string t = R"({"samples": [{"t": 0, "position": [0, 0, 5], "rotation": [1, 0, 0, 0]},)"
+                        R"({"t": 1, "position": [0, 0.1, 5], "rotation": [0.99999, -0.00999983, 0, 0]},)"
+                        R"({"t": 2, "position": [0, 0.2, 5], "rotation": [0.9999200, -0.0199973, 0, 0]}], "pad": [)";
+        t.reserve(t.size() + 3 * 21000000);
+        for (int k = 0; k < 21000000; ++k) t += k ? ",[]" : "[]";
+        t += "]}";
+        write(dir + "/padded_track.json", t);
+        const int code = limited(std::string(RMDF_BINARY) + " audit-track " + dir + "/padded_track.json --json", s);
+        INFO("exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 0);
+        CHECK(s < bound());
+    }
+    // T4 as a glTF: the same padding in its "extras" is refused (tinygltf reads a document), exit 3
+    {
+        REQUIRE(limited(std::string(RMDF_BINARY) + " export " + source_dir() + "/examples/orbit_keyed.json --format gltf -o " + dir + "/orbit.gltf",
+                        s) == 0);
+        std::ifstream f(dir + "/orbit.gltf");
+        std::string g((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+        REQUIRE(g.rfind('}') != std::string::npos);
+        g.erase(g.rfind('}'));
+        g += R"(, "extras": [)";
+        for (int k = 0; k < 21000000; ++k) g += k ? ",[]" : "[]";
+        g += "]}";
+        write(dir + "/padded.gltf", g);
+        const int code = limited(std::string(RMDF_BINARY) + " audit-track " + dir + "/padded.gltf --json", s);
+        INFO("exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 3);
+        CHECK(s < bound());
+    }
+    // T3: a camera 64 nodes deep, each of its 63 parents moved by a CUBICSPLINE translation channel of 200 keys at
+    // times of its own: about 140,000 samples through 63 animated nodes, 8.8 M transforms -- refused at once, exit 3
+    {
+        const int K = 200, depth = 64;
+        std::string buffer, values, views, accessors, channels, samplers, nodes;
+        for (int k = 0; k < K; ++k)
+            for (int part = 0; part < 3; ++part)
+                for (int c = 0; c < 3; ++c) {
+                    const float v = part == 1 ? (c == 0 ? 0.01f * static_cast<float>(k % 7) : (c == 2 ? 0.1f : 0.0f)) : 0.0f;
+                    values.append(reinterpret_cast<const char*>(&v), 4);
+                }
+        buffer = values;
+        views = R"({"buffer": 0, "byteLength": )" + std::to_string(values.size()) + "}";
+        accessors = R"({"bufferView": 0, "componentType": 5126, "count": )" + std::to_string(3 * K) + R"(, "type": "VEC3"})";
+        for (int n = 0; n < depth; ++n) {
+            nodes += std::string(n ? "," : "") + "{" + (n + 1 < depth ? "\"children\": [" + std::to_string(n + 1) + "]" : "\"camera\": 0") + "}";
+            if (n + 1 == depth) break;
+            std::string times;
+            for (int k = 0; k < K; ++k) {
+                const float t = (static_cast<float>(k) + static_cast<float>(n) / 64.0f) / 24.0f;
+                times.append(reinterpret_cast<const char*>(&t), 4);
+            }
+            views += R"(, {"buffer": 0, "byteOffset": )" + std::to_string(buffer.size()) + R"(, "byteLength": )" + std::to_string(times.size()) + "}";
+            buffer += times;
+            accessors += R"(, {"bufferView": )" + std::to_string(n + 1) + R"(, "componentType": 5126, "count": )" + std::to_string(K) +
+                         R"(, "type": "SCALAR", "min": [)" + std::to_string(n / 64.0 / 24.0) + "], \"max\": [" +
+                         std::to_string((K - 1 + n / 64.0) / 24.0) + "]}";
+            channels += std::string(n ? "," : "") + "{\"sampler\": " + std::to_string(n) + ", \"target\": {\"node\": " + std::to_string(n) +
+                        ", \"path\": \"translation\"}}";
+            samplers += std::string(n ? "," : "") + "{\"input\": " + std::to_string(n + 1) + R"(, "output": 0, "interpolation": "CUBICSPLINE"})";
+        }
+        const std::string g = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [)" + nodes +
+                              R"(], "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}}], "buffers": [{"byteLength": )" +
+                              std::to_string(buffer.size()) + R"(, "uri": "data:application/octet-stream;base64,)" + base64(buffer) +
+                              R"("}], "bufferViews": [)" + views + "], \"accessors\": [" + accessors + "], \"animations\": [{\"channels\": [" +
+                              channels + "], \"samplers\": [" + samplers + "]}]}";
+        write(dir + "/deep.gltf", g);
+        const int code = limited(std::string(RMDF_BINARY) + " audit-track " + dir + "/deep.gltf --json", s);
+        INFO("exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 3);
+        CHECK(s < bound());
+    }
+}

@@ -38,6 +38,9 @@ inline constexpr std::size_t max_track_bytes = std::size_t(64) << 20;
 inline constexpr std::size_t max_track_samples = 1000000;
 /// The deepest node a glTF track's camera or target may be (each sample composes the chain from the root).
 inline constexpr std::size_t max_track_depth = 64;
+/// The node transforms a glTF track's samples may compose: sample times times the animated nodes of the
+/// camera's and the target's chains (8 animated parents through 1M samples; about 2 s).
+inline constexpr std::size_t max_track_transforms = std::size_t(1) << 23;
 
 /// Reads a track: "csv" (t,x,y,z,qw,qx,qy,qz, a header line), "json"
 /// ({"samples": [{"t", "position": [x,y,z], "rotation": [w,x,y,z]}]}), or "gltf" (read_gltf_track:
