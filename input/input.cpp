@@ -23,6 +23,9 @@ using json = nlohmann::json;
 class Literal_dom : public nlohmann::json_sax<json> {
 public:
     static constexpr std::size_t max_depth = 64;
+    /// (a document of about 100 bytes a value: 21 million empty arrays in 63 MB took 2 GB, the fourteenth
+    /// red team's T4; the inputs rmdf reads this way hold thousands)
+    static constexpr std::size_t max_values = std::size_t(1) << 22;
     json root;
     std::string error;
 
@@ -67,9 +70,15 @@ public:
 
 private:
     bool value(json v) {
+        if (++values_ > max_values) return too_many();
         insert(std::move(v));
         return true;
     }
+    bool too_many() {
+        error = "more than " + std::to_string(max_values) + " JSON values: more than any input rmdf reads holds";
+        return false;
+    }
+    std::size_t values_ = 0;
     json* insert(json v) {
         if (stack_.empty()) {
             root = std::move(v);
@@ -84,6 +93,7 @@ private:
         return &(*top)[key_];
     }
     bool open(json v) {
+        if (++values_ > max_values) return too_many();
         if (stack_.size() >= max_depth) {
             error = "JSON nested deeper than " + std::to_string(max_depth);
             return false;

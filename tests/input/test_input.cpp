@@ -96,3 +96,21 @@ TEST_CASE("JSON numbers keep their literal text", "[input]") {
     CHECK_THROWS_AS(parse_json_keeping_numbers(R"({"a": 1, "a": 2})"), Input_error);
     CHECK_THROWS_AS(parse_json_keeping_numbers(R"({"a": )"), Input_error);
 }
+
+TEST_CASE("a JSON text of more than 2^22 values is refused before it is held (a document of about 100 bytes a value)", "[input]") {
+    // (the fourteenth red team's T4: 21 million empty arrays took 2 GB as a document)
+    std::string t = "{\"pad\": [";
+    for (int k = 0; k < (1 << 22) + 8; ++k) t += k ? ",[]" : "[]";
+    t += "]}";
+    try {
+        parse_json_keeping_numbers(t);
+        FAIL("4 million values were read");
+    } catch (const Input_error& e) {
+        CHECK(e.field == "json");
+        CHECK(std::string(e.what()).find("more than 4194304 JSON values") != std::string::npos);
+    }
+    // a text of a thousand values reads
+    std::string small = "{\"pad\": [";
+    for (int k = 0; k < 1000; ++k) small += k ? ",[]" : "[]";
+    CHECK(parse_json_keeping_numbers(small + "]}")["pad"].size() == 1000);
+}
