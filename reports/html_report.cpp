@@ -596,10 +596,28 @@ std::string case_section(const Jv& claims) {
 
 /// annotations.double_agreement (an annotation: where the plain double run disagreed with the
 /// certified interpolants; no part of any verdict)
+/// One disagreement of the double run as a line ("degree k of rho (branch B): certified 13, double 12"), as
+/// rmdf certify prints it: what differs, with its subject, then the certified and the double value.
+std::string disagreement_text(const Jv& d) {
+    auto text = [](const Jv& x) { return x.is(Jv::Kind::string) ? x.text : canonical(x); };
+    std::string what, certified, dbl;
+    bool sign = false;
+    for (const auto& m : d.members) {
+        if (m.first == "certified" || m.first == "certified_sign") certified = text(m.second), sign = sign || m.first == "certified_sign";
+        else if (m.first == "double" || m.first == "double_sign") dbl = text(m.second);
+        else {
+            const std::string v = text(m.second);
+            what += (what.empty() ? "" : ", ") + m.first + (v == "A" || v == "B" ? " (branch " + v + ")" : " " + v);
+        }
+    }
+    if (certified.empty() && dbl.empty()) return what;
+    return what + ": certified " + (sign ? "sign " : "") + certified + ", double " + (sign ? "sign " : "") + dbl;
+}
+
 std::string disagreements(const Jv& agreement) {
     if (!agreement.is(Jv::Kind::object)) return "<p>Not compared: the certificate records no double run to compare.</p>\n";
     std::string h;
-    for (const Jv& d : at(at(agreement, "evidence"), "disagreements").items) h += "<li>" + esc(canonical(d)) + "</li>\n";
+    for (const Jv& d : at(at(agreement, "evidence"), "disagreements").items) h += "<li>" + esc(disagreement_text(d)) + "</li>\n";
     const std::string head =
         "<p>An annotation, no part of the verdict, derived by the checker from the double run the certificate records (a record of "
         "what a plain double implementation computed: the checker does not run it again): " +
@@ -622,13 +640,15 @@ std::string checker_section(const Verification& v) {
     return h + "</ul>\n";
 }
 
-std::string annotations_section(const Jv& ann) {
+/// A segment's annotations; `toolkit` the certificate's own (annotations.toolkit: a spline's and an audit's are
+/// at the top, not in each segment's or the reference's).
+std::string annotations_section(const Jv& ann, const Jv& toolkit) {
     std::string h =
         "<p><b>Annotations</b>: what the certifier wrote beside the claims; no verdict above rests on them. The double run's "
         "k, A and W are a record of what it computed, not proved (the checker derives the residual of (12) and the bound of "
         "sup |u' &middot; v| from that A and requires them equal); each enclosure of the true values is checked to contain "
         "the checker's own; the stages are read, not used; the toolkit that wrote the certificate: ";
-    h += esc(str(at(at(ann, "toolkit"), "name"))) + " " + esc(str(at(at(ann, "toolkit"), "version"))) + ".</p>\n";
+    h += esc(str(at(toolkit, "name"))) + " " + esc(str(at(toolkit, "version"))) + ".</p>\n";
     const Jv& dr = at(ann, "double_run");
     if (dr.is(Jv::Kind::object)) {
         h += "<p>The double run: " +
@@ -649,7 +669,7 @@ const char* style =
     "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;padding:0 1.5em;color:#222}table{border-collapse:collapse}"
     "td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}.proved{color:#1e8449;font-weight:bold}"
     ".refuted{color:#c0392b;font-weight:bold}.undecided{color:#b9770e;font-weight:bold}figure{display:inline-block;margin:8px}"
-    "figcaption{max-width:400px;font-size:13px}pre{background:#f4f4f4;padding:8px;white-space:pre-wrap}</style>";
+    "figcaption{max-width:400px;font-size:13px}pre{background:#f4f4f4;padding:8px;white-space:pre-wrap;overflow-wrap:anywhere}</style>";
 
 std::string segment_body(const Jv& cert) {
     std::string h = "<h2>Claims</h2>\n" + claims_table(at(cert, "claims"));
@@ -683,6 +703,36 @@ std::string motion_section(const Jv& choice, const Jv& shape) {
                   num("below_lowest_key") > 0 ? ("dips " + std::to_string(num("below_lowest_key")).substr(0, 6) + " below the lowest key").c_str()
                                               : "never below the lowest key");
     return h + line;
+}
+
+/// A report's HTML sentence as plain text (the Markdown report's): tags dropped, the entities this file writes decoded.
+std::string plain_text(const std::string& h) {
+    std::string out;
+    for (std::size_t k = 0; k < h.size(); ++k) {
+        if (h[k] == '<') {
+            const std::size_t e = h.find('>', k);
+            if (e == std::string::npos) break;
+            if (h.compare(k, 4, "</p>") == 0) out += ' ';
+            k = e;
+            continue;
+        }
+        if (h[k] == '&') {
+            static const std::pair<const char*, const char*> entities[] = {{"&times;", "x"}, {"&deg;", " deg"}, {"&middot;", "."}, {"&mdash;", "--"},
+                                                                           {"&gt;", ">"},    {"&lt;", "<"},     {"&amp;", "&"}};
+            bool done = false;
+            for (const auto& en : entities)
+                if (h.compare(k, std::strlen(en.first), en.first) == 0) {
+                    out += en.second;
+                    k += std::strlen(en.first) - 1;
+                    done = true;
+                    break;
+                }
+            if (done) continue;
+        }
+        out += h[k] == '\n' ? ' ' : h[k];
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
 }
 
 std::string spline_body(const Jv& cert) {
@@ -785,13 +835,14 @@ std::string html_report(const std::string& text) {
     else h << segment_body(r.cert);
     h << data_section(r.cert);
     h << "<h2>Annotations</h2>\n";
+    const Jv& toolkit = at(at(r.cert, "annotations"), "toolkit");
     if (r.kind == "spline") {
         for (std::size_t j = 0; j < at(at(r.cert, "annotations"), "segments").items.size(); ++j)
-            h << "<h3>Segment " << j << "</h3>\n" << annotations_section(at(at(at(r.cert, "annotations"), "segments"), j));
+            h << "<h3>Segment " << j << "</h3>\n" << annotations_section(at(at(at(r.cert, "annotations"), "segments"), j), toolkit);
     } else if (r.kind == "audit") {
-        h << annotations_section(at(at(r.cert, "annotations"), "reference"));
+        h << annotations_section(at(at(r.cert, "annotations"), "reference"), toolkit);
     } else {
-        h << annotations_section(at(r.cert, "annotations"));
+        h << annotations_section(at(r.cert, "annotations"), toolkit);
     }
     h << "</body></html>\n";
     return h.str();
@@ -810,8 +861,7 @@ std::string markdown_text(const std::string& text, bool files, const std::string
         for (const char ch : x)
             out += ch == '|'                  ? std::string("\\|")
                    : ch == '\n' || ch == '\r' ? std::string(" ")
-                   : ch == '<'                ? std::string("&lt;")
-                   : ch == '>'                ? std::string("&gt;")
+                   : ch == '<'                ? std::string("&lt;")  // (no tag opens; '>' alone opens nothing in a cell)
                    : ch == '&'                ? std::string("&amp;")
                                               : std::string(1, ch);
         return out;
@@ -831,22 +881,28 @@ std::string markdown_text(const std::string& text, bool files, const std::string
             m << "| " << cell(str(at(c, "id"))) << " | " << cell(str(at(c, "verdict"))) << " | " << cell(str(at(c, "method"))) << " | "
               << cell(str(at(c, "statement"))) << " |\n";
     };
+    auto disagreed = [&](const Jv& ann, const std::string& heading) {
+        m << "\n" << heading << " (an annotation derived from the recorded double run; no part of the verdict)\n\n";
+        bool any = false;
+        for (const Jv& d : at(at(at(ann, "double_agreement"), "evidence"), "disagreements").items) {
+            m << "- " << cell(disagreement_text(d)) << "\n";
+            any = true;
+        }
+        if (!any) m << "Nowhere.\n";
+    };
     if (r.kind == "spline") {
         for (std::size_t j = 0; j < at(r.cert, "segments").items.size(); ++j) {
             m << "\n## Segment " << j << "\n";
             table(at(at(at(r.cert, "segments"), j), "claims"));
+            disagreed(at(at(at(r.cert, "annotations"), "segments"), j), "### Where the double run disagreed on segment " + std::to_string(j));
         }
         m << "\n## Joints\n";
         table(at(r.cert, "joints"));
+        m << "\n## The motion\n\n"
+          << cell(plain_text(motion_section(at(at(r.cert, "witness"), "choice"), at(at(r.cert, "annotations"), "shape")))) << "\n";
     } else {
         table(at(r.cert, "claims"));
-        m << "\n## Where the double run disagreed (an annotation derived from the recorded double run; no part of the verdict)\n\n";
-        bool any = false;
-        for (const Jv& d : at(at(at(at(r.cert, "annotations"), "double_agreement"), "evidence"), "disagreements").items) {
-            m << "- `` " << canonical(d) << " ``\n";  // (a double-backtick span: the text may hold one)
-            any = true;
-        }
-        if (!any) m << "Nowhere.\n";
+        disagreed(at(r.cert, "annotations"), "## Where the double run disagreed");
     }
     {
         // a fence longer than any run of backticks in the input (which would close a shorter one)
@@ -856,29 +912,39 @@ std::string markdown_text(const std::string& text, bool files, const std::string
         const std::string fence(std::max<std::size_t>(3, longest + 1), '`');
         m << "\n## Data\n\n" << fence << "json\n" << input << (input.empty() || input.back() != '\n' ? "\n" : "") << fence << "\n";
     }
+    // the figures: inline, or each <figure><svg>...</svg><figcaption>C</figcaption></figure> as a file and an
+    // image with C below it ("Figure 2a: ..." names the file stem.figure-2a.svg; another caption `name`)
+    auto emit = [&](const std::string& f, const std::string& name) {
+        if (!files) {
+            m << f;
+            return;
+        }
+        const std::string base = stem.substr(stem.find_last_of('/') == std::string::npos ? 0 : stem.find_last_of('/') + 1);
+        for (std::size_t at0 = f.find("<figure>"); at0 != std::string::npos; at0 = f.find("<figure>", at0 + 1)) {
+            const std::size_t s0 = f.find("<svg", at0), s1 = f.find("</svg>", at0), c0 = f.find("<figcaption>", at0),
+                              c1 = f.find("</figcaption>", at0);
+            if (s1 == std::string::npos || c1 == std::string::npos) break;
+            const std::string caption = f.substr(c0 + 12, c1 - c0 - 12);
+            const std::string number = caption.rfind("Figure ", 0) == 0 ? caption.substr(7, caption.find(':') - 7) : name;
+            const std::string file = ".figure-" + number + ".svg";
+            figures.emplace_back(stem + file, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.substr(s0, s1 + 6 - s0) + "\n");
+            m << "![Figure " << number << "](" << base << file << ")\n\n" << caption << "\n\n";
+        }
+    };
     if (r.kind == "segment") {
         m << "\n## Figures\n\n";
         int n = 0;
-        for (const Jv& c : at(at(r.cert, "witness"), "curves").items) {
-            const std::string f = curve_figures(curve(c, str(at(c, "branch"))), n);
-            if (!files) {
-                m << f;
-            } else {
-                // each <figure><svg>...</svg><figcaption>C</figcaption></figure> as a file and an image with C as its text
-                const std::string base = stem.substr(stem.find_last_of('/') == std::string::npos ? 0 : stem.find_last_of('/') + 1);
-                for (std::size_t at0 = f.find("<figure>"); at0 != std::string::npos; at0 = f.find("<figure>", at0 + 1)) {
-                    const std::size_t s0 = f.find("<svg", at0), s1 = f.find("</svg>", at0), c0 = f.find("<figcaption>", at0),
-                                      c1 = f.find("</figcaption>", at0);
-                    if (s1 == std::string::npos || c1 == std::string::npos) break;
-                    const std::string caption = f.substr(c0 + 12, c1 - c0 - 12);
-                    const std::string number = caption.substr(7, caption.find(':') - 7);  // ("Figure 2a: ...")
-                    const std::string name = ".figure-" + number + ".svg";
-                    figures.emplace_back(stem + name, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.substr(s0, s1 + 6 - s0) + "\n");
-                    m << "![Figure " << number << "](" << base << name << ")\n\n" << caption << "\n\n";
-                }
-            }
-            ++n;
+        for (const Jv& c : at(at(r.cert, "witness"), "curves").items) emit(curve_figures(curve(c, str(at(c, "branch"))), n++), "");
+    } else if (r.kind == "spline") {
+        std::vector<Curve> chosen;
+        const Jv& ws = at(at(r.cert, "witness"), "segments");
+        for (const Jv& w : ws.items) {
+            const long pick = std::strtol(str(at(w, "chosen")).c_str(), nullptr, 10);
+            const Jv& c = at(at(w, "curves"), static_cast<std::size_t>(std::max(0L, pick)));
+            if (c.is(Jv::Kind::object)) chosen.push_back(curve(c, str(at(c, "branch"))));
         }
+        m << "\n## Figure\n\n";
+        emit(spline_figure(chosen), "spline");
     }
     return m.str();
 }

@@ -96,7 +96,12 @@ def budget_value(src, path, name):
 
 
 def main():
-    build, src = sys.argv[1], sys.argv[2]
+    args = [a for a in sys.argv[1:] if a != "--markdown"]
+    if len(args) != 2 or any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print("usage: trusted_base.py BUILD_DIR SOURCE_DIR [--markdown]  (e.g. python3 scripts/trusted_base.py build . --markdown)",
+              file=sys.stderr if len(args) != 2 else sys.stdout)
+        sys.exit(0 if any(a in ("-h", "--help") for a in sys.argv[1:]) else 2)
+    build, src = args
     md = "--markdown" in sys.argv
     files = sources(build, src, objects(build))
     total = 0

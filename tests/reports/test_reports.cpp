@@ -214,11 +214,42 @@ TEST_CASE("the Markdown report writes a certificate's texts as text, and its tit
     CHECK(md.rfind("# rmdf certificate (segment): rejected by the checker\n", 0) == 0);
     CHECK(md.find("\n# Checked") == std::string::npos);
     CHECK(md.find("<b>") == std::string::npos);
-    CHECK(md.find("&lt;b&gt;injected&lt;/b&gt;") != std::string::npos);
+    CHECK(md.find("&lt;b>injected&lt;/b>") != std::string::npos);
     // the input's own fence of three backticks stays inside a longer one
     CHECK(md.find("\n````json\n") != std::string::npos);
     // every line of the claims table is a row
     const std::size_t t0 = md.find("| claim |"), t1 = md.find("\n\n", t0);
     std::istringstream rows(md.substr(t0, t1 - t0));
     for (std::string l; std::getline(rows, l);) CHECK(l.rfind("| ", 0) == 0);
+}
+
+TEST_CASE("a spline's and an audit's HTML report name the toolkit that wrote them (annotations.toolkit, at the top)", "[reports]") {
+    // (the ninth run-through: "the toolkit that wrote the certificate:  ." in every segment of a spline and in an audit)
+    for (const char* f : {"/tests/data/redteam/F1_orbit_free_honest_proved.json", "/tests/data/redteam/F3_audit_honest_proved.json"}) {
+        INFO(f);
+        const std::string text = read_file_limited(source_dir() + f);
+        const json c = json::parse(text);
+        const std::string want = "the toolkit that wrote the certificate: " + c["annotations"]["toolkit"]["name"].get<std::string>() + " " +
+                                 c["annotations"]["toolkit"]["version"].get<std::string>() + ".";
+        const std::string h = html_report(text);
+        CHECK(h.find(want) != std::string::npos);
+        CHECK(h.find("the toolkit that wrote the certificate:  .") == std::string::npos);
+    }
+}
+
+TEST_CASE("a spline's Markdown report holds each segment's disagreements, the motion and its figure", "[reports]") {
+    // (the ninth run-through: the claims tables and the data only, where the docs promise the rest)
+    const std::string text = read_file_limited(source_dir() + "/tests/data/redteam/F1_orbit_free_honest_proved.json");
+    const json c = json::parse(text);
+    const Markdown_report r = markdown_report_files(text, "out/orbit.report");
+    for (std::size_t j = 0; j < c["segments"].size(); ++j)
+        CHECK(r.text.find("### Where the double run disagreed on segment " + std::to_string(j)) != std::string::npos);
+    CHECK(r.text.find("## The motion") != std::string::npos);
+    char lc[32];
+    std::snprintf(lc, sizeof lc, "%.3fx the chord polyline", c["annotations"]["shape"]["length_over_chord"].get<double>());
+    CHECK(r.text.find(lc) != std::string::npos);
+    REQUIRE(r.figures.size() == 1);
+    CHECK(r.figures[0].first == "out/orbit.report.figure-spline.svg");
+    CHECK(r.text.find("![Figure spline](orbit.report.figure-spline.svg)") != std::string::npos);
+    CHECK(r.text.find('<') == std::string::npos);  // (no HTML left in the text)
 }
