@@ -332,8 +332,11 @@ std::string legend(const std::vector<std::pair<std::string, std::string>>& rows,
                       "\" fill=\"#fff\" fill-opacity=\"0.9\" stroke=\"#bbb\"/>\n";
     for (std::size_t k = 0; k < rows.size(); ++k) {
         const double y = top + 13 + 15.0 * static_cast<double>(k);
-        out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" +
-               rows[k].first + "\" stroke-width=\"2.5\"/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second +
+        // (a colour written "COLOUR dashed": the line as the figure draws that curve)
+        const std::size_t sp = rows[k].first.find(' ');
+        const std::string colour = rows[k].first.substr(0, sp), dash = sp == std::string::npos ? "" : " stroke-dasharray=\"4 3\"";
+        out += "<line x1=\"" + f2(x + 6) + "\" y1=\"" + f2(y - 4) + "\" x2=\"" + f2(x + 22) + "\" y2=\"" + f2(y - 4) + "\" stroke=\"" + colour +
+               "\" stroke-width=\"2.5\"" + dash + "/><text x=\"" + f2(x + 26) + "\" y=\"" + f2(y) + "\" font-size=\"11\">" + rows[k].second +
                "</text>\n";
     }
     return out;
@@ -400,7 +403,7 @@ std::string curve_figures(const Curve& c, int n) {
     out += dot_at(w, ps.front().o, "#000", "o_i", labels) + dot_at(w, ps.back().o, "#000", "o_f", labels);
     out += axis_triad(w);
     std::string text = place_labels(out.substr(fig), labels, placed);
-    out += legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9", "o(t), behind the sphere"}}) + text;
+    out += legend({{"#8e44ad", "o(t), front half"}, {"#c9a6d9 dashed", "o(t), behind the sphere"}}) + text;
     out += "</svg><figcaption>Figure 1" + letter + ": the polar indicatrix o(t) = r(t)/|r(t)| on the unit sphere (branch " + c.label +
            "); the half of the sphere facing away is drawn dashed and faint.</figcaption></figure>\n";
     // Figure 2: the curve with the initial and final camera frames; the fit holds the frames' axes too

@@ -101,9 +101,11 @@ std::string svg_plot(const std::string& title, Plot_axis xa, Plot_axis ya, const
     static int id = 0;
     const std::string clip = "rmdfclip" + std::to_string(++id);
     std::ostringstream h;
-    h << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << " " << height
+    // (the legend below the plot, not over it: inside it hid the worst points of a campaign, the ninth run-through)
+    const double total = height + 18.0 * static_cast<double>(series.size()) + 8;
+    h << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << total << "\" viewBox=\"0 0 " << width << " " << total
       << "\" font-family=\"sans-serif\" font-size=\"12\">"
-      << "<rect x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << height << "\" fill=\"#fff\"/>"
+      << "<rect x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << total << "\" fill=\"#fff\"/>"
       << "<defs><clipPath id=\"" << clip << "\"><rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << R - L << "\" height=\"" << B - T
       << "\"/></clipPath></defs>"
       << "<text x=\"" << L << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">" << esc(title) << "</text>"
@@ -141,15 +143,8 @@ std::string svg_plot(const std::string& title, Plot_axis xa, Plot_axis ya, const
         if (p.line) h << "<polyline fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\"2\" points=\"" << pts.str() << "\"/>";
     }
     h << "</g>";
-    // the legend, inside the plot area, top left
-    double ly = T + 8;
-    const double lw = 12 + 7.0 * [&] {
-        std::size_t m = 0;
-        for (std::size_t s = 0; s < series.size(); ++s) m = std::max(m, series[s].name.size() + (hidden[s] ? 22 : 0));
-        return static_cast<double>(m);
-    }();
-    h << "<rect x=\"" << L + 8 << "\" y=\"" << ly << "\" width=\"" << std::min(lw + 24, R - L - 16) << "\" height=\"" << 18 * series.size() + 6
-      << "\" fill=\"#fff\" fill-opacity=\"0.9\" stroke=\"#bbb\"/>";
+    // the legend, below the plot area and its axis label
+    const double ly = height - 2;
     for (std::size_t s = 0; s < series.size(); ++s) {
         const Plot_series& p = series[s];
         const double cy = ly + 14 + 18.0 * static_cast<double>(s);
