@@ -4,6 +4,7 @@
 //   unary   := ('+' | '-') unary | primary
 //   primary := number | '(' expr ')' | 'sqrt' '(' expr ')'
 //   number  := digits ['.' digits] [('e' | 'E') ['+' | '-'] digits]   (also '.5', '5.')
+#include <cstdio>
 #include "rmdf/input/expr.hpp"
 
 #include <cctype>
@@ -20,7 +21,7 @@ public:
         if (pos_ == s_.size()) fail("empty expression");
         const int r = expr(0);
         skip();
-        if (pos_ != s_.size()) fail("unexpected '" + std::string(1, s_[pos_]) + "'");
+        if (pos_ != s_.size()) fail("unexpected " + char_name(s_[pos_]));
         return r;
     }
 
@@ -105,7 +106,20 @@ private:
             return add(std::move(n));
         }
         if (std::isdigit(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.') return number();
-        fail("unexpected '" + std::string(1, s_[pos_]) + "'");
+        fail("unexpected " + char_name(s_[pos_]));
+    }
+    /// A character as a message names it: 'x', or a control character by its name (a line break printed
+    /// raw read as the space that a terminal shows, the fourteenth red team's C2).
+    static std::string char_name(char c) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (c == '\n') return "line break (\\n)";
+        if (c == '\r') return "carriage return (\\r)";
+        if (u < 0x20 || u == 0x7f) {
+            char b[48];
+            std::snprintf(b, sizeof b, "control character U+%04X", u);
+            return b;
+        }
+        return "'" + std::string(1, c) + "'";
     }
     int number() {
         Expr_node n;

@@ -557,10 +557,17 @@ struct Refinement {
 Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
-    if (n > max_chosen_nodes)
-        throw Input_error("nodes", std::to_string(n) + " nodes with rolls or t_i left free: rmdf chooses them for at most " +
-                                       std::to_string(max_chosen_nodes) +
-                                       " nodes (the search grows with the square of the count); key the rolls and t_i, or split the motion");
+    // (the search's cost grows with the square of the free rolls; with every roll keyed, t_i alone is chosen at a
+    // chain of constructions a try: 64 keyed nodes take well under a second -- the fourteenth red team's C1 counted
+    // 33 keyed nodes as "with rolls or t_i left free")
+    std::size_t free_rolls = 0;
+    for (std::size_t k = 0; k < m.frame.size(); ++k) free_rolls += !m.frame[k];
+    if (free_rolls > 0 ? n > max_chosen_nodes : n > 2 * max_chosen_nodes)
+        throw Input_error("nodes", std::to_string(n) + " nodes with " +
+                                       (free_rolls > 0 ? std::to_string(free_rolls) + " roll(s) left free" : std::string("t_i left free")) +
+                                       ": rmdf chooses them for at most " + std::to_string(free_rolls > 0 ? max_chosen_nodes : 2 * max_chosen_nodes) +
+                                       " nodes (the search grows with the count" + (free_rolls > 0 ? "'s square" : "") +
+                                       "); key the rolls and t_i, or split the motion");
     if (!m.frame[0]) throw Input_error("nodes[0]", "the first node's frame (u, v) must be given: the motion starts there");
     Problem pb{m, tolerance, opt, {}, 0, m.p[0].z, true, false, 0, 0, 0, {}};
     for (std::size_t k = 0; k < n; ++k) {

@@ -79,6 +79,20 @@ TEST_CASE("malformed expressions name the field and the position", "[input]") {
     }
 }
 
+TEST_CASE("a control character in an expression is named, not shown as the space a terminal prints", "[input]") {
+    // (the fourteenth red team's C2: "3\n" said "unexpected ' '", where spaces are accepted)
+    for (const auto& [text, name] : std::vector<std::pair<std::string, std::string>>{
+             {"3\n", "unexpected line break (\\n)"}, {"3\r", "unexpected carriage return (\\r)"}, {"3\x01", "unexpected control character U+0001"}}) {
+        try {
+            Expr::parse(text, "p_i[0]");
+            FAIL("accepted");
+        } catch (const Input_error& e) {
+            CHECK(std::string(e.what()).find(name) != std::string::npos);
+        }
+    }
+    CHECK_NOTHROW(Expr::parse(" 3\t", "p_i[0]"));
+}
+
 TEST_CASE("limits refuse inputs that would exhaust memory", "[input]") {
     CHECK_THROWS_AS(Expr::parse("1e100000", "x"), Input_error);
     CHECK_THROWS_AS(Expr::parse(std::string(2000, '9'), "x"), Input_error);

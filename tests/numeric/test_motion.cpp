@@ -632,3 +632,9 @@ TEST_CASE("helix-study refuses a helix it cannot sample naming the options, not 
         CHECK(e.field == "--r, --k, --theta-max");
     }
 }
+
+TEST_CASE("33 keyed nodes with t_i left free are a motion: the 32-node limit is on free rolls", "[spline]") {
+    // (the fourteenth red team's C1: "33 nodes with rolls or t_i left free", every roll keyed)
+    const json m = api::spline_json(read_file_limited(source_dir() + "/tests/data/redteam/C1_33_keyed_nodes_t_i_free.json"), api::Options{});
+    CHECK(m["segments"].size() == 32);
+}
