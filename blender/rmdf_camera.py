@@ -160,6 +160,50 @@ def spline_input(scene, cam, target, rolls="FREE"):
 
 # ---- the motion ---------------------------------------------------------------------------------
 
+POSE_PATHS = ("location", "rotation_euler", "rotation_quaternion", "rotation_axis_angle")
+
+
+def fingerprint(action):
+    """The camera's pose keys as built (paths, frames, values): tells a motion the add-on wrote from one edited since."""
+    import hashlib
+    h = hashlib.sha256()
+    for fc in sorted((fc for fc in action.fcurves if fc.data_path in POSE_PATHS), key=lambda fc: (fc.data_path, fc.array_index)):
+        h.update(f"{fc.data_path}[{fc.array_index}]".encode())
+        for k in fc.keyframe_points:
+            h.update(f"{k.co.x:.6f},{k.co.y:.9g};".encode())
+    return h.hexdigest()
+
+
+def restore_poses(cam):
+    """A second press builds from the keyed poses, not from the frames the first one wrote: where the camera's
+    animation is still the add-on's own (unchanged since), its action goes back to a copy of the poses kept then.
+    Returns True when it did."""
+    ad = cam.animation_data
+    kept = bpy.data.actions.get(cam.get("rmdf_poses_action", ""))
+    if ad is None or ad.action is None or kept is None or cam.get("rmdf_built") != fingerprint(ad.action):
+        return False
+    built = ad.action
+    ad.action = kept.copy()
+    ad.action.name = built.name
+    if built.users == 0:
+        bpy.data.actions.remove(built)
+    for name in cam.get("rmdf_muted", []):  # (the aim constraints muted then aim the poses again)
+        c = cam.constraints.get(name)
+        if c is not None:
+            c.mute = False
+    return True
+
+
+def keep_poses(cam):
+    """Keeps a copy of the camera's keyed poses (a fake-user action) for restore_poses."""
+    old = bpy.data.actions.get(cam.get("rmdf_poses_action", ""))
+    if old is not None:
+        bpy.data.actions.remove(old)
+    kept = cam.animation_data.action.copy()
+    kept.name = f"{cam.name} poses (rmdf)"
+    kept.use_fake_user = True
+    cam["rmdf_poses_action"] = kept.name
+
 def segment(data, j, t_i):
     n0, n1 = data["nodes"][j], data["nodes"][j + 1]
     return {"p_i": n0["p"], "u_i": n0["u"], "v_i": n0["v"], "p_f": n1["p"], "u_f": n1["u"], "v_f": n1["v"], "t_i": t_i}
@@ -173,12 +217,14 @@ def aim_constraints(cam):
     return [c for c in cam.constraints if c.type in AIM_CONSTRAINTS and not c.mute and getattr(c, "target", None) is not None]
 
 
-def build(scene, cam, target, certify=True, rolls="FREE"):
+def build(scene, cam, target, certify=True, rolls="FREE", rebuilt=None):
     """Builds the motion and replaces the camera's animation.  Returns the per-segment report."""
     rmdf = _import_rmdf()
     aims = aim_constraints(cam)  # (they aim the keyed poses, read with them; muted once the motion aims itself)
     if cam.parent is not None:
         raise RmdfError(f"camera '{cam.name}' has a parent: clear it (Alt+P, keep transform) first")
+    if rebuilt is None:  # (a second press, Rolls changed: from the poses, not from the first motion's frames)
+        rebuilt = restore_poses(cam)
     frames, data, miss = spline_input(scene, cam, target, rolls)
     try:
         spl = rmdf.spline(data, parametrization="balanced")
@@ -219,9 +265,10 @@ def build(scene, cam, target, certify=True, rolls="FREE"):
         w = (f - frames[j]) / (frames[j + 1] - frames[j])
         tgt = targets[j].lerp(targets[j + 1], w)  # the target's path between its keyed positions
         keys.append((f, Vector((x, y, z)) + tgt, Quaternion((qw, qx, qy, qz))))
-    # replace the location and rotation animation
+    # replace the location and rotation animation (the poses kept, for a later press)
+    keep_poses(cam)
     action = cam.animation_data.action
-    for fc in [fc for fc in action.fcurves if fc.data_path in ("location", "rotation_euler", "rotation_quaternion", "rotation_axis_angle")]:
+    for fc in [fc for fc in action.fcurves if fc.data_path in POSE_PATHS]:
         action.fcurves.remove(fc)
     cam.rotation_mode = "QUATERNION"
     prev = None
@@ -237,7 +284,9 @@ def build(scene, cam, target, certify=True, rolls="FREE"):
         if fc.data_path in ("location", "rotation_quaternion"):
             for k in fc.keyframe_points:
                 k.interpolation = "LINEAR"
-    warnings = []
+    cam["rmdf_built"] = fingerprint(action)
+    warnings = [f"built again from the {len(frames)} keyed poses (kept as the action '{cam['rmdf_poses_action']}')"] if rebuilt else []
+    cam["rmdf_muted"] = [c.name for c in aims]
     for c in aims:
         c.mute = True
         warnings.append(f"muted the {c.type.replace('_', ' ').title()} constraint '{c.name}': the motion aims at the target itself")
@@ -272,6 +321,7 @@ class RMDF_OT_build_motion(bpy.types.Operator):
 
     def execute(self, context):
         scene, cam = context.scene, context.active_object
+        rebuilt = cam.parent is None and restore_poses(cam)  # (before the aim is read: it unmutes what the last press muted)
         target = scene.rmdf_target
         aims = aim_constraints(cam)
         if target is None and aims:
@@ -284,7 +334,7 @@ class RMDF_OT_build_motion(bpy.types.Operator):
                                    f"not at the target '{target.name}': choose one")
             return {"CANCELLED"}
         try:
-            r = build(scene, cam, target, self.certify, scene.rmdf_rolls)
+            r = build(scene, cam, target, self.certify, scene.rmdf_rolls, rebuilt)
         except RmdfError as e:
             self.report({"ERROR"}, f"rmdf: {e}")
             return {"CANCELLED"}

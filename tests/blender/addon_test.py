@@ -171,6 +171,24 @@ for f, p, roll in POSES:
     sc.frame_set(f)
     assert (cam.matrix_world.translation - Vector(p)).length < 1e-4, f
 print(f"rmdf-addon: Track To rig: {rig['warnings']}")
+# a second press with other rolls builds from the keyed poses, not from the 100 frames the first one wrote (the
+# ninth run-through: "3 segments" became "119 segments"); and the constraint aims the poses again
+sc.rmdf_rolls = "FREE" if sc.rmdf_rolls == "KEYED" else "KEYED"
+assert bpy.ops.rmdf.build_motion() == {"FINISHED"}
+again = json.loads(sc.rmdf_report)
+assert len(again["segments"]) == len(POSES) - 1, len(again["segments"])
+assert any("built again from the 4 keyed poses" in w for w in again["warnings"]), again["warnings"]
+assert c.mute
+for f, p, roll in POSES:
+    sc.frame_set(f)
+    assert (cam.matrix_world.translation - Vector(p)).length < 1e-4, f
+# a motion edited after the build is the user's own: its keys are read as poses, nothing restored
+sc.frame_set(50)
+cam.location = cam.location + Vector((0, 0, 0.5))
+cam.keyframe_insert("location", frame=50)
+assert not rmdf_camera.restore_poses(cam)
+assert len(rmdf_camera.keyed_frames(cam)) == POSES[-1][0] - POSES[0][0] + 1
+print(f"rmdf-addon: a second press: {len(again['segments'])} segments from the kept poses; an edited motion is not restored")
 # an error of the module is one line of Blender's report (from a script, the operator raises it), not a traceback:
 # a key straight behind the first one, o_f = o_i
 sc, cam, target = scene((0, 0, 0))
