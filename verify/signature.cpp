@@ -6,7 +6,9 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -69,11 +71,11 @@ Key read_key(const std::string& path, bool want_private) {
     // a regular file of one PEM block: a FIFO or a device would block or never end, and of two keys
     // in one file only the first would count
     struct stat st {};
-    if (stat(path.c_str(), &st) != 0) throw Signature_error(path + ": cannot read this key file");
+    if (stat(path.c_str(), &st) != 0) throw Signature_error(path + ": cannot open this key file: " + std::strerror(errno));
     if (!S_ISREG(st.st_mode)) throw Signature_error(path + ": not a regular file (a key file is a PEM file)");
     if (st.st_size > 65536) throw Signature_error(path + ": larger than 64 KiB: not a PEM key file");
     FILE* f = std::fopen(path.c_str(), "r");
-    if (!f) throw Signature_error(path + ": cannot read this key file");
+    if (!f) throw Signature_error(path + ": cannot open this key file: " + std::strerror(errno));
     {
         std::string text(static_cast<std::size_t>(st.st_size), '\0');
         const std::size_t got = std::fread(&text[0], 1, text.size(), f);

@@ -323,7 +323,17 @@ def certify(data: Data, tolerance: Optional[float] = None, max_degree: Optional[
     """The certificate of a segment or spline (``rmdf certify``): every claim proved, refuted or
     undecided; its "verdict" is the overall one.  sign: an Ed25519 private key PEM file."""
     o = _options(None, None, tolerance, max_degree, parametrization, None, exact_seconds)
-    return _json.loads(_rmdf.certify(_text(data, "data"), o, _path(sign, "sign") if sign else ""))
+    c = _json.loads(_rmdf.certify(_text(data, "data"), o, _path(sign, "sign") if sign else ""))
+    # an admissible interpolant refused by max_degree is never left out silently (as construct warns, and the
+    # command exits 6 on the undecided verdict it leaves)
+    w = c.get("witness", {})
+    refused = w.get("refused", []) if c.get("kind") == "segment" else [
+        (j, r) for j, s in enumerate(w.get("segments", [])) for r in s.get("refused", [])]
+    if refused:
+        what = ", ".join(f"branch {r['branch']}" if c.get("kind") == "segment" else f"segment {r[0]} branch {r[1]['branch']}" for r in refused)
+        _warnings.warn(f"{what}: admissible, but its rho needs a degree k above max_degree {max_degree}: left out; "
+                       f"the certificate's verdict is {c.get('verdict')}", RefusedWarning, stacklevel=2)
+    return c
 
 
 def verify(certificate: Union[Json, PathLike, bytes], trust: Optional[PathLike] = None) -> Json:

@@ -529,3 +529,10 @@ def test_a_file_name_that_is_not_utf8_is_input_error(call, field, tmp_path):
         with pytest.raises(rmdf.InputError) as e:
             call(name)
         assert e.value.field == field
+
+
+def test_certify_warns_of_a_refused_interpolant():
+    # Example 1's only interpolant needs k = 3: max_degree=2 leaves it out, the verdict undecided, and says so
+    with pytest.warns(rmdf.RefusedWarning, match="max_degree 2"):
+        c = rmdf.certify(EX1, max_degree=2)
+    assert c["verdict"] == "undecided"
