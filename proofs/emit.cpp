@@ -17,6 +17,7 @@
 // rho_1 is not positive, the rounding is refined (b doubles) from a construction at higher
 // precision.  A curve that still misses is returned as it is (its interpolation claim says so).
 #include <cmath>
+#include <optional>
 
 #include "rmdf/exact/precision.hpp"
 #include "rmdf/exact/decimal.hpp"
@@ -132,7 +133,8 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
     bool all_jets = true;  // (a curve whose rounding failed has none: then the caller evaluates them)
     for (int n = 0; n < cc.c.count; ++n) {
         const Interval_precision prec0(cc.digits10);
-        Certified_construction finer;  // a construction at higher precision, when the rounding needs it
+        std::optional<Certified_construction> finer;  // a construction at higher precision, when the rounding needs it
+                                                      // (made only then: an empty one costs a tenth of the emission)
         const Certified_construction* src = &cc;
         Rational_curve c;
         End_jets jets;
@@ -144,8 +146,8 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
             while (enclosure_bits(src->c.solution[n], src->p) < bits + 8 && digits < precision::minimum_last) {
                 digits = std::max(precision::next(digits), static_cast<unsigned>(bits / 3.3) + 6);
                 finer = certified_construction_at(in, opt, cc.c.log, digits);
-                if (!finer.decided || finer.c.count != cc.c.count) break;  // (cannot happen: every decision is known)
-                src = &finer;
+                if (!finer->decided || finer->c.count != cc.c.count) break;  // (cannot happen: every decision is known)
+                src = &*finer;
             }
             const Interval_precision prec(src->digits10);
             const bool ok = round_curve(src->c.solution[n], src->p, bits, opt.pin_start, c);
