@@ -333,11 +333,11 @@ std::string target_text(const Track_audit& a) {
 std::string track_table(const Track_audit& a) {
     std::string out;
     char line[256];
-    std::snprintf(line, sizeof line, "%12s %16s %16s %14s\n", "t", "excess roll", "rate", "off-axis");
+    std::snprintf(line, sizeof line, "%12s %18s %16s %15s\n", "t (s)", "excess roll (rad)", "rate (rad/s)", "off-axis (rad)");
     out += line;
     const std::size_t step = std::max<std::size_t>(1, a.t.size() / 16);
     for (std::size_t k = 0; k < a.t.size(); k += step) {
-        std::snprintf(line, sizeof line, "%12.6g %16.6e %16.6e %14.6e\n", a.t[k], a.excess_roll[k], a.roll_rate[k], a.off_axis[k]);
+        std::snprintf(line, sizeof line, "%12.6g %18.6e %16.6e %15.6e\n", a.t[k], a.excess_roll[k], a.roll_rate[k], a.off_axis[k]);
         out += line;
     }
     std::snprintf(line, sizeof line,
