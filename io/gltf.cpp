@@ -327,6 +327,64 @@ int named_node(const tinygltf::Model& m, const std::string& name) {
     return found;
 }
 
+/// A node of a chain, taken once: its channels, or its fixed local transform (a node no channel moves).
+struct Link {
+    int n;
+    const Channel *r = nullptr, *t = nullptr, *sc = nullptr;
+    M4 fixed{};
+};
+using Channels = std::map<std::pair<int, std::string>, Channel>;
+
+std::vector<Link> links_of(const tinygltf::Model& m, const Channels& channels, const std::vector<int>& nodes) {
+    std::vector<Link> out;
+    for (int n : nodes) {
+        const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
+        check_node_arrays(node, n);
+        Link l{n};
+        auto find = [&](const char* path) -> const Channel* {
+            const auto it = channels.find({n, path});
+            return it == channels.end() ? nullptr : &it->second;
+        };
+        l.r = find("rotation"), l.t = find("translation"), l.sc = find("scale");
+        const bool animated = l.r || l.t || l.sc;
+        if (node.matrix.size() == 16) {
+            if (animated) throw Input_error("gltf.nodes[" + std::to_string(n) + "]", "an animated node must not have a matrix (glTF 2.0, 5.25)");
+            std::copy(node.matrix.begin(), node.matrix.end(), l.fixed.begin());
+        } else if (!animated) {
+            std::vector<double> r = node.rotation.empty() ? std::vector<double>{0, 0, 0, 1} : node.rotation;
+            const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+            if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(n) + "].rotation", "is not a rotation (zero quaternion)");
+            for (double& x : r) x /= rn;
+            l.fixed = trs(node.translation.empty() ? std::vector<double>{0, 0, 0} : node.translation, r,
+                          node.scale.empty() ? std::vector<double>{1, 1, 1} : node.scale);
+        }
+        out.push_back(l);
+    }
+    return out;
+}
+
+/// The world transform at t of the chain's last node (root first).
+M4 world_of(const tinygltf::Model& m, const std::vector<Link>& ls, double t) {
+    M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    for (const Link& l : ls) {
+        if (!(l.r || l.t || l.sc)) {
+            world = mul(world, l.fixed);
+            continue;
+        }
+        const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(l.n)];
+        auto get = [&](const Channel* c, const std::vector<double>& still, std::vector<double> dflt) {
+            if (c) return c->at(t);
+            return still.empty() ? dflt : still;
+        };
+        std::vector<double> r = get(l.r, node.rotation, {0, 0, 0, 1});
+        const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+        if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(l.n) + "].rotation", "is not a rotation (zero quaternion)");
+        for (double& x : r) x /= rn;
+        world = mul(world, trs(get(l.t, node.translation, {0, 0, 0}), r, get(l.sc, node.scale, {1, 1, 1})));
+    }
+    return world;
+}
+
 }  // namespace
 
 std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::string& base_dir, const std::string& camera,
@@ -350,7 +408,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     const std::vector<int> chain = chain_of(cam);
     const std::vector<int> tchain = target_node.empty() ? std::vector<int>() : chain_of(named_node(m, target_node));
     // the channels that move a node of the chain, from every animation
-    std::map<std::pair<int, std::string>, Channel> channels;
+    Channels channels;
     std::map<std::pair<int, std::string>, std::string> owner;
     for (std::size_t a = 0; a < m.animations.size(); ++a) {
         const tinygltf::Animation& an = m.animations[a];
@@ -423,40 +481,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
     if (times.size() > max_track_samples)
         throw Input_error("gltf.animations", "holds " + std::to_string(times.size()) + " sample times: at most " + std::to_string(max_track_samples) +
                                                  " (11.5 hours at 24 fps); audit it in parts");
-    // each node of a chain once: its channels, or its fixed local transform (a node no channel moves)
-    struct Link {
-        int n;
-        const Channel *r = nullptr, *t = nullptr, *sc = nullptr;
-        M4 fixed{};
-    };
-    auto links_of = [&](const std::vector<int>& nodes) {
-        std::vector<Link> out;
-        for (int n : nodes) {
-            const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
-            check_node_arrays(node, n);
-            Link l{n};
-            auto find = [&](const char* path) -> const Channel* {
-                const auto it = channels.find({n, path});
-                return it == channels.end() ? nullptr : &it->second;
-            };
-            l.r = find("rotation"), l.t = find("translation"), l.sc = find("scale");
-            const bool animated = l.r || l.t || l.sc;
-            if (node.matrix.size() == 16) {
-                if (animated) throw Input_error("gltf.nodes[" + std::to_string(n) + "]", "an animated node must not have a matrix (glTF 2.0, 5.25)");
-                std::copy(node.matrix.begin(), node.matrix.end(), l.fixed.begin());
-            } else if (!animated) {
-                std::vector<double> r = node.rotation.empty() ? std::vector<double>{0, 0, 0, 1} : node.rotation;
-                const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-                if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(n) + "].rotation", "is not a rotation (zero quaternion)");
-                for (double& x : r) x /= rn;
-                l.fixed = trs(node.translation.empty() ? std::vector<double>{0, 0, 0} : node.translation, r,
-                              node.scale.empty() ? std::vector<double>{1, 1, 1} : node.scale);
-            }
-            out.push_back(l);
-        }
-        return out;
-    };
-    const std::vector<Link> links = links_of(chain), tlinks = links_of(tchain);
+    const std::vector<Link> links = links_of(m, channels, chain), tlinks = links_of(m, channels, tchain);
     // (the work: every sample composes each animated node of the chains; 1M samples through 64 animated
     // parents took 20 s, the fourteenth red team's T3)
     std::size_t animated = 0;
@@ -470,28 +495,8 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                                                  " (a few seconds); bake the camera's animation onto one node, or audit the track in parts");
     std::vector<Track_sample> s;
     s.reserve(times.size());
-    auto world_of = [&](const std::vector<Link>& ls, double t) {
-        M4 world{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-        for (const Link& l : ls) {
-            if (!(l.r || l.t || l.sc)) {
-                world = mul(world, l.fixed);
-                continue;
-            }
-            const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(l.n)];
-            auto get = [&](const Channel* c, const std::vector<double>& still, std::vector<double> dflt) {
-                if (c) return c->at(t);
-                return still.empty() ? dflt : still;
-            };
-            std::vector<double> r = get(l.r, node.rotation, {0, 0, 0, 1});
-            const double rn = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-            if (!(rn > 1e-6)) throw Input_error("gltf.nodes[" + std::to_string(l.n) + "].rotation", "is not a rotation (zero quaternion)");
-            for (double& x : r) x /= rn;
-            world = mul(world, trs(get(l.t, node.translation, {0, 0, 0}), r, get(l.sc, node.scale, {1, 1, 1})));
-        }
-        return world;
-    };
     for (double t : times) {
-        const M4 world = world_of(links, t);
+        const M4 world = world_of(m, links, t);
         // the camera's world orientation: the columns of the upper 3x3, scale removed
         V col[3];
         for (int c = 0; c < 3; ++c) {
@@ -510,7 +515,7 @@ std::vector<Track_sample> read_gltf_track(const std::string& bytes, const std::s
                               "the camera's world transform is not a rotation with a positive scale (shear or mirror)");
         s.push_back({t, V(world[12], world[13], world[14]), camera_rotation(col[0], col[1], col[2]), std::nullopt});
         if (!tchain.empty()) {
-            const M4 tw = world_of(tlinks, t);
+            const M4 tw = world_of(m, tlinks, t);
             s.back().target = V(tw[12], tw[13], tw[14]);
         }
     }

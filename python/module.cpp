@@ -77,38 +77,41 @@ py::array_t<double> rows(const std::vector<double>& x) {
 
 py::dict track_dict(const Track_audit& a) { return py::module_::import("json").attr("loads")(track_json(a).dump()); }
 
+/// The library's exceptions as the module's classes (rmdf/__init__.py: Error, InputError, NoInterpolant, ...).
+void translate(std::exception_ptr p) {
+    auto raise = [](const char* cls, const std::string& msg0, const char* field) {
+        const std::string msg = python_spelling(utf8_clean(msg0));  // (a str: a message quoting input cut inside a character would not decode)
+        const py::object c = py::module_::import("rmdf").attr(cls);
+        const py::object x = field ? c(msg, py::str(utf8_clean(field))) : c(msg);
+        PyErr_SetObject(c.ptr(), x.ptr());
+    };
+    try {
+        if (p) std::rethrow_exception(p);
+    } catch (const Input_error& e) {
+        raise("InputError", e.what(), e.field.c_str());
+    } catch (const Signature_error& e) {
+        raise("InputError", e.what(), "key");
+    } catch (const No_interpolant& e) {
+        raise("NoInterpolant", e.what(), nullptr);
+    } catch (const Undecided_by_choice& e) {
+        raise("UndecidedByChoice", e.what(), nullptr);
+    } catch (const Cannot_certify& e) {
+        raise("CannotVerify", e.what(), nullptr);
+    } catch (const Double_limit& e) {
+        raise("DoubleLimit", e.what(), e.field.c_str());
+    } catch (const py::error_already_set&) {
+        throw;
+    } catch (const std::exception& e) {
+        raise("Error", std::string("internal error: ") + e.what(), nullptr);
+    }
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_rmdf, m) {
     m.doc() = "rmdf: rational rotation-minimizing directed frames (the C++ library; use the package rmdf)";
     // the exception classes live in rmdf/__init__.py (Error, InputError, NoInterpolant)
-    py::register_exception_translator([](std::exception_ptr p) {
-        auto raise = [](const char* cls, const std::string& msg0, const char* field) {
-            const std::string msg = python_spelling(utf8_clean(msg0));  // (a str: a message quoting input cut inside a character would not decode)
-            const py::object c = py::module_::import("rmdf").attr(cls);
-            const py::object x = field ? c(msg, py::str(utf8_clean(field))) : c(msg);
-            PyErr_SetObject(c.ptr(), x.ptr());
-        };
-        try {
-            if (p) std::rethrow_exception(p);
-        } catch (const Input_error& e) {
-            raise("InputError", e.what(), e.field.c_str());
-        } catch (const Signature_error& e) {
-            raise("InputError", e.what(), "key");
-        } catch (const No_interpolant& e) {
-            raise("NoInterpolant", e.what(), nullptr);
-        } catch (const Undecided_by_choice& e) {
-            raise("UndecidedByChoice", e.what(), nullptr);
-        } catch (const Cannot_certify& e) {
-            raise("CannotVerify", e.what(), nullptr);
-        } catch (const Double_limit& e) {
-            raise("DoubleLimit", e.what(), e.field.c_str());
-        } catch (const py::error_already_set&) {
-            throw;
-        } catch (const std::exception& e) {
-            raise("Error", std::string("internal error: ") + e.what(), nullptr);
-        }
-    });
+    py::register_exception_translator(&translate);
     m.def("version", &api::version);
     m.def("construct", [](const std::string& text, const py::dict& o, const py::object& warn) {
         const api::Options opt = options(o);
