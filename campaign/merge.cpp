@@ -17,6 +17,34 @@
 
 namespace rmdf {
 
+namespace {
+/// The depth and the values of a JSON text, counted without keeping them; stops past a limit.
+struct Line_shape : nlohmann::json_sax<nlohmann::json> {
+    std::size_t n = 0, depth = 0;
+    bool more() { return ++n <= (std::size_t(1) << 20); }
+    bool open() { return ++depth <= 64 && more(); }
+    bool null() override { return more(); }
+    bool boolean(bool) override { return more(); }
+    bool number_integer(number_integer_t) override { return more(); }
+    bool number_unsigned(number_unsigned_t) override { return more(); }
+    bool number_float(number_float_t, const string_t&) override { return more(); }
+    bool string(string_t&) override { return more(); }
+    bool binary(binary_t&) override { return more(); }
+    bool start_object(std::size_t) override { return open(); }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return --depth, true; }
+    bool start_array(std::size_t) override { return open(); }
+    bool end_array() override { return --depth, true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+}  // namespace
+
+nlohmann::json parse_campaign_line(const std::string& line) {
+    Line_shape shape;
+    if (!nlohmann::json::sax_parse(line, &shape)) throw std::invalid_argument("not a JSON line of rmdf fuzz (or nested deeper than 64)");
+    return nlohmann::json::parse(line);
+}
+
 using json = nlohmann::json;
 
 namespace {
@@ -221,7 +249,9 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
             if (l.empty()) continue;
             json j;
             try {
-                j = json::parse(l);
+                j = parse_campaign_line(l);
+            } catch (const std::invalid_argument& e) {
+                throw Input_error(where, e.what());
             } catch (const std::exception&) {
                 throw Input_error(where, "not a JSON line of rmdf fuzz");
             }

@@ -53,7 +53,7 @@ struct Stop_on_signals {
 
 long case_of(const std::string& line) {
     try {
-        const json j = json::parse(line);
+        const json j = parse_campaign_line(line);
         return j.at("case").get<long>();
     } catch (const std::exception&) {
         return -1;
@@ -115,7 +115,7 @@ std::set<long> resume(const Campaign_options& o, Campaign_run& run) {
             std::sort(lines.begin(), lines.end());
             for (const auto& [index, l] : lines) {
                 if (index < 0 || held.count(index)) continue;
-                if (json::parse(l).value("campaign", json()) != id) continue;
+                if (parse_campaign_line(l).value("campaign", json()) != id) continue;
                 out << l << "\n";
                 held.insert(index);
                 ++run.recovered;

@@ -417,3 +417,37 @@ TEST_CASE("resources: camera tracks that would take 2 GB or 20 s of rmdf audit-t
         CHECK(s < bound());
     }
 }
+
+TEST_CASE("resources: glTF tracks and campaign lines that crashed or took 3 GB end at once, exit 3", "[resources]") {
+    // the fifteenth outside red team's T6, T7, T5 and F1
+    const std::string dir = RMDF_TEST_TMP;
+    double s = 0;
+    REQUIRE(limited(std::string(RMDF_BINARY) + " export " + source_dir() + "/examples/orbit_keyed.json --format gltf -o " + dir + "/orbit2.gltf",
+                    s) == 0);
+    std::ifstream f(dir + "/orbit2.gltf");
+    std::string g((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    REQUIRE(g.rfind('}') != std::string::npos);
+    g.erase(g.rfind('}'));
+    auto run = [&](const std::string& name, const std::string& text, const std::string& command) {
+        write(dir + "/" + name, text);
+        const int code = limited(command + " " + dir + "/" + name, s);
+        INFO(name << ": exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 3);
+        CHECK(s < bound());
+    };
+    // T7: extras nested 100,000 deep (SIGSEGV in tinygltf's recursion)
+    run("deep_extras.gltf", g + ", \"extras\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
+        std::string(RMDF_BINARY) + " audit-track");
+    // T6: a million empty materials (3.4 GB)
+    {
+        std::string m = g + ", \"materials\": [";
+        for (int k = 0; k < 1000000; ++k) m += k ? ",{}" : "{}";
+        run("materials.gltf", m + "]}", std::string(RMDF_BINARY) + " audit-track");
+    }
+    // T5: an index of 2^32 (read as node 0)
+    run("wide_index.gltf", g + ", \"extras\": {\"n\": 4294967296}}", std::string(RMDF_BINARY) + " audit-track");
+    // F1: a campaign line nested 100,000 deep (SIGSEGV in fuzz-report and fuzz-merge)
+    const std::string line = "{\"case\": 0, \"pad\": " + std::string(100000, '[') + std::string(100000, ']') + "}\n";
+    run("deep.jsonl", line, std::string(RMDF_BINARY) + " fuzz-report");
+    run("deep2.jsonl", line, std::string(RMDF_BINARY) + " fuzz-merge -o " + dir + "/merged.jsonl");
+}

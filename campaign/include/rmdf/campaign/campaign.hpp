@@ -120,4 +120,9 @@ void write_merged(const Campaign_set& set, std::ostream& out);
 std::string campaign_report(const std::vector<std::string>& files, std::string* html, const std::vector<std::string>* before = nullptr,
                             Campaign_set* gathered = nullptr);
 
+/// A line of a campaign file as JSON, refused (std::invalid_argument) when nested deeper than 64 or holding more
+/// than 2^20 values before any document is made (the fifteenth red team: a line nested 100,000 deep crashed
+/// fuzz-report and fuzz-merge, its document's destruction recursing past the stack).
+nlohmann::json parse_campaign_line(const std::string& line);
+
 }  // namespace rmdf
