@@ -168,7 +168,9 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
         const Jv* curves = w.find("curves");
         if (!chosen || !curves || !curves->is(Jv::Kind::array)) throw std::invalid_argument("witness.segments[" + std::to_string(j) + "]");
         const std::size_t n = static_cast<std::size_t>(std::strtoul(chosen->text.c_str(), nullptr, 10));
-        if (n >= curves->items.size()) break;  // (a segment without interpolant ends the motion)
+        // (a segment without interpolant: there is no motion to measure, the fifteenth red team's S5 -- a refuted
+        // spline's checked shape said length 0, "never below the lowest key")
+        if (n >= curves->items.size()) return Jv();
         const Curve c = curve_at(curves->items[n], "witness.segments[" + std::to_string(j) + "].curves[" + std::to_string(n) + "]");
         if (c.k > (mpz_class(1) << 40)) return Jv();
         const Dcurve d(c);

@@ -30,6 +30,11 @@ std::string joined(const std::vector<std::string>& v) {
 /// later segment then has no interpolant, or a free motion's search picks for length): a pick of the
 /// larger deviation said as it is ("segment 0 picks B, of larger ..."), else "".
 std::string larger_deviation_pick(std::size_t j, const Jv& devs, char mine, char other, std::size_t chosen) {
+    // (keys whose directions lie within 1e-6 rad of the same or the opposite fix no great circle: no deviation is
+    // measured, and the pick is no least one -- the fifteenth red team's P1: "checked ... least" was said of it)
+    if (devs.items.empty())
+        return "segment " + std::to_string(j) + " picks " + std::string(1, mine) +
+               ": its keys' directions lie within 1e-6 rad of the same or the opposite, where no great-circle deviation is measured";
     if (devs.items.size() != 2 ||
         !(std::strtod(devs.items[chosen].text.c_str(), nullptr) > std::strtod(devs.items[1 - chosen].text.c_str(), nullptr)))
         return "";

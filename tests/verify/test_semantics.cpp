@@ -679,6 +679,35 @@ TEST_CASE("semantics: keys 1e-8 rad apart: the great circle is their angle, and 
     CHECK(v.status == Verification::Status::invalid);
 }
 
+TEST_CASE("semantics: keys 6.4e-7 rad apart with two interpolants: the pick is said as it is, and the motion flown is the one certified",
+          "[semantics]") {
+    // (the fifteenth red team's P1: certify took the first interpolant, of larger deviation, the checker said "checked:
+    // ... the one of least great-circle deviation", and rmdf spline flew the other)
+    const std::string in = text_of("tests/data/redteam/P1_keys_6.4e-7_apart_two_interpolants.json");
+    const json c = api::certify(in, api::Options{}).certificate;
+    const Verification v = verify_certificate(c.dump());
+    REQUIRE(v.ok());
+    bool said = false;
+    for (const std::string& x : v.checked) said = said || x.find("no great-circle deviation is measured") != std::string::npos;
+    CHECK(said);
+    const json& w = c["witness"]["segments"][0];
+    REQUIRE(w["curves"].size() == 2);
+    const std::string certified = w["curves"][w["chosen"].get<std::size_t>()]["branch"].get<std::string>();
+    const json m = api::spline_json(in, api::Options{});
+    CHECK(m["segments"][0]["chosen"].get<std::string>() == certified);
+}
+
+TEST_CASE("semantics: a refuted spline (no motion) measures no shape", "[semantics]") {
+    // (the fifteenth red team's S5: its checked shape said length 0, "never below the lowest key")
+    const json c = api::certify(text_of("tests/data/redteam/S5_refuted_spline.json"), api::Options{}).certificate;
+    CHECK(c["verdict"] == "refuted");
+    CHECK(c["annotations"]["shape"].is_null());
+    REQUIRE(verify_certificate(c.dump()).ok());
+    json forged = c;
+    forged["annotations"]["shape"] = {{"length", 0.0}};
+    CHECK(verify_certificate(reseal_plain(to_jv(forged))).status == Verification::Status::invalid);
+}
+
 TEST_CASE("semantics: a double is the number it denotes: another writer's text of the same doubles keeps the digests, another double does not",
           "[semantics]") {
     // Python writes -0.002489552872116868 where nlohmann wrote -0.0024895528721168682 (the same double):

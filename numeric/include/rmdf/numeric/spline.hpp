@@ -12,12 +12,16 @@ namespace rmdf {
 /// The shape measure that chooses between two admissible interpolants (the paper's
 /// suggestion, section 5): the largest distance of o(t) from the plane of the great
 /// circle through o_i and o_f, |o(t) . n| with n = o_i x o_f / |o_i x o_f|, over 64
-/// samples.  When o_f = -o_i no great circle is singled out and the measure is 0.
+/// samples.  When o_f = -o_i no great circle is singled out and the measure is 0; so too where o_f lies within
+/// 1e-6 rad of o_i or -o_i.
 template <class T> T great_circle_deviation(const Solution<T>& s, const Vec3<T>& o_f_std) {
     using Tr = Scalar_traits<T>;
     const Vec3<T> n = cross(Vec3<T>::i(), o_f_std);
     const T nn = norm2(n);
     if (!Tr::sign(nn).certainly_positive()) return T(0);
+    // (keys within 1e-6 rad of the same or the opposite direction fix no plane: no measure, the first interpolant
+    // is taken -- as the certificate takes it, rmdf/verify/shape.hpp: the fifteenth red team's P1 flew the other)
+    if (!(Tr::to_double(nn) >= 1e-12)) return T(0);
     const Vec3<T> nu = n / Tr::sqrt(nn);
     T worst(0);
     for (int j = 0; j <= 64; ++j) {

@@ -30,7 +30,7 @@ inline constexpr double shape_tolerance = 1e-9;
 
 /// The shape measures of a spline's chosen witness curves (witness.segments, as a certificate holds
 /// them) through the keys (each node's p, in double): an object of finite numbers, or null when
-/// the motion is not measured (a rho of degree above 2^40, or a value that is not finite).
+/// the motion is not measured (a segment without interpolant, a rho of degree above 2^40, a value that is not finite).
 /// \throws std::invalid_argument when the witness does not read as such curves.
 Jv shape_measures(const Jv& witness_segments, const std::vector<std::array<double, 3>>& keys);
 
