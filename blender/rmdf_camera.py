@@ -228,6 +228,8 @@ def build(scene, cam, target, certify=True, rolls="FREE", rebuilt=None):
     frames, data, miss = spline_input(scene, cam, target, rolls)
     try:
         spl = rmdf.spline(data, parametrization="balanced")
+    except rmdf.NoInterpolant as e:  # (keyed rolls leave the scheme no curve more often than free ones)
+        raise RmdfError(str(e) + (" (try Rolls: free: rmdf then chooses the rolls)" if rolls == "KEYED" else "")) from None
     except rmdf.Error as e:
         raise RmdfError(str(e)) from None
     for c in spl["choice"]["frames"]:  # the rolls rmdf chose

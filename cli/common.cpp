@@ -33,7 +33,8 @@ Certify_options certify_options(const Options& o, bool spline) { return api::cer
 
 void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization) {
     sc->add_option("--parametrization", o.parametrization,
-                   std::string("paper (the paper's, as its table) or balanced (a Moebius reparametrization with equal end speeds); default ") +
+                   std::string("paper (the paper's, as its table) or balanced (a Moebius reparametrization whose end speeds agree within a factor of "
+                               "about 2); default ") +
                        default_parametrization)
         ->check(CLI::IsMember({"paper", "balanced"}));
     sc->add_option("--max-degree", o.max_degree, "refuse an interpolant whose rho needs a degree k above K (default: no limit)")
@@ -118,6 +119,15 @@ void write_outputs(std::initializer_list<std::pair<const std::string*, std::stri
     int dashes = stdout_taken ? 1 : 0;
     for (const auto& out : outputs) dashes += *out.first == "-";
     if (dashes > 1) throw Usage_error("-: only one output can be standard output");
+    // (two outputs of one name: the later would replace the earlier, and the command say it wrote both -- the
+    // fifteenth red team's O1: -o r.figure-1a.svg --md r.md left no certificate)
+    std::vector<std::string> names;
+    for (const auto& out : outputs)
+        if (!out.first->empty() && *out.first != "-") names.push_back(*out.first);
+    for (const auto& out : more) names.push_back(out.first);
+    for (std::size_t a = 0; a < names.size(); ++a)
+        for (std::size_t b = a + 1; b < names.size(); ++b)
+            if (names[a] == names[b]) throw Usage_error(names[a] + ": two outputs of this command would be written to this one file");
     for (const auto& out : outputs) set.add(*out.first, out.second);
     for (const auto& out : more) set.add(out.first, out.second);
     set.commit();

@@ -38,6 +38,7 @@ struct Options {
     double helix_r = 2, helix_k = 1, theta_max = 2 * 3.14159265358979323846, fps = 30, duration = 5;
     int helix_samples = 4;
     std::string format = "gltf", by = "keys", up = "z";
+    bool format_given = false;  ///< (export: --format given; else the output's extension says it)
     Campaign_options fuzz;
     std::string shard;
     std::vector<std::string> files;  ///< fuzz-report, fuzz-merge: the campaign's files (or glob patterns)

@@ -95,6 +95,9 @@ int main(int argc, char** argv) {
     else if (spline->parsed()) code = run_spline(o);
     else if (helix->parsed()) code = run_helix(o);
     else if (study->parsed()) code = run_helix_study(o);
-    else if (exp->parsed()) code = run_export(o);
+    else if (exp->parsed()) {
+        o.format_given = exp->get_option("--format")->count() > 0;
+        code = run_export(o);
+    }
     return arrived(code);
 }

@@ -450,3 +450,18 @@ TEST_CASE("help and version on a full disk: exit 11 naming standard output, like
         CHECK(std::count(said.begin(), said.end(), '\n') == 1);
     }
 }
+
+TEST_CASE("two outputs of one name are a usage error, and export takes its format from the output's name", "[cli]") {
+    // (the fifteenth red team's O1: -o r.figure-1a.svg --md r.md exited 0 with the figure where the certificate was;
+    // the tenth run-through: export -o x.glb wrote glTF's JSON text)
+    const std::string tmp = RMDF_TEST_TMP, ex1 = source_dir() + "/examples/example1.json";
+    const Result r = run("certify " + ex1 + " -o " + tmp + "/o1.figure-1a.svg --md " + tmp + "/o1.md");
+    CHECK(r.code == 2);
+    CHECK(r.err.find("o1.figure-1a.svg: two outputs of this command would be written to this one file") != std::string::npos);
+    CHECK(run("certify " + ex1 + " --html " + tmp + "/o2.html --md " + tmp + "/o2.html").code == 2);
+    REQUIRE(run("export " + source_dir() + "/examples/orbit_keyed.json -o " + tmp + "/o3.glb").code == 0);
+    std::ifstream f(tmp + "/o3.glb", std::ios::binary);
+    char magic[4] = {};
+    f.read(magic, 4);
+    CHECK(std::string(magic, 4) == "glTF");
+}
