@@ -681,6 +681,7 @@ std::string segment_body(const Jv& cert) {
     h += "<h2>Figures</h2>\n";
     int n = 0;
     for (const Jv& c : at(at(cert, "witness"), "curves").items) h += curve_figures(curve(c, str(at(c, "branch"))), n++);
+    if (n == 0) h += "<p>None: the certificate holds no curve (no interpolant of these data is emitted).</p>\n";
     return h;
 }
 
@@ -938,6 +939,7 @@ std::string markdown_text(const std::string& text, bool files, const std::string
         m << "\n## Figures\n\n";
         int n = 0;
         for (const Jv& c : at(at(r.cert, "witness"), "curves").items) emit(curve_figures(curve(c, str(at(c, "branch"))), n++), "");
+        if (n == 0) m << "None: the certificate holds no curve (no interpolant of these data is emitted).\n";
     } else if (r.kind == "spline") {
         std::vector<Curve> chosen;
         const Jv& ws = at(at(r.cert, "witness"), "segments");
