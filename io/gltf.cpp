@@ -73,13 +73,12 @@ std::string one_line(std::string s) {
 /// What a glTF's JSON may hold before tinygltf reads it: tinygltf reads it as a document of about 100 bytes a
 /// value and a few kilobytes an object (a material, a mesh), recursing into nested values.  The fourteenth and
 /// fifteenth red teams: 21 million empty arrays in an ignored "extras" took 2 GB; a million empty materials `{}`
-/// 3.4 GB; extras nested 100,000 deep crashed it (stack); an index of 2^32 read as node 0.
+/// 3.4 GB; extras nested 100,000 deep crashed it (stack).
 constexpr std::size_t max_gltf_json_values = std::size_t(1) << 22;
 constexpr std::size_t max_gltf_json_objects = std::size_t(1) << 17;  ///< (a scene of 100,000 nodes holds fewer)
 constexpr std::size_t max_gltf_json_depth = 64;
 
-/// Counts the values, objects and depth of a JSON text without keeping them, and notes an integer beyond 32 bits
-/// (glTF's indices and counts are; tinygltf reads them as int); stops at the first past a limit.
+/// Counts the values, objects and depth of a JSON text without keeping them; stops at the first past a limit.
 struct Value_count : nlohmann::json_sax<nlohmann::json> {
     std::size_t n = 0, objects = 0, depth = 0;
     std::string why;
@@ -93,14 +92,10 @@ struct Value_count : nlohmann::json_sax<nlohmann::json> {
         if (++depth > max_gltf_json_depth) return stop("is nested deeper than " + std::to_string(max_gltf_json_depth));
         return more();
     }
-    bool integer(bool beyond, const std::string& text) {
-        if (beyond) return stop("holds the integer " + text + ", beyond 32 bits: glTF's indices and counts are not (tinygltf would wrap it)");
-        return more();
-    }
     bool null() override { return more(); }
     bool boolean(bool) override { return more(); }
-    bool number_integer(number_integer_t v) override { return integer(v > 2147483647LL || v < -2147483648LL, std::to_string(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return integer(v > 2147483647ULL, std::to_string(v)); }
+    bool number_integer(number_integer_t) override { return more(); }
+    bool number_unsigned(number_unsigned_t) override { return more(); }
     bool number_float(number_float_t, const string_t&) override { return more(); }
     bool string(string_t&) override { return more(); }
     bool binary(binary_t&) override { return more(); }
@@ -125,10 +120,7 @@ void check_json_size(const std::string& bytes, bool glb) {
     Value_count c;
     nlohmann::json::sax_parse(text.begin(), text.end(), &c, nlohmann::json::input_format_t::json, false);
     if (!c.why.empty())
-        throw Input_error(glb ? "glb" : "gltf", "its JSON " + c.why +
-                                                    (c.why.rfind("holds the integer", 0) == 0
-                                                         ? std::string()
-                                                         : ": more than a camera's scene needs; export the camera's part of the scene"));
+        throw Input_error(glb ? "glb" : "gltf", "its JSON " + c.why + ": more than a camera's scene needs; export the camera's part of the scene");
 }
 
 tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {

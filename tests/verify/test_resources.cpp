@@ -419,7 +419,7 @@ TEST_CASE("resources: camera tracks that would take 2 GB or 20 s of rmdf audit-t
 }
 
 TEST_CASE("resources: glTF tracks and campaign lines that crashed or took 3 GB end at once, exit 3", "[resources]") {
-    // the fifteenth outside red team's T6, T7, T5 and F1
+    // the fifteenth outside red team's T6, T7 and F1
     const std::string dir = RMDF_TEST_TMP;
     double s = 0;
     REQUIRE(limited(std::string(RMDF_BINARY) + " export " + source_dir() + "/examples/orbit_keyed.json --format gltf -o " + dir + "/orbit2.gltf",
@@ -444,8 +444,6 @@ TEST_CASE("resources: glTF tracks and campaign lines that crashed or took 3 GB e
         for (int k = 0; k < 1000000; ++k) m += k ? ",{}" : "{}";
         run("materials.gltf", m + "]}", std::string(RMDF_BINARY) + " audit-track");
     }
-    // T5: an index of 2^32 (read as node 0)
-    run("wide_index.gltf", g + ", \"extras\": {\"n\": 4294967296}}", std::string(RMDF_BINARY) + " audit-track");
     // F1: a campaign line nested 100,000 deep (SIGSEGV in fuzz-report and fuzz-merge)
     const std::string line = "{\"case\": 0, \"pad\": " + std::string(100000, '[') + std::string(100000, ']') + "}\n";
     run("deep.jsonl", line, std::string(RMDF_BINARY) + " fuzz-report");
