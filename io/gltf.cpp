@@ -30,7 +30,9 @@ using Q = Quat<double>;
 
 constexpr std::size_t max_buffer_bytes = std::size_t(1) << 28;
 
-bool file_exists(const std::string& path, void*) { return static_cast<bool>(std::ifstream(path)); }
+// (every path "exists" to tinygltf: read_whole_file decides and says why, where tinygltf said "File not found" of a
+// file that is there and refused, an absolute or ../ URI)
+bool file_exists(const std::string&, void*) { return true; }
 std::string expand_path(const std::string& path, void*) { return path; }  // no shell expansion
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* base) {
     const std::string& dir = *static_cast<const std::string*>(base);
@@ -78,49 +80,140 @@ constexpr std::size_t max_gltf_json_values = std::size_t(1) << 22;
 constexpr std::size_t max_gltf_json_objects = std::size_t(1) << 17;  ///< (a scene of 100,000 nodes holds fewer)
 constexpr std::size_t max_gltf_json_depth = 64;
 
-/// Counts the values, objects and depth of a JSON text without keeping them; stops at the first past a limit.
+/// The members tinygltf reads as an `int` index (glTF 2.0's glTFid: an integer from 0): a value of 2^32 there was
+/// read as 0 and a string or 1.5 dropped, so node 4294967296 animated node 0 (the fifteenth red team's T5).  Sizes
+/// (byteOffset, byteLength, byteStride, count) are size_t and have named checks of their own after loading.
+bool is_index_member(const std::string& k) {
+    static const char* const names[] = {"buffer", "bufferView", "camera", "children", "indices", "input",  "inverseBindMatrices",
+                                        "joints", "material",   "mesh",   "node",     "nodes",   "output", "sampler",
+                                        "scene",  "skeleton",   "skin",   "source",   "index"};
+    return std::any_of(std::begin(names), std::end(names), [&](const char* n) { return k == n; });
+}
+
+/// Counts the values, objects and depth of a JSON text without keeping them, and checks every index member (outside
+/// extras and extensions) holds an index; stops at the first past a limit.
 struct Value_count : nlohmann::json_sax<nlohmann::json> {
-    std::size_t n = 0, objects = 0, depth = 0;
-    std::string why;
+    struct Level {
+        bool object;
+        std::string key;        ///< (an object's current member)
+        std::size_t index = 0;  ///< (an array's current element)
+    };
+    std::vector<Level> path;
+    std::size_t n = 0, objects = 0, depth = 0, free_from = SIZE_MAX;  ///< (free_from: the level of extras/extensions)
+    std::string why, where, where_why;
     bool stop(std::string w) {
         why = std::move(w);
         return false;
     }
     bool more() { return ++n <= max_gltf_json_values || stop("holds more than " + std::to_string(max_gltf_json_values) + " values"); }
+    /// The member that holds the value now read: an object's key, or for an array's element the array's key.
+    const std::string* member() const {
+        if (path.empty()) return nullptr;
+        if (path.back().object) return &path.back().key;
+        return path.size() >= 2 && path[path.size() - 2].object ? &path[path.size() - 2].key : nullptr;
+    }
+    std::string path_text() const {
+        std::string s = "gltf";
+        for (const Level& l : path) s += l.object ? "." + l.key : "[" + std::to_string(l.index) + "]";
+        return s;
+    }
+    /// A value read: counted, checked where it is an index, and the array it lies in moved on.
+    bool value(bool is_index, const std::string& text) {
+        const std::string* m = member();
+        if (m && path.size() < free_from && !is_index && is_index_member(*m)) not_index(text);
+        return next();
+    }
+    /// Notes the first index member that holds no index (reported once the file is known to be a glTF).
+    void not_index(const std::string& text) {
+        if (where.empty()) where = path_text(), where_why = text + " is no index (glTF's indices are whole numbers from 0 to 2147483647)";
+    }
+    bool next() {
+        if (!path.empty() && !path.back().object) ++path.back().index;
+        return more();
+    }
     bool open(bool object) {
         if (object && ++objects > max_gltf_json_objects) return stop("holds more than " + std::to_string(max_gltf_json_objects) + " objects");
         if (++depth > max_gltf_json_depth) return stop("is nested deeper than " + std::to_string(max_gltf_json_depth));
+        path.push_back({object, std::string()});
         return more();
     }
-    bool null() override { return more(); }
-    bool boolean(bool) override { return more(); }
-    bool number_integer(number_integer_t) override { return more(); }
-    bool number_unsigned(number_unsigned_t) override { return more(); }
-    bool number_float(number_float_t, const string_t&) override { return more(); }
-    bool string(string_t&) override { return more(); }
-    bool binary(binary_t&) override { return more(); }
+    bool close() {
+        --depth;
+        path.pop_back();
+        if (path.size() < free_from) free_from = SIZE_MAX;
+        if (!path.empty() && !path.back().object) ++path.back().index;
+        return true;
+    }
+    bool null() override { return value(false, "null"); }
+    bool boolean(bool b) override { return value(false, b ? "true" : "false"); }
+    bool number_integer(number_integer_t v) override { return value(v >= 0 && v <= 2147483647LL, std::to_string(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return value(v <= 2147483647ULL, std::to_string(v)); }
+    bool number_float(number_float_t, const string_t& t) override { return value(false, t); }
+    bool string(string_t&) override { return value(false, "a string"); }
+    bool binary(binary_t&) override { return next(); }
     bool start_object(std::size_t) override { return open(true); }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return --depth, true; }
-    bool start_array(std::size_t) override { return open(false); }
-    bool end_array() override { return --depth, true; }
+    bool key(string_t& k) override {
+        path.back().key = k;
+        if (path.size() == free_from) free_from = SIZE_MAX;  // (a member beside extras)
+        if (free_from == SIZE_MAX && (k == "extras" || k == "extensions")) free_from = path.size();
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override {
+        const std::string* m = member();
+        if (m && path.size() < free_from && is_index_member(*m) && *m != "children" && *m != "nodes" && *m != "joints") not_index("an array");
+        return open(false);
+    }
+    bool end_array() override { return close(); }
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }  // (tinygltf says why)
 };
 
-/// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Value_count.
-void check_json_size(const std::string& bytes, bool glb) {
+/// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Value_count; returns the first
+/// index member that holds no index, as the field and why (empty where there is none).
+std::pair<std::string, std::string> check_json_size(const std::string& bytes, bool glb) {
     std::string_view text(bytes);
     if (glb) {
-        if (bytes.size() < 20 || bytes.compare(16, 4, "JSON") != 0) return;  // (tinygltf refuses it)
+        if (bytes.size() < 20 || bytes.compare(16, 4, "JSON") != 0) return {};  // (tinygltf refuses it)
         const auto u = [&](std::size_t at) { return static_cast<std::size_t>(static_cast<unsigned char>(bytes[at])); };
         const std::size_t len = u(12) | u(13) << 8 | u(14) << 16 | u(15) << 24;
-        if (len > bytes.size() - 20) return;
+        if (len > bytes.size() - 20) return {};
         text = text.substr(20, len);
     }
     Value_count c;
     nlohmann::json::sax_parse(text.begin(), text.end(), &c, nlohmann::json::input_format_t::json, false);
     if (!c.why.empty())
         throw Input_error(glb ? "glb" : "gltf", "its JSON " + c.why + ": more than a camera's scene needs; export the camera's part of the scene");
+    return {c.where, c.where_why};
+}
+
+/// Every node, camera and sampler index the track is measured through names one that the file holds (a channel's
+/// target node 5 of a file of one node was dropped and then reported as "no animation moves the camera").
+void check_indices(const tinygltf::Model& m) {
+    const auto in = [](int i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; };
+    const auto names = [](int i, const char* what, std::size_t n) {
+        return std::to_string(i) + " names no " + what + " (the file holds " + std::to_string(n) + ")";
+    };
+    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        const tinygltf::Node& n = m.nodes[k];
+        const std::string where = "gltf.nodes[" + std::to_string(k) + "]";
+        if (n.camera >= 0 && !in(n.camera, m.cameras.size())) throw Input_error(where + ".camera", names(n.camera, "camera", m.cameras.size()));
+        for (std::size_t c = 0; c < n.children.size(); ++c) {
+            if (!in(n.children[c], m.nodes.size()))
+                throw Input_error(where + ".children[" + std::to_string(c) + "]", names(n.children[c], "node", m.nodes.size()));
+            if (std::find(n.children.begin(), n.children.begin() + static_cast<std::ptrdiff_t>(c), n.children[c]) !=
+                n.children.begin() + static_cast<std::ptrdiff_t>(c))
+                throw Input_error(where + ".children", "lists node " + std::to_string(n.children[c]) + " twice (glTF 2.0: children are unique)");
+        }
+    }
+    for (std::size_t a = 0; a < m.animations.size(); ++a)
+        for (std::size_t c = 0; c < m.animations[a].channels.size(); ++c) {
+            const tinygltf::AnimationChannel& ch = m.animations[a].channels[c];
+            const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
+            if (ch.target_node != -1 && !in(ch.target_node, m.nodes.size()))  // (-1: no target node, an extension's)
+                throw Input_error(where + ".target.node", names(ch.target_node, "node", m.nodes.size()));
+            if (!in(ch.sampler, m.animations[a].samplers.size()))
+                throw Input_error(where + ".sampler", names(ch.sampler, "sampler of its animation", m.animations[a].samplers.size()));
+        }
 }
 
 tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
@@ -133,7 +226,7 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
     std::string err, warn;
     if (bytes.size() > 0xffffffffu) throw Input_error("gltf", "file larger than 4 GiB");
     const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-    check_json_size(bytes, glb);
+    const auto [bad_index, bad_index_why] = check_json_size(bytes, glb);
     const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                       static_cast<unsigned>(bytes.size()), dir)
                         : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), dir);
@@ -150,8 +243,11 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
                 throw Input_error("gltf",
                                   "not a glTF 2.0 file: JSON without the \"asset\" object that every glTF holds (expected a .gltf or a .glb)");
         }
+        if (!bad_index.empty()) throw Input_error(bad_index, bad_index_why);
         throw Input_error(glb ? "glb" : "gltf", "not a readable glTF 2.0 file: " + one_line(err.empty() ? "tinygltf refused it" : err));
     }
+    if (!bad_index.empty()) throw Input_error(bad_index, bad_index_why);
+    check_indices(m);
     return m;
 }
 

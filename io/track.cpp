@@ -16,15 +16,35 @@ using Q = Quat<double>;
 
 namespace {
 
+/// A decimal number as JSON writes one (sign, digits, fraction, exponent): strtod alone also read "0x10" as 16 and
+/// "0x1.99p-4" (the fifteenth red team's T2b), which no other track reader does.
+bool is_decimal(const std::string& t) {
+    std::size_t i = 0, digits = 0;
+    const auto run = [&] {
+        std::size_t n = 0;
+        while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++n;
+        return n;
+    };
+    if (i < t.size() && (t[i] == '-' || t[i] == '+')) ++i;
+    digits += run();
+    if (i < t.size() && t[i] == '.') ++i, digits += run();
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '-' || t[i] == '+')) ++i;
+        if (run() == 0) return false;
+    }
+    return i == t.size();
+}
+
 double num(const json& j, const std::string& f) {
     if (j.is_number()) return j.get<double>();
     if (j.is_string()) {  // (strtod, not stod: a subnormal such as 1e-310 is a finite number, stod's out_of_range)
         const std::string& t = j.get_ref<const std::string&>();
-        char* end = nullptr;
-        const double d = t.empty() || std::isspace(static_cast<unsigned char>(t[0])) ? NAN : std::strtod(t.c_str(), &end);
-        if (end == t.c_str() + t.size() && std::isfinite(d)) return d;
+        const double d = is_decimal(t) ? std::strtod(t.c_str(), nullptr) : NAN;
+        if (std::isfinite(d)) return d;
     }
-    throw Input_error(f, "expected a finite number");
+    throw Input_error(f, "expected a finite decimal number");
 }
 
 /// Signed angle from a to b about the unit axis n (a, b orthogonal to n).
@@ -40,8 +60,8 @@ public:
     std::string error, field;  ///< (the first failure: its field and cause)
     bool seen_samples = false;
 
-    bool null() override { return scalar(nullptr); }
-    bool boolean(bool) override { return scalar(nullptr); }
+    bool null() override { return scalar("null"); }
+    bool boolean(bool b) override { return scalar(b ? "true" : "false"); }
     bool number_integer(number_integer_t v) override { return number(static_cast<double>(v), nullptr); }
     bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v), nullptr); }
     bool number_float(number_float_t v, const string_t&) override { return number(v, nullptr); }
@@ -56,7 +76,7 @@ public:
             ++depth_;
             return true;
         }
-        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected a number");
+        return misplaced("an object");
     }
     bool key(string_t& k) override {
         if (skip_ > 0) return true;
@@ -89,7 +109,7 @@ public:
             ++depth_;
             return true;
         }
-        return fail(depth_ == 0 ? std::string("track") : where(), depth_ == 0 ? "expected an object {\"samples\": [...]}" : "expected a number");
+        return misplaced("an array");
     }
     bool end_array() override {
         --depth_;
@@ -118,11 +138,19 @@ private:
         return false;
     }
     std::string sample_field() const { return "track sample " + std::to_string(samples.size()); }
-    std::string where() const { return depth_ >= 2 ? sample_field() : std::string("samples"); }
-    bool scalar(std::nullptr_t) {
+    bool scalar(const char* found) {
         if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return true;
-        if (depth_ == 0) return fail("track", "expected an object {\"samples\": [...]}");
-        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected a number");
+        return misplaced(found);
+    }
+    /// A value where the track holds another: the member it stands for, what is expected there and what was found.
+    bool misplaced(const std::string& found) {
+        const std::string was = ", found " + found;
+        if (depth_ == 0) return fail("track", "expected an object {\"samples\": [...]}" + was);
+        if (depth_ == 1) return fail("samples", "expected an array of samples" + was);
+        if (depth_ == 2) return fail(sample_field(), "expected an object {\"t\", \"position\", \"rotation\"}" + was);
+        if (depth_ == 3 && key_ == "t") return fail(sample_field() + ".t", "expected a number" + was);
+        if (depth_ == 3) return fail(sample_field() + "." + key_, (key_ == "position" ? "expected [x, y, z]" : "expected [w, x, y, z]") + was);
+        return fail(sample_field() + "." + key_ + "[" + std::to_string(count_) + "]", "expected a number" + was);
     }
     bool number(double v, const string_t* text) {
         if (skip_ > 0 || (depth_ == 1 && key_ != "samples")) return true;
@@ -130,7 +158,7 @@ private:
         if (depth_ == 3 && key_ == "t") {
             if (have_ & 1) return fail(sample_field() + ".t", "given twice");
             sample_.t = text ? num(json(*text), sample_field() + ".t") : v;
-            if (!std::isfinite(sample_.t)) return fail(sample_field() + ".t", "expected a finite number");
+            if (!std::isfinite(sample_.t)) return fail(sample_field() + ".t", "expected a finite decimal number");
             have_ |= 1;
             return true;
         }
@@ -139,13 +167,13 @@ private:
             const std::string f = sample_field() + "." + key_;
             if (count_ >= (pos ? 3 : 4)) return fail(f, pos ? "expected [x, y, z]" : "expected [w, x, y, z]");
             const double x = text ? num(json(*text), f) : v;
-            if (!std::isfinite(x)) return fail(f, "expected a finite number");
+            if (!std::isfinite(x)) return fail(f, "expected a finite decimal number");
             if (pos) sample_.position[count_] = x;
             else sample_.rotation[count_] = x;
             ++count_;
             return true;
         }
-        return fail(where(), depth_ == 1 ? "expected an array of samples" : "expected {\"t\", \"position\", \"rotation\"}");
+        return misplaced(text ? "a string" : "a number");
     }
 };
 
@@ -183,6 +211,8 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
     } else if (format == "json") {
         if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
             throw Input_error("json", "byte " + std::to_string(nul) + " is NUL: JSON text holds no NUL byte");
+        if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)  // (as every JSON input of rmdf's: input.cpp)
+            throw Input_error("json", "the text starts with a byte-order mark (save it as UTF-8 without BOM)");
         Track_sax sax;
         if (!json::sax_parse(text, &sax) || !sax.error.empty())
             throw Input_error(sax.field.empty() ? "json" : sax.field,

@@ -194,6 +194,44 @@ for view, names in [({"byteOffset": 2**64 - 2448}, ["gltf.bufferViews[2]", "runs
     forged["bufferViews"][2].update(view)
     case(["audit-track", write("wrapped_view.gltf", json.dumps(forged))], [BAD], names, label="audit-track with bufferViews[2] %r" % view)
 
+# glTF indices that tinygltf reads as int (the fifteenth red team's T5: target.node 4294967296 animated node 0; node 5 of
+# a file of one node was dropped and reported as "no animation moves the camera"; camera 3 of one camera was accepted)
+def indexed(edit):
+    g = copy.deepcopy(wrap)
+    edit(g)
+    return write("indexed.gltf", json.dumps(g))
+for label, edit, names in [
+        ("target.node 2^32", lambda g: g["animations"][0]["channels"][0]["target"].update(node=2**32),
+         ["gltf.animations[0].channels[0].target.node", "4294967296 is no index"]),
+        ("target.node -2^32", lambda g: g["animations"][0]["channels"][1]["target"].update(node=-2**32),
+         ["gltf.animations[0].channels[1].target.node", "-4294967296 is no index"]),
+        ("target.node 2^63", lambda g: g["animations"][0]["channels"][0]["target"].update(node=2**63),
+         ["gltf.animations[0].channels[0].target.node", "is no index"]),
+        ("target.node '0'", lambda g: g["animations"][0]["channels"][0]["target"].update(node="0"),
+         ["gltf.animations[0].channels[0].target.node", "a string is no index"]),
+        ("target.node 1.5", lambda g: g["animations"][0]["channels"][0]["target"].update(node=1.5),
+         ["gltf.animations[0].channels[0].target.node", "1.5 is no index"]),
+        ("target.node 5", lambda g: g["animations"][0]["channels"][0]["target"].update(node=5),
+         ["gltf.animations[0].channels[0].target.node", "5 names no node (the file holds 1)"]),
+        ("sampler 2^32", lambda g: g["animations"][0]["channels"][0].update(sampler=2**32),
+         ["gltf.animations[0].channels[0].sampler", "is no index"]),
+        ("output 2^32 + 1", lambda g: g["animations"][0]["samplers"][1].update(output=2**32 + 1),
+         ["gltf.animations[0].samplers[1].output", "4294967297 is no index"]),
+        ("camera 2^32", lambda g: g["nodes"][0].update(camera=2**32), ["gltf.nodes[0].camera", "is no index"]),
+        ("camera 3", lambda g: g["nodes"][0].update(camera=3), ["gltf.nodes[0].camera", "3 names no camera (the file holds 1)"]),
+        ("children [2^32]", lambda g: g["nodes"].append({"children": [2**32]}), ["gltf.nodes[1].children[0]", "is no index"]),
+        ("children [0, 0]", lambda g: (g["nodes"].append({"children": [0, 0]}), g["scenes"][0].update(nodes=[1])),
+         ["gltf.nodes[1].children", "lists node 0 twice"]),
+        ("scene.nodes [2^32]", lambda g: g["scenes"][0].update(nodes=[2**32]), ["gltf.scenes[0].nodes[0]", "is no index"])]:
+    case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
+# (numbers beyond 32 bits in extras, and a member beside them, as glTF allows)
+run_ok(["audit-track", indexed(lambda g: g["nodes"][0].update(extras={"node": 2**40, "camera": "x"}, name="c"))])
+# a buffer URI that is there but refused (absolute, or ../): said so (the fifteenth red team's C3: "File not found")
+for uri in (os.path.abspath(write("buf.bin", "")), "../buf.bin"):
+    g = copy.deepcopy(wrap)
+    g["buffers"][0]["uri"] = uri
+    case(["audit-track", write("uri.gltf", json.dumps(g))], [BAD], ["not a relative path inside the file's directory"], label="audit-track of buffer %s" % uri)
+
 # a node's translation, rotation, scale or matrix of another length than glTF's 3, 4, 3, 16 (the ninth red team: tinygltf
 # keeps them as written, and "translation": [1] was read past its end: a wrong audit, exit 0; ASan: heap-buffer-overflow)
 for key, value, names in [("translation", [1], ["gltf.nodes[1].translation", "expected 3 numbers, found 1"]),
@@ -274,6 +312,24 @@ cols[3] = "1e-310"  # (the second sample's z)
 track_lines[2] = ",".join(cols)
 subnormal = write("subnormal.csv", "".join(track_lines))
 run_ok(["audit-track", subnormal])
+# a JSON track's misplaced values name their member and what was found (the fifteenth red team's C3: "track sample 1:
+# expected a number" of "position": null); numbers given as text are decimal, as JSON's (T2b: "0x10" was read as 16)
+good = [{"t": k, "position": [5, 0.1 * k, 1], "rotation": [0.5, 0.5, -0.5, -0.5]} for k in range(3)]
+for label, edit, names in [
+        ("position null", lambda s: s[1].update(position=None), ["track sample 1.position", "expected [x, y, z], found null"]),
+        ("t true", lambda s: s[1].update(t=True), ["track sample 1.t", "expected a number, found true"]),
+        ("rotation an object", lambda s: s[1].update(rotation={"w": 1}), ["track sample 1.rotation", "found an object"]),
+        ("position[1] an array", lambda s: s[1].update(position=[5, [0], 1]), ["track sample 1.position[1]", "expected a number, found an array"]),
+        ("a sample an array", lambda s: s.__setitem__(1, [[0]]), ["track sample 1", "expected an object", "found an array"]),
+        ("t hex", lambda s: s[1].update(t="0x10"), ["track sample 1.t", "expected a finite decimal number"]),
+        ("position hex float", lambda s: s[1].update(position=[5, "0x1.999999999999ap-4", 1]), ["track sample 1.position", "decimal"])]:
+    samples = copy.deepcopy(good)
+    edit(samples)
+    case(["audit-track", write("misplaced.json", json.dumps({"samples": samples}))], [BAD], names, label="audit-track with %s" % label)
+run_ok(["audit-track", write("decimal_text.json", json.dumps({"samples": good[:1] + [dict(good[1], t="1.0e0")] + good[2:]}))])
+case(["audit-track", write("bom_track.json", "\ufeff" + json.dumps({"samples": good}))], [BAD], ["json", "byte-order mark"])
+case(["audit-track", write("hex.csv", "t,x,y,z,qw,qx,qy,qz\n0,5,0,1,0.5,0.5,-0.5,-0.5\n0x1,5,0.1,1,0.5,0.5,-0.5,-0.5\n2,5,0.2,1,0.5,0.5,-0.5,-0.5\n")],
+     [BAD], ["line 3", "decimal"])
 
 # ---- a level first pose (p alone): on the vertical axis exactly when x = y = 0, decided on enclosures (1e-330 underflows
 # in double and was refused as "on the vertical axis"); a p within the input's limits whose derived frame is not names p
