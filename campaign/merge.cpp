@@ -13,35 +13,15 @@
 #include <set>
 
 #include "rmdf/campaign/campaign.hpp"
+#include "rmdf/input/json_shape.hpp"
 #include "rmdf/numeric/errors.hpp"
 
 namespace rmdf {
 
-namespace {
-/// The depth and the values of a JSON text, counted without keeping them; stops past a limit.
-struct Line_shape : nlohmann::json_sax<nlohmann::json> {
-    std::size_t n = 0, depth = 0;
-    bool more() { return ++n <= (std::size_t(1) << 20); }
-    bool open() { return ++depth <= 64 && more(); }
-    bool null() override { return more(); }
-    bool boolean(bool) override { return more(); }
-    bool number_integer(number_integer_t) override { return more(); }
-    bool number_unsigned(number_unsigned_t) override { return more(); }
-    bool number_float(number_float_t, const string_t&) override { return more(); }
-    bool string(string_t&) override { return more(); }
-    bool binary(binary_t&) override { return more(); }
-    bool start_object(std::size_t) override { return open(); }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return --depth, true; }
-    bool start_array(std::size_t) override { return open(); }
-    bool end_array() override { return --depth, true; }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
-};
-}  // namespace
-
 nlohmann::json parse_campaign_line(const std::string& line) {
-    Line_shape shape;
-    if (!nlohmann::json::sax_parse(line, &shape)) throw std::invalid_argument("not a JSON line of rmdf fuzz (or nested deeper than 64)");
+    Json_shape_sax shape({std::size_t(1) << 20});  // (a line of rmdf fuzz holds about a hundred values)
+    if (!nlohmann::json::sax_parse(line, &shape))
+        throw std::invalid_argument(shape.shape.why().empty() ? "not a JSON line of rmdf fuzz" : "not a line of rmdf fuzz: it " + shape.shape.why());
     return nlohmann::json::parse(line);
 }
 

@@ -24,23 +24,8 @@ std::string table(const Certificate& c) {
                 : v == Verdict::refuted ? "is proved to differ from"
                                         : "was not decided against") +
                " the certified interpolants (no part of the verdict)\n";
-        for (const json& d : c.double_agreement->evidence.value("disagreements", json::array())) {
-            // each names what differs ("predicate", "decision", "degree k of rho", ... with its subject: a
-            // predicate's name, a branch's label) beside the certified and the double value
-            auto text = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
-            std::string what, certified, dbl;
-            for (auto it = d.begin(); it != d.end(); ++it) {
-                if (it.key() == "certified" || it.key() == "certified_sign") certified = text(it.value());
-                else if (it.key() == "double" || it.key() == "double_sign") dbl = text(it.value());
-                else {
-                    const std::string v = text(it.value());
-                    what += (what.empty() ? "" : ", ") + it.key() + (v == "A" || v == "B" ? " (branch " + v + ")" : " " + v);
-                }
-            }
-            const bool sign = d.contains("certified_sign");
-            out += "  double run disagreed: " + what + ": certified " + (sign ? "sign " : "") + certified + ", double " + (sign ? "sign " : "") +
-                   dbl + "\n";
-        }
+        for (const json& d : c.double_agreement->evidence.value("disagreements", json::array()))
+            out += "  double run disagreed: " + disagreement_line(d) + "\n";  // (as the reports say it)
     }
     out += std::string("overall: ") + to_string(c.overall()) + "\n";
     return out;

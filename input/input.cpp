@@ -2,6 +2,7 @@
 
 #include "rmdf/input/evaluate.hpp"
 #include "rmdf/input/exact_input.hpp"
+#include "rmdf/input/json_shape.hpp"
 #include "rmdf/numeric/utf8.hpp"
 
 #include <algorithm>
@@ -22,10 +23,8 @@ using json = nlohmann::json;
 /// A SAX handler that builds a DOM in which numbers keep their literal text.
 class Literal_dom : public nlohmann::json_sax<json> {
 public:
-    static constexpr std::size_t max_depth = 64;
-    /// (a document of about 100 bytes a value: 21 million empty arrays in 63 MB took 2 GB, the fourteenth
-    /// red team's T4; the inputs rmdf reads this way hold thousands)
-    static constexpr std::size_t max_values = std::size_t(1) << 22;
+    /// (the inputs rmdf reads this way hold thousands of values: json_shape.hpp says why there is a limit)
+    static constexpr Json_limits limits{std::size_t(1) << 22, SIZE_MAX, 64};
     json root;
     std::string error;
 
@@ -54,15 +53,9 @@ public:
         key_ = k;
         return true;
     }
-    bool end_object() override {
-        stack_.pop_back();
-        return true;
-    }
+    bool end_object() override { return close(); }
     bool start_array(std::size_t) override { return open(json::array()); }
-    bool end_array() override {
-        stack_.pop_back();
-        return true;
-    }
+    bool end_array() override { return close(); }
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
         error = ex.what();  // (translated by the caller, who has the text)
         return false;
@@ -70,15 +63,15 @@ public:
 
 private:
     bool value(json v) {
-        if (++values_ > max_values) return too_many();
+        if (!shape_.value()) return beyond_limits();
         insert(std::move(v));
         return true;
     }
-    bool too_many() {
-        error = "more than " + std::to_string(max_values) + " JSON values: more than any input rmdf reads holds";
+    bool beyond_limits() {
+        error = "the JSON text " + shape_.why() + ": more than any input rmdf reads";
         return false;
     }
-    std::size_t values_ = 0;
+    Json_shape shape_{limits};
     json* insert(json v) {
         if (stack_.empty()) {
             root = std::move(v);
@@ -93,12 +86,13 @@ private:
         return &(*top)[key_];
     }
     bool open(json v) {
-        if (++values_ > max_values) return too_many();
-        if (stack_.size() >= max_depth) {
-            error = "JSON nested deeper than " + std::to_string(max_depth);
-            return false;
-        }
+        if (!shape_.open(v.is_object())) return beyond_limits();
         stack_.push_back(insert(std::move(v)));
+        return true;
+    }
+    bool close() {
+        shape_.close();
+        stack_.pop_back();
         return true;
     }
     std::vector<json*> stack_;

@@ -18,6 +18,7 @@
 
 #include "rmdf/numeric/errors.hpp"
 #include "rmdf/input/input.hpp"
+#include "rmdf/input/json_shape.hpp"
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
 
@@ -76,9 +77,7 @@ std::string one_line(std::string s) {
 /// value and a few kilobytes an object (a material, a mesh), recursing into nested values.  The fourteenth and
 /// fifteenth red teams: 21 million empty arrays in an ignored "extras" took 2 GB; a million empty materials `{}`
 /// 3.4 GB; extras nested 100,000 deep crashed it (stack).
-constexpr std::size_t max_gltf_json_values = std::size_t(1) << 22;
-constexpr std::size_t max_gltf_json_objects = std::size_t(1) << 17;  ///< (a scene of 100,000 nodes holds fewer)
-constexpr std::size_t max_gltf_json_depth = 64;
+constexpr Json_limits gltf_json_limits{std::size_t(1) << 22, std::size_t(1) << 17, 64};  ///< (a scene of 100,000 nodes holds fewer objects)
 
 /// The members tinygltf reads as an `int` index (glTF 2.0's glTFid: an integer from 0): a value of 2^32 there was
 /// read as 0 and a string or 1.5 dropped, so node 4294967296 animated node 0 (the fifteenth red team's T5).  Sizes
@@ -92,20 +91,16 @@ bool is_index_member(const std::string& k) {
 
 /// Counts the values, objects and depth of a JSON text without keeping them, and checks every index member (outside
 /// extras and extensions) holds an index; stops at the first past a limit.
-struct Value_count : nlohmann::json_sax<nlohmann::json> {
+struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
     struct Level {
         bool object;
         std::string key;        ///< (an object's current member)
         std::size_t index = 0;  ///< (an array's current element)
     };
     std::vector<Level> path;
-    std::size_t n = 0, objects = 0, depth = 0, free_from = SIZE_MAX;  ///< (free_from: the level of extras/extensions)
-    std::string why, where, where_why;
-    bool stop(std::string w) {
-        why = std::move(w);
-        return false;
-    }
-    bool more() { return ++n <= max_gltf_json_values || stop("holds more than " + std::to_string(max_gltf_json_values) + " values"); }
+    Json_shape shape{gltf_json_limits};
+    std::size_t free_from = SIZE_MAX;  ///< (the level of extras/extensions)
+    std::string where, where_why;
     /// The member that holds the value now read: an object's key, or for an array's element the array's key.
     const std::string* member() const {
         if (path.empty()) return nullptr;
@@ -129,16 +124,15 @@ struct Value_count : nlohmann::json_sax<nlohmann::json> {
     }
     bool next() {
         if (!path.empty() && !path.back().object) ++path.back().index;
-        return more();
+        return shape.value();
     }
     bool open(bool object) {
-        if (object && ++objects > max_gltf_json_objects) return stop("holds more than " + std::to_string(max_gltf_json_objects) + " objects");
-        if (++depth > max_gltf_json_depth) return stop("is nested deeper than " + std::to_string(max_gltf_json_depth));
+        if (!shape.open(object)) return false;
         path.push_back({object, std::string()});
-        return more();
+        return true;
     }
     bool close() {
-        --depth;
+        shape.close();
         path.pop_back();
         if (path.size() < free_from) free_from = SIZE_MAX;
         if (!path.empty() && !path.back().object) ++path.back().index;
@@ -168,7 +162,7 @@ struct Value_count : nlohmann::json_sax<nlohmann::json> {
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }  // (tinygltf says why)
 };
 
-/// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Value_count; returns the first
+/// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Gltf_json_check; returns the first
 /// index member that holds no index, as the field and why (empty where there is none).
 std::pair<std::string, std::string> check_json_size(const std::string& bytes, bool glb) {
     std::string_view text(bytes);
@@ -179,10 +173,11 @@ std::pair<std::string, std::string> check_json_size(const std::string& bytes, bo
         if (len > bytes.size() - 20) return {};
         text = text.substr(20, len);
     }
-    Value_count c;
+    Gltf_json_check c;
     nlohmann::json::sax_parse(text.begin(), text.end(), &c, nlohmann::json::input_format_t::json, false);
-    if (!c.why.empty())
-        throw Input_error(glb ? "glb" : "gltf", "its JSON " + c.why + ": more than a camera's scene needs; export the camera's part of the scene");
+    if (!c.shape.why().empty())
+        throw Input_error(glb ? "glb" : "gltf",
+                          "its JSON " + c.shape.why() + ": more than a camera's scene needs; export the camera's part of the scene");
     return {c.where, c.where_why};
 }
 

@@ -852,6 +852,13 @@ std::string html_report(const std::string& text) {
     return h.str();
 }
 
+std::string disagreement_line(const nlohmann::json& disagreement) {
+    Jv d;
+    std::string error;
+    if (!parse_json_strict(disagreement.dump(), d, error)) return disagreement.dump();  // (cannot happen: nlohmann's own text)
+    return disagreement_text(d);
+}
+
 namespace {
 /// The Markdown report; its figures inline, or as files of `stem` (figures gets them) when `files`.
 std::string markdown_text(const std::string& text, bool files, const std::string& stem, std::vector<std::pair<std::string, std::string>>& figures) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rmdf/numeric/great_circle.hpp"
 #include "rmdf/numeric/quadrature.hpp"
 #include "segment.hpp"
 
@@ -29,26 +30,10 @@ DQ conj(const DQ& a) { return {a[0], -a[1], -a[2], -a[3]}; }
 DQ operator+(const DQ& a, const DQ& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}; }
 double n2(const DQ& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]; }
 D3 vect(const DQ& a) { return {a[1], a[2], a[3]}; }
-double dot(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-/// |a| without underflow or overflow of |a|^2 (a scene scaled by 1e-200 or 1e200 measures as it would
-/// at size 1): the scaled form (std::hypot) runs only where a . a leaves the normal range.
-double len(const D3& a) {
-    const double n2 = dot(a, a);
-    if (n2 > 0x1p-1000 && n2 < 0x1p1000) return std::sqrt(n2);
-    return std::hypot(a[0], a[1], a[2]);
-}
-D3 unit(const D3& a) {
-    const double l = len(a);
-    return {a[0] / l, a[1] / l, a[2] / l};
-}
-/// a b - c d to within about an ulp of the result (Kahan's difference of products: the rounding error of
-/// c d recovered by an fma): for keys nearly opposite or nearly the same direction a x b cancels, and the
-/// plain products left it wrong by 1e-16 / sin(angle) (the eleventh red team's deviations 5e-7 off)
-double dop(double a, double b, double c, double d) {
-    const double w = c * d;
-    return std::fma(a, b, -w) + std::fma(-c, d, w);
-}
-D3 cross(const D3& a, const D3& b) { return D3{dop(a[1], b[2], a[2], b[1]), dop(a[2], b[0], a[0], b[2]), dop(a[0], b[1], a[1], b[0])}; }
+using great_circle::cross;
+using great_circle::dot;
+using great_circle::len;
+using great_circle::unit;
 /// The angle between a and b as atan2(|a x b|, a . b), of their unit vectors: within an ulp or two of the
 /// angle between these doubles at any angle (acos of the cosine lost 1e-16 / angle: keys 1e-8 rad apart
 /// read 0, the fourteenth red team's A1).
@@ -57,10 +42,7 @@ double angle_between(const D3& a, const D3& b) {
     return std::atan2(len(cross(ua, ub)), dot(ua, ub));
 }
 
-/// Keys' directions closer than this (rad; or as close to opposite) do not fix a plane, nor a great circle
-/// shorter than it a ratio: their
-/// rounding to double (1e-16 of each) turns the plane's normal by 1e-16 / angle, past shape_tolerance.
-constexpr double least_great_circle = 1e-6;
+constexpr double least_great_circle = great_circle::least_angle;
 
 /// A witness curve in double: its coefficients, the rotation R(q) as a matrix, rho's compact form.
 struct Dcurve {
@@ -213,7 +195,7 @@ Jv deviations(const Jv& w, const D3& pi, const D3& pf) {
     Jv out = Jv::array();
     // (keys whose directions are within 1e-6 rad of the same or the opposite fix no plane: none, as for
     // parallel keys)
-    if (!(len(pi) > 0) || !(len(pf) > 0) || !(len(cross(unit(pi), unit(pf))) >= least_great_circle)) return out;
+    if (!great_circle::fixed_by(pi, pf)) return out;
     D3 n = cross(pi, pf);
     double nn = len(n);
     if (!(nn > 0x1p-900) && len(pi) > 0 && len(pf) > 0) {  // (tiny or huge keys: the normal of their unit vectors)

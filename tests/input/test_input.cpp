@@ -121,7 +121,7 @@ TEST_CASE("a JSON text of more than 2^22 values is refused before it is held (a 
         FAIL("4 million values were read");
     } catch (const Input_error& e) {
         CHECK(e.field == "json");
-        CHECK(std::string(e.what()).find("more than 4194304 JSON values") != std::string::npos);
+        CHECK(std::string(e.what()).find("the JSON text holds more than 4194304 values") != std::string::npos);
     }
     // a text of a thousand values reads
     std::string small = "{\"pad\": [";

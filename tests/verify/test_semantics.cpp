@@ -19,6 +19,7 @@
 #include "rmdf/api/api.hpp"
 #include "rmdf/campaign/campaign.hpp"
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/numeric/great_circle.hpp"
 #include "rmdf/proofs/rational_curve.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/verify/signature.hpp"
@@ -695,6 +696,28 @@ TEST_CASE("semantics: keys 6.4e-7 rad apart with two interpolants: the pick is s
     const std::string certified = w["curves"][w["chosen"].get<std::size_t>()]["branch"].get<std::string>();
     const json m = api::spline_json(in, api::Options{});
     CHECK(m["segments"][0]["chosen"].get<std::string>() == certified);
+}
+
+TEST_CASE("semantics: at the 1e-6 rad threshold the spline's pick and the checker's deviations decide alike, from the keys", "[semantics]") {
+    // (one function, great_circle::fixed_by, for both: the numeric pick decided from the construction's o_f and the
+    // checker from the keys, and a key within an ulp of the threshold could be measured by one and not the other)
+    for (const double sine : {0.999e-6, 1.001e-6})
+        for (const double side : {1.0, -1.0}) {  // (near the same direction, and near the opposite)
+            const double c = side * std::sqrt(1 - sine * sine);
+            const json in = {{"nodes",
+                              {{{"p", {5, 0, 0}}, {"u", {0, 0, 1}}, {"v", {0, -1, 0}}},
+                               {{"p", {5 * c, 5 * sine, 0}}, {"u", {0, 0, 1}}, {"v", {5 * sine / 5, -c, 0}}}}},
+                             {"t_i", {0, 1, 1}}};
+            INFO("sine " << sine << ", side " << side);
+            const great_circle::D3 a{5, 0, 0}, b{5 * c, 5 * sine, 0};
+            const bool fixed = great_circle::fixed_by(a, b);
+            CHECK(fixed == (sine > 1e-6));
+            const json cert = api::certify(in.dump(), api::Options{}).certificate;
+            REQUIRE(verify_certificate(cert.dump()).ok());
+            CHECK(cert["annotations"]["segments"][0]["deviations"].empty() == !fixed);
+            const json m = api::spline_json(in.dump(), api::Options{});
+            for (const json& d : m["segments"][0]["great_circle_deviation"]) CHECK(d["deviation"].is_null() == !fixed);
+        }
 }
 
 TEST_CASE("semantics: a refuted spline (no motion) measures no shape", "[semantics]") {

@@ -24,11 +24,15 @@ inline json spline_json(const std::vector<Spline_segment<double>>& sp) {
         const Spline_segment<double>& g = sp[j];
         const Solution<double>& s = g.c.solution[g.chosen];
         json dev = json::array();
-        for (int n = 0; n < g.c.count; ++n) dev.push_back({{"branch", std::string(1, g.c.solution[n].label)}, {"deviation", g.deviation[n]}});
+        for (int n = 0; n < g.c.count; ++n)
+            dev.push_back({{"branch", std::string(1, g.c.solution[n].label)}, {"deviation", g.measured ? json(g.deviation[n]) : json()}});
         segs.push_back({{"segment", j},
                         {"admissible", g.c.count},
                         {"chosen", std::string(1, s.label)},
-                        {"why", g.c.count == 2 ? "least great-circle deviation max |o(t) . n| of the two" : "the only admissible interpolant"},
+                        {"why", g.c.count != 2 ? "the only admissible interpolant"
+                                : g.measured   ? "least great-circle deviation max |o(t) . n| of the two"
+                                               : "the first of the two: its keys' directions lie within 1e-6 rad of the same or the opposite, "
+                                                 "where no great circle is fixed and no deviation measured"},
                         {"great_circle_deviation", dev},
                         {"k", integer_json(s.rho.k)},
                         {"parametrization", to_string(s.parametrization)},

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rmdf/numeric/great_circle.hpp"
 #include "rmdf/numeric/segment.hpp"
 
 namespace rmdf {
@@ -12,16 +13,13 @@ namespace rmdf {
 /// The shape measure that chooses between two admissible interpolants (the paper's
 /// suggestion, section 5): the largest distance of o(t) from the plane of the great
 /// circle through o_i and o_f, |o(t) . n| with n = o_i x o_f / |o_i x o_f|, over 64
-/// samples.  When o_f = -o_i no great circle is singled out and the measure is 0; so too where o_f lies within
-/// 1e-6 rad of o_i or -o_i.
+/// samples.  When o_f = -o_i no great circle is singled out and the measure is 0 (construct_spline measures
+/// it only where the keys fix a great circle, great_circle.hpp).
 template <class T> T great_circle_deviation(const Solution<T>& s, const Vec3<T>& o_f_std) {
     using Tr = Scalar_traits<T>;
     const Vec3<T> n = cross(Vec3<T>::i(), o_f_std);
     const T nn = norm2(n);
     if (!Tr::sign(nn).certainly_positive()) return T(0);
-    // (keys within 1e-6 rad of the same or the opposite direction fix no plane: no measure, the first interpolant
-    // is taken -- as the certificate takes it, rmdf/verify/shape.hpp: the fifteenth red team's P1 flew the other)
-    if (!(Tr::to_double(nn) >= 1e-12)) return T(0);
     const Vec3<T> nu = n / Tr::sqrt(nn);
     T worst(0);
     for (int j = 0; j <= 64; ++j) {
@@ -35,11 +33,12 @@ template <class T> T great_circle_deviation(const Solution<T>& s, const Vec3<T>&
 template <class T> struct Spline_segment {
     Prepared<T> p;
     Construction<T> c;
-    int chosen = 0;    ///< index into c.solution of the interpolant used
-    T deviation[2];    ///< the shape measure of each admissible interpolant
-    Vec3<T> t_i;       ///< the initial tangent used (user's coordinates)
-    Vec3<T> t_f;       ///< its final unit tangent (user's coordinates)
-    Decision_log log;  ///< the construction's decisions (which of them were within rounding of zero)
+    int chosen = 0;         ///< index into c.solution of the interpolant used
+    T deviation[2];         ///< the shape measure of each admissible interpolant (0 where not measured)
+    bool measured = false;  ///< whether the keys fix a great circle, so that deviation[] is measured (great_circle.hpp)
+    Vec3<T> t_i;            ///< the initial tangent used (user's coordinates)
+    Vec3<T> t_f;            ///< its final unit tangent (user's coordinates)
+    Decision_log log;       ///< the construction's decisions (which of them were within rounding of zero)
 };
 
 /// Thrown when a segment of a spline admits no interpolant; names the segment.
@@ -91,7 +90,14 @@ std::vector<Spline_segment<T>> construct_spline(const std::vector<Node<T>>& node
                                                     : seg.c.branch[0].overflow || seg.c.branch[1].overflow
                                                         ? "the double run overflowed (o_f too close to o_i for double arithmetic)"
                                                         : "condition (35) fails for both beta_A and beta_B");
-        for (int n = 0; n < seg.c.count; ++n) seg.deviation[n] = great_circle_deviation(seg.c.solution[n], seg.p.data.o_f);
+        // (keys within 1e-6 rad of the same or the opposite direction fix no plane: no measure, the first interpolant
+        // is taken -- as the checker decides it, from the keys' doubles: the fifteenth red team's P1 flew the other)
+        const auto d3 = [](const Vec3<T>& v) {
+            using Tr = Scalar_traits<T>;
+            return great_circle::D3{Tr::to_double(v.x), Tr::to_double(v.y), Tr::to_double(v.z)};
+        };
+        seg.measured = great_circle::fixed_by(d3(nodes[j].p), d3(nodes[j + 1].p));
+        for (int n = 0; n < seg.c.count; ++n) seg.deviation[n] = seg.measured ? great_circle_deviation(seg.c.solution[n], seg.p.data.o_f) : T(0);
         seg.chosen = 0;
         if (j < labels.size()) {
             if (seg.c.count == 2 && seg.c.solution[1].label == labels[j]) seg.chosen = 1;

@@ -26,6 +26,9 @@ struct Markdown_report {
     std::vector<std::pair<std::string, std::string>> figures;
 };
 Markdown_report markdown_report_files(const std::string& certificate_text, const std::string& stem);
+/// One disagreement of annotations.double_agreement as a line ("degree k of rho (branch B): certified 13,
+/// double 12"), as the reports and rmdf certify print it.
+std::string disagreement_line(const nlohmann::json& disagreement);
 /// The stem of a report's figure files for a Markdown report written to `path` (path less its extension).
 std::string figure_stem(const std::string& path);
 
