@@ -53,7 +53,14 @@ QR rotation_quaternion(const Rational (&m)[3][3]) {
 
 VR rotate(const QR& q, const VR& x) { return sandwich(q, x) / norm2(q); }
 
-void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
+namespace {
+/// o = r / n and o' = (2 rd n - r dn) / n^2 over Z: E and E' scaled to integers by one common denominator,
+/// r = E i E* (times the scale squared), rd = B(E, E') (half of r'), n = |E|^2, dn = (|E|^2)'.
+struct Integer_polar {
+    mpz_class r[3], rd[3], n, dn;
+    Integer_polar(const QR& E, const QR& dE);
+};
+Integer_polar::Integer_polar(const QR& E, const QR& dE) {
     mpz_class l = 1;
     for (int k = 0; k < 4; ++k) {
         mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), E[k].get_den_mpz_t());
@@ -73,11 +80,18 @@ void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
         r[1] = a[1] * b[2] + a[2] * b[1] + a[0] * b[3] + a[3] * b[0];
         r[2] = a[1] * b[3] + a[3] * b[1] - a[0] * b[2] - a[2] * b[0];
     };
-    mpz_class r[3], rd[3];
     col_i(e, e, r);   // (r[1], r[2] carry the factor 2 of the quadratic form as a sum of two products)
     col_i(e, d, rd);  // half of r': r' = 2 B(E, E')
-    const mpz_class n = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
-    const mpz_class dn = 2 * (e[0] * d[0] + e[1] * d[1] + e[2] * d[2] + e[3] * d[3]);
+    n = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3];
+    dn = 2 * (e[0] * d[0] + e[1] * d[1] + e[2] * d[2] + e[3] * d[3]);
+}
+}  // namespace
+
+void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o) {
+    const Integer_polar P(E, dE);
+    const mpz_class(&r)[3] = P.r;
+    const mpz_class(&rd)[3] = P.rd;
+    const mpz_class &n = P.n, &dn = P.dn;
     Rational oc[3], dc[3];
     for (int c = 0; c < 3; ++c) {
         oc[c] = Rational(r[c], n);
@@ -165,6 +179,28 @@ void rotation_columns(std::initializer_list<QR> factors, VR (&col)[3]) {
 
 Integer_rotation::Integer_rotation(const QR& q) { integer_rotation(q, m, n); }
 
+void position_and_velocity(const QR& q, const QR& E, const QR& dE, const Rational& rho, const Rational& drho, VR& position, VR& velocity) {
+    // rho = a/b, rho' = c/f, R(q) = M/N, o = r/n, o' = (2 rd n - r dn)/n^2:
+    //   position = M (a r) / (b N n),  velocity = M w / (f b N n^2),  w = c b n r + a f (2 n rd - dn r)
+    const Integer_polar P(E, dE);
+    mpz_class M[3][3], N;
+    integer_rotation(q, M, N);
+    const mpz_class &a = rho.get_num(), &b = rho.get_den(), &c = drho.get_num(), &f = drho.get_den();
+    const mpz_class cbn = c * b * P.n, af = a * f, two_n = 2 * P.n;
+    mpz_class w[3];
+    for (int k = 0; k < 3; ++k) w[k] = cbn * P.r[k] + af * (two_n * P.rd[k] - P.dn * P.r[k]);
+    const mpz_class dp = b * N * P.n, dv = f * b * N * P.n * P.n;
+    Rational pe[3], ve[3];
+    for (int k = 0; k < 3; ++k) {
+        pe[k] = Rational(a * (M[k][0] * P.r[0] + M[k][1] * P.r[1] + M[k][2] * P.r[2]), dp);
+        pe[k].canonicalize();
+        ve[k] = Rational(M[k][0] * w[0] + M[k][1] * w[1] + M[k][2] * w[2], dv);
+        ve[k].canonicalize();
+    }
+    position = VR(pe[0], pe[1], pe[2]);
+    velocity = VR(ve[0], ve[1], ve[2]);
+}
+
 Integer_rotation::Integer_rotation(std::initializer_list<QR> factors) {
     mpz_class z[4];
     integer_quaternion(factors, z);
@@ -189,11 +225,47 @@ VR Integer_rotation::operator()(const VR& x) const {
 }
 
 void rmdf_W(const QR (&A)[3], QR (&W)[3]) {
-    const QR a01 = part_1i(A[0].conj() * A[1]);
-    const QR a12 = part_1i(A[1].conj() * A[2]);
+    // W1 = a01 / |A0|^2, W2 = a01 a12 / |a01|^2 with a01 = part_1i(A0* A1), a12 = part_1i(A1* A2): homogeneous of
+    // degree 0 in A, so formed from A scaled to integers (one common denominator) with one division an entry
+    mpz_class l = 1;
+    for (const QR& a : A)
+        for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), a[k].get_den_mpz_t());
+    mpz_class z[3][4];
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 4; ++k) {
+            mpz_divexact(z[j][k].get_mpz_t(), l.get_mpz_t(), A[j][k].get_den_mpz_t());
+            z[j][k] *= A[j][k].get_num();
+        }
+    // part_1i(a* b) = (a . b, a_w b_x - a_x b_w + a_y b_z - a_z b_y) of the Hamilton product a* b
+    const auto part = [](const mpz_class(&a)[4], const mpz_class(&b)[4], mpz_class(&p)[2]) {
+        p[0] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+        p[1] = a[0] * b[1] - a[1] * b[0] - a[2] * b[3] + a[3] * b[2];
+    };
+    mpz_class p01[2], p12[2];
+    part(z[0], z[1], p01);
+    part(z[1], z[2], p12);
+    const mpz_class n0 = z[0][0] * z[0][0] + z[0][1] * z[0][1] + z[0][2] * z[0][2] + z[0][3] * z[0][3];
+    const mpz_class n01 = p01[0] * p01[0] + p01[1] * p01[1];
+    const mpz_class w2[2] = {p01[0] * p12[0] - p01[1] * p12[1], p01[0] * p12[1] + p01[1] * p12[0]};  // (complex product)
+    const auto q = [](const mpz_class& num, const mpz_class& den) {
+        Rational r(num, den);
+        r.canonicalize();
+        return r;
+    };
     W[0] = QR(1, 0, 0, 0);
-    W[1] = a01 / norm2(A[0]);
-    W[2] = (a01 * a12) / norm2(a01);
+    W[1] = QR(q(p01[0], n0), q(p01[1], n0), 0, 0);
+    W[2] = QR(q(w2[0], n01), q(w2[1], n01), 0, 0);
+}
+
+VR sandwich_i(const QR& a) {
+    mpz_class z[4];
+    integer_quaternion(a, z);
+    mpz_class l = 1;  // (the scale of z: a = z / l componentwise over the lcm l of a's denominators)
+    for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), a[k].get_den_mpz_t());
+    const mpz_class ww = z[0] * z[0], xx = z[1] * z[1], yy = z[2] * z[2], vv = z[3] * z[3], l2 = l * l;
+    Rational e[3] = {Rational(ww + xx - yy - vv, l2), Rational(2 * (z[1] * z[2] + z[0] * z[3]), l2), Rational(2 * (z[1] * z[3] - z[0] * z[2]), l2)};
+    for (Rational& x : e) x.canonicalize();
+    return VR(e[0], e[1], e[2]);
 }
 
 VR constraint12_residual(const QR (&A)[3]) {

@@ -58,16 +58,12 @@ QR rotation_of(const Mat3<Interval>& R, int bits) {
 /// The initial tangent in the frame of q, rounded to `bits` (so that the emitted numbers stay
 /// short however long the input's are, e.g. a spline segment's exact initial direction).
 VR tangent_in_frame(const Prepared<Interval>& p, const QR& q, int bits) {
-    const QR qi = q.conj();
     const Vec3<Interval> t = p.R * p.data.t_i;  // the user's t_i
-    const Rational q2 = norm2(qi);
-    // R(q)^-1 t, in intervals (q exact)
-    const QR e[3] = {QR(0, 1, 0, 0), QR(0, 0, 1, 0), QR(0, 0, 0, 1)};
+    // R(q)^-1 t = R(q*) t in intervals, the columns of R(q*) exact (formed over Z)
+    VR col[3];
+    rotation_columns(q.conj(), col);
     Vec3<Interval> out;
-    for (int c = 0; c < 3; ++c) {
-        const VR col = (qi * e[c] * qi.conj()).vect() / q2;  // column c of R(q)^-1
-        out = out + Vec3<Interval>(enclose(col.x), enclose(col.y), enclose(col.z)) * t[c];
-    }
+    for (int c = 0; c < 3; ++c) out = out + Vec3<Interval>(enclose(col[c].x), enclose(col[c].y), enclose(col[c].z)) * t[c];
     return VR(round_bits(out.x, bits), round_bits(out.y, bits), round_bits(out.z, bits));
 }
 
@@ -98,7 +94,7 @@ bool round_curve(const Solution<Interval>& s, const Prepared<Interval>& p, int b
     A1.z = lambda * t.z;
     c.A[1] = A1;
     // (12) with A0 = i: A1 i A1* = vect(A2 i A0*) = vect(A2)  (docs/derivations.md, 1)
-    const VR v = sandwich(A1, VR(1, 0, 0));
+    const VR v = sandwich_i(A1);
     c.A[2] = QR(round_bits(s.A[2].w, bits), v.x, v.y, v.z);
     rmdf_W(c.A, c.W);
     c.rho.k = s.rho.k;

@@ -109,25 +109,23 @@ QR bernstein_derivative_at(const QR (&C)[3], const Rational& t) {
     return Rational(2 * (1 - t)) * (C[1] - C[0]) + Rational(2 * t) * (C[2] - C[1]);
 }
 
-/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*, and A, W* (B = A W*)
+/// The standard-frame polar vector and its derivative at t: o = r/|A|^2 with r = A i A*
 /// (evaluated at the point: no polynomial is formed).
-void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o, QR& A, QR& Wc) {
-    A = bernstein_at(c.A, t);
-    const QR dA = bernstein_derivative_at(c.A, t);
-    Wc = bernstein_at(c.W, t).conj();
-    polar_and_derivative(A, dA, o, d_o);  // o' = r'/|A|^2 - r (|A|^2)'/|A|^4, in integers
+void polar_std(const Rational_curve& c, const Rational& t, VR& o, VR& d_o) {
+    polar_and_derivative(bernstein_at(c.A, t), bernstein_derivative_at(c.A, t), o, d_o);  // o' = r'/|A|^2 - r (|A|^2)'/|A|^4, in integers
 }
 
 Vec3<Interval> enc(const VR& v) { return {enclose(v.x), enclose(v.y), enclose(v.z)}; }
 }  // namespace
 
 namespace {
-/// The frame (13) in the user's coordinates, R(q) R(B) = R(q B): the columns of R(q B), formed once in integers.
-Rational_jet frame_at(const Rational_curve& c, const Rational& t, VR& o_std, VR& do_std) {
-    QR A, Wc;
-    polar_std(c, t, o_std, do_std, A, Wc);
+/// The frame (13) in the user's coordinates, R(q) R(B) = R(q B): the columns of R(q B), formed once in integers;
+/// A = A(t), A'(t) for the caller's position and velocity.
+Rational_jet frame_at(const Rational_curve& c, const Rational& t, QR& A, QR& dA) {
+    A = bernstein_at(c.A, t);
+    dA = bernstein_derivative_at(c.A, t);
     VR F[3];
-    rotation_columns({c.q, A, Wc}, F);  // (R(q B), B = A W*, the product formed over Z)
+    rotation_columns({c.q, A, bernstein_at(c.W, t).conj()}, F);  // (R(q B), B = A W*, the product formed over Z)
     Rational_jet r;
     r.o = F[0];
     r.u = F[1];
@@ -137,29 +135,25 @@ Rational_jet frame_at(const Rational_curve& c, const Rational& t, VR& o_std, VR&
 }  // namespace
 
 Rational_jet evaluate(const Rational_curve& c, const Rational& t) {
-    VR o_std, do_std;
-    Rational_jet r = frame_at(c, t, o_std, do_std);
+    QR A, dA;
+    Rational_jet r = frame_at(c, t, A, dA);
     Rational rho, drho;
     r.has_position = c.rho.exact_at(t, rho, drho);
-    if (r.has_position) {  // the position and velocity rotated by R(q) as an integer matrix
-        const Integer_rotation R(c.q);
-        r.position = R(rho * o_std);
-        r.velocity = R(drho * o_std + rho * do_std);
-    }
+    // R(q) (rho o) and R(q) (rho' o + rho o'), o = A i A* / |A|^2, over Z
+    if (r.has_position) position_and_velocity(c.q, A, dA, rho, drho, r.position, r.velocity);
     return r;
 }
 
 Rational_jet evaluate_frame(const Rational_curve& c, const Rational& t) {
-    VR o_std, do_std;
-    Rational_jet r = frame_at(c, t, o_std, do_std);
+    QR A, dA;
+    Rational_jet r = frame_at(c, t, A, dA);
     r.has_position = false;
     return r;
 }
 
 void enclose_position(const Rational_curve& c, const Rational& t, Vec3<Interval>& position, Vec3<Interval>& velocity) {
     VR o_std, do_std;
-    QR A, Wc;
-    polar_std(c, t, o_std, do_std, A, Wc);
+    polar_std(c, t, o_std, do_std);
     Interval rho, drho;
     c.rho.enclose_at(enclose(t), rho, drho);
     // rotate the standard-frame vectors exactly, then scale by the enclosures of rho, rho'

@@ -337,6 +337,40 @@ TEST_CASE("polar_and_derivative: o = E i E* / |E|^2 and o' formed in integers ar
     }
 }
 
+TEST_CASE("position_and_velocity, rmdf_W and sandwich_i formed in integers are the rational formulas", "[exact]") {
+    std::mt19937_64 rng(31);
+    const auto quat = [&] { return QR(random_rational(rng), random_rational(rng), random_rational(rng), random_rational(rng)); };
+    const VR i(1, 0, 0);
+    for (int n = 0; n < cases(); ++n) {
+        const QR q = quat(), E = quat(), dE = quat();
+        const Rational rho = random_rational(rng), drho = random_rational(rng);
+        if (norm2(q) == 0 || norm2(E) == 0) continue;
+        VR p, v;
+        position_and_velocity(q, E, dE, rho, drho, p, v);
+        const VR r = sandwich(E, i), dr = sandwich2(dE, i, E);
+        const Rational n2 = norm2(E), dn2 = Rational(2) * dot(E, dE);
+        const VR o = r / n2, d_o = dr / n2 - r * Rational(dn2 / (n2 * n2));
+        const VR want_p = rotate(q, rho * o), want_v = rotate(q, drho * o + rho * d_o);
+        const VR si = sandwich_i(E);
+        for (int c = 0; c < 3; ++c) {
+            CHECK(p[c] == want_p[c]);
+            CHECK(v[c] == want_v[c]);
+            CHECK(si[c] == r[c]);
+        }
+        const QR A[3] = {quat(), quat(), quat()};
+        const QR a01 = part_1i(A[0].conj() * A[1]), a12 = part_1i(A[1].conj() * A[2]);
+        if (norm2(A[0]) == 0 || norm2(a01) == 0) continue;
+        QR W[3];
+        rmdf_W(A, W);
+        const QR want1 = a01 / norm2(A[0]), want2 = (a01 * a12) / norm2(a01);
+        for (int k = 0; k < 4; ++k) {
+            CHECK(W[0][k] == Rational(k == 0 ? 1 : 0));
+            CHECK(W[1][k] == want1[k]);
+            CHECK(W[2][k] == want2[k]);
+        }
+    }
+}
+
 namespace {
 /// The dyadic point a subdivision names in "p(t = a/b) <= 0".
 Rational named_point(const std::string& evidence) {

@@ -257,7 +257,8 @@ TEST_CASE("a spline's Markdown report holds each segment's disagreements, the mo
 TEST_CASE("a disagreement of the double run reads alike in rmdf certify and the reports", "[reports]") {
     // (formatted twice before: rmdf certify printed "W of (14) (branch B), relative_error 0.2: certified , double " of a
     // disagreement without a certified and a double value)
-    CHECK(disagreement_line({{"degree k of rho", "B"}, {"double", "12"}, {"certified", "13"}}) == "degree k of rho (branch B): certified 13, double 12");
+    CHECK(disagreement_line({{"degree k of rho", "B"}, {"double", "12"}, {"certified", "13"}}) ==
+          "degree k of rho (branch B): certified 13, double 12");
     CHECK(disagreement_line({{"predicate", "c_i"}, {"double_sign", -1}, {"certified_sign", 1}}) == "predicate c_i: certified sign 1, double sign -1");
     CHECK(disagreement_line({{"W of (14)", "A"}, {"relative_error", "2.5e-03"}}) == "W of (14) (branch A), relative_error 2.5e-03");
 }

@@ -36,6 +36,12 @@ void rotation_columns(std::initializer_list<QR> factors, VR (&col)[3]);
 /// o' = r' / |E|^2 - r (|E|^2)' / |E|^4 for E' = A'(t) (r = E i E*), exactly: E and E' scaled by one
 /// common denominator (which changes neither) and formed in integers.  \pre E != 0.
 void polar_and_derivative(const QR& E, const QR& dE, VR& o, VR& d_o);
+/// The position R(q) (rho o) and the velocity R(q) (rho' o + rho o') of a curve at a point, o and o' as in
+/// polar_and_derivative (E = A(t), E' = A'(t)), rho and rho' its distance and derivative there: formed over Z
+/// with one normalisation an entry (6 gcds, where polar_and_derivative, the rational products and
+/// Integer_rotation took 12 and the products' own).  Exactly rotate(q, rho o) and rotate(q, rho' o + rho o').
+/// \pre q != 0, E != 0.
+void position_and_velocity(const QR& q, const QR& E, const QR& dE, const Rational& rho, const Rational& drho, VR& position, VR& velocity);
 /// R x from the columns of R.
 inline VR apply(const VR (&col)[3], const VR& x) { return x.x * col[0] + x.y * col[1] + x.z * col[2]; }
 /// R(q) as an integer matrix M over one denominator n (q scaled to integers): R(q) x = M X / (n L)
@@ -50,8 +56,10 @@ struct Integer_rotation {
     VR operator()(const VR& x) const;
 };
 
-/// W from A by the formulas after (14), W0 = 1.
+/// W from A by the formulas after (14), W0 = 1 (formed over Z, exactly the rational formulas).
 void rmdf_W(const QR (&A)[3], QR (&W)[3]);
+/// a i a* exactly (sandwich(a, i)), formed over Z with one normalisation an entry.
+VR sandwich_i(const QR& a);
 
 /// A1 i A1* - vect(A2 i A0*): the residual of (12) (zero vector iff (12) holds).
 VR constraint12_residual(const QR (&A)[3]);
