@@ -554,6 +554,29 @@ struct Refinement {
     }
 };
 
+namespace {
+/// What the user gave is checked before anything is chosen, as a keyed spline's is: a keyed frame and t_i that
+/// no segment can take was "no interpolant for any roll tried" (exit 4), naming no field or another node's roll.
+void check_given(const Motion_freedom& m, double tolerance) {
+    for (std::size_t k = 0; k < m.p.size(); ++k) {
+        if (!m.frame[k]) continue;
+        try {
+            complete_frame(m.p[k], (*m.frame[k])[0], (*m.frame[k])[1], "i", tolerance);
+        } catch (const Input_error& e) {
+            const std::string node = "nodes[" + std::to_string(k) + "].";
+            std::string f;  // (p_i, u_i, v_i, "u_i, v_i" as the node's fields)
+            for (std::size_t at = 0; at < e.field.size(); ++at) {
+                const bool name = (e.field[at] == 'p' || e.field[at] == 'u' || e.field[at] == 'v') && e.field.compare(at + 1, 2, "_i") == 0;
+                f += name ? node + e.field[at] : std::string(1, e.field[at]);
+                at += name ? 2 : 0;
+            }
+            throw Input_error(f, std::string(e.what()).substr(e.field.size() + 2));
+        }
+    }
+    if (m.t_i) check_initial_tangent(*m.t_i, m.p[0] / norm(m.p[0]), tolerance);
+}
+}  // namespace
+
 Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_options& opt) {
     const std::size_t n = m.p.size();
     if (n < 2 || m.frame.size() != n) throw Input_error("nodes", "a spline needs at least 2 nodes");
@@ -577,6 +600,7 @@ Motion_choice search(const Motion_freedom& m, double tolerance, const Choice_opt
         if (k + 1 < n) pb.chord += norm(m.p[k + 1] - m.p[k]);
     }
     if (!(pb.chord > 0)) throw Input_error("nodes", "every node is at the same position");
+    check_given(m, tolerance);
     const V o0 = m.p[0] / norm(m.p[0]), chord0 = m.p[1] - m.p[0];
     bool any_free = false;
     for (std::size_t k = 1; k < n; ++k) any_free = any_free || !m.frame[k];

@@ -194,6 +194,23 @@ for view, names in [({"byteOffset": 2**64 - 2448}, ["gltf.bufferViews[2]", "runs
     forged["bufferViews"][2].update(view)
     case(["audit-track", write("wrapped_view.gltf", json.dumps(forged))], [BAD], names, label="audit-track with bufferViews[2] %r" % view)
 
+# a spline where rmdf chooses rolls or t_i: what the user gave is checked first, as a keyed spline's (the eleventh
+# run-through: a zero, left-handed or non-unit u, a zero or radial t_i were "no interpolant for any roll tried", exit 4,
+# naming no field or another node's roll)
+free = json.load(open(orbit_free))
+for label, edit, names in [("nodes[0].u zero", lambda g: g["nodes"][0].update(u=[0, 0, 0]), ["nodes[0].u", "zero vector"]),
+                           ("nodes[0] left-handed", lambda g: g["nodes"][0].update(u=[0, -1, 0]),
+                            ["nodes[0].u, nodes[0].v", "left-handed"]),
+                           ("nodes[0].u not unit", lambda g: g["nodes"][0].update(u=[0, 1, 0.01]),
+                            ["nodes[0].u", "not a unit vector"]),
+                           ("t_i zero", lambda g: g.update(t_i=[0, 0, 0]), ["t_i", "zero vector"]),
+                           ("t_i radial", lambda g: g.update(t_i=g["nodes"][0]["p"]), ["t_i", "parallel to o_i"]),
+                           ("nodes[2] keyed zero", lambda g: g["nodes"][2].update(u=[0, 0, 0], v=[0, 0, 1]), ["nodes[2].u", "zero vector"])]:
+    g = copy.deepcopy(free)
+    edit(g)
+    for cmd in ("spline", "certify"):
+        case([cmd, write("free_bad.json", json.dumps(g))], [BAD], names, label="%s of orbit_free with %s" % (cmd, label))
+
 # glTF indices that tinygltf reads as int (the fifteenth red team's T5: target.node 4294967296 animated node 0; node 5 of
 # a file of one node was dropped and reported as "no animation moves the camera"; camera 3 of one camera was accepted)
 def indexed(edit):

@@ -119,6 +119,18 @@ template <class T> struct Prepared {
 /// (the certified paths: in double two directions 1e-300 apart are one).
 enum class Distinct_check { here, exactly_later };
 
+/// t_i is a direction of motion from p_i: nonzero, and c_i of (3), the sine of its angle with o_i, at least the
+/// tolerance.  Returns c_i.
+template <class T> T check_initial_tangent(const Vec3<T>& t_i, const Vec3<T>& o_i, double tolerance) {
+    using Tr = Scalar_traits<T>;
+    if (certainly_zero_vector(t_i)) throw Input_error("t_i", "zero vector");
+    const T ci = norm(cross(t_i, o_i)) / norm(t_i);
+    if (!(Tr::to_double(ci) >= tolerance))
+        throw Input_error("t_i", "parallel to o_i (c_i = " + short_decimal(Tr::to_double(ci)) + " in (3) must be positive; at least the tolerance " +
+                                     short_decimal(tolerance) + ")");
+    return ci;
+}
+
 /// Step 1 of the Algorithm, after validating the data.
 template <class T> Prepared<T> prepare(const Segment<T>& s, double tolerance, Distinct_check distinct = Distinct_check::here) {
     using Tr = Scalar_traits<T>;
@@ -127,13 +139,7 @@ template <class T> Prepared<T> prepare(const Segment<T>& s, double tolerance, Di
     p.final_ = complete_frame(s.p_f, s.u_f, s.v_f, "f", tolerance);
     if (distinct == Distinct_check::here && Tr::sign(norm2(p.initial.o - p.final_.o)).certainly_zero())
         throw Input_error("p_f", "o_f = p_f/|p_f| equals o_i = p_i/|p_i| (the scheme needs o_f != o_i)");
-    if (certainly_zero_vector(s.t_i)) throw Input_error("t_i", "zero vector");
-    // c_i of (3): the sine of the angle between t_i and o_i.
-    const T tn = norm(s.t_i);
-    const T ci = norm(cross(s.t_i, p.initial.o)) / tn;
-    if (!(Tr::to_double(ci) >= tolerance))
-        throw Input_error("t_i", "parallel to o_i (c_i = " + short_decimal(Tr::to_double(ci)) + " in (3) must be positive; at least the tolerance " +
-                                     short_decimal(tolerance) + ")");
+    check_initial_tangent(s.t_i, p.initial.o, tolerance);  // (c_i of (3))
     p.R = Mat3<T>::from_columns(p.initial.o, -p.initial.u, -p.initial.v);
     p.data.o_f = p.R.transpose_times(p.final_.o);
     p.data.u_f = p.R.transpose_times(p.final_.u);
