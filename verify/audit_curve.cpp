@@ -102,6 +102,36 @@ void read_rho(const json& curve, Audited_curve& c) {
 
 }  // namespace
 
+std::size_t integer_bits(const QR* q, std::size_t count) {
+    mpz_class l = 1;
+    for (std::size_t j = 0; j < count; ++j)
+        for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[j][k].get_den_mpz_t());
+    std::size_t bits = mpz_sizeinbase(l.get_mpz_t(), 2);
+    for (std::size_t j = 0; j < count; ++j)
+        for (int k = 0; k < 4; ++k) {
+            mpz_class z;
+            mpz_divexact(z.get_mpz_t(), l.get_mpz_t(), q[j][k].get_den_mpz_t());
+            z *= q[j][k].get_num();
+            bits = std::max(bits, mpz_sizeinbase(z.get_mpz_t(), 2));
+        }
+    return bits;
+}
+
+namespace {
+/// The budget of Audited_curve::max_integer_bits, on A, W (when given) and q as read.
+void check_integer_bits(const Audited_curve& c) {
+    const std::size_t a = integer_bits(c.A, 3), w = c.W_given ? integer_bits(c.W, 3) : 0, q = integer_bits(&c.q, 1);
+    if (a + w + q > Audited_curve::max_integer_bits)
+        throw Input_error(a >= w && a >= q ? "curve.A"
+                          : w >= q         ? "curve.W"
+                          : c.from_matrix  ? "curve.rotation_matrix"
+                                           : "curve.rotation_quaternion",
+                          "the curve's numbers over one denominator each are integers of " + std::to_string(a) + " (A), " + std::to_string(w) +
+                              " (W) and " + std::to_string(q) + " (the rotation) bits: at most " + std::to_string(Audited_curve::max_integer_bits) +
+                              " in all (the exact checks grow with them; write each quaternion over one common denominator)");
+}
+}  // namespace
+
 Audited_curve read_audited_curve(const json& curve, double tolerance) {
     Audited_curve c;
     if (!curve.is_object()) throw Input_error("curve", "expected an object with A, rho and frame (or control_points and rho)");
@@ -156,6 +186,7 @@ Audited_curve read_audited_curve(const json& curve, double tolerance) {
     } else {
         throw Input_error("curve.frame", "expected \"standard\" or \"user\"");
     }
+    check_integer_bits(c);
     return c;
 }
 

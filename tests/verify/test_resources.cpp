@@ -240,6 +240,35 @@ TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digi
     CHECK(s < bound() + 0.5);
 }
 
+TEST_CASE("resources: an audited curve of twelve independent long denominators is refused at once, and one at the budget ends within 5 s",
+          "[resources]") {
+    // (the sixteenth red team's R2: A of 12 random rationals of 611 digits over 611 digits, within the 4096 bits a
+    // number, took rmdf audit 35 s and the checker 24-28 s; the budget is on A, W and q over one denominator each)
+    const std::string dir = RMDF_TEST_TMP, ex1 = source_dir() + "/examples/example1.json", data = source_dir() + "/tests/data/redteam/";
+    double s = 0;
+    const std::string at = dir + "/r2_at_budget.cert.json";
+    int code = limited(std::string(RMDF_BINARY) + " audit " + ex1 + " " + data + "R2_audit_curve_A_random_100_digits_at_budget.json -o " + at, s);
+    INFO("rmdf audit exit " << code << " after " << s << " s of CPU");
+    CHECK(code == 5);  // (refuted: random numbers are no interpolant of Example 1)
+    CHECK(s < bound() + 0.5);
+    code = limited(std::string(RMDF_VERIFY_BINARY) + " " + at, s);
+    INFO("rmdf-verify exit " << code << " after " << s << " s of CPU");
+    CHECK(code == 0);
+    CHECK(s < bound() + 0.5);
+    code =
+        limited(std::string(RMDF_BINARY) + " audit " + ex1 + " " + data + "R2_audit_curve_A_random_200_digits.json -o " + dir + "/r2.cert.json", s);
+    CHECK(code == 3);
+    CHECK(s < 1);
+    // the checker, given a certificate whose statement holds that curve, refuses it as fast
+    json c = json::parse(read_file_limited(at));
+    c["statement"]["curve"] = read_file_limited(data + "R2_audit_curve_A_random_200_digits.json");
+    const std::string forged = dir + "/r2_forged.cert.json";
+    write(forged, reseal_plain(to_jv(c)));
+    code = limited(std::string(RMDF_VERIFY_BINARY) + " " + forged, s);
+    CHECK(code == 7);
+    CHECK(s < 1);
+}
+
 TEST_CASE("resources: a two-key spline whose key directions agree in double ends at once in rmdf certify", "[resources]") {
     // (the thirteenth red team's S2: a dolly along one ray, 3 (1, 2, 3) with float noise then (1, 2, 3), and Example 1
     // with o_f 1e-300 from o_i; the shape's view sweep, rounding noise throughout, refined a full tree of 48

@@ -36,7 +36,15 @@ struct Audited_curve {
     /// The bits of one number of the curve, numerator and denominator (a budget: the exact claims on
     /// a curve of 10,000-bit numbers took seconds; docs/trusted-base.md).
     static constexpr std::size_t max_number_bits = 4096;
+    /// The bits of A, W (when given) and q as integers over one denominator each (integer_bits: the lcm of a
+    /// quaternion's or a coefficient list's denominators times its numbers), summed: the exact claims' work
+    /// grows with them, and twelve independent 4,000-bit numbers in A (15 KB) took the checker 24-28 s (the
+    /// sixteenth red team's R2), where one common denominator of 2,000 bits takes 2 s.
+    static constexpr std::size_t max_integer_bits = 4096;
 };
+
+/// The bits of the largest integer of the quaternions scaled to integers by the lcm of their denominators.
+std::size_t integer_bits(const QR* q, std::size_t count);
 
 /// \throws Input_error naming the field ("curve.A[1][2]", "curve.rotation_matrix", ...).
 Audited_curve read_audited_curve(const nlohmann::json& curve, double tolerance);
