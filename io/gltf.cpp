@@ -89,6 +89,13 @@ bool is_index_member(const std::string& k) {
     return std::any_of(std::begin(names), std::end(names), [&](const char* n) { return k == n; });
 }
 
+/// The members tinygltf reads as a size_t (a byte offset, length, stride or a count): a string, 200.0, -200 or
+/// 2^64 + 200 there was read as 0 and the track measured from other bytes (the sixteenth red team's T5c).
+bool is_size_member(const std::string& k) { return k == "byteOffset" || k == "byteLength" || k == "byteStride" || k == "count"; }
+/// The members that hold numbers only (a node's transform, a morph's weights): tinygltf dropped a transform of
+/// one string element, measuring the node as unmoved.
+bool is_number_array_member(const std::string& k) { return k == "translation" || k == "rotation" || k == "scale" || k == "matrix" || k == "weights"; }
+
 /// Counts the values, objects and depth of a JSON text without keeping them, and checks every index member (outside
 /// extras and extensions) holds an index; stops at the first past a limit.
 struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
@@ -113,14 +120,19 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
         return s;
     }
     /// A value read: counted, checked where it is an index, and the array it lies in moved on.
-    bool value(bool is_index, const std::string& text) {
+    /// A scalar read: `index` whether it is a whole number from 0 to 2^31 - 1, `size` from 0 to 2^64 - 1, `number` any.
+    bool value(bool index, bool size, bool number, const std::string& text) {
         const std::string* m = member();
-        if (m && path.size() < free_from && !is_index && is_index_member(*m)) not_index(text);
+        if (m && path.size() < free_from) {
+            if (!index && is_index_member(*m)) misfit(text + " is no index (glTF's indices are whole numbers from 0 to 2147483647)");
+            else if (!size && is_size_member(*m)) misfit(text + " is no size (glTF's offsets, lengths, strides and counts are whole numbers from 0)");
+            else if (!number && is_number_array_member(*m)) misfit(text + " is no number");
+        }
         return next();
     }
-    /// Notes the first index member that holds no index (reported once the file is known to be a glTF).
-    void not_index(const std::string& text) {
-        if (where.empty()) where = path_text(), where_why = text + " is no index (glTF's indices are whole numbers from 0 to 2147483647)";
+    /// Notes the first member that holds a value of the wrong kind (reported once the file is known to be a glTF).
+    void misfit(const std::string& why) {
+        if (where.empty()) where = path_text(), where_why = why;
     }
     bool next() {
         if (!path.empty() && !path.back().object) ++path.back().index;
@@ -138,14 +150,20 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
         if (!path.empty() && !path.back().object) ++path.back().index;
         return true;
     }
-    bool null() override { return value(false, "null"); }
-    bool boolean(bool b) override { return value(false, b ? "true" : "false"); }
-    bool number_integer(number_integer_t v) override { return value(v >= 0 && v <= 2147483647LL, std::to_string(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return value(v <= 2147483647ULL, std::to_string(v)); }
-    bool number_float(number_float_t, const string_t& t) override { return value(false, t); }
-    bool string(string_t&) override { return value(false, "a string"); }
+    bool null() override { return value(false, false, false, "null"); }
+    bool boolean(bool b) override { return value(false, false, false, b ? "true" : "false"); }
+    bool number_integer(number_integer_t v) override { return value(v >= 0 && v <= 2147483647LL, v >= 0, true, std::to_string(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return value(v <= 2147483647ULL, true, true, std::to_string(v)); }
+    bool number_float(number_float_t, const string_t& t) override { return value(false, false, true, t); }
+    bool string(string_t&) override { return value(false, false, false, "a string"); }
     bool binary(binary_t&) override { return next(); }
-    bool start_object(std::size_t) override { return open(true); }
+    bool start_object(std::size_t) override {
+        const std::string* m = member();
+        if (m && path.size() < free_from &&
+            (is_size_member(*m) || is_number_array_member(*m) || (is_index_member(*m) && *m != "indices" && *m != "nodes")))
+            misfit(std::string("an object is no ") + (is_size_member(*m) ? "size" : is_index_member(*m) ? "index" : "array of numbers"));
+        return open(true);
+    }
     bool key(string_t& k) override {
         path.back().key = k;
         if (path.size() == free_from) free_from = SIZE_MAX;  // (a member beside extras)
@@ -155,7 +173,9 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
     bool end_object() override { return close(); }
     bool start_array(std::size_t) override {
         const std::string* m = member();
-        if (m && path.size() < free_from && is_index_member(*m) && *m != "children" && *m != "nodes" && *m != "joints") not_index("an array");
+        if (m && path.size() < free_from && ((is_index_member(*m) && *m != "children" && *m != "nodes" && *m != "joints") || is_size_member(*m)))
+            misfit(std::string("an array is no ") + (is_size_member(*m) ? "size" : "index"));
+        if (m && path.size() < free_from && is_number_array_member(*m) && !path.back().object) misfit("an array is no number");
         return open(false);
     }
     bool end_array() override { return close(); }
@@ -200,15 +220,49 @@ void check_indices(const tinygltf::Model& m) {
                 throw Input_error(where + ".children", "lists node " + std::to_string(n.children[c]) + " twice (glTF 2.0: children are unique)");
         }
     }
-    for (std::size_t a = 0; a < m.animations.size(); ++a)
-        for (std::size_t c = 0; c < m.animations[a].channels.size(); ++c) {
-            const tinygltf::AnimationChannel& ch = m.animations[a].channels[c];
+    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        const tinygltf::Node& n = m.nodes[k];
+        const std::string where = "gltf.nodes[" + std::to_string(k) + "]";
+        if (n.mesh >= 0 && !in(n.mesh, m.meshes.size())) throw Input_error(where + ".mesh", names(n.mesh, "mesh", m.meshes.size()));
+        if (n.skin >= 0 && !in(n.skin, m.skins.size())) throw Input_error(where + ".skin", names(n.skin, "skin", m.skins.size()));
+    }
+    if (m.defaultScene >= 0 && !in(m.defaultScene, m.scenes.size())) throw Input_error("gltf.scene", names(m.defaultScene, "scene", m.scenes.size()));
+    for (std::size_t k = 0; k < m.scenes.size(); ++k)
+        for (std::size_t j = 0; j < m.scenes[k].nodes.size(); ++j)
+            if (!in(m.scenes[k].nodes[j], m.nodes.size()))
+                throw Input_error("gltf.scenes[" + std::to_string(k) + "].nodes[" + std::to_string(j) + "]",
+                                  names(m.scenes[k].nodes[j], "node", m.nodes.size()));
+    for (std::size_t k = 0; k < m.accessors.size(); ++k) {
+        const tinygltf::Accessor& a = m.accessors[k];
+        const std::string where = "gltf.accessors[" + std::to_string(k) + "]";
+        if (a.bufferView >= 0 && !in(a.bufferView, m.bufferViews.size()))
+            throw Input_error(where + ".bufferView", names(a.bufferView, "buffer view", m.bufferViews.size()));
+    }
+    for (std::size_t k = 0; k < m.bufferViews.size(); ++k)
+        if (!in(m.bufferViews[k].buffer, m.buffers.size()))
+            throw Input_error("gltf.bufferViews[" + std::to_string(k) + "].buffer", names(m.bufferViews[k].buffer, "buffer", m.buffers.size()));
+    for (std::size_t a = 0; a < m.animations.size(); ++a) {
+        const tinygltf::Animation& an = m.animations[a];
+        for (std::size_t c = 0; c < an.channels.size(); ++c) {
+            const tinygltf::AnimationChannel& ch = an.channels[c];
             const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
             if (ch.target_node != -1 && !in(ch.target_node, m.nodes.size()))  // (-1: no target node, an extension's)
                 throw Input_error(where + ".target.node", names(ch.target_node, "node", m.nodes.size()));
-            if (!in(ch.sampler, m.animations[a].samplers.size()))
-                throw Input_error(where + ".sampler", names(ch.sampler, "sampler of its animation", m.animations[a].samplers.size()));
+            if (!in(ch.sampler, an.samplers.size()))
+                throw Input_error(where + ".sampler", names(ch.sampler, "sampler of its animation", an.samplers.size()));
+            const std::string& path = ch.target_path;
+            if (path != "translation" && path != "rotation" && path != "scale" && path != "weights")
+                throw Input_error(where + ".target.path",
+                                  "\"" + utf8_prefix(path, 40) + "\" is no glTF animation path (translation, rotation, scale or weights)");
         }
+        for (std::size_t k = 0; k < an.samplers.size(); ++k) {
+            const std::string where = "gltf.animations[" + std::to_string(a) + "].samplers[" + std::to_string(k) + "]";
+            if (!in(an.samplers[k].input, m.accessors.size()))
+                throw Input_error(where + ".input", names(an.samplers[k].input, "accessor", m.accessors.size()));
+            if (!in(an.samplers[k].output, m.accessors.size()))
+                throw Input_error(where + ".output", names(an.samplers[k].output, "accessor", m.accessors.size()));
+        }
+    }
 }
 
 tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
@@ -251,6 +305,8 @@ std::vector<double> floats(const tinygltf::Model& m, int index, int components, 
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) throw Input_error(where, "accessor index out of range");
     const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
     const std::string f = "gltf.accessors[" + std::to_string(index) + "]";
+    if (a.sparse.isSparse)  // (measuring the dense data alone measured another track: the sixteenth red team's T9)
+        throw Input_error(f + ".sparse", "sparse accessors are not read (glTF 2.0, 3.6.2.3): export the animation with its data in full");
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) throw Input_error(f, "animation data must be float (componentType 5126)");
     if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
         throw Input_error(f, "expected " + std::to_string(components) + " components per element");

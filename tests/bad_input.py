@@ -241,6 +241,26 @@ for label, edit, names in [
          ["gltf.nodes[1].children", "lists node 0 twice"]),
         ("scene.nodes [2^32]", lambda g: g["scenes"][0].update(nodes=[2**32]), ["gltf.scenes[0].nodes[0]", "is no index"])]:
     case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
+# sizes, transforms, sparse accessors, paths and the other indices (the sixteenth red team's T5c, T9, T5e, T5f, C4:
+# byteOffset "200", 200.0, -200 or 2^64 + 200 read as 0, a transform of a string dropped, a sparse substitution
+# ignored, a channel path "foo" measured as a still camera, scene 5 of one accepted, indices reported on other members)
+for label, edit, names in [
+        ("byteOffset '200'", lambda g: g["bufferViews"][1].update(byteOffset="612"), ["gltf.bufferViews[1].byteOffset", "a string is no size"]),
+        ("byteOffset 612.0", lambda g: g["bufferViews"][1].update(byteOffset=612.0), ["gltf.bufferViews[1].byteOffset", "612.0 is no size"]),
+        ("byteOffset -200", lambda g: g["accessors"][1].update(byteOffset=-200), ["gltf.accessors[1].byteOffset", "-200 is no size"]),
+        ("byteOffset 2^64 + 200", lambda g: g["accessors"][1].update(byteOffset=2**64 + 200), ["gltf.accessors[1].byteOffset", "is no size"]),
+        ("translation of strings", lambda g: (g["nodes"].append({"children": [0], "translation": ["0", "0", "3"]}), g["scenes"][0].update(nodes=[1])),
+         ["gltf.nodes[1].translation[0]", "a string is no number"]),
+        ("sparse output", lambda g: g["accessors"][1].update(sparse={"count": 1, "indices": {"bufferView": 0, "componentType": 5125}, "values": {"bufferView": 1}}),
+         ["gltf.accessors[1].sparse", "sparse accessors are not read"]),
+        ("path foo", lambda g: g["animations"][0]["channels"][0]["target"].update(path="foo"),
+         ["gltf.animations[0].channels[0].target.path", '"foo" is no glTF animation path']),
+        ("scene 5", lambda g: g.update(scene=5), ["gltf.scene", "5 names no scene (the file holds 1)"]),
+        ("sampler input 5", lambda g: g["animations"][0]["samplers"][0].update(input=5),
+         ["gltf.animations[0].samplers[0].input", "5 names no accessor (the file holds 3)"]),
+        ("accessor bufferView 5", lambda g: g["accessors"][1].update(bufferView=5), ["gltf.accessors[1].bufferView", "5 names no buffer view"]),
+        ("bufferView buffer 5", lambda g: g["bufferViews"][1].update(buffer=5), ["gltf.bufferViews[1].buffer", "5 names no buffer"])]:
+    case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
 # (numbers beyond 32 bits in extras, and a member beside them, as glTF allows)
 run_ok(["audit-track", indexed(lambda g: g["nodes"][0].update(extras={"node": 2**40, "camera": "x"}, name="c"))])
 # a buffer URI that is there but refused (absolute, or ../): said so (the fifteenth red team's C3: "File not found")
