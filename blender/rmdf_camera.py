@@ -380,7 +380,9 @@ class RMDF_PT_panel(bpy.types.Panel):
         sh = r.get("shape")
         if sh:
             box = layout.box()
-            box.label(text=f"length {sh['length_over_chord']:.2f}x the keys' polyline, view sweep {sh['sweep_over_great_circle']:.2f}x")
+            ratio = sh.get("sweep_over_great_circle")  # (None where the keys' directions lie within 1e-6 rad: no ratio)
+            sweep = f"{ratio:.2f}x" if ratio is not None else f"{sh['sweep']:.3g} rad (keys within 1e-6 rad: no ratio)"
+            box.label(text=f"length {sh['length_over_chord']:.2f}x the keys' polyline, view sweep {sweep}")
             box.label(text=f"horizon tilt up to {math.degrees(sh['horizon_tilt']):.1f} deg; "
                            f"{'dips ' + format(sh['below_lowest_key'], '.3g') + ' below the lowest key' if sh['below_lowest_key'] > 0 else 'never below the lowest key'}")
             for w in r.get("warnings", []):

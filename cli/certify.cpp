@@ -58,7 +58,7 @@ int certify_spline_file(const Options& o, const std::string& text) {
     if (!choice["t_i"].is_null() || !choice["frames"].empty())
         out += "chosen by rmdf: " + std::to_string(choice["frames"].size()) + " free roll(s)" + (choice["t_i"].is_null() ? "" : " and t_i") +
                " (the least path length over the chord polyline; witness.choice)\n";
-    out += shape_summary(cert["annotations"]["shape"]);
+    out += shape_summary(cert["annotations"]["shape"], !choice["frames"].empty());
     out += "overall: " + cert["verdict"].get<std::string>() + "\n";
     print(o.json_out ? out_text : out);
     return exit_for(cert["verdict"]);

@@ -152,7 +152,7 @@ int print(const std::string& text) {
     return exit_ok;
 }
 
-std::string shape_summary(const nlohmann::json& shape) {
+std::string shape_summary(const nlohmann::json& shape, bool rolls_chosen) {
     if (!shape.is_object()) return "shape: not measured (no double motion through every node)\n";
     char line[400], sweep[120];
     // (no ratio where the keys' great-circle angles sum to less than 1e-6 rad: their rounding would decide it)
@@ -164,9 +164,9 @@ std::string shape_summary(const nlohmann::json& shape) {
                   shape["length"].get<double>(), shape["length_over_chord"].get<double>(), sweep,
                   shape["horizon_tilt"].get<double>() * 57.29577951308232, shape["below_lowest_key"].get<double>());
     if (shape["length_over_chord"].get<double>() > 1.5)
-        std::fprintf(stderr,
-                     "rmdf: warning: the motion is long: %.2f x the chord polyline through the keys (free the rolls: give later nodes p only)\n",
-                     shape["length_over_chord"].get<double>());
+        std::fprintf(stderr, "rmdf: warning: the motion is long: %.2f x the chord polyline through the keys (%s)\n",
+                     shape["length_over_chord"].get<double>(),
+                     rolls_chosen ? "the least rmdf found over the rolls it was left to choose" : "free the rolls: give later nodes p only");
     if (shape["below_lowest_key"].get<double>() > 0)
         std::fprintf(stderr, "rmdf: warning: the motion dips %.3g below the lowest key\n", shape["below_lowest_key"].get<double>());
     return line;

@@ -91,7 +91,8 @@ std::string markdown_output(const std::string& path, const std::string& certific
 int print(const std::string& text);
 /// The motion's shape (annotations.shape, api::spline_json's "shape") in a line, and a warning on
 /// standard error when it is long (length over chord above 1.5) or dips below the lowest key.
-std::string shape_summary(const nlohmann::json& shape);
+/// The shape line of a motion; warns of a long motion (advising to free the rolls unless rmdf chose them) and a dip.
+std::string shape_summary(const nlohmann::json& shape, bool rolls_chosen);
 
 /// The commands, one file each (cli/<command>.cpp): `add_*` declares the subcommand and its
 /// options, `run_*` executes it once parsed.

@@ -28,7 +28,8 @@ int run_spline(const Options& o) {
         const api::Warn warn = [](const std::string& w) { std::fprintf(stderr, "rmdf: warning: %s\n", one_line(w).c_str()); };
         const json j = api::spline_json(read_json_file(o.file), api_options(o), warn);
         print(j.dump(2) + "\n");
-        std::fputs(shape_summary(j["shape"]).c_str(), stderr);  // (stdout holds the JSON; the summary once it is written)
+        const bool chosen = j.contains("choice") && !j["choice"]["frames"].empty();
+        std::fputs(shape_summary(j["shape"], chosen).c_str(), stderr);  // (stdout holds the JSON; the summary once it is written)
         return exit_ok;
     });
 }

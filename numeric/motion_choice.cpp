@@ -1,6 +1,7 @@
 // The choice of a motion's free parameters (rmdf/numeric/motion_choice.hpp): a beam search over
 // the rolls of the free nodes, a grid of initial tangents, then coordinate descent on all of them.
 #include "rmdf/numeric/motion_choice.hpp"
+#include "rmdf/numeric/great_circle.hpp"
 #include "rmdf/numeric/quadrature.hpp"
 
 #include <algorithm>
@@ -766,10 +767,7 @@ Motion_shape measure_shape(const std::vector<Spline_segment<double>>& sp, const 
     }
     s.length_over_chord = s.chord > 0 ? s.length / s.chord : 0;
     s.sweep_over_great_circle = s.great_circle > 0 ? s.sweep / s.great_circle : 0;
-    // (a key's own height, evaluated again, may come out an ulp below it: that is no dip; the same
-    // rule as the certificate's shape, verify/shape.cpp)
-    const double d = s.lowest_key_z - s.lowest_z;
-    s.below_lowest_key = d > 1e-12 * std::max(1.0, std::abs(s.lowest_key_z)) ? d : 0.0;
+    s.below_lowest_key = great_circle::dip_below(s.lowest_key_z, s.lowest_z, mean);  // (the certificate's rule)
     s.below_relative = mean > 0 ? s.below_lowest_key / mean : 0;
     return s;
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "rmdf/exact/decimal.hpp"
+#include "rmdf/numeric/great_circle.hpp"
 #include "rmdf/proofs/certificate.hpp"
 #include "rmdf/proofs/claims.hpp"
 #include "rmdf/verify/format.hpp"
@@ -62,7 +63,8 @@ json shape_json(const Motion_shape& s) {
             {"length_over_chord", s.length_over_chord},
             {"sweep", s.sweep},
             {"great_circle", s.great_circle},
-            {"sweep_over_great_circle", s.sweep_over_great_circle},
+            // (no ratio to a great circle shorter than 1e-6 rad, which the keys' rounding decides: as the checker)
+            {"sweep_over_great_circle", s.great_circle >= great_circle::least_angle ? json(s.sweep_over_great_circle) : json()},
             {"horizon_tilt", s.horizon_tilt},
             {"lowest_key_z", s.lowest_key_z},
             {"lowest_z", s.lowest_z},

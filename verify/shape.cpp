@@ -174,8 +174,10 @@ Jv shape_measures(const Jv& wsegs, const std::vector<D3>& keys) {
                                   },
                                   ts));
     }
-    // (a key's own height, evaluated again, may come out an ulp below it: that is no dip)
-    const double below = lowest_key - lowest > 1e-12 * std::max(1.0, std::abs(lowest_key)) ? lowest_key - lowest : 0.0;
+    // (a key's own height, evaluated again, may come out an ulp below it, and the double motion and the certified
+    // curves differ by rounding: no dip within the shape tolerance of the keys' size -- the eleventh run-through's
+    // certify said 1.63e-12 below and warned, rmdf spline 0)
+    const double below = great_circle::dip_below(lowest_key, lowest, mean);
     // (the ratio to a great circle of less than 1e-6 rad, which the keys' rounding decides, is none: null)
     const double values[11] = {
         length, chord, chord > 0 ? length / chord : 0, sweep, great, great >= least_great_circle ? sweep / great : 0, tilt, lowest_key,

@@ -717,6 +717,10 @@ TEST_CASE("semantics: at the 1e-6 rad threshold the spline's pick and the checke
             CHECK(cert["annotations"]["segments"][0]["deviations"].empty() == !fixed);
             const json m = api::spline_json(in.dump(), api::Options{});
             for (const json& d : m["segments"][0]["great_circle_deviation"]) CHECK(d["deviation"].is_null() == !fixed);
+            if (side > 0) {  // (a great circle of 1e-6 rad gives no ratio, in rmdf spline as in the certificate)
+                CHECK(m["shape"]["sweep_over_great_circle"].is_null() == !fixed);
+                CHECK(cert["annotations"]["shape"]["sweep_over_great_circle"].is_null() == !fixed);
+            }
         }
 }
 

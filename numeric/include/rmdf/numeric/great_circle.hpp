@@ -3,6 +3,7 @@
 // (verify/shape.cpp: the deviations and the sweep's ratio to the great circle), so that both decide alike.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -39,5 +40,15 @@ inline D3 cross(const D3& a, const D3& b) { return D3{dop(a[1], b[2], a[2], b[1]
 /// Whether the directions of the keys a and b fix a great circle: both nonzero, and the sine of their angle
 /// |a/|a| x b/|b|| at least least_angle (neither within it of the same nor of the opposite direction).
 inline bool fixed_by(const D3& a, const D3& b) { return len(a) > 0 && len(b) > 0 && len(cross(unit(a), unit(b))) >= least_angle; }
+
+/// How far a motion dips below its lowest key, lowest_key - lowest, where that exceeds the shape's rounding: a
+/// key's own height evaluated again comes out an ulp below it, and the double motion and the certified curves
+/// differ by rounding (1e-12 of the keys' size: certify warned of a 1.63e-12 dip that rmdf spline called 0).  One
+/// rule for rmdf spline's shape (motion_choice.cpp) and the checker's (verify/shape.cpp), within the checker's
+/// shape tolerance 1e-9 of the keys' size (their mean distance, or the lowest key's height).
+inline double dip_below(double lowest_key, double lowest, double mean_distance) {
+    const double d = lowest_key - lowest;
+    return d > 1e-9 * std::max(mean_distance, std::abs(lowest_key)) ? d : 0.0;
+}
 
 }  // namespace rmdf::great_circle
