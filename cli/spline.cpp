@@ -5,11 +5,13 @@
 namespace rmdf::cli {
 
 namespace {
-void helix_options(CLI::App* sc, Options& o) {
-    sc->add_option("--r", o.helix_r, "radius R")->check(finite_range(1e-6, 1e6));
-    sc->add_option("--k", o.helix_k, "pitch K (|K| / R at most 1e6)")->check(finite_range(-1e6, 1e6));
+/// (helix-study's theta-max at most 200: it samples at up to 16 (theta-max / 2 + 1) nodes, and 1000 took 4.5 s)
+void helix_options(CLI::App* sc, Options& o, double theta_limit) {
+    sc->add_option("--r", o.helix_r, "radius R")->check(finite_range(1e-6, 1e6))->capture_default_str();
+    sc->add_option("--k", o.helix_k, "pitch K (|K| / R at most 1e6)")->check(finite_range(-1e6, 1e6))->capture_default_str();
     sc->add_option("--theta-max", o.theta_max, "last angle (the cost grows with it: one quadrature pass over [0, theta-max])")
-        ->check(finite_range(1e-6, 1e3));
+        ->check(finite_range(1e-6, theta_limit))
+        ->capture_default_str();
 }
 }  // namespace
 
@@ -36,8 +38,8 @@ int run_spline(const Options& o) {
 
 CLI::App* add_helix(CLI::App& app, Options& o) {
     CLI::App* hel = app.add_subcommand("helix", "write spline input sampled from the helix (R cos th, R sin th, K th) and its RMDF");
-    helix_options(hel, o);
-    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(CLI::Range(2, 100000));
+    helix_options(hel, o, 1e3);
+    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(CLI::Range(2, 100000))->capture_default_str();
     return hel;
 }
 
@@ -47,7 +49,7 @@ int run_helix(const Options& o) {
 
 CLI::App* add_helix_study(CLI::App& app, Options& o) {
     CLI::App* study = app.add_subcommand("helix-study", "convergence of the spline to the helix and its RMDF (Example 4)");
-    helix_options(study, o);
+    helix_options(study, o, 200);
     return study;
 }
 

@@ -610,23 +610,37 @@ TEST_CASE("helix and helix-study: one quadrature pass over [0, theta_max], the f
     }
     // (the sizes the red team ran: about 0.4 s now, more than 100 s before; timed in no test)
     const json in = api::helix_input(Helix{1, 0}, 1000, 10000);
-    const std::string study = api::helix_study(Helix{1, 0}, 1000, 1e-5);
+    const std::string study = api::helix_study(Helix{1, 0}, 200, 1e-5);
     CHECK(in["nodes"].size() == 10000);
-    CHECK(study.find("    64 ") != std::string::npos);
+    CHECK(study.find("  1616 ") != std::string::npos);  // (101 nodes, 2 rad apart, doubled 4 times)
+}
+
+TEST_CASE("helix-study samples a long helix finely enough to be a spline: nodes at most 2 rad apart", "[helix]") {
+    // (the eleventh run-through's F3: --r 2 --k 1 --theta-max 50 put its first row's 4 nodes 16 rad apart and stopped,
+    // exit 4, "segment 3 (nodes 3 -> 4): condition (35) fails", naming nodes the user never gave)
+    const std::string study = api::helix_study(Helix{2, 1}, 50, 1e-5);
+    std::istringstream in(study);
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line))
+        if (line.find("e-") != std::string::npos) ++rows;
+    CHECK(rows == 5);
+    CHECK(study.find("    26 ") != std::string::npos);  // (ceil(50 / 2) + 1)
+    CHECK(study.find("no interpolant") == std::string::npos);
 }
 
 TEST_CASE("helix-study refuses a helix it cannot sample naming the options, not the nodes it generated", "[helix]") {
     // (the eighth red team: --r 1e-6 --k 1e6 --theta-max 1000 blamed "nodes[1].u: not orthogonal")
     // a helix so steep that its frames in double are not orthogonal to o: refused naming the option, not the nodes
     try {
-        api::helix_study(Helix{1e-6, 1e6}, 1000, 1e-5);
+        api::helix_study(Helix{1e-6, 1e6}, 200, 1e-5);
         FAIL("accepted");
     } catch (const Input_error& e) {
         CHECK(e.field == "--k");
     }
     // a helix whose samples are no spline input: named by the options
     try {
-        api::helix_study(Helix{1e-6, 1}, 1000, 1e-5);
+        api::helix_study(Helix{1e-6, 1}, 200, 1e-5);
         FAIL("accepted");
     } catch (const Input_error& e) {
         CHECK(e.field == "--r, --k, --theta-max");

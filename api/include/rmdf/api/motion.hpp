@@ -108,16 +108,23 @@ inline Deviation spline_deviation(const Helix& h, const std::vector<Spline_segme
     return d;
 }
 
-/// `rmdf helix-study`: the convergence table on [0, theta_max].
+/// `rmdf helix-study`: the convergence table on [0, theta_max], at 5 node counts doubling from n0 nodes: 4, or as
+/// many as keep the nodes at most 2 rad apart round the axis (sampled more coarsely the helix's keys are no
+/// spline: from theta-max 50 the 4 nodes of the first row were 16 rad apart and the study stopped, exit 4, naming
+/// nodes the user never gave -- the eleventh run-through's F3).  A row whose spline has no interpolant says so.
 inline std::string helix_study(const Helix& h, double theta_max, double tolerance) {
     std::string out;
-    char line[256];
+    char line[320];
     std::snprintf(line, sizeof line, "helix R = %g, K = %g on [0, %.6g]: deviation of the G1 rational RMDF spline\n", h.R, h.K, theta_max);
     out += line;
     std::snprintf(line, sizeof line, "%6s %14s %8s %14s %8s\n", "N", "position", "order", "frame", "order");
     out += line;
     double prev_p = 0, prev_f = 0, prev_h = 0;
-    for (int n : {4, 8, 16, 32, 64}) {
+    const int n0 = std::max(4, static_cast<int>(std::ceil(theta_max / 2)) + 1);
+    int rows = 0;
+    std::string first_failure;
+    for (int r = 0; r < 5; ++r) {
+        const int n = n0 << r;
         const json in = helix_input(h, theta_max, n);
         std::vector<Spline_segment<double>> sp;
         try {
@@ -128,6 +135,12 @@ inline std::string helix_study(const Helix& h, double theta_max, double toleranc
             std::snprintf(b, sizeof b, "the helix R = %g, K = %g on [0, %g] sampled at %d nodes is no spline input rmdf can use: ", h.R, h.K,
                           theta_max, n);
             throw Input_error("--r, --k, --theta-max", b + std::string(e.what()));
+        } catch (const Spline_error& e) {
+            std::snprintf(line, sizeof line, "%6d  %s\n", n, e.what());
+            out += line;
+            if (first_failure.empty()) first_failure = std::to_string(n) + " nodes: " + e.what();
+            prev_h = 0;
+            continue;
         }
         const Deviation d = spline_deviation(h, sp, theta_max);
         const double step = theta_max / (n - 1);
@@ -138,10 +151,14 @@ inline std::string helix_study(const Helix& h, double theta_max, double toleranc
         }
         std::snprintf(line, sizeof line, "%6d %14.6e %8s %14.6e %8s\n", n, d.position, op, d.frame, of);
         out += line;
+        ++rows;
         prev_p = d.position;
         prev_f = d.frame;
         prev_h = step;
     }
+    if (rows == 0)
+        throw No_interpolant("the helix R = " + short_decimal(h.R) + ", K = " + short_decimal(h.K) + " on [0, " + short_decimal(theta_max) +
+                             "] has no spline at any node count of the study (" + first_failure + ")");
     return out;
 }
 
