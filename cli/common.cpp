@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -110,8 +112,41 @@ int guarded(const std::function<int()>& f) {
 }
 
 namespace {
-bool stdout_taken = false;  // an output written to "-": the command's summary then goes to standard error
+bool stdout_taken = false;             // an output written to "-": the command's summary then goes to standard error
+std::vector<std::string> input_paths;  // the command's input files (note_inputs)
+
+/// The directory entry a path names: its folder's real path and its name, however the folder is spelled (./, //,
+/// ../, absolute: the sixteenth red team's O1b wrote -o d/./r.md --md d/r.md to one file); the path itself where
+/// the folder does not exist (the write then fails).  An output replaces this entry by a rename.
+std::string entry_of(const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    char* real = realpath(dir.c_str(), nullptr);
+    if (!real) return path;
+    std::string r(real);
+    std::free(real);
+    return (r == "/" ? r : r + "/") + base;
+}
+/// A character device (/dev/null): written any number of times, by any name.
+bool is_device(const std::string& path) {
+    struct stat st {};
+    return stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+/// The file an input path reads: its real path (through links), else its entry.
+std::string input_file_of(const std::string& path) {
+    char* real = realpath(path.c_str(), nullptr);
+    if (!real) return entry_of(path);
+    std::string r(real);
+    std::free(real);
+    return r;
+}
 }  // namespace
+
+void note_inputs(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths)
+        if (!p.empty() && p != "-") input_paths.push_back(p);
+}
 
 void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
                    const std::vector<std::pair<std::string, std::string>>& more) {
@@ -125,9 +160,19 @@ void write_outputs(std::initializer_list<std::pair<const std::string*, std::stri
     for (const auto& out : outputs)
         if (!out.first->empty() && *out.first != "-") names.push_back(*out.first);
     for (const auto& out : more) names.push_back(out.first);
-    for (std::size_t a = 0; a < names.size(); ++a)
+    std::vector<std::string> entries;
+    for (const std::string& n : names) entries.push_back(is_device(n) ? std::string() : entry_of(n));
+    for (std::size_t a = 0; a < names.size(); ++a) {
+        if (entries[a].empty()) continue;
         for (std::size_t b = a + 1; b < names.size(); ++b)
-            if (names[a] == names[b]) throw Usage_error(names[a] + ": two outputs of this command would be written to this one file");
+            if (entries[a] == entries[b])
+                throw Usage_error(names[a] + (names[a] == names[b] ? "" : " and " + names[b]) +
+                                  ": two outputs of this command would be written to this one file");
+        // (an output over the command's input replaced it: certify in.json --md in.json, audit-track t.glb --html t.glb)
+        for (const std::string& in : input_paths)
+            if (entries[a] == input_file_of(in) || entries[a] == entry_of(in))
+                throw Usage_error(names[a] + ": an output of this command would replace its input " + in);
+    }
     for (const auto& out : outputs) set.add(*out.first, out.second);
     for (const auto& out : more) set.add(out.first, out.second);
     set.commit();

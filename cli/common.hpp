@@ -67,6 +67,8 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
 /// The text of an input file, checked to be JSON: a syntax error names the file ("ex.json: not
 /// valid JSON at line 3, column 7: ..."), not the parser.  \throws Input_error.
 std::string read_json_file(const std::string& path);
+/// The command's input files, which no output may replace (write_outputs refuses it, a usage error).
+void note_inputs(const std::vector<std::string>& paths);
 
 /// A command line that asks for what cannot be done (two outputs on standard output): exit_usage.
 struct Usage_error : std::runtime_error {

@@ -83,6 +83,12 @@ int main(int argc, char** argv) {
         return exit_usage;
     }
     int code = exit_usage;
+    {
+        std::vector<std::string> inputs = o.files;
+        inputs.push_back(o.file);
+        inputs.push_back(o.curve);
+        note_inputs(inputs);
+    }
     if (construct->parsed()) code = run_construct(o, false);
     else if (sample->parsed()) code = run_construct(o, true);
     else if (certify->parsed()) code = run_certify(o);

@@ -459,6 +459,16 @@ TEST_CASE("two outputs of one name are a usage error, and export takes its forma
     CHECK(r.code == 2);
     CHECK(r.err.find("o1.figure-1a.svg: two outputs of this command would be written to this one file") != std::string::npos);
     CHECK(run("certify " + ex1 + " --html " + tmp + "/o2.html --md " + tmp + "/o2.html").code == 2);
+    // one file by other spellings, and an output over the input (the sixteenth red team's O1b: exit 0, the
+    // certificate or the input lost); /dev/null takes any number of outputs
+    CHECK(run("certify " + ex1 + " -o " + tmp + "/./o4.md --md " + tmp + "/o4.md").code == 2);
+    CHECK(run("certify " + ex1 + " -o " + tmp + "//o5.figure-1a.svg --md " + tmp + "/o5.md").code == 2);
+    CHECK(run("certify " + ex1 + " -o " + tmp + "/../" + tmp.substr(tmp.find_last_of('/') + 1) + "/o6.json --html " + tmp + "/o6.json").code == 2);
+    std::ofstream(tmp + "/in7.json") << std::ifstream(ex1).rdbuf();
+    const Result over = run("certify " + tmp + "/in7.json --md " + tmp + "/./in7.json");
+    CHECK(over.code == 2);
+    CHECK(over.err.find("would replace its input") != std::string::npos);
+    CHECK(run("certify " + ex1 + " -o /dev/null --md /dev/null").code == 0);
     REQUIRE(run("export " + source_dir() + "/examples/orbit_keyed.json -o " + tmp + "/o3.glb").code == 0);
     std::ifstream f(tmp + "/o3.glb", std::ios::binary);
     char magic[4] = {};
