@@ -19,11 +19,17 @@ std::string table(const Certificate& c) {
     }
     if (c.double_agreement) {  // an annotation: it does not enter the overall verdict nor the exit code
         const Verdict v = c.double_agreement->verdict;
-        out += std::string("annotation: the double run ") +
-               (v == Verdict::proved    ? "agrees with"
-                : v == Verdict::refuted ? "is proved to differ from"
-                                        : "was not decided against") +
-               " the certified interpolants (no part of the verdict)\n";
+        const std::string failure = c.double_agreement->evidence.value("double_failure", std::string());
+        if (!failure.empty())  // (it did not run: "proved to differ" said it had computed something else, the eleventh run-through's F8)
+            out += "annotation: the double run failed (" + failure + "): it gives " +
+                   (v == Verdict::proved ? "no interpolant, as the certificate" : "none of the certified interpolants") +
+                   " (no part of the verdict)\n";
+        else
+            out += std::string("annotation: the double run ") +
+                   (v == Verdict::proved    ? "agrees with"
+                    : v == Verdict::refuted ? "is proved to differ from"
+                                            : "was not decided against") +
+                   " the certified interpolants (no part of the verdict)\n";
         for (const json& d : c.double_agreement->evidence.value("disagreements", json::array()))
             out += "  double run disagreed: " + disagreement_line(d) + "\n";  // (as the reports say it)
     }

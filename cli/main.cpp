@@ -10,6 +10,9 @@ int main(int argc, char** argv) {
     using namespace rmdf::cli;
     // a file-size limit (ulimit -f) makes a write fail with EFBIG, said like a full disk, not a kill by SIGXFSZ
     std::signal(SIGXFSZ, SIG_IGN);
+    // a closed pipe (rmdf sample ... | head) makes a write fail with EPIPE: exit 11 naming standard output, as the
+    // README's table says, not a silent kill by SIGPIPE (exit 141; the eleventh run-through's F4)
+    std::signal(SIGPIPE, SIG_IGN);
     CLI::App app{"rmdf: rational rotation-minimizing directed frames for camera motion (Farouki, Giannelli, Sestini 2011)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "rmdf " + api::version());

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <sys/stat.h>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -215,7 +216,14 @@ Segment_input read_segment(const json& j) {
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* n : Segment_input::field_names) known = known || it.key() == n;
-        if (!known) throw Input_error(it.key(), "unknown field (expected p_i, u_i, v_i, p_f, u_f, v_f, t_i)");
+        if (!known) {
+            // (a spline whose "nodes" is misspelt was told only of a segment's fields: the eleventh run-through's F6)
+            std::string k = it.key();
+            for (char& c : k) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            const bool spline_like = k.rfind("node", 0) == 0 || k == "keys" || k == "knots" || k == "points" || k == "poses";
+            throw Input_error(utf8_prefix(it.key(), 60), std::string("unknown field (expected p_i, u_i, v_i, p_f, u_f, v_f, t_i") +
+                                                             (spline_like ? "; or, for a spline, \"nodes\": [{\"p\", \"u\", \"v\"}, ...])" : ")"));
+        }
     }
     Segment_input s;
     for (int n = 0; n < 7; ++n) {

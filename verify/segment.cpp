@@ -69,6 +69,20 @@ void compare_values(Reader& rd, const Jv& rec, const Jv& der, const std::string&
         }
         return;
     }
+    if (rec.is(Jv::Kind::string) && !(rec == der)) {
+        // (two long strings cut at the same point read alike: shown about their first difference, the eleventh
+        // run-through's F9 -- a statement with one space appended)
+        std::size_t i = 0;
+        while (i < rec.text.size() && i < der.text.size() && rec.text[i] == der.text[i]) ++i;
+        if (i > 24) {
+            std::size_t from = i - 16;
+            while (from > 0 && (static_cast<unsigned char>(rec.text[from]) & 0xC0) == 0x80) --from;  // (a character's start)
+            const auto around = [&](const std::string& t) { return brief(Jv::string_value("..." + t.substr(std::min(from, t.size()))), 60); };
+            rd.fail(path, "differs from what the checker derives at byte " + std::to_string(i) + ": is " + around(rec.text) +
+                              ", the checker derives " + around(der.text));
+            return;
+        }
+    }
     if (!(rec == der)) rd.fail(path, "is " + brief(rec) + ", the checker derives " + brief(der));
 }
 

@@ -475,3 +475,15 @@ TEST_CASE("two outputs of one name are a usage error, and export takes its forma
     f.read(magic, 4);
     CHECK(std::string(magic, 4) == "glTF");
 }
+
+TEST_CASE("a closed pipe is a failed write: exit 11 naming standard output, not a kill by SIGPIPE", "[cli]") {
+    // (the eleventh run-through's F4: rmdf sample ... | head -c1 ended by SIGPIPE, exit 141 and no word, where the
+    // README's table promises 11)
+    const std::string tmp = RMDF_TEST_TMP, ex1 = source_dir() + "/examples/example1.json";
+    const std::string rc = tmp + "/pipe.rc", err = tmp + "/pipe.err";
+    const std::string cmd =
+        "( " + std::string(RMDF_BINARY) + " sample " + ex1 + " --n 200000 2>" + err + "; echo $? >" + rc + " ) | head -c1 >/dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    CHECK(slurp(rc) == "11\n");
+    CHECK(slurp(err).find("standard output") != std::string::npos);
+}

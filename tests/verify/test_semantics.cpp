@@ -860,3 +860,15 @@ TEST_CASE("semantics: a spline whose key distance is no normal double has no sha
     f["annotations"]["shape"] = json::parse(R"({"great_circle": 0.0})");
     CHECK_FALSE(verify_certificate(reseal_plain(to_jv(f))).ok());
 }
+
+TEST_CASE("semantics: a long string that differs from the derived one is shown about its first difference", "[semantics]") {
+    // (the eleventh run-through's F9: a claim statement with one space appended read 'is "o_f != o_i and ...", the
+    // checker derives "o_f != o_i and ..."', both cut at the same point)
+    json c = segment_certificate(text_of("examples/example1.json"));
+    c["claims"][0]["statement"] = c["claims"][0]["statement"].get<std::string>() + " ";
+    const Verification v = verify_certificate(reseal_plain(to_jv(c)));
+    REQUIRE(v.status == Verification::Status::invalid);
+    REQUIRE(!v.failures.empty());
+    CHECK(v.failures.front().find("differs from what the checker derives at byte") != std::string::npos);
+    CHECK(v.failures.front().find("data) \"") != std::string::npos);
+}
