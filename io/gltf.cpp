@@ -6,6 +6,7 @@
 // URIs from the file (shell expansion), so a buffer URI is only ever a relative path inside
 // the file's directory, read with a size limit.
 #include <string_view>
+#include <sys/stat.h>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -39,25 +40,58 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     const std::string& dir = *static_cast<const std::string*>(base);
     const bool inside = !dir.empty() && path.compare(0, dir.size(), dir) == 0;
     const std::string rel = inside ? path.substr(dir.size()) : path;
+    const std::string shown = utf8_prefix(rel, 80);
+    if (rel.find('\0') != std::string::npos) {  // (a decoded %00: the file's name stopped there, and that file was read)
+        *err = "buffer URI '" + shown + "' holds a NUL byte";
+        return false;
+    }
+    if (rel.find("://") != std::string::npos || rel.compare(0, 5, "data:") == 0 || rel.compare(0, 1, "~") == 0) {
+        *err = "buffer URI '" + shown + "' is a URL or a home path: rmdf reads only relative paths inside the file's directory (or data: base64)";
+        return false;
+    }
     if (rel.empty() || rel[0] == '/' || rel.find("..") != std::string::npos) {
-        *err = "buffer URI '" + rel + "' is not a relative path inside the file's directory";
+        *err = "buffer URI '" + shown + "' is not a relative path inside the file's directory";
         return false;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!inside || !in) {
+    // a regular file inside the directory, links resolved (a FIFO blocked for ever; a link to /etc/hostname was read
+    // and its size told; a folder was "larger than 256 MiB": the sixteenth red team's T8, C3b)
+    const auto real = [](const std::string& p) {
+        char* r = realpath(p.c_str(), nullptr);
+        std::string s = r ? std::string(r) : std::string();
+        std::free(r);
+        return s;
+    };
+    const std::string real_dir = real(dir.empty() ? "." : dir), real_file = real(path);
+    struct stat st {};
+    if (!inside || real_file.empty() || stat(real_file.c_str(), &st) != 0) {
         const std::size_t slash = rel.find_last_of('/');
-        *err = "the buffer file '" + (slash == std::string::npos ? rel : rel.substr(slash + 1)) + "' is missing (it must lie beside the .gltf file)";
+        *err = "the buffer file '" + utf8_prefix(slash == std::string::npos ? rel : rel.substr(slash + 1), 80) +
+               "' is missing (it must lie beside the .gltf file)";
         return false;
     }
-    in.seekg(0, std::ios::end);
-    const std::streamoff n = in.tellg();
-    if (n < 0 || static_cast<std::size_t>(n) > max_buffer_bytes) {
-        *err = "buffer file '" + rel + "' is larger than 256 MiB";
+    if (real_dir.empty() || real_file.compare(0, real_dir.size() + 1, real_dir + "/") != 0) {
+        *err = "buffer file '" + shown + "' is a link to a file outside the file's directory";
         return false;
     }
-    in.seekg(0);
-    out->resize(static_cast<std::size_t>(n));
-    in.read(reinterpret_cast<char*>(out->data()), n);
+    if (!S_ISREG(st.st_mode)) {
+        *err = "buffer file '" + shown + "' is not a regular file (" +
+               (S_ISDIR(st.st_mode)    ? "a directory"
+                : S_ISFIFO(st.st_mode) ? "a FIFO"
+                                       : "a device or socket") +
+               ")";
+        return false;
+    }
+    if (static_cast<std::size_t>(st.st_size) > max_buffer_bytes) {
+        *err = "buffer file '" + shown + "' is larger than 256 MiB";
+        return false;
+    }
+    std::ifstream in(real_file, std::ios::binary);
+    if (!in) {
+        *err = "buffer file '" + shown + "' cannot be read";
+        return false;
+    }
+    out->resize(static_cast<std::size_t>(st.st_size));
+    in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(st.st_size));
     return static_cast<bool>(in);
 }
 bool write_nothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {

@@ -269,6 +269,20 @@ for uri in (os.path.abspath(write("buf.bin", "")), "../buf.bin"):
     g["buffers"][0]["uri"] = uri
     case(["audit-track", write("uri.gltf", json.dumps(g))], [BAD], ["not a relative path inside the file's directory"], label="audit-track of buffer %s" % uri)
 
+# a buffer that is no regular file inside the folder, or a URL (the sixteenth red team's T8, C3b: a FIFO blocked for
+# ever, a link to /etc/hostname was read and its size told, a folder was "larger than 256 MiB", a URL "missing")
+os.makedirs(path("bufs/sub"), exist_ok=True)
+if not os.path.exists(path("bufs/fifo.bin")):
+    os.mkfifo(path("bufs/fifo.bin"))
+if not os.path.lexists(path("bufs/out.bin")):
+    os.symlink("/etc/hostname", path("bufs/out.bin"))
+for uri, names in [("sub", ["not a regular file (a directory)"]), ("fifo.bin", ["not a regular file (a FIFO)"]),
+                   ("out.bin", ["a link to a file outside the file's directory"]), ("http://example.com/b.bin", ["is a URL"]),
+                   ("file:///etc/hostname", ["is a URL"])]:
+    g = copy.deepcopy(wrap)
+    g["buffers"][0]["uri"] = uri
+    case(["audit-track", write("bufs/uri.gltf", json.dumps(g))], [BAD], names, label="audit-track of buffer %s" % uri)
+
 # a node's translation, rotation, scale or matrix of another length than glTF's 3, 4, 3, 16 (the ninth red team: tinygltf
 # keeps them as written, and "translation": [1] was read past its end: a wrong audit, exit 0; ASan: heap-buffer-overflow)
 for key, value, names in [("translation", [1], ["gltf.nodes[1].translation", "expected 3 numbers, found 1"]),
