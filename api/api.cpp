@@ -2,6 +2,7 @@
 #include "rmdf/api/api.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <array>
 #include <charconv>
 #include <cerrno>
@@ -248,7 +249,12 @@ bool is_spline_text(const std::string& text) {
     }
 }
 
-Spline_samples sample_spline(const std::string& text, const Options& o) {
+namespace {
+/// The spline's motion sampled at o.samples times, spaced evenly over its key times: `keys` gets the key times
+/// first, then `each` every sample as it is made (none kept: rmdf sample of a spline held 1e7 samples, 1.6 GB --
+/// the sixteenth red team's R1).
+void each_spline_sample(const std::string& text, const Options& o, const std::function<void(const std::vector<double>&)>& keys,
+                        const std::function<void(double, int, double, const Frame_jet<double>&)>& each) {
     check(o);
     if (o.arith != "double") throw Input_error("arith", "a spline's motion is sampled in double (its choices and timing are): use --arith double");
     if (o.samples > 10000000) throw Input_error("n", "more than 1e7 samples of a spline");
@@ -256,8 +262,7 @@ Spline_samples sample_spline(const std::string& text, const Options& o) {
     const Resolved_spline r = resolve_spline(text, o);
     const std::vector<Spline_segment<double>> sp = spline(r, o);
     const Motion_timing m = key_timing(sp, r.in.times, o.duration);
-    Spline_samples out;
-    out.key_time = m.key_time;
+    keys(m.key_time);
     const auto n = static_cast<std::size_t>(o.samples);
     const double t0 = m.key_time.front(), t1 = m.key_time.back();
     const int last = static_cast<int>(sp.size()) - 1;
@@ -266,55 +271,66 @@ Spline_samples sample_spline(const std::string& text, const Options& o) {
         double s = 0;
         const Frame_jet<double> f = evaluate_timed(sp, m, time, &s);
         const int seg = std::clamp(static_cast<int>(std::floor(s)), 0, last);
-        out.time.push_back(time);
-        out.segment.push_back(seg);
-        out.t.push_back(s - seg);
-        auto push = [](std::vector<double>& dst, const Vec3<double>& v) { dst.insert(dst.end(), {v.x, v.y, v.z}); };
-        push(out.position, f.position);
-        push(out.o, f.o);
-        push(out.u, f.u);
-        push(out.v, f.v);
+        each(time, seg, s - seg, f);
     }
+}
+}  // namespace
+
+Spline_samples sample_spline(const std::string& text, const Options& o) {
+    Spline_samples out;
+    auto push = [](std::vector<double>& dst, const Vec3<double>& v) { dst.insert(dst.end(), {v.x, v.y, v.z}); };
+    each_spline_sample(
+        text, o, [&](const std::vector<double>& k) { out.key_time = k; },
+        [&](double time, int seg, double t, const Frame_jet<double>& f) {
+            out.time.push_back(time);
+            out.segment.push_back(seg);
+            out.t.push_back(t);
+            push(out.position, f.position);
+            push(out.o, f.o);
+            push(out.u, f.u);
+            push(out.v, f.v);
+        });
     return out;
 }
 
 namespace {
 void spline_sample_stream(const std::string& text, const Options& o, const std::string& format, std::ostream& out) {
-    const Spline_samples s = sample_spline(text, o);
-    const std::size_t n = s.time.size();
+    const auto n = static_cast<std::size_t>(o.samples);
     char line[640];
-    if (format == "json") {
-        out << "{\n  \"kind\": \"spline\",\n  \"key_times\": [";
-        for (std::size_t k = 0; k < s.key_time.size(); ++k) {
-            std::snprintf(line, sizeof line, "%s%.17g", k ? ", " : "", s.key_time[k]);
-            out << line;
-        }
-        out << "],\n  \"samples\": [\n";
-    }
-    if (format == "csv") out << "time,segment,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
-    if (format == "npy") npy_header(out, "(" + std::to_string(n) + ", 15)");
-    for (std::size_t j = 0; j < n; ++j) {
-        const double* P = &s.position[3 * j];
-        const double* O = &s.o[3 * j];
-        const double* U = &s.u[3 * j];
-        const double* V = &s.v[3 * j];
-        if (format == "json") {
-            std::snprintf(line, sizeof line,
-                          "    {\"time\": %.17g, \"segment\": %d, \"t\": %.17g, \"position\": [%.17g, %.17g, %.17g], \"o\": [%.17g, %.17g, %.17g], "
-                          "\"u\": [%.17g, %.17g, %.17g], \"v\": [%.17g, %.17g, %.17g]}%s\n",
-                          s.time[j], s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2],
-                          j + 1 < n ? "," : "");
-            out << line;
-        } else if (format == "csv") {
-            std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.time[j],
-                          s.segment[j], s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]);
-            out << line;
-        } else {
-            const double row[15] = {
-                s.time[j], static_cast<double>(s.segment[j]), s.t[j], P[0], P[1], P[2], O[0], O[1], O[2], U[0], U[1], U[2], V[0], V[1], V[2]};
-            out.write(reinterpret_cast<const char*>(row), sizeof row);
-        }
-    }
+    std::size_t j = 0;
+    each_spline_sample(
+        text, o,
+        [&](const std::vector<double>& key_time) {
+            if (format == "json") {
+                out << "{\n  \"kind\": \"spline\",\n  \"key_times\": [";
+                for (std::size_t k = 0; k < key_time.size(); ++k) {
+                    std::snprintf(line, sizeof line, "%s%.17g", k ? ", " : "", key_time[k]);
+                    out << line;
+                }
+                out << "],\n  \"samples\": [\n";
+            }
+            if (format == "csv") out << "time,segment,t,x,y,z,ox,oy,oz,ux,uy,uz,vx,vy,vz\n";
+            if (format == "npy") npy_header(out, "(" + std::to_string(n) + ", 15)");
+        },
+        [&](double time, int seg, double t, const Frame_jet<double>& f) {
+            const Vec3<double>&P = f.position, &O = f.o, &U = f.u, &V = f.v;
+            if (format == "json") {
+                std::snprintf(
+                    line, sizeof line,
+                    "    {\"time\": %.17g, \"segment\": %d, \"t\": %.17g, \"position\": [%.17g, %.17g, %.17g], \"o\": [%.17g, %.17g, %.17g], "
+                    "\"u\": [%.17g, %.17g, %.17g], \"v\": [%.17g, %.17g, %.17g]}%s\n",
+                    time, seg, t, P.x, P.y, P.z, O.x, O.y, O.z, U.x, U.y, U.z, V.x, V.y, V.z, j + 1 < n ? "," : "");
+                out << line;
+            } else if (format == "csv") {
+                std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", time,
+                              seg, t, P.x, P.y, P.z, O.x, O.y, O.z, U.x, U.y, U.z, V.x, V.y, V.z);
+                out << line;
+            } else {
+                const double row[15] = {time, static_cast<double>(seg), t, P.x, P.y, P.z, O.x, O.y, O.z, U.x, U.y, U.z, V.x, V.y, V.z};
+                out.write(reinterpret_cast<const char*>(row), sizeof row);
+            }
+            ++j;
+        });
     if (format == "json") out << "  ]\n}\n";
     if (!out) throw Write_error("the samples' stream", errno ? errno : EIO);  // (the caller names the file)
 }

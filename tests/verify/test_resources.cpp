@@ -269,6 +269,16 @@ TEST_CASE("resources: an audited curve of twelve independent long denominators i
     CHECK(s < 1);
 }
 
+TEST_CASE("resources: rmdf sample of a spline streams its samples, 1e7 of them under 1 GB", "[resources]") {
+    // (the sixteenth red team's R1: the spline's samples were all held, 1.6 GB at the allowed 1e7; a segment's streamed)
+    double s = 0;
+    const int code =
+        limited(std::string(RMDF_BINARY) + " sample " + source_dir() + "/examples/orbit_free.json --n 10000000 --format npy -o /dev/null", s);
+    INFO("rmdf sample exit " << code << " after " << s << " s of CPU");
+    CHECK(code == 0);
+    CHECK(s < bound() + 0.5);
+}
+
 TEST_CASE("resources: a two-key spline whose key directions agree in double ends at once in rmdf certify", "[resources]") {
     // (the thirteenth red team's S2: a dolly along one ray, 3 (1, 2, 3) with float noise then (1, 2, 3), and Example 1
     // with o_f 1e-300 from o_i; the shape's view sweep, rounding noise throughout, refined a full tree of 48
