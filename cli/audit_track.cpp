@@ -11,7 +11,9 @@ CLI::App* add_audit_track(CLI::App& app, Options& o) {
         ->check(CLI::IsMember({"gltf", "glb", "csv", "json"}));
     trk->add_option("--camera", o.camera, "the camera (its name, or its node's) in a glTF file with several");
     trk->add_option("--html", o.html, "write an HTML report with a plot");
-    trk->add_option("--half-fov", o.half_fov, "half field of view for the in-view check (radians)")->check(finite_range(0.0, 3.2));
+    trk->add_option("--half-fov", o.half_fov, "half field of view for the in-view check (radians)")
+        ->check(finite_range(0.0, 3.2))
+        ->capture_default_str();
     CLI::Option* t = trk->add_option("--target", o.target, "the point the camera images, X,Y,Z (default the origin)")
                          ->delimiter(',')
                          ->expected(3)

@@ -16,14 +16,14 @@ namespace rmdf::cli {
 CLI::App* add_fuzz(CLI::App& app, Options& o) {
     Campaign_options& fz = o.fuzz;
     CLI::App* fuz = app.add_subcommand("fuzz", "campaign of degenerate data near o_f = +-i: double against certified, one JSON line per case");
-    fuz->add_option("--near", fz.near, "+i, -i or both")->check(CLI::IsMember({"+i", "-i", "both"}));
-    fuz->add_option("--cases", fz.cases, "number of cases")->check(CLI::Range(1L, 100000000L));
-    fuz->add_option("--seed", fz.seed, "seed");
+    fuz->add_option("--near", fz.near, "+i, -i or both")->check(CLI::IsMember({"+i", "-i", "both"}))->capture_default_str();
+    fuz->add_option("--cases", fz.cases, "number of cases")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+    fuz->add_option("--seed", fz.seed, "seed")->capture_default_str();
     fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(CLI::Range(1, 256));
     fuz->add_option("--shard", o.shard, "K/M: this run takes the cases with index % M == K");
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
-    fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(finite_range(1e-300, 1.0));
-    fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(finite_range(1e-300, 1.5));
+    fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(finite_range(1e-300, 1.0))->capture_default_str();
+    fuz->add_option("--eps-max", fz.eps_max, "largest angular distance from the pole")->check(finite_range(1e-300, 1.5))->capture_default_str();
     fuz->add_option("--conditioning-every", fz.conditioning_every,
                     "measure the conditioning (eight MPFR constructions of moved data) on every N-th case, with --near both every N-th pair (default "
                     "4; 1: all)")

@@ -20,7 +20,7 @@ CLI::App* add_spline(CLI::App& app, Options& o) {
     spl->add_option("FILE", o.file,
                     "spline input (JSON): {\"nodes\": [{\"p\", \"u\", \"v\"}, ...], \"t_i\"}; a later node with p only, or no t_i: rmdf chooses")
         ->required();
-    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(finite_range(0.0, 1e-3));
+    spl->add_option("--tolerance", o.tolerance, "tolerance of the frame checks")->check(finite_range(0.0, 1e-3))->capture_default_str();
     add_construction_options(spl, o, "balanced");
     return spl;
 }
