@@ -211,8 +211,8 @@ Segment_input read_segment(const json& j) {
     if (!j.is_object()) throw Input_error("json", "expected an object with fields p_i, u_i, v_i, p_f, u_f, v_f, t_i");
     if (j.contains("nodes"))
         throw Input_error("nodes",
-                          "a spline (nodes), where one segment (p_i, u_i, v_i, p_f, u_f, v_f, t_i) is expected: rmdf spline, certify and "
-                          "export take splines, and export --format csv samples the motion (Python: rmdf.export)");
+                          "a spline (nodes), where one segment (p_i, u_i, v_i, p_f, u_f, v_f, t_i) is expected: rmdf spline, certify, "
+                          "sample and export take splines (Python: rmdf.spline, rmdf.certify, rmdf.sample, rmdf.export)");
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* n : Segment_input::field_names) known = known || it.key() == n;

@@ -93,6 +93,9 @@ def fmt_us(b):
 
 
 def main():
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):  # (a traceback before: the eleventh run-through's F21)
+        print(__doc__)
+        sys.exit(0 if len(sys.argv) >= 2 else 2)
     build = sys.argv[1]
     args = sys.argv[2:]
     readme = args[args.index("--readme") + 1] if "--readme" in args else None

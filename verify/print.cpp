@@ -101,10 +101,10 @@ int verify_main(int argc, const char* const* argv) {
         } else if (s == "-h" || s == "--help") {
             std::printf(
                 "usage: rmdf-verify CERT.json [--trust PUBLIC.pem] [--json] (--version: its version)\n"
-                "Checks an rmdf certificate (CERT \"-\": standard input).  Exit codes: 0 valid, 2 usage, 3 the file or key\n"
-                "cannot be read, 7 invalid (each failure on stderr, naming its field), 10 cannot verify, 11 standard output cannot be\n"
-                "written.  With --json, every\n"
-                "outcome is one JSON object on stdout.\n");
+                "Checks an rmdf certificate (CERT \"-\": standard input).\n"
+                "Exit codes: 0 valid, 2 usage, 3 the file or key cannot be read, 7 invalid (each failure on stderr, naming its\n"
+                "field), 10 cannot verify, 11 standard output cannot be written.  With --json, every outcome is one JSON object\n"
+                "on stdout.\n");
             if (std::fflush(stdout) != 0 || std::ferror(stdout)) {  // (as below: the help must have arrived too)
                 std::fprintf(stderr, "%sstandard output: cannot be written: %s\n", P.c_str(), std::strerror(errno ? errno : EIO));
                 return verify_write_failed;
