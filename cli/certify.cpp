@@ -75,7 +75,7 @@ int certify_spline_file(const Options& o, const std::string& text) {
 CLI::App* add_certify(CLI::App& app, Options& o) {
     CLI::App* cert =
         app.add_subcommand("certify", "prove, refute or leave undecided every claim on one segment, or on every segment and joint of a spline");
-    cert->add_option("FILE", o.file, "segment or spline input (JSON)")->required();
+    cert->add_option("FILE", o.file, "segment or spline input (JSON; - for standard input)")->required();
     cert->add_option("-o,--output", o.output, "write the certificate (JSON) to this file");
     cert->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
     cert->add_option("--html", o.html, "write a self-contained HTML report");

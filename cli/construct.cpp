@@ -16,7 +16,8 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
     CLI::App* sc =
         sample ? app.add_subcommand("sample", "print N samples of position and frame of each interpolant (a spline: of the whole motion, in time)")
                : app.add_subcommand("construct", "construct the interpolants of one segment and print them as JSON");
-    sc->add_option("FILE", o.file, sample ? "segment or spline input (JSON)" : "segment input (JSON)")->required();
+    sc->add_option("FILE", o.file, sample ? "segment or spline input (JSON; - for standard input)" : "segment input (JSON; - for standard input)")
+        ->required();
     sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")
         ->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
     sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000))->capture_default_str();

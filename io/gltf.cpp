@@ -130,8 +130,8 @@ bool is_size_member(const std::string& k) { return k == "byteOffset" || k == "by
 /// one string element, measuring the node as unmoved.
 bool is_number_array_member(const std::string& k) { return k == "translation" || k == "rotation" || k == "scale" || k == "matrix" || k == "weights"; }
 
-/// Counts the values, objects and depth of a JSON text without keeping them, and checks every index member (outside
-/// extras and extensions) holds an index; stops at the first past a limit.
+/// Counts the values, objects and depth of a JSON text without keeping them (stops at the first past a limit), and
+/// notes the first index, size or transform member (outside extras and extensions) that holds a value of another kind.
 struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
     struct Level {
         bool object;
@@ -153,8 +153,7 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
         for (const Level& l : path) s += l.object ? "." + l.key : "[" + std::to_string(l.index) + "]";
         return s;
     }
-    /// A value read: counted, checked where it is an index, and the array it lies in moved on.
-    /// A scalar read: `index` whether it is a whole number from 0 to 2^31 - 1, `size` from 0 to 2^64 - 1, `number` any.
+    /// A scalar read (counted, and the array it lies in moved on): `index` whether it is a whole number from 0 to 2^31 - 1, `size` from 0 to 2^64 - 1, `number` any.
     bool value(bool index, bool size, bool number, const std::string& text) {
         const std::string* m = member();
         if (m && path.size() < free_from) {
@@ -217,7 +216,7 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
 };
 
 /// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Gltf_json_check; returns the first
-/// index member that holds no index, as the field and why (empty where there is none).
+/// member that holds a value of the wrong kind, as the field and why (empty where there is none).
 std::pair<std::string, std::string> check_json_size(const std::string& bytes, bool glb) {
     std::string_view text(bytes);
     if (glb) {

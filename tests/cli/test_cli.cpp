@@ -487,3 +487,14 @@ TEST_CASE("a closed pipe is a failed write: exit 11 naming standard output, not 
     CHECK(slurp(rc) == "11\n");
     CHECK(slurp(err).find("standard output") != std::string::npos);
 }
+
+TEST_CASE("an input file may be -, standard input, as verify's certificate may", "[cli]") {
+    // (the eleventh run-through's F12: construct - said 'file: cannot open "-"')
+    const std::string ex1 = source_dir() + "/examples/example1.json";
+    const Result r = run("construct - < " + ex1);
+    CHECK(r.code == 0);
+    CHECK(r.out.find("\"branches\"") != std::string::npos);
+    const Result bad = run("certify - < /dev/null");
+    CHECK(bad.code == 3);
+    CHECK(bad.err.find("standard input") != std::string::npos);
+}
