@@ -66,23 +66,8 @@ CLI::Validator finite_range(double lo, double hi) {
         }());
 }
 
-namespace {
-/// Standard input, as read_file_limited reads a file (its limit; the eleventh run-through's F12: "-" was a file
-/// that could not be opened, where verify and rmdf-verify read standard input).
-std::string read_standard_input(std::size_t max_bytes = std::size_t(1) << 22) {
-    std::string s;
-    char buf[65536];
-    while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
-        s.append(buf, static_cast<std::size_t>(std::cin.gcount()));
-        if (s.size() > max_bytes) throw Input_error("standard input", "larger than " + std::to_string(max_bytes) + " bytes");
-    }
-    if (std::cin.bad()) throw Input_error("standard input", "cannot be read");
-    return s;
-}
-}  // namespace
-
 std::string read_json_file(const std::string& path) {
-    const std::string text = path == "-" ? read_standard_input() : read_file_limited(path);
+    const std::string text = read_file_limited(path);  // ("-": standard input)
     try {
         parse_json_keeping_numbers(text);
     } catch (const Input_error& e) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <vector>
 
@@ -177,6 +178,16 @@ std::string json_syntax_error(const std::string& text, const std::string& m) {
 }
 
 std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
+    if (path == "-") {  // standard input, read up to the same limit (rmdf-verify - read it all first: 2.5 GB of /dev/zero)
+        std::string s;
+        char buf[65536];
+        while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
+            s.append(buf, static_cast<std::size_t>(std::cin.gcount()));
+            if (s.size() > max_bytes) throw Input_error("file", "standard input is larger than " + std::to_string(max_bytes) + " bytes");
+        }
+        if (std::cin.bad()) throw Input_error("file", "standard input cannot be read");
+        return s;
+    }
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Input_error("file", "\"" + path + "\" is a directory, not a file");
     errno = 0;

@@ -58,6 +58,8 @@ BUDGETS = [
     ("verify/include/rmdf/verify/audit_curve.hpp", "max_number_bits", "bits of one number of an audited curve (numerator and denominator)"),
     ("verify/include/rmdf/verify/audit_curve.hpp", "max_integer_bits",
      "bits of an audited curve's A, W and rotation as integers over one denominator each, in all"),
+    ("verify/include/rmdf/verify/audit_curve.hpp", "max_total_bits",
+     "bits of all the numbers of an audited curve's A, W and rotation (numerators and denominators), in all"),
     ("verify/include/rmdf/verify/data_facts.hpp", "max_moebius_log2", "|log2 a^2| of the Moebius factor an audit compares under (past it: matches-interpolant undecided)"),
     ("verify/include/rmdf/verify/data_facts.hpp", "max_rho_elevation_degree", "degree to which an audited rho of another degree and the interpolant's are elevated to be compared (past it: undecided)"),
     ("verify/include/rmdf/verify/data_facts.hpp", "max_rho_elevation_work", "(n + 1)(m + 1) of the elevation of an audited rho from degree m to n"),

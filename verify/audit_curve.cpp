@@ -118,8 +118,18 @@ std::size_t integer_bits(const QR* q, std::size_t count) {
 }
 
 namespace {
-/// The budget of Audited_curve::max_integer_bits, on A, W (when given) and q as read.
+std::size_t bits_of(const Rational& x) { return mpz_sizeinbase(x.get_num_mpz_t(), 2) + mpz_sizeinbase(x.get_den_mpz_t(), 2); }
+std::size_t bits_of(const QR& q) { return bits_of(q.w) + bits_of(q.x) + bits_of(q.y) + bits_of(q.z); }
+
+/// The budgets of Audited_curve::max_integer_bits and max_total_bits, on A, W (when given) and q as read.
 void check_integer_bits(const Audited_curve& c) {
+    std::size_t total = bits_of(c.q);
+    for (int j = 0; j < 3; ++j) total += bits_of(c.A[j]) + (c.W_given ? bits_of(c.W[j]) : 0);
+    if (total > Audited_curve::max_total_bits)
+        throw Input_error("curve", std::string("the numbers of A, W and the rotation") +
+                                       (c.from_matrix ? " quaternion derived from the matrix" : "") + " hold " + std::to_string(total) +
+                                       " bits in all: at most " + std::to_string(Audited_curve::max_total_bits) +
+                                       " (twelve doubles hold at most 13,000; the exact checks grow with them)");
     const std::size_t a = integer_bits(c.A, 3), w = c.W_given ? integer_bits(c.W, 3) : 0, q = integer_bits(&c.q, 1);
     if (a + w + q > Audited_curve::max_integer_bits)
         throw Input_error(a >= w && a >= q ? "curve.A"
@@ -127,7 +137,9 @@ void check_integer_bits(const Audited_curve& c) {
                           : c.from_matrix  ? "curve.rotation_matrix"
                                            : "curve.rotation_quaternion",
                           "the curve's numbers over one denominator each are integers of " + std::to_string(a) + " (A), " + std::to_string(w) +
-                              " (W) and " + std::to_string(q) + " (the rotation) bits: at most " + std::to_string(Audited_curve::max_integer_bits) +
+                              " (W) and " + std::to_string(q) +
+                              (c.from_matrix ? " (the rotation quaternion derived from the matrix)" : " (the rotation)") + " bits: at most " +
+                              std::to_string(Audited_curve::max_integer_bits) +
                               " in all (the exact checks grow with them; write each quaternion over one common denominator)");
 }
 }  // namespace

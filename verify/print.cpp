@@ -118,12 +118,7 @@ int verify_main(int argc, const char* const* argv) {
         return refuse(json, "usage", P + "usage error: " + usage + " (rmdf-verify CERT.json [--trust PUBLIC.pem] [--json])", verify_usage);
     std::string text;
     try {
-        if (file == "-") {
-            text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-            if (text.size() > Jv::max_bytes) throw Input_error("file", "standard input is larger than " + std::to_string(Jv::max_bytes) + " bytes");
-        } else {
-            text = read_file_limited(file, Jv::max_bytes);
-        }
+        text = read_file_limited(file, Jv::max_bytes);  // ("-": standard input, read up to the limit, not past it)
         Verification v = verify_certificate(text, trust);
         // a file that is not a JSON document at all is said of the file ("c.json: json: not valid JSON at ...")
         for (std::string& f : v.failures)

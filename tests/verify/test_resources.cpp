@@ -259,6 +259,12 @@ TEST_CASE("resources: an audited curve of twelve independent long denominators i
         limited(std::string(RMDF_BINARY) + " audit " + ex1 + " " + data + "R2_audit_curve_A_random_200_digits.json -o " + dir + "/r2.cert.json", s);
     CHECK(code == 3);
     CHECK(s < 1);
+    // (the seventeenth red team's R2c: twelve 4080-bit integers over one small denominator passed that budget and took
+    // the checker 5.3 s; the numbers' bits in all are budgeted too)
+    code = limited(
+        std::string(RMDF_BINARY) + " audit " + ex1 + " " + data + "R2c_audit_curve_A_12_integers_of_4080_bits.json -o " + dir + "/r2c.cert.json", s);
+    CHECK(code == 3);
+    CHECK(s < 1);
     // the checker, given a certificate whose statement holds that curve, refuses it as fast
     json c = json::parse(read_file_limited(at));
     c["statement"]["curve"] = read_file_limited(data + "R2_audit_curve_A_random_200_digits.json");
@@ -267,6 +273,18 @@ TEST_CASE("resources: an audited curve of twelve independent long denominators i
     code = limited(std::string(RMDF_VERIFY_BINARY) + " " + forged, s);
     CHECK(code == 7);
     CHECK(s < 1);
+}
+
+TEST_CASE("resources: a certificate on standard input is read only up to the limit, by rmdf-verify and rmdf verify", "[resources]") {
+    // (the seventeenth red team's R3: rmdf-verify - read all of standard input first: 300 MB took 797 MB, /dev/zero
+    // 2.5 GB after 40 s)
+    for (const std::string cmd : {std::string(RMDF_VERIFY_BINARY) + " -", std::string(RMDF_BINARY) + " verify -"}) {
+        double s = 0;
+        const int code = limited("head -c 400000000 /dev/zero | " + cmd, s);
+        INFO(cmd << " exit " << code << " after " << s << " s of CPU");
+        CHECK(code == 3);
+        CHECK(s < 2);
+    }
 }
 
 TEST_CASE("resources: rmdf sample of a spline streams its samples, 1e7 of them under 1 GB", "[resources]") {

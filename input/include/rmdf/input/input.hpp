@@ -28,7 +28,8 @@ nlohmann::json parse_json_keeping_numbers(const std::string& text);
 /// at line L, column C: <what the parser met>" (from nlohmann's message, without its codes).
 std::string json_syntax_error(const std::string& text, const std::string& parser_message);
 
-/// Reads a whole file; \throws Input_error ("file") if it cannot be read or exceeds `max_bytes`.
+/// Reads a whole file ("-": standard input, read only up to the limit); \throws Input_error ("file") if it cannot be
+/// read or exceeds `max_bytes`.
 std::string read_file_limited(const std::string& path, std::size_t max_bytes = std::size_t(1) << 22);
 
 using Expr3 = std::array<Expr, 3>;

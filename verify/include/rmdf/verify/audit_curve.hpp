@@ -41,6 +41,12 @@ struct Audited_curve {
     /// grows with them, and twelve independent 4,000-bit numbers in A (15 KB) took the checker 24-28 s (the
     /// sixteenth red team's R2), where one common denominator of 2,000 bits takes 2 s.
     static constexpr std::size_t max_integer_bits = 4096;
+    /// The bits of all the numbers of A, W (when given) and q, numerators and denominators, summed: twelve 4,080-bit
+    /// integers in A passed max_integer_bits and took the checker 5.3 s, 7.4 s with 65 long rho coefficients (the
+    /// seventeenth red team's R2c).  Twelve doubles hold at most 13,000 bits, a curve under a Moebius factor near
+    /// its budget (2^-512 .. 2^512, audit.cpp) about 24,000; at this budget, with rho's 65 coefficients of 600
+    /// digits, audit 3.3 s and the checker 2.2 s of CPU at a load of 6 (rho alone costs little).
+    static constexpr std::size_t max_total_bits = 24576;
 };
 
 /// The bits of the largest integer of the quaternions scaled to integers by the lcm of their denominators.
