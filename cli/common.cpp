@@ -115,6 +115,7 @@ int guarded(const std::function<int()>& f) {
 namespace {
 bool stdout_taken = false;             // an output written to "-": the command's summary then goes to standard error
 std::vector<std::string> input_paths;  // the command's input files (note_inputs)
+bool stdin_is_input = false;           // standard input ("-") is one of them
 
 /// The directory entry a path names: its folder's real path and its name, however the folder is spelled (./, //,
 /// ../, absolute: the sixteenth red team's O1b wrote -o d/./r.md --md d/r.md to one file); the path itself where
@@ -145,9 +146,19 @@ std::string input_file_of(const std::string& path) {
 }  // namespace
 
 void note_inputs(const std::vector<std::string>& paths) {
-    for (const std::string& p : paths)
-        if (!p.empty() && p != "-") input_paths.push_back(p);
+    for (const std::string& p : paths) {
+        if (p == "-") stdin_is_input = true;
+        else if (!p.empty()) input_paths.push_back(p);
+    }
 }
+
+namespace {
+/// The regular file behind a descriptor or a path (device and inode), for outputs spelt "-" or /dev/stdout and an
+/// input given on standard input (the seventeenth red team's O1c: -o - --md c.md > c.md lost the certificate,
+/// certify - --md in.json < in.json the input).
+bool regular_file(const struct stat& st) { return S_ISREG(st.st_mode); }
+bool same_file(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
+}  // namespace
 
 void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
                    const std::vector<std::pair<std::string, std::string>>& more) {
@@ -173,6 +184,19 @@ void write_outputs(std::initializer_list<std::pair<const std::string*, std::stri
         for (const std::string& in : input_paths)
             if (entries[a] == input_file_of(in) || entries[a] == entry_of(in))
                 throw Usage_error(names[a] + ": an output of this command would replace its input " + in);
+    }
+    // a named output that is the file behind standard output ("-") or standard input
+    struct stat out1 {
+    }, in0{};
+    const bool dash = dashes > (stdout_taken ? 1 : 0) && fstat(1, &out1) == 0 && regular_file(out1);
+    const bool from_stdin = stdin_is_input && fstat(0, &in0) == 0 && regular_file(in0);
+    for (const std::string& n : names) {
+        struct stat st {};
+        if (stat(n.c_str(), &st) != 0 || !regular_file(st)) continue;
+        if (dash && same_file(st, out1))
+            throw Usage_error(n + " and -: two outputs of this command would be written to this one file (standard output is " + n + ")");
+        if (from_stdin && same_file(st, in0))
+            throw Usage_error(n + ": an output of this command would replace its input (standard input is " + n + ")");
     }
     for (const auto& out : outputs) set.add(*out.first, out.second);
     for (const auto& out : more) set.add(out.first, out.second);

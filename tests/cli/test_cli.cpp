@@ -498,3 +498,15 @@ TEST_CASE("an input file may be -, standard input, as verify's certificate may",
     CHECK(bad.code == 3);
     CHECK(bad.err.find("standard input") != std::string::npos);
 }
+
+TEST_CASE("an output that is the file behind standard input or standard output is a usage error", "[cli]") {
+    // (the seventeenth red team's O1c: certify - --md in.json < in.json replaced the input, -o - --md c.md > c.md lost
+    // the certificate)
+    const std::string tmp = RMDF_TEST_TMP, bin = RMDF_BINARY;
+    std::ofstream(tmp + "/o1c_in.json") << std::ifstream(source_dir() + "/examples/example1.json").rdbuf();
+    int st = std::system((bin + " certify - --md " + tmp + "/o1c_in.json < " + tmp + "/o1c_in.json > /dev/null 2>&1").c_str());
+    CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 2));
+    CHECK(slurp(tmp + "/o1c_in.json").find("\"p_i\"") != std::string::npos);  // (the input kept)
+    st = std::system((bin + " certify " + tmp + "/o1c_in.json -o - --md " + tmp + "/o1c.md > " + tmp + "/o1c.md 2>/dev/null").c_str());
+    CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 2));
+}
