@@ -113,6 +113,11 @@ void check_line(const json& j, const std::string& where) {
         if (j.contains("near") && c["near"] != "both" && j["near"] != c["near"])
             throw Input_error(where + ".near", "is not the campaign's pole " + c["near"].get<std::string>() + " (not a line of rmdf fuzz)");
     }
+    // (a line without a verdict, or with "maybe", was counted as decided: the sixteenth red team's F2b)
+    const json* verdict = j.contains("verdict") ? &j["verdict"] : nullptr;
+    if (!verdict || !verdict->is_string() || (*verdict != "proved" && *verdict != "refuted" && *verdict != "undecided" && *verdict != "error"))
+        throw Input_error(where + ".verdict",
+                          std::string(verdict ? "not" : "missing, not") + " one of proved, refuted, undecided, error (not a line of rmdf fuzz)");
     if (j.contains("near") && (!j["near"].is_string() || (j["near"] != "+i" && j["near"] != "-i")))
         throw Input_error(where + ".near", "not +i or -i (not a line of rmdf fuzz)");
     // (the case's eps is 2 atan(tan(e / 2)) of an e drawn in [eps_min, eps_max]: within rounding of that range)

@@ -65,7 +65,7 @@ Case read_case(const json& j, const std::string& where) {
     c.parametrization = text_member(j, "parametrization", "paper", where);
     if (j.contains("seconds") && !j["seconds"].is_number()) throw Input_error(where + ".seconds", "not a number (not a line of rmdf fuzz)");
     c.seconds = j.contains("seconds") ? j["seconds"].get<double>() : 0.0;
-    const std::string verdict = text_member(j, "verdict", "", where);
+    const std::string verdict = text_member(j, "verdict", "", where);  // (one of four: check_line)
     c.undecided = verdict == "undecided" || verdict == "error";
     // wrong: the certificate proves the double run's result different (an undecided agreement is not counted)
     c.wrong = j.contains("double_disagrees") ? flag_member(j, "double_disagrees", false, where) : !flag_member(j, "double_agrees", true, where);

@@ -2,6 +2,7 @@
 // those of cli/include/rmdf/cli/exit_codes.hpp (README, "Exit codes").
 #include "common.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <csignal>
 
@@ -90,6 +91,10 @@ int main(int argc, char** argv) {
         std::vector<std::string> inputs = o.files;
         inputs.push_back(o.file);
         inputs.push_back(o.curve);
+        if (std::count(inputs.begin(), inputs.end(), std::string("-")) > 1) {  // (audit - - read the data, then nothing)
+            std::fprintf(stderr, "rmdf: usage error: -: standard input can be only one of the command's inputs (try rmdf --help)\n");
+            return exit_usage;
+        }
         note_inputs(inputs);
     }
     if (construct->parsed()) code = run_construct(o, false);

@@ -179,6 +179,8 @@ std::string json_syntax_error(const std::string& text, const std::string& m) {
 
 std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
     if (path == "-") {  // standard input, read up to the same limit (rmdf-verify - read it all first: 2.5 GB of /dev/zero)
+        struct stat st0 {};
+        if (::fstat(0, &st0) != 0) throw Input_error("file", std::string("standard input cannot be read: ") + std::strerror(errno));
         std::string s;
         char buf[65536];
         while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {

@@ -66,7 +66,7 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     if (!inside || real_file.empty() || stat(real_file.c_str(), &st) != 0) {
         const std::size_t slash = rel.find_last_of('/');
         *err = "the buffer file '" + utf8_prefix(slash == std::string::npos ? rel : rel.substr(slash + 1), 80) +
-               "' is missing (it must lie beside the .gltf file)";
+               "' is missing (it must lie in the glTF file's folder)";
         return false;
     }
     if (real_dir.empty() || real_file.compare(0, real_dir.size() + 1, real_dir + "/") != 0) {
@@ -216,8 +216,12 @@ struct Gltf_json_check : nlohmann::json_sax<nlohmann::json> {
 };
 
 /// Refuses a glTF whose JSON (a .gltf's text, a GLB's first chunk) passes a limit of Gltf_json_check; returns the first
-/// member that holds a value of the wrong kind, as the field and why (empty where there is none).
-std::pair<std::string, std::string> check_json_size(const std::string& bytes, bool glb) {
+/// member that holds a value of the wrong kind, as the field and why (empty where there is none), and the JSON text.
+struct Json_check {
+    std::string where, why;
+    std::string_view text;
+};
+Json_check check_json_size(const std::string& bytes, bool glb) {
     std::string_view text(bytes);
     if (glb) {
         if (bytes.size() < 20 || bytes.compare(16, 4, "JSON") != 0) return {};  // (tinygltf refuses it)
@@ -231,71 +235,160 @@ std::pair<std::string, std::string> check_json_size(const std::string& bytes, bo
     if (!c.shape.why().empty())
         throw Input_error(glb ? "glb" : "gltf",
                           "its JSON " + c.shape.why() + ": more than a camera's scene needs; export the camera's part of the scene");
-    return {c.where, c.where_why};
+    return {c.where, c.where_why, text};
 }
 
-/// Every node, camera and sampler index the track is measured through names one that the file holds (a channel's
-/// target node 5 of a file of one node was dropped and then reported as "no animation moves the camera").
-void check_indices(const tinygltf::Model& m) {
-    const auto in = [](int i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; };
-    const auto names = [](int i, const char* what, std::size_t n) {
-        return std::to_string(i) + " names no " + what + " (the file holds " + std::to_string(n) + ")";
+/// Extensions that change no node, camera, animation or accessor that a track is measured from (meshes, materials,
+/// textures, lights): a file that requires one of them is read.  Any other required extension is refused: glTF 2.0
+/// (3.12) says a loader must not load a file whose required extensions it does not support, and measuring one
+/// measured another track (the seventeenth red team's T10: EXT_meshopt_compression measured the fallback bytes).
+bool extension_is_harmless(const std::string& e) {
+    static const char* const names[] = {"KHR_draco_mesh_compression", "KHR_mesh_quantization", "KHR_texture_transform",
+                                        "KHR_texture_basisu",         "EXT_texture_webp",      "EXT_texture_avif",
+                                        "KHR_lights_punctual",        "KHR_animation_pointer"};  // (its node channels are refused below)
+    return e.rfind("KHR_materials_", 0) == 0 || std::any_of(std::begin(names), std::end(names), [&](const char* n) { return e == n; });
+}
+
+/// Every index the glTF 2.0 schema defines (outside extras and extensions) names something the file holds, read
+/// from the file's own JSON: tinygltf drops a channel without a target node or a sampler without a word, and
+/// reports a bad image view in its own words; a channel's target node 5 of a file of one node was dropped and
+/// reported as "no animation moves the camera" (the sixteenth red team's T5e), a KHR_animation_pointer channel
+/// on the camera's rotation dropped and another track measured (the seventeenth's T10).  Values of the wrong kind
+/// are the pre-pass's (Gltf_json_check); this names the first index out of range, in the file's order of collections.
+void check_members(const nlohmann::json& g) {
+    if (!g.is_object()) return;
+    using nlohmann::json;
+    const auto count = [&](const char* c) -> std::size_t {
+        const auto it = g.find(c);
+        return it != g.end() && it->is_array() ? it->size() : 0;
     };
+    const auto index = [](const json& o, const char* key, const std::string& where, std::size_t n, const char* what) {
+        if (!o.is_object()) return;
+        const auto it = o.find(key);
+        if (it == o.end() || !it->is_number_integer()) return;  // (absent; or the pre-pass's misfit)
+        const long long i = it->get<long long>();
+        if (i < 0 || static_cast<unsigned long long>(i) >= n)
+            throw Input_error(where + "." + key, std::to_string(i) + " names no " + what + " (the file holds " + std::to_string(n) + ")");
+    };
+    const auto each = [](const json& o, const char* key, const std::string& where, auto&& f) {
+        if (!o.is_object()) return;
+        const auto it = o.find(key);
+        if (it == o.end() || !it->is_array()) return;
+        for (std::size_t k = 0; k < it->size(); ++k) f((*it)[k], where + "." + key + "[" + std::to_string(k) + "]");
+    };
+    // an array of indices (scene nodes, children, joints)
+    const auto indices = [&](const json& o, const char* key, const std::string& where, std::size_t n, const char* what) {
+        each(o, key, where, [&](const json& v, const std::string& w) {
+            if (v.is_number_integer() && (v.get<long long>() < 0 || static_cast<unsigned long long>(v.get<long long>()) >= n))
+                throw Input_error(w, std::to_string(v.get<long long>()) + " names no " + what + " (the file holds " + std::to_string(n) + ")");
+        });
+    };
+    const std::size_t nodes = count("nodes"), accessors = count("accessors"), views = count("bufferViews");
+    each(g, "extensionsRequired", "gltf", [&](const json& e, const std::string& w) {
+        if (e.is_string() && !extension_is_harmless(e.get<std::string>()))
+            throw Input_error(w, "\"" + utf8_prefix(e.get<std::string>(), 60) +
+                                     "\" is required by the file and not read by rmdf (glTF 2.0, 3.12: a loader must then refuse the file); "
+                                     "export the camera without it");
+    });
+    index(g, "scene", "gltf", count("scenes"), "scene");
+    each(g, "scenes", "gltf", [&](const json& sc, const std::string& w) { indices(sc, "nodes", w, nodes, "node"); });
+    each(g, "nodes", "gltf", [&](const json& n, const std::string& w) {
+        index(n, "camera", w, count("cameras"), "camera");
+        indices(n, "children", w, nodes, "node");
+        index(n, "mesh", w, count("meshes"), "mesh");
+        index(n, "skin", w, count("skins"), "skin");
+    });
+    each(g, "skins", "gltf", [&](const json& s, const std::string& w) {
+        indices(s, "joints", w, nodes, "node");
+        index(s, "skeleton", w, nodes, "node");
+        index(s, "inverseBindMatrices", w, accessors, "accessor");
+    });
+    each(g, "meshes", "gltf", [&](const json& m, const std::string& w) {
+        each(m, "primitives", w, [&](const json& p, const std::string& wp) {
+            const auto attributes = [&](const json& a, const std::string& wa) {
+                if (a.is_object())
+                    for (auto it = a.begin(); it != a.end(); ++it) index(a, it.key().c_str(), wa, accessors, "accessor");
+            };
+            if (p.is_object() && p.contains("attributes")) attributes(p["attributes"], wp + ".attributes");
+            index(p, "indices", wp, accessors, "accessor");
+            index(p, "material", wp, count("materials"), "material");
+            each(p, "targets", wp, attributes);
+        });
+    });
+    each(g, "materials", "gltf", [&](const json& m, const std::string& w) {
+        const std::size_t textures = count("textures");
+        for (const char* t : {"normalTexture", "occlusionTexture", "emissiveTexture"})
+            if (m.is_object() && m.contains(t)) index(m[t], "index", w + "." + t, textures, "texture");
+        if (m.is_object() && m.contains("pbrMetallicRoughness") && m["pbrMetallicRoughness"].is_object())
+            for (const char* t : {"baseColorTexture", "metallicRoughnessTexture"})
+                if (m["pbrMetallicRoughness"].contains(t))
+                    index(m["pbrMetallicRoughness"][t], "index", w + ".pbrMetallicRoughness." + t, textures, "texture");
+    });
+    each(g, "textures", "gltf", [&](const json& t, const std::string& w) {
+        index(t, "sampler", w, count("samplers"), "texture sampler");
+        index(t, "source", w, count("images"), "image");
+    });
+    each(g, "images", "gltf", [&](const json& im, const std::string& w) { index(im, "bufferView", w, views, "buffer view"); });
+    each(g, "accessors", "gltf", [&](const json& a, const std::string& w) {
+        index(a, "bufferView", w, views, "buffer view");
+        if (a.is_object() && a.contains("sparse") && a["sparse"].is_object())
+            for (const char* part : {"indices", "values"})
+                if (a["sparse"].contains(part)) index(a["sparse"][part], "bufferView", w + ".sparse." + part, views, "buffer view");
+    });
+    each(g, "bufferViews", "gltf", [&](const json& v, const std::string& w) { index(v, "buffer", w, count("buffers"), "buffer"); });
+    each(g, "animations", "gltf", [&](const json& an, const std::string& w) {
+        const std::size_t samplers = an.is_object() && an.contains("samplers") && an["samplers"].is_array() ? an["samplers"].size() : 0;
+        each(an, "channels", w, [&](const json& ch, const std::string& wc) {
+            if (!ch.is_object() || !ch.contains("sampler")) throw Input_error(wc + ".sampler", "is missing (glTF 2.0: every channel has one)");
+            index(ch, "sampler", wc, samplers, "sampler of its animation");
+            if (!ch.contains("target") || !ch["target"].is_object())
+                throw Input_error(wc + ".target", "is missing (glTF 2.0: every channel has one)");
+            const json& t = ch["target"];
+            if (t.contains("node")) {
+                index(t, "node", wc + ".target", nodes, "node");
+                return;
+            }
+            // no node: the target is an extension's; KHR_animation_pointer's "/nodes/..." moves a node rmdf would not see
+            const json* pointer = nullptr;
+            if (t.contains("extensions") && t["extensions"].is_object() && t["extensions"].contains("KHR_animation_pointer") &&
+                t["extensions"]["KHR_animation_pointer"].is_object() && t["extensions"]["KHR_animation_pointer"].contains("pointer"))
+                pointer = &t["extensions"]["KHR_animation_pointer"]["pointer"];
+            if (!pointer || !pointer->is_string())
+                throw Input_error(wc + ".target.node", "is missing, and no KHR_animation_pointer names what the channel moves");
+            const std::string ptr = pointer->get<std::string>();
+            if (ptr.rfind("/nodes/", 0) == 0)
+                throw Input_error(wc + ".target.extensions.KHR_animation_pointer.pointer",
+                                  "\"" + utf8_prefix(ptr, 60) +
+                                      "\" animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
+                                      "channels (target.node and path)");
+        });
+        each(an, "samplers", w, [&](const json& s, const std::string& ws) {
+            for (const char* k : {"input", "output"}) {
+                if (!s.is_object() || !s.contains(k)) throw Input_error(ws + "." + k, "is missing (glTF 2.0: every sampler has one)");
+                index(s, k, ws, accessors, "accessor");
+            }
+        });
+    });
+}
+
+/// What the model tinygltf read must hold beyond its indices (check_members): unique children, channel paths the
+/// glTF defines.
+void check_model(const tinygltf::Model& m) {
     for (std::size_t k = 0; k < m.nodes.size(); ++k) {
         const tinygltf::Node& n = m.nodes[k];
-        const std::string where = "gltf.nodes[" + std::to_string(k) + "]";
-        if (n.camera >= 0 && !in(n.camera, m.cameras.size())) throw Input_error(where + ".camera", names(n.camera, "camera", m.cameras.size()));
-        for (std::size_t c = 0; c < n.children.size(); ++c) {
-            if (!in(n.children[c], m.nodes.size()))
-                throw Input_error(where + ".children[" + std::to_string(c) + "]", names(n.children[c], "node", m.nodes.size()));
+        for (std::size_t c = 0; c < n.children.size(); ++c)
             if (std::find(n.children.begin(), n.children.begin() + static_cast<std::ptrdiff_t>(c), n.children[c]) !=
                 n.children.begin() + static_cast<std::ptrdiff_t>(c))
-                throw Input_error(where + ".children", "lists node " + std::to_string(n.children[c]) + " twice (glTF 2.0: children are unique)");
-        }
+                throw Input_error("gltf.nodes[" + std::to_string(k) + "].children",
+                                  "lists node " + std::to_string(n.children[c]) + " twice (glTF 2.0: children are unique)");
     }
-    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
-        const tinygltf::Node& n = m.nodes[k];
-        const std::string where = "gltf.nodes[" + std::to_string(k) + "]";
-        if (n.mesh >= 0 && !in(n.mesh, m.meshes.size())) throw Input_error(where + ".mesh", names(n.mesh, "mesh", m.meshes.size()));
-        if (n.skin >= 0 && !in(n.skin, m.skins.size())) throw Input_error(where + ".skin", names(n.skin, "skin", m.skins.size()));
-    }
-    if (m.defaultScene >= 0 && !in(m.defaultScene, m.scenes.size())) throw Input_error("gltf.scene", names(m.defaultScene, "scene", m.scenes.size()));
-    for (std::size_t k = 0; k < m.scenes.size(); ++k)
-        for (std::size_t j = 0; j < m.scenes[k].nodes.size(); ++j)
-            if (!in(m.scenes[k].nodes[j], m.nodes.size()))
-                throw Input_error("gltf.scenes[" + std::to_string(k) + "].nodes[" + std::to_string(j) + "]",
-                                  names(m.scenes[k].nodes[j], "node", m.nodes.size()));
-    for (std::size_t k = 0; k < m.accessors.size(); ++k) {
-        const tinygltf::Accessor& a = m.accessors[k];
-        const std::string where = "gltf.accessors[" + std::to_string(k) + "]";
-        if (a.bufferView >= 0 && !in(a.bufferView, m.bufferViews.size()))
-            throw Input_error(where + ".bufferView", names(a.bufferView, "buffer view", m.bufferViews.size()));
-    }
-    for (std::size_t k = 0; k < m.bufferViews.size(); ++k)
-        if (!in(m.bufferViews[k].buffer, m.buffers.size()))
-            throw Input_error("gltf.bufferViews[" + std::to_string(k) + "].buffer", names(m.bufferViews[k].buffer, "buffer", m.buffers.size()));
-    for (std::size_t a = 0; a < m.animations.size(); ++a) {
-        const tinygltf::Animation& an = m.animations[a];
-        for (std::size_t c = 0; c < an.channels.size(); ++c) {
-            const tinygltf::AnimationChannel& ch = an.channels[c];
-            const std::string where = "gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "]";
-            if (ch.target_node != -1 && !in(ch.target_node, m.nodes.size()))  // (-1: no target node, an extension's)
-                throw Input_error(where + ".target.node", names(ch.target_node, "node", m.nodes.size()));
-            if (!in(ch.sampler, an.samplers.size()))
-                throw Input_error(where + ".sampler", names(ch.sampler, "sampler of its animation", an.samplers.size()));
-            const std::string& path = ch.target_path;
+    for (std::size_t a = 0; a < m.animations.size(); ++a)
+        for (std::size_t c = 0; c < m.animations[a].channels.size(); ++c) {
+            const std::string& path = m.animations[a].channels[c].target_path;
             if (path != "translation" && path != "rotation" && path != "scale" && path != "weights")
-                throw Input_error(where + ".target.path",
+                throw Input_error("gltf.animations[" + std::to_string(a) + "].channels[" + std::to_string(c) + "].target.path",
                                   "\"" + utf8_prefix(path, 40) + "\" is no glTF animation path (translation, rotation, scale or weights)");
         }
-        for (std::size_t k = 0; k < an.samplers.size(); ++k) {
-            const std::string where = "gltf.animations[" + std::to_string(a) + "].samplers[" + std::to_string(k) + "]";
-            if (!in(an.samplers[k].input, m.accessors.size()))
-                throw Input_error(where + ".input", names(an.samplers[k].input, "accessor", m.accessors.size()));
-            if (!in(an.samplers[k].output, m.accessors.size()))
-                throw Input_error(where + ".output", names(an.samplers[k].output, "accessor", m.accessors.size()));
-        }
-    }
 }
 
 tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
@@ -308,7 +401,13 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
     std::string err, warn;
     if (bytes.size() > 0xffffffffu) throw Input_error("gltf", "file larger than 4 GiB");
     const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-    const auto [bad_index, bad_index_why] = check_json_size(bytes, glb);
+    const Json_check pre = check_json_size(bytes, glb);
+    // (after the kinds of values, before tinygltf's words: what is wrong is named by its path in the file)
+    const auto members = [&] {
+        if (!pre.where.empty()) throw Input_error(pre.where, pre.why);
+        const nlohmann::json j = nlohmann::json::parse(pre.text.begin(), pre.text.end(), nullptr, false);
+        if (!j.is_discarded()) check_members(j);
+    };
     const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                       static_cast<unsigned>(bytes.size()), dir)
                         : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), dir);
@@ -325,11 +424,11 @@ tinygltf::Model load(const std::string& bytes, const std::string& base_dir) {
                 throw Input_error("gltf",
                                   "not a glTF 2.0 file: JSON without the \"asset\" object that every glTF holds (expected a .gltf or a .glb)");
         }
-        if (!bad_index.empty()) throw Input_error(bad_index, bad_index_why);
+        members();
         throw Input_error(glb ? "glb" : "gltf", "not a readable glTF 2.0 file: " + one_line(err.empty() ? "tinygltf refused it" : err));
     }
-    if (!bad_index.empty()) throw Input_error(bad_index, bad_index_why);
-    check_indices(m);
+    members();
+    check_model(m);
     return m;
 }
 
@@ -506,15 +605,22 @@ M4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::ve
 /// The node named `name` (the target of --target-node).
 int named_node(const tinygltf::Model& m, const std::string& name) {
     std::string names;
-    int found = -1;
+    int found = -1, shown = 0;
+    std::size_t unnamed = 0;
     for (std::size_t k = 0; k < m.nodes.size(); ++k) {
         if (m.nodes[k].name == name) {
             if (found >= 0) throw Input_error("target_node", "several nodes are named '" + name + "'");
             found = static_cast<int>(k);
         }
-        if (k < 20) names += (names.empty() ? "" : ", ") + ("'" + m.nodes[k].name + "'");
+        if (m.nodes[k].name.empty()) ++unnamed;  // (listed as '' they read as a name: the sixteenth red team's C5)
+        else if (shown++ < 20) names += (names.empty() ? "" : ", ") + ("'" + utf8_prefix(m.nodes[k].name, 60) + "'");
     }
-    if (found < 0) throw Input_error("target_node", "no node named '" + name + "' (nodes: " + names + (m.nodes.size() > 20 ? ", ..." : "") + ")");
+    if (found < 0) {
+        std::string have = names.empty()
+                               ? "the file names none of its " + std::to_string(m.nodes.size()) + " nodes"
+                               : "nodes: " + names + (shown > 20 ? ", ..." : "") + (unnamed ? " and " + std::to_string(unnamed) + " unnamed" : "");
+        throw Input_error("target_node", "no node named '" + name + "' (" + have + ")");
+    }
     return found;
 }
 

@@ -261,6 +261,32 @@ for label, edit, names in [
         ("accessor bufferView 5", lambda g: g["accessors"][1].update(bufferView=5), ["gltf.accessors[1].bufferView", "5 names no buffer view"]),
         ("bufferView buffer 5", lambda g: g["bufferViews"][1].update(buffer=5), ["gltf.bufferViews[1].buffer", "5 names no buffer"])]:
     case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
+# required extensions, channels tinygltf drops and the indices that no measurement reads (the seventeenth red team's
+# T10: a KHR_animation_pointer channel on the camera's rotation was dropped and another track measured, the
+# EXT_meshopt_compression fallback measured; C7c: a material's texture 7 of one accepted, an image view in tinygltf's words)
+pointer = {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/nodes/0/rotation"}}}}
+for label, edit, names in [
+        ("extensionsRequired meshopt", lambda g: g.update(extensionsUsed=["EXT_meshopt_compression"], extensionsRequired=["EXT_meshopt_compression"]),
+         ["gltf.extensionsRequired[0]", '"EXT_meshopt_compression" is required by the file and not read']),
+        ("a pointer channel on the camera", lambda g: (g.update(extensionsUsed=["KHR_animation_pointer"]), g["animations"][0]["channels"].__setitem__(1, pointer)),
+         ["gltf.animations[0].channels[1].target.extensions.KHR_animation_pointer.pointer", "animates a node through KHR_animation_pointer"]),
+        ("a channel without a node", lambda g: g["animations"][0]["channels"][1]["target"].pop("node"),
+         ["gltf.animations[0].channels[1].target.node", "is missing"]),
+        ("a channel without a sampler", lambda g: g["animations"][0]["channels"][1].pop("sampler"), ["gltf.animations[0].channels[1].sampler", "is missing"]),
+        ("a texture 7", lambda g: g.update(materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 7}}}]),
+         ["gltf.materials[0].pbrMetallicRoughness.baseColorTexture.index", "7 names no texture (the file holds 0)"]),
+        ("an image view 70", lambda g: g.update(images=[{"bufferView": 70, "mimeType": "image/png"}]),
+         ["gltf.images[0].bufferView", "70 names no buffer view"]),
+        ("a joint 70", lambda g: g.update(skins=[{"joints": [0, 70]}]), ["gltf.skins[0].joints[1]", "70 names no node"]),
+        ("an attribute 70", lambda g: g.update(meshes=[{"primitives": [{"attributes": {"POSITION": 70}}]}]),
+         ["gltf.meshes[0].primitives[0].attributes.POSITION", "70 names no accessor"])]:
+    case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
+# (a required extension of materials, and a pointer channel on a material, change no camera: read)
+run_ok(["audit-track", indexed(lambda g: g.update(extensionsUsed=["KHR_materials_emissive_strength", "KHR_animation_pointer"],
+                                                  extensionsRequired=["KHR_materials_emissive_strength"]))])
+run_ok(["audit-track", indexed(lambda g: (g["animations"][0]["channels"].append(
+    {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/materials/0/emissiveFactor"}}}}),
+    g.update(extensionsUsed=["KHR_animation_pointer"])))])
 # (numbers beyond 32 bits in extras, and a member beside them, as glTF allows)
 run_ok(["audit-track", indexed(lambda g: g["nodes"][0].update(extras={"node": 2**40, "camera": "x"}, name="c"))])
 # a buffer URI that is there but refused (absolute, or ../): said so (the fifteenth red team's C3: "File not found")
@@ -300,7 +326,7 @@ for key, value, names in [("translation", [1], ["gltf.nodes[1].translation", "ex
 camp_lines = [json.loads(l) for l in open(campaign).read().splitlines() if l.strip()]
 for field, value in [("campaign.cases", -1), ("campaign.cases", 2**63), ("campaign.cases", 1.5), ("campaign.cases", "6"),
                      ("campaign.near", "+j"), ("near", "+j"), ("eps", 1e308), ("eps", -1.0), ("shard", [3, 2]), ("shard", [0, 0]),
-                     ("seconds", -1), ("double_errors.end_point", -1e308)]:
+                     ("seconds", -1), ("double_errors.end_point", -1e308), ("verdict", "maybe")]:
     lines = copy.deepcopy(camp_lines)
     for l in lines:
         where = l
@@ -311,6 +337,12 @@ for field, value in [("campaign.cases", -1), ("campaign.cases", 2**63), ("campai
     forged = write("forged_campaign.jsonl", "".join(json.dumps(l) + "\n" for l in lines))
     for cmd in (["fuzz-report", forged], ["fuzz-merge", forged, "-o", os.path.join(OUT, "m.jsonl")]):
         case(cmd, [BAD], [field], label="%s with %s = %r" % (cmd[0], field, value))
+
+# a line without a verdict was counted as decided (the sixteenth red team's F2b)
+lines = copy.deepcopy(camp_lines)
+del lines[-1]["verdict"]
+case(["fuzz-report", write("forged_campaign.jsonl", "".join(json.dumps(l) + "\n" for l in lines))], [BAD], [".verdict", "missing"],
+     label="fuzz-report of a line without a verdict")
 
 # members a report reads, of another type than rmdf fuzz writes (the eighth red team: "internal error: type must be string,
 # but is number" from nlohmann's value(); a count 1e300 or k an object were read as something): the file, line and field

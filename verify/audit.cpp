@@ -218,10 +218,21 @@ void check_audit_certificate(Reader& rd, Verification& v, const Jv& root) {
     v.verdict = overall(all);
     compare(rd, rd.member(root, "certificate", "verdict"), js(v.verdict), "verdict");
     const Jv& cmp = rd.array(rd.member(ann, "annotations", "comparisons"), "annotations.comparisons", 0, 2);
+    std::size_t next = 0;
+    std::string branches;
+    for (const Curve& r : ref.curves) branches += (branches.empty() ? "" : ", ") + std::string(1, r.branch);
+    if (branches.empty()) branches = "none";
     for (std::size_t n = 0; n < cmp.items.size(); ++n) {
         const std::string p = "annotations.comparisons[" + std::to_string(n) + "]";
         rd.object(cmp.items[n], p, {"certified_branch", "max_frame_difference"});
-        rd.word(rd.member(cmp.items[n], p, "certified_branch"), p + ".certified_branch", {"A", "B"});
+        const std::string b = rd.word(rd.member(cmp.items[n], p, "certified_branch"), p + ".certified_branch", {"A", "B"});
+        // (a measure of a branch the reference does not hold was recorded: the seventeenth red team's A2) in the
+        // reference's order, each branch once
+        while (next < ref.curves.size() && ref.curves[next].branch != b[0]) ++next;
+        if (next == ref.curves.size())
+            rd.reject(p + ".certified_branch",
+                      "\"" + b + "\" is not a certified interpolant after the ones before it (the reference holds " + branches + ")");
+        ++next;
         rd.double_number(rd.member(cmp.items[n], p, "max_frame_difference"), p + ".max_frame_difference");
     }
     v.checked.push_back("statement: the data read as a segment, the curve as an audited curve" +

@@ -23,6 +23,7 @@ the exit codes of the command.
 import json as _json
 import operator as _operator
 import os as _os
+import sys as _sys
 import tempfile as _tempfile
 import warnings as _warnings
 from typing import Any, Dict, List, Optional, Sequence, Union
@@ -143,7 +144,8 @@ def _decode(b, what):
 
 
 def _nonfinite(x, path):
-    """The path of the first NaN or infinity in a JSON-like value (numpy values too), or None."""
+    """The path of the first NaN or infinity, or integer too long for Python to write as text (more than
+    sys.get_int_max_str_digits() digits), in a JSON-like value (numpy values too), or None."""
     if hasattr(x, "tolist") and not isinstance(x, (str, bytes)):
         x = x.tolist()
     elif hasattr(x, "item") and not isinstance(x, (str, bytes, dict, list, tuple)):
@@ -152,6 +154,8 @@ def _nonfinite(x, path):
         return None if _numpy.isfinite(x) else path
     if isinstance(x, float):
         return path if x != x or x in (float("inf"), float("-inf")) else None
+    if isinstance(x, int) and not isinstance(x, bool):
+        return path if x.bit_length() > 3.3219 * _max_int_digits() else None
     if isinstance(x, dict):
         for k, v in x.items():
             p = _nonfinite(v, f"{path}.{k}" if path else str(k))
@@ -163,6 +167,12 @@ def _nonfinite(x, path):
             if p:
                 return p
     return None
+
+
+def _max_int_digits():
+    """The most digits Python writes of an int (3.11+: sys.get_int_max_str_digits(); 0 is no limit)."""
+    n = getattr(_sys, "get_int_max_str_digits", lambda: 0)()
+    return n if n > 0 else float("inf")
 
 
 def _certificate_text(certificate):
@@ -185,6 +195,9 @@ def _text(x, what):
             if "ircular" in str(e):  # (a dict that holds itself: the twelfth red team)
                 raise InputError(f"{what}: holds itself (a circular reference is no JSON data)", what) from None
             field = _nonfinite(x, "") or what
+            if "integer string conversion" in str(e):  # (10**5000: the sixteenth red team's C5, field "data")
+                raise InputError(f"{field}: an integer of more digits than Python writes as text ({_max_int_digits()}); "
+                                 "give it as a string (\"1e5000\" or its digits)", field) from None
             raise InputError(f"{field}: not a finite number (NaN and infinities are not data)", field) from None
         except TypeError as e:
             raise InputError(f"{what}: {e}", what) from None

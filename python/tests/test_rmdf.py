@@ -9,6 +9,7 @@ Run under ctest (python_module_pytest) with PYTHONPATH pointing at the build tre
 RMDF_BINARY at the command and RMDF_SOURCE_DIR at the sources.
 """
 import json
+import sys
 import math
 import os
 import subprocess
@@ -386,6 +387,12 @@ def test_inputs_as_a_user_gives_them():
     with pytest.raises(rmdf.InputError) as e:
         rmdf.construct(bad)
     assert e.value.field == "p_f[2]"
+    # an integer longer than Python writes as text (the sixteenth red team's C5: field "data", "not a finite number")
+    if hasattr(sys, "get_int_max_str_digits") and sys.get_int_max_str_digits() > 0:
+        bad["p_f"] = [10**5000, 0, 0]
+        with pytest.raises(rmdf.InputError) as e:
+            rmdf.construct(bad)
+        assert e.value.field == "p_f[0]" and "more digits" in str(e.value)
     text = open(EX1).read()
     assert rmdf.construct(text) == rmdf.construct(EX1)
     # a target given as text is an InputError naming target, not a bare ValueError

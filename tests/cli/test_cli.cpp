@@ -497,6 +497,17 @@ TEST_CASE("an input file may be -, standard input, as verify's certificate may",
     const Result bad = run("certify - < /dev/null");
     CHECK(bad.code == 3);
     CHECK(bad.err.find("standard input") != std::string::npos);
+    // (the seventeenth red team's C7: audit - - read the data and then an empty curve; a closed standard input was
+    // "empty"; audit-track - named the file "-")
+    const Result twice = run("audit - - < " + ex1);
+    CHECK(twice.code == 2);
+    CHECK(twice.err.find("standard input can be only one of the command's inputs") != std::string::npos);
+    const Result closed = run("certify - <&-");
+    CHECK(closed.code == 3);
+    CHECK(closed.err.find("standard input cannot be read: Bad file descriptor") != std::string::npos);
+    const Result track = run("audit-track - < " + ex1);
+    CHECK(track.code == 3);
+    CHECK(track.err.find("standard input: gltf: not a glTF") != std::string::npos);
 }
 
 TEST_CASE("an output that is the file behind standard input or standard output is a usage error", "[cli]") {

@@ -220,6 +220,16 @@ TEST_CASE("semantics: an audit rests on certified references, and its recovered 
     for (auto& a : c["witness"]["recovered"]["A"]) a = quat_json(quat_of(a) * z);
     // (the claims on the frame are made on the frame turned to the data: the turn changes none of them)
     never_false("audit by control points: the recovered A turned by e^(i theta)", bycp, c, "witness.recovered.A");
+    // a recorded measure of a branch the reference does not hold (Example 1's only interpolant is B: the
+    // seventeenth red team's A2), or of one branch twice
+    REQUIRE(bycp["annotations"]["comparisons"].size() == 1);
+    REQUIRE(bycp["annotations"]["comparisons"][0]["certified_branch"] == "B");
+    json other = bycp;
+    other["annotations"]["comparisons"][0]["certified_branch"] = "A";
+    rejected_semantically("audit: a comparison with branch A, which Example 1 does not admit", other, "annotations.comparisons[0].certified_branch");
+    json twice = bycp;
+    twice["annotations"]["comparisons"].push_back(twice["annotations"]["comparisons"][0]);
+    rejected_semantically("audit: the comparison with B twice", twice, "annotations.comparisons[1].certified_branch");
 }
 
 TEST_CASE("semantics: one reading of the bytes (NUL, byte-order mark, U+0000, ill-formed UTF-8)", "[semantics]") {
