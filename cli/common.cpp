@@ -124,24 +124,36 @@ std::string entry_of(const std::string& path) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
     const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    char* real = realpath(dir.c_str(), nullptr);
-    if (!real) return path;
-    std::string r(real);
-    std::free(real);
+    const std::string r = real_path(dir);
+    if (r.empty()) return path;
     return (r == "/" ? r : r + "/") + base;
 }
-/// A character device (/dev/null): written any number of times, by any name.
-bool is_device(const std::string& path) {
-    struct stat st {};
-    return stat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+/// What an output or an input names, compared with the others: its directory entry (an output replaces the entry
+/// by a rename; "" for a descriptor and a character device, /dev/null, which takes any number of outputs) and, for
+/// an existing regular file, its device and inode (behind a link, /dev/stdout, or a descriptor: standard output
+/// and standard input).  The seventeenth red team's O1c: -o - --md c.md > c.md lost the certificate, certify -
+/// --md in.json < in.json the input.
+struct File_id {
+    std::string entry;
+    bool file = false;
+    dev_t dev{};
+    ino_t ino{};
+    bool same(const File_id& o) const { return (!entry.empty() && entry == o.entry) || (file && o.file && dev == o.dev && ino == o.ino); }
+};
+File_id id_of(const struct stat& st, std::string entry) {
+    File_id f;
+    f.entry = std::move(entry);
+    if (S_ISREG(st.st_mode)) f.file = true, f.dev = st.st_dev, f.ino = st.st_ino;
+    return f;
 }
-/// The file an input path reads: its real path (through links), else its entry.
-std::string input_file_of(const std::string& path) {
-    char* real = realpath(path.c_str(), nullptr);
-    if (!real) return entry_of(path);
-    std::string r(real);
-    std::free(real);
-    return r;
+File_id path_id(const std::string& path) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) return File_id{entry_of(path)};
+    return id_of(st, S_ISCHR(st.st_mode) ? std::string() : entry_of(path));
+}
+File_id descriptor_id(int fd) {
+    struct stat st {};
+    return fstat(fd, &st) == 0 ? id_of(st, "") : File_id{};
 }
 }  // namespace
 
@@ -152,51 +164,34 @@ void note_inputs(const std::vector<std::string>& paths) {
     }
 }
 
-namespace {
-/// The regular file behind a descriptor or a path (device and inode), for outputs spelt "-" or /dev/stdout and an
-/// input given on standard input (the seventeenth red team's O1c: -o - --md c.md > c.md lost the certificate,
-/// certify - --md in.json < in.json the input).
-bool regular_file(const struct stat& st) { return S_ISREG(st.st_mode); }
-bool same_file(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
-}  // namespace
-
 void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
                    const std::vector<std::pair<std::string, std::string>>& more) {
     Output_set set;
     int dashes = stdout_taken ? 1 : 0;
     for (const auto& out : outputs) dashes += *out.first == "-";
     if (dashes > 1) throw Usage_error("-: only one output can be standard output");
-    // (two outputs of one name: the later would replace the earlier, and the command say it wrote both -- the
-    // fifteenth red team's O1: -o r.figure-1a.svg --md r.md left no certificate)
-    std::vector<std::string> names;
+    // (two outputs of one file: the later would replace the earlier, and the command say it wrote both -- the
+    // fifteenth red team's O1: -o r.figure-1a.svg --md r.md left no certificate; an output over the command's
+    // input replaced it: certify in.json --md in.json, audit-track t.glb --html t.glb)
+    std::vector<std::pair<std::string, File_id>> outs, ins;
     for (const auto& out : outputs)
-        if (!out.first->empty() && *out.first != "-") names.push_back(*out.first);
-    for (const auto& out : more) names.push_back(out.first);
-    std::vector<std::string> entries;
-    for (const std::string& n : names) entries.push_back(is_device(n) ? std::string() : entry_of(n));
-    for (std::size_t a = 0; a < names.size(); ++a) {
-        if (entries[a].empty()) continue;
-        for (std::size_t b = a + 1; b < names.size(); ++b)
-            if (entries[a] == entries[b])
-                throw Usage_error(names[a] + (names[a] == names[b] ? "" : " and " + names[b]) +
-                                  ": two outputs of this command would be written to this one file");
-        // (an output over the command's input replaced it: certify in.json --md in.json, audit-track t.glb --html t.glb)
-        for (const std::string& in : input_paths)
-            if (entries[a] == input_file_of(in) || entries[a] == entry_of(in))
-                throw Usage_error(names[a] + ": an output of this command would replace its input " + in);
-    }
-    // a named output that is the file behind standard output ("-") or standard input
-    struct stat out1 {
-    }, in0{};
-    const bool dash = dashes > (stdout_taken ? 1 : 0) && fstat(1, &out1) == 0 && regular_file(out1);
-    const bool from_stdin = stdin_is_input && fstat(0, &in0) == 0 && regular_file(in0);
-    for (const std::string& n : names) {
-        struct stat st {};
-        if (stat(n.c_str(), &st) != 0 || !regular_file(st)) continue;
-        if (dash && same_file(st, out1))
-            throw Usage_error(n + " and -: two outputs of this command would be written to this one file (standard output is " + n + ")");
-        if (from_stdin && same_file(st, in0))
-            throw Usage_error(n + ": an output of this command would replace its input (standard input is " + n + ")");
+        if (!out.first->empty()) outs.emplace_back(*out.first, *out.first == "-" ? descriptor_id(1) : path_id(*out.first));
+    for (const auto& out : more) outs.emplace_back(out.first, path_id(out.first));
+    if (stdout_taken) outs.emplace_back("-", descriptor_id(1));  // (written by an earlier call)
+    for (const std::string& in : input_paths) ins.emplace_back(in, path_id(in));
+    if (stdin_is_input) ins.emplace_back("-", descriptor_id(0));
+    const auto named = [](const std::string& a, const std::string& b) {
+        return a == "-" ? b + " and -" : b == "-" ? a + " and -" : a + (a == b ? "" : " and " + b);
+    };
+    for (std::size_t a = 0; a < outs.size(); ++a) {
+        const std::string& na = outs[a].first;
+        for (std::size_t b = a + 1; b < outs.size(); ++b)
+            if (outs[a].second.same(outs[b].second))
+                throw Usage_error(named(na, outs[b].first) + ": two outputs of this command would be written to this one file" +
+                                  (na == "-" || outs[b].first == "-" ? " (standard output is " + (na == "-" ? outs[b].first : na) + ")" : ""));
+        for (const auto& [in, id] : ins)
+            if (na != "-" && outs[a].second.same(id))
+                throw Usage_error(na + ": an output of this command would replace its input " + (in == "-" ? "(standard input is " + na + ")" : in));
     }
     for (const auto& out : outputs) set.add(*out.first, out.second);
     for (const auto& out : more) set.add(out.first, out.second);

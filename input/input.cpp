@@ -177,32 +177,32 @@ std::string json_syntax_error(const std::string& text, const std::string& m) {
     return "not valid JSON" + (where.empty() ? std::string() : " at " + where) + ": " + utf8_prefix(what, 120);
 }
 
+namespace {
+/// All of a stream, up to max_bytes (`name` says what it is in the messages).
+std::string read_limited(std::istream& in, std::size_t max_bytes, const std::string& name) {
+    std::string s;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        s.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (s.size() > max_bytes) throw Input_error("file", name + " is larger than " + std::to_string(max_bytes) + " bytes");
+    }
+    if (in.bad()) throw Input_error("file", name + " cannot be read");
+    return s;
+}
+}  // namespace
+
 std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
     if (path == "-") {  // standard input, read up to the same limit (rmdf-verify - read it all first: 2.5 GB of /dev/zero)
         struct stat st0 {};
         if (::fstat(0, &st0) != 0) throw Input_error("file", std::string("standard input cannot be read: ") + std::strerror(errno));
-        std::string s;
-        char buf[65536];
-        while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
-            s.append(buf, static_cast<std::size_t>(std::cin.gcount()));
-            if (s.size() > max_bytes) throw Input_error("file", "standard input is larger than " + std::to_string(max_bytes) + " bytes");
-        }
-        if (std::cin.bad()) throw Input_error("file", "standard input cannot be read");
-        return s;
+        return read_limited(std::cin, max_bytes, "standard input");
     }
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Input_error("file", "\"" + path + "\" is a directory, not a file");
     errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Input_error("file", "cannot open \"" + path + "\": " + std::strerror(errno ? errno : ENOENT));
-    std::string s;
-    char buf[65536];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-        s.append(buf, static_cast<std::size_t>(in.gcount()));
-        if (s.size() > max_bytes) throw Input_error("file", "\"" + path + "\" is larger than " + std::to_string(max_bytes) + " bytes");
-    }
-    if (in.bad()) throw Input_error("file", "cannot read \"" + path + "\"");
-    return s;
+    return read_limited(in, max_bytes, "\"" + path + "\"");
 }
 
 Expr3 read_vector(const json& j, const std::string& name) {

@@ -22,6 +22,7 @@
 #include "rmdf/input/json_shape.hpp"
 #include "rmdf/io/export.hpp"
 #include "rmdf/io/track.hpp"
+#include "rmdf/platform/output.hpp"
 
 namespace rmdf {
 
@@ -55,13 +56,7 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     }
     // a regular file inside the directory, links resolved (a FIFO blocked for ever; a link to /etc/hostname was read
     // and its size told; a folder was "larger than 256 MiB": the sixteenth red team's T8, C3b)
-    const auto real = [](const std::string& p) {
-        char* r = realpath(p.c_str(), nullptr);
-        std::string s = r ? std::string(r) : std::string();
-        std::free(r);
-        return s;
-    };
-    const std::string real_dir = real(dir.empty() ? "." : dir), real_file = real(path);
+    const std::string real_dir = real_path(dir.empty() ? "." : dir), real_file = real_path(path);
     struct stat st {};
     if (!inside || real_file.empty() || stat(real_file.c_str(), &st) != 0) {
         const std::size_t slash = rel.find_last_of('/');

@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -38,6 +39,13 @@ void write_all(int fd, const std::string& bytes, const std::string& name) {
 bool special_file(const std::string& path) {
     struct stat st {};
     return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+
+std::string real_path(const std::string& path) {
+    char* r = ::realpath(path.c_str(), nullptr);
+    std::string s = r ? std::string(r) : std::string();
+    std::free(r);
+    return s;
 }
 
 std::string temporary_beside(const std::string& path) {

@@ -100,8 +100,7 @@ void read_rho(const json& curve, Audited_curve& c) {
     c.k = static_cast<unsigned long>(c.rho_list.size() - 1);
 }
 
-}  // namespace
-
+/// The bits of the largest integer of the quaternions scaled to integers by the lcm of their denominators.
 std::size_t integer_bits(const QR* q, std::size_t count) {
     mpz_class l = 1;
     for (std::size_t j = 0; j < count; ++j)
@@ -117,7 +116,6 @@ std::size_t integer_bits(const QR* q, std::size_t count) {
     return bits;
 }
 
-namespace {
 std::size_t bits_of(const Rational& x) { return mpz_sizeinbase(x.get_num_mpz_t(), 2) + mpz_sizeinbase(x.get_den_mpz_t(), 2); }
 std::size_t bits_of(const QR& q) { return bits_of(q.w) + bits_of(q.x) + bits_of(q.y) + bits_of(q.z); }
 

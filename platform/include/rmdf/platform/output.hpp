@@ -49,6 +49,9 @@ void write_all(int fd, const std::string& bytes, const std::string& name);
 /// such a file is written in place, not through a temporary and a rename.
 bool special_file(const std::string& path);
 
+/// The absolute path of an existing file, links and `.`/`..` resolved (realpath), or "" where there is none.
+std::string real_path(const std::string& path);
+
 /// A temporary file beside `path` for a streamed output (its name; created exclusively), to be
 /// renamed into place by publish() or removed by discard_temporary().  \throws Write_error.
 std::string temporary_beside(const std::string& path);

@@ -49,9 +49,6 @@ struct Audited_curve {
     static constexpr std::size_t max_total_bits = 24576;
 };
 
-/// The bits of the largest integer of the quaternions scaled to integers by the lcm of their denominators.
-std::size_t integer_bits(const QR* q, std::size_t count);
-
 /// \throws Input_error naming the field ("curve.A[1][2]", "curve.rotation_matrix", ...).
 Audited_curve read_audited_curve(const nlohmann::json& curve, double tolerance);
 /// The same from the curve file's text (parsed keeping every number's text).
