@@ -268,11 +268,6 @@ VR sandwich_i(const QR& a) {
     return VR(e[0], e[1], e[2]);
 }
 
-VR constraint12_residual(const QR (&A)[3]) {
-    const VR i(1, 0, 0);
-    return sandwich(A[1], i) - (A[2] * QR::pure(i) * A[0].conj()).vect();
-}
-
 namespace {
 QPoly poly_of(const QR (&A)[3]) { return bernstein_quadratic(A); }
 QPoly derivative(const QPoly& p) { return {p.w.derivative(), p.x.derivative(), p.y.derivative(), p.z.derivative()}; }
@@ -289,7 +284,7 @@ using ZQ = std::array<mpz_class, 4>;  // an integer quaternion (w, x, y, z)
 
 /// The three Bernstein coefficients times the lcm of their 12 denominators, then in the monomial
 /// basis: C0 + 2 (C1 - C0) t + (C0 - 2 C1 + C2) t^2.
-std::array<ZQ, 3> integer_monomial(const QR (&C)[3]) {
+std::array<ZQ, 3> integer_monomial(const QR (&C)[3], mpz_class* scale = nullptr) {
     mpz_class l = 1;
     for (const QR& q : C)
         for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
@@ -304,6 +299,7 @@ std::array<ZQ, 3> integer_monomial(const QR (&C)[3]) {
         m[1][k] = 2 * (b[1][k] - b[0][k]);
         m[2][k] = b[0][k] - 2 * b[1][k] + b[2][k];
     }
+    if (scale) *scale = std::move(l);
     return m;
 }
 
@@ -316,6 +312,20 @@ void add_mul_conj(ZQ& r, const ZQ& a, const ZQ& b) {
     r[3] += -a[0] * b[3] - a[1] * b[2] + a[2] * b[1] + a[3] * b[0];
 }
 
+/// C scaled by the lcm l of its 12 denominators (Bernstein coefficients, integers).
+std::array<ZQ, 3> integer_bernstein(const QR (&C)[3], mpz_class& l) {
+    l = 1;
+    for (const QR& q : C)
+        for (int k = 0; k < 4; ++k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), q[k].get_den_mpz_t());
+    std::array<ZQ, 3> b;
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 4; ++k) {
+            mpz_divexact(b[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)].get_mpz_t(), l.get_mpz_t(), C[j][k].get_den_mpz_t());
+            b[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)] *= C[j][k].get_num();
+        }
+    return b;
+}
+
 /// B = A W* in Z[t] (degree 4), A and W scaled by their common denominators.
 std::array<ZQ, 5> integer_B(const QR (&A)[3], const QR (&W)[3]) {
     const std::array<ZQ, 3> a = integer_monomial(A), w = integer_monomial(W);
@@ -326,6 +336,29 @@ std::array<ZQ, 5> integer_B(const QR (&A)[3], const QR (&W)[3]) {
 }
 
 }  // namespace
+
+VR constraint12_residual(const QR (&A)[3]) {
+    // A1 i A1* - vect(A2 i A0*) of (12), formed in integers over the square of the common denominator l of A's
+    // twelve numbers (both terms are quadratic in A): the same vector as over Q, without a gcd an operation
+    mpz_class l;
+    const std::array<ZQ, 3> a = integer_bernstein(A, l);
+    const ZQ& a0 = a[0];
+    const ZQ& a1 = a[1];
+    const ZQ& a2 = a[2];
+    // a1 i a1* = (w^2 + x^2 - y^2 - z^2, 2 (x y + w z), 2 (x z - w y)) for a1 = (w, x, y, z)
+    const mpz_class s0 = a1[0] * a1[0] + a1[1] * a1[1] - a1[2] * a1[2] - a1[3] * a1[3];
+    const mpz_class s1 = 2 * (a1[1] * a1[2] + a1[0] * a1[3]), s2 = 2 * (a1[1] * a1[3] - a1[0] * a1[2]);
+    // a2 i = (-x, w, z, -y), then times a0*
+    const ZQ a2i{-a2[1], a2[0], a2[3], -a2[2]};
+    ZQ v{0, 0, 0, 0};
+    add_mul_conj(v, a2i, a0);
+    const mpz_class l2 = l * l;
+    VR r(Rational(s0 - v[1], l2), Rational(s1 - v[2], l2), Rational(s2 - v[3], l2));
+    r.x.canonicalize();
+    r.y.canonicalize();
+    r.z.canonicalize();
+    return r;
+}
 
 Sup_bound sup_rm_ratio(const QR (&A)[3], const QR (&W)[3]) {
     const std::array<ZQ, 5> B = integer_B(A, W);
@@ -384,7 +417,26 @@ Poly B_norm2(const QR (&A)[3], const QR (&W)[3]) {
     return norm2(B);
 }
 
-Poly A_norm2(const QR (&A)[3]) { return norm2(poly_of(A)); }
+Poly A_norm2(const QR (&A)[3]) {
+    // |A(t)|^2 = sum over i + j = n of a_i . a_j t^n in Z[t], over the square of the common denominator l of A's
+    // twelve numbers (integer_monomial): one division a coefficient, where the product of QPolys over Q took a gcd
+    // an operation (the same polynomial: the value is exact either way)
+    mpz_class l;
+    const std::array<ZQ, 3> a = integer_monomial(A, &l);
+    const mpz_class l2 = l * l;
+    std::vector<Rational> c(5);
+    for (int n = 0; n <= 4; ++n) {
+        mpz_class v = 0;
+        for (int i = std::max(0, n - 2); i <= std::min(2, n); ++i) {
+            const ZQ& x = a[static_cast<std::size_t>(i)];
+            const ZQ& y = a[static_cast<std::size_t>(n - i)];
+            for (std::size_t k = 0; k < 4; ++k) mpz_addmul(v.get_mpz_t(), x[k].get_mpz_t(), y[k].get_mpz_t());
+        }
+        c[static_cast<std::size_t>(n)] = Rational(v, l2);
+        c[static_cast<std::size_t>(n)].canonicalize();
+    }
+    return Poly(std::move(c));
+}
 
 Poly rho_polynomial(const std::vector<Rational>& b) {
     const int k = static_cast<int>(b.size()) - 1;

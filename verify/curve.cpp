@@ -21,7 +21,7 @@ bool W_of_A(const QR (&A)[3], QR (&W)[3]) {
     return true;
 }
 
-VR residual_12(const QR (&A)[3]) { return sandwich(A[1], e_i) - (A[2] * QR::pure(e_i) * A[0].conj()).vect(); }
+VR residual_12(const QR (&A)[3]) { return constraint12_residual(A); }  // (over Z: exact/quaternion_poly.cpp)
 
 std::string curve_defined(const Curve& c, Ends& e) {
     if (norm2(c.q) == 0) return "the rotation quaternion is zero";
@@ -71,7 +71,7 @@ Ends curve_ends(const Curve& c) {
     return e;
 }
 
-Poly A_norm2(const Curve& c) { return norm2(quadratic(c.A)); }
+Poly A_norm2(const Curve& c) { return rmdf::A_norm2(c.A); }  // (over Z: exact/quaternion_poly.cpp)
 Poly B_norm2(const Curve& c) { return norm2(quadratic(c.A) * quadratic(c.W).conj()); }
 
 Positivity rho_positive(const Curve& c) { return c.compact() ? compact_rho_positive(c.k, c.rho0, c.rho1, c.rhof) : positive_bernstein(c.list); }

@@ -281,6 +281,27 @@ TEST_CASE("rm_identity_holds: (B* B')_i == 0 in Z[t] agrees with the identity ov
     CHECK(perturbed > 200);
 }
 
+TEST_CASE("A_norm2 formed in Z[t] is |A(t)|^2 at six rationals, and the residual of (12) in integers is the one over Q", "[exact]") {
+    // (a degree-4 polynomial is fixed by five values; A(t) in Bernstein form evaluated directly, over Q)
+    std::mt19937_64 rng(23);
+    for (int n = 0; n < cases() / 4; ++n) {
+        QR A[3];
+        for (int j = 0; j < 3; ++j) A[j] = QR(random_rational(rng, 40), random_rational(rng, 40), random_rational(rng, 40), random_rational(rng, 40));
+        const Poly p = A_norm2(A);
+        INFO("case " << n);
+        CHECK(p.degree() <= 4);
+        for (const Rational t : {Rational(0), Rational(1), Rational(1, 2), Rational(-3, 7), Rational(5, 3), Rational(2, 9)}) {
+            const Rational s = 1 - t;
+            const QR a = Rational(s * s) * A[0] + Rational(2 * s * t) * A[1] + Rational(t * t) * A[2];
+            CHECK(p(t) == norm2(a));
+        }
+        // (12)'s residual formed in integers is the one over Q
+        const VR i(1, 0, 0);
+        const VR z = constraint12_residual(A), q = sandwich(A[1], i) - (A[2] * QR::pure(i) * A[0].conj()).vect();
+        CHECK((z.x == q.x && z.y == q.y && z.z == q.z));
+    }
+}
+
 TEST_CASE("sup_rm_ratio: the bound of sup |(B* B')_i| / |B|^2 formed in Z[t] brackets the supremum the one over Q brackets", "[exact]") {
     // curves that are not rotation-minimizing (a double run's, rounded): the same upper and lower bounds
     std::mt19937_64 rng(17);
