@@ -481,7 +481,11 @@ Track_audit audit_track_file(const std::string& path, const std::string& format,
         // what is wrong in the file is said of the file ("t.csv: line 1: not a CSV track ..."); the options name themselves
         static const char* const options[] = {"format", "half_fov", "camera", "target", "target_node"};
         if (std::find(std::begin(options), std::end(options), e.field) != std::end(options)) throw;
-        throw Input_error((path == "-" ? std::string("standard input") : path) + ": " + e.field, std::string(e.what()).substr(e.field.size() + 2));
+        const std::string why = std::string(e.what()).substr(e.field.size() + 2);
+        if (path == "-" && format.empty() && e.field.rfind("gltf", 0) == 0)  // (a JSON track: the eighteenth red team's C8)
+            throw Input_error("standard input: " + e.field,
+                              why + " (standard input is read as glTF unless --format csv or --format json says otherwise)");
+        throw Input_error((path == "-" ? std::string("standard input") : path) + ": " + e.field, why);
     }
 }
 

@@ -215,6 +215,8 @@ Campaign_set gather_campaign(const std::vector<std::string>& paths, const std::f
     for (std::size_t f = 0; f < set.files.size(); ++f) {
         const std::string& path = set.files[f];
         struct stat st {};
+        if (path == "-")  // (its lines are read again by their offsets: "cannot open this file", the eighteenth red team's C8)
+            throw Input_error(path, "a campaign is read from its files (rmdf fuzz --out FILE), not from standard input");
         if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Input_error(path, "a directory, not a file of rmdf fuzz's JSON lines");
         errno = 0;
         std::ifstream in(path, std::ios::binary);

@@ -164,19 +164,19 @@ void note_inputs(const std::vector<std::string>& paths) {
     }
 }
 
-void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
-                   const std::vector<std::pair<std::string, std::string>>& more) {
-    Output_set set;
+namespace {
+/// Refuses two outputs of one file, and an output over one of the command's inputs (Usage_error).
+void check_output_names(std::vector<std::string> names) {
     int dashes = stdout_taken ? 1 : 0;
-    for (const auto& out : outputs) dashes += *out.first == "-";
+    for (const std::string& n : names) dashes += n == "-";
     if (dashes > 1) throw Usage_error("-: only one output can be standard output");
     // (two outputs of one file: the later would replace the earlier, and the command say it wrote both -- the
     // fifteenth red team's O1: -o r.figure-1a.svg --md r.md left no certificate; an output over the command's
-    // input replaced it: certify in.json --md in.json, audit-track t.glb --html t.glb)
+    // input replaced it: certify in.json --md in.json, audit-track t.glb --html t.glb, and the eighteenth's O2:
+    // certify --sign key.pem -o key.pem, sample in.json -o in.json, fuzz-merge s.jsonl -o s.jsonl)
     std::vector<std::pair<std::string, File_id>> outs, ins;
-    for (const auto& out : outputs)
-        if (!out.first->empty()) outs.emplace_back(*out.first, *out.first == "-" ? descriptor_id(1) : path_id(*out.first));
-    for (const auto& out : more) outs.emplace_back(out.first, path_id(out.first));
+    for (const std::string& n : names)
+        if (!n.empty()) outs.emplace_back(n, n == "-" ? descriptor_id(1) : path_id(n));
     if (stdout_taken) outs.emplace_back("-", descriptor_id(1));  // (written by an earlier call)
     for (const std::string& in : input_paths) ins.emplace_back(in, path_id(in));
     if (stdin_is_input) ins.emplace_back("-", descriptor_id(0));
@@ -193,6 +193,22 @@ void write_outputs(std::initializer_list<std::pair<const std::string*, std::stri
             if (na != "-" && outs[a].second.same(id))
                 throw Usage_error(na + ": an output of this command would replace its input " + (in == "-" ? "(standard input is " + na + ")" : in));
     }
+}
+}  // namespace
+
+void check_outputs(std::initializer_list<const std::string*> outputs) {
+    std::vector<std::string> names;
+    for (const std::string* o : outputs) names.push_back(*o);
+    check_output_names(names);
+}
+
+void write_outputs(std::initializer_list<std::pair<const std::string*, std::string>> outputs,
+                   const std::vector<std::pair<std::string, std::string>>& more) {
+    Output_set set;
+    std::vector<std::string> names;
+    for (const auto& out : outputs) names.push_back(*out.first);
+    for (const auto& out : more) names.push_back(out.first);
+    check_output_names(names);
     for (const auto& out : outputs) set.add(*out.first, out.second);
     for (const auto& out : more) set.add(out.first, out.second);
     set.commit();

@@ -69,6 +69,9 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
 std::string read_json_file(const std::string& path);
 /// The command's input files, which no output may replace (write_outputs refuses it, a usage error).
 void note_inputs(const std::vector<std::string>& paths);
+/// Refuses (Usage_error) outputs that are one file, or one of the inputs note_inputs was given: for an output
+/// written by stream_to (write_outputs checks its own).
+void check_outputs(std::initializer_list<const std::string*> outputs);
 
 /// A command line that asks for what cannot be done (two outputs on standard output): exit_usage.
 struct Usage_error : std::runtime_error {

@@ -59,6 +59,7 @@ int run_sample(const Options& o, const std::string& text, const api::Warn& warn)
         return exit_ok;
     }
     // a device or a pipe in place; a file through a temporary beside it, renamed when complete
+    check_outputs({&o.output});
     stream_to(o.output, [&](std::ostream& out) { api::sample_stream(text, api_options(o), o.sample_format, out, warn); });
     return exit_ok;
 }

@@ -67,6 +67,13 @@ int run_fuzz(Options& o) {
             write_outputs({{&fz.out, text}});
             return exit_ok;
         });
+    if (fz.out == "-") {  // (standard output, as everywhere: it wrote a file named "-", the eighteenth red team's C8)
+        if (fz.resume) {
+            std::fprintf(stderr, "rmdf: usage error: --resume needs --out FILE (standard output cannot be resumed)\n");
+            return exit_usage;
+        }
+        fz.out.clear();
+    }
     if (fz.resume && fz.out.empty()) {
         std::fprintf(stderr, "rmdf: usage error: --resume needs --out (the file to resume)\n");
         return exit_usage;
@@ -163,6 +170,7 @@ int run_fuzz_merge(const Options& o) {
             return summary();
         }
         // streamed to a temporary file next to the output, renamed when complete: nothing half-written
+        check_outputs({&o.output});
         stream_to(o.output, [&](std::ostream& f) { write_merged(set, f); });
         return summary();
     });

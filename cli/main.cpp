@@ -86,11 +86,24 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());
         return exit_usage;
     }
+    // an option given an empty value (-o '', --md ''): an empty path meant "not given", and the command wrote
+    // nothing and said nothing (the eighteenth red team's C8)
+    for (const CLI::App* sc : app.get_subcommands())
+        for (const CLI::Option* opt : sc->get_options())
+            for (const std::string& r : opt->results())
+                if (r.empty() && opt->get_type_size() > 0) {
+                    std::fprintf(stderr, "rmdf: usage error: %s: an empty value (try rmdf %s --help)\n", opt->get_name().c_str(),
+                                 sc->get_name().c_str());
+                    return exit_usage;
+                }
     int code = exit_usage;
     {
         std::vector<std::string> inputs = o.files;
         inputs.push_back(o.file);
         inputs.push_back(o.curve);
+        inputs.push_back(o.sign);  // (certify --sign key.pem -o key.pem replaced the private key: the eighteenth red team's O2)
+        inputs.push_back(o.trust);
+        inputs.push_back(o.before);
         if (std::count(inputs.begin(), inputs.end(), std::string("-")) > 1) {  // (audit - - read the data, then nothing)
             std::fprintf(stderr, "rmdf: usage error: -: standard input can be only one of the command's inputs (try rmdf --help)\n");
             return exit_usage;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <cctype>
 #include <cmath>
@@ -195,6 +196,10 @@ std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
     if (path == "-") {  // standard input, read up to the same limit (rmdf-verify - read it all first: 2.5 GB of /dev/zero)
         struct stat st0 {};
         if (::fstat(0, &st0) != 0) throw Input_error("file", std::string("standard input cannot be read: ") + std::strerror(errno));
+        // (a directory, or a descriptor open for writing, read as empty: the eighteenth red team's C8)
+        if (S_ISDIR(st0.st_mode)) throw Input_error("file", "standard input is a directory, not a file");
+        if (const int fl = ::fcntl(0, F_GETFL); fl >= 0 && (fl & O_ACCMODE) == O_WRONLY)
+            throw Input_error("file", "standard input is open for writing only: it cannot be read");
         return read_limited(std::cin, max_bytes, "standard input");
     }
     struct stat st {};

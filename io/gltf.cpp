@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <tuple>
+#include <utility>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -106,7 +107,9 @@ std::string one_line(std::string s) {
 /// value and a few kilobytes an object (a material, a mesh), recursing into nested values.  The fourteenth and
 /// fifteenth red teams: 21 million empty arrays in an ignored "extras" took 2 GB; a million empty materials `{}`
 /// 3.4 GB; extras nested 100,000 deep crashed it (stack).
-constexpr Json_limits gltf_json_limits{std::size_t(1) << 22, std::size_t(1) << 17, 64};  ///< (a scene of 100,000 nodes holds fewer objects)
+constexpr Json_limits gltf_json_limits{
+    std::size_t(1) << 20, std::size_t(1) << 17,
+    64};  ///< (a scene of 100,000 nodes holds fewer objects; 4,194,304 values in 131,000 objects of extras took 1.35 GB: the eighteenth red team's G1)
 
 /// The members tinygltf reads as an `int` index (glTF 2.0's glTFid: an integer from 0): a value of 2^32 there was
 /// read as 0 and a string or 1.5 dropped, so node 4294967296 animated node 0 (the fifteenth red team's T5).  Sizes
@@ -279,8 +282,14 @@ void check_members(const nlohmann::json& g) {
         });
     };
     const std::size_t nodes = count("nodes"), accessors = count("accessors"), views = count("bufferViews");
+    if (g.contains("extensionsRequired") &&
+        !g["extensionsRequired"].is_array())  // (a string was read as no requirement: the eighteenth red team's G2)
+        throw Input_error("gltf.extensionsRequired", "is no array of extension names (glTF 2.0: an array of strings)");
+    if (g.contains("extensionsUsed") && !g["extensionsUsed"].is_array())
+        throw Input_error("gltf.extensionsUsed", "is no array of extension names (glTF 2.0: an array of strings)");
     each(g, "extensionsRequired", "gltf", [&](const json& e, const std::string& w) {
-        if (e.is_string() && !extension_is_harmless(e.get<std::string>()))
+        if (!e.is_string()) throw Input_error(w, "is no extension name (glTF 2.0: a string)");
+        if (!extension_is_harmless(e.get<std::string>()))
             throw Input_error(w, "\"" + utf8_prefix(e.get<std::string>(), 60) +
                                      "\" is required by the file and not read by rmdf (glTF 2.0, 3.12: a loader must then refuse the file); "
                                      "export the camera without it");
@@ -350,12 +359,40 @@ void check_members(const nlohmann::json& g) {
                 pointer = &t["extensions"]["KHR_animation_pointer"]["pointer"];
             if (!pointer || !pointer->is_string())
                 throw Input_error(wc + ".target.node", "is missing, and no KHR_animation_pointer names what the channel moves");
+            // a JSON pointer (RFC 6901) into a material, mesh, texture, camera's lens or an extension's object: it moves no
+            // node and is not read; a node's, or one that names nothing in the file, is refused (the eighteenth red team's
+            // G3: "nodes/0/rotation", "/Nodes/0/rotation", "" were not read and not refused)
             const std::string ptr = pointer->get<std::string>();
+            const std::string field = wc + ".target.extensions.KHR_animation_pointer.pointer";
+            const std::string shown = "\"" + utf8_prefix(ptr, 60) + "\"";
             if (ptr.rfind("/nodes/", 0) == 0)
-                throw Input_error(wc + ".target.extensions.KHR_animation_pointer.pointer",
-                                  "\"" + utf8_prefix(ptr, 60) +
-                                      "\" animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
-                                      "channels (target.node and path)");
+                throw Input_error(field, shown +
+                                             " animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
+                                             "channels (target.node and path)");
+            std::vector<std::string> seg;
+            for (std::size_t at = 0; at < ptr.size() && ptr[at] == '/';) {
+                const std::size_t next = ptr.find('/', at + 1);
+                std::string x = ptr.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1), d;
+                for (std::size_t k = 0; k < x.size(); ++k)  // (~1 is /, ~0 is ~)
+                    d += x[k] == '~' && k + 1 < x.size() && (x[k + 1] == '0' || x[k + 1] == '1') ? (x[++k] == '0' ? '~' : '/') : x[k];
+                seg.push_back(d);
+                if (next == std::string::npos) break;
+                at = next;
+            }
+            const bool pointer_form = !ptr.empty() && ptr[0] == '/' && seg.size() >= 2;
+            const bool collection = pointer_form && (seg[0] == "materials" || seg[0] == "meshes" || seg[0] == "textures" || seg[0] == "cameras");
+            if (pointer_form && seg[0] == "nodes")
+                throw Input_error(field, shown +
+                                             " animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
+                                             "channels (target.node and path)");
+            const auto whole = [](const std::string& x) {
+                return !x.empty() && x.size() < 10 && x.find_first_not_of("0123456789") == std::string::npos && (x.size() == 1 || x[0] != '0');
+            };
+            if (!(collection ? whole(seg[1]) && std::stoul(seg[1]) < count(seg[0].c_str())
+                             : pointer_form && seg[0] == "extensions" && g.contains("extensions")))
+                throw Input_error(field, shown +
+                                             " names no material, mesh, texture, camera or extension of this file (a JSON pointer such as "
+                                             "/materials/0/emissiveFactor): rmdf reads node channels only");
         });
         each(an, "samplers", w, [&](const json& s, const std::string& ws) {
             for (const char* k : {"input", "output"}) {
@@ -369,13 +406,47 @@ void check_members(const nlohmann::json& g) {
 /// What the model tinygltf read must hold beyond its indices (check_members): unique children, channel paths the
 /// glTF defines.
 void check_model(const tinygltf::Model& m) {
-    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
-        const tinygltf::Node& n = m.nodes[k];
-        for (std::size_t c = 0; c < n.children.size(); ++c)
-            if (std::find(n.children.begin(), n.children.begin() + static_cast<std::ptrdiff_t>(c), n.children[c]) !=
-                n.children.begin() + static_cast<std::ptrdiff_t>(c))
+    // the hierarchy is a set of disjoint strict trees and a scene lists roots, each once (glTF 2.0, 3.5.3): a cycle,
+    // a second parent or a scene root that is a child elsewhere was accepted away from the camera (the eighteenth
+    // red team's G4); the camera's own chain is checked again where it is walked
+    std::vector<int> parent(m.nodes.size(), -1);
+    for (std::size_t k = 0; k < m.nodes.size(); ++k)
+        for (const int c : m.nodes[k].children) {
+            const std::size_t ci = static_cast<std::size_t>(c);  // (in range: check_members)
+            if (parent[ci] == static_cast<int>(k))
                 throw Input_error("gltf.nodes[" + std::to_string(k) + "].children",
-                                  "lists node " + std::to_string(n.children[c]) + " twice (glTF 2.0: children are unique)");
+                                  "lists node " + std::to_string(c) + " twice (glTF 2.0: children are unique)");
+            if (parent[ci] >= 0)
+                throw Input_error("gltf.nodes[" + std::to_string(c) + "]", "is a child of nodes " + std::to_string(parent[ci]) + " and " +
+                                                                               std::to_string(k) +
+                                                                               ": a glTF node has at most one parent (glTF 2.0, 3.5.3)");
+            parent[ci] = static_cast<int>(k);
+        }
+    std::vector<char> state(m.nodes.size(), 0);  // 0 unseen, 1 on the walk, 2 reaches a root
+    for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        std::vector<std::size_t> walk;
+        std::size_t at = k;
+        while (state[at] == 0) {
+            state[at] = 1;
+            walk.push_back(at);
+            if (parent[at] < 0) break;
+            at = static_cast<std::size_t>(parent[at]);
+        }
+        if (state[at] == 1 && parent[at] >= 0)
+            throw Input_error("gltf.nodes[" + std::to_string(at) + "]", "is its own ancestor (glTF 2.0: the node hierarchy holds no cycle)");
+        for (const std::size_t w : walk) state[w] = 2;
+    }
+    std::vector<std::size_t> listed(m.nodes.size(), SIZE_MAX);  // (the scene that last listed the node)
+    for (std::size_t k = 0; k < m.scenes.size(); ++k) {
+        const std::vector<int>& roots = m.scenes[k].nodes;
+        for (std::size_t j = 0; j < roots.size(); ++j) {
+            const std::string where = "gltf.scenes[" + std::to_string(k) + "].nodes[" + std::to_string(j) + "]";
+            if (parent[static_cast<std::size_t>(roots[j])] >= 0)
+                throw Input_error(where, "node " + std::to_string(roots[j]) + " is a child of node " +
+                                             std::to_string(parent[static_cast<std::size_t>(roots[j])]) + " (glTF 2.0: a scene lists root nodes)");
+            if (std::exchange(listed[static_cast<std::size_t>(roots[j])], k) == k)
+                throw Input_error(where, "lists node " + std::to_string(roots[j]) + " twice (glTF 2.0: a scene's nodes are unique)");
+        }
     }
     for (std::size_t a = 0; a < m.animations.size(); ++a)
         for (std::size_t c = 0; c < m.animations[a].channels.size(); ++c) {

@@ -286,7 +286,24 @@ run_ok(["audit-track", indexed(lambda g: g.update(extensionsUsed=["KHR_materials
                                                   extensionsRequired=["KHR_materials_emissive_strength"]))])
 run_ok(["audit-track", indexed(lambda g: (g["animations"][0]["channels"].append(
     {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/materials/0/emissiveFactor"}}}}),
-    g.update(extensionsUsed=["KHR_animation_pointer"])))])
+    g.update(extensionsUsed=["KHR_animation_pointer"], materials=[{"emissiveFactor": [0, 0, 0]}])))])
+# (a pointer that names nothing in the file, or is no JSON pointer, or is a node's in another spelling: refused;
+# the eighteenth red team's G3; a required extension list of another type: G2; hierarchies glTF forbids: G4)
+for label, edit, names in [
+        ("a pointer to a material the file lacks", lambda g: (g["animations"][0]["channels"].append(
+            {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/materials/0/emissiveFactor"}}}})),
+         ["KHR_animation_pointer.pointer", "names no material"]),
+        ("a pointer without its slash", lambda g: g["animations"][0]["channels"].__setitem__(1,
+            {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "nodes/0/rotation"}}}}),
+         ["KHR_animation_pointer.pointer", "names no material"]),
+        ("extensionsRequired a string", lambda g: g.update(extensionsRequired="EXT_meshopt_compression"),
+         ["gltf.extensionsRequired", "is no array"]),
+        ("extensionsRequired [5]", lambda g: g.update(extensionsRequired=[5]), ["gltf.extensionsRequired[0]", "is no extension name"]),
+        ("a two-node cycle", lambda g: g["nodes"].extend([{"children": [2]}, {"children": [1]}]), ["is its own ancestor"]),
+        ("a scene root that is a child", lambda g: (g["nodes"].append({"children": [0]}), g["scenes"][0].update(nodes=[1, 0])),
+         ["gltf.scenes[0].nodes[1]", "is a child of node 1"]),
+        ("a scene listing a node twice", lambda g: g["scenes"][0].update(nodes=[0, 0]), ["gltf.scenes[0].nodes[1]", "lists node 0 twice"])]:
+    case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
 # (numbers beyond 32 bits in extras, and a member beside them, as glTF allows)
 run_ok(["audit-track", indexed(lambda g: g["nodes"][0].update(extras={"node": 2**40, "camera": "x"}, name="c"))])
 # a buffer URI that is there but refused (absolute, or ../): said so (the fifteenth red team's C3: "File not found")

@@ -95,7 +95,17 @@ void read_rho(const json& curve, Audited_curve& c) {
     if (!j.is_array() || j.size() < 2 || j.size() > Audited_curve::max_listed + 1)
         throw Input_error("curve.rho", "expected 2 to " + std::to_string(Audited_curve::max_listed + 1) +
                                            " Bernstein coefficients of rho(t) (a higher degree: the compact form {k, rho0, rho1, rhof})");
-    for (std::size_t n = 0; n < j.size(); ++n) c.rho_list.push_back(exact_number(j[n], "curve.rho[" + std::to_string(n) + "]"));
+    std::size_t bits = 0;
+    for (std::size_t n = 0; n < j.size(); ++n) {
+        c.rho_list.push_back(exact_number(j[n], "curve.rho[" + std::to_string(n) + "]"));
+        bits += mpz_sizeinbase(c.rho_list.back().get_num_mpz_t(), 2) + mpz_sizeinbase(c.rho_list.back().get_den_mpz_t(), 2);
+    }
+    // (65 coefficients of 4,000 bits beside A at its budget took rmdf audit 6.8 s: the eighteenth red team's R2d)
+    if (bits > Audited_curve::max_total_bits)
+        throw Input_error("curve.rho",
+                          "its " + std::to_string(j.size()) + " coefficients hold " + std::to_string(bits) + " bits in all: at most " +
+                              std::to_string(Audited_curve::max_total_bits) +
+                              " (65 doubles between 1e-3 and 1e3 hold at most 8,000; the positivity and interpolation checks grow with them)");
     if (c.rho_list.size() == 2) c.rho_list.insert(c.rho_list.begin() + 1, (c.rho_list[0] + c.rho_list[1]) / 2);  // degree elevation: the same rho
     c.k = static_cast<unsigned long>(c.rho_list.size() - 1);
 }

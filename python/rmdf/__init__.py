@@ -158,6 +158,8 @@ def _nonfinite(x, path):
         return path if x.bit_length() > 3.3219 * _max_int_digits() else None
     if isinstance(x, dict):
         for k, v in x.items():
+            if isinstance(k, int) and not isinstance(k, bool) and k.bit_length() > 3.3219 * _max_int_digits():
+                return f"{path}.<key>" if path else "<key>"
             p = _nonfinite(v, f"{path}.{k}" if path else str(k))
             if p:
                 return p
@@ -222,7 +224,9 @@ def _text(x, what):
 # TypeError, a file name with a NUL a ValueError).
 
 def _short(x):
-    """repr(x), at most 40 characters (10**400 is 401 digits)."""
+    """repr(x), at most 40 characters (10**400 is 401 digits; an int beyond Python's str limit by its size)."""
+    if isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 3.3219 * _max_int_digits():
+        return f"an integer of about {int(x.bit_length() * 0.30103)} digits"
     r = repr(x)
     return r if len(r) <= 40 else f"{r[:20]}...({len(r)} characters)"
 
@@ -286,9 +290,12 @@ def _options(arith=None, digits=None, tolerance=None, max_degree=None, parametri
     for k, v in dict(arith=arith, parametrization=parametrization).items():
         if v is not None:
             o[k] = _string(v, k)
+    # (the library's own ranges, so that 2**70 is told the range that holds, not the range of a C int: the
+    # sixteenth red team's C5)
+    ranges = dict(digits=(10, 10000), max_degree=(0, 2**31 - 1), n=(1, 10**8))
     for k, v in dict(digits=digits, max_degree=max_degree, n=n).items():
         if v is not None:
-            o[k] = _integer(v, k)
+            o[k] = _integer(v, k, *ranges[k])
     for k, v in dict(tolerance=tolerance, exact_seconds=exact_seconds).items():
         if v is not None:
             o[k] = _number(v, k)

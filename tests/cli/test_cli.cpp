@@ -510,6 +510,39 @@ TEST_CASE("an input file may be -, standard input, as verify's certificate may",
     CHECK(track.err.find("standard input: gltf: not a glTF") != std::string::npos);
 }
 
+TEST_CASE("streamed outputs, the signing key and empty names are checked as the other outputs are", "[cli]") {
+    // (the eighteenth red team's O2: certify --sign key.pem -o key.pem replaced the private key, sample in.json -o
+    // in.json and fuzz-merge s.jsonl -o s.jsonl their input, exit 0; C8: -o '' wrote nothing and said nothing,
+    // fuzz --out - wrote a file named "-", standard input that is a directory read as empty)
+    const std::string tmp = RMDF_TEST_TMP, ex1 = source_dir() + "/examples/example1.json";
+    const std::string in = tmp + "/o2_in.json", shard = tmp + "/o2_shard.jsonl", key = tmp + "/o2_key.pem";
+    std::ofstream(in) << std::ifstream(ex1).rdbuf();
+    Result r = run("sample " + in + " -o " + in);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("would replace its input") != std::string::npos);
+    CHECK(slurp(in).find("\"p_i\"") != std::string::npos);
+    REQUIRE(run("fuzz --cases 2 --seed 3 --out " + shard).code == 0);
+    const std::string before = slurp(shard);
+    CHECK(run("fuzz-merge " + shard + " -o " + shard).code == 2);
+    CHECK(slurp(shard) == before);
+    REQUIRE(std::system(("openssl genpkey -algorithm ed25519 -out " + key + " 2>/dev/null").c_str()) == 0);
+    const std::string pem = slurp(key);
+    CHECK(run("certify " + ex1 + " --sign " + key + " -o " + key).code == 2);
+    CHECK(slurp(key) == pem);
+    r = run("certify " + ex1 + " -o ''");
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--output: an empty value") != std::string::npos);
+    r = run("fuzz --cases 1 --seed 3 --out -");
+    CHECK(r.code == 0);
+    CHECK(r.out.find("\"case\":0") != std::string::npos);
+    r = run("certify - < /");
+    CHECK(r.code == 3);
+    CHECK(r.err.find("standard input is a directory") != std::string::npos);
+    r = run("fuzz-report -");
+    CHECK(r.code == 3);
+    CHECK(r.err.find("not from standard input") != std::string::npos);
+}
+
 TEST_CASE("an output that is the file behind standard input or standard output is a usage error", "[cli]") {
     // (the seventeenth red team's O1c: certify - --md in.json < in.json replaced the input, -o - --md c.md > c.md lost
     // the certificate)

@@ -225,13 +225,26 @@ TEST_CASE("resources: hostile statements end within 5 s and 1 GB in the checker,
     }
 }
 
-TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digits ends within 5 s in rmdf audit", "[resources]") {
-    // the third outside red team's input: de Casteljau over Q (a gcd per step) took over a minute; over Z, seconds
+TEST_CASE("resources: an audited curve whose rho has 65 coefficients of 600 digits is refused at once, and one at the budget ends within 5 s",
+          "[resources]") {
+    // the third outside red team's input: de Casteljau over Q (a gcd per step) took over a minute; over Z, seconds;
+    // beside A at its budget 6.8 s (the eighteenth red team's R2d): rho's coefficients now hold at most
+    // Audited_curve::max_total_bits in all
     double s = 0;
-    const std::string out = std::string(RMDF_TEST_TMP) + "/audit65.cert.json";
-    const int code = limited(std::string(RMDF_BINARY) + " audit " + source_dir() + "/examples/example1.json " + source_dir() +
-                                 "/tests/data/redteam/F7_audit_curve_65_big_rho_coefficients.json -o " + out,
-                             s);
+    const std::string dir = RMDF_TEST_TMP, ex1 = source_dir() + "/examples/example1.json";
+    const std::string f7 = source_dir() + "/tests/data/redteam/F7_audit_curve_65_big_rho_coefficients.json";
+    const std::string err = dir + "/audit65.err";
+    int code = limited(std::string(RMDF_BINARY) + " audit " + ex1 + " " + f7 + " -o " + dir + "/audit65.cert.json 2>" + err, s);
+    CHECK(code == 3);
+    CHECK(s < 0.5);
+    CHECK(read_file_limited(err).find("curve.rho: its 65 coefficients hold") != std::string::npos);
+    // the same coefficients cut to 110 digits (65 of 366 bits: within the budget)
+    json c = json::parse(read_file_limited(f7));
+    for (auto& x : c["rho"])
+        if (x.get<std::string>().size() > 110) x = x.get<std::string>().substr(0, 110);
+    const std::string cut = dir + "/audit65_cut.json", out = dir + "/audit65_cut.cert.json";
+    write(cut, c.dump());
+    code = limited(std::string(RMDF_BINARY) + " audit " + ex1 + " " + cut + " -o " + out, s);
     INFO("rmdf audit exit " << code << " after " << s << " s of CPU");
     CHECK(code == 5);  // (refuted: not an interpolant of Example 1)
     CHECK(s < bound() + 0.5);

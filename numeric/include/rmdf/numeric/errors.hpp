@@ -11,8 +11,16 @@ namespace rmdf {
 /// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).  The message may quote the input: it
 /// is kept valid UTF-8 (a quotation cut inside a character is repaired), so that it can be printed
 /// as JSON or handed to Python as a str.
+/// A message's text: valid UTF-8, and a NUL written \0 (what() is a C string: the message ended at a NUL the input
+/// held, the eighteenth red team's C8).
+inline std::string message_text(const std::string& s) {
+    std::string out = utf8_clean(s);
+    for (std::size_t at = out.find('\0'); at != std::string::npos; at = out.find('\0', at + 2)) out.replace(at, 1, "\\0");
+    return out;
+}
+
 struct Input_error : std::runtime_error {
-    Input_error(std::string field_, const std::string& msg) : std::runtime_error(utf8_clean(field_ + ": " + msg)), field(utf8_clean(field_)) {}
+    Input_error(std::string field_, const std::string& msg) : std::runtime_error(message_text(field_ + ": " + msg)), field(message_text(field_)) {}
     std::string field;
 };
 

@@ -45,7 +45,9 @@ struct Audited_curve {
     /// integers in A passed max_integer_bits and took the checker 5.3 s, 7.4 s with 65 long rho coefficients (the
     /// seventeenth red team's R2c).  Twelve doubles hold at most 13,000 bits, a curve under a Moebius factor near
     /// its budget (2^-512 .. 2^512, audit.cpp) about 24,000; at this budget, with rho's 65 coefficients of 600
-    /// digits, audit 3.3 s and the checker 2.2 s of CPU at a load of 6 (rho alone costs little).
+    /// digits, audit 3.3 s and the checker 2.2 s of CPU at a load of 6.  The same budget holds for rho's listed
+    /// coefficients on their own: 65 of 2,030 bits beside A at its budget took rmdf audit 6.8 s (the eighteenth
+    /// red team's R2d).
     static constexpr std::size_t max_total_bits = 24576;
 };
 
