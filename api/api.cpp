@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rmdf/exact/lazy.hpp"
 #include "rmdf/exact_core/core_exact.hpp"
 #include "rmdf/numeric/frames.hpp"
 #include "rmdf/api/motion.hpp"
@@ -540,6 +541,24 @@ Resolved_spline resolve_spline_in_double(const std::string& text, const Options&
         if (d > farthest) farthest = d, far_node = k;
     }
     if (!r.in.has_free()) return r;
+    // two consecutive keys exactly on one ray from the object: o_f = o_i, which no choice of the free parameters
+    // mends -- bad input, as for a keyed spline (the twelfth run-through's F3: exit 12, and its advice led to exit 3);
+    // within 1e-12 of one ray but off it, a limit of double (motion_choice.cpp)
+    for (std::size_t k = 0; k + 1 < r.in.nodes.size(); ++k) {
+        const std::string fa = "nodes[" + std::to_string(k) + "].p", fb = "nodes[" + std::to_string(k + 1) + "].p";
+        const Vec3<double> a = evaluate_vector_double(r.in.nodes[k][0], fa), b = evaluate_vector_double(r.in.nodes[k + 1][0], fb);
+        if (!(norm(a) > 0 && norm(b) > 0 && norm(a / norm(a) - b / norm(b)) < 1e-12)) continue;
+        try {
+            Lazy_arena arena;
+            const Lazy_arena::Scope scope(arena);
+            const Vec3<Lazy> x = evaluate_lazy(r.in.nodes[k][0], fa), y = evaluate_lazy(r.in.nodes[k + 1][0], fb);
+            const Vec3<Lazy> c = cross(x, y);
+            if (c.x.sign() == 0 && c.y.sign() == 0 && c.z.sign() == 0 && dot(x, y).sign() > 0)
+                throw Input_error(fb, "o_f = p_f/|p_f| equals o_i = p_i/|p_i| for segment " + std::to_string(k) + " (nodes " + std::to_string(k) +
+                                          " -> " + std::to_string(k + 1) +
+                                          "): the two keys lie on one ray from the object (the scheme needs o_f != o_i; move a node off the ray)");
+        } catch (const Lazy_undecidable&) {}  // (then double says what it can)
+    }
     // distances 60 decades apart: the search for the free parameters takes seconds (1e300 apart: 9.5 s)
     if (farthest > 1e60 * nearest) {
         char buf[96];

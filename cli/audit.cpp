@@ -22,10 +22,13 @@ int run_audit(const Options& o) {
         const json cert = api::audit(read_json_file(o.file), read_json_file(o.curve), api_options(o));
         const std::string text = cert.dump(2) + "\n";
         write_outputs({{&o.output, text}, {&o.html, o.html.empty() ? "" : html_report(text)}});
-        std::string table;
         char line[600];
+        // (a header, and the method column as wide as its longest word: "exact-algebraic" ran into the statement,
+        // the twelfth run-through's F7)
+        std::snprintf(line, sizeof line, "%-20s %-10s %-16s %s\n", "claim", "verdict", "method", "statement");
+        std::string table = line;
         for (const json& c : cert["claims"]) {
-            std::snprintf(line, sizeof line, "%-20s %-10s %-15s %s\n", c["id"].get<std::string>().c_str(), c["verdict"].get<std::string>().c_str(),
+            std::snprintf(line, sizeof line, "%-20s %-10s %-16s %s\n", c["id"].get<std::string>().c_str(), c["verdict"].get<std::string>().c_str(),
                           c.value("method", "").c_str(), c["statement"].get<std::string>().c_str());
             table += line;
         }

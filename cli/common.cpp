@@ -41,7 +41,7 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
                        default_parametrization)
         ->check(CLI::IsMember({"paper", "balanced"}));
     sc->add_option("--max-degree", o.max_degree, "refuse an interpolant whose rho needs a degree k above K (default: no limit)")
-        ->check(CLI::Range(2L, static_cast<long>(format::max_degree_option)));
+        ->check(whole_range(2, static_cast<long long>(format::max_degree_option)));
 }
 
 CLI::Validator finite_range(double lo, double hi) {
@@ -64,6 +64,21 @@ CLI::Validator finite_range(double lo, double hi) {
             d << "FINITE in [" << lo << ", " << hi << "]";
             return d.str();
         }());
+}
+
+CLI::Validator whole_range(long long lo, long long hi) {
+    // (CLI::Range said "Value 1e3 not in range 1 to 100000000" of 1e3, 2.5 and abc alike: the twelfth run-through's F4)
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            const std::size_t digits = text.find_first_not_of("0123456789", text[0] == '-' || text[0] == '+' ? 1 : 0);
+            if (text.empty() || digits != std::string::npos || (text.size() == 1 && (text[0] == '-' || text[0] == '+')))
+                return "'" + text + "' is not a whole number (digits only, as 1000)";
+            errno = 0;
+            const long long x = std::strtoll(text.c_str(), nullptr, 10);
+            if (errno == ERANGE || x < lo || x > hi) return "'" + text + "' is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+            return std::string();
+        },
+        "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 std::string read_json_file(const std::string& path) {

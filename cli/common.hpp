@@ -60,6 +60,8 @@ Certify_options certify_options(const Options& o, bool spline = false);
 /// A number option's check: a finite decimal in [lo, hi] ("nan", "inf" and "1e999" are refused,
 /// where CLI::Range lets NaN through).
 CLI::Validator finite_range(double lo, double hi);
+/// A whole number (decimal digits) in [lo, hi], said so of 1e3, 2.5 and abc.
+CLI::Validator whole_range(long long lo, long long hi);
 
 /// Declares --parametrization and --max-degree on a command.
 void add_construction_options(CLI::App* sc, Options& o, const char* default_parametrization);

@@ -20,12 +20,12 @@ CLI::App* add_construct(CLI::App& app, Options& o, bool sample) {
         ->required();
     sc->add_option("--arith", o.arith, "arithmetic: double, mpfr, interval (certified enclosures) or exact (the emitted rational curve)")
         ->check(CLI::IsMember({"double", "mpfr", "interval", "exact"}));
-    sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(CLI::Range(10, 10000))->capture_default_str();
+    sc->add_option("--digits", o.digits, "decimal digits for --arith mpfr (>= 50 recommended)")->check(whole_range(10, 10000))->capture_default_str();
     sc->add_option("--tolerance", o.tolerance, "tolerance of the frame checks (default 1e-5, at most 1e-3)")->check(finite_range(0.0, 1e-3));
     add_construction_options(sc, o, "paper");
     if (sample) {
         sc->add_option("--n", o.samples, "number of samples at t = j/(N-1) (up to 1e8 in double, streamed; 1e6 otherwise; a spline: 1e7)")
-            ->check(CLI::Range(1, 100000000))
+            ->check(whole_range(1, 100000000))
             ->capture_default_str();
         sc->add_option("--format", o.sample_format, "json (default), csv or npy (float64, shape (interpolants, N, 13)); csv and npy in double")
             ->check(CLI::IsMember({"json", "csv", "npy"}));

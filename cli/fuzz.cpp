@@ -17,9 +17,9 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     Campaign_options& fz = o.fuzz;
     CLI::App* fuz = app.add_subcommand("fuzz", "campaign of degenerate data near o_f = +-i: double against certified, one JSON line per case");
     fuz->add_option("--near", fz.near, "+i, -i or both")->check(CLI::IsMember({"+i", "-i", "both"}))->capture_default_str();
-    fuz->add_option("--cases", fz.cases, "number of cases")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+    fuz->add_option("--cases", fz.cases, "number of cases")->check(whole_range(1, 100000000))->capture_default_str();
     fuz->add_option("--seed", fz.seed, "seed")->capture_default_str();
-    fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(CLI::Range(1, 256));
+    fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(whole_range(1, 256));
     fuz->add_option("--shard", o.shard, "K/M: this run takes the cases with index % M == K");
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
     fuz->add_option("--eps-min", fz.eps_min, "smallest angular distance from the pole")->check(finite_range(1e-300, 1.0))->capture_default_str();
@@ -27,12 +27,12 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     fuz->add_option("--conditioning-every", fz.conditioning_every,
                     "measure the conditioning (eight MPFR constructions of moved data) on every N-th case, with --near both every N-th pair (default "
                     "4; 1: all)")
-        ->check(CLI::Range(1L, 1000000L));
+        ->check(whole_range(1, 1000000));
     fuz->add_option("--parametrization", o.parametrization, "paper (default) or balanced: of the certified and the double runs")
         ->check(CLI::IsMember({"paper", "balanced"}));
     fuz->add_flag("--resume", fz.resume, "skip the cases --out already holds (a stopped or killed run continues where it was)");
     fuz->add_option("--write-case", o.write_case, "write the input file (segment JSON) of case N of this seed to --out (or stdout) and stop")
-        ->check(CLI::Range(0L, 100000000L));
+        ->check(whole_range(0, 100000000));
     return fuz;
 }
 

@@ -39,7 +39,7 @@ int run_spline(const Options& o) {
 CLI::App* add_helix(CLI::App& app, Options& o) {
     CLI::App* hel = app.add_subcommand("helix", "write spline input sampled from the helix (R cos th, R sin th, K th) and its RMDF");
     helix_options(hel, o, 1e3);
-    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(CLI::Range(2, 100000))->capture_default_str();
+    hel->add_option("--samples", o.helix_samples, "number of nodes")->check(whole_range(2, 100000))->capture_default_str();
     return hel;
 }
 

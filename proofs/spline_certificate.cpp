@@ -107,7 +107,17 @@ Chain certify_chain(const Spline_input& in, const std::vector<char>& labels, con
         try {
             c = certify(si, opt);
         } catch (const Input_error& e) {
-            throw Input_error("segment " + std::to_string(j) + " (nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")", e.what());
+            // the segment's field as the spline's node field (p_f[1] of segment 1 is nodes[2].p[1]), as rmdf spline names
+            // it (the twelfth run-through's F6: "segment 1 (nodes 1 -> 2): p_f: p_f: ...")
+            std::string field = e.field, why = std::string(e.what()).substr(std::min(e.field.size() + 2, std::string(e.what()).size()));
+            static const char* const ends[] = {"p_i", "u_i", "v_i", "p_f", "u_f", "v_f"};
+            for (int k = 0; k < 6; ++k)
+                if (field.rfind(ends[k], 0) == 0 && (field.size() == 3 || field[3] == '[' || field[3] == ',')) {
+                    field = "nodes[" + std::to_string(j + (k >= 3 ? 1 : 0)) + "]." + std::string(1, ends[k][0]) + field.substr(3);
+                    break;
+                }
+            if (why.rfind(e.field + ": ", 0) == 0) why = why.substr(e.field.size() + 2);
+            throw Input_error(field, why + " (segment " + std::to_string(j) + ", nodes " + std::to_string(j) + " -> " + std::to_string(j + 1) + ")");
         }
         const Verdict v = c.overall();
         ch.refuted = ch.refuted || v == Verdict::refuted;

@@ -62,6 +62,12 @@ if(TARGET _rmdf)
   add_test(NAME blender_addon_flies_the_camera_through_its_keyed_poses
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_addon.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR}
             ${RMDF_PYTHON_BUILD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
+  # docs/blender.md's scripting example, as printed there: three segments proved, the motion no longer than 1.1x
+  # the keys' polyline, the scene saved
+  add_test(NAME blender_scripting_example_of_the_docs_runs_as_printed
+    COMMAND sh -c "out=\"$1\"; mkdir -p \"$out\" && cd \"$out\" && RMDF_PYTHONPATH=\"$3\" blender -b --factory-startup --python \"$2/blender/fly_example.py\" -- \"$2\" \"$out/motion.blend\" > log.txt 2>&1; test \"$(grep -c ' k 2 proved$' log.txt)\" = 3 && grep -q \"polyline 1.0\" log.txt && test -s motion.blend || { cat log.txt; exit 1; }"
+            sh ${CMAKE_CURRENT_BINARY_DIR}/blender-script ${PROJECT_SOURCE_DIR} ${RMDF_PYTHON_BUILD_DIR})
+  set_tests_properties(blender_scripting_example_of_the_docs_runs_as_printed PROPERTIES RESOURCE_LOCK rmdf_python_module)
 endif()
 add_test(NAME blender_imports_the_exported_camera_at_every_key_looking_at_the_target
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_import.sh $<TARGET_FILE:rmdf> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender-import)

@@ -60,14 +60,15 @@ int print_verification(const Verification& v, bool json) {
 
 namespace {
 /// With --json every outcome is one JSON object on stdout, a file that cannot be read and a usage
-/// error too (status "bad-input" or "usage", the message in failures); else the message on stderr.
-int refuse(bool json, const char* status, const std::string& message, int code) {
+/// error too (status "bad-input" or "usage", the message in failures, as a rejection's are: without the
+/// "rmdf-verify: bad input: " of the line); the line on stderr in either case.
+int refuse(bool json, const char* status, const std::string& message, int code, std::size_t prefix = 0) {
     if (json) {
         const nlohmann::json j = {{"status", status},
                                   {"valid", false},
                                   {"kind", ""},
                                   {"verdict", ""},
-                                  {"failures", {utf8_clean(message)}},
+                                  {"failures", {utf8_clean(message.substr(std::min(prefix, message.size())))}},
                                   {"checked", nlohmann::json::array()},
                                   {"annotations", nlohmann::json::array()},
                                   {"undecidable", ""},
@@ -131,9 +132,9 @@ int verify_main(int argc, const char* const* argv) {
         }
         return code;
     } catch (const Input_error& e) {
-        return refuse(json, "bad-input", P + "bad input: " + e.what(), verify_bad_input);
+        return refuse(json, "bad-input", P + "bad input: " + e.what(), verify_bad_input, P.size() + 11);
     } catch (const Signature_error& e) {
-        return refuse(json, "bad-input", P + "bad input: --trust: " + e.what(), verify_bad_input);
+        return refuse(json, "bad-input", P + "bad input: --trust: " + e.what(), verify_bad_input, P.size() + 11);
     }
 }
 

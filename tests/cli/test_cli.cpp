@@ -405,6 +405,24 @@ TEST_CASE("spline and export say where the double run's branch is rounding's pic
     CHECK(plain.err.find("unreliable") == std::string::npos);
 }
 
+TEST_CASE("a free-roll spline with two keys exactly on one ray is bad input (exit 3), as a keyed one is", "[cli]") {
+    using json = nlohmann::json;
+    // (the twelfth run-through's F3: exit 12, "certify decides it exactly", and the keyed spline then exit 3)
+    json g = json::parse(slurp(source_dir() + "/examples/orbit_free.json"));
+    json same = g, ray = g;
+    same["nodes"][2] = {{"p", g["nodes"][1]["p"]}};
+    json far = json::array();
+    for (const json& x : g["nodes"][1]["p"]) far.push_back(x.is_string() ? json("2*(" + x.get<std::string>() + ")") : json(2 * x.get<double>()));
+    ray["nodes"][2] = {{"p", far}};
+    for (const json& d : {same, ray})
+        for (const std::string cmd : {"spline ", "certify "}) {
+            const Result r = run(cmd + write_input(d.dump()));
+            INFO(cmd << d["nodes"][2].dump() << ": " << r.err);
+            CHECK(r.code == 3);
+            CHECK(r.err.find("nodes[2].p: o_f = p_f/|p_f| equals o_i = p_i/|p_i| for segment 1 (nodes 1 -> 2)") != std::string::npos);
+        }
+}
+
 TEST_CASE("a free-roll segment along one ray in double is a limit of double (exit 12), not 'no interpolant'", "[cli]") {
     // (the thirteenth red team's N3: a dolly whose node 0 carries float noise, 1e-16 off node 1's ray, with free
     // rolls: exit 4 "no interpolant for any initial tangent and roll tried", where the keyed segment is proved)
