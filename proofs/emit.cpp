@@ -149,10 +149,14 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
             const bool ok = round_curve(src->c.solution[n], src->p, bits, opt.pin_start, c);
             bool within = ok;
             have_jets = ok;
-            if (ok) jets = end_jets(c);
-            if (ok)
-                for (const Interval& m : interpolation_misses(jets, src->p))
-                    within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
+            if (ok) {
+                jets = end_jets(c);
+                jets.misses = interpolation_misses(jets, src->p);
+                jets.enclosed = true;
+                const Uncertain_sign larger = Scalar_traits<Interval>::sign(src->p.initial.d - src->p.final_.d);
+                jets.scale_decided = larger.is_certain() && larger.value() != 0;
+                for (const Interval& m : jets.misses) within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
+            }
             if (stages && bits > 53)
                 stages->push_back({{"stage", "emission"},
                                    {"branch", std::string(1, c.label)},

@@ -74,9 +74,26 @@ Claim prove_interpolation(const std::vector<Rational_curve>& curves, const Lazy_
         const End_jets own = given ? End_jets{} : end_jets(rc);
         const std::array<Lazy, 8> miss = interpolation_misses(given ? (*ends)[n] : own, data, turn);
         nlohmann::json e = nlohmann::json::object();
+        const End_jets* enc = given && (*ends)[n].enclosed ? &(*ends)[n] : nullptr;
         for (int k = 0; k < 8; ++k) {
-            e[format::miss_names[k]] = decimal_text(miss[static_cast<std::size_t>(k)], format::digits, Rounding::up);
-            if ((miss[static_cast<std::size_t>(k)] - threshold).sign() > 0) ip.verdict = Verdict::refuted;
+            const std::size_t kk = static_cast<std::size_t>(k);
+            // filter, then escalate: the emission's enclosure of the same miss (the interval construction's data, a
+            // rigorous enclosure of the exact data) gives the decimal when both of its ends round to it, and the verdict
+            // when it lies below the threshold; else the exact data (Lazy), whose enclosures the miss of 1e-12 among
+            // numbers of size 1 sends to 40 digits.  (The points' misses only where the larger distance is certain
+            // there: the scale is the same one.)
+            std::string text;
+            bool below = false;
+            if (enc && (k >= 2 || enc->scale_decided)) {
+                const Interval& m = enc->misses[kk];
+                if (Scalar_traits<Interval>::is_finite(m) && Scalar_traits<Interval>::sign(m).is_certain() && lower(m) > 0) {
+                    const std::string lo = decimal_text(to_rational(lower(m)), format::digits, Rounding::up);
+                    if (lo == decimal_text(to_rational(upper(m)), format::digits, Rounding::up)) text = lo;
+                    below = to_rational(upper(m)) <= format::interpolation_threshold();
+                }
+            }
+            e[format::miss_names[k]] = text.empty() ? decimal_text(miss[kk], format::digits, Rounding::up) : text;
+            if (!below && (miss[kk] - threshold).sign() > 0) ip.verdict = Verdict::refuted;
         }
         // (the points' misses are recorded over the larger distance; each must also be within the threshold of
         // its own point's distance: over the larger alone a curve could end 50% off the nearer key)

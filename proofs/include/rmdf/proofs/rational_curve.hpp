@@ -9,6 +9,8 @@
 // (How a certified interpolant is rounded to such a curve: proofs/emit.cpp.)
 #pragma once
 
+#include <array>
+
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -80,6 +82,11 @@ Rational_jet evaluate_frame(const Rational_curve& c, const Rational& t);
 /// The jets at t = 0 and t = 1 (what the interpolation claim and the emission's refinement read).
 struct End_jets {
     Rational_jet at0, at1;
+    /// The emission's enclosures of the eight misses of the interpolation claim (the same quantities, from the
+    /// interval construction's data; its first rung), when `enclosed`; `scale_decided` when the larger of the two
+    /// distances that scale the points' misses is certain there.
+    std::array<Interval, 8> misses{};
+    bool enclosed = false, scale_decided = false;
 };
 inline End_jets end_jets(const Rational_curve& c) { return {evaluate(c, Rational(0)), evaluate(c, Rational(1))}; }
 /// Enclosures of the position and velocity at t (any degree of rho), at the current precision.
