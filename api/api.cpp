@@ -144,7 +144,11 @@ void check(const Options& o) {
     if (!o.parametrization.empty() && o.parametrization != "paper" && o.parametrization != "balanced")
         throw Input_error("parametrization", "must be paper or balanced (got '" + o.parametrization + "')");
     if (o.samples < 1 || o.samples > 100000000) throw Input_error("n", "the number of samples must lie in [1, 1e8]");
-    if (o.samples > 1000000 && o.arith != "double") throw Input_error("n", "more than 1e6 samples are streamed in double only (--arith double)");
+    // (in mpfr, interval and exact arithmetic every sample is held: 300,000 in intervals took 1.23 GB and 36 s,
+    // the nineteenth red team's R3; 100,000 about 0.4 GB)
+    if (o.samples > 100000 && o.arith != "double")
+        throw Input_error(
+            "n", "more than 1e5 samples in " + o.arith + " arithmetic (each held, about 4 KB): more are streamed in double only (--arith double)");
     if (!(o.exact_seconds >= 0.1 && o.exact_seconds <= 86400)) throw Input_error("exact_seconds", "must lie in [0.1, 86400]");
 }
 

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -47,6 +48,9 @@ void add_construction_options(CLI::App* sc, Options& o, const char* default_para
 CLI::Validator finite_range(double lo, double hi) {
     return CLI::Validator(
         [lo, hi](std::string& text) -> std::string {
+            // (decimal only, as JSON writes numbers: ' 1e-5' and 0x1p-20 were read, '1e-5 ' refused)
+            if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || text.find_first_of("xXpP") != std::string::npos)
+                return "'" + text + "' is not a decimal number";
             char* end = nullptr;
             errno = 0;
             const double x = std::strtod(text.c_str(), &end);
@@ -210,6 +214,14 @@ void check_output_names(std::vector<std::string> names) {
     }
 }
 }  // namespace
+
+std::string stdout_is_input() {
+    const File_id out = descriptor_id(1);
+    if (!out.file) return "";
+    for (const std::string& in : input_paths)
+        if (out.same(path_id(in))) return in;
+    return "";
+}
 
 void check_outputs(std::initializer_list<const std::string*> outputs) {
     std::vector<std::string> names;

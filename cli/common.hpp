@@ -74,6 +74,8 @@ void note_inputs(const std::vector<std::string>& paths);
 /// Refuses (Usage_error) outputs that are one file, or one of the inputs note_inputs was given: for an output
 /// written by stream_to (write_outputs checks its own).
 void check_outputs(std::initializer_list<const std::string*> outputs);
+/// The input (of note_inputs) that standard output is the file of, or "" (sample in.json 1<>in.json).
+std::string stdout_is_input();
 
 /// A command line that asks for what cannot be done (two outputs on standard output): exit_usage.
 struct Usage_error : std::runtime_error {

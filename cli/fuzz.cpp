@@ -9,6 +9,8 @@
 
 #include "common.hpp"
 
+#include <limits>
+
 #include <cerrno>
 
 namespace rmdf::cli {
@@ -18,7 +20,8 @@ CLI::App* add_fuzz(CLI::App& app, Options& o) {
     CLI::App* fuz = app.add_subcommand("fuzz", "campaign of degenerate data near o_f = +-i: double against certified, one JSON line per case");
     fuz->add_option("--near", fz.near, "+i, -i or both")->check(CLI::IsMember({"+i", "-i", "both"}))->capture_default_str();
     fuz->add_option("--cases", fz.cases, "number of cases")->check(whole_range(1, 100000000))->capture_default_str();
-    fuz->add_option("--seed", fz.seed, "seed")->capture_default_str();
+    // (-1, 2^64 and 1e23 all ran seed 2^64 - 1: the nineteenth red team's C9)
+    fuz->add_option("--seed", fz.seed, "seed")->check(whole_range(0, std::numeric_limits<long long>::max()))->capture_default_str();
     fuz->add_option("--jobs", fz.jobs, "worker processes (the output does not depend on it)")->check(whole_range(1, 256));
     fuz->add_option("--shard", o.shard, "K/M: this run takes the cases with index % M == K");
     fuz->add_option("--out", fz.out, "JSONL file (appended to); default standard output");
@@ -40,6 +43,14 @@ int run_fuzz(Options& o) {
     Campaign_options& fz = o.fuzz;
     if (!o.shard.empty()) {
         const auto slash = o.shard.find('/');
+        // (digits on both sides and nothing else: 1/2garbage, '0/1 x', 1/2/3 and 0x0/1 were read, the nineteenth red team's C9)
+        const auto digits = [](const std::string& x) {
+            return !x.empty() && x.size() <= 9 && x.find_first_not_of("0123456789") == std::string::npos;
+        };
+        if (slash == std::string::npos || !digits(o.shard.substr(0, slash)) || !digits(o.shard.substr(slash + 1))) {
+            std::fprintf(stderr, "rmdf: usage error: --shard: expected K/M with 0 <= K < M (whole numbers)\n");
+            return exit_usage;
+        }
         try {
             fz.shard = std::stol(o.shard.substr(0, slash));
             fz.shards = std::stol(o.shard.substr(slash + 1));

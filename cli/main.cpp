@@ -109,6 +109,13 @@ int main(int argc, char** argv) {
             return exit_usage;
         }
         note_inputs(inputs);
+        // standard output that is one of the inputs (1<>key.pem, >> in.json: not truncated by the shell) would be
+        // overwritten by what the command prints (the nineteenth red team's O3)
+        if (const std::string in = stdout_is_input(); !in.empty()) {
+            std::fprintf(stderr, "rmdf: usage error: -: standard output is the input %s: what the command prints would overwrite it\n",
+                         one_line(in).c_str());
+            return exit_usage;
+        }
     }
     if (construct->parsed()) code = run_construct(o, false);
     else if (sample->parsed()) code = run_construct(o, true);

@@ -421,6 +421,20 @@ Vec3<double> evaluate_vector_double(const Expr3& v, const std::string& name) {
     return evaluate_components<double>(v, name, eval_double);
 }
 
+namespace {
+/// A segment's vector in double: one every component of which is below double's range is no zero vector (3e-400
+/// was "zero vector" to construct, where certify proves the input: the nineteenth red team's C10).  (A spline's
+/// keys keep their own rule: its shape is then not measured.)
+Vec3<double> segment_vector_double(const Expr3& v, const std::string& name) {
+    const Vec3<double> d = evaluate_components<double>(v, name, eval_double);
+    if (d.x == 0 && d.y == 0 && d.z == 0) {
+        const Vec3<Mpfr> m = evaluate_components<Mpfr>(v, name, eval_mpfr);
+        if (m.x != 0 || m.y != 0 || m.z != 0) throw Double_range_error(name);
+    }
+    return d;
+}
+}  // namespace
+
 std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
     std::vector<Node<double>> out;
     for (std::size_t k = 0; k < s.nodes.size(); ++k) {
@@ -434,7 +448,10 @@ std::vector<Node<double>> evaluate_nodes_double(const Spline_input& s) {
 
 Segment<double> evaluate_double(const Segment_input& s) {
     const Precision_guard guard(80);  // about 266 bits
-    return evaluate_fields<double>(s, eval_double);
+    Segment<double> out;
+    Vec3<double>* dst[] = {&out.p_i, &out.u_i, &out.v_i, &out.p_f, &out.u_f, &out.v_f, &out.t_i};
+    for (int n = 0; n < 7; ++n) *dst[n] = segment_vector_double(s.field(n), Segment_input::field_names[n]);
+    return out;
 }
 
 }  // namespace rmdf

@@ -247,6 +247,47 @@ bool extension_is_harmless(const std::string& e) {
     return e.rfind("KHR_materials_", 0) == 0 || std::any_of(std::begin(names), std::end(names), [&](const char* n) { return e == n; });
 }
 
+/// A KHR_animation_pointer channel's pointer (a channel without a target node): a JSON pointer (RFC 6901) into a
+/// material, mesh, texture, camera's lens or an extension's object moves no node and is not read; a node's, or one
+/// that names nothing in the file, is refused.
+void check_animation_pointer(const nlohmann::json& g, const std::string& ptr, const std::string& field) {
+    const auto count = [&](const char* c) -> std::size_t {
+        const auto it = g.find(c);
+        return it != g.end() && it->is_array() ? it->size() : 0;
+    };
+    // a JSON pointer (RFC 6901) into a material, mesh, texture, camera's lens or an extension's object: it moves no
+    // node and is not read; a node's, or one that names nothing in the file, is refused (the eighteenth red team's
+    // G3: "nodes/0/rotation", "/Nodes/0/rotation", "" were not read and not refused)
+    // (64 million slashes made 64 million segments, 3.26 GB: the nineteenth red team's G5)
+    if (ptr.size() > 1024) throw Input_error(field, "a JSON pointer of more than 1024 characters names nothing a glTF holds");
+    const std::string shown = "\"" + utf8_prefix(ptr, 60) + "\"";
+    std::vector<std::string> seg;
+    for (std::size_t at = 0; at < ptr.size() && ptr[at] == '/';) {
+        const std::size_t next = ptr.find('/', at + 1);
+        std::string x = ptr.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1), d;
+        for (std::size_t k = 0; k < x.size(); ++k)  // (~1 is /, ~0 is ~)
+            d += x[k] == '~' && k + 1 < x.size() && (x[k + 1] == '0' || x[k + 1] == '1') ? (x[++k] == '0' ? '~' : '/') : x[k];
+        seg.push_back(d);
+        if (next == std::string::npos) break;
+        at = next;
+    }
+    const bool pointer_form = !ptr.empty() && ptr[0] == '/' && seg.size() >= 2;
+    const bool collection = pointer_form && (seg[0] == "materials" || seg[0] == "meshes" || seg[0] == "textures" || seg[0] == "cameras");
+    if (pointer_form && seg[0] == "nodes")
+        throw Input_error(field, shown +
+                                     " animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
+                                     "channels (target.node and path)");
+    const auto whole = [](const std::string& x) {
+        return !x.empty() && x.size() < 10 && x.find_first_not_of("0123456789") == std::string::npos && (x.size() == 1 || x[0] != '0');
+    };
+    const bool extension = pointer_form && seg[0] == "extensions" && g.contains("extensions") && g["extensions"].is_object() &&
+                           g["extensions"].contains(seg[1]);  // (the extension named: the nineteenth red team's G6)
+    if (!(collection ? whole(seg[1]) && std::stoul(seg[1]) < count(seg[0].c_str()) : extension))
+        throw Input_error(field, shown +
+                                     " names no material, mesh, texture, camera or extension of this file (a JSON pointer such as "
+                                     "/materials/0/emissiveFactor): rmdf reads node channels only");
+}
+
 /// Every index the glTF 2.0 schema defines (outside extras and extensions) names something the file holds, read
 /// from the file's own JSON: tinygltf drops a channel without a target node or a sampler without a word, and
 /// reports a bad image view in its own words; a channel's target node 5 of a file of one node was dropped and
@@ -359,40 +400,7 @@ void check_members(const nlohmann::json& g) {
                 pointer = &t["extensions"]["KHR_animation_pointer"]["pointer"];
             if (!pointer || !pointer->is_string())
                 throw Input_error(wc + ".target.node", "is missing, and no KHR_animation_pointer names what the channel moves");
-            // a JSON pointer (RFC 6901) into a material, mesh, texture, camera's lens or an extension's object: it moves no
-            // node and is not read; a node's, or one that names nothing in the file, is refused (the eighteenth red team's
-            // G3: "nodes/0/rotation", "/Nodes/0/rotation", "" were not read and not refused)
-            const std::string ptr = pointer->get<std::string>();
-            const std::string field = wc + ".target.extensions.KHR_animation_pointer.pointer";
-            const std::string shown = "\"" + utf8_prefix(ptr, 60) + "\"";
-            if (ptr.rfind("/nodes/", 0) == 0)
-                throw Input_error(field, shown +
-                                             " animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
-                                             "channels (target.node and path)");
-            std::vector<std::string> seg;
-            for (std::size_t at = 0; at < ptr.size() && ptr[at] == '/';) {
-                const std::size_t next = ptr.find('/', at + 1);
-                std::string x = ptr.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1), d;
-                for (std::size_t k = 0; k < x.size(); ++k)  // (~1 is /, ~0 is ~)
-                    d += x[k] == '~' && k + 1 < x.size() && (x[k + 1] == '0' || x[k + 1] == '1') ? (x[++k] == '0' ? '~' : '/') : x[k];
-                seg.push_back(d);
-                if (next == std::string::npos) break;
-                at = next;
-            }
-            const bool pointer_form = !ptr.empty() && ptr[0] == '/' && seg.size() >= 2;
-            const bool collection = pointer_form && (seg[0] == "materials" || seg[0] == "meshes" || seg[0] == "textures" || seg[0] == "cameras");
-            if (pointer_form && seg[0] == "nodes")
-                throw Input_error(field, shown +
-                                             " animates a node through KHR_animation_pointer, which rmdf does not read: export the animation as node "
-                                             "channels (target.node and path)");
-            const auto whole = [](const std::string& x) {
-                return !x.empty() && x.size() < 10 && x.find_first_not_of("0123456789") == std::string::npos && (x.size() == 1 || x[0] != '0');
-            };
-            if (!(collection ? whole(seg[1]) && std::stoul(seg[1]) < count(seg[0].c_str())
-                             : pointer_form && seg[0] == "extensions" && g.contains("extensions")))
-                throw Input_error(field, shown +
-                                             " names no material, mesh, texture, camera or extension of this file (a JSON pointer such as "
-                                             "/materials/0/emissiveFactor): rmdf reads node channels only");
+            check_animation_pointer(g, pointer->get<std::string>(), wc + ".target.extensions.KHR_animation_pointer.pointer");
         });
         each(an, "samplers", w, [&](const json& s, const std::string& ws) {
             for (const char* k : {"input", "output"}) {

@@ -51,7 +51,15 @@ Piece piece(const V& pi_, const V& ui, const V& vi, const V& pf, const V& uf, co
     }
     Context<double> ctx;
     Construction<double> c;
-    construct(p.data, ctx, c, opt);
+    try {
+        construct(p.data, ctx, c, opt);
+    } catch (const No_interpolant&) {
+        // (o_f = o_i to double's eye: a fact about double, not the data -- the search goes on, and a segment that no
+        // motion gets through is said to be along one ray within 1e-12, a limit of double; it escaped as "no
+        // interpolant", exit 4, of keys one ulp off a ray: the nineteenth red team's S1)
+        ++count;
+        return best;
+    }
     ++count;
     for (int n = 0; n < c.count; ++n) {
         const Solution<double>& s = c.solution[n];

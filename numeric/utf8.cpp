@@ -60,6 +60,15 @@ std::string terminal_line(const std::string& s) {
         else if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 && static_cast<unsigned char>(s[i + 1]) <= 0x9F) {
             out += '?';
             ++i;
+        } else if (c == 0xE2 && i + 2 < s.size() &&
+                   ((static_cast<unsigned char>(s[i + 1]) == 0x80 && static_cast<unsigned char>(s[i + 2]) >= 0xAA &&
+                     static_cast<unsigned char>(s[i + 2]) <= 0xAE) ||
+                    (static_cast<unsigned char>(s[i + 1]) == 0x81 && static_cast<unsigned char>(s[i + 2]) >= 0xA6 &&
+                     static_cast<unsigned char>(s[i + 2]) <= 0xA9))) {
+            // the bidirectional embeddings, overrides and isolates (U+202A-U+202E, U+2066-U+2069): a message would show
+            // the input's text reordered (the nineteenth red team's C11)
+            out += '?';
+            i += 2;
         } else out += static_cast<char>(c);
     }
     return out;

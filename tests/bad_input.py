@@ -162,6 +162,20 @@ case(["certify", huge_number], [BAD], ["p_i", "exponent"])
 # valid data beyond double: the double run says what it cannot do, with its own code (certify proves them)
 case(["construct", beyond_double], [12], ["p_i", "range of double", "--arith mpfr"])
 case(["sample", beyond_double], [12], ["p_i", "range of double"])
+# a vector every component of which is below double's range is no zero vector (the nineteenth red team's C10:
+# "zero vector", exit 3, where certify proves the input); the interval path holds every sample: at most 1e5 (R3)
+below_double = write("below_double.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": ["3e-400", 0, 0]'))
+case(["construct", below_double], [12], ["p_i", "range of double"])
+case(["sample", ex1, "--arith", "interval", "--n", "100001"], [BAD], ["n", "more than 1e5 samples in interval arithmetic"])
+# keys one ulp off a ray with free rolls: the search goes on past a choice whose segment double sees as o_f = o_i,
+# and the motion is found (it was "no interpolant: o_f = o_i", exit 4, a false statement of these data: the
+# nineteenth red team's S1; the keyed spline of the same positions is proved)
+near_ray = write("near_ray.json", json.dumps({"nodes": [{"p": [6, 0, 2], "u": ["0", "1.0", "0"], "v": ["-0.31622776601683794", "0", "0.9486832980505138"]},
+                                                        {"p": [3, 5, 3]}, {"p": [6, 10, "5.999999999999999"]}]}))
+count += 1
+r = subprocess.run([RMDF, "certify", near_ray], capture_output=True, timeout=120)
+if r.returncode != 0 or b"overall: proved" not in r.stdout:
+    failures.append("certify of keys one ulp off a ray: exit %d (expected a proved motion)" % r.returncode)
 # a track beyond what audit-track reads (64 MiB: a sparse file, nothing written to disk)
 huge_track = os.path.join(WORK, "huge_track.csv")
 with open(huge_track, "wb") as f:
@@ -303,6 +317,17 @@ for label, edit, names in [
         ("a scene root that is a child", lambda g: (g["nodes"].append({"children": [0]}), g["scenes"][0].update(nodes=[1, 0])),
          ["gltf.scenes[0].nodes[1]", "is a child of node 1"]),
         ("a scene listing a node twice", lambda g: g["scenes"][0].update(nodes=[0, 0]), ["gltf.scenes[0].nodes[1]", "lists node 0 twice"])]:
+    case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
+# (the nineteenth red team's G5, G6: a pointer of 64 million slashes took 3.26 GB; /extensions/NAME was read of a
+# file holding another extension)
+for label, edit, names in [
+        ("a pointer of 2,000 slashes", lambda g: g["animations"][0]["channels"].append(
+            {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/" * 2000}}}}),
+         ["KHR_animation_pointer.pointer", "more than 1024 characters"]),
+        ("a pointer to an extension the file lacks", lambda g: (g.update(extensions={"KHR_lights_punctual": {"lights": []}}),
+                                                                g["animations"][0]["channels"].append(
+            {"sampler": 1, "target": {"path": "pointer", "extensions": {"KHR_animation_pointer": {"pointer": "/extensions/EXT_other/x"}}}})),
+         ["KHR_animation_pointer.pointer", "names no material"])]:
     case(["audit-track", indexed(edit)], [BAD], names, label="audit-track with %s" % label)
 # (numbers beyond 32 bits in extras, and a member beside them, as glTF allows)
 run_ok(["audit-track", indexed(lambda g: g["nodes"][0].update(extras={"node": 2**40, "camera": "x"}, name="c"))])

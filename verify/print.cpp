@@ -82,7 +82,7 @@ int refuse(bool json, const char* status, const std::string& message, int code, 
 
 int verify_main(int argc, const char* const* argv) {
     std::string file, trust, usage;
-    bool json = false;
+    bool json = false, trust_given = false;
     {
         const std::string a0 = argc > 0 && argv[0] ? argv[0] : "rmdf-verify";
         g_program = a0.substr(a0.find_last_of('/') + 1) == "rmdf" ? "rmdf" : "rmdf-verify";
@@ -90,8 +90,14 @@ int verify_main(int argc, const char* const* argv) {
     const std::string P = g_program + ": ";
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
-        if (s == "--trust" && a + 1 < argc) trust = argv[++a];
-        else if (s == "--json") json = true;
+        if (s == "--trust" && a + 1 < argc) {
+            // (an empty key named no signer and a second --trust replaced the first: an unsigned certificate was
+            // valid under --trust '', the nineteenth red team's V1)
+            if (trust_given && usage.empty()) usage = "--trust given twice (one key is required: give it once)";
+            trust_given = true;
+            trust = argv[++a];
+            if (trust.empty() && usage.empty()) usage = "--trust: an empty file name (the public key that must have signed)";
+        } else if (s == "--json") json = true;
         else if (s == "--version") {
             std::printf("rmdf-verify %s\n", RMDF_VERSION);
             if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

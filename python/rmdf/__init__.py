@@ -269,11 +269,13 @@ def _string(x, what, optional=False):
 
 
 def _path(x, what):
-    """A file name (str or os.PathLike), else an InputError naming the argument."""
+    """A file name (str or os.PathLike; not empty), else an InputError naming the argument."""
     try:
         p = _os.fspath(x)
     except TypeError:
         raise InputError(f"{what}: expected a file name (str or os.PathLike), got {type(x).__name__}", what) from None
+    if len(p) == 0:  # (sign="" and trust="" were no key: an unsigned certificate, one verified without its signer)
+        raise InputError(f"{what}: an empty file name", what)
     if isinstance(p, bytes):
         p = _os.fsdecode(p)
     if "\0" in p:
@@ -343,7 +345,7 @@ def certify(data: Data, tolerance: Optional[float] = None, max_degree: Optional[
     """The certificate of a segment or spline (``rmdf certify``): every claim proved, refuted or
     undecided; its "verdict" is the overall one.  sign: an Ed25519 private key PEM file."""
     o = _options(None, None, tolerance, max_degree, parametrization, None, exact_seconds)
-    c = _json.loads(_rmdf.certify(_text(data, "data"), o, _path(sign, "sign") if sign else ""))
+    c = _json.loads(_rmdf.certify(_text(data, "data"), o, _path(sign, "sign") if sign is not None else ""))
     # an admissible interpolant refused by max_degree is never left out silently (as construct warns, and the
     # command exits 6 on the undecided verdict it leaves)
     w = c.get("witness", {})
@@ -366,7 +368,7 @@ def verify(certificate: Union[Json, PathLike, bytes], trust: Optional[PathLike] 
         text = _certificate_text(certificate)
     else:
         text = _text(certificate, "certificate")
-    return _json.loads(_rmdf.verify(text, _path(trust, "trust") if trust else ""))
+    return _json.loads(_rmdf.verify(text, _path(trust, "trust") if trust is not None else ""))
 
 
 def audit(data: Data, curve: Data, tolerance: Optional[float] = None, exact_seconds: Optional[float] = None) -> Json:
@@ -390,7 +392,11 @@ def audit_track(track: Union[PathLike, bytes, bytearray], format: Optional[str] 
         raise InputError(f"target: expected three numbers (x, y, z), got {type(target).__name__}", "target") from None
     if len(target) != 3:
         raise InputError(f"target: expected three numbers (x, y, z), got {len(target)}", "target")
+    camera_given, target_node_given = camera is not None, target_node is not None
     format, camera, target_node = _string(format, "format", True), _string(camera, "camera", True), _string(target_node, "target_node", True)
+    for name, v, given in (("camera", camera, camera_given), ("target_node", target_node, target_node_given)):
+        if given and not v:
+            raise InputError(f"{name}: an empty name (None: the file's one camera, the origin as target)", name)
     half_fov = _number(half_fov, "half_fov")
     if isinstance(track, (bytes, bytearray)):
         return _rmdf.audit_track_bytes(bytes(track), format or "gltf", half_fov, camera, target, target_node)
@@ -407,6 +413,14 @@ def export(data: Data, path: Optional[PathLike] = None, format: str = "gltf", fp
     format, by, up = _string(format, "format"), _string(by, "by"), _string(up, "up")
     if path is not None:
         _path(path, "path")  # (refused before the work)
+        # (an output over the input replaced it, where rmdf export refuses: the nineteenth red team's P3)
+        if isinstance(data, (str, _os.PathLike)) and not (isinstance(data, str) and data.lstrip().startswith("{")):
+            try:
+                same = _os.path.exists(path) and _os.path.samefile(_os.fspath(data), path)
+            except OSError:
+                same = False
+            if same:
+                raise InputError(f"path: {_os.fspath(path)!r} is the input file: the export would replace it", "path")
     if by not in ("keys", "t", "arclength"):
         raise InputError("by: must be keys, t or arclength", "by")
     if up not in ("z", "y"):

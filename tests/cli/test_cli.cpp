@@ -284,6 +284,51 @@ Result run_verify(const std::string& args) {
 }
 }  // namespace
 
+TEST_CASE("rmdf-verify --trust names one key: empty or twice is a usage error, never a check without signer", "[cli][verify]") {
+    // (the nineteenth red team's V1: --trust '' verified an unsigned certificate as valid, exit 0, and the last of two
+    // --trust options won)
+    const std::string cert = std::string(RMDF_TEST_TMP) + "/rv-trust.json", key = std::string(RMDF_TEST_TMP) + "/rv-trust-pub.pem";
+    REQUIRE(run("certify " + source_dir() + "/examples/example1.json -o " + cert).code == exit_ok);
+    std::ofstream(key) << "not read\n";
+    Result r = run_verify(cert + " --trust ''");
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--trust: an empty file name") != std::string::npos);
+    r = run_verify(cert + " --trust " + key + " --trust ''");
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--trust given twice") != std::string::npos);
+    CHECK(run("verify " + cert + " --trust ''").code == 2);
+}
+
+TEST_CASE("standard output that is an input file is a usage error, before anything is written", "[cli]") {
+    // (the nineteenth red team's O3: certify --sign key.pem -o - 1<>key.pem overwrote the private key, sample IN 1<>IN
+    // and >> IN the input, exit 0)
+    const std::string tmp = RMDF_TEST_TMP, in = tmp + "/o3_in.json";
+    std::ofstream(in) << std::ifstream(source_dir() + "/examples/example1.json").rdbuf();
+    const std::string before = slurp(in);
+    for (const std::string redirect : {" 1<>", " >>"}) {
+        const int st = std::system((std::string(RMDF_BINARY) + " sample " + in + redirect + in + " 2>" + tmp + "/o3.err").c_str());
+        CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 2));
+        CHECK(slurp(tmp + "/o3.err").find("standard output is the input") != std::string::npos);
+        CHECK(slurp(in) == before);
+    }
+}
+
+TEST_CASE("options read as they are written: a seed and a shard of digits, a decimal tolerance", "[cli]") {
+    // (the nineteenth red team's C9: --seed -1, 2^64 and 1e23 ran seed 2^64 - 1; --shard 1/2garbage was read;
+    // --tolerance ' 1e-5' and 0x1p-20 were read)
+    for (const std::string bad : {"fuzz --cases 1 --seed -1", "fuzz --cases 1 --seed 18446744073709551616", "fuzz --cases 1 --seed 1e23",
+                                  "fuzz --cases 2 --shard 1/2garbage", "fuzz --cases 2 --shard 0x0/1", "fuzz --cases 2 --shard 1/2/3"}) {
+        INFO(bad);
+        const Result r = run(bad);
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+    }
+    const std::string ex1 = source_dir() + "/examples/example1.json";
+    CHECK(run("construct " + ex1 + " --tolerance ' 1e-5'").code == 2);
+    CHECK(run("construct " + ex1 + " --tolerance 0x1p-20").code == 2);
+    CHECK(run("construct " + ex1 + " --tolerance 1e-5").code == 0);
+}
+
 TEST_CASE("rmdf-verify: valid, invalid, cannot verify, bad input, usage -- each its exit code, errors on stderr alone", "[cli][verify]") {
     const std::string cert = std::string(RMDF_TEST_TMP) + "/rv-ex1.json";
     REQUIRE(run("certify " + source_dir() + "/examples/example1.json -o " + cert).code == exit_ok);

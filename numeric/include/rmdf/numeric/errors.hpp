@@ -11,11 +11,11 @@ namespace rmdf {
 /// Bad input: names the field ("p_f[2]", "u_i", "t_i", ...).  The message may quote the input: it
 /// is kept valid UTF-8 (a quotation cut inside a character is repaired), so that it can be printed
 /// as JSON or handed to Python as a str.
-/// A message's text: valid UTF-8, and a NUL written \0 (what() is a C string: the message ended at a NUL the input
-/// held, the eighteenth red team's C8).
+/// A message's text: valid UTF-8, and a NUL written \u0000 (what() is a C string: the message ended at a NUL the
+/// input held, the eighteenth red team's C8; \0 could be the input's own two characters, the nineteenth's C11).
 inline std::string message_text(const std::string& s) {
     std::string out = utf8_clean(s);
-    for (std::size_t at = out.find('\0'); at != std::string::npos; at = out.find('\0', at + 2)) out.replace(at, 1, "\\0");
+    for (std::size_t at = out.find('\0'); at != std::string::npos; at = out.find('\0', at + 6)) out.replace(at, 1, "\\u0000");
     return out;
 }
 
