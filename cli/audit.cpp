@@ -13,6 +13,10 @@ CLI::App* add_audit(CLI::App& app, Options& o) {
         ->required();
     aud->add_option("-o,--output", o.output, "write the certificate (JSON)");
     aud->add_option("--html", o.html, "write an HTML report");
+    // (docs/audit.md's rounded rotation matrix is accepted to within it; the data's frame checks as certify's: the
+    // thirteenth run-through's F3 found the option missing)
+    aud->add_option("--tolerance", o.tolerance, "tolerance of the frame checks and of a rotation matrix's orthogonality (default 1e-5, at most 1e-3)")
+        ->check(finite_range(0.0, 1e-3));
     aud->add_flag("--json", o.json_out, "print the certificate as JSON instead of the table");
     return aud;
 }
