@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -308,6 +309,25 @@ Campaign_run run_campaign(const Campaign_options& o) {
         else mine.push_back(i);
     }
     std::ofstream file;
+    if (!o.out.empty() && !o.resume) {
+        // lines are appended: to a file that holds something else (a segment's JSON) they were, exit 0 (the thirteenth
+        // run-through's F9)
+        struct stat st {};
+        std::ifstream old;
+        if (::stat(o.out.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) old.open(o.out, std::ios::binary);  // (not /dev/full)
+        std::string first(std::size_t(1) << 20, '\0');
+        if (old) {
+            old.read(&first[0], static_cast<std::streamsize>(first.size()));
+            first.resize(static_cast<std::size_t>(old.gcount()));
+            first = first.substr(0, first.find('\n'));
+        } else first.clear();
+        if (!first.empty()) {
+            const json j = json::parse(first, nullptr, false);
+            if (!j.is_object() || !j.contains("campaign") || !j.contains("case"))
+                throw Input_error(o.out,
+                                  "holds something other than rmdf fuzz's JSON lines: the campaign is appended to its --out (give another file)");
+        }
+    }
     if (!o.out.empty()) {
         file.open(o.out, std::ios::app);
         if (!file) throw Write_error(o.out, errno ? errno : EIO);

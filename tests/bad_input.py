@@ -162,6 +162,13 @@ case(["certify", huge_number], [BAD], ["p_i", "exponent"])
 # valid data beyond double: the double run says what it cannot do, with its own code (certify proves them)
 case(["construct", beyond_double], [12], ["p_i", "range of double", "--arith mpfr"])
 case(["sample", beyond_double], [12], ["p_i", "range of double"])
+# a campaign appended to a file that is no campaign (the thirteenth run-through's F9: exit 0); audit's --tolerance (F3)
+not_campaign = write("not_campaign.json", open(ex1).read())
+case(["fuzz", "--cases", "1", "--out", not_campaign], [BAD], ["not_campaign.json", "holds something other than rmdf fuzz's JSON lines"])
+if open(not_campaign).read() != open(ex1).read():
+    failures.append("fuzz --out of a segment file changed it")
+case(["audit", ex1, os.path.join(SRC, "examples/audit/example1_matrix.json"), "--tolerance", "0.01"], [USAGE], ["--tolerance"])
+run_ok(["audit", ex1, os.path.join(SRC, "examples/audit/example1_matrix.json"), "--tolerance", "1e-6"])
 # a vector every component of which is below double's range is no zero vector (the nineteenth red team's C10:
 # "zero vector", exit 3, where certify proves the input); the interval path holds every sample: at most 1e5 (R3)
 below_double = write("below_double.json", open(ex1).read().replace('"p_i": [3, 0, 0]', '"p_i": ["3e-400", 0, 0]'))
