@@ -279,7 +279,8 @@ std::string plot_html(const std::vector<Case>& cases, const std::string& tables)
     }
     std::ostringstream h;
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rmdf fuzz report</title>"
-         "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}pre{background:#f4f4f4;padding:8px;overflow-x:auto}"
+         "<style>body{font-family:sans-serif;max-width:1300px;margin:2em auto;padding:0 "
+         "1.5em;color:#222}pre{background:#f4f4f4;padding:8px;overflow-x:auto}"
          "figcaption{max-width:900px;font-size:13px}</style></head><body><h1>Double arithmetic near o_f = +-i</h1><pre>"
       << html_text(tables) << "</pre><figure>" << svg_plot("Coefficient error of the double run against eps", x, y, {forced, plus, minus}, 960, 520)
       << "<figcaption>Each dot is one case: the double run's largest coefficient error relative to the certified solution (against the "

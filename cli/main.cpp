@@ -83,7 +83,11 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return arrived(app.exit(e));
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "rmdf: usage error: %s (try rmdf --help)\n", one_line(e.what()).c_str());
+        // (the subcommand's own help where one was named: the thirteenth run-through's F16)
+        std::string named;
+        for (const CLI::App* sc : app.get_subcommands({}))
+            if (argc > 1 && sc->get_name() == argv[1]) named = sc->get_name() + " ";
+        std::fprintf(stderr, "rmdf: usage error: %s (try rmdf %s--help)\n", one_line(e.what()).c_str(), named.c_str());
         return exit_usage;
     }
     // an option given an empty value (-o '', --md ''): an empty path meant "not given", and the command wrote
@@ -96,6 +100,13 @@ int main(int argc, char** argv) {
                                  sc->get_name().c_str());
                     return exit_usage;
                 }
+    // --digits is MPFR's: with another arithmetic it was ignored without a word (the thirteenth run-through's F12)
+    for (const CLI::App* sc : app.get_subcommands())
+        if (const CLI::Option* d = sc->get_option_no_throw("--digits"); d && d->count() > 0 && o.arith != "mpfr") {
+            std::fprintf(stderr, "rmdf: usage error: --digits: the digits of --arith mpfr, and the arithmetic is %s (try rmdf %s --help)\n",
+                         o.arith.c_str(), sc->get_name().c_str());
+            return exit_usage;
+        }
     int code = exit_usage;
     {
         std::vector<std::string> inputs = o.files;

@@ -204,7 +204,12 @@ std::vector<Track_sample> read_track(const std::string& text, const std::string&
             std::istringstream ls(line);
             std::string cell;
             int k = 0;
-            while (k < 8 && std::getline(ls, cell, ',')) v[k++] = num(json(cell), "line " + std::to_string(n));
+            // (the column named too: a nan on a line named only the line, the thirteenth run-through's F17)
+            static const char* const columns[8] = {"t", "x", "y", "z", "qw", "qx", "qy", "qz"};
+            while (k < 8 && std::getline(ls, cell, ',')) {
+                v[k] = num(json(cell), "line " + std::to_string(n) + ", column " + columns[k]);
+                ++k;
+            }
             if (k != 8 || std::getline(ls, cell, ',')) throw Input_error("line " + std::to_string(n), "expected 8 numbers t,x,y,z,qw,qx,qy,qz");
             s.push_back({v[0], V(v[1], v[2], v[3]), Q(v[4], v[5], v[6], v[7]), std::nullopt});
         }
@@ -368,6 +373,10 @@ std::string track_table(const Track_audit& a) {
     const std::size_t step = std::max<std::size_t>(1, a.t.size() / 16);
     for (std::size_t k = 0; k < a.t.size(); k += step) {
         std::snprintf(line, sizeof line, "%12.6g %18.6e %16.6e %15.6e\n", a.t[k], a.excess_roll[k], a.roll_rate[k], a.off_axis[k]);
+        out += line;
+    }
+    if (step > 1) {  // (an unlabelled subsample: the thirteenth run-through's F15)
+        std::snprintf(line, sizeof line, "(one sample in %zu of the %zu; --json holds every one)\n", step, a.t.size());
         out += line;
     }
     std::snprintf(line, sizeof line,

@@ -348,7 +348,7 @@ std::string triad(const View& w, const Pose& p, double len) {
 
 std::string svg_open(const std::string& id, const std::string& title) {
     return "<figure><svg id=\"" + id +
-           "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"400\" viewBox=\"0 0 400 400\">"
+           "\" xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"400\" viewBox=\"0 0 400 400\" font-family=\"sans-serif\">"
            "<rect width=\"400\" height=\"400\" fill=\"#fbfbfb\" stroke=\"#ccc\"/>\n" +
            "<title>" + title + "</title>\n";
 }
@@ -811,7 +811,9 @@ std::string options_text(const Jv& options) {
     std::string out;
     for (const auto& [k, v] : options.members) {
         const std::string value = v.is(Jv::Kind::string) ? v.text : canonical(v);
-        out += (out.empty() ? "" : ", ") + k + " " + value + (k == "max_degree" && value == "0" ? " (no limit)" : "");
+        // (the format writes "no --max-degree" as 0, which the command never takes: said as what it means, the
+        // thirteenth run-through's F18)
+        out += (out.empty() ? "" : ", ") + k + " " + (k == "max_degree" && value == "0" ? std::string("none (no limit)") : value);
     }
     return out.empty() ? canonical(options) : out;
 }

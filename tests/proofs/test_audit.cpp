@@ -360,7 +360,7 @@ TEST_CASE("audit-track about a target away from the origin: on axis, and pi of e
     CHECK(field_of("1,5,0,1,0.5,0.5,0.5,0.5\n") == "accepted");
     CHECK(field_of("1,5,0,1,0.25,0.25,0.25,0.25\n").find("track sample 2") == 0);  // |q| = 1/2: no orthonormal frame
     CHECK(field_of("1,0,0,0,0.5,0.5,0.5,0.5\n").find("track sample 2") == 0);      // at the target
-    CHECK(field_of("1,nan,0,1,0.5,0.5,0.5,0.5\n") == "line 4");                    // the reader names the line
+    CHECK(field_of("1,nan,0,1,0.5,0.5,0.5,0.5\n") == "line 4, column x");          // the reader names the line and column
     // the line of sight along the image x-axis: the camera at (0, 5, 0) with X = (0, 1, 0)
     CHECK(field_of("1,0,5,0,0.5,0.5,0.5,0.5\n") == "track sample 2.rotation");
 }
