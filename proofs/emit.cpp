@@ -153,8 +153,12 @@ std::vector<Rational_curve> emit_curves(const Certified_construction& cc, const 
                 jets = end_jets(c);
                 jets.misses = interpolation_misses(jets, src->p);
                 jets.enclosed = true;
-                const Uncertain_sign larger = Scalar_traits<Interval>::sign(src->p.initial.d - src->p.final_.d);
-                jets.scale_decided = larger.is_certain() && larger.value() != 0;
+                // (the interval misses scale by the larger distance as their doubles compare it, the exact ones by its
+                // exact sign: the same distance only where the two agree)
+                using TrI = Scalar_traits<Interval>;
+                const Uncertain_sign larger = TrI::sign(src->p.initial.d - src->p.final_.d);
+                const bool by_double = TrI::to_double(src->p.initial.d) > TrI::to_double(src->p.final_.d);
+                jets.scale_decided = larger.is_certain() && larger.value() != 0 && (larger.value() > 0) == by_double;
                 for (const Interval& m : jets.misses) within = within && upper(m).convert_to<double>() <= format::interpolation_threshold().get_d();
             }
             if (stages && bits > 53)
