@@ -247,14 +247,17 @@ bool extension_is_harmless(const std::string& e) {
     return e.rfind("KHR_materials_", 0) == 0 || std::any_of(std::begin(names), std::end(names), [&](const char* n) { return e == n; });
 }
 
+/// The number of elements of the glTF's top-level array `c` (0 where it has none).
+std::size_t collection_size(const nlohmann::json& g, const char* c) {
+    const auto it = g.find(c);
+    return it != g.end() && it->is_array() ? it->size() : 0;
+}
+
 /// A KHR_animation_pointer channel's pointer (a channel without a target node): a JSON pointer (RFC 6901) into a
 /// material, mesh, texture, camera's lens or an extension's object moves no node and is not read; a node's, or one
 /// that names nothing in the file, is refused.
 void check_animation_pointer(const nlohmann::json& g, const std::string& ptr, const std::string& field) {
-    const auto count = [&](const char* c) -> std::size_t {
-        const auto it = g.find(c);
-        return it != g.end() && it->is_array() ? it->size() : 0;
-    };
+    const auto count = [&](const char* c) { return collection_size(g, c); };
     // a JSON pointer (RFC 6901) into a material, mesh, texture, camera's lens or an extension's object: it moves no
     // node and is not read; a node's, or one that names nothing in the file, is refused (the eighteenth red team's
     // G3: "nodes/0/rotation", "/Nodes/0/rotation", "" were not read and not refused)
@@ -297,10 +300,7 @@ void check_animation_pointer(const nlohmann::json& g, const std::string& ptr, co
 void check_members(const nlohmann::json& g) {
     if (!g.is_object()) return;
     using nlohmann::json;
-    const auto count = [&](const char* c) -> std::size_t {
-        const auto it = g.find(c);
-        return it != g.end() && it->is_array() ? it->size() : 0;
-    };
+    const auto count = [&](const char* c) { return collection_size(g, c); };
     const auto index = [](const json& o, const char* key, const std::string& where, std::size_t n, const char* what) {
         if (!o.is_object()) return;
         const auto it = o.find(key);

@@ -138,9 +138,9 @@ int verify_main(int argc, const char* const* argv) {
         }
         return code;
     } catch (const Input_error& e) {
-        return refuse(json, "bad-input", P + "bad input: " + e.what(), verify_bad_input, P.size() + 11);
+        return refuse(json, "bad-input", P + "bad input: " + e.what(), verify_bad_input, (P + "bad input: ").size());
     } catch (const Signature_error& e) {
-        return refuse(json, "bad-input", P + "bad input: --trust: " + e.what(), verify_bad_input, P.size() + 11);
+        return refuse(json, "bad-input", P + "bad input: --trust: " + e.what(), verify_bad_input, (P + "bad input: ").size());
     }
 }
 

@@ -155,10 +155,10 @@ def _nonfinite(x, path):
     if isinstance(x, float):
         return path if x != x or x in (float("inf"), float("-inf")) else None
     if isinstance(x, int) and not isinstance(x, bool):
-        return path if x.bit_length() > 3.3219 * _max_int_digits() else None
+        return path if _too_long(x) else None
     if isinstance(x, dict):
         for k, v in x.items():
-            if isinstance(k, int) and not isinstance(k, bool) and k.bit_length() > 3.3219 * _max_int_digits():
+            if _too_long(k):
                 return f"{path}.<key>" if path else "<key>"
             p = _nonfinite(v, f"{path}.{k}" if path else str(k))
             if p:
@@ -169,6 +169,11 @@ def _nonfinite(x, path):
             if p:
                 return p
     return None
+
+
+def _too_long(x):
+    """Whether x is an int (not a bool) of more digits than Python writes as text."""
+    return isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 3.3219 * _max_int_digits()
 
 
 def _max_int_digits():
@@ -225,7 +230,7 @@ def _text(x, what):
 
 def _short(x):
     """repr(x), at most 40 characters (10**400 is 401 digits; an int beyond Python's str limit by its size)."""
-    if isinstance(x, int) and not isinstance(x, bool) and x.bit_length() > 3.3219 * _max_int_digits():
+    if _too_long(x):
         return f"an integer of about {int(x.bit_length() * 0.30103)} digits"
     r = repr(x)
     return r if len(r) <= 40 else f"{r[:20]}...({len(r)} characters)"
